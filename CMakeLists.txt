@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(MaxQ VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MAXQ_BUILD_GUI "Build the Qt workbench (widgets/, app/gui)" ON)
+option(MAXQ_BUILD_TESTS "Build the tests" ON)
+option(MAXQ_BUILD_BENCH "Build the benchmarks" ON)
+
+set(MAXQ_WARNINGS -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app/cli)
+
+if(MAXQ_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport Svg Test)
+  find_package(QCustomPlotQt6 REQUIRED CONFIG)
+  set(CMAKE_AUTOMOC ON)
+  set(CMAKE_AUTORCC ON)
+  add_subdirectory(widgets)
+  add_subdirectory(app/gui)
+endif()
+
+if(MAXQ_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(MAXQ_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# maxq-cli: the command line on the engine core. The verbs are a library so tests can call them.
+file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM _cli_src ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(maxq_cli_lib STATIC ${_cli_src})
+target_include_directories(maxq_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(maxq_cli_lib PUBLIC maxq_core)
+target_compile_options(maxq_cli_lib PRIVATE ${MAXQ_WARNINGS})
+
+add_executable(maxq-cli main.cpp)
+target_link_libraries(maxq-cli PRIVATE maxq_cli_lib)
+set_target_properties(maxq-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,48 @@
+#include "commands.hpp"
+
+#include <exception>
+
+namespace maxq::cli {
+
+// Verb implementations (cmd_*.cpp). Add a declaration and a table row per verb.
+int cmdVersion(const Args&, std::ostream& out, std::ostream&);
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"version", "print the MaxQ version", cmdVersion},
+  };
+  return table;
+}
+
+int cmdVersion(const Args&, std::ostream& out, std::ostream&) {
+  out << "maxq-cli 0.1.0\n";
+  return 0;
+}
+
+static void printUsage(std::ostream& os) {
+  os << "usage: maxq-cli VERB [options]\n\nverbs:\n";
+  for (const auto& c : commands()) os << "  " << c.name << "  " << c.synopsis << '\n';
+  os << "\nSee docs/cli.md. Exit status: 0 ok, 1 input errors, 2 usage errors.\n";
+}
+
+int runCli(const Args& argv, std::ostream& out, std::ostream& err) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
+    printUsage(argv.empty() ? err : out);
+    return argv.empty() ? 2 : 0;
+  }
+  for (const auto& c : commands()) {
+    if (argv[0] == c.name) {
+      try {
+        return c.run(Args(argv.begin() + 1, argv.end()), out, err);
+      } catch (const std::exception& e) {
+        err << e.what() << '\n';
+        return 1;
+      }
+    }
+  }
+  err << "maxq-cli: unknown verb '" << argv[0] << "'\n";
+  printUsage(err);
+  return 2;
+}
+
+}  // namespace maxq::cli

@@ -1,0 +1,8 @@
+# Benchmarks: not tests. Each bench_*.cpp is one executable; tools/bench.sh runs them beside Octave.
+file(GLOB _bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(_b ${_bench_src})
+  get_filename_component(_n ${_b} NAME_WE)
+  add_executable(${_n} ${_b})
+  target_link_libraries(${_n} PRIVATE maxq_core)
+  set_target_properties(${_n} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,66 @@
+#include "common/diagnostics.hpp"
+
+#include <sstream>
+
+namespace maxq {
+
+namespace {
+const char* severityName(Severity s) {
+  switch (s) {
+    case Severity::Note: return "note";
+    case Severity::Warning: return "warning";
+    case Severity::Error: return "error";
+  }
+  return "error";
+}
+
+std::string formatWith(const SourceLocation& where, Severity s, const std::string& message) {
+  std::ostringstream os;
+  if (where.known()) {
+    os << where.file << ':';
+    if (where.line > 0) os << where.line << ':';
+    os << ' ';
+  }
+  os << severityName(s) << ": " << message;
+  return os.str();
+}
+}  // namespace
+
+std::string Diagnostic::format() const { return formatWith(where, severity, message); }
+
+void Diagnostics::error(const SourceLocation& where, std::string message) {
+  add({Severity::Error, where, std::move(message)});
+}
+void Diagnostics::warning(const SourceLocation& where, std::string message) {
+  add({Severity::Warning, where, std::move(message)});
+}
+void Diagnostics::note(const SourceLocation& where, std::string message) {
+  add({Severity::Note, where, std::move(message)});
+}
+void Diagnostics::add(Diagnostic d) {
+  if (d.severity == Severity::Error) ++m_errorCount;
+  m_items.push_back(std::move(d));
+}
+void Diagnostics::append(const Diagnostics& other) {
+  for (const auto& d : other.m_items) add(d);
+}
+void Diagnostics::clear() {
+  m_items.clear();
+  m_errorCount = 0;
+}
+void Diagnostics::print(std::ostream& os) const {
+  for (const auto& d : m_items) os << d.format() << '\n';
+}
+std::string Diagnostics::toString() const {
+  std::ostringstream os;
+  print(os);
+  return os.str();
+}
+
+MaxqError::MaxqError(std::string message, SourceLocation where)
+    : m_message(std::move(message)), m_where(std::move(where)) {
+  m_formatted = formatWith(m_where, Severity::Error, m_message);
+}
+Diagnostic MaxqError::toDiagnostic() const { return {Severity::Error, m_where, m_message}; }
+
+}  // namespace maxq

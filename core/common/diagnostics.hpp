@@ -1,0 +1,69 @@
+// Diagnostics: messages that point at a file and a line, collected rather than thrown one at a time.
+//
+// Every parsed item keeps a SourceLocation, so a check that runs much later (a connection of the
+// wrong size, a title not found in the systems file) can still name the line it came from.
+// Formatted like a compiler: "file.Inp:42: error: expected 3 values after ':', found 2".
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace maxq {
+
+struct SourceLocation {
+  std::string file;  // as the user named it (path or file name); empty when not from a file
+  int line = 0;      // 1-based; 0 when unknown
+  bool known() const { return !file.empty(); }
+};
+
+enum class Severity { Note, Warning, Error };
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  SourceLocation where;
+  std::string message;
+  // "file:line: error: message" (or "error: message" without a location).
+  std::string format() const;
+};
+
+// Collects diagnostics; never throws, never prints by itself.
+class Diagnostics {
+ public:
+  void error(const SourceLocation& where, std::string message);
+  void warning(const SourceLocation& where, std::string message);
+  void note(const SourceLocation& where, std::string message);
+  void add(Diagnostic d);
+  void append(const Diagnostics& other);
+
+  bool hasErrors() const { return m_errorCount > 0; }
+  int errorCount() const { return m_errorCount; }
+  const std::vector<Diagnostic>& all() const { return m_items; }
+  bool empty() const { return m_items.empty(); }
+  void clear();
+  // One formatted diagnostic per line.
+  void print(std::ostream& os) const;
+  std::string toString() const;
+
+ private:
+  std::vector<Diagnostic> m_items;
+  int m_errorCount = 0;
+};
+
+// Thrown by core functions on bad input that has a location (file:line) or names both ends of a
+// bad connection. The message is complete and ready to show; what() is formatted like a diagnostic.
+class MaxqError : public std::exception {
+ public:
+  explicit MaxqError(std::string message, SourceLocation where = {});
+  const char* what() const noexcept override { return m_formatted.c_str(); }
+  const std::string& message() const { return m_message; }
+  const SourceLocation& where() const { return m_where; }
+  Diagnostic toDiagnostic() const;
+
+ private:
+  std::string m_message;
+  SourceLocation m_where;
+  std::string m_formatted;
+};
+
+}  // namespace maxq

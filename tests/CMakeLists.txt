@@ -1,0 +1,36 @@
+# Tests: one folder per core module (and gui/), each with its own CMakeLists.txt.
+# maxq_add_gtest(NAME source... LIBS lib...) builds one GoogleTest executable and registers it.
+# Tests that call Octave get the label "octave"; MAXQ_OCTAVE is the interpreter's path.
+
+find_program(MAXQ_OCTAVE NAMES octave-cli octave)
+set(MAXQ_TEST_TMP ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${MAXQ_TEST_TMP})
+
+add_library(maxq_test_util STATIC ${CMAKE_CURRENT_SOURCE_DIR}/util/test_util.cpp)
+target_include_directories(maxq_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util)
+target_link_libraries(maxq_test_util PUBLIC maxq_core GTest::gtest)
+target_compile_definitions(maxq_test_util PUBLIC
+  MAXQ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  MAXQ_TEST_TMP="${MAXQ_TEST_TMP}"
+  MAXQ_OCTAVE="${MAXQ_OCTAVE}")
+
+function(maxq_add_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE maxq_test_util GTest::gtest_main ${T_LIBS})
+  target_compile_options(${name} PRIVATE ${MAXQ_WARNINGS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}"
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1;MALLOC_MMAP_THRESHOLD_=100000000;MALLOC_TRIM_THRESHOLD_=1000000000")
+endfunction()
+
+file(GLOB _test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_d ${_test_dirs})
+  if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)
+    get_filename_component(_n ${_d} NAME)
+    if(_n STREQUAL "gui" AND NOT MAXQ_BUILD_GUI)
+      continue()
+    endif()
+    add_subdirectory(${_d})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+maxq_add_gtest(test_state_space SOURCES test_state_space.cpp)
