@@ -1,0 +1,57 @@
+// Running datasets: the context every dataset processor gets, and the processor table.
+//
+// A processor reads one Dataset of the input file, computes, and saves its result (systems,
+// matrices, exported files) through the RunContext, which applies the overwrite policy and
+// collects diagnostics. Processors never print and never open dialogs: the CLI and the GUI
+// drive them (the GUI supplies askOverwrite and progress callbacks).
+#pragma once
+
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+#include "io/inp_file.hpp"
+#include "io/qdr_file.hpp"
+
+namespace maxq {
+
+struct RunContext {
+  const InpFile* inp = nullptr;  // the input file the dataset came from
+  QdrFile* qdr = nullptr;        // the systems file being built (saved by the caller)
+  std::string qdrPath;           // where `qdr` lives (for messages)
+  std::string projectDir;        // folder of the input file; exports are written here
+  bool overwrite = false;        // replace same-title entries without asking
+  Diagnostics* diag = nullptr;
+  std::ostream* log = nullptr;   // progress text ("Flight Vehicle: <title> ... saved"); may be null
+  // Asked when a title exists and overwrite is false; true = replace. Null = refuse with an error.
+  std::function<bool(const std::string& kind, const std::string& title)> askOverwrite;
+  // Progress in [0,1] with a short label; returning false cancels the run.
+  std::function<bool(double fraction, const std::string& what)> progress;
+
+  // Save into the systems file honouring the overwrite policy. On refusal reports
+  // "<where>: error: system '<title>' already exists in <qdr>; use --overwrite to replace it".
+  bool saveSystem(StateSpace system, const SourceLocation& where);
+  bool saveMatrix(NamedMatrix matrix, const SourceLocation& where);
+  // A path relative to projectDir (absolute paths unchanged).
+  std::string resolve(const std::string& path) const;
+  void logLine(const std::string& text) const;
+};
+
+using DatasetProcessor = bool (*)(const Dataset& dataset, RunContext& ctx);
+
+struct ProcessorInfo {
+  const char* keyword;      // canonical dataset keyword, e.g. "FLIGHT VEHICLE INPUT DATA"
+  const char* programName;  // the program that processes it, e.g. "Flight Vehicle State-Space"
+  DatasetProcessor run;
+};
+
+// The table of all dataset processors (core/project/processors.cpp; one row per dataset kind).
+const std::vector<ProcessorInfo>& datasetProcessors();
+const ProcessorInfo* findProcessor(const std::string& keyword);
+
+// Runs one dataset through its processor; an unknown keyword is an error at the header line.
+bool runDataset(const Dataset& dataset, RunContext& ctx);
+
+}  // namespace maxq
