@@ -1,0 +1,143 @@
+#include "sim/input_table.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <locale>
+#include <sstream>
+
+namespace maxq {
+
+namespace {
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+std::vector<std::string> splitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+bool toNumber(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  std::istringstream is(s);
+  is.imbue(std::locale::classic());
+  is >> v;
+  return !is.fail() && is.eof();
+}
+}  // namespace
+
+InputTable parseInputTableCsv(const std::string& text, const std::string& fileName,
+                              Diagnostics& diag) {
+  InputTable table;
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0;
+  bool haveHeader = false;
+  size_t ncols = 0;
+  std::vector<double> times;
+  std::vector<std::vector<double>> rows;
+  int headerLine = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (trim(line).empty()) continue;
+    const auto fields = splitComma(line);
+    const SourceLocation at{fileName, lineNo};
+    if (!haveHeader) {
+      haveHeader = true;
+      headerLine = lineNo;
+      double dummy;
+      if (toNumber(fields[0], dummy)) {
+        diag.error(at, "expected a header row (t,u1,...,um) before the data, found numbers");
+        return table;
+      }
+      if (fields.size() < 2) {
+        diag.error(at, "header has " + std::to_string(fields.size()) +
+                           " column; expected a time column and at least one input column");
+        return table;
+      }
+      ncols = fields.size();
+      table.names.assign(fields.begin() + 1, fields.end());
+      continue;
+    }
+    if (fields.size() != ncols) {
+      diag.error(at, "expected " + std::to_string(ncols) + " comma-separated values (t and " +
+                         std::to_string(ncols - 1) + " inputs, as in the header), found " +
+                         std::to_string(fields.size()));
+      continue;
+    }
+    std::vector<double> row(ncols);
+    bool ok = true;
+    for (size_t j = 0; j < ncols; ++j) {
+      if (!toNumber(fields[j], row[j]) || !std::isfinite(row[j])) {
+        diag.error(at, "column " + std::to_string(j + 1) + " ('" + (j == 0 ? std::string("t") : table.names[j - 1]) +
+                           "'): '" + fields[j] + "' is not a finite number");
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    if (!times.empty() && !(row[0] > times.back())) {
+      std::ostringstream os;
+      os << std::setprecision(17) << "time must increase strictly: t = " << row[0]
+         << " follows t = " << times.back();
+      diag.error(at, os.str());
+      continue;
+    }
+    times.push_back(row[0]);
+    rows.push_back(std::move(row));
+  }
+  if (!haveHeader) {
+    diag.error({fileName, 0}, "input table is empty (expected a header row t,u1,...,um and data rows)");
+    return table;
+  }
+  if (times.empty() && !diag.hasErrors()) {
+    diag.error({fileName, headerLine}, "input table has a header but no data rows");
+    return table;
+  }
+  table.t.resize(static_cast<Eigen::Index>(times.size()));
+  table.u.resize(static_cast<Eigen::Index>(times.size()), static_cast<Eigen::Index>(ncols - 1));
+  for (size_t i = 0; i < times.size(); ++i) {
+    table.t(static_cast<Eigen::Index>(i)) = times[i];
+    for (size_t j = 1; j < ncols; ++j)
+      table.u(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j - 1)) = rows[i][j];
+  }
+  return table;
+}
+
+InputTable readInputTableCsv(const std::string& path, Diagnostics& diag) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    diag.error({path, 0}, "cannot open input table '" + path + "'");
+    return {};
+  }
+  std::ostringstream os;
+  os << f.rdbuf();
+  return parseInputTableCsv(os.str(), path, diag);
+}
+
+std::string formatCsv(const std::vector<std::string>& header, const Eigen::VectorXd& t,
+                      const Eigen::MatrixXd& values) {
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  for (size_t j = 0; j < header.size(); ++j) os << (j ? "," : "") << header[j];
+  os << '\n' << std::setprecision(17);
+  for (Eigen::Index i = 0; i < t.size(); ++i) {
+    os << t(i);
+    for (Eigen::Index j = 0; j < values.cols(); ++j) os << ',' << values(i, j);
+    os << '\n';
+  }
+  return os.str();
+}
+
+}  // namespace maxq

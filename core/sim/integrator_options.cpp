@@ -1,0 +1,37 @@
+#include "sim/integrator_options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/diagnostics.hpp"
+
+namespace maxq {
+
+namespace {
+template <class T>
+[[noreturn]] void bad(const char* field, T value, const char* rule) {
+  std::ostringstream os;
+  os << "integrator option " << field << " = " << value << ": " << rule;
+  throw MaxqError(os.str());
+}
+}  // namespace
+
+void IntegratorOptions::validate() const {
+  if (!(relTol > 0 && relTol < 1)) bad("relTol", relTol, "must be > 0 and < 1");
+  if (!(absTol > 0 && std::isfinite(absTol))) bad("absTol", absTol, "must be > 0 and finite");
+  if (!(maxStep >= 0 && std::isfinite(maxStep))) bad("maxStep", maxStep, "must be 0 (no limit) or > 0");
+  if (!(initialStep >= 0 && std::isfinite(initialStep)))
+    bad("initialStep", initialStep, "must be 0 (automatic) or > 0");
+  const int top = method == Method::Bdf ? 5 : 12;
+  if (maxOrder < 0 || maxOrder > top)
+    bad("maxOrder", maxOrder, method == Method::Bdf ? "must be 0 (default) or 1..5 for BDF"
+                                                    : "must be 0 (default) or 1..12 for Adams");
+  if (maxStepsPerOutput < 1) bad("maxStepsPerOutput", maxStepsPerOutput, "must be >= 1");
+  if (maxEvents < 1) bad("maxEvents", maxEvents, "must be >= 1");
+}
+
+std::string methodName(IntegratorOptions::Method m) {
+  return m == IntegratorOptions::Method::Bdf ? "BDF" : "Adams";
+}
+
+}  // namespace maxq

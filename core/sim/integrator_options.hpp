@@ -1,0 +1,32 @@
+// Options of the CVODE integrator (SUNDIALS 6.4) used by every time-domain simulation.
+//
+// The systems are linear between events, so the Jacobian is the constant closed-loop A of the
+// current phase and saturation mode; it is supplied exactly (never finite-differenced) to a dense
+// direct linear solver. Error control per state: |e_i| <= relTol |x_i| + absTol.
+#pragma once
+
+#include <string>
+
+namespace maxq {
+
+struct IntegratorOptions {
+  enum class Method { Bdf, Adams };
+  // BDF (orders 1..5, Newton with the exact Jacobian) suits stiff systems (fast actuators beside
+  // slow attitude modes); Adams (orders 1..12, also Newton) is cheaper for non-stiff ones.
+  Method method = Method::Bdf;
+  double relTol = 1e-8;       // > 0 and < 1
+  double absTol = 1e-10;      // > 0; in the units of the states
+  double maxStep = 0.0;       // 0 = no limit; else > 0 (seconds)
+  double initialStep = 0.0;   // 0 = CVODE's estimate; else > 0
+  int maxOrder = 0;           // 0 = method maximum (5 BDF, 12 Adams); else 1..max
+  long maxStepsPerOutput = 500000;  // CVODE mxstep between two output times; >= 1
+  bool stabilityLimitDetection = true;  // BDF only: guard orders 3..5 near the imaginary axis
+  int maxEvents = 100000;     // saturation entries/exits per run before giving up (chatter); >= 1
+
+  // Throws MaxqError "integrator option <field> = <value>: <rule>" on the first bad field.
+  void validate() const;
+};
+
+std::string methodName(IntegratorOptions::Method m);
+
+}  // namespace maxq

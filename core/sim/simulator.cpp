@@ -1,0 +1,683 @@
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "common/diagnostics.hpp"
+#include "sim/input_table.hpp"
+
+namespace maxq {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << std::setprecision(10) << v;
+  return os.str();
+}
+
+// One phase, split into the blocks of the header's equations.
+struct PhaseModel {
+  const SimPhase* src = nullptr;
+  std::string name;
+  int n = 0;
+  Eigen::MatrixXd A, Bw, Bv, Cz, Dzw;
+  std::vector<const InputSignal*> wSignal;  // per external input; null = 0
+  std::vector<std::string> wNames;
+  std::vector<std::string> limitNames;
+  Eigen::VectorXd lower, upper;
+  // Recording: rows of y = Cr x + Drw w + Drv v, and columns taken directly from v.
+  Eigen::MatrixXd Cr, Drw, Drv;
+  std::vector<int> recV;  // per record column: limit channel index or -1
+};
+
+int nl(const PhaseModel& p) { return static_cast<int>(p.limitNames.size()); }
+
+// Resolves a phase against the scenario: which inputs are external, which are limited, what is
+// recorded. Throws MaxqError with names on any inconsistency.
+PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vector<std::string>& record,
+                      std::vector<Signal>* columnsOut) {
+  PhaseModel pm;
+  pm.src = &ph;
+  StateSpace P = ph.plant;
+  if (!P.consistent()) P.validate();
+  pm.name = ph.name.empty() ? P.title : ph.name;
+  const std::string who = "phase '" + pm.name + "'";
+  pm.n = P.nstates();
+  if (pm.n == 0) throw MaxqError(who + ": the system has no states; nothing to integrate");
+  {
+    std::set<std::string> seen;
+    for (const auto& s : P.states)
+      if (!seen.insert(s.name).second)
+        throw MaxqError(who + ": state name '" + s.name +
+                        "' appears twice; states are carried across phases by name, so names must be unique");
+  }
+  const int nlim = static_cast<int>(ph.limits.size());
+  std::vector<int> zRow(nlim), vCol(nlim);
+  std::vector<bool> inputIsV(P.ninputs(), false), outputIsZ(P.noutputs(), false);
+  pm.lower.resize(nlim);
+  pm.upper.resize(nlim);
+  for (int k = 0; k < nlim; ++k) {
+    const auto& L = ph.limits[k];
+    zRow[k] = findSignal(P.outputs, L.output);
+    vCol[k] = findSignal(P.inputs, L.input);
+    const std::string ch = "limit channel " + std::to_string(k + 1) + " ('" +
+                           (L.name.empty() ? L.output : L.name) + "')";
+    if (zRow[k] < 0)
+      throw MaxqError(who + ": " + ch + ": output '" + L.output + "' not found among the " +
+                      std::to_string(P.noutputs()) + " outputs of system '" + P.title + "'");
+    if (vCol[k] < 0)
+      throw MaxqError(who + ": " + ch + ": input '" + L.input + "' not found among the " +
+                      std::to_string(P.ninputs()) + " inputs of system '" + P.title + "'");
+    if (std::isnan(L.lower) || std::isnan(L.upper) || !(L.lower < L.upper))
+      throw MaxqError(who + ": " + ch + ": lower limit " + fmt(L.lower) +
+                      " must be below upper limit " + fmt(L.upper));
+    if (inputIsV[vCol[k]] || outputIsZ[zRow[k]])
+      throw MaxqError(who + ": " + ch + " reuses input '" + L.input + "' or output '" + L.output +
+                      "' of another limit channel");
+    inputIsV[vCol[k]] = true;
+    outputIsZ[zRow[k]] = true;
+    pm.lower(k) = L.lower;
+    pm.upper(k) = L.upper;
+    pm.limitNames.push_back(L.name.empty() ? L.output : L.name);
+  }
+  for (int k = 0; k < nlim; ++k)
+    for (int j = 0; j < nlim; ++j)
+      if (P.D(zRow[k], vCol[j]) != 0.0)
+        throw MaxqError(who + ": limited output '" + P.outputs[zRow[k]].name +
+                        "' feeds through directly (D = " + fmt(P.D(zRow[k], vCol[j])) +
+                        ") from limited input '" + P.inputs[vCol[j]].name +
+                        "'; D_zv must be 0 (an algebraic loop through a saturation is not supported)");
+  std::vector<int> wCol;
+  for (int j = 0; j < P.ninputs(); ++j)
+    if (!inputIsV[j]) {
+      wCol.push_back(j);
+      pm.wNames.push_back(P.inputs[j].name);
+      auto it = sc.inputs.find(P.inputs[j].name);
+      pm.wSignal.push_back(it == sc.inputs.end() || it->second.isZero() ? nullptr : &it->second);
+    }
+  const int nw = static_cast<int>(wCol.size());
+  pm.A = P.A;
+  pm.Bw.resize(pm.n, nw);
+  pm.Bv.resize(pm.n, nlim);
+  pm.Cz.resize(nlim, pm.n);
+  pm.Dzw.resize(nlim, nw);
+  for (int j = 0; j < nw; ++j) pm.Bw.col(j) = P.B.col(wCol[j]);
+  for (int k = 0; k < nlim; ++k) {
+    pm.Bv.col(k) = P.B.col(vCol[k]);
+    pm.Cz.row(k) = P.C.row(zRow[k]);
+    for (int j = 0; j < nw; ++j) pm.Dzw(k, j) = P.D(zRow[k], wCol[j]);
+  }
+  // Recorded columns.
+  const int nrec = static_cast<int>(record.size());
+  pm.Cr = Eigen::MatrixXd::Zero(nrec, pm.n);
+  pm.Drw = Eigen::MatrixXd::Zero(nrec, nw);
+  pm.Drv = Eigen::MatrixXd::Zero(nrec, nlim);
+  pm.recV.assign(nrec, -1);
+  std::vector<Signal> cols(nrec);
+  for (int c = 0; c < nrec; ++c) {
+    const int o = findSignal(P.outputs, record[c]);
+    if (o >= 0) {
+      pm.Cr.row(c) = P.C.row(o);
+      for (int j = 0; j < nw; ++j) pm.Drw(c, j) = P.D(o, wCol[j]);
+      for (int k = 0; k < nlim; ++k) pm.Drv(c, k) = P.D(o, vCol[k]);
+      cols[c] = P.outputs[o];
+      continue;
+    }
+    int v = -1;
+    for (int k = 0; k < nlim; ++k)
+      if (ph.limits[k].input == record[c]) v = k;
+    if (v < 0)
+      throw MaxqError(who + ": recorded signal '" + record[c] + "' is neither an output of system '" +
+                      P.title + "' nor the input of one of its limit channels");
+    pm.recV[c] = v;
+    cols[c] = P.inputs[vCol[v]];
+  }
+  if (columnsOut) {
+    if (columnsOut->empty()) {
+      *columnsOut = cols;
+    } else {
+      for (int c = 0; c < nrec; ++c)
+        if ((*columnsOut)[c].unit != cols[c].unit)
+          throw MaxqError(who + ": recorded signal '" + record[c] + "' has unit '" + cols[c].unit +
+                          "' but '" + (*columnsOut)[c].unit + "' in an earlier phase");
+    }
+  }
+  return pm;
+}
+
+// The integrator's view of the current phase and saturation modes.
+struct Rhs {
+  const PhaseModel* pm = nullptr;
+  Eigen::MatrixXd Aeff, Bweff;
+  Eigen::VectorXd ceff;
+  Eigen::VectorXd w;
+  std::vector<int> mode;  // per channel: 0 linear, +1 upper, -1 lower
+  double segEnd = 0.0;
+
+  void evalW(double t) {
+    const bool left = t >= segEnd;
+    const double te = std::min(t, segEnd);
+    for (size_t j = 0; j < pm->wSignal.size(); ++j)
+      w(static_cast<Eigen::Index>(j)) = pm->wSignal[j] ? pm->wSignal[j]->value(te, left) : 0.0;
+  }
+  void evalWRight(double t) {
+    for (size_t j = 0; j < pm->wSignal.size(); ++j)
+      w(static_cast<Eigen::Index>(j)) = pm->wSignal[j] ? pm->wSignal[j]->value(t, false) : 0.0;
+  }
+  void rebuild() {
+    const auto& p = *pm;
+    Aeff = p.A;
+    Bweff = p.Bw;
+    ceff = Eigen::VectorXd::Zero(p.n);
+    for (int k = 0; k < nl(p); ++k) {
+      if (mode[k] == 0) {
+        Aeff.noalias() += p.Bv.col(k) * p.Cz.row(k);
+        Bweff.noalias() += p.Bv.col(k) * p.Dzw.row(k);
+      } else {
+        ceff += p.Bv.col(k) * (mode[k] > 0 ? p.upper(k) : p.lower(k));
+      }
+    }
+    w.resize(static_cast<Eigen::Index>(p.wSignal.size()));
+  }
+  // v for the current modes given z.
+  Eigen::VectorXd vOf(const Eigen::VectorXd& z) const {
+    Eigen::VectorXd v = z;
+    for (int k = 0; k < nl(*pm); ++k)
+      if (mode[k] != 0) v(k) = mode[k] > 0 ? pm->upper(k) : pm->lower(k);
+    return v;
+  }
+};
+
+int rhsFn(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* r = static_cast<Rhs*>(user);
+  const auto n = static_cast<Eigen::Index>(r->pm->n);
+  Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), n);
+  Eigen::Map<Eigen::VectorXd> dx(N_VGetArrayPointer(ydot), n);
+  r->evalW(t);
+  dx.noalias() = r->Aeff * x;
+  dx.noalias() += r->Bweff * r->w;
+  dx += r->ceff;
+  return 0;
+}
+
+int jacFn(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* r = static_cast<Rhs*>(user);
+  const auto n = static_cast<Eigen::Index>(r->pm->n);
+  Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(J), n, n) = r->Aeff;
+  return 0;
+}
+
+int rootFn(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+  auto* r = static_cast<Rhs*>(user);
+  const auto& p = *r->pm;
+  Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), p.n);
+  r->evalW(t);
+  for (int k = 0; k < nl(p); ++k) {
+    const double z = p.Cz.row(k).dot(x) + (p.Dzw.cols() ? p.Dzw.row(k).dot(r->w) : 0.0);
+    g[2 * k] = std::isfinite(p.upper(k)) ? z - p.upper(k) : -1.0;
+    g[2 * k + 1] = std::isfinite(p.lower(k)) ? z - p.lower(k) : 1.0;
+  }
+  return 0;
+}
+
+void check(int flag, const char* call) {
+  if (flag < 0) throw MaxqError(std::string("CVODE ") + call + " failed with flag " + std::to_string(flag));
+}
+
+// CVODE objects for one phase (state dimension fixed).
+class Cvode {
+ public:
+  Cvode(SUNContext ctx, int n, int nroots, Rhs* rhs, const IntegratorOptions& o, double t0,
+        const Eigen::VectorXd& x0)
+      : m_n(n) {
+    m_y = N_VNew_Serial(n, ctx);
+    std::copy(x0.data(), x0.data() + n, N_VGetArrayPointer(m_y));
+    m_mem = CVodeCreate(o.method == IntegratorOptions::Method::Bdf ? CV_BDF : CV_ADAMS, ctx);
+    if (!m_mem || !m_y) throw MaxqError("CVODE: out of memory");
+    check(CVodeInit(m_mem, rhsFn, t0, m_y), "CVodeInit");
+    check(CVodeSStolerances(m_mem, o.relTol, o.absTol), "CVodeSStolerances");
+    check(CVodeSetUserData(m_mem, rhs), "CVodeSetUserData");
+    m_J = SUNDenseMatrix(n, n, ctx);
+    m_LS = SUNLinSol_Dense(m_y, m_J, ctx);
+    check(CVodeSetLinearSolver(m_mem, m_LS, m_J), "CVodeSetLinearSolver");
+    check(CVodeSetJacFn(m_mem, jacFn), "CVodeSetJacFn");
+    check(CVodeSetMaxNumSteps(m_mem, o.maxStepsPerOutput), "CVodeSetMaxNumSteps");
+    if (o.maxStep > 0) check(CVodeSetMaxStep(m_mem, o.maxStep), "CVodeSetMaxStep");
+    if (o.initialStep > 0) check(CVodeSetInitStep(m_mem, o.initialStep), "CVodeSetInitStep");
+    if (o.maxOrder > 0) check(CVodeSetMaxOrd(m_mem, o.maxOrder), "CVodeSetMaxOrd");
+    if (o.method == IntegratorOptions::Method::Bdf && o.stabilityLimitDetection)
+      check(CVodeSetStabLimDet(m_mem, SUNTRUE), "CVodeSetStabLimDet");
+    check(CVodeRootInit(m_mem, nroots, nroots ? rootFn : nullptr), "CVodeRootInit");
+    m_nroots = nroots;
+  }
+  ~Cvode() {
+    CVodeFree(&m_mem);
+    SUNLinSolFree(m_LS);
+    SUNMatDestroy(m_J);
+    N_VDestroy(m_y);
+  }
+  Cvode(const Cvode&) = delete;
+  Cvode& operator=(const Cvode&) = delete;
+
+  void reinit(double t, SimStats& s) {
+    harvest(s);
+    check(CVodeReInit(m_mem, t, m_y), "CVodeReInit");
+    ++s.restarts;
+  }
+  void harvest(SimStats& s) {
+    long v = 0;
+    CVodeGetNumSteps(m_mem, &v); s.steps += v;
+    CVodeGetNumRhsEvals(m_mem, &v); s.rhsEvals += v;
+    CVodeGetNumJacEvals(m_mem, &v); s.jacEvals += v;
+    CVodeGetNumGEvals(m_mem, &v); s.rootEvals += v;
+  }
+  void* mem() { return m_mem; }
+  N_Vector y() { return m_y; }
+  Eigen::Map<Eigen::VectorXd> x() { return {N_VGetArrayPointer(m_y), m_n}; }
+  int nroots() const { return m_nroots; }
+
+ private:
+  int m_n;
+  int m_nroots = 0;
+  void* m_mem = nullptr;
+  N_Vector m_y = nullptr;
+  SUNMatrix m_J = nullptr;
+  SUNLinearSolver m_LS = nullptr;
+};
+
+struct ContextGuard {
+  SUNContext ctx = nullptr;
+  ContextGuard() {
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw MaxqError("SUNDIALS: cannot create a context");
+  }
+  ~ContextGuard() { SUNContext_Free(&ctx); }
+};
+
+}  // namespace
+
+void SimOptions::validate() const {
+  integrator.validate();
+  if (outputTimes.empty()) {
+    if (!(outputInterval > 0 && std::isfinite(outputInterval))) {
+      std::ostringstream os;
+      os << "simulation option outputInterval = " << outputInterval << ": must be > 0 (seconds)";
+      throw MaxqError(os.str());
+    }
+  } else {
+    for (size_t i = 0; i < outputTimes.size(); ++i) {
+      if (!std::isfinite(outputTimes[i]) || (i && !(outputTimes[i] > outputTimes[i - 1]))) {
+        std::ostringstream os;
+        os << std::setprecision(17) << "simulation option outputTimes[" << i << "] = " << outputTimes[i]
+           << ": output times must be finite and strictly increasing";
+        throw MaxqError(os.str());
+      }
+    }
+  }
+}
+
+int SimResult::column(const std::string& name) const { return findSignal(columns, name); }
+
+std::string SimResult::limitReport() const {
+  std::ostringstream os;
+  if (limitEvents.empty()) os << "no limit was reached\n";
+  for (const auto& e : limitEvents) {
+    os << "t = " << std::setprecision(6) << std::fixed << e.start << " s: '" << e.channel << "' at "
+       << (e.upper ? "upper" : "lower") << " limit " << std::defaultfloat << std::setprecision(6)
+       << e.limit << " for " << std::fixed << e.duration() << " s"
+       << (e.endedByRunEnd ? " (still saturated at the end)" : "") << std::defaultfloat << '\n';
+  }
+  return os.str();
+}
+
+std::string simResultCsv(const SimResult& r) {
+  std::vector<std::string> header{"t (s)"};
+  for (const auto& c : r.columns) header.push_back(c.label());
+  return formatCsv(header, r.t, r.y);
+}
+
+SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
+  opt.validate();
+  if (sc.phases.empty()) throw MaxqError("simulation: no phases given");
+  const double t0 = sc.phases[0].startTime;
+  if (!std::isfinite(t0) || !std::isfinite(sc.tEnd) || !(sc.tEnd > t0))
+    throw MaxqError("simulation: end time " + fmt(sc.tEnd) + " must be after the start time " + fmt(t0));
+  for (size_t i = 1; i < sc.phases.size(); ++i)
+    if (!(sc.phases[i].startTime > sc.phases[i - 1].startTime) || !(sc.phases[i].startTime < sc.tEnd))
+      throw MaxqError("simulation: phase " + std::to_string(i + 1) + " starts at " +
+                      fmt(sc.phases[i].startTime) + "; phase start times must increase and lie before the end time " +
+                      fmt(sc.tEnd));
+
+  // What to record (default: the non-limited outputs of phase 0).
+  std::vector<std::string> record = sc.record;
+  if (record.empty()) {
+    for (const auto& o : sc.phases[0].plant.outputs) {
+      bool z = false;
+      for (const auto& L : sc.phases[0].limits) z = z || L.output == o.name;
+      if (!z) record.push_back(o.name);
+    }
+  }
+  SimResult res;
+  std::vector<PhaseModel> models;
+  for (const auto& ph : sc.phases) models.push_back(buildPhase(ph, sc, record, &res.columns));
+
+  // Every input signal must drive something.
+  for (const auto& [name, sig] : sc.inputs) {
+    bool used = false;
+    for (const auto& m : models)
+      used = used || std::find(m.wNames.begin(), m.wNames.end(), name) != m.wNames.end();
+    if (!used) {
+      std::string list;
+      for (const auto& w : models[0].wNames) list += (list.empty() ? "" : ", ") + w;
+      throw MaxqError("simulation: input signal '" + name +
+                      "' drives no external input of any phase (external inputs of phase '" +
+                      models[0].name + "': " + (list.empty() ? "none" : list) + ")");
+    }
+  }
+  for (const auto& m : models)
+    for (size_t j = 0; j < m.wNames.size(); ++j)
+      if (!m.wSignal[j] && !sc.inputs.count(m.wNames[j]))
+        res.notes.push_back("phase '" + m.name + "': external input '" + m.wNames[j] +
+                            "' has no signal; held at 0");
+
+  // Breakpoints (input discontinuities and phase switches) inside (t0, tEnd).
+  const double tolT = 1e-12 * std::max({1.0, std::abs(t0), std::abs(sc.tEnd)});
+  std::vector<double> brk;
+  for (const auto& [name, sig] : sc.inputs)
+    for (double b : sig.breakpoints())
+      if (b > t0 + tolT && b < sc.tEnd - tolT) brk.push_back(b);
+  for (size_t i = 1; i < sc.phases.size(); ++i) brk.push_back(sc.phases[i].startTime);
+  brk.push_back(sc.tEnd);
+  std::sort(brk.begin(), brk.end());
+  {
+    std::vector<double> u;
+    for (double b : brk)
+      if (u.empty() || b - u.back() > tolT) u.push_back(b);
+      else u.back() = std::max(u.back(), b);
+    brk = u;
+  }
+  // Output grid.
+  std::vector<double> grid = opt.outputTimes;
+  double mergeTol = tolT;
+  if (grid.empty()) {
+    const double dt = opt.outputInterval;
+    const long count = static_cast<long>(std::floor((sc.tEnd - t0) / dt * (1 + 1e-12))) ;
+    grid.reserve(static_cast<size_t>(count + 2));
+    for (long k = 0; k <= count; ++k) grid.push_back(t0 + static_cast<double>(k) * dt);
+    if (sc.tEnd - grid.back() > 1e-9 * dt) grid.push_back(sc.tEnd);
+    mergeTol = 1e-9 * dt;
+  } else {
+    if (grid.front() < t0 - tolT || grid.back() > sc.tEnd + tolT)
+      throw MaxqError("simulation: output times " + fmt(grid.front()) + ".." + fmt(grid.back()) +
+                      " must lie within the run " + fmt(t0) + ".." + fmt(sc.tEnd));
+  }
+
+  ContextGuard guard;
+  std::vector<double> rowT;
+  std::vector<Eigen::VectorXd> rows;
+  const int nrec = static_cast<int>(record.size());
+
+  size_t phaseIdx = 0;
+  const PhaseModel* pm = &models[0];
+  Rhs rhs;
+  rhs.pm = pm;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(pm->n);
+  for (const auto& [name, value] : sc.phases[0].initialStates) {
+    const int i = findSignal(sc.phases[0].plant.states, name);
+    if (i < 0) throw MaxqError("phase '" + pm->name + "': initial state '" + name + "' is not a state of system '" +
+                               sc.phases[0].plant.title + "'");
+    x(i) = value;
+  }
+  rhs.mode.assign(static_cast<size_t>(nl(*pm)), 0);
+  rhs.rebuild();
+
+  std::map<std::string, int> openEvent;  // channel name -> index in res.limitEvents
+  int eventCount = 0;
+  auto openOrClose = [&](int k, int oldMode, int newMode, double t) {
+    if (oldMode == newMode) return;
+    const std::string& name = pm->limitNames[static_cast<size_t>(k)];
+    if (oldMode != 0) {
+      auto it = openEvent.find(name);
+      if (it != openEvent.end()) {
+        res.limitEvents[static_cast<size_t>(it->second)].end = t;
+        openEvent.erase(it);
+      }
+    }
+    if (newMode != 0) {
+      LimitEvent e;
+      e.channel = name;
+      e.upper = newMode > 0;
+      e.limit = newMode > 0 ? pm->upper(k) : pm->lower(k);
+      e.start = t;
+      e.end = t;
+      openEvent[name] = static_cast<int>(res.limitEvents.size());
+      res.limitEvents.push_back(e);
+    }
+    if (++eventCount > opt.integrator.maxEvents)
+      throw MaxqError("simulation: more than " + std::to_string(opt.integrator.maxEvents) +
+                      " limit entries/exits by t = " + fmt(t) + " s (channel '" + name +
+                      "' chatters?); raise maxEvents or check the loop");
+  };
+  auto zOf = [&](const Eigen::VectorXd& xs) {
+    Eigen::VectorXd z = pm->Cz * xs;
+    if (pm->Dzw.cols()) z.noalias() += pm->Dzw * rhs.w;
+    return z;
+  };
+  // Modes from the state at a restart (not a root): outside a limit -> saturated there; exactly at
+  // a limit -> decided by the direction z moves under the current modes.
+  auto settleModes = [&](double t, const Eigen::VectorXd& xs) {
+    rhs.evalWRight(t);
+    const Eigen::VectorXd z = zOf(xs);
+    Eigen::VectorXd zdot;
+    bool haveDot = false;
+    for (int k = 0; k < nl(*pm); ++k) {
+      const double hi = pm->upper(k), lo = pm->lower(k);
+      const double tolHi = 1e-12 * std::max(1.0, std::abs(hi)), tolLo = 1e-12 * std::max(1.0, std::abs(lo));
+      int m = rhs.mode[static_cast<size_t>(k)];
+      int nm;
+      if (z(k) > hi + tolHi) nm = 1;
+      else if (z(k) < lo - tolLo) nm = -1;
+      else if (z(k) < hi - tolHi && z(k) > lo + tolLo) nm = 0;
+      else {
+        if (!haveDot) {
+          // Direction of z under the current modes: one explicit Euler probe.
+          const double d = 1e-7 * std::max(1.0, std::abs(t));
+          Eigen::VectorXd dx = rhs.Aeff * xs + rhs.Bweff * rhs.w + rhs.ceff;
+          Eigen::VectorXd w0 = rhs.w;
+          rhs.evalWRight(t + d);
+          Eigen::VectorXd z1 = zOf(xs + d * dx);
+          rhs.w = w0;
+          zdot = (z1 - z) / d;
+          haveDot = true;
+        }
+        const bool atHi = std::abs(z(k) - hi) <= tolHi;
+        nm = atHi ? (zdot(k) > 0 ? 1 : 0) : (zdot(k) < 0 ? -1 : 0);
+        if (m != 0 && ((atHi && m > 0) || (!atHi && m < 0)) && zdot(k) == 0) nm = m;
+      }
+      if (nm != m) {
+        openOrClose(k, m, nm, t);
+        rhs.mode[static_cast<size_t>(k)] = nm;
+      }
+    }
+    rhs.rebuild();
+  };
+  auto recordRow = [&](double t, const Eigen::VectorXd& xs, bool force) {
+    const bool onGridOrForced = force;
+    if (!onGridOrForced) return;
+    rhs.evalWRight(t);
+    Eigen::VectorXd row(nrec);
+    if (nrec) {
+      const Eigen::VectorXd z = zOf(xs);
+      const Eigen::VectorXd v = rhs.vOf(z);
+      row.noalias() = pm->Cr * xs;
+      if (pm->Drw.cols()) row.noalias() += pm->Drw * rhs.w;
+      if (pm->Drv.cols()) row.noalias() += pm->Drv * v;
+      for (int c = 0; c < nrec; ++c)
+        if (pm->recV[static_cast<size_t>(c)] >= 0) row(c) = v(pm->recV[static_cast<size_t>(c)]);
+    }
+    if (!rowT.empty() && std::abs(t - rowT.back()) <= mergeTol) {
+      rows.back() = row;  // right-continuous: the later value at the same time wins
+    } else {
+      rowT.push_back(t);
+      rows.push_back(std::move(row));
+    }
+  };
+
+  settleModes(t0, x);
+  auto cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t0, x);
+  size_t gi = 0;  // next grid index
+  auto isGrid = [&](double t) {
+    while (gi < grid.size() && grid[gi] < t - mergeTol) ++gi;
+    return gi < grid.size() && std::abs(grid[gi] - t) <= mergeTol;
+  };
+  recordRow(t0, x, isGrid(t0) || opt.eventRows);
+
+  double t = t0;
+  size_t bi = 0;
+  std::vector<int> rootsFound;
+  while (t < sc.tEnd) {
+    while (bi < brk.size() && brk[bi] <= t + tolT) ++bi;
+    const double tStop = bi < brk.size() ? brk[bi] : sc.tEnd;
+    rhs.segEnd = tStop;
+    while (true) {
+      check(CVodeSetStopTime(cv->mem(), tStop), "CVodeSetStopTime");
+      while (gi < grid.size() && grid[gi] <= t + mergeTol) ++gi;
+      const bool toGrid = gi < grid.size() && grid[gi] < tStop - mergeTol;
+      const double tout = toGrid ? grid[gi] : tStop;
+      sunrealtype tret = t;
+      const int flag = CVode(cv->mem(), tout, cv->y(), &tret, CV_NORMAL);
+      if (flag < 0)
+        throw MaxqError("simulation: CVODE failed at t = " + fmt(tret) + " s in phase '" + pm->name +
+                        "' (flag " + std::to_string(flag) + ", " + CVodeGetReturnFlagName(flag) +
+                        "); try looser tolerances or a smaller maxStep");
+      if (flag == CV_ROOT_RETURN) {
+        t = tret;
+        rootsFound.assign(static_cast<size_t>(cv->nroots()), 0);
+        CVodeGetRootInfo(cv->mem(), rootsFound.data());
+        bool changed = false;
+        for (int k = 0; k < nl(*pm); ++k) {
+          int m = rhs.mode[static_cast<size_t>(k)], nm = m;
+          const int up = rootsFound[static_cast<size_t>(2 * k)], lo = rootsFound[static_cast<size_t>(2 * k + 1)];
+          if (up > 0 && m == 0) nm = 1;
+          else if (up < 0 && m > 0) nm = 0;
+          if (lo < 0 && m == 0) nm = -1;
+          else if (lo > 0 && m < 0) nm = 0;
+          if (nm != m) {
+            openOrClose(k, m, nm, t);
+            rhs.mode[static_cast<size_t>(k)] = nm;
+            changed = true;
+          }
+        }
+        if (changed) rhs.rebuild();
+        const Eigen::VectorXd xs = cv->x();
+        recordRow(t, xs, opt.eventRows || isGrid(t));
+        cv->reinit(t, res.stats);
+        continue;
+      }
+      t = tret;
+      if (toGrid) recordRow(t, cv->x(), true);
+      if (!toGrid || t >= tStop) break;
+    }
+    t = tStop;
+    Eigen::VectorXd xs = cv->x();
+    // Left-limit row at the segment end when it is a grid time (replaced below if a jump follows).
+    const bool gridHere = isGrid(t);
+    if (gridHere) recordRow(t, xs, true);
+    if (t >= sc.tEnd) break;
+    const bool phaseSwitch = phaseIdx + 1 < sc.phases.size() &&
+                             std::abs(sc.phases[phaseIdx + 1].startTime - t) <= tolT;
+    if (phaseSwitch) {
+      const SimPhase& oldPh = sc.phases[phaseIdx];
+      const SimPhase& newPh = sc.phases[phaseIdx + 1];
+      const PhaseModel* oldPm = pm;
+      const PhaseModel* newPm = &models[phaseIdx + 1];
+      PhaseSwitch rep;
+      rep.time = t;
+      rep.from = oldPm->name;
+      rep.to = newPm->name;
+      Eigen::VectorXd xn = Eigen::VectorXd::Zero(newPm->n);
+      for (const auto& [name, value] : newPh.initialStates)
+        if (findSignal(newPh.plant.states, name) < 0)
+          throw MaxqError("phase '" + newPm->name + "': initial state '" + name +
+                          "' is not a state of system '" + newPh.plant.title + "'");
+      for (int i = 0; i < newPm->n; ++i) {
+        const Signal& s = newPh.plant.states[static_cast<size_t>(i)];
+        const int j = findSignal(oldPh.plant.states, s.name);
+        if (j >= 0) {
+          if (oldPh.plant.states[static_cast<size_t>(j)].unit != s.unit)
+            throw MaxqError("phase switch at t = " + fmt(t) + " s: state '" + s.name + "' has unit '" +
+                            oldPh.plant.states[static_cast<size_t>(j)].unit + "' in phase '" + oldPm->name +
+                            "' but '" + s.unit + "' in phase '" + newPm->name + "'");
+          xn(i) = xs(j);
+          rep.carried.push_back(s.name);
+        } else if (auto it = newPh.initialStates.find(s.name); it != newPh.initialStates.end()) {
+          xn(i) = it->second;
+          rep.givenInitial.push_back(s.name);
+        } else {
+          rep.startedAtZero.push_back(s.name);
+        }
+      }
+      for (const auto& s : oldPh.plant.states)
+        if (findSignal(newPh.plant.states, s.name) < 0) rep.dropped.push_back(s.name);
+      // Modes carry by channel name; episodes of channels that vanish end here.
+      std::vector<int> newMode(static_cast<size_t>(nl(*newPm)), 0);
+      for (int k = 0; k < nl(*newPm); ++k) {
+        for (int j = 0; j < nl(*oldPm); ++j)
+          if (oldPm->limitNames[static_cast<size_t>(j)] == newPm->limitNames[static_cast<size_t>(k)])
+            newMode[static_cast<size_t>(k)] = rhs.mode[static_cast<size_t>(j)];
+      }
+      for (int j = 0; j < nl(*oldPm); ++j) {
+        const auto& nm = oldPm->limitNames[static_cast<size_t>(j)];
+        if (std::find(newPm->limitNames.begin(), newPm->limitNames.end(), nm) == newPm->limitNames.end()) {
+          auto it = openEvent.find(nm);
+          if (it != openEvent.end()) {
+            res.limitEvents[static_cast<size_t>(it->second)].end = t;
+            openEvent.erase(it);
+          }
+        }
+      }
+      cv->harvest(res.stats);
+      cv.reset();
+      ++phaseIdx;
+      pm = newPm;
+      rhs.pm = pm;
+      rhs.mode = newMode;
+      rhs.rebuild();
+      res.switches.push_back(std::move(rep));
+      xs = xn;
+      settleModes(t, xs);
+      cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t, xs);
+    } else {
+      settleModes(t, xs);
+      cv->reinit(t, res.stats);
+    }
+    rhs.segEnd = sc.tEnd;  // right-side values for the row below
+    recordRow(t, xs, opt.eventRows || gridHere);
+  }
+  cv->harvest(res.stats);
+  for (auto& [name, idx] : openEvent) {
+    res.limitEvents[static_cast<size_t>(idx)].end = sc.tEnd;
+    res.limitEvents[static_cast<size_t>(idx)].endedByRunEnd = true;
+  }
+  res.t.resize(static_cast<Eigen::Index>(rowT.size()));
+  res.y.resize(static_cast<Eigen::Index>(rowT.size()), nrec);
+  for (size_t i = 0; i < rowT.size(); ++i) {
+    res.t(static_cast<Eigen::Index>(i)) = rowT[i];
+    if (nrec) res.y.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+  }
+  res.finalState = cv->x();
+  for (const auto& s : sc.phases[phaseIdx].plant.states) res.finalStateNames.push_back(s.name);
+  return res;
+}
+
+}  // namespace maxq
