@@ -1,0 +1,509 @@
+#include "analysis/frequency_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "common/diagnostics.hpp"
+
+namespace maxq {
+
+namespace {
+
+using cd = std::complex<double>;
+
+// Diagonal balancing with powers of 2 (Parlett-Reinsch, no permutations): A <- D^-1 A D,
+// returns d. Row/column 1-norms (off-diagonal) are brought close to each other.
+Eigen::VectorXd balanceInPlace(Eigen::MatrixXd& A) {
+  const Eigen::Index n = A.rows();
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
+  const double radix = 2.0, radix2 = 4.0;
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    bool changed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double c = A.col(i).cwiseAbs().sum() - std::abs(A(i, i));
+      double r = A.row(i).cwiseAbs().sum() - std::abs(A(i, i));
+      if (c == 0.0 || r == 0.0 || !std::isfinite(c) || !std::isfinite(r)) continue;
+      const double s = c + r;
+      double f = 1.0;
+      double g = r / radix;
+      while (c < g && f < 1e150) { f *= radix; c *= radix2; }
+      g = r * radix;
+      while (c >= g && f > 1e-150) { f /= radix; c /= radix2; }
+      if ((c + r) / f < 0.95 * s) {
+        changed = true;
+        A.row(i) /= f;
+        A.col(i) *= f;
+        d(i) *= f;
+      }
+    }
+    if (!changed) break;
+  }
+  return d;
+}
+
+std::string numText(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+void FreqOptions::validate() const {
+  auto bad = [](const std::string& field, const std::string& value, const std::string& rule) {
+    throw MaxqError("FreqOptions." + field + " = " + value + ": " + rule);
+  };
+  if (threads < 0) bad("threads", std::to_string(threads), "must be >= 0 (0 = hardware concurrency)");
+  if (minPointsPerThread < 1) bad("minPointsPerThread", std::to_string(minPointsPerThread), "must be >= 1");
+  if (!(blockCouplingBound >= 1.0) || !std::isfinite(blockCouplingBound))
+    bad("blockCouplingBound", numText(blockCouplingBound), "must be finite and >= 1");
+  if (method != FreqMethod::Schur && method != FreqMethod::Hessenberg)
+    bad("method", std::to_string(static_cast<int>(method)), "must be Schur or Hessenberg");
+}
+
+Eigen::Map<const Eigen::MatrixXcd> FrequencyResponse::at(size_t k) const {
+  return Eigen::Map<const Eigen::MatrixXcd>(values.data() + k * static_cast<size_t>(noutputs) * ninputs,
+                                            noutputs, ninputs);
+}
+
+std::vector<std::complex<double>> FrequencyResponse::channel(int out, int in) const {
+  if (out < 0 || out >= noutputs || in < 0 || in >= ninputs)
+    throw MaxqError("channel (output " + std::to_string(out + 1) + ", input " + std::to_string(in + 1) +
+                    ") out of range: response has " + std::to_string(noutputs) + " outputs and " +
+                    std::to_string(ninputs) + " inputs");
+  std::vector<cd> c(size());
+  for (size_t k = 0; k < size(); ++k) c[k] = value(k, out, in);
+  return c;
+}
+
+std::vector<double> logspace(double decadeLo, double decadeHi, int n) {
+  std::vector<double> w;
+  if (n <= 0) return w;
+  w.resize(n);
+  if (n == 1) { w[0] = std::pow(10.0, decadeHi); return w; }
+  for (int k = 0; k < n; ++k) w[k] = std::pow(10.0, decadeLo + (decadeHi - decadeLo) * k / (n - 1.0));
+  return w;
+}
+
+// ------------------------------------------------------------------------------------------
+struct FrequencyEvaluator::Impl {
+  int n = 0, m = 0, p = 0;
+  FreqMethod method = FreqMethod::Schur;
+  Eigen::MatrixXd D;  // p x m
+
+  // Hessenberg data (row-major H, Bt n x m, Ct p x n)
+  std::vector<double> H;
+  Eigen::MatrixXd Bt, Ct;
+
+  // Schur data
+  int n1 = 0;                      // number of 1x1 blocks
+  Eigen::VectorXd lre, lim;        // their poles
+  Eigen::MatrixXd Rre, Rim;        // (p*m) x n1 residues, column k = vec(c_k b_k^T)
+  struct Block {
+    Eigen::MatrixXcd T, B, C;      // s x s upper triangular, s x m, p x s
+  };
+  std::vector<Block> blocks;       // blocks of size >= 2
+  std::vector<int> sizes;          // all block sizes in order
+  Eigen::VectorXcd eig;
+  bool haveEig = false;
+
+  void buildHessenberg(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C);
+  void buildSchur(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
+                  double bound);
+  void hessRange(const double* w, size_t count, cd* out) const;
+  void schurRange(const double* w, size_t count, cd* out) const;
+  Eigen::MatrixXcd hessAt(cd s) const;
+  Eigen::MatrixXcd schurAt(cd s) const;
+};
+
+void FrequencyEvaluator::Impl::buildHessenberg(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                               const Eigen::MatrixXd& C) {
+  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(A);
+  Eigen::MatrixXd Hm = hd.matrixH();
+  Eigen::MatrixXd Q = hd.matrixQ();
+  Bt = Q.transpose() * B;
+  Ct = C * Q;
+  H.assign(static_cast<size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - 1); j < n; ++j) H[static_cast<size_t>(i) * n + j] = Hm(i, j);
+}
+
+// Solves T11 X - X T22 = F for X (k1 x k2); T11, T22 upper triangular. Returns false as soon as
+// an entry is non-finite or exceeds `bound` in modulus.
+static bool triangularSylvester(const Eigen::MatrixXcd& T, int s0, int k, int n, double bound,
+                                Eigen::MatrixXcd& X) {
+  const int k1 = k - s0, k2 = n - k;
+  X.resize(k1, k2);
+  for (int j = 0; j < k2; ++j) {
+    for (int i = k1 - 1; i >= 0; --i) {
+      cd acc = -T(s0 + i, k + j);  // F = -T12
+      for (int l = i + 1; l < k1; ++l) acc -= T(s0 + i, s0 + l) * X(l, j);
+      for (int l = 0; l < j; ++l) acc += X(i, l) * T(k + l, k + j);
+      cd den = T(s0 + i, s0 + i) - T(k + j, k + j);
+      cd x = acc / den;
+      if (!std::isfinite(x.real()) || !std::isfinite(x.imag()) || std::abs(x) > bound) return false;
+      X(i, j) = x;
+    }
+  }
+  return true;
+}
+
+void FrequencyEvaluator::Impl::buildSchur(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                          const Eigen::MatrixXd& C, double bound) {
+  Eigen::ComplexSchur<Eigen::MatrixXcd> cs(A.cast<cd>(), true);
+  if (cs.info() != Eigen::Success) throw MaxqError("complex Schur form did not converge");
+  Eigen::MatrixXcd T = cs.matrixT();
+  const Eigen::MatrixXcd& U = cs.matrixU();
+  Eigen::MatrixXcd Bc = U.adjoint() * B.cast<cd>();
+  Eigen::MatrixXcd Cc = C.cast<cd>() * U;
+  eig = T.diagonal();
+  haveEig = true;
+
+  // Split off leading blocks: T = [T11 T12; 0 T22] -> S^-1 T S = diag(T11, T22) with
+  // S = [I X; 0 I], T11 X - X T22 = -T12. Then B1 -= X B2, C2 += C1 X.
+  std::vector<std::pair<int, int>> ranges;
+  Eigen::MatrixXcd X;
+  int s0 = 0;
+  while (s0 < n) {
+    int k = s0 + 1;
+    for (; k < n; ++k)
+      if (triangularSylvester(T, s0, k, n, bound, X)) break;
+    if (k < n) {
+      Bc.middleRows(s0, k - s0) -= X * Bc.bottomRows(n - k);
+      Cc.rightCols(n - k) += Cc.middleCols(s0, k - s0) * X;
+      T.block(s0, k, k - s0, n - k).setZero();
+    }
+    ranges.emplace_back(s0, k - s0);
+    s0 = k;
+  }
+  n1 = 0;
+  for (auto& r : ranges) if (r.second == 1) ++n1;
+  lre.resize(n1);
+  lim.resize(n1);
+  Rre.resize(static_cast<Eigen::Index>(p) * m, n1);
+  Rim.resize(static_cast<Eigen::Index>(p) * m, n1);
+  int q = 0;
+  for (auto& r : ranges) {
+    sizes.push_back(r.second);
+    if (r.second == 1) {
+      const int i = r.first;
+      lre(q) = T(i, i).real();
+      lim(q) = T(i, i).imag();
+      for (int c = 0; c < m; ++c)
+        for (int o = 0; o < p; ++o) {
+          cd v = Cc(o, i) * Bc(i, c);
+          Rre(o + p * c, q) = v.real();
+          Rim(o + p * c, q) = v.imag();
+        }
+      ++q;
+    } else {
+      Block b;
+      b.T = T.block(r.first, r.first, r.second, r.second).triangularView<Eigen::Upper>();
+      b.B = Bc.middleRows(r.first, r.second);
+      b.C = Cc.middleCols(r.first, r.second);
+      blocks.push_back(std::move(b));
+    }
+  }
+}
+
+// (s I - T) X = B with T upper triangular; returns C X.
+static Eigen::MatrixXcd blockSolve(const Eigen::MatrixXcd& T,
+                                   const Eigen::MatrixXcd& B, const Eigen::MatrixXcd& C, cd s) {
+  const Eigen::Index sz = T.rows();
+  Eigen::MatrixXcd X = B;
+  for (Eigen::Index i = sz - 1; i >= 0; --i) {
+    for (Eigen::Index l = i + 1; l < sz; ++l) X.row(i) += T(i, l) * X.row(l);
+    X.row(i) /= (s - T(i, i));
+  }
+  return C * X;
+}
+
+void FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* out) const {
+  const int pm = p * m;
+  constexpr int kChunk = 64;
+  Eigen::MatrixXd invRe(n1, kChunk), invIm(n1, kChunk), gRe(pm, kChunk), gIm(pm, kChunk);
+  for (size_t start = 0; start < count; start += kChunk) {
+    const int K = static_cast<int>(std::min<size_t>(kChunk, count - start));
+    for (int q = 0; q < K; ++q) {
+      const double wq = w[start + q];
+      // 1/(jw - l) = (a - j b)/(a^2 + b^2), a = -Re l, b = w - Im l
+      auto a = -lre.array();
+      auto b = wq - lim.array();
+      Eigen::ArrayXd d = a * a + b * b;
+      invRe.col(q).array() = a / d;
+      invIm.col(q).array() = -b / d;
+    }
+    auto iRe = invRe.leftCols(K), iIm = invIm.leftCols(K);
+    auto oRe = gRe.leftCols(K), oIm = gIm.leftCols(K);
+    if (n1 > 0) {
+      oRe.noalias() = Rre * iRe;
+      oRe.noalias() -= Rim * iIm;
+      oIm.noalias() = Rre * iIm;
+      oIm.noalias() += Rim * iRe;
+    } else {
+      oRe.setZero();
+      oIm.setZero();
+    }
+    for (int q = 0; q < K; ++q) {
+      cd* o = out + (start + q) * pm;
+      for (int e = 0; e < pm; ++e) o[e] = cd(oRe(e, q) + D(e % p, e / p), oIm(e, q));
+      if (!blocks.empty()) {
+        const cd s(0.0, w[start + q]);
+        for (const auto& b : blocks) {
+          Eigen::MatrixXcd g = blockSolve(b.T, b.B, b.C, s);
+          for (int e = 0; e < pm; ++e) o[e] += g(e % p, e / p);
+        }
+      }
+    }
+  }
+}
+
+Eigen::MatrixXcd FrequencyEvaluator::Impl::schurAt(cd s) const {
+  Eigen::MatrixXcd G = D.cast<cd>();
+  for (int q = 0; q < n1; ++q) {
+    const cd inv = 1.0 / (s - cd(lre(q), lim(q)));
+    for (int c = 0; c < m; ++c)
+      for (int o = 0; o < p; ++o) G(o, c) += cd(Rre(o + p * c, q), Rim(o + p * c, q)) * inv;
+  }
+  for (const auto& b : blocks) G += blockSolve(b.T, b.B, b.C, s);
+  return G;
+}
+
+// Hessenberg LU with adjacent-row pivoting at s = sre + j sim, real and imaginary parts kept
+// in separate arrays (no library complex arithmetic in the inner loops).
+namespace {
+struct HessWork {
+  std::vector<double> wr, wi, xr, xi;
+  explicit HessWork(int n, int m)
+      : wr(static_cast<size_t>(n) * n), wi(static_cast<size_t>(n) * n),
+        xr(static_cast<size_t>(n) * m), xi(static_cast<size_t>(n) * m) {}
+};
+
+void hessSolve(int n, int m, const std::vector<double>& H, const Eigen::MatrixXd& Bt, double sre,
+               double sim, HessWork& ws) {
+  double* wr = ws.wr.data();
+  double* wi = ws.wi.data();
+  double* xr = ws.xr.data();  // column-major n x m
+  double* xi = ws.xi.data();
+  for (int i = 0; i < n; ++i) {
+    const size_t r = static_cast<size_t>(i) * n;
+    for (int j = std::max(0, i - 1); j < n; ++j) { wr[r + j] = -H[r + j]; wi[r + j] = 0.0; }
+    wr[r + i] += sre;
+    wi[r + i] += sim;
+  }
+  for (int c = 0; c < m; ++c)
+    for (int i = 0; i < n; ++i) { xr[static_cast<size_t>(c) * n + i] = Bt(i, c); xi[static_cast<size_t>(c) * n + i] = 0.0; }
+  for (int k = 0; k + 1 < n; ++k) {
+    double* r0r = wr + static_cast<size_t>(k) * n;
+    double* r0i = wi + static_cast<size_t>(k) * n;
+    double* r1r = r0r + n;
+    double* r1i = r0i + n;
+    if (std::abs(r1r[k]) + std::abs(r1i[k]) > std::abs(r0r[k]) + std::abs(r0i[k])) {
+      for (int j = k; j < n; ++j) { std::swap(r0r[j], r1r[j]); std::swap(r0i[j], r1i[j]); }
+      for (int c = 0; c < m; ++c) {
+        std::swap(xr[static_cast<size_t>(c) * n + k], xr[static_cast<size_t>(c) * n + k + 1]);
+        std::swap(xi[static_cast<size_t>(c) * n + k], xi[static_cast<size_t>(c) * n + k + 1]);
+      }
+    }
+    const double pr = r0r[k], pi = r0i[k];
+    const double d = pr * pr + pi * pi;
+    if (d == 0.0) continue;  // singular pivot: back substitution yields inf/NaN
+    // l = r1[k] / p
+    const double lr = (r1r[k] * pr + r1i[k] * pi) / d;
+    const double li = (r1i[k] * pr - r1r[k] * pi) / d;
+    for (int j = k + 1; j < n; ++j) {
+      r1r[j] -= lr * r0r[j] - li * r0i[j];
+      r1i[j] -= lr * r0i[j] + li * r0r[j];
+    }
+    for (int c = 0; c < m; ++c) {
+      const size_t o = static_cast<size_t>(c) * n;
+      const double ar = xr[o + k], ai = xi[o + k];
+      xr[o + k + 1] -= lr * ar - li * ai;
+      xi[o + k + 1] -= lr * ai + li * ar;
+    }
+  }
+  for (int c = 0; c < m; ++c) {
+    double* cr = xr + static_cast<size_t>(c) * n;
+    double* ci = xi + static_cast<size_t>(c) * n;
+    for (int i = n - 1; i >= 0; --i) {
+      const double* rr = wr + static_cast<size_t>(i) * n;
+      const double* ri = wi + static_cast<size_t>(i) * n;
+      double ar = cr[i], ai = ci[i];
+      for (int j = i + 1; j < n; ++j) {
+        ar -= rr[j] * cr[j] - ri[j] * ci[j];
+        ai -= rr[j] * ci[j] + ri[j] * cr[j];
+      }
+      const double d = rr[i] * rr[i] + ri[i] * ri[i];
+      cr[i] = (ar * rr[i] + ai * ri[i]) / d;
+      ci[i] = (ai * rr[i] - ar * ri[i]) / d;
+    }
+  }
+}
+}  // namespace
+
+void FrequencyEvaluator::Impl::hessRange(const double* w, size_t count, cd* out) const {
+  HessWork ws(n, m);
+  const int pm = p * m;
+  for (size_t k = 0; k < count; ++k) {
+    hessSolve(n, m, H, Bt, 0.0, w[k], ws);
+    cd* o = out + k * pm;
+    for (int c = 0; c < m; ++c) {
+      const double* cr = ws.xr.data() + static_cast<size_t>(c) * n;
+      const double* ci = ws.xi.data() + static_cast<size_t>(c) * n;
+      for (int r = 0; r < p; ++r) {
+        double gr = D(r, c), gi = 0.0;
+        for (int j = 0; j < n; ++j) { gr += Ct(r, j) * cr[j]; gi += Ct(r, j) * ci[j]; }
+        o[r + p * c] = cd(gr, gi);
+      }
+    }
+  }
+}
+
+Eigen::MatrixXcd FrequencyEvaluator::Impl::hessAt(cd s) const {
+  HessWork ws(n, m);
+  hessSolve(n, m, H, Bt, s.real(), s.imag(), ws);
+  Eigen::MatrixXcd G(p, m);
+  for (int c = 0; c < m; ++c)
+    for (int r = 0; r < p; ++r) {
+      cd g = D(r, c);
+      for (int j = 0; j < n; ++j)
+        g += Ct(r, j) * cd(ws.xr[static_cast<size_t>(c) * n + j], ws.xi[static_cast<size_t>(c) * n + j]);
+      G(r, c) = g;
+    }
+  return G;
+}
+
+FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOptions& options)
+    : m_impl(std::make_unique<Impl>()) {
+  options.validate();
+  StateSpace sys = sysIn;
+  sys.validate();
+  auto& d = *m_impl;
+  d.n = sys.nstates();
+  d.m = sys.ninputs();
+  d.p = sys.noutputs();
+  d.D = sys.D;
+  d.method = options.method;
+  auto finite = [](const Eigen::MatrixXd& M) { return M.size() == 0 || M.allFinite(); };
+  if (!finite(sys.A) || !finite(sys.B) || !finite(sys.C) || !finite(sys.D))
+    throw MaxqError("system '" + sys.title + "': A, B, C or D has a non-finite entry");
+  if (d.n == 0) { d.eig.resize(0); d.haveEig = true; return; }
+  Eigen::MatrixXd A = sys.A, B = sys.B, C = sys.C;
+  if (options.balance) {
+    Eigen::VectorXd s = balanceInPlace(A);
+    B = s.cwiseInverse().asDiagonal() * B;
+    C = C * s.asDiagonal();
+  }
+  if (d.method == FreqMethod::Hessenberg) d.buildHessenberg(A, B, C);
+  else d.buildSchur(A, B, C, options.blockCouplingBound);
+}
+
+FrequencyEvaluator::~FrequencyEvaluator() = default;
+FrequencyEvaluator::FrequencyEvaluator(FrequencyEvaluator&&) noexcept = default;
+FrequencyEvaluator& FrequencyEvaluator::operator=(FrequencyEvaluator&&) noexcept = default;
+
+int FrequencyEvaluator::nstates() const { return m_impl->n; }
+int FrequencyEvaluator::ninputs() const { return m_impl->m; }
+int FrequencyEvaluator::noutputs() const { return m_impl->p; }
+FreqMethod FrequencyEvaluator::method() const { return m_impl->method; }
+std::vector<int> FrequencyEvaluator::blockSizes() const { return m_impl->sizes; }
+
+Eigen::VectorXcd FrequencyEvaluator::poles() const {
+  if (m_impl->haveEig) return m_impl->eig;
+  Eigen::MatrixXd Hm(m_impl->n, m_impl->n);
+  for (int i = 0; i < m_impl->n; ++i)
+    for (int j = 0; j < m_impl->n; ++j) Hm(i, j) = m_impl->H[static_cast<size_t>(i) * m_impl->n + j];
+  return Eigen::EigenSolver<Eigen::MatrixXd>(Hm, false).eigenvalues();
+}
+
+Eigen::MatrixXcd FrequencyEvaluator::evaluate(std::complex<double> s) const {
+  if (m_impl->n == 0) return m_impl->D.cast<cd>();
+  return m_impl->method == FreqMethod::Hessenberg ? m_impl->hessAt(s) : m_impl->schurAt(s);
+}
+
+void FrequencyEvaluator::evaluateRange(const double* w, size_t count, std::complex<double>* out) const {
+  const auto& d = *m_impl;
+  if (d.n == 0) {
+    for (size_t k = 0; k < count; ++k)
+      for (int c = 0; c < d.m; ++c)
+        for (int r = 0; r < d.p; ++r) out[k * d.p * d.m + r + d.p * c] = d.D(r, c);
+    return;
+  }
+  if (d.method == FreqMethod::Hessenberg) d.hessRange(w, count, out);
+  else d.schurRange(w, count, out);
+}
+
+FrequencyResponse freqResponse(const FrequencyEvaluator& eval, const std::vector<double>& w,
+                               const FreqOptions& options) {
+  options.validate();
+  for (size_t k = 0; k < w.size(); ++k)
+    if (!std::isfinite(w[k]))
+      throw MaxqError("frequency " + std::to_string(k + 1) + " of the grid is not finite");
+  FrequencyResponse r;
+  r.w = w;
+  r.noutputs = eval.noutputs();
+  r.ninputs = eval.ninputs();
+  const size_t pm = static_cast<size_t>(r.noutputs) * r.ninputs;
+  r.values.resize(w.size() * pm);
+  if (w.empty() || pm == 0) return r;
+  unsigned hw = std::thread::hardware_concurrency();
+  size_t threads = options.threads > 0 ? static_cast<size_t>(options.threads) : std::max(1u, hw);
+  threads = std::min(threads, std::max<size_t>(1, w.size() / options.minPointsPerThread));
+  if (threads <= 1) {
+    eval.evaluateRange(w.data(), w.size(), r.values.data());
+    return r;
+  }
+  std::vector<std::thread> pool;
+  // Ranges are multiples of the evaluation chunk, so the result is the same for any thread count.
+  size_t per = (w.size() + threads - 1) / threads;
+  per = (per + 63) / 64 * 64;
+  for (size_t t = 0; t < threads; ++t) {
+    const size_t b = t * per, e = std::min(w.size(), b + per);
+    if (b >= e) break;
+    pool.emplace_back([&, b, e] { eval.evaluateRange(w.data() + b, e - b, r.values.data() + b * pm); });
+  }
+  for (auto& th : pool) th.join();
+  return r;
+}
+
+FrequencyResponse freqResponse(const StateSpace& sys, const std::vector<double>& w,
+                               const FreqOptions& options) {
+  FrequencyEvaluator eval(sys, options);
+  return freqResponse(eval, w, options);
+}
+
+FrequencyResponse freqResponse(const StateSpace& sys, double wmin, double wmax, int points,
+                               const FreqOptions& options) {
+  if (!(wmin > 0.0) || !(wmax > wmin) || !std::isfinite(wmax) || points < 2)
+    throw MaxqError("log frequency grid needs 0 < wmin < wmax and points >= 2 (got wmin " +
+                    numText(wmin) + ", wmax " + numText(wmax) + ", points " + std::to_string(points) + ")");
+  return freqResponse(sys, logspace(std::log10(wmin), std::log10(wmax), points), options);
+}
+
+StateSpace sisoChannel(const StateSpace& sys, int out, int in) {
+  if (out < 0 || out >= sys.noutputs() || in < 0 || in >= sys.ninputs())
+    throw MaxqError("system '" + sys.title + "' has " + std::to_string(sys.noutputs()) + " outputs and " +
+                    std::to_string(sys.ninputs()) + " inputs; channel output " + std::to_string(out + 1) +
+                    ", input " + std::to_string(in + 1) + " does not exist");
+  StateSpace s;
+  s.title = sys.title;
+  s.A = sys.A;
+  s.B = sys.B.col(in);
+  s.C = sys.C.row(out);
+  s.D = sys.D.block(out, in, 1, 1);
+  s.states = sys.states;
+  if (static_cast<int>(sys.inputs.size()) == sys.ninputs()) s.inputs = {sys.inputs[in]};
+  if (static_cast<int>(sys.outputs.size()) == sys.noutputs()) s.outputs = {sys.outputs[out]};
+  s.validate();
+  return s;
+}
+
+std::vector<std::complex<double>> sisoResponse(const StateSpace& sys, int out, int in,
+                                               const std::vector<double>& w,
+                                               const FreqOptions& options) {
+  return freqResponse(sisoChannel(sys, out, in), w, options).channel(0, 0);
+}
+
+}  // namespace maxq

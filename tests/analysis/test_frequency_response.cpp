@@ -1,0 +1,238 @@
+// Frequency response engine: analytic responses, poles on the axis, options, and Octave
+// freqresp on seeded random systems (one Octave run for the whole file).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/frequency_response.hpp"
+#include "analysis/test_systems.hpp"
+#include "common/diagnostics.hpp"
+#include "test_util.hpp"
+
+using namespace maxq;
+using cd = std::complex<double>;
+
+namespace {
+
+const FreqMethod kMethods[] = {FreqMethod::Schur, FreqMethod::Hessenberg};
+
+FreqOptions opts(FreqMethod m, int threads = 1) {
+  FreqOptions o;
+  o.method = m;
+  o.threads = threads;
+  return o;
+}
+
+// max over frequencies of max|G - Gref| / max|Gref| at that frequency
+double normwiseError(const FrequencyResponse& r, const Eigen::MatrixXd& re, const Eigen::MatrixXd& im) {
+  double err = 0.0;
+  for (size_t k = 0; k < r.size(); ++k) {
+    Eigen::MatrixXcd ref(r.noutputs, r.ninputs);
+    for (int c = 0; c < r.ninputs; ++c)
+      for (int o = 0; o < r.noutputs; ++o)
+        ref(o, c) = cd(re(k, o + r.noutputs * c), im(k, o + r.noutputs * c));
+    err = std::max(err, (r.at(k) - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff());
+  }
+  return err;
+}
+
+// Same error measure against a dense complex LU in long double (80-bit) arithmetic.
+double normwiseErrorLongDouble(const StateSpace& g, const FrequencyResponse& r) {
+  using cl = std::complex<long double>;
+  using ML = Eigen::Matrix<cl, Eigen::Dynamic, Eigen::Dynamic>;
+  const int n = g.nstates();
+  ML A = g.A.cast<long double>().cast<cl>(), B = g.B.cast<long double>().cast<cl>();
+  ML C = g.C.cast<long double>().cast<cl>();
+  double err = 0.0;
+  for (size_t k = 0; k < r.size(); ++k) {
+    ML M = -A;
+    for (int i = 0; i < n; ++i) M(i, i) += cl(0.0L, r.w[k]);
+    ML G = C * M.partialPivLu().solve(B);
+    Eigen::MatrixXcd ref(g.noutputs(), g.ninputs());
+    for (int o = 0; o < g.noutputs(); ++o)
+      for (int c = 0; c < g.ninputs(); ++c)
+        ref(o, c) = cd(static_cast<double>(G(o, c).real()) + g.D(o, c), static_cast<double>(G(o, c).imag()));
+    err = std::max(err, (r.at(k) - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff());
+  }
+  return err;
+}
+
+// A seeded dense system with a rigid-body double integrator (defective double pole at 0), a
+// lightly damped flex mode and real poles, mixed by a dense similarity.
+StateSpace rigidFlexSystem(unsigned seed, int m, int p) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 8;
+  Eigen::MatrixXd Ab = Eigen::MatrixXd::Zero(n, n);
+  Ab(0, 1) = 1.0;                                   // 1/s^2
+  Ab(2, 2) = -0.02; Ab(2, 3) = 12.0; Ab(3, 2) = -12.0; Ab(3, 3) = -0.02;  // zeta ~ 0.0017
+  Ab(4, 4) = -3.0; Ab(5, 5) = -40.0; Ab(6, 6) = -0.5; Ab(6, 7) = 2.0; Ab(7, 6) = -2.0; Ab(7, 7) = -0.5;
+  Eigen::MatrixXd T(n, n), B(n, m), C(p, n), D(p, m);
+  for (int i = 0; i < n; ++i) for (int j = 0; j < n; ++j) T(i, j) = (i == j) + 0.3 * u(gen);
+  for (int i = 0; i < n; ++i) for (int j = 0; j < m; ++j) B(i, j) = u(gen);
+  for (int i = 0; i < p; ++i) for (int j = 0; j < n; ++j) C(i, j) = u(gen);
+  for (int i = 0; i < p; ++i) for (int j = 0; j < m; ++j) D(i, j) = 0.1 * u(gen);
+  Eigen::MatrixXd A = T * Ab * T.inverse();
+  return makeStateSpace(A, B, C, D, "rigid+flex");
+}
+
+}  // namespace
+
+TEST(FrequencyResponse, FirstAndSecondOrderAnalytic) {
+  // G1 = 3/(s + 2)
+  StateSpace g1 = makeStateSpace(Eigen::MatrixXd::Constant(1, 1, -2.0), Eigen::MatrixXd::Ones(1, 1),
+                                 Eigen::MatrixXd::Constant(1, 1, 3.0), Eigen::MatrixXd::Zero(1, 1));
+  // G2 = wn^2 / (s^2 + 2 zeta wn s + wn^2), companion form
+  const double wn = 5.0, zeta = 0.05;
+  Eigen::MatrixXd A2(2, 2);
+  A2 << 0, 1, -wn * wn, -2 * zeta * wn;
+  Eigen::MatrixXd B2(2, 1), C2(1, 2);
+  B2 << 0, 1;
+  C2 << wn * wn, 0;
+  StateSpace g2 = makeStateSpace(A2, B2, C2, Eigen::MatrixXd::Zero(1, 1));
+  std::vector<double> w = logspace(-3, 3, 301);
+  w.push_back(wn);  // the resonance itself
+  for (FreqMethod m : kMethods) {
+    auto r1 = sisoResponse(g1, 0, 0, w, opts(m));
+    auto r2 = sisoResponse(g2, 0, 0, w, opts(m));
+    for (size_t k = 0; k < w.size(); ++k) {
+      const cd s(0.0, w[k]);
+      const cd e1 = 3.0 / (s + 2.0);
+      const cd e2 = wn * wn / (s * s + 2.0 * zeta * wn * s + wn * wn);
+      EXPECT_LE(std::abs(r1[k] - e1), 1e-13 * std::abs(e1)) << w[k];
+      EXPECT_LE(std::abs(r2[k] - e2), 1e-12 * std::abs(e2)) << w[k];
+    }
+    // peak at wn is 1/(2 zeta) = 10, phase -90 deg
+    EXPECT_NEAR(std::abs(r2.back()), 10.0, 1e-11);
+    EXPECT_NEAR(std::arg(r2.back()) * 180 / M_PI, -90.0, 1e-10);
+  }
+}
+
+TEST(FrequencyResponse, IntegratorsAndPolesOnTheAxis) {
+  // double integrator 1/s^2 (defective double pole at 0) and an undamped mode 1/(s^2 + 4)
+  Eigen::MatrixXd A(4, 4);
+  A << 0, 1, 0, 0,
+       0, 0, 0, 0,
+       0, 0, 0, 1,
+       0, 0, -4, 0;
+  Eigen::MatrixXd B(4, 2), C(2, 4);
+  B << 0, 0, 1, 0, 0, 0, 0, 1;
+  C << 1, 0, 0, 0, 0, 0, 1, 0;
+  StateSpace g = makeStateSpace(A, B, C, Eigen::MatrixXd::Zero(2, 2));
+  for (FreqMethod m : kMethods) {
+    FrequencyEvaluator ev(g, opts(m));
+    for (double w : {1e-4, 0.3, 1.0, 7.0}) {
+      Eigen::MatrixXcd G = ev.atFrequency(w);
+      EXPECT_LE(std::abs(G(0, 0) - cd(-1.0 / (w * w), 0.0)), 1e-12 / (w * w)) << w;
+      EXPECT_LE(std::abs(G(1, 1) - cd(1.0 / (4.0 - w * w), 0.0)), 1e-12 * std::abs(1.0 / (4.0 - w * w))) << w;
+      EXPECT_LE(std::abs(G(0, 1)) + std::abs(G(1, 0)), 1e-14 * (1 + 1 / (w * w)));
+    }
+    // exactly on a pole: no crash, non-finite entries
+    Eigen::MatrixXcd G0 = ev.atFrequency(0.0);
+    EXPECT_FALSE(std::isfinite(std::abs(G0(0, 0))));
+    // at w = 2 the computed eigenvalue is 2j up to rounding: non-finite or enormous, never a crash
+    auto r = freqResponse(ev, {0.0, 2.0, 3.0}, opts(m));
+    const double g2 = std::abs(r.value(1, 1, 1));
+    EXPECT_TRUE(!std::isfinite(g2) || g2 > 1e12) << g2;
+    EXPECT_NEAR(r.value(2, 1, 1).real(), 1.0 / (4.0 - 9.0), 1e-14);
+  }
+  // the defective double pole stays in one Schur block
+  FrequencyEvaluator ev(g, opts(FreqMethod::Schur));
+  int maxBlock = 0;
+  for (int b : ev.blockSizes()) maxBlock = std::max(maxBlock, b);
+  EXPECT_GE(maxBlock, 2);
+}
+
+TEST(FrequencyResponse, ThreadsGiveTheSameAnswer) {
+  StateSpace g = oracleModalSystem(40, 2, 3, 7);
+  auto w = logspace(-3, 2, 5000);
+  FreqOptions one = opts(FreqMethod::Schur, 1), four = opts(FreqMethod::Schur, 4);
+  four.minPointsPerThread = 100;
+  auto a = freqResponse(g, w, one), b = freqResponse(g, w, four);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.noutputs, 3);
+  EXPECT_EQ(a.ninputs, 2);
+}
+
+TEST(FrequencyResponse, StaticGainAndValidation) {
+  Eigen::MatrixXd K(2, 3);
+  K << 1, 2, 3, 4, 5, 6;
+  auto r = freqResponse(staticGain(K), {0.1, 10.0});
+  EXPECT_EQ(r.at(1).real(), K);
+  FreqOptions o;
+  o.threads = -2;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const MaxqError& e) {
+    EXPECT_NE(std::string(e.what()).find("FreqOptions.threads = -2"), std::string::npos) << e.what();
+  }
+  o = {};
+  o.blockCouplingBound = 0.5;
+  EXPECT_THROW(o.validate(), MaxqError);
+  EXPECT_THROW(freqResponse(staticGain(K), 1.0, 0.5, 10), MaxqError);
+  EXPECT_THROW(freqResponse(staticGain(K), {1.0, NAN}), MaxqError);
+  EXPECT_THROW(r.channel(2, 0), MaxqError);
+  EXPECT_THROW(sisoChannel(staticGain(K), 0, 3), MaxqError);
+}
+
+TEST(FrequencyResponse, MatchesOctaveFreqrespOnSeededSystems) {
+  const std::string dir = test::freshTempDir("analysis_freqresp");
+  // Cases 2 and 3 have a defective double pole at 0: below ~1e-2 rad/s their response is so
+  // ill-conditioned (relative error ~ eps ||A|| / w^2 for any method working on A) that Octave
+  // itself is off by 2.7e-8 from a long-double solve at 1e-4 rad/s. They are compared with Octave
+  // at 1e-9 from 1e-2 rad/s up, and with a long-double dense solve over the whole grid.
+  std::vector<StateSpace> systems = {oracleModalSystem(100, 3, 3, 42), oracleModalSystem(30, 2, 4, 11),
+                                     rigidFlexSystem(5, 3, 2), rigidFlexSystem(9, 1, 1)};
+  const double wLowDefective = 1e-2;
+  std::vector<double> w = logspace(-4, 2.5, 25000);
+  std::vector<double> ws;  // every 50th point plus points next to the flex mode at 12 rad/s
+  for (size_t k = 0; k < w.size(); k += 50) ws.push_back(w[k]);
+  for (double x : {11.99, 11.9999, 12.0, 12.0002}) ws.push_back(x);
+  Eigen::MatrixXd wm = Eigen::Map<Eigen::VectorXd>(ws.data(), ws.size());
+  test::writeAsciiMatrix(dir + "/w.txt", wm);
+  std::string script;
+  for (size_t i = 0; i < systems.size(); ++i) {
+    const std::string s = std::to_string(i);
+    test::writeAsciiMatrix(dir + "/A" + s + ".txt", systems[i].A);
+    test::writeAsciiMatrix(dir + "/B" + s + ".txt", systems[i].B);
+    test::writeAsciiMatrix(dir + "/C" + s + ".txt", systems[i].C);
+    test::writeAsciiMatrix(dir + "/D" + s + ".txt", systems[i].D);
+    script += "sys = ss(load('A" + s + ".txt'), load('B" + s + ".txt'), load('C" + s + ".txt'), load('D" + s +
+              ".txt')); H = freqresp(sys, w); [p, m, N] = size(H);\n"
+              "Hr = reshape(real(H), p*m, N).'; Hi = reshape(imag(H), p*m, N).';\n"
+              "save('-ascii', '-double', 'Hr" + s + ".txt', 'Hr'); save('-ascii', '-double', 'Hi" + s + ".txt', 'Hi');\n";
+  }
+  test::runOctave("w = load('w.txt');\n" + script, dir);
+  for (size_t i = 0; i < systems.size(); ++i) {
+    const std::string s = std::to_string(i);
+    Eigen::MatrixXd re = test::readAsciiMatrix(dir + "/Hr" + s + ".txt");
+    Eigen::MatrixXd im = test::readAsciiMatrix(dir + "/Hi" + s + ".txt");
+    ASSERT_EQ(re.rows(), static_cast<Eigen::Index>(ws.size())) << "case " << i;
+    for (FreqMethod m : kMethods) {
+      for (bool bal : {true, false}) {
+        FreqOptions o = opts(m, 0);
+        o.balance = bal;
+        auto r = freqResponse(systems[i], ws, o);
+        if (i >= 2) {
+          EXPECT_LE(normwiseErrorLongDouble(systems[i], r), 1e-6) << "case " << i << " method " << int(m);
+          size_t k0 = 0;
+          while (ws[k0] < wLowDefective) ++k0;
+          r.w.erase(r.w.begin(), r.w.begin() + k0);
+          r.values.erase(r.values.begin(), r.values.begin() + k0 * r.noutputs * r.ninputs);
+          re = re.bottomRows(re.rows() - k0).eval();
+          im = im.bottomRows(im.rows() - k0).eval();
+        }
+        double e = normwiseError(r, re, im);
+        EXPECT_LE(e, 1e-9) << "case " << i << " method " << int(m) << " balance " << bal;
+        if (i >= 2) {
+          re = test::readAsciiMatrix(dir + "/Hr" + s + ".txt");
+          im = test::readAsciiMatrix(dir + "/Hi" + s + ".txt");
+        }
+        RecordProperty("case" + s + "_method" + std::to_string(int(m)) + "_bal" + std::to_string(bal), std::to_string(e));
+      }
+    }
+  }
+}
