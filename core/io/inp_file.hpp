@@ -36,6 +36,10 @@ struct Dataset {
   SourceLocation titleWhere;  // the title line
   std::vector<InpLine> lines;         // lines after the title up to (not including) the separator
   std::vector<std::string> rawLines;  // header..separator verbatim, for rewriting the file
+  // Lines between the previous dataset (or the file start) and this header, verbatim: text
+  // outside datasets is kept when the file is rewritten.
+  std::vector<std::string> preamble;
+  bool terminated = false;            // a line of dashes closed the dataset
 
   SourceLocation at(const InpLine& l) const { return {where.file, l.line}; }
   // Data lines only (no comments, no blanks), in order.
@@ -49,6 +53,7 @@ struct InpFile {
 
   const Dataset* find(const std::string& keyword, const std::string& title) const;
   const Dataset* findByTitle(const std::string& title) const;  // first match of any keyword
+  std::vector<const Dataset*> allByTitle(const std::string& title) const;  // every keyword
   std::vector<const Dataset*> ofKeyword(const std::string& keyword) const;
 };
 
@@ -64,8 +69,16 @@ std::string inpText(const InpFile& file);
 // (letters, digits, blanks, '/', '-') and has no ':'. Returns the canonical keyword or "".
 std::string headerKeyword(const std::string& line);
 
-// Numbers in C locale; accepts Fortran-style exponents "1.0d3" / "1.0D+03".
+// Numbers in C locale; accepts Fortran-style exponents "1.0d3" / "1.0D+03". Finite values only
+// (no "inf"/"nan"); the whole text (after trimming blanks) must be the number.
 bool parseNumber(const std::string& text, double& value);
+
+// A line of 3 or more dashes and nothing else (blanks allowed): ends a dataset.
+bool isSeparatorLine(const std::string& line);
+// Text helpers shared by the io module.
+std::string trimCopy(const std::string& s);
+std::string upperCopy(const std::string& s);
+bool equalsIgnoreCase(const std::string& a, const std::string& b);
 
 // Sequential reader over a dataset's data lines with diagnostics that name the line and what was
 // expected. All methods add errors to the Diagnostics passed at construction and return false
@@ -90,6 +103,10 @@ class DatasetReader {
   // One word among `choices` (case-insensitive) at value position `index`.
   bool word(const InpLine& line, size_t index, const std::vector<std::string>& choices,
             std::string& out, const std::string& what);
+  // The whole (trimmed) text after the ':' must be non-empty ("expected <what> after ':'").
+  bool text(const InpLine& line, std::string& out, const std::string& what);
+  // The line must have a ':' ("expected '<what> : value'"); used by the helpers above.
+  bool requireColon(const InpLine& line, const std::string& what);
 
   SourceLocation at(const InpLine& line) const { return m_dataset.at(line); }
   const Dataset& dataset() const { return m_dataset; }

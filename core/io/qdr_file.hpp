@@ -25,6 +25,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -73,6 +74,23 @@ class QdrFile {
 };
 
 // Writes `text` to `path` atomically (temporary file in the same folder + fsync + rename).
+// On any failure the temporary file is removed, the error is reported at `path`, and an
+// existing file at `path` is left byte-identical.
 bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag);
+
+// Test hook: called before each step of writeFileAtomically ("create", "write", "fsync",
+// "rename"); returning true makes that step fail as if its system call had failed ("write" fails
+// after half the bytes went to the temporary file). Null (the default) injects nothing.
+using WriteFaultHook = std::function<bool(const std::string& step)>;
+void setWriteFaultHookForTesting(WriteFaultHook hook);
+
+// Signal definition lines of the .Qdr: "name (unit)"; the unit is the last balanced
+// parenthesised group. A name that itself ends in ')' with no unit is written "name ()".
+std::string formatSignalDefinition(const Signal& s);
+Signal parseSignalDefinition(const std::string& text);
+// 17 significant digits, C locale, e.g. "-1.2345678901234567e-02" (exact round trip).
+std::string formatDouble17(double v);
+// Parses a number written by formatDouble17 (also "inf", "-inf", "nan") or parseNumber's forms.
+bool parseQdrNumber(const std::string& text, double& value);
 
 }  // namespace maxq

@@ -1,0 +1,181 @@
+// CONVERT TO MATLAB FORMAT: export systems and matrices of the systems file to Matlab files.
+//
+//   CONVERT TO MATLAB FORMAT ......
+//   Matlab files for the nominal vehicle
+//   System Title : Shuttle with RLB, Max-Q       (or "Matrix Name : Kmix")
+//   File Name    : vehicle.m                     (relative to the .Inp folder)
+//   Format       : m-file                        (m-file / ascii / mat5; default from the extension:
+//                                                 ".m" -> m-file, otherwise ascii)
+//   Matrix Name  : Kmix
+//   File Name    : ThVC.mat
+//   ------------------------------------------------------------
+//
+// Each "System"/"Matrix" line starts one export; "File" (required) and "Format" (optional)
+// follow it. A system in ascii format writes four files <stem>_A<ext> .. <stem>_D<ext>; in mat5
+// format one file with variables A, B, C, D. A matrix in mat5 format is stored under the file's
+// base name (so `load ThVC.mat` gives ThVC, as with ascii) when that is an identifier, else
+// under the matrix name.
+#include <filesystem>
+
+#include "io/matlab.hpp"
+#include "project/run_context.hpp"
+
+namespace fs = std::filesystem;
+
+namespace maxq {
+
+namespace {
+
+struct ExportItem {
+  bool system = true;
+  std::string name;
+  SourceLocation where;
+  std::string file;
+  SourceLocation fileWhere;
+  std::string format;  // "" = from the extension
+};
+
+std::string lower(const std::string& s) {
+  std::string out = s;
+  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string available(const std::vector<std::string>& names) {
+  if (names.empty()) return "it has none";
+  std::string out = "it has: ";
+  for (size_t k = 0; k < names.size() && k < 8; ++k) out += (k ? ", '" : "'") + names[k] + "'";
+  if (names.size() > 8) out += ", ...";
+  return out;
+}
+
+bool exportItem(const ExportItem& it, RunContext& ctx) {
+  Diagnostics& diag = *ctx.diag;
+  const std::string path = ctx.resolve(it.file);
+  std::string format = it.format;
+  if (format.empty()) format = fs::path(it.file).extension() == ".m" ? "m-file" : "ascii";
+  const std::string source = fs::path(ctx.qdrPath).filename().string();
+  if (it.system) {
+    const StateSpace* s = ctx.qdr->findSystem(it.name);
+    if (!s) {
+      diag.error(it.where, "cannot convert system '" + it.name + "': no system with this title in " + ctx.qdrPath +
+                               " (" + available(ctx.qdr->systemTitles()) + ")");
+      return false;
+    }
+    bool ok = true;
+    if (format == "m-file") {
+      ok = exportSystemMFile(*s, path, diag, it.fileWhere, source);
+    } else if (format == "mat5") {
+      ok = exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, path, diag, it.fileWhere);
+    } else {
+      fs::path p(path);
+      for (const char* part : {"A", "B", "C", "D"}) {
+        fs::path q = p.parent_path() / (p.stem().string() + "_" + part + p.extension().string());
+        const Eigen::MatrixXd& m = part[0] == 'A' ? s->A : part[0] == 'B' ? s->B : part[0] == 'C' ? s->C : s->D;
+        ok = exportMatrixAscii(m, q.string(), diag) && ok;
+      }
+    }
+    if (ok) ctx.logLine("  system '" + it.name + "' exported to " + it.file + " (" + format + ")");
+    return ok;
+  }
+  const NamedMatrix* m = ctx.qdr->findMatrix(it.name);
+  if (!m) {
+    diag.error(it.where, "cannot convert matrix '" + it.name + "': no matrix with this name in " + ctx.qdrPath + " (" +
+                             available(ctx.qdr->matrixNames()) + ")");
+    return false;
+  }
+  bool ok = true;
+  if (format == "m-file") {
+    ok = exportMatrixMFile(*m, path, diag, it.fileWhere, source);
+  } else if (format == "mat5") {
+    std::string var = fs::path(path).stem().string();
+    if (!isMatlabIdentifier(var)) var = m->name;
+    ok = exportMat5({{var, m->value}}, path, diag, it.fileWhere);
+  } else {
+    ok = exportMatrixAscii(m->value, path, diag);
+  }
+  if (ok) ctx.logLine("  matrix '" + it.name + "' exported to " + it.file + " (" + format + ")");
+  return ok;
+}
+
+}  // namespace
+
+bool processConvertDataset(const Dataset& dataset, RunContext& ctx) {
+  Diagnostics& diag = *ctx.diag;
+  DatasetReader rd(dataset, diag);
+  std::vector<ExportItem> items;
+  bool ok = true;
+  if (rd.atEnd()) {
+    rd.next("'System Title : <title>' or 'Matrix Name : <name>'");
+    return false;
+  }
+  while (!rd.atEnd()) {
+    const InpLine* l = rd.next("a conversion line");
+    const std::string label = lower(l->label);
+    const std::string what = "'System Title : <title>', 'Matrix Name : <name>', 'File Name : <path>' or "
+                             "'Format : m-file / ascii / mat5'";
+    if (!l->hasColon) {
+      diag.error(rd.at(*l), "missing ':' in '" + trimCopy(l->text) + "': expected " + what);
+      ok = false;
+      continue;
+    }
+    if (label.find("format") != std::string::npos) {
+      std::string f;
+      if (items.empty()) {
+        diag.error(rd.at(*l), "'Format' before any 'System Title' or 'Matrix Name' line");
+        ok = false;
+      } else if (rd.word(*l, 0, {"m-file", "ascii", "mat5"}, f, "the Matlab file format")) {
+        if (l->values.size() != 1) {
+          diag.error(rd.at(*l), "expected 1 value (the Matlab file format) after ':', found " +
+                                    std::to_string(l->values.size()));
+          ok = false;
+        }
+        items.back().format = f;
+      } else {
+        ok = false;
+      }
+    } else if (label.find("file") != std::string::npos) {
+      std::string f;
+      if (items.empty()) {
+        diag.error(rd.at(*l), "'File Name' before any 'System Title' or 'Matrix Name' line");
+        ok = false;
+      } else if (!items.back().file.empty()) {
+        diag.error(rd.at(*l), "a second 'File Name' for " + std::string(items.back().system ? "system '" : "matrix '") +
+                                  items.back().name + "' (first at line " + std::to_string(items.back().fileWhere.line) + ")");
+        ok = false;
+      } else if (rd.text(*l, f, "the Matlab file name")) {
+        items.back().file = f;
+        items.back().fileWhere = rd.at(*l);
+      } else {
+        ok = false;
+      }
+    } else if (label.rfind("system", 0) == 0 || label.rfind("matrix", 0) == 0) {
+      ExportItem it;
+      it.system = label.rfind("system", 0) == 0;
+      it.where = rd.at(*l);
+      if (rd.text(*l, it.name, it.system ? "the system title" : "the matrix name"))
+        items.push_back(it);
+      else
+        ok = false;
+    } else {
+      diag.error(rd.at(*l), "unexpected line '" + l->label + " : ...': expected " + what);
+      ok = false;
+    }
+  }
+  for (const auto& it : items) {
+    if (it.file.empty()) {
+      diag.error(it.where, "expected a 'File Name : <path>' line after '" + std::string(it.system ? "System" : "Matrix") +
+                               " : " + it.name + "'");
+      ok = false;
+    } else if (it.format == "m-file") {
+      std::string fn;  // check the file name before touching anything
+      if (!mFileFunctionName(it.file, fn, diag, it.fileWhere)) ok = false;
+    }
+  }
+  if (!ok) return false;
+  for (const auto& it : items)
+    if (!exportItem(it, ctx)) return false;
+  return true;
+}
+
+}  // namespace maxq

@@ -1,0 +1,67 @@
+// The dataset-processor table: one row per dataset keyword. To add a dataset kind, declare its
+// processor below, add a row to datasetProcessors() and, when batch files name it, a row to
+// batchPrograms().
+#include <algorithm>
+
+#include "project/batch.hpp"
+#include "project/run_context.hpp"
+
+namespace maxq {
+
+// Processors (each in its own file of core/project/).
+bool processConvertDataset(const Dataset& dataset, RunContext& ctx);  // convert_processor.cpp
+
+const std::vector<ProcessorInfo>& datasetProcessors() {
+  static const std::vector<ProcessorInfo> table = {
+      {"CONVERT TO MATLAB FORMAT", "Convert to Matlab", processConvertDataset},
+      {kBatchKeyword, "Batch Mode", processBatchDataset},
+  };
+  return table;
+}
+
+const std::vector<BatchProgram>& batchPrograms() {
+  static const std::vector<BatchProgram> table = {
+      {"Convert to Matlab", "CONVERT TO MATLAB FORMAT"},
+      {"Flight Vehicle", "FLIGHT VEHICLE INPUT DATA"},
+      {"Mixing Logic", "MIXING LOGIC MATRIX"},
+      {"Transfer Functions", "SYSTEM OF TRANSFER FUNCTIONS"},
+      {"System Connection", "INTERCONNECTION OF SYSTEMS"},
+  };
+  return table;
+}
+
+const ProcessorInfo* findProcessor(const std::string& keyword) {
+  for (const auto& p : datasetProcessors())
+    if (keyword == p.keyword) return &p;
+  return nullptr;
+}
+
+bool runDataset(const Dataset& dataset, RunContext& ctx) {
+  const ProcessorInfo* p = findProcessor(dataset.keyword);
+  if (!p) {
+    std::string known;
+    for (const auto& q : datasetProcessors()) known += std::string(known.empty() ? "" : ", ") + q.keyword;
+    ctx.diag->error(dataset.where, "no program processes '" + dataset.keyword + "' datasets (known: " + known + ")");
+    return false;
+  }
+  const int before = ctx.diag->errorCount();
+  bool ok = false;
+  try {
+    ok = p->run(dataset, ctx);
+  } catch (const MaxqError& e) {
+    Diagnostic d = e.toDiagnostic();
+    if (!d.where.known()) d.where = dataset.where;
+    ctx.diag->add(d);
+    ok = false;
+  } catch (const std::exception& e) {
+    ctx.diag->error(dataset.where, std::string(p->programName) + " failed: " + e.what());
+    ok = false;
+  }
+  // A processor that reported an error has failed, whatever it returned.
+  if (ctx.diag->errorCount() > before) ok = false;
+  if (!ok && ctx.diag->errorCount() == before)
+    ctx.diag->error(dataset.where, std::string(p->programName) + " failed on dataset '" + dataset.title + "'");
+  return ok;
+}
+
+}  // namespace maxq
