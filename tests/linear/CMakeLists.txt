@@ -1,1 +1,2 @@
 maxq_add_gtest(test_state_space SOURCES test_state_space.cpp)
+maxq_add_gtest(test_transfer_function SOURCES test_transfer_function.cpp)

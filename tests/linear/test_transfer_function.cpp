@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include "common/diagnostics.hpp"
+#include "linear/transfer_function.hpp"
+
+using namespace maxq;
+using cd = std::complex<double>;
+
+namespace {
+const cd kPoints[] = {{0.0, 0.0}, {0.0, 0.3}, {0.0, 2.0}, {0.5, -1.5}, {-0.2, 7.0}};
+
+void expectRealisationMatches(const TransferFunction& tf, int states, double tol = 1e-13) {
+  StateSpace g = realize(tf, "G");
+  EXPECT_EQ(g.nstates(), states);
+  ASSERT_EQ(g.ninputs(), 1);
+  ASSERT_EQ(g.noutputs(), 1);
+  for (cd s : kPoints) {
+    const cd want = tf.evaluate(s);
+    const cd got = evaluate(g, s)(0, 0);
+    EXPECT_LE(std::abs(got - want), tol * std::max(1.0, std::abs(want))) << "at s = " << s;
+  }
+}
+std::string errorText(const TransferFunction& tf, const std::string& name) {
+  try {
+    realize(tf, name);
+  } catch (const MaxqError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(TransferFunction, StrictlyProperSecondOrder) {
+  expectRealisationMatches({{1.0, 2.0}, {1.0, 3.0, 5.0}}, 2);
+  StateSpace g = realize({{1.0, 2.0}, {1.0, 3.0, 5.0}}, "MQHP");
+  // Controllable canonical form.
+  EXPECT_DOUBLE_EQ(g.A(0, 0), -3.0);
+  EXPECT_DOUBLE_EQ(g.A(0, 1), -5.0);
+  EXPECT_DOUBLE_EQ(g.A(1, 0), 1.0);
+  EXPECT_DOUBLE_EQ(g.A(1, 1), 0.0);
+  EXPECT_DOUBLE_EQ(g.B(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(g.C(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(g.C(0, 1), 2.0);
+  EXPECT_DOUBLE_EQ(g.D(0, 0), 0.0);
+  EXPECT_EQ(g.states[1].name, "MQHP.x2");
+  EXPECT_EQ(g.inputs[0].name, "MQHP.u");
+  EXPECT_EQ(g.outputs[0].name, "MQHP.y");
+  EXPECT_EQ(g.title, "MQHP");
+}
+
+TEST(TransferFunction, BiproperAndNormalised) {
+  // (3 s^2 + 1) / (2 s^2 + 4 s + 8): D = 1.5
+  TransferFunction tf{{3.0, 0.0, 1.0}, {2.0, 4.0, 8.0}};
+  expectRealisationMatches(tf, 2);
+  EXPECT_DOUBLE_EQ(realize(tf).D(0, 0), 1.5);
+  // Fifth order with widely spread coefficients.
+  expectRealisationMatches({{0.5, -1.0, 2.0, 0.0, 4.0, 1.0}, {1.0, 6.0, 15.0, 20.0, 15.0, 6.0}}, 5, 1e-12);
+}
+
+TEST(TransferFunction, LeadingZerosAndPureGain) {
+  expectRealisationMatches({{0.0, 0.0, 1.0, 2.0}, {0.0, 1.0, 3.0, 5.0}}, 2);
+  StateSpace k = realize({{2.0}, {4.0}}, "K");
+  EXPECT_EQ(k.nstates(), 0);
+  EXPECT_DOUBLE_EQ(k.D(0, 0), 0.5);
+  StateSpace z = realize({{0.0}, {0.0, 1.0, 1.0}}, "zero");  // numerator identically zero, 1/(s+1)
+  EXPECT_EQ(z.nstates(), 1);
+  EXPECT_TRUE(z.C.isZero(0));
+  EXPECT_TRUE(realize({{}, {1.0}}).D.isZero(0));
+}
+
+TEST(TransferFunction, IntegratorAndDegrees) {
+  TransferFunction integ{{1.0}, {1.0, 0.0}};
+  EXPECT_EQ(integ.numDegree(), 0);
+  EXPECT_EQ(integ.denDegree(), 1);
+  EXPECT_TRUE(integ.proper());
+  StateSpace g = realize(integ, "Integrator");
+  EXPECT_DOUBLE_EQ(g.A(0, 0), 0.0);
+  EXPECT_LE(std::abs(evaluate(g, cd(0, 2))(0, 0) - 1.0 / cd(0, 2)), 1e-15);
+}
+
+TEST(TransferFunction, ErrorsNameTheFunctionAndDegrees) {
+  EXPECT_EQ(errorText({{1.0, 0.0, 0.0}, {1.0, 1.0}}, "MRO"),
+            "error: transfer function 'MRO' is improper: numerator degree 2 > denominator degree 1 "
+            "(numerator [1 0 0], denominator [1 1])");
+  EXPECT_EQ(errorText({{1.0}, {0.0, 0.0}}, "bad"),
+            "error: transfer function 'bad': the denominator [0 0] is zero");
+  EXPECT_FALSE((TransferFunction{{1.0, 0.0}, {0.0, 2.0}}).proper());
+}
