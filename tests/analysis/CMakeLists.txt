@@ -1,1 +1,2 @@
 maxq_add_gtest(test_frequency_response SOURCES test_frequency_response.cpp LIBS maxq_analysis LABELS "analysis;octave")
+maxq_add_gtest(test_margins SOURCES test_margins.cpp LIBS maxq_analysis LABELS "analysis;octave")
