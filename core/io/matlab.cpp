@@ -475,8 +475,8 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
     std::string cur;
     int d = 0;
     for (char c : acc) {
-      if (c == '[') ++d;
-      if (c == ']') --d;
+      if (c == '[' || c == '(') ++d;
+      if (c == ']' || c == ')') --d;
       if ((c == ';' || c == ',') && d == 0) {
         if (!trimCopy(cur).empty()) stmts.push_back({accLine, cur});
         cur.clear();
