@@ -1,0 +1,2 @@
+maxq_add_gtest(test_sim_core SOURCES test_sim_core.cpp LABELS sim)
+maxq_add_gtest(test_sim_octave SOURCES test_sim_octave.cpp LABELS "sim;octave")

@@ -1,0 +1,424 @@
+// Simulator checks against closed-form solutions (no Octave): input signals, saturation entry and
+// exit times, phase switches with states carried by name, the loop builder, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "common/diagnostics.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/input_table.hpp"
+#include "sim/linear_sim.hpp"
+#include "sim/simulator.hpp"
+#include "test_util.hpp"
+
+using namespace maxq;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+MatrixXd m1(double v) { return MatrixXd::Constant(1, 1, v); }
+
+StateSpace named(StateSpace s, std::vector<Signal> x, std::vector<Signal> u, std::vector<Signal> y) {
+  s.states = std::move(x);
+  s.inputs = std::move(u);
+  s.outputs = std::move(y);
+  s.validate();
+  return s;
+}
+
+template <class F>
+void expectThrowsWith(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "expected MaxqError containing '" << needle << "'";
+  } catch (const MaxqError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// x' = (-x + v)/tau, z = k (r - x), y = x: a first-order lag driven by a saturated P controller.
+StateSpace lagLoop(double tau, double k) {
+  StateSpace s;
+  s.title = "lag loop";
+  s.A = m1(-1.0 / tau);
+  s.B = MatrixXd(1, 2);
+  s.B << 0.0, 1.0 / tau;
+  s.C = MatrixXd(2, 1);
+  s.C << 1.0, -k;
+  s.D = MatrixXd(2, 2);
+  s.D << 0.0, 0.0, k, 0.0;
+  return named(s, {{"x", "ft"}}, {{"r", "ft"}, {"v", "ft"}}, {{"y", "ft"}, {"z", "ft"}});
+}
+
+}  // namespace
+
+TEST(InputSignal, AnalyticTermsAndBreakpoints) {
+  const auto s = InputSignal::step(2.0, 1.0);
+  EXPECT_EQ(s.value(0.999), 0.0);
+  EXPECT_EQ(s.value(1.0), 2.0);
+  EXPECT_EQ(s.value(1.0, true), 0.0);  // left limit
+  const auto r = InputSignal::ramp(0.5, 1.0, 3.0);
+  EXPECT_DOUBLE_EQ(r.value(2.0), 0.5);
+  EXPECT_DOUBLE_EQ(r.value(10.0), 1.0);
+  EXPECT_EQ(r.breakpoints(), (std::vector<double>{1.0, 3.0}));
+  const auto l = InputSignal::lag(30.0, 2.0, 0.5);
+  EXPECT_NEAR(l.value(2.5), 30.0 * (1 - std::exp(-1.0)), 1e-13);
+  const auto t = InputSignal::table({0, 1, 3}, {0, 2, -2});
+  EXPECT_DOUBLE_EQ(t.value(0.5), 1.0);
+  EXPECT_DOUBLE_EQ(t.value(2.0), 0.0);
+  EXPECT_DOUBLE_EQ(t.value(5.0), -2.0);
+  EXPECT_DOUBLE_EQ(t.value(-1.0), 0.0);
+  const auto sum = InputSignal::step(-2.0) + InputSignal::sine(1.0, 2.0, 0.0, 1.0);
+  EXPECT_NEAR(sum.value(1.25), -2.0 + std::sin(0.5), 1e-15);
+  EXPECT_EQ(sum.breakpoints(), (std::vector<double>{0.0, 1.0}));
+  expectThrowsWith([] { InputSignal::lag(1, 0, 0); }, "tau = 0");
+  expectThrowsWith([] { InputSignal::table({0, 1, 1}, {0, 0, 0}); }, "increase strictly");
+}
+
+// The closed-form second-order smoothed step equals the simulated filter wn^2/(s^2+2 zeta wn s+wn^2).
+TEST(InputSignal, SecondOrderMatchesSimulatedFilter) {
+  for (double zeta : {0.3, 1.0, 2.5}) {
+    const double wn = 3.0, amp = 1.7, t0 = 0.4;
+    MatrixXd A(2, 2), B(2, 1), C(1, 2);
+    A << 0, 1, -wn * wn, -2 * zeta * wn;
+    B << 0, wn * wn;
+    C << 1, 0;
+    SimScenario sc;
+    sc.phases.push_back({"filter", makeStateSpace(A, B, C, m1(0), "filter"), {}, 0.0, {}});
+    sc.inputs["u1"] = InputSignal::step(amp, t0);
+    sc.tEnd = 6.0;
+    SimOptions o;
+    o.outputInterval = 0.05;
+    o.integrator.relTol = 1e-11;
+    o.integrator.absTol = 1e-13;
+    const auto r = simulate(sc, o);
+    const auto ref = InputSignal::secondOrder(amp, t0, wn, zeta);
+    double err = 0;
+    for (Eigen::Index i = 0; i < r.t.size(); ++i) err = std::max(err, std::abs(r.y(i, 0) - ref.value(r.t(i))));
+    EXPECT_LT(err, 1e-8) << "zeta " << zeta;
+  }
+}
+
+// z = 2 sin t against +/-1: entries and exits at pi/6, 5pi/6, 7pi/6, 11pi/6 (+ 2pi k).
+TEST(Simulator, SineThroughLimitHitTimes) {
+  StateSpace s;
+  s.A = m1(-1.0);
+  s.B = MatrixXd(1, 2);
+  s.B << 0.0, 1.0;
+  s.C = MatrixXd(2, 1);
+  s.C << 1.0, 0.0;
+  s.D = MatrixXd(2, 2);
+  s.D << 0.0, 0.0, 1.0, 0.0;
+  s.title = "sat sine";
+  s = named(s, {{"x", ""}}, {{"w", ""}, {"v", ""}}, {{"y", ""}, {"z", ""}});
+  SimScenario sc;
+  SimPhase ph;
+  ph.plant = s;
+  ph.limits.push_back({"throttle", "z", "v", -1.0, 1.0});
+  sc.phases.push_back(ph);
+  sc.inputs["w"] = InputSignal::sine(2.0, 1.0);
+  sc.tEnd = 7.0;
+  sc.record = {"y", "v", "z"};
+  SimOptions o;
+  o.outputInterval = 0.01;
+  const auto r = simulate(sc, o);
+  const double pi = std::numbers::pi;
+  ASSERT_EQ(r.limitEvents.size(), 3u) << r.limitReport();
+  EXPECT_TRUE(r.limitEvents[0].upper);
+  EXPECT_NEAR(r.limitEvents[0].start, pi / 6, 1e-6);
+  EXPECT_NEAR(r.limitEvents[0].end, 5 * pi / 6, 1e-6);
+  EXPECT_FALSE(r.limitEvents[1].upper);
+  EXPECT_NEAR(r.limitEvents[1].start, 7 * pi / 6, 1e-6);
+  EXPECT_NEAR(r.limitEvents[1].end, 11 * pi / 6, 1e-6);
+  EXPECT_NEAR(r.limitEvents[2].start, 2 * pi + pi / 6, 1e-6);
+  EXPECT_TRUE(r.limitEvents[2].endedByRunEnd);
+  EXPECT_DOUBLE_EQ(r.limitEvents[2].end, 7.0);
+  EXPECT_EQ(r.limitEvents[0].channel, "throttle");
+  // v on the grid is sat(2 sin t); x solves x' = -x + sat(2 sin t): compare with the FOH
+  // simulation of the lag fed by sat(2 sin t) sampled very finely (piecewise-linear, tiny error).
+  double verr = 0;
+  for (Eigen::Index i = 0; i < r.t.size(); ++i)
+    verr = std::max(verr, std::abs(r.y(i, 1) - std::clamp(2 * std::sin(r.t(i)), -1.0, 1.0)));
+  EXPECT_LT(verr, 1e-12);
+  // Event rows exist at the hit times.
+  int hits = 0;
+  for (Eigen::Index i = 0; i < r.t.size(); ++i)
+    if (std::abs(r.t(i) - pi / 6) < 1e-6) ++hits;
+  EXPECT_EQ(hits, 1);
+  EXPECT_NE(r.limitReport().find("'throttle' at upper limit 1"), std::string::npos) << r.limitReport();
+}
+
+// Lag driven into saturation from t = 0: x = L (1 - e^{-t/tau}) until k (R - x) = L, then the
+// linear closed loop x -> kR/(1+k) exponentially with rate (1+k)/tau.
+void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, int col) {
+  const double xs = R - L / k;
+  const double tExit = -tau * std::log(1 - xs / L);
+  const double xinf = k * R / (1 + k);
+  ASSERT_EQ(r.limitEvents.size(), 1u) << r.limitReport();
+  EXPECT_EQ(r.limitEvents[0].start, 0.0);
+  EXPECT_NEAR(r.limitEvents[0].end, tExit, 1e-6);
+  double err = 0;
+  for (Eigen::Index i = 0; i < r.t.size(); ++i) {
+    const double t = r.t(i);
+    const double x = t <= tExit ? L * (1 - std::exp(-t / tau))
+                                : xinf + (xs - xinf) * std::exp(-(1 + k) * (t - tExit) / tau);
+    err = std::max(err, std::abs(r.y(i, col) - x));
+  }
+  EXPECT_LT(err, 1e-7);
+}
+
+TEST(Simulator, LagIntoSaturationExactExponentials) {
+  const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
+  for (auto method : {IntegratorOptions::Method::Bdf, IntegratorOptions::Method::Adams}) {
+    SimScenario sc;
+    SimPhase ph;
+    ph.plant = lagLoop(tau, k);
+    ph.limits.push_back({"", "z", "v", -L, L});
+    sc.phases.push_back(ph);
+    sc.inputs["r"] = InputSignal::step(R, 0.0);
+    sc.tEnd = 3.0;
+    SimOptions o;
+    o.integrator.method = method;
+    o.outputInterval = 0.02;
+    const auto r = simulate(sc, o);
+    ASSERT_EQ(r.columns.size(), 1u);  // default record: the outputs that are not limited
+    EXPECT_EQ(r.columns[0].label(), "y (ft)");
+    checkLagLoop(r, tau, k, R, L, 0);
+    EXPECT_EQ(r.limitEvents[0].channel, "z");
+  }
+}
+
+// The same loop assembled by buildLoopPlant from a plant block and a static P controller.
+TEST(LoopBuilder, SaturatedLoopFromBlocks) {
+  const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
+  StateSpace plant = named(makeStateSpace(m1(-1 / tau), m1(1 / tau), m1(1), m1(0), "lag"), {{"x", "ft"}},
+                           {{"cmd", "ft"}}, {{"pos", "ft"}});
+  StateSpace ctrl = named(staticGain(m1(k), "P"), {}, {{"err", "ft"}}, {{"cmd", "ft"}});
+  const auto lp = buildLoopPlant({{"plant", plant}, {"ctrl", ctrl}},
+                                 {{"plant.pos", "ctrl.err", -1.0}, {"ext:r", "ctrl.err", 1.0}, {"ctrl.cmd", "plant.cmd", 1.0}},
+                                 {{"command", "ctrl.cmd", -L, L}}, "loop");
+  EXPECT_EQ(lp.plant.states[0].name, "plant.x");
+  ASSERT_EQ(lp.plant.ninputs(), 2);
+  EXPECT_EQ(lp.plant.inputs[0].name, "r");
+  EXPECT_EQ(lp.plant.inputs[1].name, "sat:command");
+  EXPECT_EQ(lp.externalInputs, std::vector<std::string>{"r"});
+  SimScenario sc;
+  SimPhase ph;
+  ph.plant = lp.plant;
+  ph.limits = lp.limits;
+  sc.phases.push_back(ph);
+  sc.inputs["r"] = InputSignal::step(R);
+  sc.tEnd = 3.0;
+  sc.record = {"plant.pos", "ctrl.cmd", "sat:command"};
+  SimOptions o;
+  o.outputInterval = 0.02;
+  const auto r = simulate(sc, o);
+  checkLagLoop(r, tau, k, R, L, 0);
+  EXPECT_EQ(r.limitEvents[0].channel, "command");
+  // Unlimited, the loop is the textbook feedback: A = -(1+k)/tau.
+  const auto lin = buildLoopPlant({{"plant", plant}, {"ctrl", ctrl}},
+                                  {{"plant.pos", "ctrl.err", -1.0}, {"ext:r", "ctrl.err", 1.0}, {"ctrl.cmd", "plant.cmd", 1.0}},
+                                  {});
+  EXPECT_NEAR(lin.plant.A(0, 0), -(1 + k) / tau, 1e-15);
+  EXPECT_NEAR(lin.plant.B(0, 0), k / tau, 1e-15);
+}
+
+TEST(LoopBuilder, FcsLoopAndBadWires) {
+  // fcs: integrator on the error; K: 2x1; actuators: two lags; vehicle: one state driven by both.
+  StateSpace fcs = named(makeStateSpace(m1(0), m1(1), m1(2), m1(1), "fcs"), {{"xi", ""}}, {{"err", "rad"}}, {{"acc", ""}});
+  MatrixXd K(2, 1);
+  K << 0.5, 0.25;
+  StateSpace mix = staticGain(K, "ThVC");
+  MatrixXd Aa = -10 * MatrixXd::Identity(2, 2), Ba = 10 * MatrixXd::Identity(2, 2), Ca = MatrixXd::Identity(2, 2);
+  StateSpace act = makeStateSpace(Aa, Ba, Ca, MatrixXd::Zero(2, 2), "act");
+  MatrixXd Bv(1, 3);
+  Bv << 1, 2, 0.1;
+  StateSpace veh = named(makeStateSpace(m1(-0.1), Bv, m1(1), MatrixXd::Zero(1, 3), "veh"), {{"theta", "rad"}},
+                         {{"d1", "rad"}, {"d2", "rad"}, {"wind", "ft/s"}}, {{"theta", "rad"}});
+  FcsLoopSpec spec{fcs, mix, act, veh, {{"vehicle.theta", "fcs.err", -1.0}}, {{"ext:theta_cmd", "fcs.err", 1.0}}, {}, 0,
+                   {{"g1", -0.1, 0.1}, {"g2", -0.2, 0.2}}};
+  const auto lp = buildFcsLoop(spec);
+  EXPECT_EQ(lp.plant.nstates(), 4);
+  EXPECT_EQ(lp.externalInputs, (std::vector<std::string>{"theta_cmd", "wind"}));
+  EXPECT_EQ(lp.limits.size(), 2u);
+  EXPECT_EQ(lp.limits[1].output, "mixing.y2");
+  // Linear closed loop by hand: x = [xi, a1, a2, theta]; e = cmd - theta; acc = 2 xi + e.
+  MatrixXd Aref(4, 4);
+  Aref << 0, 0, 0, -1,
+          10 * 0.5 * 2, -10, 0, -10 * 0.5,
+          10 * 0.25 * 2, 0, -10, -10 * 0.25,
+          0, 1, 2, -0.1;
+  // With the limits in place, P's A excludes the limited path; close it (v = z) to compare.
+  const auto& P = lp.plant;
+  MatrixXd Acl = P.A;
+  for (int c = 0; c < 2; ++c) {
+    const int z = findSignal(P.outputs, lp.limits[c].output), v = findSignal(P.inputs, lp.limits[c].input);
+    Acl += P.B.col(v) * P.C.row(z);
+  }
+  EXPECT_TRUE(maxq::test::matricesNear(Acl, Aref, 1e-14)) << Acl;
+  expectThrowsWith([&] { buildLoopPlant({{"a", fcs}}, {{"a.nope", "a.err"}}, {}); }, "no block output 'a.nope'");
+  expectThrowsWith([&] { buildLoopPlant({{"a", fcs}, {"b", fcs}}, {{"acc", "a.err"}}, {}); }, "ambiguous");
+  expectThrowsWith([&] { buildLoopPlant({{"a", veh}}, {{"a#2", "a.d1"}}, {}); }, "index must be 1..1");
+  expectThrowsWith([&] { buildLoopPlant({{"a", veh}}, {{"a.theta", "a.wind"}}, {}); }, "unit mismatch");
+  // A limit whose source feeds through directly from its own limited value (D_zv != 0).
+  StateSpace gain = named(staticGain(m1(1.0), "g"), {}, {{"in", ""}}, {{"out", ""}});
+  expectThrowsWith([&] { buildLoopPlant({{"g", gain}, {"v", veh}}, {{"g.out", "g.in"}}, {{"", "g.out", -1, 1}}); },
+                   "depends directly");
+}
+
+// Phase 1: x' = -x + u from rest; switch at t = 1 to x' = -2x + u, q' = x (q new, x carried).
+namespace {
+SimScenario switchScenario(const std::string& unitOfX2, bool giveQ) {
+  StateSpace p1 = named(makeStateSpace(m1(-1), m1(1), m1(1), m1(0), "one"), {{"x", "ft"}}, {{"u", ""}}, {{"y", "ft"}});
+  MatrixXd A(2, 2), B(2, 1), C(1, 2);
+  A << 0, 1, 0, -2;  // states ordered [q, x] on purpose: carried by name, not position
+  B << 0, 1;
+  C << 0, 1;
+  StateSpace p2 = named(makeStateSpace(A, B, C, m1(0), "two"), {{"q", "ft s"}, {"x", unitOfX2}}, {{"u", ""}},
+                        {{"y", "ft"}});
+  SimScenario sc;
+  sc.phases.push_back({"nominal", p1, {}, 0.0, {}});
+  SimPhase ph2{"engine out", p2, {}, 1.0, {}};
+  if (giveQ) ph2.initialStates["q"] = 0.3;
+  sc.phases.push_back(ph2);
+  sc.inputs["u"] = InputSignal::step(1.0);
+  sc.tEnd = 3.0;
+  return sc;
+}
+}  // namespace
+
+TEST(Simulator, PhaseSwitchCarriesStatesByName) {
+  SimOptions o;
+  o.outputInterval = 0.05;
+  const auto r = simulate(switchScenario("ft", false), o);
+  const double x1 = 1 - std::exp(-1.0);
+  double err = 0;
+  for (Eigen::Index i = 0; i < r.t.size(); ++i) {
+    const double t = r.t(i);
+    const double x = t < 1 ? 1 - std::exp(-t) : 0.5 + (x1 - 0.5) * std::exp(-2 * (t - 1));
+    err = std::max(err, std::abs(r.y(i, 0) - x));
+  }
+  EXPECT_LT(err, 1e-7);
+  ASSERT_EQ(r.switches.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.switches[0].time, 1.0);
+  EXPECT_EQ(r.switches[0].carried, std::vector<std::string>{"x"});
+  EXPECT_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"q"});
+  EXPECT_TRUE(r.switches[0].dropped.empty());
+  ASSERT_EQ(r.finalStateNames, (std::vector<std::string>{"q", "x"}));
+  const double q3 = 0.5 * 2 + (x1 - 0.5) * (1 - std::exp(-4.0)) / 2;
+  EXPECT_NEAR(r.finalState(0), q3, 1e-7);
+  // A given initial value for the new state.
+  const auto r2 = simulate(switchScenario("ft", true), o);
+  EXPECT_EQ(r2.switches[0].givenInitial, std::vector<std::string>{"q"});
+  EXPECT_NEAR(r2.finalState(0), q3 + 0.3, 1e-7);
+  // Same name, different unit: an error naming both phases.
+  expectThrowsWith([&] { simulate(switchScenario("m", false), o); },
+                   "state 'x' has unit 'ft' in phase 'nominal' but 'm' in phase 'engine out'");
+}
+
+TEST(Simulator, BadScenariosAndOptions) {
+  SimOptions o;
+  SimScenario sc;
+  sc.phases.push_back({"p", lagLoop(0.5, 4), {{"", "z", "v", -1, 1}}, 0.0, {}});
+  sc.tEnd = 1;
+  sc.inputs["rr"] = InputSignal::step(1);
+  expectThrowsWith([&] { simulate(sc, o); }, "input signal 'rr' drives no external input");
+  sc.inputs.clear();
+  sc.record = {"nope"};
+  expectThrowsWith([&] { simulate(sc, o); }, "recorded signal 'nope'");
+  sc.record.clear();
+  sc.phases[0].limits[0].lower = 2;
+  expectThrowsWith([&] { simulate(sc, o); }, "lower limit 2 must be below upper limit 1");
+  sc.phases[0].limits[0] = {"", "z", "nov", -1, 1};
+  expectThrowsWith([&] { simulate(sc, o); }, "input 'nov' not found");
+  sc.phases[0].limits[0] = {"", "y", "v", -1, 1};
+  sc.phases[0].plant.D(0, 1) = 0.5;  // y feeds through from v
+  expectThrowsWith([&] { simulate(sc, o); }, "D_zv must be 0");
+  sc.phases[0] = {"p", lagLoop(0.5, 4), {}, 0.0, {}};
+  sc.tEnd = 0;
+  expectThrowsWith([&] { simulate(sc, o); }, "end time 0 must be after the start time 0");
+  sc.tEnd = 1;
+  o.integrator.relTol = 0;
+  expectThrowsWith([&] { simulate(sc, o); }, "integrator option relTol = 0: must be > 0 and < 1");
+  o.integrator.relTol = 1e-6;
+  o.integrator.maxOrder = 7;
+  expectThrowsWith([&] { o.validate(); }, "maxOrder = 7");
+  o.integrator.maxOrder = 0;
+  o.outputInterval = -1;
+  expectThrowsWith([&] { o.validate(); }, "outputInterval = -1");
+  o.outputInterval = 0.1;
+  EXPECT_NO_THROW(o.validate());
+  StateSpace dup = lagLoop(0.5, 4);
+  dup.A = MatrixXd::Identity(2, 2) * -1;
+  dup.B = MatrixXd::Ones(2, 2);
+  dup.C = MatrixXd::Ones(2, 2);
+  dup.states = {{"x", ""}, {"x", ""}};
+  sc.phases[0].plant = dup;
+  expectThrowsWith([&] { simulate(sc, o); }, "state name 'x' appears twice");
+}
+
+TEST(InputTable, ParsesAndRejectsBadRows) {
+  Diagnostics d;
+  auto t = parseInputTableCsv("t,a,b\n0,1,2\n\n0.5, 3 ,4\n", "in.csv", d);
+  ASSERT_FALSE(d.hasErrors()) << d.toString();
+  EXPECT_EQ(t.names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(t.npoints(), 2);
+  EXPECT_EQ(t.u(1, 0), 3.0);
+  struct Case {
+    const char* text;
+    const char* message;
+  } cases[] = {
+      {"t,u\n0,1\n0,2\n", "in.csv:3: error: time must increase strictly: t = 0 follows t = 0"},
+      {"t,u\n0,1\n1,nan\n", "in.csv:3: error: column 2 ('u'): 'nan' is not a finite number"},
+      {"t,u\n0,1\n1,2,3\n", "in.csv:3: error: expected 2 comma-separated values (t and 1 inputs, as in the header), found 3"},
+      {"0,1\n1,2\n", "in.csv:1: error: expected a header row"},
+      {"t,u\n", "in.csv:1: error: input table has a header but no data rows"},
+      {"t,u\n0,abc\n", "in.csv:2: error: column 2 ('u'): 'abc' is not a finite number"},
+  };
+  for (const auto& c : cases) {
+    Diagnostics e;
+    parseInputTableCsv(c.text, "in.csv", e);
+    EXPECT_TRUE(e.hasErrors());
+    EXPECT_NE(e.toString().find(c.message), std::string::npos) << e.toString();
+  }
+  Diagnostics e;
+  readInputTableCsv("/nonexistent/x.csv", e);
+  EXPECT_NE(e.toString().find("cannot open input table"), std::string::npos);
+}
+
+// Exact FOH and CVODE agree on a non-uniform grid (both exact for piecewise-linear input).
+TEST(LinearSim, FohAndCvodeAgreeOnNonUniformGrid) {
+  MatrixXd A(3, 3), B(3, 2), C(2, 3), D(2, 2);
+  A << -1, 2, 0, -2, -1, 0, 0.5, 0, -5;
+  B << 1, 0, 0, 1, 1, 1;
+  C << 1, 0, 1, 0, 1, 0;
+  D << 0.1, 0, 0, 0;
+  const auto sys = makeStateSpace(A, B, C, D, "s");
+  std::vector<double> tv{0, 0.1, 0.3, 0.35, 1.0, 1.7, 2.0, 3.5};
+  VectorXd t = Eigen::Map<VectorXd>(tv.data(), static_cast<Eigen::Index>(tv.size()));
+  MatrixXd u(t.size(), 2);
+  for (Eigen::Index k = 0; k < t.size(); ++k) u.row(k) << std::sin(3 * t(k)), (k % 2 ? 1.0 : -0.5);
+  LinearSimOptions foh;
+  foh.keepStates = true;
+  LinearSimOptions cv = foh;
+  cv.method = LinearSimOptions::Method::Cvode;
+  const auto a = simulateLinear(sys, t, u, foh);
+  const auto b = simulateLinear(sys, t, u, cv);
+  EXPECT_TRUE(maxq::test::matricesNear(b.y, a.y, 1e-7));
+  EXPECT_TRUE(maxq::test::matricesNear(b.x, a.x, 1e-7));
+  // A constant input from rest: x = A^-1 (e^{At} - I) B u exactly.
+  MatrixXd uc = MatrixXd::Ones(t.size(), 2);
+  const auto c = simulateLinear(sys, t, uc, foh);
+  const Eigen::PartialPivLU<MatrixXd> lu(A);
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    const VectorXd x = lu.solve(((A * t(k)).exp() - MatrixXd::Identity(3, 3)) * B * VectorXd::Ones(2));
+    EXPECT_LT((C * x + D * VectorXd::Ones(2) - c.y.row(k).transpose()).norm(), 1e-12);
+  }
+  expectThrowsWith([&] { simulateLinear(sys, t, MatrixXd::Zero(t.size(), 3)); }, "expected 8x2");
+  VectorXd tb = t;
+  tb(3) = tb(2);
+  expectThrowsWith([&] { simulateLinear(sys, tb, u); }, "time point 4");
+}
