@@ -1,2 +1,3 @@
 maxq_add_gtest(test_frequency_response SOURCES test_frequency_response.cpp LIBS maxq_analysis LABELS "analysis;octave")
 maxq_add_gtest(test_margins SOURCES test_margins.cpp LIBS maxq_analysis LABELS "analysis;octave")
+maxq_add_gtest(test_bode SOURCES test_bode.cpp LIBS maxq_analysis LABELS "analysis;octave")
