@@ -489,8 +489,8 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
         notes->note(b.where, "block " + q(b.name) + ": " +
                                  (open.size() == 1 ? "input " : "inputs ") + rangesText(open) +
                                  " of " + std::to_string(b.system.ninputs()) +
-                                 (open.size() == 1 ? " is" : " are") +
-                                 " not connected and stay zero");
+                                 (open.size() == 1 ? " is not connected and stays zero"
+                                                  : " are not connected and stay zero"));
     }
     std::vector<int> unused;
     for (int k = 0; k < m; ++k)
@@ -498,7 +498,7 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
     if (!unused.empty())
       notes->note(where, "interconnection " + q(r.title) + ": system " +
                           (unused.size() == 1 ? "input " : "inputs ") + rangesText(unused) +
-                          " drive nothing");
+                          (unused.size() == 1 ? " drives nothing" : " drive nothing"));
   }
   r.validate();
   return r;
