@@ -1,0 +1,434 @@
+#include "vehicle/vehicle_model.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace maxq {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kPerDeg = 180.0 / M_PI;  // C[1/rad] = kPerDeg * C[1/deg]
+
+// Every physical quantity is a linear form in the unknowns w = [x; xdot; u] (length N = 2n + m).
+// A 3-vector quantity is a 3 x N matrix; an equation "L w = 0" gives one descriptor row:
+// E = L(xdot part), F = -L(x part), G = -L(u part).
+using Forms = Eigen::MatrixXd;
+
+enum StateIndex { P = 0, Q, R, PHI, THETA, PSI, ALPHA, BETA, kRigidStates };
+
+struct Layout {
+  int n = 0, m = 0, N = 0;
+  int numTanks = 0;
+  std::vector<int> dp, dy, thr, ddp, ddy;  // input index per engine (-1 when absent)
+  int gust = -1;
+  int numEffectors = 0;
+  int x(int i) const { return i; }
+  int xd(int i) const { return n + i; }
+  int u(int k) const { return 2 * n + k; }
+  int tank(int j, int k) const { return kRigidStates + 4 * j + k; }  // k: 0 y, 1 ydot, 2 z, 3 zdot
+};
+
+Layout makeLayout(const VehicleData& v) {
+  Layout L;
+  L.numTanks = static_cast<int>(v.tanks.size());
+  L.n = kRigidStates + 4 * L.numTanks;
+  const int ne = static_cast<int>(v.engines.size());
+  L.dp.assign(ne, -1);
+  L.dy.assign(ne, -1);
+  L.thr.assign(ne, -1);
+  L.ddp.assign(ne, -1);
+  L.ddy.assign(ne, -1);
+  int k = 0;
+  for (int i = 0; i < ne; ++i)
+    if (v.engines[i].gimbaling) L.dp[i] = k++;
+  for (int i = 0; i < ne; ++i)
+    if (v.engines[i].gimbaling) L.dy[i] = k++;
+  for (int i = 0; i < ne; ++i)
+    if (v.engines[i].throttling) L.thr[i] = k++;
+  L.numEffectors = k;
+  if (v.options.tailWagsDog) {
+    for (int i = 0; i < ne; ++i)
+      if (v.engines[i].gimbaling) L.ddp[i] = k++;
+    for (int i = 0; i < ne; ++i)
+      if (v.engines[i].gimbaling) L.ddy[i] = k++;
+  }
+  L.gust = k++;
+  L.m = k;
+  L.N = 2 * L.n + L.m;
+  return L;
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& l) {  // skew(l) * v = l x v
+  Eigen::Matrix3d S;
+  S << 0, -l.z(), l.y(),  //
+      l.z(), 0, -l.x(),   //
+      -l.y(), l.x(), 0;
+  return S;
+}
+
+struct EngineFrame {
+  Eigen::Vector3d d, ep, ey;
+};
+
+EngineFrame engineFrame(const Engine& e) {
+  const double E = e.elevationDeg * kDeg, Az = e.azimuthDeg * kDeg;
+  EngineFrame f;
+  f.d = Eigen::Vector3d(std::cos(E) * std::cos(Az), std::cos(E) * std::sin(Az), -std::sin(E));
+  Eigen::Vector3d y = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d ep = y - y.dot(f.d) * f.d;
+  if (ep.norm() < 1e-9) ep = Eigen::Vector3d::UnitZ().cross(f.d);  // thrust along y: degenerate
+  f.ep = ep.normalized();
+  f.ey = f.d.cross(f.ep);
+  return f;
+}
+
+// Engine force and moment perturbations about the CG (b.9 with correction E4), 3 x N each.
+void engineForms(const VehicleData& v, const Layout& L, Forms& F, Forms& M) {
+  F = Forms::Zero(3, L.N);
+  M = Forms::Zero(3, L.N);
+  const Eigen::Vector3d xhat = Eigen::Vector3d::UnitX();
+  const double Ax0 = v.flight.Ax;
+  for (size_t i = 0; i < v.engines.size(); ++i) {
+    const Engine& e = v.engines[i];
+    const EngineFrame f = engineFrame(e);
+    const Eigen::Vector3d lg = e.gimbal - v.mass.cg;
+    const Eigen::Matrix3d Sg = skew(lg);
+    const double T = e.thrustNominal;
+    const double mel = e.nozzleMass * e.cgToGimbal;
+    const Eigen::Vector3d fp = f.ep.cross(f.d), fy = f.ey.cross(f.d);
+    auto addForce = [&](int col, const Eigen::Vector3d& force) {
+      F.col(L.u(col)) += force;
+      M.col(L.u(col)) += Sg * force;
+    };
+    if (L.dp[i] >= 0) {
+      addForce(L.dp[i], T * fp);
+      addForce(L.dy[i], T * fy);
+      if (v.options.nozzleMassMoment) {
+        M.col(L.u(L.dp[i])) += mel * Ax0 * fp.cross(xhat);
+        M.col(L.u(L.dy[i])) += mel * Ax0 * fy.cross(xhat);
+      }
+    }
+    if (L.ddp[i] >= 0) {
+      addForce(L.ddp[i], mel * fp);
+      addForce(L.ddy[i], mel * fy);
+      M.col(L.u(L.ddp[i])) -= e.nozzleInertia * f.ep;
+      M.col(L.u(L.ddy[i])) -= e.nozzleInertia * f.ey;
+    }
+    if (L.thr[i] >= 0) addForce(L.thr[i], T * f.d);
+  }
+}
+
+std::string engineLabel(const VehicleData& v, int i) {
+  std::string s = "engine " + std::to_string(i + 1);
+  if (!v.engines[i].name.empty()) s += " (" + v.engines[i].name + ")";
+  return s;
+}
+
+}  // namespace
+
+double scaledSloshFrequency(double omega1g, double Ax) {
+  return omega1g * std::sqrt(std::max(0.0, Ax) / kG0);
+}
+
+VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
+  {
+    Diagnostics diag = validate(v);
+    if (diag.hasErrors()) {
+      const Diagnostic* first = nullptr;
+      std::ostringstream os;
+      for (const auto& d : diag.all())
+        if (d.severity == Severity::Error) {
+          if (!first) first = &d;
+        }
+      os << "vehicle '" << v.title << "' has " << diag.errorCount() << " input error(s): " << first->message;
+      if (diag.errorCount() > 1) {
+        os << " (also:";
+        for (const auto& d : diag.all())
+          if (d.severity == Severity::Error && &d != first) os << " [" << d.format() << "]";
+        os << ")";
+      }
+      throw MaxqError(os.str(), first->where);
+    }
+  }
+
+  const Layout L = makeLayout(v);
+  const int n = L.n, N = L.N;
+
+  // ---- trim condition, in rad ----
+  const double m = v.mass.mass, g = v.mass.gravity;
+  const Eigen::Matrix3d I = v.mass.inertiaTensor();
+  const double V = v.flight.velocity, qbar = v.flight.dynamicPressure;
+  const double Ax0 = v.flight.Ax;
+  const double alpha0 = v.flight.alphaDeg * kDeg, beta0 = v.flight.betaDeg * kDeg;
+  const double phi0 = v.flight.phiDeg * kDeg, theta0 = v.flight.thetaDeg * kDeg;
+  const Eigen::Vector3d w0(v.flight.pDeg * kDeg, v.flight.qDeg * kDeg, v.flight.rDeg * kDeg);
+  const double sf = std::sin(phi0), cf = std::cos(phi0), st = std::sin(theta0), ct = std::cos(theta0);
+
+  auto unit = [&](int col) {
+    Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(N);
+    r(col) = 1.0;
+    return r;
+  };
+  auto X = [&](int i) { return unit(L.x(i)); };
+  auto XD = [&](int i) { return unit(L.xd(i)); };
+
+  Forms omega = Forms::Zero(3, N), omegaDot = Forms::Zero(3, N);
+  for (int k = 0; k < 3; ++k) {
+    omega(k, L.x(P + k)) = 1.0;
+    omegaDot(k, L.xd(P + k)) = 1.0;
+  }
+
+  // ---- gust and aero incidences (b.8) ----
+  const double gE = v.flight.gustElevationDeg * kDeg, gA = v.flight.gustAzimuthDeg * kDeg;
+  const Eigen::Vector3d ng(std::sin(gE), std::cos(gE) * std::sin(gA), std::cos(gE) * std::cos(gA));
+  Eigen::RowVectorXd alphaA = X(ALPHA), betaA = X(BETA);
+  alphaA(L.u(L.gust)) = -ng.z() / V;
+  betaA(L.u(L.gust)) = -ng.y() / V;
+
+  // ---- aerodynamic forces and moments (b.7) ----
+  const AeroData& a = v.aero;
+  const double qS = qbar * a.S, hb = a.b / (2.0 * V), hc = a.c / (2.0 * V);
+  Forms Faero = Forms::Zero(3, N), Mmrc = Forms::Zero(3, N);
+  Faero.row(1) = qS * (kPerDeg * a.cyBeta * betaA + kPerDeg * a.cyAlpha * alphaA + a.cyP * hb * X(P) +
+                       a.cyR * hb * X(R) + a.cyBetaDot * hb * XD(BETA));
+  Faero.row(2) = qS * (kPerDeg * a.czAlpha * alphaA + kPerDeg * a.czBeta * betaA + a.czQ * hc * X(Q) +
+                       a.czAlphaDot * hc * XD(ALPHA));
+  Mmrc.row(0) = qS * a.b * (kPerDeg * a.clBeta * betaA + kPerDeg * a.clAlpha * alphaA + a.clP * hb * X(P) +
+                            a.clR * hb * X(R) + a.clBetaDot * hb * XD(BETA));
+  Mmrc.row(1) = qS * a.c * (kPerDeg * a.cmAlpha * alphaA + kPerDeg * a.cmBeta * betaA + a.cmQ * hc * X(Q) +
+                            a.cmAlphaDot * hc * XD(ALPHA));
+  Mmrc.row(2) = qS * a.b * (kPerDeg * a.cnBeta * betaA + kPerDeg * a.cnAlpha * alphaA + a.cnP * hb * X(P) +
+                            a.cnR * hb * X(R) + a.cnBetaDot * hb * XD(BETA));
+  const Forms Maero = Mmrc + skew(a.mrc - v.mass.cg) * Faero;
+
+  // ---- engines (b.9, E4) ----
+  Forms Feng, Meng;
+  engineForms(v, L, Feng, Meng);
+
+  // ---- gravity perturbation per unit mass, g_B = g[-sin th, sin ph cos th, cos ph cos th] ----
+  Forms dg = Forms::Zero(3, N);
+  dg.row(0) = -g * ct * X(THETA);
+  dg.row(1) = g * (cf * ct * X(PHI) - sf * st * X(THETA));
+  dg.row(2) = g * (-sf * ct * X(PHI) - cf * st * X(THETA));
+
+  // ---- kinematic acceleration of the CG (b.4), V constant, with nominal rates ----
+  Forms aO = Forms::Zero(3, N);
+  aO.row(1) = V * (XD(BETA) + X(R) - alpha0 * X(P)) - w0.x() * V * X(ALPHA);
+  aO.row(2) = V * (XD(ALPHA) - X(Q) + beta0 * X(P)) + w0.x() * V * X(BETA);
+
+  // ---- slosh (b.5, b.6) ----
+  Forms sloshForce = Forms::Zero(3, N);   // sum m_s sddot_j
+  Forms sloshMoment = Forms::Zero(3, N);  // sum m_s (l_j x sddot_j + s_j x A_x0 xhat)
+  for (int j = 0; j < L.numTanks; ++j) {
+    const SloshTank& t = v.tanks[j];
+    Forms s = Forms::Zero(3, N), sdd = Forms::Zero(3, N);
+    s(1, L.x(L.tank(j, 0))) = 1.0;
+    s(2, L.x(L.tank(j, 2))) = 1.0;
+    sdd(1, L.xd(L.tank(j, 1))) = 1.0;
+    sdd(2, L.xd(L.tank(j, 3))) = 1.0;
+    sloshForce += t.mass * sdd;
+    sloshMoment += t.mass * (skew(t.location - v.mass.cg) * sdd + skew(Eigen::Vector3d(-Ax0, 0, 0)) * s);
+    // s x (A xhat) = -(A xhat) x s = skew(-A xhat) s
+  }
+
+  // ---- equations ----
+  VehicleDescriptor D;
+  D.E = Eigen::MatrixXd::Zero(n, n);
+  D.F = Eigen::MatrixXd::Zero(n, n);
+  D.G = Eigen::MatrixXd::Zero(n, L.m);
+  auto setRow = [&](int row, const Eigen::RowVectorXd& lhs) {
+    D.E.row(row) = lhs.segment(n, n);
+    D.F.row(row) = -lhs.segment(0, n);
+    D.G.row(row) = -lhs.segment(2 * n, L.m);
+  };
+
+  // Rotation about the CG: I wdot + slosh terms = dM - (w0 x I w + w x I w0).
+  const Forms gyro = skew(w0) * I * omega - skew(I * w0) * omega;
+  const Forms rot = I * omegaDot + sloshMoment - (Maero + Meng) + gyro;
+  for (int k = 0; k < 3; ++k) setRow(P + k, rot.row(k));
+
+  // Kinematics (b.12).
+  if (v.options.attitude == AttitudeKind::Euler) {
+    setRow(PHI, XD(PHI) - (X(P) + std::tan(theta0) * (sf * X(Q) + cf * X(R))));
+    setRow(THETA, XD(THETA) - (cf * X(Q) - sf * X(R)));
+    setRow(PSI, XD(PSI) - (sf * X(Q) + cf * X(R)) / ct);
+  } else {
+    setRow(PHI, XD(PHI) - X(P));
+    setRow(THETA, XD(THETA) - X(Q));
+    setRow(PSI, XD(PSI) - X(R));
+  }
+
+  // Translation: m a_O + sum m_s sddot = dF_aero + dF_eng + m dg (rows alpha <- z, beta <- y).
+  const Forms trans = m * aO + sloshForce - (Faero + Feng + m * dg);
+  setRow(ALPHA, trans.row(2));
+  setRow(BETA, trans.row(1));
+
+  // Slosh: sddot + 2 zeta w sdot + w^2 s = -[A_O + wdot x l_s], A_O = a_O - dg.
+  for (int j = 0; j < L.numTanks; ++j) {
+    const SloshTank& t = v.tanks[j];
+    const Forms drive = aO - dg - skew(t.location - v.mass.cg) * omegaDot;  // wdot x l = -l x wdot
+    const double wy = scaledSloshFrequency(t.freqY1g, Ax0), wz = scaledSloshFrequency(t.freqZ1g, Ax0);
+    const int y = L.tank(j, 0), yd = L.tank(j, 1), z = L.tank(j, 2), zd = L.tank(j, 3);
+    setRow(y, XD(y) - X(yd));
+    setRow(yd, XD(yd) + 2.0 * t.dampingY * wy * X(yd) + wy * wy * X(y) + drive.row(1));
+    setRow(z, XD(z) - X(zd));
+    setRow(zd, XD(zd) + 2.0 * t.dampingZ * wz * X(zd) + wz * wz * X(z) + drive.row(2));
+  }
+
+  // ---- outputs ----
+  const Forms AO = (Faero + Feng - sloshForce) / m;  // specific force at the CG, from forces (E5)
+  D.Sx = AO.leftCols(n);
+  D.Sxd = AO.middleCols(n, n);
+  D.Su = AO.rightCols(L.m);
+
+  std::vector<Eigen::RowVectorXd> rows;
+  auto out = [&](const Eigen::RowVectorXd& form, std::string name, std::string unitText, std::string text) {
+    rows.push_back(form);
+    D.outputs.push_back({std::move(name), std::move(unitText)});
+    D.outputText.push_back(std::move(text));
+  };
+  out(X(P), "p", "rad/s", "Roll rate gyro p");
+  out(X(Q), "q", "rad/s", "Pitch rate gyro q");
+  out(X(R), "r", "rad/s", "Yaw rate gyro r");
+  const bool euler = v.options.attitude == AttitudeKind::Euler;
+  out(X(PHI), "phi", "rad", euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
+  out(X(THETA), "theta", "rad", euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
+  out(X(PSI), "psi", "rad", euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
+  out(alphaA, "alpha", "rad", "Angle of attack, incl. gust (alpha + alpha_gust)");
+  out(betaA, "beta", "rad", "Sideslip angle, incl. gust (beta + beta_gust)");
+  const Forms Aa = AO - skew(v.sensors.accelerometer - v.mass.cg) * omegaDot;
+  out(Aa.row(2), "Nz", "ft/s^2", "Normal accelerometer Nz (specific force along +z, down)");
+  out(Aa.row(1), "Ny", "ft/s^2", "Lateral accelerometer Ny (specific force along +y, right)");
+  if (v.options.angularAccelerationOutputs) {
+    out(XD(P), "pdot", "rad/s^2", "Roll acceleration pdot");
+    out(XD(Q), "qdot", "rad/s^2", "Pitch acceleration qdot");
+    out(XD(R), "rdot", "rad/s^2", "Yaw acceleration rdot");
+  }
+  if (v.options.tailWagsDog) {
+    for (int axis = 0; axis < 2; ++axis)
+      for (size_t i = 0; i < v.engines.size(); ++i) {
+        const Engine& e = v.engines[i];
+        if (!e.gimbaling) continue;
+        const EngineFrame f = engineFrame(e);
+        const Eigen::Vector3d ek = axis == 0 ? f.ep : f.ey;
+        // TL = -I_e e.wdot - m_e l_n [ -(e x d).A_G + A_x0 d_x delta ],  A_G = A_O + wdot x l_g (b.10, E5)
+        const Forms AGv = AO - skew(e.gimbal - v.mass.cg) * omegaDot;  // 3 x N
+        const Eigen::Vector3d ekd = ek.cross(f.d);
+        const int col = axis == 0 ? L.dp[i] : L.dy[i];
+        Eigen::RowVectorXd tl = -e.nozzleInertia * (ek.transpose() * omegaDot) -
+                                e.nozzleMass * e.cgToGimbal * (-(ekd.transpose() * AGv) + Ax0 * f.d.x() * unit(L.u(col)));
+        const std::string num = std::to_string(i + 1);
+        out(tl, (axis == 0 ? "TLp_" : "TLy_") + num, "ft-lb",
+            std::string(axis == 0 ? "Pitch" : "Yaw") + " gimbal load torque on the nozzle, " + engineLabel(v, static_cast<int>(i)));
+      }
+  }
+  const int p = static_cast<int>(rows.size());
+  D.Hx.resize(p, n);
+  D.Hxd.resize(p, n);
+  D.Hu.resize(p, L.m);
+  for (int k = 0; k < p; ++k) {
+    D.Hx.row(k) = rows[k].segment(0, n);
+    D.Hxd.row(k) = rows[k].segment(n, n);
+    D.Hu.row(k) = rows[k].segment(2 * n, L.m);
+  }
+
+  // ---- signal names ----
+  auto addState = [&](std::string name, std::string unitText, std::string text) {
+    D.states.push_back({std::move(name), std::move(unitText)});
+    D.stateText.push_back(std::move(text));
+  };
+  addState("p", "rad/s", "Roll rate p");
+  addState("q", "rad/s", "Pitch rate q");
+  addState("r", "rad/s", "Yaw rate r");
+  addState("phi", "rad", euler ? "Roll Euler angle phi" : "Roll attitude (body)");
+  addState("theta", "rad", euler ? "Pitch Euler angle theta" : "Pitch attitude (body)");
+  addState("psi", "rad", euler ? "Yaw Euler angle psi" : "Yaw attitude (body)");
+  addState("alpha", "rad", "Angle of attack alpha (inertial, without gust)");
+  addState("beta", "rad", "Sideslip angle beta (inertial, without gust)");
+  for (int j = 0; j < L.numTanks; ++j) {
+    const std::string s = "slosh" + std::to_string(j + 1);
+    const std::string who = "tank " + std::to_string(j + 1) + (v.tanks[j].name.empty() ? "" : " (" + v.tanks[j].name + ")");
+    addState(s + "_y", "ft", "Slosh mass lateral displacement y, " + who);
+    addState(s + "_ydot", "ft/s", "Slosh mass lateral velocity ydot, " + who);
+    addState(s + "_z", "ft", "Slosh mass normal displacement z, " + who);
+    addState(s + "_zdot", "ft/s", "Slosh mass normal velocity zdot, " + who);
+  }
+  D.inputs.resize(L.m);
+  D.inputText.resize(L.m);
+  for (size_t i = 0; i < v.engines.size(); ++i) {
+    const std::string num = std::to_string(i + 1), who = engineLabel(v, static_cast<int>(i));
+    if (L.dp[i] >= 0) {
+      D.inputs[L.dp[i]] = {"dp_" + num, "rad"};
+      D.inputText[L.dp[i]] = "Pitch gimbal deflection, " + who;
+      D.inputs[L.dy[i]] = {"dy_" + num, "rad"};
+      D.inputText[L.dy[i]] = "Yaw gimbal deflection, " + who;
+    }
+    if (L.thr[i] >= 0) {
+      D.inputs[L.thr[i]] = {"thr_" + num, ""};
+      D.inputText[L.thr[i]] = "Throttle dT/T_nom (dimensionless), " + who;
+    }
+    if (L.ddp[i] >= 0) {
+      D.inputs[L.ddp[i]] = {"ddp_" + num, "rad/s^2"};
+      D.inputText[L.ddp[i]] = "Pitch gimbal acceleration, " + who;
+      D.inputs[L.ddy[i]] = {"ddy_" + num, "rad/s^2"};
+      D.inputText[L.ddy[i]] = "Yaw gimbal acceleration, " + who;
+    }
+  }
+  D.inputs[L.gust] = {"gust", "ft/s"};
+  D.inputText[L.gust] = "Wind-gust velocity along the gust direction (air moving along n_g)";
+  D.numEffectors = L.numEffectors;
+  return D;
+}
+
+StateSpace descriptorToStateSpace(const VehicleDescriptor& D, const std::string& title) {
+  // Equilibrate the rows (moment, force and slosh rows differ by many orders of magnitude), then
+  // LU with partial pivoting. PartialPivLU does not report singularity: check its rcond estimate.
+  const Eigen::VectorXd rowMax = D.E.cwiseAbs().rowwise().maxCoeff();
+  const Eigen::VectorXd rs = rowMax.unaryExpr([](double x) { return x > 0.0 ? 1.0 / x : 1.0; });
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(rs.asDiagonal() * D.E);
+  const double rc = lu.rcond();
+  if (!(rc > 1e-14)) {
+    std::ostringstream os;
+    os << "vehicle '" << title << "': the descriptor matrix E is singular (rcond " << rc
+       << "); check the slosh masses and the aero alphadot/betadot derivatives";
+    throw MaxqError(os.str());
+  }
+  StateSpace s;
+  s.title = title;
+  s.A = lu.solve(rs.asDiagonal() * D.F);
+  s.B = lu.solve(rs.asDiagonal() * D.G);
+  s.C = D.Hx + D.Hxd * s.A;
+  s.D = D.Hu + D.Hxd * s.B;
+  s.states = D.states;
+  s.inputs = D.inputs;
+  s.outputs = D.outputs;
+  s.validate();
+  return s;
+}
+
+StateSpace buildVehicleModel(const VehicleData& vehicle) {
+  return descriptorToStateSpace(buildVehicleDescriptor(vehicle), vehicle.title);
+}
+
+Eigen::MatrixXd rigidEffectiveness(const VehicleData& v) {
+  const Layout L = makeLayout(v);
+  Forms F, M;
+  engineForms(v, L, F, M);
+  const Eigen::Matrix3d I = v.mass.inertiaTensor();
+  Eigen::MatrixXd Bc(6, L.numEffectors);
+  const Eigen::MatrixXd Mu = M.middleCols(2 * L.n, L.numEffectors);
+  Bc.topRows(3) = I.ldlt().solve(Mu);
+  Bc.bottomRows(3) = F.middleCols(2 * L.n, L.numEffectors) / v.mass.mass;
+  return Bc;
+}
+
+Eigen::MatrixXd modelEffectiveness(const VehicleDescriptor& desc, const StateSpace& model) {
+  const int ne = desc.numEffectors;
+  Eigen::MatrixXd out(6, ne);
+  out.topRows(3) = model.B.topRows(3).leftCols(ne);
+  out.bottomRows(3) = (desc.Sxd * model.B + desc.Su).leftCols(ne);
+  return out;
+}
+
+}  // namespace maxq
