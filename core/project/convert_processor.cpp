@@ -178,4 +178,84 @@ bool processConvertDataset(const Dataset& dataset, RunContext& ctx) {
   return true;
 }
 
+// IMPORT FROM MATLAB FORMAT: bring a system (m-file or four ASCII matrix files) or a matrix
+// (ASCII file) into the systems file.
+//
+//   IMPORT FROM MATLAB FORMAT ......
+//   Plant from Matlab
+//   System Title   : Plant                 (or "Matrix Name : Kmix" with "Matrix File : kmix.txt")
+//   M-File         : plant.m               (or the four lines "A Matrix File : a.txt" .. "D ...")
+//   ------------------------------------------------------------
+bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
+  Diagnostics& diag = *ctx.diag;
+  DatasetReader rd(dataset, diag);
+  std::string systemTitle, matrixName, mfile, matrixFile;
+  std::string abcd[4];
+  SourceLocation titleAt = dataset.where;
+  bool ok = true;
+  if (rd.atEnd()) {
+    rd.next("'System Title : <title>' or 'Matrix Name : <name>'");
+    return false;
+  }
+  while (!rd.atEnd()) {
+    const InpLine* l = rd.next("an import line");
+    const std::string label = lower(l->label);
+    std::string v;
+    if (!rd.text(*l, v, "'" + l->label + " : value'")) {
+      ok = false;
+      continue;
+    }
+    if (label.rfind("system", 0) == 0) {
+      systemTitle = v;
+      titleAt = rd.at(*l);
+    } else if (label.rfind("matrix name", 0) == 0) {
+      matrixName = v;
+      titleAt = rd.at(*l);
+    } else if (label.rfind("m-file", 0) == 0) {
+      mfile = v;
+    } else if (label.rfind("matrix file", 0) == 0) {
+      matrixFile = v;
+    } else if (label.size() > 2 && label[1] == ' ' && label.find("file") != std::string::npos &&
+               label[0] >= 'a' && label[0] <= 'd') {
+      abcd[label[0] - 'a'] = v;
+    } else {
+      diag.error(rd.at(*l), "unexpected line '" + l->label +
+                                " : ...': expected 'System Title', 'Matrix Name', 'M-File', 'Matrix File' or "
+                                "'A/B/C/D Matrix File'");
+      ok = false;
+    }
+  }
+  if (!ok) return false;
+  if (!matrixName.empty()) {
+    if (matrixFile.empty()) {
+      diag.error(titleAt, "expected a 'Matrix File : <path>' line for matrix '" + matrixName + "'");
+      return false;
+    }
+    auto m = readAsciiMatrixFile(ctx.resolve(matrixFile), diag);
+    if (!m) return false;
+    NamedMatrix nm;
+    nm.name = matrixName;
+    nm.description = "imported from " + matrixFile;
+    nm.value = *m;
+    return ctx.saveMatrix(std::move(nm), titleAt);
+  }
+  if (systemTitle.empty()) {
+    diag.error(dataset.where, "expected a 'System Title : <title>' or 'Matrix Name : <name>' line");
+    return false;
+  }
+  std::optional<StateSpace> s;
+  if (!mfile.empty()) {
+    s = importSystemMFile(ctx.resolve(mfile), systemTitle, diag);
+  } else if (!abcd[0].empty() && !abcd[1].empty() && !abcd[2].empty() && !abcd[3].empty()) {
+    s = importSystemAscii(ctx.resolve(abcd[0]), ctx.resolve(abcd[1]), ctx.resolve(abcd[2]), ctx.resolve(abcd[3]),
+                          systemTitle, diag);
+  } else {
+    diag.error(titleAt, "expected an 'M-File : <path>' line or all four 'A/B/C/D Matrix File : <path>' lines for "
+                        "system '" + systemTitle + "'");
+    return false;
+  }
+  if (!s) return false;
+  return ctx.saveSystem(std::move(*s), titleAt);
+}
+
 }  // namespace maxq

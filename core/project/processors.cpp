@@ -10,10 +10,12 @@ namespace maxq {
 
 // Processors (each in its own file of core/project/).
 bool processConvertDataset(const Dataset& dataset, RunContext& ctx);  // convert_processor.cpp
+bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
 
 const std::vector<ProcessorInfo>& datasetProcessors() {
   static const std::vector<ProcessorInfo> table = {
       {"CONVERT TO MATLAB FORMAT", "Convert to Matlab", processConvertDataset},
+      {"IMPORT FROM MATLAB FORMAT", "Import from Matlab", processImportDataset},
       {kBatchKeyword, "Batch Mode", processBatchDataset},
   };
   return table;
@@ -22,6 +24,7 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
 const std::vector<BatchProgram>& batchPrograms() {
   static const std::vector<BatchProgram> table = {
       {"Convert to Matlab", "CONVERT TO MATLAB FORMAT"},
+      {"Import from Matlab", "IMPORT FROM MATLAB FORMAT"},
       {"Flight Vehicle", "FLIGHT VEHICLE INPUT DATA"},
       {"Mixing Logic", "MIXING LOGIC MATRIX"},
       {"Transfer Functions", "SYSTEM OF TRANSFER FUNCTIONS"},

@@ -1,0 +1,264 @@
+// The batch runner: batch datasets and named datasets, save policies, overwrite rules
+// (flag, batch line, callback), cancel, a malformed systems file, logs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "io/matlab.hpp"
+#include "project/batch.hpp"
+#include "test_util.hpp"
+
+using namespace maxq;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSep(60, '-');
+
+StateSpace plant(const std::string& title, double pole) {
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2), D(1, 1);
+  A << 0, 1, -pole * pole, -0.2 * pole;
+  B << 0, 1;
+  C << 1, 0;
+  D << 0;
+  StateSpace s = makeStateSpace(A, B, C, D, title);
+  s.states = {{"theta", "rad"}, {"q", "rad/s"}};
+  s.inputs = {{"delta", "rad"}};
+  s.outputs = {{"theta", "rad"}};
+  return s;
+}
+
+// A project folder with two m-files, a matrix file and an .Inp with a batch dataset that
+// imports both plants and the matrix, then exports them.
+struct Project {
+  std::string dir, inp, qdr;
+  explicit Project(const std::string& name, const std::string& batchExtra = "",
+                   const std::string& secondMFile = "p2.m") {
+    dir = maxq::test::freshTempDir(name);
+    Diagnostics d;
+    EXPECT_TRUE(exportSystemMFile(plant("P1", 2.0), dir + "/p1.m", d));
+    EXPECT_TRUE(exportSystemMFile(plant("P2", 3.0), dir + "/p2.m", d));
+    maxq::test::writeFile(dir + "/kmix.txt", " 1 2 3\n 4 5 6\n");
+    inp = dir + "/Proj.Inp";
+    qdr = dir + "/Proj.Qdr";
+    maxq::test::writeFile(inp,
+                          "BATCH MODE INSTRUCTIONS ......\n"
+                          "Build all\n" +
+                              batchExtra +
+                              "Import from Matlab : Plant one\n"
+                              "Import from Matlab : Plant two\n"
+                              "Import from Matlab : Mixing matrix\n"
+                              "Convert to Matlab  : Export all\n" +
+                              kSep +
+                              "\n"
+                              "IMPORT FROM MATLAB FORMAT ......\n"
+                              "Plant one\n"
+                              "System Title : Plant one, nominal\n"
+                              "M-File       : p1.m\n" +
+                              kSep +
+                              "\n"
+                              "IMPORT FROM MATLAB FORMAT ......\n"
+                              "Plant two\n"
+                              "System Title : Plant two\n"
+                              "M-File       : " +
+                              secondMFile + "\n" + kSep +
+                              "\n"
+                              "IMPORT FROM MATLAB FORMAT ......\n"
+                              "Mixing matrix\n"
+                              "Matrix Name  : Kmix\n"
+                              "Matrix File  : kmix.txt\n" +
+                              kSep +
+                              "\n"
+                              "CONVERT TO MATLAB FORMAT ......\n"
+                              "Export all\n"
+                              "System Title : Plant one, nominal\n"
+                              "File Name    : plant_one.m\n"
+                              "System Title : Plant two\n"
+                              "File Name    : plant_two.mat\n"
+                              "Format       : mat5\n"
+                              "Matrix Name  : Kmix\n"
+                              "File Name    : ThVC.mat\n" +
+                              kSep + "\n");
+  }
+};
+
+}  // namespace
+
+TEST(Batch, RunsTheBatchDatasetAndSavesTheSystemsFile) {
+  Project p("batch_ok");
+  std::ostringstream log;
+  BatchOptions opt;
+  opt.log = &log;
+  std::vector<double> fractions;
+  opt.progress = [&](double f, const std::string&) {
+    fractions.push_back(f);
+    return true;
+  };
+  BatchResult r = runBatch(p.inp, opt);
+  ASSERT_TRUE(r.ok) << r.diagnostics.toString();
+  EXPECT_TRUE(r.saved);
+  EXPECT_EQ(r.qdrPath, p.qdr);
+  ASSERT_EQ(r.steps.size(), 4u);
+  EXPECT_EQ(r.steps[0].program, "Import from Matlab");
+  EXPECT_EQ(r.steps[0].title, "Plant one");
+  EXPECT_EQ(r.steps[0].where.line, 3);
+  EXPECT_EQ(r.steps[3].keyword, "CONVERT TO MATLAB FORMAT");
+  EXPECT_EQ(fractions, (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
+  Diagnostics d;
+  QdrFile q = QdrFile::load(p.qdr, d);
+  ASSERT_FALSE(d.hasErrors());
+  EXPECT_EQ(q.systemTitles(), (std::vector<std::string>{"Plant one, nominal", "Plant two"}));
+  ASSERT_NE(q.findMatrix("Kmix"), nullptr);
+  EXPECT_EQ(q.findMatrix("Kmix")->value(1, 2), 6.0);
+  EXPECT_EQ(q.findSystem("Plant two")->A(1, 0), -9.0);
+  EXPECT_EQ(q.findSystem("Plant two")->states[1], (Signal{"q", "rad/s"}));
+  EXPECT_TRUE(fs::exists(p.dir + "/plant_one.m"));
+  EXPECT_TRUE(fs::exists(p.dir + "/plant_two.mat"));
+  EXPECT_EQ(maxq::test::readFile(p.dir + "/ThVC.mat"),
+            " 1.0000000000000000e+00 2.0000000000000000e+00 3.0000000000000000e+00\n"
+            " 4.0000000000000000e+00 5.0000000000000000e+00 6.0000000000000000e+00\n");
+  const std::string l = log.str();
+  EXPECT_NE(l.find("Batch: Build all"), std::string::npos) << l;
+  EXPECT_NE(l.find("Import from Matlab : Plant one"), std::string::npos) << l;
+  EXPECT_NE(l.find("system 'Plant two' saved in"), std::string::npos) << l;
+  EXPECT_NE(l.find("Saved " + p.qdr), std::string::npos) << l;
+}
+
+TEST(Batch, RerunNeedsOverwriteFlagBatchLineOrConsent) {
+  Project p("batch_overwrite");
+  ASSERT_TRUE(runBatch(p.inp, {}).ok);
+  const std::string before = maxq::test::readFile(p.qdr);
+
+  BatchResult r = runBatch(p.inp, {});
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.saved);
+  ASSERT_TRUE(r.diagnostics.hasErrors());
+  EXPECT_EQ(r.diagnostics.all()[0].format(),
+            p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr +
+                "; use --overwrite to replace it");
+  EXPECT_EQ(r.diagnostics.all()[1].format(),
+            p.inp + ":3: error: batch 'Build all' stopped at 'Import from Matlab : Plant one'; 3 later line(s) not run");
+  EXPECT_EQ(maxq::test::readFile(p.qdr), before);
+
+  BatchOptions opt;
+  opt.overwrite = true;
+  r = runBatch(p.inp, opt);
+  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
+
+  std::vector<std::string> asked;
+  opt = {};
+  opt.askOverwrite = [&](const std::string& kind, const std::string& title) {
+    asked.push_back(kind + ":" + title);
+    return true;
+  };
+  r = runBatch(p.inp, opt);
+  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
+  EXPECT_EQ(asked, (std::vector<std::string>{"system:Plant one, nominal", "system:Plant two", "matrix:Kmix"}));
+
+  Project q("batch_overwrite_flag", "Overwrite Existing Systems : Yes\n");
+  ASSERT_TRUE(runBatch(q.inp, {}).ok);
+  r = runBatch(q.inp, {});
+  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
+  EXPECT_FALSE(r.saved);  // identical content: the file is not rewritten
+  EXPECT_EQ(maxq::test::readFile(q.qdr), maxq::test::readFile(p.qdr));
+}
+
+TEST(Batch, FailureKeepsTheOldSystemsFileByDefault) {
+  Project p("batch_fail", "", "missing.m");
+  // An existing systems file with an unrelated entry.
+  QdrFile old;
+  old.putSystem(plant("Old system", 1.0), false);
+  Diagnostics d;
+  ASSERT_TRUE(old.save(p.qdr, d));
+  const std::string before = maxq::test::readFile(p.qdr);
+
+  BatchResult r = runBatch(p.inp, {});
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.saved);
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_TRUE(r.steps[0].ok);
+  EXPECT_FALSE(r.steps[1].ok);
+  ASSERT_GE(r.diagnostics.all().size(), 2u);
+  EXPECT_EQ(r.diagnostics.all()[0].format(),
+            p.dir + "/missing.m: error: cannot open the file for reading: No such file or directory");
+  EXPECT_EQ(r.diagnostics.all()[1].format(),
+            p.inp + ":4: error: batch 'Build all' stopped at 'Import from Matlab : Plant two'; 2 later line(s) not run");
+  EXPECT_EQ(maxq::test::readFile(p.qdr), before);
+
+  BatchOptions keep;
+  keep.savePolicy = SavePolicy::KeepSucceeded;
+  r = runBatch(p.inp, keep);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.saved);
+  QdrFile now = QdrFile::load(p.qdr, d);
+  EXPECT_EQ(now.systemTitles(), (std::vector<std::string>{"Old system", "Plant one, nominal"}));
+}
+
+TEST(Batch, NamedDatasetsRunInTheGivenOrder) {
+  Project p("batch_named");
+  BatchOptions opt;
+  opt.datasets = {"Mixing matrix", "Plant two"};
+  BatchResult r = runBatch(p.inp, opt);
+  ASSERT_TRUE(r.ok) << r.diagnostics.toString();
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(r.steps[0].program, "Import from Matlab");
+  EXPECT_EQ(r.steps[0].where.line, 18);  // the dataset header
+  Diagnostics d;
+  QdrFile q = QdrFile::load(p.qdr, d);
+  EXPECT_EQ(q.matrixNames(), (std::vector<std::string>{"Kmix"}));
+  EXPECT_EQ(q.systemTitles(), (std::vector<std::string>{"Plant two"}));
+  EXPECT_FALSE(fs::exists(p.dir + "/plant_one.m"));
+
+  opt.datasets = {"No such dataset"};
+  r = runBatch(p.inp, opt);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.diagnostics.all()[0].format(), p.inp + ": error: no dataset titled 'No such dataset' in the input file");
+  // Running the batch dataset by name records its steps.
+  opt.datasets = {"Build all"};
+  opt.overwrite = true;
+  r = runBatch(p.inp, opt);
+  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
+  EXPECT_EQ(r.steps.size(), 4u);
+}
+
+TEST(Batch, CancelStopsBeforeTheNextStepAndSavesNothing) {
+  Project p("batch_cancel");
+  BatchOptions opt;
+  int calls = 0;
+  opt.progress = [&](double, const std::string&) { return ++calls < 3; };
+  BatchResult r = runBatch(p.inp, opt);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.saved);
+  EXPECT_FALSE(fs::exists(p.qdr));
+  EXPECT_EQ(r.diagnostics.all()[0].format(),
+            p.inp + ":5: error: run cancelled before 'Import from Matlab : Mixing matrix'");
+}
+
+TEST(Batch, MalformedSystemsFileIsNeverOverwritten) {
+  Project p("batch_bad_qdr");
+  maxq::test::writeFile(p.qdr, "MATRIX ......\nK\nSize = 1 X 1\nnot-a-number\n-----\n");
+  const std::string before = maxq::test::readFile(p.qdr);
+  BatchResult r = runBatch(p.inp, {});
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.steps.empty());
+  EXPECT_EQ(r.diagnostics.all()[0].format(), p.qdr + ":4: error: matrix 'K': expected 1 values, found 0 before 'not-a-number'");
+  EXPECT_EQ(r.diagnostics.all()[1].format(),
+            p.qdr + ": error: the systems file has errors and is left as it is; nothing was run");
+  EXPECT_EQ(maxq::test::readFile(p.qdr), before);
+}
+
+TEST(Batch, OptionsValidateQuotesFieldValueAndRule) {
+  BatchOptions opt;
+  opt.datasets = {"ok", "  "};
+  opt.batchTitle = "B";
+  Diagnostics d;
+  EXPECT_FALSE(opt.validate(d));
+  ASSERT_EQ(d.errorCount(), 2);
+  EXPECT_EQ(d.all()[0].format(), "error: BatchOptions.datasets[1] = '  ': a dataset title must not be empty");
+  EXPECT_EQ(d.all()[1].format(),
+            "error: BatchOptions.batchTitle = 'B': give either a batch title or a list of datasets, not both");
+  EXPECT_TRUE(BatchOptions{}.validate(d));
+  EXPECT_EQ(defaultQdrPath("/a/b/Multi-Eng-RLB.Inp"), "/a/b/Multi-Eng-RLB.Qdr");
+}
