@@ -1,0 +1,116 @@
+// maxq-cli sim FILE.Qdr --system TITLE --u INPUT.csv --csv OUT.csv [--method foh|cvode]
+//                       [--rtol R] [--atol A]
+//
+// Simulates one linear system of the systems file from rest with a piecewise-linear input table
+// (header row, then t,u1..um) and writes a header row and t,y1..yp at the input's time points
+// with 17 significant digits. Exit 0 ok, 1 input errors, 2 usage errors.
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "common/diagnostics.hpp"
+#include "io/qdr_file.hpp"
+#include "sim/input_table.hpp"
+#include "sim/linear_sim.hpp"
+
+namespace maxq::cli {
+
+namespace {
+const char* kSimUsage =
+    "usage: maxq-cli sim FILE.Qdr --system TITLE --u INPUT.csv --csv OUT.csv [--method foh|cvode] "
+    "[--rtol R] [--atol A]\n";
+
+bool parseDouble(const std::string& s, double& v) {
+  try {
+    size_t pos = 0;
+    v = std::stod(s, &pos);
+    return pos == s.size();
+  } catch (...) {
+    return false;
+  }
+}
+}  // namespace
+
+int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
+  ArgParser ap(args);
+  const std::string title = ap.value("system");
+  const std::string inputPath = ap.value("u");
+  const std::string csvPath = ap.value("csv");
+  const std::string method = ap.value("method", "foh");
+  const std::string rtol = ap.value("rtol"), atol = ap.value("atol");
+  const auto pos = ap.positional();
+  const auto unknown = ap.unused();
+  if (!unknown.empty()) {
+    err << "maxq-cli sim: unknown option '" << unknown[0] << "'\n" << kSimUsage;
+    return 2;
+  }
+  if (pos.size() != 1 || title.empty() || inputPath.empty() || csvPath.empty()) {
+    err << "maxq-cli sim: need a systems file, --system, --u and --csv\n" << kSimUsage;
+    return 2;
+  }
+  LinearSimOptions opt;
+  if (method == "cvode") {
+    opt.method = LinearSimOptions::Method::Cvode;
+  } else if (method != "foh") {
+    err << "maxq-cli sim: --method must be 'foh' or 'cvode', not '" << method << "'\n";
+    return 2;
+  }
+  if (!rtol.empty() && !parseDouble(rtol, opt.integrator.relTol)) {
+    err << "maxq-cli sim: --rtol '" << rtol << "' is not a number\n";
+    return 2;
+  }
+  if (!atol.empty() && !parseDouble(atol, opt.integrator.absTol)) {
+    err << "maxq-cli sim: --atol '" << atol << "' is not a number\n";
+    return 2;
+  }
+
+  Diagnostics diag;
+  const QdrFile qdr = QdrFile::load(pos[0], diag);
+  if (diag.hasErrors()) {
+    diag.print(err);
+    return 1;
+  }
+  const StateSpace* sys = qdr.findSystem(title);
+  if (!sys) {
+    err << pos[0] << ": error: no system titled '" << title << "'";
+    const auto titles = qdr.systemTitles();
+    if (titles.empty()) err << " (the file has no systems)";
+    else {
+      err << "; the file has:";
+      for (const auto& t : titles) err << "\n  " << t;
+    }
+    err << '\n';
+    return 1;
+  }
+  const InputTable table = readInputTableCsv(inputPath, diag);
+  if (diag.hasErrors()) {
+    diag.print(err);
+    return 1;
+  }
+  if (table.ninputs() != sys->ninputs()) {
+    err << inputPath << ":1: error: the table has " << table.ninputs() << " input column"
+        << (table.ninputs() == 1 ? "" : "s") << " but system '" << title << "' has " << sys->ninputs()
+        << " input" << (sys->ninputs() == 1 ? "" : "s") << "\n";
+    return 1;
+  }
+  LinearSimResult r;
+  try {
+    r = simulateLinear(*sys, table.t, table.u, opt);
+  } catch (const MaxqError& e) {
+    err << e.what() << '\n';
+    return 1;
+  }
+  std::vector<std::string> header{"t"};
+  for (const auto& o : sys->outputs) header.push_back(o.label());
+  const std::string text = formatCsv(header, r.t, r.y);
+  if (!writeFileAtomically(csvPath, text, diag)) {
+    diag.print(err);
+    return 1;
+  }
+  out << "sim: '" << title << "' (" << sys->nstates() << " states, " << sys->ninputs() << " inputs, "
+      << sys->noutputs() << " outputs), " << table.npoints() << " points, "
+      << (opt.method == LinearSimOptions::Method::Cvode ? "CVODE" : "exact FOH") << " -> " << csvPath << '\n';
+  return 0;
+}
+
+}  // namespace maxq::cli
