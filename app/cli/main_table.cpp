@@ -6,6 +6,9 @@ namespace maxq::cli {
 
 // Verb implementations (cmd_*.cpp). Add a declaration and a table row per verb.
 int cmdVersion(const Args&, std::ostream& out, std::ostream&);
+int cmdFreq(const Args&, std::ostream& out, std::ostream& err);
+int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
+int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 int cmdSim(const Args&, std::ostream& out, std::ostream& err);
 int cmdFreq(const Args&, std::ostream& out, std::ostream& err);
 int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
@@ -14,6 +17,9 @@ int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"version", "print the MaxQ version", cmdVersion},
+      {"freq", "frequency response of one channel of a .Qdr system to CSV", cmdFreq},
+      {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
+      {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
       {"sim", "simulate one linear system of a .Qdr from rest with a CSV input table", cmdSim},
       {"freq", "frequency response of one channel of a .Qdr system to CSV", cmdFreq},
       {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
