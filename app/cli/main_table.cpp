@@ -6,9 +6,11 @@ namespace maxq::cli {
 
 // Verb implementations (cmd_*.cpp). Add a declaration and a table row per verb.
 int cmdVersion(const Args&, std::ostream& out, std::ostream&);
-int cmdFreq(const Args&, std::ostream& out, std::ostream& err);
-int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
-int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
+int cmdBatch(const Args&, std::ostream& out, std::ostream& err);
+int cmdList(const Args&, std::ostream& out, std::ostream& err);
+int cmdShow(const Args&, std::ostream& out, std::ostream& err);
+int cmdExport(const Args&, std::ostream& out, std::ostream& err);
+int cmdImport(const Args&, std::ostream& out, std::ostream& err);
 int cmdSim(const Args&, std::ostream& out, std::ostream& err);
 int cmdFreq(const Args&, std::ostream& out, std::ostream& err);
 int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
@@ -17,9 +19,11 @@ int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"version", "print the MaxQ version", cmdVersion},
-      {"freq", "frequency response of one channel of a .Qdr system to CSV", cmdFreq},
-      {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
-      {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
+      {"batch", "run the batch dataset (or --dataset TITLE ...) of an .Inp into its .Qdr", cmdBatch},
+      {"list", "list the datasets of an .Inp or the systems and matrices of a .Qdr", cmdList},
+      {"show", "show one system or matrix of a .Qdr (--json for JSON)", cmdShow},
+      {"export", "export a system or matrix of a .Qdr to Matlab (m-file, ASCII, MAT v5)", cmdExport},
+      {"import", "import a system (ASCII matrices or m-file) or a matrix into a .Qdr", cmdImport},
       {"sim", "simulate one linear system of a .Qdr from rest with a CSV input table", cmdSim},
       {"freq", "frequency response of one channel of a .Qdr system to CSV", cmdFreq},
       {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},

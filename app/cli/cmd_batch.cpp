@@ -1,0 +1,38 @@
+// maxq-cli batch FILE.Inp [--dataset TITLE]... [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet]
+#include <iostream>
+
+#include "cli_files_util.hpp"
+#include "project/batch.hpp"
+
+namespace maxq::cli {
+
+int cmdBatch(const Args& args, std::ostream& out, std::ostream& err) {
+  ArgParser p(args);
+  BatchOptions opt;
+  opt.datasets = p.values("dataset");
+  opt.overwrite = p.flag("overwrite");
+  opt.qdrPath = p.value("qdr");
+  opt.batchTitle = p.value("batch");
+  if (p.flag("keep-succeeded")) opt.savePolicy = SavePolicy::KeepSucceeded;
+  const bool quiet = p.flag("quiet");
+  if (!checkUsage(p, 1, "batch",
+                  "FILE.Inp [--dataset TITLE]... [--batch TITLE] [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet]",
+                  err))
+    return 2;
+  Diagnostics check;
+  if (!opt.validate(check)) {
+    check.print(err);
+    return 2;
+  }
+  if (!quiet) opt.log = &out;
+  BatchResult r = runBatch(p.positional()[0], opt);
+  r.diagnostics.print(err);
+  if (!r.ok) {
+    err << "batch failed; " << (r.saved ? r.qdrPath + " keeps the steps that succeeded" : r.qdrPath + " was not changed")
+        << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace maxq::cli
