@@ -1,0 +1,1 @@
+maxq_add_gtest(test_json SOURCES test_json.cpp)
