@@ -10,6 +10,8 @@ namespace maxq {
 
 // Processors (each in its own file of core/project/).
 bool processConvertDataset(const Dataset& dataset, RunContext& ctx);  // convert_processor.cpp
+bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx);  // linear_processors.cpp
+bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx);    // linear_processors.cpp
 bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
 
 const std::vector<ProcessorInfo>& datasetProcessors() {
@@ -17,6 +19,8 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {"CONVERT TO MATLAB FORMAT", "Convert to Matlab", processConvertDataset},
       {"IMPORT FROM MATLAB FORMAT", "Import from Matlab", processImportDataset},
       {kBatchKeyword, "Batch Mode", processBatchDataset},
+      {"SYSTEM OF TRANSFER FUNCTIONS", "Transfer Functions", processTransferFunctionsDataset},
+      {"INTERCONNECTION OF SYSTEMS", "System Connection", processInterconnectionDataset},
   };
   return table;
 }

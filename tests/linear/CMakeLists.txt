@@ -1,3 +1,4 @@
 maxq_add_gtest(test_state_space SOURCES test_state_space.cpp)
 maxq_add_gtest(test_transfer_function SOURCES test_transfer_function.cpp)
 maxq_add_gtest(test_interconnect SOURCES test_interconnect.cpp)
+maxq_add_gtest(test_linear_datasets SOURCES test_linear_datasets.cpp LABELS project)
