@@ -228,30 +228,39 @@ class QdrParser {
                                       std::to_string(got) + " before the end of the file");
         return false;
       }
-      std::string t = trimCopy(m_lines[m_i]);
-      if (t.empty() || t[0] == '!') {
+      const std::string& line = m_lines[m_i];
+      const char* c = line.data();
+      const char* end = c + line.size();
+      while (c < end && (*c == ' ' || *c == '\t')) ++c;
+      if (c == end || *c == '!') {
         ++m_i;
         continue;
       }
-      auto tok = tokens(t);
-      double first = 0.0;
-      if (!parseQdrNumber(tok[0], first)) {
-        error(m_i, what + ": expected " + std::to_string(total) + " values, found " + std::to_string(got) +
-                       " before '" + t + "'");
-        return false;
-      }
-      if (got + static_cast<long>(tok.size()) > total) {
-        error(m_i, what + ": expected " + std::to_string(total) + " values, found more");
-        return false;
-      }
-      for (const auto& s : tok) {
+      bool firstToken = true;
+      while (c < end) {
+        const char* t0 = c;
+        while (c < end && *c != ' ' && *c != '\t') ++c;
         double v = 0.0;
-        if (!parseQdrNumber(s, v)) {
-          error(m_i, what + ": expected a number, found '" + s + "'");
+        // Fast path: what formatDouble17 writes; anything else goes through parseQdrNumber.
+        auto r = std::from_chars(t0, c, v);
+        if (r.ec != std::errc() || r.ptr != c || !std::isfinite(v)) {
+          if (!parseQdrNumber(std::string(t0, c), v)) {
+            if (firstToken)
+              error(m_i, what + ": expected " + std::to_string(total) + " values, found " + std::to_string(got) +
+                             " before '" + trimCopy(line) + "'");
+            else
+              error(m_i, what + ": expected a number, found '" + std::string(t0, c) + "'");
+            return false;
+          }
+        }
+        if (got >= total) {
+          error(m_i, what + ": expected " + std::to_string(total) + " values, found more");
           return false;
         }
         m(got / cols, got % cols) = v;
         ++got;
+        firstToken = false;
+        while (c < end && (*c == ' ' || *c == '\t')) ++c;
       }
       ++m_i;
     }
