@@ -5,11 +5,13 @@
 
 #include "project/batch.hpp"
 #include "project/run_context.hpp"
+#include "project/vehicle_processors.hpp"
 
 namespace maxq {
 
 // Processors (each in its own file of core/project/).
 bool processConvertDataset(const Dataset& dataset, RunContext& ctx);  // convert_processor.cpp
+bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx);  // loop_analysis.cpp
 bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx);  // linear_processors.cpp
 bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx);    // linear_processors.cpp
 bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
@@ -19,8 +21,12 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {"CONVERT TO MATLAB FORMAT", "Convert to Matlab", processConvertDataset},
       {"IMPORT FROM MATLAB FORMAT", "Import from Matlab", processImportDataset},
       {kBatchKeyword, "Batch Mode", processBatchDataset},
+      {"FREQUENCY CONTROL ANALYSIS", "Frequency Control Analysis", processFrequencyAnalysisDataset},
       {"SYSTEM OF TRANSFER FUNCTIONS", "Transfer Functions", processTransferFunctionsDataset},
       {"INTERCONNECTION OF SYSTEMS", "System Connection", processInterconnectionDataset},
+      {kFlightVehicleKeyword, "Flight Vehicle State-Space", processFlightVehicleDataset},
+      {kMixingLogicKeyword, "Mixing Logic", processMixingLogicDataset},
+      {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
   };
   return table;
 }
@@ -31,8 +37,10 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"Import from Matlab", "IMPORT FROM MATLAB FORMAT"},
       {"Flight Vehicle", "FLIGHT VEHICLE INPUT DATA"},
       {"Mixing Logic", "MIXING LOGIC MATRIX"},
+      {"Actuator Model", "ACTUATOR MODEL"},
       {"Transfer Functions", "SYSTEM OF TRANSFER FUNCTIONS"},
       {"System Connection", "INTERCONNECTION OF SYSTEMS"},
+      {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
   };
   return table;
 }

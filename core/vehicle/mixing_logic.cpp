@@ -61,6 +61,14 @@ std::optional<std::string> MixingOptions::validate() const {
 MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
   if (auto msg = opt.validate()) throw MaxqError(*msg);
 
+  for (int e : opt.failedEngines)
+    if (e < 1 || e > static_cast<int>(v.engines.size()))
+      throw MaxqError("mixing logic '" + opt.matrixName + "': failed engine " + std::to_string(e) +
+                      " is out of range: vehicle '" + v.title + "' has engines 1.." + std::to_string(v.engines.size()));
+  auto isDead = [&](int index) {
+    if (opt.zeroFailedEngines && v.engines[index].failed()) return true;
+    return std::find(opt.failedEngines.begin(), opt.failedEngines.end(), index + 1) != opt.failedEngines.end();
+  };
   const VehicleDescriptor desc = buildVehicleDescriptor(v);  // throws on input errors
   const StateSpace model = descriptorToStateSpace(desc, v.title);
   const int nu = desc.numEffectors;
@@ -95,7 +103,7 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
     const int ng = static_cast<int>(gim.size());
     for (int k = 0; k < ng; ++k) {
       const Engine& e = v.engines[gim[k]];
-      const bool dead = opt.zeroFailedEngines && e.failed();
+      const bool dead = isDead(gim[k]);
       out.uMax(k) = dead ? 0.0 : e.maxPitchDeg * d2r;
       out.uMax(ng + k) = dead ? 0.0 : e.maxYawDeg * d2r;
     }
@@ -107,7 +115,7 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
         u = (opt.throttleRange == ThrottleRange::MinOfUpAndDown ? std::min(up, e.thrustNominal) : up) /
             e.thrustNominal;
       }
-      if (opt.zeroFailedEngines && e.failed()) u = 0.0;
+      if (isDead(thr[k])) u = 0.0;
       out.uMax(2 * ng + static_cast<int>(k)) = std::max(0.0, u);
     }
   }

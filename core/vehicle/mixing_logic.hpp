@@ -49,6 +49,8 @@ struct MixingOptions {
                                           MixingDirection::Yaw};
   ThrottleRange throttleRange = ThrottleRange::MinOfUpAndDown;
   bool zeroFailedEngines = true;  // weight 0 for every column of a failed engine (E3)
+  // Engine numbers (1-based) treated as failed in addition to those with T_nom < 1e-3 T_max.
+  std::vector<int> failedEngines;
   double rankTolerance = 1e-8;    // sigma_min / sigma_max below this is a lost direction
   std::string matrixName = "Kmix";
   // Empty when valid, else e.g. "MixingOptions::directions: 'Pitch' appears twice".

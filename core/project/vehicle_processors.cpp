@@ -1,0 +1,497 @@
+#include "project/vehicle_processors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "vehicle/vehicle_model.hpp"
+
+namespace maxq {
+
+namespace {
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+void report(Diagnostics& diag, const MaxqError& e, const SourceLocation& fallback) {
+  Diagnostic d = e.toDiagnostic();
+  if (!d.where.known()) d.where = fallback;
+  diag.add(std::move(d));
+}
+
+// Reads the next line and exactly `count` numbers; fills `out` with zeros on failure so parsing
+// continues. Returns the line (or nullptr at the end of the dataset).
+const InpLine* readNumbers(DatasetReader& rd, int count, std::vector<double>& out, const std::string& what,
+                           SourceLocation* where = nullptr, bool* ended = nullptr) {
+  out.assign(count, 0.0);
+  if (ended && *ended) return nullptr;
+  const InpLine* line = rd.next(what);
+  if (!line) {
+    if (ended) *ended = true;
+    return nullptr;
+  }
+  if (where) *where = rd.at(*line);
+  std::vector<double> v;
+  if (rd.numbers(*line, count, v, what)) out = v;
+  return line;
+}
+
+Eigen::Vector3d vec3(const std::vector<double>& v, size_t k = 0) { return {v[k], v[k + 1], v[k + 2]}; }
+
+bool onOff(const std::string& value, bool& out) {
+  if (equalsIgnoreCase(value, "on") || equalsIgnoreCase(value, "yes")) return out = true, true;
+  if (equalsIgnoreCase(value, "off") || equalsIgnoreCase(value, "no")) return out = false, true;
+  return false;
+}
+
+// "Attitude=Euler TWD=On AngAccel=Off NozzleMoment=Off" (any order, each optional).
+void parseOptions(const InpLine& line, DatasetReader& rd, VehicleOptions& o) {
+  o.where = rd.at(line);
+  if (!rd.requireColon(line, "the options (Attitude=Euler/Body TWD=On/Off AngAccel=On/Off NozzleMoment=On/Off)"))
+    return;
+  for (const std::string& tok : line.values) {
+    const auto eq = tok.find('=');
+    const std::string key = eq == std::string::npos ? tok : tok.substr(0, eq);
+    const std::string val = eq == std::string::npos ? "" : tok.substr(eq + 1);
+    bool flag = false;
+    if (equalsIgnoreCase(key, "Attitude")) {
+      if (equalsIgnoreCase(val, "Euler")) o.attitude = AttitudeKind::Euler;
+      else if (equalsIgnoreCase(val, "Body")) o.attitude = AttitudeKind::Body;
+      else rd.diagnostics().error(rd.at(line), "option Attitude must be Euler or Body, found " + q(val));
+    } else if (equalsIgnoreCase(key, "TWD") || equalsIgnoreCase(key, "AngAccel") ||
+               equalsIgnoreCase(key, "NozzleMoment")) {
+      if (!onOff(val, flag)) {
+        rd.diagnostics().error(rd.at(line), "option " + key + " must be On or Off, found " + q(val));
+        continue;
+      }
+      if (equalsIgnoreCase(key, "TWD")) o.tailWagsDog = flag;
+      else if (equalsIgnoreCase(key, "AngAccel")) o.angularAccelerationOutputs = flag;
+      else o.nozzleMassMoment = flag;
+    } else {
+      rd.diagnostics().error(rd.at(line), "unknown option " + q(tok) +
+                                              " (known: Attitude=Euler/Body, TWD=On/Off, AngAccel=On/Off, NozzleMoment=On/Off)");
+    }
+  }
+}
+
+// "1 2 4-9" -> {1, 2, 4, 5, 6, 7, 8, 9}; numbers between 1 and maxEngine.
+bool parseEngineList(const InpLine& line, DatasetReader& rd, int maxEngine, std::vector<int>& out,
+                     const std::string& what) {
+  out.clear();
+  if (!rd.requireColon(line, what)) return false;
+  if (line.values.empty()) {
+    rd.diagnostics().error(rd.at(line), "expected " + what + " after ':', found nothing");
+    return false;
+  }
+  bool ok = true;
+  for (const std::string& tok : line.values) {
+    const auto dash = tok.find('-', 1);
+    double a = 0, b = 0;
+    bool good = dash == std::string::npos ? parseNumber(tok, a) && (b = a, true)
+                                          : parseNumber(tok.substr(0, dash), a) && parseNumber(tok.substr(dash + 1), b);
+    if (!good || a != std::floor(a) || b != std::floor(b) || b < a) {
+      rd.diagnostics().error(rd.at(line), "expected engine numbers or ranges like 4-9 in " + what + ", found " + q(tok));
+      ok = false;
+      continue;
+    }
+    if (a < 1 || b > maxEngine) {
+      rd.diagnostics().error(rd.at(line), "engine number " + q(tok) + " is out of range 1.." + std::to_string(maxEngine));
+      ok = false;
+      continue;
+    }
+    for (int k = static_cast<int>(a); k <= static_cast<int>(b); ++k) {
+      if (std::find(out.begin(), out.end(), k) != out.end()) {
+        rd.diagnostics().error(rd.at(line), "engine " + std::to_string(k) + " is listed twice");
+        ok = false;
+      } else {
+        out.push_back(k);
+      }
+    }
+  }
+  return ok;
+}
+
+// "3.5 Hz" / "8 rad/s" at value positions k, k+1 -> rad/s.
+bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& radPerSec, double& hz) {
+  double v = 0;
+  if (line.values.size() < k + 2 || !parseNumber(line.values[k], v)) {
+    rd.diagnostics().error(rd.at(line), "expected a bandwidth and its unit (e.g. '3.5 Hz' or '8 rad/s') as values " +
+                                            std::to_string(k + 1) + "-" + std::to_string(k + 2));
+    return false;
+  }
+  const std::string& u = line.values[k + 1];
+  if (equalsIgnoreCase(u, "Hz")) {
+    hz = v;
+  } else if (equalsIgnoreCase(u, "rad/s") || equalsIgnoreCase(u, "rad/sec")) {
+    hz = v / (2.0 * M_PI);
+  } else {
+    rd.diagnostics().error(rd.at(line), "bandwidth unit must be Hz or rad/s, found " + q(u));
+    return false;
+  }
+  radPerSec = 2.0 * M_PI * hz;
+  if (!(v > 0.0)) {
+    rd.diagnostics().error(rd.at(line), "bandwidth must be > 0, found " + line.values[k]);
+    return false;
+  }
+  return true;
+}
+
+void extraLines(DatasetReader& rd, const Dataset& ds) {
+  if (const InpLine* l = rd.peek())
+    rd.diagnostics().error(rd.at(*l), "unexpected line after the end of dataset " + q(ds.title) + ": " +
+                                          q(trimCopy(l->text)));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// FLIGHT VEHICLE INPUT DATA
+
+bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  DatasetReader rd(ds, diag);
+  v = VehicleData{};
+  v.title = ds.title;
+  v.whereTitle = ds.titleWhere;
+  std::vector<double> n;
+  // A dataset that ends early is reported once, at the first missing line; a bad engine or tank
+  // count stops the parse (the following lines could not be assigned).
+  bool ended = false;
+  auto L = [&](const std::string& what) -> const InpLine* {
+    if (ended) return nullptr;
+    const InpLine* l = rd.next(what);
+    if (!l) ended = true;
+    return l;
+  };
+  auto R = [&](int count, const std::string& what, SourceLocation* where) {
+    readNumbers(rd, count, n, what, where, &ended);
+  };
+
+  if (const InpLine* l = L("the options line (Options : Attitude=Euler TWD=On ...)")) parseOptions(*l, rd, v.options);
+  R(2, "mass (slug) and gravity g (ft/sec^2)", &v.mass.whereMass);
+  v.mass.mass = n[0];
+  v.mass.gravity = n[1];
+  R(6, "Ixx Iyy Izz Ixy Ixz Iyz", &v.mass.whereInertia);
+  v.mass.Ixx = n[0], v.mass.Iyy = n[1], v.mass.Izz = n[2], v.mass.Ixy = n[3], v.mass.Ixz = n[4], v.mass.Iyz = n[5];
+  R(3, "CG location Xcg Ycg Zcg", &v.mass.whereCg);
+  v.mass.cg = vec3(n);
+  R(4, "Mach, V0, dynamic pressure, altitude", &v.flight.whereSpeed);
+  v.flight.mach = n[0], v.flight.velocity = n[1], v.flight.dynamicPressure = n[2], v.flight.altitude = n[3];
+  R(3, "sensed accelerations Ax Ay Az", &v.flight.whereAccel);
+  v.flight.Ax = n[0], v.flight.Ay = n[1], v.flight.Az = n[2];
+  R(2, "alpha beta", &v.flight.whereIncidence);
+  v.flight.alphaDeg = n[0], v.flight.betaDeg = n[1];
+  R(6, "Euler angles Phi Theta Psi and body rates Po Qo Ro", &v.flight.whereAttitude);
+  v.flight.phiDeg = n[0], v.flight.thetaDeg = n[1], v.flight.psiDeg = n[2];
+  v.flight.pDeg = n[3], v.flight.qDeg = n[4], v.flight.rDeg = n[5];
+  R(2, "gust direction azimuth elevation", &v.flight.whereGust);
+  v.flight.gustAzimuthDeg = n[0], v.flight.gustElevationDeg = n[1];
+  AeroData& a = v.aero;
+  R(3, "reference area, chord, span", &a.whereReference);
+  a.S = n[0], a.c = n[1], a.b = n[2];
+  R(3, "moment reference center Xmrc Ymrc Zmrc", &a.whereMrc);
+  a.mrc = vec3(n);
+  R(5, "Cy_beta Cy_alfa Cy_p Cy_r Cy_betdot", &a.whereSide);
+  a.cyBeta = n[0], a.cyAlpha = n[1], a.cyP = n[2], a.cyR = n[3], a.cyBetaDot = n[4];
+  R(4, "Cz_alfa Cz_beta Cz_q Cz_alfdot", &a.whereNormal);
+  a.czAlpha = n[0], a.czBeta = n[1], a.czQ = n[2], a.czAlphaDot = n[3];
+  R(5, "Cl_beta Cl_alfa Cl_p Cl_r Cl_betdot", &a.whereRoll);
+  a.clBeta = n[0], a.clAlpha = n[1], a.clP = n[2], a.clR = n[3], a.clBetaDot = n[4];
+  R(4, "Cm_alfa Cm_beta Cm_q Cm_alfdot", &a.wherePitch);
+  a.cmAlpha = n[0], a.cmBeta = n[1], a.cmQ = n[2], a.cmAlphaDot = n[3];
+  R(5, "Cn_beta Cn_alfa Cn_p Cn_r Cn_betdot", &a.whereYaw);
+  a.cnBeta = n[0], a.cnAlpha = n[1], a.cnP = n[2], a.cnR = n[3], a.cnBetaDot = n[4];
+
+  int numEngines = 0;
+  if (const InpLine* l = L("the number of engines")) {
+    v.whereEngineCount = rd.at(*l);
+    if (!rd.integer(*l, numEngines, "the number of engines", 0, 100)) numEngines = 0, ended = true;
+  }
+  for (int i = 0; i < numEngines; ++i) {
+    Engine e;
+    const std::string who = "engine " + std::to_string(i + 1);
+    if (const InpLine* l = L(who + " name and type")) {
+      e.whereName = rd.at(*l);
+      if (rd.requireColon(*l, who + " name and type")) {
+        if (l->values.size() < 2) {
+          diag.error(rd.at(*l), "expected " + who + " name and type (Gimbaling and/or Throttling) after ':', found " +
+                                    std::to_string(l->values.size()) + " value(s)");
+        } else {
+          e.name = l->values[0];
+          e.gimbaling = false;
+          for (size_t k = 1; k < l->values.size(); ++k) {
+            std::string t;
+            if (!rd.word(*l, k, {"Gimbaling", "Throttling"}, t, who + " type")) continue;
+            (t == "Gimbaling" ? e.gimbaling : e.throttling) = true;
+          }
+        }
+      }
+    }
+    R(2, who + " nominal and max thrust", &e.whereThrust);
+    e.thrustNominal = n[0], e.thrustMax = n[1];
+    R(2, who + " mounting angles elevation azimuth", &e.whereMounting);
+    e.elevationDeg = n[0], e.azimuthDeg = n[1];
+    R(3, who + " gimbal location Xg Yg Zg", &e.whereGimbal);
+    e.gimbal = vec3(n);
+    R(3, who + " nozzle mass, inertia about gimbal, CG to gimbal", &e.whereNozzle);
+    e.nozzleMass = n[0], e.nozzleInertia = n[1], e.cgToGimbal = n[2];
+    R(2, who + " max deflections pitch yaw", &e.whereLimits);
+    e.maxPitchDeg = n[0], e.maxYawDeg = n[1];
+    v.engines.push_back(e);
+  }
+
+  int numTanks = 0;
+  if (const InpLine* l = L("the number of slosh tanks")) {
+    v.whereTankCount = rd.at(*l);
+    if (!rd.integer(*l, numTanks, "the number of slosh tanks", 0, 500)) numTanks = 0, ended = true;
+  }
+  for (int j = 0; j < numTanks; ++j) {
+    SloshTank t;
+    const std::string who = "slosh tank " + std::to_string(j + 1);
+    if (const InpLine* l = L(who + " name")) {
+      t.whereName = rd.at(*l);
+      rd.text(*l, t.name, who + " name");
+    }
+    R(5, who + " mass, 1-g frequencies y z, dampings y z", &t.whereData);
+    t.mass = n[0], t.freqY1g = n[1], t.freqZ1g = n[2], t.dampingY = n[3], t.dampingZ = n[4];
+    R(3, who + " location X Y Z", &t.whereLocation);
+    t.location = vec3(n);
+    v.tanks.push_back(t);
+  }
+  R(3, "accelerometer location X Y Z", &v.sensors.whereAccelerometer);
+  v.sensors.accelerometer = vec3(n);
+  R(3, "gyro location X Y Z", &v.sensors.whereGyro);
+  v.sensors.gyro = vec3(n);
+  if (!ended) extraLines(rd, ds);
+
+  if (diag.errorCount() == before) diag.append(validate(v));
+  return diag.errorCount() == before;
+}
+
+bool processFlightVehicleDataset(const Dataset& ds, RunContext& ctx) {
+  VehicleData v;
+  if (!parseVehicleDataset(ds, v, *ctx.diag)) return false;
+  StateSpace g;
+  try {
+    g = buildVehicleModel(v);
+  } catch (const MaxqError& e) {
+    report(*ctx.diag, e, ds.titleWhere);
+    return false;
+  }
+  ctx.logLine("Flight Vehicle: " + ds.title + " (" + std::to_string(g.nstates()) + " states, " +
+              std::to_string(g.ninputs()) + " inputs, " + std::to_string(g.noutputs()) + " outputs)");
+  return ctx.saveSystem(std::move(g), ds.titleWhere);
+}
+
+// ---------------------------------------------------------------------------------------------
+// MIXING LOGIC MATRIX
+
+bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  DatasetReader rd(ds, diag);
+  r = MixingRequest{};
+  r.title = ds.title;
+  if (const InpLine* l = rd.next("the vehicle title")) {
+    r.whereVehicle = rd.at(*l);
+    rd.text(*l, r.vehicleTitle, "the vehicle title");
+  }
+  if (const InpLine* l = rd.next("the controlled directions (Roll Pitch Yaw Ax Ay Az)")) {
+    r.whereDirections = rd.at(*l);
+    r.options.directions.clear();
+    if (rd.requireColon(*l, "the controlled directions")) {
+      if (l->values.empty()) diag.error(rd.at(*l), "expected at least one controlled direction (Roll Pitch Yaw Ax Ay Az)");
+      for (const auto& w : l->values) {
+        auto d = parseDirection(w);
+        if (!d) {
+          diag.error(rd.at(*l), "unknown direction " + q(w) + " (known: Roll Pitch Yaw Ax Ay Az)");
+        } else if (std::find(r.options.directions.begin(), r.options.directions.end(), *d) != r.options.directions.end()) {
+          diag.error(rd.at(*l), std::string("direction ") + directionName(*d) + " is listed twice");
+        } else {
+          r.options.directions.push_back(*d);
+        }
+      }
+    }
+  }
+  if (const InpLine* l = rd.next("the failed engines (none = 0)")) {
+    r.whereFailed = rd.at(*l);
+    if (rd.requireColon(*l, "the failed engines")) {
+      if (!(l->values.size() == 1 && (l->values[0] == "0" || equalsIgnoreCase(l->values[0], "none")))) {
+        std::vector<int> list;
+        if (parseEngineList(*l, rd, 100, list, "the failed engines")) r.options.failedEngines = list;
+      }
+    }
+  }
+  if (const InpLine* l = rd.next("the output matrix name")) {
+    r.whereName = rd.at(*l);
+    if (rd.text(*l, r.options.matrixName, "the output matrix name") &&
+        r.options.matrixName.find_first_of(" \t") != std::string::npos)
+      diag.error(rd.at(*l), "matrix name " + q(r.options.matrixName) + " must be one word (it becomes a Matlab name)");
+  }
+  extraLines(rd, ds);
+  return diag.errorCount() == before;
+}
+
+bool buildMixingLogic(const Dataset& ds, const InpFile& inp, MixingLogic& out, Diagnostics& diag) {
+  MixingRequest r;
+  if (!parseMixingDataset(ds, r, diag)) return false;
+  const Dataset* vds = inp.find(kFlightVehicleKeyword, r.vehicleTitle);
+  if (!vds) {
+    std::string known;
+    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword)) known += (known.empty() ? "" : ", ") + q(d->title);
+    diag.error(r.whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + q(r.vehicleTitle) + " in " + inp.path +
+                                   (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
+    return false;
+  }
+  VehicleData v;
+  if (!parseVehicleDataset(*vds, v, diag)) return false;
+  const int nEng = static_cast<int>(v.engines.size());
+  for (int e : r.options.failedEngines)
+    if (e > nEng) {
+      diag.error(r.whereFailed, "failed engine " + std::to_string(e) + " is out of range: vehicle " + q(v.title) +
+                                    " has engines 1.." + std::to_string(nEng));
+      return false;
+    }
+  try {
+    out = computeMixingLogic(v, r.options);
+  } catch (const MaxqError& e) {
+    report(diag, e, r.whereDirections);
+    return false;
+  }
+  return true;
+}
+
+bool processMixingLogicDataset(const Dataset& ds, RunContext& ctx) {
+  if (!ctx.inp) {
+    ctx.diag->error(ds.where, "mixing logic needs the input file that holds the vehicle dataset");
+    return false;
+  }
+  MixingLogic mix;
+  if (!buildMixingLogic(ds, *ctx.inp, mix, *ctx.diag)) return false;
+  std::ostringstream os;
+  os << "Mixing Logic: " << ds.title << " -> matrix " << q(mix.name) << " (" << mix.K.rows() << " x "
+     << mix.K.cols() << "), max |check - I| = " << (mix.check - Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols())).cwiseAbs().maxCoeff();
+  ctx.logLine(os.str());
+  return ctx.saveMatrix(mix.toNamedMatrix(), ds.titleWhere);
+}
+
+// ---------------------------------------------------------------------------------------------
+// ACTUATOR MODEL
+
+bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  DatasetReader rd(ds, diag);
+  std::string kind;
+  const InpLine* kindLine = rd.next("the actuator kind (Gimbal-2nd-Order / Gimbal-1st-Order / Throttle-1st-Order / Combined)");
+  if (!kindLine ||
+      !rd.word(*kindLine, 0, {"Gimbal-2nd-Order", "Gimbal-1st-Order", "Throttle-1st-Order", "Combined"}, kind, "the actuator kind"))
+    return false;
+
+  if (kind == "Combined") {
+    ActuatorSetOptions o;
+    o.title = ds.title;
+    std::string vehicleTitle;
+    SourceLocation whereVehicle;
+    if (const InpLine* l = rd.next("the vehicle title")) {
+      whereVehicle = rd.at(*l);
+      rd.text(*l, vehicleTitle, "the vehicle title");
+    }
+    if (const InpLine* l = rd.next("the gimbal actuator order (1 or 2), bandwidth, unit, damping")) {
+      int order = 0;
+      double v = 0, w = 0;
+      if (rd.requireColon(*l, "the gimbal actuator order, bandwidth, unit, damping")) {
+        if (l->values.empty() || !parseNumber(l->values[0], v) || (v != 1 && v != 2))
+          diag.error(rd.at(*l), "expected the gimbal actuator order 1 or 2 as value 1");
+        else order = static_cast<int>(v);
+        parseBandwidth(*l, rd, 1, w, o.gimbal.bandwidthHz);
+        if (order == 2) {
+          if (l->values.size() != 4 || !parseNumber(l->values[3], o.gimbal.damping))
+            diag.error(rd.at(*l), "expected the damping zeta as value 4 for a 2nd-order gimbal actuator");
+        } else if (l->values.size() != 3 && order == 1) {
+          diag.error(rd.at(*l), "expected 3 values (order, bandwidth, unit) for a 1st-order gimbal actuator, found " +
+                                    std::to_string(l->values.size()));
+        }
+        o.gimbal.order = order == 1 ? GimbalActuatorOptions::Order::First : GimbalActuatorOptions::Order::Second;
+      }
+    }
+    if (const InpLine* l = rd.next("the throttle actuator bandwidth and unit")) {
+      double hz = 0;
+      if (rd.requireColon(*l, "the throttle actuator bandwidth and unit")) parseBandwidth(*l, rd, 0, o.throttle.bandwidth, hz);
+    }
+    if (const InpLine* l = rd.next("load-torque inputs (Yes/No)")) {
+      std::string yn;
+      if (rd.word(*l, 0, {"Yes", "No"}, yn, "load-torque inputs")) o.loadTorqueInputs = yn == "Yes";
+    }
+    extraLines(rd, ds);
+    if (auto m = o.gimbal.validate()) diag.error(ds.titleWhere, *m);
+    if (diag.errorCount() > before) return false;
+    if (!inp) {
+      diag.error(whereVehicle, "a Combined actuator model needs the input file that holds the vehicle dataset");
+      return false;
+    }
+    const Dataset* vds = inp->find(kFlightVehicleKeyword, vehicleTitle);
+    if (!vds) {
+      diag.error(whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + q(vehicleTitle) + " in " + inp->path);
+      return false;
+    }
+    VehicleData v;
+    if (!parseVehicleDataset(*vds, v, diag)) return false;
+    try {
+      out = buildActuatorSystem(v, o);
+    } catch (const MaxqError& e) {
+      report(diag, e, whereVehicle);
+      return false;
+    }
+    return true;
+  }
+
+  const bool throttle = kind == "Throttle-1st-Order", second = kind == "Gimbal-2nd-Order";
+  GimbalActuatorOptions g;
+  g.order = second ? GimbalActuatorOptions::Order::Second : GimbalActuatorOptions::Order::First;
+  ThrottleActuatorOptions t;
+  if (const InpLine* l = rd.next(second ? "the bandwidth, unit and damping (e.g. 3.5 Hz 0.7)" : "the bandwidth and unit (e.g. 8 rad/s)")) {
+    if (rd.requireColon(*l, "the bandwidth")) {
+      double w = 0, hz = 0;
+      const size_t want = second ? 3 : 2;
+      if (l->values.size() != want)
+        diag.error(rd.at(*l), "expected " + std::to_string(want) + " values (" +
+                                  (second ? "bandwidth, unit, damping" : "bandwidth, unit") + ") after ':', found " +
+                                  std::to_string(l->values.size()));
+      else if (parseBandwidth(*l, rd, 0, w, hz)) {
+        g.bandwidthHz = hz;
+        t.bandwidth = w;
+        if (second && (!parseNumber(l->values[2], g.damping) || !(g.damping > 0.0)))
+          diag.error(rd.at(*l), "damping zeta must be a number > 0, found " + q(l->values[2]));
+      }
+    }
+  }
+  if (second) {
+    if (const InpLine* l = rd.next("the nozzle inertia about the gimbal (slug-ft^2; 0 = no load-torque input)")) {
+      std::vector<double> n;
+      if (rd.numbers(*l, 1, n, "nozzle inertia about the gimbal")) {
+        g.nozzleInertia = n[0];
+        g.loadTorqueInput = n[0] > 0.0;
+        if (n[0] < 0.0) diag.error(rd.at(*l), "nozzle inertia must be >= 0 slug-ft^2, found " + l->values[0]);
+      }
+    }
+  }
+  std::vector<int> engines;
+  if (const InpLine* l = rd.next("the engine numbers (e.g. 1-9 or 4 5 6)")) parseEngineList(*l, rd, 100, engines, "the engine numbers");
+  extraLines(rd, ds);
+  if (diag.errorCount() > before) return false;
+  try {
+    out = throttle ? throttleActuatorBank(t, engines, ds.title) : gimbalActuatorBank(g, engines, ds.title);
+  } catch (const MaxqError& e) {
+    report(diag, e, ds.titleWhere);
+    return false;
+  }
+  return true;
+}
+
+bool processActuatorModelDataset(const Dataset& ds, RunContext& ctx) {
+  StateSpace s;
+  if (!buildActuatorModel(ds, ctx.inp, s, *ctx.diag)) return false;
+  ctx.logLine("Actuator Model: " + ds.title + " (" + std::to_string(s.nstates()) + " states, " +
+              std::to_string(s.ninputs()) + " inputs, " + std::to_string(s.noutputs()) + " outputs)");
+  return ctx.saveSystem(std::move(s), ds.titleWhere);
+}
+
+}  // namespace maxq

@@ -1,0 +1,48 @@
+// Dataset processors for the flight vehicle, its mixing logic and its actuators:
+//
+//   FLIGHT VEHICLE INPUT DATA   vehicle data -> state-space vehicle model (title = dataset title)
+//   MIXING LOGIC MATRIX         vehicle title + directions -> named matrix K (n_effectors x n_dirs)
+//   ACTUATOR MODEL              gimbal / throttle actuator banks, or the combined set of a vehicle
+//
+// The layouts, with complete examples, are in docs/file-formats/vehicle.md. Every parser reads
+// the whole dataset and reports every problem at its line ("file.Inp:LINE: error: ..."), then
+// validate() checks the physics (also at the lines). Nothing is saved when there are errors.
+#pragma once
+
+#include "io/inp_file.hpp"
+#include "linear/state_space.hpp"
+#include "project/run_context.hpp"
+#include "vehicle/actuators.hpp"
+#include "vehicle/mixing_logic.hpp"
+#include "vehicle/vehicle_data.hpp"
+
+namespace maxq {
+
+inline constexpr const char* kFlightVehicleKeyword = "FLIGHT VEHICLE INPUT DATA";
+inline constexpr const char* kMixingLogicKeyword = "MIXING LOGIC MATRIX";
+inline constexpr const char* kActuatorModelKeyword = "ACTUATOR MODEL";
+
+// Parse a vehicle dataset (syntax and value checks, including validate()). Returns false when
+// any error was reported; `out` then holds what could be read.
+bool parseVehicleDataset(const Dataset& dataset, VehicleData& out, Diagnostics& diag);
+
+struct MixingRequest {
+  std::string title;          // dataset title
+  std::string vehicleTitle;   // FLIGHT VEHICLE INPUT DATA title in the same input file
+  MixingOptions options;      // directions, matrix name, extra failed engines
+  SourceLocation whereVehicle, whereDirections, whereFailed, whereName;
+};
+bool parseMixingDataset(const Dataset& dataset, MixingRequest& out, Diagnostics& diag);
+// Resolves the vehicle by title in `inp`, parses it and computes K. Errors go to `diag`.
+bool buildMixingLogic(const Dataset& dataset, const InpFile& inp, MixingLogic& out, Diagnostics& diag);
+
+// Parse an ACTUATOR MODEL dataset and build its system (the combined kind resolves the vehicle
+// by title in `inp`).
+bool buildActuatorModel(const Dataset& dataset, const InpFile* inp, StateSpace& out, Diagnostics& diag);
+
+// The processors of the table in core/project/processors.cpp.
+bool processFlightVehicleDataset(const Dataset& dataset, RunContext& ctx);
+bool processMixingLogicDataset(const Dataset& dataset, RunContext& ctx);
+bool processActuatorModelDataset(const Dataset& dataset, RunContext& ctx);
+
+}  // namespace maxq
