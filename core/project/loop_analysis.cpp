@@ -1,0 +1,440 @@
+#include "project/loop_analysis.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "analysis/frequency_response.hpp"
+#include "common/json.hpp"
+
+namespace maxq {
+
+namespace {
+
+bool startsWithIgnoreCase(const std::string& text, const std::string& prefix) {
+  if (text.size() < prefix.size()) return false;
+  for (size_t i = 0; i < prefix.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(text[i])) != std::tolower(static_cast<unsigned char>(prefix[i])))
+      return false;
+  return true;
+}
+
+std::string fmt(double v, int prec = 4) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(prec) << v;
+  return os.str();
+}
+
+std::vector<int> signalIndices(const std::vector<Signal>& list, const std::vector<std::string>& names,
+                               const std::string& systemTitle, const char* what, const SourceLocation& where) {
+  std::vector<int> idx;
+  for (const auto& n : names) {
+    int k = findSignal(list, n);
+    if (k < 0) {
+      std::string known;
+      for (size_t i = 0; i < list.size() && i < 60; ++i) known += (i ? ", " : "") + list[i].name;
+      throw MaxqError("system '" + systemTitle + "' has no " + what + " named '" + n + "' (it has: " + known + ")", where);
+    }
+    idx.push_back(k);
+  }
+  return idx;
+}
+
+}  // namespace
+
+void LoopAnalysisSpec::validate() const {
+  auto bad = [&](const std::string& field, const std::string& value, const std::string& rule) {
+    throw MaxqError("LoopAnalysisSpec." + field + " = " + value + ": " + rule, where);
+  };
+  if (openLoopTitle.empty()) bad("openLoopTitle", "''", "must name an open-loop system");
+  if (!(wmin > 0)) bad("wmin", std::to_string(wmin), "must be > 0");
+  if (!(wmax > wmin)) bad("wmax", std::to_string(wmax), "must be > wmin");
+  if (points < 2) bad("points", std::to_string(points), "must be >= 2");
+  if (loopNames.empty()) bad("loopNames", "[]", "must name at least one loop");
+  if (!sigmas.empty() && closedLoopTitle.empty())
+    bad("closedLoopTitle", "''", "singular values need a closed-loop system");
+}
+
+bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  DatasetReader rd(ds, diag);
+  spec = LoopAnalysisSpec{};
+  spec.title = ds.title;
+  spec.where = ds.where;
+  spec.configuration = ds.title;
+  for (const InpLine* l : ds.dataLines()) {
+    const SourceLocation at = ds.at(*l);
+    const std::string& label = l->label;
+    if (!l->hasColon) {
+      diag.error(at, "expected 'label : value' (e.g. 'Open-Loop System : <title>'), found '" + l->text + "'");
+    } else if (startsWithIgnoreCase(label, "Configuration")) {
+      rd.text(*l, spec.configuration, "a configuration name");
+    } else if (startsWithIgnoreCase(label, "Open-Loop System") || startsWithIgnoreCase(label, "Open Loop System")) {
+      rd.text(*l, spec.openLoopTitle, "the open-loop system title");
+      spec.whereOpenLoop = at;
+    } else if (startsWithIgnoreCase(label, "Closed-Loop System") || startsWithIgnoreCase(label, "Closed Loop System")) {
+      rd.text(*l, spec.closedLoopTitle, "the closed-loop system title");
+      spec.whereClosedLoop = at;
+    } else if (startsWithIgnoreCase(label, "Loop Closure")) {
+      std::string w;
+      if (rd.word(*l, 0, {"Positive", "Negative"}, w, "the loop closure"))
+        spec.positiveClosure = equalsIgnoreCase(w, "Positive");
+    } else if (startsWithIgnoreCase(label, "Loop Names")) {
+      if (l->values.empty()) diag.error(at, "expected the loop names after ':' (e.g. Roll Pitch Yaw)");
+      else spec.loopNames = l->values;
+    } else if (startsWithIgnoreCase(label, "Singular Values")) {
+      SigmaSpec s;
+      s.where = at;
+      auto comma = label.find(',');
+      s.name = trimCopy(comma == std::string::npos ? label : label.substr(comma + 1));
+      int mode = 0;
+      for (const auto& v : l->values) {
+        if (equalsIgnoreCase(v, "inputs")) mode = 1;
+        else if (equalsIgnoreCase(v, "outputs")) mode = 2;
+        else if (mode == 1) s.inputs.push_back(v);
+        else if (mode == 2) s.outputs.push_back(v);
+        else mode = -1;
+      }
+      if (mode < 0 || s.inputs.empty() || s.outputs.empty())
+        diag.error(at, "expected 'inputs <names> outputs <names>' after ':', found '" + l->valueText + "'");
+      else spec.sigmas.push_back(s);
+    } else if (startsWithIgnoreCase(label, "Frequency Range")) {
+      std::vector<double> v;
+      spec.whereGrid = at;
+      if (rd.numbers(*l, 3, v, "Wmin Wmax (rad/s) and the number of points")) {
+        spec.wmin = v[0];
+        spec.wmax = v[1];
+        spec.points = static_cast<int>(std::lround(v[2]));
+        if (!(v[0] > 0) || !(v[1] > v[0])) diag.error(at, "the frequency range needs 0 < Wmin < Wmax");
+        if (spec.points < 2 || spec.points > 10000000) diag.error(at, "the number of points must be between 2 and 1e7");
+      }
+    } else {
+      diag.error(at, "unknown line '" + label + "' in a FREQUENCY CONTROL ANALYSIS dataset (expected Configuration Name, "
+                     "Open-Loop System, Loop Closure, Loop Names, Closed-Loop System, Singular Values, Frequency Range)");
+    }
+  }
+  if (spec.openLoopTitle.empty()) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Open-Loop System : <title>' line");
+  if (!spec.sigmas.empty() && spec.closedLoopTitle.empty())
+    diag.error(spec.sigmas.front().where, "singular values need a 'Closed-Loop System : <title>' line");
+  return diag.errorCount() == before;
+}
+
+LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec) {
+  spec.validate();
+  LoopAnalysisResult r;
+  r.spec = spec;
+  const StateSpace* G = qdr.findSystem(spec.openLoopTitle);
+  if (!G)
+    throw MaxqError("open-loop system '" + spec.openLoopTitle + "' is not in the systems file", spec.whereOpenLoop);
+  const int M = static_cast<int>(spec.loopNames.size());
+  if (G->ninputs() != M || G->noutputs() != M)
+    throw MaxqError("open-loop system '" + G->title + "' has " + std::to_string(G->ninputs()) + " inputs and " +
+                        std::to_string(G->noutputs()) + " outputs, but " + std::to_string(M) + " loops are named",
+                    spec.whereOpenLoop);
+  r.openLoopStates = G->nstates();
+  r.w = logspace(std::log10(spec.wmin), std::log10(spec.wmax), spec.points);
+
+  StateSpace L = *G;
+  std::string base;
+  if (spec.positiveClosure) {
+    LoopTransfer lt = loopFromOpenLoopSystem(*G);
+    L = lt.L;
+    base = "L = -G (the physical loop closes with u = +y); ";
+  } else {
+    base = "L = G (negative-feedback closure); ";
+  }
+  MarginOptions mo;
+  mo.grid = r.w;
+  for (int i = 0; i < M; ++i) {
+    LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
+    AxisAnalysis ax;
+    ax.name = spec.loopNames[i];
+    ax.description = base + spec.loopNames[i] + " loop opened";
+    if (M > 1) {
+      ax.description += ", ";
+      for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
+        if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
+      ax.description += " closed (negative feedback)";
+    }
+    ax.bode = bode(li.L, 0, 0, r.w);
+    ax.margins = margins(li.L, mo);
+    r.axes.push_back(std::move(ax));
+  }
+
+  if (!spec.closedLoopTitle.empty()) {
+    const StateSpace* T = qdr.findSystem(spec.closedLoopTitle);
+    if (!T)
+      throw MaxqError("closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file", spec.whereClosedLoop);
+    r.closedLoopStates = T->nstates();
+    if (T->nstates() > 0) {
+      Eigen::VectorXcd ev = T->A.eigenvalues();
+      r.closedLoopMaxRealPole = ev.real().maxCoeff();
+      r.closedLoopStable = r.closedLoopMaxRealPole < 0;
+    } else {
+      r.closedLoopStable = true;
+      r.closedLoopMaxRealPole = -INFINITY;
+    }
+    for (const auto& s : spec.sigmas) {
+      std::vector<int> in = signalIndices(T->inputs, s.inputs, T->title, "input", s.where);
+      std::vector<int> out = signalIndices(T->outputs, s.outputs, T->title, "output", s.where);
+      StateSpace sub = selectOutputs(selectInputs(*T, in), out);
+      SigmaAnalysis sa;
+      sa.name = s.name;
+      sa.inputs = s.inputs;
+      sa.outputs = s.outputs;
+      sa.sigma = sigma(sub, r.w);
+      r.sigmas.push_back(std::move(sa));
+    }
+  }
+  return r;
+}
+
+std::string slugify(const std::string& text) {
+  std::string s;
+  for (unsigned char c : text) {
+    if (std::isalnum(c)) s += static_cast<char>(std::tolower(c));
+    else if (!s.empty() && s.back() != '_') s += '_';
+  }
+  while (!s.empty() && s.back() == '_') s.pop_back();
+  return s.empty() ? "config" : s;
+}
+
+namespace {
+void writeMargins(JsonWriter& j, const MarginReport& m) {
+  j.key("gain_margins").beginArray();
+  for (const auto& g : m.gainMargins) j.beginObject().key("w").value(g.w).key("db").value(g.db).endObject();
+  j.endArray();
+  j.key("phase_margins").beginArray();
+  for (const auto& p : m.phaseMargins) j.beginObject().key("w").value(p.w).key("deg").value(p.deg).endObject();
+  j.endArray();
+  j.key("delay_margins").beginArray();
+  for (const auto& d : m.delayMargins) j.beginObject().key("w").value(d.w).key("s").value(d.s).endObject();
+  j.endArray();
+  auto lower = m.lowerGm(), upper = m.upperGm();
+  j.key("gm_db");
+  if (m.gm) j.value(m.gm->db); else j.null();
+  j.key("gm_w");
+  if (m.gm) j.value(m.gm->w); else j.null();
+  j.key("pm_deg");
+  if (m.pm) j.value(m.pm->deg); else j.null();
+  j.key("pm_w");
+  if (m.pm) j.value(m.pm->w); else j.null();
+  j.key("lower_gm_db");
+  if (lower) j.value(lower->db); else j.null();
+  j.key("upper_gm_db");
+  if (upper) j.value(upper->db); else j.null();
+  j.key("stable").value(m.stable);
+}
+
+// The smallest positive phase margin magnitude and the smallest gain-margin magnitude: the
+// numbers a reviewer checks against the 6 dB / 30 deg requirement.
+double worstPm(const MarginReport& m) {
+  double v = INFINITY;
+  for (const auto& p : m.phaseMargins) v = std::min(v, std::abs(p.deg));
+  return v;
+}
+double worstGm(const MarginReport& m) {
+  double v = INFINITY;
+  for (const auto& g : m.gainMargins) v = std::min(v, std::abs(g.db));
+  return v;
+}
+}  // namespace
+
+std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
+  JsonWriter j;
+  j.beginObject();
+  j.key("convention").value("negative feedback; L = -G for an open-loop system closed by u = +y; "
+                            "loop-at-a-time: one loop opened, the others closed");
+  j.key("configurations").beginArray();
+  for (const auto& r : results) {
+    j.beginObject();
+    j.key("name").value(r.spec.configuration);
+    j.key("dataset").value(r.spec.title);
+    j.key("open_loop_system").value(r.spec.openLoopTitle);
+    j.key("open_loop_states").value(r.openLoopStates);
+    j.key("closed_loop_system").value(r.spec.closedLoopTitle);
+    j.key("closed_loop_states").value(r.closedLoopStates);
+    j.key("closed_loop_stable").value(r.closedLoopStable);
+    j.key("closed_loop_max_real_pole").value(r.closedLoopMaxRealPole);
+    j.key("grid").beginObject().key("wmin").value(r.spec.wmin).key("wmax").value(r.spec.wmax)
+        .key("points").value(r.spec.points).endObject();
+    j.key("axes").beginArray();
+    for (const auto& a : r.axes) {
+      j.beginObject();
+      j.key("name").value(a.name);
+      j.key("loops").value(a.description);
+      writeMargins(j, a.margins);
+      j.key("worst_gm_db").value(worstGm(a.margins));
+      j.key("worst_pm_deg").value(worstPm(a.margins));
+      j.endObject();
+    }
+    j.endArray();
+    j.key("sigma").beginArray();
+    for (const auto& s : r.sigmas) {
+      j.beginObject();
+      j.key("name").value(s.name);
+      j.key("inputs").beginArray();
+      for (const auto& n : s.inputs) j.value(n);
+      j.endArray();
+      j.key("outputs").beginArray();
+      for (const auto& n : s.outputs) j.value(n);
+      j.endArray();
+      j.key("peak").value(s.sigma.peak);
+      j.key("peak_db").value(20 * std::log10(s.sigma.peak));
+      j.key("w_peak").value(s.sigma.wPeak);
+      // -3 dB bandwidth of the largest singular value relative to its low-frequency value.
+      double bw = NAN;
+      if (s.sigma.sv.cols() > 0) {
+        double ref = s.sigma.sv(0, 0);
+        for (Eigen::Index k = 0; k < s.sigma.sv.cols(); ++k)
+          if (s.sigma.sv(0, k) < ref / std::sqrt(2.0) && s.sigma.w[k] > s.sigma.wPeak) { bw = s.sigma.w[k]; break; }
+      }
+      j.key("bandwidth_w").value(bw);
+      j.endObject();
+    }
+    j.endArray();
+    j.endObject();
+  }
+  j.endArray();
+  j.endObject();
+  return j.str() + "\n";
+}
+
+std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results) {
+  std::ostringstream os;
+  os << "# Frequency Control Analysis\n\n";
+  os << "Loop-at-a-time margins at the FCS / mixing-logic interface: each axis with its loop opened "
+        "and the other loops closed. Negative-feedback convention (L = -G where the physical loop "
+        "closes with u = +y). Gain margins in dB (negative = gain-reduction margin, e.g. the w = 0 "
+        "crossing of an aerodynamically unstable loop), phase margins in deg.\n\n";
+  os << "| axis |";
+  for (const auto& r : results) os << ' ' << r.spec.configuration << " |";
+  os << "\n|---|";
+  for (size_t i = 0; i < results.size(); ++i) os << "---|";
+  os << '\n';
+  if (results.empty()) return os.str();
+  const size_t M = results.front().axes.size();
+  auto cell = [&](const MarginReport& m) {
+    std::ostringstream c;
+    auto lo = m.lowerGm(), up = m.upperGm();
+    c << "GM ";
+    c << (lo ? fmt(lo->db, 1) + " dB @" + fmt(lo->w, 3) : std::string("none"));
+    c << " / ";
+    c << (up ? "+" + fmt(up->db, 1) + " dB @" + fmt(up->w, 2) : std::string("none"));
+    c << "; PM ";
+    if (m.pm) c << fmt(m.pm->deg, 1) << " deg @" << fmt(m.pm->w, 3);
+    else c << "none";
+    c << "; " << (m.stable ? "stable" : "UNSTABLE");
+    return c.str();
+  };
+  for (size_t i = 0; i < M; ++i) {
+    os << "| " << results.front().axes[i].name << " |";
+    for (const auto& r : results) os << ' ' << (i < r.axes.size() ? cell(r.axes[i].margins) : "-") << " |";
+    os << '\n';
+  }
+  os << "\n## All crossings\n";
+  for (const auto& r : results) {
+    os << "\n### " << r.spec.configuration << "\n\n";
+    os << "Open loop '" << r.spec.openLoopTitle << "' (" << r.openLoopStates << " states)";
+    if (!r.spec.closedLoopTitle.empty())
+      os << "; closed loop '" << r.spec.closedLoopTitle << "' (" << r.closedLoopStates << " states): "
+         << (r.closedLoopStable ? "stable" : "UNSTABLE") << ", max Re(pole) = " << fmt(r.closedLoopMaxRealPole, 5)
+         << " 1/s";
+    os << ".\n\n";
+    for (const auto& a : r.axes) {
+      os << "- **" << a.name << "** (" << a.description << "): gain margins";
+      if (a.margins.gainMargins.empty()) os << " none";
+      for (const auto& g : a.margins.gainMargins) os << ' ' << fmt(g.db, 2) << " dB @ " << fmt(g.w, 4) << " rad/s;";
+      os << " phase margins";
+      if (a.margins.phaseMargins.empty()) os << " none";
+      for (const auto& p : a.margins.phaseMargins) os << ' ' << fmt(p.deg, 2) << " deg @ " << fmt(p.w, 4) << " rad/s;";
+      os << " delay margins";
+      if (a.margins.delayMargins.empty()) os << " none";
+      for (const auto& d : a.margins.delayMargins) os << ' ' << fmt(d.s, 3) << " s;";
+      os << '\n';
+    }
+    for (const auto& s : r.sigmas)
+      os << "- Singular values, " << s.name << ": peak " << fmt(s.sigma.peak, 4) << " ("
+         << fmt(20 * std::log10(s.sigma.peak), 2) << " dB) at " << fmt(s.sigma.wPeak, 4) << " rad/s\n";
+  }
+  if (results.size() == 2) {
+    os << "\n## Differences (" << results[1].spec.configuration << " minus " << results[0].spec.configuration << ")\n\n";
+    for (size_t i = 0; i < M && i < results[1].axes.size(); ++i) {
+      const auto& a = results[0].axes[i].margins;
+      const auto& b = results[1].axes[i].margins;
+      os << "- " << results[0].axes[i].name << ": ";
+      if (a.pm && b.pm) os << "PM " << fmt(b.pm->deg - a.pm->deg, 2) << " deg, crossover " << fmt(b.pm->w - a.pm->w, 4) << " rad/s";
+      auto ua = a.upperGm(), ub = b.upperGm();
+      if (ua && ub) os << "; upper GM " << fmt(ub->db - ua->db, 2) << " dB";
+      auto la = a.lowerGm(), lb = b.lowerGm();
+      if (la && lb) os << "; lower GM " << fmt(lb->db - la->db, 2) << " dB";
+      os << '\n';
+    }
+  }
+  return os.str();
+}
+
+std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& r, const std::string& dir, Diagnostics& diag) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> written;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const std::string slug = slugify(r.spec.configuration);
+  auto open = [&](const std::string& name, std::ofstream& out) {
+    std::string p = (fs::path(dir) / name).string();
+    out.open(p);
+    if (!out) {
+      diag.error({}, "cannot write " + p);
+      return false;
+    }
+    out << std::setprecision(17);
+    written.push_back(p);
+    return true;
+  };
+  for (const auto& a : r.axes) {
+    std::ofstream out;
+    if (!open(slug + "_" + slugify(a.name) + "_loop.csv", out)) continue;
+    out << "w_rad_s,re,im,mag_db,phase_deg\n";
+    for (size_t k = 0; k < a.bode.w.size(); ++k)
+      out << a.bode.w[k] << ',' << a.bode.response[k].real() << ',' << a.bode.response[k].imag() << ','
+          << a.bode.magDb[k] << ',' << a.bode.phaseDeg[k] << '\n';
+  }
+  for (const auto& s : r.sigmas) {
+    std::ofstream out;
+    if (!open(slug + "_sigma_" + slugify(s.name) + ".csv", out)) continue;
+    out << "w_rad_s";
+    for (Eigen::Index i = 0; i < s.sigma.sv.rows(); ++i) out << ",sv" << i + 1;
+    out << '\n';
+    for (size_t k = 0; k < s.sigma.w.size(); ++k) {
+      out << s.sigma.w[k];
+      for (Eigen::Index i = 0; i < s.sigma.sv.rows(); ++i) out << ',' << s.sigma.sv(i, static_cast<Eigen::Index>(k));
+      out << '\n';
+    }
+  }
+  return written;
+}
+
+bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx) {
+  LoopAnalysisSpec spec;
+  if (!parseLoopAnalysisSpec(dataset, spec, *ctx.diag)) return false;
+  LoopAnalysisResult r = analyzeLoops(*ctx.qdr, spec);
+  ctx.logLine("Frequency Control Analysis: " + spec.configuration);
+  for (const auto& a : r.axes) {
+    auto lo = a.margins.lowerGm(), up = a.margins.upperGm();
+    ctx.logLine("  " + a.name + ": lower GM " + (lo ? fmt(lo->db, 2) + " dB" : std::string("none")) + ", upper GM " +
+                (up ? fmt(up->db, 2) + " dB" : std::string("none")) + ", PM " +
+                (a.margins.pm ? fmt(a.margins.pm->deg, 2) + " deg at " + fmt(a.margins.pm->w, 3) + " rad/s" : std::string("none")) +
+                (a.margins.stable ? ", stable" : ", UNSTABLE"));
+  }
+  if (!spec.closedLoopTitle.empty())
+    ctx.logLine(std::string("  closed loop ") + (r.closedLoopStable ? "stable" : "UNSTABLE") +
+                ", max Re(pole) = " + fmt(r.closedLoopMaxRealPole, 5));
+  return true;
+}
+
+}  // namespace maxq

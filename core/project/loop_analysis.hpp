@@ -1,0 +1,110 @@
+// Frequency Control Analysis: stability of each control axis with its loop opened at the
+// FCS / mixing-logic interface and the other loops closed, and closed-loop singular values.
+//
+// Input: an "open-loop system" G from the systems file whose inputs are the M acceleration
+// demands entering the mixing logic and whose outputs are the M FCS demands (M = 3: roll, pitch,
+// yaw). The physical loop closes with u = +y, so the negative-feedback loop transfer is L = -G
+// (loopFromOpenLoopSystem). Axis i is analysed on L_i = [feedback(L, E_i)]_ii: loop i opened,
+// the others closed by negative unity feedback (loopAtATime). Margins follow the classical
+// negative-feedback convention (Matlab allmargin).
+//
+// The dataset (keyword FREQUENCY CONTROL ANALYSIS):
+//
+//   FREQUENCY CONTROL ANALYSIS ......
+//   Stability Analysis, Nominal Vehicle
+//   Configuration Name                        : Nominal (9 engines)
+//   Open-Loop System                          : Open-Loop System
+//   Loop Closure (Positive: u=+y, Negative)   : Positive
+//   Loop Names                                : Roll Pitch Yaw
+//   Closed-Loop System                        : Closed-Loop Simulation
+//   Singular Values, Gust to Alpha/Beta       : inputs gust outputs alpha beta
+//   Singular Values, Attitude Command         : inputs phi_cmd theta_cmd psi_cmd outputs phi theta psi
+//   Frequency Range Wmin Wmax (rad/s), Points : 1.0e-4 316.2278 25000
+//   ---------------------------------------------------------------
+//
+// Singular-value lines name signals of the closed-loop system. Everything is computed on the
+// same grid; responses are raw (rad/s, complex); dB and degrees only in the report.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/bode.hpp"
+#include "analysis/loops.hpp"
+#include "analysis/margins.hpp"
+#include "common/diagnostics.hpp"
+#include "io/inp_file.hpp"
+#include "io/qdr_file.hpp"
+#include "project/run_context.hpp"
+
+namespace maxq {
+
+inline constexpr const char* kFrequencyAnalysisKeyword = "FREQUENCY CONTROL ANALYSIS";
+
+struct SigmaSpec {
+  std::string name;                  // e.g. "Gust to Alpha/Beta"
+  std::vector<std::string> inputs;   // closed-loop input names
+  std::vector<std::string> outputs;  // closed-loop output names
+  SourceLocation where;
+};
+
+struct LoopAnalysisSpec {
+  std::string title;                 // dataset title
+  std::string configuration;         // e.g. "Nominal (9 engines)"
+  std::string openLoopTitle;
+  bool positiveClosure = true;       // true: physical closure u = +y, so L = -G; false: L = G
+  std::vector<std::string> loopNames = {"Roll", "Pitch", "Yaw"};
+  std::string closedLoopTitle;       // optional
+  std::vector<SigmaSpec> sigmas;
+  double wmin = 1e-4, wmax = 316.22776601683796;  // rad/s (the seed's logspace(-4, 2.5, 25000))
+  int points = 25000;
+  SourceLocation where, whereOpenLoop, whereClosedLoop, whereGrid;
+
+  // Throws MaxqError quoting the field, its value and the rule.
+  void validate() const;
+};
+
+// Parses the dataset; every problem is reported at its line. Returns false on errors.
+bool parseLoopAnalysisSpec(const Dataset& dataset, LoopAnalysisSpec& spec, Diagnostics& diag);
+
+struct AxisAnalysis {
+  std::string name;           // "Roll"
+  std::string description;    // which loops are open / closed
+  BodeData bode;              // L_i(jw) with dB and continuous phase
+  MarginReport margins;
+};
+
+struct SigmaAnalysis {
+  std::string name;
+  std::vector<std::string> inputs, outputs;
+  SigmaData sigma;
+};
+
+struct LoopAnalysisResult {
+  LoopAnalysisSpec spec;
+  std::vector<double> w;
+  std::vector<AxisAnalysis> axes;
+  std::vector<SigmaAnalysis> sigmas;
+  bool closedLoopStable = false;      // all eigenvalues of the closed-loop system's A in Re < 0
+  double closedLoopMaxRealPole = 0.0; // max Re(eig(A_closed)), 1/s
+  int openLoopStates = 0, closedLoopStates = 0;
+};
+
+// Runs the analysis on systems of `qdr`. Unknown titles or signal names are errors at the
+// dataset line (spec.where*), thrown as MaxqError.
+LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec);
+
+// Reports over several configurations (e.g. nominal and engine-out), side by side.
+std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results);
+std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results);
+// CSV files of every curve into `dir` (created): <slug>_<axis>_loop.csv (w, re, im, mag_db,
+// phase_deg) and <slug>_sigma_<k>.csv (w, sv1..). Returns the paths written.
+std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& result, const std::string& dir,
+                                              Diagnostics& diag);
+// "Nominal (9 engines)" -> "nominal_9_engines"
+std::string slugify(const std::string& text);
+
+// The processor of FREQUENCY CONTROL ANALYSIS datasets: analyses and logs a margin table.
+bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx);
+
+}  // namespace maxq

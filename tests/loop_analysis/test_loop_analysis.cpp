@@ -1,0 +1,147 @@
+// Loop-at-a-time analysis of an open-loop system closed by u = +y, on cases with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/inp_file.hpp"
+#include "io/qdr_file.hpp"
+#include "linear/transfer_function.hpp"
+#include "project/loop_analysis.hpp"
+
+using namespace maxq;
+
+namespace {
+// Three decoupled axes; axis k's physical open loop is G_k = -L_k (closed by u = +y), so the
+// negative-feedback loop transfer is L_k, and loop-at-a-time reduces to SISO margins.
+// L_1 = 25/(s^3+10s^2+10s+10): the MathWorks allmargin example, GM 3.6 (11.126 dB) at
+// 3.1623 rad/s, PM 29.1104 deg at 1.7844 rad/s (documented values).
+QdrFile decoupledProject() {
+  StateSpace l1 = realize({{25.0}, {1, 10, 10, 10}});
+  StateSpace l2 = realize({{50.0}, {1, 10, 10, 10}});
+  StateSpace l3 = realize({{10.0}, {1, 10, 10, 10}});
+  StateSpace L = append({l1, l2, l3});
+  StateSpace G = L;
+  G.C = -G.C;
+  G.D = -G.D;
+  G.title = "Open-Loop System";
+  QdrFile q;
+  q.putSystem(G, false);
+  // A closed loop with known singular values: diag(1/(s+1), 2/(s+2)).
+  StateSpace t1 = realize({{1.0}, {1, 1}});
+  StateSpace t2 = realize({{2.0}, {1, 2}});
+  StateSpace T = append(t1, t2);
+  T.title = "Closed-Loop System";
+  T.inputs = {{"cmd1", "rad"}, {"cmd2", "rad"}};
+  T.outputs = {{"y1", "rad"}, {"y2", "rad"}};
+  q.putSystem(T, false);
+  return q;
+}
+
+const char* kDataset =
+    "FREQUENCY CONTROL ANALYSIS ......\n"
+    "Stability Analysis, Test\n"
+    "! three decoupled loops\n"
+    "Configuration Name                        : Test (decoupled)\n"
+    "Open-Loop System                          : Open-Loop System\n"
+    "Loop Closure (Positive: u=+y, Negative)   : Positive\n"
+    "Loop Names                                : Roll Pitch Yaw\n"
+    "Closed-Loop System                        : Closed-Loop System\n"
+    "Singular Values, Command Following        : inputs cmd1 cmd2 outputs y1 y2\n"
+    "Frequency Range Wmin Wmax (rad/s), Points : 1.0e-3 100 5000\n"
+    "----------------------------------------------------------\n";
+}  // namespace
+
+TEST(LoopAnalysis, DecoupledAxesGiveTheDocumentedSisoMargins) {
+  Diagnostics diag;
+  InpFile inp = parseInpText(kDataset, "t.Inp", diag);
+  ASSERT_FALSE(diag.hasErrors()) << diag.toString();
+  LoopAnalysisSpec spec;
+  ASSERT_TRUE(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag)) << diag.toString();
+  EXPECT_EQ(spec.points, 5000);
+  ASSERT_EQ(spec.sigmas.size(), 1u);
+  EXPECT_EQ(spec.sigmas[0].name, "Command Following");
+
+  QdrFile q = decoupledProject();
+  LoopAnalysisResult r = analyzeLoops(q, spec);
+  ASSERT_EQ(r.axes.size(), 3u);
+  const MarginReport& roll = r.axes[0].margins;
+  ASSERT_TRUE(roll.upperGm());
+  EXPECT_NEAR(roll.upperGm()->db, 20 * std::log10(3.6), 1e-6);
+  EXPECT_NEAR(roll.upperGm()->w, std::sqrt(10.0), 1e-6);
+  ASSERT_TRUE(roll.pm);
+  EXPECT_NEAR(roll.pm->deg, 29.1104, 1e-3);
+  EXPECT_NEAR(roll.pm->w, 1.7844, 1e-3);
+  EXPECT_TRUE(roll.stable);
+  // 50/(...) : the gain doubles, GM drops by 6.02 dB and the closed loop stays stable (GM 1.8).
+  EXPECT_NEAR(r.axes[1].margins.upperGm()->db, 20 * std::log10(1.8), 1e-6);
+  // 10/(...) : GM 9 = 19.08 dB.
+  EXPECT_NEAR(r.axes[2].margins.upperGm()->db, 20 * std::log10(9.0), 1e-6);
+  EXPECT_NE(r.axes[0].description.find("Pitch and Yaw closed"), std::string::npos) << r.axes[0].description;
+
+  ASSERT_EQ(r.sigmas.size(), 1u);
+  EXPECT_NEAR(r.sigmas[0].sigma.peak, 1.0, 1e-5);  // both channels have DC gain 1
+  EXPECT_TRUE(r.closedLoopStable);
+  EXPECT_NEAR(r.closedLoopMaxRealPole, -1.0, 1e-12);
+
+  std::string json = loopAnalysisJson({r});
+  EXPECT_NE(json.find("\"name\": \"Roll\""), std::string::npos);
+  EXPECT_NE(json.find("\"closed_loop_stable\": true"), std::string::npos);
+  std::string md = loopAnalysisMarkdown({r, r});
+  EXPECT_NE(md.find("| Roll |"), std::string::npos);
+}
+
+TEST(LoopAnalysis, CoupledLoopsUseTheOtherLoopsClosed) {
+  // L = [a b; 0 a] with a = 2/(s+1), b = 1/(s+1): loop 1 with loop 2 closed sees
+  // L_1 = a - b*0*(...) = a (upper-triangular coupling does not feed back), while loop 2 with
+  // loop 1 closed also sees a. Lower-triangular coupling c in position (2,1) plus b in (1,2)
+  // gives L_1 = a - b c / (1 + a): check it at one frequency against the formula.
+  // L = [a b; c a] built by hand, one state per entry.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4), B = Eigen::MatrixXd::Zero(4, 2), C = Eigen::MatrixXd::Zero(2, 4);
+  // states: a(u1->y1), c(u1->y2), b(u2->y1), a(u2->y2)
+  A.diagonal() << -1, -3, -1, -1;
+  B(0, 0) = 1; B(1, 0) = 1; B(2, 1) = 1; B(3, 1) = 1;
+  C(0, 0) = 2; C(1, 1) = 3; C(0, 2) = 1; C(1, 3) = 2;
+  StateSpace L = makeStateSpace(A, B, C, Eigen::MatrixXd::Zero(2, 2), "Open-Loop System");
+  QdrFile q;
+  q.putSystem(L, false);
+  LoopAnalysisSpec spec;
+  spec.openLoopTitle = "Open-Loop System";
+  spec.positiveClosure = false;
+  spec.loopNames = {"One", "Two"};
+  spec.wmin = 0.1;
+  spec.wmax = 10;
+  spec.points = 3;  // 0.1, 1, 10
+  LoopAnalysisResult r = analyzeLoops(q, spec);
+  const std::complex<double> s(0.0, 1.0);
+  const auto av = 2.0 / (s + 1.0), bv = 1.0 / (s + 1.0), cv = 3.0 / (s + 3.0);
+  const auto expected = av - bv * cv / (1.0 + av);
+  EXPECT_NEAR(std::abs(r.axes[0].bode.response[1] - expected), 0.0, 1e-12);
+}
+
+TEST(LoopAnalysis, UnknownTitleAndBadLinesPointAtTheirLines) {
+  Diagnostics diag;
+  InpFile inp = parseInpText(
+      "FREQUENCY CONTROL ANALYSIS ......\n"
+      "Broken\n"
+      "Open-Loop System : Nowhere\n"
+      "Frequency Range Wmin Wmax (rad/s), Points : 10 1 100\n"
+      "Something Else : 3\n"
+      "-----------\n",
+      "b.Inp", diag);
+  LoopAnalysisSpec spec;
+  EXPECT_FALSE(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag));
+  const std::string text = diag.toString();
+  EXPECT_NE(text.find("b.Inp:4: error: the frequency range needs 0 < Wmin < Wmax"), std::string::npos) << text;
+  EXPECT_NE(text.find("b.Inp:5: error: unknown line 'Something Else'"), std::string::npos) << text;
+
+  spec = LoopAnalysisSpec{};
+  spec.openLoopTitle = "Nowhere";
+  spec.whereOpenLoop = {"b.Inp", 3};
+  QdrFile q;
+  try {
+    analyzeLoops(q, spec);
+    FAIL();
+  } catch (const MaxqError& e) {
+    EXPECT_STREQ(e.what(), "b.Inp:3: error: open-loop system 'Nowhere' is not in the systems file");
+  }
+}
