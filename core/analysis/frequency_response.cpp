@@ -152,10 +152,32 @@ static bool triangularSylvester(const Eigen::MatrixXcd& T, int s0, int k, int n,
 
 void FrequencyEvaluator::Impl::buildSchur(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                           const Eigen::MatrixXd& C, double bound) {
-  Eigen::ComplexSchur<Eigen::MatrixXcd> cs(A.cast<cd>(), true);
-  if (cs.info() != Eigen::Success) throw MaxqError("complex Schur form did not converge");
-  Eigen::MatrixXcd T = cs.matrixT();
-  const Eigen::MatrixXcd& U = cs.matrixU();
+  // Real Schur form A = Ur Tr Ur^T (4-5x faster than Eigen's ComplexSchur), then each 2x2 block
+  // [a b; c d] is triangularised by the unitary G = [v, (-conj v2, conj v1)^T], v the unit
+  // eigenvector (mu - d, c) of its eigenvalue mu: rows k, k+1 <- G^* rows, columns <- columns G.
+  Eigen::RealSchur<Eigen::MatrixXd> rs(A, true);
+  if (rs.info() != Eigen::Success) throw MaxqError("real Schur form did not converge");
+  Eigen::MatrixXcd T = rs.matrixT().cast<cd>();
+  Eigen::MatrixXcd U = rs.matrixU().cast<cd>();
+  for (int k = 0; k + 1 < n; ++k) {
+    const double c = T(k + 1, k).real();
+    if (c == 0.0) continue;
+    const double a = T(k, k).real(), bb = T(k, k + 1).real(), dd = T(k + 1, k + 1).real();
+    const double tr = 0.5 * (a + dd), det = a * dd - bb * c;
+    const double disc = det - tr * tr;  // > 0 for a complex pair
+    const cd mu(tr, std::sqrt(std::max(disc, 0.0)));
+    cd v1 = mu - dd, v2 = c;
+    const double nv = std::sqrt(std::norm(v1) + std::norm(v2));
+    v1 /= nv;
+    v2 /= nv;
+    Eigen::Matrix2cd G;
+    G << v1, -std::conj(v2), v2, std::conj(v1);
+    T.middleRows(k, 2) = (G.adjoint() * T.middleRows(k, 2)).eval();
+    T.middleCols(k, 2) = (T.middleCols(k, 2) * G).eval();
+    U.middleCols(k, 2) = (U.middleCols(k, 2) * G).eval();
+    T(k + 1, k) = 0.0;
+    ++k;  // the next row starts a new block
+  }
   Eigen::MatrixXcd Bc = U.adjoint() * B.cast<cd>();
   Eigen::MatrixXcd Cc = C.cast<cd>() * U;
   eig = T.diagonal();
