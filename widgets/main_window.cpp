@@ -1,16 +1,590 @@
 #include "main_window.hpp"
 
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileInfo>
+#include <QKeySequence>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenuBar>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+
+#include "analysis_panes.hpp"
+#include "dialogs.hpp"
+#include "editors.hpp"
+#include "io/matlab.hpp"
+#include "plot_pane.hpp"
+#include "prompter.hpp"
+#include "session.hpp"
+#include "sim/simulator.hpp"
+#include "tf_dialog.hpp"
 
 namespace maxq::gui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle("MaxQ");
-  for (const char* m : {"Utilities", "File Management", "Program Functions", "View Quad", "Help Files"})
-    menuBar()->addMenu(tr(m));
-  setCentralWidget(new QLabel(tr("MaxQ: launch-vehicle flight-control analysis")));
-  resize(1100, 750);
+namespace {
+constexpr int kFileRole = Qt::UserRole + 1;
+constexpr int kLineRole = Qt::UserRole + 2;
+const char* kVehicleKeyword = "FLIGHT VEHICLE INPUT DATA";
+const char* kActuatorKeyword = "ACTUATOR INPUT DATA";
+const char* kMixingKeyword = "MIXING LOGIC MATRIX";
+const char* kTfKeyword = "SYSTEM OF TRANSFER FUNCTIONS";
+const char* kInterconnectKeyword = "INTERCONNECTION OF SYSTEMS";
+const char* kBatchKeyword = "BATCH MODE INSTRUCTIONS";
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings)
+    : QMainWindow(parent), m_useSettings(restoreSettings) {
+  if (!prompter) {
+    m_ownPrompter = std::make_unique<WidgetPrompter>(this);
+    prompter = m_ownPrompter.get();
+  }
+  m_prompter = prompter;
+  m_session = new Session(prompter, this);
+  setObjectName("mainWindow");
+
+  m_tabs = new QTabWidget(this);
+  m_tabs->setTabsClosable(true);
+  m_tabs->setDocumentMode(true);
+  connect(m_tabs, &QTabWidget::tabCloseRequested, this, [this](int i) {
+    QWidget* w = m_tabs->widget(i);
+    m_tabs->removeTab(i);
+    w->deleteLater();
+  });
+  auto* welcome = new QLabel(tr("<h2>MaxQ</h2><p>Launch-vehicle flight-control analysis.</p>"
+                                "<p>Program Functions &gt; Flight Vehicle/Spacecraft Modeling Tools &gt; "
+                                "Flight Vehicle State-Space to start, or File Management &gt; "
+                                "Managing Input Files to edit and run the input datasets.</p>"));
+  welcome->setAlignment(Qt::AlignCenter);
+  welcome->setWordWrap(true);
+  m_tabs->addTab(welcome, tr("Start"));
+  setCentralWidget(m_tabs);
+
+  auto* dock = new QDockWidget(tr("Diagnostics"), this);
+  dock->setObjectName("diagnosticsDock");
+  m_diagList = new QListWidget(dock);
+  m_diagList->setObjectName("diagnostics");
+  dock->setWidget(m_diagList);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  connect(m_diagList, &QListWidget::itemDoubleClicked, this,
+          [this](QListWidgetItem* item) { openDiagnostic(m_diagList->row(item)); });
+
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_progress->setMaximumWidth(240);
+  m_progress->setVisible(false);
+  auto* cancel = new QPushButton(tr("Cancel"), this);
+  cancel->setVisible(false);
+  statusBar()->addPermanentWidget(m_progress);
+  statusBar()->addPermanentWidget(cancel);
+  connect(cancel, &QPushButton::clicked, m_session, &Session::cancel);
+  connect(m_session, &Session::busyChanged, this, [this, cancel](bool busy) {
+    m_progress->setVisible(busy);
+    cancel->setVisible(busy);
+    m_progress->setValue(0);
+  });
+  connect(m_session, &Session::progress, this, [this](double f, const QString& what) {
+    m_progress->setValue(static_cast<int>(f * 1000));
+    statusBar()->showMessage(what);
+  });
+  connect(m_session, &Session::diagnosticsChanged, this, &MainWindow::refreshDiagnostics);
+  connect(m_session, &Session::runFinished, this, [this](bool ok, const QString& name) {
+    statusBar()->showMessage(ok ? tr("%1: done").arg(name) : tr("%1: failed (see Diagnostics)").arg(name), 8000);
+  });
+  connect(m_session, &Session::projectChanged, this, &MainWindow::updateTitle);
+  connect(m_session, &Session::inpChanged, this, &MainWindow::updateTitle);
+
+  buildMenus();
+  resize(1200, 800);
+  updateTitle();
+
+  if (m_useSettings) {
+    QSettings s;
+    m_recent = s.value("recent/files").toStringList();
+    updateRecentMenu();
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    restoreState(s.value("window/state").toByteArray());
+    QString dir = s.value("project/last").toString();
+    if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = QString(MAXQ_EXAMPLES_DIR) + "/multi-engine-rlb";
+    if (QFileInfo(dir).isDir()) m_session->openProject(dir);
+  }
+}
+
+MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
+
+int MainWindow::execDialog(QDialog* dialog) {
+  if (m_dialogHook) return m_dialogHook(dialog);
+  return dialog->exec();
+}
+
+void MainWindow::buildMenus() {
+  auto act = [this](QMenu* menu, const QString& text, const char* name, auto slot,
+                    const QKeySequence& key = {}) {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(name);
+    if (!key.isEmpty()) a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+
+  QMenu* util = menuBar()->addMenu(tr("&Utilities"));
+  act(util, tr("Select Project Folder..."), "actProject", [this] {
+    if (auto d = m_prompter->pickFile(tr("Select Project Folder"), FileMode::Directory, m_session->projectDir()))
+      openProject(*d);
+  }, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  m_recentMenu = util->addMenu(tr("Recent Files"));
+  util->addSeparator();
+  act(util, tr("Select Input and System Files..."), "actSelectFiles", [this] { selectFilesFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_O));
+  util->addSeparator();
+  act(util, tr("Exit"), "actExit", [this] { close(); }, QKeySequence::Quit);
+
+  QMenu* files = menuBar()->addMenu(tr("&File Management"));
+  QMenu* inpMenu = files->addMenu(tr("Managing Input Files (.Inp)"));
+  act(inpMenu, tr("Edit / Process Batch Data Sets"), "actBatch", [this] {
+    if (InpEditor* e = openInputEditor()) {
+      const QStringList b = m_session->datasetTitles(kBatchKeyword);
+      if (!b.isEmpty()) {
+        if (const Dataset* d = m_session->dataset(kBatchKeyword, b.front())) e->editor()->gotoLine(d->where.line);
+        if (m_prompter->askYesNo(tr("Batch"), tr("Execute the batch set '%1'?\nExisting systems in %2 are replaced.")
+                                                  .arg(b.front(), QFileInfo(m_session->qdrPath()).fileName())))
+          m_session->runDataset(kBatchKeyword, b.front(), true);
+      }
+    }
+  }, QKeySequence(Qt::CTRL | Qt::Key_B));
+  act(inpMenu, tr("Edit / Process Input Data Files"), "actEditInp", [this] { openInputEditor(); },
+      QKeySequence(Qt::CTRL | Qt::Key_E));
+  QMenu* qdrMenu = files->addMenu(tr("Managing System Files (.Qdr)"));
+  act(qdrMenu, tr("View Systems File"), "actViewQdr", [this] { openQdrViewer(); });
+  act(qdrMenu, tr("Export Systems to Matlab..."), "actExportMatlab", [this] { exportMatlabFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_M));
+
+  QMenu* prog = menuBar()->addMenu(tr("&Program Functions"));
+  QMenu* veh = prog->addMenu(tr("Flight Vehicle/Spacecraft Modeling Tools"));
+  act(veh, tr("Flight Vehicle State-Space"), "actVehicle",
+      [this] { runProgramFlow(kVehicleKeyword, "FLIGHT VEHICLE"); }, QKeySequence(Qt::CTRL | Qt::Key_1));
+  act(veh, tr("Actuator State-Space"), "actActuator",
+      [this] { runProgramFlow(kActuatorKeyword, "ACTUATOR"); }, QKeySequence(Qt::CTRL | Qt::Key_2));
+  act(veh, tr("Create Mixing Logic/ TVC"), "actMixing", [this] { mixingLogicFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_3));
+  QMenu* freq = prog->addMenu(tr("Frequency Control Analysis"));
+  act(freq, tr("Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)"), "actFreqAnalysis",
+      [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
+  act(freq, tr("Closed-Loop Time Response"), "actSimulation", [this] { simulationFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_T));
+  QMenu* lin = prog->addMenu(tr("Creating and Modifying Linear Systems"));
+  act(lin, tr("Combine State-Space Systems and Matrices"), "actCombine",
+      [this] { runProgramFlow(kInterconnectKeyword, "INTERCONNECTION OF SYSTEMS"); },
+      QKeySequence(Qt::CTRL | Qt::Key_4));
+  act(lin, tr("Combine Transfer Functions to State System"), "actTf", [this] { transferFunctionsFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_5));
+
+  QMenu* view = menuBar()->addMenu(tr("&View Quad"));
+  act(view, tr("View Systems File (.Qdr)"), "actViewQuad", [this] { openQdrViewer(); },
+      QKeySequence(Qt::CTRL | Qt::Key_Q));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help Files"));
+  act(help, tr("About MaxQ"), "actAbout", [this] {
+    QFile f(":/maxq/about.txt");
+    QString text = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString("MaxQ");
+    m_prompter->showMessage(MessageKind::Info, tr("About MaxQ"), text);
+  }, QKeySequence::HelpContents);
+}
+
+void MainWindow::updateTitle() {
+  QString t = "MaxQ";
+  if (!m_session->projectDir().isEmpty()) t += " - " + QFileInfo(m_session->projectDir()).fileName();
+  if (!m_session->inpPath().isEmpty()) t += " - " + QFileInfo(m_session->inpPath()).fileName();
+  setWindowTitle(t);
+}
+
+bool MainWindow::openProject(const QString& dir) {
+  if (!m_session->openProject(dir)) return false;
+  if (m_useSettings) QSettings().setValue("project/last", m_session->projectDir());
+  updateTitle();
+  return true;
+}
+
+void MainWindow::addRecent(const QString& path) {
+  if (path.isEmpty()) return;
+  m_recent.removeAll(path);
+  m_recent.prepend(path);
+  while (m_recent.size() > 8) m_recent.removeLast();
+  if (m_useSettings) QSettings().setValue("recent/files", m_recent);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  if (!m_recentMenu) return;
+  m_recentMenu->clear();
+  for (const QString& p : m_recent) {
+    QAction* a = m_recentMenu->addAction(p);
+    connect(a, &QAction::triggered, this, [this, p] {
+      const QFileInfo fi(p);
+      if (fi.absolutePath() != m_session->projectDir()) m_session->openProject(fi.absolutePath());
+      m_session->selectFiles(fi.fileName(), fi.completeBaseName() + ".Qdr");
+      openInputEditor(p);
+    });
+  }
+  m_recentMenu->setEnabled(!m_recent.isEmpty());
+}
+
+void MainWindow::saveSettings() {
+  if (!m_useSettings) return;
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  s.setValue("project/last", m_session->projectDir());
+  s.setValue("recent/files", m_recent);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveSettings();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::refreshDiagnostics() {
+  m_diagList->clear();
+  for (const Diagnostic& d : m_session->diagnostics().all()) {
+    auto* item = new QListWidgetItem(QString::fromStdString(d.format()), m_diagList);
+    item->setData(kFileRole, QString::fromStdString(d.where.file));
+    item->setData(kLineRole, d.where.line);
+    item->setForeground(d.severity == Severity::Error     ? QColor("#b00000")
+                        : d.severity == Severity::Warning ? QColor("#a06000")
+                                                          : QColor("#404040"));
+  }
+}
+
+void MainWindow::openDiagnostic(int row) {
+  QListWidgetItem* item = m_diagList->item(row);
+  if (!item) return;
+  QString file = item->data(kFileRole).toString();
+  const int line = item->data(kLineRole).toInt();
+  if (file.isEmpty()) return;
+  if (QFileInfo(file).isRelative()) file = QDir(m_session->projectDir()).filePath(file);
+  if (file.endsWith(".qdr", Qt::CaseInsensitive)) {
+    openQdrViewer();
+    return;
+  }
+  openInputEditor(file, line);
+}
+
+// ---- flows ----
+
+bool MainWindow::selectFilesFlow() {
+  if (m_session->projectDir().isEmpty()) {
+    auto d = m_prompter->pickFile(tr("Select Project Folder"), FileMode::Directory, {});
+    if (!d || !openProject(*d)) return false;
+  }
+  FileSelectDialog dlg(m_session->projectDir(), m_prompter, this);
+  dlg.setFiles(m_session->inpFiles(), m_session->qdrFiles(), QFileInfo(m_session->inpPath()).fileName(),
+               QFileInfo(m_session->qdrPath()).fileName());
+  if (execDialog(&dlg) != QDialog::Accepted) return false;
+  const bool ok = m_session->selectFiles(dlg.inpName(), dlg.qdrName());
+  addRecent(m_session->inpPath());
+  if (!ok)
+    m_prompter->showMessage(MessageKind::Warning, tr("Select Files"),
+                            tr("The files were read with errors; see the Diagnostics pane."));
+  return true;
+}
+
+bool MainWindow::runProgramFlow(const QString& keyword, const QString& kindLabel) {
+  if (!selectFilesFlow()) return false;
+  DatasetSelectDialog dlg(kindLabel, QFileInfo(m_session->inpPath()).fileName(), m_session->datasetTitles(keyword), this);
+  const int r = execDialog(&dlg);
+  if (r == DatasetSelectDialog::CreateNew) {
+    openInputEditor(m_session->inpPath(), 1 << 30);
+    return false;
+  }
+  if (r != DatasetSelectDialog::Run) return false;
+  return m_session->runDataset(keyword, dlg.title());
+}
+
+bool MainWindow::mixingLogicFlow() {
+  if (!selectFilesFlow()) return false;
+  DatasetSelectDialog pick("FLIGHT VEHICLE", QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kVehicleKeyword), this);
+  if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
+  const QString vehicle = pick.title();
+  MixingLogicDialog dlg(this);
+  if (execDialog(&dlg) != QDialog::Accepted) return false;
+  const MixingDialogOptions opt = dlg.options();
+  if (const std::string err = opt.validate(); !err.empty()) {
+    m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
+    return false;
+  }
+  // The run goes through the core's mixing-logic processor with a dataset built from the dialog
+  // (the layout of reference d.3); its result lands in a scratch copy of the systems file, and is
+  // saved only after the user says so.
+  std::string dirs;
+  for (const std::string& d : opt.directions()) dirs += (dirs.empty() ? "" : " ") + d;
+  const std::string text = std::string(kMixingKeyword) + " ......\n" + opt.matrixName + " " +
+                           vehicle.toStdString() + "\nVehicle Title                    : " +
+                           vehicle.toStdString() + "\nControlled Directions            : " + dirs +
+                           "\nFailed Engines (none = 0)        : 0\nOutput Matrix Name               : " +
+                           opt.matrixName + "\n----------------------------------------\n";
+  auto result = std::make_shared<std::optional<NamedMatrix>>();
+  const std::string matrixName = opt.matrixName;
+  const std::string inpPath = m_session->inpPath().toStdString();
+  return m_session->runJob(QString("Mixing Logic %1").arg(QString::fromStdString(matrixName)),
+      [text, result, matrixName, inpPath](RunContext& ctx) {
+        Diagnostics& diag = *ctx.diag;
+        InpFile generated = parseInpText(text, "(Acceleration Control dialog)", diag);
+        if (generated.datasets.empty()) return false;
+        // The vehicle dataset is found by title in the real input file: give the processor both.
+        InpFile combined = *ctx.inp;
+        combined.datasets.push_back(generated.datasets.front());
+        QdrFile scratch = *ctx.qdr;
+        RunContext c2 = ctx;
+        c2.inp = &combined;
+        c2.qdr = &scratch;
+        c2.overwrite = true;
+        if (!maxq::runDataset(combined.datasets.back(), c2)) return false;
+        if (const NamedMatrix* m = scratch.findMatrix(matrixName)) *result = *m;
+        else diag.error({}, "the mixing-logic run produced no matrix '" + matrixName + "'");
+        return result->has_value();
+      },
+      [this, result](bool ok) {
+        if (!ok || !*result) return;
+        const NamedMatrix& m = **result;
+        if (m_prompter->askYesNo(tr("Mixing Logic"),
+                                 tr("Mixing logic matrix %1 (%2 x %3) created.\nSave it in systems file %4?")
+                                     .arg(QString::fromStdString(m.name)).arg(m.value.rows()).arg(m.value.cols())
+                                     .arg(QFileInfo(m_session->qdrPath()).fileName())))
+          m_session->saveMatrix(m);
+      });
+}
+
+bool MainWindow::exportMatlabFlow() {
+  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
+  QStringList systems, matrices;
+  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
+  for (const auto& n : m_session->qdr().matrixNames()) matrices << QString::fromStdString(n);
+  ExportMatlabDialog dlg(QFileInfo(m_session->qdrPath()).fileName(), systems, matrices, this);
+  if (execDialog(&dlg) != QDialog::Accepted) return false;
+  const ExportMatlabOptions o = dlg.options();
+  if (const std::string err = o.validate(); !err.empty()) {
+    m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
+    return false;
+  }
+  return m_session->runJob(QString("Export to Matlab: %1").arg(QString::fromStdString(o.fileName)),
+      [o](RunContext& ctx) {
+        Diagnostics& diag = *ctx.diag;
+        const std::string src = ctx.qdrPath;
+        auto path = [&](const std::string& stem, const char* ext) { return ctx.resolve(stem + ext); };
+        if (o.item == ExportMatlabOptions::Item::Matrix) {
+          const NamedMatrix* m = ctx.qdr->findMatrix(o.name);
+          if (!m) {
+            diag.error({ctx.qdrPath, 0}, "no matrix '" + o.name + "' in " + ctx.qdrPath);
+            return false;
+          }
+          const bool ok = o.format == ExportMatlabOptions::Format::FunctionMFile
+                              ? exportMatrixMFile(*m, path(o.fileName, ".m"), diag, {}, src)
+                              : exportMatrixAscii(m->value, path(o.fileName, ".mat"), diag);
+          if (ok) ctx.logLine("Matrix " + o.name + " exported to " + o.fileName);
+          return ok;
+        }
+        const StateSpace* s = ctx.qdr->findSystem(o.name);
+        if (!s) {
+          diag.error({ctx.qdrPath, 0}, "no system '" + o.name + "' in " + ctx.qdrPath);
+          return false;
+        }
+        if (o.format == ExportMatlabOptions::Format::FunctionMFile) {
+          const bool ok = exportSystemMFile(*s, path(o.fileName, ".m"), diag, {}, src);
+          if (ok) ctx.logLine("System '" + o.name + "' exported to " + o.fileName + ".m");
+          return ok;
+        }
+        bool ok = true;
+        for (auto [m, n] : {std::pair{&s->A, "A"}, {&s->B, "B"}, {&s->C, "C"}, {&s->D, "D"}})
+          ok = exportMatrixAscii(*m, path(o.fileName + "_" + n, ".mat"), diag) && ok;
+        if (ok) ctx.logLine("System '" + o.name + "' exported to " + o.fileName + "_[ABCD].mat");
+        return ok;
+      });
+}
+
+bool MainWindow::transferFunctionsFlow() {
+  if (!selectFilesFlow()) return false;
+  DatasetSelectDialog pick("SYSTEM OF TRANSFER FUNCT", QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kTfKeyword), this);
+  if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
+  const Dataset* ds = m_session->dataset(kTfKeyword, pick.title());
+  if (!ds) return false;
+  TfInterconnectionDialog dlg(m_session, *ds, this);
+  execDialog(&dlg);
+  return dlg.ranOk();
+}
+
+bool MainWindow::frequencyAnalysisFlow() {
+  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
+  QStringList systems;
+  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
+  if (systems.isEmpty()) {
+    m_prompter->showMessage(MessageKind::Warning, tr("Frequency Control Analysis"),
+                            tr("The systems file %1 has no systems").arg(QFileInfo(m_session->qdrPath()).fileName()));
+    return false;
+  }
+  FrequencyAnalysisOptions opt;
+  const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
+                                   tr("Open-loop system (loops: roll, pitch, yaw), from %1:")
+                                       .arg(QFileInfo(m_session->qdrPath()).fileName()),
+                                   systems);
+  if (i < 0) return false;
+  opt.cases.push_back({"nominal", "", systems[i].toStdString()});
+  if (m_prompter->askYesNo(tr("Frequency Control Analysis"),
+                           tr("Overlay a second open-loop system (e.g. the engine-out vehicle)?"))) {
+    auto path = m_prompter->pickFile(tr("Systems File of the Overlay"), FileMode::Open, m_session->projectDir(),
+                                     tr("Systems files (*.Qdr *.qdr)"));
+    if (path) {
+      Diagnostics d;
+      const QdrFile other = QdrFile::load(path->toStdString(), d);
+      QStringList titles;
+      for (const auto& t : other.systemTitles()) titles << QString::fromStdString(t);
+      const int j = titles.isEmpty() ? -1
+                                     : m_prompter->choose(tr("Select a State-Space System from Quad File"),
+                                                          tr("Overlay system from %1:").arg(QFileInfo(*path).fileName()),
+                                                          titles);
+      if (j >= 0) {
+        auto name = m_prompter->getText(tr("Frequency Control Analysis"), tr("Legend name of the overlay:"), "engine out");
+        opt.cases.push_back({name ? name->toStdString() : "overlay", path->toStdString(), titles[j].toStdString()});
+      }
+    }
+  }
+  if (const std::string err = opt.validate(); !err.empty()) {
+    m_prompter->showMessage(MessageKind::Error, tr("Frequency Control Analysis"), QString::fromStdString(err));
+    return false;
+  }
+  auto result = std::make_shared<std::vector<AxisAnalysis>>();
+  return m_session->runJob(tr("Frequency Control Analysis: %1").arg(systems[i]),
+      [opt, result](RunContext& ctx) {
+        if (ctx.progress) ctx.progress(0.1, "loop-at-a-time frequency responses and margins");
+        *result = computeFrequencyAnalysis(opt, *ctx.qdr);
+        for (const AxisAnalysis& a : *result)
+          for (size_t c = 0; c < a.margins.size(); ++c) {
+            const MarginReport& m = a.margins[c];
+            std::string line = a.axis + " (" + a.loci[c].name + "): " + (m.stable ? "stable" : "UNSTABLE");
+            if (m.gm) line += ", GM " + std::to_string(m.gm->db) + " dB at " + std::to_string(m.gm->w) + " rad/s";
+            if (m.pm) line += ", PM " + std::to_string(m.pm->deg) + " deg at " + std::to_string(m.pm->w) + " rad/s";
+            ctx.logLine(line);
+          }
+        return true;
+      },
+      [this, result, title = systems[i]](bool ok) {
+        if (!ok) return;
+        auto* pane = new FrequencyAnalysisPane(m_prompter, *result, this);
+        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Analysis: %1").arg(title)));
+        m_lastAnalysis = pane;
+      });
+}
+
+bool MainWindow::simulationFlow() {
+  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
+  QStringList systems;
+  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
+  if (systems.isEmpty()) return false;
+  const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
+                                   tr("Closed-loop system to simulate:"), systems);
+  if (i < 0) return false;
+  const StateSpace* sys = m_session->qdr().findSystem(systems[i].toStdString());
+  QStringList inputs;
+  for (const Signal& s : sys->inputs) inputs << QString::fromStdString(s.label());
+  const int in = m_prompter->choose(tr("Closed-Loop Time Response"), tr("Step input:"), inputs);
+  if (in < 0) return false;
+  auto amp = m_prompter->getText(tr("Closed-Loop Time Response"), tr("Step amplitude (input units):"), "1");
+  auto tend = amp ? m_prompter->getText(tr("Closed-Loop Time Response"), tr("Final time (s):"), "20") : std::nullopt;
+  if (!amp || !tend) return false;
+  bool ok1 = false, ok2 = false;
+  const double a = amp->toDouble(&ok1), tEnd = tend->toDouble(&ok2);
+  if (!ok1 || !ok2 || !(tEnd > 0)) {
+    m_prompter->showMessage(MessageKind::Error, tr("Closed-Loop Time Response"),
+                            tr("amplitude '%1' and final time '%2' must be numbers, final time > 0").arg(*amp, *tend));
+    return false;
+  }
+  const std::string title = systems[i].toStdString();
+  const std::string inputName = sys->inputs[static_cast<size_t>(in)].name;
+  auto result = std::make_shared<SimResult>();
+  return m_session->runJob(tr("Simulation: %1").arg(systems[i]),
+      [title, inputName, a, tEnd, result](RunContext& ctx) {
+        const StateSpace* s = ctx.qdr->findSystem(title);
+        if (!s) return false;
+        SimScenario sc;
+        SimPhase ph;
+        ph.plant = *s;
+        sc.phases.push_back(ph);
+        sc.inputs[inputName] = InputSignal::step(a, 0.0);
+        sc.tEnd = tEnd;
+        SimOptions so;
+        so.outputInterval = tEnd / 2000.0;
+        *result = simulate(sc, so);
+        ctx.logLine("simulated '" + title + "' to t = " + std::to_string(tEnd) + " s: " +
+                    std::to_string(result->t.size()) + " rows, " + std::to_string(result->stats.steps) + " steps");
+        return true;
+      },
+      [this, result, title, inputName](bool ok) {
+        if (!ok) return;
+        // Stacked panels, at most 4 outputs each (like the seed's figures 13.1 / 13.3).
+        std::vector<plot::PanelGroup> groups;
+        for (size_t k = 0; k < result->columns.size(); ++k) {
+          if (k % 4 == 0) groups.push_back({});
+          groups.back().columns.push_back(result->columns[k].name);
+          groups.back().title += (groups.back().title.empty() ? "" : ", ") + result->columns[k].name;
+          if (groups.back().yLabel.empty()) groups.back().yLabel = result->columns[k].unit;
+        }
+        if (groups.size() > 6) groups.resize(6);
+        openPlot(plot::timeHistorySpec(title + ": step in " + inputName, {{"run", result.get()}}, groups),
+                 tr("Simulation: %1").arg(QString::fromStdString(title)));
+      });
+}
+
+InpEditor* MainWindow::openInputEditor(const QString& pathIn, int line) {
+  QString path = pathIn.isEmpty() ? m_session->inpPath() : pathIn;
+  if (path.isEmpty()) {
+    if (!selectFilesFlow()) return nullptr;
+    path = m_session->inpPath();
+  }
+  for (int i = 0; i < m_tabs->count(); ++i)
+    if (auto* e = qobject_cast<InpEditor*>(m_tabs->widget(i));
+        e && QFileInfo(e->path()).absoluteFilePath() == QFileInfo(path).absoluteFilePath()) {
+      m_tabs->setCurrentIndex(i);
+      if (line > 0) e->editor()->gotoLine(std::min(line, e->editor()->blockCount()));
+      return e;
+    }
+  auto* e = new InpEditor(m_session, this);
+  if (!e->openFile(path)) {
+    delete e;
+    return nullptr;
+  }
+  m_tabs->setCurrentIndex(m_tabs->addTab(e, QFileInfo(path).fileName()));
+  if (line > 0) e->editor()->gotoLine(std::min(line, e->editor()->blockCount()));
+  addRecent(QFileInfo(path).absoluteFilePath());
+  return e;
+}
+
+QdrViewer* MainWindow::openQdrViewer() {
+  for (int i = 0; i < m_tabs->count(); ++i)
+    if (auto* v = qobject_cast<QdrViewer*>(m_tabs->widget(i))) {
+      m_tabs->setCurrentIndex(i);
+      v->refresh();
+      return v;
+    }
+  auto* v = new QdrViewer(m_session, this);
+  m_tabs->setCurrentIndex(m_tabs->addTab(v, tr("Systems: %1").arg(QFileInfo(m_session->qdrPath()).fileName())));
+  return v;
+}
+
+PlotPane* MainWindow::openPlot(const plot::PlotSpec& spec, const QString& tabTitle) {
+  auto* pane = new PlotPane(m_prompter, this);
+  pane->setSpec(spec);
+  m_tabs->setCurrentIndex(m_tabs->addTab(pane, tabTitle));
+  return pane;
 }
 
 }  // namespace maxq::gui

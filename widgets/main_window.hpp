@@ -1,14 +1,91 @@
-// The MaxQ main window: the original program's menu bar on top of one session.
+// The MaxQ main window: the original program's menu bar (Utilities, File Management, Program
+// Functions, View Quad, Help Files) on top of one Session; a tab area for editors, the systems
+// file viewer and plot panes; a diagnostics pane (double-click opens the input-file editor at the
+// line); settings (last project folder, geometry, dock state, recent files) in QSettings.
+//
+// Every modal dialog is shown through execDialog(); tests install a dialog hook that fills the
+// dialog and closes it instead of exec(), and answer the message boxes with a ScriptedPrompter.
 #pragma once
 
 #include <QMainWindow>
+#include <functional>
+#include <memory>
+
+#include "plot_spec.hpp"
+
+class QDialog;
+class QListWidget;
+class QMenu;
+class QProgressBar;
+class QTabWidget;
 
 namespace maxq::gui {
+
+class FrequencyAnalysisPane;
+class InpEditor;
+class PlotPane;
+class Prompter;
+class QdrViewer;
+class Session;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  // `prompter` null = message boxes (WidgetPrompter). `restoreSettings` false skips QSettings
+  // (tests), and no project is opened until openProject().
+  explicit MainWindow(QWidget* parent = nullptr, Prompter* prompter = nullptr, bool restoreSettings = true);
+  ~MainWindow() override;
+
+  Session* session() const { return m_session; }
+  QTabWidget* tabs() const { return m_tabs; }
+  QListWidget* diagnosticsList() const { return m_diagList; }
+  QAction* action(const QString& objectName) const;  // menu actions by objectName
+
+  using DialogHook = std::function<int(QDialog*)>;  // returns the dialog result
+  void setDialogHook(DialogHook hook) { m_dialogHook = std::move(hook); }
+  int execDialog(QDialog* dialog);
+
+  bool openProject(const QString& dir);
+  QStringList recentFiles() const { return m_recent; }
+
+  // ---- the flows of the menus (public so tests drive them) ----
+  // "Select Input and System Filenames"; true when files were chosen ("Process Files").
+  bool selectFilesFlow();
+  // Files, then "Select a Set of Data from Input File" for `keyword`, then run it.
+  bool runProgramFlow(const QString& keyword, const QString& kindLabel);
+  bool mixingLogicFlow();
+  bool exportMatlabFlow();
+  bool transferFunctionsFlow();
+  bool frequencyAnalysisFlow();
+  bool simulationFlow();
+  class FrequencyAnalysisPane* lastAnalysis() const { return m_lastAnalysis; }
+  InpEditor* openInputEditor(const QString& path = {}, int line = 0);
+  QdrViewer* openQdrViewer();
+  PlotPane* openPlot(const plot::PlotSpec& spec, const QString& tabTitle);
+  void openDiagnostic(int row);
+
+ protected:
+  void closeEvent(class QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void refreshDiagnostics();
+  void addRecent(const QString& path);
+  void updateRecentMenu();
+  void saveSettings();
+  void updateTitle();
+
+  std::unique_ptr<Prompter> m_ownPrompter;
+  Prompter* m_prompter;
+  Session* m_session;
+  QTabWidget* m_tabs;
+  QListWidget* m_diagList;
+  QProgressBar* m_progress;
+  QMenu* m_recentMenu = nullptr;
+  QStringList m_recent;
+  bool m_useSettings;
+  DialogHook m_dialogHook;
+  class FrequencyAnalysisPane* m_lastAnalysis = nullptr;
 };
 
 }  // namespace maxq::gui

@@ -1,0 +1,511 @@
+// GUI tests (offscreen): the seed's flow through the main window with scripted answers, plots
+// checked through their data. Inputs are small files written into a temporary project folder.
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFontDatabase>
+#include <QFontInfo>
+#include <QListWidget>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "analysis_panes.hpp"
+#include "dialogs.hpp"
+#include "editors.hpp"
+#include "linear/state_space.hpp"
+#include "main_window.hpp"
+#include "plot_builders.hpp"
+#include "plot_pane.hpp"
+#include "prompter.hpp"
+#include "render_plot.hpp"
+#include "session.hpp"
+#include "tf_dialog.hpp"
+
+using namespace maxq;
+using namespace maxq::gui;
+
+namespace {
+
+// L(s) = k / (s (s+1) (s+2)): phase crossover at sqrt(2) rad/s, |L| = k/6 there, so
+// GM = 20 log10(6/k) dB. The open-loop system G = -L closes physically with u = +y.
+StateSpace thirdOrderLoop(double k, const std::string& name) {
+  Eigen::MatrixXd A(3, 3), B(3, 1), C(1, 3), D(1, 1);
+  A << 0, 1, 0, 0, 0, 1, 0, -2, -3;
+  B << 0, 0, 1;
+  C << -k, 0, 0;
+  D << 0;
+  StateSpace s = makeStateSpace(A, B, C, D, name);
+  s.inputs = {{name + " demand", "rad/s^2"}};
+  s.outputs = {{name + " fcs", "rad/s^2"}};
+  return s;
+}
+
+StateSpace openLoop3(double kRoll, double kPitch, double kYaw, const std::string& title) {
+  StateSpace g = append({thirdOrderLoop(kRoll, "roll"), thirdOrderLoop(kPitch, "pitch"), thirdOrderLoop(kYaw, "yaw")});
+  g.title = title;
+  return g;
+}
+
+void writeText(const QString& path, const QString& text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  f.write(text.toUtf8());
+}
+
+QString readText(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(f.readAll());
+}
+
+// A dialog hook that answers the flow's dialogs in order; each entry acts on the dialog and
+// returns its result. Fails the test on an unexpected dialog.
+struct DialogScript {
+  std::vector<std::pair<QString, std::function<int(QDialog*)>>> steps;
+  QStringList seen;
+  int operator()(QDialog* d) {
+    seen << d->objectName();
+    if (steps.empty()) {
+      qWarning("unexpected dialog %s", qPrintable(d->objectName()));
+      return QDialog::Rejected;
+    }
+    auto [name, act] = steps.front();
+    steps.erase(steps.begin());
+    if (name != d->objectName()) {
+      qWarning("expected dialog %s, got %s", qPrintable(name), qPrintable(d->objectName()));
+      return QDialog::Rejected;
+    }
+    return act(d);
+  }
+};
+
+std::function<int(QDialog*)> pickFiles(const QString& inp, const QString& qdr) {
+  return [inp, qdr](QDialog* d) {
+    auto* f = static_cast<FileSelectDialog*>(d);
+    if (!f->selectInp(inp) || !f->selectQdr(qdr)) return int(QDialog::Rejected);
+    return int(QDialog::Accepted);
+  };
+}
+std::function<int(QDialog*)> pickDataset(const QString& title) {
+  return [title](QDialog* d) {
+    auto* f = static_cast<DatasetSelectDialog*>(d);
+    return f->selectTitle(title) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+  };
+}
+
+}  // namespace
+
+class TestGui : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir m_tmp{QString(MAXQ_TEST_TMP) + "/gui-XXXXXX"};
+  QString m_project;
+
+  void makeProject() {
+    m_project = m_tmp.filePath("project");
+    QDir().mkpath(m_project);
+    QdrFile q;
+    StateSpace plant = makeStateSpace(Eigen::MatrixXd::Constant(1, 1, -1.0), Eigen::MatrixXd::Ones(1, 1),
+                                      Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1), "First Order Lag");
+    plant.inputs = {{"command", "rad"}};
+    plant.outputs = {{"attitude", "rad"}};
+    q.putSystem(plant, false);
+    q.putSystem(openLoop3(2.0, 1.0, 3.0, "Open-Loop System"), false);
+    NamedMatrix k{"Kmix", "test gains", Eigen::MatrixXd::Identity(3, 2), {}, {}};
+    q.putMatrix(k, false);
+    Diagnostics d;
+    QVERIFY(q.save(QDir(m_project).filePath("Test.Qdr").toStdString(), d));
+    QdrFile eo;
+    eo.putSystem(openLoop3(2.5, 1.5, 3.5, "Open-Loop System, Engine-9 Out"), false);
+    QVERIFY(eo.save(QDir(m_project).filePath("Eng-Out.Qdr").toStdString(), d));
+    writeText(QDir(m_project).filePath("Test.Inp"),
+              "BATCH MODE INSTRUCTIONS ......\n"
+              "Test batch\n"
+              "Convert to Matlab  : Matlab files\n"
+              "-----------------------------------------\n"
+              "CONVERT TO MATLAB FORMAT ......\n"
+              "Matlab files\n"
+              "! the first-order lag as an m-file and the mixing matrix as ASCII\n"
+              "System Title : First Order Lag\n"
+              "File Name    : lag.m\n"
+              "Matrix Name  : Kmix\n"
+              "File Name    : Kmix.mat\n"
+              "-----------------------------------------\n"
+              "CONVERT TO MATLAB FORMAT ......\n"
+              "Broken export\n"
+              "System Title : No Such System\n"
+              "File Name    : nothing.m\n"
+              "-----------------------------------------\n"
+              "SYSTEM OF TRANSFER FUNCTIONS ......\n"
+              "Actuator 2nd Order\n"
+              "! 3.5 Hz second-order gimbal actuator: deflection and gimbal acceleration outputs\n"
+              "Continuous\n"
+              "TF 1 : Position\n"
+              "  Numerator   : 483.6\n"
+              "  Denominator : 1.0  30.8  483.6\n"
+              "TF 2 : Accel\n"
+              "  Numerator   : 483.6  0.0  0.0\n"
+              "  Denominator : 1.0  30.8  483.6\n"
+              "Input 1 -> TF 1 {Position}, Gain : 1.0\n"
+              "Input 1 -> TF 2 {Accel}, Gain : 1.0\n"
+              "TF 1 {Position} -> Output 1, Gain : 1.0\n"
+              "TF 2 {Accel} -> Output 2, Gain : 1.0\n"
+              "Input 1 -> Output 3, Gain : 1.0\n"
+              "Input 1 Name : Deflection Command (rad)\n"
+              "Output 1 Name : Gimbal Deflection (rad)\n"
+              "Output 2 Name : Gimbal Acceleration (rad/sec^2)\n"
+              "Output 3 Name : Command Echo (rad)\n"
+              "-----------------------------------------\n");
+  }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("MaxQTest");
+    QCoreApplication::setApplicationName("MaxQTest");
+    QSettings().clear();
+    QVERIFY(m_tmp.isValid());
+    makeProject();
+  }
+
+  // Without fonts every glyph is a box and nothing fails: guard it.
+  void fontsGuard() {
+    QVERIFY2(QFontDatabase::families().contains("DejaVu Sans"), "fonts-dejavu-core is missing");
+    QVERIFY(!QFontInfo(QGuiApplication::font()).family().isEmpty());
+  }
+
+  void scriptedPrompterAnswersInOrderAndRecordsMismatches() {
+    ScriptedPrompter p;
+    p.expectYesNo(true, "replace");
+    p.expectChoice("B");
+    p.expectText("vehicle");
+    QVERIFY(p.askYesNo("Replace?", "Replace system X?"));
+    QCOMPARE(p.choose("t", "q", {"A", "B"}), 1);
+    QCOMPARE(*p.getText("t", "name"), QString("vehicle"));
+    QCOMPARE(p.pending(), 0);
+    QVERIFY(p.failures().isEmpty());
+    QVERIFY(!p.askYesNo("t", "unexpected"));  // script empty -> failure recorded, answered no
+    QCOMPARE(p.failures().size(), 1);
+    p.showMessage(MessageKind::Error, "E", "bad");
+    QCOMPARE(p.errors(), QStringList{"E: bad"});
+  }
+
+  void plotSpecValidateAndCsv() {
+    plot::PlotSpec s;
+    auto& p = s.addPanel("panel");
+    p.x.label = "t (s)";
+    p.curves.push_back(plot::PlotCurve::of("a", {0, 1, 2}, {1, 2}));
+    QVERIFY(s.validate().find("x has 3 points, y has 2") != std::string::npos);
+    p.curves[0].y.push_back(3);
+    QVERIFY(s.validate().empty());
+    p.curves.push_back(plot::PlotCurve::of("unsorted", {2, 1}, {0, 0}));
+    QVERIFY(s.validate().find("not sorted") != std::string::npos);
+    p.curves.back().parametric = true;
+    QVERIFY(s.validate().empty());
+    const std::string csv = plot::toCsv(s);
+    QVERIFY(csv.find("panel,a,t (s),") != std::string::npos);
+    QVERIFY(csv.find("2,3\n") != std::string::npos);
+  }
+
+  // renderPlot: PNG, PDF, SVG and CSV without a display; a bad extension is a clear error.
+  void renderOffscreenAllFormats() {
+    NicholsGridOptions g;
+    const StateSpace L = thirdOrderLoop(-2.0, "pitch");  // C = +2: L = 2/(s(s+1)(s+2))
+    plot::PlotSpec spec = plot::nicholsSpec("Pitch", {{"nominal", nichols(L, 0, 0, logspace(-2, 2, 400))}}, g);
+    for (const char* ext : {"png", "pdf", "svg", "csv"}) {
+      const QString path = m_tmp.filePath(QString("nichols.%1").arg(ext));
+      std::string err;
+      QVERIFY2(plot::renderPlot(spec, path.toStdString(), 800, 600, &err), err.c_str());
+      QVERIFY2(QFileInfo(path).size() > 500, qPrintable(path));
+    }
+    QVERIFY(readText(m_tmp.filePath("nichols.svg")).contains("<svg"));
+    QVERIFY(readText(m_tmp.filePath("nichols.csv")).contains("nominal"));
+    std::string err;
+    QVERIFY(!plot::renderPlot(spec, m_tmp.filePath("x.bmp").toStdString(), 800, 600, &err));
+    QVERIFY2(err.find("unknown extension '.bmp'") != std::string::npos, err.c_str());
+    QVERIFY(!plot::renderPlot(plot::PlotSpec{}, m_tmp.filePath("y.png").toStdString(), 800, 600, &err));
+    QVERIFY(err.find("no panels") != std::string::npos);
+  }
+
+  // A 25,000-point Bode pair draws with adaptive sampling; drawing and a replot stay fast.
+  void largeCurvesStayResponsive() {
+    ScriptedPrompter p;
+    PlotPane pane(&p);
+    pane.resize(1000, 700);
+    const std::vector<double> w = logspace(-4, 2.5, 25000);
+    const BodeData b = bode(thirdOrderLoop(-2.0, "pitch"), 0, 0, w);
+    QElapsedTimer t;
+    t.start();
+    pane.setSpec(plot::bodeSpec("Bode", {{"nominal", b}, {"engine out", b}}));
+    const auto drawn = pane.drawn();
+    QCOMPARE(drawn.size(), size_t(2));
+    QCOMPARE(drawn[0].pointCounts, (std::vector<int>{25000, 25000}));
+    QVERIFY(drawn[0].xLog);
+    QCOMPARE(drawn[0].legendItems, 2);
+    QVERIFY(drawn[0].xLo <= 1e-4 * 1.0001 && drawn[0].xHi >= 316.0);
+    QString err;
+    QVERIFY2(pane.exportTo(m_tmp.filePath("bode.png"), 1000, 700, &err), qPrintable(err));
+    const qint64 ms = t.elapsed();
+    qInfo("25k-point Bode (2 panels x 2 curves): draw + PNG export %lld ms", ms);
+    QVERIFY2(ms < 5000, "drawing 100k points took longer than 5 s");
+    // Cursor read-out names the axis quantity.
+    const QString r = pane.readoutAt(500, 150);
+    QVERIFY2(r.contains("Frequency (rad/s)"), qPrintable(r));
+  }
+
+  // Session: project folder, files, a dataset run on the worker, the result in the systems file.
+  void sessionRunsConvertDatasetOnWorker() {
+    ScriptedPrompter p;
+    Session s(&p);
+    QVERIFY(s.openProject(m_project));
+    QCOMPARE(QFileInfo(s.inpPath()).fileName(), QString("Test.Inp"));
+    QCOMPARE(QFileInfo(s.qdrPath()).fileName(), QString("Test.Qdr"));
+    QCOMPARE(s.qdrFiles(), (QStringList{"Eng-Out.Qdr", "Test.Qdr"}));
+    QCOMPARE(s.datasetTitles("CONVERT TO MATLAB FORMAT"), (QStringList{"Matlab files", "Broken export"}));
+    QSignalSpy finished(&s, &Session::runFinished);
+    QVERIFY(s.runDataset("CONVERT TO MATLAB FORMAT", "Matlab files"));
+    QVERIFY(s.isBusy());
+    QVERIFY(s.waitForIdle());
+    QCOMPARE(finished.count(), 1);
+    QVERIFY2(finished.at(0).at(0).toBool(), s.diagnostics().toString().c_str());
+    QVERIFY(readText(QDir(m_project).filePath("lag.m")).contains("function [A,B,C,D] = lag"));
+    QVERIFY(QFileInfo(QDir(m_project).filePath("Kmix.mat")).size() > 0);
+  }
+
+  // The main window flow: Program Functions-style selection dialogs, a run with an error that
+  // lands in the diagnostics pane, and double-click opening the editor at the line.
+  void mainWindowDiagnosticsOpenEditorAtLine() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    DialogScript script;
+    script.steps = {{"fileSelectDialog", pickFiles("Test.Inp", "Test.Qdr")},
+                    {"datasetSelectDialog", pickDataset("Broken export")}};
+    w.setDialogHook(std::ref(script));
+    QVERIFY(w.runProgramFlow("CONVERT TO MATLAB FORMAT", "CONVERT TO MATLAB"));
+    QVERIFY(w.session()->waitForIdle());
+    QCOMPARE(script.seen, (QStringList{"fileSelectDialog", "datasetSelectDialog"}));
+    QListWidget* diag = w.diagnosticsList();
+    int row = -1;
+    for (int i = 0; i < diag->count(); ++i)
+      if (diag->item(i)->text().contains("Test.Inp:15:")) row = i;
+    QVERIFY2(row >= 0, qPrintable(QString("no Test.Inp:15 diagnostic; got:\n%1")
+                                      .arg(QString::fromStdString(w.session()->diagnostics().toString()))));
+    QVERIFY(diag->item(row)->text().contains("No Such System"));
+    w.openDiagnostic(row);
+    auto* editor = qobject_cast<InpEditor*>(w.tabs()->currentWidget());
+    QVERIFY(editor);
+    QCOMPARE(editor->editor()->currentLine(), 15);
+    QCOMPARE(editor->datasetAtCursor(), QString("Broken export"));
+    QVERIFY(p.failures().isEmpty());
+  }
+
+  // Export Systems to Matlab: system as function m-file, and a matrix as an ASCII matrix file.
+  void exportToMatlabDialogFlow() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    DialogScript script;
+    script.steps = {{"exportMatlabDialog", [](QDialog* d) {
+                       auto* e = static_cast<ExportMatlabDialog*>(d);
+                       ExportMatlabOptions o;
+                       o.item = ExportMatlabOptions::Item::System;
+                       o.format = ExportMatlabOptions::Format::FunctionMFile;
+                       o.name = "Open-Loop System";
+                       o.fileName = "openloop";
+                       e->setOptions(o);
+                       return int(e->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
+                     }},
+                    {"exportMatlabDialog", [](QDialog* d) {
+                       auto* e = static_cast<ExportMatlabDialog*>(d);
+                       ExportMatlabOptions o;
+                       o.item = ExportMatlabOptions::Item::Matrix;
+                       o.format = ExportMatlabOptions::Format::MatrixFiles;
+                       o.name = "Kmix";
+                       o.fileName = "ThVC";
+                       e->setOptions(o);
+                       return int(e->itemList()->count() == 1 ? QDialog::Accepted : QDialog::Rejected);
+                     }}};
+    w.setDialogHook(std::ref(script));
+    QVERIFY(w.exportMatlabFlow());
+    QVERIFY(w.session()->waitForIdle());
+    QVERIFY(w.exportMatlabFlow());
+    QVERIFY(w.session()->waitForIdle());
+    const QString m = readText(QDir(m_project).filePath("openloop.m"));
+    QVERIFY2(m.contains("function [A,B,C,D] = openloop"), qPrintable(m.left(200)));
+    const QString k = readText(QDir(m_project).filePath("ThVC.mat"));
+    QCOMPARE(k.trimmed().split('\n').size(), 3);  // 3 x 2 identity, one row per line
+    ExportMatlabOptions bad;
+    bad.name = "x";
+    bad.fileName = "1abc";
+    QVERIFY(bad.validate().find("fileName = '1abc'") != std::string::npos);
+    QVERIFY(p.failures().isEmpty());
+  }
+
+  // Frequency Control Analysis: a pane per axis, loop at a time, margins in the table, nominal and
+  // engine-out overlays. GM of k/(s(s+1)(s+2)) is 20 log10(6/k) at sqrt(2) rad/s.
+  void frequencyAnalysisPanesAndMargins() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    p.expectChoice("Open-Loop System", "Open-loop system");
+    p.expectYesNo(true, "Overlay");
+    p.expectFile(QDir(m_project).filePath("Eng-Out.Qdr"));
+    p.expectChoice("Open-Loop System, Engine-9 Out", "Overlay system");
+    p.expectText("engine 9 out", "Legend");
+    QVERIFY(w.frequencyAnalysisFlow());
+    QVERIFY(w.session()->waitForIdle());
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    FrequencyAnalysisPane* pane = w.lastAnalysis();
+    QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
+    QCOMPARE(pane->axisCount(), 3);
+    const double k[3] = {2.0, 1.0, 3.0};
+    for (int a = 0; a < 3; ++a) {
+      const auto drawn = pane->nicholsPane(a)->drawn();
+      QCOMPARE(drawn.size(), size_t(1));
+      QCOMPARE(pane->nicholsPane(a)->spec().panels[0].dataCurveCount(), 2);  // nominal + engine out
+      int big = 0;
+      for (int n : drawn[0].pointCounts) big += n == 25000;
+      QCOMPARE(big, 2);
+      QTableWidget* t = pane->marginTable(a);
+      bool found = false;
+      for (int r = 0; r < t->rowCount(); ++r)
+        if (t->item(r, 0)->text() == "nominal" && t->item(r, 1)->text().startsWith("gain margin")) {
+          const double gm = t->item(r, 2)->text().split(' ').front().toDouble();
+          const double wpc = t->item(r, 3)->text().toDouble();
+          QVERIFY2(std::abs(gm - 20 * std::log10(6.0 / k[a])) < 0.01, qPrintable(t->item(r, 2)->text()));
+          QVERIFY(std::abs(wpc - std::sqrt(2.0)) < 1e-3);
+          found = true;
+        }
+      QVERIFY(found);
+    }
+    QCOMPARE(pane->tabs()->tabText(1), QString("Pitch"));
+    QString err;
+    QVERIFY(pane->nicholsPane(1)->exportTo(m_tmp.filePath("pitch_nichols.csv"), 800, 600, &err));
+    QVERIFY(readText(m_tmp.filePath("pitch_nichols.csv")).contains("engine 9 out"));
+  }
+
+  // Saving a result whose title exists: replace, or save under another name.
+  void saveSystemReplaceOrRename() {
+    ScriptedPrompter p;
+    Session s(&p);
+    QVERIFY(s.openProject(m_project));
+    StateSpace g = *s.qdr().findSystem("First Order Lag");
+    p.expectChoice("Save under another name", "already");
+    p.expectText("First Order Lag, copy");
+    QVERIFY(s.saveSystem(g));
+    QVERIFY(s.qdr().findSystem("First Order Lag, copy"));
+    p.expectChoice("Replace", "already");
+    g.D(0, 0) = 0.5;
+    QVERIFY(s.saveSystem(g));
+    QCOMPARE(s.qdr().findSystem("First Order Lag")->D(0, 0), 0.5);
+    Diagnostics d;
+    const QdrFile onDisk = QdrFile::load(s.qdrPath().toStdString(), d);
+    QCOMPARE(onDisk.findSystem("First Order Lag")->D(0, 0), 0.5);
+    QVERIFY(p.failures().isEmpty());
+    QCOMPARE(p.pending(), 0);
+  }
+
+  // The TF interconnection dialog: the dataset split into tabs; add, modify, delete connections;
+  // Run through the core processor; Save in File with the "already exists" question.
+  void transferFunctionDialogTabsRunAndSave() {
+    ScriptedPrompter p;
+    Session s(&p);
+    QVERIFY(s.openProject(m_project));
+    const Dataset* ds = s.dataset("SYSTEM OF TRANSFER FUNCTIONS", "Actuator 2nd Order");
+    QVERIFY(ds);
+    TfInterconnectionDialog dlg(&s, *ds);
+    QCOMPARE(dlg.blocks(), (QStringList{"TF 1 : Position", "TF 2 : Accel"}));
+    QCOMPARE(dlg.table(TfInterconnectionDialog::InputsToTf)->rowCount(), 2);
+    QCOMPARE(dlg.table(TfInterconnectionDialog::TfToTf)->rowCount(), 0);
+    QCOMPARE(dlg.table(TfInterconnectionDialog::TfToOutput)->rowCount(), 2);
+    QCOMPARE(dlg.table(TfInterconnectionDialog::Direct)->rowCount(), 1);
+    QCOMPARE(dlg.table(TfInterconnectionDialog::InputDefs)->rowCount(), 1);
+    QCOMPARE(dlg.table(TfInterconnectionDialog::OutputDefs)->rowCount(), 3);
+    QCOMPARE(dlg.table(TfInterconnectionDialog::Comments)->rowCount(), 1);
+    // Unchanged, the dataset runs as written: 1 input, 3 outputs, 4 states; D(3,1) = 1 (echo).
+    QVERIFY2(dlg.run(), s.diagnostics().toString().c_str());
+    QCOMPARE(dlg.result()->ninputs(), 1);
+    QCOMPARE(dlg.result()->noutputs(), 3);
+    QCOMPARE(dlg.result()->nstates(), 4);
+    QCOMPARE(dlg.result()->D(2, 0), 1.0);
+    // Edits: delete the echo, scale the acceleration path, add a second input path to TF 1.
+    QVERIFY(dlg.deleteConnection(TfInterconnectionDialog::Direct, 0));
+    QVERIFY(dlg.modifyConnection(TfInterconnectionDialog::TfToOutput, 1, "TF 2", "Output 2", 0.5));
+    dlg.addConnection(TfInterconnectionDialog::TfToTf, "TF 1", "TF 2", 0.0);
+    const std::string text = dlg.datasetText();
+    QVERIFY(text.find("TF 2 -> Output 2, Gain : 0.5") != std::string::npos);
+    QVERIFY(text.find("TF 1 -> TF 2, Gain : 0") != std::string::npos);
+    QVERIFY(text.find("Input 1 -> Output 3") == std::string::npos);
+    QVERIFY(text.find("Input 1 -> TF 1 {Position}, Gain : 1.0") != std::string::npos);  // kept verbatim
+    QVERIFY2(dlg.run(), s.diagnostics().toString().c_str());
+    QCOMPARE(dlg.result()->D(2, 0), 0.0);  // the echo is gone
+    // The acceleration output at high frequency -> 483.6 * 0.5 (D of TF 2 scaled by 0.5).
+    QVERIFY(std::abs(dlg.result()->D(1, 0) - 0.5 * 483.6) < 1e-9);
+    // Save: the title is new -> saved without a question; again -> "already exists" -> rename.
+    QVERIFY(dlg.saveInSystemsFile());
+    QVERIFY(s.qdr().findSystem("Actuator 2nd Order"));
+    p.expectChoice("Save under another name", "already");
+    p.expectText("Actuator 2nd Order, edited");
+    QVERIFY(dlg.saveInSystemsFile());
+    QVERIFY(s.qdr().findSystem("Actuator 2nd Order, edited"));
+    QVERIFY(p.failures().isEmpty());
+  }
+
+  // Closed-loop time response: a step into dx/dt = -x + u, y = x; the plotted y(t) = 1 - e^-t.
+  void simulationPane() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    QVERIFY(w.session()->reloadQdr());
+    StateSpace lag = *w.session()->qdr().findSystem("First Order Lag");
+    lag.title = "Lag For Simulation";
+    lag.D(0, 0) = 0.0;
+    QVERIFY(w.session()->saveSystem(lag));
+    p.expectChoice("Lag For Simulation");
+    p.expectChoice("command (rad)");
+    p.expectText("2");
+    p.expectText("5");
+    QVERIFY(w.simulationFlow());
+    QVERIFY(w.session()->waitForIdle());
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    auto* pane = qobject_cast<PlotPane*>(w.tabs()->currentWidget());
+    QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
+    const plot::PlotSpec& spec = pane->spec();
+    QCOMPARE(spec.kind, plot::PlotKind::TimeHistory);
+    QCOMPARE(spec.panels.size(), size_t(1));
+    const plot::PlotCurve& c = spec.panels[0].curves.at(0);
+    QCOMPARE(c.name, std::string("attitude"));
+    QVERIFY(std::abs(c.x.back() - 5.0) < 1e-9);
+    QVERIFY2(std::abs(c.y.back() - 2.0 * (1.0 - std::exp(-5.0))) < 1e-4, qPrintable(QString::number(c.y.back())));
+  }
+
+  // Settings: the last project folder and recent files persist; first start opens the example.
+  void settingsPersistProjectFolder() {
+    QSettings().clear();
+    {
+      ScriptedPrompter p;
+      MainWindow w(nullptr, &p, true);
+      const QString example = QString(MAXQ_EXAMPLES_DIR) + "/multi-engine-rlb";
+      if (QFileInfo(example).isDir()) QCOMPARE(w.session()->projectDir(), QFileInfo(example).absoluteFilePath());
+      QVERIFY(w.openProject(m_project));
+      w.openInputEditor(QDir(m_project).filePath("Test.Inp"));
+      w.close();
+    }
+    QCOMPARE(QSettings().value("project/last").toString(), QFileInfo(m_project).absoluteFilePath());
+    ScriptedPrompter p;
+    MainWindow w2(nullptr, &p, true);
+    QCOMPARE(w2.session()->projectDir(), QFileInfo(m_project).absoluteFilePath());
+    QVERIFY(w2.recentFiles().contains(QFileInfo(QDir(m_project).filePath("Test.Inp")).absoluteFilePath()));
+    QVERIFY(w2.action("actVehicle"));
+    QCOMPARE(w2.action("actVehicle")->text(), QString("Flight Vehicle State-Space"));
+    QVERIFY(!w2.action("actMixing")->shortcut().isEmpty());
+  }
+};
+
+QTEST_MAIN(TestGui)
+#include "test_gui.moc"

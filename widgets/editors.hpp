@@ -1,0 +1,80 @@
+// Text and systems-file views:
+//   CodeEditor   QPlainTextEdit with a line-number gutter; gotoLine() for diagnostics.
+//   InpEditor    the input-file editor: edit/save the .Inp, process the dataset under the cursor
+//                or the batch set (through the Session), with a log of the run.
+//   QdrViewer    the systems file: entries list; a system's A B C D as tables, its variable
+//                definitions and eigenvalues (core FrequencyEvaluator::poles); a matrix as a table.
+#pragma once
+
+#include <QPlainTextEdit>
+#include <QWidget>
+
+class QListWidget;
+class QTabWidget;
+class QTableWidget;
+class QLabel;
+class QComboBox;
+
+namespace maxq::gui {
+
+class Session;
+
+class CodeEditor : public QPlainTextEdit {
+  Q_OBJECT
+ public:
+  explicit CodeEditor(QWidget* parent = nullptr);
+  int gutterWidth() const;
+  void paintGutter(class QPaintEvent* event);
+  void gotoLine(int line);  // 1-based; selects the line
+  int currentLine() const { return textCursor().blockNumber() + 1; }
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  QWidget* m_gutter;
+};
+
+class InpEditor : public QWidget {
+  Q_OBJECT
+ public:
+  InpEditor(Session* session, QWidget* parent = nullptr);
+  bool openFile(const QString& path);
+  bool save();
+  QString path() const { return m_path; }
+  CodeEditor* editor() const { return m_edit; }
+  QPlainTextEdit* log() const { return m_log; }
+  // Title of the dataset containing the cursor line ("" outside any dataset).
+  QString datasetAtCursor() const;
+  // Saves, reloads the Session's input file, and runs the dataset at the cursor / the batch set.
+  bool processDatasetAtCursor();
+  bool processBatch();
+
+ private:
+  bool saveAndReload();
+  Session* m_session;
+  QString m_path;
+  CodeEditor* m_edit;
+  QPlainTextEdit* m_log;
+  QComboBox* m_datasets;
+};
+
+class QdrViewer : public QWidget {
+  Q_OBJECT
+ public:
+  QdrViewer(Session* session, QWidget* parent = nullptr);
+  void refresh();
+  bool showEntry(const QString& name);  // system title or matrix name
+  QListWidget* entries() const { return m_entries; }
+  QTableWidget* table(const QString& which) const;  // "A" "B" "C" "D" "Matrix" "Definitions" "Eigenvalues"
+
+ private:
+  void showRow(int row);
+  Session* m_session;
+  QListWidget* m_entries;
+  QTabWidget* m_tabs;
+  QLabel* m_summary;
+  QTableWidget* m_tables[7];
+};
+
+}  // namespace maxq::gui

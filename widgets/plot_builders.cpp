@@ -1,0 +1,128 @@
+#include "plot_builders.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace maxq::plot {
+
+PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& loci,
+                     const NicholsGridOptions& grid) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.kind = PlotKind::Nichols;
+  PlotPanel& p = spec.addPanel();
+  p.x.label = "Open-loop phase (deg)";
+  p.y.label = "Open-loop magnitude (dB)";
+  for (const NicholsGridLine& g : nicholsGrid(grid)) {
+    PlotCurve c;
+    char label[48];
+    std::snprintf(label, sizeof label,
+                  g.kind == NicholsGridLine::Kind::ClosedLoopMagnitude ? "%g dB" : "%g deg", g.value);
+    c.name = label;
+    c.role = CurveRole::Grid;
+    c.parametric = true;
+    c.x = g.phaseDeg;
+    c.y = g.magDb;
+    c.color = "#b8b8b8";
+    c.width = 0.7;
+    c.line = LineStyle::Dotted;
+    p.curves.push_back(std::move(c));
+  }
+  for (const NamedNichols& l : loci) {
+    PlotCurve c;
+    c.name = l.name;
+    c.parametric = true;
+    c.x = l.data.phaseDeg;
+    c.y = l.data.magDb;
+    p.curves.push_back(std::move(c));
+  }
+  PlotCurve crit;
+  crit.name = "critical point (-180 deg, 0 dB)";
+  crit.role = CurveRole::Reference;
+  crit.parametric = true;
+  crit.line = LineStyle::None;
+  crit.markers = true;
+  crit.color = "#d00000";
+  for (double ph = -180.0 - 360.0 * 4; ph <= 360.0 * 4; ph += 360.0)
+    if (ph >= grid.phaseMin && ph <= grid.phaseMax) {
+      crit.x.push_back(ph);
+      crit.y.push_back(0.0);
+    }
+  if (!crit.x.empty()) {
+    p.labels.push_back({crit.x.front() + 3.0, 1.0, "(-180 deg, 0 dB)"});
+    p.curves.push_back(std::move(crit));
+  }
+  p.x.fixedRange = true;
+  p.x.lo = grid.phaseMin;
+  p.x.hi = grid.phaseMax;
+  p.y.fixedRange = true;
+  p.y.lo = grid.dbMin;
+  p.y.hi = grid.dbMax;
+  return spec;
+}
+
+PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.kind = PlotKind::Bode;
+  spec.panels.resize(2);  // (no references kept across addPanel: it may reallocate)
+  spec.panels[0].title = "Magnitude";
+  spec.panels[0].x = {"Frequency (rad/s)", true};
+  spec.panels[0].y.label = "Magnitude (dB)";
+  spec.panels[1].title = "Phase";
+  spec.panels[1].x = {"Frequency (rad/s)", true};
+  spec.panels[1].y.label = "Phase (deg)";
+  for (const NamedBode& b : curves) {
+    spec.panels[0].curves.push_back(PlotCurve::of(b.name, b.data.w, b.data.magDb));
+    spec.panels[1].curves.push_back(PlotCurve::of(b.name, b.data.w, b.data.phaseDeg));
+  }
+  spec.panels[1].legend = false;
+  return spec;
+}
+
+PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv, const std::string& name) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.kind = PlotKind::Sigma;
+  PlotPanel& p = spec.addPanel();
+  p.x = {"Frequency (rad/s)", true};
+  p.y.label = "Singular values (dB)";
+  for (int k = 0; k < sv.sv.rows(); ++k) {
+    PlotCurve c;
+    c.name = sv.sv.rows() == 1 ? name : name + " " + std::to_string(k + 1);
+    c.x = sv.w;
+    c.y.resize(sv.w.size());
+    for (size_t i = 0; i < sv.w.size(); ++i) c.y[i] = 20.0 * std::log10(sv.sv(k, static_cast<int>(i)));
+    p.curves.push_back(std::move(c));
+  }
+  return spec;
+}
+
+PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& runs,
+                         const std::vector<PanelGroup>& panels) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.kind = PlotKind::TimeHistory;
+  for (const PanelGroup& g : panels) {
+    PlotPanel& p = spec.addPanel(g.title);
+    p.x.label = "Time (s)";
+    p.y.label = g.yLabel;
+    for (const NamedRun& r : runs) {
+      if (!r.result) continue;
+      for (const std::string& col : g.columns) {
+        const int j = findSignal(r.result->columns, col);
+        if (j < 0) continue;
+        PlotCurve c;
+        c.name = runs.size() > 1 ? col + " (" + r.name + ")" : col;
+        c.x.assign(r.result->t.data(), r.result->t.data() + r.result->t.size());
+        c.y.resize(c.x.size());
+        for (size_t i = 0; i < c.x.size(); ++i) c.y[i] = g.scale * r.result->y(static_cast<int>(i), j);
+        if (&r != &runs.front()) c.line = LineStyle::Dashed;
+        p.curves.push_back(std::move(c));
+      }
+    }
+  }
+  return spec;
+}
+
+}  // namespace maxq::plot

@@ -1,0 +1,76 @@
+#include "plot_pane.hpp"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+#include "prompter.hpp"
+
+namespace maxq::gui {
+
+PlotPane::PlotPane(Prompter* prompter, QWidget* parent)
+    : QWidget(parent), m_prompter(prompter), m_plot(new QCustomPlot(this)), m_readout(new QLabel(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  auto* bar = new QHBoxLayout;
+  auto* reset = new QPushButton(tr("Reset View"), this);
+  reset->setObjectName("resetView");
+  reset->setToolTip(tr("Back to the full data range (wheel zooms, drag pans)"));
+  auto* exportButton = new QPushButton(tr("Export..."), this);
+  exportButton->setObjectName("exportPlot");
+  exportButton->setToolTip(tr("Save as PNG, PDF, SVG or CSV of the plotted data"));
+  bar->addWidget(reset);
+  bar->addWidget(exportButton);
+  bar->addStretch(1);
+  m_readout->setObjectName("readout");
+  m_readout->setMinimumWidth(320);
+  bar->addWidget(m_readout);
+  layout->addLayout(bar);
+  layout->addWidget(m_plot, 1);
+  m_plot->setMinimumSize(320, 240);
+  connect(reset, &QPushButton::clicked, this, &PlotPane::resetView);
+  connect(exportButton, &QPushButton::clicked, this, &PlotPane::exportInteractive);
+  connect(m_plot, &QCustomPlot::mouseMove, this, &PlotPane::onMouseMove);
+}
+
+void PlotPane::setSpec(plot::PlotSpec spec) {
+  m_spec = std::move(spec);
+  plot::drawPlot(m_spec, m_plot);
+}
+
+std::vector<plot::DrawnPanel> PlotPane::drawn() const { return plot::describe(m_plot); }
+
+bool PlotPane::exportTo(const QString& path, int width, int height, QString* error) {
+  return plot::exportPlot(m_spec, m_plot, path, width, height, error);
+}
+
+void PlotPane::resetView() { plot::resetRanges(m_spec, m_plot); }
+
+QString PlotPane::readoutAt(double px, double py) const {
+  int panel = 0;
+  double x = 0, y = 0;
+  if (!plot::coordinatesAt(m_plot, px, py, panel, x, y) || panel >= static_cast<int>(m_spec.panels.size()))
+    return {};
+  const plot::PlotPanel& p = m_spec.panels[static_cast<size_t>(panel)];
+  const QString xl = p.x.label.empty() ? QString("x") : QString::fromStdString(p.x.label);
+  const QString yl = p.y.label.empty() ? QString("y") : QString::fromStdString(p.y.label);
+  return QString("%1 = %2,  %3 = %4").arg(xl).arg(x, 0, 'g', 5).arg(yl).arg(y, 0, 'g', 5);
+}
+
+void PlotPane::onMouseMove(QMouseEvent* event) {
+  m_readout->setText(readoutAt(event->position().x(), event->position().y()));
+}
+
+void PlotPane::exportInteractive() {
+  if (!m_prompter) return;
+  auto path = m_prompter->pickFile(tr("Export Plot"), FileMode::Save, {},
+                                   tr("PNG image (*.png);;PDF (*.pdf);;SVG (*.svg);;CSV data (*.csv)"));
+  if (!path) return;
+  QString error;
+  if (!exportTo(*path, 1000, 700, &error))
+    m_prompter->showMessage(MessageKind::Error, tr("Export Plot"), error);
+}
+
+}  // namespace maxq::gui
