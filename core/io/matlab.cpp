@@ -421,6 +421,10 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
         dims.push_back(static_cast<long>(v));
       }
       if (dims.size() == 1) dims.push_back(dims[0]);
+      if (dims.size() == 2 && (dims[0] > 100000 || dims[1] > 100000 || dims[0] * dims[1] > 100000000)) {
+        diag.error(at, f + "(" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + ") is too large");
+        return std::nullopt;
+      }
       if (dims.size() != 2) {
         diag.error(at, "expected " + f + "(n) or " + f + "(r,c)");
         return std::nullopt;

@@ -93,7 +93,7 @@ void writeNames(std::string& out, const char* what, const std::vector<std::strin
 class QdrParser {
  public:
   QdrParser(const std::string& text, const std::string& file, Diagnostics& diag)
-      : m_lines(splitLines(text)), m_file(file), m_diag(diag) {}
+      : m_lines(splitLines(text)), m_file(file), m_diag(diag), m_textSize(static_cast<long>(text.size())) {}
 
   void run(std::vector<QdrFile::Entry>& entries) {
     std::map<std::string, int> systems, matrices;
@@ -219,6 +219,13 @@ class QdrParser {
   }
 
   bool values(long rows, long cols, Eigen::MatrixXd& m, const std::string& what) {
+    // Each value needs at least two characters: a size beyond that cannot be in the file
+    // (and must not make us allocate it).
+    if (rows > 0 && cols > 0 && (rows > m_textSize / 2 || cols > m_textSize / 2 / rows)) {
+      error(m_i - 1, what + ": size " + std::to_string(rows) + " X " + std::to_string(cols) +
+                         " is larger than the file could hold");
+      return false;
+    }
     m.resize(rows, cols);
     const long total = rows * cols;
     long got = 0;
@@ -400,6 +407,7 @@ class QdrParser {
   std::vector<std::string> m_lines;
   std::string m_file;
   Diagnostics& m_diag;
+  long m_textSize = 0;
   size_t m_i = 0;
 };
 

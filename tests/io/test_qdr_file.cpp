@@ -183,6 +183,8 @@ TEST(QdrFile, MalformedFilesReportFileAndLine) {
        "    2  x\n",
        "b.Qdr:10: error: expected definition of States 1 ('1  name (unit)'), found '2  x'"},
       {"MATRIX ......\nK\nSize = 1 X 1\n5\nbogus\n", "b.Qdr:5: error: expected a line of dashes ending the matrix 'K', found 'bogus'"},
+      {"MATRIX ......\nHuge\nSize = 4000000000 X 4000000000\n1\n",
+       "b.Qdr:3: error: matrix 'Huge': size 4000000000 X 4000000000 is larger than the file could hold"},
       {"GARBAGE HERE\n", "b.Qdr:1: error: expected an entry header 'STATE-SPACE SYSTEM ......' or 'MATRIX ......', found 'GARBAGE HERE'"},
       {"MATRIX ......\nK\nSize = 1 X 1\n5\n" + sep + "MATRIX ......\nK\nSize = 1 X 1\n6\n" + sep,
        "b.Qdr:7: error: duplicate matrix name 'K': already defined at line 2; this entry is ignored"},
