@@ -71,6 +71,16 @@ TEST(TransferFunctionDataset, DocExamplePitchFcs) {
   EXPECT_EQ(s.inputs[0], (Signal{"Theta Error", "rad"}));
   EXPECT_EQ(s.inputs[2], (Signal{"Normal Acceleration Nz", "ft/sec^2"}));
   EXPECT_EQ(s.outputs[0], (Signal{"Pitch Accel Demand", "rad/sec^2"}));
+  // Poles: MQHP -0.2, MNZ_LAG -2, MRO -14 +- 14.2829j, Integrator 0 (analytic).
+  {
+    Eigen::VectorXcd ev = s.A.eigenvalues();
+    const cd want[5] = {-0.2, -2.0, cd(-14, std::sqrt(204.0)), cd(-14, -std::sqrt(204.0)), 0.0};
+    for (cd w : want) {
+      double best = 1e9;
+      for (int i = 0; i < 5; ++i) best = std::min(best, std::abs(ev[i] - w));
+      EXPECT_LE(best, 1e-12) << w;
+    }
+  }
   // y = MRO [ (0.24 + 0.00696/s) u1 + (1 - 0.5 MQHP) u2 + 0.002 MNZ_LAG u3 ], by polynomials.
   const TransferFunction mqhp{{1, 0}, {1, 0.2}}, mnz{{1}, {0.5, 1}}, mro{{400}, {1, 28, 400}};
   for (cd z : {cd(0, 0.05), cd(0, 1), cd(0, 20), cd(0.3, 2)}) {
