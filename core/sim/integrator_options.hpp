@@ -1,8 +1,15 @@
 // Options of the CVODE integrator (SUNDIALS 6.4) used by every time-domain simulation.
 //
 // The systems are linear between events, so the Jacobian is the constant closed-loop A of the
-// current phase and saturation mode; it is supplied exactly (never finite-differenced) to a dense
-// direct linear solver. Error control per state: |e_i| <= relTol |x_i| + absTol.
+// current phase and saturation mode, and it is always used exactly (never finite-differenced):
+//  - LinearSolver::Schur (default): each mode configuration's A is reduced once to real Schur
+//    form A = Q T Q^T (Q orthogonal, T upper quasi-triangular, cached per configuration); CVODE
+//    integrates xi = Q^T x, and every Newton system (I - gamma T) d = r is solved by
+//    quasi-triangular back substitution in O(n^2) with no factorisation (a SUNDIALS
+//    matrix-embedded linear solver). The error test then acts on xi; Q is orthogonal, so the
+//    2-norm of the local error is the same as in x.
+//  - LinearSolver::Dense: SUNDIALS' dense LU on I - gamma A with A supplied as the Jacobian;
+//    error control per state |e_i| <= relTol |x_i| + absTol.
 #pragma once
 
 #include <string>
@@ -14,6 +21,8 @@ struct IntegratorOptions {
   // BDF (orders 1..5, Newton with the exact Jacobian) suits stiff systems (fast actuators beside
   // slow attitude modes); Adams (orders 1..12, also Newton) is cheaper for non-stiff ones.
   Method method = Method::Bdf;
+  enum class LinearSolver { Schur, Dense };
+  LinearSolver linearSolver = LinearSolver::Schur;
   double relTol = 1e-8;       // > 0 and < 1
   double absTol = 1e-10;      // > 0; in the units of the states
   double maxStep = 0.0;       // 0 = no limit; else > 0 (seconds)

@@ -156,14 +156,30 @@ PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vect
   return pm;
 }
 
+// The matrices in the integration coordinates xi of one mode configuration: xi = Q^T x with the
+// real Schur basis Q (Schur solver), or xi = x (Dense solver, Q empty).
+struct Coords {
+  Eigen::MatrixXd Q;
+  Eigen::MatrixXd Ai, Bi, Czi, Cri;  // Q^T Aeff Q (= T), Q^T Bweff, Cz Q, Cr Q
+  Eigen::VectorXd ci;                // Q^T ceff
+};
+
 // The integrator's view of the current phase and saturation modes.
 struct Rhs {
   const PhaseModel* pm = nullptr;
-  Eigen::MatrixXd Aeff, Bweff;
+  bool schur = true;
+  Eigen::MatrixXd Aeff, Bweff;  // original coordinates
   Eigen::VectorXd ceff;
   Eigen::VectorXd w;
   std::vector<int> mode;  // per channel: 0 linear, +1 upper, -1 lower
   double segEnd = 0.0;
+  std::map<std::vector<int>, Coords> cache;  // per mode configuration of the current phase
+  const Coords* co = nullptr;
+
+  Eigen::VectorXd toX(const Eigen::VectorXd& xi) const { return co->Q.size() ? Eigen::VectorXd(co->Q * xi) : xi; }
+  Eigen::VectorXd toXi(const Eigen::VectorXd& x) const {
+    return co->Q.size() ? Eigen::VectorXd(co->Q.transpose() * x) : x;
+  }
 
   void evalW(double t) {
     const bool left = t >= segEnd;
@@ -189,6 +205,30 @@ struct Rhs {
       }
     }
     w.resize(static_cast<Eigen::Index>(p.wSignal.size()));
+    auto it = cache.find(mode);
+    if (it == cache.end()) {
+      Coords c;
+      if (schur) {
+        Eigen::RealSchur<Eigen::MatrixXd> rs(Aeff, true);
+        if (rs.info() != Eigen::Success)
+          throw MaxqError("simulation: the real Schur form of the closed-loop A (" + std::to_string(p.n) +
+                          " states) did not converge; use IntegratorOptions::LinearSolver::Dense");
+        c.Q = rs.matrixU();
+        c.Ai = rs.matrixT();
+        c.Bi = c.Q.transpose() * Bweff;
+        c.ci = c.Q.transpose() * ceff;
+        c.Czi = p.Cz * c.Q;
+        c.Cri = p.Cr * c.Q;
+      } else {
+        c.Ai = Aeff;
+        c.Bi = Bweff;
+        c.ci = ceff;
+        c.Czi = p.Cz;
+        c.Cri = p.Cr;
+      }
+      it = cache.emplace(mode, std::move(c)).first;
+    }
+    co = &it->second;
   }
   // v for the current modes given z.
   Eigen::VectorXd vOf(const Eigen::VectorXd& z) const {
@@ -205,16 +245,16 @@ int rhsFn(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), n);
   Eigen::Map<Eigen::VectorXd> dx(N_VGetArrayPointer(ydot), n);
   r->evalW(t);
-  dx.noalias() = r->Aeff * x;
-  dx.noalias() += r->Bweff * r->w;
-  dx += r->ceff;
+  dx.noalias() = r->co->Ai * x;
+  if (r->w.size()) dx.noalias() += r->co->Bi * r->w;
+  dx += r->co->ci;
   return 0;
 }
 
 int jacFn(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
   auto* r = static_cast<Rhs*>(user);
   const auto n = static_cast<Eigen::Index>(r->pm->n);
-  Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(J), n, n) = r->Aeff;
+  Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(J), n, n) = r->co->Ai;
   return 0;
 }
 
@@ -224,11 +264,71 @@ int rootFn(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), p.n);
   r->evalW(t);
   for (int k = 0; k < nl(p); ++k) {
-    const double z = p.Cz.row(k).dot(x) + (p.Dzw.cols() ? p.Dzw.row(k).dot(r->w) : 0.0);
+    const double z = r->co->Czi.row(k).dot(x) + (p.Dzw.cols() ? p.Dzw.row(k).dot(r->w) : 0.0);
     g[2 * k] = std::isfinite(p.upper(k)) ? z - p.upper(k) : -1.0;
     g[2 * k + 1] = std::isfinite(p.lower(k)) ? z - p.lower(k) : 1.0;
   }
   return 0;
+}
+
+// Matrix-embedded SUNDIALS linear solver for the Schur coordinates: solves (I - gamma T) d = r with
+// T upper quasi-triangular (1x1 and 2x2 diagonal blocks) by column-oriented back substitution.
+struct SchurLS {
+  Rhs* rhs = nullptr;
+  void* mem = nullptr;
+};
+
+SUNLinearSolver_Type schurType(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
+int schurSetup(SUNLinearSolver, SUNMatrix) { return SUNLS_SUCCESS; }
+int schurSolve(SUNLinearSolver S, SUNMatrix, N_Vector xv, N_Vector bv, sunrealtype) {
+  auto* c = static_cast<SchurLS*>(S->content);
+  sunrealtype gamma = 0;
+  if (CVodeGetCurrentGamma(c->mem, &gamma) != CV_SUCCESS) return SUNLS_MEM_NULL;
+  const Eigen::MatrixXd& T = c->rhs->co->Ai;
+  const auto n = T.rows();
+  Eigen::Map<Eigen::VectorXd> x(N_VGetArrayPointer(xv), n);
+  Eigen::Map<const Eigen::VectorXd> b(N_VGetArrayPointer(bv), n);
+  x = b;
+  Eigen::Index i = n - 1;
+  while (i >= 0) {
+    if (i > 0 && T(i, i - 1) != 0.0) {
+      const Eigen::Index j = i - 1;
+      const double a11 = 1 - gamma * T(j, j), a12 = -gamma * T(j, i), a21 = -gamma * T(i, j),
+                   a22 = 1 - gamma * T(i, i);
+      const double det = a11 * a22 - a12 * a21;
+      if (det == 0.0) return SUNLS_PACKAGE_FAIL_REC;
+      const double xj = (a22 * x(j) - a12 * x(i)) / det, xi = (a11 * x(i) - a21 * x(j)) / det;
+      x(j) = xj;
+      x(i) = xi;
+      if (j > 0) x.head(j).noalias() += gamma * (T.block(0, j, j, 2) * x.segment(j, 2));
+      i -= 2;
+    } else {
+      const double d = 1 - gamma * T(i, i);
+      if (d == 0.0) return SUNLS_PACKAGE_FAIL_REC;
+      x(i) /= d;
+      if (i > 0) x.head(i) += (gamma * x(i)) * T.col(i).head(i);
+      i -= 1;
+    }
+  }
+  return SUNLS_SUCCESS;
+}
+int schurFree(SUNLinearSolver S) {
+  if (!S) return SUNLS_SUCCESS;
+  delete static_cast<SchurLS*>(S->content);
+  S->content = nullptr;
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver makeSchurSolver(SUNContext ctx, Rhs* rhs, void* mem) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  if (!S) throw MaxqError("SUNDIALS: out of memory");
+  S->content = new SchurLS{rhs, mem};
+  S->ops->gettype = schurType;
+  S->ops->setup = schurSetup;
+  S->ops->solve = schurSolve;
+  S->ops->free = schurFree;
+  return S;
 }
 
 void check(int flag, const char* call) {
@@ -248,10 +348,16 @@ class Cvode {
     check(CVodeInit(m_mem, rhsFn, t0, m_y), "CVodeInit");
     check(CVodeSStolerances(m_mem, o.relTol, o.absTol), "CVodeSStolerances");
     check(CVodeSetUserData(m_mem, rhs), "CVodeSetUserData");
-    m_J = SUNDenseMatrix(n, n, ctx);
-    m_LS = SUNLinSol_Dense(m_y, m_J, ctx);
-    check(CVodeSetLinearSolver(m_mem, m_LS, m_J), "CVodeSetLinearSolver");
-    check(CVodeSetJacFn(m_mem, jacFn), "CVodeSetJacFn");
+    if (rhs->schur) {
+      m_LS = makeSchurSolver(ctx, rhs, m_mem);
+      check(CVodeSetLinearSolver(m_mem, m_LS, nullptr), "CVodeSetLinearSolver");
+      CVodeSetLinearSolutionScaling(m_mem, SUNFALSE);  // the solve is exact for the current gamma
+    } else {
+      m_J = SUNDenseMatrix(n, n, ctx);
+      m_LS = SUNLinSol_Dense(m_y, m_J, ctx);
+      check(CVodeSetLinearSolver(m_mem, m_LS, m_J), "CVodeSetLinearSolver");
+      check(CVodeSetJacFn(m_mem, jacFn), "CVodeSetJacFn");
+    }
     check(CVodeSetMaxNumSteps(m_mem, o.maxStepsPerOutput), "CVodeSetMaxNumSteps");
     if (o.maxStep > 0) check(CVodeSetMaxStep(m_mem, o.maxStep), "CVodeSetMaxStep");
     if (o.initialStep > 0) check(CVodeSetInitStep(m_mem, o.initialStep), "CVodeSetInitStep");
@@ -264,7 +370,7 @@ class Cvode {
   ~Cvode() {
     CVodeFree(&m_mem);
     SUNLinSolFree(m_LS);
-    SUNMatDestroy(m_J);
+    if (m_J) SUNMatDestroy(m_J);
     N_VDestroy(m_y);
   }
   Cvode(const Cvode&) = delete;
@@ -438,6 +544,7 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
                                sc.phases[0].plant.title + "'");
     x(i) = value;
   }
+  rhs.schur = opt.integrator.linearSolver == IntegratorOptions::LinearSolver::Schur;
   rhs.mode.assign(static_cast<size_t>(nl(*pm)), 0);
   rhs.rebuild();
 
@@ -517,9 +624,10 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
     rhs.evalWRight(t);
     Eigen::VectorXd row(nrec);
     if (nrec) {
-      const Eigen::VectorXd z = zOf(xs);
+      Eigen::VectorXd z = rhs.co->Czi * xs;  // xs in integration coordinates
+      if (pm->Dzw.cols()) z.noalias() += pm->Dzw * rhs.w;
       const Eigen::VectorXd v = rhs.vOf(z);
-      row.noalias() = pm->Cr * xs;
+      row.noalias() = rhs.co->Cri * xs;
       if (pm->Drw.cols()) row.noalias() += pm->Drw * rhs.w;
       if (pm->Drv.cols()) row.noalias() += pm->Drv * v;
       for (int c = 0; c < nrec; ++c)
@@ -534,13 +642,13 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
   };
 
   settleModes(t0, x);
-  auto cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t0, x);
+  auto cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t0, rhs.toXi(x));
   size_t gi = 0;  // next grid index
   auto isGrid = [&](double t) {
     while (gi < grid.size() && grid[gi] < t - mergeTol) ++gi;
     return gi < grid.size() && std::abs(grid[gi] - t) <= mergeTol;
   };
-  recordRow(t0, x, isGrid(t0) || opt.eventRows);
+  recordRow(t0, rhs.toXi(x), isGrid(t0) || opt.eventRows);
 
   double t = t0;
   size_t bi = 0;
@@ -578,7 +686,11 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
             changed = true;
           }
         }
-        if (changed) rhs.rebuild();
+        if (changed) {
+          const Eigen::VectorXd xOrig = rhs.toX(cv->x());
+          rhs.rebuild();
+          cv->x() = rhs.toXi(xOrig);
+        }
         const Eigen::VectorXd xs = cv->x();
         recordRow(t, xs, opt.eventRows || isGrid(t));
         cv->reinit(t, res.stats);
@@ -589,11 +701,12 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
       if (!toGrid || t >= tStop) break;
     }
     t = tStop;
-    Eigen::VectorXd xs = cv->x();
+    Eigen::VectorXd xs = cv->x();  // integration coordinates
     // Left-limit row at the segment end when it is a grid time (replaced below if a jump follows).
     const bool gridHere = isGrid(t);
     if (gridHere) recordRow(t, xs, true);
     if (t >= sc.tEnd) break;
+    xs = rhs.toX(xs);  // original coordinates from here
     const bool phaseSwitch = phaseIdx + 1 < sc.phases.size() &&
                              std::abs(sc.phases[phaseIdx + 1].startTime - t) <= tolT;
     if (phaseSwitch) {
@@ -651,18 +764,20 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
       ++phaseIdx;
       pm = newPm;
       rhs.pm = pm;
+      rhs.cache.clear();
       rhs.mode = newMode;
       rhs.rebuild();
       res.switches.push_back(std::move(rep));
       xs = xn;
       settleModes(t, xs);
-      cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t, xs);
+      cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t, rhs.toXi(xs));
     } else {
       settleModes(t, xs);
+      cv->x() = rhs.toXi(xs);
       cv->reinit(t, res.stats);
     }
     rhs.segEnd = sc.tEnd;  // right-side values for the row below
-    recordRow(t, xs, opt.eventRows || gridHere);
+    recordRow(t, cv->x(), opt.eventRows || gridHere);
   }
   cv->harvest(res.stats);
   for (auto& [name, idx] : openEvent) {
@@ -675,7 +790,7 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
     res.t(static_cast<Eigen::Index>(i)) = rowT[i];
     if (nrec) res.y.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
   }
-  res.finalState = cv->x();
+  res.finalState = rhs.toX(cv->x());
   for (const auto& s : sc.phases[phaseIdx].plant.states) res.finalStateNames.push_back(s.name);
   return res;
 }

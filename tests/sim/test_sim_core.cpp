@@ -172,7 +172,9 @@ void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, 
 
 TEST(Simulator, LagIntoSaturationExactExponentials) {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
-  for (auto method : {IntegratorOptions::Method::Bdf, IntegratorOptions::Method::Adams}) {
+  for (auto [method, solver] : {std::pair{IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Schur},
+                                {IntegratorOptions::Method::Adams, IntegratorOptions::LinearSolver::Schur},
+                                {IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Dense}}) {
     SimScenario sc;
     SimPhase ph;
     ph.plant = lagLoop(tau, k);
@@ -182,6 +184,7 @@ TEST(Simulator, LagIntoSaturationExactExponentials) {
     sc.tEnd = 3.0;
     SimOptions o;
     o.integrator.method = method;
+    o.integrator.linearSolver = solver;
     o.outputInterval = 0.02;
     const auto r = simulate(sc, o);
     ASSERT_EQ(r.columns.size(), 1u);  // default record: the outputs that are not limited
@@ -293,6 +296,12 @@ SimScenario switchScenario(const std::string& unitOfX2, bool giveQ) {
 TEST(Simulator, PhaseSwitchCarriesStatesByName) {
   SimOptions o;
   o.outputInterval = 0.05;
+  {
+    SimOptions d = o;
+    d.integrator.linearSolver = IntegratorOptions::LinearSolver::Dense;
+    const auto a = simulate(switchScenario("ft", false), o), b = simulate(switchScenario("ft", false), d);
+    EXPECT_TRUE(maxq::test::matricesNear(a.y, b.y, 1e-7));
+  }
   const auto r = simulate(switchScenario("ft", false), o);
   const double x1 = 1 - std::exp(-1.0);
   double err = 0;
