@@ -24,6 +24,8 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
+
 #include "analysis/frequency_response.hpp"
 #include "analysis/loops.hpp"
 #include "analysis/margins.hpp"
@@ -35,6 +37,25 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// CPU time of this process (all threads), seconds: less sensitive than wall time to other
+// processes sharing the cores.
+double cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// min CPU seconds of `repeats` runs of f
+double cpuTimeIt(int repeats, const std::function<void()>& f) {
+  double best = INFINITY;
+  for (int r = 0; r < repeats; ++r) {
+    const double a = cpuNow();
+    f();
+    best = std::min(best, cpuNow() - a);
+  }
+  return best;
+}
 
 // min and median of `repeats` runs of f
 std::pair<double, double> timeIt(int repeats, const std::function<void()>& f) {
@@ -133,6 +154,8 @@ int main(int argc, char** argv) {
   auto [setupMin, setupMed] = timeIt(repeats, [&] { FrequencyEvaluator ev(sys, schur1); });
   auto [h1Min, h1Med] = timeIt(std::min(repeats, 3), [&] { rh = freqResponse(sys, w, hess1); });
   auto [hAllMin, hAllMed] = timeIt(std::min(repeats, 3), [&] { rh = freqResponse(sys, w, hessAll); });
+  const double cpuS1 = cpuTimeIt(repeats, [&] { rs = freqResponse(sys, w, schur1); });
+  const double cpuH1 = cpuTimeIt(1, [&] { rh = freqResponse(sys, w, hess1); });
   const double diffSH = normwiseDiff(rs, rh);
   {
     std::vector<double> flat;  // N rows of [re(G(:)) im(G(:))], column-major vec of 3x3
@@ -150,7 +173,10 @@ int main(int argc, char** argv) {
             << "| (Schur setup alone: balance, Schur, block split) | 1 | " << setupMin << " / " << setupMed << " |\n"
             << "| Hessenberg LU | all | " << hAllMin << " / " << hAllMed << " |\n"
             << "| Hessenberg LU | 1 | " << h1Min << " / " << h1Med << " |\n"
+            << "CPU time, 1 thread: Schur " << cpuS1 << " s, Hessenberg " << cpuH1 << " s\n"
             << "Schur vs Hessenberg max normwise relative difference: " << diffSH << "\n\n";
+  res.put("ours_freq100_schur_1_cpu_s", cpuS1);
+  res.put("ours_freq100_hess_1_cpu_s", cpuH1);
   res.put("ours_freq100_schur_all_s", sAllMin);
   res.put("ours_freq100_schur_1_s", s1Min);
   res.put("ours_freq100_schur_setup_s", setupMin);

@@ -19,9 +19,9 @@ fclose(fid);
 
 fid = fopen(fullfile(d, 'freq100_w.bin'), 'r'); w = fread(fid, Inf, 'double')'; fclose(fid);
 sys = ss(load(fullfile(d, 'freq100_A.txt')), load(fullfile(d, 'freq100_B.txt')), load(fullfile(d, 'freq100_C.txt')), zeros(3));
-times = [];
+times = []; cpus = [];
 for r = 1:2
-  tic; H = freqresp(sys, w); times(end+1) = toc;
+  c0 = cputime; tic; H = freqresp(sys, w); times(end+1) = toc; cpus(end+1) = cputime - c0;
 end
 fid = fopen(fullfile(d, 'freq100_ours.bin'), 'r'); F = fread(fid, [18, Inf], 'double'); fclose(fid);
 N = numel(w); G = reshape(F(1:9, :) + 1i * F(10:18, :), 3, 3, N);
@@ -35,6 +35,9 @@ printf('| operation | Octave s (runs) | ours s | ratio |\n|---|---|---|---|\n');
 printf('| freqresp n=100 3x3 25,000 pts | %s | %.4g (Schur, all threads) | %.1fx |\n', mat2str(times, 4), ours.ours_freq100_schur_all_s, tO / ours.ours_freq100_schur_all_s);
 printf('| same, ours 1 thread | | %.4g | %.1fx |\n', ours.ours_freq100_schur_1_s, tO / ours.ours_freq100_schur_1_s);
 printf('| same, ours Hessenberg 1 thread | | %.4g | %.1fx |\n', ours.ours_freq100_hess_1_s, tO / ours.ours_freq100_hess_1_s);
+printf('| CPU time (less sensitive to other load), freqresp | %s | %.4g (Schur, 1 thread) | %.1fx |\n', mat2str(cpus, 4), ours.ours_freq100_schur_1_cpu_s, min(cpus) / ours.ours_freq100_schur_1_cpu_s);
+printf('| CPU time, ours Hessenberg 1 thread | | %.4g | %.1fx |\n', ours.ours_freq100_hess_1_cpu_s, min(cpus) / ours.ours_freq100_hess_1_cpu_s);
+fprintf(res, 'octave_freq100_cpu_s = %.9g\n', min(cpus));
 printf('agreement with Octave freqresp: max normwise relative difference %.3g (target <= 1e-9)\n\n', err);
 fprintf(res, 'octave_freq100_s = %.9g\noctave_vs_ours_rel = %.9g\nratio_schur_all = %.9g\n', tO, err, tO / ours.ours_freq100_schur_all_s);
 
