@@ -4,6 +4,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -73,8 +74,14 @@ void FileSelectDialog::setFiles(const QStringList& inps, const QStringList& qdrs
   m_qdr->clear();
   m_inp->addItems(inps);
   m_qdr->addItems(qdrs);
-  // A systems file that does not exist yet (created on the first save) is offered too.
-  if (!currentQdr.isEmpty() && !qdrs.contains(currentQdr, Qt::CaseInsensitive)) m_qdr->addItem(currentQdr);
+  // A systems file that does not exist yet (created on the first save) is offered too: the
+  // current one and one per input file without its own (Vehicle.Inp -> Vehicle.Qdr).
+  QStringList extra;
+  if (!currentQdr.isEmpty()) extra << currentQdr;
+  for (const QString& i : inps) extra << QFileInfo(i).completeBaseName() + ".Qdr";
+  for (const QString& q : extra)
+    if (!qdrs.contains(q, Qt::CaseInsensitive) && m_qdr->findItems(q, Qt::MatchFixedString).isEmpty())
+      m_qdr->addItem(q);
   if (!selectIn(m_inp, currentInp) && m_inp->count()) m_inp->setCurrentRow(0);
   if (!selectIn(m_qdr, currentQdr) && m_qdr->count()) m_qdr->setCurrentRow(0);
 }

@@ -456,6 +456,63 @@ class TestGui : public QObject {
     QVERIFY(p.failures().isEmpty());
   }
 
+  // The seed's first steps on the vehicle of docs/file-formats/vehicle.md: Flight Vehicle
+  // State-Space (select files, select the dataset, run), then Create Mixing Logic/TVC with the
+  // Acceleration Control dialog and "save in systems file?", then the systems-file viewer.
+  void vehicleModelingAndMixingLogicFlow() {
+    const QString doc = readText(QString(MAXQ_EXAMPLES_DIR) + "/../../docs/file-formats/vehicle.md");
+    QVERIFY2(!doc.isEmpty(), "docs/file-formats/vehicle.md not found");
+    const int a = doc.indexOf("```inp\n") + 7;
+    const QString vehicleBlock = doc.mid(a, doc.indexOf("```", a) - a);
+    QVERIFY(vehicleBlock.startsWith("FLIGHT VEHICLE INPUT DATA"));
+    writeText(QDir(m_project).filePath("Vehicle.Inp"), vehicleBlock);
+    const QString title = "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec";
+
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    DialogScript script;
+    script.steps = {{"fileSelectDialog", pickFiles("Vehicle.Inp", "Vehicle.Qdr")},
+                    {"datasetSelectDialog", pickDataset(title)},
+                    {"fileSelectDialog", pickFiles("Vehicle.Inp", "Vehicle.Qdr")},
+                    {"datasetSelectDialog", pickDataset(title)},
+                    {"mixingLogicDialog", [](QDialog* d) {
+                       auto* m = static_cast<MixingLogicDialog*>(d);
+                       const MixingDialogOptions o = m->options();  // defaults: ThVC, roll pitch yaw
+                       return int(o.matrixName == "ThVC" && o.pdot && o.qdot && o.rdot && !o.ax
+                                      ? QDialog::Accepted : QDialog::Rejected);
+                     }}};
+    w.setDialogHook(std::ref(script));
+    QVERIFY(w.runProgramFlow("FLIGHT VEHICLE INPUT DATA", "FLIGHT VEHICLE"));
+    QVERIFY(w.session()->waitForIdle());
+    const StateSpace* v = w.session()->qdr().findSystem(title.toStdString());
+    QVERIFY2(v, w.session()->diagnostics().toString().c_str());
+    QVERIFY(v->ninputs() >= 24);
+    QVERIFY(v->nstates() >= 8);
+    // (the pointer is into the Session's systems file, which later saves replace: keep the sizes)
+    const int ns = v->nstates(), ni = v->ninputs(), no = v->noutputs();
+    QVERIFY(QFileInfo(QDir(m_project).filePath("Vehicle.Qdr")).size() > 0);
+
+    p.expectYesNo(true, "Save it in systems file");
+    QVERIFY(w.mixingLogicFlow());
+    QVERIFY(w.session()->waitForIdle());
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    QVERIFY2(p.errors().isEmpty(), qPrintable(p.errors().join("\n")));
+    const NamedMatrix* k = w.session()->qdr().findMatrix("ThVC");
+    QVERIFY2(k, w.session()->diagnostics().toString().c_str());
+    QCOMPARE(k->value.rows(), 24);
+    QCOMPARE(k->value.cols(), 3);
+    QVERIFY(script.steps.empty());
+
+    QdrViewer* viewer = w.openQdrViewer();
+    QVERIFY(viewer->showEntry(title));
+    QCOMPARE(viewer->table("A")->rowCount(), ns);
+    QCOMPARE(viewer->table("Eigenvalues")->rowCount(), ns);
+    QCOMPARE(viewer->table("Definitions")->rowCount(), ns + ni + no);
+    QVERIFY(viewer->showEntry("ThVC"));
+    QCOMPARE(viewer->table("Matrix")->rowCount(), 24);
+  }
+
   // Closed-loop time response: a step into dx/dt = -x + u, y = x; the plotted y(t) = 1 - e^-t.
   void simulationPane() {
     ScriptedPrompter p;
