@@ -60,7 +60,11 @@ StateSpace staticGain(const Eigen::MatrixXd& K, std::string title = {});
 int findSignal(const std::vector<Signal>& list, const std::string& name);
 
 // ---- block-diagram operations (all validate their arguments; size mismatches throw MaxqError
-// naming both systems by title and their sizes) ----
+// naming both systems by title and their sizes, e.g.
+// "series: 'Actuators' has 42 outputs but 'Vehicle' has 43 inputs") ----
+// Result titles: series "<g1> -> <g2>", parallel "<g1> + <g2>", feedback "<g> with feedback <h>",
+// append "<g1>, <g2>, ..."; select/scale keep the title. Signal names carry through; states are
+// concatenated without renaming (core/linear/interconnect.hpp prefixes colliding names).
 
 // y = G2 (G1 u): the output of g1 drives the input of g2. Sizes: g1.noutputs == g2.ninputs.
 // States: [x1; x2]. Inputs of g1, outputs of g2.

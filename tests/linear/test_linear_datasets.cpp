@@ -309,3 +309,26 @@ TEST(InterconnectionDataset, NotesForUnconnectedInputs) {
   const StateSpace& fcs = *qdr.findSystem(test::kFcsTitle);
   EXPECT_TRUE(test::matricesNear(s.D, Eigen::MatrixXd{{fcs.D(1, 1), 0.0}}, 0));
 }
+
+TEST(LinearProcessors, RegisteredInTheProcessorTable) {
+  const ProcessorInfo* tf = findProcessor(kTransferFunctionsKeyword);
+  const ProcessorInfo* ic = findProcessor(kInterconnectionKeyword);
+  ASSERT_NE(tf, nullptr);
+  ASSERT_NE(ic, nullptr);
+  EXPECT_EQ(tf->run, &processTransferFunctionsDataset);
+  EXPECT_EQ(ic->run, &processInterconnectionDataset);
+  // Through runDataset, with the systems file holding the example systems.
+  Diagnostics diag;
+  InpFile f = parseInpText(test::inpBlocks(icDoc())[1], "RLB.Inp", diag);
+  QdrFile qdr = test::exampleSystems();
+  RunContext ctx;
+  ctx.inp = &f;
+  ctx.qdr = &qdr;
+  ctx.qdrPath = "RLB.Qdr";
+  ctx.diag = &diag;
+  ASSERT_TRUE(runDataset(f.datasets[0], ctx)) << diag.toString();
+  const StateSpace* ol = qdr.findSystem("Open-Loop System, Max-Q");
+  ASSERT_NE(ol, nullptr);
+  EXPECT_EQ(ol->ninputs(), 7);
+  EXPECT_EQ(ol->outputs[0], (Signal{"FCS Roll Accel Demand", "rad/sec^2"}));
+}
