@@ -5,6 +5,11 @@ add_library(maxq_cli_lib STATIC ${_cli_src})
 target_include_directories(maxq_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxq_cli_lib PUBLIC maxq_core)
 target_compile_options(maxq_cli_lib PRIVATE ${MAXQ_WARNINGS})
+if(MAXQ_BUILD_GUI)
+  # Offscreen plots for `analyze` and `plot` (maxq_render: Qt inside, no Qt in its headers).
+  target_link_libraries(maxq_cli_lib PUBLIC maxq_render)
+  target_compile_definitions(maxq_cli_lib PRIVATE MAXQ_HAVE_RENDER=1)
+endif()
 
 add_executable(maxq-cli main.cpp)
 target_link_libraries(maxq-cli PRIVATE maxq_cli_lib)

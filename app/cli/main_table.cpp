@@ -12,9 +12,11 @@ int cmdShow(const Args&, std::ostream& out, std::ostream& err);
 int cmdExport(const Args&, std::ostream& out, std::ostream& err);
 int cmdImport(const Args&, std::ostream& out, std::ostream& err);
 int cmdSim(const Args&, std::ostream& out, std::ostream& err);
+int cmdSimulate(const Args&, std::ostream& out, std::ostream& err);
 int cmdFreq(const Args&, std::ostream& out, std::ostream& err);
 int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
 int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
+int cmdAnalyze(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -25,9 +27,11 @@ const std::vector<Command>& commands() {
       {"export", "export a system or matrix of a .Qdr to Matlab (m-file, ASCII, MAT v5)", cmdExport},
       {"import", "import a system (ASCII matrices or m-file) or a matrix into a .Qdr", cmdImport},
       {"sim", "simulate one linear system of a .Qdr from rest with a CSV input table", cmdSim},
+      {"simulate", "run a SIMULATION dataset (phases, limits, inputs) and write its CSV", cmdSimulate},
       {"freq", "frequency response of one channel of a .Qdr system to CSV", cmdFreq},
       {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
+      {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
   };
   return table;
 }

@@ -1,6 +1,7 @@
 #include "linear/interconnect.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <functional>
 #include <iomanip>
@@ -11,6 +12,37 @@
 namespace maxq {
 
 namespace {
+
+// Reciprocal condition estimate of M after a diagonal similarity balancing S^-1 M S that makes
+// the off-diagonal row and column norms of every index comparable (Osborne / LAPACK DGEBAL
+// style, factors restricted to powers of 2 so no rounding is introduced).
+double balancedRcond(Eigen::MatrixXd M) {
+  const Eigen::Index n = M.rows();
+  bool changed = true;
+  for (int sweep = 0; changed && sweep < 100; ++sweep) {
+    changed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double c = 0.0, r = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (j == i) continue;
+        c += std::abs(M(j, i));
+        r += std::abs(M(i, j));
+      }
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      const double total = c + r;
+      while (c < r / 2) { c *= 2; r /= 2; f *= 2; }
+      while (c >= r * 2) { c /= 2; r *= 2; f /= 2; }
+      if (f != 1.0 && (c + r) < 0.95 * total) {
+        M.row(i) /= f;
+        M.col(i) *= f;
+        changed = true;
+      }
+    }
+  }
+  return Eigen::PartialPivLU<Eigen::MatrixXd>(M).rcond();
+}
+
 
 std::string plural(long n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -402,7 +434,12 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
     MDH = Db * H;
   } else {
     Eigen::PartialPivLU<MatrixXd> lu(MatrixXd::Identity(ny, ny) - DG);
-    const double rc = lu.rcond();
+    // Singularity is judged on a diagonally balanced copy S^-1 (I - DG) S (Osborne's iteration,
+    // powers of 2): feedthrough chains with large gains (e.g. load torque per gimbal angle times
+    // actuator gain times mixing gains) make I - DG badly scaled, and an unscaled rcond would
+    // call such a well-posed, exactly solvable loop singular. Balancing does not change whether
+    // the matrix is invertible.
+    const double rc = balancedRcond(MatrixXd::Identity(ny, ny) - DG);
     if (!(rc > 1e3 * std::numeric_limits<double>::epsilon())) {
       // Output-level graph: y_i depends instantaneously on y_j when DG(i,j) != 0. The outputs in
       // cyclic strongly connected components (Tarjan) form the loop.

@@ -132,17 +132,23 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   if (!G)
     throw MaxqError("open-loop system '" + spec.openLoopTitle + "' is not in the systems file", spec.whereOpenLoop);
   const int M = static_cast<int>(spec.loopNames.size());
-  if (G->ninputs() != M || G->noutputs() != M)
+  if (G->ninputs() < M || G->noutputs() < M)
     throw MaxqError("open-loop system '" + G->title + "' has " + std::to_string(G->ninputs()) + " inputs and " +
-                        std::to_string(G->noutputs()) + " outputs, but " + std::to_string(M) + " loops are named",
+                        std::to_string(G->noutputs()) + " outputs, but " + std::to_string(M) +
+                        " loops are named (the loops are its first " + std::to_string(M) + " inputs and outputs)",
                     spec.whereOpenLoop);
   r.openLoopStates = G->nstates();
+  // The loops are the first M inputs and outputs; further inputs (commands, gust) and outputs
+  // (sensors) of the open-loop system do not take part.
+  std::vector<int> first(M);
+  for (int k = 0; k < M; ++k) first[k] = k;
+  const StateSpace Gloop = selectOutputs(selectInputs(*G, first), first);
   r.w = logspace(std::log10(spec.wmin), std::log10(spec.wmax), spec.points);
 
-  StateSpace L = *G;
+  StateSpace L = Gloop;
   std::string base;
   if (spec.positiveClosure) {
-    LoopTransfer lt = loopFromOpenLoopSystem(*G);
+    LoopTransfer lt = loopFromOpenLoopSystem(Gloop);
     L = lt.L;
     base = "L = -G (the physical loop closes with u = +y); ";
   } else {

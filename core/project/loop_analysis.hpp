@@ -1,9 +1,9 @@
 // Frequency Control Analysis: stability of each control axis with its loop opened at the
 // FCS / mixing-logic interface and the other loops closed, and closed-loop singular values.
 //
-// Input: an "open-loop system" G from the systems file whose inputs are the M acceleration
-// demands entering the mixing logic and whose outputs are the M FCS demands (M = 3: roll, pitch,
-// yaw). The physical loop closes with u = +y, so the negative-feedback loop transfer is L = -G
+// Input: an "open-loop system" G from the systems file whose first M inputs are the acceleration
+// demands entering the mixing logic and whose first M outputs are the FCS demands (M = 3: roll,
+// pitch, yaw); further inputs and outputs (commands, gust, sensors) are ignored here. The physical loop closes with u = +y, so the negative-feedback loop transfer is L = -G
 // (loopFromOpenLoopSystem). Axis i is analysed on L_i = [feedback(L, E_i)]_ii: loop i opened,
 // the others closed by negative unity feedback (loopAtATime). Margins follow the classical
 // negative-feedback convention (Matlab allmargin).
