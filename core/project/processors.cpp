@@ -15,6 +15,7 @@ bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx);  
 bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx);  // linear_processors.cpp
 bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx);    // linear_processors.cpp
 bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
+bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);  // sim_processor.cpp
 
 const std::vector<ProcessorInfo>& datasetProcessors() {
   static const std::vector<ProcessorInfo> table = {
@@ -27,6 +28,7 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {kFlightVehicleKeyword, "Flight Vehicle State-Space", processFlightVehicleDataset},
       {kMixingLogicKeyword, "Mixing Logic", processMixingLogicDataset},
       {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
+      {"SIMULATION", "Simulation", processSimulationDataset},
   };
   return table;
 }
@@ -41,6 +43,7 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"Transfer Functions", "SYSTEM OF TRANSFER FUNCTIONS"},
       {"System Connection", "INTERCONNECTION OF SYSTEMS"},
       {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
+      {"Simulation", "SIMULATION"},
   };
   return table;
 }

@@ -1,0 +1,279 @@
+#include "project/sim_processor.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+
+#include "sim/input_table.hpp"
+
+namespace maxq {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+std::vector<std::string> commaFields(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == ',') {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+std::string resolvePath(const std::string& dir, const std::string& p) {
+  std::filesystem::path path(p);
+  if (path.is_absolute() || dir.empty()) return p;
+  return (std::filesystem::path(dir) / path).string();
+}
+
+class LineParser {
+ public:
+  LineParser(const Dataset& d, const InpLine& l, Diagnostics& diag)
+      : m_at(d.at(l)), m_line(l), m_diag(diag), m_f(commaFields(l.valueText)) {}
+  const std::vector<std::string>& fields() const { return m_f; }
+  bool count(size_t minN, size_t maxN, const std::string& what) {
+    if (m_f.size() >= minN && m_f.size() <= maxN && !(m_f.size() == 1 && m_f[0].empty())) return true;
+    std::ostringstream os;
+    os << "expected " << (minN == maxN ? std::to_string(minN) : std::to_string(minN) + " to " + std::to_string(maxN))
+       << " comma-separated values (" << what << ") after ':', found "
+       << (m_f.size() == 1 && m_f[0].empty() ? 0 : m_f.size());
+    m_diag.error(m_at, os.str());
+    return false;
+  }
+  bool number(size_t i, double& v, const std::string& what) {
+    if (i < m_f.size() && parseNumber(m_f[i], v)) return true;
+    m_diag.error(m_at, "value " + std::to_string(i + 1) + " (" + what + "): '" + (i < m_f.size() ? m_f[i] : "") +
+                           "' is not a number");
+    return false;
+  }
+  const SourceLocation& at() const { return m_at; }
+
+ private:
+  SourceLocation m_at;
+  const InpLine& m_line;
+  Diagnostics& m_diag;
+  std::vector<std::string> m_f;
+};
+
+}  // namespace
+
+bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir, Diagnostics& diag,
+                            SimulationSpec& spec) {
+  const int errors0 = diag.errorCount();
+  spec = {};
+  struct PhaseLine {
+    double start;
+    std::string title;
+    SourceLocation at;
+  };
+  std::vector<PhaseLine> phases;
+  std::vector<LimitChannel> limits;
+  std::map<std::string, double> initial;
+  bool haveDuration = false, haveInterval = false;
+  for (const InpLine* lp : ds.dataLines()) {
+    const InpLine& l = *lp;
+    const SourceLocation at = ds.at(l);
+    if (!l.hasColon) {
+      diag.error(at, "expected 'label : values', found '" + trim(l.text) + "'");
+      continue;
+    }
+    LineParser p(ds, l, diag);
+    const std::string label = lower(l.label);
+    const auto& f = p.fields();
+    if (startsWith(label, "phase")) {
+      double t;
+      if (p.count(2, 2, "start time, system title") && p.number(0, t, "start time")) {
+        if (!qdr.findSystem(f[1]))
+          diag.error(at, "system '" + f[1] + "' is not in the systems file");
+        else
+          phases.push_back({t, f[1], at});
+      }
+    } else if (startsWith(label, "limit")) {
+      LimitChannel ch;
+      if (p.count(4, 5, "z output, v input, lower, upper[, name]") && p.number(2, ch.lower, "lower limit") &&
+          p.number(3, ch.upper, "upper limit")) {
+        ch.output = f[0];
+        ch.input = f[1];
+        ch.name = f.size() > 4 ? f[4] : "";
+        if (!(ch.lower < ch.upper))
+          diag.error(at, "lower limit " + f[2] + " must be below upper limit " + f[3]);
+        else
+          limits.push_back(ch);
+      }
+    } else if (startsWith(label, "input")) {
+      const std::string kind = trim(lower(l.label).substr(5));
+      std::vector<double> v;
+      auto nums = [&](size_t minN, size_t maxN, const std::string& what) {
+        if (!p.count(minN, maxN, what)) return false;
+        v.assign(f.size(), 0.0);
+        for (size_t i = 1; i < f.size(); ++i)
+          if (!p.number(i, v[i], what)) return false;
+        return true;
+      };
+      try {
+        InputSignal sig;
+        bool ok = true;
+        if (startsWith(kind, "step")) {
+          ok = nums(3, 3, "input, amplitude, time");
+          if (ok) sig = InputSignal::step(v[1], v[2]);
+        } else if (startsWith(kind, "ramp")) {
+          ok = nums(3, 4, "input, slope, start[, end]");
+          if (ok) sig = InputSignal::ramp(v[1], v[2], f.size() > 3 ? v[3] : InputSignal::INFINITY_TIME);
+        } else if (startsWith(kind, "lag")) {
+          ok = nums(4, 4, "input, amplitude, time, tau");
+          if (ok) sig = InputSignal::lag(v[1], v[2], v[3]);
+        } else if (startsWith(kind, "second")) {
+          ok = nums(5, 5, "input, amplitude, time, wn, zeta");
+          if (ok) sig = InputSignal::secondOrder(v[1], v[2], v[3], v[4]);
+        } else if (startsWith(kind, "sine")) {
+          ok = nums(3, 5, "input, amplitude, omega[, phase, time]");
+          if (ok) sig = InputSignal::sine(v[1], v[2], f.size() > 3 ? v[3] : 0.0, f.size() > 4 ? v[4] : 0.0);
+        } else if (startsWith(kind, "constant")) {
+          ok = nums(2, 2, "input, value");
+          if (ok) sig = InputSignal::constant(v[1]);
+        } else if (startsWith(kind, "table")) {
+          ok = p.count(2, 3, "input, csv file[, column]");
+          if (ok) {
+            Diagnostics td;
+            const InputTable tab = readInputTableCsv(resolvePath(projectDir, f[1]), td);
+            if (td.hasErrors()) {
+              diag.error(at, "input table '" + f[1] + "' has errors:");
+              diag.append(td);
+              ok = false;
+            } else {
+              int col = 0;
+              if (f.size() > 2) {
+                double c;
+                if (parseNumber(f[2], c)) col = static_cast<int>(c) - 1;
+                else col = findSignal([&] {
+                  std::vector<Signal> s;
+                  for (const auto& n : tab.names) s.push_back({n, ""});
+                  return s;
+                }(), f[2]);
+              }
+              if (col < 0 || col >= tab.ninputs()) {
+                diag.error(at, "input table '" + f[1] + "' has no column '" + (f.size() > 2 ? f[2] : "1") + "'");
+                ok = false;
+              } else {
+                std::vector<double> tt(tab.t.data(), tab.t.data() + tab.t.size()), uu(tab.t.size());
+                for (Eigen::Index k = 0; k < tab.t.size(); ++k) uu[k] = tab.u(k, col);
+                sig = InputSignal::table(tt, uu);
+              }
+            }
+          }
+        } else {
+          diag.error(at, "unknown input kind '" + trim(l.label.substr(5)) +
+                             "' (known: Step, Ramp, Lag, Second Order, Sine, Constant, Table)");
+          ok = false;
+        }
+        if (ok) spec.scenario.inputs[f[0]] += sig;
+      } catch (const MaxqError& e) {
+        diag.error(at, e.message());
+      }
+    } else if (startsWith(label, "duration")) {
+      if (p.count(1, 1, "seconds") && p.number(0, spec.scenario.tEnd, "duration")) haveDuration = true;
+    } else if (startsWith(label, "output interval")) {
+      if (p.count(1, 1, "seconds") && p.number(0, spec.options.outputInterval, "output interval")) haveInterval = true;
+    } else if (startsWith(label, "output file")) {
+      spec.outputFile = trim(l.valueText);
+    } else if (startsWith(label, "record")) {
+      for (const auto& s : f)
+        if (!s.empty()) spec.scenario.record.push_back(s);
+    } else if (startsWith(label, "initial state")) {
+      double v;
+      if (p.count(2, 2, "state name, value") && p.number(1, v, "value")) initial[f[0]] = v;
+    } else if (startsWith(label, "method")) {
+      const std::string m = lower(trim(l.valueText));
+      if (m == "bdf") spec.options.integrator.method = IntegratorOptions::Method::Bdf;
+      else if (m == "adams") spec.options.integrator.method = IntegratorOptions::Method::Adams;
+      else diag.error(at, "method must be BDF or Adams, not '" + trim(l.valueText) + "'");
+    } else if (startsWith(label, "relative tolerance")) {
+      p.count(1, 1, "relTol") && p.number(0, spec.options.integrator.relTol, "relative tolerance");
+    } else if (startsWith(label, "absolute tolerance")) {
+      p.count(1, 1, "absTol") && p.number(0, spec.options.integrator.absTol, "absolute tolerance");
+    } else {
+      diag.error(at, "unknown line '" + l.label +
+                         "' (known: Phase, Limit, Input <kind>, Duration, Output Interval, Output File, Record, "
+                         "Initial State, Method, Relative Tolerance, Absolute Tolerance)");
+    }
+  }
+  if (phases.empty() && diag.errorCount() == errors0)
+    diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Phase (start time, system title)' line");
+  if (!haveDuration) diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Duration (sec)' line");
+  if (!haveInterval) diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output Interval (sec)' line");
+  for (size_t i = 0; i < phases.size(); ++i) {
+    SimPhase ph;
+    ph.plant = *qdr.findSystem(phases[i].title);
+    ph.name = phases[i].title;
+    ph.startTime = phases[i].start;
+    if (i == 0) ph.initialStates = initial;
+    // Limits apply to every phase.
+    ph.limits = limits;
+    if (i > 0 && !(phases[i].start > phases[i - 1].start))
+      diag.error(phases[i].at, "phase start times must increase");
+    spec.scenario.phases.push_back(std::move(ph));
+  }
+  if (!phases.empty() && phases[0].start != 0.0 && diag.errorCount() == errors0) {
+    // Allowed: the run starts at the first phase's start time.
+  }
+  if (haveDuration && !phases.empty()) spec.scenario.tEnd = phases[0].start + spec.scenario.tEnd;
+  return diag.errorCount() == errors0;
+}
+
+bool runSimulation(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir, const std::string& csvPath,
+                   Diagnostics& diag, std::ostream* log, SimResult* out) {
+  SimulationSpec spec;
+  if (!parseSimulationDataset(ds, qdr, projectDir, diag, spec)) return false;
+  std::string path = csvPath;
+  if (path.empty()) {
+    if (spec.outputFile.empty()) {
+      diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output File' line (or give --csv)");
+      return false;
+    }
+    path = resolvePath(projectDir, spec.outputFile);
+  }
+  SimResult r;
+  try {
+    r = simulate(spec.scenario, spec.options);
+  } catch (const MaxqError& e) {
+    diag.error(ds.titleWhere, "simulation '" + ds.title + "': " + e.message());
+    return false;
+  }
+  if (!writeFileAtomically(path, simResultCsv(r), diag)) return false;
+  if (log) {
+    *log << "Simulation: " << ds.title << ": " << r.t.size() << " rows x " << r.columns.size() << " signals, "
+         << r.stats.steps << " steps -> " << path << '\n';
+    for (const auto& s : r.switches)
+      *log << "  switch at t = " << s.time << " s to '" << s.to << "': " << s.carried.size() << " states carried, "
+           << s.startedAtZero.size() << " new at 0, " << s.givenInitial.size() << " given, " << s.dropped.size()
+           << " dropped\n";
+    std::istringstream rep(r.limitReport());
+    std::string line;
+    while (std::getline(rep, line)) *log << "  " << line << '\n';
+    for (const auto& n : r.notes) *log << "  note: " << n << '\n';
+  }
+  if (out) *out = std::move(r);
+  return true;
+}
+
+bool processSimulationDataset(const Dataset& ds, RunContext& ctx) {
+  if (!ctx.qdr || !ctx.diag) return false;
+  return runSimulation(ds, *ctx.qdr, ctx.projectDir, "", *ctx.diag, ctx.log);
+}
+
+}  // namespace maxq

@@ -1,0 +1,53 @@
+// The SIMULATION dataset: a time-domain run of systems from the systems file (docs/file-formats/
+// simulation.md). Each phase names an already interconnected closed-loop system of the .Qdr whose
+// inputs and outputs include the limit channels; limits, inputs, events and outputs are lines:
+//
+//   SIMULATION ......
+//   Engine-9 out at 8 s
+//   Phase (start time, system title)           : 0.0 , Closed Loop Nominal
+//   Phase (start time, system title)           : 8.0 , Closed Loop Engine-9 Out
+//   Limit (z output, v input, lower, upper)    : dy9 cmd , dy9 lim , -0.0873 , 0.0873
+//   Input Step (input, amplitude, time)        : phi_cmd , -0.0349 , 0
+//   Input Lag (input, amplitude, time, tau)    : wind , 30 , 0 , 1.0
+//   Duration (sec)                             : 40
+//   Output Interval (sec)                      : 0.005
+//   Record (signals)                           : phi , theta , psi
+//   Output File                                : eng_out.csv
+//   -----
+//
+// Values are comma separated (names may contain blanks). Every problem is reported at its line.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "common/diagnostics.hpp"
+#include "io/inp_file.hpp"
+#include "io/qdr_file.hpp"
+#include "project/run_context.hpp"
+#include "sim/simulator.hpp"
+
+namespace maxq {
+
+inline constexpr const char* kSimulationKeyword = "SIMULATION";
+
+struct SimulationSpec {
+  SimScenario scenario;
+  SimOptions options;
+  std::string outputFile;  // as written in the dataset (relative to the project folder)
+};
+
+// Parses the dataset against the systems in `qdr`; tables named by "Input Table" lines are read
+// relative to `projectDir`. Returns false (with diagnostics) on any error.
+bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr, const std::string& projectDir,
+                            Diagnostics& diag, SimulationSpec& spec);
+
+// Parses, simulates and writes the CSV (to `csvPath` when not empty, else the dataset's Output
+// File relative to projectDir). Logs a summary and the limit report to `log` when given.
+bool runSimulation(const Dataset& dataset, const QdrFile& qdr, const std::string& projectDir,
+                   const std::string& csvPath, Diagnostics& diag, std::ostream* log, SimResult* result = nullptr);
+
+// The dataset processor (registered under kSimulationKeyword).
+bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);
+
+}  // namespace maxq
