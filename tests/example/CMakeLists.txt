@@ -1,0 +1,1 @@
+maxq_add_gtest(test_example SOURCES test_example.cpp LIBS maxq_cli_lib LABELS "example;octave")
