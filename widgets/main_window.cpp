@@ -530,14 +530,9 @@ bool MainWindow::simulationFlow() {
       },
       [this, result, title, inputName](bool ok) {
         if (!ok) return;
-        // Stacked panels, at most 4 outputs each (like the seed's figures 13.1 / 13.3).
+        // Stacked panels, one per output (like the seed's figures 13.1 / 13.3), at most six.
         std::vector<plot::PanelGroup> groups;
-        for (size_t k = 0; k < result->columns.size(); ++k) {
-          if (k % 4 == 0) groups.push_back({});
-          groups.back().columns.push_back(result->columns[k].name);
-          groups.back().title += (groups.back().title.empty() ? "" : ", ") + result->columns[k].name;
-          if (groups.back().yLabel.empty()) groups.back().yLabel = result->columns[k].unit;
-        }
+        for (const Signal& c : result->columns) groups.push_back({c.name, c.label(), {c.name}, 1.0});
         if (groups.size() > 6) groups.resize(6);
         openPlot(plot::timeHistorySpec(title + ": step in " + inputName, {{"run", result.get()}}, groups),
                  tr("Simulation: %1").arg(QString::fromStdString(title)));
