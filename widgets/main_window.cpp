@@ -33,7 +33,7 @@ namespace {
 constexpr int kFileRole = Qt::UserRole + 1;
 constexpr int kLineRole = Qt::UserRole + 2;
 const char* kVehicleKeyword = "FLIGHT VEHICLE INPUT DATA";
-const char* kActuatorKeyword = "ACTUATOR INPUT DATA";
+const char* kActuatorKeyword = "ACTUATOR MODEL";
 const char* kMixingKeyword = "MIXING LOGIC MATRIX";
 const char* kTfKeyword = "SYSTEM OF TRANSFER FUNCTIONS";
 const char* kInterconnectKeyword = "INTERCONNECTION OF SYSTEMS";

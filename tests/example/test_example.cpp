@@ -180,6 +180,72 @@ printf('pole_match %.3e\n', max(abs(sort(abs(e1)) - sort(abs(e2))))/max(abs(e2))
   EXPECT_LT(value("pole_match"), 1e-6);
 }
 
+namespace {
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i)
+      if (header[i].rfind(name + " (", 0) == 0 || header[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  double maxAbs(const std::string& name, double t0, double t1) const {
+    const int c = col(name);
+    double m = 0;
+    for (const auto& r : rows)
+      if (r[0] >= t0 && r[0] <= t1) m = std::max(m, std::abs(r[c]));
+    return m;
+  }
+  double last(const std::string& name) const { return rows.back()[col(name)]; }
+};
+Csv readCsv(const std::string& path) {
+  Csv c;
+  std::istringstream in(test::readFile(path));
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ls(line);
+    for (std::string v; std::getline(ls, v, ',');) r.push_back(std::stod(v));
+    c.rows.push_back(r);
+  }
+  return c;
+}
+}  // namespace
+
+TEST(Example, EngineFailsAtEightSecondsAndTheVehicleStaysStable) {
+  const Project& p = project();
+  const Csv nom = readCsv(p.dir + "/sim_nominal.csv");
+  const Csv eo = readCsv(p.dir + "/sim_engine_out.csv");
+  ASSERT_EQ(nom.rows.size(), 8001u);  // 40 s every 5 ms
+  ASSERT_EQ(eo.rows.size(), 8001u);
+  const double d2r = M_PI / 180;
+  for (const Csv* c : {&nom, &eo}) {
+    // The attitudes follow the (-2, 2, 2) deg command and settle (stable, no divergence).
+    EXPECT_NEAR(c->last("theta"), 2 * d2r, 0.3 * d2r);
+    EXPECT_NEAR(c->last("psi"), 2 * d2r, 0.3 * d2r);
+    EXPECT_LT(c->last("phi"), -1.0 * d2r);
+    EXPECT_LT(c->maxAbs("phi", 30, 40), 2.5 * d2r);
+    // Throttles stay well inside +-0.45.
+    for (int k = 4; k <= 9; ++k) EXPECT_LT(c->maxAbs("thr_" + std::to_string(k), 0, 40), 0.45) << k;
+  }
+  // Before the failure both runs are the same simulation.
+  EXPECT_NEAR(nom.maxAbs("dp_4", 0, 7.99), eo.maxAbs("dp_4", 0, 7.99), 1e-9);
+  // After it, engine 9 idles and the remaining engines work harder (the seed's figure 13.3).
+  EXPECT_LT(eo.maxAbs("thr_9", 30, 40), 1e-3 * eo.maxAbs("thr_4", 30, 40) + 1e-9);
+  EXPECT_GT(eo.maxAbs("dp_4", 8, 40), 1.3 * nom.maxAbs("dp_4", 8, 40));
+  EXPECT_GT(eo.maxAbs("thr_4", 8, 40), 1.3 * nom.maxAbs("thr_4", 8, 40));
+  // Continuity at the switch: carrying every state by name keeps the attitude continuous.
+  const int c = eo.col("theta");
+  double jump = 0;
+  for (size_t i = 1; i < eo.rows.size(); ++i)
+    if (eo.rows[i - 1][0] >= 7.9 && eo.rows[i][0] <= 8.1) jump = std::max(jump, std::abs(eo.rows[i][c] - eo.rows[i - 1][c]));
+  EXPECT_LT(jump, 1e-4);
+}
+
 TEST(Example, AnalyzeVerbWritesTheReport) {
   const Project& p = project();
   std::ostringstream out, err;
