@@ -56,7 +56,13 @@ inline VehicleData pitchCase(bool withTank = true, bool twd = false) {
   return v;
 }
 
-inline void aeroOff(VehicleData& v) { v.aero = AeroData{v.aero.S, v.aero.c, v.aero.b}; }
+inline void aeroOff(VehicleData& v) {  // keep the reference lengths, zero every coefficient
+  AeroData a;
+  a.S = v.aero.S;
+  a.c = v.aero.c;
+  a.b = v.aero.b;
+  v.aero = a;
+}
 
 // Nine engines: 3 SSME-like (1-3, 471,000 lb, +-10 deg, not throttled) and 6 liquid booster
 // engines (4-6 left, 7-9 right, 961,000 lb nominal, 1.4e6 lb max, +-5 deg pitch, +-1 deg yaw,
