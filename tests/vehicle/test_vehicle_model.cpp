@@ -87,7 +87,7 @@ TEST(VehicleModel, SignalListsAndSizes) {
   for (const auto& list : {g.states, g.inputs, g.outputs})
     for (const auto& s : list) {
       EXPECT_FALSE(s.name.empty());
-      if (s.name.rfind("thr_", 0) != 0) EXPECT_FALSE(s.unit.empty()) << s.name;  // throttles are dimensionless
+      if (s.name.rfind("thr_", 0) != 0) { EXPECT_FALSE(s.unit.empty()) << s.name;  // throttles are dimensionless }
     }
 }
 
@@ -152,7 +152,7 @@ TEST(VehicleModel, U3_UndampedSloshWithoutAero) {
   auto ev = eigenvalues(buildVehicleModel(v).A);
   double maxAbs = ev.cwiseAbs().maxCoeff();
   for (int i = 0; i < ev.size(); ++i)
-    if (std::abs(ev(i).imag()) > 0.1) EXPECT_LT(std::abs(ev(i).real()), 1e-12 * maxAbs) << ev(i);
+    if (std::abs(ev(i).imag()) > 0.1) { EXPECT_LT(std::abs(ev(i).real()), 1e-12 * maxAbs) << ev(i); }
   EXPECT_NEAR(nearest(ev, {0, 2.478}).imag(), 2.4780894222, 1e-9);
   EXPECT_NEAR(nearest(ev, {0, 2.476}).imag(), 2.4762934593, 1e-9);
 }
