@@ -87,7 +87,9 @@ TEST(VehicleModel, SignalListsAndSizes) {
   for (const auto& list : {g.states, g.inputs, g.outputs})
     for (const auto& s : list) {
       EXPECT_FALSE(s.name.empty());
-      if (s.name.rfind("thr_", 0) != 0) { EXPECT_FALSE(s.unit.empty()) << s.name;  // throttles are dimensionless }
+      if (s.name.rfind("thr_", 0) != 0) {  // throttles are dimensionless
+        EXPECT_FALSE(s.unit.empty()) << s.name;
+      }
     }
 }
 
