@@ -43,12 +43,18 @@ std::vector<AxisAnalysis> computeFrequencyAnalysis(const FrequencyAnalysisOption
     }
     const StateSpace* g = file->findSystem(c.title);
     if (!g) throw MaxqError("no system '" + c.title + "' in " + (c.qdrPath.empty() ? "the systems file" : c.qdrPath));
-    if (g->ninputs() != g->noutputs() || g->ninputs() != static_cast<int>(o.axes.size()))
-      throw MaxqError("open-loop system '" + c.title + "' is " + std::to_string(g->noutputs()) + " x " +
-                      std::to_string(g->ninputs()) + "; the analysis of " + std::to_string(o.axes.size()) +
-                      " loops needs a square " + std::to_string(o.axes.size()) + " x " +
-                      std::to_string(o.axes.size()) + " system");
-    const StateSpace L = o.positiveClosure ? loopFromOpenLoopSystem(*g).L : *g;
+    // The loops are the first M inputs and outputs (as in the core's FREQUENCY CONTROL ANALYSIS,
+    // project/loop_analysis.hpp); further inputs (commands, gust) and outputs do not take part.
+    const int M = static_cast<int>(o.axes.size());
+    if (g->ninputs() < M || g->noutputs() < M)
+      throw MaxqError("open-loop system '" + c.title + "' has " + std::to_string(g->ninputs()) + " inputs and " +
+                      std::to_string(g->noutputs()) + " outputs, but the analysis of " + std::to_string(M) +
+                      " loops needs at least " + std::to_string(M) + " of each (the loops are its first " +
+                      std::to_string(M) + " inputs and outputs)");
+    std::vector<int> first(static_cast<size_t>(M));
+    for (int k = 0; k < M; ++k) first[static_cast<size_t>(k)] = k;
+    const StateSpace gLoop = selectOutputs(selectInputs(*g, first), first);
+    const StateSpace L = o.positiveClosure ? loopFromOpenLoopSystem(gLoop).L : gLoop;
     for (size_t a = 0; a < o.axes.size(); ++a) {
       const LoopTransfer lt = loopAtATime(L, static_cast<int>(a));
       MarginOptions mo;

@@ -28,7 +28,8 @@ struct FrequencyAnalysisOptions {
   struct Case {
     std::string name;     // legend, e.g. "nominal"
     std::string qdrPath;  // "" = the Session's current systems file
-    std::string title;    // open-loop system title (M x M: loop i from input i to output i)
+    std::string title;    // open-loop system title: loop i from input i to output i, i < M = axes
+                          // (further inputs, e.g. gust, and outputs do not take part)
   };
   std::vector<Case> cases;                                  // 1 = single, 2+ = overlays
   std::vector<std::string> axes = {"Roll", "Pitch", "Yaw"};  // one per loop, in loop order
