@@ -1,12 +1,32 @@
 #include "plot_builders.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace maxq::plot {
 
 PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& loci,
-                     const NicholsGridOptions& grid) {
+                     const NicholsGridOptions& gridIn) {
+  // The phase window moves (and widens) by whole turns to hold the part of every locus inside
+  // the magnitude window: a continuous phase may live on any branch, e.g. 0..360 deg for a loop
+  // that is open-loop unstable (critical point at +180 deg).
+  NicholsGridOptions grid = gridIn;
+  double pLo = std::numeric_limits<double>::infinity(), pHi = -pLo;
+  for (const NamedNichols& l : loci)
+    for (size_t k = 0; k < l.data.phaseDeg.size() && k < l.data.magDb.size(); ++k)
+      if (l.data.magDb[k] >= grid.dbMin && l.data.magDb[k] <= grid.dbMax && std::isfinite(l.data.phaseDeg[k])) {
+        pLo = std::min(pLo, l.data.phaseDeg[k]);
+        pHi = std::max(pHi, l.data.phaseDeg[k]);
+      }
+  if (pLo <= pHi && (pLo < grid.phaseMin || pHi > grid.phaseMax)) {
+    const double width = grid.phaseMax - grid.phaseMin;
+    const double turns = std::floor((pLo - grid.phaseMin) / 360.0);
+    grid.phaseMin += 360.0 * turns;
+    grid.phaseMax = grid.phaseMin + width;
+    while (grid.phaseMax < pHi) grid.phaseMax += 360.0;
+  }
   PlotSpec spec;
   spec.title = title;
   spec.kind = PlotKind::Nichols;
@@ -49,7 +69,9 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
       crit.y.push_back(0.0);
     }
   if (!crit.x.empty()) {
-    p.labels.push_back({crit.x.front() + 3.0, 1.0, "(-180 deg, 0 dB)"});
+    char text[48];
+    std::snprintf(text, sizeof text, "(%g deg, 0 dB)", crit.x.front());
+    p.labels.push_back({crit.x.front() + 3.0, 1.0, text});
     p.curves.push_back(std::move(crit));
   }
   p.x.fixedRange = true;

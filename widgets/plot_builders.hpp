@@ -24,6 +24,8 @@ struct NamedBode {
 
 // Nichols chart: each locus (open-loop phase deg, magnitude dB; parametric) over the closed-loop
 // grid of `grid` (core nicholsGrid), and the critical points (-180 + k 360 deg, 0 dB) in the window.
+// The phase window of `grid` is shifted (and widened) by whole turns when the loci inside the
+// magnitude window lie outside it.
 PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& loci,
                      const NicholsGridOptions& grid = {});
 // Bode: magnitude (dB) over phase (deg), log frequency axis in rad/s.

@@ -7,15 +7,83 @@
 //                              (tools/screenshots.sh): main | dialog | nichols | simulation.
 //                              Scenes answer the flow's questions with a ScriptedPrompter.
 //   maxq --project DIR --run-batch   run the batch set of the project's input file first
+//   maxq --project DIR --inp NAME    make NAME (and NAME.Qdr) the current input/systems files
+//
+// Scene options:
+//   nichols:    --system TITLE [--overlay FILE.Qdr --overlay-system TITLE --overlay-name LEGEND]
+//               [--axis N] (0 roll, 1 pitch, 2 yaw: the tab shown)
+//   simulation: --system TITLE (a step into its first input), or
+//               --dataset TITLE: the current input file's SIMULATION dataset run by the core
+//               simulator, [--compare-inp NAME --compare-dataset TITLE] overlaid (dashed; that
+//               input file's dataset against its own systems file NAME.Qdr)
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
+#include <QTabWidget>
 #include <QTimer>
+#include <cmath>
+#include <filesystem>
+#include <memory>
 
+#include "analysis_panes.hpp"
 #include "dialogs.hpp"
 #include "main_window.hpp"
+#include "plot_builders.hpp"
+#include "project/sim_processor.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
+
+namespace {
+
+// The simulation scene from SIMULATION datasets: runs (on the Session's worker) the current input
+// file's dataset `title` and optionally `compareTitle` of input file `compareInp` (against its own
+// systems file), then opens stacked panels of the seed's quantities with the runs overlaid.
+void simulationDatasetScene(maxq::gui::MainWindow& w, const QString& title, const QString& compareInp,
+                            const QString& compareTitle) {
+  using namespace maxq;
+  auto runs = std::make_shared<std::vector<std::pair<std::string, SimResult>>>();
+  const std::string dir = w.session()->projectDir().toStdString();
+  const std::string t1 = title.toStdString();
+  const std::string inp2 = compareInp.isEmpty() ? "" : QDir(w.session()->projectDir()).filePath(compareInp).toStdString();
+  const std::string t2 = compareTitle.toStdString();
+  w.session()->runJob("Simulation scene", [runs, dir, t1, inp2, t2](RunContext& ctx) {
+        auto run = [&](const InpFile& inp, const QdrFile& qdr, const std::string& t, const std::string& legend) {
+          for (const Dataset* ds : inp.ofKeyword(kSimulationKeyword))
+            if (ds->title == t) {
+              SimResult r;
+              const std::string csv = (std::filesystem::temp_directory_path() / "maxq_scene_sim.csv").string();
+              if (!runSimulation(*ds, qdr, dir, csv, *ctx.diag, nullptr, &r)) return false;
+              runs->push_back({legend, std::move(r)});
+              return true;
+            }
+          ctx.diag->error({}, "no SIMULATION dataset '" + t + "'");
+          return false;
+        };
+        if (!run(*ctx.inp, *ctx.qdr, t1, "engine 9 out")) return false;
+        if (inp2.empty()) return true;
+        InpFile other = readInpFile(inp2, *ctx.diag);
+        const std::string qdr2 = std::filesystem::path(inp2).replace_extension(".Qdr").string();
+        const QdrFile q2 = QdrFile::load(qdr2, *ctx.diag);
+        if (ctx.diag->hasErrors()) return false;
+        return run(other, q2, t2, "nominal");
+      },
+      [&w, runs, title](bool ok) {
+        if (!ok || runs->empty()) return;
+        const double deg = 180.0 / std::acos(-1.0);
+        const std::vector<plot::PanelGroup> groups = {
+            {"Attitude", "(deg)", {"phi", "theta", "psi"}, deg},
+            {"Angle of attack and sideslip", "(deg)", {"alpha", "beta"}, deg},
+            {"Engine 9 gimbal deflections", "(deg)", {"dp_9", "dy_9"}, deg},
+            {"Engine 9 throttle", "(dT/T)", {"thr_9"}, 1.0}};
+        std::vector<plot::NamedRun> named;
+        for (const auto& [legend, r] : *runs) named.push_back({legend, &r});
+        w.openPlot(plot::timeHistorySpec(title.toStdString(), named, groups), QString("Simulation: %1").arg(title));
+      });
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -28,13 +96,23 @@ int main(int argc, char** argv) {
   QCommandLineOption quitAfter("quit-after", "Quit after this many milliseconds.", "ms");
   QCommandLineOption system("system", "Scene system title (nichols, simulation).", "title");
   QCommandLineOption runBatch("run-batch", "Run the input file's batch set first (replacing existing systems).");
-  cli.addOptions({project, scene, quitAfter, system, runBatch});
+  QCommandLineOption inp("inp", "Input file of the project folder to make current (with its .Qdr).", "name");
+  QCommandLineOption overlay("overlay", "Nichols scene: systems file of the overlay.", "qdr");
+  QCommandLineOption overlaySystem("overlay-system", "Nichols scene: overlay system title.", "title");
+  QCommandLineOption overlayName("overlay-name", "Nichols scene: legend of the overlay.", "legend");
+  QCommandLineOption axis("axis", "Nichols scene: axis tab shown (0 roll, 1 pitch, 2 yaw).", "n");
+  QCommandLineOption dataset("dataset", "Simulation scene: SIMULATION dataset of the input file.", "title");
+  QCommandLineOption compareInp("compare-inp", "Simulation scene: input file of the compared run.", "name");
+  QCommandLineOption compareDataset("compare-dataset", "Simulation scene: SIMULATION dataset compared.", "title");
+  cli.addOptions({project, scene, quitAfter, system, runBatch, inp, overlay, overlaySystem, overlayName, axis, dataset,
+                  compareInp, compareDataset});
   cli.process(app);
 
   maxq::gui::ScriptedPrompter scripted;
   const bool isScene = cli.isSet(scene);
   maxq::gui::MainWindow w(nullptr, isScene ? &scripted : nullptr, !isScene);
   if (cli.isSet(project)) w.openProject(cli.value(project));
+  if (cli.isSet(inp)) w.session()->selectFiles(cli.value(inp), QFileInfo(cli.value(inp)).completeBaseName() + ".Qdr");
   if (cli.isSet(runBatch)) {
     const QStringList b = w.session()->datasetTitles("BATCH MODE INSTRUCTIONS");
     if (!b.isEmpty() && w.session()->runDataset("BATCH MODE INSTRUCTIONS", b.front(), true))
@@ -46,7 +124,10 @@ int main(int argc, char** argv) {
   if (isScene) {
     const QString name = cli.value(scene);
     const QString title = cli.value(system);
-    QTimer::singleShot(200, &w, [&w, &scripted, name, title] {
+    // The plot scenes give the plot the whole window (the diagnostics dock stays in "main").
+    if (name == "nichols" || name == "simulation")
+      if (auto* dock = w.findChild<QDockWidget*>("diagnosticsDock")) dock->hide();
+    QTimer::singleShot(200, &w, [&, name, title] {
       if (name == "dialog") {
         auto* d = new maxq::gui::FileSelectDialog(w.session()->projectDir(), &scripted, &w);
         d->setFiles(w.session()->inpFiles(), w.session()->qdrFiles(), QFileInfo(w.session()->inpPath()).fileName(),
@@ -55,8 +136,19 @@ int main(int argc, char** argv) {
         d->show();
       } else if (name == "nichols") {
         scripted.expectChoice(title);
-        scripted.expectYesNo(false);
+        scripted.expectYesNo(cli.isSet(overlay));
+        if (cli.isSet(overlay)) {
+          scripted.expectFile(QDir(w.session()->projectDir()).filePath(cli.value(overlay)));
+          scripted.expectChoice(cli.value(overlaySystem));
+          scripted.expectText(cli.isSet(overlayName) ? cli.value(overlayName) : QString("engine out"));
+        }
+        const int tab = cli.isSet(axis) ? cli.value(axis).toInt() : 0;
+        QObject::connect(w.session(), &maxq::gui::Session::runFinished, &w, [&w, tab] {
+          if (auto* pane = w.lastAnalysis()) pane->tabs()->setCurrentIndex(tab);
+        }, Qt::QueuedConnection);
         w.frequencyAnalysisFlow();
+      } else if (name == "simulation" && cli.isSet(dataset)) {
+        simulationDatasetScene(w, cli.value(dataset), cli.value(compareInp), cli.value(compareDataset));
       } else if (name == "simulation") {
         const maxq::StateSpace* s = w.session()->qdr().findSystem(title.toStdString());
         if (!s) return;

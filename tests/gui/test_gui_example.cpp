@@ -266,6 +266,16 @@ class TestGuiExample : public QObject {
       int loci = 0;
       for (int n : drawn[0].pointCounts) loci += n == defaults.points;
       QCOMPARE(loci, 2);
+      // The chart's phase window holds every locus point inside its magnitude window (the loci
+      // of this open-loop unstable vehicle live on the 0..360 deg branch in roll and pitch).
+      const plot::PlotPanel& panel = spec.panels[0];
+      int outside = 0;
+      for (const plot::PlotCurve& c : panel.curves)
+        if (c.role == plot::CurveRole::Data)
+          for (size_t k = 0; k < c.x.size(); ++k)
+            if (c.y[k] >= panel.y.lo && c.y[k] <= panel.y.hi && (c.x[k] < panel.x.lo || c.x[k] > panel.x.hi)) ++outside;
+      QVERIFY2(outside == 0, qPrintable(QString("%1: %2 locus points outside the phase window [%3, %4]")
+                                            .arg(axes[a]).arg(outside).arg(panel.x.lo).arg(panel.x.hi)));
       QTableWidget* t = pane->marginTable(a);
       for (const QString& cs : {QString("nominal"), QString("engine 9 out")}) {
         int gms = 0, pms = 0;
