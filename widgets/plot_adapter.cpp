@@ -281,13 +281,20 @@ bool renderPlot(const PlotSpec& spec, const std::string& path, int width, int he
     return fail("cannot write '" + path + "': size " + std::to_string(width) + "x" +
                 std::to_string(height) + " is outside 16..20000 pixels");
   // A QApplication is needed for fonts and widgets; make one (offscreen) when the caller has none.
-  static std::unique_ptr<QApplication> ownApp;
+  // It is deleted by an atexit handler registered right after it is made, so it goes before the
+  // Qt globals it created (a function-static unique_ptr would destroy it after them: a crash at
+  // process exit).
+  static QApplication* ownApp = nullptr;
   if (!QApplication::instance()) {
     if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 0);
     static int argc = 1;
     static char name[] = "maxq-render";
     static char* argv[] = {name, nullptr};
-    ownApp = std::make_unique<QApplication>(argc, argv);
+    ownApp = new QApplication(argc, argv);
+    std::atexit([] {
+      delete ownApp;
+      ownApp = nullptr;
+    });
   } else if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
     return fail("cannot write '" + path + "': a QCoreApplication exists but widgets need a QApplication");
   }

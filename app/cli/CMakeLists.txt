@@ -8,7 +8,7 @@ target_compile_options(maxq_cli_lib PRIVATE ${MAXQ_WARNINGS})
 if(MAXQ_BUILD_GUI)
   # Offscreen plots for `analyze` and `plot` (maxq_render: Qt inside, no Qt in its headers).
   target_link_libraries(maxq_cli_lib PUBLIC maxq_render)
-  target_compile_definitions(maxq_cli_lib PRIVATE MAXQ_HAVE_RENDER=1)
+  target_compile_definitions(maxq_cli_lib PUBLIC MAXQ_HAVE_RENDER=1)
 endif()
 
 add_executable(maxq-cli main.cpp)

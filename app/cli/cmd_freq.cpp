@@ -6,14 +6,15 @@
 // digits; phase_deg is the continuous Bode phase (core/analysis/bode.hpp). Default grid
 // logspace(-4, 2.5, 25000). Exit 0 ok, 1 input errors, 2 usage errors.
 //
-// This file also holds the helpers shared by the analysis verbs (freq, margins, sigma), declared
-// again in cmd_margins.cpp and cmd_sigma.cpp.
+// This file also holds the helpers shared by the analysis verbs (freq, margins, sigma, plot),
+// declared in analysis_verbs.hpp.
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "analysis/bode.hpp"
+#include "analysis_verbs.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
@@ -94,7 +95,7 @@ int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, 
 
 // --wmin --wmax --points -> grid. Default logspace(-4, 2.5, 25000). Returns 0 or 2 (usage).
 int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, std::ostream& err,
-              bool* given = nullptr) {
+              bool* given) {
   const std::string smin = ap.value("wmin"), smax = ap.value("wmax"), sn = ap.value("points");
   if (given) *given = !smin.empty() || !smax.empty() || !sn.empty();
   double wmin = 1e-4, wmax = std::pow(10.0, 2.5);

@@ -13,18 +13,10 @@
 #include <sstream>
 
 #include "analysis/margins.hpp"
+#include "analysis_verbs.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 
-namespace maxq::cli::analysis_verbs {
-bool loadSystem(const std::string& verb, const std::string& path, const std::string& title,
-                StateSpace& sys, std::ostream& err);
-int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, int count, int fallback,
-               const std::string& title, int& index, std::ostream& err);
-int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, std::ostream& err,
-              bool* given);
-std::string g17(double v);
-}  // namespace maxq::cli::analysis_verbs
 
 namespace maxq::cli {
 

@@ -10,32 +10,13 @@
 #include <cmath>
 
 #include "cli_files_util.hpp"
+#include "common/json.hpp"
 
 namespace maxq::cli {
 
 namespace {
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string jsonString(const std::string& s) { return JsonWriter::quote(s); }
 
 std::string jsonNumber(double v) { return std::isfinite(v) ? formatDouble17(v) : "null"; }
 

@@ -9,18 +9,11 @@
 #include <sstream>
 
 #include "analysis/bode.hpp"
+#include "analysis_verbs.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
 
-namespace maxq::cli::analysis_verbs {
-bool loadSystem(const std::string& verb, const std::string& path, const std::string& title,
-                StateSpace& sys, std::ostream& err);
-int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, std::ostream& err,
-              bool* given);
-bool parseInt(const std::string& s, int& v);
-std::string g17(double v);
-}  // namespace maxq::cli::analysis_verbs
 
 namespace maxq::cli {
 

@@ -17,6 +17,7 @@ int cmdFreq(const Args&, std::ostream& out, std::ostream& err);
 int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
 int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 int cmdAnalyze(const Args&, std::ostream& out, std::ostream& err);
+int cmdPlot(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -32,6 +33,7 @@ const std::vector<Command>& commands() {
       {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
       {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
+      {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
   };
   return table;
 }

@@ -10,6 +10,7 @@
 //    comb_actuator.m, fcs.m and ThVC.mat (an independent interconnection) with the same poles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -258,4 +259,30 @@ TEST(Example, AnalyzeVerbWritesTheReport) {
   EXPECT_EQ(json.find("\"closed_loop_stable\": false"), std::string::npos);
   EXPECT_TRUE(fs::exists(outDir + "/report.md"));
   EXPECT_TRUE(fs::exists(outDir + "/nominal_9_engines_pitch_loop.csv"));
+}
+
+TEST(Example, PlotVerbRendersNominalOverEngineOut) {
+  const Project& p = project();
+  std::ostringstream out, err;
+  const std::string csv = p.dir + "/pitch_open.csv";
+  const cli::Args args = {"plot", p.dir + "/Multi-Eng-RLB.Qdr", "--system", "Open-Loop System", "--kind", "nichols",
+                          "--input", "2", "--output", "2", "--negate", "--points", "500",
+                          "--overlay", p.dir + "/Eng-Out-RLB.Qdr", "--overlay-system", "Open-Loop System, Engine-9 Out",
+                          "--out", csv};
+  int rc = cli::runCli(args, out, err);
+#ifdef MAXQ_HAVE_RENDER
+  ASSERT_EQ(rc, 0) << err.str();
+  const std::string text = test::readFile(csv);
+  // Two loci of 500 points each (nominal and engine out) plus the grid and critical point.
+  EXPECT_NE(text.find("Open-Loop System, Engine-9 Out"), std::string::npos);
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 1000);
+  std::ostringstream out2, err2;
+  cli::Args png = args;
+  png.back() = p.dir + "/pitch_open.png";
+  ASSERT_EQ(cli::runCli(png, out2, err2), 0) << err2.str();
+  EXPECT_GT(fs::file_size(p.dir + "/pitch_open.png"), 10000u);
+#else
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.str().find("built without the plot library"), std::string::npos);
+#endif
 }
