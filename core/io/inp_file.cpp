@@ -1,5 +1,7 @@
 #include "io/inp_file.hpp"
 
+#include "common/text.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -91,25 +93,6 @@ InpLine makeLine(int number, const std::string& text) {
   return l;
 }
 
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::string cur;
-  for (size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    if (c == '\n') {
-      if (!cur.empty() && cur.back() == '\r') cur.pop_back();
-      lines.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) {
-    if (cur.back() == '\r') cur.pop_back();
-    lines.push_back(cur);
-  }
-  return lines;
-}
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 

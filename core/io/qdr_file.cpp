@@ -1,5 +1,7 @@
 #include "io/qdr_file.hpp"
 
+#include "common/text.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -34,24 +36,6 @@ std::string oneLine(const std::string& s) {
   return trimCopy(out);
 }
 
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::string cur;
-  for (char c : text) {
-    if (c == '\n') {
-      if (!cur.empty() && cur.back() == '\r') cur.pop_back();
-      lines.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) {
-    if (cur.back() == '\r') cur.pop_back();
-    lines.push_back(cur);
-  }
-  return lines;
-}
 
 std::vector<std::string> tokens(const std::string& s) {
   std::vector<std::string> out;

@@ -1,5 +1,7 @@
 #include "project/sim_processor.hpp"
 
+#include "common/text.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -21,20 +23,6 @@ std::string lower(std::string s) {
   return s;
 }
 bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
-std::vector<std::string> commaFields(const std::string& text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : text) {
-    if (c == ',') {
-      out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(trim(cur));
-  return out;
-}
 std::string resolvePath(const std::string& dir, const std::string& p) {
   std::filesystem::path path(p);
   if (path.is_absolute() || dir.empty()) return p;
@@ -44,7 +32,7 @@ std::string resolvePath(const std::string& dir, const std::string& p) {
 class LineParser {
  public:
   LineParser(const Dataset& d, const InpLine& l, Diagnostics& diag)
-      : m_at(d.at(l)), m_line(l), m_diag(diag), m_f(commaFields(l.valueText)) {}
+      : m_at(d.at(l)), m_line(l), m_diag(diag), m_f(splitTrimmed(l.valueText, ',')) {}
   const std::vector<std::string>& fields() const { return m_f; }
   bool count(size_t minN, size_t maxN, const std::string& what) {
     if (m_f.size() >= minN && m_f.size() <= maxN && !(m_f.size() == 1 && m_f[0].empty())) return true;

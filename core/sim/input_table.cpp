@@ -1,5 +1,7 @@
 #include "sim/input_table.hpp"
 
+#include "common/text.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -14,20 +16,6 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return {};
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
-}
-std::vector<std::string> splitComma(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(trim(cur));
-  return out;
 }
 bool toNumber(const std::string& s, double& v) {
   if (s.empty()) return false;
@@ -52,7 +40,7 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
   while (std::getline(in, line)) {
     ++lineNo;
     if (trim(line).empty()) continue;
-    const auto fields = splitComma(line);
+    const auto fields = splitTrimmed(line, ',');
     const SourceLocation at{fileName, lineNo};
     if (!haveHeader) {
       haveHeader = true;

@@ -27,3 +27,16 @@ TEST(JsonWriter, NonFiniteNumbersAreNull) {
   EXPECT_EQ(JsonWriter::number(NAN), "null");
   EXPECT_EQ(JsonWriter::number(0.1), "0.10000000000000001");
 }
+
+#include "common/text.hpp"
+
+TEST(Text, SplitLinesHandlesCrlfAndAMissingFinalNewline) {
+  EXPECT_EQ(maxq::splitLines("a\r\nb\n\nc"), (std::vector<std::string>{"a", "b", "", "c"}));
+  EXPECT_EQ(maxq::splitLines("x\n"), (std::vector<std::string>{"x"}));
+  EXPECT_TRUE(maxq::splitLines("").empty());
+}
+
+TEST(Text, SplitTrimmedKeepsEmptyFields) {
+  EXPECT_EQ(maxq::splitTrimmed(" a , ,b\r", ','), (std::vector<std::string>{"a", "", "b"}));
+  EXPECT_EQ(maxq::splitTrimmed("", ','), (std::vector<std::string>{""}));
+}
