@@ -181,6 +181,8 @@ void MainWindow::buildMenus() {
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
   act(freq, tr("Closed-Loop Time Response"), "actSimulation", [this] { simulationFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_T));
+  act(freq, tr("Closed-Loop Singular Values (Sigma)"), "actSigma", [this] { sigmaFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_G));
   QMenu* lin = prog->addMenu(tr("Creating and Modifying Linear Systems"));
   act(lin, tr("Combine State-Space Systems and Matrices"), "actCombine",
       [this] { runProgramFlow(kInterconnectKeyword, "INTERCONNECTION OF SYSTEMS"); },
@@ -482,6 +484,63 @@ bool MainWindow::frequencyAnalysisFlow() {
         auto* pane = new FrequencyAnalysisPane(m_prompter, *result, this);
         m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Analysis: %1").arg(title)));
         m_lastAnalysis = pane;
+      });
+}
+
+bool MainWindow::sigmaFlow() {
+  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
+  QStringList systems;
+  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
+  if (systems.isEmpty()) return false;
+  const QString what = tr("Closed-Loop Singular Values");
+  const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
+                                   tr("Closed-loop system for the singular values:"), systems);
+  if (i < 0) return false;
+  const StateSpace* sys = m_session->qdr().findSystem(systems[i].toStdString());
+  auto names = [](const std::vector<Signal>& list) {
+    QStringList n;
+    for (const Signal& s : list) n << QString::fromStdString(s.name);
+    return n.join(' ');
+  };
+  auto ins = m_prompter->getText(what, tr("Input names (blank separated):"), names(sys->inputs));
+  auto outs = ins ? m_prompter->getText(what, tr("Output names (blank separated):"), names(sys->outputs)) : std::nullopt;
+  if (!ins || !outs) return false;
+  // Names to indices; an unknown name is reported with the candidates.
+  auto indices = [&](const QString& text, const std::vector<Signal>& list, const QString& kind, std::vector<int>& idx) {
+    for (const QString& n : text.split(' ', Qt::SkipEmptyParts)) {
+      const int k = findSignal(list, n.toStdString());
+      if (k < 0) {
+        m_prompter->showMessage(MessageKind::Error, what,
+                                tr("'%1' has no %2 named '%3' (it has: %4)").arg(systems[i], kind, n, names(list)));
+        return false;
+      }
+      idx.push_back(k);
+    }
+    if (idx.empty()) {
+      m_prompter->showMessage(MessageKind::Error, what, tr("choose at least one %1").arg(kind));
+      return false;
+    }
+    return true;
+  };
+  std::vector<int> in, out;
+  if (!indices(*ins, sys->inputs, tr("input"), in) || !indices(*outs, sys->outputs, tr("output"), out)) return false;
+  const std::string title = systems[i].toStdString();
+  const std::string label = ins->toStdString() + " -> " + outs->toStdString();
+  auto result = std::make_shared<SigmaData>();
+  return m_session->runJob(tr("Singular values: %1").arg(systems[i]),
+      [title, in, out, result, label](RunContext& ctx) {
+        const StateSpace* s = ctx.qdr->findSystem(title);
+        if (!s) return false;
+        if (ctx.progress) ctx.progress(0.1, "singular values on 25,000 frequencies");
+        *result = sigma(selectOutputs(selectInputs(*s, in), out), logspace(-4.0, 2.5, 25000));
+        ctx.logLine("singular values of '" + title + "' (" + label + "): peak " + std::to_string(result->peak) +
+                    " at " + std::to_string(result->wPeak) + " rad/s");
+        return true;
+      },
+      [this, result, title, label](bool ok) {
+        if (!ok) return;
+        openPlot(plot::sigmaSpec(title + ": " + label, *result, label),
+                 tr("Sigma: %1").arg(QString::fromStdString(title)));
       });
 }
 

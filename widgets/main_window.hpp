@@ -58,6 +58,9 @@ class MainWindow : public QMainWindow {
   bool transferFunctionsFlow();
   bool frequencyAnalysisFlow();
   bool simulationFlow();
+  // Singular values of a closed-loop system from chosen inputs to chosen outputs (e.g. gust to
+  // alpha and beta, attitude command to attitude), logspace(-4, 2.5, 25000), off the GUI thread.
+  bool sigmaFlow();
   class FrequencyAnalysisPane* lastAnalysis() const { return m_lastAnalysis; }
   InpEditor* openInputEditor(const QString& path = {}, int line = 0);
   QdrViewer* openQdrViewer();

@@ -541,6 +541,45 @@ class TestGui : public QObject {
     QVERIFY2(std::abs(c.y.back() - 2.0 * (1.0 - std::exp(-5.0))) < 1e-4, qPrintable(QString::number(c.y.back())));
   }
 
+  // Closed-loop singular values: diag(1/(s+1), 2/(s+2)) has sigma_max -> 1 at w -> 0 (both
+  // channels have DC gain 1) and 2/w at high frequency; the pane plots both singular values.
+  void sigmaPane() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    QVERIFY(w.session()->reloadQdr());
+    Eigen::MatrixXd A(2, 2), B = Eigen::MatrixXd::Identity(2, 2), C(2, 2), D = Eigen::MatrixXd::Zero(2, 2);
+    A << -1, 0, 0, -2;
+    C << 1, 0, 0, 2;
+    StateSpace t = makeStateSpace(A, B, C, D, "Two Lags");
+    t.inputs = {{"c1", "rad"}, {"c2", "rad"}};
+    t.outputs = {{"y1", "rad"}, {"y2", "rad"}};
+    QVERIFY(w.session()->saveSystem(t));
+    p.expectChoice("Two Lags");
+    p.expectText("c1 c2");
+    p.expectText("y1 y2");
+    QVERIFY(w.sigmaFlow());
+    QVERIFY(w.session()->waitForIdle());
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    auto* pane = qobject_cast<PlotPane*>(w.tabs()->currentWidget());
+    QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
+    const plot::PlotSpec& spec = pane->spec();
+    QCOMPARE(spec.panels.size(), size_t(1));
+    QCOMPARE(spec.panels[0].dataCurveCount(), 2);
+    const plot::PlotCurve& top = spec.panels[0].curves.at(0);
+    QCOMPARE(top.x.size(), size_t(25000));
+    // dB on the plot: 0 dB at w = 1e-4, 20 log10(2/316.2) at the top of the grid.
+    QVERIFY2(std::abs(top.y.front()) < 1e-6, qPrintable(QString::number(top.y.front())));
+    QVERIFY2(std::abs(top.y.back() - 20 * std::log10(2.0 / std::abs(std::complex<double>(2.0, std::pow(10.0, 2.5))))) < 1e-6,
+             qPrintable(QString::number(top.y.back())));
+    // An unknown signal name is an error message, not a crash.
+    p.expectChoice("Two Lags");
+    p.expectText("c1 nope");
+    p.expectText("y1");
+    QVERIFY(!w.sigmaFlow());
+    QVERIFY2(p.errors().join("\n").contains("has no input named 'nope'"), qPrintable(p.errors().join("\n")));
+  }
+
   // Settings: the last project folder and recent files persist; first start opens the example.
   void settingsPersistProjectFolder() {
     QSettings().clear();
