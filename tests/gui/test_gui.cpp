@@ -11,7 +11,10 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "analysis_panes.hpp"
 #include "dialogs.hpp"
@@ -578,6 +581,35 @@ class TestGui : public QObject {
     p.expectText("y1");
     QVERIFY(!w.sigmaFlow());
     QVERIFY2(p.errors().join("\n").contains("has no input named 'nope'"), qPrintable(p.errors().join("\n")));
+  }
+
+  // Cancel: a running job sees its next progress callback return false, stops, and reports
+  // failure; the systems file is left as it was and the window stays usable.
+  void cancelStopsARunningJob() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    QVERIFY(w.session()->reloadQdr());
+    const auto before = w.session()->qdr().systemTitles();
+    auto steps = std::make_shared<std::atomic<int>>(0);
+    bool finished = false, finishedOk = true;
+    QVERIFY(w.session()->runJob("spin", [steps](RunContext& ctx) {
+          for (int i = 0; i < 20000; ++i) {
+            ++*steps;
+            if (ctx.progress && !ctx.progress(i / 20000.0, "spinning")) return false;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          }
+          return true;
+        }, [&](bool ok) { finished = true; finishedOk = ok; }));
+    QTest::qWait(100);
+    QVERIFY(w.session()->isBusy());
+    w.session()->cancel();
+    QVERIFY(w.session()->waitForIdle(10000));
+    QVERIFY(finished);
+    QVERIFY(!finishedOk);
+    QVERIFY2(*steps < 20000, qPrintable(QString::number(steps->load())));
+    QCOMPARE(w.session()->qdr().systemTitles(), before);
+    QVERIFY(!w.session()->isBusy());
   }
 
   // Settings: the last project folder and recent files persist; first start opens the example.
