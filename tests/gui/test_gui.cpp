@@ -10,6 +10,7 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QWheelEvent>
 #include <QtTest>
 #include <atomic>
 #include <chrono>
@@ -581,6 +582,44 @@ class TestGui : public QObject {
     p.expectText("y1");
     QVERIFY(!w.sigmaFlow());
     QVERIFY2(p.errors().join("\n").contains("has no input named 'nope'"), qPrintable(p.errors().join("\n")));
+  }
+
+  // Zoom and reset: a wheel step over the plot narrows the axis ranges (QCustomPlot range zoom),
+  // Reset View brings back the full data range.
+  void wheelZoomsAndResetRestores() {
+    PlotPane pane(nullptr);
+    plot::PlotSpec spec;
+    spec.title = "zoom";
+    plot::PlotPanel& panel = spec.addPanel();
+    plot::PlotCurve c;
+    c.name = "line";
+    for (int i = 0; i <= 100; ++i) {
+      c.x.push_back(i);
+      c.y.push_back(2.0 * i);
+    }
+    panel.curves.push_back(c);
+    pane.setSpec(spec);
+    pane.resize(800, 500);
+    pane.show();
+    (void)QTest::qWaitForWindowExposed(&pane);  // offscreen: returns at once
+    const plot::DrawnPanel full = pane.drawn().at(0);
+    QWidget* plotWidget = nullptr;  // the QCustomPlot (its header stays out of this test)
+    for (QWidget* child : pane.findChildren<QWidget*>())
+      if (QString(child->metaObject()->className()) == "QCustomPlot") plotWidget = child;
+    QVERIFY(plotWidget);
+    const QPointF centre(plotWidget->width() / 2.0, plotWidget->height() / 2.0);
+    QWheelEvent wheel(centre, plotWidget->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(plotWidget, &wheel);
+    const plot::DrawnPanel zoomed = pane.drawn().at(0);
+    QVERIFY2(zoomed.xHi - zoomed.xLo < full.xHi - full.xLo, qPrintable(QString("%1..%2 vs %3..%4")
+             .arg(zoomed.xLo).arg(zoomed.xHi).arg(full.xLo).arg(full.xHi)));
+    pane.resetView();
+    const plot::DrawnPanel reset = pane.drawn().at(0);
+    QCOMPARE(reset.xLo, full.xLo);
+    QCOMPARE(reset.xHi, full.xHi);
+    QCOMPARE(reset.yLo, full.yLo);
+    QCOMPARE(reset.yHi, full.yHi);
   }
 
   // Cancel: a running job sees its next progress callback return false, stops, and reports
