@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "analysis_verbs.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
@@ -19,17 +20,9 @@ namespace {
 const char* kSimUsage =
     "usage: maxq-cli sim FILE.Qdr --system TITLE --u INPUT.csv --csv OUT.csv [--method foh|cvode] "
     "[--rtol R] [--atol A]\n";
-
-bool parseDouble(const std::string& s, double& v) {
-  try {
-    size_t pos = 0;
-    v = std::stod(s, &pos);
-    return pos == s.size();
-  } catch (...) {
-    return false;
-  }
-}
 }  // namespace
+
+using namespace analysis_verbs;
 
 int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
   ArgParser ap(args);
@@ -64,51 +57,36 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
 
+  StateSpace system;
+  if (!loadSystem("sim", pos[0], title, system, err)) return 1;
   Diagnostics diag;
-  const QdrFile qdr = QdrFile::load(pos[0], diag);
-  if (diag.hasErrors()) {
-    diag.print(err);
-    return 1;
-  }
-  const StateSpace* sys = qdr.findSystem(title);
-  if (!sys) {
-    err << pos[0] << ": error: no system titled '" << title << "'";
-    const auto titles = qdr.systemTitles();
-    if (titles.empty()) err << " (the file has no systems)";
-    else {
-      err << "; the file has:";
-      for (const auto& t : titles) err << "\n  " << t;
-    }
-    err << '\n';
-    return 1;
-  }
   const InputTable table = readInputTableCsv(inputPath, diag);
   if (diag.hasErrors()) {
     diag.print(err);
     return 1;
   }
-  if (table.ninputs() != sys->ninputs()) {
+  if (table.ninputs() != system.ninputs()) {
     err << inputPath << ":1: error: the table has " << table.ninputs() << " input column"
-        << (table.ninputs() == 1 ? "" : "s") << " but system '" << title << "' has " << sys->ninputs()
-        << " input" << (sys->ninputs() == 1 ? "" : "s") << "\n";
+        << (table.ninputs() == 1 ? "" : "s") << " but system '" << title << "' has " << system.ninputs()
+        << " input" << (system.ninputs() == 1 ? "" : "s") << "\n";
     return 1;
   }
   LinearSimResult r;
   try {
-    r = simulateLinear(*sys, table.t, table.u, opt);
+    r = simulateLinear(system, table.t, table.u, opt);
   } catch (const MaxqError& e) {
     err << e.what() << '\n';
     return 1;
   }
   std::vector<std::string> header{"t"};
-  for (const auto& o : sys->outputs) header.push_back(o.label());
+  for (const auto& o : system.outputs) header.push_back(o.label());
   const std::string text = formatCsv(header, r.t, r.y);
   if (!writeFileAtomically(csvPath, text, diag)) {
     diag.print(err);
     return 1;
   }
-  out << "sim: '" << title << "' (" << sys->nstates() << " states, " << sys->ninputs() << " inputs, "
-      << sys->noutputs() << " outputs), " << table.npoints() << " points, "
+  out << "sim: '" << title << "' (" << system.nstates() << " states, " << system.ninputs() << " inputs, "
+      << system.noutputs() << " outputs), " << table.npoints() << " points, "
       << (opt.method == LinearSimOptions::Method::Cvode ? "CVODE" : "exact FOH") << " -> " << csvPath << '\n';
   return 0;
 }

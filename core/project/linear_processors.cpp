@@ -28,6 +28,20 @@ void report(Diagnostics& diag, const MaxqError& e, const SourceLocation& fallbac
   diag.add(std::move(d));
 }
 
+// The last step of both dataset builders: stop if the lines already reported errors, else build
+// the interconnection, reporting a build error at the title line.
+bool buildReported(const Interconnection& ic, const Dataset& ds, Diagnostics& diag, int errorsBefore,
+                   StateSpace& out) {
+  if (diag.errorCount() > errorsBefore) return false;
+  try {
+    out = ic.build(ds.title, &diag, ds.titleWhere);
+  } catch (const MaxqError& e) {
+    report(diag, e, ds.titleWhere);
+    return false;
+  }
+  return diag.errorCount() == errorsBefore;
+}
+
 // "Input 1 Name : Theta Error (rad)" / "Output 2 Name : ..." definitions, numbered 1..N in order.
 struct SignalDefs {
   std::vector<Signal> inputs, outputs;
@@ -283,14 +297,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       report(diag, e, l.where);
     }
   }
-  if (diag.errorCount() > errorsBefore) return false;
-  try {
-    out = ic.build(ds.title, &diag, ds.titleWhere);
-  } catch (const MaxqError& e) {
-    report(diag, e, ds.titleWhere);
-    return false;
-  }
-  return diag.errorCount() == errorsBefore;
+  return buildReported(ic, ds, diag, errorsBefore, out);
 }
 
 bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx) {
@@ -554,14 +561,7 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       report(diag, e, at);
     }
   }
-  if (diag.errorCount() > errorsBefore) return false;
-  try {
-    out = ic.build(ds.title, &diag, ds.titleWhere);
-  } catch (const MaxqError& e) {
-    report(diag, e, ds.titleWhere);
-    return false;
-  }
-  return diag.errorCount() == errorsBefore;
+  return buildReported(ic, ds, diag, errorsBefore, out);
 }
 
 bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx) {
