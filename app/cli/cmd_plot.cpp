@@ -1,16 +1,32 @@
 // maxq-cli plot FILE.Qdr --system TITLE --kind nichols|bode|sigma --out PATH
 //                [--input I --output O] [--overlay FILE2.Qdr --overlay-system TITLE2]
 //                [--wmin W --wmax W --points N] [--width PX --height PX]
+// maxq-cli plot --kind time --csv RUN.csv [--legend NAME] [--overlay-csv RUN2.csv [--overlay-legend NAME2]]...
+//                [--preset vehicle|controls|all] [--panel "TITLE|Y LABEL|COL1,COL2,...[|SCALE]"]...
+//                [--title TEXT] --out PATH [--width PX --height PX]
 //
 // Renders one plot offscreen (no display needed) with the same adapter the workbench draws with.
 // The format follows the extension of PATH: .png, .pdf, .svg, or .csv (the plotted data).
 //   nichols, bode: channel I -> O (1-based) of the system; with --negate the channel is treated
 //                  as an open loop closed by u = +y (L = -G, as Frequency Control Analysis does)
 //   sigma:         singular values of the whole system
+//   time:          stacked time-history panels of the CSVs written by `simulate` (or `sim`), the
+//                  overlaid runs dashed (the seed's figures 13.1 / 13.3)
 // --overlay adds the same channel of a second system (e.g. engine-out over nominal).
 // Exit 0 ok, 1 input errors, 2 usage errors (also when MaxQ was built without the GUI).
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
+#include "common/diagnostics.hpp"
+#include "common/text.hpp"
+#include "sim/simulator.hpp"
 
 #ifdef MAXQ_HAVE_RENDER
 #include "analysis/bode.hpp"
@@ -26,10 +42,358 @@ namespace {
 const char* kPlotUsage =
     "usage: maxq-cli plot FILE.Qdr --system TITLE --kind nichols|bode|sigma --out PATH "
     "[--input I --output O] [--negate] [--overlay FILE2.Qdr --overlay-system TITLE2] "
-    "[--wmin W --wmax W --points N] [--width PX --height PX]\n";
+    "[--wmin W --wmax W --points N] [--width PX --height PX]\n"
+    "       maxq-cli plot --kind time --csv RUN.csv [--legend NAME] "
+    "[--overlay-csv RUN2.csv [--overlay-legend NAME2]]... [--preset vehicle|controls|all] "
+    "[--panel \"TITLE|Y LABEL|COL1,COL2,...[|SCALE]\"]... [--title TEXT] --out PATH "
+    "[--width PX --height PX]\n";
+
+// --width/--height: integers in [100, 10000]; returns false (message on err) otherwise.
+bool parseSize(const std::string& widthText, const std::string& heightText, int& width, int& height,
+               std::ostream& err) {
+  if (!parseInt(widthText, width) || !parseInt(heightText, height) || width < 100 || height < 100 ||
+      width > 10000 || height > 10000) {
+    err << "maxq-cli plot: --width and --height must be integers between 100 and 10000\n";
+    return false;
+  }
+  return true;
 }
 
+// ---- --kind time ----
+
+// One stacked panel: the named CSV columns (header names without the unit) times `scale`.
+struct TimePanel {
+  std::string title, yLabel;  // an empty label is derived from the first column's unit
+  std::vector<std::string> columns;
+  double scale = 1.0;
+  bool degrees = false;       // scale given as "deg" (180/pi): the label's "rad" becomes "deg"
+  bool fromPreset = false;    // preset columns that no run has are skipped, --panel ones are errors
+};
+
+const double kRadToDeg = 180.0 / std::acos(-1.0);
+
+// The seed's figures 13.1 (vehicle response) and 13.3 (controls: engine 9, which fails, and
+// booster engine 4, one that takes over) on the signal names of the bundled example.
+std::vector<TimePanel> presetPanels(const std::string& name) {
+  std::vector<TimePanel> vehicle = {
+      {"Euler attitudes", "", {"phi", "theta", "psi"}, kRadToDeg, true, true},
+      {"Body rates", "", {"p", "q", "r"}, kRadToDeg, true, true},
+      {"Angle of attack and sideslip", "", {"alpha", "beta"}, kRadToDeg, true, true},
+      {"Accelerometers", "", {"Nz", "Ny"}, 1.0, false, true}};
+  std::vector<TimePanel> controls = {
+      {"Engine 9 gimbal deflections (pitch, yaw)", "", {"dp_9", "dy_9"}, kRadToDeg, true, true},
+      {"Engine 4 gimbal deflections (pitch, yaw)", "", {"dp_4", "dy_4"}, kRadToDeg, true, true},
+      {"Throttles, engines 4 and 9", "", {"thr_4", "thr_9"}, 1.0, false, true}};
+  if (name == "vehicle") return vehicle;
+  if (name == "controls") return controls;
+  vehicle.insert(vehicle.end(), controls.begin(), controls.end());
+  return vehicle;  // "all"
+}
+
+// "TITLE|Y LABEL|COL1,COL2,...[|SCALE]"; SCALE is a number or "deg" (180/pi). False on bad syntax.
+bool parsePanel(const std::string& text, TimePanel& panel, std::string& why) {
+  const auto fields = splitTrimmed(text, '|');
+  if (fields.size() < 3 || fields.size() > 4) {
+    why = "expected 3 or 4 '|'-separated fields, found " + std::to_string(fields.size());
+    return false;
+  }
+  panel.title = fields[0];
+  panel.yLabel = fields[1];
+  for (const auto& c : splitTrimmed(fields[2], ',')) {
+    if (c.empty()) {
+      why = "empty column name in '" + fields[2] + "'";
+      return false;
+    }
+    panel.columns.push_back(c);
+  }
+  if (fields.size() == 4 && !fields[3].empty()) {
+    if (fields[3] == "deg") {
+      panel.scale = kRadToDeg;
+      panel.degrees = true;
+    } else if (!parseDouble(fields[3], panel.scale) || panel.scale == 0.0) {
+      why = "scale '" + fields[3] + "' is not a non-zero number or 'deg'";
+      return false;
+    }
+  }
+  return true;
+}
+
+#ifdef MAXQ_HAVE_RENDER
+bool toFiniteNumber(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const char* end = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  return ec == std::errc() && ptr == end && std::isfinite(v);
+}
+
+// A CSV of `simulate` (header "t (s),name (unit),...") or `sim` ("t,name (unit),...") back into a
+// SimResult: columns (name, unit) from the header, t from the first column. Checks: a header
+// with a time column and at least one signal, 1 + m finite numbers per row, time not decreasing,
+// at least one row. Diagnostics "file:line: error: ...", at most 20.
+bool readRunCsv(const std::string& path, SimResult& run, Diagnostics& diag) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    diag.error({path, 0}, "cannot open simulation CSV '" + path + "'");
+    return false;
+  }
+  std::ostringstream os;
+  os << f.rdbuf();
+  const auto lines = splitLines(os.str());
+  const int before = diag.errorCount();
+  auto tooMany = [&] { return diag.errorCount() - before >= 20; };
+  size_t ncols = 0;
+  int headerLine = 0;
+  std::vector<std::string> labels;
+  std::vector<double> values;  // row-major, ncols per row
+  for (size_t k = 0; k < lines.size() && !tooMany(); ++k) {
+    const int lineNo = static_cast<int>(k) + 1;
+    if (lines[k].find_first_not_of(" \t") == std::string::npos) continue;
+    const auto fields = splitTrimmed(lines[k], ',');
+    if (!headerLine) {
+      headerLine = lineNo;
+      double dummy;
+      if (toFiniteNumber(fields[0], dummy)) {
+        diag.error({path, lineNo}, "expected the header row 't (s),name (unit),...' of maxq-cli simulate, found numbers");
+        return false;
+      }
+      if (fields.size() < 2) {
+        diag.error({path, lineNo}, "the header has no signal column after the time column");
+        return false;
+      }
+      for (size_t j = 1; j < fields.size(); ++j)
+        if (fields[j].empty()) {
+          diag.error({path, lineNo}, "column " + std::to_string(j + 1) + " of the header has no name");
+          return false;
+        }
+      ncols = fields.size();
+      labels = fields;
+      continue;
+    }
+    if (fields.size() != ncols) {
+      diag.error({path, lineNo}, "expected " + std::to_string(ncols) + " comma-separated values (as in the header), found " +
+                                     std::to_string(fields.size()));
+      continue;
+    }
+    bool ok = true;
+    const size_t rowStart = values.size();
+    for (size_t j = 0; j < ncols; ++j) {
+      double v = 0;
+      if (!toFiniteNumber(fields[j], v)) {
+        diag.error({path, lineNo}, "column " + std::to_string(j + 1) + " ('" + labels[j] + "'): '" + fields[j] +
+                                       "' is not a finite number");
+        ok = false;
+      }
+      values.push_back(v);
+    }
+    if (ok && rowStart > 0 && values[rowStart] < values[rowStart - ncols]) {
+      std::ostringstream msg;
+      msg << std::setprecision(17) << "time decreases: t = " << values[rowStart] << " follows t = " << values[rowStart - ncols];
+      diag.error({path, lineNo}, msg.str());
+      ok = false;
+    }
+    if (!ok) values.resize(rowStart);
+  }
+  if (tooMany()) diag.note({path, 0}, "too many errors; stopped reading");
+  if (!headerLine) {
+    diag.error({path, 0}, "empty file (expected the header row 't (s),name (unit),...' and data rows)");
+    return false;
+  }
+  if (diag.errorCount() > before) return false;
+  if (values.empty()) {
+    diag.error({path, headerLine}, "the header is not followed by any data row");
+    return false;
+  }
+  run = SimResult{};
+  for (size_t j = 1; j < ncols; ++j) {
+    // "name (unit)" -> {name, unit}; a label without "(...)" at its end is a name without unit.
+    Signal s{labels[j], ""};
+    const auto open = labels[j].rfind(" (");
+    if (labels[j].back() == ')' && open != std::string::npos && open > 0) {
+      s.name = labels[j].substr(0, open);
+      s.unit = labels[j].substr(open + 2, labels[j].size() - open - 3);
+    }
+    run.columns.push_back(s);
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(values.size() / ncols), m = static_cast<Eigen::Index>(ncols);
+  run.t.resize(n);
+  run.y.resize(n, m - 1);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    run.t(i) = values[static_cast<size_t>(i * m)];
+    for (Eigen::Index j = 1; j < m; ++j) run.y(i, j - 1) = values[static_cast<size_t>(i * m + j)];
+  }
+  return true;
+}
+
+struct TimeRun {
+  std::string path, legend;
+  SimResult result;
+};
+
+std::string scaleText(double v) {
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
+
+// The y label of a panel without one: the unit of its first column found in a run.
+std::string derivedLabel(const TimePanel& p, const std::vector<TimeRun>& runs) {
+  for (const auto& c : p.columns)
+    for (const auto& r : runs)
+      if (int j = findSignal(r.result.columns, c); j >= 0) {
+        std::string unit = r.result.columns[static_cast<size_t>(j)].unit;
+        if (p.degrees) {
+          for (size_t k = unit.find("rad"); k != std::string::npos; k = unit.find("rad", k + 3)) unit.replace(k, 3, "deg");
+          if (unit.empty()) unit = "deg";
+          return "(" + unit + ")";
+        }
+        if (p.scale == 1.0) return unit.empty() ? std::string() : "(" + unit + ")";
+        return (unit.empty() ? std::string("x ") : "(" + unit + ") x ") + scaleText(p.scale);
+      }
+  return {};
+}
+
+#endif  // MAXQ_HAVE_RENDER
+
+int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
+  ArgParser ap(args);
+  ap.value("kind");
+  const std::string csvPath = ap.value("csv");
+  const std::string path = ap.value("out");
+  const std::string title = ap.value("title");
+  const bool presetGiven = ap.has("preset");
+  const std::string preset = ap.value("preset", "all");
+  const auto legends = ap.values("legend");
+  const auto overlays = ap.values("overlay-csv");
+  const auto overlayLegends = ap.values("overlay-legend");
+  const auto panelTexts = ap.values("panel");
+  const std::string widthText = ap.value("width", "1000"), heightText = ap.value("height");
+  const auto pos = ap.positional();
+  auto usage = [&](const std::string& why) {
+    err << "maxq-cli plot: " << why << '\n' << kPlotUsage;
+    return 2;
+  };
+  if (!ap.unused().empty()) return usage("unknown option " + ap.unused().front() + " for --kind time");
+  if (!pos.empty()) return usage("--kind time reads --csv files, not a positional argument ('" + pos[0] + "')");
+  if (csvPath.empty() || path.empty()) return usage("--kind time needs --csv RUN.csv and --out PATH");
+  if (legends.size() > 1) return usage("--legend is given more than once");
+  if (!overlayLegends.empty() && overlayLegends.size() != overlays.size())
+    return usage("give one --overlay-legend per --overlay-csv (" + std::to_string(overlays.size()) + " overlays, " +
+                 std::to_string(overlayLegends.size()) + " legends)");
+  if (preset != "vehicle" && preset != "controls" && preset != "all")
+    return usage("--preset must be vehicle, controls or all, not '" + preset + "'");
+  std::vector<TimePanel> panels;
+  if (presetGiven || panelTexts.empty()) panels = presetPanels(preset);
+  for (const auto& text : panelTexts) {
+    TimePanel p;
+    std::string why;
+    if (!parsePanel(text, p, why))
+      return usage("--panel '" + text + "': " + why + "; expected \"TITLE|Y LABEL|COL1,COL2,...[|SCALE]\"");
+    panels.push_back(std::move(p));
+  }
+  int width = 0, height = 0;
+  // Default height: 200 px per panel and 100 for the title, at least 700.
+  const std::string autoHeight = std::to_string(std::max<size_t>(700, 100 + 200 * panels.size()));
+  if (!parseSize(widthText, heightText.empty() ? autoHeight : heightText, width, height, err)) return 2;
+#ifndef MAXQ_HAVE_RENDER
+  (void)out;
+  (void)title;
+  err << "maxq-cli plot: this maxq-cli was built without the plot library (MAXQ_BUILD_GUI=OFF)\n";
+  return 2;
+#else
+  namespace fs = std::filesystem;
+  std::vector<TimeRun> runs;
+  Diagnostics diag;
+  std::vector<std::string> files{csvPath};
+  files.insert(files.end(), overlays.begin(), overlays.end());
+  for (size_t i = 0; i < files.size(); ++i) {
+    TimeRun r;
+    r.path = files[i];
+    r.legend = i == 0 ? (legends.empty() ? fs::path(files[i]).stem().string() : legends[0])
+                      : (overlayLegends.empty() ? fs::path(files[i]).stem().string() : overlayLegends[i - 1]);
+    readRunCsv(files[i], r.result, diag);
+    runs.push_back(std::move(r));
+  }
+  if (diag.hasErrors()) {
+    diag.print(err);
+    return 1;
+  }
+  // Columns: a --panel column that no run has is an error; preset columns are skipped, and a
+  // preset panel with none of its columns is left out.
+  auto inAnyRun = [&](const std::string& c) {
+    return std::any_of(runs.begin(), runs.end(), [&](const TimeRun& r) { return findSignal(r.result.columns, c) >= 0; });
+  };
+  std::vector<TimePanel> drawn;
+  std::vector<std::string> leftOut;  // preset panels without any of their columns
+  for (const auto& p : panels) {
+    TimePanel kept = p;
+    kept.columns.clear();
+    for (const auto& c : p.columns) {
+      if (inAnyRun(c)) {
+        kept.columns.push_back(c);
+        for (const auto& r : runs)
+          if (!p.fromPreset && findSignal(r.result.columns, c) < 0)
+            diag.note({r.path, 1}, "column '" + c + "' of panel '" + p.title + "' is not in this file; drawn for the other runs");
+        continue;
+      }
+      if (p.fromPreset) continue;
+      std::string have;
+      for (const auto& s : runs[0].result.columns) have += (have.empty() ? "" : ", ") + s.name;
+      std::string also;
+      for (size_t i = 1; i < runs.size(); ++i) also += (also.empty() ? " (nor in " : ", ") + runs[i].path;
+      if (!also.empty()) also += ")";
+      diag.error({runs[0].path, 1}, "no column '" + c + "' for panel '" + p.title + "'" + also + "; the columns are: " + have);
+    }
+    if (kept.columns.empty()) {
+      if (p.fromPreset) leftOut.push_back(p.title);
+      continue;
+    }
+    if (kept.yLabel.empty()) kept.yLabel = derivedLabel(kept, runs);
+    drawn.push_back(std::move(kept));
+  }
+  if (!diag.hasErrors() && drawn.empty())
+    diag.error({runs[0].path, 1}, "none of the columns of the '" + preset + "' panels is in the CSV files; name columns with --panel");
+  else
+    for (const auto& t : leftOut) diag.note({}, "panel '" + t + "' left out: none of its columns is in the CSV files");
+  diag.print(err);
+  if (diag.hasErrors()) return 1;
+
+  std::vector<plot::NamedRun> named;
+  for (const auto& r : runs) named.push_back({r.legend, &r.result});
+  std::vector<plot::PanelGroup> groups;
+  for (const auto& p : drawn) groups.push_back({p.title, p.yLabel, p.columns, p.scale});
+  std::string figureTitle = title;
+  if (figureTitle.empty()) {
+    figureTitle = "Time histories: " + runs[0].legend;
+    for (size_t i = 1; i < runs.size(); ++i) figureTitle += (i == 1 ? " vs " : ", ") + runs[i].legend;
+  }
+  plot::PlotSpec spec = plot::timeHistorySpec(figureTitle, named, groups);
+  // One colour per column in every run (the palette of the adapter, from the panel's first
+  // column), so an overlaid run differs from the first only by its dashed line.
+  static const char* palette[] = {"#2ca02c", "#1f77b4", "#d62728", "#ff7f0e", "#9467bd",
+                                  "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
+  int curves = 0;
+  for (size_t k = 0; k < spec.panels.size() && k < groups.size(); ++k)
+    for (auto& c : spec.panels[k].curves) {
+      ++curves;
+      for (size_t j = 0; j < groups[k].columns.size(); ++j)
+        for (const auto& r : runs)
+          if (c.name == groups[k].columns[j] || c.name == groups[k].columns[j] + " (" + r.legend + ")")
+            c.color = palette[j % 10];
+    }
+  std::string error;
+  if (!plot::renderPlot(spec, path, width, height, &error)) {
+    err << "maxq-cli plot: " << error << '\n';
+    return 1;
+  }
+  out << "plot: time histories (" << spec.panels.size() << " panel" << (spec.panels.size() == 1 ? "" : "s") << ", "
+      << curves << " curve" << (curves == 1 ? "" : "s") << ", " << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << ") written to " << path << '\n';
+  return 0;
+#endif
+}
+}  // namespace
+
 int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
+  if (ArgParser(args).value("kind") == "time") return plotTimeHistories(args, out, err);
   ArgParser ap(args);
   const std::string title = ap.value("system");
   const std::string kind = ap.value("kind");
@@ -50,16 +414,7 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   int width = 0, height = 0;
-  try {
-    width = std::stoi(widthText);
-    height = std::stoi(heightText);
-  } catch (...) {
-    width = height = 0;
-  }
-  if (width < 100 || height < 100 || width > 10000 || height > 10000) {
-    err << "maxq-cli plot: --width and --height must be integers between 100 and 10000\n";
-    return 2;
-  }
+  if (!parseSize(widthText, heightText, width, height, err)) return 2;
 #ifndef MAXQ_HAVE_RENDER
   (void)out;
   (void)negate;

@@ -33,7 +33,7 @@ const std::vector<Command>& commands() {
       {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
       {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
-      {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
+      {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
   };
   return table;
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "commands.hpp"
@@ -20,6 +21,11 @@
 #include "project/batch.hpp"
 #include "project/loop_analysis.hpp"
 #include "test_util.hpp"
+
+#ifdef MAXQ_HAVE_RENDER
+#include <QColor>
+#include <QImage>
+#endif
 
 namespace fs = std::filesystem;
 using namespace maxq;
@@ -284,5 +290,207 @@ TEST(Example, PlotVerbRendersNominalOverEngineOut) {
 #else
   EXPECT_EQ(rc, 2);
   EXPECT_NE(err.str().find("built without the plot library"), std::string::npos);
+#endif
+}
+
+namespace {
+// The CSV that `plot --out X.csv` writes: per curve "# panel,curve,x,y", then
+// "panel,curve,x label,y label" (fields quoted when they hold a comma), x,y rows, a blank line.
+struct PlottedCurve {
+  std::string panel, yLabel;
+  std::vector<double> x, y;
+};
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> f(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      f.back() += '"';
+      ++i;
+    } else if (ch == '"') {
+      quoted = !quoted;
+    } else if (ch == ',' && !quoted) {
+      f.emplace_back();
+    } else {
+      f.back() += ch;
+    }
+  }
+  return f;
+}
+std::map<std::string, PlottedCurve> readPlotCsv(const std::string& path) {
+  std::map<std::string, PlottedCurve> curves;
+  std::istringstream in(test::readFile(path));
+  std::string line;
+  PlottedCurve* cur = nullptr;
+  while (std::getline(in, line)) {
+    if (line.empty()) {
+      cur = nullptr;
+    } else if (line.rfind("# ", 0) == 0) {
+      std::getline(in, line);
+      const auto f = csvFields(line);
+      EXPECT_EQ(f.size(), 4u) << line;
+      if (f.size() != 4) return curves;
+      EXPECT_EQ(curves.count(f[1]), 0u) << "curve " << f[1] << " twice";
+      cur = &curves[f[1]];
+      cur->panel = f[0];
+      cur->yLabel = f[3];
+      EXPECT_EQ(f[2], "Time (s)");
+    } else if (cur) {
+      const auto f = csvFields(line);
+      cur->x.push_back(std::stod(f.at(0)));
+      cur->y.push_back(std::stod(f.at(1)));
+    }
+  }
+  return curves;
+}
+// The unit of a simulate CSV column, from its header "name (unit)".
+std::string unitOf(const Csv& c, const std::string& name) {
+  const std::string& h = c.header[static_cast<size_t>(c.col(name))];
+  return h.size() > name.size() + 3 ? h.substr(name.size() + 2, h.size() - name.size() - 3) : "";
+}
+std::string inParens(const std::string& text) {
+  std::string s = "(";
+  s += text;
+  s += ')';
+  return s;
+}
+}  // namespace
+
+// `maxq-cli plot --kind time` on the example's two simulations (engine 9 failing at 8 s, the
+// nominal run overlaid): the plotted data are the simulate CSV columns times the panel scale,
+// the presets draw the seed's figures 13.1 and 13.3, and the PNG has the requested size and curves.
+TEST(Example, PlotVerbDrawsTheSimulationTimeHistories) {
+  const Project& p = project();
+  const std::string eoPath = p.dir + "/sim_engine_out.csv", nomPath = p.dir + "/sim_nominal.csv";
+  const cli::Args base = {"plot", "--kind", "time", "--csv", eoPath, "--legend", "engine 9 out",
+                          "--overlay-csv", nomPath, "--overlay-legend", "nominal"};
+  cli::Args explicitPanels = base;
+  for (const char* a : {"--panel", "Pitch|(deg)|theta,dp_9|deg", "--panel", "Throttle x 2.5||thr_4|2.5"})
+    explicitPanels.push_back(a);
+  explicitPanels.insert(explicitPanels.end(), {"--out", p.dir + "/time_explicit.csv"});
+  std::ostringstream out, err;
+  const int rc = cli::runCli(explicitPanels, out, err);
+#ifdef MAXQ_HAVE_RENDER
+  ASSERT_EQ(rc, 0) << err.str();
+  const Csv eo = readCsv(eoPath), nom = readCsv(nomPath);
+  const auto curves = readPlotCsv(p.dir + "/time_explicit.csv");
+  ASSERT_EQ(curves.size(), 6u);
+  const double deg = 180.0 / M_PI;
+  struct Expect { const char* column; const char* panel; double scale; };
+  for (const Expect& e : {Expect{"theta", "Pitch", deg}, Expect{"dp_9", "Pitch", deg}, Expect{"thr_4", "Throttle x 2.5", 2.5}})
+    for (auto [legend, run] : {std::pair{"engine 9 out", &eo}, std::pair{"nominal", &nom}}) {
+      const std::string name = std::string(e.column) + " (" + legend + ")";
+      SCOPED_TRACE(name);
+      ASSERT_EQ(curves.count(name), 1u);
+      const PlottedCurve& c = curves.at(name);
+      EXPECT_EQ(c.panel, e.panel);
+      ASSERT_EQ(c.x.size(), run->rows.size());
+      const int j = run->col(e.column);
+      double worst = 0;
+      for (size_t i = 0; i < c.x.size(); ++i) {
+        EXPECT_EQ(c.x[i], run->rows[i][0]);
+        worst = std::max(worst, std::abs(c.y[i] - e.scale * run->rows[i][static_cast<size_t>(j)]) /
+                                    std::max(1e-300, std::abs(e.scale * run->rows[i][static_cast<size_t>(j)])));
+      }
+      EXPECT_LT(worst, 1e-14);
+    }
+  EXPECT_EQ(curves.at("theta (nominal)").yLabel, "(deg)");
+  // An empty y label comes from the column's unit and the scale.
+  EXPECT_EQ(curves.at("thr_4 (nominal)").yLabel, inParens(unitOf(eo, "thr_4")) + " x 2.5");
+  // The failure shows: engine 9's pitch gimbal differs from the nominal run only after 8 s.
+  auto differs = [&](double t0, double t1) {
+    const PlottedCurve &a = curves.at("dp_9 (engine 9 out)"), &b = curves.at("dp_9 (nominal)");
+    double d = 0;
+    for (size_t i = 0; i < a.x.size(); ++i)
+      if (a.x[i] >= t0 && a.x[i] <= t1) d = std::max(d, std::abs(a.y[i] - b.y[i]));
+    return d;
+  };
+  EXPECT_LT(differs(0, 7.99), 1e-9);
+  EXPECT_GT(differs(8.5, 40), 1e-3);
+
+  // The default panels (no --panel): the seed's vehicle response and controls, every curve of
+  // both runs, y labels from the CSV units (rad shown in deg).
+  cli::Args defaults = base;
+  defaults.insert(defaults.end(), {"--out", p.dir + "/time_default.csv"});
+  std::ostringstream out2, err2;
+  ASSERT_EQ(cli::runCli(defaults, out2, err2), 0) << err2.str();
+  const auto all = readPlotCsv(p.dir + "/time_default.csv");
+  const std::vector<std::string> columns = {"phi", "theta", "psi", "p", "q", "r", "alpha", "beta", "Nz", "Ny",
+                                            "dp_9", "dy_9", "dp_4", "dy_4", "thr_4", "thr_9"};
+  EXPECT_EQ(all.size(), 2 * columns.size());
+  for (const auto& c : columns)
+    for (const char* legend : {"engine 9 out", "nominal"}) {
+      const std::string name = c + " (" + legend + ")";
+      ASSERT_EQ(all.count(name), 1u) << name;
+      EXPECT_EQ(all.at(name).x.size(), (std::string(legend) == "nominal" ? nom : eo).rows.size()) << name;
+    }
+  std::string rateUnit = unitOf(eo, "q");
+  rateUnit.replace(rateUnit.find("rad"), 3, "deg");
+  EXPECT_EQ(all.at("q (nominal)").yLabel, inParens(rateUnit));
+  EXPECT_EQ(all.at("Nz (nominal)").yLabel, inParens(unitOf(eo, "Nz")));
+  EXPECT_DOUBLE_EQ(all.at("dp_4 (engine 9 out)").y.back(), deg * eo.last("dp_4"));
+  EXPECT_NE(all.at("phi (nominal)").panel, all.at("q (nominal)").panel);
+  EXPECT_EQ(all.at("dp_9 (nominal)").panel, all.at("dy_9 (nominal)").panel);
+
+  // Figures 13.1 and 13.3 as PNG, at the requested size, with coloured curves drawn.
+  for (const char* preset : {"vehicle", "controls"}) {
+    SCOPED_TRACE(preset);
+    const std::string png = p.dir + "/sim_" + preset + ".png";
+    cli::Args a = base;
+    a.insert(a.end(), {"--preset", preset, "--width", "900", "--height", "1000", "--out", png});
+    std::ostringstream o, e;
+    ASSERT_EQ(cli::runCli(a, o, e), 0) << e.str();
+    QImage image(QString::fromStdString(png));
+    ASSERT_FALSE(image.isNull());
+    EXPECT_EQ(image.width(), 900);
+    EXPECT_EQ(image.height(), 1000);
+    long nonWhite = 0, coloured = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const QColor c = image.pixelColor(x, y);
+        if (c.lightness() < 245) ++nonWhite;
+        if (c.hsvSaturation() > 120 && c.value() > 60) ++coloured;
+      }
+    const double total = 900.0 * 1000.0;
+    EXPECT_GT(nonWhite / total, 0.01);
+    EXPECT_LT(nonWhite / total, 0.6);
+    EXPECT_GT(coloured, 5000);  // the curves (about 14,000 px at 900 x 1000), not only axes and grid
+  }
+#else
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.str().find("built without the plot library"), std::string::npos);
+#endif
+}
+
+TEST(Example, PlotVerbTimeHistoryBadInput) {
+  const Project& p = project();
+  const std::string eoPath = p.dir + "/sim_engine_out.csv", nomPath = p.dir + "/sim_nominal.csv";
+  auto run = [](const cli::Args& a, std::string& errText) {
+    std::ostringstream out, err;
+    const int rc = cli::runCli(a, out, err);
+    errText = err.str();
+    return rc;
+  };
+  std::string e;
+  // A --panel syntax error is a usage error.
+  EXPECT_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--panel", "Pitch|theta", "--out", p.dir + "/x.png"}, e), 2);
+  EXPECT_NE(e.find("--panel 'Pitch|theta'"), std::string::npos) << e;
+#ifdef MAXQ_HAVE_RENDER
+  // A column that no run has: exit 1, the message names it, nothing is written.
+  const std::string missingOut = p.dir + "/missing.png";
+  EXPECT_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--overlay-csv", nomPath, "--panel",
+                 "Pitch|(deg)|theta,theta_dot|deg", "--out", missingOut}, e), 1);
+  EXPECT_NE(e.find(eoPath + ":1: error: no column 'theta_dot'"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(missingOut));
+  // A malformed row: file:line error, exit 1.
+  std::istringstream in(test::readFile(nomPath));
+  std::string text, line;
+  for (int k = 1; std::getline(in, line) && k <= 10; ++k) text += (k == 5 ? line.substr(0, line.rfind(',')) + ",abc" : line) + "\n";
+  test::writeFile(p.dir + "/bad.csv", text);
+  EXPECT_EQ(run({"plot", "--kind", "time", "--csv", p.dir + "/bad.csv", "--out", p.dir + "/bad.png"}, e), 1);
+  EXPECT_NE(e.find(p.dir + "/bad.csv:5: error: column"), std::string::npos) << e;
+  EXPECT_NE(e.find("'abc' is not a finite number"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(p.dir + "/bad.png"));
 #endif
 }
