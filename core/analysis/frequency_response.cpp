@@ -6,42 +6,13 @@
 #include <thread>
 
 #include "common/diagnostics.hpp"
+#include "linear/block_diagonal.hpp"
 
 namespace maxq {
 
 namespace {
 
 using cd = std::complex<double>;
-
-// Diagonal balancing with powers of 2 (Parlett-Reinsch, no permutations): A <- D^-1 A D,
-// returns d. Row/column 1-norms (off-diagonal) are brought close to each other.
-Eigen::VectorXd balanceInPlace(Eigen::MatrixXd& A) {
-  const Eigen::Index n = A.rows();
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
-  const double radix = 2.0, radix2 = 4.0;
-  for (int sweep = 0; sweep < 100; ++sweep) {
-    bool changed = false;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double c = A.col(i).cwiseAbs().sum() - std::abs(A(i, i));
-      double r = A.row(i).cwiseAbs().sum() - std::abs(A(i, i));
-      if (c == 0.0 || r == 0.0 || !std::isfinite(c) || !std::isfinite(r)) continue;
-      const double s = c + r;
-      double f = 1.0;
-      double g = r / radix;
-      while (c < g && f < 1e150) { f *= radix; c *= radix2; }
-      g = r * radix;
-      while (c >= g && f > 1e-150) { f /= radix; c /= radix2; }
-      if ((c + r) / f < 0.95 * s) {
-        changed = true;
-        A.row(i) /= f;
-        A.col(i) *= f;
-        d(i) *= f;
-      }
-    }
-    if (!changed) break;
-  }
-  return d;
-}
 
 std::string numText(double v) {
   std::ostringstream os;
@@ -414,7 +385,7 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOption
   if (d.n == 0) { d.eig.resize(0); d.haveEig = true; return; }
   Eigen::MatrixXd A = sys.A, B = sys.B, C = sys.C;
   if (options.balance) {
-    Eigen::VectorXd s = balanceInPlace(A);
+    Eigen::VectorXd s = balanceDiagonal(A);
     B = s.cwiseInverse().asDiagonal() * B;
     C = C * s.asDiagonal();
   }

@@ -189,7 +189,8 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::st
       const std::string m = lower(trim(l.valueText));
       if (m == "bdf") spec.options.integrator.method = IntegratorOptions::Method::Bdf;
       else if (m == "adams") spec.options.integrator.method = IntegratorOptions::Method::Adams;
-      else diag.error(at, "method must be BDF or Adams, not '" + trim(l.valueText) + "'");
+      else if (m == "exact") spec.options.integrator.method = IntegratorOptions::Method::Exact;
+      else diag.error(at, "method must be Exact, BDF or Adams, not '" + trim(l.valueText) + "'");
     } else if (startsWith(label, "relative tolerance")) {
       p.count(1, 1, "relTol") && p.number(0, spec.options.integrator.relTol, "relative tolerance");
     } else if (startsWith(label, "absolute tolerance")) {

@@ -142,6 +142,105 @@ double InputSignal::value(double t, bool leftLimit) const {
   return sum;
 }
 
+int InputSignal::termGeneratorSize(const Term& k) {
+  switch (k.kind) {
+    case Kind::Constant:
+    case Kind::Step: return 1;
+    case Kind::SecondOrder: return 3;
+    default: return 2;
+  }
+}
+
+InputSignal::Generator InputSignal::generator() const {
+  int size = 0;
+  for (const auto& k : m_terms) size += termGeneratorSize(k);
+  Generator g;
+  g.G = Eigen::MatrixXd::Zero(size, size);
+  g.c = Eigen::RowVectorXd::Zero(size);
+  int o = 0;
+  for (const auto& k : m_terms) {
+    g.c(o) = 1.0;
+    switch (k.kind) {
+      case Kind::Constant:
+      case Kind::Step: break;
+      case Kind::Ramp:
+      case Kind::Table: g.G(o, o + 1) = 1.0; break;
+      case Kind::Lag: g.c(o + 1) = 1.0; g.G(o + 1, o + 1) = -1.0 / k.p1; break;
+      case Kind::SecondOrder:
+        g.c(o + 1) = 1.0;
+        g.G(o + 1, o + 2) = 1.0;
+        g.G(o + 2, o + 1) = -k.p1 * k.p1;
+        g.G(o + 2, o + 2) = -2.0 * k.p2 * k.p1;
+        break;
+      case Kind::Sine: g.G(o, o + 1) = 1.0; g.G(o + 1, o) = -k.p1 * k.p1; break;
+    }
+    o += termGeneratorSize(k);
+  }
+  return g;
+}
+
+Eigen::VectorXd InputSignal::generatorState(double t) const {
+  int size = 0;
+  for (const auto& k : m_terms) size += termGeneratorSize(k);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(size);
+  int o = 0;
+  for (const auto& k : m_terms) {
+    const bool on = t >= k.t0;
+    switch (k.kind) {
+      case Kind::Constant: g(o) = k.a; break;
+      case Kind::Step: g(o) = on ? k.a : 0.0; break;
+      case Kind::Ramp:
+        g(o) = termValue(k, t, false);
+        g(o + 1) = (on && t < k.p1) ? k.a : 0.0;
+        break;
+      case Kind::Table: {
+        const auto& T = k.times;
+        g(o) = termValue(k, t, false);
+        if (t >= T.front() && t < T.back()) {
+          const size_t i = static_cast<size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin());
+          g(o + 1) = (k.values[i] - k.values[i - 1]) / (T[i] - T[i - 1]);
+        }
+        break;
+      }
+      case Kind::Lag:
+        if (on) {
+          g(o) = k.a;
+          g(o + 1) = -k.a * std::exp(-(t - k.t0) / k.p1);
+        }
+        break;
+      case Kind::SecondOrder:
+        if (on) {
+          // y = A r(tau), dy/dt = A h(tau) with h the impulse response of wn^2/(s^2 + 2 zeta wn s + wn^2).
+          const double tau = t - k.t0, wn = k.p1, z = k.p2;
+          double h;
+          if (std::abs(z - 1.0) < 1e-8) {
+            h = wn * wn * tau * std::exp(-wn * tau);
+          } else if (z < 1.0) {
+            const double q = std::sqrt(1.0 - z * z);
+            h = wn / q * std::exp(-z * wn * tau) * std::sin(wn * q * tau);
+          } else {
+            const double q = std::sqrt(z * z - 1.0);
+            const double s1 = -wn * (z - q), s2 = -wn * (z + q);
+            h = wn * wn * (std::exp(s1 * tau) - std::exp(s2 * tau)) / (s1 - s2);
+          }
+          g(o) = k.a;
+          g(o + 1) = tau > 0 ? termValue(k, t, false) - k.a : -k.a;
+          g(o + 2) = k.a * h;
+        }
+        break;
+      case Kind::Sine:
+        if (on) {
+          const double ph = k.p1 * (t - k.t0) + k.p2;
+          g(o) = k.a * std::sin(ph);
+          g(o + 1) = k.a * k.p1 * std::cos(ph);
+        }
+        break;
+    }
+    o += termGeneratorSize(k);
+  }
+  return g;
+}
+
 std::vector<double> InputSignal::breakpoints() const {
   std::vector<double> b;
   for (const auto& k : m_terms) {

@@ -17,8 +17,17 @@
 // the start of a lag or sine, both ends of a ramp, every table point). The simulator stops and
 // restarts the integrator at each of them. value(t) is right-continuous; value(t, true) is the
 // left limit (the value just before t), used at the end of an integration segment.
+//
+// Generator (used by the exact simulator): on every open interval between breakpoints the
+// signal is the output of a small linear system with no input,
+//   u(t) = c g(t),  dg/dt = G g,   g(t) = generatorState(t) (right-continuous at breakpoints)
+// one block per term: constant/step 1 state (G = 0); ramp and table 2 states (value, slope;
+// G = [0 1; 0 0]); lag 2 states (A, -A exp(-(t - t0)/tau); G = diag(0, -1/tau)); second-order
+// filter 3 states (A, y - A, dy/dt); sine 2 states (value, derivative; G = [0 1; -w^2 0]).
+// So expm(G h) g(t) = g(t + h) exactly while no breakpoint lies inside (t, t + h).
 #pragma once
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -46,6 +55,13 @@ class InputSignal {
   // Sorted, unique breakpoints (see above).
   std::vector<double> breakpoints() const;
   bool isZero() const { return m_terms.empty(); }
+
+  struct Generator {
+    Eigen::MatrixXd G;     // k x k
+    Eigen::RowVectorXd c;  // 1 x k
+  };
+  Generator generator() const;
+  Eigen::VectorXd generatorState(double t) const;  // k entries; u(t) = c g
   // One line, e.g. "step(-0.0349 at 0) + lag(30 at 1, tau 0.5)".
   std::string describe() const;
 
@@ -59,6 +75,7 @@ class InputSignal {
     std::vector<double> times, values;     // Table only
   };
   static double termValue(const Term& term, double t, bool leftLimit);
+  static int termGeneratorSize(const Term& term);
   std::vector<Term> m_terms;
 };
 

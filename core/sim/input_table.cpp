@@ -1,5 +1,7 @@
 #include "sim/input_table.hpp"
 
+#include <charconv>
+
 #include "common/text.hpp"
 
 #include <cmath>
@@ -116,16 +118,26 @@ InputTable readInputTableCsv(const std::string& path, Diagnostics& diag) {
 
 std::string formatCsv(const std::vector<std::string>& header, const Eigen::VectorXd& t,
                       const Eigen::MatrixXd& values) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  for (size_t j = 0; j < header.size(); ++j) os << (j ? "," : "") << header[j];
-  os << '\n' << std::setprecision(17);
+  // std::to_chars with precision 17 prints exactly what printf("%.17g") and an ostream with
+  // setprecision(17) print, in the C locale, about 10x faster than the stream.
+  std::string out;
+  for (size_t j = 0; j < header.size(); ++j) (out += j ? "," : "") += header[j];
+  out += '\n';
+  out.reserve(out.size() + static_cast<size_t>(t.size()) * static_cast<size_t>(values.cols() + 1) * 24);
+  char buf[40];
+  auto put = [&](double v) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+    out.append(buf, r.ptr);
+  };
   for (Eigen::Index i = 0; i < t.size(); ++i) {
-    os << t(i);
-    for (Eigen::Index j = 0; j < values.cols(); ++j) os << ',' << values(i, j);
-    os << '\n';
+    put(t(i));
+    for (Eigen::Index j = 0; j < values.cols(); ++j) {
+      out += ',';
+      put(values(i, j));
+    }
+    out += '\n';
   }
-  return os.str();
+  return out;
 }
 
 }  // namespace maxq

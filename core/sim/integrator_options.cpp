@@ -22,16 +22,21 @@ void IntegratorOptions::validate() const {
   if (!(maxStep >= 0 && std::isfinite(maxStep))) bad("maxStep", maxStep, "must be 0 (no limit) or > 0");
   if (!(initialStep >= 0 && std::isfinite(initialStep)))
     bad("initialStep", initialStep, "must be 0 (automatic) or > 0");
-  const int top = method == Method::Bdf ? 5 : 12;
+  const int top = method == Method::Adams ? 12 : 5;
   if (maxOrder < 0 || maxOrder > top)
-    bad("maxOrder", maxOrder, method == Method::Bdf ? "must be 0 (default) or 1..5 for BDF"
+    bad("maxOrder", maxOrder, method != Method::Adams ? "must be 0 (default) or 1..5 for BDF"
                                                     : "must be 0 (default) or 1..12 for Adams");
   if (maxStepsPerOutput < 1) bad("maxStepsPerOutput", maxStepsPerOutput, "must be >= 1");
   if (maxEvents < 1) bad("maxEvents", maxEvents, "must be >= 1");
 }
 
 std::string methodName(IntegratorOptions::Method m) {
-  return m == IntegratorOptions::Method::Bdf ? "BDF" : "Adams";
+  switch (m) {
+    case IntegratorOptions::Method::Bdf: return "BDF";
+    case IntegratorOptions::Method::Adams: return "Adams";
+    case IntegratorOptions::Method::Exact: return "exact";
+  }
+  return "?";
 }
 
 }  // namespace maxq

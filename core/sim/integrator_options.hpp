@@ -1,5 +1,11 @@
-// Options of the CVODE integrator (SUNDIALS 6.4) used by every time-domain simulation.
+// Options of the time-domain simulations: the exact matrix-exponential stepper (default) or the
+// CVODE integrator (SUNDIALS 6.4), which serves as its independent cross-check.
 //
+// Exact (simulator.hpp, "Exact method"): steps of at most the output interval (or maxStep when
+// set) with the exact transition matrices; relTol, absTol, initialStep, maxOrder,
+// maxStepsPerOutput, stabilityLimitDetection and linearSolver are not used.
+//
+// CVODE:
 // The systems are linear between events, so the Jacobian is the constant closed-loop A of the
 // current phase and saturation mode, and it is always used exactly (never finite-differenced):
 //  - LinearSolver::Schur (default): each mode configuration's A is reduced once to real Schur
@@ -17,10 +23,12 @@
 namespace maxq {
 
 struct IntegratorOptions {
-  enum class Method { Bdf, Adams };
+  // Exact: no CVODE; the matrix-exponential stepper of simulator.hpp ("Exact method"), exact for
+  // the linear dynamics between events up to rounding; tolerances and step options are unused.
+  enum class Method { Bdf, Adams, Exact };
   // BDF (orders 1..5, Newton with the exact Jacobian) suits stiff systems (fast actuators beside
   // slow attitude modes); Adams (orders 1..12, also Newton) is cheaper for non-stiff ones.
-  Method method = Method::Bdf;
+  Method method = Method::Exact;
   enum class LinearSolver { Schur, Dense };
   LinearSolver linearSolver = LinearSolver::Schur;
   double relTol = 1e-8;       // > 0 and < 1

@@ -15,146 +15,15 @@
 
 #include "common/diagnostics.hpp"
 #include "sim/input_table.hpp"
+#include "sim/sim_internal.hpp"
 
 namespace maxq {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
 
-// One phase, split into the blocks of the header's equations.
-struct PhaseModel {
-  const SimPhase* src = nullptr;
-  std::string name;
-  int n = 0;
-  Eigen::MatrixXd A, Bw, Bv, Cz, Dzw;
-  std::vector<const InputSignal*> wSignal;  // per external input; null = 0
-  std::vector<std::string> wNames;
-  std::vector<std::string> limitNames;
-  Eigen::VectorXd lower, upper;
-  // Recording: rows of y = Cr x + Drw w + Drv v, and columns taken directly from v.
-  Eigen::MatrixXd Cr, Drw, Drv;
-  std::vector<int> recV;  // per record column: limit channel index or -1
-};
-
-int nl(const PhaseModel& p) { return static_cast<int>(p.limitNames.size()); }
-
-// Resolves a phase against the scenario: which inputs are external, which are limited, what is
-// recorded. Throws MaxqError with names on any inconsistency.
-PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vector<std::string>& record,
-                      std::vector<Signal>* columnsOut) {
-  PhaseModel pm;
-  pm.src = &ph;
-  StateSpace P = ph.plant;
-  if (!P.consistent()) P.validate();
-  pm.name = ph.name.empty() ? P.title : ph.name;
-  const std::string who = "phase '" + pm.name + "'";
-  pm.n = P.nstates();
-  if (pm.n == 0) throw MaxqError(who + ": the system has no states; nothing to integrate");
-  {
-    std::set<std::string> seen;
-    for (const auto& s : P.states)
-      if (!seen.insert(s.name).second)
-        throw MaxqError(who + ": state name '" + s.name +
-                        "' appears twice; states are carried across phases by name, so names must be unique");
-  }
-  const int nlim = static_cast<int>(ph.limits.size());
-  std::vector<int> zRow(nlim), vCol(nlim);
-  std::vector<bool> inputIsV(P.ninputs(), false), outputIsZ(P.noutputs(), false);
-  pm.lower.resize(nlim);
-  pm.upper.resize(nlim);
-  for (int k = 0; k < nlim; ++k) {
-    const auto& L = ph.limits[k];
-    zRow[k] = findSignal(P.outputs, L.output);
-    vCol[k] = findSignal(P.inputs, L.input);
-    const std::string ch = "limit channel " + std::to_string(k + 1) + " ('" +
-                           (L.name.empty() ? L.output : L.name) + "')";
-    if (zRow[k] < 0)
-      throw MaxqError(who + ": " + ch + ": output '" + L.output + "' not found among the " +
-                      std::to_string(P.noutputs()) + " outputs of system '" + P.title + "'");
-    if (vCol[k] < 0)
-      throw MaxqError(who + ": " + ch + ": input '" + L.input + "' not found among the " +
-                      std::to_string(P.ninputs()) + " inputs of system '" + P.title + "'");
-    if (std::isnan(L.lower) || std::isnan(L.upper) || !(L.lower < L.upper))
-      throw MaxqError(who + ": " + ch + ": lower limit " + fmt(L.lower) +
-                      " must be below upper limit " + fmt(L.upper));
-    if (inputIsV[vCol[k]] || outputIsZ[zRow[k]])
-      throw MaxqError(who + ": " + ch + " reuses input '" + L.input + "' or output '" + L.output +
-                      "' of another limit channel");
-    inputIsV[vCol[k]] = true;
-    outputIsZ[zRow[k]] = true;
-    pm.lower(k) = L.lower;
-    pm.upper(k) = L.upper;
-    pm.limitNames.push_back(L.name.empty() ? L.output : L.name);
-  }
-  for (int k = 0; k < nlim; ++k)
-    for (int j = 0; j < nlim; ++j)
-      if (P.D(zRow[k], vCol[j]) != 0.0)
-        throw MaxqError(who + ": limited output '" + P.outputs[zRow[k]].name +
-                        "' feeds through directly (D = " + fmt(P.D(zRow[k], vCol[j])) +
-                        ") from limited input '" + P.inputs[vCol[j]].name +
-                        "'; D_zv must be 0 (an algebraic loop through a saturation is not supported)");
-  std::vector<int> wCol;
-  for (int j = 0; j < P.ninputs(); ++j)
-    if (!inputIsV[j]) {
-      wCol.push_back(j);
-      pm.wNames.push_back(P.inputs[j].name);
-      auto it = sc.inputs.find(P.inputs[j].name);
-      pm.wSignal.push_back(it == sc.inputs.end() || it->second.isZero() ? nullptr : &it->second);
-    }
-  const int nw = static_cast<int>(wCol.size());
-  pm.A = P.A;
-  pm.Bw.resize(pm.n, nw);
-  pm.Bv.resize(pm.n, nlim);
-  pm.Cz.resize(nlim, pm.n);
-  pm.Dzw.resize(nlim, nw);
-  for (int j = 0; j < nw; ++j) pm.Bw.col(j) = P.B.col(wCol[j]);
-  for (int k = 0; k < nlim; ++k) {
-    pm.Bv.col(k) = P.B.col(vCol[k]);
-    pm.Cz.row(k) = P.C.row(zRow[k]);
-    for (int j = 0; j < nw; ++j) pm.Dzw(k, j) = P.D(zRow[k], wCol[j]);
-  }
-  // Recorded columns.
-  const int nrec = static_cast<int>(record.size());
-  pm.Cr = Eigen::MatrixXd::Zero(nrec, pm.n);
-  pm.Drw = Eigen::MatrixXd::Zero(nrec, nw);
-  pm.Drv = Eigen::MatrixXd::Zero(nrec, nlim);
-  pm.recV.assign(nrec, -1);
-  std::vector<Signal> cols(nrec);
-  for (int c = 0; c < nrec; ++c) {
-    const int o = findSignal(P.outputs, record[c]);
-    if (o >= 0) {
-      pm.Cr.row(c) = P.C.row(o);
-      for (int j = 0; j < nw; ++j) pm.Drw(c, j) = P.D(o, wCol[j]);
-      for (int k = 0; k < nlim; ++k) pm.Drv(c, k) = P.D(o, vCol[k]);
-      cols[c] = P.outputs[o];
-      continue;
-    }
-    int v = -1;
-    for (int k = 0; k < nlim; ++k)
-      if (ph.limits[k].input == record[c]) v = k;
-    if (v < 0)
-      throw MaxqError(who + ": recorded signal '" + record[c] + "' is neither an output of system '" +
-                      P.title + "' nor the input of one of its limit channels");
-    pm.recV[c] = v;
-    cols[c] = P.inputs[vCol[v]];
-  }
-  if (columnsOut) {
-    if (columnsOut->empty()) {
-      *columnsOut = cols;
-    } else {
-      for (int c = 0; c < nrec; ++c)
-        if ((*columnsOut)[c].unit != cols[c].unit)
-          throw MaxqError(who + ": recorded signal '" + record[c] + "' has unit '" + cols[c].unit +
-                          "' but '" + (*columnsOut)[c].unit + "' in an earlier phase");
-    }
-  }
-  return pm;
-}
+using sim_detail::PhaseModel;
+int nl(const PhaseModel& p) { return p.nl(); }
 
 // The matrices in the integration coordinates xi of one mode configuration: xi = Q^T x with the
 // real Schur basis Q (Schur solver), or xi = x (Dense solver, Q empty).
@@ -454,127 +323,31 @@ std::string simResultCsv(const SimResult& r) {
 
 SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
   opt.validate();
-  if (sc.phases.empty()) throw MaxqError("simulation: no phases given");
-  const double t0 = sc.phases[0].startTime;
-  if (!std::isfinite(t0) || !std::isfinite(sc.tEnd) || !(sc.tEnd > t0))
-    throw MaxqError("simulation: end time " + fmt(sc.tEnd) + " must be after the start time " + fmt(t0));
-  for (size_t i = 1; i < sc.phases.size(); ++i)
-    if (!(sc.phases[i].startTime > sc.phases[i - 1].startTime) || !(sc.phases[i].startTime < sc.tEnd))
-      throw MaxqError("simulation: phase " + std::to_string(i + 1) + " starts at " +
-                      fmt(sc.phases[i].startTime) + "; phase start times must increase and lie before the end time " +
-                      fmt(sc.tEnd));
-
-  // What to record (default: the non-limited outputs of phase 0).
-  std::vector<std::string> record = sc.record;
-  if (record.empty()) {
-    for (const auto& o : sc.phases[0].plant.outputs) {
-      bool z = false;
-      for (const auto& L : sc.phases[0].limits) z = z || L.output == o.name;
-      if (!z) record.push_back(o.name);
-    }
-  }
   SimResult res;
-  std::vector<PhaseModel> models;
-  for (const auto& ph : sc.phases) models.push_back(buildPhase(ph, sc, record, &res.columns));
-
-  // Every input signal must drive something.
-  for (const auto& [name, sig] : sc.inputs) {
-    bool used = false;
-    for (const auto& m : models)
-      used = used || std::find(m.wNames.begin(), m.wNames.end(), name) != m.wNames.end();
-    if (!used) {
-      std::string list;
-      for (const auto& w : models[0].wNames) list += (list.empty() ? "" : ", ") + w;
-      throw MaxqError("simulation: input signal '" + name +
-                      "' drives no external input of any phase (external inputs of phase '" +
-                      models[0].name + "': " + (list.empty() ? "none" : list) + ")");
-    }
+  const sim_detail::Prepared prep = sim_detail::prepare(sc, opt, res);
+  if (opt.integrator.method == IntegratorOptions::Method::Exact) {
+    sim_detail::simulateExact(sc, opt, prep, res);
+    return res;
   }
-  for (const auto& m : models)
-    for (size_t j = 0; j < m.wNames.size(); ++j)
-      if (!m.wSignal[j] && !sc.inputs.count(m.wNames[j]))
-        res.notes.push_back("phase '" + m.name + "': external input '" + m.wNames[j] +
-                            "' has no signal; held at 0");
-
-  // Breakpoints (input discontinuities and phase switches) inside (t0, tEnd).
-  const double tolT = 1e-12 * std::max({1.0, std::abs(t0), std::abs(sc.tEnd)});
-  std::vector<double> brk;
-  for (const auto& [name, sig] : sc.inputs)
-    for (double b : sig.breakpoints())
-      if (b > t0 + tolT && b < sc.tEnd - tolT) brk.push_back(b);
-  for (size_t i = 1; i < sc.phases.size(); ++i) brk.push_back(sc.phases[i].startTime);
-  brk.push_back(sc.tEnd);
-  std::sort(brk.begin(), brk.end());
-  {
-    std::vector<double> u;
-    for (double b : brk)
-      if (u.empty() || b - u.back() > tolT) u.push_back(b);
-      else u.back() = std::max(u.back(), b);
-    brk = u;
-  }
-  // Output grid.
-  std::vector<double> grid = opt.outputTimes;
-  double mergeTol = tolT;
-  if (grid.empty()) {
-    const double dt = opt.outputInterval;
-    const long count = static_cast<long>(std::floor((sc.tEnd - t0) / dt * (1 + 1e-12))) ;
-    grid.reserve(static_cast<size_t>(count + 2));
-    for (long k = 0; k <= count; ++k) grid.push_back(t0 + static_cast<double>(k) * dt);
-    if (sc.tEnd - grid.back() > 1e-9 * dt) grid.push_back(sc.tEnd);
-    mergeTol = 1e-9 * dt;
-  } else {
-    if (grid.front() < t0 - tolT || grid.back() > sc.tEnd + tolT)
-      throw MaxqError("simulation: output times " + fmt(grid.front()) + ".." + fmt(grid.back()) +
-                      " must lie within the run " + fmt(t0) + ".." + fmt(sc.tEnd));
-  }
-
+  const std::vector<PhaseModel>& models = prep.models;
+  const std::vector<double>& brk = prep.brk;
+  const std::vector<double>& grid = prep.grid;
+  const double t0 = prep.t0, tolT = prep.tolT, mergeTol = prep.mergeTol;
   ContextGuard guard;
-  std::vector<double> rowT;
-  std::vector<Eigen::VectorXd> rows;
-  const int nrec = static_cast<int>(record.size());
+  const int nrec = static_cast<int>(prep.record.size());
+  sim_detail::RowSink sink(nrec, mergeTol, grid);
 
   size_t phaseIdx = 0;
   const PhaseModel* pm = &models[0];
   Rhs rhs;
   rhs.pm = pm;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(pm->n);
-  for (const auto& [name, value] : sc.phases[0].initialStates) {
-    const int i = findSignal(sc.phases[0].plant.states, name);
-    if (i < 0) throw MaxqError("phase '" + pm->name + "': initial state '" + name + "' is not a state of system '" +
-                               sc.phases[0].plant.title + "'");
-    x(i) = value;
-  }
+  Eigen::VectorXd x = sim_detail::initialState(sc, *pm);
   rhs.schur = opt.integrator.linearSolver == IntegratorOptions::LinearSolver::Schur;
   rhs.mode.assign(static_cast<size_t>(nl(*pm)), 0);
   rhs.rebuild();
 
-  std::map<std::string, int> openEvent;  // channel name -> index in res.limitEvents
-  int eventCount = 0;
-  auto openOrClose = [&](int k, int oldMode, int newMode, double t) {
-    if (oldMode == newMode) return;
-    const std::string& name = pm->limitNames[static_cast<size_t>(k)];
-    if (oldMode != 0) {
-      auto it = openEvent.find(name);
-      if (it != openEvent.end()) {
-        res.limitEvents[static_cast<size_t>(it->second)].end = t;
-        openEvent.erase(it);
-      }
-    }
-    if (newMode != 0) {
-      LimitEvent e;
-      e.channel = name;
-      e.upper = newMode > 0;
-      e.limit = newMode > 0 ? pm->upper(k) : pm->lower(k);
-      e.start = t;
-      e.end = t;
-      openEvent[name] = static_cast<int>(res.limitEvents.size());
-      res.limitEvents.push_back(e);
-    }
-    if (++eventCount > opt.integrator.maxEvents)
-      throw MaxqError("simulation: more than " + std::to_string(opt.integrator.maxEvents) +
-                      " limit entries/exits by t = " + fmt(t) + " s (channel '" + name +
-                      "' chatters?); raise maxEvents or check the loop");
-  };
+  sim_detail::LimitLog log(res, opt.integrator.maxEvents);
+  auto openOrClose = [&](int k, int oldMode, int newMode, double t) { log.change(*pm, k, oldMode, newMode, t); };
   auto zOf = [&](const Eigen::VectorXd& xs) {
     Eigen::VectorXd z = pm->Cz * xs;
     if (pm->Dzw.cols()) z.noalias() += pm->Dzw * rhs.w;
@@ -633,21 +406,13 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
       for (int c = 0; c < nrec; ++c)
         if (pm->recV[static_cast<size_t>(c)] >= 0) row(c) = v(pm->recV[static_cast<size_t>(c)]);
     }
-    if (!rowT.empty() && std::abs(t - rowT.back()) <= mergeTol) {
-      rows.back() = row;  // right-continuous: the later value at the same time wins
-    } else {
-      rowT.push_back(t);
-      rows.push_back(std::move(row));
-    }
+    sink.add(t, row.data());
   };
 
   settleModes(t0, x);
   auto cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t0, rhs.toXi(x));
   size_t gi = 0;  // next grid index
-  auto isGrid = [&](double t) {
-    while (gi < grid.size() && grid[gi] < t - mergeTol) ++gi;
-    return gi < grid.size() && std::abs(grid[gi] - t) <= mergeTol;
-  };
+  auto isGrid = [&](double t) { return sink.isGrid(t); };
   recordRow(t0, rhs.toXi(x), isGrid(t0) || opt.eventRows);
 
   double t = t0;
@@ -665,7 +430,7 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
       sunrealtype tret = t;
       const int flag = CVode(cv->mem(), tout, cv->y(), &tret, CV_NORMAL);
       if (flag < 0)
-        throw MaxqError("simulation: CVODE failed at t = " + fmt(tret) + " s in phase '" + pm->name +
+        throw MaxqError("simulation: CVODE failed at t = " + sim_detail::fmtNum(tret) + " s in phase '" + pm->name +
                         "' (flag " + std::to_string(flag) + ", " + CVodeGetReturnFlagName(flag) +
                         "); try looser tolerances or a smaller maxStep");
       if (flag == CV_ROOT_RETURN) {
@@ -714,61 +479,18 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
       const SimPhase& newPh = sc.phases[phaseIdx + 1];
       const PhaseModel* oldPm = pm;
       const PhaseModel* newPm = &models[phaseIdx + 1];
-      PhaseSwitch rep;
-      rep.time = t;
-      rep.from = oldPm->name;
-      rep.to = newPm->name;
-      Eigen::VectorXd xn = Eigen::VectorXd::Zero(newPm->n);
-      for (const auto& [name, value] : newPh.initialStates)
-        if (findSignal(newPh.plant.states, name) < 0)
-          throw MaxqError("phase '" + newPm->name + "': initial state '" + name +
-                          "' is not a state of system '" + newPh.plant.title + "'");
-      for (int i = 0; i < newPm->n; ++i) {
-        const Signal& s = newPh.plant.states[static_cast<size_t>(i)];
-        const int j = findSignal(oldPh.plant.states, s.name);
-        if (j >= 0) {
-          if (oldPh.plant.states[static_cast<size_t>(j)].unit != s.unit)
-            throw MaxqError("phase switch at t = " + fmt(t) + " s: state '" + s.name + "' has unit '" +
-                            oldPh.plant.states[static_cast<size_t>(j)].unit + "' in phase '" + oldPm->name +
-                            "' but '" + s.unit + "' in phase '" + newPm->name + "'");
-          xn(i) = xs(j);
-          rep.carried.push_back(s.name);
-        } else if (auto it = newPh.initialStates.find(s.name); it != newPh.initialStates.end()) {
-          xn(i) = it->second;
-          rep.givenInitial.push_back(s.name);
-        } else {
-          rep.startedAtZero.push_back(s.name);
-        }
-      }
-      for (const auto& s : oldPh.plant.states)
-        if (findSignal(newPh.plant.states, s.name) < 0) rep.dropped.push_back(s.name);
-      // Modes carry by channel name; episodes of channels that vanish end here.
-      std::vector<int> newMode(static_cast<size_t>(nl(*newPm)), 0);
-      for (int k = 0; k < nl(*newPm); ++k) {
-        for (int j = 0; j < nl(*oldPm); ++j)
-          if (oldPm->limitNames[static_cast<size_t>(j)] == newPm->limitNames[static_cast<size_t>(k)])
-            newMode[static_cast<size_t>(k)] = rhs.mode[static_cast<size_t>(j)];
-      }
-      for (int j = 0; j < nl(*oldPm); ++j) {
-        const auto& nm = oldPm->limitNames[static_cast<size_t>(j)];
-        if (std::find(newPm->limitNames.begin(), newPm->limitNames.end(), nm) == newPm->limitNames.end()) {
-          auto it = openEvent.find(nm);
-          if (it != openEvent.end()) {
-            res.limitEvents[static_cast<size_t>(it->second)].end = t;
-            openEvent.erase(it);
-          }
-        }
-      }
+      sim_detail::Carried carried = sim_detail::carryAcross(oldPh, newPh, *oldPm, *newPm, xs, rhs.mode, t);
+      log.endMissing(*oldPm, *newPm, t);
       cv->harvest(res.stats);
       cv.reset();
       ++phaseIdx;
       pm = newPm;
       rhs.pm = pm;
       rhs.cache.clear();
-      rhs.mode = newMode;
+      rhs.mode = carried.modes;
       rhs.rebuild();
-      res.switches.push_back(std::move(rep));
-      xs = xn;
+      res.switches.push_back(std::move(carried.report));
+      xs = carried.x;
       settleModes(t, xs);
       cv = std::make_unique<Cvode>(guard.ctx, pm->n, 2 * nl(*pm), &rhs, opt.integrator, t, rhs.toXi(xs));
     } else {
@@ -780,16 +502,8 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
     recordRow(t, cv->x(), opt.eventRows || gridHere);
   }
   cv->harvest(res.stats);
-  for (auto& [name, idx] : openEvent) {
-    res.limitEvents[static_cast<size_t>(idx)].end = sc.tEnd;
-    res.limitEvents[static_cast<size_t>(idx)].endedByRunEnd = true;
-  }
-  res.t.resize(static_cast<Eigen::Index>(rowT.size()));
-  res.y.resize(static_cast<Eigen::Index>(rowT.size()), nrec);
-  for (size_t i = 0; i < rowT.size(); ++i) {
-    res.t(static_cast<Eigen::Index>(i)) = rowT[i];
-    if (nrec) res.y.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
-  }
+  log.finish(sc.tEnd);
+  sink.finish(res);
   res.finalState = rhs.toX(cv->x());
   for (const auto& s : sc.phases[phaseIdx].plant.states) res.finalStateNames.push_back(s.name);
   return res;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/diagnostics.hpp"
@@ -103,7 +104,7 @@ TEST(InputSignal, SecondOrderMatchesSimulatedFilter) {
 }
 
 // z = 2 sin t against +/-1: entries and exits at pi/6, 5pi/6, 7pi/6, 11pi/6 (+ 2pi k).
-TEST(Simulator, SineThroughLimitHitTimes) {
+void sineThroughLimit(IntegratorOptions::Method method, double tolT) {
   StateSpace s;
   s.A = m1(-1.0);
   s.B = MatrixXd(1, 2);
@@ -124,16 +125,17 @@ TEST(Simulator, SineThroughLimitHitTimes) {
   sc.record = {"y", "v", "z"};
   SimOptions o;
   o.outputInterval = 0.01;
+  o.integrator.method = method;
   const auto r = simulate(sc, o);
   const double pi = std::numbers::pi;
   ASSERT_EQ(r.limitEvents.size(), 3u) << r.limitReport();
   EXPECT_TRUE(r.limitEvents[0].upper);
-  EXPECT_NEAR(r.limitEvents[0].start, pi / 6, 1e-6);
-  EXPECT_NEAR(r.limitEvents[0].end, 5 * pi / 6, 1e-6);
+  EXPECT_NEAR(r.limitEvents[0].start, pi / 6, tolT);
+  EXPECT_NEAR(r.limitEvents[0].end, 5 * pi / 6, tolT);
   EXPECT_FALSE(r.limitEvents[1].upper);
-  EXPECT_NEAR(r.limitEvents[1].start, 7 * pi / 6, 1e-6);
-  EXPECT_NEAR(r.limitEvents[1].end, 11 * pi / 6, 1e-6);
-  EXPECT_NEAR(r.limitEvents[2].start, 2 * pi + pi / 6, 1e-6);
+  EXPECT_NEAR(r.limitEvents[1].start, 7 * pi / 6, tolT);
+  EXPECT_NEAR(r.limitEvents[1].end, 11 * pi / 6, tolT);
+  EXPECT_NEAR(r.limitEvents[2].start, 2 * pi + pi / 6, tolT);
   EXPECT_TRUE(r.limitEvents[2].endedByRunEnd);
   EXPECT_DOUBLE_EQ(r.limitEvents[2].end, 7.0);
   EXPECT_EQ(r.limitEvents[0].channel, "throttle");
@@ -151,15 +153,21 @@ TEST(Simulator, SineThroughLimitHitTimes) {
   EXPECT_NE(r.limitReport().find("'throttle' at upper limit 1"), std::string::npos) << r.limitReport();
 }
 
+TEST(Simulator, SineThroughLimitHitTimes) {
+  sineThroughLimit(IntegratorOptions::Method::Bdf, 1e-6);
+  // The exact stepper locates the crossings on the exact solution.
+  sineThroughLimit(IntegratorOptions::Method::Exact, 1e-12);
+}
+
 // Lag driven into saturation from t = 0: x = L (1 - e^{-t/tau}) until k (R - x) = L, then the
 // linear closed loop x -> kR/(1+k) exponentially with rate (1+k)/tau.
-void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, int col) {
+void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, int col, double tol = 1e-7) {
   const double xs = R - L / k;
   const double tExit = -tau * std::log(1 - xs / L);
   const double xinf = k * R / (1 + k);
   ASSERT_EQ(r.limitEvents.size(), 1u) << r.limitReport();
   EXPECT_EQ(r.limitEvents[0].start, 0.0);
-  EXPECT_NEAR(r.limitEvents[0].end, tExit, 1e-6);
+  EXPECT_NEAR(r.limitEvents[0].end, tExit, tol * 10);
   double err = 0;
   for (Eigen::Index i = 0; i < r.t.size(); ++i) {
     const double t = r.t(i);
@@ -167,14 +175,15 @@ void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, 
                                 : xinf + (xs - xinf) * std::exp(-(1 + k) * (t - tExit) / tau);
     err = std::max(err, std::abs(r.y(i, col) - x));
   }
-  EXPECT_LT(err, 1e-7);
+  EXPECT_LT(err, tol);
 }
 
 TEST(Simulator, LagIntoSaturationExactExponentials) {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
   for (auto [method, solver] : {std::pair{IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Schur},
                                 {IntegratorOptions::Method::Adams, IntegratorOptions::LinearSolver::Schur},
-                                {IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Dense}}) {
+                                {IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Dense},
+                                {IntegratorOptions::Method::Exact, IntegratorOptions::LinearSolver::Schur}}) {
     SimScenario sc;
     SimPhase ph;
     ph.plant = lagLoop(tau, k);
@@ -189,7 +198,7 @@ TEST(Simulator, LagIntoSaturationExactExponentials) {
     const auto r = simulate(sc, o);
     ASSERT_EQ(r.columns.size(), 1u);  // default record: the outputs that are not limited
     EXPECT_EQ(r.columns[0].label(), "y (ft)");
-    checkLagLoop(r, tau, k, R, L, 0);
+    checkLagLoop(r, tau, k, R, L, 0, method == IntegratorOptions::Method::Exact ? 1e-13 : 1e-7);
     EXPECT_EQ(r.limitEvents[0].channel, "z");
   }
 }
@@ -301,6 +310,21 @@ TEST(Simulator, PhaseSwitchCarriesStatesByName) {
     d.integrator.linearSolver = IntegratorOptions::LinearSolver::Dense;
     const auto a = simulate(switchScenario("ft", false), o), b = simulate(switchScenario("ft", false), d);
     EXPECT_TRUE(maxq::test::matricesNear(a.y, b.y, 1e-7));
+    // The exact stepper against the closed form below, to rounding.
+    SimOptions e = o;
+    e.integrator.method = IntegratorOptions::Method::Exact;
+    const auto c = simulate(switchScenario("ft", false), e);
+    ASSERT_EQ(c.t.size(), a.t.size());
+    const double x1 = 1 - std::exp(-1.0);
+    double err = 0;
+    for (Eigen::Index i = 0; i < c.t.size(); ++i) {
+      const double t = c.t(i);
+      const double x = t < 1 ? 1 - std::exp(-t) : 0.5 + (x1 - 0.5) * std::exp(-2 * (t - 1));
+      err = std::max(err, std::abs(c.y(i, 0) - x));
+    }
+    EXPECT_LT(err, 1e-14);
+    EXPECT_EQ(c.switches.size(), 1u);
+    EXPECT_NEAR(c.finalState(0), 0.5 * 2 + (x1 - 0.5) * (1 - std::exp(-4.0)) / 2, 1e-14);
   }
   const auto r = simulate(switchScenario("ft", false), o);
   const double x1 = 1 - std::exp(-1.0);
@@ -430,4 +454,76 @@ TEST(LinearSim, FohAndCvodeAgreeOnNonUniformGrid) {
   VectorXd tb = t;
   tb(3) = tb(2);
   expectThrowsWith([&] { simulateLinear(sys, tb, u); }, "time point 4");
+}
+
+// A 40-state loop with lightly damped modes and two saturating channels hit many times: the exact
+// stepper against CVODE run at tight tolerances (an independent integrator), event by event.
+TEST(Simulator, ExactAgreesWithTightCvodeOnManyLimitEvents) {
+  const int n = 40;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  MatrixXd Ab = MatrixXd::Zero(n, n);
+  for (int k = 0; k < n / 2; ++k) {
+    const double wn = std::pow(10.0, -0.5 + 2.0 * k / (n / 2 - 1)), zeta = 0.05 + 0.1 * (k % 3);
+    Ab(2 * k, 2 * k) = Ab(2 * k + 1, 2 * k + 1) = -zeta * wn;
+    Ab(2 * k, 2 * k + 1) = wn * std::sqrt(1 - zeta * zeta);
+    Ab(2 * k + 1, 2 * k) = -Ab(2 * k, 2 * k + 1);
+  }
+  MatrixXd T = MatrixXd::Identity(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) T(i, j) += 0.3 * nd(rng) / std::sqrt(double(n));
+  StateSpace P;
+  P.title = "P40";
+  P.A = T * Ab * T.inverse();
+  // inputs [w1 w2 v1 v2], outputs [y1 y2 z1 z2], z = w - C x (a tracking loop), v drives the plant
+  P.B = MatrixXd::Zero(n, 4);
+  P.C = MatrixXd::Zero(4, n);
+  P.D = MatrixXd::Zero(4, 4);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 2; ++j) {
+      P.B(i, 2 + j) = nd(rng);
+      P.C(j, i) = nd(rng) / n;
+    }
+  P.C.bottomRows(2) = -2.0 * P.C.topRows(2);
+  P.D(2, 0) = P.D(3, 1) = 1.0;
+  for (int i = 0; i < n; ++i) P.states.push_back({"x" + std::to_string(i), ""});
+  P.inputs = {{"w1", ""}, {"w2", ""}, {"v1", ""}, {"v2", ""}};
+  P.outputs = {{"y1", ""}, {"y2", ""}, {"z1", ""}, {"z2", ""}};
+  P.validate();
+  SimScenario sc;
+  SimPhase ph;
+  ph.plant = P;
+  ph.limits = {{"a", "z1", "v1", -0.6, 0.6}, {"b", "z2", "v2", -0.4, 0.5}};
+  sc.phases.push_back(ph);
+  sc.inputs["w1"] = InputSignal::sine(1.0, 1.3) + InputSignal::step(0.3, 2.0);
+  sc.inputs["w2"] = InputSignal::lag(-0.8, 1.0, 0.3) + InputSignal::sine(0.5, 3.0, 0.0, 4.0);
+  sc.tEnd = 12.0;
+  sc.record = {"y1", "y2", "v1", "v2"};
+  SimOptions ex, cv;
+  ex.outputInterval = cv.outputInterval = 0.005;
+  ex.integrator.method = IntegratorOptions::Method::Exact;
+  cv.integrator.method = IntegratorOptions::Method::Bdf;
+  cv.integrator.relTol = 1e-12;
+  cv.integrator.absTol = 1e-14;
+  const SimResult a = simulate(sc, ex), b = simulate(sc, cv);
+  ASSERT_GE(a.limitEvents.size(), 6u) << a.limitReport();
+  ASSERT_EQ(a.limitEvents.size(), b.limitEvents.size()) << a.limitReport() << "vs\n" << b.limitReport();
+  for (size_t i = 0; i < a.limitEvents.size(); ++i) {
+    EXPECT_EQ(a.limitEvents[i].channel, b.limitEvents[i].channel);
+    EXPECT_EQ(a.limitEvents[i].upper, b.limitEvents[i].upper);
+    EXPECT_NEAR(a.limitEvents[i].start, b.limitEvents[i].start, 1e-8) << i;
+    EXPECT_NEAR(a.limitEvents[i].end, b.limitEvents[i].end, 1e-8) << i;
+  }
+  ASSERT_EQ(a.t.size(), b.t.size());
+  EXPECT_LT((a.t - b.t).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((a.y - b.y).cwiseAbs().maxCoeff() / b.y.cwiseAbs().maxCoeff(), 1e-8);
+  // The exact stepper takes one step per output interval plus the event sub-steps.
+  EXPECT_LT(a.stats.steps, 2500 + 10 * long(a.limitEvents.size()));
+  // A maxStep below the output interval changes nothing but the step count.
+  SimOptions fine = ex;
+  fine.integrator.maxStep = 0.001;
+  const SimResult c = simulate(sc, fine);
+  ASSERT_EQ(c.t.size(), a.t.size());
+  EXPECT_LT((c.y - a.y).cwiseAbs().maxCoeff() / a.y.cwiseAbs().maxCoeff(), 1e-11);
+  EXPECT_GT(c.stats.steps, 4 * a.stats.steps);
 }

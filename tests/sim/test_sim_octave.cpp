@@ -155,8 +155,10 @@ disp('done');
       sc.inputs["u" + std::to_string(j + 1)] = InputSignal::table(tv, col);
     }
     sc.tEnd = 10.0;
+    for (auto [method, tol] : {std::pair{IntegratorOptions::Method::Bdf, 1e-6}, {IntegratorOptions::Method::Exact, 1e-9}}) {
     SimOptions o;
     o.outputInterval = 0.01;
+    o.integrator.method = method;
     const auto r = simulate(sc, o);
     ASSERT_EQ(r.t.size(), 1001);
     const MatrixXd y1 = test::readAsciiMatrix(dir + "/YSW1.txt"), y2 = test::readAsciiMatrix(dir + "/YSW2.txt");
@@ -164,14 +166,15 @@ disp('done');
     ASSERT_EQ(y2.rows(), 601);
     const double e1 = test::relativeError(r.y.topRows(400), y1.topRows(400));
     const double e2 = test::relativeError(r.y.bottomRows(601), y2);
-    std::printf("switch: segment 1 %.2e, segment 2 %.2e\n", e1, e2);
-    EXPECT_LE(e1, 1e-6);
-    EXPECT_LE(e2, 1e-6);
+    std::printf("switch (%s): segment 1 %.2e, segment 2 %.2e\n", methodName(method).c_str(), e1, e2);
+    EXPECT_LE(e1, tol);
+    EXPECT_LE(e2, tol);
     ASSERT_EQ(r.switches.size(), 1u);
     EXPECT_EQ(r.switches[0].carried.size(), 6u);
     EXPECT_EQ(r.switches[0].givenInitial, std::vector<std::string>{"n1"});
     EXPECT_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"n2"});
     EXPECT_EQ(r.switches[0].dropped, (std::vector<std::string>{"s1", "s2"}));
+    }
   }
 
   // Final values of step responses vs dcgain (run to 40 slowest time constants).
@@ -187,11 +190,14 @@ disp('done');
       sc.inputs[sys.inputs[j].name] = InputSignal::step(a(j), 0.1 * j);
     }
     sc.tEnd = 40.0 / slow;
-    SimOptions o;
-    o.outputInterval = sc.tEnd / 10;
-    const auto r = simulate(sc, o);
-    const VectorXd yEnd = r.y.bottomRows(1).transpose();
-    EXPECT_TRUE(test::matricesNear(yEnd, G * a, 1e-6)) << "case " << i + 1 << "\n" << yEnd.transpose()
-                                                        << "\nvs\n" << (G * a).transpose();
+    for (auto method : {IntegratorOptions::Method::Bdf, IntegratorOptions::Method::Exact}) {
+      SimOptions o;
+      o.outputInterval = sc.tEnd / 10;
+      o.integrator.method = method;
+      const auto r = simulate(sc, o);
+      const VectorXd yEnd = r.y.bottomRows(1).transpose();
+      EXPECT_TRUE(test::matricesNear(yEnd, G * a, 1e-6)) << "case " << i + 1 << " " << methodName(method) << "\n"
+                                                          << yEnd.transpose() << "\nvs\n" << (G * a).transpose();
+    }
   }
 }

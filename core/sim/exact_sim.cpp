@@ -1,0 +1,550 @@
+// The exact driver of simulate() (IntegratorOptions::Method::Exact); see simulator.hpp.
+//
+// Between events the closed loop of a phase in one saturation mode is linear and autonomous once
+// the inputs are replaced by their generators (InputSignal::generator):
+//
+//   d/dt [x; gh] = [Aeff  Fx; 0  Ge] [x; gh],   gh = [g; 1] (ne1 = ne + 1 entries),
+//   Aeff = A + B_v S C_z,  Fx = [(B_w + B_v S D_zw) W_g, B_v (I - S) lim],  w = W_g gh,
+//
+// so one step of length h is exactly the matrix exponential of that block matrix. In the
+// block-diagonal coordinates xi = V^-1 x of Aeff = V T V^-1 (blockDiagonalize) the exponential
+// splits into one small exponential per diagonal block k of T:
+//
+//   expm([T_k  F_k; 0  Ge] h) = [Phi_k(h)  Gam_k(h); 0  expm(Ge h)],   F = V^-1 Fx,
+//   xi_k(t + h) = Phi_k xi_k(t) + Gam_k gh(t),    gh(t + h) = expm(Ge h) gh(t).
+//
+// A step then costs O(sum s_k^2 + n ne1) instead of CVODE's many right-hand sides. Steps of the
+// same length are taken in chunks: the forcing Gam gh of a chunk, the limited signals
+// z = Zx xi + Zg gh and the recorded outputs are matrix products over the whole chunk; only the
+// block recurrence is sequential.
+//
+// Limits: after a chunk, z is checked at every step end against the current modes (outside a
+// limit while linear, back inside while saturated, beyond 1e-12 of the limit's scale). The first
+// violating step is re-entered: a cubic Hermite interpolant of z (values and exact derivatives
+// at both ends) gives the first guess of the crossing time, safeguarded Newton iterations on the
+// exact solution (a fresh exponential per iterate) refine it to rounding, the earliest crossing
+// over all channels wins, the mode changes there and stepping resumes from the event. Like any
+// end-of-step test, an excursion that leaves and re-enters a limit within one output interval is
+// not seen.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "common/diagnostics.hpp"
+#include "linear/block_diagonal.hpp"
+#include "sim/sim_internal.hpp"
+
+namespace maxq::sim_detail {
+
+namespace {
+
+constexpr int kChunk = 256;
+constexpr size_t kMaxCachedSteps = 8;
+
+// The input generators of one phase: w(t) = Wg gh(t), d gh/dt = Ge gh, gh = [g; 1].
+struct Exo {
+  int ne1 = 1;
+  Eigen::MatrixXd Ge, Wg;
+  std::vector<std::pair<const InputSignal*, int>> parts;  // signal, offset in gh
+
+  explicit Exo(const PhaseModel& pm) {
+    const int nw = static_cast<int>(pm.wSignal.size());
+    std::vector<InputSignal::Generator> gens(static_cast<size_t>(nw));
+    int ne = 0;
+    for (int j = 0; j < nw; ++j)
+      if (pm.wSignal[static_cast<size_t>(j)]) {
+        gens[static_cast<size_t>(j)] = pm.wSignal[static_cast<size_t>(j)]->generator();
+        parts.emplace_back(pm.wSignal[static_cast<size_t>(j)], ne);
+        ne += static_cast<int>(gens[static_cast<size_t>(j)].G.rows());
+      }
+    ne1 = ne + 1;
+    Ge = Eigen::MatrixXd::Zero(ne1, ne1);
+    Wg = Eigen::MatrixXd::Zero(nw, ne1);
+    size_t q = 0;
+    for (int j = 0; j < nw; ++j) {
+      if (!pm.wSignal[static_cast<size_t>(j)]) continue;
+      const auto& g = gens[static_cast<size_t>(j)];
+      const int o = parts[q++].second, k = static_cast<int>(g.G.rows());
+      Ge.block(o, o, k, k) = g.G;
+      Wg.block(j, o, 1, k) = g.c;
+    }
+  }
+  Eigen::VectorXd state(double t) const {
+    Eigen::VectorXd gh = Eigen::VectorXd::Zero(ne1);
+    gh(ne1 - 1) = 1.0;
+    for (const auto& [sig, o] : parts) {
+      const Eigen::VectorXd g = sig->generatorState(t);
+      gh.segment(o, g.size()) = g;
+    }
+    return gh;
+  }
+};
+
+struct StepMap {
+  double h = 0.0;
+  std::vector<double> phi;  // diagonal blocks of Phi, each column-major, in block order
+  Eigen::MatrixXd Gam;      // n x ne1
+  Eigen::MatrixXd PhiG;     // ne1 x ne1
+};
+
+// One saturation mode of one phase in block-diagonal coordinates.
+struct Mode {
+  std::vector<DiagonalBlock> blocks;
+  Eigen::MatrixXd V, Vinv, T, F;
+  Eigen::MatrixXd Zx, Zg, ZdX, ZdG;  // z = Zx xi + Zg gh, dz/dt = ZdX xi + ZdG gh
+  Eigen::MatrixXd Yx, Yg;            // recorded row = Yx xi + Yg gh
+  std::vector<StepMap> steps;        // cached step maps
+};
+
+Mode makeMode(const PhaseModel& pm, const Exo& exo, const std::vector<int>& mode) {
+  const int n = pm.n, nlim = pm.nl(), ne1 = exo.ne1;
+  Eigen::MatrixXd Aeff = pm.A, Bweff = pm.Bw;
+  Eigen::VectorXd ceff = Eigen::VectorXd::Zero(n);
+  const int nrec = static_cast<int>(pm.recV.size());
+  Eigen::MatrixXd Yx = pm.Cr;
+  Eigen::MatrixXd YwPart = pm.Drw;  // multiplies w
+  Eigen::VectorXd Yc = Eigen::VectorXd::Zero(nrec);
+  for (int k = 0; k < nlim; ++k) {
+    const int m = mode[static_cast<size_t>(k)];
+    if (m == 0) {
+      Aeff.noalias() += pm.Bv.col(k) * pm.Cz.row(k);
+      Bweff.noalias() += pm.Bv.col(k) * pm.Dzw.row(k);
+      Yx.noalias() += pm.Drv.col(k) * pm.Cz.row(k);
+      YwPart.noalias() += pm.Drv.col(k) * pm.Dzw.row(k);
+    } else {
+      const double lim = m > 0 ? pm.upper(k) : pm.lower(k);
+      ceff += pm.Bv.col(k) * lim;
+      Yc += pm.Drv.col(k) * lim;
+    }
+  }
+  for (int c = 0; c < nrec; ++c) {
+    const int k = pm.recV[static_cast<size_t>(c)];
+    if (k < 0) continue;
+    const int m = mode[static_cast<size_t>(k)];
+    if (m == 0) {
+      Yx.row(c) = pm.Cz.row(k);
+      YwPart.row(c) = pm.Dzw.row(k);
+      Yc(c) = 0.0;
+    } else {
+      Yx.row(c).setZero();
+      YwPart.row(c).setZero();
+      Yc(c) = m > 0 ? pm.upper(k) : pm.lower(k);
+    }
+  }
+  Mode md;
+  BlockDiagonalForm bd = blockDiagonalize(Aeff);
+  md.blocks = std::move(bd.blocks);
+  md.V = std::move(bd.V);
+  md.Vinv = std::move(bd.Vinv);
+  md.T = std::move(bd.T);
+  Eigen::MatrixXd Fx = Bweff * exo.Wg;
+  Fx.col(ne1 - 1) += ceff;
+  md.F = md.Vinv * Fx;
+  md.Zx = pm.Cz * md.V;
+  md.Zg = pm.Dzw * exo.Wg;
+  md.ZdX = md.Zx * md.T;
+  md.ZdG = md.Zx * md.F + md.Zg * exo.Ge;
+  md.Yx = Yx * md.V;
+  md.Yg = YwPart * exo.Wg;
+  md.Yg.col(ne1 - 1) += Yc;
+  return md;
+}
+
+StepMap computeStep(const Mode& md, const Exo& exo, double h) {
+  StepMap s;
+  s.h = h;
+  const int n = static_cast<int>(md.T.rows()), ne1 = exo.ne1;
+  s.Gam.resize(n, ne1);
+  size_t total = 0;
+  for (const auto& b : md.blocks) total += static_cast<size_t>(b.size) * b.size;
+  s.phi.resize(total);
+  size_t off = 0;
+  Eigen::MatrixXd M;
+  for (const auto& b : md.blocks) {
+    const int sz = b.size;
+    M.setZero(sz + ne1, sz + ne1);
+    M.topLeftCorner(sz, sz) = md.T.block(b.start, b.start, sz, sz) * h;
+    M.topRightCorner(sz, ne1) = md.F.middleRows(b.start, sz) * h;
+    M.bottomRightCorner(ne1, ne1) = exo.Ge * h;
+    const Eigen::MatrixXd E = M.exp();
+    Eigen::Map<Eigen::MatrixXd>(s.phi.data() + off, sz, sz) = E.topLeftCorner(sz, sz);
+    s.Gam.middleRows(b.start, sz) = E.topRightCorner(sz, ne1);
+    off += static_cast<size_t>(sz) * sz;
+  }
+  s.PhiG = (exo.Ge * h).exp();
+  return s;
+}
+
+// xout = Phi xin + f, Phi block diagonal (xin and xout must not alias).
+void stepBlocks(const Mode& md, const StepMap& s, const double* xin, const double* f, double* xout) {
+  const double* P = s.phi.data();
+  for (const auto& b : md.blocks) {
+    const int st = b.start, sz = b.size;
+    if (sz == 1) {
+      xout[st] = P[0] * xin[st] + f[st];
+    } else if (sz == 2) {
+      const double x0 = xin[st], x1 = xin[st + 1];
+      xout[st] = P[0] * x0 + P[2] * x1 + f[st];
+      xout[st + 1] = P[1] * x0 + P[3] * x1 + f[st + 1];
+    } else {
+      for (int i = 0; i < sz; ++i) {
+        double acc = f[st + i];
+        for (int j = 0; j < sz; ++j) acc += P[i + j * sz] * xin[st + j];
+        xout[st + i] = acc;
+      }
+    }
+    P += static_cast<size_t>(sz) * sz;
+  }
+}
+
+struct Point {
+  Eigen::VectorXd xi, gh, z, zd;
+};
+
+Point pointAt(const Mode& md, const Eigen::VectorXd& xi, const Eigen::VectorXd& gh) {
+  Point p;
+  p.xi = xi;
+  p.gh = gh;
+  p.z = md.Zx * xi + md.Zg * gh;
+  p.zd = md.ZdX * xi + md.ZdG * gh;
+  return p;
+}
+
+// Exact solution at tau after the point (xi0, gh0).
+Point advanceExact(const Mode& md, const Exo& exo, const Point& p0, double tau) {
+  if (tau <= 0.0) return p0;
+  const StepMap s = computeStep(md, exo, tau);
+  const Eigen::VectorXd f = s.Gam * p0.gh;
+  Eigen::VectorXd xi(p0.xi.size());
+  stepBlocks(md, s, p0.xi.data(), f.data(), xi.data());
+  return pointAt(md, xi, s.PhiG * p0.gh);
+}
+
+// The limit channel k crosses in its current mode m: the limit crossed, or NaN when z(k) is
+// where the mode says it should be.
+double crossedLimit(const PhaseModel& pm, int k, int m, double z) {
+  const double hi = pm.upper(k), lo = pm.lower(k);
+  const double tol = 1e-12 * std::max({1.0, std::isfinite(hi) ? std::abs(hi) : 0.0, std::isfinite(lo) ? std::abs(lo) : 0.0});
+  if (m == 0) {
+    if (z > hi + tol) return hi;
+    if (z < lo - tol) return lo;
+  } else if (m > 0) {
+    if (z < hi - tol) return hi;
+  } else {
+    if (z > lo + tol) return lo;
+  }
+  return NAN;
+}
+
+// The cubic Hermite interpolant p(s), s in [0, 1], of z_k over a step (values z0, z1, scaled
+// derivatives d0 = h dz/dt(0), d1 = h dz/dt(h)): the first interior extremum s where p is beyond
+// a limit for mode m, or 2 when there is none.
+double hermitePeakBeyond(const PhaseModel& pm, int k, int m, double z0, double z1, double d0, double d1) {
+  const double a = 2 * z0 + d0 - 2 * z1 + d1, b = -3 * z0 - 2 * d0 + 3 * z1 - d1, c = d0;
+  // p'(s) = 3a s^2 + 2b s + c
+  double roots[2];
+  int nr = 0;
+  if (std::abs(a) < 1e-300) {
+    if (b != 0) roots[nr++] = -c / (2 * b);
+  } else {
+    const double disc = b * b - 3 * a * c;
+    if (disc >= 0) {
+      const double q = -(b + std::copysign(std::sqrt(disc), b));
+      if (q != 0) {
+        roots[nr++] = q / (3 * a);
+        roots[nr++] = c / q;
+      } else {
+        roots[nr++] = 0.0;
+      }
+    }
+  }
+  double best = 2.0;
+  for (int i = 0; i < nr; ++i) {
+    const double s = roots[i];
+    if (!(s > 0.0 && s < 1.0) || s >= best) continue;
+    const double p = ((a * s + b) * s + c) * s + z0;
+    if (!std::isnan(crossedLimit(pm, k, m, p))) best = s;
+  }
+  return best;
+}
+
+// First time in [0, h] where z_k crosses L, from the Hermite cubic of z_k on the step and
+// safeguarded Newton iterations on the exact solution. f(0) is on the inside, f(h) beyond.
+double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& p1, double h, int k, double L,
+                  double tScale, long& evals) {
+  const double f0 = p0.z(k) - L, f1 = p1.z(k) - L;
+  if (f0 == 0.0) return 0.0;
+  const double d0 = p0.zd(k) * h, d1 = p1.zd(k) * h;
+  auto cubic = [&](double s) {
+    const double s2 = s * s, s3 = s2 * s;
+    return (2 * s3 - 3 * s2 + 1) * f0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * f1 + (s3 - s2) * d1;
+  };
+  double a = 0.0, b = 1.0;
+  for (int i = 0; i < 60; ++i) {  // bisection of the cubic (f0, f1 of opposite sign)
+    const double m = 0.5 * (a + b);
+    if ((cubic(m) > 0) == (f1 > 0)) b = m;
+    else a = m;
+  }
+  double lo = 0.0, hi = h, tau = 0.5 * (a + b) * h;
+  const double tolTau = 4e-16 * (tScale + h);
+  for (int it = 0; it < 50; ++it) {
+    const Point p = advanceExact(md, exo, p0, tau);
+    ++evals;
+    const double f = p.z(k) - L;
+    if (f == 0.0) return tau;
+    if ((f > 0) == (f1 > 0)) hi = tau;
+    else lo = tau;
+    double next = p.zd(k) != 0.0 ? tau - f / p.zd(k) : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - tau) <= tolTau || hi - lo <= tolTau) return next;
+    tau = next;
+  }
+  return tau;
+}
+
+}  // namespace
+
+void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res) {
+  const int nrec = static_cast<int>(p.record.size());
+  RowSink sink(nrec, p.mergeTol, p.grid);
+  LimitLog log(res, opt.integrator.maxEvents);
+  const double tEnd = sc.tEnd;
+  size_t phaseIdx = 0;
+  const PhaseModel* pm = &p.models[0];
+  auto exo = std::make_unique<Exo>(*pm);
+  std::map<std::vector<int>, Mode> cache;
+  std::vector<int> mode(static_cast<size_t>(pm->nl()), 0);
+  auto modeFor = [&]() -> Mode& {
+    auto it = cache.find(mode);
+    if (it == cache.end()) it = cache.emplace(mode, makeMode(*pm, *exo, mode)).first;
+    return it->second;
+  };
+  Mode* md = &modeFor();
+
+  auto stepFor = [&](double h, bool keep) -> const StepMap* {
+    for (const auto& s : md->steps)
+      if (std::abs(s.h - h) <= 1e-10 * h) return &s;
+    if (!keep || md->steps.size() >= kMaxCachedSteps) return nullptr;
+    md->steps.push_back(computeStep(*md, *exo, h));
+    return &md->steps.back();
+  };
+  Eigen::VectorXd row(nrec);
+  auto recordPoint = [&](double t, const Eigen::VectorXd& xi, const Eigen::VectorXd& gh) {
+    if (nrec) row.noalias() = md->Yx * xi + md->Yg * gh;
+    sink.add(t, row.data());
+  };
+  // Modes at a restart (not at a located crossing): outside a limit -> saturated there; at a
+  // limit -> by the direction z moves under the current modes.
+  auto settle = [&](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& gh) {
+    const Point pt = pointAt(*md, md->Vinv * x, gh);
+    bool changed = false;
+    for (int k = 0; k < pm->nl(); ++k) {
+      const double hi = pm->upper(k), lo = pm->lower(k), z = pt.z(k), zd = pt.zd(k);
+      const double tolHi = 1e-12 * std::max(1.0, std::abs(hi)), tolLo = 1e-12 * std::max(1.0, std::abs(lo));
+      const int m = mode[static_cast<size_t>(k)];
+      int nm;
+      if (z > hi + tolHi) nm = 1;
+      else if (z < lo - tolLo) nm = -1;
+      else if (z < hi - tolHi && z > lo + tolLo) nm = 0;
+      else {
+        const bool atHi = std::abs(z - hi) <= tolHi;
+        nm = atHi ? (zd > 0 ? 1 : 0) : (zd < 0 ? -1 : 0);
+        if (m != 0 && ((atHi && m > 0) || (!atHi && m < 0)) && zd == 0) nm = m;
+      }
+      if (nm != m) {
+        log.change(*pm, k, m, nm, t);
+        mode[static_cast<size_t>(k)] = nm;
+        changed = true;
+      }
+    }
+    if (changed) md = &modeFor();
+  };
+
+  double t = p.t0;
+  Eigen::VectorXd x = initialState(sc, *pm);
+  Eigen::VectorXd gh = exo->state(t);
+  settle(t, x, gh);
+  Eigen::VectorXd xi = md->Vinv * x;
+  if (sink.isGrid(t) || opt.eventRows) recordPoint(t, xi, gh);
+
+  const auto& grid = p.grid;
+  const double mt = p.mergeTol;
+  const double maxStep = opt.integrator.maxStep;
+  size_t gi = 0, bi = 0;
+  Eigen::MatrixXd Gh, Fc, Xc, Zc, Zd, Yc;
+  std::vector<double> targets;
+  while (t < tEnd) {
+    while (bi < p.brk.size() && p.brk[bi] <= t + p.tolT) ++bi;
+    const double tStop = bi < p.brk.size() ? p.brk[bi] : tEnd;
+    ++res.stats.restarts;
+    while (t < tStop) {
+      // The next steps: grid times up to the segment end, then the segment end.
+      while (gi < grid.size() && grid[gi] <= t + mt) ++gi;
+      targets.clear();
+      double prev = t;
+      auto push = [&](double tt) {  // with substeps when the gap exceeds maxStep
+        if (maxStep > 0 && tt - prev > maxStep * (1 + 1e-12)) {
+          const double m = std::ceil((tt - prev) / maxStep);
+          for (double i = 1; i < m; ++i) targets.push_back(prev + (tt - prev) * (i / m));
+        }
+        targets.push_back(tt);
+        prev = tt;
+      };
+      for (size_t g = gi; g < grid.size() && grid[g] < tStop - mt && targets.size() < kChunk; ++g) push(grid[g]);
+      if (targets.size() < kChunk) push(tStop);
+      const double h = targets[0] - t;
+      int c = 1;  // steps of the same length h
+      while (c < static_cast<int>(targets.size()) &&
+             std::abs((targets[c] - targets[c - 1]) - h) <= 1e-10 * h)
+        ++c;
+      const StepMap* sp = stepFor(h, c > 1);
+      StepMap tmp;
+      if (!sp) {
+        tmp = computeStep(*md, *exo, h);
+        sp = &tmp;
+      }
+      const int n = static_cast<int>(xi.size());
+      Gh.resize(exo->ne1, c + 1);
+      Gh.col(0) = gh;
+      for (int j = 0; j < c; ++j) Gh.col(j + 1).noalias() = sp->PhiG * Gh.col(j);
+      Fc.noalias() = sp->Gam * Gh.leftCols(c);
+      Xc.resize(n, c + 1);
+      Xc.col(0) = xi;
+      for (int j = 0; j < c; ++j) stepBlocks(*md, *sp, Xc.col(j).data(), Fc.col(j).data(), Xc.col(j + 1).data());
+      int jv = c;        // first step in which a limit is crossed
+      double tauV = h;   // where the crossing is known to have happened (step end or a peak)
+      Point peV;
+      if (pm->nl()) {
+        Zc.noalias() = md->Zx * Xc;
+        Zc.noalias() += md->Zg * Gh;
+        Zd.noalias() = md->ZdX * Xc;
+        Zd.noalias() += md->ZdG * Gh;
+        for (int j = 0; j < c && jv == c; ++j) {
+          for (int k = 0; k < pm->nl(); ++k)
+            if (!std::isnan(crossedLimit(*pm, k, mode[static_cast<size_t>(k)], Zc(k, j + 1)))) {
+              jv = j;
+              break;
+            }
+          if (jv < c) break;
+          // Inside at both ends: a peak of the cubic Hermite interpolant of z beyond a limit
+          // is checked on the exact solution.
+          double sPeak = 2.0;
+          for (int k = 0; k < pm->nl(); ++k) {
+            const double s1 = hermitePeakBeyond(*pm, k, mode[static_cast<size_t>(k)], Zc(k, j), Zc(k, j + 1),
+                                                Zd(k, j) * h, Zd(k, j + 1) * h);
+            sPeak = std::min(sPeak, s1);
+          }
+          if (sPeak < 1.0) {
+            const Point q0 = pointAt(*md, Xc.col(j), Gh.col(j));
+            Point q = advanceExact(*md, *exo, q0, sPeak * h);
+            ++res.stats.rootEvals;
+            for (int k = 0; k < pm->nl(); ++k)
+              if (!std::isnan(crossedLimit(*pm, k, mode[static_cast<size_t>(k)], q.z(k)))) {
+                jv = j;
+                tauV = sPeak * h;
+                peV = std::move(q);
+                break;
+              }
+          }
+        }
+      }
+      // Accept the steps before jv.
+      res.stats.steps += jv;
+      if (jv > 0) {
+        if (nrec) {
+          Yc.noalias() = md->Yx * Xc.middleCols(1, jv);
+          Yc.noalias() += md->Yg * Gh.middleCols(1, jv);
+        }
+        for (int j = 0; j < jv; ++j)
+          if (sink.isGrid(targets[static_cast<size_t>(j)]))
+            sink.add(targets[static_cast<size_t>(j)], nrec ? Yc.col(j).data() : row.data());
+        t = targets[static_cast<size_t>(jv - 1)];
+        xi = Xc.col(jv);
+        gh = Gh.col(jv);
+      }
+      if (jv == c) continue;
+      // A limit is crossed in the step (t, t + h]: find the earliest crossing.
+      const Point p0 = pointAt(*md, xi, gh);
+      double tau = tauV;
+      std::vector<int> who;
+      Point pe = tauV < h ? peV : pointAt(*md, Xc.col(jv + 1), Gh.col(jv + 1));
+      for (int round = 0; round < 4 * pm->nl() + 4; ++round) {
+        int kFirst = -1;
+        double best = tau;
+        for (int k = 0; k < pm->nl(); ++k) {
+          const double L = crossedLimit(*pm, k, mode[static_cast<size_t>(k)], pe.z(k));
+          if (std::isnan(L)) continue;
+          const double r = locateRoot(*md, *exo, p0, pe, tau, k, L, std::abs(t), res.stats.rootEvals);
+          if (kFirst < 0 || r < best) {
+            best = r;
+            kFirst = k;
+          }
+        }
+        if (kFirst < 0) break;  // nothing crosses before tau: tau is the event
+        if (!who.empty() && best >= tau) break;
+        who.assign(1, kFirst);
+        tau = best;
+        pe = advanceExact(*md, *exo, p0, tau);
+        ++res.stats.rootEvals;
+        // Every channel beyond its limit at tau crossed earlier: the next round finds it.
+        bool any = false;
+        for (int k = 0; k < pm->nl(); ++k)
+          if (k != kFirst && !std::isnan(crossedLimit(*pm, k, mode[static_cast<size_t>(k)], pe.z(k)))) any = true;
+        if (!any) break;
+      }
+      const double te = t + tau;
+      ++res.stats.steps;  // the partial step to the event
+      // The located channel switches; others sitting on a limit and moving outward switch too.
+      for (int k = 0; k < pm->nl(); ++k) {
+        const int m = mode[static_cast<size_t>(k)];
+        const bool located = std::find(who.begin(), who.end(), k) != who.end();
+        int nm = m;
+        if (located) {
+          if (m != 0) nm = 0;
+          else nm = std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
+        }
+        if (nm != m) {
+          log.change(*pm, k, m, nm, te);
+          mode[static_cast<size_t>(k)] = nm;
+        }
+      }
+      x = md->V * pe.xi;
+      md = &modeFor();
+      xi = md->Vinv * x;
+      gh = pe.gh;
+      t = te;
+      if (opt.eventRows || sink.isGrid(t)) recordPoint(t, xi, gh);
+      if (t >= tStop - mt) t = tStop;  // the crossing is at the segment end
+    }
+    t = tStop;
+    if (t >= tEnd) break;
+    const bool gridHere = sink.isGrid(t);
+    x = md->V * xi;
+    const bool phaseSwitch = phaseIdx + 1 < sc.phases.size() && std::abs(sc.phases[phaseIdx + 1].startTime - t) <= p.tolT;
+    if (phaseSwitch) {
+      const PhaseModel* newPm = &p.models[phaseIdx + 1];
+      Carried carried = carryAcross(sc.phases[phaseIdx], sc.phases[phaseIdx + 1], *pm, *newPm, x, mode, t);
+      log.endMissing(*pm, *newPm, t);
+      ++phaseIdx;
+      pm = newPm;
+      exo = std::make_unique<Exo>(*pm);
+      cache.clear();
+      mode = carried.modes;
+      md = &modeFor();
+      x = carried.x;
+      res.switches.push_back(std::move(carried.report));
+    }
+    gh = exo->state(t);  // right-continuous: the input just after the breakpoint
+    settle(t, x, gh);
+    xi = md->Vinv * x;
+    if (opt.eventRows || gridHere) recordPoint(t, xi, gh);
+  }
+  log.finish(tEnd);
+  sink.finish(res);
+  res.finalState = md->V * xi;
+  for (const auto& s : sc.phases[phaseIdx].plant.states) res.finalStateNames.push_back(s.name);
+}
+
+}  // namespace maxq::sim_detail
