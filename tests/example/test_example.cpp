@@ -20,6 +20,7 @@
 #include "io/qdr_file.hpp"
 #include "project/batch.hpp"
 #include "project/loop_analysis.hpp"
+#include "project/sim_processor.hpp"
 #include "test_util.hpp"
 
 #ifdef MAXQ_HAVE_RENDER
@@ -251,6 +252,81 @@ TEST(Example, EngineFailsAtEightSecondsAndTheVehicleStaysStable) {
   for (size_t i = 1; i < eo.rows.size(); ++i)
     if (eo.rows[i - 1][0] >= 7.9 && eo.rows[i][0] <= 8.1) jump = std::max(jump, std::abs(eo.rows[i][c] - eo.rows[i - 1][c]));
   EXPECT_LT(jump, 1e-4);
+}
+
+// The simulations of the batch (the exact stepper, the default) against two independent
+// references: CVODE at tight tolerances on the engine-9 failure run (model switch at 8 s), and
+// Octave's lsim of the exported closedloop.m on the nominal run (no limit is reached, so the
+// limited closed loop is linear there). lsim holds the lagged gust first-order between the 5 ms
+// samples, an O(dt^2 u'') input error of about 1e-6 of the response; hence 2e-6 for that check.
+TEST(Example, SimulationsAgreeWithTightCvodeAndOctaveLsim) {
+  const Project& p = project();
+  Diagnostics d;
+  InpFile eoInp = readInpFile(p.dir + "/Eng-Out-RLB.Inp", d);
+  const Dataset* ds = eoInp.find(kSimulationKeyword,
+                                 "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
+  ASSERT_NE(ds, nullptr);
+  SimulationSpec spec;
+  ASSERT_TRUE(parseSimulationDataset(*ds, p.engineOut, p.dir, d, spec)) << d.toString();
+  EXPECT_EQ(spec.options.integrator.method, IntegratorOptions::Method::Exact);
+  const SimResult ex = simulate(spec.scenario, spec.options);
+  SimOptions tight = spec.options;
+  tight.integrator.method = IntegratorOptions::Method::Bdf;
+  tight.integrator.relTol = 1e-11;
+  tight.integrator.absTol = 1e-13;
+  const SimResult cv = simulate(spec.scenario, tight);
+  ASSERT_EQ(ex.t.size(), cv.t.size());
+  double worst = 0;
+  for (Eigen::Index j = 0; j < ex.y.cols(); ++j) {
+    const double s = cv.y.col(j).cwiseAbs().maxCoeff();
+    if (s > 0) worst = std::max(worst, (ex.y.col(j) - cv.y.col(j)).cwiseAbs().maxCoeff() / s);
+  }
+  std::printf("engine-9 failure run: exact vs CVODE (1e-11) max column-relative difference %.2e\n", worst);
+  EXPECT_LT(worst, 1e-7);
+  ASSERT_EQ(ex.switches.size(), 1u);
+  EXPECT_EQ(ex.switches[0].carried.size(), cv.switches[0].carried.size());
+
+  // Octave lsim of closedloop.m with the dataset's inputs sampled on the output grid.
+  const Csv nom = readCsv(p.dir + "/sim_nominal.csv");
+  const StateSpace* cl = p.nominal.findSystem("Closed-Loop Simulation");
+  ASSERT_NE(cl, nullptr);
+  InpFile nomInp = readInpFile(p.dir + "/Multi-Eng-RLB.Inp", d);
+  const Dataset* dn =
+      nomInp.find(kSimulationKeyword, "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
+  ASSERT_NE(dn, nullptr);
+  SimulationSpec ns;
+  ASSERT_TRUE(parseSimulationDataset(*dn, p.nominal, p.dir, d, ns)) << d.toString();
+  const auto N = static_cast<Eigen::Index>(nom.rows.size());
+  Eigen::MatrixXd t(N, 1), u(N, cl->ninputs());
+  for (Eigen::Index k = 0; k < N; ++k) {
+    t(k, 0) = nom.rows[static_cast<size_t>(k)][0];
+    for (int j = 0; j < cl->ninputs(); ++j) {
+      auto it = ns.scenario.inputs.find(cl->inputs[static_cast<size_t>(j)].name);
+      u(k, j) = it == ns.scenario.inputs.end() ? 0.0 : it->second.value(t(k, 0));
+    }
+  }
+  test::writeAsciiMatrix(p.dir + "/lsim_T.txt", t);
+  test::writeAsciiMatrix(p.dir + "/lsim_U.txt", u);
+  const std::string out = test::runOctave(R"(
+[A,B,C,D] = closedloop;
+y = lsim(ss(A,B,C,D), load('lsim_U.txt'), load('lsim_T.txt'));
+save('-ascii', '-double', 'lsim_Y.txt', 'y');
+disp('done');
+)", p.dir);
+  ASSERT_NE(out.find("done"), std::string::npos) << out;
+  const Eigen::MatrixXd yo = test::readAsciiMatrix(p.dir + "/lsim_Y.txt");
+  ASSERT_EQ(yo.rows(), N);
+  ASSERT_EQ(yo.cols(), cl->noutputs());
+  double worstO = 0;
+  for (int j = 0; j < cl->noutputs(); ++j) {
+    const int c = nom.col(cl->outputs[static_cast<size_t>(j)].name);
+    const double s = yo.col(j).cwiseAbs().maxCoeff();
+    double e = 0;
+    for (Eigen::Index k = 0; k < N; ++k) e = std::max(e, std::abs(nom.rows[static_cast<size_t>(k)][static_cast<size_t>(c)] - yo(k, j)));
+    if (s > 0) worstO = std::max(worstO, e / s);
+  }
+  std::printf("nominal run vs Octave lsim of closedloop.m: max column-relative difference %.2e\n", worstO);
+  EXPECT_LT(worstO, 2e-6);
 }
 
 TEST(Example, AnalyzeVerbWritesTheReport) {
