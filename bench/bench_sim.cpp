@@ -4,8 +4,8 @@
 // The system is used as an already-closed loop P whose three inputs pass through saturation
 // channels (v = sat(w)):
 //   run "wide":  limits never reached -> the simulation is linear and is compared with lsim;
-//   run "tight": limits on inputs 1 and 3 are hit (entries/exits found by CVODE root finding);
-//                timed only (lsim has no saturation).
+//   run "tight": limits on inputs 1 and 3 are hit (entries/exits located by the exact stepper and
+//                by CVODE root finding); timed only (lsim has no saturation).
 // Inputs: u1 = step 1 at 0, u2 = 0.5 sin(2 t), u3 = 1 - exp(-(t - 5)/0.5) from 5 s (smoothed step).
 // Octave gets the inputs sampled on the grid (its lsim is FOH, so between samples it sees the
 // linear interpolation of the analytic inputs; the difference is O(dt^2 u'') ~ 1e-6 relative).
@@ -166,13 +166,18 @@ int main(int argc, char** argv) {
     const char* name;
     IntegratorOptions o;
   };
-  IntegratorOptions bdf8, bdf6, adams6, dense8;
+  IntegratorOptions exact, bdf8, bdf6, adams6, dense8;
+  exact.method = IntegratorOptions::Method::Exact;
+  bdf8.method = IntegratorOptions::Method::Bdf;
+  bdf6.method = IntegratorOptions::Method::Bdf;
+  dense8.method = IntegratorOptions::Method::Bdf;
   bdf6.relTol = 1e-6;
   bdf6.absTol = 1e-8;
   adams6 = bdf6;
   adams6.method = IntegratorOptions::Method::Adams;
   dense8.linearSolver = IntegratorOptions::LinearSolver::Dense;
-  std::vector<Setting> settings{{"BDF 1e-8/1e-10 Schur (defaults)", bdf8},
+  std::vector<Setting> settings{{"exact stepper (default)", exact},
+                                {"BDF 1e-8/1e-10 Schur", bdf8},
                                 {"BDF 1e-6/1e-8 Schur", bdf6},
                                 {"Adams 1e-6/1e-8 Schur", adams6},
                                 {"BDF 1e-8/1e-10 SUNDIALS dense LU", dense8}};
@@ -191,14 +196,14 @@ int main(int argc, char** argv) {
     wide.push_back(r);
     wideTime.push_back(sec);
   }
-  {
+  for (const auto* s : {&settings[0], &settings[2]}) {
     SimOptions o;
-    o.integrator = bdf6;
+    o.integrator = s->o;
     o.outputInterval = dt;
     const auto sc = scenario(0.8, 0.6);
     SimResult r;
     const double sec = bestOf(3, [&] { r = simulate(sc, o); });
-    std::printf("  tight limits (|u1|<=0.8, |u3|<=0.6), BDF 1e-6: %.4f s, %zu limit episodes, steps %ld\n", sec,
+    std::printf("  tight limits (|u1|<=0.8, |u3|<=0.6), %s: %.4f s, %zu limit episodes, steps %ld\n", s->name, sec,
                 r.limitEvents.size(), r.stats.steps);
     std::istringstream rep(r.limitReport());
     std::string line;

@@ -242,6 +242,11 @@ double crossedLimit(const PhaseModel& pm, int k, int m, double z) {
 // derivatives d0 = h dz/dt(0), d1 = h dz/dt(h)): the first interior extremum s where p is beyond
 // a limit for mode m, or 2 when there is none.
 double hermitePeakBeyond(const PhaseModel& pm, int k, int m, double z0, double z1, double d0, double d1) {
+  // Cheap exclusion: on [0, 1] the Hermite basis bounds p within [min(z0, z1) - r, max(z0, z1) + r],
+  // r = 4/27 (|d0| + |d1|).
+  const double r = 0.1482 * (std::abs(d0) + std::abs(d1));
+  if (std::isnan(crossedLimit(pm, k, m, std::max(z0, z1) + r)) && std::isnan(crossedLimit(pm, k, m, std::min(z0, z1) - r)))
+    return 2.0;
   const double a = 2 * z0 + d0 - 2 * z1 + d1, b = -3 * z0 - 2 * d0 + 3 * z1 - d1, c = d0;
   // p'(s) = 3a s^2 + 2b s + c
   double roots[2];

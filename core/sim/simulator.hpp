@@ -1,4 +1,5 @@
-// Time-domain simulation of linear phases with saturating channels, integrated by CVODE.
+// Time-domain simulation of linear phases with saturating channels, integrated exactly by matrix
+// exponentials (IntegratorOptions::Method::Exact, the default) or by CVODE (Bdf, Adams).
 //
 // Each phase is one linear system P with named signals,
 //
@@ -22,10 +23,17 @@
 //
 // Between events every channel is in one mode (linear v = z, or held at its lower or upper limit),
 // so the dynamics are linear with a constant Jacobian A + B_v S C_z (S = diagonal of the linear
-// channels), which is given to CVODE exactly. CVODE's root finding watches z_k - upper_k and
-// z_k - lower_k; at a root the mode changes (entry when z crosses outward, exit inward) and the
-// integrator restarts. It also stops and restarts at every input breakpoint (InputSignal) and at
-// every phase switch.
+// channels).
+//  - Exact method (exact_sim.cpp): with the inputs replaced by their exact generators
+//    (InputSignal::generator) the loop is autonomous between events, and each step (one per
+//    output interval, or maxStep) is the matrix exponential of the augmented system, applied in
+//    the block-diagonal coordinates of A + B_v S C_z (linear/block_diagonal.hpp). z is checked at
+//    every step end and on the cubic Hermite interpolant inside the step; a crossing is located
+//    by Newton iterations on the exact solution, the mode changes there and stepping resumes.
+//  - CVODE: the Jacobian is given exactly; CVODE's root finding watches z_k - upper_k and
+//    z_k - lower_k; at a root the mode changes (entry when z crosses outward, exit inward) and
+//    the integrator restarts.
+// Both stop and restart at every input breakpoint (InputSignal) and at every phase switch.
 //
 // Phase switch at time t_s (phases[i].startTime): P is replaced and the state is carried BY NAME:
 //  - a state present in both phases keeps its value; if its unit differs, simulate() throws;

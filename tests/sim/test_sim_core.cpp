@@ -527,3 +527,39 @@ TEST(Simulator, ExactAgreesWithTightCvodeOnManyLimitEvents) {
   EXPECT_LT((c.y - a.y).cwiseAbs().maxCoeff() / a.y.cwiseAbs().maxCoeff(), 1e-11);
   EXPECT_GT(c.stats.steps, 4 * a.stats.steps);
 }
+
+// The exact generators of every input kind: c g(t) = u(t), and expm(G h) g(t) = g(t + h) while no
+// breakpoint lies in between (what the exact stepper relies on).
+TEST(InputSignal, GeneratorsReproduceTheSignalsExactly) {
+  const std::vector<InputSignal> signals = {
+      InputSignal::constant(0.7),
+      InputSignal::step(-2.0, 0.5),
+      InputSignal::ramp(1.5, 0.2, 3.0),
+      InputSignal::lag(30.0, 1.0, 1.5),
+      InputSignal::secondOrder(2.0, 0.3, 4.0, 0.4),
+      InputSignal::secondOrder(1.0, 0.0, 3.0, 1.0),
+      InputSignal::secondOrder(1.0, 0.0, 3.0, 2.5),
+      InputSignal::sine(0.5, 2.0, 0.3, 0.1),
+      InputSignal::table({0.0, 1.0, 2.5}, {1.0, -1.0, 2.0}),
+      InputSignal::step(1.0, 0.0) + InputSignal::lag(-0.8, 1.0, 0.3) + InputSignal::sine(0.5, 3.0, 0.0, 0.4)};
+  for (const auto& sig : signals) {
+    const InputSignal::Generator gen = sig.generator();
+    const std::vector<double> brk = sig.breakpoints();
+    for (double t : {0.0, 0.35, 0.9, 1.2, 2.0, 2.7, 4.0}) {
+      const VectorXd g = sig.generatorState(t);
+      ASSERT_EQ(g.size(), gen.G.rows()) << sig.describe();
+      EXPECT_NEAR(gen.c.dot(g), sig.value(t), 1e-13 * (1 + std::abs(sig.value(t)))) << sig.describe() << " t " << t;
+      // Propagate to the next breakpoint (or 1 s ahead) and compare.
+      double tn = t + 1.0;
+      for (double b : brk)
+        if (b > t) {
+          tn = std::min(tn, b);
+          break;
+        }
+      const double h = 0.999 * (tn - t);
+      const VectorXd gp = MatrixXd(gen.G * h).exp() * g, ge = sig.generatorState(t + h);
+      EXPECT_LT((gp - ge).cwiseAbs().maxCoeff(), 1e-12 * (1 + ge.cwiseAbs().maxCoeff()))
+          << sig.describe() << " from t " << t << " by " << h;
+    }
+  }
+}
