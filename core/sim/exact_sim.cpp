@@ -280,7 +280,7 @@ double hermitePeakBeyond(const PhaseModel& pm, int k, int m, double z0, double z
 double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& p1, double h, int k, double L,
                   double tScale, long& evals) {
   const double f0 = p0.z(k) - L, f1 = p1.z(k) - L;
-  if (f0 == 0.0) return 0.0;
+  if (f0 == 0.0 || (f0 > 0) == (f1 > 0)) return 0.0;  // already at (or within rounding beyond) L
   const double d0 = p0.zd(k) * h, d1 = p1.zd(k) * h;
   auto cubic = [&](double s) {
     const double s2 = s * s, s3 = s2 * s;
@@ -501,7 +501,8 @@ void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared&
       }
       const double te = t + tau;
       ++res.stats.steps;  // the partial step to the event
-      // The located channel switches; others sitting on a limit and moving outward switch too.
+      // The located channel switches; others on a limit at the same instant (symmetric engines
+      // commanded alike) switch too when z moves across it.
       for (int k = 0; k < pm->nl(); ++k) {
         const int m = mode[static_cast<size_t>(k)];
         const bool located = std::find(who.begin(), who.end(), k) != who.end();
@@ -509,6 +510,13 @@ void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared&
         if (located) {
           if (m != 0) nm = 0;
           else nm = std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
+        } else {
+          const double hi = pm->upper(k), lo = pm->lower(k), z = pe.z(k), zd = pe.zd(k);
+          const bool atHi = std::isfinite(hi) && std::abs(z - hi) <= 1e-10 * std::max(1.0, std::abs(hi));
+          const bool atLo = std::isfinite(lo) && std::abs(z - lo) <= 1e-10 * std::max(1.0, std::abs(lo));
+          if (m == 0 && atHi && zd > 0) nm = 1;
+          else if (m == 0 && atLo && zd < 0) nm = -1;
+          else if ((m > 0 && atHi && zd < 0) || (m < 0 && atLo && zd > 0)) nm = 0;
         }
         if (nm != m) {
           log.change(*pm, k, m, nm, te);

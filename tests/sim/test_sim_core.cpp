@@ -563,3 +563,41 @@ TEST(InputSignal, GeneratorsReproduceTheSignalsExactly) {
     }
   }
 }
+
+// Two channels limiting the same signal (two engines commanded alike) cross at the same instant:
+// both switch there, with the exact stepper as with CVODE.
+TEST(Simulator, SimultaneousCrossingsSwitchTogether) {
+  StateSpace s;
+  s.A = -MatrixXd::Identity(2, 2);
+  s.B = MatrixXd::Zero(2, 3);
+  s.B(0, 1) = s.B(1, 2) = 1.0;
+  s.C = MatrixXd::Zero(4, 2);
+  s.C(0, 0) = s.C(1, 1) = 1.0;
+  s.D = MatrixXd::Zero(4, 3);
+  s.D(2, 0) = s.D(3, 0) = 1.0;
+  s.title = "twin";
+  s = named(s, {{"x1", ""}, {"x2", ""}}, {{"w", ""}, {"v1", ""}, {"v2", ""}},
+            {{"y1", ""}, {"y2", ""}, {"z1", ""}, {"z2", ""}});
+  SimScenario sc;
+  SimPhase ph;
+  ph.plant = s;
+  ph.limits = {{"engine 1", "z1", "v1", -1.0, 1.0}, {"engine 2", "z2", "v2", -1.0, 1.0}};
+  sc.phases.push_back(ph);
+  sc.inputs["w"] = InputSignal::sine(2.0, 1.0);
+  sc.tEnd = 4.0;
+  sc.record = {"y1", "y2", "v1", "v2"};
+  const double pi = std::numbers::pi;
+  for (auto method : {IntegratorOptions::Method::Exact, IntegratorOptions::Method::Bdf}) {
+    SimOptions o;
+    o.outputInterval = 0.01;
+    o.integrator.method = method;
+    const auto r = simulate(sc, o);
+    ASSERT_EQ(r.limitEvents.size(), 4u) << methodName(method) << "\n" << r.limitReport();
+    for (const auto& e : r.limitEvents) {
+      EXPECT_NEAR(e.start, e.upper ? pi / 6 : 7 * pi / 6, 1e-6) << e.channel;
+      if (e.upper) EXPECT_NEAR(e.end, 5 * pi / 6, 1e-6) << e.channel;
+    }
+    EXPECT_LT((r.y.col(0) - r.y.col(1)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((r.y.col(2) - r.y.col(3)).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
