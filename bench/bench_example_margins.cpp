@@ -12,7 +12,7 @@
 #include "analysis/loops.hpp"
 #include "analysis/margins.hpp"
 #include "io/qdr_file.hpp"
-#include "project/batch.hpp"
+#include "bench_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace maxq;
@@ -24,20 +24,8 @@ int main(int argc, char** argv) {
     if (a == "--out") { ++i; continue; }
     src = a;
   }
-  const fs::path ex = fs::path(src) / "data/examples/multi-engine-rlb";
   const fs::path tmp = fs::temp_directory_path() / "maxq_bench_example";
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
-  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) fs::copy_file(ex / f, tmp / f);
-  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) {
-    BatchOptions o;
-    o.overwrite = true;
-    BatchResult r = runBatch((tmp / f).string(), o);
-    if (!r.ok) {
-      std::fprintf(stderr, "batch of %s failed:\n%s", f, r.diagnostics.toString().c_str());
-      return 1;
-    }
-  }
+  if (!bench::runExampleBatches(src, tmp)) return 1;
   struct Case { const char* file; const char* title; };
   const Case cases[] = {{"Multi-Eng-RLB.Qdr", "Open-Loop System"}, {"Eng-Out-RLB.Qdr", "Open-Loop System, Engine-9 Out"}};
   const char* axes[] = {"roll", "pitch", "yaw"};

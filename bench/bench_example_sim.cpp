@@ -25,53 +25,19 @@
 
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
-#include "project/batch.hpp"
+#include "bench_util.hpp"
 #include "project/sim_processor.hpp"
 #include "sim/linear_sim.hpp"
 
 namespace fs = std::filesystem;
 using namespace maxq;
+using bench::bestOf;
+using bench::readAscii;
+using bench::writeAscii;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-
-template <class F>
-double bestOf(int reps, F&& f) {
-  double best = INFINITY;
-  for (int r = 0; r < reps; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return best;
-}
-
-void writeAscii(const fs::path& p, const MatrixXd& m) {
-  std::ofstream out(p);
-  out << std::setprecision(17) << std::scientific;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
-    out << '\n';
-  }
-}
-
-MatrixXd readAscii(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::vector<double> r;
-    double v;
-    while (ls >> v) r.push_back(v);
-    if (!r.empty()) rows.push_back(r);
-  }
-  MatrixXd m(rows.size(), rows.empty() ? 0 : rows[0].size());
-  for (size_t i = 0; i < rows.size(); ++i)
-    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
-  return m;
-}
 
 // Max |a - b| over each column, relative to that column's max |b|; the worst column.
 double relColumnErr(const MatrixXd& a, const MatrixXd& b) {
@@ -113,20 +79,8 @@ int main(int argc, char** argv) {
     if (a == "--no-octave") noOctave = true;
     if (a == "--out") ++i;
   }
-  const fs::path ex = fs::path(MAXQ_SOURCE_DIR_FOR_BENCH) / "data/examples/multi-engine-rlb";
   const fs::path tmp = fs::temp_directory_path() / ("maxq_bench_example_sim_" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
-  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) fs::copy_file(ex / f, tmp / f);
-  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) {
-    BatchOptions o;
-    o.overwrite = true;
-    BatchResult r = runBatch((tmp / f).string(), o);
-    if (!r.ok) {
-      std::fprintf(stderr, "batch of %s failed:\n%s", f, r.diagnostics.toString().c_str());
-      return 1;
-    }
-  }
+  if (!bench::runExampleBatches(MAXQ_SOURCE_DIR_FOR_BENCH, tmp)) return 1;
   struct Case {
     const char* inp;
     const char* qdr;
@@ -189,14 +143,7 @@ int main(int argc, char** argv) {
   const std::string cmd = "cd '" + tmp.string() + "' && OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 "
                           "MALLOC_TRIM_THRESHOLD_=1000000000 " + octave + " --no-gui --no-history --quiet --path '" +
                           scripts.string() + "' --eval \"example_lsim('" + tmp.string() + "')\" 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  if (pipe) {
-    char buf[4096];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, k);
-    pclose(pipe);
-  }
+  const std::string out = bench::capture(cmd);
   const auto pos = out.find("octave_lsim_seconds");
   if (pos == std::string::npos) {
     std::fprintf(stderr, "bench_example_sim: Octave run failed:\n%s\n", out.c_str());

@@ -22,10 +22,14 @@
 #include <sstream>
 #include <string>
 
+#include "bench_util.hpp"
 #include "sim/linear_sim.hpp"
 #include "sim/simulator.hpp"
 
 using namespace maxq;
+using bench::bestOf;
+using bench::readAscii;
+using bench::writeAscii;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 namespace fs = std::filesystem;
@@ -86,46 +90,9 @@ StateSpace limitedPlant(const StateSpace& s) {
   return P;
 }
 
-void writeAscii(const fs::path& p, const MatrixXd& m) {
-  std::ofstream out(p);
-  out << std::setprecision(17) << std::scientific;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
-    out << '\n';
-  }
-}
-
-MatrixXd readAscii(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::vector<double> r;
-    double v;
-    while (ls >> v) r.push_back(v);
-    if (!r.empty()) rows.push_back(r);
-  }
-  MatrixXd m(rows.size(), rows.empty() ? 0 : rows[0].size());
-  for (size_t i = 0; i < rows.size(); ++i)
-    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
-  return m;
-}
-
 double relErr(const MatrixXd& a, const MatrixXd& ref) {
   if (a.rows() != ref.rows() || a.cols() != ref.cols()) return INFINITY;
   return (a - ref).cwiseAbs().maxCoeff() / std::max(1.0, ref.cwiseAbs().maxCoeff());
-}
-
-template <class F>
-double bestOf(int reps, F&& f) {
-  double best = INFINITY;
-  for (int r = 0; r < reps; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  return best;
 }
 
 }  // namespace
@@ -230,14 +197,7 @@ int main(int argc, char** argv) {
   const std::string cmd = "OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 MALLOC_TRIM_THRESHOLD_=1000000000 " +
                           octave + " --no-gui --no-history --quiet --path '" + scripts.string() +
                           "' --eval \"sim_lsim('" + dir.string() + "')\" 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  if (pipe) {
-    char buf[4096];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, k);
-    pclose(pipe);
-  }
+  const std::string out = bench::capture(cmd);
   const auto pos = out.find("octave_lsim_seconds");
   if (pos == std::string::npos) {
     std::fprintf(stderr, "bench_sim: Octave run failed:\n%s\n", out.c_str());

@@ -346,18 +346,8 @@ void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared&
     const Point pt = pointAt(*md, md->Vinv * x, gh);
     bool changed = false;
     for (int k = 0; k < pm->nl(); ++k) {
-      const double hi = pm->upper(k), lo = pm->lower(k), z = pt.z(k), zd = pt.zd(k);
-      const double tolHi = 1e-12 * std::max(1.0, std::abs(hi)), tolLo = 1e-12 * std::max(1.0, std::abs(lo));
       const int m = mode[static_cast<size_t>(k)];
-      int nm;
-      if (z > hi + tolHi) nm = 1;
-      else if (z < lo - tolLo) nm = -1;
-      else if (z < hi - tolHi && z > lo + tolLo) nm = 0;
-      else {
-        const bool atHi = std::abs(z - hi) <= tolHi;
-        nm = atHi ? (zd > 0 ? 1 : 0) : (zd < 0 ? -1 : 0);
-        if (m != 0 && ((atHi && m > 0) || (!atHi && m < 0)) && zd == 0) nm = m;
-      }
+      const int nm = restartMode(pt.z(k), pt.zd(k), pm->lower(k), pm->upper(k), m);
       if (nm != m) {
         log.change(*pm, k, m, nm, t);
         mode[static_cast<size_t>(k)] = nm;

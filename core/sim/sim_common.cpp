@@ -301,6 +301,18 @@ void LimitLog::finish(double tEnd) {
   m_open.clear();
 }
 
+int restartMode(double z, double zd, double lo, double hi, int m) {
+  const bool finHi = std::isfinite(hi), finLo = std::isfinite(lo);  // one-sided limits: +-inf
+  const double tolHi = finHi ? 1e-12 * std::max(1.0, std::abs(hi)) : 0.0;
+  const double tolLo = finLo ? 1e-12 * std::max(1.0, std::abs(lo)) : 0.0;
+  if (finHi && z > hi + tolHi) return 1;
+  if (finLo && z < lo - tolLo) return -1;
+  const bool atHi = finHi && std::abs(z - hi) <= tolHi, atLo = finLo && std::abs(z - lo) <= tolLo;
+  if (!atHi && !atLo) return 0;
+  if (m != 0 && ((atHi && m > 0) || (atLo && m < 0)) && zd == 0) return m;
+  return atHi ? (zd > 0 ? 1 : 0) : (zd < 0 ? -1 : 0);
+}
+
 Carried carryAcross(const SimPhase& oldPh, const SimPhase& newPh, const PhaseModel& oldPm,
                     const PhaseModel& newPm, const Eigen::VectorXd& xs, const std::vector<int>& oldModes,
                     double t) {

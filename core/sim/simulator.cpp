@@ -363,27 +363,21 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
     for (int k = 0; k < nl(*pm); ++k) {
       const double hi = pm->upper(k), lo = pm->lower(k);
       const double tolHi = 1e-12 * std::max(1.0, std::abs(hi)), tolLo = 1e-12 * std::max(1.0, std::abs(lo));
-      int m = rhs.mode[static_cast<size_t>(k)];
-      int nm;
-      if (z(k) > hi + tolHi) nm = 1;
-      else if (z(k) < lo - tolLo) nm = -1;
-      else if (z(k) < hi - tolHi && z(k) > lo + tolLo) nm = 0;
-      else {
-        if (!haveDot) {
-          // Direction of z under the current modes: one explicit Euler probe.
-          const double d = 1e-7 * std::max(1.0, std::abs(t));
-          Eigen::VectorXd dx = rhs.Aeff * xs + rhs.Bweff * rhs.w + rhs.ceff;
-          Eigen::VectorXd w0 = rhs.w;
-          rhs.evalWRight(t + d);
-          Eigen::VectorXd z1 = zOf(xs + d * dx);
-          rhs.w = w0;
-          zdot = (z1 - z) / d;
-          haveDot = true;
-        }
-        const bool atHi = std::abs(z(k) - hi) <= tolHi;
-        nm = atHi ? (zdot(k) > 0 ? 1 : 0) : (zdot(k) < 0 ? -1 : 0);
-        if (m != 0 && ((atHi && m > 0) || (!atHi && m < 0)) && zdot(k) == 0) nm = m;
+      const int m = rhs.mode[static_cast<size_t>(k)];
+      const bool onLimit = (std::isfinite(hi) && std::abs(z(k) - hi) <= tolHi) ||
+                           (std::isfinite(lo) && std::abs(z(k) - lo) <= tolLo);
+      if (onLimit && !haveDot) {
+        // Direction of z under the current modes: one explicit Euler probe.
+        const double d = 1e-7 * std::max(1.0, std::abs(t));
+        Eigen::VectorXd dx = rhs.Aeff * xs + rhs.Bweff * rhs.w + rhs.ceff;
+        Eigen::VectorXd w0 = rhs.w;
+        rhs.evalWRight(t + d);
+        Eigen::VectorXd z1 = zOf(xs + d * dx);
+        rhs.w = w0;
+        zdot = (z1 - z) / d;
+        haveDot = true;
       }
+      const int nm = sim_detail::restartMode(z(k), onLimit ? zdot(k) : 0.0, lo, hi, m);
       if (nm != m) {
         openOrClose(k, m, nm, t);
         rhs.mode[static_cast<size_t>(k)] = nm;

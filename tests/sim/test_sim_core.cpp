@@ -601,3 +601,38 @@ TEST(Simulator, SimultaneousCrossingsSwitchTogether) {
     EXPECT_LT((r.y.col(2) - r.y.col(3)).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
+
+// A one-sided limit (upper = +inf): 2 sin t saturates only at the lower limit -1.
+TEST(Simulator, OneSidedLimit) {
+  StateSpace s;
+  s.A = m1(-1.0);
+  s.B = MatrixXd(1, 2);
+  s.B << 0.0, 1.0;
+  s.C = MatrixXd(2, 1);
+  s.C << 1.0, 0.0;
+  s.D = MatrixXd(2, 2);
+  s.D << 0.0, 0.0, 1.0, 0.0;
+  s.title = "one-sided";
+  s = named(s, {{"x", ""}}, {{"w", ""}, {"v", ""}}, {{"y", ""}, {"z", ""}});
+  SimScenario sc;
+  SimPhase ph;
+  ph.plant = s;
+  ph.limits.push_back({"floor", "z", "v", -1.0, INFINITY});
+  sc.phases.push_back(ph);
+  // z(0) = 0.5: inside, moving up; below -1 from 7 pi/6 - phi0 to 11 pi/6 - phi0
+  sc.inputs["w"] = InputSignal::sine(2.0, 1.0, std::asin(0.25));
+  sc.tEnd = 6.5;
+  sc.record = {"v"};
+  const double pi = std::numbers::pi, ph0 = std::asin(0.25);
+  for (auto method : {IntegratorOptions::Method::Exact, IntegratorOptions::Method::Bdf}) {
+    SimOptions o;
+    o.outputInterval = 0.01;
+    o.integrator.method = method;
+    const auto r = simulate(sc, o);
+    ASSERT_EQ(r.limitEvents.size(), 1u) << methodName(method) << "\n" << r.limitReport();
+    EXPECT_FALSE(r.limitEvents[0].upper);
+    EXPECT_NEAR(r.limitEvents[0].start, 7 * pi / 6 - ph0, 1e-6);
+    EXPECT_NEAR(r.limitEvents[0].end, 11 * pi / 6 - ph0, 1e-6);
+    EXPECT_LT((r.y.col(0).array() - (2 * (r.t.array() + ph0).sin()).max(-1.0)).abs().maxCoeff(), 1e-12);
+  }
+}

@@ -1,0 +1,90 @@
+// Helpers shared by the benchmarks (header only; the benchmarks link maxq_core, not the tests).
+#pragma once
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "project/batch.hpp"
+
+namespace maxq::bench {
+
+// Best wall time of `reps` calls of f, in seconds.
+template <class F>
+double bestOf(int reps, F&& f) {
+  double best = INFINITY;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+// ASCII matrices as Octave's load/save -ascii read and write them (17 digits).
+inline void writeAscii(const std::filesystem::path& p, const Eigen::MatrixXd& m) {
+  std::ofstream out(p);
+  out << std::setprecision(17) << std::scientific;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
+    out << '\n';
+  }
+}
+
+inline Eigen::MatrixXd readAscii(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::vector<double> r;
+    double v;
+    while (ls >> v) r.push_back(v);
+    if (!r.empty()) rows.push_back(r);
+  }
+  Eigen::MatrixXd m(rows.size(), rows.empty() ? 0 : rows[0].size());
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
+  return m;
+}
+
+// Copies the example's two input files into `dir` (created afresh) and runs their batch sets
+// there, nominal first. Returns false after printing the diagnostics of a failed batch.
+inline bool runExampleBatches(const std::filesystem::path& sourceDir, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const fs::path ex = sourceDir / "data/examples/multi-engine-rlb";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) fs::copy_file(ex / f, dir / f);
+  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) {
+    BatchOptions o;
+    o.overwrite = true;
+    BatchResult r = runBatch((dir / f).string(), o);
+    if (!r.ok) {
+      std::fprintf(stderr, "batch of %s failed:\n%s", f, r.diagnostics.toString().c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+// Runs a shell command and returns what it printed (stdout and, when redirected, stderr).
+inline std::string capture(const std::string& cmd) {
+  std::string out;
+  if (FILE* pipe = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    size_t k;
+    while ((k = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, k);
+    pclose(pipe);
+  }
+  return out;
+}
+
+}  // namespace maxq::bench
