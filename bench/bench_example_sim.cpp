@@ -137,19 +137,13 @@ int main(int argc, char** argv) {
   // The same FOH algorithm in MaxQ (linear, no limits), for the accuracy comparison.
   LinearSimResult foh;
   const double fohSec = bestOf(3, [&] { foh = simulateLinear(*cl, nominalExact.t, u); });
-  const char* env = std::getenv("MAXQ_OCTAVE");
-  const std::string octave = env && *env ? env : "octave-cli";
-  const fs::path scripts = fs::path(__FILE__).parent_path() / "octave";
-  const std::string cmd = "cd '" + tmp.string() + "' && OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 "
-                          "MALLOC_TRIM_THRESHOLD_=1000000000 " + octave + " --no-gui --no-history --quiet --path '" +
-                          scripts.string() + "' --eval \"example_lsim('" + tmp.string() + "')\" 2>&1";
-  const std::string out = bench::capture(cmd);
-  const auto pos = out.find("octave_lsim_seconds");
-  if (pos == std::string::npos) {
+  const std::string out = bench::runOctave(fs::path(__FILE__).parent_path() / "octave",
+                                           "example_lsim('" + tmp.string() + "')", tmp);
+  const double oct = bench::valueAfter(out, "octave_lsim_seconds");
+  if (std::isnan(oct)) {
     std::fprintf(stderr, "bench_example_sim: Octave run failed:\n%s\n", out.c_str());
     return 1;
   }
-  const double oct = std::stod(out.substr(pos + 20));
   const MatrixXd yo = readAscii(tmp / "Y_octave.txt");
   // Columns of the simulation are the closed loop's outputs by name.
   MatrixXd ysim(N, cl->noutputs());

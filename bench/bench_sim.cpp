@@ -183,8 +183,6 @@ int main(int argc, char** argv) {
     std::printf("  %-38s vs exact FOH: max rel diff %.2e\n", settings[i].name, relErr(wide[i].y, foh.y));
 
   if (noOctave) return 0;
-  const char* env = std::getenv("MAXQ_OCTAVE");
-  const std::string octave = env && *env ? env : "octave-cli";
   const fs::path dir = fs::temp_directory_path() / ("maxq_bench_sim_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   writeAscii(dir / "A.txt", sys.A);
@@ -193,17 +191,13 @@ int main(int argc, char** argv) {
   writeAscii(dir / "D.txt", sys.D);
   writeAscii(dir / "T.txt", t);
   writeAscii(dir / "U.txt", u);
-  const fs::path scripts = fs::path(__FILE__).parent_path() / "octave";
-  const std::string cmd = "OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 MALLOC_TRIM_THRESHOLD_=1000000000 " +
-                          octave + " --no-gui --no-history --quiet --path '" + scripts.string() +
-                          "' --eval \"sim_lsim('" + dir.string() + "')\" 2>&1";
-  const std::string out = bench::capture(cmd);
-  const auto pos = out.find("octave_lsim_seconds");
-  if (pos == std::string::npos) {
+  const std::string out = bench::runOctave(fs::path(__FILE__).parent_path() / "octave",
+                                           "sim_lsim('" + dir.string() + "')", dir);
+  const double oct = bench::valueAfter(out, "octave_lsim_seconds");
+  if (std::isnan(oct)) {
     std::fprintf(stderr, "bench_sim: Octave run failed:\n%s\n", out.c_str());
     return 1;
   }
-  const double oct = std::stod(out.substr(pos + 20));
   const MatrixXd yo = readAscii(dir / "Y_octave.txt");
   std::printf("  Octave lsim (best of 3): %.4f s\n", oct);
   std::printf("  exact FOH vs Octave lsim: max rel diff %.2e; speed-up %.1fx\n", relErr(foh.y, yo), oct / fohSec);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -85,6 +86,23 @@ inline std::string capture(const std::string& cmd) {
     pclose(pipe);
   }
   return out;
+}
+
+// Runs `octave-cli` (or $MAXQ_OCTAVE) single-threaded with the malloc settings of the oracle
+// notes on `evalExpr`, with bench/octave on the path, in `workDir`; returns its output.
+inline std::string runOctave(const std::filesystem::path& scriptsDir, const std::string& evalExpr,
+                             const std::filesystem::path& workDir) {
+  const char* env = std::getenv("MAXQ_OCTAVE");
+  const std::string octave = env && *env ? env : "octave-cli";
+  return capture("cd '" + workDir.string() + "' && OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 "
+                 "MALLOC_TRIM_THRESHOLD_=1000000000 " + octave + " --no-gui --no-history --quiet --path '" +
+                 scriptsDir.string() + "' --eval \"" + evalExpr + "\" 2>&1");
+}
+
+// The number printed after `key` in Octave's output, or NaN.
+inline double valueAfter(const std::string& out, const std::string& key) {
+  const auto pos = out.find(key + " ");
+  return pos == std::string::npos ? NAN : std::stod(out.substr(pos + key.size() + 1));
 }
 
 }  // namespace maxq::bench

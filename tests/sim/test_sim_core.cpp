@@ -103,8 +103,8 @@ TEST(InputSignal, SecondOrderMatchesSimulatedFilter) {
   }
 }
 
-// z = 2 sin t against +/-1: entries and exits at pi/6, 5pi/6, 7pi/6, 11pi/6 (+ 2pi k).
-void sineThroughLimit(IntegratorOptions::Method method, double tolT) {
+// x' = -x + v, y = x, z = w: the input w itself is the limited signal.
+StateSpace limitedLag(const std::string& title) {
   StateSpace s;
   s.A = m1(-1.0);
   s.B = MatrixXd(1, 2);
@@ -113,8 +113,13 @@ void sineThroughLimit(IntegratorOptions::Method method, double tolT) {
   s.C << 1.0, 0.0;
   s.D = MatrixXd(2, 2);
   s.D << 0.0, 0.0, 1.0, 0.0;
-  s.title = "sat sine";
-  s = named(s, {{"x", ""}}, {{"w", ""}, {"v", ""}}, {{"y", ""}, {"z", ""}});
+  s.title = title;
+  return named(s, {{"x", ""}}, {{"w", ""}, {"v", ""}}, {{"y", ""}, {"z", ""}});
+}
+
+// z = 2 sin t against +/-1: entries and exits at pi/6, 5pi/6, 7pi/6, 11pi/6 (+ 2pi k).
+void sineThroughLimit(IntegratorOptions::Method method, double tolT) {
+  const StateSpace s = limitedLag("sat sine");
   SimScenario sc;
   SimPhase ph;
   ph.plant = s;
@@ -595,7 +600,9 @@ TEST(Simulator, SimultaneousCrossingsSwitchTogether) {
     ASSERT_EQ(r.limitEvents.size(), 4u) << methodName(method) << "\n" << r.limitReport();
     for (const auto& e : r.limitEvents) {
       EXPECT_NEAR(e.start, e.upper ? pi / 6 : 7 * pi / 6, 1e-6) << e.channel;
-      if (e.upper) EXPECT_NEAR(e.end, 5 * pi / 6, 1e-6) << e.channel;
+      if (e.upper) {
+        EXPECT_NEAR(e.end, 5 * pi / 6, 1e-6) << e.channel;
+      }
     }
     EXPECT_LT((r.y.col(0) - r.y.col(1)).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT((r.y.col(2) - r.y.col(3)).cwiseAbs().maxCoeff(), 1e-12);
@@ -604,16 +611,7 @@ TEST(Simulator, SimultaneousCrossingsSwitchTogether) {
 
 // A one-sided limit (upper = +inf): 2 sin t saturates only at the lower limit -1.
 TEST(Simulator, OneSidedLimit) {
-  StateSpace s;
-  s.A = m1(-1.0);
-  s.B = MatrixXd(1, 2);
-  s.B << 0.0, 1.0;
-  s.C = MatrixXd(2, 1);
-  s.C << 1.0, 0.0;
-  s.D = MatrixXd(2, 2);
-  s.D << 0.0, 0.0, 1.0, 0.0;
-  s.title = "one-sided";
-  s = named(s, {{"x", ""}}, {{"w", ""}, {"v", ""}}, {{"y", ""}, {"z", ""}});
+  const StateSpace s = limitedLag("one-sided");
   SimScenario sc;
   SimPhase ph;
   ph.plant = s;
