@@ -20,8 +20,16 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-  const std::string dir = argc > 1 ? argv[1] : std::filesystem::temp_directory_path().string();
-  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  // bench_qdr [FOLDER] [REPEATS] or, as tools/bench.sh calls it, bench_qdr --out FOLDER.
+  std::vector<std::string> pos;
+  std::string dir = std::filesystem::temp_directory_path().string();
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) dir = argv[++i];
+    else pos.push_back(a);
+  }
+  if (!pos.empty()) dir = pos[0];
+  const int repeats = pos.size() > 1 ? std::max(1, std::atoi(pos[1].c_str())) : 5;
   const int nsys = 20, n = 200, m = 20, p = 20;
   std::mt19937_64 rng(1);
   std::normal_distribution<double> g;
