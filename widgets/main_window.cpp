@@ -16,12 +16,15 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <sstream>
 
 #include "analysis_panes.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
+#include "plot_builders.hpp"
+#include "project/sim_processor.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
 #include "sim/simulator.hpp"
@@ -181,6 +184,8 @@ void MainWindow::buildMenus() {
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
   act(freq, tr("Closed-Loop Time Response"), "actSimulation", [this] { simulationFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_T));
+  act(freq, tr("Time Simulation (Simulation Data Sets)"), "actTimeSimulation", [this] { timeSimulationFlow(); },
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
   act(freq, tr("Closed-Loop Singular Values (Sigma)"), "actSigma", [this] { sigmaFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_G));
   QMenu* lin = prog->addMenu(tr("Creating and Modifying Linear Systems"));
@@ -544,6 +549,46 @@ bool MainWindow::sigmaFlow() {
       });
 }
 
+bool MainWindow::timeSimulationFlow() {
+  if (!selectFilesFlow()) return false;
+  DatasetSelectDialog dlg("SIMULATION", QFileInfo(m_session->inpPath()).fileName(),
+                          m_session->datasetTitles(kSimulationKeyword), this);
+  if (execDialog(&dlg) != DatasetSelectDialog::Run) return false;
+  const std::string title = dlg.title().toStdString();
+  const std::string projectDir = m_session->projectDir().toStdString();
+  auto result = std::make_shared<SimResult>();
+  return m_session->runJob(tr("Simulation: %1").arg(dlg.title()),
+      [title, projectDir, result](RunContext& ctx) {
+        const Dataset* ds = ctx.inp->find(kSimulationKeyword, title);
+        if (!ds) {
+          ctx.diag->error({}, "no SIMULATION dataset '" + title + "' in the input file");
+          return false;
+        }
+        std::ostringstream log;
+        const bool ok = runSimulation(*ds, *ctx.qdr, projectDir, "", *ctx.diag, &log, result.get());
+        std::istringstream lines(log.str());
+        for (std::string l; std::getline(lines, l);) ctx.logLine(l);
+        return ok;
+      },
+      [this, result, title](bool ok) {
+        if (!ok) return;
+        const std::vector<plot::NamedRun> runs{{"run", result.get()}};
+        int opened = 0;
+        for (auto [fig, name] : {std::pair{plot::SeedFigure::VehicleResponse, tr("vehicle response")},
+                                 std::pair{plot::SeedFigure::Controls, tr("controls")}}) {
+          const auto groups = plot::presentPanels(plot::seedSimulationPanels(fig), runs);
+          if (groups.empty()) continue;
+          openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation %1: %2").arg(name, QString::fromStdString(title)));
+          ++opened;
+        }
+        if (opened) return;
+        std::vector<plot::PanelGroup> groups;
+        for (const Signal& c : result->columns) groups.push_back({c.name, "", {c.name}, 1.0, false});
+        if (groups.size() > 6) groups.resize(6);
+        openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation: %1").arg(QString::fromStdString(title)));
+      });
+}
+
 bool MainWindow::simulationFlow() {
   if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
   QStringList systems;
@@ -591,7 +636,7 @@ bool MainWindow::simulationFlow() {
         if (!ok) return;
         // Stacked panels, one per output (like the seed's figures 13.1 / 13.3), at most six.
         std::vector<plot::PanelGroup> groups;
-        for (const Signal& c : result->columns) groups.push_back({c.name, c.label(), {c.name}, 1.0});
+        for (const Signal& c : result->columns) groups.push_back({c.name, c.label(), {c.name}, 1.0, false});
         if (groups.size() > 6) groups.resize(6);
         openPlot(plot::timeHistorySpec(title + ": step in " + inputName, {{"run", result.get()}}, groups),
                  tr("Simulation: %1").arg(QString::fromStdString(title)));

@@ -58,6 +58,11 @@ class MainWindow : public QMainWindow {
   bool transferFunctionsFlow();
   bool frequencyAnalysisFlow();
   bool simulationFlow();
+  // Program Functions > Frequency Control Analysis > Time Simulation (Simulation Data Sets): picks
+  // a SIMULATION dataset of the current input file, runs it on the worker (writing its Output
+  // File like the batch does) and opens the seed's figures 13.1 and 13.3 as two plot panes (or,
+  // when the run records none of their signals, one pane of up to six recorded signals).
+  bool timeSimulationFlow();
   // Singular values of a closed-loop system from chosen inputs to chosen outputs (e.g. gust to
   // alpha and beta, attitude command to attitude), logspace(-4, 2.5, 25000), off the GUI thread.
   bool sigmaFlow();

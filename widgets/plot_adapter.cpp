@@ -15,9 +15,6 @@ namespace maxq::plot {
 
 namespace {
 
-const char* kPalette[] = {"#2ca02c", "#1f77b4", "#d62728", "#ff7f0e", "#9467bd",
-                          "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
-
 QPen penFor(const PlotCurve& c, int& paletteIndex) {
   QColor color = c.color.empty() ? QColor(kPalette[paletteIndex++ % 10]) : QColor(QString::fromStdString(c.color));
   QPen pen(color);

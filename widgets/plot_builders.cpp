@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 namespace maxq::plot {
 
@@ -120,6 +122,29 @@ PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv, const std::str
   return spec;
 }
 
+namespace {
+
+std::string derivedLabel(const PanelGroup& g, const std::vector<NamedRun>& runs) {
+  for (const std::string& col : g.columns)
+    for (const NamedRun& r : runs) {
+      if (!r.result) continue;
+      const int j = findSignal(r.result->columns, col);
+      if (j < 0) continue;
+      std::string unit = r.result->columns[static_cast<size_t>(j)].unit;
+      if (g.degrees) {
+        for (size_t k = unit.find("rad"); k != std::string::npos; k = unit.find("rad", k + 3)) unit.replace(k, 3, "deg");
+        return "(" + (unit.empty() ? std::string("deg") : unit) + ")";
+      }
+      if (g.scale == 1.0) return unit.empty() ? std::string() : "(" + unit + ")";
+      std::ostringstream os;
+      os << std::setprecision(6) << g.scale;
+      return (unit.empty() ? std::string("x ") : "(" + unit + ") x ") + os.str();
+    }
+  return {};
+}
+
+}  // namespace
+
 PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& runs,
                          const std::vector<PanelGroup>& panels) {
   PlotSpec spec;
@@ -128,14 +153,16 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
   for (const PanelGroup& g : panels) {
     PlotPanel& p = spec.addPanel(g.title);
     p.x.label = "Time (s)";
-    p.y.label = g.yLabel;
+    p.y.label = g.yLabel.empty() ? derivedLabel(g, runs) : g.yLabel;
     for (const NamedRun& r : runs) {
       if (!r.result) continue;
-      for (const std::string& col : g.columns) {
+      for (size_t k = 0; k < g.columns.size(); ++k) {
+        const std::string& col = g.columns[k];
         const int j = findSignal(r.result->columns, col);
         if (j < 0) continue;
         PlotCurve c;
         c.name = runs.size() > 1 ? col + " (" + r.name + ")" : col;
+        c.color = kPalette[k % 10];
         c.x.assign(r.result->t.data(), r.result->t.data() + r.result->t.size());
         c.y.resize(c.x.size());
         for (size_t i = 0; i < c.x.size(); ++i) c.y[i] = g.scale * r.result->y(static_cast<int>(i), j);
@@ -145,6 +172,38 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
     }
   }
   return spec;
+}
+
+std::vector<PanelGroup> seedSimulationPanels(SeedFigure which) {
+  const double deg = 180.0 / std::acos(-1.0);
+  if (which == SeedFigure::VehicleResponse)
+    return {{"Euler attitudes", "", {"phi", "theta", "psi"}, deg, true},
+            {"Body rates", "", {"p", "q", "r"}, deg, true},
+            {"Angle of attack and sideslip", "", {"alpha", "beta"}, deg, true},
+            {"Accelerometers", "", {"Nz", "Ny"}, 1.0, false}};
+  return {{"Engine 9 gimbal deflections (pitch, yaw)", "", {"dp_9", "dy_9"}, deg, true},
+          {"Engine 4 gimbal deflections (pitch, yaw)", "", {"dp_4", "dy_4"}, deg, true},
+          {"Throttles, engines 4 and 9", "", {"thr_4", "thr_9"}, 1.0, false}};
+}
+
+std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels, const std::vector<NamedRun>& runs,
+                                      std::vector<std::string>* missing) {
+  std::vector<PanelGroup> out;
+  for (const PanelGroup& g : panels) {
+    PanelGroup kept = g;
+    kept.columns.clear();
+    for (const std::string& c : g.columns) {
+      bool any = false;
+      for (const NamedRun& r : runs) any = any || (r.result && findSignal(r.result->columns, c) >= 0);
+      if (any) kept.columns.push_back(c);
+    }
+    if (kept.columns.empty()) {
+      if (missing) missing->push_back(g.title);
+    } else {
+      out.push_back(std::move(kept));
+    }
+  }
+  return out;
 }
 
 }  // namespace maxq::plot

@@ -34,18 +34,34 @@ PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves
 PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv, const std::string& name = "sigma");
 
 // Time histories: one panel per group of column names; each panel overlays the named columns
-// of every run (e.g. nominal and engine-out). Columns missing in a run are skipped.
+// of every run (e.g. nominal and engine-out). Columns missing in a run are skipped. A column keeps
+// its colour in every run (the palette by its position in the group); runs after the first are
+// dashed. An empty yLabel is derived from the unit of the group's first column found in a run:
+// "(unit)"; with `degrees` every "rad" in it reads "deg"; with another scale "(unit) x scale".
 struct NamedRun {
   std::string name;
   const SimResult* result = nullptr;
 };
 struct PanelGroup {
   std::string title;    // panel title, e.g. "Attitude errors"
-  std::string yLabel;   // e.g. "(deg)"
+  std::string yLabel;   // e.g. "(deg)"; empty = derived from the unit
   std::vector<std::string> columns;
   double scale = 1.0;   // display scale, e.g. 180/pi for rad -> deg
+  bool degrees = false; // the scale is 180/pi: radians shown in degrees
 };
 PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& runs,
                          const std::vector<PanelGroup>& panels);
+
+// The seed's simulation figures on the example's signal names (docs/simulation.md §9):
+//   VehicleResponse (figure 13.1): Euler attitudes, body rates, alpha and beta (deg), Nz and Ny;
+//   Controls (figure 13.3): gimbal deflections of engine 9 (the one that fails) and of booster
+//   engine 4 (one that takes over), in deg, and the throttles of engines 4 and 9.
+enum class SeedFigure { VehicleResponse, Controls };
+std::vector<PanelGroup> seedSimulationPanels(SeedFigure which);
+
+// The groups of `panels` with at least one column present in some run, each keeping only those
+// columns. `missing` (optional) receives the titles of the groups left out.
+std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels, const std::vector<NamedRun>& runs,
+                                      std::vector<std::string>* missing = nullptr);
 
 }  // namespace maxq::plot

@@ -21,6 +21,10 @@
 
 namespace maxq::plot {
 
+// The colours curves take in order when PlotCurve::color is empty (each panel starts again).
+inline constexpr const char* kPalette[10] = {"#2ca02c", "#1f77b4", "#d62728", "#ff7f0e", "#9467bd",
+                                             "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
+
 enum class CurveRole {
   Data,       // a result; shown in the legend and in the CSV
   Grid,       // decoration (Nichols closed-loop grid); thin grey, no legend, not in the CSV

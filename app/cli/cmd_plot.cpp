@@ -72,22 +72,17 @@ struct TimePanel {
 
 const double kRadToDeg = 180.0 / std::acos(-1.0);
 
-// The seed's figures 13.1 (vehicle response) and 13.3 (controls: engine 9, which fails, and
-// booster engine 4, one that takes over) on the signal names of the bundled example.
+// The seed's figures 13.1 and 13.3 (plot::seedSimulationPanels, shared with the workbench).
 std::vector<TimePanel> presetPanels(const std::string& name) {
-  std::vector<TimePanel> vehicle = {
-      {"Euler attitudes", "", {"phi", "theta", "psi"}, kRadToDeg, true, true},
-      {"Body rates", "", {"p", "q", "r"}, kRadToDeg, true, true},
-      {"Angle of attack and sideslip", "", {"alpha", "beta"}, kRadToDeg, true, true},
-      {"Accelerometers", "", {"Nz", "Ny"}, 1.0, false, true}};
-  std::vector<TimePanel> controls = {
-      {"Engine 9 gimbal deflections (pitch, yaw)", "", {"dp_9", "dy_9"}, kRadToDeg, true, true},
-      {"Engine 4 gimbal deflections (pitch, yaw)", "", {"dp_4", "dy_4"}, kRadToDeg, true, true},
-      {"Throttles, engines 4 and 9", "", {"thr_4", "thr_9"}, 1.0, false, true}};
-  if (name == "vehicle") return vehicle;
-  if (name == "controls") return controls;
-  vehicle.insert(vehicle.end(), controls.begin(), controls.end());
-  return vehicle;  // "all"
+  std::vector<TimePanel> out;
+  for (auto fig : {plot::SeedFigure::VehicleResponse, plot::SeedFigure::Controls}) {
+    if ((name == "vehicle" && fig != plot::SeedFigure::VehicleResponse) ||
+        (name == "controls" && fig != plot::SeedFigure::Controls))
+      continue;
+    for (const auto& g : plot::seedSimulationPanels(fig))
+      out.push_back({g.title, g.yLabel, g.columns, g.scale, g.degrees, true});
+  }
+  return out;
 }
 
 // "TITLE|Y LABEL|COL1,COL2,...[|SCALE]"; SCALE is a number or "deg" (180/pi). False on bad syntax.
@@ -229,29 +224,6 @@ struct TimeRun {
   SimResult result;
 };
 
-std::string scaleText(double v) {
-  std::ostringstream os;
-  os << std::setprecision(6) << v;
-  return os.str();
-}
-
-// The y label of a panel without one: the unit of its first column found in a run.
-std::string derivedLabel(const TimePanel& p, const std::vector<TimeRun>& runs) {
-  for (const auto& c : p.columns)
-    for (const auto& r : runs)
-      if (int j = findSignal(r.result.columns, c); j >= 0) {
-        std::string unit = r.result.columns[static_cast<size_t>(j)].unit;
-        if (p.degrees) {
-          for (size_t k = unit.find("rad"); k != std::string::npos; k = unit.find("rad", k + 3)) unit.replace(k, 3, "deg");
-          if (unit.empty()) unit = "deg";
-          return "(" + unit + ")";
-        }
-        if (p.scale == 1.0) return unit.empty() ? std::string() : "(" + unit + ")";
-        return (unit.empty() ? std::string("x ") : "(" + unit + ") x ") + scaleText(p.scale);
-      }
-  return {};
-}
-
 #endif  // MAXQ_HAVE_RENDER
 
 int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
@@ -347,7 +319,6 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
       if (p.fromPreset) leftOut.push_back(p.title);
       continue;
     }
-    if (kept.yLabel.empty()) kept.yLabel = derivedLabel(kept, runs);
     drawn.push_back(std::move(kept));
   }
   if (!diag.hasErrors() && drawn.empty())
@@ -360,26 +331,15 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   std::vector<plot::NamedRun> named;
   for (const auto& r : runs) named.push_back({r.legend, &r.result});
   std::vector<plot::PanelGroup> groups;
-  for (const auto& p : drawn) groups.push_back({p.title, p.yLabel, p.columns, p.scale});
+  for (const auto& p : drawn) groups.push_back({p.title, p.yLabel, p.columns, p.scale, p.degrees});
   std::string figureTitle = title;
   if (figureTitle.empty()) {
     figureTitle = "Time histories: " + runs[0].legend;
     for (size_t i = 1; i < runs.size(); ++i) figureTitle += (i == 1 ? " vs " : ", ") + runs[i].legend;
   }
   plot::PlotSpec spec = plot::timeHistorySpec(figureTitle, named, groups);
-  // One colour per column in every run (the palette of the adapter, from the panel's first
-  // column), so an overlaid run differs from the first only by its dashed line.
-  static const char* palette[] = {"#2ca02c", "#1f77b4", "#d62728", "#ff7f0e", "#9467bd",
-                                  "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
   int curves = 0;
-  for (size_t k = 0; k < spec.panels.size() && k < groups.size(); ++k)
-    for (auto& c : spec.panels[k].curves) {
-      ++curves;
-      for (size_t j = 0; j < groups[k].columns.size(); ++j)
-        for (const auto& r : runs)
-          if (c.name == groups[k].columns[j] || c.name == groups[k].columns[j] + " (" + r.legend + ")")
-            c.color = palette[j % 10];
-    }
+  for (const auto& panel : spec.panels) curves += static_cast<int>(panel.curves.size());
   std::string error;
   if (!plot::renderPlot(spec, path, width, height, &error)) {
     err << "maxq-cli plot: " << error << '\n';

@@ -304,6 +304,35 @@ class TestGuiExample : public QObject {
         QVERIFY2(pms >= 1, qPrintable(axes[a] + " " + cs + ": no phase margin"));
       }
     }
+
+    // ---- Time Simulation of the engine-9 failure SIMULATION dataset: the seed's figures ----
+    const QString failure = "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
+    QFile::remove(file("sim_engine_out.csv"));
+    script.steps = {{"fileSelectDialog", pickFiles(kEngineOutInp, kEngineOutQdr)},
+                    {"datasetSelectDialog", pickDataset(failure)}};
+    const int before = w.tabs()->count();
+    QVERIFY(w.timeSimulationFlow());
+    QVERIFY(w.session()->waitForIdle(kLongRunMs));
+    QVERIFY2(w.tabs()->count() == before + 2, w.session()->diagnostics().toString().c_str());
+    auto* vehiclePane = qobject_cast<PlotPane*>(w.tabs()->widget(before));
+    auto* controlsPane = qobject_cast<PlotPane*>(w.tabs()->widget(before + 1));
+    QVERIFY(vehiclePane && controlsPane);
+    const plot::PlotSpec& vs = vehiclePane->spec();
+    QCOMPARE(vs.panels.size(), size_t(4));  // attitudes, rates, alpha/beta, accelerometers
+    QCOMPARE(vs.panels[0].y.label, std::string("(deg)"));
+    const plot::PlotCurve& theta = vs.panels[0].curves.at(1);
+    QCOMPARE(theta.name, std::string("theta"));
+    QCOMPARE(theta.x.size(), size_t(8001));
+    QVERIFY2(std::abs(theta.y.back() - 2.0) < 0.3, qPrintable(QString::number(theta.y.back())));  // +2 deg command
+    const plot::PlotSpec& cs = controlsPane->spec();
+    QCOMPARE(cs.panels.size(), size_t(3));  // engine 9 gimbals, engine 4 gimbals, throttles
+    const plot::PlotCurve& thr9 = cs.panels[2].curves.at(1);
+    QCOMPARE(thr9.name, std::string("thr_9"));
+    QVERIFY2(std::abs(thr9.y.back()) < 1e-4, qPrintable(QString::number(thr9.y.back())));  // engine 9 idles
+    double before8 = 0;
+    for (size_t k = 0; k < thr9.x.size() && thr9.x[k] < 8.0; ++k) before8 = std::max(before8, std::abs(thr9.y[k]));
+    QVERIFY(before8 > 1e-3);  // it throttled before the failure
+    QVERIFY(QFileInfo(file("sim_engine_out.csv")).size() > 0);  // the dataset's Output File, as in batch
     QVERIFY2(script.failures.isEmpty(), qPrintable(script.failures.join("\n")));
     QVERIFY2(p.errors().isEmpty(), qPrintable(p.errors().join("\n")));
   }
