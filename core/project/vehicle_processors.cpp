@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
+#include "vehicle/slosh_sp106.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 namespace maxq {
@@ -11,6 +13,11 @@ namespace maxq {
 namespace {
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
+std::string num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
 
 void report(Diagnostics& diag, const MaxqError& e, const SourceLocation& fallback) {
   Diagnostic d = e.toDiagnostic();
@@ -251,10 +258,37 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag) {
       t.whereName = rd.at(*l);
       rd.text(*l, t.name, who + " name");
     }
-    R(5, who + " mass, 1-g frequencies y z, dampings y z", &t.whereData);
-    t.mass = n[0], t.freqY1g = n[1], t.freqZ1g = n[2], t.dampingY = n[3], t.dampingZ = n[4];
-    R(3, who + " location X Y Z", &t.whereLocation);
-    t.location = vec3(n);
+    // Either the slosh parameters, or (a line whose label names SP-106) the geometry of an upright
+    // cylindrical tank, from which NASA SP-106 gives them (vehicle/slosh_sp106.hpp).
+    const InpLine* dataLine = ended ? nullptr : rd.peek();
+    const bool sp106 = dataLine && upperCopy(dataLine->label).find("SP-106") != std::string::npos;
+    if (!sp106) {
+      R(5, who + " mass, 1-g frequencies y z, dampings y z", &t.whereData);
+      t.mass = n[0], t.freqY1g = n[1], t.freqZ1g = n[2], t.dampingY = n[3], t.dampingZ = n[4];
+      R(3, who + " location X Y Z", &t.whereLocation);
+      t.location = vec3(n);
+    } else {
+      R(5, who + " SP-106 tank radius, liquid depth, liquid mass, dampings y z", &t.whereData);
+      const double radius = n[0], depth = n[1], liquid = n[2];
+      t.dampingY = n[3], t.dampingZ = n[4];
+      R(3, who + " free-surface centre X Y Z", &t.whereLocation);
+      t.location = vec3(n);
+      if (!(radius > 0.0) || !(depth > 0.0) || !(liquid > 0.0)) {
+        if (t.whereData.line > 0)
+          diag.error(t.whereData, who + ": SP-106 tank radius, liquid depth and liquid mass must be > 0, found " +
+                                      num(radius) + " " + num(depth) + " " + num(liquid));
+        t.mass = t.freqY1g = t.freqZ1g = 1.0;  // the dataset has failed; no second error for the same line
+      } else {
+        const Sp106Slosh sl = sp106CylinderSlosh(radius, depth, liquid);
+        t.mass = sl.mass;
+        t.freqY1g = t.freqZ1g = sl.freq1g;
+        t.location.x() -= sl.depth;  // the liquid settles aft (thrust along +x)
+        diag.note(t.whereData, who + " (SP-106, h/R = " + num(depth / radius) + "): slosh mass " + num(sl.mass) +
+                                   " slug of " + num(liquid) + ", 1-g frequency " + num(sl.freq1g) +
+                                   " rad/s, " + num(sl.depth) + " ft below the free surface (X = " +
+                                   num(t.location.x()) + " ft)");
+      }
+    }
     v.tanks.push_back(t);
   }
   R(3, "accelerometer location X Y Z", &v.sensors.whereAccelerometer);

@@ -8,6 +8,7 @@
 #include "example_vehicles.hpp"
 #include "test_util.hpp"
 #include "vehicle/actuators.hpp"
+#include "vehicle/slosh_sp106.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 using namespace maxq;
@@ -363,4 +364,22 @@ TEST(VehicleModel, InvalidDataThrowsAtLine) {
     EXPECT_NE(std::string(e.what()).find("veh.Inp:12: error:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("mass must be > 0"), std::string::npos) << e.what();
   }
+}
+
+// U11 of the reference (NASA SP-106 cylindrical tank, first mode): h/R = 1 and 2.
+TEST(VehicleModel, U11_Sp106CylinderHelper) {
+  const Sp106Mode a = sp106FirstMode(1.0), b = sp106FirstMode(2.0);
+  EXPECT_NEAR(a.omega2RoverA, 1.750798, 5e-7);
+  EXPECT_NEAR(b.omega2RoverA, 1.838854, 5e-7);
+  EXPECT_NEAR(a.massFraction, 0.432197, 5e-7);
+  EXPECT_NEAR(b.massFraction, 0.226967, 5e-7);
+  EXPECT_NEAR(a.depthOverR, 0.788816, 5e-7);
+  EXPECT_NEAR(b.depthOverR, 1.032932, 5e-7);
+  // Dimensional: R = 10 ft, h = 20 ft, 3000 slug of liquid, at 1 g.
+  const Sp106Slosh s = sp106CylinderSlosh(10.0, 20.0, 3000.0);
+  EXPECT_NEAR(s.mass, 0.226967 * 3000.0, 3000.0 * 5e-7);
+  EXPECT_NEAR(s.freq1g, std::sqrt(1.838854 * kG0 / 10.0), 1e-6);
+  EXPECT_NEAR(s.depth, 10.32932, 5e-6);
+  // A deep tank approaches the infinite-depth limit omega^2 R / a -> xi1, m1/m -> 0.
+  EXPECT_NEAR(sp106FirstMode(20.0).omega2RoverA, kSp106Xi1, 1e-12);
 }

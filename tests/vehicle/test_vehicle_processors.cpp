@@ -2,12 +2,14 @@
 // docs/file-formats/vehicle.md parse and run, and bad values are reported at their lines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
 #include "example_vehicles.hpp"
 #include "project/vehicle_processors.hpp"
 #include "test_util.hpp"
+#include "vehicle/slosh_sp106.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 using namespace maxq;
@@ -210,4 +212,45 @@ TEST(VehicleProcessors, ActuatorDatasetErrors) {
   EXPECT_NE(s.find("act.Inp:9: error: nozzle inertia must be >= 0"), std::string::npos) << s;
   EXPECT_NE(s.find("act.Inp:10: error: engine number '0' is out of range 1..100"), std::string::npos) << s;
   EXPECT_NE(s.find("act.Inp:10: error: expected engine numbers or ranges like 4-9 in the engine numbers, found '3-2'"), std::string::npos) << s;
+}
+
+// A tank given by its geometry (the SP-106 line): the parsed slosh parameters are the helper's,
+// the mass sits below the free surface (aft), a note reports them, and bad geometry is an error
+// at its line.
+TEST(VehicleProcessors, Sp106TankLine) {
+  std::string t = vehicleText();
+  const std::string oldLine = "  Slosh Mass (slug), Freq y z at 1g (rad/sec), Damping y z              : 600.0  1.6  1.616  0.005  0.006";
+  const size_t at = t.find(oldLine);
+  ASSERT_NE(at, std::string::npos);
+  const std::string sp106 = "  Slosh SP-106 Cylinder Radius, Liquid Depth (ft), Liquid Mass (slug), Damping y z : 10.0 20.0 3000.0 0.005 0.006";
+  std::string good = t;
+  good.replace(at, oldLine.size(), sp106);
+  Diagnostics d;
+  InpFile f = parseInpText(good, "Multi-Eng-RLB.Inp", d);
+  VehicleData v;
+  ASSERT_TRUE(parseVehicleDataset(f.datasets.front(), v, d)) << d.toString();
+  const Sp106Slosh s = sp106CylinderSlosh(10.0, 20.0, 3000.0);
+  ASSERT_EQ(v.tanks.size(), 6u);
+  EXPECT_DOUBLE_EQ(v.tanks[0].mass, s.mass);
+  EXPECT_DOUBLE_EQ(v.tanks[0].freqY1g, s.freq1g);
+  EXPECT_DOUBLE_EQ(v.tanks[0].freqZ1g, s.freq1g);
+  EXPECT_DOUBLE_EQ(v.tanks[0].dampingZ, 0.006);
+  EXPECT_NEAR(v.tanks[0].location.x(), -60.0 - 10.32932, 5e-5);  // free surface at X = -60, mass aft of it
+  EXPECT_DOUBLE_EQ(v.tanks[0].location.y(), -12.0);
+  EXPECT_DOUBLE_EQ(v.tanks[1].mass, 650.0);  // the other tanks as given
+  const int line = static_cast<int>(std::count(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
+  EXPECT_NE(d.toString().find("Multi-Eng-RLB.Inp:" + std::to_string(line) + ": note: slosh tank 1 (SP-106, h/R = 2)"),
+            std::string::npos) << d.toString();
+  EXPECT_NO_THROW(buildVehicleModel(v));
+  // A negative radius: one error at the SP-106 line.
+  std::string bad = t;
+  bad.replace(at, oldLine.size(), "  Slosh SP-106 Cylinder Radius, Liquid Depth (ft), Liquid Mass (slug), Damping y z : -10.0 20.0 3000.0 0.005 0.006");
+  Diagnostics d2;
+  InpFile f2 = parseInpText(bad, "Multi-Eng-RLB.Inp", d2);
+  VehicleData v2;
+  EXPECT_FALSE(parseVehicleDataset(f2.datasets.front(), v2, d2));
+  EXPECT_EQ(d2.errorCount(), 1) << d2.toString();
+  EXPECT_NE(d2.toString().find("Multi-Eng-RLB.Inp:" + std::to_string(line) +
+                               ": error: slosh tank 1: SP-106 tank radius, liquid depth and liquid mass must be > 0, found -10 20 3000"),
+            std::string::npos) << d2.toString();
 }
