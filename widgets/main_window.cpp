@@ -16,6 +16,8 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "analysis_panes.hpp"
@@ -556,23 +558,67 @@ bool MainWindow::timeSimulationFlow() {
   if (execDialog(&dlg) != DatasetSelectDialog::Run) return false;
   const std::string title = dlg.title().toStdString();
   const std::string projectDir = m_session->projectDir().toStdString();
+  // Optional overlay: a SIMULATION dataset of another input file (e.g. the nominal run under the
+  // engine failure), run against that file's systems file; it writes no CSV.
+  struct Overlay {
+    std::string inp, qdr, title, legend;
+  };
+  std::optional<Overlay> overlay;
+  if (m_prompter->askYesNo(tr("Time Simulation"),
+                           tr("Overlay a run from another input file (e.g. the nominal vehicle)?"))) {
+    auto path = m_prompter->pickFile(tr("Input File of the Overlay"), FileMode::Open, m_session->projectDir(),
+                                     tr("Input files (*.Inp *.inp)"));
+    if (path) {
+      Diagnostics d;
+      const InpFile other = readInpFile(path->toStdString(), d);
+      QStringList titles;
+      for (const Dataset* ds : other.ofKeyword(kSimulationKeyword)) titles << QString::fromStdString(ds->title);
+      const int j = titles.isEmpty() ? -1
+                                     : m_prompter->choose(tr("Time Simulation"),
+                                                          tr("Overlay run from %1:").arg(QFileInfo(*path).fileName()),
+                                                          titles);
+      if (titles.isEmpty())
+        m_prompter->showMessage(MessageKind::Warning, tr("Time Simulation"),
+                                tr("%1 has no SIMULATION dataset; no overlay.").arg(QFileInfo(*path).fileName()));
+      if (j >= 0) {
+        auto name = m_prompter->getText(tr("Time Simulation"), tr("Legend name of the overlay:"), "nominal");
+        const QFileInfo fi(*path);
+        overlay = Overlay{path->toStdString(), fi.dir().filePath(fi.completeBaseName() + ".Qdr").toStdString(),
+                          titles[j].toStdString(), name ? name->toStdString() : "overlay"};
+      }
+    }
+  }
+  const std::string legend = QFileInfo(m_session->inpPath()).completeBaseName().toStdString();
   auto result = std::make_shared<SimResult>();
+  auto overlayResult = std::make_shared<SimResult>();
   return m_session->runJob(tr("Simulation: %1").arg(dlg.title()),
-      [title, projectDir, result](RunContext& ctx) {
+      [title, projectDir, result, overlay, overlayResult](RunContext& ctx) {
         const Dataset* ds = ctx.inp->find(kSimulationKeyword, title);
         if (!ds) {
           ctx.diag->error({}, "no SIMULATION dataset '" + title + "' in the input file");
           return false;
         }
         std::ostringstream log;
-        const bool ok = runSimulation(*ds, *ctx.qdr, projectDir, "", *ctx.diag, &log, result.get());
+        bool ok = runSimulation(*ds, *ctx.qdr, projectDir, "", *ctx.diag, &log, result.get());
         std::istringstream lines(log.str());
         for (std::string l; std::getline(lines, l);) ctx.logLine(l);
-        return ok;
+        if (!ok || !overlay) return ok;
+        const InpFile other = readInpFile(overlay->inp, *ctx.diag);
+        const QdrFile otherQdr = QdrFile::load(overlay->qdr, *ctx.diag);
+        const Dataset* ods = other.find(kSimulationKeyword, overlay->title);
+        SimulationSpec spec;
+        if (ctx.diag->hasErrors() || !ods ||
+            !parseSimulationDataset(*ods, otherQdr, std::filesystem::path(overlay->inp).parent_path().string(),
+                                    *ctx.diag, spec))
+          return false;
+        *overlayResult = simulate(spec.scenario, spec.options);
+        ctx.logLine("overlay '" + overlay->title + "': " + std::to_string(overlayResult->t.size()) + " rows");
+        return true;
       },
-      [this, result, title](bool ok) {
+      [this, result, overlayResult, overlay, title, legend](bool ok) {
         if (!ok) return;
-        const std::vector<plot::NamedRun> runs{{"run", result.get()}};
+        std::vector<plot::NamedRun> runs{{legend, result.get()}};
+        if (overlay) runs.push_back({overlay->legend, overlayResult.get()});
         int opened = 0;
         for (auto [fig, name] : {std::pair{plot::SeedFigure::VehicleResponse, tr("vehicle response")},
                                  std::pair{plot::SeedFigure::Controls, tr("controls")}}) {

@@ -310,6 +310,10 @@ class TestGuiExample : public QObject {
     QFile::remove(file("sim_engine_out.csv"));
     script.steps = {{"fileSelectDialog", pickFiles(kEngineOutInp, kEngineOutQdr)},
                     {"datasetSelectDialog", pickDataset(failure)}};
+    p.expectYesNo(true, "Overlay a run");
+    p.expectFile(file(kNominalInp));
+    p.expectChoice("Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg", "Overlay run");
+    p.expectText("nominal", "Legend");
     const int before = w.tabs()->count();
     QVERIFY(w.timeSimulationFlow());
     QVERIFY(w.session()->waitForIdle(kLongRunMs));
@@ -320,14 +324,26 @@ class TestGuiExample : public QObject {
     const plot::PlotSpec& vs = vehiclePane->spec();
     QCOMPARE(vs.panels.size(), size_t(4));  // attitudes, rates, alpha/beta, accelerometers
     QCOMPARE(vs.panels[0].y.label, std::string("(deg)"));
+    QCOMPARE(vs.panels[0].curves.size(), size_t(6));  // phi, theta, psi of both runs
     const plot::PlotCurve& theta = vs.panels[0].curves.at(1);
-    QCOMPARE(theta.name, std::string("theta"));
+    const plot::PlotCurve& thetaNominal = vs.panels[0].curves.at(4);
+    QCOMPARE(theta.name, std::string("theta (Eng-Out-RLB)"));
+    QCOMPARE(thetaNominal.name, std::string("theta (nominal)"));
+    QVERIFY(thetaNominal.line == plot::LineStyle::Dashed && theta.color == thetaNominal.color);
     QCOMPARE(theta.x.size(), size_t(8001));
     QVERIFY2(std::abs(theta.y.back() - 2.0) < 0.3, qPrintable(QString::number(theta.y.back())));  // +2 deg command
+    double sameBefore8 = 0, differAfter8 = 0;  // one simulation until the failure at 8 s
+    for (size_t k = 0; k < theta.x.size(); ++k) {
+      const double e = std::abs(theta.y[k] - thetaNominal.y[k]);
+      if (theta.x[k] < 7.999) sameBefore8 = std::max(sameBefore8, e);
+      else differAfter8 = std::max(differAfter8, e);
+    }
+    QVERIFY2(sameBefore8 < 1e-9, qPrintable(QString::number(sameBefore8)));
+    QVERIFY2(differAfter8 > 1e-4, qPrintable(QString::number(differAfter8)));
     const plot::PlotSpec& cs = controlsPane->spec();
     QCOMPARE(cs.panels.size(), size_t(3));  // engine 9 gimbals, engine 4 gimbals, throttles
     const plot::PlotCurve& thr9 = cs.panels[2].curves.at(1);
-    QCOMPARE(thr9.name, std::string("thr_9"));
+    QCOMPARE(thr9.name, std::string("thr_9 (Eng-Out-RLB)"));
     QVERIFY2(std::abs(thr9.y.back()) < 1e-4, qPrintable(QString::number(thr9.y.back())));  // engine 9 idles
     double before8 = 0;
     for (size_t k = 0; k < thr9.x.size() && thr9.x[k] < 8.0; ++k) before8 = std::max(before8, std::abs(thr9.y[k]));
