@@ -584,8 +584,8 @@ class TestGui : public QObject {
     QVERIFY2(p.errors().join("\n").contains("has no input named 'nope'"), qPrintable(p.errors().join("\n")));
   }
 
-  // Zoom and reset: a wheel step over the plot narrows the axis ranges (QCustomPlot range zoom),
-  // Reset View brings back the full data range.
+  // Zoom, pan and reset: a wheel step over the plot narrows the axis ranges (QCustomPlot range
+  // zoom), a drag pans them, Reset View brings back the full data range.
   void wheelZoomsAndResetRestores() {
     PlotPane pane(nullptr);
     plot::PlotSpec spec;
@@ -614,6 +614,25 @@ class TestGui : public QObject {
     const plot::DrawnPanel zoomed = pane.drawn().at(0);
     QVERIFY2(zoomed.xHi - zoomed.xLo < full.xHi - full.xLo, qPrintable(QString("%1..%2 vs %3..%4")
              .arg(zoomed.xLo).arg(zoomed.xHi).arg(full.xLo).arg(full.xHi)));
+    // A drag to the right by a quarter of the width moves the visible x range left (towards
+    // smaller x) by about a quarter of its span, keeping the span.
+    {
+      const QPointF from = centre, to = centre + QPointF(plotWidget->width() / 4.0, 0.0);
+      QMouseEvent press(QEvent::MouseButtonPress, from, plotWidget->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton,
+                        Qt::NoModifier);
+      QApplication::sendEvent(plotWidget, &press);
+      QMouseEvent move(QEvent::MouseMove, to, plotWidget->mapToGlobal(to), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(plotWidget, &move);
+      QMouseEvent release(QEvent::MouseButtonRelease, to, plotWidget->mapToGlobal(to), Qt::LeftButton, Qt::NoButton,
+                          Qt::NoModifier);
+      QApplication::sendEvent(plotWidget, &release);
+      const plot::DrawnPanel dragged = pane.drawn().at(0);
+      const double span = zoomed.xHi - zoomed.xLo;
+      QVERIFY2(std::abs((dragged.xHi - dragged.xLo) - span) < 1e-9 * span,
+               qPrintable(QString("span %1 vs %2").arg(dragged.xHi - dragged.xLo).arg(span)));
+      QVERIFY2(dragged.xLo < zoomed.xLo - 0.1 * span, qPrintable(QString("%1..%2 after dragging %3..%4")
+               .arg(dragged.xLo).arg(dragged.xHi).arg(zoomed.xLo).arg(zoomed.xHi)));
+    }
     pane.resetView();
     const plot::DrawnPanel reset = pane.drawn().at(0);
     QCOMPARE(reset.xLo, full.xLo);
