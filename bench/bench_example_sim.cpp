@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
       {"Eng-Out-RLB.Inp", "Eng-Out-RLB.Qdr", "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"}};
   std::printf("bench_example_sim: the example's SIMULATION datasets, 40 s, output every 5 ms\n");
   SimResult nominalExact;
+  std::map<std::string, InputSignal> nominalInputs;
   double nominalExactSec = 0;
   for (const Case& c : cases) {
     Loaded l = load(tmp / c.inp, tmp / c.qdr, c.title);
@@ -113,6 +115,7 @@ int main(int argc, char** argv) {
     std::printf("    exact vs BDF: max column-relative difference %.2e\n", relColumnErr(rb.y, re.y));
     if (&c == &cases[0]) {
       nominalExact = re;
+      nominalInputs = l.spec.scenario.inputs;
       nominalExactSec = te;
     }
   }
@@ -124,13 +127,12 @@ int main(int argc, char** argv) {
   Diagnostics d;
   QdrFile q = QdrFile::load((tmp / "Multi-Eng-RLB.Qdr").string(), d);
   const StateSpace* cl = q.findSystem("Closed-Loop Simulation");
-  Loaded l = load(tmp / cases[0].inp, tmp / cases[0].qdr, cases[0].title);
   if (!cl) return 1;
   const auto N = nominalExact.t.size();
   MatrixXd u(N, cl->ninputs());
   for (int j = 0; j < cl->ninputs(); ++j) {
-    auto it = l.spec.scenario.inputs.find(cl->inputs[j].name);
-    for (Eigen::Index k = 0; k < N; ++k) u(k, j) = it == l.spec.scenario.inputs.end() ? 0.0 : it->second.value(nominalExact.t(k));
+    auto it = nominalInputs.find(cl->inputs[j].name);
+    for (Eigen::Index k = 0; k < N; ++k) u(k, j) = it == nominalInputs.end() ? 0.0 : it->second.value(nominalExact.t(k));
   }
   writeAscii(tmp / "T.txt", nominalExact.t);
   writeAscii(tmp / "U.txt", u);

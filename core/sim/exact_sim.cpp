@@ -463,8 +463,10 @@ void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared&
       // A limit is crossed in the step (t, t + h]: find the earliest crossing.
       const Point p0 = pointAt(*md, xi, gh);
       double tau = tauV;
-      std::vector<int> who;
+      int located = -1;  // the channel whose crossing is the earliest found so far
       Point pe = tauV < h ? peV : pointAt(*md, Xc.col(jv + 1), Gh.col(jv + 1));
+      // Every channel beyond its limit at tau crossed earlier: each round finds the earliest such
+      // crossing and moves tau back to it, until no channel is beyond at tau.
       for (int round = 0; round < 4 * pm->nl() + 4; ++round) {
         int kFirst = -1;
         double best = tau;
@@ -477,36 +479,23 @@ void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared&
             kFirst = k;
           }
         }
-        if (kFirst < 0) break;  // nothing crosses before tau: tau is the event
-        if (!who.empty() && best >= tau) break;
-        who.assign(1, kFirst);
+        if (kFirst < 0 || (located >= 0 && best >= tau)) break;
+        located = kFirst;
         tau = best;
         pe = advanceExact(*md, *exo, p0, tau);
         ++res.stats.rootEvals;
-        // Every channel beyond its limit at tau crossed earlier: the next round finds it.
-        bool any = false;
-        for (int k = 0; k < pm->nl(); ++k)
-          if (k != kFirst && !std::isnan(crossedLimit(*pm, k, mode[static_cast<size_t>(k)], pe.z(k)))) any = true;
-        if (!any) break;
       }
       const double te = t + tau;
       ++res.stats.steps;  // the partial step to the event
       // The located channel switches; others on a limit at the same instant (symmetric engines
-      // commanded alike) switch too when z moves across it.
+      // commanded alike, within 1e-10 of the limit's scale) switch when z moves across it.
       for (int k = 0; k < pm->nl(); ++k) {
         const int m = mode[static_cast<size_t>(k)];
-        const bool located = std::find(who.begin(), who.end(), k) != who.end();
-        int nm = m;
-        if (located) {
-          if (m != 0) nm = 0;
-          else nm = std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
+        int nm;
+        if (k == located) {
+          nm = m != 0 ? 0 : std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
         } else {
-          const double hi = pm->upper(k), lo = pm->lower(k), z = pe.z(k), zd = pe.zd(k);
-          const bool atHi = std::isfinite(hi) && std::abs(z - hi) <= 1e-10 * std::max(1.0, std::abs(hi));
-          const bool atLo = std::isfinite(lo) && std::abs(z - lo) <= 1e-10 * std::max(1.0, std::abs(lo));
-          if (m == 0 && atHi && zd > 0) nm = 1;
-          else if (m == 0 && atLo && zd < 0) nm = -1;
-          else if ((m > 0 && atHi && zd < 0) || (m < 0 && atLo && zd > 0)) nm = 0;
+          nm = restartMode(pe.z(k), pe.zd(k), pm->lower(k), pm->upper(k), m, 1e-10);
         }
         if (nm != m) {
           log.change(*pm, k, m, nm, te);

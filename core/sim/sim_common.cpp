@@ -301,10 +301,18 @@ void LimitLog::finish(double tEnd) {
   m_open.clear();
 }
 
-int restartMode(double z, double zd, double lo, double hi, int m) {
+namespace {
+double limitTol(double limit, double relTol) { return std::isfinite(limit) ? relTol * std::max(1.0, std::abs(limit)) : 0.0; }
+}  // namespace
+
+bool onLimit(double z, double lo, double hi, double relTol) {
+  return (std::isfinite(hi) && std::abs(z - hi) <= limitTol(hi, relTol)) ||
+         (std::isfinite(lo) && std::abs(z - lo) <= limitTol(lo, relTol));
+}
+
+int restartMode(double z, double zd, double lo, double hi, int m, double relTol) {
   const bool finHi = std::isfinite(hi), finLo = std::isfinite(lo);  // one-sided limits: +-inf
-  const double tolHi = finHi ? 1e-12 * std::max(1.0, std::abs(hi)) : 0.0;
-  const double tolLo = finLo ? 1e-12 * std::max(1.0, std::abs(lo)) : 0.0;
+  const double tolHi = limitTol(hi, relTol), tolLo = limitTol(lo, relTol);
   if (finHi && z > hi + tolHi) return 1;
   if (finLo && z < lo - tolLo) return -1;
   const bool atHi = finHi && std::abs(z - hi) <= tolHi, atLo = finLo && std::abs(z - lo) <= tolLo;

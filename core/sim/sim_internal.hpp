@@ -90,10 +90,13 @@ Carried carryAcross(const SimPhase& oldPh, const SimPhase& newPh, const PhaseMod
                     const PhaseModel& newPm, const Eigen::VectorXd& xOld, const std::vector<int>& oldModes,
                     double t);
 
+// Whether z is on a finite limit: within relTol * max(1, |limit|) of lower or upper.
+bool onLimit(double z, double lower, double upper, double relTol = 1e-12);
 // The mode of a limit channel at a restart that is not a located crossing (t0, breakpoints,
-// phase switches), from z and dz/dt under the current mode m: beyond a limit -> saturated there;
-// strictly inside -> linear; on a limit (1e-12 of its scale) -> by the direction z moves.
-int restartMode(double z, double zdot, double lower, double upper, int m);
+// phase switches, other channels at a located crossing), from z and dz/dt under the current
+// mode m: beyond a limit -> saturated there; strictly inside -> linear; on a limit (onLimit with
+// relTol) -> by the direction z moves.
+int restartMode(double z, double zdot, double lower, double upper, int m, double relTol = 1e-12);
 
 // The exact driver (exact_sim.cpp): integrates with matrix exponentials instead of CVODE.
 void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res);

@@ -362,10 +362,8 @@ SimResult simulate(const SimScenario& sc, const SimOptions& opt) {
     bool haveDot = false;
     for (int k = 0; k < nl(*pm); ++k) {
       const double hi = pm->upper(k), lo = pm->lower(k);
-      const double tolHi = 1e-12 * std::max(1.0, std::abs(hi)), tolLo = 1e-12 * std::max(1.0, std::abs(lo));
       const int m = rhs.mode[static_cast<size_t>(k)];
-      const bool onLimit = (std::isfinite(hi) && std::abs(z(k) - hi) <= tolHi) ||
-                           (std::isfinite(lo) && std::abs(z(k) - lo) <= tolLo);
+      const bool onLimit = sim_detail::onLimit(z(k), lo, hi);
       if (onLimit && !haveDot) {
         // Direction of z under the current modes: one explicit Euler probe.
         const double d = 1e-7 * std::max(1.0, std::abs(t));
