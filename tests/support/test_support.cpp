@@ -1,0 +1,140 @@
+#include "test_support.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace maxq::test {
+
+std::string sourceDir() { return MAXQ_SOURCE_DIR; }
+
+std::string freshTempDir(const std::string& name) {
+  fs::path p = fs::path(MAXQ_TEST_TMP) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& ref) {
+  if (a.rows() != ref.rows() || a.cols() != ref.cols()) return INFINITY;
+  if (a.size() == 0) return 0.0;
+  double scale = std::max(1.0, ref.cwiseAbs().maxCoeff());
+  return (a - ref).cwiseAbs().maxCoeff() / scale;
+}
+
+static std::string num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+std::optional<std::string> matrixMismatch(const Eigen::MatrixXd& a, const Eigen::MatrixXd& ref,
+                                          double relTol) {
+  if (a.rows() != ref.rows() || a.cols() != ref.cols())
+    return "size " + std::to_string(a.rows()) + "x" + std::to_string(a.cols()) +
+           ", expected " + std::to_string(ref.rows()) + "x" + std::to_string(ref.cols());
+  if (a.size() == 0) return std::nullopt;
+  const double scale = std::max(1.0, ref.cwiseAbs().maxCoeff());
+  Eigen::Index wi = 0, wj = 0;
+  double worst = -1.0;
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      double d = std::abs(a(i, j) - ref(i, j));
+      if (std::isnan(d)) d = INFINITY;
+      if (d > worst) { worst = d; wi = i; wj = j; }
+    }
+  if (worst / scale <= relTol) return std::nullopt;
+  return "worst (" + std::to_string(wi) + "," + std::to_string(wj) + "): " + num(a(wi, wj)) +
+         " vs " + num(ref(wi, wj)) + ", |d|/scale = " + num(worst / scale) + " > " +
+         num(relTol) + " (scale " + num(scale) + ")";
+}
+
+std::optional<std::string> scalarMismatch(double a, double expected, double tol) {
+  const double d = std::abs(a - expected);
+  if (d <= tol) return std::nullopt;  // NaN fails here
+  return "actual " + num(a) + ", expected " + num(expected) + ", |d| = " + num(d) + " > " +
+         num(tol);
+}
+
+bool octaveAvailable() {
+  const std::string o = MAXQ_OCTAVE;
+  return !o.empty() && o.find("NOTFOUND") == std::string::npos;
+}
+
+OctaveRun runOctave(const std::string& script, const std::string& workDir) {
+  OctaveRun r;
+  if (!octaveAvailable()) {
+    r.message = "Octave is not installed (run tools/setup.sh)";
+    return r;
+  }
+  const std::string scriptPath = workDir + "/oracle_script.m";
+  writeFile(scriptPath, "pkg load control;\n" + script + "\n");
+  const std::string cmd = "cd '" + workDir + "' && OPENBLAS_NUM_THREADS=1 " +
+                          std::string(MAXQ_OCTAVE) +
+                          " --no-gui --no-history --no-window-system --quiet oracle_script.m"
+                          " 2>octave_stderr.txt";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) {
+    r.message = "could not start Octave";
+    return r;
+  }
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.ok = r.exitCode == 0;
+  if (!r.ok)
+    r.message = "Octave exited with " + std::to_string(r.exitCode) + ":\n" +
+                readFile(workDir + "/octave_stderr.txt");
+  return r;
+}
+
+void writeAsciiMatrix(const std::string& path, const Eigen::MatrixXd& m) {
+  std::ofstream out(path);
+  out << std::setprecision(17) << std::scientific;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
+    out << '\n';
+  }
+}
+
+Eigen::MatrixXd readAsciiMatrix(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::vector<double> r;
+    double v;
+    while (ls >> v) r.push_back(v);
+    if (!r.empty()) rows.push_back(r);
+  }
+  if (rows.empty()) return Eigen::MatrixXd(0, 0);
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    static_cast<Eigen::Index>(rows[0].size()));
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t j = 0; j < rows[i].size() && j < rows[0].size(); ++j)
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+  return m;
+}
+
+}  // namespace maxq::test
