@@ -30,6 +30,10 @@ if(MAXQ_BUILD_GUI)
   add_subdirectory(app/gui)
 endif()
 
+# Install rules, the Debian package and the tarball (CPack); before tests/ (the install test
+# reads its settings).
+add_subdirectory(packaging)
+
 if(MAXQ_BUILD_TESTS)
   enable_testing()
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)

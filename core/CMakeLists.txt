@@ -18,6 +18,9 @@ function(maxq_core_module name dir)
 endfunction()
 
 maxq_core_module(maxq_common   common   Eigen3::Eigen)
+# common/version.hpp: the version of project(MaxQ VERSION ...), for --version and the About box.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/version.hpp @ONLY)
+target_include_directories(maxq_common PUBLIC ${CMAKE_BINARY_DIR}/generated)
 maxq_core_module(maxq_linear   linear   maxq_common)
 maxq_core_module(maxq_io       io       maxq_linear)
 maxq_core_module(maxq_vehicle  vehicle  maxq_io)

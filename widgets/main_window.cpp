@@ -23,6 +23,7 @@
 #include "analysis_panes.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
+#include "first_start.hpp"
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
@@ -117,8 +118,13 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
     restoreGeometry(s.value("window/geometry").toByteArray());
     restoreState(s.value("window/state").toByteArray());
     QString dir = s.value("project/last").toString();
-    if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = QString(MAXQ_EXAMPLES_DIR) + "/multi-engine-rlb";
-    if (QFileInfo(dir).isDir()) m_session->openProject(dir);
+    // First start (or the last folder is gone): the user's copy of the bundled example.
+    QString firstStartError;
+    if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = firstStartProject(&firstStartError);
+    if (!dir.isEmpty())
+      openProject(dir);  // remembered as project/last
+    else
+      statusBar()->showMessage(tr("Could not copy the bundled example: %1").arg(firstStartError));
   }
 }
 

@@ -14,3 +14,5 @@ endif()
 add_executable(maxq-cli main.cpp)
 target_link_libraries(maxq-cli PRIVATE maxq_cli_lib)
 set_target_properties(maxq-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The bundled example of a build-tree executable (an installed one finds <prefix>/share/maxq/examples).
+target_compile_definitions(maxq_cli_lib PUBLIC MAXQ_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/data/examples")

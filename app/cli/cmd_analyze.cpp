@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_project_folder.hpp"
 #include "commands.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
@@ -59,6 +60,10 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     err << pos[0] << ": error: not a project folder\n";
     return 1;
   }
+  // The batch runs write into the project folder, the report into --out.
+  if (!mayWriteFolder(project, err) || !mayWriteFolder(fs::path(outDir).parent_path(), err) ||
+      (fs::is_directory(outDir) && !mayWriteFolder(outDir, err)))
+    return 1;
   // Input files, those without IMPORT datasets first.
   struct InputFile { fs::path path; InpFile inp; bool imports; };
   std::vector<InputFile> inputs;

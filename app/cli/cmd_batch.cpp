@@ -1,6 +1,7 @@
 // maxq-cli batch FILE.Inp [--dataset TITLE]... [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet]
 #include <iostream>
 
+#include "cli_project_folder.hpp"
 #include "cli_files_util.hpp"
 #include "project/batch.hpp"
 
@@ -24,6 +25,8 @@ int cmdBatch(const Args& args, std::ostream& out, std::ostream& err) {
     check.print(err);
     return 2;
   }
+  // The run writes the systems file and its exports beside the input file.
+  if (!mayWriteBeside(p.positional()[0], err) || !mayWriteBeside(opt.qdrPath, err)) return 1;
   if (!quiet) opt.log = &out;
   BatchResult r = runBatch(p.positional()[0], opt);
   r.diagnostics.print(err);

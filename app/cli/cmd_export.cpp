@@ -4,6 +4,7 @@
 //          export FILE.Qdr --matrix NAME --mfile PATH.m
 #include <filesystem>
 
+#include "cli_project_folder.hpp"
 #include "cli_files_util.hpp"
 #include "io/matlab.hpp"
 
@@ -26,6 +27,7 @@ int cmdExport(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const std::string path = p.positional()[0];
+  if (!mayWriteBeside(hasMFile ? mfile : mat, err)) return 1;
   auto q = loadExistingQdr(path, err);
   if (!q) return 1;
   Diagnostics diag;

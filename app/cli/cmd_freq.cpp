@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "cli_project_folder.hpp"
 #include "analysis/bode.hpp"
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
@@ -148,6 +149,7 @@ int cmdFreq(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli freq: need a systems file, --system, --input, --output and --csv\n" << kFreqUsage;
     return 2;
   }
+  if (!mayWriteBeside(csvPath, err)) return 1;
   StateSpace sys;
   if (!loadSystem("freq", pos[0], title, sys, err)) return 1;
   ArgParser ip({"--input", inText, "--output", outText});

@@ -4,6 +4,7 @@
 // The systems file is created when missing; it is written atomically and only on success.
 #include <filesystem>
 
+#include "cli_project_folder.hpp"
 #include "cli_files_util.hpp"
 #include "io/matlab.hpp"
 
@@ -29,6 +30,7 @@ int cmdImport(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const std::string path = p.positional()[0];
+  if (!mayWriteBeside(path, err)) return 1;
   Diagnostics diag;
   QdrFile q = QdrFile::load(path, diag);
   if (diag.hasErrors()) {

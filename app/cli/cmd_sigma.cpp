@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cli_project_folder.hpp"
 #include "analysis/bode.hpp"
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
@@ -67,6 +68,7 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli sigma: need a systems file, --system and --csv\n" << kSigmaUsage;
     return 2;
   }
+  if (!mayWriteBeside(csvPath, err)) return 1;
   StateSpace sys;
   if (!loadSystem("sigma", pos[0], title, sys, err)) return 1;
   std::vector<int> ins, outs;

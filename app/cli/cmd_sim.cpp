@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli_project_folder.hpp"
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
@@ -41,6 +42,7 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli sim: need a systems file, --system, --u and --csv\n" << kSimUsage;
     return 2;
   }
+  if (!mayWriteBeside(csvPath, err)) return 1;
   LinearSimOptions opt;
   if (method == "cvode") {
     opt.method = LinearSimOptions::Method::Cvode;

@@ -5,6 +5,7 @@
 // limit report. Exit 0 ok, 1 input errors, 2 usage errors.
 #include <filesystem>
 
+#include "cli_project_folder.hpp"
 #include "commands.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
@@ -27,6 +28,8 @@ int cmdSimulate(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   namespace fs = std::filesystem;
+  // The dataset's Output File goes beside the input file, the table to --csv.
+  if (!mayWriteBeside(pos[0], err) || !mayWriteBeside(csv, err)) return 1;
   if (qdrPath.empty()) qdrPath = fs::path(pos[0]).replace_extension(".Qdr").string();
   Diagnostics diag;
   const InpFile inp = readInpFile(pos[0], diag);

@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include "common/version.hpp"
+
 namespace maxq::cli {
 
 // Verb implementations (cmd_*.cpp). Add a declaration and a table row per verb.
@@ -18,6 +20,7 @@ int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
 int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 int cmdAnalyze(const Args&, std::ostream& out, std::ostream& err);
 int cmdPlot(const Args&, std::ostream& out, std::ostream& err);
+int cmdExample(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -34,19 +37,21 @@ const std::vector<Command>& commands() {
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
       {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
       {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
+      {"example", "copy the bundled example project into DIR/multi-engine-rlb, to run it there", cmdExample},
   };
   return table;
 }
 
 int cmdVersion(const Args&, std::ostream& out, std::ostream&) {
-  out << "maxq-cli 0.1.0\n";
+  out << "maxq-cli " << kVersion << '\n';
   return 0;
 }
 
 static void printUsage(std::ostream& os) {
   os << "usage: maxq-cli VERB [options]\n\nverbs:\n";
   for (const auto& c : commands()) os << "  " << c.name << "  " << c.synopsis << '\n';
-  os << "\nSee docs/cli.md. Exit status: 0 ok, 1 input errors, 2 usage errors.\n";
+  os << "\nmaxq-cli --version prints the version.\n"
+        "See docs/cli.md (installed: share/doc/maxq/cli.md). Exit status: 0 ok, 1 input errors, 2 usage errors.\n";
 }
 
 int runCli(const Args& argv, std::ostream& out, std::ostream& err) {
@@ -54,6 +59,7 @@ int runCli(const Args& argv, std::ostream& out, std::ostream& err) {
     printUsage(argv.empty() ? err : out);
     return argv.empty() ? 2 : 0;
   }
+  if (argv[0] == "--version") return cmdVersion(Args(argv.begin() + 1, argv.end()), out, err);
   for (const auto& c : commands()) {
     if (argv[0] == c.name) {
       try {

@@ -8,6 +8,9 @@
 //                              Scenes answer the flow's questions with a ScriptedPrompter.
 //   maxq --project DIR --run-batch   run the batch set of the project's input file first
 //   maxq --project DIR --inp NAME    make NAME (and NAME.Qdr) the current input/systems files
+//   maxq FILE.Inp | FILE.Qdr | DIR   open the file's folder as the project with the file current
+//                                    (what the desktop entry passes for an opened file)
+//   maxq --version                   the version of project(MaxQ VERSION ...) in CMakeLists.txt
 //
 // Scene options:
 //   nichols:    --system TITLE [--overlay FILE.Qdr --overlay-system TITLE --overlay-name LEGEND]
@@ -21,6 +24,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QIcon>
 #include <QTabWidget>
 #include <QTimer>
 #include <cmath>
@@ -28,6 +32,7 @@
 #include <memory>
 
 #include "analysis_panes.hpp"
+#include "common/version.hpp"
 #include "dialogs.hpp"
 #include "main_window.hpp"
 #include "plot_builders.hpp"
@@ -86,11 +91,16 @@ void simulationDatasetScene(maxq::gui::MainWindow& w, const QString& title, cons
 }  // namespace
 
 int main(int argc, char** argv) {
+  Q_INIT_RESOURCE(maxq);  // resources/maxq.qrc lives in the static maxq_widgets library
   QApplication app(argc, argv);
   QApplication::setApplicationName("MaxQ");
   QApplication::setOrganizationName("MaxQ");
+  QApplication::setApplicationVersion(maxq::kVersion);
+  QApplication::setWindowIcon(QIcon(":/maxq/maxq.svg"));
   QCommandLineParser cli;
   cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument("file", "An input file (.Inp), systems file (.Qdr) or project folder to open.", "[file]");
   QCommandLineOption project("project", "Project folder to open.", "dir");
   QCommandLineOption scene("scene", "Screenshot scene: main, dialog, nichols, simulation.", "name");
   QCommandLineOption quitAfter("quit-after", "Quit after this many milliseconds.", "ms");
@@ -112,6 +122,17 @@ int main(int argc, char** argv) {
   const bool isScene = cli.isSet(scene);
   maxq::gui::MainWindow w(nullptr, isScene ? &scripted : nullptr, !isScene);
   if (cli.isSet(project)) w.openProject(cli.value(project));
+  if (!cli.positionalArguments().isEmpty()) {
+    const QFileInfo fi(cli.positionalArguments().front());
+    if (fi.isDir()) {
+      w.openProject(fi.absoluteFilePath());
+    } else if (w.openProject(fi.absolutePath())) {
+      const bool isQdr = fi.suffix().compare("qdr", Qt::CaseInsensitive) == 0;
+      const QString stem = fi.completeBaseName();
+      const QString pairedInp = QFileInfo::exists(fi.dir().filePath(stem + ".Inp")) ? stem + ".Inp" : QString();
+      w.session()->selectFiles(isQdr ? pairedInp : fi.fileName(), isQdr ? fi.fileName() : stem + ".Qdr");
+    }
+  }
   if (cli.isSet(inp)) w.session()->selectFiles(cli.value(inp), QFileInfo(cli.value(inp)).completeBaseName() + ".Qdr");
   if (cli.isSet(runBatch)) {
     const QStringList b = w.session()->datasetTitles("BATCH MODE INSTRUCTIONS");

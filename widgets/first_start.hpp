@@ -1,0 +1,23 @@
+// First start of the workbench: the user's own copy of the bundled example project.
+//
+// The bundled example is installed read-only (<prefix>/share/maxq/examples/multi-engine-rlb) or,
+// for a build-tree executable, is the source tree's data/examples/multi-engine-rlb. Neither is
+// written into: on first start (no remembered project folder) the example is copied to
+//   QStandardPaths::DocumentsLocation / MaxQ / multi-engine-rlb     (e.g. ~/Documents/MaxQ/...)
+// with the core's copyProjectFolder (complete or absent, never half-copied) and that copy is
+// opened. A copy that already exists there is opened as it is (the user's edits are kept).
+#pragma once
+
+#include <QString>
+
+namespace maxq::gui {
+
+// The bundled example folder for this executable (installed, else the source tree's).
+QString bundledExampleDir();
+// Documents/MaxQ/multi-engine-rlb: where the first start puts the user's copy.
+QString userExampleDir();
+// The project folder for a first start: userExampleDir(), copied from bundledExampleDir() when
+// it does not exist yet. Empty on failure, with the reason (naming the folder) in *error.
+QString firstStartProject(QString* error);
+
+}  // namespace maxq::gui
