@@ -15,6 +15,8 @@ PKGS=(
   libgtest-dev
   # the independent oracle
   octave octave-control
+  # packaging and its install test (cpack -G DEB, dpkg-shlibdeps, lintian, validators)
+  dpkg-dev lintian desktop-file-utils appstream libxml2-utils shared-mime-info man-db
 )
 
 missing=()

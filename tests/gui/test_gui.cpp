@@ -673,11 +673,15 @@ class TestGui : public QObject {
   // Settings: the last project folder and recent files persist; first start opens the example.
   void settingsPersistProjectFolder() {
     QSettings().clear();
+    // First start copies the example into Documents/MaxQ (test_first_start): HOME is a scratch
+    // folder here, so the test never writes into the real documents folder.
+    const QByteArray realHome = qgetenv("HOME");
+    qputenv("HOME", m_tmp.filePath("home").toUtf8());
     {
       ScriptedPrompter p;
       MainWindow w(nullptr, &p, true);
-      const QString example = QString(MAXQ_EXAMPLES_DIR) + "/multi-engine-rlb";
-      if (QFileInfo(example).isDir()) QCOMPARE(w.session()->projectDir(), QFileInfo(example).absoluteFilePath());
+      qputenv("HOME", realHome);
+      QCOMPARE(w.session()->projectDir(), m_tmp.filePath("home/Documents/MaxQ/multi-engine-rlb"));
       QVERIFY(w.openProject(m_project));
       w.openInputEditor(QDir(m_project).filePath("Test.Inp"));
       w.close();

@@ -139,8 +139,9 @@ validate)
   cp "$S/mime/packages/maxq.xml" "$mime/packages/"
   update-mime-database "$mime" 2>&1 | tee "$WORK/mime.log"
   ! grep -qi "error\|warning\|invalid" "$WORK/mime.log" || fail "update-mime-database complained"
-  for g in "application/x-maxq-input:\*.Inp" "application/x-maxq-systems:\*.Qdr" "application/x-maxq-modal:\*.Mod"; do
-    grep -q "$g" "$mime/globs2" || fail "no glob $g in the MIME database built from maxq.xml"
+  # globs2 keeps case-insensitive globs in lower case and marks the case-sensitive one ":cs"
+  for g in "application/x-maxq-input:*.inp" "application/x-maxq-systems:*.qdr" "application/x-maxq-modal:*.Mod:cs"; do
+    grep -qF ":$g" "$mime/globs2" || fail "no glob $g in the MIME database built from maxq.xml"
   done
   for t in application/x-maxq-input application/x-maxq-systems application/x-maxq-modal; do
     grep -q "MimeType=.*$t;" "$S/applications/$APP_ID.desktop" || fail "the desktop entry does not open $t"
@@ -157,7 +158,7 @@ validate)
 
 lintian)
   [ -f "$DEB" ] || fail "no $DEB"
-  rc=0; lintian --no-tag-display-limit "$DEB" > "$WORK/lintian.txt" 2>&1 || rc=$?
+  rc=0; lintian --tag-display-limit 0 "$DEB" > "$WORK/lintian.txt" 2>&1 || rc=$?
   cat "$WORK/lintian.txt"
   ! grep -q '^E: ' "$WORK/lintian.txt" || fail "lintian reports errors"
   # lintian exits non-zero only for errors (or when it cannot run at all)
