@@ -153,6 +153,13 @@ validate)
     [ -z "$w" ] || fail "man $m: $w"
   done
   bash -n "$S/bash-completion/completions/maxq-cli" || fail "bash completion syntax"
+  # the completion offers exactly the verbs of the installed maxq-cli --help, and a verb's options
+  comp() { PATH=$ROOT/usr/bin:$PATH bash -c 'source "$0"; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _maxq_cli;
+    printf "%s\n" "${COMPREPLY[@]}"' "$S/bash-completion/completions/maxq-cli" "$@" | sort | tr '\n' ' '; }
+  verbs=$( ("$ROOT/usr/bin/maxq-cli" --help | sed -n '/^verbs:/,/^$/s/^  \([a-z-]*\)  .*/\1/p'; echo --help; echo --version) |
+    sort | tr '\n' ' ')
+  [ "$(comp maxq-cli "")" = "$verbs" ] || fail "bash completion offers '$(comp maxq-cli "")', not the verbs '$verbs'"
+  [ "$(comp maxq-cli batch --ov)" = "--overwrite " ] || fail "bash completion of 'batch --ov': '$(comp maxq-cli batch --ov)'"
   echo "validate: desktop entry, metainfo, MIME types, man pages, completion"
   ;;
 
