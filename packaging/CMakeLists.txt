@@ -12,7 +12,7 @@ include(GNUInstallDirs)
 
 # Release identity. MaxQ has no public home yet: the defaults are placeholders under example.org;
 # set them for a real release (packaging/README.md).
-set(MAXQ_APP_ID "org.example.MaxQ" CACHE STRING "AppStream component id and desktop file name")
+set(MAXQ_APP_ID "org.example.maxq" CACHE STRING "AppStream component id and desktop file name")
 set(MAXQ_HOMEPAGE "https://example.org/maxq" CACHE STRING "Project home page (AppStream, Debian Homepage)")
 set(MAXQ_MAINTAINER "MaxQ maintainers <maxq@example.org>" CACHE STRING "Debian Maintainer field")
 set(MAXQ_RELEASE_DATE "2026-12-18" CACHE STRING "Date of this version's release (AppStream, changelog, man pages)")

@@ -6,7 +6,7 @@
 # line naming the path and what it is for; exit 1 when there is any.
 set -uo pipefail
 ROOT=${1:?usage: check_install.sh ROOT [APP_ID]}
-APP_ID=${2:-org.example.MaxQ}
+APP_ID=${2:-org.example.maxq}
 P=usr
 problems=0
 need() {  # need PATH WHAT [x]
