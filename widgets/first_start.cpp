@@ -6,6 +6,7 @@
 #include <QStandardPaths>
 
 #include "project/project_folder.hpp"
+#include "prompter.hpp"
 
 namespace maxq::gui {
 
@@ -29,6 +30,29 @@ QString firstStartProject(QString* error) {
     return {};
   }
   return target;
+}
+
+QString writableProjectFolder(const QString& dir, Prompter* prompter) {
+  const std::string why =
+      projectWriteRefusal(dir.toStdString(), QCoreApplication::applicationDirPath().toStdString());
+  if (why.empty()) return dir;
+  const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  const QString copy = QDir(docs).filePath(QStringLiteral("MaxQ/") + QFileInfo(dir).fileName());
+  const bool exists = QFileInfo(copy).isDir();
+  const QString question =
+      QObject::tr("%1 is read-only (the installed example, or a folder without write permission): runs could "
+                  "not save their files there.").arg(dir) + "\n\n" +
+      (exists ? QObject::tr("Open your copy %1 instead?").arg(copy)
+              : QObject::tr("Copy it to %1 and open the copy?").arg(copy));
+  if (!prompter || !prompter->askYesNo(QObject::tr("Read-only Project Folder"), question)) return {};
+  if (exists) return copy;
+  Diagnostics diag;
+  if (!copyProjectFolder(dir.toStdString(), copy.toStdString(), diag)) {
+    prompter->showMessage(MessageKind::Error, QObject::tr("Read-only Project Folder"),
+                          QObject::tr("Could not copy the project folder"), QString::fromStdString(diag.toString()));
+    return {};
+  }
+  return copy;
 }
 
 }  // namespace maxq::gui

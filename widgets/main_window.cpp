@@ -223,7 +223,9 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::openProject(const QString& dir) {
-  if (!m_session->openProject(dir)) return false;
+  // A read-only folder (e.g. the installed example) is opened as the user's copy, or not at all.
+  const QString target = QFileInfo(dir).isDir() ? writableProjectFolder(dir, m_prompter) : dir;
+  if (target.isEmpty() || !m_session->openProject(target)) return false;
   if (m_useSettings) QSettings().setValue("project/last", m_session->projectDir());
   updateTitle();
   return true;

@@ -2,7 +2,8 @@
 // installed folder must not be written into): with a scratch HOME and XDG folders, a MainWindow
 // that restores its settings copies the bundled example into Documents/MaxQ/multi-engine-rlb and
 // opens the copy; later starts reopen the remembered folder, keep the user's edits in the copy,
-// follow XDG_DOCUMENTS_DIR, and report a copy that cannot be made. QtTest, offscreen.
+// follow XDG_DOCUMENTS_DIR, and report a copy that cannot be made; a read-only folder opened
+// later is opened as the user's copy (after a yes). QtTest, offscreen.
 #include <QDir>
 #include <QDirIterator>
 #include <QFileInfo>
@@ -140,6 +141,41 @@ class TestFirstStart : public QObject {
     QCOMPARE(canonical(w.session()->projectDir()), canonical(expected));
     QVERIFY(QFileInfo(expected + "/Eng-Out-RLB.Inp").isFile());
     QVERIFY(!QFileInfo::exists(m_home + "/Documents/MaxQ"));
+  }
+
+  void aReadOnlyFolderIsOpenedAsTheUsersCopy() {
+    freshHome("readonly");
+    const QString ro = m_root + "/ro-project";
+    QVERIFY(QDir().mkpath(ro));
+    QVERIFY(QFile::copy(bundledExampleDir() + "/Multi-Eng-RLB.Inp", ro + "/Multi-Eng-RLB.Inp"));
+    QFile(ro).setPermissions(QFileDevice::ReadOwner | QFileDevice::ExeOwner | QFileDevice::ReadGroup |
+                             QFileDevice::ExeGroup | QFileDevice::ReadOther | QFileDevice::ExeOther);
+    const auto before = snapshot(ro);
+    ScriptedPrompter prompter;
+    MainWindow w(nullptr, &prompter, false);
+    // "no": nothing is opened
+    prompter.expectYesNo(false, "read-only");
+    QVERIFY(!w.openProject(ro));
+    QVERIFY(w.session()->projectDir().isEmpty());
+    // "yes": the copy in Documents/MaxQ is made and opened, the read-only folder stays as it was
+    prompter.expectYesNo(true, "Copy it to " + m_home + "/Documents/MaxQ/ro-project");
+    QVERIFY(w.openProject(ro));
+    const QString copy = m_home + "/Documents/MaxQ/ro-project";
+    QCOMPARE(canonical(w.session()->projectDir()), canonical(copy));
+    QCOMPARE(snapshot(copy), before);
+    // again: the existing copy is offered and opened as it is
+    QFile inp(copy + "/Multi-Eng-RLB.Inp");
+    QVERIFY(inp.open(QIODevice::Append));
+    inp.write("! edited\n");
+    inp.close();
+    const auto edited = snapshot(copy);
+    prompter.expectYesNo(true, "Open your copy " + copy);
+    QVERIFY(w.openProject(ro));
+    QCOMPARE(snapshot(copy), edited);
+    QFile(ro).setPermissions(QFile(ro).permissions() | QFileDevice::WriteOwner);
+    QCOMPARE(snapshot(ro), before);
+    QCOMPARE(prompter.pending(), 0);
+    QVERIFY2(prompter.failures().isEmpty(), qPrintable(prompter.failures().join(QChar(10))));
   }
 
   void aCopyThatCannotBeMadeIsReported() {
