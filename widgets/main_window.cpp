@@ -23,6 +23,7 @@
 #include "analysis_panes.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
+#include "first_start.hpp"
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
@@ -117,8 +118,13 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
     restoreGeometry(s.value("window/geometry").toByteArray());
     restoreState(s.value("window/state").toByteArray());
     QString dir = s.value("project/last").toString();
-    if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = QString(MAXQ_EXAMPLES_DIR) + "/multi-engine-rlb";
-    if (QFileInfo(dir).isDir()) m_session->openProject(dir);
+    // First start (or the last folder is gone): the user's copy of the bundled example.
+    QString firstStartError;
+    if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = firstStartProject(&firstStartError);
+    if (!dir.isEmpty())
+      openProject(dir);  // remembered as project/last
+    else
+      statusBar()->showMessage(tr("Could not copy the bundled example: %1").arg(firstStartError));
   }
 }
 
@@ -217,7 +223,9 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::openProject(const QString& dir) {
-  if (!m_session->openProject(dir)) return false;
+  // A read-only folder (e.g. the installed example) is opened as the user's copy, or not at all.
+  const QString target = QFileInfo(dir).isDir() ? writableProjectFolder(dir, m_prompter) : dir;
+  if (target.isEmpty() || !m_session->openProject(target)) return false;
   if (m_useSettings) QSettings().setValue("project/last", m_session->projectDir());
   updateTitle();
   return true;
