@@ -17,16 +17,21 @@ set(MAXQ_WARNINGS -Wall -Wextra -Wpedantic)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(Threads REQUIRED)
+# The render plugin (a shared module) links the static core libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(core)
-add_subdirectory(app/cli)
 
 if(MAXQ_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport Svg Test)
   find_package(QCustomPlotQt6 REQUIRED CONFIG)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTORCC ON)
-  add_subdirectory(widgets)
+endif()
+# widgets/ always builds its Qt-free plot-spec library; its Qt targets only with MAXQ_BUILD_GUI.
+add_subdirectory(widgets)
+add_subdirectory(app/cli)
+if(MAXQ_BUILD_GUI)
   add_subdirectory(app/gui)
 endif()
 

@@ -7,3 +7,6 @@ foreach(_b ${_bench_src})
   set_target_properties(${_n} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   target_compile_definitions(${_n} PRIVATE MAXQ_SOURCE_DIR_FOR_BENCH="${CMAKE_SOURCE_DIR}")
 endforeach()
+# bench_cli_process runs the maxq-cli executable as a process.
+target_compile_definitions(bench_cli_process PRIVATE MAXQ_CLI_FOR_BENCH="$<TARGET_FILE:maxq-cli>")
+add_dependencies(bench_cli_process maxq-cli)

@@ -23,7 +23,7 @@
 
 #ifdef MAXQ_HAVE_RENDER
 #include "plot_builders.hpp"
-#include "render_plot.hpp"
+#include "render_client.hpp"
 #endif
 
 namespace fs = std::filesystem;
@@ -146,9 +146,9 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
       }
       const std::string axis = results.front().axes[i].name;
       const std::string slug = slugify(axis);
-      if (!plot::renderPlot(plot::nicholsSpec(axis + " Axis Open-Loop Stability (" + axis + " loop opened, others closed)", loci),
+      if (!renderPlot(plot::nicholsSpec(axis + " Axis Open-Loop Stability (" + axis + " loop opened, others closed)", loci),
                             (fs::path(outDir) / ("nichols_" + slug + ".png")).string(), 1000, 700, &error) ||
-          !plot::renderPlot(plot::bodeSpec(axis + " Axis Loop Transfer", curves),
+          !renderPlot(plot::bodeSpec(axis + " Axis Loop Transfer", curves),
                             (fs::path(outDir) / ("bode_" + slug + ".png")).string(), 1000, 800, &error)) {
         err << "analyze: " << error << '\n';
         return 1;
@@ -157,7 +157,7 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     }
     for (const auto& r : results)
       for (const auto& s : r.sigmas) {
-        if (!plot::renderPlot(plot::sigmaSpec(s.name + ", " + r.spec.configuration, s.sigma),
+        if (!renderPlot(plot::sigmaSpec(s.name + ", " + r.spec.configuration, s.sigma),
                               (fs::path(outDir) / ("sigma_" + slugify(r.spec.configuration) + "_" + slugify(s.name) + ".png")).string(),
                               1000, 600, &error)) {
           err << "analyze: " << error << '\n';

@@ -31,7 +31,7 @@
 #ifdef MAXQ_HAVE_RENDER
 #include "analysis/bode.hpp"
 #include "plot_builders.hpp"
-#include "render_plot.hpp"
+#include "render_client.hpp"
 #endif
 
 namespace maxq::cli {
@@ -341,7 +341,7 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   int curves = 0;
   for (const auto& panel : spec.panels) curves += static_cast<int>(panel.curves.size());
   std::string error;
-  if (!plot::renderPlot(spec, path, width, height, &error)) {
+  if (!renderPlot(spec, path, width, height, &error)) {
     err << "maxq-cli plot: " << error << '\n';
     return 1;
   }
@@ -413,7 +413,7 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
     spec = kind == "nichols" ? plot::nicholsSpec("Nichols: " + what, loci) : plot::bodeSpec("Bode: " + what, curves);
   }
   std::string error;
-  if (!plot::renderPlot(spec, path, width, height, &error)) {
+  if (!renderPlot(spec, path, width, height, &error)) {
     err << "maxq-cli plot: " << error << '\n';
     return 1;
   }
