@@ -18,6 +18,7 @@ int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
 int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 int cmdAnalyze(const Args&, std::ostream& out, std::ostream& err);
 int cmdPlot(const Args&, std::ostream& out, std::ostream& err);
+int cmdTrim(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -33,6 +34,7 @@ const std::vector<Command>& commands() {
       {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
       {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
+      {"trim", "trim and static performance (control authority) of a TRIM dataset (--json for JSON)", cmdTrim},
       {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
   };
   return table;

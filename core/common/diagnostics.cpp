@@ -38,7 +38,16 @@ void Diagnostics::note(const SourceLocation& where, std::string message) {
   add({Severity::Note, where, std::move(message)});
 }
 void Diagnostics::add(Diagnostic d) {
-  if (d.severity == Severity::Error) ++m_errorCount;
+  if (d.severity == Severity::Error) {
+    ++m_errorCount;
+  } else {
+    // A warning or note about the same line with the same text is said once (a vehicle dataset
+    // is read again by every dataset that uses it: mixing logic, actuators, trim).
+    for (const auto& e : m_items)
+      if (e.severity == d.severity && e.where.line == d.where.line && e.where.file == d.where.file &&
+          e.message == d.message)
+        return;
+  }
   m_items.push_back(std::move(d));
 }
 void Diagnostics::append(const Diagnostics& other) {

@@ -27,7 +27,7 @@ struct Diagnostic {
   std::string format() const;
 };
 
-// Collects diagnostics; never throws, never prints by itself.
+// Collects diagnostics; never throws, never prints; drops a repeated identical warning/note.
 class Diagnostics {
  public:
   void error(const SourceLocation& where, std::string message);

@@ -292,9 +292,9 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
     } else {
       ok = false;
     }
-  } else if (!ok) {
-    ctx.logLine("Not saved: " + result.qdrPath + " is unchanged");
   }
+  // A failed run that saved nothing is reported once, by the caller (BatchResult::saved).
+
   result.ok = ok && !diag.hasErrors();
   return result;
 }

@@ -5,6 +5,7 @@
 
 #include "project/batch.hpp"
 #include "project/run_context.hpp"
+#include "project/trim_processor.hpp"
 #include "project/vehicle_processors.hpp"
 
 namespace maxq {
@@ -29,6 +30,7 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {kMixingLogicKeyword, "Mixing Logic", processMixingLogicDataset},
       {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
       {"SIMULATION", "Simulation", processSimulationDataset},
+      {kTrimKeyword, "Trim / Static Performance", processTrimDataset},
   };
   return table;
 }
@@ -44,6 +46,7 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"System Connection", "INTERCONNECTION OF SYSTEMS"},
       {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
       {"Simulation", "SIMULATION"},
+      {"Trim", "TRIM / STATIC PERFORMANCE ANALYSIS"},
   };
   return table;
 }

@@ -58,9 +58,7 @@ std::optional<std::string> MixingOptions::validate() const {
   return std::nullopt;
 }
 
-MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
-  if (auto msg = opt.validate()) throw MaxqError(*msg);
-
+Eigen::VectorXd effectorAuthority(const VehicleData& v, const MixingOptions& opt) {
   for (int e : opt.failedEngines)
     if (e < 1 || e > static_cast<int>(v.engines.size()))
       throw MaxqError("mixing logic '" + opt.matrixName + "': failed engine " + std::to_string(e) +
@@ -69,6 +67,48 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
     if (opt.zeroFailedEngines && v.engines[index].failed()) return true;
     return std::find(opt.failedEngines.begin(), opt.failedEngines.end(), index + 1) != opt.failedEngines.end();
   };
+  const double d2r = M_PI / 180.0;
+  const auto gim = v.gimbalingEngines(), thr = v.throttlingEngines();
+  const int ng = static_cast<int>(gim.size());
+  Eigen::VectorXd uMax = Eigen::VectorXd::Zero(2 * ng + static_cast<int>(thr.size()));
+  for (int k = 0; k < ng; ++k) {
+    const Engine& e = v.engines[gim[k]];
+    const bool dead = isDead(gim[k]);
+    uMax(k) = dead ? 0.0 : e.maxPitchDeg * d2r;
+    uMax(ng + k) = dead ? 0.0 : e.maxYawDeg * d2r;
+  }
+  for (size_t k = 0; k < thr.size(); ++k) {
+    const Engine& e = v.engines[thr[k]];
+    double u = 0.0;
+    if (e.thrustNominal > 0.0) {
+      const double up = e.thrustMax - e.thrustNominal;
+      u = (opt.throttleRange == ThrottleRange::MinOfUpAndDown ? std::min(up, e.thrustNominal) : up) / e.thrustNominal;
+    }
+    if (isDead(thr[k])) u = 0.0;
+    uMax(2 * ng + static_cast<int>(k)) = std::max(0.0, u);
+  }
+  return uMax;
+}
+
+Eigen::MatrixXd weightedPseudoInverse(const Eigen::MatrixXd& Bc, const Eigen::VectorXd& uMax, Eigen::VectorXd* singular) {
+  const Eigen::MatrixXd BS = Bc * uMax.asDiagonal();
+  const Eigen::VectorXd rowNorm = BS.rowwise().norm();
+  const Eigen::MatrixXd Nmat = rowNorm.cwiseInverse().asDiagonal() * BS;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Nmat, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  if (singular) *singular = sv;
+  // N^+ = V Sigma^-1 U^T;  K = S N^+ diag(1/rowNorm).
+  const Eigen::MatrixXd Npinv = svd.matrixV() * sv.cwiseInverse().asDiagonal() * svd.matrixU().transpose();
+  return uMax.asDiagonal() * Npinv * rowNorm.cwiseInverse().asDiagonal();
+}
+
+MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
+  if (auto msg = opt.validate()) throw MaxqError(*msg);
+
+  for (int e : opt.failedEngines)
+    if (e < 1 || e > static_cast<int>(v.engines.size()))
+      throw MaxqError("mixing logic '" + opt.matrixName + "': failed engine " + std::to_string(e) +
+                      " is out of range: vehicle '" + v.title + "' has engines 1.." + std::to_string(v.engines.size()));
   const VehicleDescriptor desc = buildVehicleDescriptor(v);  // throws on input errors
   const StateSpace model = descriptorToStateSpace(desc, v.title);
   const int nu = desc.numEffectors;
@@ -96,29 +136,7 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
   }
 
   // Authority per effector column, in model input order (dp..., dy..., thr...).
-  out.uMax = Eigen::VectorXd::Zero(nu);
-  {
-    const double d2r = M_PI / 180.0;
-    const auto gim = v.gimbalingEngines(), thr = v.throttlingEngines();
-    const int ng = static_cast<int>(gim.size());
-    for (int k = 0; k < ng; ++k) {
-      const Engine& e = v.engines[gim[k]];
-      const bool dead = isDead(gim[k]);
-      out.uMax(k) = dead ? 0.0 : e.maxPitchDeg * d2r;
-      out.uMax(ng + k) = dead ? 0.0 : e.maxYawDeg * d2r;
-    }
-    for (size_t k = 0; k < thr.size(); ++k) {
-      const Engine& e = v.engines[thr[k]];
-      double u = 0.0;
-      if (e.thrustNominal > 0.0) {
-        const double up = e.thrustMax - e.thrustNominal;
-        u = (opt.throttleRange == ThrottleRange::MinOfUpAndDown ? std::min(up, e.thrustNominal) : up) /
-            e.thrustNominal;
-      }
-      if (isDead(thr[k])) u = 0.0;
-      out.uMax(2 * ng + static_cast<int>(k)) = std::max(0.0, u);
-    }
-  }
+  out.uMax = effectorAuthority(v, opt);
 
   const Eigen::MatrixXd rigid = rigidEffectiveness(v);  // 6 x nu
   const Eigen::MatrixXd modelEff = modelEffectiveness(desc, model);
@@ -170,9 +188,7 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
     throw MaxqError(os.str(), v.whereTitle);
   }
   out.conditionNumber = smax / smin;
-  // N^+ = V Sigma^-1 U^T;  K = S N^+ diag(1/rowNorm).
-  const Eigen::MatrixXd Npinv = svd.matrixV() * sv.cwiseInverse().asDiagonal() * svd.matrixU().transpose();
-  out.K = out.uMax.asDiagonal() * Npinv * rowNorm.cwiseInverse().asDiagonal();
+  out.K = weightedPseudoInverse(out.effectiveness, out.uMax);
   out.check = modelRows * out.K;
   return out;
 }

@@ -78,6 +78,18 @@ struct MixingLogic {
   NamedMatrix toNamedMatrix() const;
 };
 
+// Authority u_max per effector input (model order dp..., dy..., thr...): the deflection limits
+// (rad), min(T_max - T_nom, T_nom) / T_nom for throttles (or the literal rule), 0 for every
+// column of a failed engine. The mixing weights are W = diag(u_max)^2. Throws MaxqError for an
+// engine number in options.failedEngines that is out of range.
+Eigen::VectorXd effectorAuthority(const VehicleData& vehicle, const MixingOptions& options = {});
+
+// The mixing formula without checks: r_i = |row i of B_c S|, N = diag(1/r) B_c S,
+// K = S N^+ diag(1/r) by SVD (n_u x n_d), S = diag(uMax). Rows with r_i = 0 must not be passed.
+// `singular` (optional) receives the singular values of N.
+Eigen::MatrixXd weightedPseudoInverse(const Eigen::MatrixXd& Bc, const Eigen::VectorXd& uMax,
+                                      Eigen::VectorXd* singular = nullptr);
+
 // Throws MaxqError for invalid options, vehicle input errors (at their lines) and unreachable
 // directions ("mixing logic 'Kmix': direction Roll cannot be reached by the effectors ...").
 MixingLogic computeMixingLogic(const VehicleData& vehicle, const MixingOptions& options = {});

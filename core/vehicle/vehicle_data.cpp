@@ -98,9 +98,12 @@ Diagnostics validate(const VehicleData& v) {
                             num(e.thrustNominal) + " lb");
     if (!e.gimbaling && !e.throttling)
       d.error(atName, who + ": type must be Gimbaling and/or Throttling");
-    if (e.gimbaling && (!(e.maxPitchDeg > 0.0) || !(e.maxYawDeg > 0.0)))
+    // One limit may be 0 (that gimbal axis is then held: weight 0 in the mixing logic, no trim
+    // or authority from it); both 0 is not a gimbaling engine.
+    if (e.gimbaling && (!(e.maxPitchDeg >= 0.0) || !(e.maxYawDeg >= 0.0) ||
+                        !(e.maxPitchDeg > 0.0 || e.maxYawDeg > 0.0)))
       d.error(firstKnown({e.whereLimits, atName}),
-              who + ": a gimbaling engine needs max deflections > 0 deg, found pitch " +
+              who + ": a gimbaling engine needs max deflections >= 0 deg, not both 0, found pitch " +
                   num(e.maxPitchDeg) + " yaw " + num(e.maxYawDeg));
     if (!(e.nozzleMass >= 0.0) || !(e.nozzleInertia >= 0.0) || !(e.cgToGimbal >= 0.0))
       d.error(firstKnown({e.whereNozzle, atName}),
@@ -116,11 +119,71 @@ Diagnostics validate(const VehicleData& v) {
   if (!(thrustSum > 0.0))
     d.error(atCount, v.engines.empty() ? "the vehicle has no engines: no thrust at all"
                                        : "no thrust at all: every engine has zero nominal thrust");
+  const SourceLocation atAccel = firstKnown({fc.whereAccel, v.whereTitle});
   if (mp.mass > 0.0 && thrustSum > 0.0 && fc.Ax > 1.02 * thrustAxial / mp.mass) {
     std::ostringstream os;
     os << "sensed axial acceleration Ax = " << fc.Ax << " ft/s^2 exceeds the thrust acceleration "
        << "sum(T d_x)/m = " << thrustAxial / mp.mass << " ft/s^2 (that needs negative drag)";
-    d.warning(firstKnown({fc.whereAccel, v.whereTitle}), os.str());
+    d.warning(atAccel, os.str());
+  } else if (mp.mass > 0.0 && thrustAxial > 0.0 && fc.Ax < 0.5 * thrustAxial / mp.mass) {
+    std::ostringstream os;
+    os << "sensed axial acceleration Ax = " << fc.Ax << " ft/s^2 is far below the thrust acceleration "
+       << "sum(T d_x)/m = " << thrustAxial / mp.mass << " ft/s^2 (drag above half the thrust"
+       << (fc.Ax <= 0.0 ? "; Ax = 0 is probably a value left out" : "")
+       << "); Ax scales the slosh frequencies, the nozzle and slosh displaced-mass moments and the "
+          "load torques";
+    d.warning(atAccel, os.str());
+  }
+  if (fc.Ay != 0.0 || fc.Az != 0.0)
+    d.note(atAccel, "sensed Ay Az are informational for the linear model (perturbations about the trim); "
+                    "only the force trim of a TRIM / STATIC PERFORMANCE ANALYSIS dataset uses them, as the "
+                    "specific force to balance");
+  {
+    const SourceLocation atSpeedLine = firstKnown({fc.whereSpeed, v.whereTitle});
+    if (fc.mach != 0.0 || fc.altitude != 0.0)
+      d.note(atSpeedLine, "Mach and altitude are informational: the aero derivatives are taken as given for "
+                          "this flight condition and the model has no speed or altitude states");
+    const SourceLocation atAtt = firstKnown({fc.whereAttitude, v.whereTitle});
+    if (fc.psiDeg != 0.0)
+      d.note(atAtt, "psi0 = " + num(fc.psiDeg) + " deg is informational: heading enters neither gravity nor "
+                    "the linearized kinematics");
+    if (fc.qDeg != 0.0 || fc.rDeg != 0.0)
+      d.warning(atAtt, "nominal rates q0 = " + num(fc.qDeg) + ", r0 = " + num(fc.rDeg) +
+                           " deg/s are not modelled except in the gyroscopic moment: the kinematics and the "
+                           "alpha/beta equations assume q0 = r0 = 0 (only p0 enters them)");
+  }
+  // Derivative magnitudes: static derivatives are per deg, rate derivatives per rad of the
+  // normalized rate. A static value above 0.5/deg (28.6/rad) is almost surely entered per rad.
+  {
+    const AeroData& a = v.aero;
+    struct Item {
+      const char* name;
+      double value;
+      SourceLocation where;
+    };
+    const Item statics[] = {
+        {"Cy_beta", a.cyBeta, a.whereSide},   {"Cy_alfa", a.cyAlpha, a.whereSide},
+        {"Cz_alfa", a.czAlpha, a.whereNormal}, {"Cz_beta", a.czBeta, a.whereNormal},
+        {"Cl_beta", a.clBeta, a.whereRoll},   {"Cl_alfa", a.clAlpha, a.whereRoll},
+        {"Cm_alfa", a.cmAlpha, a.wherePitch}, {"Cm_beta", a.cmBeta, a.wherePitch},
+        {"Cn_beta", a.cnBeta, a.whereYaw},    {"Cn_alfa", a.cnAlpha, a.whereYaw}};
+    for (const Item& it : statics)
+      if (std::abs(it.value) > 0.5)
+        d.warning(firstKnown({it.where, v.whereTitle}),
+                  std::string(it.name) + " = " + num(it.value) + " per deg is implausible (" +
+                      num(it.value * 180.0 / M_PI) + " per rad); static derivatives are entered per deg: "
+                      "was it entered per rad?");
+    const Item rates[] = {
+        {"Cy_p", a.cyP, a.whereSide},     {"Cy_r", a.cyR, a.whereSide},          {"Cy_betdot", a.cyBetaDot, a.whereSide},
+        {"Cz_q", a.czQ, a.whereNormal},   {"Cz_alfdot", a.czAlphaDot, a.whereNormal},
+        {"Cl_p", a.clP, a.whereRoll},     {"Cl_r", a.clR, a.whereRoll},          {"Cl_betdot", a.clBetaDot, a.whereRoll},
+        {"Cm_q", a.cmQ, a.wherePitch},    {"Cm_alfdot", a.cmAlphaDot, a.wherePitch},
+        {"Cn_p", a.cnP, a.whereYaw},      {"Cn_r", a.cnR, a.whereYaw},           {"Cn_betdot", a.cnBetaDot, a.whereYaw}};
+    for (const Item& it : rates)
+      if (std::abs(it.value) > 200.0)
+        d.warning(firstKnown({it.where, v.whereTitle}),
+                  std::string(it.name) + " = " + num(it.value) + " per rad of the normalized rate is implausible "
+                      "(typical magnitudes are below 50); rate derivatives are per rad of q c/2V, p b/2V, r b/2V");
   }
 
   // Slosh.

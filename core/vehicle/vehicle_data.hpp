@@ -143,7 +143,10 @@ struct VehicleData {
 // limits <= 0 for a gimbaling engine, negative nozzle data, theta0 = +-90 deg with Euler
 // attitude, slosh data out of range (mass <= 0, frequency or damping < 0, total slosh mass >= m,
 // A_x0 <= 0 with tanks). Warnings: A_x0 larger than the thrust acceleration sum(T d_x)/m (that
-// would need negative drag), a throttling engine without throttle range, S/c/b <= 0.
+// would need negative drag) or below half of it (Ax = 0 left out), a throttling engine without
+// throttle range, S/c/b <= 0, nonzero nominal rates q0/r0 (not modelled), a static derivative
+// above 0.5/deg (entered per rad?) or a rate derivative above 200/rad. Notes at the line of
+// inputs that are read but informational: Mach, altitude, psi0, sensed Ay Az (used only by trim).
 Diagnostics validate(const VehicleData& vehicle);
 
 }  // namespace maxq

@@ -127,6 +127,8 @@ std::string engineLabel(const VehicleData& v, int i) {
 
 }  // namespace
 
+Eigen::Vector3d thrustDirection(const Engine& engine) { return engineFrame(engine).d; }
+
 double scaledSloshFrequency(double omega1g, double Ax) {
   return omega1g * std::sqrt(std::max(0.0, Ax) / kG0);
 }
@@ -207,10 +209,24 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   engineForms(v, L, Feng, Meng);
 
   // ---- gravity perturbation per unit mass, g_B = g[-sin th, sin ph cos th, cos ph cos th] ----
+  // Euler attitude: the partials of g_B with respect to phi and theta (psi does not enter).
+  // Body attitude: [phi theta psi] is a small rotation eps of the body frame from the nominal
+  // one, so a vector fixed in the local frame reads g_B0 + g_B0 x eps in the new body axes:
+  // dg = g_B0 x eps (docs/model.md, "Gravity perturbation"). Both are the same physics in two
+  // coordinates (eps = T^-1 dEuler with T the Euler-rate map), so the two models are similar.
   Forms dg = Forms::Zero(3, N);
-  dg.row(0) = -g * ct * X(THETA);
-  dg.row(1) = g * (cf * ct * X(PHI) - sf * st * X(THETA));
-  dg.row(2) = g * (-sf * ct * X(PHI) - cf * st * X(THETA));
+  if (v.options.attitude == AttitudeKind::Euler) {
+    dg.row(0) = -g * ct * X(THETA);
+    dg.row(1) = g * (cf * ct * X(PHI) - sf * st * X(THETA));
+    dg.row(2) = g * (-sf * ct * X(PHI) - cf * st * X(THETA));
+  } else {
+    const Eigen::Vector3d gB0(-g * st, g * sf * ct, g * cf * ct);
+    Forms eps = Forms::Zero(3, N);
+    eps(0, L.x(PHI)) = 1.0;
+    eps(1, L.x(THETA)) = 1.0;
+    eps(2, L.x(PSI)) = 1.0;
+    dg = skew(gB0) * eps;  // skew(a) b = a x b
+  }
 
   // ---- kinematic acceleration of the CG (b.4), V constant, with nominal rates ----
   Forms aO = Forms::Zero(3, N);

@@ -67,6 +67,10 @@ Eigen::MatrixXd rigidEffectiveness(const VehicleData& vehicle);
 // pdot qdot rdot = B(p..r rows), rows 3-5 the CG specific force Sxd B + Su (x = 0).
 Eigen::MatrixXd modelEffectiveness(const VehicleDescriptor& desc, const StateSpace& model);
 
+// Nominal thrust direction of an engine in body axes from its mounting angles (unit vector):
+// d = [cos E cos Az, cos E sin Az, -sin E].
+Eigen::Vector3d thrustDirection(const Engine& engine);
+
 // Slosh frequency of a tank direction at the flight condition: omega_1g sqrt(A_x0 / kG0), rad/s.
 double scaledSloshFrequency(double omega1g, double Ax);
 

@@ -103,7 +103,7 @@ TEST(VehicleProcessors, BadValuesAllReportedAtTheirLines) {
   t = withValues(t, "Vehicle Mass", "-130000.  32.05");                    // line 6
   t = withValues(t, "Moments and Products", "4.0E7 4.2E8 4.4E8 0 2.0E6");   // line 7: 5 values
   t = withValues(t, "Nominal Thrust", "471000. abc", 2);                     // engine 2: not a number
-  t = withValues(t, "Max Deflection", "0.0  10.0", 1);                       // engine 1 gimbal limit
+  t = withValues(t, "Max Deflection", "-1.0  10.0", 1);                       // engine 1 gimbal limit
   DatasetRun r;
   runAll(r, t);
   EXPECT_FALSE(r.ok);
@@ -117,14 +117,14 @@ TEST(VehicleProcessors, BadValuesAllReportedAtTheirLines) {
   t = vehicleText();
   t = withValues(t, "Vehicle Mass", "-130000.  32.05");
   t = withValues(t, "Moments and Products", "4.0E7 4.2E8 4.4E8 0 5.0E8 0");  // Ixz too large: not PD
-  t = withValues(t, "Max Deflection", "0.0  10.0", 1);
+  t = withValues(t, "Max Deflection", "-1.0  10.0", 1);
   DatasetRun r2;
   runAll(r2, t);
   const std::string s2 = r2.diag.toString();
   EXPECT_NE(s2.find("Multi-Eng-RLB.Inp:6: error: vehicle mass must be > 0 slug, found -130000"), std::string::npos) << s2;
   EXPECT_NE(s2.find("Multi-Eng-RLB.Inp:7: error: inertia tensor"), std::string::npos) << s2;
   EXPECT_NE(s2.find("not positive definite"), std::string::npos) << s2;
-  EXPECT_NE(s2.find("Multi-Eng-RLB.Inp:27: error: engine 1 (SSME-1): a gimbaling engine needs max deflections > 0 deg"),
+  EXPECT_NE(s2.find("Multi-Eng-RLB.Inp:27: error: engine 1 (SSME-1): a gimbaling engine needs max deflections >= 0 deg"),
             std::string::npos) << s2;
 }
 
