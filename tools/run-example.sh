@@ -3,7 +3,8 @@
 # bundled example (data/examples/multi-engine-rlb): the batch datasets of both input files
 # (nominal, then engine 9 out, which imports the nominal FCS), writing the systems files, the
 # Matlab exports and the two 40 s simulations; then the stability report (analysis/) and the
-# simulation figures (analysis/sim_fig13_1.png, sim_fig13_3.png). With a display (and not under
+# simulation figures (analysis/sim_fig13_1.png, sim_fig13_3.png), and the trim along the ascent
+# (analysis/trim_trajectory.png). With a display (and not under
 # CI) the workbench then opens on the project.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +28,15 @@ sim_figure() {  # sim_figure OUT.png PRESET
 if grep -q '^MAXQ_BUILD_GUI:BOOL=ON' "$BUILD_DIR"/CMakeCache.txt; then
   sim_figure "$EX"/analysis/sim_fig13_1.png vehicle
   sim_figure "$EX"/analysis/sim_fig13_3.png controls
+  # The trim along the ascent (TRIM dataset of the nominal file, CSV written by its batch).
+  QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$BUILD_DIR"/bin/maxq-cli plot --kind time \
+    --csv "$EX"/trim_nominal.csv --legend "nominal trim" \
+    --panel "Pitch gimbal trim|deg|dp_1,dp_2,dp_4,dp_7" \
+    --panel "Authority ratio (> 1: controllable)|ratio|ratio_roll,ratio_pitch,ratio_yaw" \
+    --title "Trim along the ascent, 60-84 s" --width 900 --height 700 --out "$EX"/analysis/trim_trajectory.png
 fi
+"$BUILD_DIR"/bin/maxq-cli trim "$EX"/Eng-Out-RLB.Inp --dataset "Trim at Max-Q, Engine-9 Out" | sed -n '1,2p'
+
 cat "$EX"/analysis/report.md | sed -n '1,12p'
 if [ -n "${DISPLAY:-}" ] && [ -z "${CI:-}" ] && [ -x "$BUILD_DIR"/bin/maxq ]; then
   exec "$BUILD_DIR"/bin/maxq --project "$EX"

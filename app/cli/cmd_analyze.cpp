@@ -19,6 +19,7 @@
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 #include "project/batch.hpp"
+#include "project/trim_processor.hpp"
 #include "project/loop_analysis.hpp"
 
 #ifdef MAXQ_HAVE_RENDER
@@ -82,7 +83,16 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
   std::stable_sort(inputs.begin(), inputs.end(), [](const InputFile& a, const InputFile& b) { return !a.imports && b.imports; });
 
   std::vector<LoopAnalysisResult> results;
+  std::vector<TrimRun> trims;  // the TRIM datasets of every input file, beside the margins
   for (const auto& f : inputs) {
+    for (const Dataset* ds : f.inp.ofKeyword(kTrimKeyword)) {
+      TrimRun run;
+      if (!runTrimDataset(*ds, f.inp, run, diag)) {
+        diag.print(err);
+        return 1;
+      }
+      trims.push_back(std::move(run));
+    }
     auto specs = f.inp.ofKeyword(kFrequencyAnalysisKeyword);
     if (specs.empty()) continue;
     const std::string qdrPath = defaultQdrPath(f.path.string());
@@ -125,7 +135,9 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (!writeText((fs::path(outDir) / "report.json").string(), loopAnalysisJson(results), err)) return 1;
-  if (!writeText((fs::path(outDir) / "report.md").string(), loopAnalysisMarkdown(results), err)) return 1;
+  if (!writeText((fs::path(outDir) / "report.md").string(),
+                 loopAnalysisMarkdown(results) + (trims.empty() ? std::string() : "\n" + trimMarkdown(trims)), err))
+    return 1;
   size_t files = 2;
   for (const auto& r : results) files += writeLoopAnalysisCsv(r, outDir, diag).size();
   if (diag.hasErrors()) {

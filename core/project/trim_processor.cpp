@@ -359,6 +359,57 @@ std::string trimTrajectoryCsv(const TrimRun& run) {
   return os.str();
 }
 
+std::string trimMarkdown(const std::vector<TrimRun>& runs) {
+  std::ostringstream os;
+  os << "## Trim and control authority\n\n"
+        "TRIM / STATIC PERFORMANCE ANALYSIS datasets (docs/trim.md): the gimbal and throttle trim that "
+        "zeroes the moment about the CG with the mixing logic's weights, and the angular acceleration "
+        "left about it per axis (through the mixing logic, + / -), against the aero moment of the "
+        "dataset's alpha/beta dispersions (ratio > 1: controllable).\n\n";
+  if (runs.empty()) return os.str();
+  os << "| |";
+  for (const auto& r : runs) os << ' ' << r.request.title << " |";
+  os << "\n|---|";
+  for (size_t i = 0; i < runs.size(); ++i) os << "---|";
+  os << '\n';
+  auto row = [&](const std::string& name, auto cell) {
+    os << "| " << name << " |";
+    for (const auto& r : runs) os << ' ' << cell(r) << " |";
+    os << '\n';
+  };
+  auto vec = [](const Eigen::Vector3d& v) {
+    return "[" + fmt(v.x(), 3) + ", " + fmt(v.y(), 3) + ", " + fmt(v.z(), 3) + "]";
+  };
+  row("trim", [](const TrimRun& r) { return std::string(r.point.feasible ? "feasible" : "**infeasible**"); });
+  row("largest use of a limit", [](const TrimRun& r) {
+    const TrimEffector* w = nullptr;
+    for (const auto& e : r.point.effectors)
+      if (!w || std::abs(e.fraction) > std::abs(w->fraction)) w = &e;
+    return w ? w->name + " " + fmt(w->displayValue(), 3) + (w->kind == EffectorKind::Throttle ? "" : " deg") + " (" +
+                   fmt(100.0 * std::abs(w->fraction), 3) + " %)"
+             : std::string("-");
+  });
+  row("untrimmed moment (ft-lb)", [&](const TrimRun& r) { return vec(r.point.thrustMoment + r.point.aeroMoment); });
+  row("residual moment (ft-lb)", [&](const TrimRun& r) { return vec(r.point.residualMoment); });
+  row("binding limits", [](const TrimRun& r) {
+    std::string b;
+    for (const auto& x : r.point.binding) b += (b.empty() ? "" : " ") + x;
+    return b.empty() ? std::string("none") : b;
+  });
+  for (int k = 0; k < 3; ++k)
+    row(std::string(kAxis[k]) + " authority +/- (rad/s^2), ratio", [&](const TrimRun& r) {
+      const AxisAuthority& a = r.point.authority[k];
+      return fmt(a.pos, 3) + " / " + fmt(a.neg, 3) + ", " + (std::isfinite(a.ratio) ? fmt(a.ratio, 3) : std::string("inf"));
+    });
+  row("trajectory rows feasible", [](const TrimRun& r) {
+    if (r.trajectory.empty()) return std::string("-");
+    int n = 0;
+    for (const auto& p : r.trajectory) n += p.result.feasible ? 1 : 0;
+    return std::to_string(n) + " of " + std::to_string(r.trajectory.size());
+  });
+  return os.str();
+}
+
 bool processTrimDataset(const Dataset& ds, RunContext& ctx) {
   if (!ctx.inp) {
     ctx.diag->error(ds.where, "trim needs the input file that holds the vehicle dataset");

@@ -75,6 +75,10 @@ std::string trimResultJson(const TrimRun& run);
 // for "no disturbance").
 std::string trimTrajectoryCsv(const TrimRun& run);
 
+// A report.md section: the trims side by side (one column per run): feasibility, the largest
+// fraction of a limit, the untrimmed and residual moments, binding limits, authority per axis.
+std::string trimMarkdown(const std::vector<TrimRun>& runs);
+
 bool processTrimDataset(const Dataset& dataset, RunContext& ctx);
 
 }  // namespace maxq

@@ -244,7 +244,7 @@ TEST(Example, EngineFailsAtEightSecondsAndTheVehicleStaysStable) {
   EXPECT_NEAR(nom.maxAbs("dp_4", 0, 7.99), eo.maxAbs("dp_4", 0, 7.99), 1e-9);
   // After it, engine 9 idles and the remaining engines work harder (the seed's figure 13.3).
   EXPECT_LT(eo.maxAbs("thr_9", 30, 40), 1e-3 * eo.maxAbs("thr_4", 30, 40) + 1e-9);
-  EXPECT_GT(eo.maxAbs("dp_4", 8, 40), 1.3 * nom.maxAbs("dp_4", 8, 40));
+  EXPECT_GT(eo.maxAbs("dp_8", 8, 40), 1.3 * nom.maxAbs("dp_8", 8, 40));  // engine 9's right-side neighbour
   EXPECT_GT(eo.maxAbs("thr_4", 8, 40), 1.3 * nom.maxAbs("thr_4", 8, 40));
   // Continuity at the switch: carrying every state by name keeps the attitude continuous.
   const int c = eo.col("theta");
