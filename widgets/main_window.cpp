@@ -27,8 +27,10 @@
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
 #include "project/sim_processor.hpp"
+#include "project/trim_processor.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
+#include "trim_pane.hpp"
 #include "sim/simulator.hpp"
 #include "tf_dialog.hpp"
 
@@ -181,6 +183,8 @@ void MainWindow::buildMenus() {
       [this] { runProgramFlow(kActuatorKeyword, "ACTUATOR"); }, QKeySequence(Qt::CTRL | Qt::Key_2));
   act(veh, tr("Create Mixing Logic/ TVC"), "actMixing", [this] { mixingLogicFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_3));
+  act(veh, tr("Trim/ Static Performance Analysis"), "actTrim", [this] { trimFlow(); },
+      QKeySequence(Qt::CTRL | Qt::Key_6));
   QMenu* freq = prog->addMenu(tr("Frequency Control Analysis"));
   act(freq, tr("Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)"), "actFreqAnalysis",
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
@@ -632,6 +636,55 @@ bool MainWindow::timeSimulationFlow() {
         for (const Signal& c : result->columns) groups.push_back({c.name, "", {c.name}, 1.0, false});
         if (groups.size() > 6) groups.resize(6);
         openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation: %1").arg(QString::fromStdString(title)));
+      });
+}
+
+bool MainWindow::trimFlow() {
+  if (!selectFilesFlow()) return false;
+  DatasetSelectDialog dlg("TRIM / STATIC PERFORMANCE ANALYSIS", QFileInfo(m_session->inpPath()).fileName(),
+                          m_session->datasetTitles(kTrimKeyword), this);
+  if (execDialog(&dlg) != DatasetSelectDialog::Run) return false;
+  const std::string title = dlg.title().toStdString();
+  auto run = std::make_shared<TrimRun>();
+  return m_session->runJob(tr("Trim: %1").arg(dlg.title()),
+      [title, run](RunContext& ctx) {
+        const Dataset* ds = ctx.inp->find(kTrimKeyword, title);
+        if (!ds) {
+          ctx.diag->error({}, "no TRIM / STATIC PERFORMANCE ANALYSIS dataset '" + title + "' in the input file");
+          return false;
+        }
+        if (!runTrimDataset(*ds, *ctx.inp, *run, *ctx.diag)) return false;
+        std::istringstream lines(trimReportText(run->point));
+        for (std::string l; std::getline(lines, l);) ctx.logLine(l);
+        return true;
+      },
+      [this, run, title](bool ok) {
+        if (!ok) return;
+        auto* pane = new TrimPane(*run, this);
+        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Trim: %1").arg(QString::fromStdString(title))));
+        if (run->trajectory.empty()) return;
+        // Trim histories along the trajectory: gimbals, throttles, authority ratios.
+        auto hist = std::make_shared<SimResult>();
+        const auto& eff = run->point.effectors;
+        const int n = static_cast<int>(run->trajectory.size()), m = static_cast<int>(eff.size()) + 3;
+        hist->t.resize(n);
+        hist->y.resize(n, m);
+        for (const auto& e : eff) hist->columns.push_back({e.name, e.kind == EffectorKind::Throttle ? "dT/T" : "deg"});
+        for (const char* a : {"ratio_roll", "ratio_pitch", "ratio_yaw"}) hist->columns.push_back({a, ""});
+        for (int i = 0; i < n; ++i) {
+          const TrimResult& r = run->trajectory[static_cast<size_t>(i)].result;
+          hist->t(i) = run->trajectory[static_cast<size_t>(i)].time;
+          for (size_t j = 0; j < r.effectors.size(); ++j) hist->y(i, static_cast<int>(j)) = r.effectors[j].displayValue();
+          for (int k = 0; k < 3; ++k)
+            hist->y(i, m - 3 + k) = std::isfinite(r.authority[static_cast<size_t>(k)].ratio) ? r.authority[static_cast<size_t>(k)].ratio : 0.0;
+        }
+        std::vector<plot::PanelGroup> groups(3);
+        groups[0] = {"Pitch gimbal trim", "(deg)", {}, 1.0, false};
+        groups[1] = {"Yaw gimbal and throttle trim", "(deg, dT/T)", {}, 1.0, false};
+        groups[2] = {"Authority ratio (> 1: controllable)", "", {"ratio_roll", "ratio_pitch", "ratio_yaw"}, 1.0, false};
+        for (const auto& e : eff) (e.kind == EffectorKind::PitchGimbal ? groups[0] : groups[1]).columns.push_back(e.name);
+        openPlot(plot::timeHistorySpec(title, {{"trim", hist.get()}}, groups),
+                 tr("Trim history: %1").arg(QString::fromStdString(title)));
       });
 }
 

@@ -66,6 +66,10 @@ class MainWindow : public QMainWindow {
   // Singular values of a closed-loop system from chosen inputs to chosen outputs (e.g. gust to
   // alpha and beta, attitude command to attitude), logspace(-4, 2.5, 25000), off the GUI thread.
   bool sigmaFlow();
+  // Program Functions > Flight Vehicle/Spacecraft Modeling Tools > Trim/ Static Performance
+  // Analysis: picks a TRIM dataset of the current input file, trims on the worker and opens the
+  // results pane (TrimPane), plus the trim histories when the dataset has a trajectory table.
+  bool trimFlow();
   class FrequencyAnalysisPane* lastAnalysis() const { return m_lastAnalysis; }
   InpEditor* openInputEditor(const QString& path = {}, int line = 0);
   QdrViewer* openQdrViewer();
