@@ -150,6 +150,28 @@ class TestTrim : public QObject {
     MAXQ_VERIFY_MATRIX_NEAR(u, uk, 1e-12);
   }
 
+  // Force trim: the two pitch gimbals that zero the pitch moment (sum dp = 2 h / L) also give
+  // F_z = -T sum dp; with the sensed Az equal to that specific force the force rows are met too
+  // (feasible, residual force 0); with Az = 0 they cannot be (4 effectors, 5 rows) and the trim
+  // reports a nonzero residual force instead.
+  void forceTrim() {
+    const double T = 400000.0, L = 60.0, w = 6.0, h = 1.5;
+    VehicleData v = twoEngineVehicle(T, L, w, h, 6.0);
+    v.flight.Az = -T * (2.0 * h / L) / v.mass.mass;
+    TrimOptions opt;
+    opt.trimForces = true;
+    const TrimResult r = computeTrim(v, opt);
+    QVERIFY(r.feasible);
+    QVERIFY(r.forcesTrimmed);
+    MAXQ_VERIFY_REL_NEAR(r.effectors[0].value, h / L, 1e-12);
+    MAXQ_VERIFY_NEAR(r.residualForce.norm(), 0.0, 1e-6);
+    MAXQ_VERIFY_NEAR(r.residualMoment.norm(), 0.0, 1e-5);
+    v.flight.Az = 0.0;
+    const TrimResult r0 = computeTrim(v, opt);
+    QVERIFY(!r0.feasible);
+    QVERIFY(std::abs(r0.residualForce.y()) > 1.0);
+  }
+
   // A small bounded least-squares problem with a known answer.
   void boundedLeastSquaresKnown() {
     Eigen::MatrixXd A(1, 2);
