@@ -42,11 +42,15 @@ void Diagnostics::add(Diagnostic d) {
     ++m_errorCount;
   } else {
     // A warning or note about the same line with the same text is said once (a vehicle dataset
-    // is read again by every dataset that uses it: mixing logic, actuators, trim).
-    for (const auto& e : m_items)
+    // is read again by every dataset that uses it: mixing logic, actuators, trim). Only the last
+    // 256 diagnostics are compared, so a run with very many warnings stays linear in time.
+    const size_t from = m_items.size() > 256 ? m_items.size() - 256 : 0;
+    for (size_t k = from; k < m_items.size(); ++k) {
+      const Diagnostic& e = m_items[k];
       if (e.severity == d.severity && e.where.line == d.where.line && e.where.file == d.where.file &&
           e.message == d.message)
         return;
+    }
   }
   m_items.push_back(std::move(d));
 }
