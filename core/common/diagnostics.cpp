@@ -38,7 +38,20 @@ void Diagnostics::note(const SourceLocation& where, std::string message) {
   add({Severity::Note, where, std::move(message)});
 }
 void Diagnostics::add(Diagnostic d) {
-  if (d.severity == Severity::Error) ++m_errorCount;
+  if (d.severity == Severity::Error) {
+    ++m_errorCount;
+  } else {
+    // A warning or note about the same line with the same text is said once (a vehicle dataset
+    // is read again by every dataset that uses it: mixing logic, actuators, trim). Only the last
+    // 256 diagnostics are compared, so a run with very many warnings stays linear in time.
+    const size_t from = m_items.size() > 256 ? m_items.size() - 256 : 0;
+    for (size_t k = from; k < m_items.size(); ++k) {
+      const Diagnostic& e = m_items[k];
+      if (e.severity == d.severity && e.where.line == d.where.line && e.where.file == d.where.file &&
+          e.message == d.message)
+        return;
+    }
+  }
   m_items.push_back(std::move(d));
 }
 void Diagnostics::append(const Diagnostics& other) {

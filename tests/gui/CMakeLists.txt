@@ -20,3 +20,5 @@ set_tests_properties(test_gui_example PROPERTIES TIMEOUT 600 LABELS "gui"
 
 # First start: the bundled example copied into Documents/MaxQ (scratch HOME and XDG folders).
 maxq_add_qtest(test_first_start SOURCES test_first_start.cpp LIBS maxq_widgets LABELS "gui")
+# Trim/ Static Performance Analysis from the menu on the example's nominal input file.
+maxq_add_qtest(test_gui_trim SOURCES test_gui_trim.cpp LIBS maxq_widgets LABELS gui)
