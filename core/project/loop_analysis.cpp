@@ -125,6 +125,10 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
 }
 
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec) {
+  return analyzeLoops(qdr, spec, LoopAnalysisOptions{});
+}
+
+LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options) {
   spec.validate();
   LoopAnalysisResult r;
   r.spec = spec;
@@ -156,6 +160,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   }
   MarginOptions mo;
   mo.grid = r.w;
+  mo.freq = options.freq;
   for (int i = 0; i < M; ++i) {
     LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
     AxisAnalysis ax;
@@ -167,7 +172,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
         if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
       ax.description += " closed (negative feedback)";
     }
-    ax.bode = bode(li.L, 0, 0, r.w);
+    if (options.bode) ax.bode = bode(li.L, 0, 0, r.w);
     ax.margins = margins(li.L, mo);
     r.axes.push_back(std::move(ax));
   }
@@ -186,6 +191,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       r.closedLoopMaxRealPole = -INFINITY;
     }
     for (const auto& s : spec.sigmas) {
+      if (!options.sigmas) break;
       std::vector<int> in = signalIndices(T->inputs, s.inputs, T->title, "input", s.where);
       std::vector<int> out = signalIndices(T->outputs, s.outputs, T->title, "output", s.where);
       StateSpace sub = selectOutputs(selectInputs(*T, in), out);

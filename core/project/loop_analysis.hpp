@@ -94,6 +94,17 @@ struct LoopAnalysisResult {
 // dataset line (spec.where*), thrown as MaxqError.
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec);
 
+// The same with options: `freq` for the margin grid pass (e.g. threads = 1 when the caller runs
+// many analyses in parallel), `bode = false` skips the stored loop responses (AxisAnalysis::bode
+// stays empty; margins are unchanged: they evaluate L(jw) themselves), `sigmas = false` skips
+// the singular values. Sweeps use this (core/project/sweep).
+struct LoopAnalysisOptions {
+  FreqOptions freq;
+  bool bode = true;
+  bool sigmas = true;
+};
+LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options);
+
 // Reports over several configurations (e.g. nominal and engine-out), side by side.
 std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results);
 std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results);

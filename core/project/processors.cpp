@@ -16,6 +16,7 @@ bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx);  
 bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx);    // linear_processors.cpp
 bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
 bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);  // sim_processor.cpp
+bool processSweepDataset(const Dataset& dataset, RunContext& ctx);  // sweep.cpp
 
 const std::vector<ProcessorInfo>& datasetProcessors() {
   static const std::vector<ProcessorInfo> table = {
@@ -29,6 +30,8 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {kMixingLogicKeyword, "Mixing Logic", processMixingLogicDataset},
       {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
       {"SIMULATION", "Simulation", processSimulationDataset},
+      {"ENGINE FAILURE SWEEP", "Engine Failure Sweep", processSweepDataset},
+      {"DISPERSION ANALYSIS", "Dispersion Analysis", processSweepDataset},
   };
   return table;
 }
@@ -44,6 +47,8 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"System Connection", "INTERCONNECTION OF SYSTEMS"},
       {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
       {"Simulation", "SIMULATION"},
+      {"Engine Failure Sweep", "ENGINE FAILURE SWEEP"},
+      {"Dispersion Analysis", "DISPERSION ANALYSIS"},
   };
   return table;
 }

@@ -1,0 +1,1645 @@
+#include "project/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "common/json.hpp"
+#include "project/batch.hpp"
+#include "project/run_context.hpp"
+#include "project/vehicle_processors.hpp"
+#include "vehicle/vehicle_data.hpp"
+
+namespace fs = std::filesystem;
+
+namespace maxq {
+
+namespace {
+
+std::string lowerCopy(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Lower case, runs of blanks collapsed to one, trimmed.
+std::string normKey(const std::string& s) {
+  std::string out;
+  bool blank = false;
+  for (unsigned char c : s) {
+    if (std::isspace(c)) {
+      blank = !out.empty();
+      continue;
+    }
+    if (blank) out += ' ';
+    blank = false;
+    out += static_cast<char>(std::tolower(c));
+  }
+  return out;
+}
+
+std::string collapse(const std::string& s) {
+  std::string out;
+  bool blank = false;
+  for (unsigned char c : s) {
+    if (std::isspace(c)) {
+      blank = !out.empty();
+      continue;
+    }
+    if (blank) out += ' ';
+    blank = false;
+    out += static_cast<char>(c);
+  }
+  return out;
+}
+
+bool startsWithCi(const std::string& text, const std::string& prefix) {
+  return lowerCopy(text).rfind(lowerCopy(prefix), 0) == 0;
+}
+
+std::string num17(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, r.ptr);
+}
+
+bool parseDoubleAny(const std::string& s, double& v) {
+  if (s == "inf") { v = INFINITY; return true; }
+  if (s == "-inf") { v = -INFINITY; return true; }
+  if (s == "nan") { v = NAN; return true; }
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+std::vector<std::string> splitBar(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == '|') {
+      out.push_back(trimCopy(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trimCopy(cur));
+  return out;
+}
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+std::vector<std::string> splitTabs(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == '\t') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string noTabs(std::string s) {
+  for (auto& c : s)
+    if (c == '\t' || c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+// ---- fields of a dataset ----
+struct FieldLine {
+  int lineIndex;
+  std::string label;  // collapsed
+  std::string key;    // normalized
+  int occurrence;     // 1-based among lines of the same key
+  int occurrences;    // how many lines share the key
+  std::vector<int> numeric;  // value indices that are numbers
+};
+
+std::vector<FieldLine> fieldLines(const Dataset& ds) {
+  std::vector<FieldLine> out;
+  std::map<std::string, int> count;
+  for (size_t i = 0; i < ds.lines.size(); ++i) {
+    const InpLine& l = ds.lines[i];
+    if (l.comment || l.blank || !l.hasColon) continue;
+    FieldLine f{static_cast<int>(i), collapse(l.label), normKey(l.label), 0, 0, {}};
+    for (size_t k = 0; k < l.values.size(); ++k) {
+      double v;
+      if (parseNumber(l.values[k], v)) f.numeric.push_back(static_cast<int>(k));
+    }
+    if (f.numeric.empty()) continue;
+    f.occurrence = ++count[f.key];
+    out.push_back(f);
+  }
+  for (auto& f : out) f.occurrences = count[f.key];
+  return out;
+}
+
+std::string canonicalName(const FieldLine& f, int valueIndex) {
+  std::string s = f.label;
+  if (f.occurrences > 1) s += " #" + std::to_string(f.occurrence);
+  if (f.numeric.size() > 1) s += " [" + std::to_string(valueIndex + 1) + "]";
+  return s;
+}
+
+std::string joinNames(const std::vector<std::string>& names, size_t max = 400) {
+  std::string s;
+  for (size_t i = 0; i < names.size() && i < max; ++i) s += (i ? "; " : "") + names[i];
+  if (names.size() > max) s += "; ... (" + std::to_string(names.size() - max) + " more)";
+  return s;
+}
+
+const char* const kModelKeywords[] = {"FLIGHT VEHICLE INPUT DATA", "ACTUATOR MODEL", "SYSTEM OF TRANSFER FUNCTIONS",
+                                      "MIXING LOGIC MATRIX", "INTERCONNECTION OF SYSTEMS"};
+
+bool isModelKeyword(const std::string& kw) {
+  for (const char* k : kModelKeywords)
+    if (kw == k) return true;
+  return false;
+}
+
+bool resolveField(const InpFile& model, const std::string& title, const std::string& fieldText,
+                  const SourceLocation& where, FieldRef& ref, Diagnostics& diag) {
+  ref = FieldRef{};
+  ref.datasetTitle = title;
+  ref.field = fieldText;
+  ref.where = where;
+  int dsIndex = -1;
+  for (size_t i = 0; i < model.datasets.size(); ++i) {
+    const Dataset& d = model.datasets[i];
+    if (isModelKeyword(d.keyword) && trimCopy(d.title) == trimCopy(title)) {
+      dsIndex = static_cast<int>(i);
+      break;
+    }
+  }
+  if (dsIndex < 0) {
+    std::vector<std::string> titles;
+    for (const auto& d : model.datasets)
+      if (isModelKeyword(d.keyword)) titles.push_back("'" + d.title + "' (" + d.keyword + ")");
+    diag.error(where, "no vehicle, actuator, transfer-function, mixing-logic or interconnection dataset titled '" + title +
+                          "' in " + model.path + " (it has: " + joinNames(titles) + ")");
+    return false;
+  }
+  const Dataset& ds = model.datasets[static_cast<size_t>(dsIndex)];
+  std::string f = trimCopy(fieldText);
+  int valueIndex = -1, occurrence = -1;
+  if (!f.empty() && f.back() == ']') {
+    auto open = f.rfind('[');
+    int k = 0;
+    if (open != std::string::npos) {
+      std::string inner = trimCopy(f.substr(open + 1, f.size() - open - 2));
+      auto r = std::from_chars(inner.data(), inner.data() + inner.size(), k);
+      if (r.ec != std::errc() || r.ptr != inner.data() + inner.size() || k < 1) {
+        diag.error(where, "field '" + fieldText + "': the value index in [...] must be a positive integer");
+        return false;
+      }
+      valueIndex = k - 1;
+      f = trimCopy(f.substr(0, open));
+    }
+  }
+  auto hash = f.rfind('#');
+  if (hash != std::string::npos) {
+    std::string inner = trimCopy(f.substr(hash + 1));
+    int n = 0;
+    auto r = std::from_chars(inner.data(), inner.data() + inner.size(), n);
+    if (r.ec == std::errc() && r.ptr == inner.data() + inner.size() && n >= 1) {
+      occurrence = n;
+      f = trimCopy(f.substr(0, hash));
+    }
+  }
+  const std::string key = normKey(f);
+  const auto lines = fieldLines(ds);
+  std::vector<std::string> valid = fieldNames(ds);
+  auto failList = [&](const std::string& why) {
+    diag.error(where, "field '" + fieldText + "' of dataset '" + title + "': " + why + "; valid names: " + joinNames(valid));
+    return false;
+  };
+  if (key.empty()) return failList("no field named");
+  // Exact label first, then a unique prefix.
+  std::set<std::string> keys;
+  for (const auto& l : lines)
+    if (l.key == key) keys.insert(l.key);
+  if (keys.empty())
+    for (const auto& l : lines)
+      if (l.key.rfind(key, 0) == 0) keys.insert(l.key);
+  if (keys.empty()) return failList("no such field");
+  if (keys.size() > 1) {
+    std::vector<std::string> c(keys.begin(), keys.end());
+    return failList("'" + f + "' is ambiguous (it starts " + std::to_string(c.size()) + " labels: " + joinNames(c, 8) + ")");
+  }
+  const std::string chosen = *keys.begin();
+  const FieldLine* line = nullptr;
+  int occurrences = 0;
+  for (const auto& l : lines)
+    if (l.key == chosen) {
+      occurrences = l.occurrences;
+      if (occurrence < 0 ? l.occurrence == 1 : l.occurrence == occurrence) line = &l;
+    }
+  if (occurrence < 0 && occurrences > 1)
+    return failList("the label occurs " + std::to_string(occurrences) + " times; add #1 .. #" + std::to_string(occurrences));
+  if (!line) return failList("occurrence #" + std::to_string(occurrence) + " does not exist (the label occurs " +
+                             std::to_string(occurrences) + " times)");
+  if (valueIndex < 0) {
+    if (line->numeric.size() > 1)
+      return failList("the line has " + std::to_string(line->numeric.size()) + " numbers; add [k] to choose one");
+    valueIndex = line->numeric.front();
+  } else if (std::find(line->numeric.begin(), line->numeric.end(), valueIndex) == line->numeric.end()) {
+    return failList("value [" + std::to_string(valueIndex + 1) + "] is not a number of that line");
+  }
+  ref.datasetIndex = dsIndex;
+  ref.lineIndex = line->lineIndex;
+  ref.valueIndex = valueIndex;
+  ref.canonical = canonicalName(*line, valueIndex);
+  parseNumber(ds.lines[static_cast<size_t>(line->lineIndex)].values[static_cast<size_t>(valueIndex)], ref.nominal);
+  return true;
+}
+
+void rejoinValues(InpLine& l) {
+  std::string t;
+  for (size_t i = 0; i < l.values.size(); ++i) t += (i ? "  " : "") + l.values[i];
+  l.valueText = t;
+}
+
+double currentValue(const InpFile& m, const FieldRef& ref) {
+  double v = 0;
+  parseNumber(m.datasets[static_cast<size_t>(ref.datasetIndex)].lines[static_cast<size_t>(ref.lineIndex)]
+                  .values[static_cast<size_t>(ref.valueIndex)],
+              v);
+  return v;
+}
+
+void setValue(InpFile& m, const FieldRef& ref, double v) {
+  InpLine& l = m.datasets[static_cast<size_t>(ref.datasetIndex)].lines[static_cast<size_t>(ref.lineIndex)];
+  l.values[static_cast<size_t>(ref.valueIndex)] = num17(v);
+  rejoinValues(l);
+}
+
+InpLine* lineAt(Dataset& ds, int lineNumber) {
+  for (auto& l : ds.lines)
+    if (l.line == lineNumber) return &l;
+  return nullptr;
+}
+
+bool parseEngines(const InpLine& l, const SourceLocation& at, bool allowZero, std::vector<int>& out, Diagnostics& diag) {
+  out.clear();
+  for (const auto& w : l.values) {
+    auto dash = w.find('-');
+    int a = 0, b = 0;
+    auto toInt = [](const std::string& s, int& v) {
+      auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+      return r.ec == std::errc() && r.ptr == s.data() + s.size() && !s.empty();
+    };
+    if (dash != std::string::npos && dash > 0) {
+      if (!toInt(w.substr(0, dash), a) || !toInt(w.substr(dash + 1), b) || b < a) {
+        diag.error(at, "engine range '" + w + "' must be 'first-last' with first <= last (e.g. 1-9)");
+        return false;
+      }
+    } else if (equalsIgnoreCase(w, "none")) {
+      a = b = 0;
+    } else if (!toInt(w, a)) {
+      diag.error(at, "expected engine numbers or ranges (e.g. 1-9 or 1 4 9), found '" + w + "'");
+      return false;
+    } else {
+      b = a;
+    }
+    if (a < (allowZero ? 0 : 1) || b > 1000) {
+      diag.error(at, "engine number '" + w + "' out of range (" + (allowZero ? "0 = none, " : "") + "engines are numbered from 1)");
+      return false;
+    }
+    for (int e = a; e <= b; ++e) out.push_back(e);
+  }
+  if (out.empty()) {
+    diag.error(at, "expected at least one engine (e.g. 'Engines : 1-9')");
+    return false;
+  }
+  return true;
+}
+
+bool parseDistribution(const std::vector<std::string>& words, const SourceLocation& at, UncertainParameter& p,
+                       Diagnostics& diag) {
+  const std::string usage =
+      "expected '<Offset|Scale|Value> <Uniform a b | Normal mean sigma k | List v1 v2 ...>' (e.g. 'Scale Normal 1 0.05 3')";
+  if (words.size() < 2) {
+    diag.error(at, usage);
+    return false;
+  }
+  if (equalsIgnoreCase(words[0], "Offset")) p.mode = ApplyMode::Offset;
+  else if (equalsIgnoreCase(words[0], "Scale")) p.mode = ApplyMode::Scale;
+  else if (equalsIgnoreCase(words[0], "Value")) p.mode = ApplyMode::Value;
+  else {
+    diag.error(at, "unknown mode '" + words[0] + "': " + usage);
+    return false;
+  }
+  std::vector<double> v;
+  for (size_t i = 2; i < words.size(); ++i) {
+    double x;
+    if (!parseNumber(words[i], x)) {
+      diag.error(at, "'" + words[i] + "' is not a number: " + usage);
+      return false;
+    }
+    v.push_back(x);
+  }
+  if (equalsIgnoreCase(words[1], "Uniform")) {
+    p.dist = Distribution::Uniform;
+    if (v.size() != 2) {
+      diag.error(at, "Uniform needs 2 numbers (a b), found " + std::to_string(v.size()));
+      return false;
+    }
+    p.a = v[0];
+    p.b = v[1];
+    if (p.b < p.a) {
+      diag.error(at, "Uniform " + num17(p.a) + " " + num17(p.b) + " has a negative width (b - a = " + num17(p.b - p.a) +
+                         "): give a <= b");
+      return false;
+    }
+  } else if (equalsIgnoreCase(words[1], "Normal")) {
+    p.dist = Distribution::Normal;
+    if (v.size() != 3) {
+      diag.error(at, "Normal needs 3 numbers (mean sigma k: truncated at mean +- k sigma), found " + std::to_string(v.size()));
+      return false;
+    }
+    p.a = v[0];
+    p.b = v[1];
+    p.k = v[2];
+    if (p.b < 0) {
+      diag.error(at, "Normal sigma = " + num17(p.b) + " is a negative width: sigma must be >= 0");
+      return false;
+    }
+    if (!(p.k >= 0.5 && p.k <= 10)) {
+      diag.error(at, "Normal truncation k = " + num17(p.k) + ": must be between 0.5 and 10 (sigmas)");
+      return false;
+    }
+  } else if (equalsIgnoreCase(words[1], "List")) {
+    p.dist = Distribution::List;
+    if (v.empty()) {
+      diag.error(at, "List needs at least one value");
+      return false;
+    }
+    p.list = v;
+  } else {
+    diag.error(at, "unknown distribution '" + words[1] + "': " + usage);
+    return false;
+  }
+  return true;
+}
+
+// splitmix64: the per-case generator.
+struct CaseRng {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+};
+
+}  // namespace
+
+std::vector<std::string> fieldNames(const Dataset& ds) {
+  std::vector<std::string> out;
+  for (const auto& f : fieldLines(ds))
+    for (int k : f.numeric) out.push_back(canonicalName(f, k));
+  return out;
+}
+
+void SweepSpec::validate() const {
+  auto bad = [&](const std::string& field, const std::string& value, const std::string& rule, const SourceLocation& w) {
+    throw MaxqError("SweepSpec." + field + " = " + value + ": " + rule, w.known() ? w : where);
+  };
+  if (cases < 1) bad("cases", std::to_string(cases), "the number of cases must be >= 1", whereCases);
+  if (cases > 10000000) bad("cases", std::to_string(cases), "at most 1e7 cases", whereCases);
+  if (configurations.empty()) bad("configurations", "[]", "needs at least one configuration", whereEngines);
+  if (!(failedThrust >= 0)) bad("failedThrust", num17(failedThrust), "must be >= 0 lb", where);
+  if (analysisTitle.empty()) bad("analysisTitle", "''", "must name a FREQUENCY CONTROL ANALYSIS dataset", whereAnalysis);
+  if (!(gmRequirementDb >= 0)) bad("gmRequirementDb", num17(gmRequirementDb), "must be >= 0", where);
+  if (!(pmRequirementDeg >= 0)) bad("pmRequirementDeg", num17(pmRequirementDeg), "must be >= 0", where);
+}
+
+bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  spec = SweepSpec{};
+  spec.title = ds.title;
+  spec.where = ds.where;
+  spec.kind = ds.keyword == kDispersionKeyword ? SweepKind::Dispersion : SweepKind::EngineFailure;
+  if (spec.kind == SweepKind::EngineFailure) spec.configurations.clear();
+  bool haveCases = false, haveSeed = false;
+  struct Pending { const InpLine* line; bool isSet; };
+  std::vector<Pending> pending;
+  DatasetReader rd(ds, diag);
+  auto yesNo = [&](const InpLine& l, bool& out) {
+    std::string w;
+    if (rd.word(l, 0, {"Yes", "No"}, w, "Yes or No")) out = equalsIgnoreCase(w, "Yes");
+  };
+  for (const InpLine* l : ds.dataLines()) {
+    const SourceLocation at = ds.at(*l);
+    const std::string label = l->label;
+    const std::string k = normKey(label);
+    if (!l->hasColon) {
+      diag.error(at, "expected 'label : value', found '" + l->text + "'");
+    } else if (startsWithCi(k, "model input file") || startsWithCi(k, "model file")) {
+      rd.text(*l, spec.modelFile, "the model input file");
+    } else if (startsWithCi(k, "frequency analysis")) {
+      rd.text(*l, spec.analysisTitle, "the FREQUENCY CONTROL ANALYSIS dataset title");
+      spec.whereAnalysis = at;
+    } else if (startsWithCi(k, "vehicle")) {
+      rd.text(*l, spec.vehicleTitle, "the flight vehicle dataset title");
+    } else if (startsWithCi(k, "interconnection")) {
+      std::string t;
+      if (rd.text(*l, t, "an INTERCONNECTION OF SYSTEMS dataset title")) spec.interconnections.push_back(t);
+    } else if (startsWithCi(k, "engines") || startsWithCi(k, "configurations") || startsWithCi(k, "failed engines")) {
+      spec.whereEngines = at;
+      if (l->values.size() == 1 && equalsIgnoreCase(l->values[0], "all")) spec.configurations = {-1};
+      else parseEngines(*l, at, spec.kind == SweepKind::Dispersion, spec.configurations, diag);
+    } else if (startsWithCi(k, "failed thrust")) {
+      std::vector<double> v;
+      if (rd.numbers(*l, 1, v, "the thrust of a failed engine (lb)")) spec.failedThrust = v[0];
+      if (!v.empty() && v[0] < 0) diag.error(at, "the failed thrust must be >= 0 lb");
+    } else if (startsWithCi(k, "rebalance")) {
+      std::string w;
+      if (rd.word(*l, 0, {"None", "Side"}, w, "the rebalance rule (None or Side)"))
+        spec.rebalance = equalsIgnoreCase(w, "Side") ? RebalanceRule::Side : RebalanceRule::None;
+    } else if (startsWithCi(k, "keep total thrust")) {
+      yesNo(*l, spec.keepTotalThrust);
+    } else if (startsWithCi(k, "recompute ax")) {
+      yesNo(*l, spec.recomputeAx);
+    } else if (k == "set") {
+      pending.push_back({l, true});
+    } else if (startsWithCi(k, "parameter")) {
+      pending.push_back({l, false});
+    } else if (startsWithCi(k, "number of cases") || k == "cases") {
+      spec.whereCases = at;
+      haveCases = true;
+      std::vector<double> v;
+      if (rd.numbers(*l, 1, v, "the number of cases")) {
+        if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > 1e7)
+          diag.error(at, "the number of cases must be an integer between 1 and 1e7, found " + l->valueText);
+        else spec.cases = static_cast<int>(v[0]);
+      }
+    } else if (startsWithCi(k, "seed")) {
+      haveSeed = true;
+      std::uint64_t s = 0;
+      const std::string t = trimCopy(l->valueText);
+      auto r = std::from_chars(t.data(), t.data() + t.size(), s);
+      if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+        diag.error(at, "the seed must be a non-negative integer, found '" + t + "'");
+      else spec.seed = s;
+    } else if (startsWithCi(k, "requirement")) {
+      // "GM >= 6 dB" or "PM >= 30 deg"
+      auto w = splitWords(l->valueText);
+      double v = 0;
+      if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) || !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM")))
+        diag.error(at, "expected 'GM >= <dB> dB' or 'PM >= <deg> deg', found '" + l->valueText + "'");
+      else if (v < 0)
+        diag.error(at, "a margin requirement must be >= 0, found " + w[2]);
+      else if (equalsIgnoreCase(w[0], "GM")) spec.gmRequirementDb = v;
+      else spec.pmRequirementDeg = v;
+    } else {
+      diag.error(at, "unknown line '" + label + "' in a " + ds.keyword +
+                         " dataset (expected Model Input File, Frequency Analysis, Vehicle, Interconnection, Engines, "
+                         "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Parameter, Number of Cases, "
+                         "Seed, Requirement)");
+    }
+  }
+  if (spec.kind == SweepKind::EngineFailure && spec.configurations.empty() && diag.errorCount() == before)
+    diag.error(ds.where, "dataset '" + ds.title + "' has no 'Engines : <list>' line (e.g. 'Engines : 1-9')");
+  if (spec.kind == SweepKind::Dispersion) {
+    if (!haveCases) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Number of Cases : <n>' line");
+    if (!haveSeed) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Seed : <integer>' line");
+  } else if (haveCases && spec.cases != 1) {
+    diag.error(spec.whereCases, "an ENGINE FAILURE SWEEP has one case per failed engine; use a DISPERSION ANALYSIS for cases");
+  }
+  if (spec.analysisTitle.empty()) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Frequency Analysis : <title>' line");
+
+  // The model file.
+  const fs::path here = fs::path(file.path).parent_path();
+  if (spec.modelFile.empty()) {
+    model = file;
+    spec.modelFile = file.path;
+  } else {
+    fs::path p(spec.modelFile);
+    if (p.is_relative()) p = here / p;
+    spec.modelFile = p.string();
+    if (fs::weakly_canonical(p) == fs::weakly_canonical(fs::path(file.path))) {
+      model = file;
+    } else {
+      const int b2 = diag.errorCount();
+      model = readInpFile(spec.modelFile, diag);
+      if (diag.errorCount() > b2) {
+        diag.error(ds.where, "the model input file '" + spec.modelFile + "' could not be read");
+        return false;
+      }
+    }
+  }
+  for (const auto& pl : pending) {
+    const SourceLocation at = ds.at(*pl.line);
+    auto parts = splitBar(pl.line->valueText);
+    if (parts.size() != 3) {
+      diag.error(at, std::string("expected '") + (pl.isSet ? "Set" : "Parameter") + " : <dataset title> | <field> | " +
+                         (pl.isSet ? "<value>" : "<mode> <distribution>") + "' (three parts separated by '|'), found " +
+                         std::to_string(parts.size()));
+      continue;
+    }
+    FieldRef ref;
+    if (!resolveField(model, parts[0], parts[1], at, ref, diag)) continue;
+    if (pl.isSet) {
+      double v;
+      if (!parseNumber(parts[2], v)) {
+        diag.error(at, "the value to set, '" + parts[2] + "', is not a number");
+        continue;
+      }
+      spec.settings.push_back({ref, v});
+    } else {
+      UncertainParameter p;
+      p.ref = ref;
+      p.name = ref.datasetTitle + " | " + ref.canonical;
+      if (parseDistribution(splitWords(parts[2]), at, p, diag)) spec.parameters.push_back(p);
+    }
+  }
+  if (spec.kind == SweepKind::Dispersion && spec.parameters.empty() && diag.errorCount() == before)
+    diag.error(ds.where, "dataset '" + ds.title + "' declares no 'Parameter : <dataset> | <field> | <distribution>' line");
+  return diag.errorCount() == before;
+}
+
+std::vector<double> drawCase(const SweepSpec& spec, int caseIndex) {
+  CaseRng rng{spec.seed ^ (0xd1b54a32d192ed03ull * (static_cast<std::uint64_t>(caseIndex) + 1))};
+  std::vector<double> out;
+  for (const auto& p : spec.parameters) {
+    double x = 0;
+    switch (p.dist) {
+      case Distribution::Uniform:
+        x = p.a + (p.b - p.a) * rng.uniform();
+        break;
+      case Distribution::Normal: {
+        double z = 0;
+        for (int t = 0; t < 1000; ++t) {
+          const double u1 = 1.0 - rng.uniform();  // (0, 1]
+          const double u2 = rng.uniform();
+          z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+          if (std::abs(z) <= p.k) break;
+          z = 0;  // after 1000 rejections (probability < 0.62^1000) the mean is used
+        }
+        x = p.a + p.b * z;
+        break;
+      }
+      case Distribution::List: {
+        size_t i = static_cast<size_t>(rng.uniform() * static_cast<double>(p.list.size()));
+        x = p.list[std::min(i, p.list.size() - 1)];
+        break;
+      }
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
+bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  sm = SweepModel{};
+  if (!parseSweepSpec(dataset, file, sm.spec, sm.model, diag)) return false;
+  SweepSpec& spec = sm.spec;
+  InpFile& model = sm.model;
+  sm.projectDir = fs::path(spec.modelFile).parent_path().string();
+
+  // The vehicle.
+  auto vehicles = model.ofKeyword(kFlightVehicleKeyword);
+  const Dataset* vds = nullptr;
+  if (spec.vehicleTitle.empty()) {
+    if (vehicles.size() == 1) vds = vehicles.front();
+    else if (!vehicles.empty() || !spec.configurations.empty())
+      if (vehicles.size() != 1 && (spec.kind == SweepKind::EngineFailure ||
+                                   std::any_of(spec.configurations.begin(), spec.configurations.end(), [](int e) { return e != 0; })))
+        diag.error(dataset.where, "the model file has " + std::to_string(vehicles.size()) +
+                                      " FLIGHT VEHICLE datasets; name one with 'Vehicle : <title>'");
+  } else {
+    vds = model.find(kFlightVehicleKeyword, spec.vehicleTitle);
+    if (!vds) diag.error(dataset.where, "no FLIGHT VEHICLE INPUT DATA dataset titled '" + spec.vehicleTitle + "' in " + model.path);
+  }
+  if (vds) {
+    spec.vehicleTitle = vds->title;
+    VehicleData v;
+    if (parseVehicleDataset(*vds, v, diag)) {
+      const int n = static_cast<int>(v.engines.size());
+      if (spec.configurations.size() == 1 && spec.configurations[0] == -1) {
+        spec.configurations.clear();
+        for (int e = 1; e <= n; ++e) spec.configurations.push_back(e);
+      }
+      for (int e : spec.configurations)
+        if (e > n) {
+          diag.error(spec.whereEngines.known() ? spec.whereEngines : dataset.where,
+                     "engine " + std::to_string(e) + " does not exist: vehicle '" + v.title + "' has engines 1.." + std::to_string(n));
+          break;
+        }
+    }
+  }
+  if (diag.errorCount() > before) return false;
+
+  // The analysis.
+  const Dataset* fa = nullptr;
+  for (const Dataset* d : model.ofKeyword(kFrequencyAnalysisKeyword))
+    if (trimCopy(d->title) == trimCopy(spec.analysisTitle)) fa = d;
+  if (!fa) {
+    std::string known;
+    for (const Dataset* d : model.ofKeyword(kFrequencyAnalysisKeyword)) known += (known.empty() ? "'" : ", '") + d->title + "'";
+    diag.error(spec.whereAnalysis, "no FREQUENCY CONTROL ANALYSIS dataset titled '" + spec.analysisTitle + "' in " + model.path +
+                                       (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
+    return false;
+  }
+  if (!parseLoopAnalysisSpec(*fa, sm.analysis, diag)) return false;
+  sm.analysis.sigmas.clear();
+
+  // The batch plan.
+  auto batches = model.ofKeyword(kBatchKeyword);
+  if (batches.empty()) {
+    diag.error(dataset.where, "the model file " + model.path + " has no BATCH MODE INSTRUCTIONS dataset to build the model");
+    return false;
+  }
+  const Dataset& batch = *batches.front();
+  std::vector<SweepModel::Step> baseSteps;
+  for (const InpLine* l : batch.dataLines()) {
+    if (!l->hasColon || startsWithCi(l->label, "overwrite")) continue;
+    std::string kw;
+    for (const auto& bp : batchPrograms())
+      if (equalsIgnoreCase(trimCopy(l->label), bp.label)) kw = bp.keyword;
+    if (kw.empty() || kw == "CONVERT TO MATLAB FORMAT" || kw == "SIMULATION" || kw == kFrequencyAnalysisKeyword) continue;
+    if (kw == kBatchKeyword) {
+      diag.error(batch.at(*l), "a sweep cannot follow a nested batch line; list the model datasets in one batch");
+      return false;
+    }
+    int idx = -1;
+    for (size_t i = 0; i < model.datasets.size(); ++i)
+      if (model.datasets[i].keyword == kw && trimCopy(model.datasets[i].title) == trimCopy(l->valueText)) {
+        idx = static_cast<int>(i);
+        break;
+      }
+    if (idx < 0) {
+      diag.error(batch.at(*l), "batch line refers to a missing dataset '" + l->valueText + "'");
+      return false;
+    }
+    baseSteps.push_back({idx, batch.at(*l)});
+  }
+  // Named interconnections must be steps of the batch.
+  for (const auto& t : spec.interconnections) {
+    bool found = false;
+    for (const auto& s : baseSteps)
+      if (model.datasets[static_cast<size_t>(s.datasetIndex)].keyword == "INTERCONNECTION OF SYSTEMS" &&
+          trimCopy(model.datasets[static_cast<size_t>(s.datasetIndex)].title) == trimCopy(t))
+        found = true;
+    if (!found) {
+      std::string known;
+      for (const auto& s : baseSteps)
+        if (model.datasets[static_cast<size_t>(s.datasetIndex)].keyword == "INTERCONNECTION OF SYSTEMS")
+          known += (known.empty() ? "'" : ", '") + model.datasets[static_cast<size_t>(s.datasetIndex)].title + "'";
+      diag.error(dataset.where, "interconnection '" + t + "' is not built by the batch of " + model.path + " (it builds: " + known + ")");
+      return false;
+    }
+  }
+  for (const auto& s : baseSteps) {
+    const Dataset& d = model.datasets[static_cast<size_t>(s.datasetIndex)];
+    if (d.keyword == "IMPORT FROM MATLAB FORMAT") continue;
+    if (d.keyword == "INTERCONNECTION OF SYSTEMS" && !spec.interconnections.empty() &&
+        std::none_of(spec.interconnections.begin(), spec.interconnections.end(),
+                     [&](const std::string& t) { return trimCopy(t) == trimCopy(d.title); }))
+      continue;
+    sm.rebuild.push_back(s);
+  }
+  // Build the base in memory.
+  RunContext ctx;
+  ctx.inp = &model;
+  ctx.qdr = &sm.base;
+  ctx.qdrPath = "(sweep model in memory)";
+  ctx.projectDir = sm.projectDir;
+  ctx.overwrite = true;
+  ctx.diag = &diag;
+  for (const auto& s : baseSteps)
+    if (!runDataset(model.datasets[static_cast<size_t>(s.datasetIndex)], ctx)) {
+      diag.error(dataset.where, "building the model of the sweep failed at " + s.where.file + ":" + std::to_string(s.where.line));
+      return false;
+    }
+  try {
+    spec.validate();
+  } catch (const MaxqError& e) {
+    diag.add(e.toDiagnostic());
+    return false;
+  }
+
+  // The campaign.
+  SweepMeta& m = sm.meta;
+  std::string text;
+  for (const auto& r : dataset.rawLines) text += r + "\n";
+  std::uint64_t h = fnv1a(text);
+  h = fnv1a(inpText(model), h);
+  m.campaign = hex16(h);
+  m.seed = spec.seed;
+  m.kind = spec.kind == SweepKind::Dispersion ? "dispersion" : "engine failure sweep";
+  m.title = spec.title;
+  m.rows = spec.rows();
+  m.cases = spec.cases;
+  m.configurations = spec.configurations;
+  for (const auto& p : spec.parameters) m.parameterNames.push_back(p.name);
+  m.axisNames = sm.analysis.loopNames;
+  m.gmRequirementDb = spec.gmRequirementDb;
+  m.pmRequirementDeg = spec.pmRequirementDeg;
+  return diag.errorCount() == before;
+}
+
+namespace {
+
+// Applies engine failure `k` (1-based) with the rebalance rule; notes go to `note`.
+void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
+  Dataset* vds = nullptr;
+  for (auto& d : m.datasets)
+    if (d.keyword == kFlightVehicleKeyword && trimCopy(d.title) == trimCopy(spec.vehicleTitle)) vds = &d;
+  if (!vds) throw MaxqError("vehicle '" + spec.vehicleTitle + "' not found", spec.where);
+  Diagnostics d;
+  VehicleData v;
+  if (!parseVehicleDataset(*vds, v, d)) throw MaxqError("the vehicle dataset does not parse after the overrides", vds->where);
+  const size_t n = v.engines.size();
+  std::vector<double> T0(n), T(n);
+  for (size_t i = 0; i < n; ++i) T0[i] = T[i] = v.engines[i].thrustNominal;
+  const size_t f = static_cast<size_t>(k - 1);
+  T[f] = spec.failedThrust;
+  if (spec.rebalance == RebalanceRule::Side) {
+    const double ycg = v.mass.cg.y();
+    double remaining = 0, allThrottle = 0;
+    std::vector<size_t> left, right;
+    for (size_t i = 0; i < n; ++i) {
+      if (!v.engines[i].throttling) continue;
+      allThrottle += T0[i];
+      if (i == f || v.engines[i].failed()) continue;
+      const double y = v.engines[i].gimbal.y() - ycg;
+      if (y < 0) left.push_back(i), remaining += T0[i];
+      else if (y > 0) right.push_back(i), remaining += T0[i];
+    }
+    if (left.empty() || right.empty()) {
+      note += "rebalance Side: no throttling engine left on one side, thrusts kept; ";
+    } else {
+      const double side = (spec.keepTotalThrust ? allThrottle - (v.engines[f].throttling ? 0.0 : 0.0) : remaining) / 2.0;
+      auto setSide = [&](const std::vector<size_t>& list) {
+        const double each = side / static_cast<double>(list.size());
+        for (size_t i : list) {
+          T[i] = each;
+          if (each > v.engines[i].thrustMax) {
+            T[i] = v.engines[i].thrustMax;
+            note += "engine " + std::to_string(i + 1) + " clipped at T_max; ";
+          }
+        }
+      };
+      setSide(left);
+      setSide(right);
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (T[i] == T0[i]) continue;
+    InpLine* l = lineAt(*vds, v.engines[i].whereThrust.line);
+    if (!l || l->values.empty()) throw MaxqError("engine thrust line not found", vds->where);
+    l->values[0] = num17(T[i]);
+    rejoinValues(*l);
+  }
+  if (spec.recomputeAx) {
+    const double dT = std::accumulate(T.begin(), T.end(), 0.0) - std::accumulate(T0.begin(), T0.end(), 0.0);
+    InpLine* l = lineAt(*vds, v.flight.whereAccel.line);
+    if (!l || l->values.empty()) throw MaxqError("sensed acceleration line not found", vds->where);
+    l->values[0] = num17(v.flight.Ax + dT / v.mass.mass);
+    rejoinValues(*l);
+  }
+  // Mixing logic datasets of this vehicle: add k to the failed engines.
+  for (auto& d2 : m.datasets) {
+    if (d2.keyword != kMixingLogicKeyword) continue;
+    std::vector<InpLine*> data;
+    for (auto& l : d2.lines)
+      if (!l.comment && !l.blank) data.push_back(&l);
+    // Line order of the dataset: Vehicle Title, Controlled Directions, Failed Engines, Output Matrix Name.
+    if (data.size() < 3 || trimCopy(data[0]->valueText) != trimCopy(spec.vehicleTitle)) continue;
+    InpLine* fl = data[2];
+    std::vector<std::string> vals;
+    for (const auto& w : fl->values)
+      if (w != "0" && !equalsIgnoreCase(w, "none")) vals.push_back(w);
+    vals.push_back(std::to_string(k));
+    fl->values = vals;
+    rejoinValues(*fl);
+  }
+}
+
+}  // namespace
+
+void SweepRunOptions::validate() const {
+  auto bad = [](const std::string& field, const std::string& value, const std::string& rule) {
+    throw MaxqError("SweepRunOptions." + field + " = " + value + ": " + rule);
+  };
+  if (threads < 1 || threads > 256) bad("threads", std::to_string(threads), "must be between 1 and 256");
+  if (shardCount < 1) bad("shardCount", std::to_string(shardCount), "must be >= 1");
+  if (shardIndex < 1 || shardIndex > shardCount)
+    bad("shardIndex", std::to_string(shardIndex), "must be between 1 and shardCount = " + std::to_string(shardCount));
+}
+
+std::vector<long> shardRows(long rows, int shardIndex, int shardCount) {
+  std::vector<long> out;
+  for (long r = shardIndex - 1; r < rows; r += shardCount) out.push_back(r);
+  return out;
+}
+
+SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysisResult* curves, InpFile* caseModelOut,
+                     const SweepRowHook* hook) {
+  const SweepSpec& spec = sm.spec;
+  const long nConf = static_cast<long>(spec.configurations.size());
+  SweepRow row;
+  row.index = r;
+  row.caseIndex = static_cast<int>(r / nConf);
+  row.failedEngine = spec.configurations[static_cast<size_t>(r % nConf)];
+  InpFile m = sm.model;
+  try {
+    for (const auto& s : spec.settings) setValue(m, s.ref, s.value);
+    row.parameters = drawCase(spec, row.caseIndex);
+    for (size_t i = 0; i < spec.parameters.size(); ++i) {
+      const auto& p = spec.parameters[i];
+      const double nominal = currentValue(m, p.ref);
+      const double x = row.parameters[i];
+      const double v = p.mode == ApplyMode::Offset ? nominal + x : p.mode == ApplyMode::Scale ? nominal * x : x;
+      row.parameters[i] = v;
+      setValue(m, p.ref, v);
+    }
+    if (row.failedEngine > 0) applyFailure(spec, m, row.failedEngine, row.note);
+    QdrFile q = sm.base;
+    Diagnostics d;
+    RunContext ctx;
+    ctx.inp = &m;
+    ctx.qdr = &q;
+    ctx.qdrPath = "(sweep case in memory)";
+    ctx.projectDir = sm.projectDir;
+    ctx.overwrite = true;
+    ctx.diag = &d;
+    for (const auto& s : sm.rebuild)
+      if (!runDataset(m.datasets[static_cast<size_t>(s.datasetIndex)], ctx)) {
+        std::string msg;
+        for (const auto& e : d.all())
+          if (e.severity == Severity::Error) {
+            msg = e.format();
+            break;
+          }
+        throw MaxqError("case model did not build: " + msg);
+      }
+    LoopAnalysisOptions lo;
+    lo.freq.threads = 1;
+    lo.bode = keepCurves;
+    lo.sigmas = false;
+    LoopAnalysisResult res = analyzeLoops(q, sm.analysis, lo);
+    bool allLoops = true;
+    for (const auto& a : res.axes) {
+      SweepAxisResult ax;
+      for (const auto& g : a.margins.gainMargins) ax.gmDb = std::min(ax.gmDb, std::abs(g.db));
+      if (auto lo2 = a.margins.lowerGm()) ax.lowerGmDb = lo2->db;
+      if (auto up = a.margins.upperGm()) ax.upperGmDb = up->db;
+      for (const auto& p : a.margins.phaseMargins)
+        if (p.deg < ax.pmDeg) {
+          ax.pmDeg = p.deg;
+          ax.pmW = p.w;
+        }
+      ax.loopStable = a.margins.stable;
+      allLoops = allLoops && ax.loopStable;
+      row.axes.push_back(ax);
+    }
+    if (!sm.analysis.closedLoopTitle.empty()) {
+      row.stable = res.closedLoopStable;
+      row.maxRealPole = res.closedLoopMaxRealPole;
+    } else {
+      row.stable = allLoops;
+      row.maxRealPole = NAN;
+    }
+    if (hook && *hook) (*hook)(m, q, row);
+    if (curves) *curves = std::move(res);
+    if (caseModelOut) *caseModelOut = m;
+  } catch (const std::exception& e) {
+    row.error = true;
+    row.stable = false;
+    row.axes.assign(sm.analysis.loopNames.size(), SweepAxisResult{});
+    row.note += e.what();
+  }
+  return row;
+}
+
+std::vector<SweepRow> runSweep(const SweepModel& sm, const SweepRunOptions& opt) {
+  opt.validate();
+  std::vector<long> todo;
+  for (long r : shardRows(sm.spec.rows(), opt.shardIndex, opt.shardCount))
+    if (!std::binary_search(opt.skip.begin(), opt.skip.end(), r)) todo.push_back(r);
+  std::vector<SweepRow> out(todo.size());
+  std::vector<bool> doneFlags(todo.size(), false);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> cancel{false};
+  std::mutex mu;
+  long done = 0;
+  auto work = [&]() {
+    for (;;) {
+      if (cancel) return;
+      const size_t i = next++;
+      if (i >= todo.size()) return;
+      SweepRow row = runSweepRow(sm, todo[i], false, nullptr, nullptr, &opt.hook);
+      std::lock_guard<std::mutex> lock(mu);
+      out[i] = row;
+      doneFlags[i] = true;
+      ++done;
+      if (opt.onRow && !opt.onRow(out[i], done, static_cast<long>(todo.size()))) cancel = true;
+    }
+  };
+  const int nThreads = std::max(1, std::min<int>(opt.threads, static_cast<int>(todo.size())));
+  if (nThreads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < nThreads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+  std::vector<SweepRow> finished;
+  for (size_t i = 0; i < out.size(); ++i)
+    if (doneFlags[i]) finished.push_back(std::move(out[i]));
+  return finished;
+}
+
+// ---- statistics ----
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) - 1.0) * p / 100.0;
+  const size_t lo = static_cast<size_t>(std::floor(h));
+  const size_t hi = std::min(lo + 1, v.size() - 1);
+  const double frac = h - static_cast<double>(lo);
+  if (frac == 0.0 || v[lo] == v[hi]) return v[lo];
+  return v[lo] + frac * (v[hi] - v[lo]);
+}
+
+namespace {
+std::vector<double> ranks(const std::vector<double>& x) {
+  std::vector<size_t> idx(x.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
+  std::vector<double> r(x.size());
+  for (size_t i = 0; i < idx.size();) {
+    size_t j = i;
+    while (j + 1 < idx.size() && x[idx[j + 1]] == x[idx[i]]) ++j;
+    const double avg = (static_cast<double>(i) + static_cast<double>(j)) / 2.0 + 1.0;
+    for (size_t t = i; t <= j; ++t) r[idx[t]] = avg;
+    i = j + 1;
+  }
+  return r;
+}
+}  // namespace
+
+double rankCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size() || x.size() < 2) return NAN;
+  const auto rx = ranks(x), ry = ranks(y);
+  const double n = static_cast<double>(x.size());
+  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / n;
+  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / n;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < rx.size(); ++i) {
+    sxy += (rx[i] - mx) * (ry[i] - my);
+    sxx += (rx[i] - mx) * (rx[i] - mx);
+    syy += (ry[i] - my) * (ry[i] - my);
+  }
+  if (sxx <= 0 || syy <= 0) return NAN;
+  return sxy / std::sqrt(sxx * syy);
+}
+
+bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row) {
+  if (row.error || !row.stable) return false;
+  for (const auto& a : row.axes)
+    if (!(a.gmDb >= meta.gmRequirementDb) || !(a.pmDeg >= meta.pmRequirementDeg)) return false;
+  return true;
+}
+
+double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis, bool* isGm) {
+  double worst = INFINITY;
+  int wa = 0;
+  bool wg = true;
+  for (size_t i = 0; i < row.axes.size(); ++i) {
+    const auto& a = row.axes[i];
+    const double g = meta.gmRequirementDb > 0 ? a.gmDb / meta.gmRequirementDb : a.gmDb;
+    const double p = meta.pmRequirementDeg > 0 ? a.pmDeg / meta.pmRequirementDeg : a.pmDeg;
+    if (g < worst) worst = g, wa = static_cast<int>(i), wg = true;
+    if (p < worst) worst = p, wa = static_cast<int>(i), wg = false;
+  }
+  if (row.error || !row.stable) worst = -INFINITY;
+  if (axis) *axis = wa;
+  if (isGm) *isGm = wg;
+  return worst;
+}
+
+std::vector<AxisStatistics> sweepStatistics(const SweepTable& t) {
+  std::vector<AxisStatistics> out;
+  for (int conf : t.meta.configurations) {
+    for (size_t a = 0; a < t.meta.axisNames.size(); ++a) {
+      AxisStatistics s;
+      s.axis = t.meta.axisNames[a];
+      s.configuration = conf;
+      std::vector<double> gm, pm;
+      long meeting = 0, all = 0;
+      for (const auto& r : t.rows) {
+        if (r.failedEngine != conf) continue;
+        ++all;
+        if (rowMeetsRequirements(t.meta, r)) ++meeting;
+        if (r.error || a >= r.axes.size()) continue;
+        gm.push_back(r.axes[a].gmDb);
+        pm.push_back(r.axes[a].pmDeg);
+      }
+      s.count = static_cast<long>(gm.size());
+      if (!gm.empty()) {
+        s.gmMin = *std::min_element(gm.begin(), gm.end());
+        s.pmMin = *std::min_element(pm.begin(), pm.end());
+        s.gmP1 = percentile(gm, 1), s.gmP5 = percentile(gm, 5), s.gmP50 = percentile(gm, 50);
+        s.pmP1 = percentile(pm, 1), s.pmP5 = percentile(pm, 5), s.pmP50 = percentile(pm, 50);
+      } else {
+        s.gmMin = s.gmP1 = s.gmP5 = s.gmP50 = s.pmMin = s.pmP1 = s.pmP5 = s.pmP50 = NAN;
+      }
+      s.fractionMeeting = all ? static_cast<double>(meeting) / static_cast<double>(all) : NAN;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+namespace {
+void axisObject(JsonWriter& j, const SweepMeta& m, const SweepRow& r, double SweepAxisResult::*field) {
+  j.beginObject();
+  for (size_t a = 0; a < m.axisNames.size() && a < r.axes.size(); ++a) j.key(m.axisNames[a]).value(r.axes[a].*field);
+  j.endObject();
+}
+
+void rowParameters(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
+  j.beginObject();
+  for (size_t p = 0; p < m.parameterNames.size() && p < r.parameters.size(); ++p) j.key(m.parameterNames[p]).value(r.parameters[p]);
+  j.endObject();
+}
+
+std::vector<const SweepRow*> worstOrder(const SweepTable& t) {
+  std::vector<std::pair<double, const SweepRow*>> v;
+  for (const auto& r : t.rows) v.push_back({rowWorstMeasure(t.meta, r), &r});
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return a.second->index < b.second->index;
+  });
+  std::vector<const SweepRow*> out;
+  for (auto& p : v) out.push_back(p.second);
+  return out;
+}
+
+std::string csvQuote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+std::string sweepJson(const SweepTable& t) {
+  const SweepMeta& m = t.meta;
+  JsonWriter j;
+  j.beginObject();
+  j.key("campaign").value(m.campaign);
+  j.key("seed").value(std::to_string(m.seed));
+  j.key("kind").value(m.kind);
+  j.key("title").value(m.title);
+  j.key("rows_total").value(m.rows);
+  j.key("rows_present").value(static_cast<long>(t.rows.size()));
+  j.key("complete").value(static_cast<long>(t.rows.size()) == m.rows);
+  j.key("case_count").value(m.cases);
+  j.key("configurations").beginArray();
+  for (int c : m.configurations) j.value(c);
+  j.endArray();
+  j.key("parameters").beginArray();
+  for (const auto& p : m.parameterNames) j.value(p);
+  j.endArray();
+  j.key("axes").beginArray();
+  for (const auto& a : m.axisNames) j.value(a);
+  j.endArray();
+  j.key("requirements").beginObject().key("gm_db").value(m.gmRequirementDb).key("pm_deg").value(m.pmRequirementDeg).endObject();
+  j.key("convention").value("gm_db: smallest |GM| over every phase crossing; pm_deg: smallest PM over every gain crossing; "
+                            "loop-at-a-time (one loop opened, the others closed), negative feedback; null = no crossing");
+  j.key("cases").beginArray();
+  for (const auto& r : t.rows) {
+    int wa = 0;
+    bool wg = true;
+    const double wm = rowWorstMeasure(m, r, &wa, &wg);
+    j.beginObject();
+    j.key("row").value(r.index);
+    j.key("case").value(r.caseIndex);
+    j.key("failed_engine").value(r.failedEngine);
+    j.key("parameters");
+    rowParameters(j, m, r);
+    j.key("gm_db");
+    axisObject(j, m, r, &SweepAxisResult::gmDb);
+    j.key("pm_deg");
+    axisObject(j, m, r, &SweepAxisResult::pmDeg);
+    j.key("lower_gm_db");
+    axisObject(j, m, r, &SweepAxisResult::lowerGmDb);
+    j.key("upper_gm_db");
+    axisObject(j, m, r, &SweepAxisResult::upperGmDb);
+    j.key("pm_w");
+    axisObject(j, m, r, &SweepAxisResult::pmW);
+    j.key("stable").value(r.stable);
+    j.key("max_real_pole").value(r.maxRealPole);
+    j.key("meets_requirements").value(rowMeetsRequirements(m, r));
+    j.key("worst_axis").value(wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "");
+    j.key("worst_margin").value(wg ? "GM" : "PM");
+    j.key("worst_measure").value(wm);
+    j.key("error").value(r.error);
+    j.key("note").value(r.note);
+    j.endObject();
+  }
+  j.endArray();
+  const auto order = worstOrder(t);
+  j.key("worst");
+  if (order.empty()) {
+    j.null();
+  } else {
+    const SweepRow& w = *order.front();
+    int wa = 0;
+    bool wg = true;
+    const double wm = rowWorstMeasure(m, w, &wa, &wg);
+    j.beginObject();
+    j.key("row").value(w.index).key("case").value(w.caseIndex).key("failed_engine").value(w.failedEngine);
+    j.key("axis").value(wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "");
+    j.key("margin").value(wg ? "GM" : "PM");
+    j.key("value").value(w.axes.empty() ? NAN : (wg ? w.axes[static_cast<size_t>(wa)].gmDb : w.axes[static_cast<size_t>(wa)].pmDeg));
+    j.key("measure").value(wm);
+    j.key("parameters");
+    rowParameters(j, m, w);
+    j.endObject();
+  }
+  j.key("worst_by_axis").beginArray();
+  for (size_t a = 0; a < m.axisNames.size(); ++a) {
+    const SweepRow *g = nullptr, *p = nullptr;
+    for (const auto& r : t.rows) {
+      if (r.error || a >= r.axes.size()) continue;
+      if (!g || r.axes[a].gmDb < g->axes[a].gmDb) g = &r;
+      if (!p || r.axes[a].pmDeg < p->axes[a].pmDeg) p = &r;
+    }
+    j.beginObject().key("axis").value(m.axisNames[a]);
+    j.key("gm_db").value(g ? g->axes[a].gmDb : NAN).key("gm_row").value(g ? g->index : -1L);
+    j.key("pm_deg").value(p ? p->axes[a].pmDeg : NAN).key("pm_row").value(p ? p->index : -1L);
+    j.endObject();
+  }
+  j.endArray();
+  j.key("worst_cases").beginArray();
+  for (size_t i = 0; i < order.size() && i < 10; ++i) {
+    const SweepRow& w = *order[i];
+    int wa = 0;
+    bool wg = true;
+    const double wm = rowWorstMeasure(m, w, &wa, &wg);
+    j.beginObject().key("row").value(w.index).key("case").value(w.caseIndex).key("failed_engine").value(w.failedEngine);
+    j.key("axis").value(wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "");
+    j.key("margin").value(wg ? "GM" : "PM").key("measure").value(wm);
+    j.key("parameters");
+    rowParameters(j, m, w);
+    j.endObject();
+  }
+  j.endArray();
+  j.key("statistics").beginArray();
+  for (const auto& s : sweepStatistics(t)) {
+    j.beginObject().key("failed_engine").value(s.configuration).key("axis").value(s.axis).key("count").value(s.count);
+    j.key("gm_db").beginObject().key("min").value(s.gmMin).key("p1").value(s.gmP1).key("p5").value(s.gmP5).key("p50").value(s.gmP50).endObject();
+    j.key("pm_deg").beginObject().key("min").value(s.pmMin).key("p1").value(s.pmP1).key("p5").value(s.pmP5).key("p50").value(s.pmP50).endObject();
+    j.key("fraction_meeting_requirements").value(s.fractionMeeting);
+    j.endObject();
+  }
+  j.endArray();
+  j.key("sensitivity").beginArray();
+  if (!m.parameterNames.empty()) {
+    for (int conf : m.configurations)
+      for (size_t a = 0; a < m.axisNames.size(); ++a)
+        for (size_t p = 0; p < m.parameterNames.size(); ++p) {
+          std::vector<double> x, g, ph;
+          for (const auto& r : t.rows) {
+            if (r.failedEngine != conf || r.error || a >= r.axes.size() || p >= r.parameters.size()) continue;
+            x.push_back(r.parameters[p]);
+            g.push_back(r.axes[a].gmDb);
+            ph.push_back(r.axes[a].pmDeg);
+          }
+          j.beginObject().key("failed_engine").value(conf).key("axis").value(m.axisNames[a]).key("parameter").value(m.parameterNames[p]);
+          j.key("gm_db_rank_correlation").value(rankCorrelation(x, g));
+          j.key("pm_deg_rank_correlation").value(rankCorrelation(x, ph));
+          j.endObject();
+        }
+  }
+  j.endArray();
+  j.endObject();
+  return j.str() + "\n";
+}
+
+std::string sweepCsv(const SweepTable& t) {
+  const SweepMeta& m = t.meta;
+  std::ostringstream os;
+  os << "row,case,failed_engine";
+  for (const auto& p : m.parameterNames) os << ',' << csvQuote(p);
+  for (const auto& a : m.axisNames)
+    os << ',' << a << "_gm_db," << a << "_lower_gm_db," << a << "_upper_gm_db," << a << "_pm_deg," << a << "_pm_w";
+  os << ",stable,max_real_pole,meets_requirements,worst_axis,worst_margin,worst_measure,error,note\n";
+  for (const auto& r : t.rows) {
+    int wa = 0;
+    bool wg = true;
+    const double wm = rowWorstMeasure(m, r, &wa, &wg);
+    os << r.index << ',' << r.caseIndex << ',' << r.failedEngine;
+    for (double v : r.parameters) os << ',' << num17(v);
+    for (const auto& a : r.axes)
+      os << ',' << num17(a.gmDb) << ',' << num17(a.lowerGmDb) << ',' << num17(a.upperGmDb) << ',' << num17(a.pmDeg) << ','
+         << num17(a.pmW);
+    os << ',' << (r.stable ? 1 : 0) << ',' << num17(r.maxRealPole) << ',' << (rowMeetsRequirements(m, r) ? 1 : 0) << ','
+       << (wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "") << ',' << (wg ? "GM" : "PM")
+       << ',' << num17(wm) << ',' << (r.error ? 1 : 0) << ',' << csvQuote(r.note) << '\n';
+  }
+  return os.str();
+}
+
+std::string sweepMarkdownTable(const SweepTable& t, size_t maxRows) {
+  const SweepMeta& m = t.meta;
+  std::ostringstream os;
+  os << std::fixed;
+  os << "| row | failed engine |";
+  for (const auto& a : m.axisNames) os << ' ' << a << " GM / PM |";
+  os << " closed loop | worst |\n|---|---|";
+  for (size_t i = 0; i < m.axisNames.size(); ++i) os << "---|";
+  os << "---|---|\n";
+  const auto order = worstOrder(t);
+  for (size_t i = 0; i < order.size() && i < maxRows; ++i) {
+    const SweepRow& r = *order[i];
+    int wa = 0;
+    bool wg = true;
+    rowWorstMeasure(m, r, &wa, &wg);
+    os << "| " << r.index << " | " << (r.failedEngine ? std::to_string(r.failedEngine) : std::string("none")) << " |";
+    for (size_t a = 0; a < r.axes.size(); ++a) {
+      const bool mark = static_cast<int>(a) == wa;
+      os << ' ' << (mark && wg ? "**" : "") << std::setprecision(2) << r.axes[a].gmDb << (mark && wg ? "**" : "") << " / "
+         << (mark && !wg ? "**" : "") << std::setprecision(1) << r.axes[a].pmDeg << (mark && !wg ? "**" : "") << " |";
+    }
+    os << ' ' << (r.error ? "ERROR" : r.stable ? "stable" : "UNSTABLE") << " | "
+       << (wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "") << ' ' << (wg ? "GM" : "PM")
+       << (rowMeetsRequirements(m, r) ? "" : " (misses)") << " |\n";
+  }
+  return os.str();
+}
+
+// ---- case file ----
+std::string caseFileHeader(const SweepMeta& m) {
+  std::ostringstream os;
+  os << "#maxq-sweep\t1\n";
+  os << "#campaign\t" << m.campaign << '\n';
+  os << "#seed\t" << m.seed << '\n';
+  os << "#kind\t" << noTabs(m.kind) << '\n';
+  os << "#title\t" << noTabs(m.title) << '\n';
+  os << "#rows\t" << m.rows << '\n';
+  os << "#cases\t" << m.cases << '\n';
+  os << "#configurations";
+  for (int c : m.configurations) os << '\t' << c;
+  os << "\n#parameters";
+  for (const auto& p : m.parameterNames) os << '\t' << noTabs(p);
+  os << "\n#axes";
+  for (const auto& a : m.axisNames) os << '\t' << noTabs(a);
+  os << "\n#requirements\t" << num17(m.gmRequirementDb) << '\t' << num17(m.pmRequirementDeg) << '\n';
+  os << "#end\n";
+  return os.str();
+}
+
+std::string caseFileLine(const SweepRow& r) {
+  std::ostringstream os;
+  os << "R\t" << r.index << '\t' << r.caseIndex << '\t' << r.failedEngine << '\t' << (r.stable ? 1 : 0) << '\t'
+     << (r.error ? 1 : 0) << '\t' << num17(r.maxRealPole) << '\t' << r.parameters.size();
+  for (double v : r.parameters) os << '\t' << num17(v);
+  os << '\t' << r.axes.size();
+  for (const auto& a : r.axes)
+    os << '\t' << num17(a.gmDb) << '\t' << num17(a.lowerGmDb) << '\t' << num17(a.upperGmDb) << '\t' << num17(a.pmDeg) << '\t'
+       << num17(a.pmW) << '\t' << (a.loopStable ? 1 : 0);
+  os << '\t' << noTabs(r.note);
+  const std::string body = os.str();
+  return body + '\t' + hex16(fnv1a(body)) + '\n';
+}
+
+namespace {
+bool parseRowLine(const std::string& line, SweepRow& r) {
+  auto lastTab = line.rfind('\t');
+  if (lastTab == std::string::npos) return false;
+  const std::string body = line.substr(0, lastTab);
+  if (line.substr(lastTab + 1) != hex16(fnv1a(body))) return false;
+  auto f = splitTabs(body);
+  size_t i = 0;
+  auto take = [&]() -> const std::string* { return i < f.size() ? &f[i++] : nullptr; };
+  auto takeLong = [&](long& v) {
+    const std::string* s = take();
+    if (!s) return false;
+    auto res = std::from_chars(s->data(), s->data() + s->size(), v);
+    return res.ec == std::errc() && res.ptr == s->data() + s->size();
+  };
+  auto takeDouble = [&](double& v) {
+    const std::string* s = take();
+    return s && parseDoubleAny(*s, v);
+  };
+  const std::string* tag = take();
+  if (!tag || *tag != "R") return false;
+  long idx, c, e, st, er, np, na;
+  if (!takeLong(idx) || !takeLong(c) || !takeLong(e) || !takeLong(st) || !takeLong(er)) return false;
+  r.index = idx;
+  r.caseIndex = static_cast<int>(c);
+  r.failedEngine = static_cast<int>(e);
+  r.stable = st != 0;
+  r.error = er != 0;
+  if (!takeDouble(r.maxRealPole) || !takeLong(np) || np < 0 || np > 100000) return false;
+  r.parameters.resize(static_cast<size_t>(np));
+  for (auto& v : r.parameters)
+    if (!takeDouble(v)) return false;
+  if (!takeLong(na) || na < 0 || na > 1000) return false;
+  r.axes.resize(static_cast<size_t>(na));
+  for (auto& a : r.axes) {
+    long ls;
+    if (!takeDouble(a.gmDb) || !takeDouble(a.lowerGmDb) || !takeDouble(a.upperGmDb) || !takeDouble(a.pmDeg) ||
+        !takeDouble(a.pmW) || !takeLong(ls))
+      return false;
+    a.loopStable = ls != 0;
+  }
+  const std::string* note = take();
+  if (!note || i != f.size()) return false;
+  r.note = *note;
+  return true;
+}
+}  // namespace
+
+bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int* dropped) {
+  t = SweepTable{};
+  if (dropped) *dropped = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diag.error({path, 0}, "cannot read the case file");
+    return false;
+  }
+  std::string line;
+  int n = 0;
+  bool end = false, sawMagic = false;
+  std::map<long, SweepRow> rows;
+  SweepMeta& m = t.meta;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!end) {
+      auto f = splitTabs(line);
+      const std::string& k = f[0];
+      auto need = [&](size_t count) {
+        if (f.size() < count) {
+          diag.error({path, n}, "malformed sweep case-file header line '" + line + "'");
+          return false;
+        }
+        return true;
+      };
+      if (n == 1) {
+        if (k != "#maxq-sweep") {
+          diag.error({path, n}, "not a MaxQ sweep case file (expected '#maxq-sweep' on line 1)");
+          return false;
+        }
+        sawMagic = true;
+      } else if (k == "#campaign") {
+        if (!need(2)) return false;
+        m.campaign = f[1];
+      } else if (k == "#seed") {
+        if (!need(2)) return false;
+        std::from_chars(f[1].data(), f[1].data() + f[1].size(), m.seed);
+      } else if (k == "#kind") {
+        if (!need(2)) return false;
+        m.kind = f[1];
+      } else if (k == "#title") {
+        if (!need(2)) return false;
+        m.title = f[1];
+      } else if (k == "#rows") {
+        if (!need(2)) return false;
+        std::from_chars(f[1].data(), f[1].data() + f[1].size(), m.rows);
+      } else if (k == "#cases") {
+        if (!need(2)) return false;
+        std::from_chars(f[1].data(), f[1].data() + f[1].size(), m.cases);
+      } else if (k == "#configurations") {
+        for (size_t i = 1; i < f.size(); ++i) {
+          int c = 0;
+          std::from_chars(f[i].data(), f[i].data() + f[i].size(), c);
+          m.configurations.push_back(c);
+        }
+      } else if (k == "#parameters") {
+        m.parameterNames.assign(f.begin() + 1, f.end());
+      } else if (k == "#axes") {
+        m.axisNames.assign(f.begin() + 1, f.end());
+      } else if (k == "#requirements") {
+        if (!need(3) || !parseDoubleAny(f[1], m.gmRequirementDb) || !parseDoubleAny(f[2], m.pmRequirementDeg)) {
+          diag.error({path, n}, "malformed requirements line");
+          return false;
+        }
+      } else if (k == "#end") {
+        end = true;
+      } else {
+        diag.error({path, n}, "unknown sweep case-file header line '" + line + "'");
+        return false;
+      }
+      continue;
+    }
+    SweepRow r;
+    if (!parseRowLine(line, r) || r.index < 0 || r.index >= m.rows || r.axes.size() != m.axisNames.size() ||
+        r.parameters.size() != m.parameterNames.size()) {
+      if (dropped) ++*dropped;
+      continue;
+    }
+    auto it = rows.find(r.index);
+    if (it != rows.end()) {
+      if (caseFileLine(it->second) != caseFileLine(r)) {
+        diag.error({path, n}, "row " + std::to_string(r.index) + " appears twice with different results");
+        return false;
+      }
+      continue;
+    }
+    rows.emplace(r.index, std::move(r));
+  }
+  if (!sawMagic || !end) {
+    diag.error({path, n}, "the sweep case file's header is incomplete (no '#end' line)");
+    return false;
+  }
+  for (auto& [k, r] : rows) t.rows.push_back(std::move(r));
+  return true;
+}
+
+bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::string>& names, SweepTable& out, Diagnostics& diag) {
+  out = SweepTable{};
+  if (parts.empty()) {
+    diag.error({}, "nothing to merge");
+    return false;
+  }
+  out.meta = parts.front().meta;
+  std::map<long, SweepRow> rows;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const SweepMeta& m = parts[i].meta;
+    const std::string who = i < names.size() ? names[i] : "part " + std::to_string(i + 1);
+    const std::string first = names.empty() ? "part 1" : names[0];
+    if (m.campaign != out.meta.campaign || m.seed != out.meta.seed || m.rows != out.meta.rows) {
+      diag.error({who, 0}, "belongs to another campaign (campaign " + m.campaign + ", seed " + std::to_string(m.seed) + ", " +
+                               std::to_string(m.rows) + " rows) than " + first + " (campaign " + out.meta.campaign + ", seed " +
+                               std::to_string(out.meta.seed) + ", " + std::to_string(out.meta.rows) + " rows); not merged");
+      return false;
+    }
+    for (const auto& r : parts[i].rows) {
+      auto it = rows.find(r.index);
+      if (it != rows.end()) {
+        if (caseFileLine(it->second) != caseFileLine(r)) {
+          diag.error({who, 0}, "row " + std::to_string(r.index) + " differs from the same row of an earlier part");
+          return false;
+        }
+        continue;
+      }
+      rows.emplace(r.index, r);
+    }
+  }
+  for (auto& [k, r] : rows) out.rows.push_back(std::move(r));
+  return true;
+}
+
+std::string caseFileText(const SweepTable& t) {
+  std::string s = caseFileHeader(t.meta);
+  for (const auto& r : t.rows) s += caseFileLine(r);
+  return s;
+}
+
+bool writeSweepReports(const SweepTable& t, const std::string& dir, Diagnostics& diag) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    diag.error({dir, 0}, "cannot create the folder: " + ec.message());
+    return false;
+  }
+  return writeFileAtomically((fs::path(dir) / "sweep.json").string(), sweepJson(t), diag) &&
+         writeFileAtomically((fs::path(dir) / "sweep.csv").string(), sweepCsv(t), diag);
+}
+
+bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions opt, SweepTable& table,
+                   SweepDirResult& result, Diagnostics& diag) {
+  result = SweepDirResult{};
+  try {
+    opt.validate();
+  } catch (const MaxqError& e) {
+    diag.add(e.toDiagnostic());
+    return false;
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    diag.error({dir, 0}, "cannot create the output folder: " + ec.message());
+    return false;
+  }
+  const std::string casePath = (fs::path(dir) / "cases.tsv").string();
+  SweepTable existing;
+  existing.meta = sm.meta;
+  if (fs::exists(casePath)) {
+    SweepTable onDisk;
+    if (!readCaseFile(casePath, onDisk, diag, &result.dropped)) return false;
+    if (onDisk.meta.campaign != sm.meta.campaign || onDisk.meta.seed != sm.meta.seed || onDisk.meta.rows != sm.meta.rows) {
+      diag.error({casePath, 1}, "holds another campaign (campaign " + onDisk.meta.campaign + ", seed " +
+                                    std::to_string(onDisk.meta.seed) + ", " + std::to_string(onDisk.meta.rows) +
+                                    " rows) than this run (campaign " + sm.meta.campaign + ", seed " +
+                                    std::to_string(sm.meta.seed) + ", " + std::to_string(sm.meta.rows) +
+                                    " rows); use another output folder (the dataset or its model changed?)");
+      return false;
+    }
+    existing.rows = std::move(onDisk.rows);
+  }
+  result.resumed = static_cast<long>(existing.rows.size());
+  // Rewrite the file without cut lines before appending.
+  if (!writeFileAtomically(casePath, caseFileText(existing), diag)) return false;
+  for (const auto& r : existing.rows) opt.skip.push_back(r.index);
+  std::sort(opt.skip.begin(), opt.skip.end());
+  std::FILE* f = std::fopen(casePath.c_str(), "ab");
+  if (!f) {
+    diag.error({casePath, 0}, "cannot append to the case file");
+    return false;
+  }
+  bool writeFailed = false;
+  auto userOnRow = opt.onRow;
+  opt.onRow = [&](const SweepRow& row, long done, long total) {
+    const std::string line = caseFileLine(row);
+    if (std::fwrite(line.data(), 1, line.size(), f) != line.size() || std::fflush(f) != 0) {
+      writeFailed = true;
+      return false;
+    }
+    return userOnRow ? userOnRow(row, done, total) : true;
+  };
+  std::vector<SweepRow> ran = runSweep(sm, opt);
+  std::fclose(f);
+  result.ran = static_cast<long>(ran.size());
+  if (writeFailed) {
+    diag.error({casePath, 0}, "writing the case file failed (disk full?); the rows written so far are kept");
+    return false;
+  }
+  const long expected = static_cast<long>(shardRows(sm.spec.rows(), opt.shardIndex, opt.shardCount).size());
+  SweepTable all;
+  int dropped = 0;
+  if (!readCaseFile(casePath, all, diag, &dropped)) return false;
+  long inShard = 0;
+  for (const auto& r : all.rows)
+    if ((r.index % opt.shardCount) == opt.shardIndex - 1) ++inShard;
+  result.cancelled = inShard < expected;
+  table = all;
+  return writeSweepReports(all, dir, diag);
+}
+
+bool processSweepDataset(const Dataset& dataset, RunContext& ctx) {
+  if (!ctx.inp) {
+    ctx.diag->error(dataset.where, "a sweep needs the input file that holds it");
+    return false;
+  }
+  SweepModel sm;
+  if (!prepareSweep(dataset, *ctx.inp, sm, *ctx.diag)) return false;
+  SweepRunOptions opt;
+  opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  SweepTable t;
+  t.meta = sm.meta;
+  t.rows = runSweep(sm, opt);
+  ctx.logLine(std::string(dataset.keyword == kDispersionKeyword ? "Dispersion Analysis: " : "Engine Failure Sweep: ") +
+              dataset.title + " (" + std::to_string(t.rows.size()) + " rows, worst first)");
+  std::istringstream is(sweepMarkdownTable(t));
+  for (std::string l; std::getline(is, l);) ctx.logLine("  " + l);
+  return true;
+}
+
+}  // namespace maxq

@@ -1,0 +1,285 @@
+// Sweep analyses: every engine failure, and Monte Carlo dispersions, of one project.
+//
+// A sweep dataset names a model input file (default: its own file), a FREQUENCY CONTROL ANALYSIS
+// dataset of that file, and what changes from case to case. The model is built once (the model
+// file's batch dataset, without its Convert / Simulation / Frequency Analysis steps, into a
+// systems file kept in memory; nothing is written to the project's .Qdr). Then every row of the
+// sweep
+//
+//   1. copies the parsed model file and changes numbers of its datasets IN MEMORY (the values
+//      of the InpLine items; no input text is generated), in this order: the Set lines, the
+//      parameter draws of the case, the engine failure with its rebalance rule;
+//   2. re-runs, on a copy of the base systems file, every FLIGHT VEHICLE, MIXING LOGIC, ACTUATOR
+//      MODEL and SYSTEM OF TRANSFER FUNCTIONS step of the batch and then the interconnections
+//      named by the sweep's "Interconnection" lines (default: every interconnection of the batch),
+//      in batch order; IMPORT steps are not re-run (their systems come from the base);
+//   3. runs analyzeLoops() (core/project/loop_analysis) on the result, margins only: the
+//      loop-at-a-time margins of every axis and the closed-loop stability (max Re(eig A)).
+//
+// Rows: row r = c * nConfigurations + j for case c (parameter draw c; c = 0 .. Cases-1) and
+// configuration j (failed engine F_j, 0 = none). An engine-failure sweep has one case (no
+// parameters) and one configuration per failed engine; a dispersion has Cases cases and, by
+// default, one configuration (no failure).
+//
+// Engine failure k (1-based): engine k's nominal thrust becomes "Failed Thrust" (default 1 lb,
+// as the example's Eng-Out-RLB.Inp does: the engine keeps its place in every vector) and k is
+// added to the "Failed Engines" line of every MIXING LOGIC dataset of the vehicle. Rebalance:
+//   None  the other engines keep their thrusts.
+//   Side  the throttling engines still running are set, per side of the CG (sign of y_g - y_cg),
+//         to equal thrusts that give both sides the same total: T_side = T_rem / 2 with T_rem
+//         the remaining throttling engines' nominal total (or, with "Keep Total Thrust : Yes",
+//         the nominal total of all throttling engines), each engine T = T_side / n_side; an
+//         engine at y = y_cg keeps its thrust. A value above T_max is clipped to T_max (noted in
+//         the row). This is the example's rule (engines 4-6 0.8e6 lb, 7-8 1.2e6 lb) without the
+//         example's rounding: it gives 0.80083e6 and 1.20125e6 lb.
+//   "Recompute Ax : Yes" changes the sensed axial acceleration by the thrust change:
+//         Ax = Ax0 + (sum T - sum T0) / m  (thrust lines along x; drag unchanged).
+//
+// Parameters (dispersions) and Set lines name a number of a dataset by dataset title and field:
+//   Parameter : <dataset title> | <field> | <mode> <distribution>
+//   Set       : <dataset title> | <field> | <value>
+// <field> = <label> [#occurrence] [[value index]], e.g. "Sensed Body Axes Accelerations [1]",
+// "Nominal Thrust #4 [1]" (engine 4), "TF 3 {MRO} -> Output 1 {Pitch Accel Demand}, Gain". The
+// label may be abbreviated to a unique case-insensitive prefix; "#n" picks the n-th line of a
+// repeated label (required when it repeats); "[k]" the k-th value (required when the line has
+// several numbers). Unknown names are errors listing the valid names.
+// <mode>: Offset (value = nominal + x), Scale (value = nominal * x) or Value (value = x).
+// <distribution>: Uniform a b (a <= b), Normal mean sigma k (sigma >= 0, truncated at
+// mean +- k sigma, 0.5 <= k <= 10, by rejection), List v1 v2 ... (one of them, equally likely).
+//
+// Random numbers: case c draws from its own generator seeded by splitmix64(seed, c), in parameter
+// order, so a case is the same whatever thread or shard runs it. Uniform x = a + (b - a) u with
+// u = (next >> 11) 2^-53; Normal by Box-Muller (u1 in (0, 1]).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+#include "io/inp_file.hpp"
+#include "io/qdr_file.hpp"
+#include "project/loop_analysis.hpp"
+
+namespace maxq {
+
+inline constexpr const char* kEngineFailureSweepKeyword = "ENGINE FAILURE SWEEP";
+inline constexpr const char* kDispersionKeyword = "DISPERSION ANALYSIS";
+
+enum class SweepKind { EngineFailure, Dispersion };
+enum class RebalanceRule { None, Side };
+enum class ApplyMode { Offset, Scale, Value };
+enum class Distribution { Uniform, Normal, List };
+
+// One number of one dataset of the model file.
+struct FieldRef {
+  std::string datasetTitle;
+  std::string field;       // as written
+  std::string canonical;   // "<label> #n [k]"
+  int datasetIndex = -1;   // into InpFile::datasets
+  int lineIndex = -1;      // into Dataset::lines
+  int valueIndex = -1;     // into InpLine::values
+  double nominal = 0.0;
+  SourceLocation where;    // the sweep line naming it
+};
+
+struct UncertainParameter {
+  FieldRef ref;
+  ApplyMode mode = ApplyMode::Offset;
+  Distribution dist = Distribution::Uniform;
+  double a = 0.0, b = 0.0, k = 3.0;  // Uniform a b; Normal mean a, sigma b, truncation k
+  std::vector<double> list;
+  std::string name;  // "<dataset title> | <canonical>" (column name in the reports)
+};
+
+struct FixedSetting {
+  FieldRef ref;
+  double value = 0.0;
+};
+
+struct SweepSpec {
+  SweepKind kind = SweepKind::EngineFailure;
+  std::string title;
+  SourceLocation where;
+  std::string modelFile;         // path of the model input file (resolved)
+  std::string analysisTitle;     // FREQUENCY CONTROL ANALYSIS dataset of the model file
+  std::string vehicleTitle;      // "" = the model file's only FLIGHT VEHICLE dataset
+  std::vector<std::string> interconnections;  // empty = every interconnection of the batch
+  std::vector<int> configurations = {0};      // failed engine per configuration, 0 = none
+  double failedThrust = 1.0;     // lb
+  RebalanceRule rebalance = RebalanceRule::None;
+  bool keepTotalThrust = false;
+  bool recomputeAx = false;
+  std::vector<FixedSetting> settings;
+  std::vector<UncertainParameter> parameters;
+  int cases = 1;
+  std::uint64_t seed = 0;
+  double gmRequirementDb = 6.0;   // every |GM| >= this
+  double pmRequirementDeg = 30.0; // every PM >= this
+  SourceLocation whereCases, whereEngines, whereAnalysis;
+
+  long rows() const { return static_cast<long>(cases) * static_cast<long>(configurations.size()); }
+  // Throws MaxqError quoting the field, its value and the rule.
+  void validate() const;
+};
+
+// Reads a sweep dataset (either keyword) of `file`; the model file is read into `model` and
+// every field reference is resolved against it. All problems are reported at their lines.
+bool parseSweepSpec(const Dataset& dataset, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag);
+
+// The valid field names of one dataset (for messages and the GUI).
+std::vector<std::string> fieldNames(const Dataset& dataset);
+
+struct SweepAxisResult {
+  double gmDb = INFINITY;       // smallest |GM| over every phase crossing (inf: none)
+  double lowerGmDb = -INFINITY; // the lower margin closest to 0 dB (-inf: none)
+  double upperGmDb = INFINITY;  // the upper margin closest to 0 dB (inf: none)
+  double pmDeg = INFINITY;      // smallest PM over every gain crossing (inf: none)
+  double pmW = 0.0;             // its frequency, rad/s
+  bool loopStable = false;      // the axis loop closed alone (margins' closed-loop check)
+};
+
+struct SweepRow {
+  long index = 0;             // row number
+  int caseIndex = 0;
+  int failedEngine = 0;       // 0 = none
+  std::vector<double> parameters;       // one value per spec parameter
+  std::vector<SweepAxisResult> axes;
+  bool stable = false;        // closed-loop system stable (every Re(pole) < 0) and no error
+  double maxRealPole = 0.0;
+  std::string note;           // rebalance notes ("engine 8 clipped at T_max") or the error
+  bool error = false;
+};
+
+// Everything a report needs, without the input file (merge works from files alone).
+struct SweepMeta {
+  std::string campaign;       // 16 hex digits: hash of the sweep dataset and the model file
+  std::uint64_t seed = 0;
+  std::string kind;           // "engine failure sweep" / "dispersion"
+  std::string title;
+  long rows = 0;
+  int cases = 0;
+  std::vector<int> configurations;
+  std::vector<std::string> parameterNames;
+  std::vector<std::string> axisNames;
+  double gmRequirementDb = 6.0, pmRequirementDeg = 30.0;
+};
+
+struct SweepTable {
+  SweepMeta meta;
+  std::vector<SweepRow> rows;  // sorted by index, no duplicates
+};
+
+// The model built once, shared (read-only) by every row.
+struct SweepModel {
+  SweepSpec spec;
+  InpFile model;
+  QdrFile base;
+  LoopAnalysisSpec analysis;
+  struct Step { int datasetIndex; SourceLocation where; };
+  std::vector<Step> rebuild;   // re-run per row, in order
+  std::string projectDir;
+  SweepMeta meta;
+};
+
+// Builds the base model (runs the model file's batch in memory). Diagnostics at file:line.
+bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& model, Diagnostics& diag);
+
+// The parameter values of case c (deterministic in (seed, c)).
+std::vector<double> drawCase(const SweepSpec& spec, int caseIndex);
+
+// Per-row extension point, see runSweepRow (trim per case: NOT done).
+using SweepRowHook = std::function<void(const InpFile& caseModel, const QdrFile& caseSystems, SweepRow& row)>;
+
+struct SweepRunOptions {
+  int threads = 1;            // worker threads (>= 1); results do not depend on it
+  int shardIndex = 1;         // K of --shard K/N (1-based)
+  int shardCount = 1;         // N
+  std::vector<long> skip;     // rows already done (resume), sorted
+  bool keepCurves = false;    // keep each axis' loop response (Nichols plots); memory ~ rows
+  SweepRowHook hook;
+  // Called (from the worker threads, serialized) after each row; false cancels.
+  std::function<bool(const SweepRow& row, long done, long total)> onRow;
+  void validate() const;      // throws MaxqError quoting field, value and rule
+};
+
+// The rows of this shard not in `skip`, in index order.
+std::vector<long> shardRows(long rows, int shardIndex, int shardCount);
+
+// One row, evaluated alone (the engine-9 check, the GUI's "open this case").
+// Per-row extension point: called after the margins with the row's model and built systems.
+// Trim and authority per case are meant to come in here once the trim capability lands in the
+// core; that is NOT done: no trim is computed by the sweep today. (SweepRowHook above.)
+// One row, evaluated alone (the engine-9 check, the GUI's "open this case"). `curves` gets the
+// loop analysis (with loop responses when keepCurves), `caseModelOut` the changed model file.
+SweepRow runSweepRow(const SweepModel& model, long rowIndex, bool keepCurves = false,
+                     LoopAnalysisResult* curves = nullptr, InpFile* caseModelOut = nullptr,
+                     const SweepRowHook* hook = nullptr);
+
+// The processor of ENGINE FAILURE SWEEP and DISPERSION ANALYSIS datasets in a batch: runs every
+// row on all cores and logs the table (worst first). Files are written by `maxq-cli sweep`.
+bool processSweepDataset(const Dataset& dataset, RunContext& ctx);
+
+// Runs the shard's rows on `threads` workers; returns the rows it ran, sorted by index.
+std::vector<SweepRow> runSweep(const SweepModel& model, const SweepRunOptions& options);
+
+// ---- reports ----
+struct AxisStatistics {
+  std::string axis;
+  int configuration = 0;      // failed engine, 0 = none
+  long count = 0;
+  double gmMin = 0, gmP1 = 0, gmP5 = 0, gmP50 = 0;
+  double pmMin = 0, pmP1 = 0, pmP5 = 0, pmP50 = 0;
+  double fractionMeeting = 0;  // |GM| >= req and PM >= req and closed loop stable
+};
+// Percentile p in [0, 100] by linear interpolation between order statistics (Octave's
+// prctile method 5 is not used; this is the "type 7" rule: h = (n - 1) p / 100).
+double percentile(std::vector<double> values, double p);
+// Spearman rank correlation (average ranks for ties); NaN when a side has no spread.
+double rankCorrelation(const std::vector<double>& x, const std::vector<double>& y);
+
+std::vector<AxisStatistics> sweepStatistics(const SweepTable& table);
+// The worst-case measure of a row: min over axes of min(gm / gmReq, pm / pmReq) (below 1: a
+// requirement is missed; errors and unstable closed loops give -inf). Sets the axis / margin.
+double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis = nullptr, bool* isGm = nullptr);
+bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row);
+
+std::string sweepJson(const SweepTable& table);
+std::string sweepCsv(const SweepTable& table);
+std::string sweepMarkdownTable(const SweepTable& table, size_t maxRows = 20);
+
+// ---- the resumable case file DIR/cases.tsv ----
+// Header lines "#maxq-sweep ..." (campaign, seed, rows, names) then one line per finished row,
+// each ending with its own checksum: a line cut by a kill is recognized and dropped.
+std::string caseFileHeader(const SweepMeta& meta);
+std::string caseFileLine(const SweepRow& row);
+// Reads a case file: false (and an error at file:line) when it cannot be read or its header is
+// malformed; torn or corrupt trailing lines are dropped (counted in *dropped).
+bool readCaseFile(const std::string& path, SweepTable& table, Diagnostics& diag, int* dropped = nullptr);
+// Merges tables of one campaign (same campaign id, seed and rows); duplicates must agree.
+bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::string>& names, SweepTable& out,
+                 Diagnostics& diag);
+
+// The whole case file of a table (header + one line per row, in index order).
+std::string caseFileText(const SweepTable& table);
+// DIR/sweep.json and DIR/sweep.csv, each written atomically; DIR is created.
+bool writeSweepReports(const SweepTable& table, const std::string& dir, Diagnostics& diag);
+
+// Runs (or resumes) a sweep into DIR: DIR/cases.tsv keeps every finished row (appended and
+// flushed one line at a time, so a killed run loses at most the rows in progress); on start,
+// rows already in DIR/cases.tsv are skipped (a cut last line is dropped); a DIR holding another
+// campaign (campaign id, seed or row count differ) is an error and is left untouched. At the
+// end DIR/sweep.json and DIR/sweep.csv are written from every row in DIR (this shard's and any
+// earlier ones). `table` gets those rows. Returns false with diagnostics on errors.
+struct SweepDirResult {
+  long resumed = 0;   // rows found in DIR at the start
+  long ran = 0;       // rows computed now
+  int dropped = 0;    // cut or corrupt lines dropped from DIR/cases.tsv
+  bool cancelled = false;
+};
+bool runSweepToDir(const SweepModel& model, const std::string& dir, SweepRunOptions options, SweepTable& table,
+                   SweepDirResult& result, Diagnostics& diag);
+
+}  // namespace maxq
