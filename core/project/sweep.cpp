@@ -253,7 +253,19 @@ bool resolveField(const InpFile& model, const std::string& title, const std::str
   }
   const std::string key = normKey(f);
   const auto lines = fieldLines(ds);
-  std::vector<std::string> valid = fieldNames(ds);
+  // Valid names, one per label: "<label> (#1..#9) [1..2]".
+  std::vector<std::string> valid;
+  for (const auto& l : lines) {
+    if (l.occurrence != 1) continue;
+    std::string n = l.label;
+    if (l.occurrences > 1) n += " #1..#" + std::to_string(l.occurrences);
+    if (l.numeric.size() > 1) {
+      n += " [";
+      for (size_t i = 0; i < l.numeric.size(); ++i) n += (i ? "," : "") + std::to_string(l.numeric[i] + 1);
+      n += "]";
+    }
+    valid.push_back(n);
+  }
   auto failList = [&](const std::string& why) {
     diag.error(where, "field '" + fieldText + "' of dataset '" + title + "': " + why + "; valid names: " + joinNames(valid));
     return false;
