@@ -77,6 +77,14 @@ std::string num17(double v) {
   return std::string(buf, r.ptr);
 }
 
+// Shortest text that reads back to the same double (for messages).
+std::string numShort(double v) {
+  if (!std::isfinite(v)) return num17(v);
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 bool parseDoubleAny(const std::string& s, double& v) {
   if (s == "inf") { v = INFINITY; return true; }
   if (s == "-inf") { v = -INFINITY; return true; }
@@ -404,7 +412,7 @@ bool parseDistribution(const std::vector<std::string>& words, const SourceLocati
     p.a = v[0];
     p.b = v[1];
     if (p.b < p.a) {
-      diag.error(at, "Uniform " + num17(p.a) + " " + num17(p.b) + " has a negative width (b - a = " + num17(p.b - p.a) +
+      diag.error(at, "Uniform " + numShort(p.a) + " " + numShort(p.b) + " has a negative width (b - a = " + numShort(p.b - p.a) +
                          "): give a <= b");
       return false;
     }
@@ -418,11 +426,11 @@ bool parseDistribution(const std::vector<std::string>& words, const SourceLocati
     p.b = v[1];
     p.k = v[2];
     if (p.b < 0) {
-      diag.error(at, "Normal sigma = " + num17(p.b) + " is a negative width: sigma must be >= 0");
+      diag.error(at, "Normal sigma = " + numShort(p.b) + " is a negative width: sigma must be >= 0");
       return false;
     }
     if (!(p.k >= 0.5 && p.k <= 10)) {
-      diag.error(at, "Normal truncation k = " + num17(p.k) + ": must be between 0.5 and 10 (sigmas)");
+      diag.error(at, "Normal truncation k = " + numShort(p.k) + ": must be between 0.5 and 10 (sigmas)");
       return false;
     }
   } else if (equalsIgnoreCase(words[1], "List")) {
