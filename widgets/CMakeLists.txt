@@ -8,10 +8,11 @@ set(_render_src
   ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plot_adapter.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_adapter.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/render_plot.hpp)
 add_library(maxq_render STATIC ${_render_src})
 target_include_directories(maxq_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(maxq_render PUBLIC maxq_analysis maxq_sim Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+target_link_libraries(maxq_render PUBLIC maxq_analysis maxq_sim maxq_project Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                       QCustomPlotQt6::QCustomPlotQt6)
 target_compile_options(maxq_render PRIVATE ${MAXQ_WARNINGS})
 

@@ -16,12 +16,18 @@
 #include "project/loop_analysis.hpp"
 #include "project/sweep.hpp"
 
+#ifdef MAXQ_HAVE_RENDER
+#include "render_plot.hpp"
+#include "sweep_plots.hpp"
+#endif
+
 namespace fs = std::filesystem;
 
 namespace maxq::cli {
 
 namespace {
-const char* kSweepUsage = "usage: maxq-cli sweep FILE.Inp --dataset TITLE [--out DIR] [--shard K/N] [--threads N]\n";
+const char* kSweepUsage =
+    "usage: maxq-cli sweep FILE.Inp --dataset TITLE [--out DIR] [--shard K/N] [--threads N] [--no-plots]\n";
 const char* kMergeUsage = "usage: maxq-cli merge DIR1 DIR2 ... --out DIR\n";
 
 bool parsePositive(const std::string& s, int& v) {
@@ -37,6 +43,7 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   std::string outDir = ap.value("out");
   const std::string shard = ap.value("shard", "1/1");
   const std::string threadsText = ap.value("threads");
+  const bool noPlots = ap.flag("no-plots");
   auto pos = ap.positional();
   if (!ap.unused().empty() || pos.size() != 1 || title.empty()) {
     if (!ap.unused().empty()) err << "maxq-cli sweep: unknown option " << ap.unused().front() << '\n';
@@ -112,8 +119,60 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   if (res.resumed) out << "sweep: resumed, " << res.resumed << " row(s) already in " << outDir << "\n";
   if (res.dropped) out << "sweep: dropped " << res.dropped << " cut line(s) of the case file\n";
   out << "sweep: " << res.ran << " row(s) computed; " << table.rows.size() << " of " << table.meta.rows << " rows in "
-      << outDir << " (sweep.json, sweep.csv, cases.tsv)\n\n";
-  out << sweepMarkdownTable(table, 20);
+      << outDir << " (sweep.json, sweep.csv, cases.tsv)\n";
+#ifdef MAXQ_HAVE_RENDER
+  if (!noPlots && !table.rows.empty()) {
+    std::string error;
+    int files = 0;
+    auto render = [&](const plot::PlotSpec& spec, const std::string& name, int h) {
+      if (!plot::renderPlot(spec, (fs::path(outDir) / name).string(), 1000, h, &error)) {
+        err << "sweep: " << error << '\n';
+        return false;
+      }
+      ++files;
+      return true;
+    };
+    if (!render(plot::sweepMarginsSpec(table), "margins.png", 800)) return 1;
+    if (!table.meta.parameterNames.empty()) {
+      if (!render(plot::sweepHistogramSpec(table), "histograms.png", 800)) return 1;
+      for (size_t p = 0; p < table.meta.parameterNames.size(); ++p)
+        if (!render(plot::sweepScatterSpec(table, p), "scatter_" + std::to_string(p + 1) + ".png", 800)) return 1;
+    }
+    // Nichols loci per axis: the nominal model and every row (at most the 20 worst), recomputed
+    // with their loop responses.
+    std::vector<const SweepRow*> shown;
+    for (const auto& r : table.rows) shown.push_back(&r);
+    std::stable_sort(shown.begin(), shown.end(), [&](const SweepRow* a, const SweepRow* b) {
+      return rowWorstMeasure(table.meta, *a) < rowWorstMeasure(table.meta, *b);
+    });
+    if (shown.size() > 20) shown.resize(20);
+    std::sort(shown.begin(), shown.end(), [](const SweepRow* a, const SweepRow* b) { return a->index < b->index; });
+    const LoopAnalysisResult nominal = analyzeLoops(model.base, model.analysis);
+    std::vector<LoopAnalysisResult> curves;
+    std::vector<std::string> names;
+    for (const SweepRow* r : shown) {
+      LoopAnalysisResult c;
+      const SweepRow again = runSweepRow(model, r->index, true, &c);
+      if (again.error) continue;
+      curves.push_back(std::move(c));
+      names.push_back("row " + std::to_string(r->index) + (r->failedEngine ? ", engine " + std::to_string(r->failedEngine) + " out" : ""));
+    }
+    for (size_t a = 0; a < nominal.axes.size(); ++a) {
+      std::vector<plot::NamedNichols> loci;
+      loci.push_back({"nominal", nichols(nominal.axes[a].bode)});
+      for (size_t k = 0; k < curves.size(); ++k)
+        if (a < curves[k].axes.size()) loci.push_back({names[k], nichols(curves[k].axes[a].bode)});
+      const std::string axis = nominal.axes[a].name;
+      if (!render(plot::nicholsSpec(axis + " Axis, " + table.meta.title + " (" + axis + " loop opened, others closed)", loci),
+                  "nichols_" + slugify(axis) + ".png", 700))
+        return 1;
+    }
+    out << "sweep: " << files << " plot(s) written\n";
+  }
+#else
+  (void)noPlots;
+#endif
+  out << '\n' << sweepMarkdownTable(table, 20);
   return 0;
 }
 
