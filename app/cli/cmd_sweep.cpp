@@ -27,7 +27,8 @@ namespace maxq::cli {
 
 namespace {
 const char* kSweepUsage =
-    "usage: maxq-cli sweep FILE.Inp --dataset TITLE [--out DIR] [--shard K/N] [--threads N] [--no-plots]\n";
+    "usage: maxq-cli sweep FILE.Inp --dataset TITLE [--out DIR] [--shard K/N] [--threads N] [--no-plots]\n"
+    "       maxq-cli sweep FILE.Inp --dataset TITLE --export-row R [--out DIR]   (writes DIR/row_R.Inp)\n";
 const char* kMergeUsage = "usage: maxq-cli merge DIR1 DIR2 ... --out DIR\n";
 
 bool parsePositive(const std::string& s, int& v) {
@@ -44,6 +45,7 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string shard = ap.value("shard", "1/1");
   const std::string threadsText = ap.value("threads");
   const bool noPlots = ap.flag("no-plots");
+  const std::string exportRow = ap.value("export-row");
   auto pos = ap.positional();
   if (!ap.unused().empty() || pos.size() != 1 || title.empty()) {
     if (!ap.unused().empty()) err << "maxq-cli sweep: unknown option " << ap.unused().front() << '\n';
@@ -96,6 +98,28 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   if (!prepareSweep(*ds, inp, model, diag)) {
     diag.print(err);
     return 1;
+  }
+  if (!exportRow.empty()) {
+    int r = -1;
+    if (!parsePositive(exportRow, r) || r >= model.spec.rows()) {
+      err << "maxq-cli sweep: --export-row '" << exportRow << "': expected a row number between 0 and " << model.spec.rows() - 1
+          << '\n';
+      return 2;
+    }
+    std::error_code ec;
+    fs::create_directories(outDir, ec);
+    const std::string path = (fs::path(outDir) / ("row_" + std::to_string(r) + ".Inp")).string();
+    try {
+      if (!writeFileAtomically(path, rowInputText(model, r), diag)) {
+        diag.print(err);
+        return 1;
+      }
+    } catch (const MaxqError& e) {
+      err << e.what() << '\n';
+      return 1;
+    }
+    out << "sweep: row " << r << " written to " << path << '\n';
+    return 0;
   }
   const long total = static_cast<long>(shardRows(model.spec.rows(), opt.shardIndex, opt.shardCount).size());
   out << "sweep: " << model.meta.kind << ", campaign " << model.meta.campaign << ", " << model.spec.rows() << " rows ("

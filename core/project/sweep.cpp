@@ -1643,6 +1643,39 @@ bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions
   return writeSweepReports(all, dir, diag);
 }
 
+std::string rowInputText(const SweepModel& sm, long r) {
+  InpFile m;
+  const SweepRow row = runSweepRow(sm, r, false, nullptr, &m);
+  if (row.error) throw MaxqError("row " + std::to_string(r) + " does not build: " + row.note, sm.spec.where);
+  for (size_t d = 0; d < m.datasets.size() && d < sm.model.datasets.size(); ++d) {
+    Dataset& ds = m.datasets[d];
+    const Dataset& orig = sm.model.datasets[d];
+    for (size_t i = 0; i < ds.lines.size() && i < orig.lines.size(); ++i) {
+      const InpLine& l = ds.lines[i];
+      if (l.values == orig.lines[i].values) continue;
+      const long raw = static_cast<long>(l.line) - ds.where.line;
+      if (raw < 0 || raw >= static_cast<long>(ds.rawLines.size())) continue;
+      const std::string& text = ds.rawLines[static_cast<size_t>(raw)];
+      const auto colon = text.rfind(':');
+      if (colon == std::string::npos) continue;
+      std::string values;
+      for (size_t k = 0; k < l.values.size(); ++k) values += (k ? "  " : "") + l.values[k];
+      ds.rawLines[static_cast<size_t>(raw)] = text.substr(0, colon + 1) + " " + values;
+    }
+  }
+  if (!m.datasets.empty()) {
+    std::vector<std::string> note = {
+        "! Row " + std::to_string(r) + " of the sweep '" + sm.spec.title + "' (campaign " + sm.meta.campaign + ", seed " +
+            std::to_string(sm.meta.seed) + "): case " + std::to_string(row.caseIndex) +
+            (row.failedEngine ? ", engine " + std::to_string(row.failedEngine) + " failed" : std::string()) + ".",
+        "! Written by maxq-cli sweep --export-row from " + fs::path(sm.spec.modelFile).filename().string() +
+            "; the lines holding the row's numbers are rewritten, every other line is the model file's."};
+    auto& pre = m.datasets.front().preamble;
+    pre.insert(pre.begin(), note.begin(), note.end());
+  }
+  return inpText(m);
+}
+
 bool processSweepDataset(const Dataset& dataset, RunContext& ctx) {
   if (!ctx.inp) {
     ctx.diag->error(dataset.where, "a sweep needs the input file that holds it");

@@ -218,6 +218,12 @@ SweepRow runSweepRow(const SweepModel& model, long rowIndex, bool keepCurves = f
                      LoopAnalysisResult* curves = nullptr, InpFile* caseModelOut = nullptr,
                      const SweepRowHook* hook = nullptr);
 
+// The input text of one row: the model file with the row's numbers written into its lines (each
+// changed line becomes "<its text up to the last ':'> <values>", every other line verbatim) and
+// a comment naming the sweep, the row and the campaign before the first dataset. It stands
+// alone: its batch builds the row's model. Throws MaxqError when the row does not build.
+std::string rowInputText(const SweepModel& model, long rowIndex);
+
 // The processor of ENGINE FAILURE SWEEP and DISPERSION ANALYSIS datasets in a batch: runs every
 // row on all cores and logs the table (worst first). Files are written by `maxq-cli sweep`.
 bool processSweepDataset(const Dataset& dataset, RunContext& ctx);

@@ -175,6 +175,22 @@ class TestSweep : public QObject {
     QCOMPARE(v.engines[8].thrustNominal, 1.0);
     const double lost = 6 * 9.60970e5 + 3 * 471000. - (3 * 471000. + tRem + 1.0);
     MAXQ_VERIFY_REL_NEAR(v.flight.Ax, 47.5 - lost / 133650., 1e-14);
+    // The row exported as a standalone input file builds the same loops through its own batch.
+    std::string out, err;
+    QCOMPARE(runVerb({"sweep", dir + "/Sweeps.Inp", "--dataset", "Engine 9 as Eng-Out-RLB", "--export-row", "0", "--out",
+                      dir + "/export"}, &out, &err), 0);
+    {
+      BatchOptions bo;
+      bo.overwrite = true;
+      BatchResult br = runBatch(dir + "/export/row_0.Inp", bo);
+      QVERIFY2(br.ok, br.diagnostics.toString().c_str());
+      QdrFile rq = QdrFile::load(dir + "/export/row_0.Qdr", diag);
+      const LoopAnalysisResult exported = analyzeLoops(rq, sm.analysis);
+      for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_TEST_FAIL_IF_(sameMargins(exported.axes[a].margins, ref.axes[a].margins, 1e-9));
+      const std::string text = test::readFile(dir + "/export/row_0.Inp");
+      QVERIFY(text.find("! Row 0 of the sweep 'Engine 9 as Eng-Out-RLB'") == 0);
+      QVERIFY2(text.find("Failed Engines (none = 0)                       : 9\n") != std::string::npos, text.c_str());
+    }
     // The documented comparison: within 0.05 dB and 0.5 deg of the hand-written file.
     for (size_t a = 0; a < ref.axes.size(); ++a) {
       MAXQ_VERIFY_NEAR(srow.axes[a].gmDb, row.axes[a].gmDb, 0.05);
