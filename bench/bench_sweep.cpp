@@ -4,7 +4,7 @@
 //      case at 25,000 points) on 2 threads;
 //   3. where a row's time goes (model rebuild vs loop analysis), on 1 thread;
 //   4. Octave (bench/octave/sweep_case.m) doing the per-case loop work (6 loop-at-a-time
-//      transfers, freqresp on the same grid, allmargin) on the systems of one case, same run.
+//      transfers, freqresp on the same grid, margin) on the systems of one case, same run.
 // Usage: bench_sweep [SOURCE_DIR] [--cases N] [--no-octave] [--out DIR] (--out is ignored).
 #include <chrono>
 #include <cstdio>
@@ -15,6 +15,7 @@
 #include "bench_util.hpp"
 #include "io/inp_file.hpp"
 #include "project/loop_analysis.hpp"
+#include "project/run_context.hpp"
 #include "project/sweep.hpp"
 
 namespace fs = std::filesystem;
@@ -98,9 +99,25 @@ int main(int argc, char** argv) {
   c0 = cpu();
   for (int r = 0; r < n; ++r) analyzeLoops(dsm.base, dsm.analysis, lo);
   const double tLoops = (cpu() - c0) / n;
-  std::printf("one row (3 loops), 1 thread, CPU: %.1f ms = rebuild of the model %.1f ms + loop analysis %.1f ms "
-              "(3 loop-at-a-time margins on 25000 points + closed-loop eigenvalues)\n",
-              1e3 * tRow, 1e3 * (tRow - tLoops), 1e3 * tLoops);
+  // The rebuild alone: copy the model file and the base systems, re-run the rebuild steps.
+  c0 = cpu();
+  for (int r = 0; r < n; ++r) {
+    InpFile m = dsm.model;
+    QdrFile q = dsm.base;
+    Diagnostics d;
+    RunContext ctx;
+    ctx.inp = &m;
+    ctx.qdr = &q;
+    ctx.projectDir = dsm.projectDir;
+    ctx.overwrite = true;
+    ctx.diag = &d;
+    for (const auto& st : dsm.rebuild) runDataset(m.datasets[static_cast<size_t>(st.datasetIndex)], ctx);
+  }
+  const double tBuild = (cpu() - c0) / n;
+  std::printf("one row (3 loops), 1 thread, CPU: %.1f ms; of which rebuilding the model (vehicle, mixing, actuators, "
+              "TFs, 3 interconnections) %.1f ms and the loop analysis (3 loop-at-a-time margins on 25000 points + "
+              "closed-loop eigenvalues) %.1f ms\n",
+              1e3 * tRow, 1e3 * tBuild, 1e3 * tLoops);
 
   // 4. Octave, same run: the open-loop systems of one case (nominal row 0 and engine-9 row 1).
   if (octave) {
@@ -123,7 +140,7 @@ int main(int argc, char** argv) {
       std::printf("Octave did not run:\n%s\n", out.c_str());
     } else {
       const double ours = tDisp / cases, oursCpu = cDisp / cases;
-      std::printf("Octave per case (6 loops: feedback + freqresp 25000 points + allmargin; no model rebuild): "
+      std::printf("Octave per case (6 loops: feedback + freqresp 25000 points + margin; no model rebuild): "
                   "%.3f s wall, %.3f s CPU\n", tOct, cOct);
       std::printf("  %d cases: Octave %.0f s wall (extrapolated from one case), ours %.2f s wall on 2 threads -> "
                   "ratio %.0fx wall; CPU per case %.1f ms vs %.0f ms -> ratio %.0fx CPU\n",

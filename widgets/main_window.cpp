@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "analysis_panes.hpp"
 #include "dialogs.hpp"
@@ -30,6 +31,7 @@
 #include "prompter.hpp"
 #include "session.hpp"
 #include "sim/simulator.hpp"
+#include "sweep_pane.hpp"
 #include "tf_dialog.hpp"
 
 namespace maxq::gui {
@@ -190,6 +192,7 @@ void MainWindow::buildMenus() {
       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
   act(freq, tr("Closed-Loop Singular Values (Sigma)"), "actSigma", [this] { sigmaFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_G));
+  act(freq, tr("Sweeps: Every Engine Failure, Dispersions"), "actSweep", [this] { sweepFlow(); });
   QMenu* lin = prog->addMenu(tr("Creating and Modifying Linear Systems"));
   act(lin, tr("Combine State-Space Systems and Matrices"), "actCombine",
       [this] { runProgramFlow(kInterconnectKeyword, "INTERCONNECTION OF SYSTEMS"); },
@@ -491,6 +494,64 @@ bool MainWindow::frequencyAnalysisFlow() {
         auto* pane = new FrequencyAnalysisPane(m_prompter, *result, this);
         m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Analysis: %1").arg(title)));
         m_lastAnalysis = pane;
+      });
+}
+
+bool MainWindow::sweepFlow() {
+  const QString what = tr("Sweeps");
+  QString path = m_session->inpPath();
+  auto sweepTitles = [](const InpFile& f) {
+    QStringList t;
+    for (const auto& d : f.datasets)
+      if (d.keyword == kEngineFailureSweepKeyword || d.keyword == kDispersionKeyword) t << QString::fromStdString(d.title);
+    return t;
+  };
+  Diagnostics d;
+  InpFile inp = path.isEmpty() ? InpFile{} : readInpFile(path.toStdString(), d);
+  QStringList titles = sweepTitles(inp);
+  if (titles.isEmpty()) {
+    auto other = m_prompter->pickFile(tr("Input File with Sweep Data Sets"), FileMode::Open,
+                                      m_session->projectDir(), tr("Input files (*.Inp *.inp)"));
+    if (!other) return false;
+    path = *other;
+    d.clear();
+    inp = readInpFile(path.toStdString(), d);
+    titles = sweepTitles(inp);
+    if (titles.isEmpty()) {
+      m_prompter->showMessage(MessageKind::Warning, what,
+                              tr("%1 has no ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset").arg(QFileInfo(path).fileName()),
+                              QString::fromStdString(d.toString()));
+      return false;
+    }
+  }
+  const int i = m_prompter->choose(what, tr("Sweep dataset of %1:").arg(QFileInfo(path).fileName()), titles);
+  if (i < 0) return false;
+  const std::string title = titles[i].toStdString();
+  auto model = std::make_shared<SweepModel>();
+  auto table = std::make_shared<SweepTable>();
+  auto file = std::make_shared<InpFile>(std::move(inp));
+  return m_session->runJob(what + ": " + titles[i],
+      [model, table, file, title](RunContext& ctx) {
+        const Dataset* ds = nullptr;
+        for (const auto& x : file->datasets)
+          if (x.title == title && (x.keyword == kEngineFailureSweepKeyword || x.keyword == kDispersionKeyword)) ds = &x;
+        if (!ds || !prepareSweep(*ds, *file, *model, *ctx.diag)) return false;
+        SweepRunOptions opt;
+        opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        opt.onRow = [&ctx](const SweepRow&, long done, long total) {
+          return !ctx.progress || ctx.progress(static_cast<double>(done) / static_cast<double>(total),
+                                               std::to_string(done) + "/" + std::to_string(total) + " rows");
+        };
+        table->meta = model->meta;
+        table->rows = runSweep(*model, opt);
+        ctx.logLine("Sweep '" + title + "': " + std::to_string(table->rows.size()) + " of " +
+                    std::to_string(model->meta.rows) + " rows");
+        return true;
+      },
+      [this, model, table, t = titles[i]](bool ok) {
+        if (!ok) return;
+        auto* pane = new SweepPane(m_prompter, model, *table, this);
+        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Sweep: %1").arg(t)));
       });
 }
 

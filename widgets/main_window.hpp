@@ -66,6 +66,10 @@ class MainWindow : public QMainWindow {
   // Singular values of a closed-loop system from chosen inputs to chosen outputs (e.g. gust to
   // alpha and beta, attitude command to attitude), logspace(-4, 2.5, 25000), off the GUI thread.
   bool sigmaFlow();
+  // Program Functions > Frequency Control Analysis > Sweeps: picks an ENGINE FAILURE SWEEP or
+  // DISPERSION ANALYSIS dataset of the current input file (or of a chosen .Inp when it has
+  // none), runs every row on the worker (all cores; progress, cancel) and opens a SweepPane.
+  bool sweepFlow();
   class FrequencyAnalysisPane* lastAnalysis() const { return m_lastAnalysis; }
   InpEditor* openInputEditor(const QString& path = {}, int line = 0);
   QdrViewer* openQdrViewer();

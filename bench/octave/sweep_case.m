@@ -2,7 +2,8 @@ function sweep_case(dir, ncases)
   % Octave side of bench_sweep: the per-case work of a margins-only dispersion case of the
   % example, as a plain loop: for the nominal and the engine-9-out open-loop systems (A*.txt ...
   % written by bench_sweep; the model is NOT rebuilt here), each of the 3 loops opened with the
-  % other two closed, its response on logspace(-4, 2.5, 25000) and allmargin. Prints the time of
+  % other two closed, its response on logspace(-4, 2.5, 25000) and margin (control 3.4 has no
+  % allmargin). Prints the time of
   % one case (best of NCASES repetitions).
   pkg load control;
   cd(dir);
@@ -23,12 +24,12 @@ function sweep_case(dir, ncases)
         T = feedback(L, K);
         Li = T(i, i);
         H = freqresp(Li, w);
-        m = allmargin(Li);
+        [gm, pm, wpc, wgc] = margin(Li);
       end
     end
     best = min(best, toc); bestCpu = min(bestCpu, cputime - c0);
   end
   printf('octave_case_seconds %.6f\n', best);
   printf('octave_case_cpu_seconds %.6f\n', bestCpu);
-  printf('octave_last_pm %.6f\n', min([m.PhaseMargin, inf]));
+  printf('octave_last_pm %.6f\n', pm);
 end

@@ -17,3 +17,13 @@ target_compile_definitions(test_gui_example PRIVATE MAXQ_TEST_TMP="${MAXQ_TEST_T
 add_test(NAME test_gui_example COMMAND test_gui_example)
 set_tests_properties(test_gui_example PROPERTIES TIMEOUT 600 LABELS "gui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
+
+# The sweep pane on the bundled example's Sweeps-RLB.Inp (every engine out).
+add_executable(test_gui_sweep test_gui_sweep.cpp)
+set_target_properties(test_gui_sweep PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_sweep PRIVATE maxq_widgets Qt6::Test)
+target_compile_options(test_gui_sweep PRIVATE ${MAXQ_WARNINGS})
+target_compile_definitions(test_gui_sweep PRIVATE MAXQ_TEST_TMP="${MAXQ_TEST_TMP}")
+add_test(NAME test_gui_sweep COMMAND test_gui_sweep)
+set_tests_properties(test_gui_sweep PROPERTIES TIMEOUT 300 LABELS "gui"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
