@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QtTest/QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -463,7 +464,22 @@ class TestSweep : public QObject {
     QCOMPARE(runVerb({"sweep", inp, "--dataset", "A", "--threads", "0"}, &out, &err), 2);
     QCOMPARE(runVerb({"sweep", inp, "--dataset", "Nope"}, &out, &err), 1);
     QVERIFY2(err.find("(it has: 'A', 'B')") != std::string::npos, err.c_str());
-    QCOMPARE(runVerb({"sweep", inp, "--dataset", "A", "--out", dir + "/a"}, &out, &err), 0);
+    QVERIFY2(runVerb({"sweep", inp, "--dataset", "A", "--out", dir + "/a"}, &out, &err) == 0, err.c_str());
+    // Reports and (offscreen) plots of a dispersion.
+    QVERIFY2(out.find("2 row(s) computed; 2 of 2 rows") != std::string::npos, out.c_str());
+    {
+      const std::string csv = test::readFile(dir + "/a/sweep.csv");
+      QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), 3L);  // header + 2 rows
+      QVERIFY(csv.rfind("row,case,failed_engine,", 0) == 0);
+    }
+#ifdef MAXQ_HAVE_RENDER
+    for (const char* png : {"margins.png", "histograms.png", "scatter_1.png", "nichols_roll.png", "nichols_pitch.png",
+                            "nichols_yaw.png"}) {
+      const std::string f = dir + "/a/" + png;
+      QVERIFY2(fs::exists(f) && fs::file_size(f) > 10000, f.c_str());
+      QCOMPARE(test::readFile(f).substr(1, 3), std::string("PNG"));
+    }
+#endif
     QCOMPARE(runVerb({"sweep", inp, "--dataset", "B", "--out", dir + "/b"}, &out, &err), 0);
     // B into A's folder: another campaign, refused, A's rows untouched.
     const std::string before = test::readFile(dir + "/a/cases.tsv");
@@ -492,5 +508,6 @@ class TestSweep : public QObject {
   }
 };
 
-QTEST_GUILESS_MAIN(TestSweep)
+// QTEST_MAIN (a QApplication, offscreen): the in-process `maxq-cli sweep` runs render their plots.
+QTEST_MAIN(TestSweep)
 #include "test_sweep.moc"
