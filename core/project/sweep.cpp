@@ -547,7 +547,7 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       const std::string t = trimCopy(l->valueText);
       auto r = std::from_chars(t.data(), t.data() + t.size(), s);
       if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-        diag.error(at, "the seed must be a non-negative integer, found '" + t + "'");
+        diag.error(at, "'Seed' must be a non-negative integer (the random-number seed), found '" + t + "'");
       else spec.seed = s;
     } else if (startsWithCi(k, "requirement")) {
       // "GM >= 6 dB" or "PM >= 30 deg"
