@@ -483,7 +483,8 @@ void SweepSpec::validate() const {
 
 bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag) {
   const int before = diag.errorCount();
-  spec = SweepSpec{};
+  static const SweepSpec kFresh;  // (copying a named default avoids a GCC 12 -Wmaybe-uninitialized false positive)
+  spec = kFresh;
   spec.title = ds.title;
   spec.where = ds.where;
   spec.kind = ds.keyword == kDispersionKeyword ? SweepKind::Dispersion : SweepKind::EngineFailure;
@@ -660,7 +661,8 @@ std::vector<double> drawCase(const SweepSpec& spec, int caseIndex) {
 
 bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, Diagnostics& diag) {
   const int before = diag.errorCount();
-  sm = SweepModel{};
+  static const SweepModel kFreshModel;
+  sm = kFreshModel;
   if (!parseSweepSpec(dataset, file, sm.spec, sm.model, diag)) return false;
   SweepSpec& spec = sm.spec;
   InpFile& model = sm.model;
