@@ -225,6 +225,15 @@ class TestSweep : public QObject {
     }
     // ... and a non-mirror pair differs (the check can fail).
     QVERIFY(std::abs(rows[0].axes[2].pmDeg - rows[3].axes[2].pmDeg) > 1e-3);
+    // The dataset also runs as a batch step (processor table): it logs the table, worst first.
+    std::ostringstream log;
+    BatchOptions bo;
+    bo.datasets = {"All"};
+    bo.log = &log;
+    BatchResult br = runBatch(dir + "/Sweeps.Inp", bo);
+    QVERIFY2(br.ok, br.diagnostics.toString().c_str());
+    QVERIFY2(log.str().find("Engine Failure Sweep: All (9 rows, worst first)") != std::string::npos, log.str().c_str());
+    QVERIFY2(log.str().find("| 6 | 7 | ") != std::string::npos, log.str().c_str());  // engine 7 out is the worst
   }
 
   // Zero-width dispersions: N cases equal to each other and to the nominal analysis.
