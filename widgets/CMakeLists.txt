@@ -1,6 +1,6 @@
 # The widget layer, in four targets:
 #   maxq_plotspec       - PlotSpec (plain data) and the builders that turn core results into
-#                         specs (Nichols, Bode, sigma, time histories). No Qt: built even with
+#                         specs (Nichols, Bode, sigma, time histories, sweeps). No Qt: built even with
 #                         MAXQ_BUILD_GUI=OFF, used by the CLI.
 #   maxq_render         - PlotSpec -> QCustomPlot, on screen or offscreen (PNG/PDF/SVG/CSV).
 #   maxq_render_plugin  - maxq_render as a loadable module (lib/maxq/maxq_render_plugin.so) that
@@ -11,9 +11,10 @@ set(MAXQ_RENDER_ABI "${PROJECT_VERSION}-${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COM
     CACHE INTERNAL "ABI tag shared by maxq-cli and its render plugin")
 add_library(maxq_plotspec STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.hpp)
 target_include_directories(maxq_plotspec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(maxq_plotspec PUBLIC maxq_analysis maxq_sim)
+target_link_libraries(maxq_plotspec PUBLIC maxq_analysis maxq_sim maxq_project)
 target_compile_options(maxq_plotspec PRIVATE ${MAXQ_WARNINGS})
 set_target_properties(maxq_plotspec PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -44,7 +45,8 @@ install(TARGETS maxq_render_plugin LIBRARY DESTINATION lib/maxq)
 file(GLOB _w_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 list(REMOVE_ITEM _w_src ${_render_src} ${CMAKE_CURRENT_SOURCE_DIR}/render_plugin.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.hpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.hpp)
 add_library(maxq_widgets STATIC ${_w_src} ${CMAKE_SOURCE_DIR}/resources/maxq.qrc)
 target_include_directories(maxq_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxq_widgets PUBLIC maxq_core maxq_render Qt6::Widgets Qt6::PrintSupport

@@ -70,6 +70,10 @@ class MainWindow : public QMainWindow {
   // Analysis: picks a TRIM dataset of the current input file, trims on the worker and opens the
   // results pane (TrimPane), plus the trim histories when the dataset has a trajectory table.
   bool trimFlow();
+  // Program Functions > Frequency Control Analysis > Sweeps: picks an ENGINE FAILURE SWEEP or
+  // DISPERSION ANALYSIS dataset of the current input file (or of a chosen .Inp when it has
+  // none), runs every row on the worker (all cores; progress, cancel) and opens a SweepPane.
+  bool sweepFlow();
   class FrequencyAnalysisPane* lastAnalysis() const { return m_lastAnalysis; }
   InpEditor* openInputEditor(const QString& path = {}, int line = 0);
   QdrViewer* openQdrViewer();

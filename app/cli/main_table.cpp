@@ -22,6 +22,8 @@ int cmdAnalyze(const Args&, std::ostream& out, std::ostream& err);
 int cmdPlot(const Args&, std::ostream& out, std::ostream& err);
 int cmdExample(const Args&, std::ostream& out, std::ostream& err);
 int cmdTrim(const Args&, std::ostream& out, std::ostream& err);
+int cmdSweep(const Args&, std::ostream& out, std::ostream& err);
+int cmdMerge(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -40,6 +42,8 @@ const std::vector<Command>& commands() {
       {"trim", "trim and static performance (control authority) of a TRIM dataset (--json for JSON)", cmdTrim},
       {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
       {"example", "copy the bundled example project into DIR/multi-engine-rlb, to run it there", cmdExample},
+      {"sweep", "run an ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset (--out DIR, --shard K/N, --threads N; resumable)", cmdSweep},
+      {"merge", "merge sweep shard folders of one campaign into one report (--out DIR)", cmdMerge},
   };
   return table;
 }

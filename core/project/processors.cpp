@@ -17,6 +17,7 @@ bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx);  
 bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx);    // linear_processors.cpp
 bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
 bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);  // sim_processor.cpp
+bool processSweepDataset(const Dataset& dataset, RunContext& ctx);  // sweep.cpp
 
 const std::vector<ProcessorInfo>& datasetProcessors() {
   static const std::vector<ProcessorInfo> table = {
@@ -31,6 +32,8 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
       {"SIMULATION", "Simulation", processSimulationDataset},
       {kTrimKeyword, "Trim / Static Performance", processTrimDataset},
+      {"ENGINE FAILURE SWEEP", "Engine Failure Sweep", processSweepDataset},
+      {"DISPERSION ANALYSIS", "Dispersion Analysis", processSweepDataset},
   };
   return table;
 }
@@ -47,6 +50,8 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
       {"Simulation", "SIMULATION"},
       {"Trim", "TRIM / STATIC PERFORMANCE ANALYSIS"},
+      {"Engine Failure Sweep", "ENGINE FAILURE SWEEP"},
+      {"Dispersion Analysis", "DISPERSION ANALYSIS"},
   };
   return table;
 }

@@ -22,3 +22,12 @@ set_tests_properties(test_gui_example PROPERTIES TIMEOUT 600 LABELS "gui"
 maxq_add_qtest(test_first_start SOURCES test_first_start.cpp LIBS maxq_widgets LABELS "gui")
 # Trim/ Static Performance Analysis from the menu on the example's nominal input file.
 maxq_add_qtest(test_gui_trim SOURCES test_gui_trim.cpp LIBS maxq_widgets LABELS gui)
+# The sweep pane on the bundled example's Sweeps-RLB.Inp (every engine out).
+add_executable(test_gui_sweep test_gui_sweep.cpp)
+set_target_properties(test_gui_sweep PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_sweep PRIVATE maxq_widgets Qt6::Test)
+target_compile_options(test_gui_sweep PRIVATE ${MAXQ_WARNINGS})
+target_compile_definitions(test_gui_sweep PRIVATE MAXQ_TEST_TMP="${MAXQ_TEST_TMP}")
+add_test(NAME test_gui_sweep COMMAND test_gui_sweep)
+set_tests_properties(test_gui_sweep PROPERTIES TIMEOUT 300 LABELS "gui"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
