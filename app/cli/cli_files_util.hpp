@@ -6,8 +6,11 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "common/paths.hpp"
+#include "common/text.hpp"
 #include "io/qdr_file.hpp"
 
 namespace maxq::cli {
@@ -51,6 +54,30 @@ inline std::optional<QdrFile> loadExistingQdr(const std::string& path, std::ostr
   diag.print(err);
   if (diag.hasErrors()) return std::nullopt;
   return q;
+}
+
+// The CLI side of the path policy (docs/limits.md): an output flag (--csv, --mfile, --mat, ...)
+// may not name a file the verb reads or runs (the .Qdr in use, the .Inp being run, an input
+// table), nor any input file (.Inp) or systems file (.Qdr). Prints why and returns true (exit 2).
+inline bool refuseOutput(const char* verb, const char* flag, const std::string& output,
+                         const std::vector<std::string>& inUse, std::ostream& err) {
+  if (output.empty()) return false;
+  for (const auto& f : inUse) {
+    if (!f.empty() && sameFile(output, f)) {
+      err << "maxq-cli " << verb << ": --" << flag << " " << quoteForMessage(output, 200) << " is "
+          << (hasExtension(f, ".Qdr") ? "the systems file in use" : hasExtension(f, ".Inp") ? "the input file being run"
+                                                                                            : "an input of this command")
+          << "; choose another output file\n";
+      return true;
+    }
+  }
+  if (hasExtension(output, ".Qdr") || hasExtension(output, ".Inp")) {
+    err << "maxq-cli " << verb << ": --" << flag << " " << quoteForMessage(output, 200)
+        << " ends in " << std::filesystem::path(output).extension().string()
+        << ": an output of this command must not be named like an input file (.Inp) or a systems file (.Qdr)\n";
+    return true;
+  }
+  return false;
 }
 
 inline std::string listOf(const std::vector<std::string>& names) {

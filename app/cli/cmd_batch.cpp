@@ -1,4 +1,6 @@
 // maxq-cli batch FILE.Inp [--dataset TITLE]... [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet]
+//                [--allow-outside-project]
+#include <filesystem>
 #include <iostream>
 
 #include "cli_files_util.hpp"
@@ -14,11 +16,23 @@ int cmdBatch(const Args& args, std::ostream& out, std::ostream& err) {
   opt.qdrPath = p.value("qdr");
   opt.batchTitle = p.value("batch");
   if (p.flag("keep-succeeded")) opt.savePolicy = SavePolicy::KeepSucceeded;
+  opt.allowOutsideProject = p.flag("allow-outside-project");
   const bool quiet = p.flag("quiet");
   if (!checkUsage(p, 1, "batch",
-                  "FILE.Inp [--dataset TITLE]... [--batch TITLE] [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet]",
+                  "FILE.Inp [--dataset TITLE]... [--batch TITLE] [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet] "
+                  "[--allow-outside-project]",
                   err))
     return 2;
+  std::error_code ec;
+  if (!opt.qdrPath.empty() && std::filesystem::is_directory(opt.qdrPath, ec)) {
+    err << "maxq-cli batch: --qdr " << quoteForMessage(opt.qdrPath, 200)
+        << " is a folder; give the name of the systems file (.Qdr)\n";
+    return 2;
+  }
+  if (!opt.qdrPath.empty() && sameFile(opt.qdrPath, p.positional()[0])) {
+    err << "maxq-cli batch: --qdr " << quoteForMessage(opt.qdrPath, 200) << " is the input file being run\n";
+    return 2;
+  }
   Diagnostics check;
   if (!opt.validate(check)) {
     check.print(err);

@@ -26,6 +26,14 @@ int cmdExport(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const std::string path = p.positional()[0];
+  if (refuseOutput("export", hasMFile ? "mfile" : "mat", hasMFile ? mfile : mat, {path}, err)) return 2;
+  if (hasSystem && hasMat && !mat5) {
+    const fs::path base(mat);
+    for (const char* part : {"A", "B", "C", "D"})
+      if (refuseOutput("export", "mat", (base.parent_path() / (base.stem().string() + "_" + part + base.extension().string())).string(),
+                       {path}, err))
+        return 2;
+  }
   auto q = loadExistingQdr(path, err);
   if (!q) return 1;
   Diagnostics diag;

@@ -9,6 +9,8 @@
 // This file also holds the helpers shared by the analysis verbs (freq, margins, sigma, plot),
 // declared in analysis_verbs.hpp.
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -16,7 +18,10 @@
 #include "analysis/bode.hpp"
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
+#include "cli_files_util.hpp"
 #include "common/diagnostics.hpp"
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
 #include "io/qdr_file.hpp"
 
 namespace maxq::cli::analysis_verbs {
@@ -25,8 +30,8 @@ namespace maxq::cli::analysis_verbs {
 bool loadSystem(const std::string& verb, const std::string& path, const std::string& title,
                 StateSpace& sys, std::ostream& err) {
   {
-    std::ifstream probe(path);
-    if (!probe) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {  // (never opened here: it may be a FIFO)
       err << path << ": error: cannot open the systems file\n";
       return false;
     }
@@ -54,24 +59,10 @@ bool loadSystem(const std::string& verb, const std::string& path, const std::str
   return true;
 }
 
-bool parseDouble(const std::string& s, double& v) {
-  try {
-    size_t pos = 0;
-    v = std::stod(s, &pos);
-    return pos == s.size() && std::isfinite(v);
-  } catch (...) {
-    return false;
-  }
-}
+bool parseDouble(const std::string& s, double& v, std::string* why) { return parseReal(s, v, why); }
 
-bool parseInt(const std::string& s, int& v) {
-  try {
-    size_t pos = 0;
-    v = std::stoi(s, &pos);
-    return pos == s.size();
-  } catch (...) {
-    return false;
-  }
+bool parseInt(const std::string& s, int& v, std::string* why) {
+  return parseInteger(s, std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), v, why);
 }
 
 // 1-based index option `--name` in [1, count] -> 0-based `index`; `fallback` (1-based) when absent.
@@ -80,8 +71,9 @@ int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, 
                const std::string& title, int& index, std::ostream& err) {
   const std::string v = ap.value(name);
   int i = fallback;
-  if (!v.empty() && !parseInt(v, i)) {
-    err << "maxq-cli " << verb << ": --" << name << " '" << v << "' is not an integer\n";
+  std::string why;
+  if (!v.empty() && !parseInt(v, i, &why)) {
+    err << "maxq-cli " << verb << ": --" << name << ": " << why << "\n";
     return 2;
   }
   if (i < 1 || i > count) {
@@ -99,16 +91,21 @@ int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, st
   const std::string smin = ap.value("wmin"), smax = ap.value("wmax"), sn = ap.value("points");
   if (given) *given = !smin.empty() || !smax.empty() || !sn.empty();
   double wmin = 1e-4, wmax = std::pow(10.0, 2.5);
-  int n = 25000;
-  if (!smin.empty() && !parseDouble(smin, wmin)) { err << "maxq-cli " << verb << ": --wmin '" << smin << "' is not a number\n"; return 2; }
-  if (!smax.empty() && !parseDouble(smax, wmax)) { err << "maxq-cli " << verb << ": --wmax '" << smax << "' is not a number\n"; return 2; }
-  if (!sn.empty() && !parseInt(sn, n)) { err << "maxq-cli " << verb << ": --points '" << sn << "' is not an integer\n"; return 2; }
+  long long n = 25000;
+  std::string why;
+  if (!smin.empty() && !parseDouble(smin, wmin, &why)) { err << "maxq-cli " << verb << ": --wmin: " << why << "\n"; return 2; }
+  if (!smax.empty() && !parseDouble(smax, wmax, &why)) { err << "maxq-cli " << verb << ": --wmax: " << why << "\n"; return 2; }
+  // The same cap as the FREQUENCY CONTROL ANALYSIS dataset (docs/limits.md).
+  if (!sn.empty() && !parseInteger(sn, 2LL, static_cast<long long>(limits::kMaxFrequencyPoints), n, &why)) {
+    err << "maxq-cli " << verb << ": --points: " << why << "\n";
+    return 2;
+  }
   if (!(wmin > 0.0) || !(wmax > wmin) || n < 2) {
     err << "maxq-cli " << verb << ": need 0 < --wmin < --wmax and --points >= 2 (got " << wmin << ", "
         << wmax << ", " << n << ")\n";
     return 2;
   }
-  w = logspace(std::log10(wmin), std::log10(wmax), n);
+  w = logspace(std::log10(wmin), std::log10(wmax), static_cast<int>(n));
   return 0;
 }
 
@@ -148,6 +145,7 @@ int cmdFreq(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli freq: need a systems file, --system, --input, --output and --csv\n" << kFreqUsage;
     return 2;
   }
+  if (refuseOutput("freq", "csv", csvPath, {pos[0]}, err)) return 2;
   StateSpace sys;
   if (!loadSystem("freq", pos[0], title, sys, err)) return 1;
   ArgParser ip({"--input", inText, "--output", outText});

@@ -10,6 +10,7 @@
 
 #include "analysis/bode.hpp"
 #include "analysis_verbs.hpp"
+#include "cli_files_util.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
@@ -36,8 +37,9 @@ int parseList(const std::string& text, const std::string& what, int count, const
   std::string item;
   while (std::getline(ss, item, ',')) {
     int v = 0;
-    if (!parseInt(item, v)) {
-      err << "maxq-cli sigma: --" << what << " '" << text << "': '" << item << "' is not an integer\n";
+    std::string why;
+    if (!parseInt(item, v, &why)) {
+      err << "maxq-cli sigma: --" << what << " '" << text << "': " << why << "\n";
       return 2;
     }
     if (v < 1 || v > count) {
@@ -67,6 +69,7 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli sigma: need a systems file, --system and --csv\n" << kSigmaUsage;
     return 2;
   }
+  if (refuseOutput("sigma", "csv", csvPath, {pos[0]}, err)) return 2;
   StateSpace sys;
   if (!loadSystem("sigma", pos[0], title, sys, err)) return 1;
   std::vector<int> ins, outs;

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "analysis_verbs.hpp"
+#include "cli_files_util.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
@@ -48,14 +49,25 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli sim: --method must be 'foh' or 'cvode', not '" << method << "'\n";
     return 2;
   }
-  if (!rtol.empty() && !parseDouble(rtol, opt.integrator.relTol)) {
-    err << "maxq-cli sim: --rtol '" << rtol << "' is not a number\n";
+  std::string why;
+  if (!rtol.empty() && !parseDouble(rtol, opt.integrator.relTol, &why)) {
+    err << "maxq-cli sim: --rtol: " << why << "\n" << kSimUsage;
     return 2;
   }
-  if (!atol.empty() && !parseDouble(atol, opt.integrator.absTol)) {
-    err << "maxq-cli sim: --atol '" << atol << "' is not a number\n";
+  if (!atol.empty() && !parseDouble(atol, opt.integrator.absTol, &why)) {
+    err << "maxq-cli sim: --atol: " << why << "\n" << kSimUsage;
     return 2;
   }
+  // The integrator's rules (core/sim/integrator_options.hpp), as usage errors naming the flag.
+  if (!(opt.integrator.relTol > 0 && opt.integrator.relTol < 1)) {
+    err << "maxq-cli sim: --rtol " << rtol << " must be > 0 and < 1\n" << kSimUsage;
+    return 2;
+  }
+  if (!(opt.integrator.absTol > 0)) {
+    err << "maxq-cli sim: --atol " << atol << " must be > 0\n" << kSimUsage;
+    return 2;
+  }
+  if (refuseOutput("sim", "csv", csvPath, {pos[0], inputPath}, err)) return 2;
 
   StateSpace system;
   if (!loadSystem("sim", pos[0], title, system, err)) return 1;
@@ -75,7 +87,8 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
   try {
     r = simulateLinear(system, table.t, table.u, opt);
   } catch (const MaxqError& e) {
-    err << e.what() << '\n';
+    if (e.where().known()) err << e.what() << '\n';
+    else err << pos[0] << ": error: " << e.message() << '\n';  // the systems file the system came from
     return 1;
   }
   std::vector<std::string> header{"t"};

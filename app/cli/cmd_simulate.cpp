@@ -1,10 +1,11 @@
-// maxq-cli simulate FILE.Inp --dataset TITLE --csv PATH [--qdr FILE.Qdr]
+// maxq-cli simulate FILE.Inp --dataset TITLE --csv PATH [--qdr FILE.Qdr] [--allow-outside-project]
 //
 // Runs one SIMULATION dataset of the input file against the systems file (default: FILE.Qdr
 // next to the input) and writes the recorded signals as CSV; prints the phase switches and the
 // limit report. Exit 0 ok, 1 input errors, 2 usage errors.
 #include <filesystem>
 
+#include "cli_files_util.hpp"
 #include "commands.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
@@ -13,8 +14,10 @@
 namespace maxq::cli {
 
 int cmdSimulate(const Args& args, std::ostream& out, std::ostream& err) {
-  const char* usage = "usage: maxq-cli simulate FILE.Inp --dataset TITLE --csv PATH [--qdr FILE.Qdr]\n";
+  const char* usage =
+      "usage: maxq-cli simulate FILE.Inp --dataset TITLE --csv PATH [--qdr FILE.Qdr] [--allow-outside-project]\n";
   ArgParser ap(args);
+  const bool allowOutside = ap.flag("allow-outside-project");
   const std::string title = ap.value("dataset"), csv = ap.value("csv");
   std::string qdrPath = ap.value("qdr");
   const auto pos = ap.positional();
@@ -28,6 +31,7 @@ int cmdSimulate(const Args& args, std::ostream& out, std::ostream& err) {
   }
   namespace fs = std::filesystem;
   if (qdrPath.empty()) qdrPath = fs::path(pos[0]).replace_extension(".Qdr").string();
+  if (refuseOutput("simulate", "csv", csv, {pos[0], qdrPath}, err)) return 2;
   Diagnostics diag;
   const InpFile inp = readInpFile(pos[0], diag);
   if (diag.hasErrors()) {
@@ -54,8 +58,11 @@ int cmdSimulate(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
-  const std::string dir = fs::path(pos[0]).parent_path().string();
-  const bool ok = runSimulation(*ds, qdr, dir, csv, diag, &out);
+  PathPolicy policy;
+  policy.projectDir = fs::path(pos[0]).parent_path().string();
+  policy.allowOutsideProject = allowOutside;
+  policy.protectedFiles = {pos[0], qdrPath};
+  const bool ok = runSimulation(*ds, qdr, policy, csv, diag, &out);
   diag.print(err);
   return ok ? 0 : 1;
 }

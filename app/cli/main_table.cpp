@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <exception>
+#include <new>
 
 namespace maxq::cli {
 
@@ -58,6 +59,10 @@ int runCli(const Args& argv, std::ostream& out, std::ostream& err) {
     if (argv[0] == c.name) {
       try {
         return c.run(Args(argv.begin() + 1, argv.end()), out, err);
+      } catch (const std::bad_alloc&) {
+        err << "maxq-cli " << c.name << ": error: out of memory: a size in the input is too large for this "
+            << "machine (see docs/limits.md)\n";
+        return 1;
       } catch (const std::exception& e) {
         err << e.what() << '\n';
         return 1;

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "common/limits.hpp"
+
 namespace maxq {
 
 namespace {
@@ -38,18 +40,33 @@ void Diagnostics::note(const SourceLocation& where, std::string message) {
   add({Severity::Note, where, std::move(message)});
 }
 void Diagnostics::add(Diagnostic d) {
-  if (d.severity == Severity::Error) ++m_errorCount;
+  const bool full = m_errorCount - m_suppressed >= limits::kMaxErrorsShown;
+  if (d.severity == Severity::Error) {
+    ++m_errorCount;
+    if (full) {
+      ++m_suppressed;
+      return;
+    }
+  } else if (full) {
+    return;
+  }
   m_items.push_back(std::move(d));
 }
 void Diagnostics::append(const Diagnostics& other) {
   for (const auto& d : other.m_items) add(d);
+  m_errorCount += other.m_suppressed;
+  m_suppressed += other.m_suppressed;
 }
 void Diagnostics::clear() {
   m_items.clear();
   m_errorCount = 0;
+  m_suppressed = 0;
 }
 void Diagnostics::print(std::ostream& os) const {
   for (const auto& d : m_items) os << d.format() << '\n';
+  if (m_suppressed > 0)
+    os << "and " << m_suppressed << " more error" << (m_suppressed == 1 ? "" : "s") << " (only the first "
+       << limits::kMaxErrorsShown << " are listed, docs/limits.md)\n";
 }
 std::string Diagnostics::toString() const {
   std::ostringstream os;

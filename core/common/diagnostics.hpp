@@ -37,17 +37,22 @@ class Diagnostics {
   void append(const Diagnostics& other);
 
   bool hasErrors() const { return m_errorCount > 0; }
+  // All errors reported, including those not kept (see suppressedErrors).
   int errorCount() const { return m_errorCount; }
+  // Errors beyond the first limits::kMaxErrorsShown are counted, not kept: 500,000 bad lines
+  // give 100 messages and "and 499900 more errors". Notes and warnings after that are dropped.
+  int suppressedErrors() const { return m_suppressed; }
   const std::vector<Diagnostic>& all() const { return m_items; }
   bool empty() const { return m_items.empty(); }
   void clear();
-  // One formatted diagnostic per line.
+  // One formatted diagnostic per line, then "and N more errors ..." when errors were dropped.
   void print(std::ostream& os) const;
   std::string toString() const;
 
  private:
   std::vector<Diagnostic> m_items;
   int m_errorCount = 0;
+  int m_suppressed = 0;
 };
 
 // Thrown by core functions on bad input that has a location (file:line) or names both ends of a

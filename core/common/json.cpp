@@ -3,9 +3,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/text.hpp"
+
 namespace maxq {
 
-std::string JsonWriter::quote(const std::string& s) {
+std::string JsonWriter::quote(const std::string& sIn) {
+  // JSON text is UTF-8: bytes that are not valid UTF-8 (a Latin-1 title, a damaged file)
+  // become U+FFFD, so the output always parses.
+  const std::string s = isValidUtf8(sIn) ? sIn : toValidUtf8(sIn);
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {

@@ -1,5 +1,6 @@
 // A small JSON writer (no parser): objects, arrays, strings, numbers with 17 significant digits,
 // booleans and null. Non-finite numbers are written as null (JSON has no infinity or NaN).
+// Strings are made valid UTF-8 (invalid bytes become U+FFFD), so the output is always JSON.
 //
 //   JsonWriter j;
 //   j.beginObject();

@@ -1,5 +1,7 @@
 #include "io/inp_file.hpp"
 
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
 #include "common/text.hpp"
 
 #include <algorithm>
@@ -125,35 +127,7 @@ std::string headerKeyword(const std::string& line) {
   return collapseBlanks(head);
 }
 
-bool parseNumber(const std::string& text, double& value) {
-  std::string t = trimCopy(text);
-  if (t.empty()) return false;
-  size_t start = 0;
-  if (t[0] == '+') {
-    start = 1;
-    if (t.size() == 1 || t[1] == '-' || t[1] == '+') return false;
-  }
-  std::string s = t.substr(start);
-  // Fortran exponent: a 'd' or 'D' after a digit or '.', followed by a sign or a digit.
-  for (size_t i = 1; i < s.size(); ++i) {
-    if ((s[i] == 'd' || s[i] == 'D') &&
-        (std::isdigit(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '.')) {
-      s[i] = 'e';
-      break;
-    }
-  }
-  for (char c : s) {
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' ||
-          c == '+' || c == '-'))
-      return false;  // rejects "inf", "nan", hex
-  }
-  double v = 0.0;
-  auto res = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) return false;
-  if (!std::isfinite(v)) return false;
-  value = v;
-  return true;
-}
+bool parseNumber(const std::string& text, double& value) { return parseReal(text, value); }
 
 // ---------------------------------------------------------------------------------------------
 // Dataset / InpFile
@@ -197,7 +171,11 @@ std::vector<const Dataset*> InpFile::ofKeyword(const std::string& keyword) const
 InpFile parseInpText(const std::string& text, const std::string& fileName, Diagnostics& diag) {
   InpFile file;
   file.path = fileName;
-  const std::vector<std::string> lines = splitLines(text);
+  std::string normalized = text;
+  if (!normalizeTextEncoding(normalized, fileName, diag)) return file;
+  std::vector<std::string> lines;
+  splitLinesChecked(normalized, fileName, limits::kMaxInpLines, limits::kMaxInpLineLength, diag, lines);
+  normalized.clear();
   std::vector<std::string> pending;  // text outside datasets since the last one
   std::map<std::pair<std::string, std::string>, int> seen;  // (keyword, title) -> title line
 
@@ -280,16 +258,13 @@ InpFile parseInpText(const std::string& text, const std::string& fileName, Diagn
 }
 
 InpFile readInpFile(const std::string& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.error({path, 0}, "cannot open the input file for reading");
+  std::string text;
+  if (!readTextFile(path, text, diag, {}, "input file")) {
     InpFile f;
     f.path = path;
     return f;
   }
-  std::ostringstream os;
-  os << in.rdbuf();
-  return parseInpText(os.str(), path, diag);
+  return parseInpText(text, path, diag);
 }
 
 std::string inpText(const InpFile& file) {
@@ -386,13 +361,13 @@ bool DatasetReader::integer(const InpLine& line, int& out, const std::string& wh
                                std::to_string(line.values.size()));
     return false;
   }
-  double v = 0.0;
-  if (!parseNumber(line.values[0], v) || v != std::floor(v) || v < minValue || v > maxValue) {
-    m_diag.error(at(line), "expected an integer " + range + " for " + what + ", found '" +
-                               line.values[0] + "'");
+  long long v = 0;
+  if (!parseWholeNumber(line.values[0], minValue, maxValue, v)) {
+    m_diag.error(at(line), "expected an integer " + range + " for " + what + ", found " +
+                               quoteForMessage(line.values[0]));
     return false;
   }
-  out = static_cast<int>(v);
+  out = static_cast<int>(v);  // in [minValue, maxValue]
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "io/matlab.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -9,6 +10,9 @@
 #include <map>
 #include <sstream>
 
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
+#include "common/text.hpp"
 #include "io/inp_file.hpp"
 
 namespace fs = std::filesystem;
@@ -67,15 +71,12 @@ void mSignals(std::string& out, const char* what, const std::vector<Signal>& lis
 }
 
 bool readText(const std::string& path, std::string& text, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.error({path, 0}, std::string("cannot open the file for reading: ") + std::strerror(errno));
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    diag.error({path, 0}, std::string("cannot open the file for reading: ") + std::strerror(ENOENT));
     return false;
   }
-  std::ostringstream os;
-  os << in.rdbuf();
-  text = os.str();
-  return true;
+  return readTextFile(path, text, diag);
 }
 
 // ---- MAT v5 helpers ----
@@ -215,13 +216,15 @@ bool exportMatrixAscii(const Eigen::MatrixXd& m, const std::string& path, Diagno
 std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text, const std::string& fileName,
                                                 Diagnostics& diag) {
   std::vector<std::vector<double>> rows;
-  std::istringstream in(text);
-  std::string line;
+  std::string normalized = text;
+  std::vector<std::string> lines;
+  bool ok = normalizeTextEncoding(normalized, fileName, diag) &&
+            splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, lines);
+  if (!ok) return std::nullopt;
+  normalized.clear();
   int lineNo = 0, firstRowLine = 0;
-  bool ok = true;
-  while (std::getline(in, line)) {
+  for (std::string& line : lines) {
     ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     size_t cm = line.find_first_of("%#");
     if (cm != std::string::npos) line.resize(cm);
     for (auto& c : line)
@@ -232,7 +235,7 @@ std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text, const s
     while (ls >> tok) {
       double v = 0.0;
       if (!parseQdrNumber(tok, v)) {
-        diag.error({fileName, lineNo}, "expected a number, found '" + tok + "'");
+        diag.error({fileName, lineNo}, "expected a number, found " + quoteForMessage(tok));
         ok = false;
       }
       row.push_back(v);
@@ -300,6 +303,12 @@ bool exportMat5(const std::vector<MatVariable>& variables, const std::string& pa
                 const SourceLocation& where) {
   SourceLocation at = where.known() ? where : SourceLocation{path, 0};
   for (const auto& v : variables) {
+    if (v.second.rows() > INT32_MAX || v.second.cols() > INT32_MAX ||
+        static_cast<double>(v.second.size()) * 8.0 > static_cast<double>(UINT32_MAX) - 1024.0) {
+      diag.error(at, "MAT-file variable '" + v.first + "' is " + sizeText(v.second.rows(), v.second.cols()) +
+                         ", too large for a MAT v5 file (at most 4 GB of data per variable)");
+      return false;
+    }
     std::string why;
     if (!isMatlabIdentifier(v.first, &why)) {
       diag.error(at, "MAT-file variable name '" + v.first + "' is not a Matlab identifier (" + why + ")");
@@ -314,8 +323,10 @@ bool exportMat5(const std::vector<MatVariable>& variables, const std::string& pa
 
 namespace {
 
+// `where` holds the location of A, B, C and D (their file, and the line of their first row or
+// of their assignment), so that a wrong size is reported at the matrix that has it.
 bool sizesFromParts(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd& C, Eigen::MatrixXd& D,
-                    const std::string& where, Diagnostics& diag) {
+                    const SourceLocation (&where)[4], Diagnostics& diag) {
   // Empty matrices (0x0 from an empty file or "[]") take their size from the others.
   auto dim = [](const Eigen::MatrixXd& m, bool rows) -> long {
     if (m.size() == 0 && m.rows() == 0 && m.cols() == 0) return -1;
@@ -338,9 +349,14 @@ bool sizesFromParts(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd& C, 
   fix(B, n, m);
   fix(C, p, n);
   fix(D, p, m);
+  if (n > limits::kMaxStates) {
+    diag.error(where[0], "matrix A is " + sizeText(A.rows(), A.cols()) + ": the system would have " + std::to_string(n) +
+                             " states; the limit is " + std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
+    return false;
+  }
   auto check = [&](const char* name, const Eigen::MatrixXd& M, long r, long c) {
     if (M.rows() == r && M.cols() == c) return true;
-    diag.error({where, 0}, std::string("matrix ") + name + " is " + sizeText(M.rows(), M.cols()) + ", expected " +
+    diag.error(where[name[0] - 'A'], std::string("matrix ") + name + " is " + sizeText(M.rows(), M.cols()) + ", expected " +
                                sizeText(r, c) + " (states " + std::to_string(n) + ", inputs " + std::to_string(m) +
                                ", outputs " + std::to_string(p) + ")");
     return false;
@@ -382,7 +398,7 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
       while (vs >> tok) {
         double v = 0.0;
         if (!parseQdrNumber(tok, v) && !(tok == "Inf" || tok == "-Inf" || tok == "NaN")) {
-          diag.error(at, "expected a number in the matrix, found '" + tok + "'");
+          diag.error(at, "expected a number in the matrix, found " + quoteForMessage(tok));
           return std::nullopt;
         }
         if (tok == "Inf") v = INFINITY;
@@ -413,16 +429,19 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
       std::vector<long> dims;
       std::string tok;
       while (as >> tok) {
-        double v = -1;
-        if (!parseNumber(tok, v) || v < 0 || v != static_cast<long>(v)) {
-          diag.error(at, "expected a non-negative integer size in " + f + "(...), found '" + tok + "'");
+        long long v = -1;
+        std::string why;
+        if (!parseWholeNumber(tok, 0, limits::kMaxSignals, v, &why)) {
+          diag.error(at, "size in " + f + "(...): " + why);
           return std::nullopt;
         }
         dims.push_back(static_cast<long>(v));
       }
       if (dims.size() == 1) dims.push_back(dims[0]);
-      if (dims.size() == 2 && (dims[0] > 100000 || dims[1] > 100000 || dims[0] * dims[1] > 100000000)) {
-        diag.error(at, f + "(" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + ") is too large");
+      if (dims.size() == 2 && dims[0] * dims[1] > limits::kMaxGeneratedElements) {
+        diag.error(at, f + "(" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + ") has " +
+                           std::to_string(dims[0] * dims[1]) + " elements; the limit for zeros(...) and eye(...) is " +
+                           std::to_string(limits::kMaxGeneratedElements) + " elements (docs/limits.md)");
         return std::nullopt;
       }
       if (dims.size() != 2) {
@@ -435,7 +454,7 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
   }
   double v = 0.0;
   if (parseQdrNumber(expr, v)) return Eigen::MatrixXd::Constant(1, 1, v);
-  diag.error(at, "unsupported expression '" + expr + "': expected [ ... ], zeros(r,c), eye(n) or a number");
+  diag.error(at, "unsupported expression " + quoteForMessage(expr) + ": expected [ ... ], zeros(r,c), eye(n) or a number");
   return std::nullopt;
 }
 
@@ -449,7 +468,8 @@ std::optional<StateSpace> importSystemAscii(const std::string& pathA, const std:
   auto C = readAsciiMatrixFile(pathC, diag);
   auto D = readAsciiMatrixFile(pathD, diag);
   if (!A || !B || !C || !D) return std::nullopt;
-  if (!sizesFromParts(*A, *B, *C, *D, pathA, diag)) return std::nullopt;
+  const SourceLocation where[4] = {{pathA, 1}, {pathB, 1}, {pathC, 1}, {pathD, 1}};
+  if (!sizesFromParts(*A, *B, *C, *D, where, diag)) return std::nullopt;
   StateSpace s;
   s.title = title;
   s.A = *A;
@@ -462,8 +482,12 @@ std::optional<StateSpace> importSystemAscii(const std::string& pathA, const std:
 
 std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::string& fileName,
                                            const std::string& titleIn, Diagnostics& diag) {
-  std::istringstream in(text);
-  std::string raw;
+  std::string normalized = text;
+  std::vector<std::string> textLines;
+  if (!normalizeTextEncoding(normalized, fileName, diag) ||
+      !splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, textLines))
+    return std::nullopt;
+  normalized.clear();
   int lineNo = 0;
   std::vector<std::string> outNames = {"A", "B", "C", "D"};
   std::string functionName, commentTitle;
@@ -492,9 +516,8 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
     acc.clear();
   };
 
-  while (std::getline(in, raw)) {
+  for (const std::string& raw : textLines) {
     ++lineNo;
-    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
     std::string code = raw, comment;
     size_t cm = raw.find_first_of("%#");
     if (cm != std::string::npos) {
@@ -537,7 +560,7 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
         std::string n;
         while (os >> n) names.push_back(n);
         if (names.size() != 4) {
-          diag.error({fileName, lineNo}, "expected a function with four outputs '[A,B,C,D]', found '" + t + "'");
+          diag.error({fileName, lineNo}, "expected a function with four outputs '[A,B,C,D]', found " + quoteForMessage(t));
           return std::nullopt;
         }
         outNames = names;
@@ -574,7 +597,7 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
     size_t eq = st.text.find('=');
     SourceLocation at{fileName, st.line};
     if (eq == std::string::npos) {
-      diag.error(at, "expected an assignment 'NAME = [ ... ];', found '" + trimCopy(st.text) + "'");
+      diag.error(at, "expected an assignment 'NAME = [ ... ];', found " + quoteForMessage(trimCopy(st.text)));
       ok = false;
       continue;
     }
@@ -601,7 +624,9 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
   s.B = values[outNames[1]];
   s.C = values[outNames[2]];
   s.D = values[outNames[3]];
-  if (!sizesFromParts(s.A, s.B, s.C, s.D, fileName, diag)) return std::nullopt;
+  SourceLocation where[4];
+  for (int k = 0; k < 4; ++k) where[k] = {fileName, lines.count(outNames[k]) ? lines[outNames[k]] : 0};
+  if (!sizesFromParts(s.A, s.B, s.C, s.D, where, diag)) return std::nullopt;
   s.title = !titleIn.empty() ? titleIn : !commentTitle.empty() ? commentTitle : functionName;
   if (s.title.empty()) s.title = fs::path(fileName).stem().string();
   s.states = signals["States"];

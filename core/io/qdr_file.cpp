@@ -1,5 +1,6 @@
 #include "io/qdr_file.hpp"
 
+#include "common/limits.hpp"
 #include "common/text.hpp"
 
 #include <fcntl.h>
@@ -77,7 +78,11 @@ void writeNames(std::string& out, const char* what, const std::vector<std::strin
 class QdrParser {
  public:
   QdrParser(const std::string& text, const std::string& file, Diagnostics& diag)
-      : m_lines(splitLines(text)), m_file(file), m_diag(diag), m_textSize(static_cast<long>(text.size())) {}
+      : m_file(file), m_diag(diag), m_textSize(static_cast<long>(text.size())) {
+    std::string t = text;
+    if (normalizeTextEncoding(t, file, diag))
+      splitLinesChecked(t, file, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, m_lines);
+  }
 
   void run(std::vector<QdrFile::Entry>& entries) {
     std::map<std::string, int> systems, matrices;
@@ -208,6 +213,13 @@ class QdrParser {
     if (rows > 0 && cols > 0 && (rows > m_textSize / 2 || cols > m_textSize / 2 / rows)) {
       error(m_i - 1, what + ": size " + std::to_string(rows) + " X " + std::to_string(cols) +
                          " is larger than the file could hold");
+      return false;
+    }
+    // An empty matrix needs no values, but its sizes still bound what later steps allocate.
+    if (rows > limits::kMaxSignals || cols > limits::kMaxSignals) {
+      error(m_i - 1, what + ": size " + std::to_string(rows) + " X " + std::to_string(cols) +
+                         " is beyond the limit of " + std::to_string(limits::kMaxSignals) +
+                         " rows and columns (docs/limits.md)");
       return false;
     }
     m.resize(rows, cols);
@@ -342,6 +354,13 @@ class QdrParser {
     std::vector<long> n;
     if (!countsLine("Number of Inputs, Outputs, States", 3, n)) return false;
     const long ni = n[0], no = n[1], ns = n[2];
+    if (ns > limits::kMaxStates || ni > limits::kMaxSignals || no > limits::kMaxSignals) {
+      error(m_i - 1, "system '" + s.title + "' has " + std::to_string(ni) + " inputs, " + std::to_string(no) +
+                         " outputs and " + std::to_string(ns) + " states; the limits are " +
+                         std::to_string(limits::kMaxSignals) + " inputs, " + std::to_string(limits::kMaxSignals) +
+                         " outputs and " + std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
+      return false;
+    }
     if (!matrixBlock("A", ns, ns, s.A) || !matrixBlock("B", ns, ni, s.B) ||
         !matrixBlock("C", no, ns, s.C) || !matrixBlock("D", no, ni, s.D))
       return false;
@@ -467,14 +486,9 @@ QdrFile QdrFile::load(const std::string& path, Diagnostics& diag) {
     diag.error({path, 0}, "is a folder, not a systems file");
     return QdrFile{};
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.error({path, 0}, std::string("cannot open the systems file for reading: ") + std::strerror(errno));
-    return QdrFile{};
-  }
-  std::ostringstream os;
-  os << in.rdbuf();
-  return parseText(os.str(), path, diag);
+  std::string text;
+  if (!readTextFile(path, text, diag, {}, "systems file")) return QdrFile{};
+  return parseText(text, path, diag);
 }
 
 std::string QdrFile::toText() const {

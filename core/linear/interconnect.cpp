@@ -1,5 +1,10 @@
 #include "linear/interconnect.hpp"
 
+#include <climits>
+
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cctype>
@@ -382,14 +387,15 @@ Interconnection::Port Interconnection::findPort(const std::string& refIn, bool o
   const StateSpace& g = m_blocks[b].system;
   const auto& list = output ? g.outputs : g.inputs;
   if (allDigits(sig)) {
-    const long k = std::stol(sig);
+    long long k = 0;
+    if (!parseInteger(sig, 0LL, LLONG_MAX, k)) k = LLONG_MAX;  // beyond any size: reported below
     if (k < 1 || k > static_cast<long>(list.size())) {
       std::ostringstream os;
       os << q(blockName) << " " << kind << " " << sig << " does not exist: " << q(blockName)
          << " has " << plural(static_cast<long>(list.size()), kind) << " (in " << q(ref) << ")";
       throw MaxqError(os.str(), where);
     }
-    return {b, static_cast<int>(k - 1)};
+    return {b, static_cast<int>(k - 1)};  // 1 <= k <= list.size()
   }
   const int k = findSignal(list, sig);
   if (k < 0)
@@ -410,6 +416,14 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
                                    SourceLocation where) const {
   using Eigen::MatrixXd;
   const int nx = m_nx, nu = m_nu, ny = m_ny, m = numInputs(), p = numOutputs();
+  // The limits of docs/limits.md: the dense matrices below are (nx + nu + ny)^2 at most.
+  if (nx > limits::kMaxStates || nu > limits::kMaxBlockSignals || ny > limits::kMaxBlockSignals ||
+      m > limits::kMaxSignals || p > limits::kMaxSignals)
+    throw MaxqError("system '" + title + "' would have " + std::to_string(nx) + " states, " + std::to_string(nu) +
+                        " block inputs and " + std::to_string(ny) + " block outputs; the limits are " +
+                        std::to_string(limits::kMaxStates) + " states and " +
+                        std::to_string(limits::kMaxBlockSignals) + " block inputs and outputs (docs/limits.md)",
+                    where);
   MatrixXd Ab = MatrixXd::Zero(nx, nx), Bb = MatrixXd::Zero(nx, nu), Cb = MatrixXd::Zero(ny, nx),
            Db = MatrixXd::Zero(ny, nu);
   for (const auto& b : m_blocks) {

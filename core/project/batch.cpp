@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "common/paths.hpp"
+
 namespace fs = std::filesystem;
 
 namespace maxq {
@@ -209,6 +211,10 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
     return result;
   }
   result.qdrPath = options.qdrPath.empty() ? defaultQdrPath(inpPath) : options.qdrPath;
+  if (sameFile(result.qdrPath, inpPath)) {
+    diag.error({result.qdrPath, 0}, "the systems file is the input file being run; nothing was run");
+    return result;
+  }
   QdrFile qdr = QdrFile::load(result.qdrPath, diag);
   if (diag.hasErrors()) {
     diag.error({result.qdrPath, 0}, "the systems file has errors and is left as it is; nothing was run");
@@ -221,6 +227,8 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
   ctx.qdr = &qdr;
   ctx.qdrPath = result.qdrPath;
   ctx.projectDir = fs::path(inpPath).parent_path().string();
+  ctx.inpPath = inpPath;
+  ctx.allowOutsideProject = options.allowOutsideProject;
   ctx.overwrite = options.overwrite;
   ctx.diag = &diag;
   ctx.log = options.log;

@@ -51,6 +51,10 @@ struct BatchOptions {
   // Progress in [0,1] with the step being run; returning false cancels before the next step.
   std::function<bool(double fraction, const std::string& what)> progress;
   std::ostream* log = nullptr;  // progress text, one line per step; may be null
+  // Files named in datasets (exports, imports, tables, simulation outputs) may be outside the
+  // folder of the .Inp (absolute paths, '..'); off by default (docs/limits.md, path policy).
+  // The CLI's --allow-outside-project; a GUI setting can set it.
+  bool allowOutsideProject = false;
 
   // Checks the fields; reports "BatchOptions.<field> = '<value>': <rule>" and returns false.
   bool validate(Diagnostics& diag) const;

@@ -51,7 +51,8 @@ std::string available(const std::vector<std::string>& names) {
 
 bool exportItem(const ExportItem& it, RunContext& ctx) {
   Diagnostics& diag = *ctx.diag;
-  const std::string path = ctx.resolve(it.file);
+  std::string path;
+  if (!ctx.resolveOutput(it.file, it.fileWhere, path, "output file")) return false;
   std::string format = it.format;
   if (format.empty()) format = fs::path(it.file).extension() == ".m" ? "m-file" : "ascii";
   const std::string source = fs::path(ctx.qdrPath).filename().string();
@@ -68,11 +69,16 @@ bool exportItem(const ExportItem& it, RunContext& ctx) {
     } else if (format == "mat5") {
       ok = exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, path, diag, it.fileWhere);
     } else {
-      fs::path p(path);
+      fs::path p(it.file);
       for (const char* part : {"A", "B", "C", "D"}) {
-        fs::path q = p.parent_path() / (p.stem().string() + "_" + part + p.extension().string());
+        std::string q;
+        if (!ctx.resolveOutput((p.parent_path() / (p.stem().string() + "_" + part + p.extension().string())).string(),
+                               it.fileWhere, q, "output file")) {
+          ok = false;
+          break;
+        }
         const Eigen::MatrixXd& m = part[0] == 'A' ? s->A : part[0] == 'B' ? s->B : part[0] == 'C' ? s->C : s->D;
-        ok = exportMatrixAscii(m, q.string(), diag) && ok;
+        ok = exportMatrixAscii(m, q, diag) && ok;
       }
     }
     if (ok) ctx.logLine("  system '" + it.name + "' exported to " + it.file + " (" + format + ")");
@@ -191,6 +197,7 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
   DatasetReader rd(dataset, diag);
   std::string systemTitle, matrixName, mfile, matrixFile;
   std::string abcd[4];
+  SourceLocation mfileAt, matrixFileAt, abcdAt[4];
   SourceLocation titleAt = dataset.where;
   bool ok = true;
   if (rd.atEnd()) {
@@ -213,11 +220,14 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
       titleAt = rd.at(*l);
     } else if (label.rfind("m-file", 0) == 0) {
       mfile = v;
+      mfileAt = rd.at(*l);
     } else if (label.rfind("matrix file", 0) == 0) {
       matrixFile = v;
+      matrixFileAt = rd.at(*l);
     } else if (label.size() > 2 && label[1] == ' ' && label.find("file") != std::string::npos &&
                label[0] >= 'a' && label[0] <= 'd') {
       abcd[label[0] - 'a'] = v;
+      abcdAt[label[0] - 'a'] = rd.at(*l);
     } else {
       diag.error(rd.at(*l), "unexpected line '" + l->label +
                                 " : ...': expected 'System Title', 'Matrix Name', 'M-File', 'Matrix File' or "
@@ -231,7 +241,11 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
       diag.error(titleAt, "expected a 'Matrix File : <path>' line for matrix '" + matrixName + "'");
       return false;
     }
-    auto m = readAsciiMatrixFile(ctx.resolve(matrixFile), diag);
+    std::string path;
+    if (!ctx.resolveInput(matrixFile, matrixFileAt, path, "matrix file")) return false;
+    Diagnostics fileDiag;
+    auto m = readAsciiMatrixFile(path, fileDiag);
+    ctx.reportFileDiagnostics(fileDiag, path);
     if (!m) return false;
     NamedMatrix nm;
     nm.name = matrixName;
@@ -244,11 +258,20 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
     return false;
   }
   std::optional<StateSpace> s;
+  Diagnostics fileDiag;
   if (!mfile.empty()) {
-    s = importSystemMFile(ctx.resolve(mfile), systemTitle, diag);
+    std::string path;
+    if (!ctx.resolveInput(mfile, mfileAt, path, "m-file")) return false;
+    s = importSystemMFile(path, systemTitle, fileDiag);
+    ctx.reportFileDiagnostics(fileDiag, path);
   } else if (!abcd[0].empty() && !abcd[1].empty() && !abcd[2].empty() && !abcd[3].empty()) {
-    s = importSystemAscii(ctx.resolve(abcd[0]), ctx.resolve(abcd[1]), ctx.resolve(abcd[2]), ctx.resolve(abcd[3]),
-                          systemTitle, diag);
+    std::string paths[4];
+    bool found = true;
+    for (int k = 0; k < 4; ++k)
+      found = ctx.resolveInput(abcd[k], abcdAt[k], paths[k], std::string(1, static_cast<char>('A' + k)) + " matrix file") && found;
+    if (!found) return false;
+    s = importSystemAscii(paths[0], paths[1], paths[2], paths[3], systemTitle, fileDiag);
+    ctx.reportFileDiagnostics(fileDiag, paths[0]);
   } else {
     diag.error(titleAt, "expected an 'M-File : <path>' line or all four 'A/B/C/D Matrix File : <path>' lines for "
                         "system '" + systemTitle + "'");

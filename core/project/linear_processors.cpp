@@ -4,8 +4,12 @@
 #include <cctype>
 #include <map>
 #include <optional>
-#include <regex>
 #include <sstream>
+
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
+#include "common/scanner.hpp"
+#include "common/text.hpp"
 
 #include "linear/interconnect.hpp"
 #include "linear/transfer_function.hpp"
@@ -14,9 +18,25 @@ namespace maxq {
 
 namespace {
 
-constexpr auto kIcase = std::regex::ECMAScript | std::regex::icase;
+// Connection and definition lines are parsed by hand (common/scanner.hpp), not with std::regex,
+// whose recursive matcher overflows the stack on lines of some 40,000 characters.
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+// A signal or block index as written ("Input 3", "TF 2", "Plant.1-4"): 0 .. limits::kMaxSignals,
+// so no index can overflow an int; an index beyond the defined ones is reported by the caller.
+bool parseIndex(std::string_view digits, long& out, std::string* why) {
+  long long v = 0;
+  if (!parseInteger(digits, 0LL, static_cast<long long>(limits::kMaxSignals), v, why)) return false;
+  out = static_cast<long>(v);
+  return true;
+}
+
+std::string trimRight(std::string_view s) {
+  size_t e = s.size();
+  while (e > 0 && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
+  return std::string(s.substr(0, e));
+}
+
+std::string q(const std::string& s) { return quoteForMessage(s, 120); }
 
 std::string plural(long n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -50,14 +70,22 @@ struct SignalDefs {
 
 // Returns true when the line is a definition (handled, possibly with an error).
 bool parseDefinition(const InpLine& line, DatasetReader& rd, SignalDefs& defs) {
-  static const std::regex re(R"(^\s*(input|output)\s+(\d+)\s+name\s*$)", kIcase);
-  std::smatch m;
-  if (!line.hasColon || !std::regex_match(line.label, m, re)) return false;
-  const bool input = equalsIgnoreCase(m[1].str(), "input");
+  // "(input|output) <digits> name", case-insensitive.
+  if (!line.hasColon) return false;
+  Scanner sc(line.label);
+  std::string_view digits;
+  const bool input = sc.word("input");
+  if (!input && !sc.word("output")) return false;
+  if (!(sc.blanks() && sc.digits(digits) && sc.blanks() && sc.word("name") && sc.end())) return false;
   auto& list = input ? defs.inputs : defs.outputs;
   auto& at = input ? defs.inputAt : defs.outputAt;
-  const long k = std::stol(m[2].str());
   const char* kind = input ? "Input" : "Output";
+  long k = 0;
+  std::string why;
+  if (!parseIndex(digits, k, &why)) {
+    rd.diagnostics().error(rd.at(line), std::string(kind) + " number: " + why);
+    return true;
+  }
   if (k != static_cast<long>(list.size()) + 1) {
     std::ostringstream os;
     os << kind << " " << k << " defined out of order: expected " << kind << " " << list.size() + 1
@@ -76,14 +104,15 @@ bool parseDefinition(const InpLine& line, DatasetReader& rd, SignalDefs& defs) {
 
 // Splits "<endpoints>, Gain" off a connection label; false (and an error) without ", Gain".
 bool splitGainLabel(const InpLine& line, DatasetReader& rd, std::string& body) {
-  static const std::regex re(R"(^(.*\S)\s*,\s*gain\s*$)", kIcase);
-  std::smatch m;
-  if (!line.hasColon || !std::regex_match(line.label, m, re)) {
-    rd.diagnostics().error(rd.at(line), "connection " + q(trimCopy(line.text)) +
+  // "<body>, gain" (case-insensitive): the body is what precedes the last ','.
+  const size_t comma = line.hasColon ? line.label.rfind(',') : std::string::npos;
+  if (comma == std::string::npos || !equalsIgnoreCase(trimCopy(line.label.substr(comma + 1)), "gain") ||
+      trimCopy(line.label.substr(0, comma)).empty()) {
+    rd.diagnostics().error(rd.at(line), "connection " + quoteForMessage(trimCopy(line.text), 120) +
                                             " must end with ', Gain : <value>'");
     return false;
   }
-  body = m[1].str();
+  body = trimRight(std::string_view(line.label).substr(0, comma));
   return true;
 }
 
@@ -124,17 +153,26 @@ struct TfLink {
   SourceLocation where;
 };
 
-std::optional<TfEnd> parseTfEnd(const std::string& text) {
-  static const std::regex re(R"(^\s*(input|tf|output)\s+(\d+)\s*(\{([^}]*)\})?\s*$)", kIcase);
-  std::smatch m;
-  if (!std::regex_match(text, m, re)) return std::nullopt;
+// "(input|tf|output) <digits> [{label}]", case-insensitive; *why says why an index is bad.
+std::optional<TfEnd> parseTfEnd(const std::string& text, std::string* why) {
+  Scanner sc(text);
   TfEnd e;
-  const std::string w = m[1].str();
-  e.kind = equalsIgnoreCase(w, "input") ? TfEndKind::Input
-           : equalsIgnoreCase(w, "tf")  ? TfEndKind::Tf
-                                        : TfEndKind::Output;
-  e.index = static_cast<int>(std::stol(m[2].str())) - 1;
-  e.label = m[3].matched ? trimCopy(m[4].str()) : std::string();
+  if (sc.word("input")) e.kind = TfEndKind::Input;
+  else if (sc.word("tf")) e.kind = TfEndKind::Tf;
+  else if (sc.word("output")) e.kind = TfEndKind::Output;
+  else return std::nullopt;
+  std::string_view digits, label;
+  if (!(sc.blanks() && sc.digits(digits))) return std::nullopt;
+  sc.skipBlanks();
+  if (sc.literal('{')) {
+    if (!sc.until('}', label)) return std::nullopt;
+    sc.literal('}');
+    e.label = trimCopy(std::string(label));
+  }
+  if (!sc.end()) return std::nullopt;
+  long k = 0;
+  if (!parseIndex(digits, k, why)) return std::nullopt;
+  e.index = static_cast<int>(k) - 1;
   return e;
 }
 
@@ -147,14 +185,22 @@ bool readPolynomial(DatasetReader& rd, const char* word, const TfBlock& b,
                     std::vector<double>& out) {
   const InpLine* l = rd.peek();
   const std::string what = std::string(word) + " coefficients of TF " + q(b.name) + ", highest power of s first";
-  if (!l || !std::regex_search(l->label, std::regex(std::string("^\\s*") + word, kIcase))) {
+  if (!l || !startsWithWordIgnoreCase(l->label, word)) {
     SourceLocation where = l ? rd.at(*l) : b.where;
     rd.diagnostics().error(where, std::string("expected '") + word + " : <" + what + ">' after the line of TF " +
                                       q(b.name) + (l ? ", found " + q(trimCopy(l->text)) : std::string(", found the end of the dataset")));
     return false;
   }
   rd.next(word);
-  return rd.numbersAtLeast(*l, 1, out, what);
+  if (!rd.numbersAtLeast(*l, 1, out, what)) return false;
+  if (static_cast<long>(out.size()) > limits::kMaxTransferFunctionOrder + 1) {
+    rd.diagnostics().error(rd.at(*l), std::string(word) + " of TF " + q(b.name) + " has " + std::to_string(out.size()) +
+                                          " coefficients (order " + std::to_string(out.size() - 1) +
+                                          "); the limit is order " + std::to_string(limits::kMaxTransferFunctionOrder) +
+                                          " (docs/limits.md)");
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -186,7 +232,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
   if (const InpLine* l = rd.peek(); l && !l->hasColon && l->label.find("->") == std::string::npos) {
     rd.next("Continuous");
     if (!equalsIgnoreCase(trimCopy(l->text), "Continuous")) {
-      if (std::regex_search(l->text, std::regex("^\\s*discrete", kIcase)))
+      if (startsWithWordIgnoreCase(l->text, "discrete"))
         diag.error(rd.at(*l), "discrete transfer-function systems are not supported: expected 'Continuous'");
       else
         diag.error(rd.at(*l), "expected 'Continuous' as the first line after the title, found " +
@@ -197,15 +243,20 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
                                              (l ? ", found " + q(trimCopy(l->text)) : std::string()));
   }
 
-  static const std::regex tfLine(R"(^\s*tf\s+(\d+)\s*$)", kIcase);
   while (!rd.atEnd()) {
     const InpLine& line = *rd.next("a line");
-    std::smatch m;
-    if (line.hasColon && std::regex_match(line.label, m, tfLine)) {
+    Scanner tfScan(line.label);
+    std::string_view tfDigits;
+    if (line.hasColon && tfScan.word("tf") && tfScan.blanks() && tfScan.digits(tfDigits) && tfScan.end()) {
       TfBlock b;
       b.where = rd.at(line);
-      const long k = std::stol(m[1].str());
+      long k = 0;
+      std::string why;
       bool ok = true;
+      if (!parseIndex(tfDigits, k, &why)) {
+        diag.error(b.where, "TF number: " + why);
+        continue;
+      }
       if (k != static_cast<long>(blocks.size()) + 1) {
         diag.error(b.where, "TF " + std::to_string(k) + " defined out of order: expected TF " +
                                 std::to_string(blocks.size() + 1) + " next (numbered 1, 2, 3, ... in order)");
@@ -224,6 +275,11 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       const bool n = readPolynomial(rd, "Numerator", b, b.tf.num);
       const bool d = n && readPolynomial(rd, "Denominator", b, b.tf.den);
       b.complete = ok && n && d;
+      if (ok && static_cast<int>(blocks.size()) >= limits::kMaxBlocks) {
+        diag.error(b.where, "TF " + std::to_string(k) + ": a transfer-function system has at most " +
+                                std::to_string(limits::kMaxBlocks) + " transfer functions (docs/limits.md)");
+        ok = false;
+      }
       if (ok) blocks.push_back(std::move(b));
       continue;
     }
@@ -232,7 +288,13 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
     if (line.label.find("->") != std::string::npos) {
       if (!splitGainLabel(line, rd, body)) continue;
       splitArrow(body, from, to);
-      auto a = parseTfEnd(from), b = parseTfEnd(to);
+      std::string whyA, whyB;
+      auto a = parseTfEnd(from, &whyA), b = parseTfEnd(to, &whyB);
+      if (!whyA.empty() || !whyB.empty()) {
+        diag.error(rd.at(line), "index in " + quoteForMessage(!whyA.empty() ? from : to, 120) + ": " +
+                                    (!whyA.empty() ? whyA : whyB));
+        continue;
+      }
       if (!a || a->kind == TfEndKind::Output) {
         diag.error(rd.at(line), "the source " + q(from) + " must be 'Input i' or 'TF k' (optionally followed by {label})");
         continue;
@@ -246,7 +308,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       links.push_back({*a, *b, g[0], rd.at(line)});
       continue;
     }
-    diag.error(rd.at(line), "unrecognised line " + q(trimCopy(line.text)) + ": " + dataLineHint(true));
+    diag.error(rd.at(line), "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " + dataLineHint(true));
   }
 
   // Realise the blocks and check the connection ends against the definitions.
@@ -338,20 +400,38 @@ std::vector<int> span(int a, int b) {
 // Parses one end of a connection; throws MaxqError at `where`.
 End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, int nin, int nout,
              const SourceLocation& where) {
-  static const std::regex sys(R"(^\s*(input|output)\s+(\d+)(\s*-\s*(\d+))?\s*$)", kIcase);
-  static const std::regex range(R"(^\s*(\d+)\s*-\s*(\d+)\s*$)");
   const std::string text = trimCopy(textIn);
   End e;
   e.text = text;
-  std::smatch m;
-  if (std::regex_match(text, m, sys)) {
-    const bool input = equalsIgnoreCase(m[1].str(), "input");
+  // "(input|output) <a>[ - <b>]" and "<a> - <b>", case-insensitive.
+  auto index = [&](std::string_view digits) {
+    long v = 0;
+    std::string why;
+    if (!parseIndex(digits, v, &why)) throw MaxqError("index in " + quoteForMessage(text, 120) + ": " + why, where);
+    return static_cast<int>(v);
+  };
+  Scanner sc(text);
+  std::string_view d1, d2;
+  const bool input = sc.word("input");
+  const bool output = !input && sc.word("output");
+  bool hasRange = false, sysMatch = false;
+  if ((input || output) && sc.blanks() && sc.digits(d1)) {
+    sc.skipBlanks();
+    if (sc.literal('-')) {
+      sc.skipBlanks();
+      hasRange = sc.digits(d2);
+      sysMatch = hasRange && sc.end();
+    } else {
+      sysMatch = sc.end();
+    }
+  }
+  if (sysMatch) {
     if (input != source)
       throw MaxqError(std::string("a system ") + (input ? "input" : "output") + " (" + q(text) +
                           ") cannot be the " + (source ? "source" : "destination") +
                           " of a connection", where);
     e.kind = input ? EndKind::SystemInput : EndKind::SystemOutput;
-    const int a = std::stoi(m[2].str()), b = m[3].matched ? std::stoi(m[4].str()) : a;
+    const int a = index(d1), b = hasRange ? index(d2) : a;
     const int count = input ? nin : nout;
     if (b < a) throw MaxqError("empty range " + q(text) + ": the last index is smaller than the first", where);
     if (a < 1 || b > count)
@@ -376,8 +456,10 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
         e.index = span(0, count - 1);
         return e;
       }
-      if (std::regex_match(rest, m, range)) {
-        const int a = std::stoi(m[1].str()), z = std::stoi(m[2].str());
+      Scanner rs(rest);
+      std::string_view r1, r2;
+      if (rs.digits(r1) && (rs.skipBlanks(), rs.literal('-')) && (rs.skipBlanks(), rs.digits(r2)) && rs.end()) {
+        const int a = index(r1), z = index(r2);
         if (z < a) throw MaxqError("empty range " + q(text) + ": the last index is smaller than the first", where);
         if (a < 1 || z > count)
           throw MaxqError(q(blockName) + " " + kind + "s " + rest + " do not exist: " + q(blockName) +
@@ -393,7 +475,7 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
     const std::string rest = trimCopy(text.substr(dot + 1));
     if (b >= 0 && !rest.empty() && std::all_of(rest.begin(), rest.end(), ::isdigit) && rest.size() < 9) {
       e.block = b;
-      e.index = {std::stoi(rest) - 1};
+      e.index = {index(rest) - 1};
       return e;
     }
   }
@@ -453,18 +535,26 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
   Interconnection ic;
   SignalDefs defs;
   std::vector<const InpLine*> connections;
-  static const std::regex blockLine(R"(^\s*(subsystem|matrix)\s+(\S+)\s*$)", kIcase);
+  long totalStates = 0, totalInputs = 0, totalOutputs = 0;
 
   while (!rd.atEnd()) {
     const InpLine& line = *rd.next("a line");
     const SourceLocation at = rd.at(line);
     // Block lines split at the FIRST ':' so system titles may contain ':'.
     const size_t colon = line.text.find(':');
-    std::smatch m;
     const std::string left = colon == std::string::npos ? std::string() : line.text.substr(0, colon);
-    if (colon != std::string::npos && std::regex_match(left, m, blockLine)) {
-      const bool isMatrix = equalsIgnoreCase(m[1].str(), "matrix");
-      const std::string name = m[2].str();
+    // "(subsystem|matrix) <name>", case-insensitive.
+    Scanner bs(left);
+    std::string_view blockName;
+    bool isMatrix = false;
+    bool isBlock = false;
+    if (colon != std::string::npos) {
+      const bool isSubsystem = bs.word("subsystem");
+      isMatrix = !isSubsystem && bs.word("matrix");
+      isBlock = (isSubsystem || isMatrix) && bs.blanks() && bs.nonBlank(blockName) && bs.end();
+    }
+    if (isBlock) {
+      const std::string name(blockName);
       const std::string ref = trimCopy(line.text.substr(colon + 1));
       if (ref.empty()) {
         diag.error(at, std::string("expected the ") + (isMatrix ? "matrix name" : "system title") +
@@ -491,6 +581,26 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
         }
         sys = *s;
       }
+      // The limits of docs/limits.md, checked before anything of the block is built.
+      if (ic.numBlocks() >= limits::kMaxBlocks) {
+        diag.error(at, "block " + q(name) + ": an interconnection has at most " + std::to_string(limits::kMaxBlocks) +
+                           " blocks (docs/limits.md)");
+        continue;
+      }
+      if (totalStates + sys.nstates() > limits::kMaxStates ||
+          totalInputs + sys.ninputs() > limits::kMaxBlockSignals ||
+          totalOutputs + sys.noutputs() > limits::kMaxBlockSignals) {
+        diag.error(at, "block " + q(name) + " brings the interconnection to " +
+                           std::to_string(totalStates + sys.nstates()) + " states, " +
+                           std::to_string(totalInputs + sys.ninputs()) + " block inputs and " +
+                           std::to_string(totalOutputs + sys.noutputs()) + " block outputs; the limits are " +
+                           std::to_string(limits::kMaxStates) + " states and " + std::to_string(limits::kMaxBlockSignals) +
+                           " block inputs and outputs (docs/limits.md)");
+        continue;
+      }
+      totalStates += sys.nstates();
+      totalInputs += sys.ninputs();
+      totalOutputs += sys.noutputs();
       try {
         ic.addBlock(std::move(sys), name, at);
       } catch (const MaxqError& e) {
@@ -503,7 +613,7 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       connections.push_back(&line);
       continue;
     }
-    diag.error(at, "unrecognised line " + q(trimCopy(line.text)) + ": " + dataLineHint(false));
+    diag.error(at, "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " + dataLineHint(false));
   }
   if (ic.numBlocks() == 0 && diag.errorCount() == errorsBefore)
     diag.error(ds.titleWhere, "interconnection " + q(ds.title) + " has no blocks: add 'Subsystem <block> : <system title>'");
@@ -512,19 +622,28 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
   for (const auto& s : defs.inputs) ic.addInput(s);
   for (const auto& s : defs.outputs) ic.addOutput(s);
 
-  static const std::regex via(R"(^(.*\S)\s+via\s+(\S.*)$)", kIcase);
+  // "<to> via <matrix>" (case-insensitive; the last " via " with text on both sides).
+  auto splitVia = [](const std::string& text, std::string& to, std::string& matrix) {
+    auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    for (size_t k = text.size() >= 3 ? text.size() - 3 : 0; k-- > 1;) {
+      if (!blank(text[k - 1]) || k + 3 >= text.size() || !blank(text[k + 3])) continue;
+      if (!equalsIgnoreCase(text.substr(k, 3), "via")) continue;
+      const std::string left = trimCopy(text.substr(0, k)), right = trimCopy(text.substr(k + 3));
+      if (left.empty() || right.empty()) continue;
+      to = left;
+      matrix = right;
+      return true;
+    }
+    return false;
+  };
   for (const InpLine* lp : connections) {
     const InpLine& line = *lp;
     const SourceLocation at = rd.at(line);
     std::string body, from, to;
     if (!splitGainLabel(line, rd, body)) continue;
     splitArrow(body, from, to);
-    std::string matrixName;
-    std::smatch m;
-    if (std::regex_match(to, m, via)) {
-      to = trimCopy(m[1].str());
-      matrixName = trimCopy(m[2].str());
-    }
+    std::string matrixName, viaTo;
+    if (splitVia(to, viaTo, matrixName)) to = viaTo;
     std::vector<double> g;
     if (!rd.numbers(line, 1, g, "the gain")) continue;
     try {

@@ -1,5 +1,9 @@
 #include "project/loop_analysis.hpp"
 
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
+#include "common/text.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -109,9 +113,13 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
       if (rd.numbers(*l, 3, v, "Wmin Wmax (rad/s) and the number of points")) {
         spec.wmin = v[0];
         spec.wmax = v[1];
-        spec.points = static_cast<int>(std::lround(v[2]));
+        long long points = 0;
         if (!(v[0] > 0) || !(v[1] > v[0])) diag.error(at, "the frequency range needs 0 < Wmin < Wmax");
-        if (spec.points < 2 || spec.points > 10000000) diag.error(at, "the number of points must be between 2 and 1e7");
+        if (!wholeNumberInRange(v[2], 2, limits::kMaxFrequencyPoints, points))
+          diag.error(at, "the number of points must be an integer between 2 and 1e7 (docs/limits.md), found " +
+                             quoteForMessage(l->values[2]));
+        else
+          spec.points = static_cast<int>(points);
       }
     } else {
       diag.error(at, "unknown line '" + label + "' in a FREQUENCY CONTROL ANALYSIS dataset (expected Configuration Name, "

@@ -71,6 +71,29 @@ std::string RunContext::resolve(const std::string& path) const {
   return (std::filesystem::path(projectDir) / p).string();
 }
 
+PathPolicy RunContext::pathPolicy() const {
+  PathPolicy p;
+  p.projectDir = projectDir;
+  p.allowOutsideProject = allowOutsideProject;
+  if (!inpPath.empty()) p.protectedFiles.push_back(inpPath);
+  if (!qdrPath.empty()) p.protectedFiles.push_back(qdrPath);
+  return p;
+}
+
+bool RunContext::resolveInput(const std::string& name, const SourceLocation& where, std::string& out,
+                              const std::string& what) const {
+  return resolveProjectPath(pathPolicy(), name, PathUse::Input, where, *diag, out, what);
+}
+
+bool RunContext::resolveOutput(const std::string& name, const SourceLocation& where, std::string& out,
+                               const std::string& what) const {
+  return resolveProjectPath(pathPolicy(), name, PathUse::Output, where, *diag, out, what);
+}
+
+void RunContext::reportFileDiagnostics(const Diagnostics& fileDiag, const std::string& resolvedPath) const {
+  if (diag) appendFileDiagnostics(*diag, fileDiag, resolvedPath, projectDir);
+}
+
 void RunContext::logLine(const std::string& text) const {
   if (log) *log << text << '\n';
 }

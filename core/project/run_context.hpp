@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/diagnostics.hpp"
+#include "common/paths.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 
@@ -22,6 +23,8 @@ struct RunContext {
   QdrFile* qdr = nullptr;        // the systems file being built (saved by the caller)
   std::string qdrPath;           // where `qdr` lives (for messages)
   std::string projectDir;        // folder of the input file; exports are written here
+  std::string inpPath;           // the input file being run ("" when not from a file)
+  bool allowOutsideProject = false;  // files named in datasets may leave projectDir (opt-in)
   bool overwrite = false;        // replace same-title entries without asking
   Diagnostics* diag = nullptr;
   std::ostream* log = nullptr;   // progress text ("Flight Vehicle: <title> ... saved"); may be null
@@ -34,8 +37,21 @@ struct RunContext {
   // "<where>: error: system '<title>' already exists in <qdr>; use --overwrite to replace it".
   bool saveSystem(StateSpace system, const SourceLocation& where);
   bool saveMatrix(NamedMatrix matrix, const SourceLocation& where);
-  // A path relative to projectDir (absolute paths unchanged).
+  // A path relative to projectDir (absolute paths unchanged). No policy: for names the
+  // program makes itself; names read from datasets go through resolveInput/resolveOutput.
   std::string resolve(const std::string& path) const;
+  // The path policy of common/paths.hpp for this run: projectDir, allowOutsideProject, and the
+  // .Inp and the .Qdr as protected files.
+  PathPolicy pathPolicy() const;
+  // A file named at `where` in a dataset, resolved under the policy; false (with an error at
+  // `where`) when the policy forbids it, or for an input that is missing or not a regular file.
+  bool resolveInput(const std::string& name, const SourceLocation& where, std::string& out,
+                    const std::string& what = "input file") const;
+  bool resolveOutput(const std::string& name, const SourceLocation& where, std::string& out,
+                     const std::string& what = "output file") const;
+  // Adds the diagnostics of reading a file; for a file outside the project folder (allowed by
+  // the opt-in) only where each problem is, never what the file contains.
+  void reportFileDiagnostics(const Diagnostics& fileDiag, const std::string& resolvedPath) const;
   void logLine(const std::string& text) const;
 };
 

@@ -1,5 +1,8 @@
 #include "project/sim_processor.hpp"
 
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
+#include "common/paths.hpp"
 #include "common/text.hpp"
 
 #include <algorithm>
@@ -23,10 +26,15 @@ std::string lower(std::string s) {
   return s;
 }
 bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
-std::string resolvePath(const std::string& dir, const std::string& p) {
-  std::filesystem::path path(p);
-  if (path.is_absolute() || dir.empty()) return p;
-  return (std::filesystem::path(dir) / path).string();
+std::string fmtNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+PathPolicy policyOf(const std::string& projectDir) {
+  PathPolicy p;
+  p.projectDir = projectDir;
+  return p;
 }
 
 class LineParser {
@@ -62,6 +70,11 @@ class LineParser {
 
 bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir, Diagnostics& diag,
                             SimulationSpec& spec) {
+  return parseSimulationDataset(ds, qdr, policyOf(projectDir), diag, spec);
+}
+
+bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPolicy& policy, Diagnostics& diag,
+                            SimulationSpec& spec) {
   const int errors0 = diag.errorCount();
   spec = {};
   struct PhaseLine {
@@ -73,6 +86,7 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::st
   std::vector<LimitChannel> limits;
   std::map<std::string, double> initial;
   bool haveDuration = false, haveInterval = false;
+  SourceLocation intervalAt;
   for (const InpLine* lp : ds.dataLines()) {
     const InpLine& l = *lp;
     const SourceLocation at = ds.at(l);
@@ -136,25 +150,35 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::st
           if (ok) sig = InputSignal::constant(v[1]);
         } else if (startsWith(kind, "table")) {
           ok = p.count(2, 3, "input, csv file[, column]");
+          std::string tablePath;
+          if (ok && !resolveProjectPath(policy, f[1], PathUse::Input, at, diag, tablePath, "input table")) ok = false;
           if (ok) {
             Diagnostics td;
-            const InputTable tab = readInputTableCsv(resolvePath(projectDir, f[1]), td);
+            const InputTable tab = readInputTableCsv(tablePath, td);
             if (td.hasErrors()) {
-              diag.error(at, "input table '" + f[1] + "' has errors:");
-              diag.append(td);
+              diag.error(at, "input table " + quoteForMessage(f[1], 200) + " has errors:");
+              appendFileDiagnostics(diag, td, tablePath, policy.projectDir);
               ok = false;
             } else {
               int col = 0;
-              if (f.size() > 2) {
-                double c;
-                if (parseNumber(f[2], c)) col = static_cast<int>(c) - 1;
-                else col = findSignal([&] {
+              double c;
+              std::string why;
+              if (f.size() > 2 && parseNumber(f[2], c) &&
+                  !parseInteger(f[2], 1, std::max(1, tab.ninputs()), col, &why)) {
+                diag.error(at, "column of input table " + quoteForMessage(f[1], 200) + ": " + why);
+                ok = false;
+                col = -1;
+              } else if (f.size() > 2 && parseNumber(f[2], c)) {
+                col -= 1;
+              } else if (f.size() > 2) {
+                col = findSignal([&] {
                   std::vector<Signal> s;
                   for (const auto& n : tab.names) s.push_back({n, ""});
                   return s;
                 }(), f[2]);
               }
-              if (col < 0 || col >= tab.ninputs()) {
+              if (!ok) {
+              } else if (col < 0 || col >= tab.ninputs()) {
                 diag.error(at, "input table '" + f[1] + "' has no column '" + (f.size() > 2 ? f[2] : "1") + "'");
                 ok = false;
               } else {
@@ -177,8 +201,10 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::st
       if (p.count(1, 1, "seconds") && p.number(0, spec.scenario.tEnd, "duration")) haveDuration = true;
     } else if (startsWith(label, "output interval")) {
       if (p.count(1, 1, "seconds") && p.number(0, spec.options.outputInterval, "output interval")) haveInterval = true;
+      intervalAt = at;
     } else if (startsWith(label, "output file")) {
       spec.outputFile = trim(l.valueText);
+      spec.outputWhere = at;
     } else if (startsWith(label, "record")) {
       for (const auto& s : f)
         if (!s.empty()) spec.scenario.record.push_back(s);
@@ -200,6 +226,17 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::st
                          "' (known: Phase, Limit, Input <kind>, Duration, Output Interval, Output File, Record, "
                          "Initial State, Method, Relative Tolerance, Absolute Tolerance)");
     }
+  }
+  if (haveDuration && haveInterval) {
+    const double dt = spec.options.outputInterval, rows = spec.scenario.tEnd / dt + 1;
+    if (!(dt > 0))
+      diag.error(intervalAt, "the output interval must be > 0 s, found " + fmtNumber(dt));
+    else if (!(spec.scenario.tEnd > 0))
+      diag.error(intervalAt, "the duration must be > 0 s, found " + fmtNumber(spec.scenario.tEnd));
+    else if (!(rows <= static_cast<double>(limits::kMaxSimulationRows)))
+      diag.error(intervalAt, "duration " + fmtNumber(spec.scenario.tEnd) + " s / output interval " + fmtNumber(dt) +
+                                 " s gives " + fmtNumber(rows) + " output rows; the limit is " +
+                                 std::to_string(limits::kMaxSimulationRows) + " rows (docs/limits.md)");
   }
   if (phases.empty() && diag.errorCount() == errors0)
     diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Phase (start time, system title)' line");
@@ -226,15 +263,29 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::st
 
 bool runSimulation(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir, const std::string& csvPath,
                    Diagnostics& diag, std::ostream* log, SimResult* out) {
+  return runSimulation(ds, qdr, policyOf(projectDir), csvPath, diag, log, out);
+}
+
+bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& policy, const std::string& csvPath,
+                   Diagnostics& diag, std::ostream* log, SimResult* out) {
   SimulationSpec spec;
-  if (!parseSimulationDataset(ds, qdr, projectDir, diag, spec)) return false;
+  if (!parseSimulationDataset(ds, qdr, policy, diag, spec)) return false;
   std::string path = csvPath;
   if (path.empty()) {
     if (spec.outputFile.empty()) {
       diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output File' line (or give --csv)");
       return false;
     }
-    path = resolvePath(projectDir, spec.outputFile);
+    if (!resolveProjectPath(policy, spec.outputFile, PathUse::Output, spec.outputWhere, diag, path, "output file"))
+      return false;
+  } else {
+    for (const auto& f : policy.protectedFiles)
+      if (!f.empty() && sameFile(path, f)) {
+        diag.error({}, "the output file " + quoteForMessage(path, 200) + " is " +
+                           (f == ds.where.file ? "the input file being run" : "the systems file in use") +
+                           ", which must not be overwritten; choose another name");
+        return false;
+      }
   }
   SimResult r;
   try {
@@ -262,7 +313,7 @@ bool runSimulation(const Dataset& ds, const QdrFile& qdr, const std::string& pro
 
 bool processSimulationDataset(const Dataset& ds, RunContext& ctx) {
   if (!ctx.qdr || !ctx.diag) return false;
-  return runSimulation(ds, *ctx.qdr, ctx.projectDir, "", *ctx.diag, ctx.log);
+  return runSimulation(ds, *ctx.qdr, ctx.pathPolicy(), "", *ctx.diag, ctx.log);
 }
 
 }  // namespace maxq

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "common/diagnostics.hpp"
+#include "common/paths.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 #include "project/run_context.hpp"
@@ -35,12 +36,22 @@ struct SimulationSpec {
   SimScenario scenario;
   SimOptions options;
   std::string outputFile;  // as written in the dataset (relative to the project folder)
+  SourceLocation outputWhere;  // its line
 };
 
 // Parses the dataset against the systems in `qdr`; tables named by "Input Table" lines are read
 // relative to `projectDir`. Returns false (with diagnostics) on any error.
 bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr, const std::string& projectDir,
                             Diagnostics& diag, SimulationSpec& spec);
+
+// The same under a path policy (common/paths.hpp): the files the dataset names (input tables,
+// the output file) must be inside policy.projectDir unless policy.allowOutsideProject, and the
+// output must not be one of policy.protectedFiles. The overloads above use a policy of
+// `projectDir` alone.
+bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr, const PathPolicy& policy,
+                            Diagnostics& diag, SimulationSpec& spec);
+bool runSimulation(const Dataset& dataset, const QdrFile& qdr, const PathPolicy& policy,
+                   const std::string& csvPath, Diagnostics& diag, std::ostream* log, SimResult* result = nullptr);
 
 // Parses, simulates and writes the CSV (to `csvPath` when not empty, else the dataset's Output
 // File relative to projectDir). Logs a summary and the limit report to `log` when given.

@@ -2,9 +2,13 @@
 
 #include <charconv>
 
+#include "common/limits.hpp"
+#include "common/parse_number.hpp"
 #include "common/text.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <locale>
@@ -19,27 +23,25 @@ std::string trim(const std::string& s) {
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
 }
-bool toNumber(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  std::istringstream is(s);
-  is.imbue(std::locale::classic());
-  is >> v;
-  return !is.fail() && is.eof();
-}
+bool toNumber(const std::string& s, double& v) { return parseReal(s, v); }
 }  // namespace
 
 InputTable parseInputTableCsv(const std::string& text, const std::string& fileName,
                               Diagnostics& diag) {
   InputTable table;
-  std::istringstream in(text);
-  std::string line;
+  std::string normalized = text;
+  std::vector<std::string> lines;
+  if (!normalizeTextEncoding(normalized, fileName, diag) ||
+      !splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, lines))
+    return table;
+  normalized.clear();
   int lineNo = 0;
   bool haveHeader = false;
   size_t ncols = 0;
   std::vector<double> times;
   std::vector<std::vector<double>> rows;
   int headerLine = 0;
-  while (std::getline(in, line)) {
+  for (const std::string& line : lines) {
     ++lineNo;
     if (trim(line).empty()) continue;
     const auto fields = splitTrimmed(line, ',');
@@ -72,7 +74,7 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
     for (size_t j = 0; j < ncols; ++j) {
       if (!toNumber(fields[j], row[j]) || !std::isfinite(row[j])) {
         diag.error(at, "column " + std::to_string(j + 1) + " ('" + (j == 0 ? std::string("t") : table.names[j - 1]) +
-                           "'): '" + fields[j] + "' is not a finite number");
+                           "'): " + quoteForMessage(fields[j]) + " is not a finite number");
         ok = false;
       }
     }
@@ -81,6 +83,15 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
       std::ostringstream os;
       os << std::setprecision(17) << "time must increase strictly: t = " << row[0]
          << " follows t = " << times.back();
+      diag.error(at, os.str());
+      continue;
+    }
+    // Closer times cannot be told apart by the integrators (CVODE's output times, the exact
+    // stepper's breakpoints use the same tolerance).
+    if (!times.empty() && row[0] - times.back() <= 1e-12 * std::max(1.0, std::abs(row[0]))) {
+      std::ostringstream os;
+      os << std::setprecision(17) << "time t = " << row[0] << " follows t = " << times.back()
+         << " by less than 1e-12*max(1,|t|); time points must be at least that far apart";
       diag.error(at, os.str());
       continue;
     }
@@ -106,14 +117,14 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
 }
 
 InputTable readInputTableCsv(const std::string& path, Diagnostics& diag) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
     diag.error({path, 0}, "cannot open input table '" + path + "'");
     return {};
   }
-  std::ostringstream os;
-  os << f.rdbuf();
-  return parseInputTableCsv(os.str(), path, diag);
+  std::string text;
+  if (!readTextFile(path, text, diag, {}, "input table")) return {};
+  return parseInputTableCsv(text, path, diag);
 }
 
 std::string formatCsv(const std::vector<std::string>& header, const Eigen::VectorXd& t,

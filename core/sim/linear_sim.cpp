@@ -1,6 +1,8 @@
 #include "sim/linear_sim.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <iomanip>
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -40,12 +42,26 @@ LinearSimResult simulateLinear(const StateSpace& sysIn, const Eigen::VectorXd& t
     throw MaxqError(os.str());
   }
   for (Eigen::Index k = 0; k < N; ++k) {
-    if (!std::isfinite(t(k)) || (k && !(t(k) > t(k - 1)))) {
+    if (!std::isfinite(t(k)) || (k && !(t(k) - t(k - 1) > 1e-12 * std::max(1.0, std::abs(t(k)))))) {
       std::ostringstream os;
       os << std::setprecision(17) << who << ": time point " << k + 1 << " (t = " << t(k)
-         << ") must be finite and after the previous one";
+         << ") must be finite and after the previous one by more than 1e-12*max(1,|t|)";
       throw MaxqError(os.str());
     }
+  }
+  // Both methods reject what CVODE, the margins and the plots reject.
+  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {{"A", &sys.A}, {"B", &sys.B}, {"C", &sys.C},
+                                                                     {"D", &sys.D}};
+  for (const auto& [name, M] : matrices) {
+    if (M->allFinite()) continue;
+    for (Eigen::Index i = 0; i < M->rows(); ++i)
+      for (Eigen::Index j = 0; j < M->cols(); ++j)
+        if (!std::isfinite((*M)(i, j))) {
+          std::ostringstream os;
+          os << who << ": matrix " << name << " has a non-finite entry (" << (*M)(i, j) << ") at row " << i + 1
+             << ", column " << j + 1 << "; a system with NaN or Inf entries cannot be simulated";
+          throw MaxqError(os.str());
+        }
   }
   if (!u.allFinite()) throw MaxqError(who + ": the input table contains a value that is not finite");
   Eigen::VectorXd x0 = x0In.size() ? x0In : Eigen::VectorXd::Zero(n);

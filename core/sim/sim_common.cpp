@@ -1,3 +1,4 @@
+#include "common/limits.hpp"
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -145,6 +146,14 @@ Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
                       fmtNum(sc.phases[i].startTime) + "; phase start times must increase and lie before the end time " +
                       fmtNum(sc.tEnd));
 
+  for (size_t i = 0; i < sc.phases.size(); ++i) {
+    const StateSpace& g = sc.phases[i].plant;
+    const char* bad = !g.A.allFinite() ? "A" : !g.B.allFinite() ? "B" : !g.C.allFinite() ? "C" : !g.D.allFinite() ? "D" : nullptr;
+    if (bad)
+      throw MaxqError("simulation: the system '" + g.title + "' of phase " + std::to_string(i + 1) + " has a non-finite entry "
+                      "(NaN or Inf) in matrix " + bad + "; it cannot be simulated");
+  }
+
   // What to record (default: the non-limited outputs of phase 0).
   std::vector<std::string>& record = p.record;
   record = sc.record;
@@ -199,7 +208,12 @@ Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
   double mergeTol = tolT;
   if (grid.empty()) {
     const double dt = opt.outputInterval;
-    const long count = static_cast<long>(std::floor((sc.tEnd - t0) / dt * (1 + 1e-12))) ;
+    const double rows = (sc.tEnd - t0) / dt * (1 + 1e-12);
+    if (!(dt > 0) || !std::isfinite(rows) || rows + 2 > static_cast<double>(limits::kMaxSimulationRows))
+      throw MaxqError("simulation: the run " + fmtNum(t0) + ".." + fmtNum(sc.tEnd) + " s with output interval " +
+                      fmtNum(dt) + " s gives " + fmtNum(rows + 1) + " output rows; the limit is " +
+                      std::to_string(limits::kMaxSimulationRows) + " rows (docs/limits.md)");
+    const long count = static_cast<long>(std::floor(rows));
     grid.reserve(static_cast<size_t>(count + 2));
     for (long k = 0; k <= count; ++k) grid.push_back(t0 + static_cast<double>(k) * dt);
     if (sc.tEnd - grid.back() > 1e-9 * dt) grid.push_back(sc.tEnd);

@@ -204,6 +204,10 @@ void check(int flag, const char* call) {
   if (flag < 0) throw MaxqError(std::string("CVODE ") + call + " failed with flag " + std::to_string(flag));
 }
 
+// CVODE's own error printing is off: every failing call is turned into a MaxqError by check(),
+// and the caller reports it once, at its dataset or file.
+void quietCvodeErrors(int, const char*, const char*, char*, void*) {}
+
 // CVODE objects for one phase (state dimension fixed).
 class Cvode {
  public:
@@ -214,6 +218,7 @@ class Cvode {
     std::copy(x0.data(), x0.data() + n, N_VGetArrayPointer(m_y));
     m_mem = CVodeCreate(o.method == IntegratorOptions::Method::Bdf ? CV_BDF : CV_ADAMS, ctx);
     if (!m_mem || !m_y) throw MaxqError("CVODE: out of memory");
+    CVodeSetErrHandlerFn(m_mem, quietCvodeErrors, nullptr);
     check(CVodeInit(m_mem, rhsFn, t0, m_y), "CVodeInit");
     check(CVodeSStolerances(m_mem, o.relTol, o.absTol), "CVodeSStolerances");
     check(CVodeSetUserData(m_mem, rhs), "CVodeSetUserData");

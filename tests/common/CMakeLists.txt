@@ -1,1 +1,2 @@
 maxq_add_gtest(test_json SOURCES test_json.cpp)
+maxq_add_qtest(test_input_policy SOURCES test_input_policy.cpp LIBS maxq_core LABELS "common")
