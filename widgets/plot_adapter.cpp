@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QSvgGenerator>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <qcustomplot.h>
@@ -284,6 +285,14 @@ bool renderPlot(const PlotSpec& spec, const std::string& path, int width, int he
   static QApplication* ownApp = nullptr;
   if (!QApplication::instance()) {
     if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 0);
+    // Qt's own start-up chatter ("QStandardPaths: XDG_RUNTIME_DIR not set, defaulting to ...")
+    // is not a message of ours: the command line prints only its own diagnostics.
+    static QtMessageHandler previous = qInstallMessageHandler(
+        [](QtMsgType type, const QMessageLogContext& context, const QString& message) {
+          if (message.startsWith(QLatin1String("QStandardPaths: "))) return;
+          if (previous) previous(type, context, message);
+          else fprintf(stderr, "%s\n", qPrintable(message));
+        });
     static int argc = 1;
     static char name[] = "maxq-render";
     static char* argv[] = {name, nullptr};

@@ -43,24 +43,21 @@ std::string rangeText(long long minValue, long long maxValue) {
 bool parseInteger(std::string_view textIn, long long minValue, long long maxValue, long long& out,
                   std::string* why) {
   const std::string_view t = trimView(textIn);
-  const std::string expected = "expected an integer " + rangeText(minValue, maxValue);
-  const std::string shown = quoteForMessage(t);
+  // The message is built only on failure (this runs for every integer of every input).
+  auto fail = [&](const char* what) {
+    if (why)
+      *why = (t.empty() ? std::string("nothing") : quoteForMessage(t)) + what + "expected an integer " +
+             rangeText(minValue, maxValue);
+    return false;
+  };
   std::string_view digits = t;
   if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
-  if (digits.empty() || digits[0] == '+' ) {
-    say(why, (t.empty() ? std::string("nothing") : shown) + " is not an integer: " + expected);
-    return false;
-  }
+  if (digits.empty() || digits[0] == '+') return fail(" is not an integer: ");
   long long v = 0;
   const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v, 10);
-  if (r.ptr != digits.data() + digits.size() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) {
-    say(why, shown + " is not an integer: " + expected);
-    return false;
-  }
-  if (r.ec == std::errc::result_out_of_range || v < minValue || v > maxValue) {
-    say(why, shown + " is out of range: " + expected);
-    return false;
-  }
+  if (r.ptr != digits.data() + digits.size() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
+    return fail(" is not an integer: ");
+  if (r.ec == std::errc::result_out_of_range || v < minValue || v > maxValue) return fail(" is out of range: ");
   out = v;
   return true;
 }
@@ -137,21 +134,13 @@ bool wholeNumberInRange(double value, long long minValue, long long maxValue, lo
 
 bool parseWholeNumber(std::string_view text, long long minValue, long long maxValue, long long& out,
                       std::string* why) {
-  const std::string expected = "expected an integer " + rangeText(minValue, maxValue);
+  auto fail = [&](const char* what) {
+    say(why, quoteForMessage(trimView(text)) + what + "expected an integer " + rangeText(minValue, maxValue));
+    return false;
+  };
   double v = 0.0;
-  std::string inner;
-  if (!parseReal(text, v, &inner)) {
-    say(why, quoteForMessage(trimView(text)) + " is not an integer: " + expected);
-    return false;
-  }
-  if (v != std::floor(v)) {
-    say(why, quoteForMessage(trimView(text)) + " is not an integer: " + expected);
-    return false;
-  }
-  if (!wholeNumberInRange(v, minValue, maxValue, out)) {
-    say(why, quoteForMessage(trimView(text)) + " is out of range: " + expected);
-    return false;
-  }
+  if (!parseReal(text, v, nullptr) || v != std::floor(v)) return fail(" is not an integer: ");
+  if (!wholeNumberInRange(v, minValue, maxValue, out)) return fail(" is out of range: ");
   return true;
 }
 

@@ -237,8 +237,8 @@ TEST(MatlabImport, ErrorsNameTheFileAndLine) {
       {"A = 1;\nB = 1;\nC = 1;\n", "bad.m: error: matrix 'D' is not assigned in the m-file (expected A, B, C and D)"},
       {"A = [1 2\n3 4\n", "bad.m:1: error: unterminated matrix: expected ']' before the end of the file"},
       {"A = [1 2; 3 4];\nB = [1; 1; 1];\nC = [1 0];\nD = 0;",
-       "bad.m: error: matrix B is 3x1, expected 2x1 (states 2, inputs 1, outputs 1)"},
-      {"A = zeros(1000000,1000000);\nB=1;C=1;D=1;", "bad.m:1: error: zeros(1000000,1000000) is too large"},
+       "bad.m:2: error: matrix B is 3x1, expected 2x1 (states 2, inputs 1, outputs 1)"},
+      {"A = zeros(1000000,1000000);\nB=1;C=1;D=1;", "bad.m:1: error: size in zeros(...): '1000000' is out of range: expected an integer from 0 to 10000"},
       {"A = rand(3);\nB=1;C=1;D=1;",
        "bad.m:1: error: unsupported expression 'rand(3)': expected [ ... ], zeros(r,c), eye(n) or a number"},
   };

@@ -4,3 +4,6 @@ maxq_add_gtest(test_cli_files SOURCES test_cli_files.cpp LIBS maxq_cli_lib LABEL
 maxq_add_qtest(test_hostile_inputs SOURCES test_hostile_inputs.cpp LIBS maxq_core LABELS "project;cli")
 target_compile_definitions(test_hostile_inputs PRIVATE MAXQ_CLI_PATH="$<TARGET_FILE:maxq-cli>")
 add_dependencies(test_hostile_inputs maxq-cli)
+if(MAXQ_BUILD_GUI)
+  target_compile_definitions(test_hostile_inputs PRIVATE MAXQ_HAVE_RENDER=1)
+endif()

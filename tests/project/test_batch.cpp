@@ -181,7 +181,7 @@ TEST(Batch, FailureKeepsTheOldSystemsFileByDefault) {
   EXPECT_FALSE(r.steps[1].ok);
   ASSERT_GE(r.diagnostics.all().size(), 2u);
   EXPECT_EQ(r.diagnostics.all()[0].format(),
-            p.dir + "/missing.m: error: cannot open the file for reading: No such file or directory");
+            p.inp + ":16: error: cannot open the m-file 'missing.m' for reading: no such file");
   EXPECT_EQ(r.diagnostics.all()[1].format(),
             p.inp + ":4: error: batch 'Build all' stopped at 'Import from Matlab : Plant two'; 2 later line(s) not run");
   EXPECT_EQ(maxq::test::readFile(p.qdr), before);

@@ -57,6 +57,7 @@ ProcRun runCli(const std::vector<std::string>& args, const std::string& cwd) {
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(cwd.c_str()) != 0) _exit(126);
+    unsetenv("XDG_RUNTIME_DIR");  // Qt would complain about it: the CLI must not pass that on
     const int o = open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(o, 1);
@@ -478,6 +479,24 @@ class TestHostileInputs : public QObject {
     const ProcRun r = runCli({"batch", "Proj.Inp", "--dataset", "Export", "--allow-outside-project"}, p.dir);
     QVERIFY2(r.exitCode == 0, r.err.c_str());
     QVERIFY(fs::exists(p.outer + "/escaped.m"));
+  }
+
+  // The offscreen renderer does not pass Qt's start-up chatter on to stderr.
+  void plotPrintsNoQtNoise() {
+#ifdef MAXQ_HAVE_RENDER
+    Project p("plot_quiet", "");
+    const ProcRun r = runCli({"plot", "Proj.Qdr", "--system", "Plant", "--kind", "bode", "--points", "50", "--out", "b.png"},
+                             p.dir);
+    QVERIFY2(r.exitCode == 0, r.err.c_str());
+    QVERIFY2(r.err.find("QStandardPaths") == std::string::npos, r.err.c_str());
+    QVERIFY(fs::exists(p.dir + "/b.png"));
+#else
+    // Without the GUI the verb is a usage error (docs/cli.md), still without Qt's chatter.
+    Project p("plot_quiet", "");
+    const ProcRun r = runCli({"plot", "Proj.Qdr", "--system", "Plant", "--kind", "bode", "--out", "b.png"}, p.dir);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.find("QStandardPaths") == std::string::npos, r.err.c_str());
+#endif
   }
 
   // --wmin 4.9e-324 (a subnormal number) is a number.

@@ -97,6 +97,6 @@ TEST(SimCli, BadInputIsAClearErrorWithExitOne) {
   EXPECT_EQ(r.rc, 2);
   r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv", dir + "/y.csv",
            "--method", "cvode", "--rtol", "0"});
-  EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("relTol = 0"), std::string::npos) << r.err;
+  EXPECT_EQ(r.rc, 2);  // a usage error naming the flag (issue 17)
+  EXPECT_NE(r.err.find("--rtol 0 must be > 0 and < 1"), std::string::npos) << r.err;
 }
