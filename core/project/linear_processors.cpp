@@ -243,6 +243,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
                                              (l ? ", found " + q(trimCopy(l->text)) : std::string()));
   }
 
+  long totalOrder = 0;  // states of the realised blocks so far
   while (!rd.atEnd()) {
     const InpLine& line = *rd.next("a line");
     Scanner tfScan(line.label);
@@ -275,6 +276,12 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       const bool n = readPolynomial(rd, "Numerator", b, b.tf.num);
       const bool d = n && readPolynomial(rd, "Denominator", b, b.tf.den);
       b.complete = ok && n && d;
+      if (d) totalOrder += static_cast<long>(b.tf.den.size()) - 1;
+      if (ok && d && totalOrder > limits::kMaxStates) {
+        diag.error(b.where, "TF " + std::to_string(k) + " brings the system to " + std::to_string(totalOrder) +
+                                " states; the limit is " + std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
+        ok = false;
+      }
       if (ok && static_cast<int>(blocks.size()) >= limits::kMaxBlocks) {
         diag.error(b.where, "TF " + std::to_string(k) + ": a transfer-function system has at most " +
                                 std::to_string(limits::kMaxBlocks) + " transfer functions (docs/limits.md)");

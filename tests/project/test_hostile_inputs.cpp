@@ -232,6 +232,16 @@ const std::vector<Case>& cases() {
        },
        {"batch", "Proj.Inp", "--dataset", "Big"}, 1,
        "Proj.Inp:6: error: Denominator of TF 'G' has 301 coefficients (order 300); the limit is order 200"},
+      {"tf_total_states",
+       [] {
+         std::string den;
+         for (int k = 0; k <= 200; ++k) den += "1 ";
+         std::string t = "SYSTEM OF TRANSFER FUNCTIONS ......\nMany\nContinuous\n";
+         for (int k = 1; k <= 11; ++k) t += "TF " + std::to_string(k) + " : G" + std::to_string(k) + "\nNumerator : 1\nDenominator : " + den + "\n";
+         return t + "Input 1 Name : u\nOutput 1 Name : y\nInput 1 -> TF 1, Gain : 1\nTF 1 -> Output 1, Gain : 1\n" + kSep + "\n";
+       },
+       {"batch", "Proj.Inp", "--dataset", "Many"}, 1,
+       "Proj.Inp:34: error: TF 11 brings the system to 2200 states; the limit is 2000 states"},
       {"simulation_1e8_rows",
        [] {
          return "SIMULATION ......\nLong\nPhase (start time, system title) : 0 , Plant\nDuration (sec) : 1e5\n"
