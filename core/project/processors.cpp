@@ -2,6 +2,7 @@
 // processor below, add a row to datasetProcessors() and, when batch files name it, a row to
 // batchPrograms().
 #include <algorithm>
+#include <new>
 
 #include "project/batch.hpp"
 #include "project/run_context.hpp"
@@ -70,6 +71,10 @@ bool runDataset(const Dataset& dataset, RunContext& ctx) {
     Diagnostic d = e.toDiagnostic();
     if (!d.where.known()) d.where = dataset.where;
     ctx.diag->add(d);
+    ok = false;
+  } catch (const std::bad_alloc&) {
+    ctx.diag->error(dataset.where, std::string(p->programName) + ": out of memory on dataset '" + dataset.title +
+                                       "': a size in it is too large for this machine (see docs/limits.md)");
     ok = false;
   } catch (const std::exception& e) {
     ctx.diag->error(dataset.where, std::string(p->programName) + " failed: " + e.what());
