@@ -11,6 +11,7 @@
 #include "cli_project_folder.hpp"
 #include "analysis/bode.hpp"
 #include "analysis_verbs.hpp"
+#include "cli_files_util.hpp"
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
@@ -37,8 +38,9 @@ int parseList(const std::string& text, const std::string& what, int count, const
   std::string item;
   while (std::getline(ss, item, ',')) {
     int v = 0;
-    if (!parseInt(item, v)) {
-      err << "maxq-cli sigma: --" << what << " '" << text << "': '" << item << "' is not an integer\n";
+    std::string why;
+    if (!parseInt(item, v, &why)) {
+      err << "maxq-cli sigma: --" << what << " '" << text << "': " << why << "\n";
       return 2;
     }
     if (v < 1 || v > count) {
@@ -69,6 +71,7 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   if (!mayWriteBeside(csvPath, err)) return 1;
+  if (refuseOutput("sigma", "csv", csvPath, {pos[0]}, err)) return 2;
   StateSpace sys;
   if (!loadSystem("sigma", pos[0], title, sys, err)) return 1;
   std::vector<int> ins, outs;
