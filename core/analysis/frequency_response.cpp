@@ -58,6 +58,78 @@ std::vector<double> logspace(double decadeLo, double decadeHi, int n) {
   return w;
 }
 
+// Hessenberg LU with adjacent-row pivoting at s = sre + j sim, real and imaginary parts kept
+// in separate arrays (no library complex arithmetic in the inner loops).
+namespace {
+struct HessWork {
+  std::vector<double> wr, wi, xr, xi;
+  explicit HessWork(int n, int m)
+      : wr(static_cast<size_t>(n) * n), wi(static_cast<size_t>(n) * n),
+        xr(static_cast<size_t>(n) * m), xi(static_cast<size_t>(n) * m) {}
+};
+
+void hessSolve(int n, int m, const std::vector<double>& H, const Eigen::MatrixXd& Bt, double sre,
+               double sim, HessWork& ws) {
+  double* wr = ws.wr.data();
+  double* wi = ws.wi.data();
+  double* xr = ws.xr.data();  // column-major n x m
+  double* xi = ws.xi.data();
+  for (int i = 0; i < n; ++i) {
+    const size_t r = static_cast<size_t>(i) * n;
+    for (int j = std::max(0, i - 1); j < n; ++j) { wr[r + j] = -H[r + j]; wi[r + j] = 0.0; }
+    wr[r + i] += sre;
+    wi[r + i] += sim;
+  }
+  for (int c = 0; c < m; ++c)
+    for (int i = 0; i < n; ++i) { xr[static_cast<size_t>(c) * n + i] = Bt(i, c); xi[static_cast<size_t>(c) * n + i] = 0.0; }
+  for (int k = 0; k + 1 < n; ++k) {
+    double* r0r = wr + static_cast<size_t>(k) * n;
+    double* r0i = wi + static_cast<size_t>(k) * n;
+    double* r1r = r0r + n;
+    double* r1i = r0i + n;
+    if (std::abs(r1r[k]) + std::abs(r1i[k]) > std::abs(r0r[k]) + std::abs(r0i[k])) {
+      for (int j = k; j < n; ++j) { std::swap(r0r[j], r1r[j]); std::swap(r0i[j], r1i[j]); }
+      for (int c = 0; c < m; ++c) {
+        std::swap(xr[static_cast<size_t>(c) * n + k], xr[static_cast<size_t>(c) * n + k + 1]);
+        std::swap(xi[static_cast<size_t>(c) * n + k], xi[static_cast<size_t>(c) * n + k + 1]);
+      }
+    }
+    const double pr = r0r[k], pi = r0i[k];
+    const double d = pr * pr + pi * pi;
+    if (d == 0.0) continue;  // singular pivot: back substitution yields inf/NaN
+    // l = r1[k] / p
+    const double lr = (r1r[k] * pr + r1i[k] * pi) / d;
+    const double li = (r1i[k] * pr - r1r[k] * pi) / d;
+    for (int j = k + 1; j < n; ++j) {
+      r1r[j] -= lr * r0r[j] - li * r0i[j];
+      r1i[j] -= lr * r0i[j] + li * r0r[j];
+    }
+    for (int c = 0; c < m; ++c) {
+      const size_t o = static_cast<size_t>(c) * n;
+      const double ar = xr[o + k], ai = xi[o + k];
+      xr[o + k + 1] -= lr * ar - li * ai;
+      xi[o + k + 1] -= lr * ai + li * ar;
+    }
+  }
+  for (int c = 0; c < m; ++c) {
+    double* cr = xr + static_cast<size_t>(c) * n;
+    double* ci = xi + static_cast<size_t>(c) * n;
+    for (int i = n - 1; i >= 0; --i) {
+      const double* rr = wr + static_cast<size_t>(i) * n;
+      const double* ri = wi + static_cast<size_t>(i) * n;
+      double ar = cr[i], ai = ci[i];
+      for (int j = i + 1; j < n; ++j) {
+        ar -= rr[j] * cr[j] - ri[j] * ci[j];
+        ai -= rr[j] * ci[j] + ri[j] * cr[j];
+      }
+      const double d = rr[i] * rr[i] + ri[i] * ri[i];
+      cr[i] = (ar * rr[i] + ai * ri[i]) / d;
+      ci[i] = (ai * rr[i] - ar * ri[i]) / d;
+    }
+  }
+}
+}  // namespace
+
 // ------------------------------------------------------------------------------------------
 struct FrequencyEvaluator::Impl {
   int n = 0, m = 0, p = 0;
@@ -72,6 +144,9 @@ struct FrequencyEvaluator::Impl {
   int n1 = 0;                      // number of 1x1 blocks
   Eigen::VectorXd lre, lim;        // their poles
   Eigen::MatrixXd Rre, Rim;        // (p*m) x n1 residues, column k = vec(c_k b_k^T)
+  Eigen::MatrixXd Rabs;            // |R_k| entrywise, for the cancellation estimate
+  bool refine = true;              // re-solve cancelling points with the Hessenberg engine
+  double refineRatio = 1e-3;       // |G_e| < refineRatio * sum of |terms| => cancelling
   struct Block {
     Eigen::MatrixXcd T, B, C;      // s x s upper triangular, s x m, p x s
   };
@@ -84,7 +159,9 @@ struct FrequencyEvaluator::Impl {
   void buildSchur(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
                   double bound);
   void hessRange(const double* w, size_t count, cd* out) const;
-  void schurRange(const double* w, size_t count, cd* out) const;
+  // G(jw) by the Hessenberg engine into out[0 .. p*m) (column-major).
+  void hessPoint(double w, HessWork& ws, cd* out) const;
+  size_t schurRange(const double* w, size_t count, cd* out) const;
   Eigen::MatrixXcd hessAt(cd s) const;
   Eigen::MatrixXcd schurAt(cd s) const;
 };
@@ -199,24 +276,38 @@ void FrequencyEvaluator::Impl::buildSchur(const Eigen::MatrixXd& A, const Eigen:
       blocks.push_back(std::move(b));
     }
   }
+  Rabs = (Rre.array().square() + Rim.array().square()).sqrt().matrix();
 }
 
 // (s I - T) X = B with T upper triangular; returns C X.
-static Eigen::MatrixXcd blockSolve(const Eigen::MatrixXcd& T,
-                                   const Eigen::MatrixXcd& B, const Eigen::MatrixXcd& C, cd s) {
+// With `absOut`, adds sum_i |C(o, i)| |X(i, c)| to (*absOut)(o + p c, col): the magnitude of the
+// terms of C X, for the cancellation estimate.
+static Eigen::MatrixXcd blockSolve(const Eigen::MatrixXcd& T, const Eigen::MatrixXcd& B,
+                                   const Eigen::MatrixXcd& C, cd s,
+                                   Eigen::MatrixXd* absOut = nullptr, int col = 0) {
   const Eigen::Index sz = T.rows();
   Eigen::MatrixXcd X = B;
   for (Eigen::Index i = sz - 1; i >= 0; --i) {
     for (Eigen::Index l = i + 1; l < sz; ++l) X.row(i) += T(i, l) * X.row(l);
     X.row(i) /= (s - T(i, i));
   }
+  if (absOut) {
+    const Eigen::Index p = C.rows();
+    const Eigen::MatrixXd a = C.cwiseAbs() * X.cwiseAbs();
+    for (Eigen::Index c = 0; c < X.cols(); ++c)
+      for (Eigen::Index o = 0; o < p; ++o) (*absOut)(o + p * c, col) += a(o, c);
+  }
   return C * X;
 }
 
-void FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* out) const {
+size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* out) const {
+  size_t refined = 0;
   const int pm = p * m;
   constexpr int kChunk = 64;
   Eigen::MatrixXd invRe(n1, kChunk), invIm(n1, kChunk), gRe(pm, kChunk), gIm(pm, kChunk);
+  Eigen::MatrixXd invAbs(n1, kChunk), gAbs(pm, kChunk);
+  HessWork* ws = nullptr;
+  std::unique_ptr<HessWork> wsOwner;
   for (size_t start = 0; start < count; start += kChunk) {
     const int K = static_cast<int>(std::min<size_t>(kChunk, count - start));
     for (int q = 0; q < K; ++q) {
@@ -227,6 +318,7 @@ void FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* out
       Eigen::ArrayXd d = a * a + b * b;
       invRe.col(q).array() = a / d;
       invIm.col(q).array() = -b / d;
+      if (refine) invAbs.col(q).array() = d.rsqrt();
     }
     auto iRe = invRe.leftCols(K), iIm = invIm.leftCols(K);
     auto oRe = gRe.leftCols(K), oIm = gIm.leftCols(K);
@@ -239,119 +331,79 @@ void FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* out
       oRe.setZero();
       oIm.setZero();
     }
+    auto oAbs = gAbs.leftCols(K);
+    if (refine) {
+      if (n1 > 0) oAbs.noalias() = Rabs * invAbs.leftCols(K);
+      else oAbs.setZero();
+    }
     for (int q = 0; q < K; ++q) {
       cd* o = out + (start + q) * pm;
       for (int e = 0; e < pm; ++e) o[e] = cd(oRe(e, q) + D(e % p, e / p), oIm(e, q));
       if (!blocks.empty()) {
         const cd s(0.0, w[start + q]);
         for (const auto& b : blocks) {
-          Eigen::MatrixXcd g = blockSolve(b.T, b.B, b.C, s);
+          Eigen::MatrixXcd g = blockSolve(b.T, b.B, b.C, s, refine ? &gAbs : nullptr, q);
           for (int e = 0; e < pm; ++e) o[e] += g(e % p, e / p);
         }
       }
+      if (!refine) continue;
+      bool cancels = false;
+      for (int e = 0; e < pm && !cancels; ++e) {
+        const double scale = oAbs(e, q) + std::abs(D(e % p, e / p));
+        cancels = std::abs(o[e]) < refineRatio * scale;
+      }
+      if (!cancels) continue;
+      // The modal sum cancels here (|G| far below the sum of the magnitudes of its terms):
+      // re-solve this point with the Hessenberg engine, whose error is relative to |G|.
+      if (!ws) { wsOwner = std::make_unique<HessWork>(n, m); ws = wsOwner.get(); }
+      hessPoint(w[start + q], *ws, o);
+      ++refined;
     }
   }
+  return refined;
 }
 
 Eigen::MatrixXcd FrequencyEvaluator::Impl::schurAt(cd s) const {
   Eigen::MatrixXcd G = D.cast<cd>();
+  Eigen::MatrixXd mag = D.cwiseAbs();
   for (int q = 0; q < n1; ++q) {
     const cd inv = 1.0 / (s - cd(lre(q), lim(q)));
+    const double ia = std::abs(inv);
     for (int c = 0; c < m; ++c)
-      for (int o = 0; o < p; ++o) G(o, c) += cd(Rre(o + p * c, q), Rim(o + p * c, q)) * inv;
+      for (int o = 0; o < p; ++o) {
+        G(o, c) += cd(Rre(o + p * c, q), Rim(o + p * c, q)) * inv;
+        mag(o, c) += Rabs(o + p * c, q) * ia;
+      }
   }
-  for (const auto& b : blocks) G += blockSolve(b.T, b.B, b.C, s);
+  Eigen::MatrixXd blockAbs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p) * m, 1);
+  for (const auto& b : blocks) G += blockSolve(b.T, b.B, b.C, s, refine ? &blockAbs : nullptr, 0);
+  if (refine) {
+    bool cancels = false;
+    for (int c = 0; c < m; ++c)
+      for (int o = 0; o < p; ++o)
+        cancels = cancels || std::abs(G(o, c)) < refineRatio * (mag(o, c) + blockAbs(o + p * c, 0));
+    if (cancels) return hessAt(s);
+  }
   return G;
 }
 
-// Hessenberg LU with adjacent-row pivoting at s = sre + j sim, real and imaginary parts kept
-// in separate arrays (no library complex arithmetic in the inner loops).
-namespace {
-struct HessWork {
-  std::vector<double> wr, wi, xr, xi;
-  explicit HessWork(int n, int m)
-      : wr(static_cast<size_t>(n) * n), wi(static_cast<size_t>(n) * n),
-        xr(static_cast<size_t>(n) * m), xi(static_cast<size_t>(n) * m) {}
-};
-
-void hessSolve(int n, int m, const std::vector<double>& H, const Eigen::MatrixXd& Bt, double sre,
-               double sim, HessWork& ws) {
-  double* wr = ws.wr.data();
-  double* wi = ws.wi.data();
-  double* xr = ws.xr.data();  // column-major n x m
-  double* xi = ws.xi.data();
-  for (int i = 0; i < n; ++i) {
-    const size_t r = static_cast<size_t>(i) * n;
-    for (int j = std::max(0, i - 1); j < n; ++j) { wr[r + j] = -H[r + j]; wi[r + j] = 0.0; }
-    wr[r + i] += sre;
-    wi[r + i] += sim;
-  }
-  for (int c = 0; c < m; ++c)
-    for (int i = 0; i < n; ++i) { xr[static_cast<size_t>(c) * n + i] = Bt(i, c); xi[static_cast<size_t>(c) * n + i] = 0.0; }
-  for (int k = 0; k + 1 < n; ++k) {
-    double* r0r = wr + static_cast<size_t>(k) * n;
-    double* r0i = wi + static_cast<size_t>(k) * n;
-    double* r1r = r0r + n;
-    double* r1i = r0i + n;
-    if (std::abs(r1r[k]) + std::abs(r1i[k]) > std::abs(r0r[k]) + std::abs(r0i[k])) {
-      for (int j = k; j < n; ++j) { std::swap(r0r[j], r1r[j]); std::swap(r0i[j], r1i[j]); }
-      for (int c = 0; c < m; ++c) {
-        std::swap(xr[static_cast<size_t>(c) * n + k], xr[static_cast<size_t>(c) * n + k + 1]);
-        std::swap(xi[static_cast<size_t>(c) * n + k], xi[static_cast<size_t>(c) * n + k + 1]);
-      }
-    }
-    const double pr = r0r[k], pi = r0i[k];
-    const double d = pr * pr + pi * pi;
-    if (d == 0.0) continue;  // singular pivot: back substitution yields inf/NaN
-    // l = r1[k] / p
-    const double lr = (r1r[k] * pr + r1i[k] * pi) / d;
-    const double li = (r1i[k] * pr - r1r[k] * pi) / d;
-    for (int j = k + 1; j < n; ++j) {
-      r1r[j] -= lr * r0r[j] - li * r0i[j];
-      r1i[j] -= lr * r0i[j] + li * r0r[j];
-    }
-    for (int c = 0; c < m; ++c) {
-      const size_t o = static_cast<size_t>(c) * n;
-      const double ar = xr[o + k], ai = xi[o + k];
-      xr[o + k + 1] -= lr * ar - li * ai;
-      xi[o + k + 1] -= lr * ai + li * ar;
-    }
-  }
+void FrequencyEvaluator::Impl::hessPoint(double w, HessWork& ws, cd* o) const {
+  hessSolve(n, m, H, Bt, 0.0, w, ws);
   for (int c = 0; c < m; ++c) {
-    double* cr = xr + static_cast<size_t>(c) * n;
-    double* ci = xi + static_cast<size_t>(c) * n;
-    for (int i = n - 1; i >= 0; --i) {
-      const double* rr = wr + static_cast<size_t>(i) * n;
-      const double* ri = wi + static_cast<size_t>(i) * n;
-      double ar = cr[i], ai = ci[i];
-      for (int j = i + 1; j < n; ++j) {
-        ar -= rr[j] * cr[j] - ri[j] * ci[j];
-        ai -= rr[j] * ci[j] + ri[j] * cr[j];
-      }
-      const double d = rr[i] * rr[i] + ri[i] * ri[i];
-      cr[i] = (ar * rr[i] + ai * ri[i]) / d;
-      ci[i] = (ai * rr[i] - ar * ri[i]) / d;
+    const double* cr = ws.xr.data() + static_cast<size_t>(c) * n;
+    const double* ci = ws.xi.data() + static_cast<size_t>(c) * n;
+    for (int r = 0; r < p; ++r) {
+      double gr = D(r, c), gi = 0.0;
+      for (int j = 0; j < n; ++j) { gr += Ct(r, j) * cr[j]; gi += Ct(r, j) * ci[j]; }
+      o[r + p * c] = cd(gr, gi);
     }
   }
 }
-}  // namespace
 
 void FrequencyEvaluator::Impl::hessRange(const double* w, size_t count, cd* out) const {
   HessWork ws(n, m);
   const int pm = p * m;
-  for (size_t k = 0; k < count; ++k) {
-    hessSolve(n, m, H, Bt, 0.0, w[k], ws);
-    cd* o = out + k * pm;
-    for (int c = 0; c < m; ++c) {
-      const double* cr = ws.xr.data() + static_cast<size_t>(c) * n;
-      const double* ci = ws.xi.data() + static_cast<size_t>(c) * n;
-      for (int r = 0; r < p; ++r) {
-        double gr = D(r, c), gi = 0.0;
-        for (int j = 0; j < n; ++j) { gr += Ct(r, j) * cr[j]; gi += Ct(r, j) * ci[j]; }
-        o[r + p * c] = cd(gr, gi);
-      }
-    }
-  }
+  for (size_t k = 0; k < count; ++k) hessPoint(w[k], ws, out + k * pm);
 }
 
 Eigen::MatrixXcd FrequencyEvaluator::Impl::hessAt(cd s) const {
@@ -389,8 +441,9 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOption
     B = s.cwiseInverse().asDiagonal() * B;
     C = C * s.asDiagonal();
   }
-  if (d.method == FreqMethod::Hessenberg) d.buildHessenberg(A, B, C);
-  else d.buildSchur(A, B, C, options.blockCouplingBound);
+  d.refine = options.refineCancellation;
+  if (d.method == FreqMethod::Hessenberg || d.refine) d.buildHessenberg(A, B, C);
+  if (d.method == FreqMethod::Schur) d.buildSchur(A, B, C, options.blockCouplingBound);
 }
 
 FrequencyEvaluator::~FrequencyEvaluator() = default;
@@ -416,16 +469,19 @@ Eigen::MatrixXcd FrequencyEvaluator::evaluate(std::complex<double> s) const {
   return m_impl->method == FreqMethod::Hessenberg ? m_impl->hessAt(s) : m_impl->schurAt(s);
 }
 
-void FrequencyEvaluator::evaluateRange(const double* w, size_t count, std::complex<double>* out) const {
+size_t FrequencyEvaluator::evaluateRange(const double* w, size_t count, std::complex<double>* out) const {
   const auto& d = *m_impl;
   if (d.n == 0) {
     for (size_t k = 0; k < count; ++k)
       for (int c = 0; c < d.m; ++c)
         for (int r = 0; r < d.p; ++r) out[k * d.p * d.m + r + d.p * c] = d.D(r, c);
-    return;
+    return 0;
   }
-  if (d.method == FreqMethod::Hessenberg) d.hessRange(w, count, out);
-  else d.schurRange(w, count, out);
+  if (d.method == FreqMethod::Hessenberg) {
+    d.hessRange(w, count, out);
+    return 0;
+  }
+  return d.schurRange(w, count, out);
 }
 
 FrequencyResponse freqResponse(const FrequencyEvaluator& eval, const std::vector<double>& w,
@@ -445,19 +501,21 @@ FrequencyResponse freqResponse(const FrequencyEvaluator& eval, const std::vector
   size_t threads = options.threads > 0 ? static_cast<size_t>(options.threads) : std::max(1u, hw);
   threads = std::min(threads, std::max<size_t>(1, w.size() / options.minPointsPerThread));
   if (threads <= 1) {
-    eval.evaluateRange(w.data(), w.size(), r.values.data());
+    r.refinedPoints = eval.evaluateRange(w.data(), w.size(), r.values.data());
     return r;
   }
   std::vector<std::thread> pool;
+  std::vector<size_t> refined(threads, 0);
   // Ranges are multiples of the evaluation chunk, so the result is the same for any thread count.
   size_t per = (w.size() + threads - 1) / threads;
   per = (per + 63) / 64 * 64;
   for (size_t t = 0; t < threads; ++t) {
     const size_t b = t * per, e = std::min(w.size(), b + per);
     if (b >= e) break;
-    pool.emplace_back([&, b, e] { eval.evaluateRange(w.data() + b, e - b, r.values.data() + b * pm); });
+    pool.emplace_back([&, b, e, t] { refined[t] = eval.evaluateRange(w.data() + b, e - b, r.values.data() + b * pm); });
   }
   for (auto& th : pool) th.join();
+  for (size_t c : refined) r.refinedPoints += c;
   return r;
 }
 

@@ -16,6 +16,12 @@
 //       G(jw) = D + sum_k R_k / (jw - l_k) + sum_blocks C_b (jw I - T_b)^-1 B_b.
 //   Frequencies are processed in chunks so the 1x1 part is two real matrix products.
 //
+// Low magnitudes (Schur): the modal sum has an absolute error of about eps times the sum of the
+// magnitudes of its terms, so where an entry cancels (|G_e| < 1e-3 of that sum: far below the
+// largest gain, e.g. -280 dB on s/(s^2+2s+2)^4, or near a defective cluster) the whole point is
+// re-solved with the Hessenberg engine (O(n^2) per point), whose error is relative to |G|.
+// FreqOptions::refineCancellation = false keeps the raw modal sum.
+//
 // At a frequency exactly on a pole (jw an eigenvalue of A) the entries are inf or NaN; nothing
 // throws. Responses are raw (complex, rad/s); dB and degrees are for display only.
 // Frequencies are split over std::threads (FreqOptions::threads, 0 = hardware concurrency).
@@ -39,6 +45,9 @@ struct FreqOptions {
   bool balance = true;              // diagonal (power-of-2) balancing of A before the reduction
   FreqMethod method = FreqMethod::Schur;
   double blockCouplingBound = 1e3;  // Schur block split accepted when max|X_ij| <= this (>= 1)
+  // Schur: a point where an entry cancels, |G_e| < 1e-3 sum_k |terms of G_e|, is re-solved with
+  // the Hessenberg engine.
+  bool refineCancellation = true;
   // Throws MaxqError quoting the field, its value and the rule.
   void validate() const;
 };
@@ -50,6 +59,7 @@ struct FrequencyResponse {
   int noutputs = 0;
   int ninputs = 0;
   std::vector<std::complex<double>> values;
+  size_t refinedPoints = 0;  // points re-solved because the modal sum cancelled (Schur engine)
 
   size_t size() const { return w.size(); }
   Eigen::Map<const Eigen::MatrixXcd> at(size_t k) const;
@@ -86,7 +96,8 @@ class FrequencyEvaluator {
   Eigen::MatrixXcd evaluate(std::complex<double> s) const;
   Eigen::MatrixXcd atFrequency(double w) const { return evaluate({0.0, w}); }
   // Writes G(jw_k) for k < count to out[k*p*m ...] (column-major p x m); single thread.
-  void evaluateRange(const double* w, size_t count, std::complex<double>* out) const;
+  // Returns the number of points re-solved by the Hessenberg engine (cancellation refinement).
+  size_t evaluateRange(const double* w, size_t count, std::complex<double>* out) const;
 
  private:
   struct Impl;

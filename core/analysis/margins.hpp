@@ -5,8 +5,15 @@
 //   are bracketed on a dense log grid (plus the frequencies |Im p| of the poles of L, so a
 //   resonance between grid points is not skipped) and refined by bisection on the exact L(jw)
 //   until the bracket is below 1e-13 relative in w.
-// * w = 0 is checked exactly: when L(0) is finite, real and negative (aero-unstable loops) it is a
-//   phase crossing; |L(0)| > 1 there gives the LOWER gain margin (< 0 dB).
+// * w = 0 is decided from the structure of (A, B, C, D) before any reduction (zeroFrequencyValue):
+//   a pole of L at s = 0 (a free integrator) gives |L(0)| = inf and never a w = 0 crossing. When
+//   L(0) is finite, real and negative (aero-unstable loops) it is a phase crossing; |L(0)| > 1 there
+//   gives the LOWER gain margin (< 0 dB).
+// * |L| = 1 counts as a crossing only when |L| goes from strictly above 1 + 1e-12 to strictly below
+//   1 - 1e-12 (or back) between grid points; points inside that band are on neither side. So a
+//   loop with |L(0)| = 1 and |L| < 1 above (1/(s+1)) has no gain crossing (python-control agrees).
+// * Poles on the imaginary axis away from the origin (|Re p| <= 1e-9 |p|): |L| is infinite there;
+//   a sign change of Im L through such a pole is not a phase crossing. A note says so.
 // * Gain margin at a phase crossing w_p: GM = -20 log10 |L(jw_p)| dB (> 0: upper, gain may rise;
 //   < 0: lower, gain may fall by that much).
 // * Phase margin at a gain crossing w_c: PM = 180 + arg L(jw_c), wrapped into (-180, 180] deg.
@@ -20,6 +27,7 @@
 //   0 deg (smallest |PM|).
 #pragma once
 
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +60,25 @@ struct DelayMargin {
   double s = 0.0;  // seconds, > 0
 };
 
+// L(0) decided from the structure, before any reduction of A:
+//  * n = 0, or B = 0 or C = 0 exactly: L(0) = D.
+//  * rank(A) = n (column-pivoted Householder QR of A as given, pivots below n eps times the largest
+//    count as zero): L(0) = D - C A^-1 B, finite.
+//  * rank(A) < n and rank(A - B C) = n: infinite. (det(sI - A + BC) = det(sI - A) (1 + L(s) - D),
+//    so 1 + L(0) - D = det(BC - A) / det(-A) with det(-A) = 0 and det(BC - A) != 0.)
+//  * both singular (an integrator of A that L does not see shares s = 0 with one it may see): the
+//    order at s = 0 is read from the slope of |L| (Hessenberg solve, no eigenvalues) between
+//    1e-9 and 1e-8 times the scale of A; slope <= -0.5 means infinite, else L(0) ~ L(j 1e-9 s).
+// `rule` names the case used, for the report.
+struct ZeroFrequencyValue {
+  bool infinite = false;            // a pole at s = 0 reaches L: |L(0)| = inf
+  std::complex<double> value = 0.0; // L(0) when finite
+  int nullity = 0;                  // n - rank(A)
+  std::string rule;
+};
+// L must be SISO with finite entries.
+ZeroFrequencyValue zeroFrequencyValue(const StateSpace& L);
+
 struct MarginReport {
   std::vector<GainMargin> gainMargins;    // increasing w
   std::vector<PhaseMargin> phaseMargins;  // increasing w
@@ -62,12 +89,15 @@ struct MarginReport {
   Eigen::VectorXcd closedLoopPoles;
   double wmin = 0.0, wmax = 0.0;          // grid actually scanned
   int gridPoints = 0;
+  ZeroFrequencyValue dc;                  // L(0), decided from the structure
+  std::vector<std::string> notes;         // e.g. "L = 0 at every frequency: no crossing"
   // The lower (most negative dB, closest to 0) and upper (closest to 0 dB above 0) margins.
   std::optional<GainMargin> lowerGm() const;
   std::optional<GainMargin> upperGm() const;
 };
 
-// L must be SISO (1 input, 1 output); throws MaxqError otherwise, or when 1 + D = 0.
+// L must be SISO (1 input, 1 output); throws MaxqError otherwise, when an entry of A, B, C or D
+// is not finite, or when 1 + D = 0.
 MarginReport margins(const StateSpace& L, const MarginOptions& options = {});
 
 }  // namespace maxq

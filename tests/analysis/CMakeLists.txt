@@ -2,3 +2,5 @@ maxq_add_gtest(test_frequency_response SOURCES test_frequency_response.cpp LIBS 
 maxq_add_gtest(test_margins SOURCES test_margins.cpp LIBS maxq_analysis LABELS "analysis;octave")
 maxq_add_gtest(test_bode SOURCES test_bode.cpp LIBS maxq_analysis LABELS "analysis;octave")
 maxq_add_gtest(test_analysis_cli SOURCES test_analysis_cli.cpp LIBS maxq_cli_lib LABELS "analysis;cli")
+maxq_add_qtest(test_margins_exact SOURCES test_margins_exact.cpp LIBS maxq_analysis LABELS "analysis")
+maxq_add_qtest(test_freq_accuracy SOURCES test_freq_accuracy.cpp LIBS maxq_analysis LABELS "analysis")
