@@ -59,12 +59,17 @@ std::vector<AxisAnalysis> computeFrequencyAnalysis(const FrequencyAnalysisOption
       const LoopTransfer lt = loopAtATime(L, static_cast<int>(a));
       MarginOptions mo;
       mo.grid = w;
-      const BodeData b = bode(lt.L, 0, 0, w);
-      out[a].loci.push_back({c.name, nichols(b)});
-      out[a].bode.push_back({c.name, b});
+      out[a].bode.push_back({c.name, bode(lt.L, 0, 0, w)});
       out[a].margins.push_back(margins(lt.L, mo));
       out[a].descriptions.push_back(lt.description);
     }
+  }
+  // Overlays on the first case's phase branch (core rule, as maxq-cli analyze and plot).
+  for (AxisAnalysis& ax : out) {
+    std::vector<BodeData*> curves;
+    for (auto& b : ax.bode) curves.push_back(&b.data);
+    alignPhaseBranches(curves);
+    for (const auto& b : ax.bode) ax.loci.push_back({b.name, nichols(b.data)});
   }
   return out;
 }

@@ -50,16 +50,56 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
     c.line = LineStyle::Dotted;
     p.curves.push_back(std::move(c));
   }
+  // M-contours labelled in dB (as Matlab's ngrid): at the top of each closed-loop magnitude line.
+  for (const PlotCurve& g : p.curves) {
+    if (g.name.size() < 3 || g.name.compare(g.name.size() - 3, 3, " dB") != 0 || g.y.empty()) continue;
+    const size_t top = static_cast<size_t>(std::max_element(g.y.begin(), g.y.end()) - g.y.begin());
+    if (g.y[top] < grid.dbMax - 1.0) p.labels.push_back({g.x[top], g.y[top], g.name});
+  }
   for (const NamedNichols& l : loci) {
     PlotCurve c;
     c.name = l.name;
     c.parametric = true;
     c.x = l.data.phaseDeg;
     c.y = l.data.magDb;
+    c.t = l.data.w;
+    c.tLabel = "w";
     p.curves.push_back(std::move(c));
   }
+  // Frequency marks along each locus: at every decade and at the gain crossovers (0 dB).
+  for (const NamedNichols& l : loci) {
+    const NicholsData& d = l.data;
+    PlotCurve marks;
+    marks.name = l.name + " frequency marks";
+    marks.role = CurveRole::Grid;
+    marks.parametric = true;
+    marks.line = LineStyle::None;
+    marks.markers = true;
+    marks.color = "#404040";
+    auto mark = [&](size_t k, const std::string& text) {
+      if (k >= d.w.size() || !std::isfinite(d.phaseDeg[k]) || !std::isfinite(d.magDb[k])) return;
+      if (d.magDb[k] < grid.dbMin || d.magDb[k] > grid.dbMax) return;
+      marks.x.push_back(d.phaseDeg[k]);
+      marks.y.push_back(d.magDb[k]);
+      p.labels.push_back({d.phaseDeg[k] + 2.0, d.magDb[k] + 0.5, text});
+    };
+    char text[48];
+    for (size_t k = 0; k + 1 < d.w.size(); ++k) {
+      const double da = std::log10(d.w[k]), db = std::log10(d.w[k + 1]);
+      if (std::floor(db) > std::floor(da) || da == std::floor(da)) {
+        const size_t at = da == std::floor(da) ? k : k + 1;
+        std::snprintf(text, sizeof text, "%g rad/s", std::pow(10.0, std::round(std::log10(d.w[at]))));
+        mark(at, text);
+      }
+      if (std::isfinite(d.magDb[k]) && std::isfinite(d.magDb[k + 1]) && (d.magDb[k] >= 0.0) != (d.magDb[k + 1] >= 0.0)) {
+        std::snprintf(text, sizeof text, "%.3g rad/s", d.w[k]);
+        mark(k, text);
+      }
+    }
+    if (!marks.x.empty()) p.curves.push_back(std::move(marks));
+  }
   PlotCurve crit;
-  crit.name = "critical point (-180 deg, 0 dB)";
+  crit.name = "critical point (-180 + k 360 deg, 0 dB)";
   crit.role = CurveRole::Reference;
   crit.parametric = true;
   crit.line = LineStyle::None;
@@ -71,9 +111,11 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
       crit.y.push_back(0.0);
     }
   if (!crit.x.empty()) {
-    char text[48];
-    std::snprintf(text, sizeof text, "(%g deg, 0 dB)", crit.x.front());
-    p.labels.push_back({crit.x.front() + 3.0, 1.0, text});
+    for (double ph : crit.x) {  // each critical point with its own phase
+      char text[48];
+      std::snprintf(text, sizeof text, "(%g deg, 0 dB)", ph);
+      p.labels.push_back({ph + 3.0, 1.0, text});
+    }
     p.curves.push_back(std::move(crit));
   }
   p.x.fixedRange = true;

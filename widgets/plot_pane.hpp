@@ -4,6 +4,8 @@
 #pragma once
 
 #include <QWidget>
+#include <cmath>
+#include <string>
 
 #include "plot_adapter.hpp"
 #include "plot_spec.hpp"
@@ -29,7 +31,19 @@ class PlotPane : public QWidget {
   bool exportTo(const QString& path, int width, int height, QString* error);
   void resetView();
   // The read-out text for a widget pixel, e.g. "frequency = 1.23 rad/s, magnitude = -3.1 dB".
+  // On a Nichols chart: the nearest locus point (in pixels), "nominal: w = 2.75 rad/s (0.438 Hz),
+  // gain = 0.01 dB, phase = -136.1 deg".
   QString readoutAt(double px, double py) const;
+  // The Data curve point nearest to the widget pixel (px, py) in the panel under it, in pixels.
+  struct NearestPoint {
+    bool found = false;
+    std::string curve;
+    size_t index = 0;
+    double x = 0.0, y = 0.0;
+    double w = NAN;      // the curve's parameter there (frequency, rad/s), NaN when it has none
+    double pixels = 0.0; // distance
+  };
+  NearestPoint nearestPointAt(double px, double py) const;
   QCustomPlot* plotWidget() const { return m_plot; }
 
  public slots:

@@ -122,6 +122,7 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     return 1;
   }
 
+  alignConfigurations(results);  // overlays on one phase branch (CSV files and plots agree)
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (!writeText((fs::path(outDir) / "report.json").string(), loopAnalysisJson(results), err)) return 1;

@@ -405,10 +405,12 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
         it.sys.C = -it.sys.C;
         it.sys.D = -it.sys.D;
       }
-      BodeData b = bode(it.sys, o, in, w);
-      loci.push_back({it.name, nichols(b)});
-      curves.push_back({it.name, std::move(b)});
+      curves.push_back({it.name, bode(it.sys, o, in, w)});
     }
+    std::vector<BodeData*> branch;
+    for (auto& c : curves) branch.push_back(&c.data);
+    alignPhaseBranches(branch);  // the overlay on the first curve's phase branch
+    for (const auto& c : curves) loci.push_back({c.name, nichols(c.data)});
     const std::string what = title + " (input " + inText + " -> output " + outText + (negate ? ", L = -G" : "") + ")";
     spec = kind == "nichols" ? plot::nicholsSpec("Nichols: " + what, loci) : plot::bodeSpec("Bode: " + what, curves);
   }

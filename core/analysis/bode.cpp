@@ -161,6 +161,56 @@ BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>&
   return b;
 }
 
+namespace {
+// Phase of b at frequency x, linear in log w between grid points (NaN outside or on a NaN).
+double phaseAt(const BodeData& b, double x) {
+  if (b.w.empty() || !(x >= b.w.front()) || !(x <= b.w.back())) return NAN;
+  const auto it = std::lower_bound(b.w.begin(), b.w.end(), x);
+  const size_t k = static_cast<size_t>(it - b.w.begin());
+  if (k == 0 || b.w[k] == x) return b.phaseDeg[k];
+  const double t = std::log(x / b.w[k - 1]) / std::log(b.w[k] / b.w[k - 1]);
+  return b.phaseDeg[k - 1] + t * (b.phaseDeg[k] - b.phaseDeg[k - 1]);
+}
+}  // namespace
+
+std::vector<double> alignPhaseBranches(const std::vector<BodeData*>& curves) {
+  std::vector<double> shifts(curves.size(), 0.0);
+  if (curves.size() < 2 || !curves[0]) return shifts;
+  const BodeData& ref = *curves[0];
+  for (size_t c = 1; c < curves.size(); ++c) {
+    BodeData* b = curves[c];
+    if (!b) continue;
+    // the overlay's gain crossovers on its grid
+    std::vector<size_t> at;
+    for (size_t k = 0; k + 1 < b->w.size(); ++k)
+      if (std::isfinite(b->magDb[k]) && std::isfinite(b->magDb[k + 1]) && (b->magDb[k] >= 0.0) != (b->magDb[k + 1] >= 0.0))
+        at.push_back(std::abs(b->magDb[k]) <= std::abs(b->magDb[k + 1]) ? k : k + 1);
+    if (at.empty()) {
+      size_t best = b->w.size();
+      for (size_t k = 0; k < b->w.size(); ++k)
+        if (std::isfinite(b->magDb[k]) && std::isfinite(b->phaseDeg[k]) &&
+            (best == b->w.size() || std::abs(b->magDb[k]) < std::abs(b->magDb[best])))
+          best = k;
+      if (best < b->w.size()) at.push_back(best);
+    }
+    double sum = 0.0;
+    int count = 0;
+    for (size_t k : at) {
+      const double r = phaseAt(ref, b->w[k]);
+      if (std::isfinite(r) && std::isfinite(b->phaseDeg[k])) {
+        sum += r - b->phaseDeg[k];
+        ++count;
+      }
+    }
+    if (count == 0) continue;
+    const double turns = std::round(sum / count / 360.0);
+    if (turns == 0.0) continue;
+    shifts[c] = 360.0 * turns;
+    for (double& p : b->phaseDeg) p += shifts[c];
+  }
+  return shifts;
+}
+
 NicholsData nichols(const BodeData& b) { return {b.w, b.phaseDeg, b.magDb}; }
 
 NicholsData nichols(const StateSpace& sys, int out, int in, const std::vector<double>& w,

@@ -45,6 +45,14 @@ struct BodeData {
 BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>& w,
               const FreqOptions& options = {});
 
+// Overlays on one phase branch (e.g. nominal and engine-out loci of one axis). Every curve after
+// the first is shifted by one whole number of turns (360 k deg, the same k at every frequency) so
+// that, at its own gain crossovers (grid intervals where |G| passes 0 dB; where |G| is closest to
+// 0 dB when it never does), its phase lies closest to the first curve's phase at the same
+// frequencies (linear in log w on the first curve's grid). Returns the shift of each curve in deg
+// (0 for the first). Curves without a finite phase are left alone.
+std::vector<double> alignPhaseBranches(const std::vector<BodeData*>& curves);
+
 struct NicholsData {
   std::vector<double> w, phaseDeg, magDb;
 };

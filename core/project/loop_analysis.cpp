@@ -200,6 +200,17 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   return r;
 }
 
+void alignConfigurations(std::vector<LoopAnalysisResult>& results) {
+  if (results.size() < 2) return;
+  const size_t M = results.front().axes.size();
+  for (size_t i = 0; i < M; ++i) {
+    std::vector<BodeData*> curves;
+    for (auto& r : results)
+      if (i < r.axes.size()) curves.push_back(&r.axes[i].bode);
+    alignPhaseBranches(curves);
+  }
+}
+
 std::string slugify(const std::string& text) {
   std::string s;
   for (unsigned char c : text) {

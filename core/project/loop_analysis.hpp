@@ -94,6 +94,11 @@ struct LoopAnalysisResult {
 // dataset line (spec.where*), thrown as MaxqError.
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec);
 
+// Puts every configuration's loop of each axis on the phase branch of the first configuration's
+// (alignPhaseBranches), so the reports, CSV files and plots of overlays agree. Call before
+// writing them.
+void alignConfigurations(std::vector<LoopAnalysisResult>& results);
+
 // Reports over several configurations (e.g. nominal and engine-out), side by side.
 std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results);
 std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results);

@@ -17,3 +17,7 @@ target_compile_definitions(test_gui_example PRIVATE MAXQ_TEST_TMP="${MAXQ_TEST_T
 add_test(NAME test_gui_example COMMAND test_gui_example)
 set_tests_properties(test_gui_example PROPERTIES TIMEOUT 600 LABELS "gui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
+
+# The example's engine-out overlay on one phase branch, read from the plotted Nichols and Bode
+# data; the hover read-out of the nearest Nichols point.
+maxq_add_qtest(test_gui_phase_branch SOURCES test_gui_phase_branch.cpp LIBS maxq_widgets LABELS "gui;example")
