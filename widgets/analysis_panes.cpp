@@ -117,7 +117,9 @@ FrequencyAnalysisPane::FrequencyAnalysisPane(Prompter* prompter, const std::vect
     auto* nich = new PlotPane(prompter);
     nich->setSpec(plot::nicholsSpec(a.axis + " Axis Open-Loop Stability", a.loci));
     auto* bodePane = new PlotPane(prompter);
-    bodePane->setSpec(plot::bodeSpec(a.axis + " Axis Open-Loop Frequency Response", a.bode));
+    std::vector<plot::NamedBode> withMargins = a.bode;
+    for (size_t c = 0; c < withMargins.size() && c < a.margins.size(); ++c) withMargins[c].margins = &a.margins[c];
+    bodePane->setSpec(plot::bodeSpec(a.axis + " Axis Open-Loop Frequency Response", withMargins));
     plots->addTab(nich, tr("Nichols"));
     plots->addTab(bodePane, tr("Bode"));
     auto* table = new QTableWidget;

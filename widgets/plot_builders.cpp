@@ -142,6 +142,44 @@ PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves
     spec.panels[0].curves.push_back(PlotCurve::of(b.name, b.data.w, b.data.magDb));
     spec.panels[1].curves.push_back(PlotCurve::of(b.name, b.data.w, b.data.phaseDeg));
   }
+  // Margin marks (decoration: no legend entry, not in the CSV).
+  for (const NamedBode& b : curves) {
+    if (!b.margins || b.data.w.empty()) continue;
+    auto nearest = [&](double wq) {
+      const auto it = std::lower_bound(b.data.w.begin(), b.data.w.end(), wq);
+      size_t k = std::min(static_cast<size_t>(it - b.data.w.begin()), b.data.w.size() - 1);
+      if (k > 0 && std::abs(std::log(b.data.w[k - 1] / wq)) < std::abs(std::log(b.data.w[k] / wq))) --k;
+      return k;
+    };
+    PlotCurve gm, pm;
+    for (PlotCurve* c : {&gm, &pm}) {
+      c->role = CurveRole::Grid;
+      c->line = LineStyle::None;
+      c->markers = true;
+      c->color = "#d00000";
+    }
+    gm.name = b.name + " gain margins";
+    pm.name = b.name + " phase margins";
+    char text[64];
+    for (const GainMargin& g : b.margins->gainMargins) {
+      if (!(g.w >= b.data.w.front() && g.w <= b.data.w.back())) continue;  // w = 0 is off the log axis
+      gm.x.push_back(g.w);
+      gm.y.push_back(-g.db);
+      std::snprintf(text, sizeof text, "GM %.1f dB", g.db);
+      spec.panels[0].labels.push_back({g.w, -g.db, text});
+    }
+    for (const PhaseMargin& m : b.margins->phaseMargins) {
+      if (!(m.w >= b.data.w.front() && m.w <= b.data.w.back())) continue;
+      const double ph = b.data.phaseDeg[nearest(m.w)];
+      if (!std::isfinite(ph)) continue;
+      pm.x.push_back(m.w);
+      pm.y.push_back(ph);
+      std::snprintf(text, sizeof text, "PM %.1f deg", m.deg);
+      spec.panels[1].labels.push_back({m.w, ph, text});
+    }
+    if (!gm.x.empty()) spec.panels[0].curves.push_back(std::move(gm));
+    if (!pm.x.empty()) spec.panels[1].curves.push_back(std::move(pm));
+  }
   spec.panels[1].legend = false;
   return spec;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/bode.hpp"
+#include "analysis/margins.hpp"
 #include "plot_spec.hpp"
 #include "sim/simulator.hpp"
 
@@ -20,6 +21,7 @@ struct NamedNichols {
 struct NamedBode {
   std::string name;
   BodeData data;
+  const MarginReport* margins = nullptr;  // optional: marks GM at phase crossings, PM at gain crossings
 };
 
 // Nichols chart: each locus (open-loop phase deg, magnitude dB; parametric) over the closed-loop
@@ -28,7 +30,9 @@ struct NamedBode {
 // magnitude window lie outside it.
 PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& loci,
                      const NicholsGridOptions& grid = {});
-// Bode: magnitude (dB) over phase (deg), log frequency axis in rad/s.
+// Bode: magnitude (dB) over phase (deg), log frequency axis in rad/s. With margins, each gain
+// margin is marked on the magnitude panel at its phase crossing (|G| = -GM dB there) and each
+// phase margin on the phase panel at its gain crossing, labelled "GM x dB" / "PM x deg".
 PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves);
 // Singular values in dB versus log frequency, one curve per singular value.
 PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv, const std::string& name = "sigma");

@@ -143,7 +143,7 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
       for (const auto& r : results) {
         if (i >= r.axes.size()) continue;
         loci.push_back({r.spec.configuration, nichols(r.axes[i].bode)});
-        curves.push_back({r.spec.configuration, r.axes[i].bode});
+        curves.push_back({r.spec.configuration, r.axes[i].bode, &r.axes[i].margins});
       }
       const std::string axis = results.front().axes[i].name;
       const std::string slug = slugify(axis);

@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <cstdio>
 #include <qcustomplot.h>
 
 #include "analysis_panes.hpp"
@@ -135,6 +136,23 @@ class TestGuiPhaseBranch : public QObject {
       }
     }
     QVERIFY(checked >= 1);  // the yaw loop's crossovers were checked
+    // Chart readability: M-contours labelled in dB, frequency marks at decades, Bode margin marks
+    // with the values of the margins table.
+    const plot::PlotSpec& ns = pane.nicholsPane(2)->spec();
+    auto hasLabel = [](const plot::PlotPanel& p, const std::string& text) {
+      for (const plot::PlotLabel& l : p.labels)
+        if (l.text == text) return true;
+      return false;
+    };
+    QVERIFY(hasLabel(ns.panels[0], "6 dB"));
+    QVERIFY(hasLabel(ns.panels[0], "1 rad/s"));
+    QVERIFY(hasLabel(ns.panels[0], "(-180 deg, 0 dB)"));
+    const plot::PlotSpec& bs = pane.bodePane(2)->spec();
+    char gmText[64], pmText[64];
+    std::snprintf(gmText, sizeof gmText, "GM %.1f dB", axes[2].margins[0].gainMargins.back().db);
+    std::snprintf(pmText, sizeof pmText, "PM %.1f deg", axes[2].margins[0].phaseMargins.front().deg);
+    QVERIFY2(hasLabel(bs.panels[0], gmText), gmText);
+    QVERIFY2(hasLabel(bs.panels[1], pmText), pmText);
     QCOMPARE(pane.tabs()->tabText(2), QString("Yaw"));
   }
 
