@@ -156,6 +156,9 @@ int main(int argc, char** argv) {
   auto [hAllMin, hAllMed] = timeIt(std::min(repeats, 3), [&] { rh = freqResponse(sys, w, hessAll); });
   const double cpuS1 = cpuTimeIt(repeats, [&] { rs = freqResponse(sys, w, schur1); });
   const double cpuH1 = cpuTimeIt(1, [&] { rh = freqResponse(sys, w, hess1); });
+  FreqOptions schur1raw = schur1;  // the cost of the cancellation estimate and refinement
+  schur1raw.refineCancellation = false;
+  const double cpuS1raw = cpuTimeIt(repeats, [&] { (void)freqResponse(sys, w, schur1raw); });
   const double diffSH = normwiseDiff(rs, rh);
   {
     std::vector<double> flat;  // N rows of [re(G(:)) im(G(:))], column-major vec of 3x3
@@ -173,7 +176,8 @@ int main(int argc, char** argv) {
             << "| (Schur setup alone: balance, Schur, block split) | 1 | " << setupMin << " / " << setupMed << " |\n"
             << "| Hessenberg LU | all | " << hAllMin << " / " << hAllMed << " |\n"
             << "| Hessenberg LU | 1 | " << h1Min << " / " << h1Med << " |\n"
-            << "CPU time, 1 thread: Schur " << cpuS1 << " s, Hessenberg " << cpuH1 << " s\n"
+            << "CPU time, 1 thread: Schur " << cpuS1 << " s (" << rs.refinedPoints
+            << " points re-solved; without the cancellation check " << cpuS1raw << " s), Hessenberg " << cpuH1 << " s\n"
             << "Schur vs Hessenberg max normwise relative difference: " << diffSH << "\n\n";
   res.put("ours_freq100_schur_1_cpu_s", cpuS1);
   res.put("ours_freq100_hess_1_cpu_s", cpuH1);

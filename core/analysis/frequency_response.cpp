@@ -145,6 +145,7 @@ struct FrequencyEvaluator::Impl {
   Eigen::VectorXd lre, lim;        // their poles
   Eigen::MatrixXd Rre, Rim;        // (p*m) x n1 residues, column k = vec(c_k b_k^T)
   Eigen::MatrixXd Rabs;            // |R_k| entrywise, for the cancellation estimate
+  Eigen::RowVectorXd Rmax;         // max_e |R_k(e)|, 1 x n1
   bool refine = true;              // re-solve cancelling points with the Hessenberg engine
   double refineRatio = 1e-3;       // |G_e| < refineRatio * sum of |terms| => cancelling
   struct Block {
@@ -277,6 +278,7 @@ void FrequencyEvaluator::Impl::buildSchur(const Eigen::MatrixXd& A, const Eigen:
     }
   }
   Rabs = (Rre.array().square() + Rim.array().square()).sqrt().matrix();
+  Rmax = n1 > 0 ? Eigen::RowVectorXd(Rabs.colwise().maxCoeff()) : Eigen::RowVectorXd();
 }
 
 // (s I - T) X = B with T upper triangular; returns C X.
@@ -331,10 +333,12 @@ size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* o
       oRe.setZero();
       oIm.setZero();
     }
-    auto oAbs = gAbs.leftCols(K);
+    auto oAbs = gAbs.leftCols(K);  // magnitudes of the block terms (added by blockSolve)
+    Eigen::RowVectorXd bound;       // sum_k max_e |R_k(e)| / |jw - l_k|: >= every entry's sum
     if (refine) {
-      if (n1 > 0) oAbs.noalias() = Rabs * invAbs.leftCols(K);
-      else oAbs.setZero();
+      oAbs.setZero();
+      if (n1 > 0) bound.noalias() = Rmax * invAbs.leftCols(K);
+      else bound.setZero(K);
     }
     for (int q = 0; q < K; ++q) {
       cd* o = out + (start + q) * pm;
@@ -347,10 +351,15 @@ size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* o
         }
       }
       if (!refine) continue;
+      // Cheap test on the bound first; the exact sum of magnitudes only where the bound fails.
+      bool maybe = false;
+      for (int e = 0; e < pm && !maybe; ++e)
+        maybe = std::abs(o[e]) < refineRatio * (bound(q) + oAbs(e, q) + std::abs(D(e % p, e / p)));
+      if (!maybe) continue;
       bool cancels = false;
       for (int e = 0; e < pm && !cancels; ++e) {
-        const double scale = oAbs(e, q) + std::abs(D(e % p, e / p));
-        cancels = std::abs(o[e]) < refineRatio * scale;
+        const double modal = n1 > 0 ? Rabs.row(e).dot(invAbs.col(q)) : 0.0;
+        cancels = std::abs(o[e]) < refineRatio * (modal + oAbs(e, q) + std::abs(D(e % p, e / p)));
       }
       if (!cancels) continue;
       // The modal sum cancels here (|G| far below the sum of the magnitudes of its terms):
