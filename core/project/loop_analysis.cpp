@@ -246,6 +246,11 @@ void writeMargins(JsonWriter& j, const MarginReport& m) {
   j.key("upper_gm_db");
   if (upper) j.value(upper->db); else j.null();
   j.key("stable").value(m.stable);
+  j.key("dc_gain_infinite").value(m.dc.infinite);  // a free integrator: no crossing at w = 0
+  j.key("dc_rule").value(m.dc.rule);
+  j.key("notes").beginArray();
+  for (const auto& n : m.notes) j.value(n);
+  j.endArray();
 }
 
 // The smallest positive phase margin magnitude and the smallest gain-margin magnitude: the
@@ -373,6 +378,8 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
       os << " delay margins";
       if (a.margins.delayMargins.empty()) os << " none";
       for (const auto& d : a.margins.delayMargins) os << ' ' << fmt(d.s, 3) << " s;";
+      if (a.margins.dc.infinite) os << " |L(0)| = inf (free integrator: no crossing at w = 0);";
+      for (const auto& n : a.margins.notes) os << " note: " << n << ';';
       os << '\n';
     }
     for (const auto& s : r.sigmas)

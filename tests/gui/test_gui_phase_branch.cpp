@@ -170,6 +170,13 @@ class TestGuiPhaseBranch : public QObject {
       }
     }
     QCOMPARE(results.size(), size_t(2));
+    {  // what the alignment does on this example (informative)
+      for (size_t a = 0; a < results[0].axes.size(); ++a) {
+        BodeData n = results[0].axes[a].bode, e = results[1].axes[a].bode;
+        const std::vector<double> shifts = alignPhaseBranches({&n, &e});
+        qInfo("%s: engine-out branch shifted by %.0f deg", results[0].axes[a].name.c_str(), shifts[1]);
+      }
+    }
     alignConfigurations(results);
     for (size_t a = 0; a < results[0].axes.size(); ++a) {
       const BodeData& n = results[0].axes[a].bode;
