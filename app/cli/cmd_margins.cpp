@@ -106,6 +106,8 @@ int cmdMargins(const Args& args, std::ostream& out, std::ostream& err) {
     out << "    " << p.deg << " deg at " << p.w << " rad/s" << (p.deg > 0 ? ", delay margin " + g17(p.delay) + " s" : "") << '\n';
   out << "  picks: GM " << (r.gm ? g17(r.gm->db) + " dB" : "none") << ", PM "
       << (r.pm ? g17(r.pm->deg) + " deg" : "none") << "; closed loop " << (r.stable ? "stable" : "UNSTABLE") << '\n';
+  out << "  L(0): " << (r.dc.infinite ? std::string("inf") : g17(r.dc.value.real())) << " (" << r.dc.rule << ")\n";
+  for (const auto& n : r.notes) out << "  note: " << n << '\n';
   return 0;
 }
 
