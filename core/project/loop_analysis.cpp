@@ -214,6 +214,17 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   return r;
 }
 
+void alignConfigurations(std::vector<LoopAnalysisResult>& results) {
+  if (results.size() < 2) return;
+  const size_t M = results.front().axes.size();
+  for (size_t i = 0; i < M; ++i) {
+    std::vector<BodeData*> curves;
+    for (auto& r : results)
+      if (i < r.axes.size()) curves.push_back(&r.axes[i].bode);
+    alignPhaseBranches(curves);
+  }
+}
+
 std::string slugify(const std::string& text) {
   std::string s;
   for (unsigned char c : text) {
@@ -249,6 +260,11 @@ void writeMargins(JsonWriter& j, const MarginReport& m) {
   j.key("upper_gm_db");
   if (upper) j.value(upper->db); else j.null();
   j.key("stable").value(m.stable);
+  j.key("dc_gain_infinite").value(m.dc.infinite);  // a free integrator: no crossing at w = 0
+  j.key("dc_rule").value(m.dc.rule);
+  j.key("notes").beginArray();
+  for (const auto& n : m.notes) j.value(n);
+  j.endArray();
 }
 
 // The smallest positive phase margin magnitude and the smallest gain-margin magnitude: the
@@ -376,6 +392,8 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
       os << " delay margins";
       if (a.margins.delayMargins.empty()) os << " none";
       for (const auto& d : a.margins.delayMargins) os << ' ' << fmt(d.s, 3) << " s;";
+      if (a.margins.dc.infinite) os << " |L(0)| = inf (free integrator: no crossing at w = 0);";
+      for (const auto& n : a.margins.notes) os << " note: " << n << ';';
       os << '\n';
     }
     for (const auto& s : r.sigmas)

@@ -31,3 +31,6 @@ target_compile_definitions(test_gui_sweep PRIVATE MAXQ_TEST_TMP="${MAXQ_TEST_TMP
 add_test(NAME test_gui_sweep COMMAND test_gui_sweep)
 set_tests_properties(test_gui_sweep PROPERTIES TIMEOUT 300 LABELS "gui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
+# The example's engine-out overlay on one phase branch, read from the plotted Nichols and Bode
+# data; the hover read-out of the nearest Nichols point.
+maxq_add_qtest(test_gui_phase_branch SOURCES test_gui_phase_branch.cpp LIBS maxq_widgets LABELS "gui;example")
