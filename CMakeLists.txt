@@ -33,7 +33,6 @@ endif()
 if(MAXQ_BUILD_TESTS)
   enable_testing()
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
-  find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "../tests/vehicle/example_vehicles.hpp"
+#include "../tests/support/example_vehicles.hpp"
 #include "vehicle/actuators.hpp"
 #include "vehicle/mixing_logic.hpp"
 #include "vehicle/vehicle_model.hpp"

@@ -1,21 +1,14 @@
 # Tests: one folder per core module (and gui/), each with its own CMakeLists.txt.
 # maxq_add_qtest(NAME SOURCES source... LIBS lib... LABELS label...) builds one QtTest program
 # (QTEST_GUILESS_MAIN for core tests, moc on) linked with maxq_test_support, and registers it.
-# maxq_add_gtest(...) is the same for the GoogleTest programs still being converted to QtTest.
 # Tests that call Octave get the label "octave"; MAXQ_OCTAVE is the interpreter's path.
 
 find_program(MAXQ_OCTAVE NAMES octave-cli octave)
 set(MAXQ_TEST_TMP ${CMAKE_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${MAXQ_TEST_TMP})
 
-add_library(maxq_test_util STATIC ${CMAKE_CURRENT_SOURCE_DIR}/util/test_util.cpp)
-target_include_directories(maxq_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util)
-target_link_libraries(maxq_test_util PUBLIC maxq_core GTest::gtest)
-target_compile_definitions(maxq_test_util PUBLIC
-  MAXQ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  MAXQ_TEST_TMP="${MAXQ_TEST_TMP}"
-  MAXQ_OCTAVE="${MAXQ_OCTAVE}")
-
+# tests/support: the one test-support library (QtTest comparisons that name the worst entry, scratch
+# folders, the Octave runner, CSV reading, the example project, seeded systems and test vehicles).
 add_library(maxq_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
 target_include_directories(maxq_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(maxq_test_support PUBLIC maxq_core Qt6::Test Eigen3::Eigen)
@@ -30,16 +23,6 @@ function(maxq_add_qtest name)
   add_executable(${name} ${T_SOURCES})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE maxq_test_support ${T_LIBS})
-  target_compile_options(${name} PRIVATE ${MAXQ_WARNINGS})
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}"
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1;MALLOC_MMAP_THRESHOLD_=100000000;MALLOC_TRIM_THRESHOLD_=1000000000")
-endfunction()
-
-function(maxq_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE maxq_test_util GTest::gtest_main ${T_LIBS})
   target_compile_options(${name} PRIVATE ${MAXQ_WARNINGS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${T_LABELS}"

@@ -8,11 +8,9 @@ PKGS=(
   cmake ninja-build g++ pkg-config
   # engine core
   libeigen3-dev libsundials-dev
-  # GUI: Qt 6 + QCustomPlot (Qt6 build), fonts, headless X for screenshots
+  # GUI and tests: Qt 6 (QtTest is part of qt6-base-dev) + QCustomPlot (Qt6 build), fonts, headless X for screenshots
   qt6-base-dev qt6-svg-dev libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev libglx-dev libxkbcommon-dev
   fonts-dejavu-core xvfb xauth x11-utils imagemagick
-  # tests
-  libgtest-dev
   # the independent oracle
   octave octave-control
 )

@@ -1,14 +1,14 @@
 // Frequency response engine: analytic responses, poles on the axis, options, and Octave
 // freqresp on seeded random systems (one Octave run for the whole file).
-#include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "analysis/frequency_response.hpp"
 #include "analysis/test_systems.hpp"
 #include "common/diagnostics.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 using cd = std::complex<double>;
@@ -79,7 +79,17 @@ StateSpace rigidFlexSystem(unsigned seed, int m, int p) {
 
 }  // namespace
 
-TEST(FrequencyResponse, FirstAndSecondOrderAnalytic) {
+class TestFrequencyResponse : public QObject {
+  Q_OBJECT
+ private slots:
+  void firstAndSecondOrderAnalytic();
+  void integratorsAndPolesOnTheAxis();
+  void threadsGiveTheSameAnswer();
+  void staticGainAndValidation();
+  void matchesOctaveFreqrespOnSeededSystems();
+};
+
+void TestFrequencyResponse::firstAndSecondOrderAnalytic() {
   // G1 = 3/(s + 2)
   StateSpace g1 = makeStateSpace(Eigen::MatrixXd::Constant(1, 1, -2.0), Eigen::MatrixXd::Ones(1, 1),
                                  Eigen::MatrixXd::Constant(1, 1, 3.0), Eigen::MatrixXd::Zero(1, 1));
@@ -100,16 +110,16 @@ TEST(FrequencyResponse, FirstAndSecondOrderAnalytic) {
       const cd s(0.0, w[k]);
       const cd e1 = 3.0 / (s + 2.0);
       const cd e2 = wn * wn / (s * s + 2.0 * zeta * wn * s + wn * wn);
-      EXPECT_LE(std::abs(r1[k] - e1), 1e-13 * std::abs(e1)) << w[k];
-      EXPECT_LE(std::abs(r2[k] - e2), 1e-12 * std::abs(e2)) << w[k];
+      MAXQ_VERIFY_LE(std::abs(r1[k] - e1), 1e-13 * std::abs(e1), w[k]);
+      MAXQ_VERIFY_LE(std::abs(r2[k] - e2), 1e-12 * std::abs(e2), w[k]);
     }
     // peak at wn is 1/(2 zeta) = 10, phase -90 deg
-    EXPECT_NEAR(std::abs(r2.back()), 10.0, 1e-11);
-    EXPECT_NEAR(std::arg(r2.back()) * 180 / M_PI, -90.0, 1e-10);
+    MAXQ_VERIFY_NEAR(std::abs(r2.back()), 10.0, 1e-11);
+    MAXQ_VERIFY_NEAR(std::arg(r2.back()) * 180 / M_PI, -90.0, 1e-10);
   }
 }
 
-TEST(FrequencyResponse, IntegratorsAndPolesOnTheAxis) {
+void TestFrequencyResponse::integratorsAndPolesOnTheAxis() {
   // double integrator 1/s^2 (defective double pole at 0) and an undamped mode 1/(s^2 + 4)
   Eigen::MatrixXd A(4, 4);
   A << 0, 1, 0, 0,
@@ -124,61 +134,61 @@ TEST(FrequencyResponse, IntegratorsAndPolesOnTheAxis) {
     FrequencyEvaluator ev(g, opts(m));
     for (double w : {1e-4, 0.3, 1.0, 7.0}) {
       Eigen::MatrixXcd G = ev.atFrequency(w);
-      EXPECT_LE(std::abs(G(0, 0) - cd(-1.0 / (w * w), 0.0)), 1e-12 / (w * w)) << w;
-      EXPECT_LE(std::abs(G(1, 1) - cd(1.0 / (4.0 - w * w), 0.0)), 1e-12 * std::abs(1.0 / (4.0 - w * w))) << w;
-      EXPECT_LE(std::abs(G(0, 1)) + std::abs(G(1, 0)), 1e-14 * (1 + 1 / (w * w)));
+      MAXQ_VERIFY_LE(std::abs(G(0, 0) - cd(-1.0 / (w * w), 0.0)), 1e-12 / (w * w), w);
+      MAXQ_VERIFY_LE(std::abs(G(1, 1) - cd(1.0 / (4.0 - w * w), 0.0)), 1e-12 * std::abs(1.0 / (4.0 - w * w)), w);
+      MAXQ_VERIFY_LE(std::abs(G(0, 1)) + std::abs(G(1, 0)), 1e-14 * (1 + 1 / (w * w)));
     }
     // exactly on a pole: no crash, non-finite entries
     Eigen::MatrixXcd G0 = ev.atFrequency(0.0);
-    EXPECT_FALSE(std::isfinite(std::abs(G0(0, 0))));
+    QVERIFY(!(std::isfinite(std::abs(G0(0, 0)))));
     // at w = 2 the computed eigenvalue is 2j up to rounding: non-finite or enormous, never a crash
     auto r = freqResponse(ev, {0.0, 2.0, 3.0}, opts(m));
     const double g2 = std::abs(r.value(1, 1, 1));
-    EXPECT_TRUE(!std::isfinite(g2) || g2 > 1e12) << g2;
-    EXPECT_NEAR(r.value(2, 1, 1).real(), 1.0 / (4.0 - 9.0), 1e-14);
+    QVERIFY2(!std::isfinite(g2) || g2 > 1e12, MAXQ_MSG(g2));
+    MAXQ_VERIFY_NEAR(r.value(2, 1, 1).real(), 1.0 / (4.0 - 9.0), 1e-14);
   }
   // the defective double pole stays in one Schur block
   FrequencyEvaluator ev(g, opts(FreqMethod::Schur));
   int maxBlock = 0;
   for (int b : ev.blockSizes()) maxBlock = std::max(maxBlock, b);
-  EXPECT_GE(maxBlock, 2);
+  MAXQ_VERIFY_GE(maxBlock, 2);
 }
 
-TEST(FrequencyResponse, ThreadsGiveTheSameAnswer) {
+void TestFrequencyResponse::threadsGiveTheSameAnswer() {
   StateSpace g = oracleModalSystem(40, 2, 3, 7);
   auto w = logspace(-3, 2, 5000);
   FreqOptions one = opts(FreqMethod::Schur, 1), four = opts(FreqMethod::Schur, 4);
   four.minPointsPerThread = 100;
   auto a = freqResponse(g, w, one), b = freqResponse(g, w, four);
-  ASSERT_EQ(a.values.size(), b.values.size());
-  EXPECT_EQ(a.values, b.values);
-  EXPECT_EQ(a.noutputs, 3);
-  EXPECT_EQ(a.ninputs, 2);
+  MAXQ_VERIFY_EQ(a.values.size(), b.values.size());
+  MAXQ_VERIFY_EQ(a.values, b.values);
+  MAXQ_VERIFY_EQ(a.noutputs, 3);
+  MAXQ_VERIFY_EQ(a.ninputs, 2);
 }
 
-TEST(FrequencyResponse, StaticGainAndValidation) {
+void TestFrequencyResponse::staticGainAndValidation() {
   Eigen::MatrixXd K(2, 3);
   K << 1, 2, 3, 4, 5, 6;
   auto r = freqResponse(staticGain(K), {0.1, 10.0});
-  EXPECT_EQ(r.at(1).real(), K);
+  MAXQ_VERIFY_EQ(r.at(1).real(), K);
   FreqOptions o;
   o.threads = -2;
   try {
     o.validate();
-    FAIL();
+    QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    EXPECT_NE(std::string(e.what()).find("FreqOptions.threads = -2"), std::string::npos) << e.what();
+    MAXQ_VERIFY_NE(std::string(e.what()).find("FreqOptions.threads = -2"), std::string::npos, e.what());
   }
   o = {};
   o.blockCouplingBound = 0.5;
-  EXPECT_THROW(o.validate(), MaxqError);
-  EXPECT_THROW(freqResponse(staticGain(K), 1.0, 0.5, 10), MaxqError);
-  EXPECT_THROW(freqResponse(staticGain(K), {1.0, NAN}), MaxqError);
-  EXPECT_THROW(r.channel(2, 0), MaxqError);
-  EXPECT_THROW(sisoChannel(staticGain(K), 0, 3), MaxqError);
+  QVERIFY_THROWS_EXCEPTION(MaxqError, o.validate());
+  QVERIFY_THROWS_EXCEPTION(MaxqError, freqResponse(staticGain(K), 1.0, 0.5, 10));
+  QVERIFY_THROWS_EXCEPTION(MaxqError, freqResponse(staticGain(K), {1.0, NAN}));
+  QVERIFY_THROWS_EXCEPTION(MaxqError, r.channel(2, 0));
+  QVERIFY_THROWS_EXCEPTION(MaxqError, sisoChannel(staticGain(K), 0, 3));
 }
 
-TEST(FrequencyResponse, MatchesOctaveFreqrespOnSeededSystems) {
+void TestFrequencyResponse::matchesOctaveFreqrespOnSeededSystems() {
   const std::string dir = test::freshTempDir("analysis_freqresp");
   // Cases 2 and 3 have a defective double pole at 0: below ~1e-2 rad/s their response is so
   // ill-conditioned (relative error ~ eps ||A|| / w^2 for any method working on A) that Octave
@@ -205,19 +215,19 @@ TEST(FrequencyResponse, MatchesOctaveFreqrespOnSeededSystems) {
               "Hr = reshape(real(H), p*m, N).'; Hi = reshape(imag(H), p*m, N).';\n"
               "save('-ascii', '-double', 'Hr" + s + ".txt', 'Hr'); save('-ascii', '-double', 'Hi" + s + ".txt', 'Hi');\n";
   }
-  test::runOctave("w = load('w.txt');\n" + script, dir);
+  MAXQ_RUN_OCTAVE(octaveRun, "w = load('w.txt');\n" + script, dir);
   for (size_t i = 0; i < systems.size(); ++i) {
     const std::string s = std::to_string(i);
     Eigen::MatrixXd re = test::readAsciiMatrix(dir + "/Hr" + s + ".txt");
     Eigen::MatrixXd im = test::readAsciiMatrix(dir + "/Hi" + s + ".txt");
-    ASSERT_EQ(re.rows(), static_cast<Eigen::Index>(ws.size())) << "case " << i;
+    MAXQ_VERIFY_EQ(re.rows(), static_cast<Eigen::Index>(ws.size()), "case " << i);
     for (FreqMethod m : kMethods) {
       for (bool bal : {true, false}) {
         FreqOptions o = opts(m, 0);
         o.balance = bal;
         auto r = freqResponse(systems[i], ws, o);
         if (i >= 2) {
-          EXPECT_LE(normwiseErrorLongDouble(systems[i], r), 1e-6) << "case " << i << " method " << int(m);
+          MAXQ_VERIFY_LE(normwiseErrorLongDouble(systems[i], r), 1e-6, "case " << i << " method " << int(m));
           size_t k0 = 0;
           while (ws[k0] < wLowDefective) ++k0;
           r.w.erase(r.w.begin(), r.w.begin() + k0);
@@ -226,13 +236,16 @@ TEST(FrequencyResponse, MatchesOctaveFreqrespOnSeededSystems) {
           im = im.bottomRows(im.rows() - k0).eval();
         }
         double e = normwiseError(r, re, im);
-        EXPECT_LE(e, 1e-9) << "case " << i << " method " << int(m) << " balance " << bal;
+        MAXQ_VERIFY_LE(e, 1e-9, "case " << i << " method " << int(m) << " balance " << bal);
         if (i >= 2) {
           re = test::readAsciiMatrix(dir + "/Hr" + s + ".txt");
           im = test::readAsciiMatrix(dir + "/Hi" + s + ".txt");
         }
-        RecordProperty("case" + s + "_method" + std::to_string(int(m)) + "_bal" + std::to_string(bal), std::to_string(e));
+        std::printf("case%s_method%d_bal%d error %.3e\n", s.c_str(), int(m), int(bal), e);
       }
     }
   }
 }
+
+QTEST_GUILESS_MAIN(TestFrequencyResponse)
+#include "test_frequency_response.moc"

@@ -1,1 +1,1 @@
-maxq_add_gtest(test_json SOURCES test_json.cpp)
+maxq_add_qtest(test_json SOURCES test_json.cpp)

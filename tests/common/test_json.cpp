@@ -1,12 +1,20 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 
+#include "test_support.hpp"
 #include "common/json.hpp"
 
 using maxq::JsonWriter;
 
-TEST(JsonWriter, CompactNestedDocument) {
+class TestJson : public QObject {
+  Q_OBJECT
+ private slots:
+  void jsonWriterCompactNestedDocument();
+  void jsonWriterNonFiniteNumbersAreNull();
+  void textSplitLinesHandlesCrlfAndAMissingFinalNewline();
+  void textSplitTrimmedKeepsEmptyFields();
+};
+
+void TestJson::jsonWriterCompactNestedDocument() {
   JsonWriter j(false);
   j.beginObject();
   j.key("gain_margins").beginArray();
@@ -17,26 +25,28 @@ TEST(JsonWriter, CompactNestedDocument) {
   j.key("title").value("a \"quoted\"\ttab");
   j.key("empty").beginArray().endArray();
   j.endObject();
-  EXPECT_EQ(j.str(),
-            "{\"gain_margins\":[{\"w\":3.1622776601683795,\"db\":11.126050015345745}],\"gm_db\":null,"
+  MAXQ_VERIFY_EQ(j.str(), "{\"gain_margins\":[{\"w\":3.1622776601683795,\"db\":11.126050015345745}],\"gm_db\":null,"
             "\"stable\":true,\"title\":\"a \\\"quoted\\\"\\ttab\",\"empty\":[]}");
 }
 
-TEST(JsonWriter, NonFiniteNumbersAreNull) {
-  EXPECT_EQ(JsonWriter::number(INFINITY), "null");
-  EXPECT_EQ(JsonWriter::number(NAN), "null");
-  EXPECT_EQ(JsonWriter::number(0.1), "0.10000000000000001");
+void TestJson::jsonWriterNonFiniteNumbersAreNull() {
+  MAXQ_VERIFY_EQ(JsonWriter::number(INFINITY), "null");
+  MAXQ_VERIFY_EQ(JsonWriter::number(NAN), "null");
+  MAXQ_VERIFY_EQ(JsonWriter::number(0.1), "0.10000000000000001");
 }
 
 #include "common/text.hpp"
 
-TEST(Text, SplitLinesHandlesCrlfAndAMissingFinalNewline) {
-  EXPECT_EQ(maxq::splitLines("a\r\nb\n\nc"), (std::vector<std::string>{"a", "b", "", "c"}));
-  EXPECT_EQ(maxq::splitLines("x\n"), (std::vector<std::string>{"x"}));
-  EXPECT_TRUE(maxq::splitLines("").empty());
+void TestJson::textSplitLinesHandlesCrlfAndAMissingFinalNewline() {
+  MAXQ_VERIFY_EQ(maxq::splitLines("a\r\nb\n\nc"), (std::vector<std::string>{"a", "b", "", "c"}));
+  MAXQ_VERIFY_EQ(maxq::splitLines("x\n"), (std::vector<std::string>{"x"}));
+  QVERIFY(maxq::splitLines("").empty());
 }
 
-TEST(Text, SplitTrimmedKeepsEmptyFields) {
-  EXPECT_EQ(maxq::splitTrimmed(" a , ,b\r", ','), (std::vector<std::string>{"a", "", "b"}));
-  EXPECT_EQ(maxq::splitTrimmed("", ','), (std::vector<std::string>{""}));
+void TestJson::textSplitTrimmedKeepsEmptyFields() {
+  MAXQ_VERIFY_EQ(maxq::splitTrimmed(" a , ,b\r", ','), (std::vector<std::string>{"a", "", "b"}));
+  MAXQ_VERIFY_EQ(maxq::splitTrimmed("", ','), (std::vector<std::string>{""}));
 }
+
+QTEST_GUILESS_MAIN(TestJson)
+#include "test_json.moc"

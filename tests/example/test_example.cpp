@@ -8,7 +8,6 @@
 //    +-0.45;
 //  - Octave reproduces our exported matrices and closes the loop itself from vehicle.m,
 //    comb_actuator.m, fcs.m and ThVC.mat (an independent interconnection) with the same poles.
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +20,7 @@
 #include "project/batch.hpp"
 #include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 #ifdef MAXQ_HAVE_RENDER
 #include <QColor>
@@ -37,29 +36,26 @@ struct Project {
   std::string dir;
   QdrFile nominal, engineOut;
   std::vector<LoopAnalysisResult> results;
+  // Why building the project failed (each empty when that step succeeded); checked by
+  // TestExample::initTestCase.
+  std::string batchErrors, loadErrors, specErrors;
 };
 
 const Project& project() {
   static Project p = [] {
     Project r;
-    r.dir = test::freshTempDir("example_project");
-    const fs::path src = fs::path(test::sourceDir()) / "data/examples/multi-engine-rlb";
-    for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) fs::copy_file(src / f, fs::path(r.dir) / f);
-    for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) {
-      BatchOptions o;
-      o.overwrite = true;
-      BatchResult b = runBatch((fs::path(r.dir) / f).string(), o);
-      EXPECT_TRUE(b.ok) << f << ":\n" << b.diagnostics.toString();
-    }
+    const test::ExampleBatch batch = test::runExampleBatch("example_project");
+    r.dir = batch.dir;
+    r.batchErrors = batch.errors;
     Diagnostics d;
     r.nominal = QdrFile::load(r.dir + "/Multi-Eng-RLB.Qdr", d);
     r.engineOut = QdrFile::load(r.dir + "/Eng-Out-RLB.Qdr", d);
-    EXPECT_FALSE(d.hasErrors()) << d.toString();
+    if (d.hasErrors()) r.loadErrors = d.toString();
     for (auto [file, qdr] : {std::pair{"Multi-Eng-RLB.Inp", &r.nominal}, std::pair{"Eng-Out-RLB.Inp", &r.engineOut}}) {
       InpFile inp = readInpFile(r.dir + "/" + file, d);
       for (const Dataset* ds : inp.ofKeyword(kFrequencyAnalysisKeyword)) {
         LoopAnalysisSpec spec;
-        EXPECT_TRUE(parseLoopAnalysisSpec(*ds, spec, d)) << d.toString();
+        if (!parseLoopAnalysisSpec(*ds, spec, d)) r.specErrors += d.toString();
         r.results.push_back(analyzeLoops(*qdr, spec));
       }
     }
@@ -70,71 +66,95 @@ const Project& project() {
 
 }  // namespace
 
-TEST(Example, BatchWritesTheSeedsFiles) {
+class TestExample : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void batchWritesTheSeedsFiles();
+  void bothConfigurationsStableWithMarginsKeptAfterEngine9Fails();
+  void engineOutMixingLogicIdlesEngine9();
+  void octaveReproducesMatricesAndClosesTheLoopIndependently();
+  void engineFailsAtEightSecondsAndTheVehicleStaysStable();
+  void simulationsAgreeWithTightCvodeAndOctaveLsim();
+  void analyzeVerbWritesTheReport();
+  void plotVerbRendersNominalOverEngineOut();
+  void plotVerbDrawsTheSimulationTimeHistories();
+  void plotVerbTimeHistoryBadInput();
+};
+
+// Both batch files run, their systems files load, and every frequency-analysis dataset parses.
+void TestExample::initTestCase() {
+  const Project& p = project();
+  QVERIFY2(p.batchErrors.empty(), p.batchErrors.c_str());
+  QVERIFY2(p.loadErrors.empty(), p.loadErrors.c_str());
+  QVERIFY2(p.specErrors.empty(), p.specErrors.c_str());
+}
+
+void TestExample::batchWritesTheSeedsFiles() {
   const Project& p = project();
   for (const char* f : {"Multi-Eng-RLB.Qdr", "Eng-Out-RLB.Qdr", "vehicle.m", "vehicle_eo.m", "ThVC.mat", "ThVC_eo.mat",
                         "fcs.m", "comb_actuator.m", "openloop.m", "openloop_eo.m", "closedloop.m", "closedloop_eo.m"})
-    EXPECT_TRUE(fs::exists(fs::path(p.dir) / f)) << f;
+    QVERIFY2(fs::exists(fs::path(p.dir) / f), MAXQ_MSG(f));
   const StateSpace* v = p.nominal.findSystem("Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec");
-  ASSERT_NE(v, nullptr);
-  EXPECT_EQ(v->nstates(), 8 + 6 * 4);               // rigid body + 6 tanks x 2 directions
-  EXPECT_EQ(v->ninputs(), 9 + 9 + 6 + 9 + 9 + 1);   // deflections, throttles, TWD accelerations, gust
+  MAXQ_VERIFY_NE(v, nullptr);
+  MAXQ_VERIFY_EQ(v->nstates(), 8 + 6 * 4);               // rigid body + 6 tanks x 2 directions
+  MAXQ_VERIFY_EQ(v->ninputs(), 9 + 9 + 6 + 9 + 9 + 1);   // deflections, throttles, TWD accelerations, gust
   const NamedMatrix* k = p.nominal.findMatrix("ThVC");
-  ASSERT_NE(k, nullptr);
-  EXPECT_EQ(k->value.rows(), 24);
-  EXPECT_EQ(k->value.cols(), 3);
+  MAXQ_VERIFY_NE(k, nullptr);
+  MAXQ_VERIFY_EQ(k->value.rows(), 24);
+  MAXQ_VERIFY_EQ(k->value.cols(), 3);
 }
 
-TEST(Example, BothConfigurationsStableWithMarginsKeptAfterEngine9Fails) {
+void TestExample::bothConfigurationsStableWithMarginsKeptAfterEngine9Fails() {
   const Project& p = project();
-  ASSERT_EQ(p.results.size(), 2u);
+  MAXQ_VERIFY_EQ(p.results.size(), 2u);
   for (const auto& r : p.results) {
-    SCOPED_TRACE(r.spec.configuration);
-    EXPECT_TRUE(r.closedLoopStable) << "max Re(pole) " << r.closedLoopMaxRealPole;
-    ASSERT_EQ(r.axes.size(), 3u);
+    MAXQ_SCOPED_TRACE(r.spec.configuration);
+    QVERIFY2(r.closedLoopStable, MAXQ_MSG("max Re(pole) " << r.closedLoopMaxRealPole));
+    MAXQ_VERIFY_EQ(r.axes.size(), 3u);
     for (const auto& a : r.axes) {
-      SCOPED_TRACE(a.name);
-      EXPECT_TRUE(a.margins.stable);
-      ASSERT_FALSE(a.margins.gainMargins.empty());
-      ASSERT_FALSE(a.margins.phaseMargins.empty());
-      for (const auto& g : a.margins.gainMargins) EXPECT_GE(std::abs(g.db), 6.0) << "GM at w = " << g.w;
-      for (const auto& ph : a.margins.phaseMargins) EXPECT_GE(ph.deg, 30.0) << "PM at w = " << ph.w;
+      MAXQ_SCOPED_TRACE(a.name);
+      QVERIFY2(a.margins.stable, MAXQ_MSG());
+      QVERIFY2(!a.margins.gainMargins.empty(), MAXQ_MSG());
+      QVERIFY2(!a.margins.phaseMargins.empty(), MAXQ_MSG());
+      for (const auto& g : a.margins.gainMargins) MAXQ_VERIFY_GE(std::abs(g.db), 6.0, "GM at w = " << g.w);
+      for (const auto& ph : a.margins.phaseMargins) MAXQ_VERIFY_GE(ph.deg, 30.0, "PM at w = " << ph.w);
       // Aerodynamically unstable in pitch and yaw (and slosh-coupled in roll): the loop has a
       // gain-reduction margin as well as an upper one.
-      EXPECT_TRUE(a.margins.lowerGm().has_value());
-      EXPECT_TRUE(a.margins.upperGm().has_value());
+      QVERIFY2(a.margins.lowerGm().has_value(), MAXQ_MSG());
+      QVERIFY2(a.margins.upperGm().has_value(), MAXQ_MSG());
     }
   }
   // The mixing-logic redesign makes the failure nearly transparent to the FCS.
   for (size_t i = 0; i < 3; ++i) {
     const auto& n = p.results[0].axes[i].margins;
     const auto& e = p.results[1].axes[i].margins;
-    SCOPED_TRACE(p.results[0].axes[i].name);
-    EXPECT_NEAR(e.pm->deg, n.pm->deg, 6.0);
-    EXPECT_NEAR(e.upperGm()->db, n.upperGm()->db, 1.5);
-    EXPECT_NEAR(e.lowerGm()->db, n.lowerGm()->db, 1.0);
+    MAXQ_SCOPED_TRACE(p.results[0].axes[i].name);
+    MAXQ_VERIFY_NEAR(e.pm->deg, n.pm->deg, 6.0);
+    MAXQ_VERIFY_NEAR(e.upperGm()->db, n.upperGm()->db, 1.5);
+    MAXQ_VERIFY_NEAR(e.lowerGm()->db, n.lowerGm()->db, 1.0);
   }
 }
 
-TEST(Example, EngineOutMixingLogicIdlesEngine9) {
+void TestExample::engineOutMixingLogicIdlesEngine9() {
   const Project& p = project();
   const NamedMatrix* k = p.engineOut.findMatrix("ThVC_eo");
-  ASSERT_NE(k, nullptr);
+  MAXQ_VERIFY_NE(k, nullptr);
   const double kmax = k->value.cwiseAbs().maxCoeff();
   // rows: dpc_1..9, dyc_1..9, thrc_4..9: engine 9 is rows 9, 18 and 24 (1-based).
-  for (int row : {8, 17, 23}) EXPECT_LT(k->value.row(row).cwiseAbs().maxCoeff(), 1e-4 * kmax) << "row " << row + 1;
+  for (int row : {8, 17, 23}) MAXQ_VERIFY_LT(k->value.row(row).cwiseAbs().maxCoeff(), 1e-4 * kmax, "row " << row + 1);
   // The healthy engines work harder: the largest engine-out gains exceed the nominal ones.
   const NamedMatrix* kn = p.nominal.findMatrix("ThVC");
-  ASSERT_NE(kn, nullptr);
-  EXPECT_GT(kmax, kn->value.cwiseAbs().maxCoeff());
+  MAXQ_VERIFY_NE(kn, nullptr);
+  MAXQ_VERIFY_GT(kmax, kn->value.cwiseAbs().maxCoeff());
 }
 
-TEST(Example, OctaveReproducesMatricesAndClosesTheLoopIndependently) {
+void TestExample::octaveReproducesMatricesAndClosesTheLoopIndependently() {
   const Project& p = project();
   const StateSpace* cl = p.nominal.findSystem("Closed-Loop Simulation");
   const StateSpace* cle = p.engineOut.findSystem("Closed-Loop Simulation, Engine-9 Out");
-  ASSERT_NE(cl, nullptr);
-  ASSERT_NE(cle, nullptr);
+  MAXQ_VERIFY_NE(cl, nullptr);
+  MAXQ_VERIFY_NE(cle, nullptr);
   test::writeAsciiMatrix(p.dir + "/ref_cl_A.txt", cl->A);
   test::writeAsciiMatrix(p.dir + "/ref_cle_A.txt", cle->A);
   // Octave: (1) the exported closed loops match ours and are stable; (2) an independent closed
@@ -174,84 +194,77 @@ e1 = sort(eig(T.a)); e2 = sort(eig(closedloop));
 printf('octave_maxre %.6e\n', max(real(e1)));
 printf('pole_match %.3e\n', max(abs(sort(abs(e1)) - sort(abs(e2))))/max(abs(e2)));
 )";
-  std::string out = test::runOctave(script, p.dir);
+  MAXQ_RUN_OCTAVE(octaveRun, script, p.dir);
+  std::string out = octaveRun.out;
   auto value = [&](const std::string& key) {
     auto pos = out.find(key + " ");
-    EXPECT_NE(pos, std::string::npos) << key << " missing in:\n" << out;
+    if (pos == std::string::npos)
+      QTest::qFail(MAXQ_MSG(key << " missing in:\n" << out), __FILE__, __LINE__);
     return pos == std::string::npos ? NAN : std::stod(out.substr(pos + key.size() + 1));
   };
-  EXPECT_LT(value("cl_rel"), 1e-12);
-  EXPECT_LT(value("cle_rel"), 1e-12);
-  EXPECT_LT(value("cl_maxre"), 0.0);
-  EXPECT_LT(value("cle_maxre"), 0.0);
-  EXPECT_LT(value("octave_maxre"), 0.0);
-  EXPECT_LT(value("pole_match"), 1e-6);
+  MAXQ_VERIFY_LT(value("cl_rel"), 1e-12);
+  MAXQ_VERIFY_LT(value("cle_rel"), 1e-12);
+  MAXQ_VERIFY_LT(value("cl_maxre"), 0.0);
+  MAXQ_VERIFY_LT(value("cle_maxre"), 0.0);
+  MAXQ_VERIFY_LT(value("octave_maxre"), 0.0);
+  MAXQ_VERIFY_LT(value("pole_match"), 1e-6);
 }
 
 namespace {
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
+// A simulation CSV (test::readCsv) with lookups by column name; a missing column or an unreadable
+// file fails the current test (QTest::qFail) and reads column 0.
+struct Csv : test::Csv {
   int col(const std::string& name) const {
-    for (size_t i = 0; i < header.size(); ++i)
-      if (header[i].rfind(name + " (", 0) == 0 || header[i] == name) return static_cast<int>(i);
-    ADD_FAILURE() << "no column " << name;
+    const int c = test::Csv::col(name);
+    if (c >= 0) return c;
+    QTest::qFail(MAXQ_MSG("no column " << name), __FILE__, __LINE__);
     return 0;
   }
   double maxAbs(const std::string& name, double t0, double t1) const {
     const int c = col(name);
     double m = 0;
     for (const auto& r : rows)
-      if (r[0] >= t0 && r[0] <= t1) m = std::max(m, std::abs(r[c]));
+      if (r[0] >= t0 && r[0] <= t1) m = std::max(m, std::abs(r[static_cast<size_t>(c)]));
     return m;
   }
-  double last(const std::string& name) const { return rows.back()[col(name)]; }
+  double last(const std::string& name) const { return rows.back()[static_cast<size_t>(col(name))]; }
 };
 Csv readCsv(const std::string& path) {
   Csv c;
-  std::istringstream in(test::readFile(path));
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
-  while (std::getline(in, line)) {
-    std::vector<double> r;
-    std::stringstream ls(line);
-    for (std::string v; std::getline(ls, v, ',');) r.push_back(std::stod(v));
-    c.rows.push_back(r);
-  }
+  static_cast<test::Csv&>(c) = test::readCsv(path);
+  if (!c.error.empty()) QTest::qFail(c.error.c_str(), __FILE__, __LINE__);
   return c;
 }
 }  // namespace
 
-TEST(Example, EngineFailsAtEightSecondsAndTheVehicleStaysStable) {
+void TestExample::engineFailsAtEightSecondsAndTheVehicleStaysStable() {
   const Project& p = project();
   const Csv nom = readCsv(p.dir + "/sim_nominal.csv");
   const Csv eo = readCsv(p.dir + "/sim_engine_out.csv");
-  ASSERT_EQ(nom.rows.size(), 8001u);  // 40 s every 5 ms
-  ASSERT_EQ(eo.rows.size(), 8001u);
+  MAXQ_VERIFY_EQ(nom.rows.size(), 8001u);  // 40 s every 5 ms
+  MAXQ_VERIFY_EQ(eo.rows.size(), 8001u);
   const double d2r = M_PI / 180;
   for (const Csv* c : {&nom, &eo}) {
     // The attitudes follow the (-2, 2, 2) deg command and settle (stable, no divergence).
-    EXPECT_NEAR(c->last("theta"), 2 * d2r, 0.3 * d2r);
-    EXPECT_NEAR(c->last("psi"), 2 * d2r, 0.3 * d2r);
-    EXPECT_LT(c->last("phi"), -1.0 * d2r);
-    EXPECT_LT(c->maxAbs("phi", 30, 40), 2.5 * d2r);
+    MAXQ_VERIFY_NEAR(c->last("theta"), 2 * d2r, 0.3 * d2r);
+    MAXQ_VERIFY_NEAR(c->last("psi"), 2 * d2r, 0.3 * d2r);
+    MAXQ_VERIFY_LT(c->last("phi"), -1.0 * d2r);
+    MAXQ_VERIFY_LT(c->maxAbs("phi", 30, 40), 2.5 * d2r);
     // Throttles stay well inside +-0.45.
-    for (int k = 4; k <= 9; ++k) EXPECT_LT(c->maxAbs("thr_" + std::to_string(k), 0, 40), 0.45) << k;
+    for (int k = 4; k <= 9; ++k) MAXQ_VERIFY_LT(c->maxAbs("thr_" + std::to_string(k), 0, 40), 0.45, k);
   }
   // Before the failure both runs are the same simulation.
-  EXPECT_NEAR(nom.maxAbs("dp_4", 0, 7.99), eo.maxAbs("dp_4", 0, 7.99), 1e-9);
+  MAXQ_VERIFY_NEAR(nom.maxAbs("dp_4", 0, 7.99), eo.maxAbs("dp_4", 0, 7.99), 1e-9);
   // After it, engine 9 idles and the remaining engines work harder (the seed's figure 13.3).
-  EXPECT_LT(eo.maxAbs("thr_9", 30, 40), 1e-3 * eo.maxAbs("thr_4", 30, 40) + 1e-9);
-  EXPECT_GT(eo.maxAbs("dp_4", 8, 40), 1.3 * nom.maxAbs("dp_4", 8, 40));
-  EXPECT_GT(eo.maxAbs("thr_4", 8, 40), 1.3 * nom.maxAbs("thr_4", 8, 40));
+  MAXQ_VERIFY_LT(eo.maxAbs("thr_9", 30, 40), 1e-3 * eo.maxAbs("thr_4", 30, 40) + 1e-9);
+  MAXQ_VERIFY_GT(eo.maxAbs("dp_4", 8, 40), 1.3 * nom.maxAbs("dp_4", 8, 40));
+  MAXQ_VERIFY_GT(eo.maxAbs("thr_4", 8, 40), 1.3 * nom.maxAbs("thr_4", 8, 40));
   // Continuity at the switch: carrying every state by name keeps the attitude continuous.
   const int c = eo.col("theta");
   double jump = 0;
   for (size_t i = 1; i < eo.rows.size(); ++i)
     if (eo.rows[i - 1][0] >= 7.9 && eo.rows[i][0] <= 8.1) jump = std::max(jump, std::abs(eo.rows[i][c] - eo.rows[i - 1][c]));
-  EXPECT_LT(jump, 1e-4);
+  MAXQ_VERIFY_LT(jump, 1e-4);
 }
 
 // The simulations of the batch (the exact stepper, the default) against two independent
@@ -259,43 +272,43 @@ TEST(Example, EngineFailsAtEightSecondsAndTheVehicleStaysStable) {
 // Octave's lsim of the exported closedloop.m on the nominal run (no limit is reached, so the
 // limited closed loop is linear there). lsim holds the lagged gust first-order between the 5 ms
 // samples, an O(dt^2 u'') input error of about 1e-6 of the response; hence 2e-6 for that check.
-TEST(Example, SimulationsAgreeWithTightCvodeAndOctaveLsim) {
+void TestExample::simulationsAgreeWithTightCvodeAndOctaveLsim() {
   const Project& p = project();
   Diagnostics d;
   InpFile eoInp = readInpFile(p.dir + "/Eng-Out-RLB.Inp", d);
   const Dataset* ds = eoInp.find(kSimulationKeyword,
                                  "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
-  ASSERT_NE(ds, nullptr);
+  MAXQ_VERIFY_NE(ds, nullptr);
   SimulationSpec spec;
-  ASSERT_TRUE(parseSimulationDataset(*ds, p.engineOut, p.dir, d, spec)) << d.toString();
-  EXPECT_EQ(spec.options.integrator.method, IntegratorOptions::Method::Exact);
+  QVERIFY2(parseSimulationDataset(*ds, p.engineOut, p.dir, d, spec), MAXQ_MSG(d.toString()));
+  MAXQ_VERIFY_EQ(spec.options.integrator.method, IntegratorOptions::Method::Exact);
   const SimResult ex = simulate(spec.scenario, spec.options);
   SimOptions tight = spec.options;
   tight.integrator.method = IntegratorOptions::Method::Bdf;
   tight.integrator.relTol = 1e-11;
   tight.integrator.absTol = 1e-13;
   const SimResult cv = simulate(spec.scenario, tight);
-  ASSERT_EQ(ex.t.size(), cv.t.size());
+  MAXQ_VERIFY_EQ(ex.t.size(), cv.t.size());
   double worst = 0;
   for (Eigen::Index j = 0; j < ex.y.cols(); ++j) {
     const double s = cv.y.col(j).cwiseAbs().maxCoeff();
     if (s > 0) worst = std::max(worst, (ex.y.col(j) - cv.y.col(j)).cwiseAbs().maxCoeff() / s);
   }
   std::printf("engine-9 failure run: exact vs CVODE (1e-11) max column-relative difference %.2e\n", worst);
-  EXPECT_LT(worst, 1e-7);
-  ASSERT_EQ(ex.switches.size(), 1u);
-  EXPECT_EQ(ex.switches[0].carried.size(), cv.switches[0].carried.size());
+  MAXQ_VERIFY_LT(worst, 1e-7);
+  MAXQ_VERIFY_EQ(ex.switches.size(), 1u);
+  MAXQ_VERIFY_EQ(ex.switches[0].carried.size(), cv.switches[0].carried.size());
 
   // Octave lsim of closedloop.m with the dataset's inputs sampled on the output grid.
   const Csv nom = readCsv(p.dir + "/sim_nominal.csv");
   const StateSpace* cl = p.nominal.findSystem("Closed-Loop Simulation");
-  ASSERT_NE(cl, nullptr);
+  MAXQ_VERIFY_NE(cl, nullptr);
   InpFile nomInp = readInpFile(p.dir + "/Multi-Eng-RLB.Inp", d);
   const Dataset* dn =
       nomInp.find(kSimulationKeyword, "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
-  ASSERT_NE(dn, nullptr);
+  MAXQ_VERIFY_NE(dn, nullptr);
   SimulationSpec ns;
-  ASSERT_TRUE(parseSimulationDataset(*dn, p.nominal, p.dir, d, ns)) << d.toString();
+  QVERIFY2(parseSimulationDataset(*dn, p.nominal, p.dir, d, ns), MAXQ_MSG(d.toString()));
   const auto N = static_cast<Eigen::Index>(nom.rows.size());
   Eigen::MatrixXd t(N, 1), u(N, cl->ninputs());
   for (Eigen::Index k = 0; k < N; ++k) {
@@ -307,16 +320,17 @@ TEST(Example, SimulationsAgreeWithTightCvodeAndOctaveLsim) {
   }
   test::writeAsciiMatrix(p.dir + "/lsim_T.txt", t);
   test::writeAsciiMatrix(p.dir + "/lsim_U.txt", u);
-  const std::string out = test::runOctave(R"(
+  MAXQ_RUN_OCTAVE(octaveRun, R"(
 [A,B,C,D] = closedloop;
 y = lsim(ss(A,B,C,D), load('lsim_U.txt'), load('lsim_T.txt'));
 save('-ascii', '-double', 'lsim_Y.txt', 'y');
 disp('done');
 )", p.dir);
-  ASSERT_NE(out.find("done"), std::string::npos) << out;
+  const std::string out = octaveRun.out;
+  MAXQ_VERIFY_NE(out.find("done"), std::string::npos, out);
   const Eigen::MatrixXd yo = test::readAsciiMatrix(p.dir + "/lsim_Y.txt");
-  ASSERT_EQ(yo.rows(), N);
-  ASSERT_EQ(yo.cols(), cl->noutputs());
+  MAXQ_VERIFY_EQ(yo.rows(), N);
+  MAXQ_VERIFY_EQ(yo.cols(), cl->noutputs());
   double worstO = 0;
   for (int j = 0; j < cl->noutputs(); ++j) {
     const int c = nom.col(cl->outputs[static_cast<size_t>(j)].name);
@@ -326,24 +340,24 @@ disp('done');
     if (s > 0) worstO = std::max(worstO, e / s);
   }
   std::printf("nominal run vs Octave lsim of closedloop.m: max column-relative difference %.2e\n", worstO);
-  EXPECT_LT(worstO, 2e-6);
+  MAXQ_VERIFY_LT(worstO, 2e-6);
 }
 
-TEST(Example, AnalyzeVerbWritesTheReport) {
+void TestExample::analyzeVerbWritesTheReport() {
   const Project& p = project();
   std::ostringstream out, err;
   const std::string outDir = p.dir + "/analysis";
   int rc = cli::runCli({"analyze", p.dir, "--out", outDir}, out, err);
-  ASSERT_EQ(rc, 0) << err.str();
+  MAXQ_VERIFY_EQ(rc, 0, err.str());
   const std::string json = test::readFile(outDir + "/report.json");
-  EXPECT_NE(json.find("\"name\": \"Nominal (9 engines)\""), std::string::npos);
-  EXPECT_NE(json.find("\"name\": \"Engine 9 out (8 engines)\""), std::string::npos);
-  EXPECT_EQ(json.find("\"closed_loop_stable\": false"), std::string::npos);
-  EXPECT_TRUE(fs::exists(outDir + "/report.md"));
-  EXPECT_TRUE(fs::exists(outDir + "/nominal_9_engines_pitch_loop.csv"));
+  MAXQ_VERIFY_NE(json.find("\"name\": \"Nominal (9 engines)\""), std::string::npos);
+  MAXQ_VERIFY_NE(json.find("\"name\": \"Engine 9 out (8 engines)\""), std::string::npos);
+  MAXQ_VERIFY_EQ(json.find("\"closed_loop_stable\": false"), std::string::npos);
+  QVERIFY2(fs::exists(outDir + "/report.md"), MAXQ_MSG());
+  QVERIFY2(fs::exists(outDir + "/nominal_9_engines_pitch_loop.csv"), MAXQ_MSG());
 }
 
-TEST(Example, PlotVerbRendersNominalOverEngineOut) {
+void TestExample::plotVerbRendersNominalOverEngineOut() {
   const Project& p = project();
   std::ostringstream out, err;
   const std::string csv = p.dir + "/pitch_open.csv";
@@ -353,19 +367,19 @@ TEST(Example, PlotVerbRendersNominalOverEngineOut) {
                           "--out", csv};
   int rc = cli::runCli(args, out, err);
 #ifdef MAXQ_HAVE_RENDER
-  ASSERT_EQ(rc, 0) << err.str();
+  MAXQ_VERIFY_EQ(rc, 0, err.str());
   const std::string text = test::readFile(csv);
   // Two loci of 500 points each (nominal and engine out) plus the grid and critical point.
-  EXPECT_NE(text.find("Open-Loop System, Engine-9 Out"), std::string::npos);
-  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 1000);
+  MAXQ_VERIFY_NE(text.find("Open-Loop System, Engine-9 Out"), std::string::npos);
+  MAXQ_VERIFY_GT(std::count(text.begin(), text.end(), '\n'), 1000);
   std::ostringstream out2, err2;
   cli::Args png = args;
   png.back() = p.dir + "/pitch_open.png";
-  ASSERT_EQ(cli::runCli(png, out2, err2), 0) << err2.str();
-  EXPECT_GT(fs::file_size(p.dir + "/pitch_open.png"), 10000u);
+  MAXQ_VERIFY_EQ(cli::runCli(png, out2, err2), 0, err2.str());
+  MAXQ_VERIFY_GT(fs::file_size(p.dir + "/pitch_open.png"), 10000u);
 #else
-  EXPECT_EQ(rc, 2);
-  EXPECT_NE(err.str().find("built without the plot library"), std::string::npos);
+  MAXQ_VERIFY_EQ(rc, 2);
+  MAXQ_VERIFY_NE(err.str().find("built without the plot library"), std::string::npos);
 #endif
 }
 
@@ -394,8 +408,9 @@ std::vector<std::string> csvFields(const std::string& line) {
   }
   return f;
 }
-std::map<std::string, PlottedCurve> readPlotCsv(const std::string& path) {
-  std::map<std::string, PlottedCurve> curves;
+// The curves of a plot CSV into `curves`; a malformed curve header fails the calling test.
+void readPlotCsv(const std::string& path, std::map<std::string, PlottedCurve>& curves) {
+  curves.clear();
   std::istringstream in(test::readFile(path));
   std::string line;
   PlottedCurve* cur = nullptr;
@@ -405,20 +420,19 @@ std::map<std::string, PlottedCurve> readPlotCsv(const std::string& path) {
     } else if (line.rfind("# ", 0) == 0) {
       std::getline(in, line);
       const auto f = csvFields(line);
-      EXPECT_EQ(f.size(), 4u) << line;
-      if (f.size() != 4) return curves;
-      EXPECT_EQ(curves.count(f[1]), 0u) << "curve " << f[1] << " twice";
+      MAXQ_VERIFY_EQ(f.size(), 4u, line);
+      if (f.size() != 4) return;
+      MAXQ_VERIFY_EQ(curves.count(f[1]), 0u, "curve " << f[1] << " twice");
       cur = &curves[f[1]];
       cur->panel = f[0];
       cur->yLabel = f[3];
-      EXPECT_EQ(f[2], "Time (s)");
+      MAXQ_VERIFY_EQ(f[2], "Time (s)");
     } else if (cur) {
       const auto f = csvFields(line);
       cur->x.push_back(std::stod(f.at(0)));
       cur->y.push_back(std::stod(f.at(1)));
     }
   }
-  return curves;
 }
 // The unit of a simulate CSV column, from its header "name (unit)".
 std::string unitOf(const Csv& c, const std::string& name) {
@@ -436,7 +450,7 @@ std::string inParens(const std::string& text) {
 // `maxq-cli plot --kind time` on the example's two simulations (engine 9 failing at 8 s, the
 // nominal run overlaid): the plotted data are the simulate CSV columns times the panel scale,
 // the presets draw the seed's figures 13.1 and 13.3, and the PNG has the requested size and curves.
-TEST(Example, PlotVerbDrawsTheSimulationTimeHistories) {
+void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
   const Project& p = project();
   const std::string eoPath = p.dir + "/sim_engine_out.csv", nomPath = p.dir + "/sim_nominal.csv";
   const cli::Args base = {"plot", "--kind", "time", "--csv", eoPath, "--legend", "engine 9 out",
@@ -448,32 +462,34 @@ TEST(Example, PlotVerbDrawsTheSimulationTimeHistories) {
   std::ostringstream out, err;
   const int rc = cli::runCli(explicitPanels, out, err);
 #ifdef MAXQ_HAVE_RENDER
-  ASSERT_EQ(rc, 0) << err.str();
+  MAXQ_VERIFY_EQ(rc, 0, err.str());
   const Csv eo = readCsv(eoPath), nom = readCsv(nomPath);
-  const auto curves = readPlotCsv(p.dir + "/time_explicit.csv");
-  ASSERT_EQ(curves.size(), 6u);
+  std::map<std::string, PlottedCurve> curves;
+  readPlotCsv(p.dir + "/time_explicit.csv", curves);
+  if (QTest::currentTestFailed()) return;
+  MAXQ_VERIFY_EQ(curves.size(), 6u);
   const double deg = 180.0 / M_PI;
   struct Expect { const char* column; const char* panel; double scale; };
   for (const Expect& e : {Expect{"theta", "Pitch", deg}, Expect{"dp_9", "Pitch", deg}, Expect{"thr_4", "Throttle x 2.5", 2.5}})
     for (auto [legend, run] : {std::pair{"engine 9 out", &eo}, std::pair{"nominal", &nom}}) {
       const std::string name = std::string(e.column) + " (" + legend + ")";
-      SCOPED_TRACE(name);
-      ASSERT_EQ(curves.count(name), 1u);
+      MAXQ_SCOPED_TRACE(name);
+      MAXQ_VERIFY_EQ(curves.count(name), 1u);
       const PlottedCurve& c = curves.at(name);
-      EXPECT_EQ(c.panel, e.panel);
-      ASSERT_EQ(c.x.size(), run->rows.size());
+      MAXQ_VERIFY_EQ(c.panel, e.panel);
+      MAXQ_VERIFY_EQ(c.x.size(), run->rows.size());
       const int j = run->col(e.column);
       double worst = 0;
       for (size_t i = 0; i < c.x.size(); ++i) {
-        EXPECT_EQ(c.x[i], run->rows[i][0]);
+        MAXQ_VERIFY_EQ(c.x[i], run->rows[i][0]);
         worst = std::max(worst, std::abs(c.y[i] - e.scale * run->rows[i][static_cast<size_t>(j)]) /
                                     std::max(1e-300, std::abs(e.scale * run->rows[i][static_cast<size_t>(j)])));
       }
-      EXPECT_LT(worst, 1e-14);
+      MAXQ_VERIFY_LT(worst, 1e-14);
     }
-  EXPECT_EQ(curves.at("theta (nominal)").yLabel, "(deg)");
+  MAXQ_VERIFY_EQ(curves.at("theta (nominal)").yLabel, "(deg)");
   // An empty y label comes from the column's unit and the scale.
-  EXPECT_EQ(curves.at("thr_4 (nominal)").yLabel, inParens(unitOf(eo, "thr_4")) + " x 2.5");
+  MAXQ_VERIFY_EQ(curves.at("thr_4 (nominal)").yLabel, inParens(unitOf(eo, "thr_4")) + " x 2.5");
   // The failure shows: engine 9's pitch gimbal differs from the nominal run only after 8 s.
   auto differs = [&](double t0, double t1) {
     const PlottedCurve &a = curves.at("dp_9 (engine 9 out)"), &b = curves.at("dp_9 (nominal)");
@@ -482,45 +498,47 @@ TEST(Example, PlotVerbDrawsTheSimulationTimeHistories) {
       if (a.x[i] >= t0 && a.x[i] <= t1) d = std::max(d, std::abs(a.y[i] - b.y[i]));
     return d;
   };
-  EXPECT_LT(differs(0, 7.99), 1e-9);
-  EXPECT_GT(differs(8.5, 40), 1e-3);
+  MAXQ_VERIFY_LT(differs(0, 7.99), 1e-9);
+  MAXQ_VERIFY_GT(differs(8.5, 40), 1e-3);
 
   // The default panels (no --panel): the seed's vehicle response and controls, every curve of
   // both runs, y labels from the CSV units (rad shown in deg).
   cli::Args defaults = base;
   defaults.insert(defaults.end(), {"--out", p.dir + "/time_default.csv"});
   std::ostringstream out2, err2;
-  ASSERT_EQ(cli::runCli(defaults, out2, err2), 0) << err2.str();
-  const auto all = readPlotCsv(p.dir + "/time_default.csv");
+  MAXQ_VERIFY_EQ(cli::runCli(defaults, out2, err2), 0, err2.str());
+  std::map<std::string, PlottedCurve> all;
+  readPlotCsv(p.dir + "/time_default.csv", all);
+  if (QTest::currentTestFailed()) return;
   const std::vector<std::string> columns = {"phi", "theta", "psi", "p", "q", "r", "alpha", "beta", "Nz", "Ny",
                                             "dp_9", "dy_9", "dp_4", "dy_4", "thr_4", "thr_9"};
-  EXPECT_EQ(all.size(), 2 * columns.size());
+  MAXQ_VERIFY_EQ(all.size(), 2 * columns.size());
   for (const auto& c : columns)
     for (const char* legend : {"engine 9 out", "nominal"}) {
       const std::string name = c + " (" + legend + ")";
-      ASSERT_EQ(all.count(name), 1u) << name;
-      EXPECT_EQ(all.at(name).x.size(), (std::string(legend) == "nominal" ? nom : eo).rows.size()) << name;
+      MAXQ_VERIFY_EQ(all.count(name), 1u, name);
+      MAXQ_VERIFY_EQ(all.at(name).x.size(), (std::string(legend) == "nominal" ? nom : eo).rows.size(), name);
     }
   std::string rateUnit = unitOf(eo, "q");
   rateUnit.replace(rateUnit.find("rad"), 3, "deg");
-  EXPECT_EQ(all.at("q (nominal)").yLabel, inParens(rateUnit));
-  EXPECT_EQ(all.at("Nz (nominal)").yLabel, inParens(unitOf(eo, "Nz")));
-  EXPECT_DOUBLE_EQ(all.at("dp_4 (engine 9 out)").y.back(), deg * eo.last("dp_4"));
-  EXPECT_NE(all.at("phi (nominal)").panel, all.at("q (nominal)").panel);
-  EXPECT_EQ(all.at("dp_9 (nominal)").panel, all.at("dy_9 (nominal)").panel);
+  MAXQ_VERIFY_EQ(all.at("q (nominal)").yLabel, inParens(rateUnit));
+  MAXQ_VERIFY_EQ(all.at("Nz (nominal)").yLabel, inParens(unitOf(eo, "Nz")));
+  MAXQ_VERIFY_DOUBLE_EQ(all.at("dp_4 (engine 9 out)").y.back(), deg * eo.last("dp_4"));
+  MAXQ_VERIFY_NE(all.at("phi (nominal)").panel, all.at("q (nominal)").panel);
+  MAXQ_VERIFY_EQ(all.at("dp_9 (nominal)").panel, all.at("dy_9 (nominal)").panel);
 
   // Figures 13.1 and 13.3 as PNG, at the requested size, with coloured curves drawn.
   for (const char* preset : {"vehicle", "controls"}) {
-    SCOPED_TRACE(preset);
+    MAXQ_SCOPED_TRACE(preset);
     const std::string png = p.dir + "/sim_" + preset + ".png";
     cli::Args a = base;
     a.insert(a.end(), {"--preset", preset, "--width", "900", "--height", "1000", "--out", png});
     std::ostringstream o, e;
-    ASSERT_EQ(cli::runCli(a, o, e), 0) << e.str();
+    MAXQ_VERIFY_EQ(cli::runCli(a, o, e), 0, e.str());
     QImage image(QString::fromStdString(png));
-    ASSERT_FALSE(image.isNull());
-    EXPECT_EQ(image.width(), 900);
-    EXPECT_EQ(image.height(), 1000);
+    QVERIFY2(!image.isNull(), MAXQ_MSG());
+    MAXQ_VERIFY_EQ(image.width(), 900);
+    MAXQ_VERIFY_EQ(image.height(), 1000);
     long nonWhite = 0, coloured = 0;
     for (int y = 0; y < image.height(); ++y)
       for (int x = 0; x < image.width(); ++x) {
@@ -529,17 +547,17 @@ TEST(Example, PlotVerbDrawsTheSimulationTimeHistories) {
         if (c.hsvSaturation() > 120 && c.value() > 60) ++coloured;
       }
     const double total = 900.0 * 1000.0;
-    EXPECT_GT(nonWhite / total, 0.01);
-    EXPECT_LT(nonWhite / total, 0.6);
-    EXPECT_GT(coloured, 5000);  // the curves (about 14,000 px at 900 x 1000), not only axes and grid
+    MAXQ_VERIFY_GT(nonWhite / total, 0.01);
+    MAXQ_VERIFY_LT(nonWhite / total, 0.6);
+    MAXQ_VERIFY_GT(coloured, 5000);  // the curves (about 14,000 px at 900 x 1000), not only axes and grid
   }
 #else
-  EXPECT_EQ(rc, 2);
-  EXPECT_NE(err.str().find("built without the plot library"), std::string::npos);
+  MAXQ_VERIFY_EQ(rc, 2);
+  MAXQ_VERIFY_NE(err.str().find("built without the plot library"), std::string::npos);
 #endif
 }
 
-TEST(Example, PlotVerbTimeHistoryBadInput) {
+void TestExample::plotVerbTimeHistoryBadInput() {
   const Project& p = project();
   const std::string eoPath = p.dir + "/sim_engine_out.csv", nomPath = p.dir + "/sim_nominal.csv";
   auto run = [](const cli::Args& a, std::string& errText) {
@@ -550,23 +568,31 @@ TEST(Example, PlotVerbTimeHistoryBadInput) {
   };
   std::string e;
   // A --panel syntax error is a usage error.
-  EXPECT_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--panel", "Pitch|theta", "--out", p.dir + "/x.png"}, e), 2);
-  EXPECT_NE(e.find("--panel 'Pitch|theta'"), std::string::npos) << e;
+  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--panel", "Pitch|theta", "--out", p.dir + "/x.png"}, e), 2);
+  MAXQ_VERIFY_NE(e.find("--panel 'Pitch|theta'"), std::string::npos, e);
 #ifdef MAXQ_HAVE_RENDER
   // A column that no run has: exit 1, the message names it, nothing is written.
   const std::string missingOut = p.dir + "/missing.png";
-  EXPECT_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--overlay-csv", nomPath, "--panel",
+  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--overlay-csv", nomPath, "--panel",
                  "Pitch|(deg)|theta,theta_dot|deg", "--out", missingOut}, e), 1);
-  EXPECT_NE(e.find(eoPath + ":1: error: no column 'theta_dot'"), std::string::npos) << e;
-  EXPECT_FALSE(fs::exists(missingOut));
+  MAXQ_VERIFY_NE(e.find(eoPath + ":1: error: no column 'theta_dot'"), std::string::npos, e);
+  QVERIFY2(!fs::exists(missingOut), MAXQ_MSG());
   // A malformed row: file:line error, exit 1.
   std::istringstream in(test::readFile(nomPath));
   std::string text, line;
   for (int k = 1; std::getline(in, line) && k <= 10; ++k) text += (k == 5 ? line.substr(0, line.rfind(',')) + ",abc" : line) + "\n";
   test::writeFile(p.dir + "/bad.csv", text);
-  EXPECT_EQ(run({"plot", "--kind", "time", "--csv", p.dir + "/bad.csv", "--out", p.dir + "/bad.png"}, e), 1);
-  EXPECT_NE(e.find(p.dir + "/bad.csv:5: error: column"), std::string::npos) << e;
-  EXPECT_NE(e.find("'abc' is not a finite number"), std::string::npos) << e;
-  EXPECT_FALSE(fs::exists(p.dir + "/bad.png"));
+  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", p.dir + "/bad.csv", "--out", p.dir + "/bad.png"}, e), 1);
+  MAXQ_VERIFY_NE(e.find(p.dir + "/bad.csv:5: error: column"), std::string::npos, e);
+  MAXQ_VERIFY_NE(e.find("'abc' is not a finite number"), std::string::npos, e);
+  QVERIFY2(!fs::exists(p.dir + "/bad.png"), MAXQ_MSG());
 #endif
 }
+
+#ifdef MAXQ_HAVE_RENDER
+// The plots are drawn with QCustomPlot widgets, which need a QApplication (offscreen in ctest).
+QTEST_MAIN(TestExample)
+#else
+QTEST_GUILESS_MAIN(TestExample)
+#endif
+#include "test_example.moc"

@@ -1,3 +1,3 @@
-maxq_add_gtest(test_inp_file SOURCES test_inp_file.cpp LABELS io)
-maxq_add_gtest(test_qdr_file SOURCES test_qdr_file.cpp LABELS io)
-maxq_add_gtest(test_matlab SOURCES test_matlab.cpp LABELS "io;octave")
+maxq_add_qtest(test_inp_file SOURCES test_inp_file.cpp LABELS io)
+maxq_add_qtest(test_qdr_file SOURCES test_qdr_file.cpp LABELS io)
+maxq_add_qtest(test_matlab SOURCES test_matlab.cpp LABELS "io;octave")

@@ -1,7 +1,6 @@
 // Matlab / Octave interchange: every exported m-file, ASCII and MAT v5 file is read back by
 // Octave (one Octave run checks them all) and compared with reference data written by the test
 // helper (an independent writer); imports round-trip our exports and Octave's own `save -ascii`.
-#include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
@@ -10,7 +9,7 @@
 #include <sstream>
 
 #include "io/matlab.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 namespace fs = std::filesystem;
@@ -42,45 +41,55 @@ bool bitEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 }  // namespace
 
-TEST(MatlabNames, IdentifierRules) {
+class TestMatlab : public QObject {
+  Q_OBJECT
+ private slots:
+  void matlabNamesIdentifierRules();
+  void matlabExportMFileLayout();
+  void matlabExportOctaveReadsEveryExportedFile();
+  void matlabImportOwnMFileRoundTripIsBitExact();
+  void matlabImportSimpleAssignmentForms();
+  void matlabImportErrorsNameTheFileAndLine();
+};
+
+void TestMatlab::matlabNamesIdentifierRules() {
   std::string why;
-  EXPECT_TRUE(isMatlabIdentifier("vehicle"));
-  EXPECT_TRUE(isMatlabIdentifier("vehicle_eo2"));
-  EXPECT_TRUE(isMatlabIdentifier(std::string(63, 'a')));
-  EXPECT_FALSE(isMatlabIdentifier(std::string(64, 'a'), &why));
-  EXPECT_EQ(why, "it has 64 characters, at most 63 are allowed");
-  EXPECT_FALSE(isMatlabIdentifier("2fast", &why));
-  EXPECT_EQ(why, "it must start with a letter");
-  EXPECT_FALSE(isMatlabIdentifier("_x", &why));
-  EXPECT_FALSE(isMatlabIdentifier("vehicle-eo", &why));
-  EXPECT_EQ(why, "it contains '-'; only letters, digits and '_' are allowed");
-  EXPECT_FALSE(isMatlabIdentifier("", &why));
+  QVERIFY(isMatlabIdentifier("vehicle"));
+  QVERIFY(isMatlabIdentifier("vehicle_eo2"));
+  QVERIFY(isMatlabIdentifier(std::string(63, 'a')));
+  QVERIFY(!(isMatlabIdentifier(std::string(64, 'a'), &why)));
+  MAXQ_VERIFY_EQ(why, "it has 64 characters, at most 63 are allowed");
+  QVERIFY(!isMatlabIdentifier("2fast", &why));
+  MAXQ_VERIFY_EQ(why, "it must start with a letter");
+  QVERIFY(!isMatlabIdentifier("_x", &why));
+  QVERIFY(!isMatlabIdentifier("vehicle-eo", &why));
+  MAXQ_VERIFY_EQ(why, "it contains '-'; only letters, digits and '_' are allowed");
+  QVERIFY(!isMatlabIdentifier("", &why));
   Diagnostics diag;
   std::string fn;
-  EXPECT_FALSE(mFileFunctionName("out/vehicle-eo.m", fn, diag, {}));
-  EXPECT_FALSE(mFileFunctionName("out/vehicle.txt", fn, diag, {}));
-  EXPECT_TRUE(mFileFunctionName("out/vehicle.m", fn, diag, {}));
-  EXPECT_EQ(fn, "vehicle");
-  ASSERT_EQ(diag.errorCount(), 2);
-  EXPECT_EQ(diag.all()[0].format(),
-            "out/vehicle-eo.m: error: bad m-file name 'vehicle-eo.m': the function name 'vehicle-eo' is not a Matlab "
+  QVERIFY(!mFileFunctionName("out/vehicle-eo.m", fn, diag, {}));
+  QVERIFY(!mFileFunctionName("out/vehicle.txt", fn, diag, {}));
+  QVERIFY(mFileFunctionName("out/vehicle.m", fn, diag, {}));
+  MAXQ_VERIFY_EQ(fn, "vehicle");
+  MAXQ_VERIFY_EQ(diag.errorCount(), 2);
+  MAXQ_VERIFY_EQ(diag.all()[0].format(), "out/vehicle-eo.m: error: bad m-file name 'vehicle-eo.m': the function name 'vehicle-eo' is not a Matlab "
             "identifier (it contains '-'; only letters, digits and '_' are allowed)");
-  EXPECT_EQ(diag.all()[1].format(), "out/vehicle.txt: error: m-file name 'vehicle.txt' must end in '.m'");
+  MAXQ_VERIFY_EQ(diag.all()[1].format(), "out/vehicle.txt: error: m-file name 'vehicle.txt' must end in '.m'");
 }
 
-TEST(MatlabExport, MFileLayout) {
+void TestMatlab::matlabExportMFileLayout() {
   StateSpace s = makeStateSpace(Eigen::MatrixXd::Identity(2, 2) * 0.1, Eigen::MatrixXd::Ones(2, 1),
                                 Eigen::MatrixXd(0, 2), Eigen::MatrixXd(0, 1), "Tiny");
   s.states = {{"p", "rad/s"}, {"q", ""}};
   const std::string t = systemMFileText(s, "tiny", "x.Qdr");
-  EXPECT_EQ(t.rfind("function [A,B,C,D] = tiny\n% System: Tiny\n% Exported by MaxQ from x.Qdr\n", 0), 0u) << t;
-  EXPECT_NE(t.find("% States (2):\n%     1  p (rad/s)\n%     2  q\n"), std::string::npos) << t;
-  EXPECT_NE(t.find("% Outputs (0):\n"), std::string::npos);
-  EXPECT_NE(t.find("A = [\n  0.10000000000000001 0\n  0 0.10000000000000001\n];\n"), std::string::npos) << t;
-  EXPECT_NE(t.find("C = zeros(0,2);\nD = zeros(0,1);\n"), std::string::npos) << t;
+  MAXQ_VERIFY_EQ(t.rfind("function [A,B,C,D] = tiny\n% System: Tiny\n% Exported by MaxQ from x.Qdr\n", 0), 0u, t);
+  MAXQ_VERIFY_NE(t.find("% States (2):\n%     1  p (rad/s)\n%     2  q\n"), std::string::npos, t);
+  MAXQ_VERIFY_NE(t.find("% Outputs (0):\n"), std::string::npos);
+  MAXQ_VERIFY_NE(t.find("A = [\n  0.10000000000000001 0\n  0 0.10000000000000001\n];\n"), std::string::npos, t);
+  MAXQ_VERIFY_NE(t.find("C = zeros(0,2);\nD = zeros(0,1);\n"), std::string::npos, t);
 }
 
-TEST(MatlabExport, OctaveReadsEveryExportedFile) {
+void TestMatlab::matlabExportOctaveReadsEveryExportedFile() {
   const std::string dir = maxq::test::freshTempDir("matlab_octave");
   std::vector<StateSpace> systems = {
       system("Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec", 12, 5, 7, 1),
@@ -99,7 +108,7 @@ TEST(MatlabExport, OctaveReadsEveryExportedFile) {
   std::map<std::string, Eigen::MatrixXd> expected;
   for (size_t k = 0; k < systems.size(); ++k) {
     const auto& s = systems[k];
-    ASSERT_TRUE(exportSystemMFile(s, dir + "/" + names[k] + ".m", diag, {}, "test.Qdr")) << diag.toString();
+    QVERIFY2(exportSystemMFile(s, dir + "/" + names[k] + ".m", diag, {}, "test.Qdr"), MAXQ_MSG(diag.toString()));
     script << "[A,B,C,D] = " << names[k] << ";\n";
     const std::pair<const char*, const Eigen::MatrixXd*> parts[] = {{"A", &s.A}, {"B", &s.B}, {"C", &s.C}, {"D", &s.D}};
     for (const auto& [p, m] : parts) {
@@ -121,11 +130,11 @@ TEST(MatlabExport, OctaveReadsEveryExportedFile) {
   expected["sys_mat5_A"] = systems[0].A;
   expected["sys_mat5_D"] = systems[0].D;
   expected["sys_mat5_C"] = systems[0].C;
-  ASSERT_TRUE(exportMatrixAscii(thvc.value, dir + "/ThVC.mat", diag));
-  ASSERT_TRUE(exportMatrixMFile(thvc, dir + "/thvc_fn.m", diag));
+  QVERIFY(exportMatrixAscii(thvc.value, dir + "/ThVC.mat", diag));
+  QVERIFY(exportMatrixMFile(thvc, dir + "/thvc_fn.m", diag));
   fs::create_directories(dir + "/bin");
-  ASSERT_TRUE(exportMat5({{"ThVC", thvc.value}}, dir + "/bin/ThVC.mat", diag));
-  ASSERT_TRUE(exportMat5({{"A", systems[0].A}, {"B", systems[0].B}, {"C", systems[0].C}, {"D", systems[0].D}},
+  QVERIFY(exportMat5({{"ThVC", thvc.value}}, dir + "/bin/ThVC.mat", diag));
+  QVERIFY(exportMat5({{"A", systems[0].A}, {"B", systems[0].B}, {"C", systems[0].C}, {"D", systems[0].D}},
                          dir + "/bin/sys.mat", diag));
   maxq::test::writeAsciiMatrix(dir + "/ref_ThVC.txt", thvc.value);
   maxq::test::writeAsciiMatrix(dir + "/ref_sysA.txt", systems[0].A);
@@ -145,7 +154,8 @@ TEST(MatlabExport, OctaveReadsEveryExportedFile) {
             "[A,B,C,D] = vehicle; A = A * 3; D = D - 1;\n"
             "save('-ascii', '-double', 'octA.txt', 'A'); save('-ascii', '-double', 'octB.txt', 'B');\n"
             "save('-ascii', '-double', 'octC.txt', 'C'); save('-ascii', '-double', 'octD.txt', 'D');\n";
-  const std::string out = maxq::test::runOctave(script.str(), dir);
+  MAXQ_RUN_OCTAVE(octaveRun, script.str(), dir);
+  const std::string out = octaveRun.out;
   std::map<std::string, std::string> lines;
   std::istringstream is(out);
   std::string name, rest;
@@ -153,53 +163,53 @@ TEST(MatlabExport, OctaveReadsEveryExportedFile) {
   while (is >> name) {
     std::getline(is, rest);
     if (name == "mat5_B_size") {
-      EXPECT_EQ(rest, " 12 5");
+      MAXQ_VERIFY_EQ(rest, " 12 5");
       continue;
     }
-    ASSERT_TRUE(expected.count(name)) << "unexpected Octave output: " << name << rest;
+    QVERIFY2(expected.count(name), MAXQ_MSG("unexpected Octave output: " << name << rest));
     std::istringstream rs(rest);
     long r = -1, c = -1;
     double e = 1;
     rs >> r >> c >> e;
-    EXPECT_EQ(r, expected[name].rows()) << name;
-    EXPECT_EQ(c, expected[name].cols()) << name;
-    EXPECT_LE(e, 1e-12) << name;
+    MAXQ_VERIFY_EQ(r, expected[name].rows(), name);
+    MAXQ_VERIFY_EQ(c, expected[name].cols(), name);
+    MAXQ_VERIFY_LE(e, 1e-12, name);
     ++checked;
   }
-  EXPECT_EQ(checked, static_cast<int>(expected.size())) << out;
+  MAXQ_VERIFY_EQ(checked, static_cast<int>(expected.size()), out);
 
   // Import Octave's save -ascii files: exact (17 significant digits).
   Diagnostics d2;
   auto imported = importSystemAscii(dir + "/octA.txt", dir + "/octB.txt", dir + "/octC.txt", dir + "/octD.txt",
                                     "From Octave", d2);
-  ASSERT_TRUE(imported) << d2.toString();
-  EXPECT_TRUE(maxq::test::matricesNear(imported->A, systems[0].A * 3, 1e-15));
-  EXPECT_TRUE(maxq::test::matricesNear(imported->B, systems[0].B, 1e-15));
-  EXPECT_TRUE(maxq::test::matricesNear(imported->D, systems[0].D.array() - 1.0, 1e-15));
-  EXPECT_EQ(imported->title, "From Octave");
-  EXPECT_EQ(imported->states.size(), 12u);
+  QVERIFY2(imported, MAXQ_MSG(d2.toString()));
+  MAXQ_VERIFY_MATRIX_NEAR(imported->A, systems[0].A * 3, 1e-15);
+  MAXQ_VERIFY_MATRIX_NEAR(imported->B, systems[0].B, 1e-15);
+  MAXQ_VERIFY_MATRIX_NEAR(imported->D, systems[0].D.array() - 1.0, 1e-15);
+  MAXQ_VERIFY_EQ(imported->title, "From Octave");
+  MAXQ_VERIFY_EQ(imported->states.size(), 12u);
 }
 
-TEST(MatlabImport, OwnMFileRoundTripIsBitExact) {
+void TestMatlab::matlabImportOwnMFileRoundTripIsBitExact() {
   const std::string dir = maxq::test::freshTempDir("matlab_import");
   for (const auto& s : {system("Round trip, with (parens)", 9, 4, 3, 11), system("Gain only", 0, 2, 2, 12),
                         system("Autonomous", 3, 0, 0, 13)}) {
     Diagnostics diag;
-    ASSERT_TRUE(exportSystemMFile(s, dir + "/rt.m", diag));
+    QVERIFY(exportSystemMFile(s, dir + "/rt.m", diag));
     auto r = importSystemMFile(dir + "/rt.m", "", diag);
-    ASSERT_TRUE(r) << diag.toString();
-    EXPECT_EQ(r->title, s.title);
-    EXPECT_TRUE(bitEqual(r->A, s.A));
-    EXPECT_TRUE(bitEqual(r->B, s.B));
-    EXPECT_TRUE(bitEqual(r->C, s.C));
-    EXPECT_TRUE(bitEqual(r->D, s.D));
-    EXPECT_EQ(r->states, s.states);
-    EXPECT_EQ(r->inputs, s.inputs);
-    EXPECT_EQ(r->outputs, s.outputs);
+    QVERIFY2(r, MAXQ_MSG(diag.toString()));
+    MAXQ_VERIFY_EQ(r->title, s.title);
+    QVERIFY(bitEqual(r->A, s.A));
+    QVERIFY(bitEqual(r->B, s.B));
+    QVERIFY(bitEqual(r->C, s.C));
+    QVERIFY(bitEqual(r->D, s.D));
+    MAXQ_VERIFY_EQ(r->states, s.states);
+    MAXQ_VERIFY_EQ(r->inputs, s.inputs);
+    MAXQ_VERIFY_EQ(r->outputs, s.outputs);
   }
 }
 
-TEST(MatlabImport, SimpleAssignmentForms) {
+void TestMatlab::matlabImportSimpleAssignmentForms() {
   const char* text =
       "% a hand-written system\n"
       "A = [0 1; -4, -0.4];   % comment after code\n"
@@ -210,23 +220,23 @@ TEST(MatlabImport, SimpleAssignmentForms) {
       "D = 0;\n";
   Diagnostics diag;
   auto s = parseSystemMFile(text, "hand.m", "Hand", diag);
-  ASSERT_TRUE(s) << diag.toString();
+  QVERIFY2(s, MAXQ_MSG(diag.toString()));
   Eigen::MatrixXd A(2, 2);
   A << 0, 1, -4, -0.4;
-  EXPECT_TRUE(bitEqual(s->A, A));
-  EXPECT_EQ(s->B(1, 0), 1.0);
-  EXPECT_EQ(s->C.cols(), 2);
-  EXPECT_EQ(s->D(0, 0), 0.0);
-  EXPECT_EQ(s->states[1].name, "x2");
+  QVERIFY(bitEqual(s->A, A));
+  MAXQ_VERIFY_EQ(s->B(1, 0), 1.0);
+  MAXQ_VERIFY_EQ(s->C.cols(), 2);
+  MAXQ_VERIFY_EQ(s->D(0, 0), 0.0);
+  MAXQ_VERIFY_EQ(s->states[1].name, "x2");
   // Empty pieces take their size from the others.
   auto g = parseSystemMFile("A = []; B = zeros(0,3); C = zeros(2,0); D = eye(2,3);", "g.m", "G", diag);
-  ASSERT_TRUE(g) << diag.toString();
-  EXPECT_EQ(g->D.rows(), 2);
-  EXPECT_EQ(g->B.cols(), 3);
-  EXPECT_EQ(g->nstates(), 0);
+  QVERIFY2(g, MAXQ_MSG(diag.toString()));
+  MAXQ_VERIFY_EQ(g->D.rows(), 2);
+  MAXQ_VERIFY_EQ(g->B.cols(), 3);
+  MAXQ_VERIFY_EQ(g->nstates(), 0);
 }
 
-TEST(MatlabImport, ErrorsNameTheFileAndLine) {
+void TestMatlab::matlabImportErrorsNameTheFileAndLine() {
   struct Case {
     const char* text;
     const char* expected;
@@ -244,11 +254,14 @@ TEST(MatlabImport, ErrorsNameTheFileAndLine) {
   };
   for (const auto& c : cases) {
     Diagnostics diag;
-    EXPECT_FALSE(parseSystemMFile(c.text, "bad.m", "", diag)) << c.text;
-    ASSERT_TRUE(diag.hasErrors()) << c.text;
-    EXPECT_EQ(diag.all()[0].format(), c.expected) << c.text;
+    QVERIFY2(!parseSystemMFile(c.text, "bad.m", "", diag), MAXQ_MSG(c.text));
+    QVERIFY2(diag.hasErrors(), MAXQ_MSG(c.text));
+    MAXQ_VERIFY_EQ(diag.all()[0].format(), c.expected, c.text);
   }
   Diagnostics diag;
-  EXPECT_FALSE(parseAsciiMatrix("1 2\n3\n", "m.txt", diag));
-  EXPECT_EQ(diag.all()[0].format(), "m.txt:2: error: row 2 has 1 values, expected 2 (as in row 1 at line 1)");
+  QVERIFY(!parseAsciiMatrix("1 2\n3\n", "m.txt", diag));
+  MAXQ_VERIFY_EQ(diag.all()[0].format(), "m.txt:2: error: row 2 has 1 values, expected 2 (as in row 1 at line 1)");
 }
+
+QTEST_GUILESS_MAIN(TestMatlab)
+#include "test_matlab.moc"

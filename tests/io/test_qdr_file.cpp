@@ -1,5 +1,4 @@
 // The systems file (.Qdr): bit-exact round trip, overwrite rules, malformed input, atomic writes.
-#include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
@@ -9,7 +8,7 @@
 
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 namespace fs = std::filesystem;
@@ -75,90 +74,102 @@ QdrFile sampleFile() {
 
 }  // namespace
 
-TEST(QdrFile, RoundTripIsBitExact) {
+class TestQdrFile : public QObject {
+  Q_OBJECT
+ private slots:
+  void qdrFileRoundTripIsBitExact();
+  void qdrFileSignalDefinitionsRoundTrip();
+  void qdrFileOverwriteRules();
+  void qdrFileMissingFileLoadsEmpty();
+  void qdrFileMalformedFilesReportFileAndLine();
+  void atomicWriteInjectedFailuresLeaveTheOldFileByteIdentical();
+  void atomicWriteReadOnlyFolderFailsAndKeepsTheOldFile();
+};
+
+void TestQdrFile::qdrFileRoundTripIsBitExact() {
   QdrFile q = sampleFile();
   const std::string text = q.toText();
   Diagnostics diag;
   QdrFile r = QdrFile::parseText(text, "s.Qdr", diag);
-  ASSERT_FALSE(diag.hasErrors()) << diag.toString();
-  ASSERT_EQ(r.entries().size(), q.entries().size());
-  EXPECT_EQ(r.systemTitles(), q.systemTitles());
-  EXPECT_EQ(r.matrixNames(), q.matrixNames());
+  QVERIFY2(!diag.hasErrors(), MAXQ_MSG(diag.toString()));
+  MAXQ_VERIFY_EQ(r.entries().size(), q.entries().size());
+  MAXQ_VERIFY_EQ(r.systemTitles(), q.systemTitles());
+  MAXQ_VERIFY_EQ(r.matrixNames(), q.matrixNames());
   for (const auto& title : q.systemTitles()) {
     const StateSpace* a = q.findSystem(title);
     const StateSpace* b = r.findSystem(title);
-    ASSERT_NE(b, nullptr) << title;
-    EXPECT_TRUE(bitEqual(a->A, b->A)) << title;
-    EXPECT_TRUE(bitEqual(a->B, b->B)) << title;
-    EXPECT_TRUE(bitEqual(a->C, b->C)) << title;
-    EXPECT_TRUE(bitEqual(a->D, b->D)) << title;
-    EXPECT_EQ(a->states, b->states) << title;
-    EXPECT_EQ(a->inputs, b->inputs) << title;
-    EXPECT_EQ(a->outputs, b->outputs) << title;
+    MAXQ_VERIFY_NE(b, nullptr, title);
+    QVERIFY2(bitEqual(a->A, b->A), MAXQ_MSG(title));
+    QVERIFY2(bitEqual(a->B, b->B), MAXQ_MSG(title));
+    QVERIFY2(bitEqual(a->C, b->C), MAXQ_MSG(title));
+    QVERIFY2(bitEqual(a->D, b->D), MAXQ_MSG(title));
+    MAXQ_VERIFY_EQ(a->states, b->states, title);
+    MAXQ_VERIFY_EQ(a->inputs, b->inputs, title);
+    MAXQ_VERIFY_EQ(a->outputs, b->outputs, title);
   }
   const NamedMatrix* k = r.findMatrix("ThVC");
-  ASSERT_NE(k, nullptr);
-  EXPECT_TRUE(bitEqual(k->value, q.findMatrix("ThVC")->value));
-  EXPECT_EQ(k->description, q.findMatrix("ThVC")->description);
-  EXPECT_EQ(k->rowNames, q.findMatrix("ThVC")->rowNames);
-  EXPECT_EQ(k->colNames, q.findMatrix("ThVC")->colNames);
-  EXPECT_EQ(r.findMatrix("Empty")->value.cols(), 4);
-  EXPECT_EQ(r.findMatrix("Empty")->value.rows(), 0);
+  MAXQ_VERIFY_NE(k, nullptr);
+  QVERIFY(bitEqual(k->value, q.findMatrix("ThVC")->value));
+  MAXQ_VERIFY_EQ(k->description, q.findMatrix("ThVC")->description);
+  MAXQ_VERIFY_EQ(k->rowNames, q.findMatrix("ThVC")->rowNames);
+  MAXQ_VERIFY_EQ(k->colNames, q.findMatrix("ThVC")->colNames);
+  MAXQ_VERIFY_EQ(r.findMatrix("Empty")->value.cols(), 4);
+  MAXQ_VERIFY_EQ(r.findMatrix("Empty")->value.rows(), 0);
   // Negative zero survives.
-  EXPECT_TRUE(std::signbit(r.findSystem("Shuttle with RLB, Max-Q")->A(0, 0)));
+  QVERIFY(std::signbit(r.findSystem("Shuttle with RLB, Max-Q")->A(0, 0)));
   // Second generation text is identical.
-  EXPECT_EQ(r.toText(), text);
+  MAXQ_VERIFY_EQ(r.toText(), text);
   // Through the disk as well.
   std::string dir = maxq::test::freshTempDir("qdr_roundtrip");
-  ASSERT_TRUE(q.save(dir + "/s.Qdr", diag));
+  QVERIFY(q.save(dir + "/s.Qdr", diag));
   QdrFile d = QdrFile::load(dir + "/s.Qdr", diag);
-  ASSERT_FALSE(diag.hasErrors());
-  EXPECT_EQ(d.toText(), text);
+  QVERIFY(!diag.hasErrors());
+  MAXQ_VERIFY_EQ(d.toText(), text);
 }
 
-TEST(QdrFile, SignalDefinitionsRoundTrip) {
+void TestQdrFile::qdrFileSignalDefinitionsRoundTrip() {
   for (const Signal& s : {Signal{"p", "rad/s"}, Signal{"q (pitch)", ""}, Signal{"plain", ""},
                           Signal{"Nz at (x=30)", "ft/s^2 (g)"}, Signal{"", "rad"}}) {
-    EXPECT_EQ(parseSignalDefinition(formatSignalDefinition(s)), s) << formatSignalDefinition(s);
+    MAXQ_VERIFY_EQ(parseSignalDefinition(formatSignalDefinition(s)), s, formatSignalDefinition(s));
   }
-  EXPECT_EQ(formatSignalDefinition({"q (pitch)", ""}), "q (pitch) ()");
+  MAXQ_VERIFY_EQ(formatSignalDefinition({"q (pitch)", ""}), "q (pitch) ()");
 }
 
-TEST(QdrFile, OverwriteRules) {
+void TestQdrFile::qdrFileOverwriteRules() {
   QdrFile q;
   StateSpace a = sampleSystem("Sys", 2, 1, 1, 1);
   StateSpace b = sampleSystem("Sys", 3, 1, 1, 2);
-  EXPECT_EQ(q.putSystem(a, false), QdrFile::PutResult::Added);
-  EXPECT_EQ(q.putSystem(b, false), QdrFile::PutResult::Exists);
-  EXPECT_EQ(q.findSystem("Sys")->nstates(), 2);  // unchanged
+  MAXQ_VERIFY_EQ(q.putSystem(a, false), QdrFile::PutResult::Added);
+  MAXQ_VERIFY_EQ(q.putSystem(b, false), QdrFile::PutResult::Exists);
+  MAXQ_VERIFY_EQ(q.findSystem("Sys")->nstates(), 2);  // unchanged
   q.putSystem(sampleSystem("Other", 1, 1, 1, 3), false);
-  EXPECT_EQ(q.putSystem(b, true), QdrFile::PutResult::Replaced);
-  EXPECT_EQ(q.findSystem("Sys")->nstates(), 3);
-  EXPECT_EQ(q.systemTitles(), (std::vector<std::string>{"Sys", "Other"}));  // replaced in place
+  MAXQ_VERIFY_EQ(q.putSystem(b, true), QdrFile::PutResult::Replaced);
+  MAXQ_VERIFY_EQ(q.findSystem("Sys")->nstates(), 3);
+  MAXQ_VERIFY_EQ(q.systemTitles(), (std::vector<std::string>{"Sys", "Other"}));  // replaced in place
   NamedMatrix m{"K", "", Eigen::MatrixXd::Ones(2, 2), {}, {}};
-  EXPECT_EQ(q.putMatrix(m, false), QdrFile::PutResult::Added);
+  MAXQ_VERIFY_EQ(q.putMatrix(m, false), QdrFile::PutResult::Added);
   m.value *= 2;
-  EXPECT_EQ(q.putMatrix(m, false), QdrFile::PutResult::Exists);
-  EXPECT_EQ(q.findMatrix("K")->value(0, 0), 1.0);
-  EXPECT_EQ(q.putMatrix(m, true), QdrFile::PutResult::Replaced);
-  EXPECT_EQ(q.findMatrix("K")->value(0, 0), 2.0);
+  MAXQ_VERIFY_EQ(q.putMatrix(m, false), QdrFile::PutResult::Exists);
+  MAXQ_VERIFY_EQ(q.findMatrix("K")->value(0, 0), 1.0);
+  MAXQ_VERIFY_EQ(q.putMatrix(m, true), QdrFile::PutResult::Replaced);
+  MAXQ_VERIFY_EQ(q.findMatrix("K")->value(0, 0), 2.0);
   // A system and a matrix may share a name: they are different kinds.
   NamedMatrix same{"Sys", "", Eigen::MatrixXd::Ones(1, 1), {}, {}};
-  EXPECT_EQ(q.putMatrix(same, false), QdrFile::PutResult::Added);
-  EXPECT_TRUE(q.removeSystem("Other"));
-  EXPECT_FALSE(q.removeSystem("Other"));
-  EXPECT_TRUE(q.removeMatrix("K"));
-  EXPECT_EQ(q.systemTitles().size(), 1u);
+  MAXQ_VERIFY_EQ(q.putMatrix(same, false), QdrFile::PutResult::Added);
+  QVERIFY(q.removeSystem("Other"));
+  QVERIFY(!q.removeSystem("Other"));
+  QVERIFY(q.removeMatrix("K"));
+  MAXQ_VERIFY_EQ(q.systemTitles().size(), 1u);
 }
 
-TEST(QdrFile, MissingFileLoadsEmpty) {
+void TestQdrFile::qdrFileMissingFileLoadsEmpty() {
   Diagnostics diag;
   QdrFile q = QdrFile::load(maxq::test::freshTempDir("qdr_missing") + "/none.Qdr", diag);
-  EXPECT_TRUE(q.empty());
-  EXPECT_TRUE(diag.empty());
+  QVERIFY(q.empty());
+  QVERIFY(diag.empty());
 }
 
-TEST(QdrFile, MalformedFilesReportFileAndLine) {
+void TestQdrFile::qdrFileMalformedFilesReportFileAndLine() {
   struct Case {
     std::string text;
     std::string expected;  // first diagnostic
@@ -192,59 +203,59 @@ TEST(QdrFile, MalformedFilesReportFileAndLine) {
   for (const auto& c : cases) {
     Diagnostics diag;
     QdrFile::parseText(c.text, "b.Qdr", diag);
-    ASSERT_TRUE(diag.hasErrors()) << c.text;
-    EXPECT_EQ(diag.all()[0].format(), c.expected) << c.text;
+    QVERIFY2(diag.hasErrors(), MAXQ_MSG(c.text));
+    MAXQ_VERIFY_EQ(diag.all()[0].format(), c.expected, c.text);
   }
   // Recovery: a bad entry does not hide the good ones after it.
   Diagnostics diag;
   QdrFile q = QdrFile::parseText("MATRIX ......\nBad\nSize = 1 X 1\nx\n" + sep + "MATRIX ......\nGood\nSize = 1 X 1\n7\n" + sep,
                                  "b.Qdr", diag);
-  EXPECT_EQ(diag.errorCount(), 1);
-  ASSERT_NE(q.findMatrix("Good"), nullptr);
-  EXPECT_EQ(q.findMatrix("Good")->value(0, 0), 7.0);
+  MAXQ_VERIFY_EQ(diag.errorCount(), 1);
+  MAXQ_VERIFY_NE(q.findMatrix("Good"), nullptr);
+  MAXQ_VERIFY_EQ(q.findMatrix("Good")->value(0, 0), 7.0);
 }
 
-TEST(AtomicWrite, InjectedFailuresLeaveTheOldFileByteIdentical) {
+void TestQdrFile::atomicWriteInjectedFailuresLeaveTheOldFileByteIdentical() {
   std::string dir = maxq::test::freshTempDir("qdr_atomic");
   const std::string path = dir + "/keep.Qdr";
   QdrFile q = sampleFile();
   Diagnostics diag;
-  ASSERT_TRUE(q.save(path, diag));
+  QVERIFY(q.save(path, diag));
   const std::string before = maxq::test::readFile(path);
   QdrFile bigger = q;
   bigger.putSystem(sampleSystem("Added later", 30, 5, 5, 99), false);
   for (const char* step : {"create", "write", "fsync", "rename"}) {
     setWriteFaultHookForTesting([&](const std::string& s) { return s == step; });
     Diagnostics d;
-    EXPECT_FALSE(bigger.save(path, d)) << step;
+    QVERIFY2(!bigger.save(path, d), MAXQ_MSG(step));
     setWriteFaultHookForTesting(nullptr);
-    ASSERT_TRUE(d.hasErrors()) << step;
-    EXPECT_NE(d.all()[0].format().find("any existing file was left unchanged"), std::string::npos);
-    EXPECT_EQ(maxq::test::readFile(path), before) << step;
+    QVERIFY2(d.hasErrors(), MAXQ_MSG(step));
+    MAXQ_VERIFY_NE(d.all()[0].format().find("any existing file was left unchanged"), std::string::npos);
+    MAXQ_VERIFY_EQ(maxq::test::readFile(path), before, step);
     // No temporary file is left behind.
     int files = 0;
     for (const auto& e : fs::directory_iterator(dir)) {
       (void)e;
       ++files;
     }
-    EXPECT_EQ(files, 1) << step;
+    MAXQ_VERIFY_EQ(files, 1, step);
   }
   // A write into a folder that does not exist fails cleanly too.
   Diagnostics d;
-  EXPECT_FALSE(bigger.save(dir + "/no/such/folder/x.Qdr", d));
-  EXPECT_TRUE(d.hasErrors());
+  QVERIFY(!bigger.save(dir + "/no/such/folder/x.Qdr", d));
+  QVERIFY(d.hasErrors());
   // And an unhindered save does replace the file.
-  ASSERT_TRUE(bigger.save(path, diag));
-  EXPECT_NE(maxq::test::readFile(path), before);
+  QVERIFY(bigger.save(path, diag));
+  MAXQ_VERIFY_NE(maxq::test::readFile(path), before);
   Diagnostics d2;
-  EXPECT_NE(QdrFile::load(path, d2).findSystem("Added later"), nullptr);
+  MAXQ_VERIFY_NE(QdrFile::load(path, d2).findSystem("Added later"), nullptr);
 }
 
-TEST(AtomicWrite, ReadOnlyFolderFailsAndKeepsTheOldFile) {
+void TestQdrFile::atomicWriteReadOnlyFolderFailsAndKeepsTheOldFile() {
   std::string dir = maxq::test::freshTempDir("qdr_readonly");
   const std::string path = dir + "/keep.Qdr";
   Diagnostics diag;
-  ASSERT_TRUE(sampleFile().save(path, diag));
+  QVERIFY(sampleFile().save(path, diag));
   const std::string before = maxq::test::readFile(path);
   fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
   QdrFile q;
@@ -253,10 +264,13 @@ TEST(AtomicWrite, ReadOnlyFolderFailsAndKeepsTheOldFile) {
   fs::permissions(dir, fs::perms::owner_all);
   if (geteuid() == 0) {
     // root ignores folder permissions; the injected failures above cover this path.
-    EXPECT_TRUE(saved);
+    QVERIFY(saved);
   } else {
-    EXPECT_FALSE(saved);
-    EXPECT_TRUE(d.hasErrors());
-    EXPECT_EQ(maxq::test::readFile(path), before);
+    QVERIFY(!saved);
+    QVERIFY(d.hasErrors());
+    MAXQ_VERIFY_EQ(maxq::test::readFile(path), before);
   }
 }
+
+QTEST_GUILESS_MAIN(TestQdrFile)
+#include "test_qdr_file.moc"

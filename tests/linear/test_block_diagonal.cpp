@@ -1,10 +1,10 @@
 // blockDiagonalize: A = V diag(T_k) V^-1 with bounded coupling, on random, badly scaled and
 // defective matrices, and the exact transition matrix it gives.
-#include <gtest/gtest.h>
 
 #include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "test_support.hpp"
 #include "common/diagnostics.hpp"
 #include "linear/block_diagonal.hpp"
 #include "random_systems.hpp"
@@ -22,43 +22,52 @@ void expectBlockDiagonal(const BlockDiagonalForm& f) {
   const auto n = f.T.rows();
   int covered = 0;
   for (const auto& b : f.blocks) {
-    EXPECT_EQ(b.start, covered);
+    MAXQ_VERIFY_EQ(b.start, covered);
     covered += b.size;
   }
-  EXPECT_EQ(covered, n);
+  MAXQ_VERIFY_EQ(covered, n);
   // T is zero outside its blocks, V^-1 is the inverse of V.
   MatrixXd outside = f.T;
   for (const auto& b : f.blocks) outside.block(b.start, b.start, b.size, b.size).setZero();
-  EXPECT_EQ(outside.norm(), 0.0);
-  EXPECT_LT((f.Vinv * f.V - MatrixXd::Identity(n, n)).norm(), 1e-10 * n);
+  MAXQ_VERIFY_EQ(outside.norm(), 0.0);
+  MAXQ_VERIFY_LT((f.Vinv * f.V - MatrixXd::Identity(n, n)).norm(), 1e-10 * n);
 }
 
 }  // namespace
 
-TEST(BlockDiagonal, RandomMatricesSplitIntoOneByOneAndTwoByTwoBlocks) {
+class TestBlockDiagonal : public QObject {
+  Q_OBJECT
+ private slots:
+  void randomMatricesSplitIntoOneByOneAndTwoByTwoBlocks();
+  void jordanBlockAndRepeatedPolesStayTogether();
+  void badlyScaledMatrixAndExactTransition();
+  void rejectsNonSquareAndNonFinite();
+};
+
+void TestBlockDiagonal::randomMatricesSplitIntoOneByOneAndTwoByTwoBlocks() {
   std::mt19937 rng(11);
   for (int n : {1, 2, 7, 40, 100}) {
     const MatrixXd A = test::randomMatrix(rng, n, n);
     const BlockDiagonalForm f = blockDiagonalize(A);
     expectBlockDiagonal(f);
-    EXPECT_LT(relResidual(A, f), 1e-12) << "n " << n;
+    MAXQ_VERIFY_LT(relResidual(A, f), 1e-12, "n " << n);
     int real = 0, pairs = 0;
     for (const auto& b : f.blocks) {
-      EXPECT_LE(b.size, 2) << "a random matrix has distinct eigenvalues";
+      MAXQ_VERIFY_LE(b.size, 2, "a random matrix has distinct eigenvalues");
       (b.size == 1 ? real : pairs)++;
     }
-    EXPECT_EQ(real + 2 * pairs, n);
+    MAXQ_VERIFY_EQ(real + 2 * pairs, n);
     // Eigenvalues of the blocks are those of A.
     Eigen::VectorXcd ev = A.eigenvalues(), eb = f.T.eigenvalues();
     std::vector<double> a, b;
     for (int i = 0; i < n; ++i) a.push_back(std::abs(ev(i))), b.push_back(std::abs(eb(i)));
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
-    for (int i = 0; i < n; ++i) EXPECT_NEAR(a[i], b[i], 1e-9 * (1 + a[i]));
+    for (int i = 0; i < n; ++i) MAXQ_VERIFY_NEAR(a[i], b[i], 1e-9 * (1 + a[i]));
   }
 }
 
-TEST(BlockDiagonal, JordanBlockAndRepeatedPolesStayTogether) {
+void TestBlockDiagonal::jordanBlockAndRepeatedPolesStayTogether() {
   // A rigid-body double pole at 0 (Jordan block) hidden by a similarity, beside a stable pole.
   MatrixXd J = MatrixXd::Zero(3, 3);
   J(0, 1) = 1.0;
@@ -68,17 +77,17 @@ TEST(BlockDiagonal, JordanBlockAndRepeatedPolesStayTogether) {
   const MatrixXd A = S * J * S.inverse();
   const BlockDiagonalForm f = blockDiagonalize(A);
   expectBlockDiagonal(f);
-  EXPECT_LT(relResidual(A, f), 1e-12);
-  ASSERT_EQ(f.blocks.size(), 2u);
+  MAXQ_VERIFY_LT(relResidual(A, f), 1e-12);
+  MAXQ_VERIFY_EQ(f.blocks.size(), 2u);
   std::vector<int> sizes{f.blocks[0].size, f.blocks[1].size};
   std::sort(sizes.begin(), sizes.end());
-  EXPECT_EQ(sizes, (std::vector<int>{1, 2}));
+  MAXQ_VERIFY_EQ(sizes, (std::vector<int>{1, 2}));
   // The coupling bound keeps V well conditioned.
   Eigen::JacobiSVD<MatrixXd> svd(f.V);
-  EXPECT_LT(svd.singularValues()(0) / svd.singularValues()(2), 1e7);
+  MAXQ_VERIFY_LT(svd.singularValues()(0) / svd.singularValues()(2), 1e7);
 }
 
-TEST(BlockDiagonal, BadlyScaledMatrixAndExactTransition) {
+void TestBlockDiagonal::badlyScaledMatrixAndExactTransition() {
   // Units spread over 10 decades (ft, rad, lbf), as in a vehicle model.
   std::mt19937 rng(3);
   MatrixXd A = test::randomMatrix(rng, 30, 30);
@@ -98,13 +107,16 @@ TEST(BlockDiagonal, BadlyScaledMatrixAndExactTransition) {
   const MatrixXd E2 = s.asDiagonal() * MatrixXd((Ab * h).exp()) * s.cwiseInverse().asDiagonal();
   // Compare in the balanced scaling (entries of E span the same decades as A).
   const MatrixXd diff = s.cwiseInverse().asDiagonal() * (E1 - E2) * s.asDiagonal();
-  EXPECT_LT(diff.norm() / std::max(1.0, (s.cwiseInverse().asDiagonal() * E2 * s.asDiagonal()).norm()), 1e-11);
+  MAXQ_VERIFY_LT(diff.norm() / std::max(1.0, (s.cwiseInverse().asDiagonal() * E2 * s.asDiagonal()).norm()), 1e-11);
 }
 
-TEST(BlockDiagonal, RejectsNonSquareAndNonFinite) {
-  EXPECT_THROW(blockDiagonalize(MatrixXd::Zero(2, 3)), MaxqError);
+void TestBlockDiagonal::rejectsNonSquareAndNonFinite() {
+  QVERIFY_THROWS_EXCEPTION(MaxqError, blockDiagonalize(MatrixXd::Zero(2, 3)));
   MatrixXd A = MatrixXd::Identity(2, 2);
   A(0, 1) = NAN;
-  EXPECT_THROW(blockDiagonalize(A), MaxqError);
-  EXPECT_EQ(blockDiagonalize(MatrixXd(0, 0)).blocks.size(), 0u);
+  QVERIFY_THROWS_EXCEPTION(MaxqError, blockDiagonalize(A));
+  MAXQ_VERIFY_EQ(blockDiagonalize(MatrixXd(0, 0)).blocks.size(), 0u);
 }
+
+QTEST_GUILESS_MAIN(TestBlockDiagonal)
+#include "test_block_diagonal.moc"

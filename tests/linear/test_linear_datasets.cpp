@@ -1,5 +1,4 @@
-#include <gtest/gtest.h>
-
+#include "test_support.hpp"
 #include "dataset_fixtures.hpp"
 #include "linear/transfer_function.hpp"
 #include "project/linear_processors.hpp"
@@ -16,7 +15,9 @@ std::string icDoc() { return test::sourceDir() + "/docs/file-formats/interconnec
 std::string buildTf(const std::string& text, StateSpace* out = nullptr, bool* ok = nullptr) {
   Diagnostics diag;
   InpFile f = parseInpText(text, "fcs.Inp", diag);
-  EXPECT_EQ(f.datasets.size(), 1u) << diag.toString();
+  if (f.datasets.size() != 1u)  // fails the calling test; the diagnostics are returned as well
+    QTest::qFail(MAXQ_MSG("expected 1 dataset, parsed " << f.datasets.size() << ":\n" << diag.toString()), __FILE__,
+                 __LINE__);
   if (f.datasets.empty()) return diag.toString();
   StateSpace s;
   const bool r = buildTransferFunctionSystem(f.datasets[0], s, diag);
@@ -29,7 +30,9 @@ std::string buildIc(const std::string& text, const QdrFile& qdr, StateSpace* out
                     bool* ok = nullptr) {
   Diagnostics diag;
   InpFile f = parseInpText(text, "RLB.Inp", diag);
-  EXPECT_EQ(f.datasets.size(), 1u) << diag.toString();
+  if (f.datasets.size() != 1u)  // fails the calling test; the diagnostics are returned as well
+    QTest::qFail(MAXQ_MSG("expected 1 dataset, parsed " << f.datasets.size() << ":\n" << diag.toString()), __FILE__,
+                 __LINE__);
   if (f.datasets.empty()) return diag.toString();
   StateSpace s;
   const bool r = buildInterconnectedSystem(f.datasets[0], qdr, s, diag);
@@ -46,31 +49,47 @@ const char* kEnd = "------------------------------\n";
 
 }  // namespace
 
-TEST(SignalText, NameAndUnit) {
-  EXPECT_EQ(parseSignalText(" Theta Error (rad) "), (Signal{"Theta Error", "rad"}));
-  EXPECT_EQ(parseSignalText("Nz"), (Signal{"Nz", ""}));
-  EXPECT_EQ(parseSignalText("Accel (ft/sec^2) (body (x))"), (Signal{"Accel (ft/sec^2)", "body (x)"}));
-  EXPECT_EQ(parseSignalText("(rad)"), (Signal{"(rad)", ""}));
+class TestLinearDatasets : public QObject {
+  Q_OBJECT
+ private slots:
+  void signalTextNameAndUnit();
+  void transferFunctionDatasetDocExamplePitchFcs();
+  void transferFunctionDatasetDocExampleActuatorWithDirectPath();
+  void transferFunctionDatasetSaveThroughRunContext();
+  void transferFunctionDatasetMalformedLinesReportFileAndLine();
+  void transferFunctionDatasetConnectionChecksAfterParsing();
+  void transferFunctionDatasetMissingPiecesAndSingularLoop();
+  void interconnectionDatasetDocExamplesBuild();
+  void interconnectionDatasetErrorsNameBothEndsWithSizes();
+  void interconnectionDatasetNotesForUnconnectedInputs();
+  void linearProcessorsRegisteredInTheProcessorTable();
+};
+
+void TestLinearDatasets::signalTextNameAndUnit() {
+  MAXQ_VERIFY_EQ(parseSignalText(" Theta Error (rad) "), (Signal{"Theta Error", "rad"}));
+  MAXQ_VERIFY_EQ(parseSignalText("Nz"), (Signal{"Nz", ""}));
+  MAXQ_VERIFY_EQ(parseSignalText("Accel (ft/sec^2) (body (x))"), (Signal{"Accel (ft/sec^2)", "body (x)"}));
+  MAXQ_VERIFY_EQ(parseSignalText("(rad)"), (Signal{"(rad)", ""}));
 }
 
-TEST(TransferFunctionDataset, DocExamplePitchFcs) {
+void TestLinearDatasets::transferFunctionDatasetDocExamplePitchFcs() {
   const auto blocks = test::inpBlocks(tfDoc());
-  ASSERT_EQ(blocks.size(), 2u);
+  MAXQ_VERIFY_EQ(blocks.size(), 2u);
   StateSpace s;
   bool ok = false;
   const std::string msgs = buildTf(blocks[0], &s, &ok);
-  ASSERT_TRUE(ok) << msgs;
-  EXPECT_EQ(msgs, "");
-  EXPECT_EQ(s.title, "Ascent Pitch FCS, High Q_bar");
-  ASSERT_EQ(s.nstates(), 5);
-  ASSERT_EQ(s.ninputs(), 3);
-  ASSERT_EQ(s.noutputs(), 1);
-  EXPECT_EQ(s.states[0].name, "MQHP.x1");
-  EXPECT_EQ(s.states[3].name, "MRO.x2");
-  EXPECT_EQ(s.states[4].name, "Integrator.x1");
-  EXPECT_EQ(s.inputs[0], (Signal{"Theta Error", "rad"}));
-  EXPECT_EQ(s.inputs[2], (Signal{"Normal Acceleration Nz", "ft/sec^2"}));
-  EXPECT_EQ(s.outputs[0], (Signal{"Pitch Accel Demand", "rad/sec^2"}));
+  QVERIFY2(ok, MAXQ_MSG(msgs));
+  MAXQ_VERIFY_EQ(msgs, "");
+  MAXQ_VERIFY_EQ(s.title, "Ascent Pitch FCS, High Q_bar");
+  MAXQ_VERIFY_EQ(s.nstates(), 5);
+  MAXQ_VERIFY_EQ(s.ninputs(), 3);
+  MAXQ_VERIFY_EQ(s.noutputs(), 1);
+  MAXQ_VERIFY_EQ(s.states[0].name, "MQHP.x1");
+  MAXQ_VERIFY_EQ(s.states[3].name, "MRO.x2");
+  MAXQ_VERIFY_EQ(s.states[4].name, "Integrator.x1");
+  MAXQ_VERIFY_EQ(s.inputs[0], (Signal{"Theta Error", "rad"}));
+  MAXQ_VERIFY_EQ(s.inputs[2], (Signal{"Normal Acceleration Nz", "ft/sec^2"}));
+  MAXQ_VERIFY_EQ(s.outputs[0], (Signal{"Pitch Accel Demand", "rad/sec^2"}));
   // Poles: MQHP -0.2, MNZ_LAG -2, MRO -14 +- 14.2829j, Integrator 0 (analytic).
   {
     Eigen::VectorXcd ev = s.A.eigenvalues();
@@ -78,7 +97,7 @@ TEST(TransferFunctionDataset, DocExamplePitchFcs) {
     for (cd w : want) {
       double best = 1e9;
       for (int i = 0; i < 5; ++i) best = std::min(best, std::abs(ev[i] - w));
-      EXPECT_LE(best, 1e-12) << w;
+      MAXQ_VERIFY_LE(best, 1e-12, w);
     }
   }
   // y = MRO [ (0.24 + 0.00696/s) u1 + (1 - 0.5 MQHP) u2 + 0.002 MNZ_LAG u3 ], by polynomials.
@@ -87,28 +106,28 @@ TEST(TransferFunctionDataset, DocExamplePitchFcs) {
     const Eigen::MatrixXcd h = evaluate(s, z);
     const cd want[3] = {mro.evaluate(z) * (0.24 + 0.00696 / z), mro.evaluate(z) * (1.0 - 0.5 * mqhp.evaluate(z)),
                         mro.evaluate(z) * 0.002 * mnz.evaluate(z)};
-    for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(h(0, k) - want[k]), 1e-12 * std::abs(want[k])) << z << " " << k;
+    for (int k = 0; k < 3; ++k) MAXQ_VERIFY_LE(std::abs(h(0, k) - want[k]), 1e-12 * std::abs(want[k]), z << " " << k);
   }
 }
 
-TEST(TransferFunctionDataset, DocExampleActuatorWithDirectPath) {
+void TestLinearDatasets::transferFunctionDatasetDocExampleActuatorWithDirectPath() {
   const auto blocks = test::inpBlocks(tfDoc());
-  ASSERT_EQ(blocks.size(), 2u);
+  MAXQ_VERIFY_EQ(blocks.size(), 2u);
   StateSpace s;
   bool ok = false;
   const std::string msgs = buildTf(blocks[1], &s, &ok);
-  ASSERT_TRUE(ok) << msgs;
-  ASSERT_EQ(s.nstates(), 4);
-  ASSERT_EQ(s.noutputs(), 3);
-  EXPECT_DOUBLE_EQ(s.D(1, 0), 483.6);
-  EXPECT_DOUBLE_EQ(s.D(2, 0), 1.0);
+  QVERIFY2(ok, MAXQ_MSG(msgs));
+  MAXQ_VERIFY_EQ(s.nstates(), 4);
+  MAXQ_VERIFY_EQ(s.noutputs(), 3);
+  MAXQ_VERIFY_DOUBLE_EQ(s.D(1, 0), 483.6);
+  MAXQ_VERIFY_DOUBLE_EQ(s.D(2, 0), 1.0);
   const TransferFunction pos{{483.6}, {1, 30.8, 483.6}};
   const cd z(0, 10);
-  EXPECT_LE(std::abs(evaluate(s, z)(0, 0) - pos.evaluate(z)), 1e-13);
-  EXPECT_LE(std::abs(evaluate(s, z)(1, 0) - z * z * pos.evaluate(z)), 1e-10);
+  MAXQ_VERIFY_LE(std::abs(evaluate(s, z)(0, 0) - pos.evaluate(z)), 1e-13);
+  MAXQ_VERIFY_LE(std::abs(evaluate(s, z)(1, 0) - z * z * pos.evaluate(z)), 1e-10);
 }
 
-TEST(TransferFunctionDataset, SaveThroughRunContext) {
+void TestLinearDatasets::transferFunctionDatasetSaveThroughRunContext() {
   Diagnostics diag;
   InpFile f = parseInpText(test::inpBlocks(tfDoc())[0], "fcs.Inp", diag);
   QdrFile qdr;
@@ -117,16 +136,15 @@ TEST(TransferFunctionDataset, SaveThroughRunContext) {
   ctx.qdr = &qdr;
   ctx.qdrPath = "fcs.Qdr";
   ctx.diag = &diag;
-  ASSERT_TRUE(processTransferFunctionsDataset(f.datasets[0], ctx)) << diag.toString();
-  ASSERT_NE(qdr.findSystem("Ascent Pitch FCS, High Q_bar"), nullptr);
-  EXPECT_EQ(qdr.findSystem("Ascent Pitch FCS, High Q_bar")->nstates(), 5);
+  QVERIFY2(processTransferFunctionsDataset(f.datasets[0], ctx), MAXQ_MSG(diag.toString()));
+  MAXQ_VERIFY_NE(qdr.findSystem("Ascent Pitch FCS, High Q_bar"), nullptr);
+  MAXQ_VERIFY_EQ(qdr.findSystem("Ascent Pitch FCS, High Q_bar")->nstates(), 5);
   // A second run refuses to overwrite.
-  EXPECT_FALSE(processTransferFunctionsDataset(f.datasets[0], ctx));
-  EXPECT_NE(diag.toString().find("fcs.Inp:2: error: system 'Ascent Pitch FCS, High Q_bar' already exists in fcs.Qdr"),
-            std::string::npos) << diag.toString();
+  QVERIFY(!processTransferFunctionsDataset(f.datasets[0], ctx));
+  MAXQ_VERIFY_NE(diag.toString().find("fcs.Inp:2: error: system 'Ascent Pitch FCS, High Q_bar' already exists in fcs.Qdr"), std::string::npos, diag.toString());
 }
 
-TEST(TransferFunctionDataset, MalformedLinesReportFileAndLine) {
+void TestLinearDatasets::transferFunctionDatasetMalformedLinesReportFileAndLine() {
   const std::string text = std::string(kTfHead) +
                            "TF 1 : A\n"                                  // 4
                            "  Numerator : 1 0 0 0\n"                     // 5
@@ -145,8 +163,7 @@ TEST(TransferFunctionDataset, MalformedLinesReportFileAndLine) {
                            "Output 1 Name : y\n" +                       // 18
                            kEnd;
   bool ok = true;
-  EXPECT_EQ(buildTf(text, nullptr, &ok),
-            "fcs.Inp:7: error: TF 3 defined out of order: expected TF 2 next (numbered 1, 2, 3, ... in order)\n"
+  MAXQ_VERIFY_EQ(buildTf(text, nullptr, &ok), "fcs.Inp:7: error: TF 3 defined out of order: expected TF 2 next (numbered 1, 2, 3, ... in order)\n"
             "fcs.Inp:9: error: expected a number for value 2 of Denominator coefficients of TF 'B', highest power of s first, found 'x'\n"
             "fcs.Inp:11: error: expected 1 value (the gain) after ':', found 2\n"
             "fcs.Inp:12: error: connection 'Input 1 -> TF 1 : 1' must end with ', Gain : <value>'\n"
@@ -157,10 +174,10 @@ TEST(TransferFunctionDataset, MalformedLinesReportFileAndLine) {
             "fcs.Inp:16: error: Input 2 defined out of order: expected Input 1 next (definitions are numbered 1, 2, 3, ... in order)\n"
             "fcs.Inp:4: error: transfer function 'A' is improper: numerator degree 3 > denominator degree 2 "
             "(numerator [1 0 0 0], denominator [1 2 3])\n");
-  EXPECT_FALSE(ok);
+  QVERIFY(!ok);
 }
 
-TEST(TransferFunctionDataset, ConnectionChecksAfterParsing) {
+void TestLinearDatasets::transferFunctionDatasetConnectionChecksAfterParsing() {
   const std::string text = std::string(kTfHead) +
                            "TF 1 : A\n"                                  // 4
                            "  Numerator : 1\n"
@@ -172,16 +189,14 @@ TEST(TransferFunctionDataset, ConnectionChecksAfterParsing) {
                            "Input 1 Name : u (rad)\n"
                            "Output 1 Name : y\n" +
                            kEnd;
-  EXPECT_EQ(buildTf(text),
-            "fcs.Inp:7: error: TF 1 is 'A', not 'B'\n"
+  MAXQ_VERIFY_EQ(buildTf(text), "fcs.Inp:7: error: TF 1 is 'A', not 'B'\n"
             "fcs.Inp:8: error: Input 2 does not exist: the system has 1 input\n"
             "fcs.Inp:9: error: Output 2 does not exist: the system has 1 output\n"
             "fcs.Inp:10: error: TF 2 does not exist: the system has 1 transfer function\n");
 }
 
-TEST(TransferFunctionDataset, MissingPiecesAndSingularLoop) {
-  EXPECT_EQ(buildTf("SYSTEM OF TRANSFER FUNCTIONS ......\nEmpty\nDiscrete, dT = 0.01\nTF 1 : A\n  Numerator : 1\n" + std::string(kEnd)),
-            "fcs.Inp:3: error: discrete transfer-function systems are not supported: expected 'Continuous'\n"
+void TestLinearDatasets::transferFunctionDatasetMissingPiecesAndSingularLoop() {
+  MAXQ_VERIFY_EQ(buildTf("SYSTEM OF TRANSFER FUNCTIONS ......\nEmpty\nDiscrete, dT = 0.01\nTF 1 : A\n  Numerator : 1\n" + std::string(kEnd)), "fcs.Inp:3: error: discrete transfer-function systems are not supported: expected 'Continuous'\n"
             "fcs.Inp:4: error: expected 'Denominator : <Denominator coefficients of TF 'A', highest power of s first>' "
             "after the line of TF 'A', found the end of the dataset\n"
             "fcs.Inp:2: error: transfer-function system 'Empty' defines no inputs: add 'Input 1 Name : <name (unit)>'\n"
@@ -192,35 +207,34 @@ TEST(TransferFunctionDataset, MissingPiecesAndSingularLoop) {
                            "TF 2 : K2\n  Numerator : 1\n  Denominator : 2\n"
                            "Input 1 -> TF 1, Gain : 1\nTF 1 -> TF 2, Gain : 1\nTF 2 -> TF 1, Gain : 1\n"
                            "TF 1 -> Output 1, Gain : 1\nInput 1 Name : r\nOutput 1 Name : y\n" + kEnd;
-  EXPECT_EQ(buildTf(loop),
-            "fcs.Inp:2: error: interconnection 'Loop': algebraic loop is singular (I - D*G is not invertible, "
+  MAXQ_VERIFY_EQ(buildTf(loop), "fcs.Inp:2: error: interconnection 'Loop': algebraic loop is singular (I - D*G is not invertible, "
             "rcond=0); the loop passes through block 'K1' (outputs 1), block 'K2' (outputs 1)\n");
   // With gain 0.5 in the loop it is solvable: y = 2 r / (1 - 2*0.5*0.5) = 2.6667 r.
   std::string ok = loop;
   ok.replace(ok.find("TF 2 -> TF 1, Gain : 1"), 22, "TF 2 -> TF 1, Gain : 0.5");
   StateSpace s;
-  EXPECT_EQ(buildTf(ok, &s), "");
-  EXPECT_NEAR(s.D(0, 0), 2.0 / 0.5, 1e-14);
+  MAXQ_VERIFY_EQ(buildTf(ok, &s), "");
+  MAXQ_VERIFY_NEAR(s.D(0, 0), 2.0 / 0.5, 1e-14);
 }
 
-TEST(InterconnectionDataset, DocExamplesBuild) {
+void TestLinearDatasets::interconnectionDatasetDocExamplesBuild() {
   const auto blocks = test::inpBlocks(icDoc());
-  ASSERT_EQ(blocks.size(), 2u);
+  MAXQ_VERIFY_EQ(blocks.size(), 2u);
   const QdrFile qdr = test::exampleSystems();
   StateSpace cl, ol;
   bool ok = false;
   std::string msgs = buildIc(blocks[0], qdr, &cl, &ok);
-  ASSERT_TRUE(ok) << msgs;
-  EXPECT_EQ(msgs, "");
-  EXPECT_EQ(cl.title, "Closed-Loop System, Max-Q");
-  EXPECT_EQ(cl.nstates(), 38);
-  EXPECT_EQ(cl.ninputs(), 4);
-  EXPECT_EQ(cl.noutputs(), 16);
-  EXPECT_EQ(cl.outputs[1], (Signal{"Pitch Attitude theta", "rad"}));
+  QVERIFY2(ok, MAXQ_MSG(msgs));
+  MAXQ_VERIFY_EQ(msgs, "");
+  MAXQ_VERIFY_EQ(cl.title, "Closed-Loop System, Max-Q");
+  MAXQ_VERIFY_EQ(cl.nstates(), 38);
+  MAXQ_VERIFY_EQ(cl.ninputs(), 4);
+  MAXQ_VERIFY_EQ(cl.noutputs(), 16);
+  MAXQ_VERIFY_EQ(cl.outputs[1], (Signal{"Pitch Attitude theta", "rad"}));
   msgs = buildIc(blocks[1], qdr, &ol, &ok);
-  ASSERT_TRUE(ok) << msgs;
-  EXPECT_EQ(ol.ninputs(), 7);
-  EXPECT_EQ(ol.noutputs(), 6);
+  QVERIFY2(ok, MAXQ_MSG(msgs));
+  MAXQ_VERIFY_EQ(ol.ninputs(), 7);
+  MAXQ_VERIFY_EQ(ol.noutputs(), 6);
 
   // Closing the open loop (FCS outputs 1-3 back into the demand inputs 1-3) must give the closed
   // loop: commands (inputs 4-6) and gust (7) to theta, alpha, beta.
@@ -233,12 +247,12 @@ TEST(InterconnectionDataset, DocExamplesBuild) {
     for (const auto& o : outs)
       for (int k = 0; k < 4; ++k) {
         const cd x = a(o[0], 3 + k), y = b(o[1], k);
-        EXPECT_LE(std::abs(x - y), 1e-9 * std::max(1.0, std::abs(y))) << z << " out " << o[1] << " in " << k;
+        MAXQ_VERIFY_LE(std::abs(x - y), 1e-9 * std::max(1.0, std::abs(y)), z << " out " << o[1] << " in " << k);
       }
   }
 }
 
-TEST(InterconnectionDataset, ErrorsNameBothEndsWithSizes) {
+void TestLinearDatasets::interconnectionDatasetErrorsNameBothEndsWithSizes() {
   const QdrFile qdr = test::exampleSystems();
   const std::string text =
       "INTERCONNECTION OF SYSTEMS ......\n"
@@ -265,8 +279,7 @@ TEST(InterconnectionDataset, ErrorsNameBothEndsWithSizes) {
   const std::string head = "it has: 'Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec', "
                            "'Combined Actuator TVC and Throttle Control Actuators', "
                            "'Combined Flight Control System (Roll, Pitch, Yaw)'";
-  EXPECT_EQ(buildIc(text, qdr),
-            "RLB.Inp:6: error: system 'Vehicel' (block 'Missing') is not in the systems file; " + head + "\n"
+  MAXQ_VERIFY_EQ(buildIc(text, qdr), "RLB.Inp:6: error: system 'Vehicel' (block 'Missing') is not in the systems file; " + head + "\n"
             "RLB.Inp:7: error: matrix 'ThVC_eo' (block 'K') is not in the systems file; it has: 'ThVC'\n"
             "RLB.Inp:8: error: addBlock: block name 'FCS' is already used by block 3 (system "
             "'Combined Flight Control System (Roll, Pitch, Yaw)')\n"
@@ -288,7 +301,7 @@ TEST(InterconnectionDataset, ErrorsNameBothEndsWithSizes) {
             "RLB.Inp:20: error: 'Act' inputs 50-51 do not exist: 'Act' has 42 inputs (in 'Act.50-51')\n");
 }
 
-TEST(InterconnectionDataset, NotesForUnconnectedInputs) {
+void TestLinearDatasets::interconnectionDatasetNotesForUnconnectedInputs() {
   const QdrFile qdr = test::exampleSystems();
   const std::string text =
       "INTERCONNECTION OF SYSTEMS ......\n"
@@ -302,21 +315,20 @@ TEST(InterconnectionDataset, NotesForUnconnectedInputs) {
       "------------------------------\n";
   StateSpace s;
   bool ok = false;
-  EXPECT_EQ(buildIc(text, qdr, &s, &ok),
-            "RLB.Inp:3: note: block 'FCS': inputs 1, 3-8 of 8 are not connected and stay zero\n"
+  MAXQ_VERIFY_EQ(buildIc(text, qdr, &s, &ok), "RLB.Inp:3: note: block 'FCS': inputs 1, 3-8 of 8 are not connected and stay zero\n"
             "RLB.Inp:2: note: interconnection 'FCS only': system input 2 drives nothing\n");
-  EXPECT_TRUE(ok);
+  QVERIFY(ok);
   const StateSpace& fcs = *qdr.findSystem(test::kFcsTitle);
-  EXPECT_TRUE(test::matricesNear(s.D, Eigen::MatrixXd{{fcs.D(1, 1), 0.0}}, 0));
+  MAXQ_VERIFY_MATRIX_NEAR(s.D, (Eigen::MatrixXd{{fcs.D(1, 1), 0.0}}), 0);
 }
 
-TEST(LinearProcessors, RegisteredInTheProcessorTable) {
+void TestLinearDatasets::linearProcessorsRegisteredInTheProcessorTable() {
   const ProcessorInfo* tf = findProcessor(kTransferFunctionsKeyword);
   const ProcessorInfo* ic = findProcessor(kInterconnectionKeyword);
-  ASSERT_NE(tf, nullptr);
-  ASSERT_NE(ic, nullptr);
-  EXPECT_EQ(tf->run, &processTransferFunctionsDataset);
-  EXPECT_EQ(ic->run, &processInterconnectionDataset);
+  MAXQ_VERIFY_NE(tf, nullptr);
+  MAXQ_VERIFY_NE(ic, nullptr);
+  MAXQ_VERIFY_EQ(tf->run, &processTransferFunctionsDataset);
+  MAXQ_VERIFY_EQ(ic->run, &processInterconnectionDataset);
   // Through runDataset, with the systems file holding the example systems.
   Diagnostics diag;
   InpFile f = parseInpText(test::inpBlocks(icDoc())[1], "RLB.Inp", diag);
@@ -326,9 +338,12 @@ TEST(LinearProcessors, RegisteredInTheProcessorTable) {
   ctx.qdr = &qdr;
   ctx.qdrPath = "RLB.Qdr";
   ctx.diag = &diag;
-  ASSERT_TRUE(runDataset(f.datasets[0], ctx)) << diag.toString();
+  QVERIFY2(runDataset(f.datasets[0], ctx), MAXQ_MSG(diag.toString()));
   const StateSpace* ol = qdr.findSystem("Open-Loop System, Max-Q");
-  ASSERT_NE(ol, nullptr);
-  EXPECT_EQ(ol->ninputs(), 7);
-  EXPECT_EQ(ol->outputs[0], (Signal{"FCS Roll Accel Demand", "rad/sec^2"}));
+  MAXQ_VERIFY_NE(ol, nullptr);
+  MAXQ_VERIFY_EQ(ol->ninputs(), 7);
+  MAXQ_VERIFY_EQ(ol->outputs[0], (Signal{"FCS Roll Accel Demand", "rad/sec^2"}));
 }
+
+QTEST_GUILESS_MAIN(TestLinearDatasets)
+#include "test_linear_datasets.moc"

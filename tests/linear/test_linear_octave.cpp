@@ -3,11 +3,11 @@
 // are written once, one Octave run computes every reference (frequency responses and poles),
 // and each test compares its case. State order and realisation may differ, so the comparison
 // is on transfer behaviour (freqresp at a few frequencies) and on the pole sets.
-#include <gtest/gtest.h>
 
 #include <map>
 #include <random>
 
+#include "test_support.hpp"
 #include "dataset_fixtures.hpp"
 #include "linear/interconnect.hpp"
 #include "linear/transfer_function.hpp"
@@ -26,9 +26,10 @@ struct Case {
   std::string octave;  // Octave code leaving the reference in variable S
 };
 
-class OctaveOracle : public ::testing::Test {
+// The shared Octave run (TestLinearOctave::initTestCase) and the comparison of one case with it.
+class OctaveOracle {
  protected:
-  static void SetUpTestSuite() {
+  static void runOracle() {
     dir() = test::freshTempDir("linear_octave");
     buildCases();
     std::string script = R"(
@@ -59,7 +60,8 @@ end
     script += "];\n";
     for (auto& [name, c] : cases()) script += c.octave + "\nout('" + name + "', S, w);\n";
     script += "disp('oracle done');\n";
-    output() = test::runOctave(script, dir());
+    const test::OctaveRun run = test::runOctave(script, dir());
+    output() = run.ok ? run.out : run.message;
   }
 
   static std::string& dir() { static std::string d; return d; }
@@ -94,28 +96,28 @@ end
   // `nonMinimalReference`: Octave's realisation has extra (repeated) states, e.g. a MIMO tf -> ss;
   // then every pole of ours must be among Octave's, instead of the sets being equal.
   static void compare(const std::string& name, double tol = 1e-9, bool nonMinimalReference = false) {
-    ASSERT_NE(output().find("oracle done"), std::string::npos) << "Octave did not finish: " << output();
+    MAXQ_VERIFY_NE(output().find("oracle done"), std::string::npos, "Octave did not finish: " << output());
     const Case& c = cases().at(name);
     const std::string p = dir() + "/" + name;
     const MatrixXd re = test::readAsciiMatrix(p + "_Hre.txt"), im = test::readAsciiMatrix(p + "_Him.txt");
     const int ny = c.mine.noutputs(), nu = c.mine.ninputs();
-    ASSERT_EQ(re.rows(), ny) << name;
-    ASSERT_EQ(re.cols(), nu * static_cast<int>(kW.size())) << name;
+    MAXQ_VERIFY_EQ(re.rows(), ny, name);
+    MAXQ_VERIFY_EQ(re.cols(), nu * static_cast<int>(kW.size()), name);
     for (size_t k = 0; k < kW.size(); ++k) {
       const Eigen::MatrixXcd mine = evaluate(c.mine, cd(0, kW[k]));
       Eigen::MatrixXcd ref(ny, nu);
       ref.real() = re.middleCols(static_cast<long>(k) * nu, nu);
       ref.imag() = im.middleCols(static_cast<long>(k) * nu, nu);
       const double scale = std::max(1.0, ref.cwiseAbs().maxCoeff());
-      EXPECT_LE((mine - ref).cwiseAbs().maxCoeff() / scale, tol) << name << " at w = " << kW[k];
+      MAXQ_VERIFY_LE((mine - ref).cwiseAbs().maxCoeff() / scale, tol, name << " at w = " << kW[k]);
     }
     // Poles: greedy nearest matching.
     const MatrixXd P = test::readAsciiMatrix(p + "_poles.txt");
     const int n = c.mine.nstates();
     if (nonMinimalReference)
-      ASSERT_GE(P.rows(), n) << name;
+      MAXQ_VERIFY_GE(P.rows(), n, name);
     else
-      ASSERT_EQ(P.rows(), n) << name;
+      MAXQ_VERIFY_EQ(P.rows(), n, name);
     if (n == 0) return;
     Eigen::VectorXcd mine = c.mine.A.eigenvalues();
     std::vector<cd> ref;
@@ -129,7 +131,7 @@ end
       ref.erase(ref.begin() + static_cast<long>(best));
     }
     // Repeated eigenvalues of a non-minimal reference are perturbed by ~sqrt(eps) in Octave's eig.
-    EXPECT_LE(worst, nonMinimalReference ? 1e-4 : 1e-7) << name << " poles";
+    MAXQ_VERIFY_LE(worst, nonMinimalReference ? 1e-4 : 1e-7, name << " poles");
   }
 };
 
@@ -258,21 +260,42 @@ void OctaveOracle::buildCases() {
 
 }  // namespace
 
-TEST_F(OctaveOracle, Series) { compare("series"); }
-TEST_F(OctaveOracle, Parallel) { compare("parallel"); }
-TEST_F(OctaveOracle, FeedbackNegativeWithAlgebraicLoop) { compare("feedback_neg"); }
-TEST_F(OctaveOracle, FeedbackPositive) { compare("feedback_pos"); }
-TEST_F(OctaveOracle, FeedbackStaticGain) { compare("feedback_K"); }
-TEST_F(OctaveOracle, Append) { compare("append"); }
-TEST_F(OctaveOracle, SelectInputsOutputs) { compare("select"); }
-TEST_F(OctaveOracle, GeneralInterconnection) { compare("interconnect"); }
-TEST_F(OctaveOracle, TransferFunctionBiproper) { compare("tf_biproper"); }
-TEST_F(OctaveOracle, TransferFunctionRollOff) { compare("tf_rolloff"); }
-TEST_F(OctaveOracle, TransferFunctionDatasetPitchFcs) {
-  ASSERT_EQ(cases().at("tf_dataset").mine.nstates(), 5);
+class TestLinearOctave : public QObject, private OctaveOracle {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { runOracle(); }
+  void series();
+  void parallel();
+  void feedbackNegativeWithAlgebraicLoop();
+  void feedbackPositive();
+  void feedbackStaticGain();
+  void append();
+  void selectInputsOutputs();
+  void generalInterconnection();
+  void transferFunctionBiproper();
+  void transferFunctionRollOff();
+  void transferFunctionDatasetPitchFcs();
+  void closedLoopDataset();
+};
+
+void TestLinearOctave::series() { compare("series"); }
+void TestLinearOctave::parallel() { compare("parallel"); }
+void TestLinearOctave::feedbackNegativeWithAlgebraicLoop() { compare("feedback_neg"); }
+void TestLinearOctave::feedbackPositive() { compare("feedback_pos"); }
+void TestLinearOctave::feedbackStaticGain() { compare("feedback_K"); }
+void TestLinearOctave::append() { compare("append"); }
+void TestLinearOctave::selectInputsOutputs() { compare("select"); }
+void TestLinearOctave::generalInterconnection() { compare("interconnect"); }
+void TestLinearOctave::transferFunctionBiproper() { compare("tf_biproper"); }
+void TestLinearOctave::transferFunctionRollOff() { compare("tf_rolloff"); }
+void TestLinearOctave::transferFunctionDatasetPitchFcs() {
+  MAXQ_VERIFY_EQ(cases().at("tf_dataset").mine.nstates(), 5);
   compare("tf_dataset", 1e-9, true);  // Octave's 3-column tf -> ss has 13 states
 }
-TEST_F(OctaveOracle, ClosedLoopDataset) {
-  ASSERT_EQ(cases().at("closed_loop_dataset").mine.nstates(), 38);
+void TestLinearOctave::closedLoopDataset() {
+  MAXQ_VERIFY_EQ(cases().at("closed_loop_dataset").mine.nstates(), 38);
   compare("closed_loop_dataset", 1e-8);
 }
+
+QTEST_GUILESS_MAIN(TestLinearOctave)
+#include "test_linear_octave.moc"

@@ -1,1 +1,1 @@
-maxq_add_gtest(test_loop_analysis SOURCES test_loop_analysis.cpp)
+maxq_add_qtest(test_loop_analysis SOURCES test_loop_analysis.cpp)

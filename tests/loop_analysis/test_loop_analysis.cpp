@@ -1,8 +1,8 @@
 // Loop-at-a-time analysis of an open-loop system closed by u = +y, on cases with known answers.
-#include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "test_support.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 #include "linear/transfer_function.hpp"
@@ -51,46 +51,54 @@ const char* kDataset =
     "----------------------------------------------------------\n";
 }  // namespace
 
-TEST(LoopAnalysis, DecoupledAxesGiveTheDocumentedSisoMargins) {
+class TestLoopAnalysis : public QObject {
+  Q_OBJECT
+ private slots:
+  void decoupledAxesGiveTheDocumentedSisoMargins();
+  void coupledLoopsUseTheOtherLoopsClosed();
+  void unknownTitleAndBadLinesPointAtTheirLines();
+};
+
+void TestLoopAnalysis::decoupledAxesGiveTheDocumentedSisoMargins() {
   Diagnostics diag;
   InpFile inp = parseInpText(kDataset, "t.Inp", diag);
-  ASSERT_FALSE(diag.hasErrors()) << diag.toString();
+  QVERIFY2(!diag.hasErrors(), MAXQ_MSG(diag.toString()));
   LoopAnalysisSpec spec;
-  ASSERT_TRUE(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag)) << diag.toString();
-  EXPECT_EQ(spec.points, 5000);
-  ASSERT_EQ(spec.sigmas.size(), 1u);
-  EXPECT_EQ(spec.sigmas[0].name, "Command Following");
+  QVERIFY2(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag), MAXQ_MSG(diag.toString()));
+  MAXQ_VERIFY_EQ(spec.points, 5000);
+  MAXQ_VERIFY_EQ(spec.sigmas.size(), 1u);
+  MAXQ_VERIFY_EQ(spec.sigmas[0].name, "Command Following");
 
   QdrFile q = decoupledProject();
   LoopAnalysisResult r = analyzeLoops(q, spec);
-  ASSERT_EQ(r.axes.size(), 3u);
+  MAXQ_VERIFY_EQ(r.axes.size(), 3u);
   const MarginReport& roll = r.axes[0].margins;
-  ASSERT_TRUE(roll.upperGm());
-  EXPECT_NEAR(roll.upperGm()->db, 20 * std::log10(3.6), 1e-6);
-  EXPECT_NEAR(roll.upperGm()->w, std::sqrt(10.0), 1e-6);
-  ASSERT_TRUE(roll.pm);
-  EXPECT_NEAR(roll.pm->deg, 29.1104, 1e-3);
-  EXPECT_NEAR(roll.pm->w, 1.7844, 1e-3);
-  EXPECT_TRUE(roll.stable);
+  QVERIFY(roll.upperGm());
+  MAXQ_VERIFY_NEAR(roll.upperGm()->db, 20 * std::log10(3.6), 1e-6);
+  MAXQ_VERIFY_NEAR(roll.upperGm()->w, std::sqrt(10.0), 1e-6);
+  QVERIFY(roll.pm);
+  MAXQ_VERIFY_NEAR(roll.pm->deg, 29.1104, 1e-3);
+  MAXQ_VERIFY_NEAR(roll.pm->w, 1.7844, 1e-3);
+  QVERIFY(roll.stable);
   // 50/(...) : the gain doubles, GM drops by 6.02 dB and the closed loop stays stable (GM 1.8).
-  EXPECT_NEAR(r.axes[1].margins.upperGm()->db, 20 * std::log10(1.8), 1e-6);
+  MAXQ_VERIFY_NEAR(r.axes[1].margins.upperGm()->db, 20 * std::log10(1.8), 1e-6);
   // 10/(...) : GM 9 = 19.08 dB.
-  EXPECT_NEAR(r.axes[2].margins.upperGm()->db, 20 * std::log10(9.0), 1e-6);
-  EXPECT_NE(r.axes[0].description.find("Pitch and Yaw closed"), std::string::npos) << r.axes[0].description;
+  MAXQ_VERIFY_NEAR(r.axes[2].margins.upperGm()->db, 20 * std::log10(9.0), 1e-6);
+  MAXQ_VERIFY_NE(r.axes[0].description.find("Pitch and Yaw closed"), std::string::npos, r.axes[0].description);
 
-  ASSERT_EQ(r.sigmas.size(), 1u);
-  EXPECT_NEAR(r.sigmas[0].sigma.peak, 1.0, 1e-5);  // both channels have DC gain 1
-  EXPECT_TRUE(r.closedLoopStable);
-  EXPECT_NEAR(r.closedLoopMaxRealPole, -1.0, 1e-12);
+  MAXQ_VERIFY_EQ(r.sigmas.size(), 1u);
+  MAXQ_VERIFY_NEAR(r.sigmas[0].sigma.peak, 1.0, 1e-5);  // both channels have DC gain 1
+  QVERIFY(r.closedLoopStable);
+  MAXQ_VERIFY_NEAR(r.closedLoopMaxRealPole, -1.0, 1e-12);
 
   std::string json = loopAnalysisJson({r});
-  EXPECT_NE(json.find("\"name\": \"Roll\""), std::string::npos);
-  EXPECT_NE(json.find("\"closed_loop_stable\": true"), std::string::npos);
+  MAXQ_VERIFY_NE(json.find("\"name\": \"Roll\""), std::string::npos);
+  MAXQ_VERIFY_NE(json.find("\"closed_loop_stable\": true"), std::string::npos);
   std::string md = loopAnalysisMarkdown({r, r});
-  EXPECT_NE(md.find("| Roll |"), std::string::npos);
+  MAXQ_VERIFY_NE(md.find("| Roll |"), std::string::npos);
 }
 
-TEST(LoopAnalysis, CoupledLoopsUseTheOtherLoopsClosed) {
+void TestLoopAnalysis::coupledLoopsUseTheOtherLoopsClosed() {
   // L = [a b; 0 a] with a = 2/(s+1), b = 1/(s+1): loop 1 with loop 2 closed sees
   // L_1 = a - b*0*(...) = a (upper-triangular coupling does not feed back), while loop 2 with
   // loop 1 closed also sees a. Lower-triangular coupling c in position (2,1) plus b in (1,2)
@@ -115,10 +123,10 @@ TEST(LoopAnalysis, CoupledLoopsUseTheOtherLoopsClosed) {
   const std::complex<double> s(0.0, 1.0);
   const auto av = 2.0 / (s + 1.0), bv = 1.0 / (s + 1.0), cv = 3.0 / (s + 3.0);
   const auto expected = av - bv * cv / (1.0 + av);
-  EXPECT_NEAR(std::abs(r.axes[0].bode.response[1] - expected), 0.0, 1e-12);
+  MAXQ_VERIFY_NEAR(std::abs(r.axes[0].bode.response[1] - expected), 0.0, 1e-12);
 }
 
-TEST(LoopAnalysis, UnknownTitleAndBadLinesPointAtTheirLines) {
+void TestLoopAnalysis::unknownTitleAndBadLinesPointAtTheirLines() {
   Diagnostics diag;
   InpFile inp = parseInpText(
       "FREQUENCY CONTROL ANALYSIS ......\n"
@@ -129,10 +137,10 @@ TEST(LoopAnalysis, UnknownTitleAndBadLinesPointAtTheirLines) {
       "-----------\n",
       "b.Inp", diag);
   LoopAnalysisSpec spec;
-  EXPECT_FALSE(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag));
+  QVERIFY(!(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag)));
   const std::string text = diag.toString();
-  EXPECT_NE(text.find("b.Inp:4: error: the frequency range needs 0 < Wmin < Wmax"), std::string::npos) << text;
-  EXPECT_NE(text.find("b.Inp:5: error: unknown line 'Something Else'"), std::string::npos) << text;
+  MAXQ_VERIFY_NE(text.find("b.Inp:4: error: the frequency range needs 0 < Wmin < Wmax"), std::string::npos, text);
+  MAXQ_VERIFY_NE(text.find("b.Inp:5: error: unknown line 'Something Else'"), std::string::npos, text);
 
   spec = LoopAnalysisSpec{};
   spec.openLoopTitle = "Nowhere";
@@ -140,8 +148,11 @@ TEST(LoopAnalysis, UnknownTitleAndBadLinesPointAtTheirLines) {
   QdrFile q;
   try {
     analyzeLoops(q, spec);
-    FAIL();
+    QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    EXPECT_STREQ(e.what(), "b.Inp:3: error: open-loop system 'Nowhere' is not in the systems file");
+    MAXQ_VERIFY_EQ(std::string(e.what()), std::string("b.Inp:3: error: open-loop system 'Nowhere' is not in the systems file"));
   }
 }
+
+QTEST_GUILESS_MAIN(TestLoopAnalysis)
+#include "test_loop_analysis.moc"

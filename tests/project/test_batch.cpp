@@ -1,13 +1,12 @@
 // The batch runner: batch datasets and named datasets, save policies, overwrite rules
 // (flag, batch line, callback), cancel, a malformed systems file, logs.
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <sstream>
 
 #include "io/matlab.hpp"
 #include "project/batch.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 namespace fs = std::filesystem;
@@ -30,15 +29,16 @@ StateSpace plant(const std::string& title, double pole) {
 }
 
 // A project folder with two m-files, a matrix file and an .Inp with a batch dataset that
-// imports both plants and the matrix, then exports them.
+// imports both plants and the matrix, then exports them. A failed m-file export fails the
+// current test (the constructor stops there).
 struct Project {
   std::string dir, inp, qdr;
   explicit Project(const std::string& name, const std::string& batchExtra = "",
                    const std::string& secondMFile = "p2.m") {
     dir = maxq::test::freshTempDir(name);
     Diagnostics d;
-    EXPECT_TRUE(exportSystemMFile(plant("P1", 2.0), dir + "/p1.m", d));
-    EXPECT_TRUE(exportSystemMFile(plant("P2", 3.0), dir + "/p2.m", d));
+    QVERIFY(exportSystemMFile(plant("P1", 2.0), dir + "/p1.m", d));
+    QVERIFY(exportSystemMFile(plant("P2", 3.0), dir + "/p2.m", d));
     maxq::test::writeFile(dir + "/kmix.txt", " 1 2 3\n 4 5 6\n");
     inp = dir + "/Proj.Inp";
     qdr = dir + "/Proj.Qdr";
@@ -85,8 +85,21 @@ struct Project {
 
 }  // namespace
 
-TEST(Batch, RunsTheBatchDatasetAndSavesTheSystemsFile) {
+class TestBatch : public QObject {
+  Q_OBJECT
+ private slots:
+  void runsTheBatchDatasetAndSavesTheSystemsFile();
+  void rerunNeedsOverwriteFlagBatchLineOrConsent();
+  void failureKeepsTheOldSystemsFileByDefault();
+  void namedDatasetsRunInTheGivenOrder();
+  void cancelStopsBeforeTheNextStepAndSavesNothing();
+  void malformedSystemsFileIsNeverOverwritten();
+  void optionsValidateQuotesFieldValueAndRule();
+};
+
+void TestBatch::runsTheBatchDatasetAndSavesTheSystemsFile() {
   Project p("batch_ok");
+  if (QTest::currentTestFailed()) return;  // the project could not be written
   std::ostringstream log;
   BatchOptions opt;
   opt.log = &log;
@@ -96,55 +109,53 @@ TEST(Batch, RunsTheBatchDatasetAndSavesTheSystemsFile) {
     return true;
   };
   BatchResult r = runBatch(p.inp, opt);
-  ASSERT_TRUE(r.ok) << r.diagnostics.toString();
-  EXPECT_TRUE(r.saved);
-  EXPECT_EQ(r.qdrPath, p.qdr);
-  ASSERT_EQ(r.steps.size(), 4u);
-  EXPECT_EQ(r.steps[0].program, "Import from Matlab");
-  EXPECT_EQ(r.steps[0].title, "Plant one");
-  EXPECT_EQ(r.steps[0].where.line, 3);
-  EXPECT_EQ(r.steps[3].keyword, "CONVERT TO MATLAB FORMAT");
-  EXPECT_EQ(fractions, (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
+  QVERIFY(r.saved);
+  MAXQ_VERIFY_EQ(r.qdrPath, p.qdr);
+  MAXQ_VERIFY_EQ(r.steps.size(), 4u);
+  MAXQ_VERIFY_EQ(r.steps[0].program, "Import from Matlab");
+  MAXQ_VERIFY_EQ(r.steps[0].title, "Plant one");
+  MAXQ_VERIFY_EQ(r.steps[0].where.line, 3);
+  MAXQ_VERIFY_EQ(r.steps[3].keyword, "CONVERT TO MATLAB FORMAT");
+  MAXQ_VERIFY_EQ(fractions, (std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0}));
   Diagnostics d;
   QdrFile q = QdrFile::load(p.qdr, d);
-  ASSERT_FALSE(d.hasErrors());
-  EXPECT_EQ(q.systemTitles(), (std::vector<std::string>{"Plant one, nominal", "Plant two"}));
-  ASSERT_NE(q.findMatrix("Kmix"), nullptr);
-  EXPECT_EQ(q.findMatrix("Kmix")->value(1, 2), 6.0);
-  EXPECT_EQ(q.findSystem("Plant two")->A(1, 0), -9.0);
-  EXPECT_EQ(q.findSystem("Plant two")->states[1], (Signal{"q", "rad/s"}));
-  EXPECT_TRUE(fs::exists(p.dir + "/plant_one.m"));
-  EXPECT_TRUE(fs::exists(p.dir + "/plant_two.mat"));
-  EXPECT_EQ(maxq::test::readFile(p.dir + "/ThVC.mat"),
-            " 1.0000000000000000e+00 2.0000000000000000e+00 3.0000000000000000e+00\n"
+  QVERIFY(!d.hasErrors());
+  MAXQ_VERIFY_EQ(q.systemTitles(), (std::vector<std::string>{"Plant one, nominal", "Plant two"}));
+  MAXQ_VERIFY_NE(q.findMatrix("Kmix"), nullptr);
+  MAXQ_VERIFY_EQ(q.findMatrix("Kmix")->value(1, 2), 6.0);
+  MAXQ_VERIFY_EQ(q.findSystem("Plant two")->A(1, 0), -9.0);
+  MAXQ_VERIFY_EQ(q.findSystem("Plant two")->states[1], (Signal{"q", "rad/s"}));
+  QVERIFY(fs::exists(p.dir + "/plant_one.m"));
+  QVERIFY(fs::exists(p.dir + "/plant_two.mat"));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(p.dir + "/ThVC.mat"), " 1.0000000000000000e+00 2.0000000000000000e+00 3.0000000000000000e+00\n"
             " 4.0000000000000000e+00 5.0000000000000000e+00 6.0000000000000000e+00\n");
   const std::string l = log.str();
-  EXPECT_NE(l.find("Batch: Build all"), std::string::npos) << l;
-  EXPECT_NE(l.find("Import from Matlab : Plant one"), std::string::npos) << l;
-  EXPECT_NE(l.find("system 'Plant two' saved in"), std::string::npos) << l;
-  EXPECT_NE(l.find("Saved " + p.qdr), std::string::npos) << l;
+  MAXQ_VERIFY_NE(l.find("Batch: Build all"), std::string::npos, l);
+  MAXQ_VERIFY_NE(l.find("Import from Matlab : Plant one"), std::string::npos, l);
+  MAXQ_VERIFY_NE(l.find("system 'Plant two' saved in"), std::string::npos, l);
+  MAXQ_VERIFY_NE(l.find("Saved " + p.qdr), std::string::npos, l);
 }
 
-TEST(Batch, RerunNeedsOverwriteFlagBatchLineOrConsent) {
+void TestBatch::rerunNeedsOverwriteFlagBatchLineOrConsent() {
   Project p("batch_overwrite");
-  ASSERT_TRUE(runBatch(p.inp, {}).ok);
+  if (QTest::currentTestFailed()) return;  // the project could not be written
+  QVERIFY(runBatch(p.inp, {}).ok);
   const std::string before = maxq::test::readFile(p.qdr);
 
   BatchResult r = runBatch(p.inp, {});
-  EXPECT_FALSE(r.ok);
-  EXPECT_FALSE(r.saved);
-  ASSERT_TRUE(r.diagnostics.hasErrors());
-  EXPECT_EQ(r.diagnostics.all()[0].format(),
-            p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr +
+  QVERIFY(!r.ok);
+  QVERIFY(!r.saved);
+  QVERIFY(r.diagnostics.hasErrors());
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr +
                 "; use --overwrite to replace it");
-  EXPECT_EQ(r.diagnostics.all()[1].format(),
-            p.inp + ":3: error: batch 'Build all' stopped at 'Import from Matlab : Plant one'; 3 later line(s) not run");
-  EXPECT_EQ(maxq::test::readFile(p.qdr), before);
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.inp + ":3: error: batch 'Build all' stopped at 'Import from Matlab : Plant one'; 3 later line(s) not run");
+  MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 
   BatchOptions opt;
   opt.overwrite = true;
   r = runBatch(p.inp, opt);
-  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
 
   std::vector<std::string> asked;
   opt = {};
@@ -153,112 +164,120 @@ TEST(Batch, RerunNeedsOverwriteFlagBatchLineOrConsent) {
     return true;
   };
   r = runBatch(p.inp, opt);
-  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
-  EXPECT_EQ(asked, (std::vector<std::string>{"system:Plant one, nominal", "system:Plant two", "matrix:Kmix"}));
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
+  MAXQ_VERIFY_EQ(asked, (std::vector<std::string>{"system:Plant one, nominal", "system:Plant two", "matrix:Kmix"}));
 
   Project q("batch_overwrite_flag", "Overwrite Existing Systems : Yes\n");
-  ASSERT_TRUE(runBatch(q.inp, {}).ok);
+  if (QTest::currentTestFailed()) return;  // the project could not be written
+  QVERIFY(runBatch(q.inp, {}).ok);
   r = runBatch(q.inp, {});
-  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
-  EXPECT_FALSE(r.saved);  // identical content: the file is not rewritten
-  EXPECT_EQ(maxq::test::readFile(q.qdr), maxq::test::readFile(p.qdr));
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
+  QVERIFY(!r.saved);  // identical content: the file is not rewritten
+  MAXQ_VERIFY_EQ(maxq::test::readFile(q.qdr), maxq::test::readFile(p.qdr));
 }
 
-TEST(Batch, FailureKeepsTheOldSystemsFileByDefault) {
+void TestBatch::failureKeepsTheOldSystemsFileByDefault() {
   Project p("batch_fail", "", "missing.m");
+  if (QTest::currentTestFailed()) return;  // the project could not be written
   // An existing systems file with an unrelated entry.
   QdrFile old;
   old.putSystem(plant("Old system", 1.0), false);
   Diagnostics d;
-  ASSERT_TRUE(old.save(p.qdr, d));
+  QVERIFY(old.save(p.qdr, d));
   const std::string before = maxq::test::readFile(p.qdr);
 
   BatchResult r = runBatch(p.inp, {});
-  EXPECT_FALSE(r.ok);
-  EXPECT_FALSE(r.saved);
-  ASSERT_EQ(r.steps.size(), 2u);
-  EXPECT_TRUE(r.steps[0].ok);
-  EXPECT_FALSE(r.steps[1].ok);
-  ASSERT_GE(r.diagnostics.all().size(), 2u);
-  EXPECT_EQ(r.diagnostics.all()[0].format(),
-            p.dir + "/missing.m: error: cannot open the file for reading: No such file or directory");
-  EXPECT_EQ(r.diagnostics.all()[1].format(),
-            p.inp + ":4: error: batch 'Build all' stopped at 'Import from Matlab : Plant two'; 2 later line(s) not run");
-  EXPECT_EQ(maxq::test::readFile(p.qdr), before);
+  QVERIFY(!r.ok);
+  QVERIFY(!r.saved);
+  MAXQ_VERIFY_EQ(r.steps.size(), 2u);
+  QVERIFY(r.steps[0].ok);
+  QVERIFY(!(r.steps[1].ok));
+  MAXQ_VERIFY_GE(r.diagnostics.all().size(), 2u);
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.dir + "/missing.m: error: cannot open the file for reading: No such file or directory");
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.inp + ":4: error: batch 'Build all' stopped at 'Import from Matlab : Plant two'; 2 later line(s) not run");
+  MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 
   BatchOptions keep;
   keep.savePolicy = SavePolicy::KeepSucceeded;
   r = runBatch(p.inp, keep);
-  EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(r.saved);
+  QVERIFY(!r.ok);
+  QVERIFY(r.saved);
   QdrFile now = QdrFile::load(p.qdr, d);
-  EXPECT_EQ(now.systemTitles(), (std::vector<std::string>{"Old system", "Plant one, nominal"}));
+  MAXQ_VERIFY_EQ(now.systemTitles(), (std::vector<std::string>{"Old system", "Plant one, nominal"}));
 }
 
-TEST(Batch, NamedDatasetsRunInTheGivenOrder) {
+void TestBatch::namedDatasetsRunInTheGivenOrder() {
   Project p("batch_named");
+  if (QTest::currentTestFailed()) return;  // the project could not be written
   BatchOptions opt;
   opt.datasets = {"Mixing matrix", "Plant two"};
   BatchResult r = runBatch(p.inp, opt);
-  ASSERT_TRUE(r.ok) << r.diagnostics.toString();
-  ASSERT_EQ(r.steps.size(), 2u);
-  EXPECT_EQ(r.steps[0].program, "Import from Matlab");
-  EXPECT_EQ(r.steps[0].where.line, 18);  // the dataset header
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
+  MAXQ_VERIFY_EQ(r.steps.size(), 2u);
+  MAXQ_VERIFY_EQ(r.steps[0].program, "Import from Matlab");
+  MAXQ_VERIFY_EQ(r.steps[0].where.line, 18);  // the dataset header
   Diagnostics d;
   QdrFile q = QdrFile::load(p.qdr, d);
-  EXPECT_EQ(q.matrixNames(), (std::vector<std::string>{"Kmix"}));
-  EXPECT_EQ(q.systemTitles(), (std::vector<std::string>{"Plant two"}));
-  EXPECT_FALSE(fs::exists(p.dir + "/plant_one.m"));
+  MAXQ_VERIFY_EQ(q.matrixNames(), (std::vector<std::string>{"Kmix"}));
+  MAXQ_VERIFY_EQ(q.systemTitles(), (std::vector<std::string>{"Plant two"}));
+  QVERIFY(!fs::exists(p.dir + "/plant_one.m"));
 
   opt.datasets = {"No such dataset"};
   r = runBatch(p.inp, opt);
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.diagnostics.all()[0].format(), p.inp + ": error: no dataset titled 'No such dataset' in the input file");
+  QVERIFY(!r.ok);
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ": error: no dataset titled 'No such dataset' in the input file");
   // Running the batch dataset by name records its steps.
   opt.datasets = {"Build all"};
   opt.overwrite = true;
   r = runBatch(p.inp, opt);
-  EXPECT_TRUE(r.ok) << r.diagnostics.toString();
-  EXPECT_EQ(r.steps.size(), 4u);
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
+  MAXQ_VERIFY_EQ(r.steps.size(), 4u);
 }
 
-TEST(Batch, CancelStopsBeforeTheNextStepAndSavesNothing) {
+void TestBatch::cancelStopsBeforeTheNextStepAndSavesNothing() {
   Project p("batch_cancel");
+  if (QTest::currentTestFailed()) return;  // the project could not be written
   BatchOptions opt;
   int calls = 0;
   opt.progress = [&](double, const std::string&) { return ++calls < 3; };
   BatchResult r = runBatch(p.inp, opt);
-  EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(r.cancelled);
-  EXPECT_FALSE(r.saved);
-  EXPECT_FALSE(fs::exists(p.qdr));
-  EXPECT_EQ(r.diagnostics.all()[0].format(),
-            p.inp + ":5: error: run cancelled before 'Import from Matlab : Mixing matrix'");
+  QVERIFY(!r.ok);
+  QVERIFY(r.cancelled);
+  QVERIFY(!r.saved);
+  QVERIFY(!fs::exists(p.qdr));
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ":5: error: run cancelled before 'Import from Matlab : Mixing matrix'");
 }
 
-TEST(Batch, MalformedSystemsFileIsNeverOverwritten) {
+void TestBatch::malformedSystemsFileIsNeverOverwritten() {
   Project p("batch_bad_qdr");
+  if (QTest::currentTestFailed()) return;  // the project could not be written
   maxq::test::writeFile(p.qdr, "MATRIX ......\nK\nSize = 1 X 1\nnot-a-number\n-----\n");
   const std::string before = maxq::test::readFile(p.qdr);
   BatchResult r = runBatch(p.inp, {});
-  EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(r.steps.empty());
-  EXPECT_EQ(r.diagnostics.all()[0].format(), p.qdr + ":4: error: matrix 'K': expected 1 values, found 0 before 'not-a-number'");
-  EXPECT_EQ(r.diagnostics.all()[1].format(),
-            p.qdr + ": error: the systems file has errors and is left as it is; nothing was run");
-  EXPECT_EQ(maxq::test::readFile(p.qdr), before);
+  QVERIFY(!r.ok);
+  QVERIFY(r.steps.empty());
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.qdr + ":4: error: matrix 'K': expected 1 values, found 0 before 'not-a-number'");
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.qdr + ": error: the systems file has errors and is left as it is; nothing was run");
+  MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 }
 
-TEST(Batch, OptionsValidateQuotesFieldValueAndRule) {
+void TestBatch::optionsValidateQuotesFieldValueAndRule() {
   BatchOptions opt;
   opt.datasets = {"ok", "  "};
   opt.batchTitle = "B";
   Diagnostics d;
-  EXPECT_FALSE(opt.validate(d));
-  ASSERT_EQ(d.errorCount(), 2);
-  EXPECT_EQ(d.all()[0].format(), "error: BatchOptions.datasets[1] = '  ': a dataset title must not be empty");
-  EXPECT_EQ(d.all()[1].format(),
-            "error: BatchOptions.batchTitle = 'B': give either a batch title or a list of datasets, not both");
-  EXPECT_TRUE(BatchOptions{}.validate(d));
-  EXPECT_EQ(defaultQdrPath("/a/b/Multi-Eng-RLB.Inp"), "/a/b/Multi-Eng-RLB.Qdr");
+  QVERIFY(!opt.validate(d));
+  MAXQ_VERIFY_EQ(d.errorCount(), 2);
+  MAXQ_VERIFY_EQ(d.all()[0].format(), "error: BatchOptions.datasets[1] = '  ': a dataset title must not be empty");
+  MAXQ_VERIFY_EQ(d.all()[1].format(), "error: BatchOptions.batchTitle = 'B': give either a batch title or a list of datasets, not both");
+  QVERIFY(BatchOptions{}.validate(d));
+  MAXQ_VERIFY_EQ(defaultQdrPath("/a/b/Multi-Eng-RLB.Inp"), "/a/b/Multi-Eng-RLB.Qdr");
 }
+
+// Run by test_batch_main.cpp (one program for the project tests).
+int runTestBatch(int argc, char** argv) {
+  TestBatch t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_batch.moc"

@@ -1,14 +1,14 @@
-// The catalog of malformed input files (tests/io/malformed/*.Inp, one defect each): each file is
-// run the way `maxq-cli batch` runs it and must produce exactly the expected first error, at the
-// expected line. Files of the "TEST VALUES" keyword exercise the DatasetReader number helpers
+// The catalog of malformed input files (tests/io/malformed/*.Inp, one defect each), a data-driven
+// test with one row per file: each file is run the way `maxq-cli batch` runs it and must produce
+// exactly the expected first error, at the expected line. Files of the "TEST VALUES" keyword exercise the DatasetReader number helpers
 // (the numeric datasets themselves belong to other modules).
-#include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "io/matlab.hpp"
 #include "project/batch.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 namespace fs = std::filesystem;
@@ -96,59 +96,100 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
+const MalformedCase* findCase(const std::string& file) {
+  for (const auto& c : kCases)
+    if (file == c.file) return &c;
+  return nullptr;
+}
+
+std::string catalogDir() { return maxq::test::sourceDir() + "/tests/io/malformed"; }
+
 }  // namespace
 
-TEST(MalformedCatalog, EveryFileGivesItsExactMessageAndLine) {
-  const std::string src = maxq::test::sourceDir() + "/tests/io/malformed";
+class TestMalformed : public QObject {
+  Q_OBJECT
+ private slots:
+  void catalogHasARowForEveryFile();
+  void everyFileGivesItsExactMessageAndLine_data();
+  void everyFileGivesItsExactMessageAndLine();
+};
+
+void TestMalformed::catalogHasARowForEveryFile() {
   int files = 0;
-  for (const auto& e : fs::directory_iterator(src))
+  for (const auto& e : fs::directory_iterator(catalogDir()))
     if (e.path().extension() == ".Inp") ++files;
-  EXPECT_EQ(files, static_cast<int>(std::size(kCases))) << "every file in the catalog has a row, and vice versa";
-  EXPECT_GE(files, 20);
-
-  for (const auto& c : kCases) {
-    SCOPED_TRACE(c.file);
-    const std::string dir = maxq::test::freshTempDir(std::string("malformed_") + c.file);
-    const std::string path = dir + "/" + c.file + ".Inp";
-    ASSERT_TRUE(fs::exists(src + "/" + c.file + ".Inp"));
-    fs::copy_file(src + "/" + c.file + ".Inp", path);
-    // A systems file with one system called "Vehicle", for the conversions.
-    QdrFile q;
-    q.putSystem(makeStateSpace(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Ones(1, 1),
-                               Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1), "Vehicle"),
-                false);
-    const std::string qdr = dir + "/" + c.file + ".Qdr";
-    Diagnostics d0;
-    ASSERT_TRUE(q.save(qdr, d0));
-    const std::string before = maxq::test::readFile(qdr);
-
-    Diagnostics diag;
-    if (std::string(c.file).rfind("values_", 0) == 0) {
-      diag = readTestValues(path);
-    } else {
-      BatchOptions opt;
-      if (*c.dataset) opt.datasets = {c.dataset};
-      BatchResult r = runBatch(path, opt);
-      EXPECT_FALSE(r.ok);
-      EXPECT_FALSE(r.saved);
-      diag = r.diagnostics;
-    }
-    ASSERT_TRUE(diag.hasErrors());
-    const Diagnostic& first = diag.all()[0];
-    EXPECT_EQ(first.where.file, path);
-    EXPECT_EQ(first.where.line, c.line);
-    std::string expected = replaceAll(replaceAll(c.message, "{file}", path), "{qdr}", qdr);
-    if (expected.size() > 3 && expected.compare(expected.size() - 3, 3, "...") == 0) {
-      expected.resize(expected.size() - 3);
-      EXPECT_EQ(first.message.substr(0, expected.size()), expected);
-    } else {
-      EXPECT_EQ(first.message, expected);
-    }
-    EXPECT_EQ(first.format(), first.where.line ? path + ":" + std::to_string(c.line) + ": error: " + first.message
-                                               : path + ": error: " + first.message);
-    // Never a partial or changed systems file, never an export from a failed conversion.
-    EXPECT_EQ(maxq::test::readFile(qdr), before);
-    EXPECT_FALSE(fs::exists(dir + "/vehicle.m"));
-    EXPECT_FALSE(fs::exists(dir + "/vehicle-eo.m"));
-  }
+  MAXQ_VERIFY_EQ(files, static_cast<int>(std::size(kCases)), "every file in the catalog has a row, and vice versa");
+  MAXQ_VERIFY_GE(files, 20);
 }
+
+// One row per catalog file (tests/io/malformed/*.Inp), and one per table row whose file is
+// missing, so that a file without its expected message, or a row without its file, fails.
+void TestMalformed::everyFileGivesItsExactMessageAndLine_data() {
+  QTest::addColumn<QString>("file");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(catalogDir()))
+    if (e.path().extension() == ".Inp") names.push_back(e.path().stem().string());
+  for (const auto& c : kCases)
+    if (std::find(names.begin(), names.end(), c.file) == names.end()) names.push_back(c.file);
+  std::sort(names.begin(), names.end());
+  for (const auto& n : names) QTest::newRow(n.c_str()) << QString::fromStdString(n);
+}
+
+void TestMalformed::everyFileGivesItsExactMessageAndLine() {
+  QFETCH(QString, file);
+  const std::string name = file.toStdString();
+  const MalformedCase* cp = findCase(name);
+  QVERIFY2(cp != nullptr, MAXQ_MSG(name << ".Inp has no row (expected message and line) in kCases"));
+  const MalformedCase& c = *cp;
+  const std::string src = catalogDir();
+  const std::string dir = maxq::test::freshTempDir(std::string("malformed_") + c.file);
+  const std::string path = dir + "/" + c.file + ".Inp";
+  QVERIFY2(fs::exists(src + "/" + c.file + ".Inp"), MAXQ_MSG(src << "/" << c.file << ".Inp is missing"));
+  fs::copy_file(src + "/" + c.file + ".Inp", path);
+  // A systems file with one system called "Vehicle", for the conversions.
+  QdrFile q;
+  q.putSystem(makeStateSpace(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Ones(1, 1),
+                             Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1), "Vehicle"),
+              false);
+  const std::string qdr = dir + "/" + c.file + ".Qdr";
+  Diagnostics d0;
+  QVERIFY2(q.save(qdr, d0), MAXQ_MSG(d0.toString()));
+  const std::string before = maxq::test::readFile(qdr);
+
+  Diagnostics diag;
+  if (std::string(c.file).rfind("values_", 0) == 0) {
+    diag = readTestValues(path);
+  } else {
+    BatchOptions opt;
+    if (*c.dataset) opt.datasets = {c.dataset};
+    BatchResult r = runBatch(path, opt);
+    QVERIFY(!r.ok);
+    QVERIFY(!r.saved);
+    diag = r.diagnostics;
+  }
+  QVERIFY(diag.hasErrors());
+  const Diagnostic& first = diag.all()[0];
+  MAXQ_VERIFY_EQ(first.where.file, path);
+  MAXQ_VERIFY_EQ(first.where.line, c.line);
+  std::string expected = replaceAll(replaceAll(c.message, "{file}", path), "{qdr}", qdr);
+  if (expected.size() > 3 && expected.compare(expected.size() - 3, 3, "...") == 0) {
+    expected.resize(expected.size() - 3);
+    MAXQ_VERIFY_EQ(first.message.substr(0, expected.size()), expected);
+  } else {
+    MAXQ_VERIFY_EQ(first.message, expected);
+  }
+  MAXQ_VERIFY_EQ(first.format(), first.where.line ? path + ":" + std::to_string(c.line) + ": error: " + first.message
+                                                  : path + ": error: " + first.message);
+  // Never a partial or changed systems file, never an export from a failed conversion.
+  MAXQ_VERIFY_EQ(maxq::test::readFile(qdr), before);
+  QVERIFY(!fs::exists(dir + "/vehicle.m"));
+  QVERIFY(!fs::exists(dir + "/vehicle-eo.m"));
+}
+
+// Run by test_batch_main.cpp (one program for the project tests).
+int runTestMalformed(int argc, char** argv) {
+  TestMalformed t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_malformed.moc"

@@ -1,5 +1,4 @@
 // maxq-cli sim: output layout, numbers (vs the core's exact FOH and CVODE paths) and bad input.
-#include <gtest/gtest.h>
 
 #include <sstream>
 
@@ -7,22 +6,15 @@
 #include "io/qdr_file.hpp"
 #include "sim/input_table.hpp"
 #include "sim/linear_sim.hpp"
-#include "test_util.hpp"
+#include "cli_run.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 using Eigen::MatrixXd;
 
 namespace {
 
-struct Run {
-  int rc;
-  std::string out, err;
-};
-Run runSim(const cli::Args& a) {
-  std::ostringstream o, e;
-  const int rc = cli::runCli(a, o, e);
-  return {rc, o.str(), e.str()};
-}
+test::CliRun runSim(const cli::Args& a) { return test::runCli(a); }
 
 StateSpace testSystem() {
   MatrixXd A(2, 2), B(2, 1), C(2, 2), D(2, 1);
@@ -38,39 +30,46 @@ StateSpace testSystem() {
 
 }  // namespace
 
-TEST(SimCli, WritesOutputsAtInputTimes) {
+class TestSimCli : public QObject {
+  Q_OBJECT
+ private slots:
+  void writesOutputsAtInputTimes();
+  void badInputIsAClearErrorWithExitOne();
+};
+
+void TestSimCli::writesOutputsAtInputTimes() {
   const std::string dir = test::freshTempDir("sim_cli");
   QdrFile q;
   q.putSystem(testSystem(), false);
   Diagnostics d;
-  ASSERT_TRUE(q.save(dir + "/sys.Qdr", d)) << d.toString();
+  QVERIFY2(q.save(dir + "/sys.Qdr", d), MAXQ_MSG(d.toString()));
   test::writeFile(dir + "/u.csv", "t,delta\n0,0\n0.5,1\n1.25,1\n2,-0.5\n3,0\n");
   for (const char* method : {"foh", "cvode"}) {
     const auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv",
                         dir + "/y.csv", "--method", method});
-    ASSERT_EQ(r.rc, 0) << r.err;
+    MAXQ_VERIFY_EQ(r.code, 0, r.err);
     const std::string text = test::readFile(dir + "/y.csv");
-    EXPECT_EQ(text.substr(0, text.find('\n')), "t,theta (rad),q (rad/s)");
+    MAXQ_VERIFY_EQ(text.substr(0, text.find('\n')), "t,theta (rad),q (rad/s)");
     Diagnostics e;
     const auto got = parseInputTableCsv(text, "y.csv", e);  // same layout: header, t, columns
-    ASSERT_FALSE(e.hasErrors()) << e.toString();
-    ASSERT_EQ(got.npoints(), 5);
+    QVERIFY2(!e.hasErrors(), MAXQ_MSG(e.toString()));
+    MAXQ_VERIFY_EQ(got.npoints(), 5);
     const auto tab = parseInputTableCsv(test::readFile(dir + "/u.csv"), "u.csv", e);
     const auto ref = simulateLinear(testSystem(), tab.t, tab.u);
-    EXPECT_TRUE(test::matricesNear(got.u, ref.y, std::string(method) == "foh" ? 1e-15 : 1e-7)) << method;
-    EXPECT_EQ(got.t, tab.t);
+    MAXQ_VERIFY_MATRIX_NEAR(got.u, ref.y, std::string(method) == "foh" ? 1e-15 : 1e-7, method);
+    MAXQ_VERIFY_EQ(got.t, tab.t);
   }
   // 17 significant digits: a value round-trips exactly.
   const std::string text = test::readFile(dir + "/y.csv");
-  EXPECT_NE(text.find("\n0.5,"), std::string::npos);
+  MAXQ_VERIFY_NE(text.find("\n0.5,"), std::string::npos);
 }
 
-TEST(SimCli, BadInputIsAClearErrorWithExitOne) {
+void TestSimCli::badInputIsAClearErrorWithExitOne() {
   const std::string dir = test::freshTempDir("sim_cli_bad");
   QdrFile q;
   q.putSystem(testSystem(), false);
   Diagnostics d;
-  ASSERT_TRUE(q.save(dir + "/sys.Qdr", d));
+  QVERIFY(q.save(dir + "/sys.Qdr", d));
   struct Case {
     std::string csv, message;
   } cases[] = {
@@ -83,20 +82,23 @@ TEST(SimCli, BadInputIsAClearErrorWithExitOne) {
     test::writeFile(dir + "/u.csv", c.csv);
     const auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv",
                         dir + "/y.csv"});
-    EXPECT_EQ(r.rc, 1) << c.csv;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    MAXQ_VERIFY_EQ(r.code, 1, c.csv);
+    MAXQ_VERIFY_NE(r.err.find(c.message), std::string::npos, r.err);
   }
   test::writeFile(dir + "/u.csv", "t,delta\n0,0\n1,1\n");
   auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Nope", "--u", dir + "/u.csv", "--csv", dir + "/y.csv"});
-  EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("no system titled 'Nope'; the file has:\n  Second Order Lag"), std::string::npos) << r.err;
+  MAXQ_VERIFY_EQ(r.code, 1);
+  MAXQ_VERIFY_NE(r.err.find("no system titled 'Nope'; the file has:\n  Second Order Lag"), std::string::npos, r.err);
   r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--csv", dir + "/y.csv"});
-  EXPECT_EQ(r.rc, 2);
+  MAXQ_VERIFY_EQ(r.code, 2);
   r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv", dir + "/y.csv",
            "--method", "rk4"});
-  EXPECT_EQ(r.rc, 2);
+  MAXQ_VERIFY_EQ(r.code, 2);
   r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv", dir + "/y.csv",
            "--method", "cvode", "--rtol", "0"});
-  EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("relTol = 0"), std::string::npos) << r.err;
+  MAXQ_VERIFY_EQ(r.code, 1);
+  MAXQ_VERIFY_NE(r.err.find("relTol = 0"), std::string::npos, r.err);
 }
+
+QTEST_GUILESS_MAIN(TestSimCli)
+#include "test_sim_cli.moc"

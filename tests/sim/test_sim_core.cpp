@@ -1,6 +1,5 @@
 // Simulator checks against closed-form solutions (no Octave): input signals, saturation entry and
 // exit times, phase switches with states carried by name, the loop builder, bad input.
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
@@ -12,7 +11,7 @@
 #include "sim/input_table.hpp"
 #include "sim/linear_sim.hpp"
 #include "sim/simulator.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 using Eigen::MatrixXd;
@@ -34,9 +33,9 @@ template <class F>
 void expectThrowsWith(F&& f, const std::string& needle) {
   try {
     f();
-    ADD_FAILURE() << "expected MaxqError containing '" << needle << "'";
+    QTest::qFail(MAXQ_MSG("expected MaxqError containing '" << needle << "'"), __FILE__, __LINE__);
   } catch (const MaxqError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    MAXQ_VERIFY_NE(std::string(e.what()).find(needle), std::string::npos, e.what());
   }
 }
 
@@ -56,31 +55,50 @@ StateSpace lagLoop(double tau, double k) {
 
 }  // namespace
 
-TEST(InputSignal, AnalyticTermsAndBreakpoints) {
+class TestSimCore : public QObject {
+  Q_OBJECT
+ private slots:
+  void inputSignalAnalyticTermsAndBreakpoints();
+  void inputSignalSecondOrderMatchesSimulatedFilter();
+  void simulatorSineThroughLimitHitTimes();
+  void simulatorLagIntoSaturationExactExponentials();
+  void loopBuilderSaturatedLoopFromBlocks();
+  void loopBuilderFcsLoopAndBadWires();
+  void simulatorPhaseSwitchCarriesStatesByName();
+  void simulatorBadScenariosAndOptions();
+  void inputTableParsesAndRejectsBadRows();
+  void linearSimFohAndCvodeAgreeOnNonUniformGrid();
+  void simulatorExactAgreesWithTightCvodeOnManyLimitEvents();
+  void inputSignalGeneratorsReproduceTheSignalsExactly();
+  void simulatorSimultaneousCrossingsSwitchTogether();
+  void simulatorOneSidedLimit();
+};
+
+void TestSimCore::inputSignalAnalyticTermsAndBreakpoints() {
   const auto s = InputSignal::step(2.0, 1.0);
-  EXPECT_EQ(s.value(0.999), 0.0);
-  EXPECT_EQ(s.value(1.0), 2.0);
-  EXPECT_EQ(s.value(1.0, true), 0.0);  // left limit
+  MAXQ_VERIFY_EQ(s.value(0.999), 0.0);
+  MAXQ_VERIFY_EQ(s.value(1.0), 2.0);
+  MAXQ_VERIFY_EQ(s.value(1.0, true), 0.0);  // left limit
   const auto r = InputSignal::ramp(0.5, 1.0, 3.0);
-  EXPECT_DOUBLE_EQ(r.value(2.0), 0.5);
-  EXPECT_DOUBLE_EQ(r.value(10.0), 1.0);
-  EXPECT_EQ(r.breakpoints(), (std::vector<double>{1.0, 3.0}));
+  MAXQ_VERIFY_DOUBLE_EQ(r.value(2.0), 0.5);
+  MAXQ_VERIFY_DOUBLE_EQ(r.value(10.0), 1.0);
+  MAXQ_VERIFY_EQ(r.breakpoints(), (std::vector<double>{1.0, 3.0}));
   const auto l = InputSignal::lag(30.0, 2.0, 0.5);
-  EXPECT_NEAR(l.value(2.5), 30.0 * (1 - std::exp(-1.0)), 1e-13);
+  MAXQ_VERIFY_NEAR(l.value(2.5), 30.0 * (1 - std::exp(-1.0)), 1e-13);
   const auto t = InputSignal::table({0, 1, 3}, {0, 2, -2});
-  EXPECT_DOUBLE_EQ(t.value(0.5), 1.0);
-  EXPECT_DOUBLE_EQ(t.value(2.0), 0.0);
-  EXPECT_DOUBLE_EQ(t.value(5.0), -2.0);
-  EXPECT_DOUBLE_EQ(t.value(-1.0), 0.0);
+  MAXQ_VERIFY_DOUBLE_EQ(t.value(0.5), 1.0);
+  MAXQ_VERIFY_DOUBLE_EQ(t.value(2.0), 0.0);
+  MAXQ_VERIFY_DOUBLE_EQ(t.value(5.0), -2.0);
+  MAXQ_VERIFY_DOUBLE_EQ(t.value(-1.0), 0.0);
   const auto sum = InputSignal::step(-2.0) + InputSignal::sine(1.0, 2.0, 0.0, 1.0);
-  EXPECT_NEAR(sum.value(1.25), -2.0 + std::sin(0.5), 1e-15);
-  EXPECT_EQ(sum.breakpoints(), (std::vector<double>{0.0, 1.0}));
+  MAXQ_VERIFY_NEAR(sum.value(1.25), -2.0 + std::sin(0.5), 1e-15);
+  MAXQ_VERIFY_EQ(sum.breakpoints(), (std::vector<double>{0.0, 1.0}));
   expectThrowsWith([] { InputSignal::lag(1, 0, 0); }, "tau = 0");
   expectThrowsWith([] { InputSignal::table({0, 1, 1}, {0, 0, 0}); }, "increase strictly");
 }
 
 // The closed-form second-order smoothed step equals the simulated filter wn^2/(s^2+2 zeta wn s+wn^2).
-TEST(InputSignal, SecondOrderMatchesSimulatedFilter) {
+void TestSimCore::inputSignalSecondOrderMatchesSimulatedFilter() {
   for (double zeta : {0.3, 1.0, 2.5}) {
     const double wn = 3.0, amp = 1.7, t0 = 0.4;
     MatrixXd A(2, 2), B(2, 1), C(1, 2);
@@ -99,7 +117,7 @@ TEST(InputSignal, SecondOrderMatchesSimulatedFilter) {
     const auto ref = InputSignal::secondOrder(amp, t0, wn, zeta);
     double err = 0;
     for (Eigen::Index i = 0; i < r.t.size(); ++i) err = std::max(err, std::abs(r.y(i, 0) - ref.value(r.t(i))));
-    EXPECT_LT(err, 1e-8) << "zeta " << zeta;
+    MAXQ_VERIFY_LT(err, 1e-8, "zeta " << zeta);
   }
 }
 
@@ -133,32 +151,32 @@ void sineThroughLimit(IntegratorOptions::Method method, double tolT) {
   o.integrator.method = method;
   const auto r = simulate(sc, o);
   const double pi = std::numbers::pi;
-  ASSERT_EQ(r.limitEvents.size(), 3u) << r.limitReport();
-  EXPECT_TRUE(r.limitEvents[0].upper);
-  EXPECT_NEAR(r.limitEvents[0].start, pi / 6, tolT);
-  EXPECT_NEAR(r.limitEvents[0].end, 5 * pi / 6, tolT);
-  EXPECT_FALSE(r.limitEvents[1].upper);
-  EXPECT_NEAR(r.limitEvents[1].start, 7 * pi / 6, tolT);
-  EXPECT_NEAR(r.limitEvents[1].end, 11 * pi / 6, tolT);
-  EXPECT_NEAR(r.limitEvents[2].start, 2 * pi + pi / 6, tolT);
-  EXPECT_TRUE(r.limitEvents[2].endedByRunEnd);
-  EXPECT_DOUBLE_EQ(r.limitEvents[2].end, 7.0);
-  EXPECT_EQ(r.limitEvents[0].channel, "throttle");
+  MAXQ_VERIFY_EQ(r.limitEvents.size(), 3u, r.limitReport());
+  QVERIFY(r.limitEvents[0].upper);
+  MAXQ_VERIFY_NEAR(r.limitEvents[0].start, pi / 6, tolT);
+  MAXQ_VERIFY_NEAR(r.limitEvents[0].end, 5 * pi / 6, tolT);
+  QVERIFY(!(r.limitEvents[1].upper));
+  MAXQ_VERIFY_NEAR(r.limitEvents[1].start, 7 * pi / 6, tolT);
+  MAXQ_VERIFY_NEAR(r.limitEvents[1].end, 11 * pi / 6, tolT);
+  MAXQ_VERIFY_NEAR(r.limitEvents[2].start, 2 * pi + pi / 6, tolT);
+  QVERIFY(r.limitEvents[2].endedByRunEnd);
+  MAXQ_VERIFY_DOUBLE_EQ(r.limitEvents[2].end, 7.0);
+  MAXQ_VERIFY_EQ(r.limitEvents[0].channel, "throttle");
   // v on the grid is sat(2 sin t); x solves x' = -x + sat(2 sin t): compare with the FOH
   // simulation of the lag fed by sat(2 sin t) sampled very finely (piecewise-linear, tiny error).
   double verr = 0;
   for (Eigen::Index i = 0; i < r.t.size(); ++i)
     verr = std::max(verr, std::abs(r.y(i, 1) - std::clamp(2 * std::sin(r.t(i)), -1.0, 1.0)));
-  EXPECT_LT(verr, 1e-12);
+  MAXQ_VERIFY_LT(verr, 1e-12);
   // Event rows exist at the hit times.
   int hits = 0;
   for (Eigen::Index i = 0; i < r.t.size(); ++i)
     if (std::abs(r.t(i) - pi / 6) < 1e-6) ++hits;
-  EXPECT_EQ(hits, 1);
-  EXPECT_NE(r.limitReport().find("'throttle' at upper limit 1"), std::string::npos) << r.limitReport();
+  MAXQ_VERIFY_EQ(hits, 1);
+  MAXQ_VERIFY_NE(r.limitReport().find("'throttle' at upper limit 1"), std::string::npos, r.limitReport());
 }
 
-TEST(Simulator, SineThroughLimitHitTimes) {
+void TestSimCore::simulatorSineThroughLimitHitTimes() {
   sineThroughLimit(IntegratorOptions::Method::Bdf, 1e-6);
   // The exact stepper locates the crossings on the exact solution.
   sineThroughLimit(IntegratorOptions::Method::Exact, 1e-12);
@@ -170,9 +188,9 @@ void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, 
   const double xs = R - L / k;
   const double tExit = -tau * std::log(1 - xs / L);
   const double xinf = k * R / (1 + k);
-  ASSERT_EQ(r.limitEvents.size(), 1u) << r.limitReport();
-  EXPECT_EQ(r.limitEvents[0].start, 0.0);
-  EXPECT_NEAR(r.limitEvents[0].end, tExit, tol * 10);
+  MAXQ_VERIFY_EQ(r.limitEvents.size(), 1u, r.limitReport());
+  MAXQ_VERIFY_EQ(r.limitEvents[0].start, 0.0);
+  MAXQ_VERIFY_NEAR(r.limitEvents[0].end, tExit, tol * 10);
   double err = 0;
   for (Eigen::Index i = 0; i < r.t.size(); ++i) {
     const double t = r.t(i);
@@ -180,10 +198,10 @@ void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, 
                                 : xinf + (xs - xinf) * std::exp(-(1 + k) * (t - tExit) / tau);
     err = std::max(err, std::abs(r.y(i, col) - x));
   }
-  EXPECT_LT(err, tol);
+  MAXQ_VERIFY_LT(err, tol);
 }
 
-TEST(Simulator, LagIntoSaturationExactExponentials) {
+void TestSimCore::simulatorLagIntoSaturationExactExponentials() {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
   for (auto [method, solver] : {std::pair{IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Schur},
                                 {IntegratorOptions::Method::Adams, IntegratorOptions::LinearSolver::Schur},
@@ -201,15 +219,15 @@ TEST(Simulator, LagIntoSaturationExactExponentials) {
     o.integrator.linearSolver = solver;
     o.outputInterval = 0.02;
     const auto r = simulate(sc, o);
-    ASSERT_EQ(r.columns.size(), 1u);  // default record: the outputs that are not limited
-    EXPECT_EQ(r.columns[0].label(), "y (ft)");
+    MAXQ_VERIFY_EQ(r.columns.size(), 1u);  // default record: the outputs that are not limited
+    MAXQ_VERIFY_EQ(r.columns[0].label(), "y (ft)");
     checkLagLoop(r, tau, k, R, L, 0, method == IntegratorOptions::Method::Exact ? 1e-13 : 1e-7);
-    EXPECT_EQ(r.limitEvents[0].channel, "z");
+    MAXQ_VERIFY_EQ(r.limitEvents[0].channel, "z");
   }
 }
 
 // The same loop assembled by buildLoopPlant from a plant block and a static P controller.
-TEST(LoopBuilder, SaturatedLoopFromBlocks) {
+void TestSimCore::loopBuilderSaturatedLoopFromBlocks() {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
   StateSpace plant = named(makeStateSpace(m1(-1 / tau), m1(1 / tau), m1(1), m1(0), "lag"), {{"x", "ft"}},
                            {{"cmd", "ft"}}, {{"pos", "ft"}});
@@ -217,11 +235,11 @@ TEST(LoopBuilder, SaturatedLoopFromBlocks) {
   const auto lp = buildLoopPlant({{"plant", plant}, {"ctrl", ctrl}},
                                  {{"plant.pos", "ctrl.err", -1.0}, {"ext:r", "ctrl.err", 1.0}, {"ctrl.cmd", "plant.cmd", 1.0}},
                                  {{"command", "ctrl.cmd", -L, L}}, "loop");
-  EXPECT_EQ(lp.plant.states[0].name, "plant.x");
-  ASSERT_EQ(lp.plant.ninputs(), 2);
-  EXPECT_EQ(lp.plant.inputs[0].name, "r");
-  EXPECT_EQ(lp.plant.inputs[1].name, "sat:command");
-  EXPECT_EQ(lp.externalInputs, std::vector<std::string>{"r"});
+  MAXQ_VERIFY_EQ(lp.plant.states[0].name, "plant.x");
+  MAXQ_VERIFY_EQ(lp.plant.ninputs(), 2);
+  MAXQ_VERIFY_EQ(lp.plant.inputs[0].name, "r");
+  MAXQ_VERIFY_EQ(lp.plant.inputs[1].name, "sat:command");
+  MAXQ_VERIFY_EQ(lp.externalInputs, std::vector<std::string>{"r"});
   SimScenario sc;
   SimPhase ph;
   ph.plant = lp.plant;
@@ -234,16 +252,16 @@ TEST(LoopBuilder, SaturatedLoopFromBlocks) {
   o.outputInterval = 0.02;
   const auto r = simulate(sc, o);
   checkLagLoop(r, tau, k, R, L, 0);
-  EXPECT_EQ(r.limitEvents[0].channel, "command");
+  MAXQ_VERIFY_EQ(r.limitEvents[0].channel, "command");
   // Unlimited, the loop is the textbook feedback: A = -(1+k)/tau.
   const auto lin = buildLoopPlant({{"plant", plant}, {"ctrl", ctrl}},
                                   {{"plant.pos", "ctrl.err", -1.0}, {"ext:r", "ctrl.err", 1.0}, {"ctrl.cmd", "plant.cmd", 1.0}},
                                   {});
-  EXPECT_NEAR(lin.plant.A(0, 0), -(1 + k) / tau, 1e-15);
-  EXPECT_NEAR(lin.plant.B(0, 0), k / tau, 1e-15);
+  MAXQ_VERIFY_NEAR(lin.plant.A(0, 0), -(1 + k) / tau, 1e-15);
+  MAXQ_VERIFY_NEAR(lin.plant.B(0, 0), k / tau, 1e-15);
 }
 
-TEST(LoopBuilder, FcsLoopAndBadWires) {
+void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   // fcs: integrator on the error; K: 2x1; actuators: two lags; vehicle: one state driven by both.
   StateSpace fcs = named(makeStateSpace(m1(0), m1(1), m1(2), m1(1), "fcs"), {{"xi", ""}}, {{"err", "rad"}}, {{"acc", ""}});
   MatrixXd K(2, 1);
@@ -258,10 +276,10 @@ TEST(LoopBuilder, FcsLoopAndBadWires) {
   FcsLoopSpec spec{fcs, mix, act, veh, {{"vehicle.theta", "fcs.err", -1.0}}, {{"ext:theta_cmd", "fcs.err", 1.0}}, {}, 0,
                    {{"g1", -0.1, 0.1}, {"g2", -0.2, 0.2}}};
   const auto lp = buildFcsLoop(spec);
-  EXPECT_EQ(lp.plant.nstates(), 4);
-  EXPECT_EQ(lp.externalInputs, (std::vector<std::string>{"theta_cmd", "wind"}));
-  EXPECT_EQ(lp.limits.size(), 2u);
-  EXPECT_EQ(lp.limits[1].output, "mixing.y2");
+  MAXQ_VERIFY_EQ(lp.plant.nstates(), 4);
+  MAXQ_VERIFY_EQ(lp.externalInputs, (std::vector<std::string>{"theta_cmd", "wind"}));
+  MAXQ_VERIFY_EQ(lp.limits.size(), 2u);
+  MAXQ_VERIFY_EQ(lp.limits[1].output, "mixing.y2");
   // Linear closed loop by hand: x = [xi, a1, a2, theta]; e = cmd - theta; acc = 2 xi + e.
   MatrixXd Aref(4, 4);
   Aref << 0, 0, 0, -1,
@@ -275,7 +293,7 @@ TEST(LoopBuilder, FcsLoopAndBadWires) {
     const int z = findSignal(P.outputs, lp.limits[c].output), v = findSignal(P.inputs, lp.limits[c].input);
     Acl += P.B.col(v) * P.C.row(z);
   }
-  EXPECT_TRUE(maxq::test::matricesNear(Acl, Aref, 1e-14)) << Acl;
+  MAXQ_VERIFY_MATRIX_NEAR(Acl, Aref, 1e-14, Acl);
   expectThrowsWith([&] { buildLoopPlant({{"a", fcs}}, {{"a.nope", "a.err"}}, {}); }, "no block output 'a.nope'");
   expectThrowsWith([&] { buildLoopPlant({{"a", fcs}, {"b", fcs}}, {{"acc", "a.err"}}, {}); }, "ambiguous");
   expectThrowsWith([&] { buildLoopPlant({{"a", veh}}, {{"a#2", "a.d1"}}, {}); }, "index must be 1..1");
@@ -307,19 +325,19 @@ SimScenario switchScenario(const std::string& unitOfX2, bool giveQ) {
 }
 }  // namespace
 
-TEST(Simulator, PhaseSwitchCarriesStatesByName) {
+void TestSimCore::simulatorPhaseSwitchCarriesStatesByName() {
   SimOptions o;
   o.outputInterval = 0.05;
   {
     SimOptions d = o;
     d.integrator.linearSolver = IntegratorOptions::LinearSolver::Dense;
     const auto a = simulate(switchScenario("ft", false), o), b = simulate(switchScenario("ft", false), d);
-    EXPECT_TRUE(maxq::test::matricesNear(a.y, b.y, 1e-7));
+    MAXQ_VERIFY_MATRIX_NEAR(a.y, b.y, 1e-7);
     // The exact stepper against the closed form below, to rounding.
     SimOptions e = o;
     e.integrator.method = IntegratorOptions::Method::Exact;
     const auto c = simulate(switchScenario("ft", false), e);
-    ASSERT_EQ(c.t.size(), a.t.size());
+    MAXQ_VERIFY_EQ(c.t.size(), a.t.size());
     const double x1 = 1 - std::exp(-1.0);
     double err = 0;
     for (Eigen::Index i = 0; i < c.t.size(); ++i) {
@@ -327,9 +345,9 @@ TEST(Simulator, PhaseSwitchCarriesStatesByName) {
       const double x = t < 1 ? 1 - std::exp(-t) : 0.5 + (x1 - 0.5) * std::exp(-2 * (t - 1));
       err = std::max(err, std::abs(c.y(i, 0) - x));
     }
-    EXPECT_LT(err, 1e-14);
-    EXPECT_EQ(c.switches.size(), 1u);
-    EXPECT_NEAR(c.finalState(0), 0.5 * 2 + (x1 - 0.5) * (1 - std::exp(-4.0)) / 2, 1e-14);
+    MAXQ_VERIFY_LT(err, 1e-14);
+    MAXQ_VERIFY_EQ(c.switches.size(), 1u);
+    MAXQ_VERIFY_NEAR(c.finalState(0), 0.5 * 2 + (x1 - 0.5) * (1 - std::exp(-4.0)) / 2, 1e-14);
   }
   const auto r = simulate(switchScenario("ft", false), o);
   const double x1 = 1 - std::exp(-1.0);
@@ -339,25 +357,25 @@ TEST(Simulator, PhaseSwitchCarriesStatesByName) {
     const double x = t < 1 ? 1 - std::exp(-t) : 0.5 + (x1 - 0.5) * std::exp(-2 * (t - 1));
     err = std::max(err, std::abs(r.y(i, 0) - x));
   }
-  EXPECT_LT(err, 1e-7);
-  ASSERT_EQ(r.switches.size(), 1u);
-  EXPECT_DOUBLE_EQ(r.switches[0].time, 1.0);
-  EXPECT_EQ(r.switches[0].carried, std::vector<std::string>{"x"});
-  EXPECT_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"q"});
-  EXPECT_TRUE(r.switches[0].dropped.empty());
-  ASSERT_EQ(r.finalStateNames, (std::vector<std::string>{"q", "x"}));
+  MAXQ_VERIFY_LT(err, 1e-7);
+  MAXQ_VERIFY_EQ(r.switches.size(), 1u);
+  MAXQ_VERIFY_DOUBLE_EQ(r.switches[0].time, 1.0);
+  MAXQ_VERIFY_EQ(r.switches[0].carried, std::vector<std::string>{"x"});
+  MAXQ_VERIFY_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"q"});
+  QVERIFY(r.switches[0].dropped.empty());
+  MAXQ_VERIFY_EQ(r.finalStateNames, (std::vector<std::string>{"q", "x"}));
   const double q3 = 0.5 * 2 + (x1 - 0.5) * (1 - std::exp(-4.0)) / 2;
-  EXPECT_NEAR(r.finalState(0), q3, 1e-7);
+  MAXQ_VERIFY_NEAR(r.finalState(0), q3, 1e-7);
   // A given initial value for the new state.
   const auto r2 = simulate(switchScenario("ft", true), o);
-  EXPECT_EQ(r2.switches[0].givenInitial, std::vector<std::string>{"q"});
-  EXPECT_NEAR(r2.finalState(0), q3 + 0.3, 1e-7);
+  MAXQ_VERIFY_EQ(r2.switches[0].givenInitial, std::vector<std::string>{"q"});
+  MAXQ_VERIFY_NEAR(r2.finalState(0), q3 + 0.3, 1e-7);
   // Same name, different unit: an error naming both phases.
   expectThrowsWith([&] { simulate(switchScenario("m", false), o); },
                    "state 'x' has unit 'ft' in phase 'nominal' but 'm' in phase 'engine out'");
 }
 
-TEST(Simulator, BadScenariosAndOptions) {
+void TestSimCore::simulatorBadScenariosAndOptions() {
   SimOptions o;
   SimScenario sc;
   sc.phases.push_back({"p", lagLoop(0.5, 4), {{"", "z", "v", -1, 1}}, 0.0, {}});
@@ -388,7 +406,7 @@ TEST(Simulator, BadScenariosAndOptions) {
   o.outputInterval = -1;
   expectThrowsWith([&] { o.validate(); }, "outputInterval = -1");
   o.outputInterval = 0.1;
-  EXPECT_NO_THROW(o.validate());
+  QVERIFY_THROWS_NO_EXCEPTION(o.validate());
   StateSpace dup = lagLoop(0.5, 4);
   dup.A = MatrixXd::Identity(2, 2) * -1;
   dup.B = MatrixXd::Ones(2, 2);
@@ -398,13 +416,13 @@ TEST(Simulator, BadScenariosAndOptions) {
   expectThrowsWith([&] { simulate(sc, o); }, "state name 'x' appears twice");
 }
 
-TEST(InputTable, ParsesAndRejectsBadRows) {
+void TestSimCore::inputTableParsesAndRejectsBadRows() {
   Diagnostics d;
   auto t = parseInputTableCsv("t,a,b\n0,1,2\n\n0.5, 3 ,4\n", "in.csv", d);
-  ASSERT_FALSE(d.hasErrors()) << d.toString();
-  EXPECT_EQ(t.names, (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(t.npoints(), 2);
-  EXPECT_EQ(t.u(1, 0), 3.0);
+  QVERIFY2(!d.hasErrors(), MAXQ_MSG(d.toString()));
+  MAXQ_VERIFY_EQ(t.names, (std::vector<std::string>{"a", "b"}));
+  MAXQ_VERIFY_EQ(t.npoints(), 2);
+  MAXQ_VERIFY_EQ(t.u(1, 0), 3.0);
   struct Case {
     const char* text;
     const char* message;
@@ -419,16 +437,16 @@ TEST(InputTable, ParsesAndRejectsBadRows) {
   for (const auto& c : cases) {
     Diagnostics e;
     parseInputTableCsv(c.text, "in.csv", e);
-    EXPECT_TRUE(e.hasErrors());
-    EXPECT_NE(e.toString().find(c.message), std::string::npos) << e.toString();
+    QVERIFY(e.hasErrors());
+    MAXQ_VERIFY_NE(e.toString().find(c.message), std::string::npos, e.toString());
   }
   Diagnostics e;
   readInputTableCsv("/nonexistent/x.csv", e);
-  EXPECT_NE(e.toString().find("cannot open input table"), std::string::npos);
+  MAXQ_VERIFY_NE(e.toString().find("cannot open input table"), std::string::npos);
 }
 
 // Exact FOH and CVODE agree on a non-uniform grid (both exact for piecewise-linear input).
-TEST(LinearSim, FohAndCvodeAgreeOnNonUniformGrid) {
+void TestSimCore::linearSimFohAndCvodeAgreeOnNonUniformGrid() {
   MatrixXd A(3, 3), B(3, 2), C(2, 3), D(2, 2);
   A << -1, 2, 0, -2, -1, 0, 0.5, 0, -5;
   B << 1, 0, 0, 1, 1, 1;
@@ -445,15 +463,15 @@ TEST(LinearSim, FohAndCvodeAgreeOnNonUniformGrid) {
   cv.method = LinearSimOptions::Method::Cvode;
   const auto a = simulateLinear(sys, t, u, foh);
   const auto b = simulateLinear(sys, t, u, cv);
-  EXPECT_TRUE(maxq::test::matricesNear(b.y, a.y, 1e-7));
-  EXPECT_TRUE(maxq::test::matricesNear(b.x, a.x, 1e-7));
+  MAXQ_VERIFY_MATRIX_NEAR(b.y, a.y, 1e-7);
+  MAXQ_VERIFY_MATRIX_NEAR(b.x, a.x, 1e-7);
   // A constant input from rest: x = A^-1 (e^{At} - I) B u exactly.
   MatrixXd uc = MatrixXd::Ones(t.size(), 2);
   const auto c = simulateLinear(sys, t, uc, foh);
   const Eigen::PartialPivLU<MatrixXd> lu(A);
   for (Eigen::Index k = 0; k < t.size(); ++k) {
     const VectorXd x = lu.solve(((A * t(k)).exp() - MatrixXd::Identity(3, 3)) * B * VectorXd::Ones(2));
-    EXPECT_LT((C * x + D * VectorXd::Ones(2) - c.y.row(k).transpose()).norm(), 1e-12);
+    MAXQ_VERIFY_LT((C * x + D * VectorXd::Ones(2) - c.y.row(k).transpose()).norm(), 1e-12);
   }
   expectThrowsWith([&] { simulateLinear(sys, t, MatrixXd::Zero(t.size(), 3)); }, "expected 8x2");
   VectorXd tb = t;
@@ -463,7 +481,7 @@ TEST(LinearSim, FohAndCvodeAgreeOnNonUniformGrid) {
 
 // A 40-state loop with lightly damped modes and two saturating channels hit many times: the exact
 // stepper against CVODE run at tight tolerances (an independent integrator), event by event.
-TEST(Simulator, ExactAgreesWithTightCvodeOnManyLimitEvents) {
+void TestSimCore::simulatorExactAgreesWithTightCvodeOnManyLimitEvents() {
   const int n = 40;
   std::mt19937 rng(7);
   std::normal_distribution<double> nd(0.0, 1.0);
@@ -511,32 +529,32 @@ TEST(Simulator, ExactAgreesWithTightCvodeOnManyLimitEvents) {
   cv.integrator.relTol = 1e-12;
   cv.integrator.absTol = 1e-14;
   const SimResult a = simulate(sc, ex), b = simulate(sc, cv);
-  ASSERT_GE(a.limitEvents.size(), 6u) << a.limitReport();
-  ASSERT_EQ(a.limitEvents.size(), b.limitEvents.size()) << a.limitReport() << "vs\n" << b.limitReport();
+  MAXQ_VERIFY_GE(a.limitEvents.size(), 6u, a.limitReport());
+  MAXQ_VERIFY_EQ(a.limitEvents.size(), b.limitEvents.size(), a.limitReport() << "vs\n" << b.limitReport());
   for (size_t i = 0; i < a.limitEvents.size(); ++i) {
-    EXPECT_EQ(a.limitEvents[i].channel, b.limitEvents[i].channel);
-    EXPECT_EQ(a.limitEvents[i].upper, b.limitEvents[i].upper);
-    EXPECT_NEAR(a.limitEvents[i].start, b.limitEvents[i].start, 1e-8) << i;
-    EXPECT_NEAR(a.limitEvents[i].end, b.limitEvents[i].end, 1e-8) << i;
+    MAXQ_VERIFY_EQ(a.limitEvents[i].channel, b.limitEvents[i].channel);
+    MAXQ_VERIFY_EQ(a.limitEvents[i].upper, b.limitEvents[i].upper);
+    MAXQ_VERIFY_NEAR(a.limitEvents[i].start, b.limitEvents[i].start, 1e-8, i);
+    MAXQ_VERIFY_NEAR(a.limitEvents[i].end, b.limitEvents[i].end, 1e-8, i);
   }
-  ASSERT_EQ(a.t.size(), b.t.size());
-  EXPECT_LT((a.t - b.t).cwiseAbs().maxCoeff(), 1e-8);
-  EXPECT_LT((a.y - b.y).cwiseAbs().maxCoeff() / b.y.cwiseAbs().maxCoeff(), 1e-8);
+  MAXQ_VERIFY_EQ(a.t.size(), b.t.size());
+  MAXQ_VERIFY_LT((a.t - b.t).cwiseAbs().maxCoeff(), 1e-8);
+  MAXQ_VERIFY_LT((a.y - b.y).cwiseAbs().maxCoeff() / b.y.cwiseAbs().maxCoeff(), 1e-8);
   // The exact stepper takes one step per output interval plus the event sub-steps.
-  EXPECT_LT(a.stats.steps, 2500 + 10 * long(a.limitEvents.size()));
+  MAXQ_VERIFY_LT(a.stats.steps, 2500 + 10 * long(a.limitEvents.size()));
   // A maxStep below the output interval changes nothing but the step count.
   SimOptions fine = ex;
   fine.integrator.maxStep = 0.001;
   const SimResult c = simulate(sc, fine);
-  ASSERT_EQ(c.t.size(), a.t.size());
-  EXPECT_LT((c.y - a.y).cwiseAbs().maxCoeff() / a.y.cwiseAbs().maxCoeff(), 1e-11);
-  EXPECT_GT(c.stats.steps, 4 * a.stats.steps);
+  MAXQ_VERIFY_EQ(c.t.size(), a.t.size());
+  MAXQ_VERIFY_LT((c.y - a.y).cwiseAbs().maxCoeff() / a.y.cwiseAbs().maxCoeff(), 1e-11);
+  MAXQ_VERIFY_GT(c.stats.steps, 4 * a.stats.steps);
 }
 
 // The exact generators of every input kind: c g(t) = u(t), and expm(G h) g(t) = g(t + h) while no
 // breakpoint lies in between (what the exact stepper relies on).
-TEST(InputSignal, GeneratorsReproduceTheSignalsExactly) {
-  const std::vector<InputSignal> signals = {
+void TestSimCore::inputSignalGeneratorsReproduceTheSignalsExactly() {
+  const std::vector<InputSignal> kinds = {
       InputSignal::constant(0.7),
       InputSignal::step(-2.0, 0.5),
       InputSignal::ramp(1.5, 0.2, 3.0),
@@ -547,13 +565,13 @@ TEST(InputSignal, GeneratorsReproduceTheSignalsExactly) {
       InputSignal::sine(0.5, 2.0, 0.3, 0.1),
       InputSignal::table({0.0, 1.0, 2.5}, {1.0, -1.0, 2.0}),
       InputSignal::step(1.0, 0.0) + InputSignal::lag(-0.8, 1.0, 0.3) + InputSignal::sine(0.5, 3.0, 0.0, 0.4)};
-  for (const auto& sig : signals) {
+  for (const auto& sig : kinds) {
     const InputSignal::Generator gen = sig.generator();
     const std::vector<double> brk = sig.breakpoints();
     for (double t : {0.0, 0.35, 0.9, 1.2, 2.0, 2.7, 4.0}) {
       const VectorXd g = sig.generatorState(t);
-      ASSERT_EQ(g.size(), gen.G.rows()) << sig.describe();
-      EXPECT_NEAR(gen.c.dot(g), sig.value(t), 1e-13 * (1 + std::abs(sig.value(t)))) << sig.describe() << " t " << t;
+      MAXQ_VERIFY_EQ(g.size(), gen.G.rows(), sig.describe());
+      MAXQ_VERIFY_NEAR(gen.c.dot(g), sig.value(t), 1e-13 * (1 + std::abs(sig.value(t))), sig.describe() << " t " << t);
       // Propagate to the next breakpoint (or 1 s ahead) and compare.
       double tn = t + 1.0;
       for (double b : brk)
@@ -563,15 +581,14 @@ TEST(InputSignal, GeneratorsReproduceTheSignalsExactly) {
         }
       const double h = 0.999 * (tn - t);
       const VectorXd gp = MatrixXd(gen.G * h).exp() * g, ge = sig.generatorState(t + h);
-      EXPECT_LT((gp - ge).cwiseAbs().maxCoeff(), 1e-12 * (1 + ge.cwiseAbs().maxCoeff()))
-          << sig.describe() << " from t " << t << " by " << h;
+      MAXQ_VERIFY_LT((gp - ge).cwiseAbs().maxCoeff(), 1e-12 * (1 + ge.cwiseAbs().maxCoeff()), sig.describe() << " from t " << t << " by " << h);
     }
   }
 }
 
 // Two channels limiting the same signal (two engines commanded alike) cross at the same instant:
 // both switch there, with the exact stepper as with CVODE.
-TEST(Simulator, SimultaneousCrossingsSwitchTogether) {
+void TestSimCore::simulatorSimultaneousCrossingsSwitchTogether() {
   StateSpace s;
   s.A = -MatrixXd::Identity(2, 2);
   s.B = MatrixXd::Zero(2, 3);
@@ -597,20 +614,20 @@ TEST(Simulator, SimultaneousCrossingsSwitchTogether) {
     o.outputInterval = 0.01;
     o.integrator.method = method;
     const auto r = simulate(sc, o);
-    ASSERT_EQ(r.limitEvents.size(), 4u) << methodName(method) << "\n" << r.limitReport();
+    MAXQ_VERIFY_EQ(r.limitEvents.size(), 4u, methodName(method) << "\n" << r.limitReport());
     for (const auto& e : r.limitEvents) {
-      EXPECT_NEAR(e.start, e.upper ? pi / 6 : 7 * pi / 6, 1e-6) << e.channel;
+      MAXQ_VERIFY_NEAR(e.start, e.upper ? pi / 6 : 7 * pi / 6, 1e-6, e.channel);
       if (e.upper) {
-        EXPECT_NEAR(e.end, 5 * pi / 6, 1e-6) << e.channel;
+        MAXQ_VERIFY_NEAR(e.end, 5 * pi / 6, 1e-6, e.channel);
       }
     }
-    EXPECT_LT((r.y.col(0) - r.y.col(1)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((r.y.col(2) - r.y.col(3)).cwiseAbs().maxCoeff(), 1e-12);
+    MAXQ_VERIFY_LT((r.y.col(0) - r.y.col(1)).cwiseAbs().maxCoeff(), 1e-12);
+    MAXQ_VERIFY_LT((r.y.col(2) - r.y.col(3)).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
 
 // A one-sided limit (upper = +inf): 2 sin t saturates only at the lower limit -1.
-TEST(Simulator, OneSidedLimit) {
+void TestSimCore::simulatorOneSidedLimit() {
   const StateSpace s = limitedLag("one-sided");
   SimScenario sc;
   SimPhase ph;
@@ -627,10 +644,13 @@ TEST(Simulator, OneSidedLimit) {
     o.outputInterval = 0.01;
     o.integrator.method = method;
     const auto r = simulate(sc, o);
-    ASSERT_EQ(r.limitEvents.size(), 1u) << methodName(method) << "\n" << r.limitReport();
-    EXPECT_FALSE(r.limitEvents[0].upper);
-    EXPECT_NEAR(r.limitEvents[0].start, 7 * pi / 6 - ph0, 1e-6);
-    EXPECT_NEAR(r.limitEvents[0].end, 11 * pi / 6 - ph0, 1e-6);
-    EXPECT_LT((r.y.col(0).array() - (2 * (r.t.array() + ph0).sin()).max(-1.0)).abs().maxCoeff(), 1e-12);
+    MAXQ_VERIFY_EQ(r.limitEvents.size(), 1u, methodName(method) << "\n" << r.limitReport());
+    QVERIFY(!(r.limitEvents[0].upper));
+    MAXQ_VERIFY_NEAR(r.limitEvents[0].start, 7 * pi / 6 - ph0, 1e-6);
+    MAXQ_VERIFY_NEAR(r.limitEvents[0].end, 11 * pi / 6 - ph0, 1e-6);
+    MAXQ_VERIFY_LT((r.y.col(0).array() - (2 * (r.t.array() + ph0).sin()).max(-1.0)).abs().maxCoeff(), 1e-12);
   }
 }
+
+QTEST_GUILESS_MAIN(TestSimCore)
+#include "test_sim_core.moc"

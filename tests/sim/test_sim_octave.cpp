@@ -3,13 +3,12 @@
 //    linspace grid): exact FOH and CVODE paths, <= 1e-6 relative;
 //  - a mid-run model switch vs two chained lsim segments with the state carried by name;
 //  - final values of step responses vs Octave's dcgain.
-#include <gtest/gtest.h>
 
 #include <random>
 
 #include "sim/linear_sim.hpp"
 #include "sim/simulator.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 using Eigen::MatrixXd;
@@ -68,7 +67,13 @@ void save(const std::string& dir, const std::string& name, const MatrixXd& M) {
 
 }  // namespace
 
-TEST(SimVsOctave, LsimSwitchAndDcGain) {
+class TestSimOctave : public QObject {
+  Q_OBJECT
+ private slots:
+  void lsimSwitchAndDcGain();
+};
+
+void TestSimOctave::lsimSwitchAndDcGain() {
   const std::string dir = test::freshTempDir("sim_octave");
   struct Case {
     int n, m, p;
@@ -127,8 +132,9 @@ save('-ascii', '-double', 'YSW1.txt', 'y1');
 save('-ascii', '-double', 'YSW2.txt', 'y2');
 disp('done');
 )";
-  const std::string out = test::runOctave(script, dir);
-  ASSERT_NE(out.find("done"), std::string::npos) << out;
+  MAXQ_RUN_OCTAVE(octaveRun, script, dir);
+  const std::string out = octaveRun.out;
+  MAXQ_VERIFY_NE(out.find("done"), std::string::npos, out);
 
   LinearSimOptions foh, cvode;
   cvode.method = LinearSimOptions::Method::Cvode;
@@ -138,8 +144,8 @@ disp('done');
     const auto b = simulateLinear(systems[i], t, inputs[i], cvode);
     const double ea = test::relativeError(a.y, ref), eb = test::relativeError(b.y, ref);
     std::printf("case %zu (n=%d): FOH vs lsim %.2e, CVODE vs lsim %.2e\n", i + 1, cases[i].n, ea, eb);
-    EXPECT_LE(ea, 1e-9) << "exact FOH, case " << i + 1;
-    EXPECT_LE(eb, 1e-6) << "CVODE, case " << i + 1;
+    MAXQ_VERIFY_LE(ea, 1e-9, "exact FOH, case " << i + 1);
+    MAXQ_VERIFY_LE(eb, 1e-6, "CVODE, case " << i + 1);
   }
 
   // The switch: the simulator's rows 0..399 are segment 1, rows 400..1000 segment 2 (the row at
@@ -160,20 +166,20 @@ disp('done');
     o.outputInterval = 0.01;
     o.integrator.method = method;
     const auto r = simulate(sc, o);
-    ASSERT_EQ(r.t.size(), 1001);
+    MAXQ_VERIFY_EQ(r.t.size(), 1001);
     const MatrixXd y1 = test::readAsciiMatrix(dir + "/YSW1.txt"), y2 = test::readAsciiMatrix(dir + "/YSW2.txt");
-    ASSERT_EQ(y1.rows(), 401);
-    ASSERT_EQ(y2.rows(), 601);
+    MAXQ_VERIFY_EQ(y1.rows(), 401);
+    MAXQ_VERIFY_EQ(y2.rows(), 601);
     const double e1 = test::relativeError(r.y.topRows(400), y1.topRows(400));
     const double e2 = test::relativeError(r.y.bottomRows(601), y2);
     std::printf("switch (%s): segment 1 %.2e, segment 2 %.2e\n", methodName(method).c_str(), e1, e2);
-    EXPECT_LE(e1, tol);
-    EXPECT_LE(e2, tol);
-    ASSERT_EQ(r.switches.size(), 1u);
-    EXPECT_EQ(r.switches[0].carried.size(), 6u);
-    EXPECT_EQ(r.switches[0].givenInitial, std::vector<std::string>{"n1"});
-    EXPECT_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"n2"});
-    EXPECT_EQ(r.switches[0].dropped, (std::vector<std::string>{"s1", "s2"}));
+    MAXQ_VERIFY_LE(e1, tol);
+    MAXQ_VERIFY_LE(e2, tol);
+    MAXQ_VERIFY_EQ(r.switches.size(), 1u);
+    MAXQ_VERIFY_EQ(r.switches[0].carried.size(), 6u);
+    MAXQ_VERIFY_EQ(r.switches[0].givenInitial, std::vector<std::string>{"n1"});
+    MAXQ_VERIFY_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"n2"});
+    MAXQ_VERIFY_EQ(r.switches[0].dropped, (std::vector<std::string>{"s1", "s2"}));
     }
   }
 
@@ -196,8 +202,10 @@ disp('done');
       o.integrator.method = method;
       const auto r = simulate(sc, o);
       const VectorXd yEnd = r.y.bottomRows(1).transpose();
-      EXPECT_TRUE(test::matricesNear(yEnd, G * a, 1e-6)) << "case " << i + 1 << " " << methodName(method) << "\n"
-                                                          << yEnd.transpose() << "\nvs\n" << (G * a).transpose();
+      MAXQ_VERIFY_MATRIX_NEAR(yEnd, G * a, 1e-6, "case " << i + 1 << " " << methodName(method) << "\n" << yEnd.transpose() << "\nvs\n" << (G * a).transpose());
     }
   }
 }
+
+QTEST_GUILESS_MAIN(TestSimOctave)
+#include "test_sim_octave.moc"

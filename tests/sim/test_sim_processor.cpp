@@ -1,7 +1,6 @@
 // The SIMULATION dataset: the complete example of docs/file-formats/simulation.md, run through
 // the processor table and through `maxq-cli simulate`, checked against the closed-form solution;
 // malformed lines report their line.
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
@@ -12,7 +11,7 @@
 #include "project/run_context.hpp"
 #include "project/sim_processor.hpp"
 #include "sim/input_table.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 using namespace maxq;
 using Eigen::MatrixXd;
@@ -36,12 +35,14 @@ StateSpace lagLoop(double tau, double k, const std::string& title) {
   return s;
 }
 
-std::string docExample() {
+// The SIMULATION example of docs/file-formats/simulation.md into `text`; fails the calling test
+// when the docs have none.
+void docExample(std::string& text) {
   const std::string doc = test::readFile(test::sourceDir() + "/docs/file-formats/simulation.md");
   const auto a = doc.find("```text\nSIMULATION");
-  EXPECT_NE(a, std::string::npos);
+  MAXQ_VERIFY_NE(a, std::string::npos);
   const auto b = doc.find("```", a + 7);
-  return doc.substr(a + 8, b - a - 8);
+  text = doc.substr(a + 8, b - a - 8);
 }
 
 double analytic(double t) {
@@ -56,18 +57,28 @@ double analytic(double t) {
 
 }  // namespace
 
-TEST(SimulationDataset, DocExampleThroughProcessorAndCli) {
+class TestSimProcessor : public QObject {
+  Q_OBJECT
+ private slots:
+  void docExampleThroughProcessorAndCli();
+  void malformedLinesNameTheirLine();
+};
+
+void TestSimProcessor::docExampleThroughProcessorAndCli() {
   const std::string dir = test::freshTempDir("sim_dataset");
-  test::writeFile(dir + "/lag.Inp", docExample());
+  std::string example;
+  docExample(example);
+  if (QTest::currentTestFailed()) return;
+  test::writeFile(dir + "/lag.Inp", example);
   QdrFile qdr;
   qdr.putSystem(lagLoop(0.5, 4, "Lag Loop Nominal"), false);
   qdr.putSystem(lagLoop(1.0, 4, "Lag Loop Slow"), false);
   Diagnostics d;
-  ASSERT_TRUE(qdr.save(dir + "/lag.Qdr", d)) << d.toString();
+  QVERIFY2(qdr.save(dir + "/lag.Qdr", d), MAXQ_MSG(d.toString()));
   const InpFile inp = readInpFile(dir + "/lag.Inp", d);
-  ASSERT_FALSE(d.hasErrors()) << d.toString();
-  ASSERT_EQ(inp.datasets.size(), 1u);
-  ASSERT_EQ(inp.datasets[0].keyword, "SIMULATION");
+  QVERIFY2(!d.hasErrors(), MAXQ_MSG(d.toString()));
+  MAXQ_VERIFY_EQ(inp.datasets.size(), 1u);
+  MAXQ_VERIFY_EQ(inp.datasets[0].keyword, "SIMULATION");
 
   // Through the processor table (as a batch run would).
   std::ostringstream log;
@@ -77,38 +88,37 @@ TEST(SimulationDataset, DocExampleThroughProcessorAndCli) {
   ctx.projectDir = dir;
   ctx.diag = &d;
   ctx.log = &log;
-  ASSERT_TRUE(runDataset(inp.datasets[0], ctx)) << d.toString();
-  EXPECT_NE(log.str().find("'command' at upper limit 1 for 0.693147 s"), std::string::npos) << log.str();
-  EXPECT_NE(log.str().find("1 states carried"), std::string::npos) << log.str();
+  QVERIFY2(runDataset(inp.datasets[0], ctx), MAXQ_MSG(d.toString()));
+  MAXQ_VERIFY_NE(log.str().find("'command' at upper limit 1 for 0.693147 s"), std::string::npos, log.str());
+  MAXQ_VERIFY_NE(log.str().find("1 states carried"), std::string::npos, log.str());
   Diagnostics e;
   const InputTable out = readInputTableCsv(dir + "/lag_loop.csv", e);  // same CSV layout
-  ASSERT_FALSE(e.hasErrors()) << e.toString();
-  EXPECT_EQ(out.names, (std::vector<std::string>{"y (ft)", "v (ft)"}));
-  EXPECT_EQ(test::readFile(dir + "/lag_loop.csv").substr(0, 20), "t (s),y (ft),v (ft)\n");
+  QVERIFY2(!e.hasErrors(), MAXQ_MSG(e.toString()));
+  MAXQ_VERIFY_EQ(out.names, (std::vector<std::string>{"y (ft)", "v (ft)"}));
+  MAXQ_VERIFY_EQ(test::readFile(dir + "/lag_loop.csv").substr(0, 20), "t (s),y (ft),v (ft)\n");
   double err = 0;
   for (int i = 0; i < out.npoints(); ++i) {
     err = std::max(err, std::abs(out.u(i, 0) - analytic(out.t(i))));
     const double v = std::min(1.0, 4 * (1 - analytic(out.t(i))));
-    EXPECT_NEAR(out.u(i, 1), v, 1e-6) << out.t(i);
+    MAXQ_VERIFY_NEAR(out.u(i, 1), v, 1e-6, out.t(i));
   }
-  EXPECT_LT(err, 1e-8);
-  EXPECT_DOUBLE_EQ(out.t(out.npoints() - 1), 3.0);
+  MAXQ_VERIFY_LT(err, 1e-8);
+  MAXQ_VERIFY_DOUBLE_EQ(out.t(out.npoints() - 1), 3.0);
 
   // Through the CLI, with --csv.
   std::ostringstream o, x;
   const int rc = cli::runCli({"simulate", dir + "/lag.Inp", "--dataset", "Lag loop with a limited command", "--csv",
                               dir + "/cli.csv"},
                              o, x);
-  ASSERT_EQ(rc, 0) << x.str();
-  EXPECT_EQ(test::readFile(dir + "/cli.csv"), test::readFile(dir + "/lag_loop.csv"));
-  EXPECT_NE(o.str().find("Simulation: Lag loop with a limited command"), std::string::npos);
+  MAXQ_VERIFY_EQ(rc, 0, x.str());
+  MAXQ_VERIFY_EQ(test::readFile(dir + "/cli.csv"), test::readFile(dir + "/lag_loop.csv"));
+  MAXQ_VERIFY_NE(o.str().find("Simulation: Lag loop with a limited command"), std::string::npos);
   std::ostringstream o2, x2;
-  EXPECT_EQ(cli::runCli({"simulate", dir + "/lag.Inp", "--dataset", "Nope", "--csv", dir + "/c.csv"}, o2, x2), 1);
-  EXPECT_NE(x2.str().find("no SIMULATION dataset titled 'Nope'; the file has:\n  Lag loop"), std::string::npos)
-      << x2.str();
+  MAXQ_VERIFY_EQ(cli::runCli({"simulate", dir + "/lag.Inp", "--dataset", "Nope", "--csv", dir + "/c.csv"}, o2, x2), 1);
+  MAXQ_VERIFY_NE(x2.str().find("no SIMULATION dataset titled 'Nope'; the file has:\n  Lag loop"), std::string::npos, x2.str());
 }
 
-TEST(SimulationDataset, MalformedLinesNameTheirLine) {
+void TestSimProcessor::malformedLinesNameTheirLine() {
   QdrFile qdr;
   qdr.putSystem(lagLoop(0.5, 4, "Lag Loop Nominal"), false);
   const std::string text =
@@ -123,9 +133,9 @@ TEST(SimulationDataset, MalformedLinesNameTheirLine) {
       "-----\n";
   Diagnostics d;
   const InpFile inp = parseInpText(text, "bad.Inp", d);
-  ASSERT_EQ(inp.datasets.size(), 1u) << d.toString();
+  MAXQ_VERIFY_EQ(inp.datasets.size(), 1u, d.toString());
   SimulationSpec spec;
-  EXPECT_FALSE(parseSimulationDataset(inp.datasets[0], qdr, "", d, spec));
+  QVERIFY(!parseSimulationDataset(inp.datasets[0], qdr, "", d, spec));
   const std::string s = d.toString();
   for (const char* m : {"bad.Inp:3: error: system 'No Such System' is not in the systems file",
                         "bad.Inp:4: error: expected 4 to 5 comma-separated values",
@@ -134,5 +144,8 @@ TEST(SimulationDataset, MalformedLinesNameTheirLine) {
                         "bad.Inp:7: error: value 1 (duration): 'abc' is not a number",
                         "bad.Inp:8: error: unknown line 'Colour'",
                         "bad.Inp:2: error: simulation 'Bad' has no 'Output Interval (sec)' line"})
-    EXPECT_NE(s.find(m), std::string::npos) << m << "\n" << s;
+    MAXQ_VERIFY_NE(s.find(m), std::string::npos, m << "\n" << s);
 }
+
+QTEST_GUILESS_MAIN(TestSimProcessor)
+#include "test_sim_processor.moc"

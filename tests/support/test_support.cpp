@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include "project/batch.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -135,6 +137,109 @@ Eigen::MatrixXd readAsciiMatrix(const std::string& path) {
     for (size_t j = 0; j < rows[i].size() && j < rows[0].size(); ++j)
       m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
   return m;
+}
+
+}  // namespace maxq::test
+
+namespace maxq::test {
+
+namespace {
+thread_local std::vector<std::string> traceStack;
+}
+
+ScopedTrace::ScopedTrace(const std::string& what, const char* file, int line) {
+  traceStack.push_back(what + " (" + file + ":" + std::to_string(line) + ")");
+}
+ScopedTrace::~ScopedTrace() { traceStack.pop_back(); }
+
+std::string traceContext() {
+  if (traceStack.empty()) return {};
+  std::string s = " [where: ";
+  for (size_t i = 0; i < traceStack.size(); ++i) s += (i ? "; " : "") + traceStack[i];
+  return s + "]";
+}
+
+std::string comparisonFailure(const char* lhsExpr, const char* op, const char* rhsExpr,
+                              const std::string& lhs, const std::string& rhs) {
+  return std::string("'") + lhsExpr + " " + op + " " + rhsExpr + "' failed:\n   left:  " + lhs +
+         "\n   right: " + rhs;
+}
+
+std::optional<std::string> ulpMismatch(double a, double b) {
+  // Map the doubles to a monotone integer line (sign-and-magnitude to biased) and allow 4 steps.
+  auto biased = [](double x) {
+    std::uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    const std::uint64_t sign = std::uint64_t{1} << 63;
+    return (u & sign) ? ~u + 1 : u | sign;
+  };
+  if (!std::isnan(a) && !std::isnan(b)) {
+    const std::uint64_t x = biased(a), y = biased(b);
+    const std::uint64_t d = x > y ? x - y : y - x;
+    if (d <= 4) return std::nullopt;
+    return "actual " + num(a) + ", expected " + num(b) + ", " + std::to_string(d) +
+           " ulps apart (> 4)";
+  }
+  return "actual " + num(a) + ", expected " + num(b) + " (NaN)";
+}
+
+int Csv::col(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i].rfind(name + " (", 0) == 0 || header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+Csv readCsv(const std::string& path) {
+  Csv c;
+  if (!fs::exists(path)) {
+    c.error = path + ": no such file";
+    return c;
+  }
+  std::istringstream in(readFile(path));
+  std::string line;
+  std::getline(in, line);
+  c.headerLine = line;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) c.header.push_back(h);
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    std::vector<double> r;
+    std::stringstream ls(line);
+    for (std::string v; std::getline(ls, v, ',');) {
+      try {
+        r.push_back(std::stod(v));
+      } catch (const std::exception&) {
+        if (c.error.empty())
+          c.error = path + ":" + std::to_string(lineNo) + ": not a number: '" + v + "'";
+        r.push_back(NAN);
+      }
+    }
+    c.rows.push_back(r);
+  }
+  return c;
+}
+
+}  // namespace maxq::test
+
+namespace maxq::test {
+
+ExampleBatch runExampleBatch(const std::string& scratchName) {
+  ExampleBatch r;
+  r.dir = freshTempDir(scratchName);
+  const fs::path src = fs::path(sourceDir()) / "data/examples/multi-engine-rlb";
+  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) {
+    std::error_code ec;
+    fs::copy_file(src / f, fs::path(r.dir) / f, ec);
+    if (ec) r.errors += (src / f).string() + ": cannot copy: " + ec.message() + "\n";
+  }
+  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) {
+    BatchOptions o;
+    o.overwrite = true;
+    BatchResult b = runBatch((fs::path(r.dir) / f).string(), o);
+    if (!b.ok) r.errors += std::string(f) + ":\n" + b.diagnostics.toString();
+  }
+  return r;
 }
 
 }  // namespace maxq::test

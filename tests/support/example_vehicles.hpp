@@ -1,6 +1,7 @@
-// Test vehicles: the reference's d.3 pitch case (analytic values U1-U11) and a 9-engine,
-// 6-tank vehicle like the seed's Shuttle with a liquid reusable booster (also used by
-// bench/bench_vehicle.cpp). Numbers other than the seed's are plausible choices, not data.
+// Test vehicles: a one-engine, one-tank pitch case with analytic values, and a 9-engine, 6-tank
+// vehicle like the Shuttle with a liquid reusable booster of the Flixan Multi-Engine First-Stage
+// Liquid Booster example (also used by bench/bench_vehicle.cpp). Numbers other than the
+// example's are plausible choices, not data.
 #pragma once
 
 #include <cmath>

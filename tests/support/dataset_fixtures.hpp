@@ -9,7 +9,7 @@
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 #include "random_systems.hpp"
-#include "test_util.hpp"
+#include "test_support.hpp"
 
 namespace maxq::test {
 
