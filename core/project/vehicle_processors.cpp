@@ -5,6 +5,10 @@
 #include <iomanip>
 #include <sstream>
 
+#include <filesystem>
+
+#include "vehicle/flex_modes.hpp"
+#include "vehicle/modal_data.hpp"
 #include "vehicle/slosh_sp106.hpp"
 #include "vehicle/vehicle_model.hpp"
 
@@ -43,6 +47,10 @@ const InpLine* readNumbers(DatasetReader& rd, int count, std::vector<double>& ou
 }
 
 Eigen::Vector3d vec3(const std::vector<double>& v, size_t k = 0) { return {v[k], v[k + 1], v[k + 2]}; }
+
+bool startsWithWord(const std::string& label, const std::string& prefix) {
+  return label.size() >= prefix.size() && equalsIgnoreCase(label.substr(0, prefix.size()), prefix);
+}
 
 bool onOff(const std::string& value, bool& out) {
   if (equalsIgnoreCase(value, "on") || equalsIgnoreCase(value, "yes")) return out = true, true;
@@ -140,6 +148,128 @@ bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& ra
     return false;
   }
   return true;
+}
+
+// Node ids after the ':' of `line`: exactly `count` integers ("none" when count is 0).
+bool nodeIds(const InpLine& line, DatasetReader& rd, size_t count, std::vector<int>& out, const std::string& what) {
+  out.clear();
+  if (!rd.requireColon(line, what)) return false;
+  if (count == 0 && line.values.size() == 1 && equalsIgnoreCase(line.values[0], "none")) return true;
+  if (line.values.size() != count) {
+    rd.diagnostics().error(rd.at(line), "expected " + std::to_string(count) + " node id(s) (" + what + ") after ':', found " +
+                                            std::to_string(line.values.size()) + (count == 0 ? " (write 'none')" : ""));
+    return false;
+  }
+  for (const auto& t : line.values) {
+    double d = 0;
+    if (!parseNumber(t, d) || d != std::floor(d) || std::abs(d) > 1e9) {
+      rd.diagnostics().error(rd.at(line), "expected integer node ids in " + what + ", found " + q(t));
+      return false;
+    }
+    out.push_back(static_cast<int>(d));
+  }
+  return true;
+}
+
+// "All", "List 1 3 5-7", "Band 1.0 8.0 Hz" (or rad/s), "Largest 8".
+bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s) {
+  s = ModeSelection{};
+  s.where = rd.at(line);
+  Diagnostics& diag = rd.diagnostics();
+  const std::string usage = " (expected All, List <modes and ranges>, Band <f1> <f2> Hz|rad/s, or Largest <N>)";
+  if (!rd.requireColon(line, "the mode selection")) return false;
+  const auto& v = line.values;
+  if (v.empty()) {
+    diag.error(s.where, "expected a mode selection after ':'" + usage);
+    return false;
+  }
+  const std::string k = v[0];
+  if (equalsIgnoreCase(k, "All") && v.size() == 1) {
+    s.kind = ModeSelection::Kind::All;
+    return true;
+  }
+  if (equalsIgnoreCase(k, "Largest") && v.size() == 2) {
+    double n = 0;
+    if (!parseNumber(v[1], n) || n != std::floor(n) || n < 1 || n > 100000) {
+      diag.error(s.where, "Largest needs a mode count >= 1, found " + q(v[1]));
+      return false;
+    }
+    s.kind = ModeSelection::Kind::Largest;
+    s.count = static_cast<int>(n);
+    return true;
+  }
+  if (equalsIgnoreCase(k, "Band") && v.size() == 4) {
+    double a = 0, b = 0;
+    const bool hz = equalsIgnoreCase(v[3], "Hz");
+    if (!parseNumber(v[1], a) || !parseNumber(v[2], b) || !(a >= 0) || !(b > a) ||
+        !(hz || equalsIgnoreCase(v[3], "rad/s") || equalsIgnoreCase(v[3], "rad/sec"))) {
+      diag.error(s.where, "Band needs 0 <= f1 < f2 and a unit Hz or rad/s, found " + q(line.valueText));
+      return false;
+    }
+    s.kind = ModeSelection::Kind::Band;
+    s.omegaMin = hz ? 2 * M_PI * a : a;
+    s.omegaMax = hz ? 2 * M_PI * b : b;
+    return true;
+  }
+  if (equalsIgnoreCase(k, "List") && v.size() >= 2) {
+    s.kind = ModeSelection::Kind::List;
+    for (size_t i = 1; i < v.size(); ++i) {
+      const auto dash = v[i].find('-', 1);
+      double a = 0, b = 0;
+      const bool good = dash == std::string::npos ? parseNumber(v[i], a) && (b = a, true)
+                                                  : parseNumber(v[i].substr(0, dash), a) && parseNumber(v[i].substr(dash + 1), b);
+      if (!good || a != std::floor(a) || b != std::floor(b) || b < a || b - a > 100000) {
+        diag.error(s.where, "expected mode numbers or ranges like 3-7 in the mode list, found " + q(v[i]));
+        return false;
+      }
+      for (int m = static_cast<int>(a); m <= static_cast<int>(b); ++m) {
+        if (std::find(s.list.begin(), s.list.end(), m) != s.list.end()) {
+          diag.error(s.where, "mode " + std::to_string(m) + " is listed twice");
+          return false;
+        }
+        s.list.push_back(m);
+      }
+    }
+    return true;
+  }
+  diag.error(s.where, "unknown mode selection " + q(line.valueText) + usage);
+  return false;
+}
+
+// The optional flexibility lines at the end of a vehicle dataset (docs/file-formats/vehicle.md):
+// modal-data file, gimbal nodes, tank nodes, sensor nodes, mode selection. Reads the modal file
+// (relative to the input file's folder), resolves the shapes and applies the selection.
+void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  FlexData& fx = v.flex;
+  fx.enabled = true;
+  if (const InpLine* l = rd.next("the modal data file")) {
+    fx.whereFile = rd.at(*l);
+    rd.text(*l, fx.modalFile, "the modal data file name");
+  }
+  if (const InpLine* l = rd.next("the flex node of each engine gimbal")) {
+    fx.whereGimbals = rd.at(*l);
+    nodeIds(*l, rd, v.engines.size(), fx.gimbalNodes, "the node of each engine gimbal");
+  }
+  if (const InpLine* l = rd.next("the flex node of each slosh tank")) {
+    fx.whereTanks = rd.at(*l);
+    nodeIds(*l, rd, v.tanks.size(), fx.tankNodes, "the node of each slosh tank");
+  }
+  if (const InpLine* l = rd.next("the flex nodes of the gyro, attitude sensor and accelerometer")) {
+    fx.whereSensors = rd.at(*l);
+    std::vector<int> s;
+    if (nodeIds(*l, rd, 3, s, "the gyro, attitude sensor and accelerometer nodes"))
+      fx.gyroNode = s[0], fx.attitudeNode = s[1], fx.accelNode = s[2];
+  }
+  if (const InpLine* l = rd.next("the mode selection (All, List .., Band f1 f2 Hz, Largest N)")) parseModeSelection(*l, rd, fx.selection);
+  if (diag.errorCount() > before || fx.modalFile.empty()) return;
+  std::filesystem::path p(fx.modalFile);
+  if (p.is_relative()) p = std::filesystem::path(ds.where.file).parent_path() / p;
+  fx.modalPath = p.lexically_normal().string();
+  ModalData data;
+  if (!readModalFile(fx.modalPath, fx.whereFile, data, diag)) return;
+  if (!resolveFlexModes(v, data, diag)) return;
+  selectFlexModes(v, diag);
 }
 
 void extraLines(DatasetReader& rd, const Dataset& ds) {
@@ -295,6 +425,10 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag) {
   v.sensors.accelerometer = vec3(n);
   R(3, "gyro location X Y Z", &v.sensors.whereGyro);
   v.sensors.gyro = vec3(n);
+  if (!ended) {
+    const InpLine* l = rd.peek();
+    if (l && startsWithWord(l->label, "Modal Data File")) parseFlexLines(rd, ds, v, diag);
+  }
   if (!ended) extraLines(rd, ds);
 
   if (diag.errorCount() == before) diag.append(validate(v));
@@ -312,7 +446,8 @@ bool processFlightVehicleDataset(const Dataset& ds, RunContext& ctx) {
     return false;
   }
   ctx.logLine("Flight Vehicle: " + ds.title + " (" + std::to_string(g.nstates()) + " states, " +
-              std::to_string(g.ninputs()) + " inputs, " + std::to_string(g.noutputs()) + " outputs)");
+              std::to_string(g.ninputs()) + " inputs, " + std::to_string(g.noutputs()) + " outputs" +
+              (v.flex.modes.empty() ? std::string() : ", " + std::to_string(v.flex.modes.size()) + " bending modes") + ")");
   return ctx.saveSystem(std::move(g), ds.titleWhere);
 }
 

@@ -145,6 +145,27 @@ Diagnostics validate(const VehicleData& v) {
               "slosh frequencies scale with sqrt(Ax/g0): the sensed axial acceleration Ax must be > 0, found " +
                   num(fc.Ax));
   }
+
+  // Flexibility (docs/model.md#flexible-vehicle).
+  for (const FlexMode& fm : v.flex.modes) {
+    const SourceLocation at = firstKnown({fm.where, v.flex.whereFile, v.whereTitle});
+    const std::string who = "bending mode " + std::to_string(fm.number);
+    if (!(fm.omega > 0.0)) d.error(at, who + ": frequency must be > 0 rad/s, found " + num(fm.omega));
+    if (!(fm.damping >= 0.0 && fm.damping < 1.0)) d.error(at, who + ": damping must be in [0, 1), found " + num(fm.damping));
+    if (!(fm.genMass > 0.0)) d.error(at, who + ": generalized mass must be > 0 slug, found " + num(fm.genMass));
+    if (fm.phiGimbal.size() != v.engines.size() || fm.sigmaGimbal.size() != v.engines.size() ||
+        fm.phiTank.size() != v.tanks.size()) {
+      d.error(at, who + ": needs one gimbal shape per engine (" + std::to_string(v.engines.size()) +
+                      ") and one tank shape per slosh tank (" + std::to_string(v.tanks.size()) + ")");
+      continue;
+    }
+    bool finite = fm.sigmaGyro.allFinite() && fm.sigmaAttitude.allFinite() && fm.phiAccel.allFinite() &&
+                  fm.sigmaAccel.allFinite();
+    for (const auto& s : fm.phiGimbal) finite = finite && s.allFinite();
+    for (const auto& s : fm.sigmaGimbal) finite = finite && s.allFinite();
+    for (const auto& s : fm.phiTank) finite = finite && s.allFinite();
+    if (!finite) d.error(at, who + ": a mode shape is not finite (NaN or infinite)");
+  }
   return d;
 }
 

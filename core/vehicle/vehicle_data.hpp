@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/diagnostics.hpp"
+#include "vehicle/flex_data.hpp"
 
 namespace maxq {
 
@@ -130,6 +131,7 @@ struct VehicleData {
   std::vector<Engine> engines;
   std::vector<SloshTank> tanks;
   SensorData sensors;
+  FlexData flex;  // structural bending modes (flex.modes empty: rigid vehicle)
   SourceLocation whereEngineCount, whereTankCount;
 
   // Engine indices (0-based) that have pitch/yaw inputs, and those that have a throttle input.
@@ -144,6 +146,8 @@ struct VehicleData {
 // attitude, slosh data out of range (mass <= 0, frequency or damping < 0, total slosh mass >= m,
 // A_x0 <= 0 with tanks). Warnings: A_x0 larger than the thrust acceleration sum(T d_x)/m (that
 // would need negative drag), a throttling engine without throttle range, S/c/b <= 0.
+// Flexible vehicle: every selected mode needs omega > 0, 0 <= zeta < 1, M > 0, finite shapes
+// and one gimbal shape per engine and one tank shape per tank.
 Diagnostics validate(const VehicleData& vehicle);
 
 }  // namespace maxq

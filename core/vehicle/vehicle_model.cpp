@@ -20,6 +20,7 @@ enum StateIndex { P = 0, Q, R, PHI, THETA, PSI, ALPHA, BETA, kRigidStates };
 struct Layout {
   int n = 0, m = 0, N = 0;
   int numTanks = 0;
+  int numModes = 0;  // selected bending modes (docs/model.md#flexible-vehicle)
   std::vector<int> dp, dy, thr, ddp, ddy;  // input index per engine (-1 when absent)
   int gust = -1;
   int numEffectors = 0;
@@ -27,12 +28,14 @@ struct Layout {
   int xd(int i) const { return n + i; }
   int u(int k) const { return 2 * n + k; }
   int tank(int j, int k) const { return kRigidStates + 4 * j + k; }  // k: 0 y, 1 ydot, 2 z, 3 zdot
+  int mode(int i, int k) const { return kRigidStates + 4 * numTanks + 2 * i + k; }  // k: 0 eta, 1 etadot
 };
 
 Layout makeLayout(const VehicleData& v) {
   Layout L;
   L.numTanks = static_cast<int>(v.tanks.size());
-  L.n = kRigidStates + 4 * L.numTanks;
+  L.numModes = static_cast<int>(v.flex.modes.size());
+  L.n = kRigidStates + 4 * L.numTanks + 2 * L.numModes;
   const int ne = static_cast<int>(v.engines.size());
   L.dp.assign(ne, -1);
   L.dy.assign(ne, -1);
@@ -84,9 +87,15 @@ EngineFrame engineFrame(const Engine& e) {
 }
 
 // Engine force and moment perturbations about the CG (b.9 with correction E4), 3 x N each.
-void engineForms(const VehicleData& v, const Layout& L, Forms& F, Forms& M) {
+// Flexible vehicle: the follower-thrust force T (sigma(G) eta) x d at each gimbal is included, and
+// `perForce` / `perGimbalMoment` (when given) receive each engine's force and its moment about
+// its own gimbal point (the nozzle reactions), the loads the modal equations project.
+void engineForms(const VehicleData& v, const Layout& L, Forms& F, Forms& M,
+                 std::vector<Forms>* perForce = nullptr, std::vector<Forms>* perGimbalMoment = nullptr) {
   F = Forms::Zero(3, L.N);
   M = Forms::Zero(3, L.N);
+  if (perForce) perForce->assign(v.engines.size(), Forms::Zero(3, L.N));
+  if (perGimbalMoment) perGimbalMoment->assign(v.engines.size(), Forms::Zero(3, L.N));
   const Eigen::Vector3d xhat = Eigen::Vector3d::UnitX();
   const double Ax0 = v.flight.Ax;
   for (size_t i = 0; i < v.engines.size(); ++i) {
@@ -97,25 +106,34 @@ void engineForms(const VehicleData& v, const Layout& L, Forms& F, Forms& M) {
     const double T = e.thrustNominal;
     const double mel = e.nozzleMass * e.cgToGimbal;
     const Eigen::Vector3d fp = f.ep.cross(f.d), fy = f.ey.cross(f.d);
-    auto addForce = [&](int col, const Eigen::Vector3d& force) {
-      F.col(L.u(col)) += force;
-      M.col(L.u(col)) += Sg * force;
+    auto addForceAt = [&](int w, const Eigen::Vector3d& force) {  // w: column of [x; xdot; u]
+      F.col(w) += force;
+      M.col(w) += Sg * force;
+      if (perForce) (*perForce)[i].col(w) += force;
     };
+    auto addGimbalMoment = [&](int w, const Eigen::Vector3d& moment) {
+      M.col(w) += moment;
+      if (perGimbalMoment) (*perGimbalMoment)[i].col(w) += moment;
+    };
+    auto addForce = [&](int col, const Eigen::Vector3d& force) { addForceAt(L.u(col), force); };
     if (L.dp[i] >= 0) {
       addForce(L.dp[i], T * fp);
       addForce(L.dy[i], T * fy);
       if (v.options.nozzleMassMoment) {
-        M.col(L.u(L.dp[i])) += mel * Ax0 * fp.cross(xhat);
-        M.col(L.u(L.dy[i])) += mel * Ax0 * fy.cross(xhat);
+        addGimbalMoment(L.u(L.dp[i]), mel * Ax0 * fp.cross(xhat));
+        addGimbalMoment(L.u(L.dy[i]), mel * Ax0 * fy.cross(xhat));
       }
     }
     if (L.ddp[i] >= 0) {
       addForce(L.ddp[i], mel * fp);
       addForce(L.ddy[i], mel * fy);
-      M.col(L.u(L.ddp[i])) -= e.nozzleInertia * f.ep;
-      M.col(L.u(L.ddy[i])) -= e.nozzleInertia * f.ey;
+      addGimbalMoment(L.u(L.ddp[i]), -e.nozzleInertia * f.ep);
+      addGimbalMoment(L.u(L.ddy[i]), -e.nozzleInertia * f.ey);
     }
     if (L.thr[i] >= 0) addForce(L.thr[i], T * f.d);
+    // Follower thrust: the nozzle rides on the local structure, Delta d = (sum sigma_j(G) eta_j) x d.
+    for (int j = 0; j < L.numModes; ++j)
+      addForceAt(L.x(L.mode(j, 0)), T * v.flex.modes[j].sigmaGimbal[i].cross(f.d));
   }
 }
 
@@ -126,6 +144,11 @@ std::string engineLabel(const VehicleData& v, int i) {
 }
 
 }  // namespace
+
+EngineAxes engineAxes(const Engine& e) {
+  const EngineFrame f = engineFrame(e);
+  return {f.d, f.ep, f.ey};
+}
 
 double scaledSloshFrequency(double omega1g, double Ax) {
   return omega1g * std::sqrt(std::max(0.0, Ax) / kG0);
@@ -204,7 +227,21 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
 
   // ---- engines (b.9, E4) ----
   Forms Feng, Meng;
-  engineForms(v, L, Feng, Meng);
+  std::vector<Forms> engForce, engGimbalMoment;
+  engineForms(v, L, Feng, Meng, &engForce, &engGimbalMoment);
+
+  // ---- local structural motion (docs/model.md#flexible-vehicle), 3 x N forms, zero when rigid ----
+  // etaAt(phi): sum_i phi_i eta_i; rate: sum_i phi_i etadot_i; accel: sum_i phi_i etaddot_i.
+  const auto& modes = v.flex.modes;
+  auto modalSum = [&](auto shapeOf, int kind) {  // kind 0: eta, 1: etadot, 2: etaddot
+    Forms f = Forms::Zero(3, N);
+    for (int i = 0; i < L.numModes; ++i) {
+      const Eigen::Vector3d s = shapeOf(modes[i]);
+      const int col = kind == 0 ? L.x(L.mode(i, 0)) : kind == 1 ? L.x(L.mode(i, 1)) : L.xd(L.mode(i, 1));
+      f.col(col) += s;
+    }
+    return f;
+  };
 
   // ---- gravity perturbation per unit mass, g_B = g[-sin th, sin ph cos th, cos ph cos th] ----
   Forms dg = Forms::Zero(3, N);
@@ -267,13 +304,30 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   // Slosh: sddot + 2 zeta w sdot + w^2 s = -[A_O + wdot x l_s], A_O = a_O - dg.
   for (int j = 0; j < L.numTanks; ++j) {
     const SloshTank& t = v.tanks[j];
-    const Forms drive = aO - dg - skew(t.location - v.mass.cg) * omegaDot;  // wdot x l = -l x wdot
+    Forms drive = aO - dg - skew(t.location - v.mass.cg) * omegaDot;  // wdot x l = -l x wdot
+    if (L.numModes > 0) drive += modalSum([j](const FlexMode& fm) { return fm.phiTank[j]; }, 2);
     const double wy = scaledSloshFrequency(t.freqY1g, Ax0), wz = scaledSloshFrequency(t.freqZ1g, Ax0);
     const int y = L.tank(j, 0), yd = L.tank(j, 1), z = L.tank(j, 2), zd = L.tank(j, 3);
     setRow(y, XD(y) - X(yd));
     setRow(yd, XD(yd) + 2.0 * t.dampingY * wy * X(yd) + wy * wy * X(y) + drive.row(1));
     setRow(z, XD(z) - X(zd));
     setRow(zd, XD(zd) + 2.0 * t.dampingZ * wz * X(zd) + wz * wz * X(z) + drive.row(2));
+  }
+
+  // Bending modes: M (etaddot + 2 zeta w etadot + w^2 eta) = sum_k [phi(G_k).F_k + sigma(G_k).T_k]
+  //                                                       - sum_s phi(S_s).m_s sddot_s
+  for (int i = 0; i < L.numModes; ++i) {
+    const FlexMode& fm = modes[i];
+    Eigen::RowVectorXd Qi = Eigen::RowVectorXd::Zero(N);
+    for (size_t k = 0; k < v.engines.size(); ++k)
+      Qi += fm.phiGimbal[k].transpose() * engForce[k] + fm.sigmaGimbal[k].transpose() * engGimbalMoment[k];
+    for (int j = 0; j < L.numTanks; ++j) {
+      Qi(L.xd(L.tank(j, 1))) -= v.tanks[j].mass * fm.phiTank[j].y();
+      Qi(L.xd(L.tank(j, 3))) -= v.tanks[j].mass * fm.phiTank[j].z();
+    }
+    const int e = L.mode(i, 0), ed = L.mode(i, 1);
+    setRow(e, XD(e) - X(ed));
+    setRow(ed, fm.genMass * (XD(ed) + 2.0 * fm.damping * fm.omega * X(ed) + fm.omega * fm.omega * X(e)) - Qi);
   }
 
   // ---- outputs ----
@@ -288,16 +342,30 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     D.outputs.push_back({std::move(name), std::move(unitText)});
     D.outputText.push_back(std::move(text));
   };
-  out(X(P), "p", "rad/s", "Roll rate gyro p");
-  out(X(Q), "q", "rad/s", "Pitch rate gyro q");
-  out(X(R), "r", "rad/s", "Yaw rate gyro r");
+  // Flexible vehicle: the gyro sees the local rotation rate, the attitude sensor the local rotation
+  // (through the linearized Euler-rate matrix with Euler attitude).
   const bool euler = v.options.attitude == AttitudeKind::Euler;
-  out(X(PHI), "phi", "rad", euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
-  out(X(THETA), "theta", "rad", euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
-  out(X(PSI), "psi", "rad", euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
+  const Forms gyroFlex = modalSum([](const FlexMode& fm) { return fm.sigmaGyro; }, 1);
+  Forms attFlex = modalSum([](const FlexMode& fm) { return fm.sigmaAttitude; }, 0);
+  if (euler) {
+    Eigen::Matrix3d Te;
+    Te << 1.0, sf * st / ct, cf * st / ct, 0.0, cf, -sf, 0.0, sf / ct, cf / ct;
+    attFlex = Te * attFlex;
+  }
+  out(X(P) + gyroFlex.row(0), "p", "rad/s", "Roll rate gyro p");
+  out(X(Q) + gyroFlex.row(1), "q", "rad/s", "Pitch rate gyro q");
+  out(X(R) + gyroFlex.row(2), "r", "rad/s", "Yaw rate gyro r");
+  out(X(PHI) + attFlex.row(0), "phi", "rad", euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
+  out(X(THETA) + attFlex.row(1), "theta", "rad", euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
+  out(X(PSI) + attFlex.row(2), "psi", "rad", euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
   out(alphaA, "alpha", "rad", "Angle of attack, incl. gust (alpha + alpha_gust)");
   out(betaA, "beta", "rad", "Sideslip angle, incl. gust (beta + beta_gust)");
-  const Forms Aa = AO - skew(v.sensors.accelerometer - v.mass.cg) * omegaDot;
+  Forms Aa = AO - skew(v.sensors.accelerometer - v.mass.cg) * omegaDot;
+  if (L.numModes > 0) {  // local modal acceleration, and the sensor axes tilted by the local slope
+    const Forms tilt = modalSum([](const FlexMode& fm) { return fm.sigmaAccel; }, 0);
+    Aa += modalSum([](const FlexMode& fm) { return fm.phiAccel; }, 2) + skew(Eigen::Vector3d(Ax0, 0.0, 0.0)) * tilt;
+    // -(sigma eta) x (A_x0 xhat) = (A_x0 xhat) x (sigma eta)
+  }
   out(Aa.row(2), "Nz", "ft/s^2", "Normal accelerometer Nz (specific force along +z, down)");
   out(Aa.row(1), "Ny", "ft/s^2", "Lateral accelerometer Ny (specific force along +y, right)");
   if (v.options.angularAccelerationOutputs) {
@@ -313,10 +381,15 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
         const EngineFrame f = engineFrame(e);
         const Eigen::Vector3d ek = axis == 0 ? f.ep : f.ey;
         // TL = -I_e e.wdot - m_e l_n [ -(e x d).A_G + A_x0 d_x delta ],  A_G = A_O + wdot x l_g (b.10, E5)
-        const Forms AGv = AO - skew(e.gimbal - v.mass.cg) * omegaDot;  // 3 x N
+        Forms AGv = AO - skew(e.gimbal - v.mass.cg) * omegaDot;  // 3 x N
+        Forms wdotG = omegaDot;  // flexible: + sum phi(G) etaddot, + sum sigma(G) etaddot
+        if (L.numModes > 0) {
+          AGv += modalSum([i](const FlexMode& fm) { return fm.phiGimbal[i]; }, 2);
+          wdotG += modalSum([i](const FlexMode& fm) { return fm.sigmaGimbal[i]; }, 2);
+        }
         const Eigen::Vector3d ekd = ek.cross(f.d);
         const int col = axis == 0 ? L.dp[i] : L.dy[i];
-        Eigen::RowVectorXd tl = -e.nozzleInertia * (ek.transpose() * omegaDot) -
+        Eigen::RowVectorXd tl = -e.nozzleInertia * (ek.transpose() * wdotG) -
                                 e.nozzleMass * e.cgToGimbal * (-(ekd.transpose() * AGv) + Ax0 * f.d.x() * unit(L.u(col)));
         const std::string num = std::to_string(i + 1);
         out(tl, (axis == 0 ? "TLp_" : "TLy_") + num, "ft-lb",
@@ -353,6 +426,14 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     addState(s + "_ydot", "ft/s", "Slosh mass lateral velocity ydot, " + who);
     addState(s + "_z", "ft", "Slosh mass normal displacement z, " + who);
     addState(s + "_zdot", "ft/s", "Slosh mass normal velocity zdot, " + who);
+  }
+  for (int i = 0; i < L.numModes; ++i) {
+    const std::string k = std::to_string(modes[i].number);
+    std::ostringstream f;
+    f.precision(4);
+    f << modes[i].omega / (2.0 * M_PI) << " Hz";
+    addState("eta_" + k, "", "Bending mode " + k + " (" + f.str() + ") modal coordinate eta");
+    addState("etadot_" + k, "1/s", "Bending mode " + k + " (" + f.str() + ") modal rate etadot");
   }
   D.inputs.resize(L.m);
   D.inputText.resize(L.m);

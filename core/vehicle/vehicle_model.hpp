@@ -8,9 +8,12 @@
 //
 // (outputs such as accelerometers, load torques and pdot qdot rdot depend on xdot).
 //
-// States (n = 8 + 4 n_tanks):   p q r (rad/s), phi theta psi (rad), alpha beta (rad),
+// States (n = 8 + 4 n_tanks + 2 n_modes):
+//                               p q r (rad/s), phi theta psi (rad), alpha beta (rad),
 //                               per tank j: slosh<j>_y (ft), slosh<j>_ydot (ft/s),
-//                                           slosh<j>_z (ft), slosh<j>_zdot (ft/s)
+//                                           slosh<j>_z (ft), slosh<j>_zdot (ft/s),
+//                               per selected bending mode k (number in the modal file):
+//                                           eta_<k>, etadot_<k> (docs/model.md#flexible-vehicle)
 // Inputs (m = 2 n_g + n_t [+ 2 n_g] + 1):
 //                               dp_<i> for each gimbaling engine i (rad), then dy_<i> (rad),
 //                               thr_<k> for each throttling engine k (dT/T_nom, dimensionless),
@@ -69,5 +72,11 @@ Eigen::MatrixXd modelEffectiveness(const VehicleDescriptor& desc, const StateSpa
 
 // Slosh frequency of a tank direction at the flight condition: omega_1g sqrt(A_x0 / kG0), rad/s.
 double scaledSloshFrequency(double omega1g, double Ax);
+
+// An engine's thrust direction d and gimbal axes e_p, e_y (unit vectors, body axes; docs/model.md).
+struct EngineAxes {
+  Eigen::Vector3d d, ep, ey;
+};
+EngineAxes engineAxes(const Engine& engine);
 
 }  // namespace maxq
