@@ -18,6 +18,7 @@ int cmdMargins(const Args&, std::ostream& out, std::ostream& err);
 int cmdSigma(const Args&, std::ostream& out, std::ostream& err);
 int cmdAnalyze(const Args&, std::ostream& out, std::ostream& err);
 int cmdPlot(const Args&, std::ostream& out, std::ostream& err);
+int cmdModes(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -34,6 +35,7 @@ const std::vector<Command>& commands() {
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
       {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
       {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
+      {"modes", "Flex Mode Selection: rank a flexible vehicle's bending modes (--select, --save, --json)", cmdModes},
   };
   return table;
 }

@@ -47,6 +47,76 @@ std::vector<int> signalIndices(const std::vector<Signal>& list, const std::vecto
 
 }  // namespace
 
+std::vector<FlexModePole> flexModePoles(const StateSpace& G) {
+  std::vector<FlexModePole> out;
+  auto baseName = [](const std::string& n) {
+    const auto dot = n.rfind('.');
+    return dot == std::string::npos ? n : n.substr(dot + 1);
+  };
+  std::vector<std::pair<std::string, int>> rates;  // (eta name, etadot state index)
+  for (int i = 0; i < G.nstates(); ++i) {
+    const std::string n = baseName(G.states[i].name);
+    if (n.rfind("eta_", 0) != 0) continue;
+    for (int k = 0; k < G.nstates(); ++k)
+      if (baseName(G.states[k].name) == "etadot_" + n.substr(4)) rates.push_back({n, k});
+  }
+  if (rates.empty()) return out;
+  Eigen::EigenSolver<Eigen::MatrixXd> es(G.A, true);
+  const Eigen::VectorXcd ev = es.eigenvalues();
+  const Eigen::MatrixXcd V = es.eigenvectors();
+  for (const auto& [name, k] : rates) {
+    int best = -1;
+    double bestW = 0.0;
+    for (int j = 0; j < ev.size(); ++j) {
+      if (ev(j).imag() <= 0.0) continue;
+      const double c = std::abs(V(k, j)) / V.col(j).norm();
+      if (best < 0 || c > bestW) best = j, bestW = c;
+    }
+    if (best < 0) continue;
+    FlexModePole p;
+    p.mode = name;
+    p.w = std::abs(ev(best));
+    p.zeta = -ev(best).real() / p.w;
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<FlexPeak> findFlexPeaks(const std::vector<FlexModePole>& modes, const BodeData& b) {
+  std::vector<FlexPeak> out;
+  const int n = static_cast<int>(b.w.size());
+  for (const FlexModePole& m : modes) {
+    if (n < 3 || m.w < b.w.front() || m.w > b.w.back()) continue;  // outside the analysed range
+    FlexPeak p;
+    p.mode = m.mode;
+    p.modeW = m.w;
+    p.modeZeta = m.zeta;
+    int best = -1, nearest = 0;
+    for (int k = 0; k < n; ++k) {
+      if (std::abs(b.w[k] - m.w) < std::abs(b.w[nearest] - m.w)) nearest = k;
+      if (k == 0 || k == n - 1 || b.w[k] < 0.9 * m.w || b.w[k] > 1.1 * m.w) continue;
+      if (b.magDb[k] > b.magDb[k - 1] && b.magDb[k] >= b.magDb[k + 1] &&
+          (best < 0 || std::abs(b.w[k] - m.w) < std::abs(b.w[best] - m.w)))
+        best = k;
+    }
+    p.resonant = best >= 0;
+    if (best < 0) best = nearest;
+    p.w = b.w[best];
+    p.magDb = b.magDb[best];
+    double ph = std::fmod(b.phaseDeg[best], 360.0);
+    if (ph > 0) ph -= 360.0;
+    p.phaseDeg = ph;
+    double d = std::fmod(ph + 180.0, 360.0);
+    if (d > 180.0) d -= 360.0;
+    if (d <= -180.0) d += 360.0;
+    p.phaseFrom180 = d;
+    p.gainStabilized = p.magDb < -6.0;
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const FlexPeak& a, const FlexPeak& c) { return a.modeW < c.modeW; });
+  return out;
+}
+
 void LoopAnalysisSpec::validate() const {
   auto bad = [&](const std::string& field, const std::string& value, const std::string& rule) {
     throw MaxqError("LoopAnalysisSpec." + field + " = " + value + ": " + rule, where);
@@ -156,6 +226,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   }
   MarginOptions mo;
   mo.grid = r.w;
+  const std::vector<FlexModePole> flexModes = flexModePoles(*G);
   for (int i = 0; i < M; ++i) {
     LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
     AxisAnalysis ax;
@@ -169,6 +240,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
     }
     ax.bode = bode(li.L, 0, 0, r.w);
     ax.margins = margins(li.L, mo);
+    ax.flexPeaks = findFlexPeaks(flexModes, ax.bode);
     r.axes.push_back(std::move(ax));
   }
 
@@ -277,6 +349,12 @@ std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
       writeMargins(j, a.margins);
       j.key("worst_gm_db").value(worstGm(a.margins));
       j.key("worst_pm_deg").value(worstPm(a.margins));
+      j.key("flex_peaks").beginArray();
+      for (const auto& p : a.flexPeaks)
+        j.beginObject().key("mode").value(p.mode).key("mode_w").value(p.modeW).key("mode_zeta").value(p.modeZeta).key("resonant").value(p.resonant).key("w").value(p.w)
+            .key("mag_db").value(p.magDb).key("phase_deg").value(p.phaseDeg).key("phase_from_180_deg")
+            .value(p.phaseFrom180).key("gain_stabilized").value(p.gainStabilized).endObject();
+      j.endArray();
       j.endObject();
     }
     j.endArray();
@@ -368,6 +446,23 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
       os << "- Singular values, " << s.name << ": peak " << fmt(s.sigma.peak, 4) << " ("
          << fmt(20 * std::log10(s.sigma.peak), 2) << " dB) at " << fmt(s.sigma.wPeak, 4) << " rad/s\n";
   }
+  bool anyFlex = false;
+  for (const auto& r : results)
+    for (const auto& a : r.axes) anyFlex = anyFlex || !a.flexPeaks.empty();
+  if (anyFlex) {
+    os << "\n## Flex\n\nBending-mode peaks of each loop: the local maximum of |L| nearest to each mode's "
+          "open-loop pole (the pole most concentrated on its eta state pair), within 0.9..1.1 of its frequency. Gain-stabilized: peak below -6 dB; "
+          "otherwise the phase at the peak, and its distance from -180 deg, decide.\n";
+    for (const auto& r : results) {
+      os << "\n### " << r.spec.configuration << "\n\n| axis | mode | pole f (Hz) | zeta | peak f (Hz) | |L| (dB) | phase (deg) | from -180 (deg) | |\n"
+         << "|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& a : r.axes)
+        for (const auto& p : a.flexPeaks)
+          os << "| " << a.name << " | " << p.mode << " | " << fmt(p.modeW / (2 * M_PI), 3) << " | " << fmt(p.modeZeta, 4) << " | "
+             << fmt(p.w / (2 * M_PI), 3) << (p.resonant ? "" : " (no peak)") << " | " << fmt(p.magDb, 1) << " | " << fmt(p.phaseDeg, 1) << " | "
+             << fmt(p.phaseFrom180, 1) << " | " << (p.gainStabilized ? "gain-stabilized" : "NOT gain-stabilized") << " |\n";
+    }
+  }
   if (results.size() == 2) {
     os << "\n## Differences (" << results[1].spec.configuration << " minus " << results[0].spec.configuration << ")\n\n";
     for (size_t i = 0; i < M && i < results[1].axes.size(); ++i) {
@@ -436,6 +531,14 @@ bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx) {
                 (up ? fmt(up->db, 2) + " dB" : std::string("none")) + ", PM " +
                 (a.margins.pm ? fmt(a.margins.pm->deg, 2) + " deg at " + fmt(a.margins.pm->w, 3) + " rad/s" : std::string("none")) +
                 (a.margins.stable ? ", stable" : ", UNSTABLE"));
+    if (!a.flexPeaks.empty()) {
+      double worst = -INFINITY;
+      std::string which;
+      for (const auto& p : a.flexPeaks)
+        if (p.magDb > worst) worst = p.magDb, which = p.mode + " at " + fmt(p.w / (2 * M_PI), 2) + " Hz";
+      ctx.logLine("    flex: " + std::to_string(a.flexPeaks.size()) + " bending peaks, highest " + fmt(worst, 1) +
+                  " dB (" + which + ")");
+    }
   }
   if (!spec.closedLoopTitle.empty())
     ctx.logLine(std::string("  closed loop ") + (r.closedLoopStable ? "stable" : "UNSTABLE") +

@@ -67,12 +67,41 @@ struct LoopAnalysisSpec {
 // Parses the dataset; every problem is reported at its line. Returns false on errors.
 bool parseLoopAnalysisSpec(const Dataset& dataset, LoopAnalysisSpec& spec, Diagnostics& diag);
 
+// A bending mode of an open-loop system (flexible vehicle, docs/model.md#flexible-vehicle): for
+// each state pair eta_<k>, etadot_<k>, the eigenvalue of A whose unit eigenvector has the largest
+// etadot_<k> component (the pole most concentrated on that mode): w = |lambda|, zeta = -Re/|lambda|.
+struct FlexModePole {
+  std::string mode;  // "eta_3"
+  double w = 0.0, zeta = 0.0;
+};
+std::vector<FlexModePole> flexModePoles(const StateSpace& openLoop);
+
+// A bending-mode peak of a loop: the local maximum of |L_i(jw)| on the grid nearest to the
+// mode's pole frequency within [0.9 w, 1.1 w] (or, without a local maximum there, the grid point
+// nearest w: `resonant` false). Gain-stabilized: below -6 dB; otherwise the phase at the peak
+// (its distance to the nearest -180 + 360 n) decides.
+struct FlexPeak {
+  std::string mode;          // "eta_3"
+  double modeW = 0.0;        // pole frequency, rad/s
+  double modeZeta = 0.0;
+  double w = 0.0;            // peak frequency, rad/s
+  double magDb = 0.0;
+  double phaseDeg = 0.0;     // wrapped to (-360, 0]
+  double phaseFrom180 = 0.0; // phase - (-180 + 360 n), in (-180, 180]
+  bool resonant = true;
+  bool gainStabilized = false;
+};
+
 struct AxisAnalysis {
   std::string name;           // "Roll"
   std::string description;    // which loops are open / closed
   BodeData bode;              // L_i(jw) with dB and continuous phase
   MarginReport margins;
+  std::vector<FlexPeak> flexPeaks;  // empty for a rigid vehicle
 };
+
+// The flex peaks of one loop response (see FlexPeak).
+std::vector<FlexPeak> findFlexPeaks(const std::vector<FlexModePole>& modes, const BodeData& loop);
 
 struct SigmaAnalysis {
   std::string name;

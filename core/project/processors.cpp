@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "project/batch.hpp"
+#include "project/flex_selection.hpp"
 #include "project/run_context.hpp"
 #include "project/vehicle_processors.hpp"
 
@@ -29,6 +30,7 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {kMixingLogicKeyword, "Mixing Logic", processMixingLogicDataset},
       {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
       {"SIMULATION", "Simulation", processSimulationDataset},
+      {kFlexModeSelectionKeyword, "Flex Mode Selection", processFlexModeSelectionDataset},
   };
   return table;
 }
@@ -44,6 +46,7 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"System Connection", "INTERCONNECTION OF SYSTEMS"},
       {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
       {"Simulation", "SIMULATION"},
+      {"Flex Mode Selection", "FLEX MODE SELECTION"},
   };
   return table;
 }

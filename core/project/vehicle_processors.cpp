@@ -435,6 +435,23 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag) {
   return diag.errorCount() == before;
 }
 
+bool parseModeSelectionText(const std::string& text, const SourceLocation& where, ModeSelection& out, Diagnostics& diag) {
+  Dataset ds;
+  ds.where = where;
+  ds.title = "mode selection";
+  Diagnostics local;
+  InpFile f = parseInpText("X ......\nselection\nMode Selection : " + text + "\n", where.file, local);
+  if (f.datasets.empty() || f.datasets[0].lines.empty()) {
+    diag.error(where, "cannot read the mode selection '" + text + "'");
+    return false;
+  }
+  InpLine line = f.datasets[0].lines.back();
+  line.line = where.line;
+  ds.lines.push_back(line);
+  DatasetReader rd(ds, diag);
+  return parseModeSelection(ds.lines[0], rd, out);
+}
+
 bool processFlightVehicleDataset(const Dataset& ds, RunContext& ctx) {
   VehicleData v;
   if (!parseVehicleDataset(ds, v, *ctx.diag)) return false;

@@ -40,6 +40,9 @@ bool buildMixingLogic(const Dataset& dataset, const InpFile& inp, MixingLogic& o
 // by title in `inp`).
 bool buildActuatorModel(const Dataset& dataset, const InpFile* inp, StateSpace& out, Diagnostics& diag);
 
+// A mode selection ("All", "List 1 3 5-7", "Band 1 8 Hz", "Largest 6") from text; errors at `where`.
+bool parseModeSelectionText(const std::string& text, const SourceLocation& where, ModeSelection& out, Diagnostics& diag);
+
 // The processors of the table in core/project/processors.cpp.
 bool processFlightVehicleDataset(const Dataset& dataset, RunContext& ctx);
 bool processMixingLogicDataset(const Dataset& dataset, RunContext& ctx);
