@@ -12,6 +12,7 @@
 
 #include "example_vehicles.hpp"
 #include "project/batch.hpp"
+#include "project/flex_selection.hpp"
 #include "project/vehicle_processors.hpp"
 #include "sim/linear_sim.hpp"
 #include "test_support.hpp"
@@ -95,6 +96,7 @@ class TestFlexModes : public QObject {
   void modalFileRoundTripAndCsv();
   void badInput_data();
   void badInput();
+  void selectionSavedBack();
 };
 
 // Check 1: a mode whose shapes are zero everywhere is an uncoupled pair -zeta w +- j w sqrt(1 - zeta^2)
@@ -697,6 +699,44 @@ void TestFlexModes::badInput() {
   QVERIFY2(found, text.c_str());
   QVERIFY(!r.saved);
   QVERIFY(!std::filesystem::exists(dir + "/v.Qdr"));
+}
+
+// The mode-selection tool: rank through a FLEX MODE SELECTION dataset, save a selection into the
+// vehicle's Mode Selection line, and refuse (file unchanged) a selection that picks no mode.
+void TestFlexModes::selectionSavedBack() {
+  const std::string dir = test::freshTempDir("flex_save");
+  test::writeFile(dir + "/test.Mod", modFile());
+  const std::string sel = "FLEX MODE SELECTION ......\nRank the pitch case\nVehicle Title : Flexible pitch case\n"
+                          "Selection : Largest 1\n--------------------------------------------------------------\n";
+  test::writeFile(dir + "/v.Inp", flexVehicleInp("test.Mod") + sel);
+  Diagnostics d;
+  InpFile inp = readInpFile(dir + "/v.Inp", d);
+  FlexRanking r;
+  QVERIFY2(rankModes(inp, "Rank the pitch case", "", r, d), d.toString().c_str());
+  QCOMPARE(r.ranks.size(), size_t(2));
+  QCOMPARE(r.vehicle.flex.modes.size(), size_t(1));
+  const int top = r.ranks[0].rank == 1 ? 0 : 1;
+  QVERIFY(r.ranks[top].selected && !r.ranks[1 - top].selected);
+  // The dataset kind runs in a batch and writes nothing.
+  BatchOptions o;
+  o.datasets = {"Rank the pitch case"};
+  const BatchResult br = runBatch(dir + "/v.Inp", o);
+  QVERIFY2(br.ok, br.diagnostics.toString().c_str());
+  QVERIFY(!br.saved);
+  // Save "List 2" back; the vehicle then keeps mode 2 only.
+  QVERIFY2(saveModeSelection(inp, dir + "/v.Inp", r, "List 2", d), d.toString().c_str());
+  const std::string saved = test::readFile(dir + "/v.Inp");
+  QVERIFY(saved.find("Mode Selection : List 2\n") != std::string::npos);
+  InpFile again = readInpFile(dir + "/v.Inp", d);
+  VehicleData v;
+  QVERIFY(parseVehicleDataset(*again.find(kFlightVehicleKeyword, "Flexible pitch case"), v, d));
+  QCOMPARE(v.flex.modes.size(), size_t(1));
+  QCOMPARE(v.flex.modes[0].number, 2);
+  // A selection that picks no mode: an error, the file unchanged.
+  Diagnostics bad;
+  QVERIFY(!saveModeSelection(again, dir + "/v.Inp", r, "Band 50 60 Hz", bad));
+  QVERIFY(bad.toString().find("picks no mode") != std::string::npos);
+  QCOMPARE(test::readFile(dir + "/v.Inp"), saved);
 }
 
 QTEST_GUILESS_MAIN(TestFlexModes)
