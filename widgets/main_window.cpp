@@ -26,6 +26,7 @@
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
+#include "project/flex_selection.hpp"
 #include "project/sim_processor.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
@@ -181,6 +182,7 @@ void MainWindow::buildMenus() {
       [this] { runProgramFlow(kActuatorKeyword, "ACTUATOR"); }, QKeySequence(Qt::CTRL | Qt::Key_2));
   act(veh, tr("Create Mixing Logic/ TVC"), "actMixing", [this] { mixingLogicFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_3));
+  act(veh, tr("Flex Mode Selection"), "actFlexModes", [this] { flexModeSelectionFlow(); });
   QMenu* freq = prog->addMenu(tr("Frequency Control Analysis"));
   act(freq, tr("Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)"), "actFreqAnalysis",
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
@@ -316,6 +318,34 @@ bool MainWindow::runProgramFlow(const QString& keyword, const QString& kindLabel
   }
   if (r != DatasetSelectDialog::Run) return false;
   return m_session->runDataset(keyword, dlg.title());
+}
+
+bool MainWindow::flexModeSelectionFlow() {
+  if (!selectFilesFlow()) return false;
+  const QString title = tr("Flex Mode Selection");
+  DatasetSelectDialog pick("FLIGHT VEHICLE", QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kVehicleKeyword), this);
+  if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
+  Diagnostics diag;
+  FlexRanking r;
+  if (!rankModes(m_session->inp(), pick.title().toStdString(), "", r, diag)) {
+    m_prompter->showMessage(MessageKind::Error, title, tr("Cannot rank the modes of '%1'.").arg(pick.title()),
+                            QString::fromStdString(diag.toString()));
+    return false;
+  }
+  const QString current = QString::fromStdString(selectionText(r.vehicle.flex.selection));
+  m_prompter->showMessage(MessageKind::Info, title,
+                          tr("%1 modes, selection '%2' keeps %3.").arg(r.ranks.size()).arg(current).arg(r.vehicle.flex.modes.size()),
+                          QString::fromStdString(modeRankingTable(r.vehicle, r.ranks)));
+  const auto sel = m_prompter->getText(title, tr("Mode selection to save (All, List 1 3 5-7, Band 1 8 Hz, Largest N):"), current);
+  if (!sel || sel->trimmed().isEmpty() || sel->trimmed() == current) return true;
+  InpFile copy = m_session->inp();
+  if (!saveModeSelection(copy, m_session->inpPath().toStdString(), r, sel->trimmed().toStdString(), diag)) {
+    m_prompter->showMessage(MessageKind::Error, title, tr("The selection was not saved."), QString::fromStdString(diag.toString()));
+    return false;
+  }
+  m_session->reloadInp();
+  return true;
 }
 
 bool MainWindow::mixingLogicFlow() {

@@ -54,6 +54,10 @@ class MainWindow : public QMainWindow {
   // Files, then "Select a Set of Data from Input File" for `keyword`, then run it.
   bool runProgramFlow(const QString& keyword, const QString& kindLabel);
   bool mixingLogicFlow();
+  // Flight Vehicle/Spacecraft Modeling Tools > Flex Mode Selection: picks a flexible vehicle
+  // dataset, shows the core's mode ranking (project/flex_selection.hpp) and, when the user types a
+  // new selection, saves it into the vehicle's Mode Selection line and reloads the input file.
+  bool flexModeSelectionFlow();
   bool exportMatlabFlow();
   bool transferFunctionsFlow();
   bool frequencyAnalysisFlow();

@@ -17,3 +17,4 @@ target_compile_definitions(test_gui_example PRIVATE MAXQ_TEST_TMP="${MAXQ_TEST_T
 add_test(NAME test_gui_example COMMAND test_gui_example)
 set_tests_properties(test_gui_example PROPERTIES TIMEOUT 600 LABELS "gui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
+maxq_add_qtest(test_gui_flex SOURCES test_gui_flex.cpp LIBS maxq_widgets LABELS "gui")

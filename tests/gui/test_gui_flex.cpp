@@ -1,0 +1,72 @@
+// GUI: Program Functions > Flight Vehicle/Spacecraft Modeling Tools > Flex Mode Selection on the
+// flexible example: the flow shows the core's ranking table and saves a typed selection into the
+// vehicle dataset (the input file is reloaded).
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+#include <functional>
+
+#include "dialogs.hpp"
+#include "main_window.hpp"
+#include "prompter.hpp"
+#include "session.hpp"
+#include "test_support.hpp"
+
+using namespace maxq;
+using namespace maxq::gui;
+
+class TestGuiFlex : public QObject {
+  Q_OBJECT
+ private slots:
+  void flexModeSelectionSavesTheSelection();
+};
+
+void TestGuiFlex::flexModeSelectionSavesTheSelection() {
+  const QString dir = QString::fromStdString(test::freshTempDir("gui_flex"));
+  const QString src = QString::fromStdString(test::sourceDir()) + "/data/examples/multi-engine-rlb-flex/";
+  for (const char* f : {"Multi-Eng-RLB-Flex.Inp", "Multi-Eng-RLB-Flex.Mod"})
+    QVERIFY(QFile::copy(src + f, QDir(dir).filePath(f)));
+  const QString vehicle = "Flexible Multi-Engine Launch Vehicle at Max-Q, T=72 sec";
+
+  ScriptedPrompter p;
+  MainWindow w(nullptr, &p, false);
+  QVERIFY(w.openProject(dir));
+  QVERIFY(w.action("actFlexModes"));
+  std::vector<std::function<int(QDialog*)>> steps = {
+      [](QDialog* d) {
+        auto* f = static_cast<FileSelectDialog*>(d);
+        return f->selectInp("Multi-Eng-RLB-Flex.Inp") && f->selectQdr("Multi-Eng-RLB-Flex.Qdr") ? int(QDialog::Accepted)
+                                                                                               : int(QDialog::Rejected);
+      },
+      [vehicle](QDialog* d) {
+        auto* f = static_cast<DatasetSelectDialog*>(d);
+        return f->selectTitle(vehicle) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+      }};
+  w.setDialogHook([&steps](QDialog* d) {
+    if (steps.empty()) return int(QDialog::Rejected);
+    auto s = steps.front();
+    steps.erase(steps.begin());
+    return s(d);
+  });
+  p.expectText("Largest 2", "Mode selection to save");
+  QVERIFY(w.flexModeSelectionFlow());
+  QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+  QVERIFY2(p.errors().isEmpty(), qPrintable(p.errors().join("\n")));
+  QVERIFY(steps.empty());
+  // The ranking table was shown (the core's text: 8 modes, mode 1 ranked first).
+  bool shown = false;
+  for (const auto& m : p.messages())
+    if (m.details.contains("Flex mode ranking") && m.text.contains("8 modes")) shown = true;
+  QVERIFY(shown);
+  QFile f(QDir(dir).filePath("Multi-Eng-RLB-Flex.Inp"));
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QString text = QString::fromUtf8(f.readAll());
+  QVERIFY(text.contains(": Largest 2\n"));
+  QVERIFY(!text.contains("Largest N) : All"));
+  QVERIFY(w.session()->inp().find("FLIGHT VEHICLE INPUT DATA", vehicle.toStdString()));
+}
+
+QTEST_MAIN(TestGuiFlex)
+#include "test_gui_flex.moc"
