@@ -6,11 +6,12 @@
 //     25,000 points each), and at N = 200 also the engine-out one (the 6 loops of `analyze`),
 //   - the 40 s nominal simulation at 5 ms (exact stepper),
 // and, at N = 200, Octave in the same run on the exported m-files: lsim of closedloop.m on the
-// same 40 s / 5 ms grid, and freqresp of openloop.m's 3 x 3 loop channels (timed on 2,000
+// same 40 s / 5 ms grid, and freqresp of openloop.m's 3 x 3 loop channels (timed on 200
 // points, scaled to 25,000).
 //
 // Usage: bench_flex [--no-octave] [--modes N] [--out DIR]. Octave: `octave-cli` or $MAXQ_OCTAVE.
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,6 @@
 
 namespace fs = std::filesystem;
 using namespace maxq;
-using bench::bestOf;
 
 namespace {
 
@@ -70,8 +70,23 @@ std::string syntheticModes(int n) {
   return os.str();
 }
 
-double seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// Best wall time and the process CPU time of that same repetition (all threads): on a loaded
+// machine the CPU time is what the work costs.
+struct Timing {
+  double wall = INFINITY, cpu = INFINITY;
+};
+template <class F>
+Timing timed(int reps, F&& f) {
+  Timing t;
+  for (int r = 0; r < reps; ++r) {
+    const std::clock_t c0 = std::clock();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double c = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    if (w < t.wall) t = {w, c};
+  }
+  return t;
 }
 
 bool runDatasets(const fs::path& inp, const std::vector<std::string>& skipKeywords) {
@@ -100,6 +115,7 @@ LoopAnalysisSpec loopSpec(const fs::path& inp, const std::string& title) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   bool noOctave = false;
   std::vector<int> sizes = {50, 100, 200, 400};
   for (int i = 1; i < argc; ++i) {
@@ -128,23 +144,23 @@ int main(int argc, char** argv) {
     const InpFile inp = readInpFile((tmp / "Multi-Eng-RLB-Flex.Inp").string(), d);
     const Dataset* vds = inp.find(kFlightVehicleKeyword, "Flexible Multi-Engine Launch Vehicle at Max-Q, T=72 sec");
     VehicleData v;
-    const double tRead = bestOf(3, [&] {
+    const Timing tRead = timed(3, [&] {
       Diagnostics dd;
       parseVehicleDataset(*vds, v, dd);
     });
     StateSpace g;
-    const double tBuild = bestOf(3, [&] { g = buildVehicleModel(v); });
+    const Timing tBuild = timed(3, [&] { g = buildVehicleModel(v); });
 
     // Analyze.
     const QdrFile qdr = QdrFile::load((tmp / "Multi-Eng-RLB-Flex.Qdr").string(), d);
     const LoopAnalysisSpec spec = loopSpec(tmp / "Multi-Eng-RLB-Flex.Inp", "Stability Analysis");
     LoopAnalysisResult lr;
-    const double tAn = bestOf(n >= 400 ? 1 : 2, [&] { lr = analyzeLoops(qdr, spec); });
-    double tAnEo = NAN;
+    const Timing tAn = timed(n >= 400 ? 1 : 2, [&] { lr = analyzeLoops(qdr, spec); });
+    Timing tAnEo{NAN, NAN};
     if (both) {
       const QdrFile qeo = QdrFile::load((tmp / "Eng-Out-RLB-Flex.Qdr").string(), d);
       const LoopAnalysisSpec seo = loopSpec(tmp / "Eng-Out-RLB-Flex.Inp", "Stability Analysis, Engine-9 Out");
-      tAnEo = bestOf(1, [&] { analyzeLoops(qeo, seo); });
+      tAnEo = timed(1, [&] { analyzeLoops(qeo, seo); });
     }
     // Simulation.
     const Dataset* sds = inp.find(kSimulationKeyword, "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
@@ -156,9 +172,12 @@ int main(int argc, char** argv) {
     SimOptions so = ss.options;
     so.integrator.method = IntegratorOptions::Method::Exact;
     SimResult sr;
-    const double tSim = bestOf(n >= 400 ? 1 : 3, [&] { sr = simulate(ss.scenario, so); });
-    std::printf("  %5d %6d %6d %9.4fs %9.4fs %11.3fs %13.3fs %11.3fs   closed loop %s\n", n, g.nstates(), lr.closedLoopStates,
-                tRead, tBuild, tAn, tAnEo, tSim, lr.closedLoopStable ? "stable" : "UNSTABLE");
+    const Timing tSim = timed(n >= 400 ? 1 : 3, [&] { sr = simulate(ss.scenario, so); });
+    std::printf("  %5d %6d %6d %9.4fs %9.4fs %11.3fs %13.3fs %11.3fs   wall; closed loop %s\n", n, g.nstates(),
+                lr.closedLoopStates, tRead.wall, tBuild.wall, tAn.wall, tAnEo.wall, tSim.wall,
+                lr.closedLoopStable ? "stable" : "UNSTABLE");
+    std::printf("  %5s %6s %6s %9.4fs %9.4fs %11.3fs %13.3fs %11.3fs   CPU (all threads)\n", "", "", "", tRead.cpu,
+                tBuild.cpu, tAn.cpu, tAnEo.cpu, tSim.cpu);
     if (n == 200 && !noOctave) {
       const StateSpace* cl = qdr.findSystem("Closed-Loop Simulation");
       Eigen::MatrixXd u(sr.t.size(), cl->ninputs());
@@ -169,11 +188,13 @@ int main(int argc, char** argv) {
       bench::writeAscii(tmp / "T.txt", sr.t);
       bench::writeAscii(tmp / "U.txt", u);
       LinearSimResult foh;
-      const double tFoh = bestOf(2, [&] { foh = simulateLinear(*cl, sr.t, u); });
+      const double tFoh = timed(2, [&] { foh = simulateLinear(*cl, sr.t, u); }).cpu;
       const fs::path scripts = fs::path(__FILE__).parent_path() / "octave";
-      const std::string o1 = bench::runOctave(scripts, "example_lsim('" + tmp.string() + "')", tmp);
-      const std::string o2 = bench::runOctave(scripts, "flex_freq('" + tmp.string() + "', 2000)", tmp);
-      const double tl = bench::valueAfter(o1, "octave_lsim_seconds");
+      std::printf("    running Octave (lsim, then freqresp on 200 points) ...\n");
+      const std::string o1 = bench::runOctave(scripts, "flex_lsim('" + tmp.string() + "')", tmp);
+      std::printf("    %s", o1.c_str());
+      const std::string o2 = bench::runOctave(scripts, "flex_freq('" + tmp.string() + "', 200)", tmp);
+      const double tl = bench::valueAfter(o1, "octave_lsim_cpu");
       const double tf = bench::valueAfter(o2, "octave_freqresp_per_point");
       const Eigen::MatrixXd yo = bench::readAscii(tmp / "Y_octave.txt");
       double err = NAN;
@@ -181,12 +202,12 @@ int main(int argc, char** argv) {
         err = (yo - foh.y).cwiseAbs().maxCoeff() / std::max(1e-300, yo.cwiseAbs().maxCoeff());
       // MaxQ's own 3 x 3 loop response on the same kind of grid, for the per-point ratio.
       std::printf("    N = 200, Octave in the same run (closed loop %d states):\n", cl->nstates());
-      std::printf("      lsim 40 s / 5 ms: Octave %.3f s, MaxQ FOH %.3f s (%.1fx), exact stepper with limits %.3f s (%.1fx);"
+      std::printf("      CPU times. lsim 40 s / 5 ms: Octave %.3f s, MaxQ FOH %.3f s (%.1fx), exact stepper with limits %.3f s (%.1fx);"
                   " max |y_maxq - y_octave| / max |y| = %.2e\n",
-                  tl, tFoh, tl / tFoh, tSim, tl / tSim, err);
+                  tl, tFoh, tl / tFoh, tSim.cpu, tl / tSim.cpu, err);
       std::printf("      freqresp of the 3 x 3 loop channels: Octave %.3e s per point -> %.1f s for 25,000 points "
                   "(MaxQ: 3 loops + 2 sigma sets, 25,000 points each, %.3f s)\n",
-                  tf, tf * 25000, tAn);
+                  tf, tf * 25000, tAn.cpu);
       if (std::isnan(tl) || std::isnan(tf)) std::fprintf(stderr, "Octave output:\n%s\n%s\n", o1.c_str(), o2.c_str());
     }
     fs::remove_all(tmp);
