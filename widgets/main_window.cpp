@@ -183,6 +183,7 @@ void MainWindow::buildMenus() {
   act(veh, tr("Create Mixing Logic/ TVC"), "actMixing", [this] { mixingLogicFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_3));
   act(veh, tr("Flex Mode Selection"), "actFlexModes", [this] { flexModeSelectionFlow(); });
+  act(veh, tr("Modal Data Viewer"), "actModalViewer", [this] { modalDataViewerFlow(); });
   QMenu* freq = prog->addMenu(tr("Frequency Control Analysis"));
   act(freq, tr("Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)"), "actFreqAnalysis",
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
@@ -345,6 +346,25 @@ bool MainWindow::flexModeSelectionFlow() {
     return false;
   }
   m_session->reloadInp();
+  return true;
+}
+
+bool MainWindow::modalDataViewerFlow() {
+  if (!selectFilesFlow()) return false;
+  const QString title = tr("Modal Data Viewer");
+  DatasetSelectDialog pick("FLIGHT VEHICLE", QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kVehicleKeyword), this);
+  if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
+  Diagnostics diag;
+  FlexRanking r;
+  if (!rankModes(m_session->inp(), pick.title().toStdString(), "", r, diag)) {
+    m_prompter->showMessage(MessageKind::Error, title, tr("Cannot read the modal data of '%1'.").arg(pick.title()),
+                            QString::fromStdString(diag.toString()));
+    return false;
+  }
+  m_prompter->showMessage(MessageKind::Info, title,
+                          tr("%1: %2 modes").arg(QString::fromStdString(r.vehicle.flex.modalFile)).arg(r.ranks.size()),
+                          QString::fromStdString(modalDataText(r.vehicle)));
   return true;
 }
 

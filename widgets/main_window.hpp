@@ -58,6 +58,9 @@ class MainWindow : public QMainWindow {
   // dataset, shows the core's mode ranking (project/flex_selection.hpp) and, when the user types a
   // new selection, saves it into the vehicle's Mode Selection line and reloads the input file.
   bool flexModeSelectionFlow();
+  // ... > Modal Data Viewer: the modal data of a flexible vehicle dataset as the vehicle sees them
+  // (mode table; shapes at the gimbals, tanks and sensors), from the core's modalDataText().
+  bool modalDataViewerFlow();
   bool exportMatlabFlow();
   bool transferFunctionsFlow();
   bool frequencyAnalysisFlow();

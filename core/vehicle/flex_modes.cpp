@@ -158,6 +158,38 @@ bool selectFlexModes(VehicleData& v, Diagnostics& diag) {
   return ok;
 }
 
+std::string modalDataText(const VehicleData& v) {
+  const FlexData& fx = v.flex;
+  std::ostringstream os;
+  os << "Modal data " << fx.modalFile << " of " << v.title << ": " << fx.candidates.size() << " modes, "
+     << fx.modes.size() << " selected (" << selectionText(fx.selection) << ")\n";
+  os << "  mode   freq(Hz)     zeta     gen.mass  selected\n";
+  for (const FlexMode& m : fx.candidates) {
+    bool sel = false;
+    for (const FlexMode& k : fx.modes) sel = sel || k.number == m.number;
+    os << std::setw(6) << m.number << std::fixed << std::setprecision(4) << std::setw(11) << m.omega / (2 * M_PI)
+       << std::setw(9) << m.damping << std::setprecision(1) << std::setw(13) << m.genMass << std::setw(10)
+       << (sel ? "yes" : "-") << std::defaultfloat << "\n";
+  }
+  auto v3 = [](const Eigen::Vector3d& x) {
+    std::ostringstream o;
+    o << std::scientific << std::setprecision(3) << std::setw(11) << x.x() << std::setw(11) << x.y() << std::setw(11) << x.z();
+    return o.str();
+  };
+  for (const FlexMode& m : fx.candidates) {
+    os << "\nmode " << m.number << " (" << num(m.omega / (2 * M_PI), 5) << " Hz): point, node, phi x y z (ft), sigma x y z (rad)\n";
+    for (size_t k = 0; k < m.phiGimbal.size() && k < fx.gimbalNodes.size(); ++k)
+      os << "  gimbal " << std::setw(2) << k + 1 << "  " << std::setw(6) << fx.gimbalNodes[k] << v3(m.phiGimbal[k]) << " "
+         << v3(m.sigmaGimbal[k]) << "\n";
+    for (size_t k = 0; k < m.phiTank.size() && k < fx.tankNodes.size(); ++k)
+      os << "  tank   " << std::setw(2) << k + 1 << "  " << std::setw(6) << fx.tankNodes[k] << v3(m.phiTank[k]) << "\n";
+    os << "  gyro        " << std::setw(6) << fx.gyroNode << std::string(33, ' ') << " " << v3(m.sigmaGyro) << "\n";
+    os << "  attitude    " << std::setw(6) << fx.attitudeNode << std::string(33, ' ') << " " << v3(m.sigmaAttitude) << "\n";
+    os << "  accel       " << std::setw(6) << fx.accelNode << v3(m.phiAccel) << " " << v3(m.sigmaAccel) << "\n";
+  }
+  return os.str();
+}
+
 std::string selectionText(const ModeSelection& s) {
   std::ostringstream os;
   switch (s.kind) {

@@ -46,6 +46,10 @@ bool selectFlexModes(VehicleData& v, Diagnostics& diag);
 std::string modeRankingTable(const VehicleData& v, const std::vector<ModeRank>& ranks);
 std::string modeRankingJson(const VehicleData& v, const std::vector<ModeRank>& ranks);
 
+// The modal data as the vehicle sees them (the modal-data viewer): the mode table, then per mode
+// its shapes at the named points (each gimbal, tank, the gyro, attitude sensor, accelerometer).
+std::string modalDataText(const VehicleData& v);
+
 // "Largest 8", "List 1 3 5-7", "Band 1 10 Hz", "All": the text of a selection.
 std::string selectionText(const ModeSelection& s);
 

@@ -66,6 +66,25 @@ void TestGuiFlex::flexModeSelectionSavesTheSelection() {
   QVERIFY(text.contains(": Largest 2\n"));
   QVERIFY(!text.contains("Largest N) : All"));
   QVERIFY(w.session()->inp().find("FLIGHT VEHICLE INPUT DATA", vehicle.toStdString()));
+
+  // The modal-data viewer shows the mode table and the shapes at the named nodes.
+  steps = {[](QDialog* d) {
+             auto* f = static_cast<FileSelectDialog*>(d);
+             return f->selectInp("Multi-Eng-RLB-Flex.Inp") && f->selectQdr("Multi-Eng-RLB-Flex.Qdr")
+                        ? int(QDialog::Accepted) : int(QDialog::Rejected);
+           },
+           [vehicle](QDialog* d) {
+             auto* f = static_cast<DatasetSelectDialog*>(d);
+             return f->selectTitle(vehicle) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+           }};
+  QVERIFY(w.action("actModalViewer"));
+  QVERIFY(w.modalDataViewerFlow());
+  QVERIFY(steps.empty());
+  const auto& last = p.messages().back();
+  QVERIFY(last.text.contains("Multi-Eng-RLB-Flex.Mod: 8 modes"));
+  QVERIFY(last.details.contains("2 selected (Largest 2)"));
+  QVERIFY(last.details.contains("gimbal  9     109"));
+  QVERIFY(last.details.contains("accel          302"));
 }
 
 QTEST_MAIN(TestGuiFlex)
