@@ -31,6 +31,11 @@ endif()
 file(GLOB _example_inputs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/examples/multi-engine-rlb/*.Inp)
 install(FILES ${_example_inputs} ${CMAKE_SOURCE_DIR}/data/examples/multi-engine-rlb/README.md
         DESTINATION ${_examples}/multi-engine-rlb)
+# The flexible variant: input files, modal data and README (not the generator script).
+file(GLOB _flex_inputs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/examples/multi-engine-rlb-flex/*.Inp
+     ${CMAKE_SOURCE_DIR}/data/examples/multi-engine-rlb-flex/*.Mod)
+install(FILES ${_flex_inputs} ${CMAKE_SOURCE_DIR}/data/examples/multi-engine-rlb-flex/README.md
+        DESTINATION ${_examples}/multi-engine-rlb-flex)
 
 # ---- documentation ----
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/copyright DESTINATION ${_doc})

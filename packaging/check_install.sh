@@ -23,6 +23,12 @@ EX=$P/share/maxq/examples/multi-engine-rlb
 need $EX/Multi-Eng-RLB.Inp "the bundled example, nominal input file"
 need $EX/Eng-Out-RLB.Inp "the bundled example, engine-out input file"
 need $EX/README.md "the bundled example's README"
+need $EX/Sweeps-RLB.Inp "the bundled example's sweep datasets"
+FX=$P/share/maxq/examples/multi-engine-rlb-flex
+need $FX/Multi-Eng-RLB-Flex.Inp "the flexible example, nominal input file"
+need $FX/Eng-Out-RLB-Flex.Inp "the flexible example, engine-out input file"
+need $FX/Multi-Eng-RLB-Flex.Mod "the flexible example's modal data"
+need $FX/README.md "the flexible example's README"
 DOC=$P/share/doc/maxq
 need $DOC/copyright "the licence"
 need $DOC/changelog.gz "the Debian changelog"
@@ -45,6 +51,7 @@ while IFS= read -r f; do
     $P/bin/maxq | $P/bin/maxq-cli) ;;
     $P/lib/maxq/maxq_render_plugin.so) ;;
     $EX/*.Inp | $EX/README.md) ;;
+    $FX/*.Inp | $FX/*.Mod | $FX/README.md) ;;
     $DOC/*) ;;
     $P/share/man/man1/maxq.1.gz | $P/share/man/man1/maxq-cli.1.gz) ;;
     $P/share/bash-completion/completions/maxq-cli) ;;

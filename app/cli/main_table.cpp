@@ -25,6 +25,7 @@ int cmdExample(const Args&, std::ostream& out, std::ostream& err);
 int cmdTrim(const Args&, std::ostream& out, std::ostream& err);
 int cmdSweep(const Args&, std::ostream& out, std::ostream& err);
 int cmdMerge(const Args&, std::ostream& out, std::ostream& err);
+int cmdModes(const Args&, std::ostream& out, std::ostream& err);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -45,6 +46,7 @@ const std::vector<Command>& commands() {
       {"example", "copy the bundled example project into DIR/multi-engine-rlb, to run it there", cmdExample},
       {"sweep", "run an ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset (--out DIR, --shard K/N, --threads N; resumable)", cmdSweep},
       {"merge", "merge sweep shard folders of one campaign into one report (--out DIR)", cmdMerge},
+      {"modes", "Flex Mode Selection: rank a flexible vehicle's bending modes (--select, --save, --json)", cmdModes},
   };
   return table;
 }

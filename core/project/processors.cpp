@@ -5,6 +5,7 @@
 #include <new>
 
 #include "project/batch.hpp"
+#include "project/flex_selection.hpp"
 #include "project/run_context.hpp"
 #include "project/trim_processor.hpp"
 #include "project/vehicle_processors.hpp"
@@ -35,6 +36,7 @@ const std::vector<ProcessorInfo>& datasetProcessors() {
       {kTrimKeyword, "Trim / Static Performance", processTrimDataset},
       {"ENGINE FAILURE SWEEP", "Engine Failure Sweep", processSweepDataset},
       {"DISPERSION ANALYSIS", "Dispersion Analysis", processSweepDataset},
+      {kFlexModeSelectionKeyword, "Flex Mode Selection", processFlexModeSelectionDataset},
   };
   return table;
 }
@@ -53,6 +55,7 @@ const std::vector<BatchProgram>& batchPrograms() {
       {"Trim", "TRIM / STATIC PERFORMANCE ANALYSIS"},
       {"Engine Failure Sweep", "ENGINE FAILURE SWEEP"},
       {"Dispersion Analysis", "DISPERSION ANALYSIS"},
+      {"Flex Mode Selection", "FLEX MODE SELECTION"},
   };
   return table;
 }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/diagnostics.hpp"
+#include "vehicle/flex_data.hpp"
 
 namespace maxq {
 
@@ -130,6 +131,7 @@ struct VehicleData {
   std::vector<Engine> engines;
   std::vector<SloshTank> tanks;
   SensorData sensors;
+  FlexData flex;  // structural bending modes (flex.modes empty: rigid vehicle)
   SourceLocation whereEngineCount, whereTankCount;
 
   // Engine indices (0-based) that have pitch/yaw inputs, and those that have a throttle input.
@@ -147,6 +149,8 @@ struct VehicleData {
 // throttle range, S/c/b <= 0, nonzero nominal rates q0/r0 (not modelled), a static derivative
 // above 0.5/deg (entered per rad?) or a rate derivative above 200/rad. Notes at the line of
 // inputs that are read but informational: Mach, altitude, psi0, sensed Ay Az (used only by trim).
+// Flexible vehicle: every selected mode needs omega > 0, 0 <= zeta < 1, M > 0, finite shapes
+// and one gimbal shape per engine and one tank shape per tank.
 Diagnostics validate(const VehicleData& vehicle);
 
 }  // namespace maxq

@@ -34,3 +34,4 @@ set_tests_properties(test_gui_sweep PROPERTIES TIMEOUT 300 LABELS "gui"
 # The example's engine-out overlay on one phase branch, read from the plotted Nichols and Bode
 # data; the hover read-out of the nearest Nichols point.
 maxq_add_qtest(test_gui_phase_branch SOURCES test_gui_phase_branch.cpp LIBS maxq_widgets LABELS "gui;example")
+maxq_add_qtest(test_gui_flex SOURCES test_gui_flex.cpp LIBS maxq_widgets LABELS "gui")

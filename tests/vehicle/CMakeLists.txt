@@ -5,3 +5,4 @@ maxq_add_qtest(test_vehicle_processors SOURCES test_vehicle_processors.cpp LABEL
 maxq_add_qtest(test_vehicle_octave SOURCES test_vehicle_octave.cpp LABELS "vehicle;octave")
 maxq_add_qtest(test_vehicle_body_attitude SOURCES test_vehicle_body_attitude.cpp LABELS vehicle)
 maxq_add_qtest(test_trim SOURCES test_trim.cpp LABELS "vehicle;octave")
+maxq_add_qtest(test_flex_modes SOURCES test_flex_modes.cpp LABELS "vehicle;octave")
