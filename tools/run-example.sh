@@ -15,7 +15,7 @@ EX=data/examples/multi-engine-rlb
 "$BUILD_DIR"/bin/maxq-cli batch "$EX"/Multi-Eng-RLB.Inp --overwrite
 "$BUILD_DIR"/bin/maxq-cli batch "$EX"/Eng-Out-RLB.Inp --overwrite
 QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$BUILD_DIR"/bin/maxq-cli analyze "$EX" --out "$EX"/analysis
-# The seed's simulation figures 13.1 (vehicle response) and 13.3 (gimbals, throttles): engine 9
+# The Flixan example's simulation figures 13.1 (vehicle response) and 13.3 (gimbals, throttles): engine 9
 # failing at 8 s with the nominal run overlaid, rendered offscreen next to the report (only when
 # built with the GUI libraries, like the report's plots).
 sim_figure() {  # sim_figure OUT.png PRESET

@@ -743,9 +743,9 @@ bool MainWindow::timeSimulationFlow() {
         std::vector<plot::NamedRun> runs{{legend, result.get()}};
         if (overlay) runs.push_back({overlay->legend, overlayResult.get()});
         int opened = 0;
-        for (auto [fig, name] : {std::pair{plot::SeedFigure::VehicleResponse, tr("vehicle response")},
-                                 std::pair{plot::SeedFigure::Controls, tr("controls")}}) {
-          const auto groups = plot::presentPanels(plot::seedSimulationPanels(fig), runs);
+        for (auto [fig, name] : {std::pair{plot::ExampleFigure::VehicleResponse, tr("vehicle response")},
+                                 std::pair{plot::ExampleFigure::Controls, tr("controls")}}) {
+          const auto groups = plot::presentPanels(plot::exampleSimulationPanels(fig), runs);
           if (groups.empty()) continue;
           openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation %1: %2").arg(name, QString::fromStdString(title)));
           ++opened;
@@ -852,7 +852,7 @@ bool MainWindow::simulationFlow() {
       },
       [this, result, title, inputName](bool ok) {
         if (!ok) return;
-        // Stacked panels, one per output (like the seed's figures 13.1 / 13.3), at most six.
+        // Stacked panels, one per output (like the Flixan example's figures 13.1 / 13.3), at most six.
         std::vector<plot::PanelGroup> groups;
         for (const Signal& c : result->columns) groups.push_back({c.name, c.label(), {c.name}, 1.0, false});
         if (groups.size() > 6) groups.resize(6);

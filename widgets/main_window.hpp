@@ -67,7 +67,7 @@ class MainWindow : public QMainWindow {
   bool simulationFlow();
   // Program Functions > Frequency Control Analysis > Time Simulation (Simulation Data Sets): picks
   // a SIMULATION dataset of the current input file, runs it on the worker (writing its Output
-  // File like the batch does) and opens the seed's figures 13.1 and 13.3 as two plot panes (or,
+  // File like the batch does) and opens the Flixan example's figures 13.1 and 13.3 as two plot panes (or,
   // when the run records none of their signals, one pane of up to six recorded signals).
   bool timeSimulationFlow();
   // Singular values of a closed-loop system from chosen inputs to chosen outputs (e.g. gust to

@@ -254,9 +254,9 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
   return spec;
 }
 
-std::vector<PanelGroup> seedSimulationPanels(SeedFigure which) {
+std::vector<PanelGroup> exampleSimulationPanels(ExampleFigure which) {
   const double deg = 180.0 / std::acos(-1.0);
-  if (which == SeedFigure::VehicleResponse)
+  if (which == ExampleFigure::VehicleResponse)
     return {{"Euler attitudes", "", {"phi", "theta", "psi"}, deg, true},
             {"Body rates", "", {"p", "q", "r"}, deg, true},
             {"Angle of attack and sideslip", "", {"alpha", "beta"}, deg, true},

@@ -56,12 +56,12 @@ struct PanelGroup {
 PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& runs,
                          const std::vector<PanelGroup>& panels);
 
-// The seed's simulation figures on the example's signal names (docs/simulation.md §9):
+// The Flixan example's simulation figures on the example's signal names (docs/simulation.md §9):
 //   VehicleResponse (figure 13.1): Euler attitudes, body rates, alpha and beta (deg), Nz and Ny;
 //   Controls (figure 13.3): gimbal deflections of engine 9 (the one that fails) and of booster
 //   engine 4 (one that takes over), in deg, and the throttles of engines 4 and 9.
-enum class SeedFigure { VehicleResponse, Controls };
-std::vector<PanelGroup> seedSimulationPanels(SeedFigure which);
+enum class ExampleFigure { VehicleResponse, Controls };
+std::vector<PanelGroup> exampleSimulationPanels(ExampleFigure which);
 
 // The groups of `panels` with at least one column present in some run, each keeping only those
 // columns. `missing` (optional) receives the titles of the groups left out.

@@ -2,7 +2,7 @@
 // rendered offscreen to PNG/PDF/SVG, written as CSV and inspected by tests.
 //
 // A PlotSpec is one or more panels stacked vertically (Bode: magnitude over phase; time
-// histories: one panel per signal group, like the seed's figures 13.1/13.3). Each panel has an x
+// histories: one panel per signal group, like the Flixan example's figures 13.1/13.3). Each panel has an x
 // and a y axis (label, linear or log, optional fixed range) and a list of curves.
 //
 //   PlotSpec spec;  spec.title = "Pitch Axis Open-Loop Stability";

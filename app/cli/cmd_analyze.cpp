@@ -1,6 +1,6 @@
 // maxq-cli analyze PROJECT_DIR --out DIR [--rerun] [--no-plots]
 //
-// Frequency Control Analysis of a whole project (the seed's run.m): for every input file of the
+// Frequency Control Analysis of a whole project (the Flixan example's run.m): for every input file of the
 // folder, runs its batch dataset when the systems file is missing or older than the input file
 // (or always with --rerun), then every FREQUENCY CONTROL ANALYSIS dataset of the file, and
 // writes, nominal beside engine-out:

@@ -11,7 +11,7 @@
 //                  as an open loop closed by u = +y (L = -G, as Frequency Control Analysis does)
 //   sigma:         singular values of the whole system
 //   time:          stacked time-history panels of the CSVs written by `simulate` (or `sim`), the
-//                  overlaid runs dashed (the seed's figures 13.1 / 13.3)
+//                  overlaid runs dashed (the Flixan example's figures 13.1 / 13.3)
 // --overlay adds the same channel of a second system (e.g. engine-out over nominal).
 // Exit 0 ok, 1 input errors, 2 usage errors (also when MaxQ was built without the GUI).
 #include <algorithm>
@@ -73,14 +73,14 @@ struct TimePanel {
 
 const double kRadToDeg = 180.0 / std::acos(-1.0);
 
-// The seed's figures 13.1 and 13.3 (plot::seedSimulationPanels, shared with the workbench).
+// The Flixan example's figures 13.1 and 13.3 (plot::exampleSimulationPanels, shared with the workbench).
 std::vector<TimePanel> presetPanels(const std::string& name) {
   std::vector<TimePanel> out;
-  for (auto fig : {plot::SeedFigure::VehicleResponse, plot::SeedFigure::Controls}) {
-    if ((name == "vehicle" && fig != plot::SeedFigure::VehicleResponse) ||
-        (name == "controls" && fig != plot::SeedFigure::Controls))
+  for (auto fig : {plot::ExampleFigure::VehicleResponse, plot::ExampleFigure::Controls}) {
+    if ((name == "vehicle" && fig != plot::ExampleFigure::VehicleResponse) ||
+        (name == "controls" && fig != plot::ExampleFigure::Controls))
       continue;
-    for (const auto& g : plot::seedSimulationPanels(fig))
+    for (const auto& g : plot::exampleSimulationPanels(fig))
       out.push_back({g.title, g.yLabel, g.columns, g.scale, g.degrees, true});
   }
   return out;

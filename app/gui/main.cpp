@@ -44,7 +44,7 @@ namespace {
 
 // The simulation scene from SIMULATION datasets: runs (on the Session's worker) the current input
 // file's dataset `title` and optionally `compareTitle` of input file `compareInp` (against its own
-// systems file), then opens stacked panels of the seed's quantities with the runs overlaid.
+// systems file), then opens stacked panels of the Flixan example's quantities with the runs overlaid.
 void simulationDatasetScene(maxq::gui::MainWindow& w, const QString& title, const QString& compareInp,
                             const QString& compareTitle) {
   using namespace maxq;

@@ -56,7 +56,7 @@ struct LoopAnalysisSpec {
   std::vector<std::string> loopNames = {"Roll", "Pitch", "Yaw"};
   std::string closedLoopTitle;       // optional
   std::vector<SigmaSpec> sigmas;
-  double wmin = 1e-4, wmax = 316.22776601683796;  // rad/s (the seed's logspace(-4, 2.5, 25000))
+  double wmin = 1e-4, wmax = 316.22776601683796;  // rad/s (the Flixan example's logspace(-4, 2.5, 25000))
   int points = 25000;
   SourceLocation where, whereOpenLoop, whereClosedLoop, whereGrid;
 

@@ -1,4 +1,4 @@
-// Actuator models for thrust-vector control and throttling (seed section 7).
+// Actuator models for thrust-vector control and throttling (the Flixan example's section 7).
 //
 // Second-order gimbal actuator ("Actuator 2nd Order") with load-torque input. The actuator is a
 // position servo acting on the nozzle: a torque stiffness K_a = I_e wn^2 and damping
@@ -13,7 +13,7 @@
 // load-torque input off (or I_e = 0) the model is the plain second-order servo wn^2/(s^2 + 2
 // zeta wn s + wn^2). wn = 2 pi f_bw (f_bw = 3.5 Hz in the example).
 //
-// First-order gimbal actuator (the seed's engine-out simulation, no TWD): delta_dot =
+// First-order gimbal actuator (the Flixan example's engine-out simulation, no TWD): delta_dot =
 // w (delta_c - delta); one state, input delta_c, output delta.
 //
 // Throttle actuator ("Throttle Actuators"): first order, thr_dot = w (thr_c - thr), w = 8 rad/s.

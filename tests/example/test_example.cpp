@@ -1,4 +1,4 @@
-// The seed's example end to end: both batch files of data/examples/multi-engine-rlb run into a
+// The Flixan example end to end: both batch files of data/examples/multi-engine-rlb run into a
 // scratch copy of the project, then the story is checked from the numbers:
 //  - the nominal and engine-out closed loops are stable (our eigenvalues and Octave's, from the
 //    exported m-files);
@@ -70,7 +70,7 @@ class TestExample : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase();
-  void batchWritesTheSeedsFiles();
+  void batchWritesTheExampleFiles();
   void bothConfigurationsStableWithMarginsKeptAfterEngine9Fails();
   void engineOutMixingLogicIdlesEngine9();
   void octaveReproducesMatricesAndClosesTheLoopIndependently();
@@ -90,7 +90,7 @@ void TestExample::initTestCase() {
   QVERIFY2(p.specErrors.empty(), p.specErrors.c_str());
 }
 
-void TestExample::batchWritesTheSeedsFiles() {
+void TestExample::batchWritesTheExampleFiles() {
   const Project& p = project();
   for (const char* f : {"Multi-Eng-RLB.Qdr", "Eng-Out-RLB.Qdr", "vehicle.m", "vehicle_eo.m", "ThVC.mat", "ThVC_eo.mat",
                         "fcs.m", "comb_actuator.m", "openloop.m", "openloop_eo.m", "closedloop.m", "closedloop_eo.m"})
@@ -255,7 +255,7 @@ void TestExample::engineFailsAtEightSecondsAndTheVehicleStaysStable() {
   }
   // Before the failure both runs are the same simulation.
   MAXQ_VERIFY_NEAR(nom.maxAbs("dp_4", 0, 7.99), eo.maxAbs("dp_4", 0, 7.99), 1e-9);
-  // After it, engine 9 idles and the remaining engines work harder (the seed's figure 13.3).
+  // After it, engine 9 idles and the remaining engines work harder (the Flixan example's figure 13.3).
   MAXQ_VERIFY_LT(eo.maxAbs("thr_9", 30, 40), 1e-3 * eo.maxAbs("thr_4", 30, 40) + 1e-9);
   MAXQ_VERIFY_GT(eo.maxAbs("dp_8", 8, 40), 1.3 * nom.maxAbs("dp_8", 8, 40));  // engine 9's right-side neighbour
   MAXQ_VERIFY_GT(eo.maxAbs("thr_4", 8, 40), 1.3 * nom.maxAbs("thr_4", 8, 40));
@@ -449,7 +449,7 @@ std::string inParens(const std::string& text) {
 
 // `maxq-cli plot --kind time` on the example's two simulations (engine 9 failing at 8 s, the
 // nominal run overlaid): the plotted data are the simulate CSV columns times the panel scale,
-// the presets draw the seed's figures 13.1 and 13.3, and the PNG has the requested size and curves.
+// the presets draw the Flixan example's figures 13.1 and 13.3, and the PNG has the requested size and curves.
 void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
   const Project& p = project();
   const std::string eoPath = p.dir + "/sim_engine_out.csv", nomPath = p.dir + "/sim_nominal.csv";
@@ -501,7 +501,7 @@ void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
   MAXQ_VERIFY_LT(differs(0, 7.99), 1e-9);
   MAXQ_VERIFY_GT(differs(8.5, 40), 1e-3);
 
-  // The default panels (no --panel): the seed's vehicle response and controls, every curve of
+  // The default panels (no --panel): the Flixan example's vehicle response and controls, every curve of
   // both runs, y labels from the CSV units (rad shown in deg).
   cli::Args defaults = base;
   defaults.insert(defaults.end(), {"--out", p.dir + "/time_default.csv"});

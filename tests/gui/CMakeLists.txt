@@ -8,7 +8,7 @@ add_test(NAME test_gui COMMAND test_gui)
 set_tests_properties(test_gui PROPERTIES TIMEOUT 300 LABELS "gui"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OPENBLAS_NUM_THREADS=1")
 
-# The seed's flow on the bundled example project (data/examples/multi-engine-rlb): both batch
+# The Flixan example's flow on the bundled example project (data/examples/multi-engine-rlb): both batch
 # sets, mixing logic, the pitch FCS dialog, export, nominal vs engine-out frequency analysis.
 add_executable(test_gui_example test_gui_example.cpp)
 target_link_libraries(test_gui_example PRIVATE maxq_widgets Qt6::Test)

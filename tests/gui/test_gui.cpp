@@ -1,4 +1,4 @@
-// GUI tests (offscreen): the seed's flow through the main window with scripted answers, plots
+// GUI tests (offscreen): the Flixan example's flow through the main window with scripted answers, plots
 // checked through their data. Inputs are small files written into a temporary project folder.
 #include <QDir>
 #include <QElapsedTimer>
@@ -460,7 +460,7 @@ class TestGui : public QObject {
     QVERIFY(p.failures().isEmpty());
   }
 
-  // The seed's first steps on the vehicle of docs/file-formats/vehicle.md: Flight Vehicle
+  // The Flixan example's first steps on the vehicle of docs/file-formats/vehicle.md: Flight Vehicle
   // State-Space (select files, select the dataset, run), then Create Mixing Logic/TVC with the
   // Acceleration Control dialog and "save in systems file?", then the systems-file viewer.
   void vehicleModelingAndMixingLogicFlow() {

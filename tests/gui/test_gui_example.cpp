@@ -1,5 +1,5 @@
 // GUI flow test (offscreen) on the bundled example project data/examples/multi-engine-rlb: the
-// seed's story through the real widgets, with scripted Prompter answers and a dialog hook.
+// Flixan example's story through the real widgets, with scripted Prompter answers and a dialog hook.
 //
 //   open the project (a scratch copy of the two .Inp files)
 //   -> Flight Vehicle State-Space on Multi-Eng-RLB.Inp / .Qdr ("... at Max-Q, T=72 sec")
@@ -119,7 +119,7 @@ class TestGuiExample : public QObject {
     for (const QString& f : {kNominalInp, kEngineOutInp}) QVERIFY2(QFile::copy(src.filePath(f), file(f)), qPrintable(f));
   }
 
-  void seedFlowOnTheExampleProject() {
+  void flixanFlowOnTheExampleProject() {
     ScriptedPrompter p;
     MainWindow w(nullptr, &p, false);
     QVERIFY(w.openProject(m_project));
@@ -305,7 +305,7 @@ class TestGuiExample : public QObject {
       }
     }
 
-    // ---- Time Simulation of the engine-9 failure SIMULATION dataset: the seed's figures ----
+    // ---- Time Simulation of the engine-9 failure SIMULATION dataset: the Flixan example's figures ----
     const QString failure = "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
     QFile::remove(file("sim_engine_out.csv"));
     script.steps = {{"fileSelectDialog", pickFiles(kEngineOutInp, kEngineOutQdr)},

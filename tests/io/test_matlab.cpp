@@ -122,7 +122,7 @@ void TestMatlab::matlabExportOctaveReadsEveryExportedFile() {
       }
     }
   }
-  // A matrix as an ASCII file read the way the seed's run.m does, as an m-file, and as MAT v5.
+  // A matrix as an ASCII file read the way the Flixan example's run.m does, as an m-file, and as MAT v5.
   NamedMatrix thvc{"ThVC", "mixing logic", randomMatrix(24, 3, 7, 1e-7), {}, {}};
   expected["ThVC_ascii"] = thvc.value;
   expected["ThVC_mfile"] = thvc.value;
