@@ -397,7 +397,7 @@ bool MainWindow::mixingLogicFlow() {
     return false;
   }
   // The run goes through the core's mixing-logic processor with a dataset built from the dialog
-  // (the layout of reference d.3); its result lands in a scratch copy of the systems file, and is
+  // (the MIXING LOGIC MATRIX layout of docs/file-formats/vehicle.md); its result lands in a scratch copy of the systems file, and is
   // saved only after the user says so.
   std::string dirs;
   for (const std::string& d : opt.directions()) dirs += (dirs.empty() ? "" : " ") + d;

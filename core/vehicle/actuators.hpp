@@ -3,7 +3,7 @@
 // Second-order gimbal actuator ("Actuator 2nd Order") with load-torque input. The actuator is a
 // position servo acting on the nozzle: a torque stiffness K_a = I_e wn^2 and damping
 // C_a = 2 zeta wn I_e about the gimbal, so with the load torque T_L that vehicle motion applies
-// to the nozzle (vehicle output TLp_i / TLy_i, b.10):
+// to the nozzle (vehicle output TLp_i / TLy_i, docs/model.md#outputs-and-load-torque):
 //
 //   I_e ddelta = K_a (delta_c - delta) - C_a delta_dot + T_L
 //   => ddelta = wn^2 (delta_c - delta) - 2 zeta wn delta_dot + T_L / I_e

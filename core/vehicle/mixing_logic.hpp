@@ -1,5 +1,5 @@
 // Mixing logic: the matrix K that turns acceleration demands from the flight-control system into
-// gimbal deflections and throttle commands (reference section c, corrections E2/E3).
+// gimbal deflections and throttle commands (docs/model.md#mixing-logic).
 //
 // With B_c the rigid-body control effectiveness (n_d x n_u; rows = chosen directions: angular
 // acceleration pdot qdot rdot from I^-1 dM_j and/or CG specific force dF_j/m; columns = the
@@ -9,7 +9,7 @@
 //
 // i.e. the minimum of sum (u_j / u_max,j)^2 subject to B_c u = demand. u_max is the deflection
 // limit (rad) for dp/dy columns and min(T_max - T_nom, T_nom) / T_nom for a (normalized)
-// throttle column (E3; a throttle cannot go below zero thrust). Every column of a failed engine
+// throttle column (a throttle cannot go below zero thrust). Every column of a failed engine
 // (T_nom < 1e-3 T_max) gets u_max = 0, so its rows of K are exactly zero.
 //
 // The pseudo-inverse is computed by SVD of the row-normalized B_c S; a direction the effectors
@@ -40,7 +40,7 @@ enum class MixingDirection { Roll, Pitch, Yaw, Ax, Ay, Az };
 const char* directionName(MixingDirection d);
 std::optional<MixingDirection> parseDirection(const std::string& word);
 
-// How the throttle authority u_max is computed (E3). Literal is the uncorrected Decision-1 rule
+// How the throttle authority u_max is computed (docs/model.md#mixing-logic). Literal is the uncorrected rule
 // (T_max - T_nom)/T_nom, kept only to demonstrate why it fails for a failed engine.
 enum class ThrottleRange { MinOfUpAndDown, UpOnlyLiteral };
 
@@ -48,7 +48,7 @@ struct MixingOptions {
   std::vector<MixingDirection> directions{MixingDirection::Roll, MixingDirection::Pitch,
                                           MixingDirection::Yaw};
   ThrottleRange throttleRange = ThrottleRange::MinOfUpAndDown;
-  bool zeroFailedEngines = true;  // weight 0 for every column of a failed engine (E3)
+  bool zeroFailedEngines = true;  // weight 0 for every column of a failed engine
   // Engine numbers (1-based) treated as failed in addition to those with T_nom < 1e-3 T_max.
   std::vector<int> failedEngines;
   double rankTolerance = 1e-8;    // sigma_min / sigma_max below this is a lost direction

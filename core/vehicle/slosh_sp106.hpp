@@ -7,7 +7,7 @@
 //   m_1 / m_liquid           = 2 tanh(xi1 h / R) / (xi1 (xi1^2 - 1) h / R)
 //   depth of m_1 below the free surface = (2 R / xi1) tanh(xi1 h / (2 R))
 //
-// (docs/model.md; reference E1: the depth is (2R/xi1) tanh(xi1 h/2R), not the wall-pressure centre
+// (docs/model.md#modelling-choices: the depth is (2R/xi1) tanh(xi1 h/2R), not the wall-pressure centre
 // (R/xi1) tanh(...).) The frequency is returned at 1 g (a = kG0) because the vehicle model scales
 // every slosh frequency by sqrt(Ax / kG0). The mode is the same in both lateral directions.
 #pragma once

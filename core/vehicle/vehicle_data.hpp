@@ -34,7 +34,7 @@ struct VehicleOptions {
   AttitudeKind attitude = AttitudeKind::Euler;
   bool angularAccelerationOutputs = false;  // add outputs pdot qdot rdot (rad/s^2)
   bool tailWagsDog = false;   // TWD: gimbal-acceleration inputs and load-torque outputs
-  bool nozzleMassMoment = false;  // correction E4 displaced-nozzle-mass moment m_e l_n A_x0 (...)
+  bool nozzleMassMoment = false;  // displaced-nozzle-mass moment (docs/model.md#engines) m_e l_n A_x0 (...)
   SourceLocation where;       // the option line
 };
 

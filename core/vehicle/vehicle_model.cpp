@@ -86,7 +86,7 @@ EngineFrame engineFrame(const Engine& e) {
   return f;
 }
 
-// Engine force and moment perturbations about the CG (b.9 with correction E4), 3 x N each.
+// Engine force and moment perturbations about the CG (docs/model.md#engines, with the displaced-nozzle-mass term), 3 x N each.
 // Flexible vehicle: the follower-thrust force T (sigma(G) eta) x d at each gimbal is included, and
 // `perForce` / `perGimbalMoment` (when given) receive each engine's force and its moment about
 // its own gimbal point (the nozzle reactions), the loads the modal equations project.
@@ -203,14 +203,14 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     omegaDot(k, L.xd(P + k)) = 1.0;
   }
 
-  // ---- gust and aero incidences (b.8) ----
+  // ---- gust and aero incidences (docs/model.md#aerodynamics) ----
   const double gE = v.flight.gustElevationDeg * kDeg, gA = v.flight.gustAzimuthDeg * kDeg;
   const Eigen::Vector3d ng(std::sin(gE), std::cos(gE) * std::sin(gA), std::cos(gE) * std::cos(gA));
   Eigen::RowVectorXd alphaA = X(ALPHA), betaA = X(BETA);
   alphaA(L.u(L.gust)) = -ng.z() / V;
   betaA(L.u(L.gust)) = -ng.y() / V;
 
-  // ---- aerodynamic forces and moments (b.7) ----
+  // ---- aerodynamic forces and moments (docs/model.md#aerodynamics) ----
   const AeroData& a = v.aero;
   const double qS = qbar * a.S, hb = a.b / (2.0 * V), hc = a.c / (2.0 * V);
   Forms Faero = Forms::Zero(3, N), Mmrc = Forms::Zero(3, N);
@@ -226,7 +226,7 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
                             a.cnR * hb * X(R) + a.cnBetaDot * hb * XD(BETA));
   const Forms Maero = Mmrc + skew(a.mrc - v.mass.cg) * Faero;
 
-  // ---- engines (b.9, E4) ----
+  // ---- engines (docs/model.md#engines) ----
   Forms Feng, Meng;
   std::vector<Forms> engForce, engGimbalMoment;
   engineForms(v, L, Feng, Meng, &engForce, &engGimbalMoment);
@@ -264,12 +264,12 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     dg = skew(gB0) * eps;  // skew(a) b = a x b
   }
 
-  // ---- kinematic acceleration of the CG (b.4), V constant, with nominal rates ----
+  // ---- kinematic acceleration of the CG (docs/model.md#kinematic-acceleration), V constant, with nominal rates ----
   Forms aO = Forms::Zero(3, N);
   aO.row(1) = V * (XD(BETA) + X(R) - alpha0 * X(P)) - w0.x() * V * X(ALPHA);
   aO.row(2) = V * (XD(ALPHA) - X(Q) + beta0 * X(P)) + w0.x() * V * X(BETA);
 
-  // ---- slosh (b.5, b.6) ----
+  // ---- slosh (docs/model.md#equations-of-motion) ----
   Forms sloshForce = Forms::Zero(3, N);   // sum m_s sddot_j
   Forms sloshMoment = Forms::Zero(3, N);  // sum m_s (l_j x sddot_j + s_j x A_x0 xhat)
   for (int j = 0; j < L.numTanks; ++j) {
@@ -300,7 +300,7 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   const Forms rot = I * omegaDot + sloshMoment - (Maero + Meng) + gyro;
   for (int k = 0; k < 3; ++k) setRow(P + k, rot.row(k));
 
-  // Kinematics (b.12).
+  // Kinematics (docs/model.md#equations-of-motion).
   if (v.options.attitude == AttitudeKind::Euler) {
     setRow(PHI, XD(PHI) - (X(P) + std::tan(theta0) * (sf * X(Q) + cf * X(R))));
     setRow(THETA, XD(THETA) - (cf * X(Q) - sf * X(R)));
@@ -346,7 +346,7 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   }
 
   // ---- outputs ----
-  const Forms AO = (Faero + Feng - sloshForce) / m;  // specific force at the CG, from forces (E5)
+  const Forms AO = (Faero + Feng - sloshForce) / m;  // specific force at the CG, from forces (docs/model.md#outputs-and-load-torque)
   D.Sx = AO.leftCols(n);
   D.Sxd = AO.middleCols(n, n);
   D.Su = AO.rightCols(L.m);
@@ -395,7 +395,7 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
         if (!e.gimbaling) continue;
         const EngineFrame f = engineFrame(e);
         const Eigen::Vector3d ek = axis == 0 ? f.ep : f.ey;
-        // TL = -I_e e.wdot - m_e l_n [ -(e x d).A_G + A_x0 d_x delta ],  A_G = A_O + wdot x l_g (b.10, E5)
+        // TL = -I_e e.wdot - m_e l_n [ -(e x d).A_G + A_x0 d_x delta ],  A_G = A_O + wdot x l_g (docs/model.md#outputs-and-load-torque)
         Forms AGv = AO - skew(e.gimbal - v.mass.cg) * omegaDot;  // 3 x N
         Forms wdotG = omegaDot;  // flexible: + sum phi(G) etaddot, + sum sigma(G) etaddot
         if (L.numModes > 0) {

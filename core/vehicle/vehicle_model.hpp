@@ -63,7 +63,7 @@ StateSpace buildVehicleModel(const VehicleData& vehicle);
 
 // Rigid-body control effectiveness (6 x numEffectors), no slosh, no TWD, no aero:
 // rows 0-2: angular acceleration I^-1 dM_j (rad/s^2 per unit input j), rows 3-5: dF_j / m
-// (ft/s^2). Deflection columns include the E4 nozzle-mass moment when that option is on.
+// (ft/s^2). Deflection columns include the displaced-nozzle-mass moment when that option is on.
 Eigen::MatrixXd rigidEffectiveness(const VehicleData& vehicle);
 
 // Instantaneous response of the full model to the effector inputs (6 x numEffectors): rows 0-2

@@ -1,4 +1,4 @@
-// Mixing logic (U10): identity check, normalized throttle columns, engine-out rows, rank loss.
+// Mixing logic (check U10, docs/model.md#verification-testsvehicle): identity check, normalized throttle columns, engine-out rows, rank loss.
 
 #include <cmath>
 
@@ -48,7 +48,7 @@ void TestMixingLogic::u10_IdentityNominal() {
   MAXQ_VERIFY_EQ(mix.effectorInputs[18], "thr_4");
   MAXQ_VERIFY_EQ(mix.cols[1].name, "qdot_cmd");
 
-  // Throttle rows separately (E2): the throttle part of K fed to the normalized model must
+  // Throttle rows separately: the throttle part of K fed to the normalized model must
   // produce the same moments as T_nom * (per-pound effectiveness) * K_thr.
   Eigen::Matrix3d I = v.mass.inertiaTensor();
   Eigen::MatrixXd perPound(3, 6);
@@ -79,11 +79,11 @@ void TestMixingLogic::checkNearIdentityWithSlosh() {
   const double dev = (mix.check - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   MAXQ_VERIFY_GT(dev, 1e-6);
   MAXQ_VERIFY_LT(dev, 0.2);
-  // The rigid effectiveness with the E4 term on is exact: B_c K = I.
+  // The rigid effectiveness with the displaced-nozzle-mass term on is exact: B_c K = I.
   MAXQ_VERIFY_MATRIX_NEAR(mix.effectiveness * mix.K, Eigen::Matrix3d::Identity(), 1e-12);
 }
 
-// U10 engine-out: engine 9 at ~0 thrust -> its rows of K vanish (E3); with the literal weight
+// U10 engine-out: engine 9 at ~0 thrust -> its rows of K vanish; with the literal weight
 // ((T_max - T_nom)/T_nom)^2 and no zeroing they explode while B K = I still holds.
 void TestMixingLogic::u10_EngineOutRowsVanish() {
   VehicleData v = rigidOnly(true);

@@ -1,4 +1,4 @@
-// Vehicle model against analytic values (reference "Analytic values" U1-U9) and hand-written
+// Vehicle model against analytic values (the analytic checks U1-U9 of docs/model.md#verification-testsvehicle) and hand-written
 // pitch-plane equations. Each expected number is derived in the comment beside it.
 
 #include <cmath>
@@ -126,7 +126,7 @@ void TestVehicleModel::u1_TailWagsDogZero() {
   // Yaw is the same with Izz: +dy pushes the tail right, ydot... rdot = -T l_c dy / Izz.
   MAXQ_VERIFY_NEAR(v.mass.Izz * g.B(st(g, "r"), in(g, "dy_1")), -2.8e7, 1e-6 * 2.8e7);
 
-  // E4 displaced-nozzle-mass term: sqrt((T l_c + m_e l_n A_x0 d_x) / J) = 17.2364498.
+  // Displaced-nozzle-mass term: sqrt((T l_c + m_e l_n A_x0 d_x) / J) = 17.2364498.
   v.options.nozzleMassMoment = true;
   StateSpace g4 = buildVehicleModel(v);
   MAXQ_VERIFY_NEAR(std::sqrt(g4.B(q, dp) / g4.B(q, ddp)), 17.2364498, 1e-7);
@@ -354,7 +354,7 @@ void TestVehicleModel::u9_MassMatrixSymmetric() {
   MAXQ_VERIFY_GT(es.eigenvalues().minCoeff(), 0.0);
 }
 
-// Throttle column: B(wdot, thr_k) = T_nom I^-1 (l_g x d) (E2), and A_O = T_nom d / m.
+// Throttle column: B(wdot, thr_k) = T_nom I^-1 (l_g x d) , and A_O = T_nom d / m.
 void TestVehicleModel::throttleColumnsAreNormalized() {
   VehicleData v = maxq::test::exampleVehicle(false, 0);
   v.options.tailWagsDog = false;
@@ -384,7 +384,7 @@ void TestVehicleModel::invalidDataThrowsAtLine() {
   }
 }
 
-// U11 of the reference (NASA SP-106 cylindrical tank, first mode): h/R = 1 and 2.
+// U11 (docs/model.md#verification-testsvehicle) (NASA SP-106 cylindrical tank, first mode): h/R = 1 and 2.
 void TestVehicleModel::u11_Sp106CylinderHelper() {
   const Sp106Mode a = sp106FirstMode(1.0), b = sp106FirstMode(2.0);
   MAXQ_VERIFY_NEAR(a.omega2RoverA, 1.750798, 5e-7);
