@@ -18,7 +18,7 @@ need() {  # need PATH WHAT [x]
 }
 need $P/bin/maxq "the workbench" x
 need $P/bin/maxq-cli "the command line" x
-need $P/lib/maxq/maxq_render_plugin.so "the plot render plugin that maxq-cli plot/analyze load"
+need $P/lib/maxq/plugins/maxq_render_plugin.so "the plot render plugin that maxq-cli plot/analyze load"
 EX=$P/share/maxq/examples/multi-engine-rlb
 need $EX/Multi-Eng-RLB.Inp "the bundled example, nominal input file"
 need $EX/Eng-Out-RLB.Inp "the bundled example, engine-out input file"
@@ -49,7 +49,7 @@ need $P/share/mime/packages/maxq.xml "the MIME types"
 while IFS= read -r f; do
   case "$f" in
     $P/bin/maxq | $P/bin/maxq-cli) ;;
-    $P/lib/maxq/maxq_render_plugin.so) ;;
+    $P/lib/maxq/plugins/maxq_render_plugin.so) ;;
     $EX/*.Inp | $EX/README.md) ;;
     $FX/*.Inp | $FX/*.Mod | $FX/README.md) ;;
     $DOC/*) ;;

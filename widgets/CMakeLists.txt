@@ -3,7 +3,7 @@
 #                         specs (Nichols, Bode, sigma, time histories, sweeps). No Qt: built even with
 #                         MAXQ_BUILD_GUI=OFF, used by the CLI.
 #   maxq_render         - PlotSpec -> QCustomPlot, on screen or offscreen (PNG/PDF/SVG/CSV).
-#   maxq_render_plugin  - maxq_render as a loadable module (lib/maxq/maxq_render_plugin.so) that
+#   maxq_render_plugin  - maxq_render as a loadable module (lib/maxq/plugins/maxq_render_plugin.so) that
 #                         maxq-cli loads on first use, so verbs that draw nothing start without Qt.
 #   maxq_widgets        - main window, Session, Prompter, dialogs, panes, on top of maxq_core.
 # qcustomplot.h is included only by plot_adapter.cpp and plot_pane.cpp (about 10 s per TU).
@@ -39,8 +39,9 @@ target_compile_definitions(maxq_render_plugin PRIVATE MAXQ_RENDER_ABI="${MAXQ_RE
 # The core libraries it links are static: build them position-independent (CMake does this for
 # the whole tree below via CMAKE_POSITION_INDEPENDENT_CODE).
 set_target_properties(maxq_render_plugin PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/maxq)
-install(TARGETS maxq_render_plugin LIBRARY DESTINATION lib/maxq)
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/maxq/plugins)
+# In a folder of its own below lib/maxq: a private plugin, not a library for ldconfig.
+install(TARGETS maxq_render_plugin LIBRARY DESTINATION lib/maxq/plugins)
 
 file(GLOB _w_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 list(REMOVE_ITEM _w_src ${_render_src} ${CMAKE_CURRENT_SOURCE_DIR}/render_plugin.cpp

@@ -37,7 +37,7 @@ const Plugin& plugin() {
       candidates.push_back(env);
     } else {
       if (const std::string dir = executableDir(); !dir.empty())
-        candidates.push_back(dir + "/../lib/maxq/maxq_render_plugin.so");
+        candidates.push_back(dir + "/../lib/maxq/plugins/maxq_render_plugin.so");
 #ifdef MAXQ_RENDER_PLUGIN_BUILD_PATH
       candidates.push_back(MAXQ_RENDER_PLUGIN_BUILD_PATH);
 #endif

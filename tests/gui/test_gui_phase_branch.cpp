@@ -146,7 +146,15 @@ class TestGuiPhaseBranch : public QObject {
     };
     QVERIFY(hasLabel(ns.panels[0], "6 dB"));
     QVERIFY(hasLabel(ns.panels[0], "1 rad/s"));
-    QVERIFY(hasLabel(ns.panels[0], "(-180 deg, 0 dB)"));
+    // The critical point is annotated with its own phase, an odd multiple of 180 deg on the
+    // branch the loci lie on (-180 deg, +180 deg, -540 deg, ...).
+    bool critical = false;
+    for (const plot::PlotLabel& l : ns.panels[0].labels) {
+      int deg = 0;
+      if (std::sscanf(l.text.c_str(), "(%d deg, 0 dB)", &deg) == 1 && ((deg % 360) + 360) % 360 == 180)
+        critical = true;
+    }
+    QVERIFY2(critical, "no critical-point label '(k*360-180 deg, 0 dB)' on the yaw Nichols chart");
     const plot::PlotSpec& bs = pane.bodePane(2)->spec();
     char gmText[64], pmText[64];
     std::snprintf(gmText, sizeof gmText, "GM %.1f dB", axes[2].margins[0].gainMargins.back().db);

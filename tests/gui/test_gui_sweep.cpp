@@ -65,7 +65,9 @@ class TestGuiSweep : public QObject {
     for (const auto& r : s.rows) minMeasure = std::min(minMeasure, rowWorstMeasure(s.meta, r));
     const long first = pane->rowAt(0);
     QVERIFY(first >= 0);
-    QCOMPARE(rowWorstMeasure(s.meta, s.rows[static_cast<size_t>(first)]), minMeasure);
+    // (Mirror-image engines tie to about 1e-11; the table orders by the shown values.)
+    QVERIFY2(std::abs(rowWorstMeasure(s.meta, s.rows[static_cast<size_t>(first)]) - minMeasure) < 1e-6,
+             "the first table row is not the worst row");
     // The table's pitch GM column (Worst, Row, Failed engine, Roll GM, Roll PM, Pitch GM, ...) shows the row's number.
     QCOMPARE(t->horizontalHeaderItem(5)->text(), QString("Pitch GM (dB)"));
     QVERIFY(std::abs(t->item(0, 5)->data(Qt::DisplayRole).toDouble() - s.rows[static_cast<size_t>(first)].axes[1].gmDb) < 0.006);

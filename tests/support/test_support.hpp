@@ -232,6 +232,11 @@ std::string comparisonFailure(const char* lhsExpr, const char* op, const char* r
     }                                                                                 \
   } while (false)
 
+// Fails (and returns) when `check`, a std::optional<std::string> mismatch message such as a
+// test's own comparison helper returns, holds one.
+#define MAXQ_VERIFY_NO_MISMATCH(check, ...)                                           \
+  MAXQ_TEST_FAIL_IF_(#check, (check)__VA_OPT__(, __VA_ARGS__))
+
 #define MAXQ_VERIFY_NEAR(actual, expected, tol, ...)                                  \
   MAXQ_TEST_FAIL_IF_(#actual " near " #expected " within " #tol,                      \
                      ::maxq::test::scalarMismatch((actual), (expected), (tol))         \

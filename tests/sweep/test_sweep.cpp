@@ -129,7 +129,8 @@ class TestSweep : public QObject {
         "Set : " + kVehicle + " | Nominal Thrust #6 [1] | 8.00000E+05\n"
         "Set : " + kVehicle + " | Nominal Thrust #7 [1] | 1.20000E+06\n"
         "Set : " + kVehicle + " | Nominal Thrust #8 [1] | 1.20000E+06\n"
-        "Set : " + kVehicle + " | Sensed Body Axes Accelerations [1] | 40.3\n" + kEnd +
+        "Set : " + kVehicle + " | Sensed Body Axes Accelerations [1] | 36.8\n"
+        "Set : " + kVehicle + " | Sensed Body Axes Accelerations [3] | -8.2\n" + kEnd +
         header("ENGINE FAILURE SWEEP", "Engine 9 by rule Side") +
         "Engines : 9\nRebalance : Side\nRecompute Ax : Yes\n" + kEnd;
     const std::string dir = makeProject("sweep_engine9", sweeps);
@@ -155,7 +156,7 @@ class TestSweep : public QObject {
     QVERIFY2(!row.error, row.note.c_str());
     QCOMPARE(row.failedEngine, 9);
     QCOMPARE(got.axes.size(), ref.axes.size());
-    for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_TEST_FAIL_IF_(sameMargins(got.axes[a].margins, ref.axes[a].margins, 1e-9));
+    for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_VERIFY_NO_MISMATCH(sameMargins(got.axes[a].margins, ref.axes[a].margins, 1e-9));
     MAXQ_VERIFY_NEAR(row.maxRealPole, ref.closedLoopMaxRealPole, 1e-9);
     QCOMPARE(row.stable, ref.closedLoopStable);
     // The row's summary numbers are those of the analysis.
@@ -175,7 +176,7 @@ class TestSweep : public QObject {
     for (int e : {7, 8}) MAXQ_VERIFY_REL_NEAR(v.engines[e - 1].thrustNominal, tRem / 2 / 2, 1e-15);
     QCOMPARE(v.engines[8].thrustNominal, 1.0);
     const double lost = 6 * 9.60970e5 + 3 * 471000. - (3 * 471000. + tRem + 1.0);
-    MAXQ_VERIFY_REL_NEAR(v.flight.Ax, 47.5 - lost / 133650., 1e-14);
+    MAXQ_VERIFY_REL_NEAR(v.flight.Ax, 43.6 - lost / 133650., 1e-14);  // the nominal file's Ax
     // The row exported as a standalone input file builds the same loops through its own batch.
     std::string out, err;
     QCOMPARE(runVerb({"sweep", dir + "/Sweeps.Inp", "--dataset", "Engine 9 as Eng-Out-RLB", "--export-row", "0", "--out",
@@ -187,7 +188,7 @@ class TestSweep : public QObject {
       QVERIFY2(br.ok, br.diagnostics.toString().c_str());
       QdrFile rq = QdrFile::load(dir + "/export/row_0.Qdr", diag);
       const LoopAnalysisResult exported = analyzeLoops(rq, sm.analysis);
-      for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_TEST_FAIL_IF_(sameMargins(exported.axes[a].margins, ref.axes[a].margins, 1e-9));
+      for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_VERIFY_NO_MISMATCH(sameMargins(exported.axes[a].margins, ref.axes[a].margins, 1e-9));
       const std::string text = test::readFile(dir + "/export/row_0.Inp");
       QVERIFY(text.find("! Row 0 of the sweep 'Engine 9 as Eng-Out-RLB'") == 0);
       QVERIFY2(text.find("Failed Engines (none = 0)                       : 9\n") != std::string::npos, text.c_str());
@@ -199,7 +200,7 @@ class TestSweep : public QObject {
     }
   }
 
-  // The example is mirror-symmetric about its x-z plane (engines 2/3, 4/9, 5/8, 6/7, tanks and
+  // The example is mirror-symmetric about its x-z plane (engines 2/3, 4/8, 5/9, 6/7, tanks and
   // sensors in pairs or on y = 0, Ixy = Iyz = 0, CG on y = 0): mirror failures give the same margins.
   void mirrorImageEnginesGiveIdenticalMargins() {
     const std::string dir = makeProject("sweep_mirror", header("ENGINE FAILURE SWEEP", "All") +
@@ -211,7 +212,7 @@ class TestSweep : public QObject {
     opt.threads = 2;
     const auto rows = runSweep(sm, opt);
     QCOMPARE(rows.size(), size_t(9));
-    for (auto [a, b] : {std::pair{2, 3}, {4, 9}, {5, 8}, {6, 7}}) {
+    for (auto [a, b] : {std::pair{2, 3}, {4, 8}, {5, 9}, {6, 7}}) {
       const SweepRow& ra = rows[static_cast<size_t>(a - 1)];
       const SweepRow& rb = rows[static_cast<size_t>(b - 1)];
       QVERIFY(!ra.error && !rb.error);
@@ -259,7 +260,7 @@ class TestSweep : public QObject {
       QCOMPARE(r.parameters[0], -0.045);
       QCOMPARE(r.parameters[1], -105.0);
       QCOMPARE(r.parameters[2], 9.60970e5);
-      QCOMPARE(r.parameters[3], -1.5);
+      QCOMPARE(r.parameters[3], -1.8);  // the example's pitch FCS output gain
       for (size_t a = 0; a < r.axes.size(); ++a) {
         // identical cases (bit for bit) ...
         QCOMPARE(r.axes[a].gmDb, rows[0].axes[a].gmDb);
@@ -300,9 +301,9 @@ class TestSweep : public QObject {
     LoopAnalysisResult scaled;
     const SweepRow row = runSweepRow(sm, 0, false, &scaled);
     QVERIFY(!row.error);
-    MAXQ_VERIFY_REL_NEAR(row.parameters[0], -1.5 * (1.0 + eps), 1e-15);
+    MAXQ_VERIFY_REL_NEAR(row.parameters[0], -1.8 * (1.0 + eps), 1e-15);
     QVERIFY(!nominal.axes[1].margins.gainMargins.empty());
-    MAXQ_TEST_FAIL_IF_(sameMargins(scaled.axes[1].margins, nominal.axes[1].margins, 1e-9, -20.0 * std::log10(1.0 + eps)));
+    MAXQ_VERIFY_NO_MISMATCH(sameMargins(scaled.axes[1].margins, nominal.axes[1].margins, 1e-9, -20.0 * std::log10(1.0 + eps)));
   }
 
   // Same seed, same cases: 1 thread vs 2 threads, and 1 run vs 4 shards merged, bit for bit.
