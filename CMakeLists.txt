@@ -12,7 +12,24 @@ option(MAXQ_BUILD_GUI "Build the Qt workbench (widgets/, app/gui)" ON)
 option(MAXQ_BUILD_TESTS "Build the tests" ON)
 option(MAXQ_BUILD_BENCH "Build the benchmarks" ON)
 
+option(MAXQ_SANITIZE "Build everything with ASan + UBSan (float-cast-overflow included), no recovery" OFF)
+option(MAXQ_BUILD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; implies MAXQ_SANITIZE)" OFF)
+
 set(MAXQ_WARNINGS -Wall -Wextra -Wpedantic)
+
+# Sanitizers apply to every target (core, CLI, tests, harnesses); docs/reliability.md.
+if(MAXQ_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MAXQ_BUILD_FUZZ=ON needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(MAXQ_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(MAXQ_SANITIZE)
+  set(_maxq_san -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(${_maxq_san} -fno-omit-frame-pointer)
+  add_link_options(${_maxq_san})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
@@ -39,4 +56,8 @@ endif()
 
 if(MAXQ_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(MAXQ_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

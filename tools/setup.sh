@@ -13,6 +13,8 @@ PKGS=(
   fonts-dejavu-core xvfb xauth x11-utils imagemagick
   # tests
   libgtest-dev
+  # sanitizer build and fuzzing (tools/run-sanitized.sh, tools/fuzz.sh): clang with libFuzzer
+  clang-14 libclang-rt-14-dev
   # the independent oracle
   octave octave-control
 )

@@ -3,13 +3,17 @@
 #include "common/text.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -601,11 +605,55 @@ std::vector<std::string> QdrFile::matrixNames() const {
 
 void setWriteFaultHookForTesting(WriteFaultHook hook) { faultHook() = std::move(hook); }
 
+namespace {
+// "XXXXXX" as mkstemp fills it: 6 letters or digits.
+bool isMkstempSuffix(const std::string& s) {
+  return s.size() == 6 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) != 0; });
+}
+}  // namespace
+
+int removeStaleTemporaryFiles(const std::string& path, double maxAgeSeconds) {
+  const fs::path target(path);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  const std::string prefix = "." + target.filename().string() + ".tmp-";
+  if (target.filename().empty()) return 0;
+  int removed = 0;
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    long pid = 0;  // 0: the older pattern without a pid
+    if (!isMkstempSuffix(rest)) {
+      const auto dash = rest.find('-');
+      if (dash == std::string::npos || dash == 0 || dash > 9 || !isMkstempSuffix(rest.substr(dash + 1))) continue;
+      const std::string digits = rest.substr(0, dash);
+      if (!std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) continue;
+      pid = std::stol(digits);  // at most 9 digits: in range
+      if (pid <= 0) continue;
+    }
+    struct stat st {};
+    const std::string full = it->path().string();
+    if (::lstat(full.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != ::geteuid()) continue;
+    const double age = std::difftime(std::time(nullptr), st.st_mtime);
+    const bool writerGone = pid > 0 && pid != static_cast<long>(::getpid()) &&
+                            ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    if (writerGone || age > maxAgeSeconds) {
+      if (::unlink(full.c_str()) == 0) ++removed;
+    }
+  }
+  return removed;
+}
+
 bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag) {
   const fs::path target(path);
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  removeStaleTemporaryFiles(path);
+  std::string tmpl =
+      (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-XXXXXX")).string();
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
 

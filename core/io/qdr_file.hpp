@@ -76,7 +76,17 @@ class QdrFile {
 // Writes `text` to `path` atomically (temporary file in the same folder + fsync + rename).
 // On any failure the temporary file is removed, the error is reported at `path`, and an
 // existing file at `path` is left byte-identical.
+// The temporary file is ".<name>.tmp-<pid>-XXXXXX" (pid of the writer, 6 mkstemp characters).
+// Before writing, the temporary files that killed writers of the same `path` left behind are
+// removed (removeStaleTemporaryFiles).
 bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag);
+
+// Removes, in the folder of `path`, the temporary files of writeFileAtomically for this `path`
+// that no writer will finish: regular files (not symlinks, not folders) owned by this user, named
+// exactly ".<name>.tmp-<pid>-XXXXXX" whose process <pid> no longer exists, or matching that
+// pattern or the older ".<name>.tmp-XXXXXX" and unmodified for more than `maxAgeSeconds`.
+// Files of other targets and of live writers are never touched. Returns how many were removed.
+int removeStaleTemporaryFiles(const std::string& path, double maxAgeSeconds = 300.0);
 
 // Test hook: called before each step of writeFileAtomically ("create", "write", "fsync",
 // "rename"); returning true makes that step fail as if its system call had failed ("write" fails

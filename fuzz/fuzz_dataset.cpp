@@ -1,0 +1,76 @@
+// libFuzzer harness for one dataset kind (MAXQ_FUZZ_KEYWORD, set per executable by
+// fuzz/CMakeLists.txt). The input is a whole .Inp text: it is split by the .Inp reader and every
+// dataset of that keyword goes through its processor, as `maxq-cli batch` runs it (runDataset:
+// parse, build, save into an in-memory systems file), in a context whose project folder is the
+// harness's scratch folder. Processors that need systems get a copy of the example's systems.
+//
+// Bounds kept by the harness (the limits of the datasets are the project's, not the harness's):
+//   - inputs naming a path with '/' skip processors that open or write the files they name
+//     (convert, import, simulation): nothing outside the scratch folder is touched;
+//   - FREQUENCY CONTROL ANALYSIS runs its analysis only for at most 2000 frequency points and
+//     SIMULATION runs only for at most 20000 output rows (after their parsers accepted the
+//     dataset); larger grids are legal input whose cost is linear in their size, not a finding.
+#include <cmath>
+
+#include "fuzz_common.hpp"
+#include "project/loop_analysis.hpp"
+#include "project/sim_processor.hpp"
+
+#ifndef MAXQ_FUZZ_KEYWORD
+#error "MAXQ_FUZZ_KEYWORD must name the dataset keyword"
+#endif
+
+using namespace maxq;
+
+namespace {
+const std::string kKeyword = MAXQ_FUZZ_KEYWORD;
+
+bool needsExampleSystems() {
+  return kKeyword == "INTERCONNECTION OF SYSTEMS" || kKeyword == "FREQUENCY CONTROL ANALYSIS" ||
+         kKeyword == "SIMULATION" || kKeyword == "CONVERT TO MATLAB FORMAT";
+}
+bool opensNamedFiles() {
+  return kKeyword == "CONVERT TO MATLAB FORMAT" || kKeyword == "IMPORT FROM MATLAB FORMAT" ||
+         kKeyword == "SIMULATION";
+}
+
+void runOne(const Dataset& ds, const InpFile& inp) {
+  QdrFile qdr = needsExampleSystems() ? fuzz::exampleQdr() : QdrFile{};
+  Diagnostics diag;
+  // Imports read the example's exported m-files and ASCII matrices; the others work in scratch.
+  const std::string dir = kKeyword == "IMPORT FROM MATLAB FORMAT" ? fuzz::exampleDir() : fuzz::scratchDir();
+  RunContext ctx = fuzz::makeContext(inp, qdr, diag, dir);
+  if (kKeyword == "FREQUENCY CONTROL ANALYSIS") {
+    LoopAnalysisSpec spec;
+    Diagnostics pd;
+    if (!parseLoopAnalysisSpec(ds, spec, pd) || spec.points > 2000) return;
+  }
+  if (kKeyword == kSimulationKeyword) {
+    SimulationSpec spec;
+    Diagnostics pd;
+    if (!parseSimulationDataset(ds, qdr, dir, pd, spec)) return;
+    const double t0 = spec.scenario.phases.empty() ? 0.0 : spec.scenario.phases.front().startTime;
+    const double rows = (spec.scenario.tEnd - t0) / spec.options.outputInterval;
+    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000) return;
+  }
+  runDataset(ds, ctx);
+  (void)diag.toString();  // every message must format
+  if (kKeyword != "IMPORT FROM MATLAB FORMAT") fuzz::clearScratch();
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (needsExampleSystems() || kKeyword == "IMPORT FROM MATLAB FORMAT") fuzz::exampleQdr();
+  fuzz::scratchDir();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text = fuzz::asText(data, size);
+  if (opensNamedFiles() && fuzz::namesPath(text)) return 0;
+  Diagnostics diag;
+  const InpFile inp = parseInpText(text, "fuzz.Inp", diag);
+  for (const Dataset& ds : inp.datasets)
+    if (ds.keyword == kKeyword) runOne(ds, inp);
+  return 0;
+}

@@ -1,0 +1,38 @@
+// libFuzzer harness for the .Inp reader: split into datasets, then rewrite. Checked beyond
+// "no crash, no sanitizer report": rewriting is a fixed point (the text written for a parsed
+// file parses to a file that is written identically), so saving an .Inp never drifts.
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz_text.hpp"
+#include "io/inp_file.hpp"
+
+using namespace maxq;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text = fuzz::asText(data, size);
+  Diagnostics diag;
+  const InpFile inp = parseInpText(text, "fuzz.Inp", diag);
+  (void)diag.toString();
+  for (const Dataset& ds : inp.datasets) {
+    DatasetReader rd(ds, diag);
+    while (!rd.atEnd()) {
+      const InpLine* l = rd.next("a line");
+      if (!l) break;
+      std::vector<double> v;
+      Diagnostics d;
+      DatasetReader probe(ds, d);
+      probe.numbersAtLeast(*l, 0, v, "numbers");
+      int k = 0;
+      probe.integer(*l, k, "an integer", -1000000, 1000000);
+    }
+  }
+  const std::string once = inpText(inp);
+  Diagnostics d2;
+  const InpFile again = parseInpText(once, "fuzz.Inp", d2);
+  if (inpText(again) != once) {
+    std::fprintf(stderr, "maxq fuzz: rewriting the .Inp is not a fixed point\n");
+    std::abort();
+  }
+  return 0;
+}

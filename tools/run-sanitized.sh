@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The sanitizer stage of CI (after tools/run-tests.sh): one GUI-off build with clang-14 of the
+# core, the CLI, every test program (GoogleTest or QtTest, as tests/ defines them) and the fuzz
+# harnesses, everything compiled with -fsanitize=address,undefined,float-cast-overflow
+# -fno-sanitize-recover=all (-DMAXQ_BUILD_FUZZ=ON -DMAXQ_BUILD_GUI=OFF, build-san/); then
+#   1. the whole non-GUI test suite under the sanitizers (ctest -LE fuzz),
+#   2. the short fuzz run: every harness for 60 s, no crash allowed (ctest -L fuzz).
+# A -DMAXQ_BUILD_GUI=OFF build that compiles is part of it. Each stage's time is printed.
+#   tools/run-sanitized.sh          (MAXQ_SAN_BUILD_DIR, default build-san)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${MAXQ_SAN_BUILD_DIR:-build-san}
+JOBS=${MAXQ_JOBS:-$(nproc)}
+stage() { echo "run-sanitized: $1 took $(( $(date +%s) - $2 )) s"; }
+t=$(date +%s)
+if [ ! -f "$BUILD/build.ninja" ]; then
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DMAXQ_BUILD_GUI=OFF -DMAXQ_BUILD_BENCH=OFF -DMAXQ_BUILD_FUZZ=ON
+fi
+cmake --build "$BUILD" -j "$JOBS"
+stage "GUI-off ASan+UBSan build" "$t"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+t=$(date +%s)
+ctest --test-dir "$BUILD" -LE fuzz --output-on-failure -j "$JOBS" --timeout 1800
+stage "non-GUI tests under ASan+UBSan" "$t"
+t=$(date +%s)
+ctest --test-dir "$BUILD" -L fuzz --output-on-failure -j "$JOBS"
+stage "fuzz run (${MAXQ_FUZZ_CI_SECONDS:-60} s per harness)" "$t"
