@@ -49,7 +49,15 @@ void clearScratch() {
   for (const auto& e : fs::directory_iterator(scratchDir(), ec)) fs::remove_all(e.path(), ec);
 }
 
-bool namesPath(const std::string& text) { return text.find('/') != std::string::npos; }
+bool namesPathOutside(const InpFile& inp) {
+  for (const auto& ds : inp.datasets)
+    for (const auto& l : ds.lines) {
+      const std::string label = upperCopy(l.label);
+      if (label.find("FILE") == std::string::npos && label.find("TABLE") == std::string::npos) continue;
+      if (l.valueText.find('/') != std::string::npos || l.valueText.find("..") != std::string::npos) return true;
+    }
+  return false;
+}
 
 const std::string& exampleDir() {
   static const std::string dir = [] {

@@ -5,12 +5,16 @@
 // harness's scratch folder. Processors that need systems get a copy of the example's systems.
 //
 // Bounds kept by the harness (the limits of the datasets are the project's, not the harness's):
-//   - inputs naming a path with '/' skip processors that open or write the files they name
-//     (convert, import, simulation): nothing outside the scratch folder is touched;
-//   - FREQUENCY CONTROL ANALYSIS runs its analysis only for at most 2000 frequency points and
-//     SIMULATION runs only for at most 20000 output rows (after their parsers accepted the
-//     dataset); larger grids are legal input whose cost is linear in their size, not a finding.
+//   - inputs naming a file with '/' or ".." in it skip processors that open or write the files
+//     they name (convert, import, simulation): nothing outside the scratch folder is touched;
+//   - FREQUENCY CONTROL ANALYSIS runs its analysis (analyzeLoops, then the report) on at most
+//     500 frequency points, and SIMULATION runs only for at most 20000 output rows (after their
+//     parsers accepted the dataset); larger grids are legal input whose cost is linear in their
+//     size, not a finding.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "fuzz_common.hpp"
 #include "project/loop_analysis.hpp"
@@ -24,6 +28,11 @@ using namespace maxq;
 
 namespace {
 const std::string kKeyword = MAXQ_FUZZ_KEYWORD;
+// MAXQ_FUZZ_VERBOSE=1: print what each input did (replaying a reproducer or a seed).
+const bool kVerbose = std::getenv("MAXQ_FUZZ_VERBOSE") != nullptr;
+void say(const std::string& what) {
+  if (kVerbose) std::fprintf(stderr, "%s\n", what.c_str());
+}
 
 bool needsExampleSystems() {
   return kKeyword == "INTERCONNECTION OF SYSTEMS" || kKeyword == "FREQUENCY CONTROL ANALYSIS" ||
@@ -43,18 +52,29 @@ void runOne(const Dataset& ds, const InpFile& inp) {
   if (kKeyword == "FREQUENCY CONTROL ANALYSIS") {
     LoopAnalysisSpec spec;
     Diagnostics pd;
-    if (!parseLoopAnalysisSpec(ds, spec, pd) || spec.points > 2000) return;
+    if (!parseLoopAnalysisSpec(ds, spec, pd)) return say("not analysed:\n" + pd.toString());
+    // The processor's analysis on a grid of at most 500 points (the example asks for 25000).
+    spec.points = std::min(spec.points, 500);
+    try {
+      const LoopAnalysisResult r = analyzeLoops(qdr, spec);
+      (void)loopAnalysisMarkdown({r});
+      say("'" + ds.title + "': analysed on " + std::to_string(spec.points) + " points");
+    } catch (const std::exception& e) {
+      say("'" + ds.title + "': " + e.what());  // reported at the dataset by runDataset
+    }
+    return;
   }
   if (kKeyword == kSimulationKeyword) {
     SimulationSpec spec;
     Diagnostics pd;
-    if (!parseSimulationDataset(ds, qdr, dir, pd, spec)) return;
+    if (!parseSimulationDataset(ds, qdr, dir, pd, spec)) return say("not simulated:\n" + pd.toString());
     const double t0 = spec.scenario.phases.empty() ? 0.0 : spec.scenario.phases.front().startTime;
     const double rows = (spec.scenario.tEnd - t0) / spec.options.outputInterval;
-    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000) return;
+    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000) return say("not simulated: too many rows");
   }
-  runDataset(ds, ctx);
-  (void)diag.toString();  // every message must format
+  const bool ok = runDataset(ds, ctx);
+  const std::string messages = diag.toString();  // every message must format
+  say("'" + ds.title + "': " + (ok ? "ok" : "failed") + "\n" + messages);
   if (kKeyword != "IMPORT FROM MATLAB FORMAT") fuzz::clearScratch();
 }
 }  // namespace
@@ -67,9 +87,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = fuzz::asText(data, size);
-  if (opensNamedFiles() && fuzz::namesPath(text)) return 0;
   Diagnostics diag;
   const InpFile inp = parseInpText(text, "fuzz.Inp", diag);
+  if (opensNamedFiles() && fuzz::namesPathOutside(inp)) return 0;
   for (const Dataset& ds : inp.datasets)
     if (ds.keyword == kKeyword) runOne(ds, inp);
   return 0;

@@ -14,18 +14,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Diagnostics diag;
   const InpFile inp = parseInpText(text, "fuzz.Inp", diag);
   (void)diag.toString();
+  // Every data line through the number and integer readers (one reader per dataset).
   for (const Dataset& ds : inp.datasets) {
-    DatasetReader rd(ds, diag);
-    while (!rd.atEnd()) {
-      const InpLine* l = rd.next("a line");
-      if (!l) break;
+    Diagnostics d;
+    DatasetReader rd(ds, d);
+    while (const InpLine* l = rd.atEnd() ? nullptr : rd.next("a line")) {
       std::vector<double> v;
-      Diagnostics d;
-      DatasetReader probe(ds, d);
-      probe.numbersAtLeast(*l, 0, v, "numbers");
+      rd.numbersAtLeast(*l, 0, v, "numbers");
       int k = 0;
-      probe.integer(*l, k, "an integer", -1000000, 1000000);
+      rd.integer(*l, k, "an integer", -1000000, 1000000);
     }
+    (void)d.toString();
   }
   const std::string once = inpText(inp);
   Diagnostics d2;
