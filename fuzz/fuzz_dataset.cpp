@@ -8,7 +8,7 @@
 //   - inputs naming a file with '/' or ".." in it skip processors that open or write the files
 //     they name (convert, import, simulation): nothing outside the scratch folder is touched;
 //   - FREQUENCY CONTROL ANALYSIS runs its analysis (analyzeLoops, then the report) on at most
-//     500 frequency points, and SIMULATION runs only for at most 20000 output rows (after their
+//     500 frequency points and for systems of at most 40 states, and SIMULATION runs only for at most 20000 output rows (after their
 //     parsers accepted the dataset); larger grids are legal input whose cost is linear in their
 //     size, not a finding.
 #include <algorithm>
@@ -53,8 +53,14 @@ void runOne(const Dataset& ds, const InpFile& inp) {
     LoopAnalysisSpec spec;
     Diagnostics pd;
     if (!parseLoopAnalysisSpec(ds, spec, pd)) return say("not analysed:\n" + pd.toString());
-    // The processor's analysis on a grid of at most 500 points (the example asks for 25000).
+    // The processor's analysis on a grid of at most 500 points (the example asks for 25000),
+    // for open loops of at most 40 states: under ASan the example's 86-state loop takes more
+    // than libFuzzer's 10 s per input on a loaded machine (its analysis is tested elsewhere).
     spec.points = std::min(spec.points, 500);
+    const StateSpace* open = qdr.findSystem(spec.openLoopTitle);
+    const StateSpace* closed = spec.closedLoopTitle.empty() ? nullptr : qdr.findSystem(spec.closedLoopTitle);
+    if ((open && open->nstates() > 40) || (closed && closed->nstates() > 40))
+      return say("'" + ds.title + "': parsed; not analysed (more than 40 states)");
     try {
       const LoopAnalysisResult r = analyzeLoops(qdr, spec);
       (void)loopAnalysisMarkdown({r});
