@@ -38,7 +38,7 @@ Eigen::MatrixXd awkwardMatrix(int rows, int cols, unsigned seed) {
 
 bool bitEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
 }
 
 StateSpace sampleSystem(const std::string& title, int n, int m, int p, unsigned seed) {
