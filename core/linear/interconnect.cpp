@@ -412,12 +412,17 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
   const int nx = m_nx, nu = m_nu, ny = m_ny, m = numInputs(), p = numOutputs();
   MatrixXd Ab = MatrixXd::Zero(nx, nx), Bb = MatrixXd::Zero(nx, nu), Cb = MatrixXd::Zero(ny, nx),
            Db = MatrixXd::Zero(ny, nu);
+  // Empty pieces are skipped: a block at an offset into a matrix without data (e.g. B of a
+  // diagram without states) is pointer arithmetic on null inside Eigen (UBSan).
+  auto put = [](MatrixXd& to, Eigen::Index r, Eigen::Index c, const MatrixXd& v) {
+    if (v.size() > 0) to.block(r, c, v.rows(), v.cols()) = v;
+  };
   for (const auto& b : m_blocks) {
     const StateSpace& g = b.system;
-    Ab.block(b.stateOffset, b.stateOffset, g.nstates(), g.nstates()) = g.A;
-    Bb.block(b.stateOffset, b.inputOffset, g.nstates(), g.ninputs()) = g.B;
-    Cb.block(b.outputOffset, b.stateOffset, g.noutputs(), g.nstates()) = g.C;
-    Db.block(b.outputOffset, b.inputOffset, g.noutputs(), g.ninputs()) = g.D;
+    put(Ab, b.stateOffset, b.stateOffset, g.A);
+    put(Bb, b.stateOffset, b.inputOffset, g.B);
+    put(Cb, b.outputOffset, b.stateOffset, g.C);
+    put(Db, b.outputOffset, b.inputOffset, g.D);
   }
   MatrixXd G = MatrixXd::Zero(nu, ny), H = MatrixXd::Zero(nu, m), Hy = MatrixXd::Zero(p, ny),
            Hr = MatrixXd::Zero(p, m);
@@ -490,8 +495,10 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
       if (first) os << "the direct feedthrough of the blocks";
       throw MaxqError(os.str(), where);
     }
-    MC = lu.solve(Cb);
-    MDH = lu.solve(Db * H);
+    // Solve only non-empty right-hand sides (Eigen's solve on ny x 0 binds a reference to null).
+    MC = Cb.cols() ? MatrixXd(lu.solve(Cb)) : Cb;
+    const MatrixXd DH = Db * H;
+    MDH = DH.cols() ? MatrixXd(lu.solve(DH)) : DH;
   }
   StateSpace r;
   r.title = std::move(title);

@@ -227,9 +227,11 @@ LoopPlant buildLoopPlant(const std::vector<LoopBlock>& blocksIn, const std::vect
   if (p > 0 && !lu.isInvertible())
     throw MaxqError("closed loop '" + title + "': the algebraic loop through the feedthrough (D) terms is "
                     "singular (I - D M has rank " + std::to_string(lu.rank()) + " of " + std::to_string(p) + ")");
-  const Eigen::MatrixXd FC = p ? lu.solve(C) : C;
-  const Eigen::MatrixXd FDN = p ? lu.solve(D * N) : Eigen::MatrixXd(0, nw);
-  const Eigen::MatrixXd FDL = p ? lu.solve(D * L) : Eigen::MatrixXd(0, nl);
+  // Solves only with a non-empty right-hand side (Eigen's solve on p x 0 is pointer arithmetic on
+  // null, UBSan); an empty one is its own solution.
+  const Eigen::MatrixXd FC = p && C.cols() ? Eigen::MatrixXd(lu.solve(C)) : C;
+  const Eigen::MatrixXd FDN = p && nw ? Eigen::MatrixXd(lu.solve(D * N)) : Eigen::MatrixXd(p, nw);
+  const Eigen::MatrixXd FDL = p && nl ? Eigen::MatrixXd(lu.solve(D * L)) : Eigen::MatrixXd(p, nl);
 
   StateSpace P;
   P.title = title;
