@@ -11,6 +11,8 @@ PKGS=(
   # GUI and tests: Qt 6 (QtTest is part of qt6-base-dev) + QCustomPlot (Qt6 build), fonts, headless X for screenshots
   qt6-base-dev qt6-svg-dev libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev libglx-dev libxkbcommon-dev
   fonts-dejavu-core xvfb xauth x11-utils imagemagick
+  # sanitizer build and fuzzing (tools/run-sanitized.sh, tools/fuzz.sh): clang with libFuzzer
+  clang-14 libclang-rt-14-dev
   # the independent oracle
   octave octave-control
   # packaging and its install test (cpack -G DEB, dpkg-shlibdeps, lintian, validators)

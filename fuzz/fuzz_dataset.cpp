@@ -1,0 +1,102 @@
+// libFuzzer harness for one dataset kind (MAXQ_FUZZ_KEYWORD, set per executable by
+// fuzz/CMakeLists.txt). The input is a whole .Inp text: it is split by the .Inp reader and every
+// dataset of that keyword goes through its processor, as `maxq-cli batch` runs it (runDataset:
+// parse, build, save into an in-memory systems file), in a context whose project folder is the
+// harness's scratch folder. Processors that need systems get a copy of the example's systems.
+//
+// Bounds kept by the harness (the limits of the datasets are the project's, not the harness's):
+//   - inputs naming a file with '/' or ".." in it skip processors that open or write the files
+//     they name (convert, import, simulation): nothing outside the scratch folder is touched;
+//   - FREQUENCY CONTROL ANALYSIS runs its analysis (analyzeLoops, then the report) on at most
+//     500 frequency points and for systems of at most 40 states, and SIMULATION runs only for at most 20000 output rows (after their
+//     parsers accepted the dataset); larger grids are legal input whose cost is linear in their
+//     size, not a finding.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz_common.hpp"
+#include "project/loop_analysis.hpp"
+#include "project/sim_processor.hpp"
+
+#ifndef MAXQ_FUZZ_KEYWORD
+#error "MAXQ_FUZZ_KEYWORD must name the dataset keyword"
+#endif
+
+using namespace maxq;
+
+namespace {
+const std::string kKeyword = MAXQ_FUZZ_KEYWORD;
+// MAXQ_FUZZ_VERBOSE=1: print what each input did (replaying a reproducer or a seed).
+const bool kVerbose = std::getenv("MAXQ_FUZZ_VERBOSE") != nullptr;
+void say(const std::string& what) {
+  if (kVerbose) std::fprintf(stderr, "%s\n", what.c_str());
+}
+
+bool needsExampleSystems() {
+  return kKeyword == "INTERCONNECTION OF SYSTEMS" || kKeyword == "FREQUENCY CONTROL ANALYSIS" ||
+         kKeyword == "SIMULATION" || kKeyword == "CONVERT TO MATLAB FORMAT";
+}
+bool opensNamedFiles() {
+  return kKeyword == "CONVERT TO MATLAB FORMAT" || kKeyword == "IMPORT FROM MATLAB FORMAT" ||
+         kKeyword == "SIMULATION";
+}
+
+void runOne(const Dataset& ds, const InpFile& inp) {
+  QdrFile qdr = needsExampleSystems() ? fuzz::exampleQdr() : QdrFile{};
+  Diagnostics diag;
+  // Imports read the example's exported m-files and ASCII matrices; the others work in scratch.
+  const std::string dir = kKeyword == "IMPORT FROM MATLAB FORMAT" ? fuzz::exampleDir() : fuzz::scratchDir();
+  RunContext ctx = fuzz::makeContext(inp, qdr, diag, dir);
+  if (kKeyword == "FREQUENCY CONTROL ANALYSIS") {
+    LoopAnalysisSpec spec;
+    Diagnostics pd;
+    if (!parseLoopAnalysisSpec(ds, spec, pd)) return say("not analysed:\n" + pd.toString());
+    // The processor's analysis on a grid of at most 500 points (the example asks for 25000),
+    // for open loops of at most 40 states: under ASan the example's 86-state loop takes more
+    // than libFuzzer's 10 s per input on a loaded machine (its analysis is tested elsewhere).
+    spec.points = std::min(spec.points, 500);
+    const StateSpace* open = qdr.findSystem(spec.openLoopTitle);
+    const StateSpace* closed = spec.closedLoopTitle.empty() ? nullptr : qdr.findSystem(spec.closedLoopTitle);
+    if ((open && open->nstates() > 40) || (closed && closed->nstates() > 40))
+      return say("'" + ds.title + "': parsed; not analysed (more than 40 states)");
+    try {
+      const LoopAnalysisResult r = analyzeLoops(qdr, spec);
+      (void)loopAnalysisMarkdown({r});
+      say("'" + ds.title + "': analysed on " + std::to_string(spec.points) + " points");
+    } catch (const std::exception& e) {
+      say("'" + ds.title + "': " + e.what());  // reported at the dataset by runDataset
+    }
+    return;
+  }
+  if (kKeyword == kSimulationKeyword) {
+    SimulationSpec spec;
+    Diagnostics pd;
+    if (!parseSimulationDataset(ds, qdr, dir, pd, spec)) return say("not simulated:\n" + pd.toString());
+    const double t0 = spec.scenario.phases.empty() ? 0.0 : spec.scenario.phases.front().startTime;
+    const double rows = (spec.scenario.tEnd - t0) / spec.options.outputInterval;
+    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000) return say("not simulated: too many rows");
+  }
+  const bool ok = runDataset(ds, ctx);
+  const std::string messages = diag.toString();  // every message must format
+  say("'" + ds.title + "': " + (ok ? "ok" : "failed") + "\n" + messages);
+  if (kKeyword != "IMPORT FROM MATLAB FORMAT") fuzz::clearScratch();
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (needsExampleSystems() || kKeyword == "IMPORT FROM MATLAB FORMAT") fuzz::exampleQdr();
+  fuzz::scratchDir();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text = fuzz::asText(data, size);
+  Diagnostics diag;
+  const InpFile inp = parseInpText(text, "fuzz.Inp", diag);
+  if (opensNamedFiles() && fuzz::namesPathOutside(inp)) return 0;
+  for (const Dataset& ds : inp.datasets)
+    if (ds.keyword == kKeyword) runOne(ds, inp);
+  return 0;
+}
