@@ -1,6 +1,6 @@
 # libFuzzer harnesses (MAXQ_BUILD_FUZZ=ON, clang only; docs/reliability.md). The whole tree is then
 # compiled with -fsanitize=fuzzer-no-link plus the sanitizers of MAXQ_SANITIZE (forced on), and
-# each harness links -fsanitize=fuzzer. tools/fuzz.sh builds the seed corpus and runs them; the
+# each harness links -fsanitize=fuzzer. tools/fuzz.sh builds the starting corpus and runs them; the
 # ctest label "fuzz" runs each for MAXQ_FUZZ_CI_SECONDS (60 s) through tools/fuzz.sh.
 set(MAXQ_FUZZ_CI_SECONDS 60 CACHE STRING "Seconds per harness for the ctest label 'fuzz'")
 

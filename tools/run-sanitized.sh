@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The sanitizer stage of CI (after tools/run-tests.sh): one GUI-off build with clang-14 of the
-# core, the CLI, every test program (GoogleTest or QtTest, as tests/ defines them) and the fuzz
+# core, the CLI, every test program that tests/ defines and the fuzz
 # harnesses, everything compiled with -fsanitize=address,undefined,float-cast-overflow
 # -fno-sanitize-recover=all (-DMAXQ_BUILD_FUZZ=ON -DMAXQ_BUILD_GUI=OFF, build-san/); then
 #   1. the whole non-GUI test suite under the sanitizers (ctest -LE fuzz),
@@ -15,7 +15,7 @@ stage() { echo "run-sanitized: $1 took $(( $(date +%s) - $2 )) s"; }
 t=$(date +%s)
 if [ ! -f "$BUILD/build.ninja" ]; then
   cmake -S . -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DMAXQ_BUILD_GUI=OFF -DMAXQ_BUILD_BENCH=OFF -DMAXQ_BUILD_FUZZ=ON
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DMAXQ_BUILD_GUI=OFF -DMAXQ_BUILD_BENCH=OFF -DMAXQ_BUILD_FUZZ=ON
 fi
 cmake --build "$BUILD" -j "$JOBS"
 stage "GUI-off ASan+UBSan build" "$t"
