@@ -15,7 +15,17 @@ option(MAXQ_BUILD_BENCH "Build the benchmarks" ON)
 option(MAXQ_SANITIZE "Build everything with ASan + UBSan (float-cast-overflow included), no recovery" OFF)
 option(MAXQ_BUILD_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; implies MAXQ_SANITIZE)" OFF)
 
+option(MAXQ_WERROR "Treat compiler warnings as errors (tools/build.sh, and so CI, turns it on)" OFF)
+
 set(MAXQ_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict inside std::string (concatenation, one-character assignment) for
+  # buffers that cannot overlap, with sizes of 2^63 bytes (GCC bug 105329); off for GCC 12 only.
+  list(APPEND MAXQ_WARNINGS -Wno-restrict)
+endif()
+if(MAXQ_WERROR)
+  list(APPEND MAXQ_WARNINGS -Werror)
+endif()
 
 # Sanitizers apply to every target (core, CLI, tests, harnesses); docs/reliability.md.
 if(MAXQ_BUILD_FUZZ)
@@ -55,6 +65,16 @@ endif()
 # Install rules, the Debian package and the tarball (CPack); before tests/ (the install test
 # reads its settings).
 add_subdirectory(packaging)
+
+# Deterministic test systems (tests/support/test_systems.hpp): Qt-free, shared by the tests and
+# the benchmarks, never part of the installed product.
+if(MAXQ_BUILD_TESTS OR MAXQ_BUILD_BENCH)
+  add_library(maxq_test_systems STATIC ${CMAKE_SOURCE_DIR}/tests/support/test_systems.cpp)
+  target_include_directories(maxq_test_systems PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
+  target_link_libraries(maxq_test_systems PUBLIC maxq_linear)
+  target_compile_options(maxq_test_systems PRIVATE ${MAXQ_WARNINGS})
+  set_target_properties(maxq_test_systems PROPERTIES AUTOMOC OFF)
+endif()
 
 if(MAXQ_BUILD_TESTS)
   enable_testing()

@@ -29,7 +29,7 @@
 #include "analysis/frequency_response.hpp"
 #include "analysis/loops.hpp"
 #include "analysis/margins.hpp"
-#include "analysis/test_systems.hpp"
+#include "test_systems.hpp"
 
 using namespace maxq;
 using Clock = std::chrono::steady_clock;
@@ -69,14 +69,7 @@ std::pair<double, double> timeIt(int repeats, const std::function<void()>& f) {
   return {t.front(), t[t.size() / 2]};
 }
 
-void writeAscii(const std::string& path, const Eigen::MatrixXd& m) {
-  std::ofstream out(path);
-  out << std::setprecision(17) << std::scientific;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
-    out << '\n';
-  }
-}
+using maxq::test::writeAsciiMatrix;
 
 void writeBinary(const std::string& path, const std::vector<double>& v) {
   std::ofstream out(path, std::ios::binary);
@@ -139,9 +132,9 @@ int main(int argc, char** argv) {
   // ---- 1. n = 100, 3x3, 25,000 points ----
   const StateSpace sys = oracleModalSystem(100, 3, 3, 42);
   const std::vector<double> w = logspace(-4, 2.5, 25000);
-  writeAscii(outDir + "/freq100_A.txt", sys.A);
-  writeAscii(outDir + "/freq100_B.txt", sys.B);
-  writeAscii(outDir + "/freq100_C.txt", sys.C);
+  writeAsciiMatrix(outDir + "/freq100_A.txt", sys.A);
+  writeAsciiMatrix(outDir + "/freq100_B.txt", sys.B);
+  writeAsciiMatrix(outDir + "/freq100_C.txt", sys.C);
   writeBinary(outDir + "/freq100_w.bin", w);
 
   FreqOptions schurAll, schur1, hess1, hessAll;
@@ -220,9 +213,9 @@ int main(int argc, char** argv) {
             << "|---|---|---|---|---|---|---|\n";
   for (int n : {50, 100, 200, 400, 800}) {
     const StateSpace g = oracleModalSystem(n, 3, 3, 42);
-    writeAscii(outDir + "/scale" + std::to_string(n) + "_A.txt", g.A);
-    writeAscii(outDir + "/scale" + std::to_string(n) + "_B.txt", g.B);
-    writeAscii(outDir + "/scale" + std::to_string(n) + "_C.txt", g.C);
+    writeAsciiMatrix(outDir + "/scale" + std::to_string(n) + "_A.txt", g.A);
+    writeAsciiMatrix(outDir + "/scale" + std::to_string(n) + "_B.txt", g.B);
+    writeAsciiMatrix(outDir + "/scale" + std::to_string(n) + "_C.txt", g.C);
     const int rep = n >= 400 ? std::min(repeats, 2) : repeats;
     FrequencyResponse r;
     auto [setup, setupMd] = timeIt(rep, [&] { FrequencyEvaluator ev(g, schur1); });

@@ -1,4 +1,5 @@
-// Helpers shared by the benchmarks (header only; the benchmarks link maxq_core, not the tests).
+// Helpers shared by the benchmarks (header only; the benchmarks link maxq_core and the Qt-free
+// maxq_test_systems, never the QtTest support library).
 #pragma once
 
 #include <Eigen/Dense>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "project/batch.hpp"
+#include "test_systems.hpp"
 
 namespace maxq::bench {
 
@@ -29,32 +31,9 @@ double bestOf(int reps, F&& f) {
   return best;
 }
 
-// ASCII matrices as Octave's load/save -ascii read and write them (17 digits).
-inline void writeAscii(const std::filesystem::path& p, const Eigen::MatrixXd& m) {
-  std::ofstream out(p);
-  out << std::setprecision(17) << std::scientific;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
-    out << '\n';
-  }
-}
-
-inline Eigen::MatrixXd readAscii(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::vector<double> r;
-    double v;
-    while (ls >> v) r.push_back(v);
-    if (!r.empty()) rows.push_back(r);
-  }
-  Eigen::MatrixXd m(rows.size(), rows.empty() ? 0 : rows[0].size());
-  for (size_t i = 0; i < rows.size(); ++i)
-    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
-  return m;
-}
+// ASCII matrices as Octave's load/save -ascii read and write them (tests/support/test_systems.hpp).
+inline void writeAscii(const std::filesystem::path& p, const Eigen::MatrixXd& m) { test::writeAsciiMatrix(p.string(), m); }
+inline Eigen::MatrixXd readAscii(const std::filesystem::path& p) { return test::readAsciiMatrix(p.string()); }
 
 // Copies the example's two input files into `dir` (created afresh) and runs their batch sets
 // there, nominal first. Returns false after printing the diagnostics of a failed batch.

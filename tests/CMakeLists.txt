@@ -11,7 +11,7 @@ file(MAKE_DIRECTORY ${MAXQ_TEST_TMP})
 # folders, the Octave runner, CSV reading, the example project, seeded systems and test vehicles).
 add_library(maxq_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
 target_include_directories(maxq_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(maxq_test_support PUBLIC maxq_core Qt6::Test Eigen3::Eigen)
+target_link_libraries(maxq_test_support PUBLIC maxq_core maxq_test_systems Qt6::Test Eigen3::Eigen)
 target_compile_options(maxq_test_support PRIVATE ${MAXQ_WARNINGS})
 target_compile_definitions(maxq_test_support PUBLIC
   MAXQ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

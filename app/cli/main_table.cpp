@@ -3,6 +3,7 @@
 #include <exception>
 #include <new>
 
+#include "common/diagnostics.hpp"
 #include "common/version.hpp"
 
 namespace maxq::cli {
@@ -63,7 +64,18 @@ static void printUsage(std::ostream& os) {
         "See docs/cli.md (installed: share/doc/maxq/cli.md). Exit status: 0 ok, 1 input errors, 2 usage errors.\n";
 }
 
+// The command line's wording of the core's options (Diagnostic::option): the core speaks of
+// options, the command line names its flags.
+static std::string cliOptionHint(const std::string& option) {
+  if (option == "overwrite") return "use --overwrite to replace it";
+  if (option == "allowOutsideProject") return "allow it with --allow-outside-project";
+  if (option == "datasets") return "give them with --dataset TITLE";
+  if (option == "csvPath") return "give one, or --csv PATH";
+  return {};
+}
+
 int runCli(const Args& argv, std::ostream& out, std::ostream& err) {
+  setOptionHints(&cliOptionHint);
   if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
     printUsage(argv.empty() ? err : out);
     return argv.empty() ? 2 : 0;

@@ -26,9 +26,24 @@ std::string formatWith(const SourceLocation& where, Severity s, const std::strin
   os << severityName(s) << ": " << message;
   return os.str();
 }
+
+OptionHintFn g_optionHints = nullptr;
 }  // namespace
 
-std::string Diagnostic::format() const { return formatWith(where, severity, message); }
+void setOptionHints(OptionHintFn hints) { g_optionHints = hints; }
+
+std::string Diagnostic::format() const {
+  std::string text = formatWith(where, severity, message);
+  if (!option.empty() && g_optionHints) {
+    const std::string hint = g_optionHints(option);
+    if (!hint.empty()) text += "; " + hint;
+  }
+  return text;
+}
+
+void Diagnostics::error(const SourceLocation& where, std::string message, std::string option) {
+  add({Severity::Error, where, std::move(message), std::move(option)});
+}
 
 void Diagnostics::error(const SourceLocation& where, std::string message) {
   add({Severity::Error, where, std::move(message)});

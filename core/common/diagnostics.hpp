@@ -23,9 +23,19 @@ struct Diagnostic {
   Severity severity = Severity::Error;
   SourceLocation where;
   std::string message;
-  // "file:line: error: message" (or "error: message" without a location).
+  // The option (a field of an options struct, e.g. "overwrite", "allowOutsideProject") that
+  // would change this outcome, or empty. The core speaks of options, never of a front end's
+  // spelling of them: each front end registers its own wording with setOptionHints().
+  std::string option = {};
+  // "file:line: error: message" (or "error: message" without a location), then "; <hint>" when
+  // `option` is set and the front end has a hint for it.
   std::string format() const;
 };
+
+// A front end's wording of an option ("overwrite" -> "use --overwrite to replace it"); an empty
+// result adds nothing. Set once at start-up, before any thread formats a diagnostic.
+using OptionHintFn = std::string (*)(const std::string& option);
+void setOptionHints(OptionHintFn hints);
 
 // Collects diagnostics; never throws, never prints; drops a repeated identical warning/note.
 class Diagnostics {
@@ -33,6 +43,8 @@ class Diagnostics {
   void error(const SourceLocation& where, std::string message);
   void warning(const SourceLocation& where, std::string message);
   void note(const SourceLocation& where, std::string message);
+  // An error that the option `option` would avoid (see Diagnostic::option).
+  void error(const SourceLocation& where, std::string message, std::string option);
   void add(Diagnostic d);
   void append(const Diagnostics& other);
 

@@ -29,8 +29,8 @@ bool endsWithIgnoreCase(const std::string& s, const char* suffix) {
   return true;
 }
 
-const char* const kOptIn = "; files named in datasets must be inside the project folder (the folder of the input file), "
-                           "unless you allow it with --allow-outside-project";
+const char* const kOptIn = "; files named in datasets must be inside the project folder (the folder of the input file)";
+const char* const kOptInOption = "allowOutsideProject";
 
 }  // namespace
 
@@ -61,18 +61,18 @@ bool resolveProjectPath(const PathPolicy& policy, const std::string& name, PathU
   const fs::path p(name);
   if (!policy.allowOutsideProject) {
     if (p.is_absolute()) {
-      diag.error(where, "the " + what + " " + shown + " is an absolute path" + kOptIn);
+      diag.error(where, "the " + what + " " + shown + " is an absolute path" + kOptIn, kOptInOption);
       return false;
     }
     for (const auto& part : p)
       if (part == "..") {
-        diag.error(where, "the " + what + " " + shown + " leaves the project folder through '..'" + kOptIn);
+        diag.error(where, "the " + what + " " + shown + " leaves the project folder through '..'" + kOptIn, kOptInOption);
         return false;
       }
   }
   out = p.is_absolute() || policy.projectDir.empty() ? name : (fs::path(policy.projectDir) / p).string();
   if (!policy.allowOutsideProject && !isInsideFolder(out, policy.projectDir)) {
-    diag.error(where, "the " + what + " " + shown + " leads outside the project folder through a symbolic link" + kOptIn);
+    diag.error(where, "the " + what + " " + shown + " leads outside the project folder through a symbolic link" + kOptIn, kOptInOption);
     return false;
   }
   if (use == PathUse::Output) {

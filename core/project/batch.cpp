@@ -278,8 +278,8 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
       batch = inp.find(kBatchKeyword, options.batchTitle);
       if (!batch) diag.error({inpPath, 0}, "no BATCH MODE INSTRUCTIONS dataset titled '" + options.batchTitle + "'");
     } else if (batches.empty()) {
-      diag.error({inpPath, 0}, "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run "
-                               "(--dataset TITLE)");
+      diag.error({inpPath, 0}, "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run",
+                 "datasets");
     } else {
       batch = batches.front();
     }

@@ -29,8 +29,7 @@ bool RunContext::saveSystem(StateSpace system, const SourceLocation& where) {
     if (askOverwrite && askOverwrite("system", title)) {
       r = qdr->putSystem(std::move(system), true);
     } else {
-      diag->error(where, "system '" + title + "' already exists in " + qdrPath +
-                             "; use --overwrite to replace it");
+      diag->error(where, "system '" + title + "' already exists in " + qdrPath, "overwrite");
       return false;
     }
   }
@@ -57,7 +56,7 @@ bool RunContext::saveMatrix(NamedMatrix matrix, const SourceLocation& where) {
     if (askOverwrite && askOverwrite("matrix", name)) {
       r = qdr->putMatrix(std::move(matrix), true);
     } else {
-      diag->error(where, "matrix '" + name + "' already exists in " + qdrPath + "; use --overwrite to replace it");
+      diag->error(where, "matrix '" + name + "' already exists in " + qdrPath, "overwrite");
       return false;
     }
   }

@@ -273,7 +273,7 @@ bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& poli
   std::string path = csvPath;
   if (path.empty()) {
     if (spec.outputFile.empty()) {
-      diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output File' line (or give --csv)");
+      diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output File' line", "csvPath");
       return false;
     }
     if (!resolveProjectPath(policy, spec.outputFile, PathUse::Output, spec.outputWhere, diag, path, "output file"))

@@ -1670,7 +1670,7 @@ std::string rowInputText(const SweepModel& sm, long r) {
         "! Row " + std::to_string(r) + " of the sweep '" + sm.spec.title + "' (campaign " + sm.meta.campaign + ", seed " +
             std::to_string(sm.meta.seed) + "): case " + std::to_string(row.caseIndex) +
             (row.failedEngine ? ", engine " + std::to_string(row.failedEngine) + " failed" : std::string()) + ".",
-        "! Written by maxq-cli sweep --export-row from " + fs::path(sm.spec.modelFile).filename().string() +
+        "! Exported by the MaxQ sweep from " + fs::path(sm.spec.modelFile).filename().string() +
             "; the lines holding the row's numbers are rewritten, every other line is the model file's."};
     auto& pre = m.datasets.front().preamble;
     pre.insert(pre.begin(), note.begin(), note.end());

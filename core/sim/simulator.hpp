@@ -17,9 +17,9 @@
 // | D_zw  | nl   | nw   |
 //
 // D_zv must be zero (a limited signal may not feed through to itself algebraically: then v = sat(z)
-// would be an implicit equation); simulate() throws naming the channel pair otherwise. Closed
-// loops built by buildLoopPlant (closed_loop.hpp) satisfy it whenever the actuators are strictly
-// proper.
+// would be an implicit equation); simulate() throws naming the channel pair otherwise. A flight-control
+// loop whose limits sit on the mixing-matrix outputs (an Interconnection with those wires opened
+// into z outputs and v inputs) satisfies it whenever the actuators are strictly proper.
 //
 // Between events every channel is in one mode (linear v = z, or held at its lower or upper limit),
 // so the dynamics are linear with a constant Jacobian A + B_v S C_z (S = diagonal of the linear

@@ -5,7 +5,7 @@
 
 #include "analysis/bode.hpp"
 #include "analysis/margins.hpp"
-#include "analysis/test_systems.hpp"
+#include "test_systems.hpp"
 #include "commands.hpp"
 #include "io/qdr_file.hpp"
 #include "cli_run.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "analysis/bode.hpp"
-#include "analysis/test_systems.hpp"
+#include "test_systems.hpp"
 #include "common/diagnostics.hpp"
 #include "test_support.hpp"
 #include "tf_helpers.hpp"

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "analysis/frequency_response.hpp"
-#include "analysis/test_systems.hpp"
+#include "test_systems.hpp"
 #include "common/diagnostics.hpp"
 #include "test_support.hpp"
 

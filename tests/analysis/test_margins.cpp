@@ -5,7 +5,7 @@
 
 #include "analysis/loops.hpp"
 #include "analysis/margins.hpp"
-#include "analysis/test_systems.hpp"
+#include "test_systems.hpp"
 #include "common/diagnostics.hpp"
 #include "test_support.hpp"
 #include "tf_helpers.hpp"

@@ -170,8 +170,9 @@ class TestInputPolicy : public QObject {
     QCOMPARE(d.errorCount(), 8);
     const auto& all = d.all();
     QCOMPARE(all[0].format(), std::string("P.Inp:3: error: the file '../x.m' leaves the project folder through '..'; files named "
-                                          "in datasets must be inside the project folder (the folder of the input file), "
-                                          "unless you allow it with --allow-outside-project"));
+                                          "in datasets must be inside the project folder (the folder of the input file)"));
+    // The core names the option; the command line words it (tests/project/test_hostile_inputs).
+    QCOMPARE(all[0].option, std::string("allowOutsideProject"));
     QVERIFY(all[3].message.find("is the systems file in use") != std::string::npos);
     QVERIFY(all[4].message.find("must not be input files (.Inp) or systems files (.Qdr)") != std::string::npos);
     QVERIFY(all[5].message.find("no such file") != std::string::npos);

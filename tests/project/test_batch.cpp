@@ -147,8 +147,8 @@ void TestBatch::rerunNeedsOverwriteFlagBatchLineOrConsent() {
   QVERIFY(!r.ok);
   QVERIFY(!r.saved);
   QVERIFY(r.diagnostics.hasErrors());
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr +
-                "; use --overwrite to replace it");
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr);
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].option, "overwrite");
   MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.inp + ":3: error: batch 'Build all' stopped at 'Import from Matlab : Plant one'; 3 later line(s) not run");
   MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 

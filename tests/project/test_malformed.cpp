@@ -49,7 +49,7 @@ const MalformedCase kCases[] = {
     {"batch_empty_title", "", 3, "expected the title of a dataset after 'Convert to Matlab :'"},
     {"batch_nested", "", 5, "batch dataset 'Inner' cannot be run from another batch dataset"},
     {"no_batch_dataset", "", 0,
-     "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run (--dataset TITLE)"},
+     "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run"},
     {"convert_unknown_system", "Export vehicle", 3,
      "cannot convert system 'Vehicle at Max-Q': no system with this title in {qdr} (it has: 'Vehicle')"},
     {"convert_unknown_matrix", "Export mixing matrix", 3,

@@ -7,7 +7,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "common/diagnostics.hpp"
-#include "sim/closed_loop.hpp"
+#include "linear/interconnect.hpp"
 #include "sim/input_table.hpp"
 #include "sim/linear_sim.hpp"
 #include "sim/simulator.hpp"
@@ -226,43 +226,53 @@ void TestSimCore::simulatorLagIntoSaturationExactExponentials() {
   }
 }
 
-// The same loop assembled by buildLoopPlant from a plant block and a static P controller.
+// The same loop assembled as a block diagram by Interconnection (the one block-diagram engine),
+// with the limited wire opened into a z output and a v input, as the SIMULATION dataset does.
 void TestSimCore::loopBuilderSaturatedLoopFromBlocks() {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
   StateSpace plant = named(makeStateSpace(m1(-1 / tau), m1(1 / tau), m1(1), m1(0), "lag"), {{"x", "ft"}},
                            {{"cmd", "ft"}}, {{"pos", "ft"}});
   StateSpace ctrl = named(staticGain(m1(k), "P"), {}, {{"err", "ft"}}, {{"cmd", "ft"}});
-  const auto lp = buildLoopPlant({{"plant", plant}, {"ctrl", ctrl}},
-                                 {{"plant.pos", "ctrl.err", -1.0}, {"ext:r", "ctrl.err", 1.0}, {"ctrl.cmd", "plant.cmd", 1.0}},
-                                 {{"command", "ctrl.cmd", -L, L}}, "loop");
-  MAXQ_VERIFY_EQ(lp.plant.states[0].name, "plant.x");
-  MAXQ_VERIFY_EQ(lp.plant.ninputs(), 2);
-  MAXQ_VERIFY_EQ(lp.plant.inputs[0].name, "r");
-  MAXQ_VERIFY_EQ(lp.plant.inputs[1].name, "sat:command");
-  MAXQ_VERIFY_EQ(lp.externalInputs, std::vector<std::string>{"r"});
+  auto diagram = [&](bool limited) {
+    Interconnection ic;
+    ic.addBlock(plant, "plant");
+    ic.addBlock(ctrl, "ctrl");
+    ic.connect("plant.pos", "ctrl.err", -1.0);
+    const int r = ic.addInput({"r", "ft"});
+    ic.feedInput(r, 1, 0);
+    if (limited) {
+      const int v = ic.addInput({"sat:command", "ft"});
+      ic.feedInput(v, 0, 0);
+    } else {
+      ic.connect("ctrl.cmd", "plant.cmd");
+    }
+    ic.addOutput({"pos", "ft"}, 0, 0);
+    ic.addOutput({"cmd", "ft"}, 1, 0);
+    return ic.build("loop");
+  };
   SimScenario sc;
   SimPhase ph;
-  ph.plant = lp.plant;
-  ph.limits = lp.limits;
+  ph.plant = diagram(true);
+  ph.limits = {{"command", "cmd", "sat:command", -L, L}};
+  MAXQ_VERIFY_EQ(ph.plant.ninputs(), 2);
   sc.phases.push_back(ph);
   sc.inputs["r"] = InputSignal::step(R);
   sc.tEnd = 3.0;
-  sc.record = {"plant.pos", "ctrl.cmd", "sat:command"};
+  sc.record = {"pos", "cmd", "sat:command"};
   SimOptions o;
   o.outputInterval = 0.02;
-  const auto r = simulate(sc, o);
-  checkLagLoop(r, tau, k, R, L, 0);
-  MAXQ_VERIFY_EQ(r.limitEvents[0].channel, "command");
-  // Unlimited, the loop is the textbook feedback: A = -(1+k)/tau.
-  const auto lin = buildLoopPlant({{"plant", plant}, {"ctrl", ctrl}},
-                                  {{"plant.pos", "ctrl.err", -1.0}, {"ext:r", "ctrl.err", 1.0}, {"ctrl.cmd", "plant.cmd", 1.0}},
-                                  {});
-  MAXQ_VERIFY_NEAR(lin.plant.A(0, 0), -(1 + k) / tau, 1e-15);
-  MAXQ_VERIFY_NEAR(lin.plant.B(0, 0), k / tau, 1e-15);
+  const auto res = simulate(sc, o);
+  checkLagLoop(res, tau, k, R, L, 0);
+  MAXQ_VERIFY_EQ(res.limitEvents[0].channel, "command");
+  // Unlimited, the loop is the textbook feedback: A = -(1+k)/tau, B = k/tau.
+  const auto lin = diagram(false);
+  MAXQ_VERIFY_NEAR(lin.A(0, 0), -(1 + k) / tau, 1e-15);
+  MAXQ_VERIFY_NEAR(lin.B(0, 0), k / tau, 1e-15);
 }
 
 void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   // fcs: integrator on the error; K: 2x1; actuators: two lags; vehicle: one state driven by both.
+  // The launch-vehicle loop FCS -> K -> [limits] -> actuators -> vehicle -> FCS as a block diagram.
   StateSpace fcs = named(makeStateSpace(m1(0), m1(1), m1(2), m1(1), "fcs"), {{"xi", ""}}, {{"err", "rad"}}, {{"acc", ""}});
   MatrixXd K(2, 1);
   K << 0.5, 0.25;
@@ -273,13 +283,21 @@ void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   Bv << 1, 2, 0.1;
   StateSpace veh = named(makeStateSpace(m1(-0.1), Bv, m1(1), MatrixXd::Zero(1, 3), "veh"), {{"theta", "rad"}},
                          {{"d1", "rad"}, {"d2", "rad"}, {"wind", "ft/s"}}, {{"theta", "rad"}});
-  FcsLoopSpec spec{fcs, mix, act, veh, {{"vehicle.theta", "fcs.err", -1.0}}, {{"ext:theta_cmd", "fcs.err", 1.0}}, {}, 0,
-                   {{"g1", -0.1, 0.1}, {"g2", -0.2, 0.2}}};
-  const auto lp = buildFcsLoop(spec);
-  MAXQ_VERIFY_EQ(lp.plant.nstates(), 4);
-  MAXQ_VERIFY_EQ(lp.externalInputs, (std::vector<std::string>{"theta_cmd", "wind"}));
-  MAXQ_VERIFY_EQ(lp.limits.size(), 2u);
-  MAXQ_VERIFY_EQ(lp.limits[1].output, "mixing.y2");
+  Interconnection ic;
+  const int bf = ic.addBlock(fcs, "fcs"), bk = ic.addBlock(mix, "mixing"), ba = ic.addBlock(act, "actuators"),
+            bv = ic.addBlock(veh, "vehicle");
+  ic.connect("vehicle.theta", "fcs.err", -1.0);
+  ic.feedInput(ic.addInput({"theta_cmd", "rad"}), bf, 0);
+  ic.connect(bf, 0, bk, 0);
+  for (int c = 0; c < 2; ++c) {
+    ic.feedInput(ic.addInput({"sat:g" + std::to_string(c + 1), ""}), ba, c);
+    ic.addOutput({"g" + std::to_string(c + 1), ""}, bk, c);
+    ic.connect(ba, c, bv, c);
+  }
+  ic.feedInput(ic.addInput({"wind", "ft/s"}), bv, 2);
+  const StateSpace P = ic.build("closed loop");
+  const std::vector<LimitChannel> limits{{"g1", "g1", "sat:g1", -0.1, 0.1}, {"g2", "g2", "sat:g2", -0.2, 0.2}};
+  MAXQ_VERIFY_EQ(P.nstates(), 4);
   // Linear closed loop by hand: x = [xi, a1, a2, theta]; e = cmd - theta; acc = 2 xi + e.
   MatrixXd Aref(4, 4);
   Aref << 0, 0, 0, -1,
@@ -287,21 +305,35 @@ void TestSimCore::loopBuilderFcsLoopAndBadWires() {
           10 * 0.25 * 2, 0, -10, -10 * 0.25,
           0, 1, 2, -0.1;
   // With the limits in place, P's A excludes the limited path; close it (v = z) to compare.
-  const auto& P = lp.plant;
   MatrixXd Acl = P.A;
-  for (int c = 0; c < 2; ++c) {
-    const int z = findSignal(P.outputs, lp.limits[c].output), v = findSignal(P.inputs, lp.limits[c].input);
+  for (const auto& ch : limits) {
+    const int z = findSignal(P.outputs, ch.output), v = findSignal(P.inputs, ch.input);
     Acl += P.B.col(v) * P.C.row(z);
   }
   MAXQ_VERIFY_MATRIX_NEAR(Acl, Aref, 1e-14, Acl);
-  expectThrowsWith([&] { buildLoopPlant({{"a", fcs}}, {{"a.nope", "a.err"}}, {}); }, "no block output 'a.nope'");
-  expectThrowsWith([&] { buildLoopPlant({{"a", fcs}, {"b", fcs}}, {{"acc", "a.err"}}, {}); }, "ambiguous");
-  expectThrowsWith([&] { buildLoopPlant({{"a", veh}}, {{"a#2", "a.d1"}}, {}); }, "index must be 1..1");
-  expectThrowsWith([&] { buildLoopPlant({{"a", veh}}, {{"a.theta", "a.wind"}}, {}); }, "unit mismatch");
+  // Inside the limits the saturated loop is the linear loop: a small command never saturates.
+  SimScenario sc;
+  SimPhase ph;
+  ph.plant = P;
+  ph.limits = limits;
+  sc.phases.push_back(ph);
+  sc.inputs["theta_cmd"] = InputSignal::step(1e-3);
+  sc.tEnd = 1.0;
+  SimOptions o;
+  o.outputInterval = 0.05;
+  MAXQ_VERIFY_EQ(simulate(sc, o).limitEvents.size(), 0u);
+  // Bad wires name both ends (Interconnection's messages).
+  expectThrowsWith([&] { Interconnection b; b.addBlock(fcs, "a"); b.connect("a.nope", "a.err"); }, "has no output named 'nope'");
+  expectThrowsWith([&] { Interconnection b; b.addBlock(veh, "a"); b.connect("a.theta", "a.5"); }, "input 5 does not exist: 'a' has 3 inputs");
   // A limit whose source feeds through directly from its own limited value (D_zv != 0).
-  StateSpace gain = named(staticGain(m1(1.0), "g"), {}, {{"in", ""}}, {{"out", ""}});
-  expectThrowsWith([&] { buildLoopPlant({{"g", gain}, {"v", veh}}, {{"g.out", "g.in"}}, {{"", "g.out", -1, 1}}); },
-                   "depends directly");
+  StateSpace gain = named(staticGain(m1(1.0), "g"), {}, {{"v", ""}}, {{"z", ""}});
+  SimScenario bad;
+  SimPhase bp;
+  bp.plant = gain;
+  bp.limits = {{"", "z", "v", -1, 1}};
+  bad.phases.push_back(bp);
+  bad.tEnd = 1.0;
+  expectThrowsWith([&] { simulate(bad, o); }, "D_zv must be 0");
 }
 
 // Phase 1: x' = -x + u from rest; switch at t = 1 to x' = -2x + u, q' = x (q new, x carried).

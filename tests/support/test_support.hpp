@@ -35,6 +35,8 @@
 #include <utility>
 #include <vector>
 
+#include "test_systems.hpp"
+
 namespace maxq::test {
 
 // Source tree root and a per-test scratch folder (created empty) under the build tree.
@@ -67,8 +69,6 @@ OctaveRun runOctave(const std::string& script, const std::string& workDir);
 
 // Writes / reads a matrix as plain text with 17 significant digits (Octave's
 // `save -ascii -double` layout; an empty matrix is an empty file).
-void writeAsciiMatrix(const std::string& path, const Eigen::MatrixXd& m);
-Eigen::MatrixXd readAsciiMatrix(const std::string& path);
 
 // A CSV file with a header line of column names and numeric rows (as `maxq-cli` and the
 // simulation datasets write them). col() finds "name" or "name (unit)"; -1 when absent.

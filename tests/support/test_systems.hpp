@@ -1,5 +1,5 @@
-// Deterministic test systems shared by the analysis tests and benchmarks (and reproducible in
-// Octave, see bench/octave/mksys.m).
+// Qt-free helpers shared by the tests and the benchmarks: deterministic test systems (reproducible
+// in Octave, see bench/octave/mksys.m) and matrices in the ASCII layout of Octave's save/load -ascii.
 //
 // oracleModalSystem(n, m, p, seed): the benchmark system of the Octave-oracle notes (section 1.5).
 // n/2 lightly damped modal pairs, wn = logspace(-2, 2, n/2), zeta = 0.01 + 0.2 u, hidden behind a
@@ -11,10 +11,21 @@
 // n must be even.
 #pragma once
 
+#include <Eigen/Dense>
+#include <string>
+
 #include "linear/state_space.hpp"
 
 namespace maxq {
 
 StateSpace oracleModalSystem(int n, int m, int p, unsigned seed);
+
+namespace test {
+// One row per line, blank-separated, 17 significant digits (Octave's save -ascii -double).
+void writeAsciiMatrix(const std::string& path, const Eigen::MatrixXd& m);
+// Reads what writeAsciiMatrix or Octave's save -ascii wrote; blank lines are skipped, short rows
+// are padded with 0, an empty file gives 0 x 0.
+Eigen::MatrixXd readAsciiMatrix(const std::string& path);
+}  // namespace test
 
 }  // namespace maxq

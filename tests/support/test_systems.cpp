@@ -1,6 +1,10 @@
-#include "analysis/test_systems.hpp"
+#include "test_systems.hpp"
 
 #include <cmath>
+#include <vector>
+#include <sstream>
+#include <iomanip>
+#include <fstream>
 #include <random>
 
 #include "analysis/frequency_response.hpp"
@@ -38,5 +42,38 @@ StateSpace oracleModalSystem(int n, int m, int p, unsigned seed) {
   return makeStateSpace(A, B, C, Eigen::MatrixXd::Zero(p, m),
                         "modal n=" + std::to_string(n) + " seed=" + std::to_string(seed));
 }
+
+namespace test {
+
+void writeAsciiMatrix(const std::string& path, const Eigen::MatrixXd& m) {
+  std::ofstream out(path);
+  out << std::setprecision(17) << std::scientific;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << ' ' << m(i, j);
+    out << '\n';
+  }
+}
+
+Eigen::MatrixXd readAsciiMatrix(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::vector<double> r;
+    double v;
+    while (ls >> v) r.push_back(v);
+    if (!r.empty()) rows.push_back(r);
+  }
+  if (rows.empty()) return Eigen::MatrixXd(0, 0);
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    static_cast<Eigen::Index>(rows[0].size()));
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t j = 0; j < rows[i].size() && j < rows[0].size(); ++j)
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+  return m;
+}
+
+}  // namespace test
 
 }  // namespace maxq

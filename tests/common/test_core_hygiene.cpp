@@ -1,0 +1,83 @@
+// The core's two promises about its own text, checked on the source tree:
+//   - no file under core/ includes Qt (the engine builds and runs without it);
+//   - no string literal under core/ names a command-line flag ("--overwrite"): the core speaks
+//     of options (Diagnostic::option) and each front end words them (setOptionHints).
+// And the option-hint mechanism itself.
+#include <QtTest/QtTest>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+
+namespace fs = std::filesystem;
+using namespace maxq;
+
+namespace {
+std::vector<fs::path> coreSources() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(MAXQ_SOURCE_DIR) / "core")) {
+    const auto ext = e.path().extension();
+    if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".in")) files.push_back(e.path());
+  }
+  return files;
+}
+
+std::string hint(const std::string& option) { return option == "overwrite" ? "say yes to replace it" : ""; }
+}  // namespace
+
+class TestCoreHygiene : public QObject {
+  Q_OBJECT
+ private slots:
+  void coreIncludesNoQt() {
+    const std::regex qtInclude(R"(^\s*#\s*include\s*[<"](Q[A-Za-z]|Qt))");
+    const auto files = coreSources();
+    QVERIFY2(files.size() > 50, "the core's sources were not found");
+    std::string found;
+    for (const auto& f : files) {
+      std::ifstream in(f);
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n)
+        if (std::regex_search(line, qtInclude)) found += f.string() + ":" + std::to_string(n) + ": " + line + "\n";
+    }
+    QVERIFY2(found.empty(), found.c_str());
+  }
+
+  void coreMessagesNameNoCommandLineFlag() {
+    // A string literal holding "--word" (a flag), outside comment lines.
+    const std::regex literal(R"("(?:[^"\\]|\\.)*")");
+    const std::regex flag(R"((^|[^-\w])--[a-z][a-z-]*)");
+    std::string found;
+    for (const auto& f : coreSources()) {
+      std::ifstream in(f);
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n) {
+        const auto first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line.compare(first, 2, "//") == 0) continue;
+        const std::string code = line.substr(0, line.find("  //"));
+        for (std::sregex_iterator it(code.begin(), code.end(), literal), end; it != end; ++it)
+          if (std::regex_search(it->str(), flag)) found += f.string() + ":" + std::to_string(n) + ": " + it->str() + "\n";
+      }
+    }
+    QVERIFY2(found.empty(), found.c_str());
+  }
+
+  void optionHintsAreTheFrontEndsWording() {
+    Diagnostics d;
+    d.error({"P.Inp", 4}, "system 'S' already exists in P.Qdr", "overwrite");
+    d.error({"P.Inp", 5}, "no hint for this one", "somethingElse");
+    QCOMPARE(d.all()[0].option, std::string("overwrite"));
+    QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
+    setOptionHints(&hint);
+    QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr; say yes to replace it"));
+    QCOMPARE(d.all()[1].format(), std::string("P.Inp:5: error: no hint for this one"));
+    setOptionHints(nullptr);
+    QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCoreHygiene)
+#include "test_core_hygiene.moc"
