@@ -149,7 +149,7 @@ const Dataset* Session::dataset(const QString& keyword, const QString& title) co
 }
 
 QString Session::programName(const QString& keyword) {
-  if (const ProcessorInfo* p = findProcessor(keyword.toUpper().toStdString()))
+  if (const DatasetKind* p = findDatasetKind(keyword.toUpper().toStdString()))
     return QString::fromUtf8(p->programName);
   return {};
 }

@@ -40,6 +40,10 @@ bool equalsIgnoreCase(const std::string& a, const std::string& b) {
   return true;
 }
 
+bool startsWithIgnoreCase(const std::string& text, const std::string& prefix) {
+  return text.size() >= prefix.size() && equalsIgnoreCase(text.substr(0, prefix.size()), prefix);
+}
+
 namespace {
 
 std::string collapseBlanks(const std::string& s) {

@@ -79,6 +79,7 @@ bool isSeparatorLine(const std::string& line);
 std::string trimCopy(const std::string& s);
 std::string upperCopy(const std::string& s);
 bool equalsIgnoreCase(const std::string& a, const std::string& b);
+bool startsWithIgnoreCase(const std::string& text, const std::string& prefix);
 
 // Sequential reader over a dataset's data lines with diagnostics that name the line and what was
 // expected. All methods add errors to the Diagnostics passed at construction and return false

@@ -11,36 +11,17 @@ namespace maxq {
 
 namespace {
 
-std::string lower(const std::string& s) {
-  std::string out = s;
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // The keywords a batch label runs, or empty when the label is unknown.
 std::vector<std::string> keywordsForLabel(const std::string& label) {
   std::vector<std::string> out;
-  for (const auto& b : batchPrograms())
-    if (equalsIgnoreCase(b.label, label)) out.push_back(b.keyword);
-  if (out.empty()) {
-    const std::string l = lower(label);
-    for (const auto& p : datasetProcessors())
-      if (!l.empty() && lower(p.programName).rfind(l, 0) == 0) out.push_back(p.keyword);
-  }
+  for (const DatasetKind* k : kindsForBatchLabel(label)) out.push_back(k->keyword);
   return out;
 }
 
 std::string knownLabels() {
-  std::vector<std::string> labels;
-  for (const auto& b : batchPrograms()) labels.push_back(b.label);
-  for (const auto& p : datasetProcessors()) {
-    bool covered = false;
-    for (const auto& b : batchPrograms())
-      if (std::string(b.keyword) == p.keyword) covered = true;
-    if (!covered && std::string(p.keyword) != kBatchKeyword) labels.push_back(p.programName);
-  }
   std::string out;
-  for (size_t k = 0; k < labels.size(); ++k) out += (k ? ", " : "") + labels[k];
+  for (const auto& k : datasetKinds())
+    if (k.batchLabel) out += (out.empty() ? "" : ", ") + std::string(k.batchLabel);
   return out;
 }
 
@@ -105,7 +86,7 @@ bool Runner::runBatchLines(const Dataset& batch, int depth) {
       ok = false;
       continue;
     }
-    if (lower(l->label).rfind("overwrite", 0) == 0) {
+    if (startsWithIgnoreCase(l->label, "overwrite")) {
       std::string w;
       if (rd.word(*l, 0, {"Yes", "No"}, w, "the overwrite flag"))
         overwriteFlag = w == "Yes";
@@ -256,7 +237,7 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
       }
       PlannedStep s;
       s.dataset = found[0];
-      const ProcessorInfo* p = findProcessor(found[0]->keyword);
+      const DatasetKind* p = findDatasetKind(found[0]->keyword);
       s.info.program = p ? p->programName : found[0]->keyword;
       s.info.title = found[0]->title;
       s.info.keyword = found[0]->keyword;

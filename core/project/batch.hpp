@@ -84,17 +84,10 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options);
 
 // ---- the batch dataset itself (also a row of the processor table) ----
 
-inline constexpr const char* kBatchKeyword = "BATCH MODE INSTRUCTIONS";
 
 // Batch labels: "Flight Vehicle : <title>" runs the dataset of keyword FLIGHT VEHICLE INPUT DATA
-// with that title. The table lives in core/project/processors.cpp next to the processor table;
-// add a row when you add a processor. A label not in the table also matches a processor whose
-// program name starts with it (case-insensitive).
-struct BatchProgram {
-  const char* label;    // as written in batch lines, matched case-insensitively
-  const char* keyword;  // the dataset keyword it runs
-};
-const std::vector<BatchProgram>& batchPrograms();
+// with that title; the labels are the batchLabel column of datasetKinds()
+// (project/dataset_kinds.hpp), see kindsForBatchLabel().
 
 // Runs one BATCH MODE INSTRUCTIONS dataset through ctx (the processor of the batch row).
 bool processBatchDataset(const Dataset& dataset, RunContext& ctx);

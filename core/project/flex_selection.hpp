@@ -23,7 +23,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kFlexModeSelectionKeyword = "FLEX MODE SELECTION";
 
 struct FlexRanking {
   VehicleData vehicle;          // with flex.candidates and flex.modes (the applied selection)

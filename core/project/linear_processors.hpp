@@ -16,8 +16,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kTransferFunctionsKeyword = "SYSTEM OF TRANSFER FUNCTIONS";
-inline constexpr const char* kInterconnectionKeyword = "INTERCONNECTION OF SYSTEMS";
 
 // Parse and reduce, without saving. Every problem goes to `diag` (errors with file:line; notes
 // for unconnected inputs). Returns false (and leaves `out` unspecified) when there were errors.

@@ -39,7 +39,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kFrequencyAnalysisKeyword = "FREQUENCY CONTROL ANALYSIS";
 
 struct SigmaSpec {
   std::string name;                  // e.g. "Gust to Alpha/Beta"

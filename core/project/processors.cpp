@@ -1,6 +1,5 @@
-// The dataset-processor table: one row per dataset keyword. To add a dataset kind, declare its
-// processor below, add a row to datasetProcessors() and, when batch files name it, a row to
-// batchPrograms().
+// The table of dataset kinds (project/dataset_kinds.hpp): one row per keyword. To add a kind,
+// follow docs/architecture.md section 5: declare its processor below and add its row.
 #include <algorithm>
 #include <new>
 
@@ -21,56 +20,57 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert
 bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);  // sim_processor.cpp
 bool processSweepDataset(const Dataset& dataset, RunContext& ctx);  // sweep.cpp
 
-const std::vector<ProcessorInfo>& datasetProcessors() {
-  static const std::vector<ProcessorInfo> table = {
-      {"CONVERT TO MATLAB FORMAT", "Convert to Matlab", processConvertDataset},
-      {"IMPORT FROM MATLAB FORMAT", "Import from Matlab", processImportDataset},
-      {kBatchKeyword, "Batch Mode", processBatchDataset},
-      {"FREQUENCY CONTROL ANALYSIS", "Frequency Control Analysis", processFrequencyAnalysisDataset},
-      {"SYSTEM OF TRANSFER FUNCTIONS", "Transfer Functions", processTransferFunctionsDataset},
-      {"INTERCONNECTION OF SYSTEMS", "System Connection", processInterconnectionDataset},
-      {kFlightVehicleKeyword, "Flight Vehicle State-Space", processFlightVehicleDataset},
-      {kMixingLogicKeyword, "Mixing Logic", processMixingLogicDataset},
-      {kActuatorModelKeyword, "Actuator Model", processActuatorModelDataset},
-      {"SIMULATION", "Simulation", processSimulationDataset},
-      {kTrimKeyword, "Trim / Static Performance", processTrimDataset},
-      {"ENGINE FAILURE SWEEP", "Engine Failure Sweep", processSweepDataset},
-      {"DISPERSION ANALYSIS", "Dispersion Analysis", processSweepDataset},
-      {kFlexModeSelectionKeyword, "Flex Mode Selection", processFlexModeSelectionDataset},
+const std::vector<DatasetKind>& datasetKinds() {
+  // keyword, program name, batch label, GUI menu entry, processor
+  static const std::vector<DatasetKind> table = {
+      {kConvertKeyword, "Convert to Matlab", "Convert to Matlab", "Export Systems to Matlab...", processConvertDataset},
+      {kImportKeyword, "Import from Matlab", "Import from Matlab", nullptr, processImportDataset},
+      {kBatchKeyword, "Batch Mode", nullptr, "Run Batch Mode Instructions", processBatchDataset},
+      {kFrequencyAnalysisKeyword, "Frequency Control Analysis", "Frequency Analysis",
+       "Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)", processFrequencyAnalysisDataset},
+      {kTransferFunctionsKeyword, "Transfer Functions", "Transfer Functions",
+       "Combine Transfer Functions to State System", processTransferFunctionsDataset},
+      {kInterconnectionKeyword, "System Connection", "System Connection", "Combine State-Space Systems and Matrices",
+       processInterconnectionDataset},
+      {kFlightVehicleKeyword, "Flight Vehicle State-Space", "Flight Vehicle", "Flight Vehicle State-Space",
+       processFlightVehicleDataset},
+      {kMixingLogicKeyword, "Mixing Logic", "Mixing Logic", "Create Mixing Logic/ TVC", processMixingLogicDataset},
+      {kActuatorModelKeyword, "Actuator Model", "Actuator Model", "Actuator State-Space", processActuatorModelDataset},
+      {kSimulationKeyword, "Simulation", "Simulation", "Time Simulation (Simulation Data Sets)",
+       processSimulationDataset},
+      {kTrimKeyword, "Trim / Static Performance", "Trim", "Trim/ Static Performance Analysis", processTrimDataset},
+      {kEngineFailureSweepKeyword, "Engine Failure Sweep", "Engine Failure Sweep",
+       "Sweeps: Every Engine Failure, Dispersions", processSweepDataset},
+      {kDispersionKeyword, "Dispersion Analysis", "Dispersion Analysis", "Sweeps: Every Engine Failure, Dispersions",
+       processSweepDataset},
+      {kFlexModeSelectionKeyword, "Flex Mode Selection", "Flex Mode Selection", "Flex Mode Selection",
+       processFlexModeSelectionDataset},
   };
   return table;
 }
 
-const std::vector<BatchProgram>& batchPrograms() {
-  static const std::vector<BatchProgram> table = {
-      {"Convert to Matlab", "CONVERT TO MATLAB FORMAT"},
-      {"Import from Matlab", "IMPORT FROM MATLAB FORMAT"},
-      {"Flight Vehicle", "FLIGHT VEHICLE INPUT DATA"},
-      {"Mixing Logic", "MIXING LOGIC MATRIX"},
-      {"Actuator Model", "ACTUATOR MODEL"},
-      {"Transfer Functions", "SYSTEM OF TRANSFER FUNCTIONS"},
-      {"System Connection", "INTERCONNECTION OF SYSTEMS"},
-      {"Frequency Analysis", "FREQUENCY CONTROL ANALYSIS"},
-      {"Simulation", "SIMULATION"},
-      {"Trim", "TRIM / STATIC PERFORMANCE ANALYSIS"},
-      {"Engine Failure Sweep", "ENGINE FAILURE SWEEP"},
-      {"Dispersion Analysis", "DISPERSION ANALYSIS"},
-      {"Flex Mode Selection", "FLEX MODE SELECTION"},
-  };
-  return table;
-}
-
-const ProcessorInfo* findProcessor(const std::string& keyword) {
-  for (const auto& p : datasetProcessors())
-    if (keyword == p.keyword) return &p;
+const DatasetKind* findDatasetKind(const std::string& keyword) {
+  for (const auto& k : datasetKinds())
+    if (keyword == k.keyword) return &k;
   return nullptr;
 }
 
+std::vector<const DatasetKind*> kindsForBatchLabel(const std::string& label) {
+  std::vector<const DatasetKind*> out;
+  for (const auto& k : datasetKinds())
+    if (k.batchLabel && equalsIgnoreCase(k.batchLabel, label)) out.push_back(&k);
+  if (out.empty() && !label.empty()) {
+    for (const auto& k : datasetKinds())
+      if (startsWithIgnoreCase(k.programName, label)) out.push_back(&k);
+  }
+  return out;
+}
+
 bool runDataset(const Dataset& dataset, RunContext& ctx) {
-  const ProcessorInfo* p = findProcessor(dataset.keyword);
+  const DatasetKind* p = findDatasetKind(dataset.keyword);
   if (!p) {
     std::string known;
-    for (const auto& q : datasetProcessors()) known += std::string(known.empty() ? "" : ", ") + q.keyword;
+    for (const auto& q : datasetKinds()) known += std::string(known.empty() ? "" : ", ") + q.keyword;
     ctx.diag->error(dataset.where, "no program processes '" + dataset.keyword + "' datasets (known: " + known + ")");
     return false;
   }

@@ -1,4 +1,5 @@
-// Running datasets: the context every dataset processor gets, and the processor table.
+// Running datasets: the context every dataset processor gets (the table of kinds and their
+// processors is project/dataset_kinds.hpp).
 //
 // A processor reads one Dataset of the input file, computes, and saves its result (systems,
 // matrices, exported files) through the RunContext, which applies the overwrite policy and
@@ -15,6 +16,7 @@
 #include "common/paths.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
+#include "project/dataset_kinds.hpp"
 
 namespace maxq {
 
@@ -54,18 +56,6 @@ struct RunContext {
   void reportFileDiagnostics(const Diagnostics& fileDiag, const std::string& resolvedPath) const;
   void logLine(const std::string& text) const;
 };
-
-using DatasetProcessor = bool (*)(const Dataset& dataset, RunContext& ctx);
-
-struct ProcessorInfo {
-  const char* keyword;      // canonical dataset keyword, e.g. "FLIGHT VEHICLE INPUT DATA"
-  const char* programName;  // the program that processes it, e.g. "Flight Vehicle State-Space"
-  DatasetProcessor run;
-};
-
-// The table of all dataset processors (core/project/processors.cpp; one row per dataset kind).
-const std::vector<ProcessorInfo>& datasetProcessors();
-const ProcessorInfo* findProcessor(const std::string& keyword);
 
 // Runs one dataset through its processor; an unknown keyword is an error at the header line.
 bool runDataset(const Dataset& dataset, RunContext& ctx);

@@ -30,7 +30,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kSimulationKeyword = "SIMULATION";
 
 struct SimulationSpec {
   SimScenario scenario;

@@ -726,8 +726,8 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   for (const InpLine* l : batch.dataLines()) {
     if (!l->hasColon || startsWithCi(l->label, "overwrite")) continue;
     std::string kw;
-    for (const auto& bp : batchPrograms())
-      if (equalsIgnoreCase(trimCopy(l->label), bp.label)) kw = bp.keyword;
+    for (const auto& k : datasetKinds())
+      if (k.batchLabel && equalsIgnoreCase(trimCopy(l->label), k.batchLabel)) kw = k.keyword;
     if (kw.empty() || kw == "CONVERT TO MATLAB FORMAT" || kw == "SIMULATION" || kw == kFrequencyAnalysisKeyword) continue;
     if (kw == kBatchKeyword) {
       diag.error(batch.at(*l), "a sweep cannot follow a nested batch line; list the model datasets in one batch");

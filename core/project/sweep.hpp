@@ -65,8 +65,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kEngineFailureSweepKeyword = "ENGINE FAILURE SWEEP";
-inline constexpr const char* kDispersionKeyword = "DISPERSION ANALYSIS";
 
 enum class SweepKind { EngineFailure, Dispersion };
 enum class RebalanceRule { None, Side };

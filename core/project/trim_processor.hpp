@@ -30,7 +30,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kTrimKeyword = "TRIM / STATIC PERFORMANCE ANALYSIS";
 
 struct TrimRequest {
   std::string title;

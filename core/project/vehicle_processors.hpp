@@ -18,9 +18,6 @@
 
 namespace maxq {
 
-inline constexpr const char* kFlightVehicleKeyword = "FLIGHT VEHICLE INPUT DATA";
-inline constexpr const char* kMixingLogicKeyword = "MIXING LOGIC MATRIX";
-inline constexpr const char* kActuatorModelKeyword = "ACTUATOR MODEL";
 
 // Parse a vehicle dataset (syntax and value checks, including validate()). Returns false when
 // any error was reported; `out` then holds what could be read.

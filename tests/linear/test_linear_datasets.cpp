@@ -323,8 +323,8 @@ void TestLinearDatasets::interconnectionDatasetNotesForUnconnectedInputs() {
 }
 
 void TestLinearDatasets::linearProcessorsRegisteredInTheProcessorTable() {
-  const ProcessorInfo* tf = findProcessor(kTransferFunctionsKeyword);
-  const ProcessorInfo* ic = findProcessor(kInterconnectionKeyword);
+  const DatasetKind* tf = findDatasetKind(kTransferFunctionsKeyword);
+  const DatasetKind* ic = findDatasetKind(kInterconnectionKeyword);
   MAXQ_VERIFY_NE(tf, nullptr);
   MAXQ_VERIFY_NE(ic, nullptr);
   MAXQ_VERIFY_EQ(tf->run, &processTransferFunctionsDataset);
