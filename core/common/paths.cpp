@@ -20,15 +20,6 @@ fs::path normalAbsolute(const std::string& p) {
   return a;
 }
 
-bool endsWithIgnoreCase(const std::string& s, const char* suffix) {
-  const std::string t = suffix;
-  if (s.size() < t.size()) return false;
-  for (size_t i = 0; i < t.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - t.size() + i])) != std::tolower(static_cast<unsigned char>(t[i])))
-      return false;
-  return true;
-}
-
 const char* const kOptIn = "; files named in datasets must be inside the project folder (the folder of the input file)";
 const char* const kOptInOption = "allowOutsideProject";
 

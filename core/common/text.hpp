@@ -45,4 +45,12 @@ bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagn
 bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
                   const SourceLocation& namedAt = {}, const std::string& what = "file");
 
+// The one set of small text helpers (ASCII case rules; blanks are std::isspace).
+std::string trimCopy(const std::string& s);   // leading and trailing blanks removed
+std::string upperCopy(const std::string& s);
+std::string lowerCopy(const std::string& s);
+bool equalsIgnoreCase(const std::string& a, const std::string& b);
+bool startsWithIgnoreCase(const std::string& text, const std::string& prefix);
+bool endsWithIgnoreCase(const std::string& text, const std::string& suffix);
+
 }  // namespace maxq

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/text.hpp"
 #include "common/diagnostics.hpp"
 
 namespace maxq {
@@ -75,11 +76,7 @@ bool parseNumber(const std::string& text, double& value);
 
 // A line of 3 or more dashes and nothing else (blanks allowed): ends a dataset.
 bool isSeparatorLine(const std::string& line);
-// Text helpers shared by the io module.
-std::string trimCopy(const std::string& s);
-std::string upperCopy(const std::string& s);
-bool equalsIgnoreCase(const std::string& a, const std::string& b);
-bool startsWithIgnoreCase(const std::string& text, const std::string& prefix);
+// trimCopy, upperCopy, equalsIgnoreCase, ...: common/text.hpp.
 
 // Sequential reader over a dataset's data lines with diagnostics that name the line and what was
 // expected. All methods add errors to the Diagnostics passed at construction and return false

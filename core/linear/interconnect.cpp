@@ -2,6 +2,7 @@
 
 #include <climits>
 
+#include "common/text.hpp"
 #include "common/limits.hpp"
 #include "common/parse_number.hpp"
 
@@ -55,16 +56,6 @@ std::string plural(long n, const char* word) {
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string trim(const std::string& s) {
-  size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
 bool allDigits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
@@ -87,9 +78,9 @@ std::string rangesText(const std::vector<int>& idx) {
 // substring), otherwise all names, at most 40.
 std::string candidates(const std::vector<Signal>& list, const std::string& want) {
   std::vector<std::string> close;
-  const std::string lw = lower(want);
+  const std::string lw = lowerCopy(want);
   for (const auto& s : list) {
-    const std::string ls = lower(s.name);
+    const std::string ls = lowerCopy(s.name);
     if (!lw.empty() && (ls == lw || ls.find(lw) != std::string::npos || lw.find(ls) != std::string::npos))
       close.push_back(s.name);
   }
@@ -110,7 +101,7 @@ std::string candidates(const std::vector<Signal>& list, const std::string& want)
 }  // namespace
 
 int Interconnection::addBlock(StateSpace system, std::string name, SourceLocation where) {
-  name = trim(name);
+  name = trimCopy(name);
   if (name.empty()) throw MaxqError("addBlock: a block needs a name (system '" + system.title + "')", where);
   if (name.find('.') != std::string::npos)
     throw MaxqError("addBlock: block name " + q(name) + " must not contain '.' (it separates block and signal in 'block.signal')", where);
@@ -369,13 +360,13 @@ void Interconnection::feedOutputFromInput(int systemOutput, int systemInput, dou
 
 Interconnection::Port Interconnection::findPort(const std::string& refIn, bool output,
                                                 const SourceLocation& where) const {
-  const std::string ref = trim(refIn);
+  const std::string ref = trimCopy(refIn);
   const char* kind = output ? "output" : "input";
   const size_t dot = ref.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 >= ref.size())
     throw MaxqError("signal reference " + q(ref) + " must be 'block.name' or 'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')", where);
-  const std::string blockName = trim(ref.substr(0, dot));
-  const std::string sig = trim(ref.substr(dot + 1));
+  const std::string blockName = trimCopy(ref.substr(0, dot));
+  const std::string sig = trimCopy(ref.substr(dot + 1));
   const int b = blockIndex(blockName);
   if (b < 0) {
     std::ostringstream os;

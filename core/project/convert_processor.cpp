@@ -17,6 +17,7 @@
 // under the matrix name.
 #include <filesystem>
 
+#include "common/text.hpp"
 #include "io/matlab.hpp"
 #include "project/run_context.hpp"
 
@@ -34,12 +35,6 @@ struct ExportItem {
   SourceLocation fileWhere;
   std::string format;  // "" = from the extension
 };
-
-std::string lower(const std::string& s) {
-  std::string out = s;
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 std::string available(const std::vector<std::string>& names) {
   if (names.empty()) return "it has none";
@@ -117,7 +112,7 @@ bool processConvertDataset(const Dataset& dataset, RunContext& ctx) {
   }
   while (!rd.atEnd()) {
     const InpLine* l = rd.next("a conversion line");
-    const std::string label = lower(l->label);
+    const std::string label = lowerCopy(l->label);
     const std::string what = "'System Title : <title>', 'Matrix Name : <name>', 'File Name : <path>' or "
                              "'Format : m-file / ascii / mat5'";
     if (!l->hasColon) {
@@ -206,7 +201,7 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
   }
   while (!rd.atEnd()) {
     const InpLine* l = rd.next("an import line");
-    const std::string label = lower(l->label);
+    const std::string label = lowerCopy(l->label);
     std::string v;
     if (!rd.text(*l, v, "'" + l->label + " : value'")) {
       ok = false;

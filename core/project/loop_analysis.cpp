@@ -19,14 +19,6 @@ namespace maxq {
 
 namespace {
 
-bool startsWithIgnoreCase(const std::string& text, const std::string& prefix) {
-  if (text.size() < prefix.size()) return false;
-  for (size_t i = 0; i < prefix.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(text[i])) != std::tolower(static_cast<unsigned char>(prefix[i])))
-      return false;
-  return true;
-}
-
 std::string fmt(double v, int prec = 4) {
   if (!std::isfinite(v)) return "-";
   std::ostringstream os;

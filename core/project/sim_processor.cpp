@@ -16,16 +16,6 @@ namespace maxq {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 std::string fmtNumber(double v) {
   std::ostringstream os;
   os << v;
@@ -91,13 +81,13 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
     const InpLine& l = *lp;
     const SourceLocation at = ds.at(l);
     if (!l.hasColon) {
-      diag.error(at, "expected 'label : values', found '" + trim(l.text) + "'");
+      diag.error(at, "expected 'label : values', found '" + trimCopy(l.text) + "'");
       continue;
     }
     LineParser p(ds, l, diag);
-    const std::string label = lower(l.label);
+    const std::string label = lowerCopy(l.label);
     const auto& f = p.fields();
-    if (startsWith(label, "phase")) {
+    if (label.starts_with("phase")) {
       double t;
       if (p.count(2, 2, "start time, system title") && p.number(0, t, "start time")) {
         if (!qdr.findSystem(f[1]))
@@ -105,7 +95,7 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
         else
           phases.push_back({t, f[1], at});
       }
-    } else if (startsWith(label, "limit")) {
+    } else if (label.starts_with("limit")) {
       LimitChannel ch;
       if (p.count(4, 5, "z output, v input, lower, upper[, name]") && p.number(2, ch.lower, "lower limit") &&
           p.number(3, ch.upper, "upper limit")) {
@@ -117,8 +107,8 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
         else
           limits.push_back(ch);
       }
-    } else if (startsWith(label, "input")) {
-      const std::string kind = trim(lower(l.label).substr(5));
+    } else if (label.starts_with("input")) {
+      const std::string kind = trimCopy(lowerCopy(l.label).substr(5));
       std::vector<double> v;
       auto nums = [&](size_t minN, size_t maxN, const std::string& what) {
         if (!p.count(minN, maxN, what)) return false;
@@ -130,25 +120,25 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
       try {
         InputSignal sig;
         bool ok = true;
-        if (startsWith(kind, "step")) {
+        if (kind.starts_with("step")) {
           ok = nums(3, 3, "input, amplitude, time");
           if (ok) sig = InputSignal::step(v[1], v[2]);
-        } else if (startsWith(kind, "ramp")) {
+        } else if (kind.starts_with("ramp")) {
           ok = nums(3, 4, "input, slope, start[, end]");
           if (ok) sig = InputSignal::ramp(v[1], v[2], f.size() > 3 ? v[3] : InputSignal::INFINITY_TIME);
-        } else if (startsWith(kind, "lag")) {
+        } else if (kind.starts_with("lag")) {
           ok = nums(4, 4, "input, amplitude, time, tau");
           if (ok) sig = InputSignal::lag(v[1], v[2], v[3]);
-        } else if (startsWith(kind, "second")) {
+        } else if (kind.starts_with("second")) {
           ok = nums(5, 5, "input, amplitude, time, wn, zeta");
           if (ok) sig = InputSignal::secondOrder(v[1], v[2], v[3], v[4]);
-        } else if (startsWith(kind, "sine")) {
+        } else if (kind.starts_with("sine")) {
           ok = nums(3, 5, "input, amplitude, omega[, phase, time]");
           if (ok) sig = InputSignal::sine(v[1], v[2], f.size() > 3 ? v[3] : 0.0, f.size() > 4 ? v[4] : 0.0);
-        } else if (startsWith(kind, "constant")) {
+        } else if (kind.starts_with("constant")) {
           ok = nums(2, 2, "input, value");
           if (ok) sig = InputSignal::constant(v[1]);
-        } else if (startsWith(kind, "table")) {
+        } else if (kind.starts_with("table")) {
           ok = p.count(2, 3, "input, csv file[, column]");
           std::string tablePath;
           if (ok && !resolveProjectPath(policy, f[1], PathUse::Input, at, diag, tablePath, "input table")) ok = false;
@@ -189,7 +179,7 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
             }
           }
         } else {
-          diag.error(at, "unknown input kind '" + trim(l.label.substr(5)) +
+          diag.error(at, "unknown input kind '" + trimCopy(l.label.substr(5)) +
                              "' (known: Step, Ramp, Lag, Second Order, Sine, Constant, Table)");
           ok = false;
         }
@@ -197,29 +187,29 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
       } catch (const MaxqError& e) {
         diag.error(at, e.message());
       }
-    } else if (startsWith(label, "duration")) {
+    } else if (label.starts_with("duration")) {
       if (p.count(1, 1, "seconds") && p.number(0, spec.scenario.tEnd, "duration")) haveDuration = true;
-    } else if (startsWith(label, "output interval")) {
+    } else if (label.starts_with("output interval")) {
       if (p.count(1, 1, "seconds") && p.number(0, spec.options.outputInterval, "output interval")) haveInterval = true;
       intervalAt = at;
-    } else if (startsWith(label, "output file")) {
-      spec.outputFile = trim(l.valueText);
+    } else if (label.starts_with("output file")) {
+      spec.outputFile = trimCopy(l.valueText);
       spec.outputWhere = at;
-    } else if (startsWith(label, "record")) {
+    } else if (label.starts_with("record")) {
       for (const auto& s : f)
         if (!s.empty()) spec.scenario.record.push_back(s);
-    } else if (startsWith(label, "initial state")) {
+    } else if (label.starts_with("initial state")) {
       double v;
       if (p.count(2, 2, "state name, value") && p.number(1, v, "value")) initial[f[0]] = v;
-    } else if (startsWith(label, "method")) {
-      const std::string m = lower(trim(l.valueText));
+    } else if (label.starts_with("method")) {
+      const std::string m = lowerCopy(trimCopy(l.valueText));
       if (m == "bdf") spec.options.integrator.method = IntegratorOptions::Method::Bdf;
       else if (m == "adams") spec.options.integrator.method = IntegratorOptions::Method::Adams;
       else if (m == "exact") spec.options.integrator.method = IntegratorOptions::Method::Exact;
-      else diag.error(at, "method must be Exact, BDF or Adams, not '" + trim(l.valueText) + "'");
-    } else if (startsWith(label, "relative tolerance")) {
+      else diag.error(at, "method must be Exact, BDF or Adams, not '" + trimCopy(l.valueText) + "'");
+    } else if (label.starts_with("relative tolerance")) {
       p.count(1, 1, "relTol") && p.number(0, spec.options.integrator.relTol, "relative tolerance");
-    } else if (startsWith(label, "absolute tolerance")) {
+    } else if (label.starts_with("absolute tolerance")) {
       p.count(1, 1, "absTol") && p.number(0, spec.options.integrator.absTol, "absolute tolerance");
     } else {
       diag.error(at, "unknown line '" + l.label +

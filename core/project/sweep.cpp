@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/text.hpp"
 #include "common/json.hpp"
 #include "project/batch.hpp"
 #include "project/run_context.hpp"
@@ -28,11 +29,6 @@ namespace fs = std::filesystem;
 namespace maxq {
 
 namespace {
-
-std::string lowerCopy(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // Lower case, runs of blanks collapsed to one, trimmed.
 std::string normKey(const std::string& s) {

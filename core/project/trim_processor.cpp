@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/text.hpp"
 #include "common/json.hpp"
 #include "io/qdr_file.hpp"
 #include "project/vehicle_processors.hpp"
@@ -16,12 +17,6 @@ namespace maxq {
 namespace {
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-bool startsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
-
 const char* const kAxis[3] = {"roll", "pitch", "yaw"};
 const std::vector<std::string> kFixedColumns = {"time", "mass", "xcg", "ycg", "zcg", "v",  "qbar",
                                                 "alpha", "beta", "ax",  "ay",  "az"};
@@ -88,12 +83,12 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
   // Optional lines, by label.
   while (!rd.atEnd()) {
     const InpLine* l = rd.next("an optional line");
-    const std::string label = lower(l->label);
+    const std::string label = lowerCopy(l->label);
     const SourceLocation at = rd.at(*l);
     if (!l->hasColon) {
       diag.error(at, "expected 'Output File : name.csv', 'Trajectory Columns : ...' or 'Trajectory Row : ...', found " +
                          q(trimCopy(l->text)));
-    } else if (startsWith(label, "output file")) {
+    } else if (label.starts_with("output file")) {
       r.whereOutput = at;
       r.outputFile = l->valueText;
       const std::filesystem::path p(r.outputFile);
@@ -101,24 +96,24 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
         diag.error(at, "expected a CSV file name after ':'");
       else if (p.is_absolute() || std::any_of(p.begin(), p.end(), [](const auto& c) { return c == ".."; }))
         diag.error(at, "output file " + q(r.outputFile) + " must be a relative path inside the project folder (no '..')");
-    } else if (startsWith(label, "trajectory columns")) {
+    } else if (label.starts_with("trajectory columns")) {
       if (!r.columns.empty()) diag.error(at, "a second 'Trajectory Columns' line");
       r.whereColumns = at;
       r.columns = l->values;
-      if (r.columns.empty() || lower(r.columns[0]) != "time")
+      if (r.columns.empty() || lowerCopy(r.columns[0]) != "time")
         diag.error(at, "the first trajectory column must be 'time', found " +
                            (r.columns.empty() ? std::string("nothing") : q(r.columns[0])));
       for (size_t k = 0; k < r.columns.size(); ++k) {
-        const std::string c = lower(r.columns[k]);
+        const std::string c = lowerCopy(r.columns[k]);
         const bool known = std::find(kFixedColumns.begin(), kFixedColumns.end(), c) != kFixedColumns.end() ||
                            thrustColumnEngine(r.columns[k]) > 0;
         if (!known)
           diag.error(at, "unknown trajectory column " + q(r.columns[k]) +
                              " (known: time mass Xcg Ycg Zcg V qbar alpha beta Ax Ay Az T<engine>)");
         for (size_t j = 0; j < k; ++j)
-          if (lower(r.columns[j]) == c) diag.error(at, "trajectory column " + q(r.columns[k]) + " appears twice");
+          if (lowerCopy(r.columns[j]) == c) diag.error(at, "trajectory column " + q(r.columns[k]) + " appears twice");
       }
-    } else if (startsWith(label, "trajectory row")) {
+    } else if (label.starts_with("trajectory row")) {
       if (r.columns.empty()) {
         diag.error(at, "a 'Trajectory Row' before the 'Trajectory Columns' line");
         continue;
@@ -153,7 +148,7 @@ VehicleData trajectoryVehicle(const VehicleData& base, const std::vector<std::st
   VehicleData v = base;
   bool haveAx = false;
   for (size_t k = 1; k < columns.size(); ++k) {
-    const std::string c = lower(columns[k]);
+    const std::string c = lowerCopy(columns[k]);
     const double x = row[k];
     if (c == "mass") v.mass.mass = x;
     else if (c == "xcg") v.mass.cg.x() = x;

@@ -17,12 +17,6 @@
 namespace maxq {
 
 namespace {
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
 bool toNumber(const std::string& s, double& v) { return parseReal(s, v); }
 }  // namespace
 
@@ -43,7 +37,7 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
   int headerLine = 0;
   for (const std::string& line : lines) {
     ++lineNo;
-    if (trim(line).empty()) continue;
+    if (trimCopy(line).empty()) continue;
     const auto fields = splitTrimmed(line, ',');
     const SourceLocation at{fileName, lineNo};
     if (!haveHeader) {

@@ -5,15 +5,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/text.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 namespace maxq {
 
 namespace {
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 int directionRow(MixingDirection d) {  // row in the 6-row effectiveness matrices
   return static_cast<int>(d);
 }
@@ -32,7 +29,7 @@ const char* directionName(MixingDirection d) {
 }
 
 std::optional<MixingDirection> parseDirection(const std::string& word) {
-  const std::string w = lower(word);
+  const std::string w = lowerCopy(word);
   if (w == "roll" || w == "pdot") return MixingDirection::Roll;
   if (w == "pitch" || w == "qdot") return MixingDirection::Pitch;
   if (w == "yaw" || w == "rdot") return MixingDirection::Yaw;

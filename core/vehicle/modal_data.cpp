@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/text.hpp"
 #include "io/inp_file.hpp"
 
 namespace maxq {
@@ -19,11 +20,6 @@ constexpr int kMaxNodes = 20000;
 constexpr long kMaxShapes = 4000000;
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
-
-std::string lowerCopy(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // One value as a number; NaN and infinities get their own message.
 bool toNumber(const std::string& tok, double& v, const SourceLocation& at, const std::string& what, Diagnostics& diag) {
