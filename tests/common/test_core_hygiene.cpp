@@ -33,7 +33,7 @@ class TestCoreHygiene : public QObject {
   Q_OBJECT
  private slots:
   void coreIncludesNoQt() {
-    const std::regex qtInclude(R"(^\s*#\s*include\s*[<"](Q[A-Za-z]|Qt))");
+    const std::regex qtInclude("^\\s*#\\s*include\\s*[<\"](Q[A-Za-z]|Qt)");
     const auto files = coreSources();
     QVERIFY2(files.size() > 50, "the core's sources were not found");
     std::string found;
@@ -48,8 +48,8 @@ class TestCoreHygiene : public QObject {
 
   void coreMessagesNameNoCommandLineFlag() {
     // A string literal holding "--word" (a flag), outside comment lines.
-    const std::regex literal(R"("(?:[^"\\]|\\.)*")");
-    const std::regex flag(R"((^|[^-\w])--[a-z][a-z-]*)");
+    const std::regex literal("\"(?:[^\"\\\\]|\\\\.)*\"");
+    const std::regex flag("(^|[^-\\w])--[a-z][a-z-]*");
     std::string found;
     for (const auto& f : coreSources()) {
       std::ifstream in(f);

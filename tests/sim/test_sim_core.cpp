@@ -326,7 +326,7 @@ void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   expectThrowsWith([&] { Interconnection b; b.addBlock(fcs, "a"); b.connect("a.nope", "a.err"); }, "has no output named 'nope'");
   expectThrowsWith([&] { Interconnection b; b.addBlock(veh, "a"); b.connect("a.theta", "a.5"); }, "input 5 does not exist: 'a' has 3 inputs");
   // A limit whose source feeds through directly from its own limited value (D_zv != 0).
-  StateSpace gain = named(staticGain(m1(1.0), "g"), {}, {{"v", ""}}, {{"z", ""}});
+  StateSpace gain = named(makeStateSpace(m1(-1), m1(0), m1(0), m1(1), "g"), {{"x", ""}}, {{"v", ""}}, {{"z", ""}});
   SimScenario bad;
   SimPhase bp;
   bp.plant = gain;
