@@ -8,6 +8,8 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "analysis_panes.hpp"
@@ -57,6 +59,11 @@ SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model
   QStringList headers = {tr("Worst"), tr("Row"), tr("Failed engine")};
   for (const auto& p : m.parameterNames) headers << QString::fromStdString(p);
   for (const auto& a : m.axisNames) headers << QString::fromStdString(a) + tr(" GM (dB)") << QString::fromStdString(a) + tr(" PM (deg)");
+  if (m.trim) headers << tr("Trim") << tr("Trim, % of limit") << tr("Min authority");
+  if (m.simulation) {
+    for (const auto& a : m.attitudeNames) headers << tr("Peak %1 error after failure (deg)").arg(QString::fromStdString(a));
+    headers << tr("Limit episodes") << tr("Limit time (s)");
+  }
   headers << tr("Closed loop") << tr("Worst axis");
   m_table->setColumnCount(headers.size());
   m_table->setHorizontalHeaderLabels(headers);
@@ -64,8 +71,9 @@ SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model
   for (int i = 0; i < static_cast<int>(m_data.rows.size()); ++i) {
     const SweepRow& r = m_data.rows[static_cast<size_t>(i)];
     int axis = 0;
-    bool isGm = true;
-    const double measure = rowWorstMeasure(m, r, &axis, &isGm);
+    std::string margin;
+    const double measure = rowWorstMeasure(m, r, &axis, &margin);
+    const bool isGm = margin == "GM";
     int c = 0;
     auto* w = numberItem(std::isfinite(measure) ? measure : -1e300, 3);
     if (!std::isfinite(measure)) w->setData(Qt::DisplayRole, -1e300);
@@ -78,7 +86,7 @@ SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model
     for (size_t a = 0; a < r.axes.size(); ++a) {
       auto* g = numberItem(r.axes[a].gmDb, 2);
       auto* p = numberItem(r.axes[a].pmDeg, 1);
-      if (static_cast<int>(a) == axis) {
+      if (static_cast<int>(a) == axis && (margin == "GM" || margin == "PM")) {
         QFont f = (isGm ? g : p)->font();
         f.setBold(true);
         (isGm ? g : p)->setFont(f);
@@ -87,7 +95,25 @@ SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model
       m_table->setItem(i, c++, p);
     }
     m_table->setItem(i, c++, textItem(r.error ? tr("ERROR: %1").arg(QString::fromStdString(r.note)) : r.stable ? tr("stable") : tr("UNSTABLE")));
-    m_table->setItem(i, c++, textItem(axis < static_cast<int>(m.axisNames.size())
+    if (m.trim) {
+      m_table->setItem(i, c++, textItem(!r.trim.computed ? QString("-") : r.trim.feasible ? tr("feasible") : tr("INFEASIBLE")));
+      m_table->setItem(i, c++, numberItem(r.trim.computed ? 100.0 * r.trim.maxFraction : NAN, 1));
+      m_table->setItem(i, c++, numberItem(r.trim.computed ? r.trim.minAuthorityRatio() : NAN, 1));
+    }
+    if (m.simulation)
+      for (size_t a = 0; a < m.attitudeNames.size(); ++a)
+        m_table->setItem(i, c++, numberItem(r.sim.computed && a < r.sim.peakAttitudeErrorAfterFailureDeg.size()
+                                                ? r.sim.peakAttitudeErrorAfterFailureDeg[a]
+                                                : NAN,
+                                            3));
+    if (m.simulation) {
+      m_table->setItem(i, c++, numberItem(r.sim.computed ? r.sim.limitEpisodes : NAN, 0));
+      m_table->setItem(i, c++, numberItem(r.sim.computed ? r.sim.limitDuration : NAN, 3));
+    }
+    m_table->setItem(i, c++, textItem(r.error ? tr("ERROR: %1").arg(QString::fromStdString(r.note)) : r.stable ? tr("stable") : tr("UNSTABLE")));
+    m_table->setItem(i, c++, textItem(margin == "trim" ? tr("trim infeasible")
+                                      : margin == "authority" ? tr("%1 authority").arg(QString::fromLatin1(std::array{"roll", "pitch", "yaw"}[static_cast<size_t>(std::clamp(axis, 0, 2))]))
+                                      : axis < static_cast<int>(m.axisNames.size())
                                           ? QString::fromStdString(m.axisNames[static_cast<size_t>(axis)]) + (isGm ? " GM" : " PM")
                                           : QString()));
   }

@@ -20,8 +20,11 @@
 #include "common/json.hpp"
 #include "project/batch.hpp"
 #include "project/run_context.hpp"
+#include "project/sim_processor.hpp"
+#include "project/trim_processor.hpp"
 #include "project/vehicle_processors.hpp"
 #include "vehicle/vehicle_data.hpp"
+#include "vehicle/vehicle_model.hpp"
 
 namespace fs = std::filesystem;
 
@@ -479,6 +482,8 @@ void SweepSpec::validate() const {
   if (analysisTitle.empty()) bad("analysisTitle", "''", "must name a FREQUENCY CONTROL ANALYSIS dataset", whereAnalysis);
   if (!(gmRequirementDb >= 0)) bad("gmRequirementDb", num17(gmRequirementDb), "must be >= 0", where);
   if (!(pmRequirementDeg >= 0)) bad("pmRequirementDeg", num17(pmRequirementDeg), "must be >= 0", where);
+  if (!(authorityRequirement >= 0)) bad("authorityRequirement", num17(authorityRequirement), "must be >= 0", where);
+  if (!(failureTime >= 0)) bad("failureTime", num17(failureTime), "must be >= 0 s", whereSimulation);
 }
 
 bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag) {
@@ -490,7 +495,7 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
   spec.kind = ds.keyword == kDispersionKeyword ? SweepKind::Dispersion : SweepKind::EngineFailure;
   if (spec.kind == SweepKind::EngineFailure) spec.configurations.clear();
   bool haveCases = false, haveSeed = false;
-  struct Pending { const InpLine* line; bool isSet; };
+  struct Pending { const InpLine* line; bool isSet; bool afterFailure = false; };
   std::vector<Pending> pending;
   DatasetReader rd(ds, diag);
   auto yesNo = [&](const InpLine& l, bool& out) {
@@ -531,6 +536,27 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       yesNo(*l, spec.recomputeAx);
     } else if (k == "set") {
       pending.push_back({l, true});
+    } else if (k == "set after failure") {
+      pending.push_back({l, true, true});
+    } else if (startsWithCi(k, "trim analysis") || k == "trim") {
+      spec.whereTrim = at;
+      rd.text(*l, spec.trimTitle, "the TRIM / STATIC PERFORMANCE ANALYSIS dataset title");
+    } else if (startsWithCi(k, "simulation")) {
+      spec.whereSimulation = at;
+      rd.text(*l, spec.simulationTitle, "the SIMULATION dataset title");
+    } else if (startsWithCi(k, "failure time")) {
+      std::vector<double> v;
+      if (rd.numbers(*l, 1, v, "the failure time of the simulation (s)")) {
+        spec.failureTime = v[0];
+        if (!(v[0] >= 0)) diag.error(at, "the failure time must be >= 0 s, found " + l->valueText);
+      }
+    } else if (startsWithCi(k, "attitude error")) {
+      // "phi , phi_cmd"
+      auto w = splitWords(l->valueText);
+      if (w.size() != 2)
+        diag.error(at, "expected 'Attitude Error (output, command input) : <output> , <command input>', found '" + l->valueText + "'");
+      else
+        spec.attitudeErrors.push_back({w[0], w[1]});
     } else if (startsWithCi(k, "parameter")) {
       pending.push_back({l, false});
     } else if (startsWithCi(k, "number of cases") || k == "cases") {
@@ -554,17 +580,19 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       // "GM >= 6 dB" or "PM >= 30 deg"
       auto w = splitWords(l->valueText);
       double v = 0;
-      if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) || !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM")))
-        diag.error(at, "expected 'GM >= <dB> dB' or 'PM >= <deg> deg', found '" + l->valueText + "'");
+      if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) ||
+          !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM") || equalsIgnoreCase(w[0], "Authority")))
+        diag.error(at, "expected 'GM >= <dB> dB', 'PM >= <deg> deg' or 'Authority >= <ratio>', found '" + l->valueText + "'");
       else if (v < 0)
-        diag.error(at, "a margin requirement must be >= 0, found " + w[2]);
+        diag.error(at, "a requirement must be >= 0, found " + w[2]);
       else if (equalsIgnoreCase(w[0], "GM")) spec.gmRequirementDb = v;
-      else spec.pmRequirementDeg = v;
+      else if (equalsIgnoreCase(w[0], "PM")) spec.pmRequirementDeg = v;
+      else spec.authorityRequirement = v;
     } else {
       diag.error(at, "unknown line '" + label + "' in a " + ds.keyword +
                          " dataset (expected Model Input File, Frequency Analysis, Vehicle, Interconnection, Engines, "
-                         "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Parameter, Number of Cases, "
-                         "Seed, Requirement)");
+                         "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Set After Failure, Parameter, "
+                         "Number of Cases, Seed, Requirement, Trim Analysis, Simulation, Failure Time, Attitude Error)");
     }
   }
   if (spec.kind == SweepKind::EngineFailure && spec.configurations.empty() && diag.errorCount() == before)
@@ -601,7 +629,8 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
     const SourceLocation at = ds.at(*pl.line);
     auto parts = splitBar(pl.line->valueText);
     if (parts.size() != 3) {
-      diag.error(at, std::string("expected '") + (pl.isSet ? "Set" : "Parameter") + " : <dataset title> | <field> | " +
+      diag.error(at, std::string("expected '") + (pl.isSet ? (pl.afterFailure ? "Set After Failure" : "Set") : "Parameter") +
+                         " : <dataset title> | <field> | " +
                          (pl.isSet ? "<value>" : "<mode> <distribution>") + "' (three parts separated by '|'), found " +
                          std::to_string(parts.size()));
       continue;
@@ -614,7 +643,7 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
         diag.error(at, "the value to set, '" + parts[2] + "', is not a number");
         continue;
       }
-      spec.settings.push_back({ref, v});
+      (pl.afterFailure ? spec.afterFailure : spec.settings).push_back({ref, v});
     } else {
       UncertainParameter p;
       p.ref = ref;
@@ -790,6 +819,92 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     return false;
   }
 
+  // The trim of every row.
+  if (!spec.trimTitle.empty()) {
+    const Dataset* td = nullptr;
+    std::string known;
+    for (const Dataset* d : model.ofKeyword(kTrimKeyword)) {
+      known += (known.empty() ? "'" : ", '") + d->title + "'";
+      if (trimCopy(d->title) == trimCopy(spec.trimTitle)) td = d;
+    }
+    if (!td) {
+      diag.error(spec.whereTrim, "no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" + spec.trimTitle + "' in " + model.path +
+                                     (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
+      return false;
+    }
+    TrimRequest req;
+    if (!parseTrimDataset(*td, req, diag)) return false;
+    const Dataset* tv = model.find(kFlightVehicleKeyword, req.vehicleTitle);
+    if (!tv) {
+      diag.error(req.whereVehicle, "the trim's vehicle '" + req.vehicleTitle + "' is not a FLIGHT VEHICLE dataset of " + model.path);
+      return false;
+    }
+    sm.trimOptions = req.options;
+    sm.trimVehicleTitle = tv->title;
+    VehicleData v;
+    if (!parseVehicleDataset(*tv, v, diag)) return false;
+    try {
+      const TrimResult tr = computeTrim(v, sm.trimOptions);
+      for (const auto& e : tr.effectors) sm.meta.trimEffectors.push_back(e.name);
+    } catch (const MaxqError& e) {
+      diag.error(spec.whereTrim, std::string("the trim of the nominal model fails: ") + e.what());
+      return false;
+    }
+  }
+
+  // The simulation of every row.
+  if (!spec.simulationTitle.empty()) {
+    const Dataset* sd = nullptr;
+    std::string known;
+    for (const Dataset* d : model.ofKeyword(kSimulationKeyword)) {
+      known += (known.empty() ? "'" : ", '") + d->title + "'";
+      if (trimCopy(d->title) == trimCopy(spec.simulationTitle)) sd = d;
+    }
+    if (!sd) {
+      diag.error(spec.whereSimulation, "no SIMULATION dataset titled '" + spec.simulationTitle + "' in " + model.path +
+                                           (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
+      return false;
+    }
+    PathPolicy policy;
+    policy.projectDir = sm.projectDir;
+    if (!parseSimulationDataset(*sd, sm.base, policy, diag, sm.simulation)) return false;
+    auto& sc = sm.simulation.scenario;
+    if (sc.phases.size() != 1) {
+      diag.error(spec.whereSimulation, "the simulation '" + sd->title + "' has " + std::to_string(sc.phases.size()) +
+                                           " phases; a sweep adds the failure phase itself and needs a dataset with one phase");
+      return false;
+    }
+    sm.simulationSystem = sc.phases[0].name;
+    bool rebuilt = false;
+    for (const auto& st : sm.rebuild)
+      if (trimCopy(model.datasets[static_cast<size_t>(st.datasetIndex)].title) == trimCopy(sm.simulationSystem)) rebuilt = true;
+    if (!rebuilt) {
+      diag.error(spec.whereSimulation, "the simulation's system '" + sm.simulationSystem +
+                                           "' is not rebuilt per row; add 'Interconnection : " + sm.simulationSystem + "'");
+      return false;
+    }
+    if (!(spec.failureTime >= sc.phases[0].startTime && spec.failureTime < sc.tEnd)) {
+      diag.error(spec.whereSimulation, "the failure time " + numShort(spec.failureTime) + " s is outside the simulation (" +
+                                           numShort(sc.phases[0].startTime) + " .. " + numShort(sc.tEnd) + " s)");
+      return false;
+    }
+    const StateSpace& plant = sc.phases[0].plant;
+    if (spec.attitudeErrors.empty()) {
+      for (const char* a : {"phi", "theta", "psi"})
+        if (findSignal(plant.outputs, a) >= 0 && findSignal(plant.inputs, std::string(a) + "_cmd") >= 0)
+          spec.attitudeErrors.push_back({a, std::string(a) + "_cmd"});
+    }
+    for (const auto& [y, c] : spec.attitudeErrors) {
+      if (findSignal(plant.outputs, y) < 0 || findSignal(plant.inputs, c) < 0) {
+        diag.error(spec.whereSimulation, "attitude error '" + y + " - " + c + "': the system '" + sm.simulationSystem +
+                                             "' needs an output '" + y + "' and an input '" + c + "'");
+        return false;
+      }
+      if (!sc.record.empty() && std::find(sc.record.begin(), sc.record.end(), y) == sc.record.end()) sc.record.push_back(y);
+    }
+    sm.simulation.outputFile.clear();  // never written by a sweep
+  }
+
   // The campaign.
   SweepMeta& m = sm.meta;
   std::string text;
@@ -807,6 +922,11 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   m.axisNames = sm.analysis.loopNames;
   m.gmRequirementDb = spec.gmRequirementDb;
   m.pmRequirementDeg = spec.pmRequirementDeg;
+  m.authorityRequirement = spec.authorityRequirement;
+  m.trim = !spec.trimTitle.empty();
+  m.simulation = !spec.simulationTitle.empty();
+  m.failureTime = spec.failureTime;
+  for (const auto& a : spec.attitudeErrors) m.attitudeNames.push_back(a.first);
   return diag.errorCount() == before;
 }
 
@@ -864,10 +984,12 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
     rejoinValues(*l);
   }
   if (spec.recomputeAx) {
-    const double dT = std::accumulate(T.begin(), T.end(), 0.0) - std::accumulate(T0.begin(), T0.end(), 0.0);
+    // The change of the axial thrust force: each engine along its mounted thrust direction.
+    double dFx = 0.0;
+    for (size_t i = 0; i < n; ++i) dFx += (T[i] - T0[i]) * thrustDirection(v.engines[i]).x();
     InpLine* l = lineAt(*vds, v.flight.whereAccel.line);
     if (!l || l->values.empty()) throw MaxqError("sensed acceleration line not found", vds->where);
-    l->values[0] = num17(v.flight.Ax + dT / v.mass.mass);
+    l->values[0] = num17(v.flight.Ax + dFx / v.mass.mass);
     rejoinValues(*l);
   }
   // Mixing logic datasets of this vehicle: add k to the failed engines.
@@ -906,6 +1028,122 @@ std::vector<long> shardRows(long rows, int shardIndex, int shardCount) {
   return out;
 }
 
+namespace {
+
+// Re-runs the row's model steps on a copy of the base systems file.
+QdrFile buildCase(const SweepModel& sm, const InpFile& m) {
+  QdrFile q = sm.base;
+  Diagnostics d;
+  RunContext ctx;
+  ctx.inp = &m;
+  ctx.qdr = &q;
+  ctx.qdrPath = "(sweep case in memory)";
+  ctx.projectDir = sm.projectDir;
+  ctx.overwrite = true;
+  ctx.diag = &d;
+  for (const auto& s : sm.rebuild)
+    if (!runDataset(m.datasets[static_cast<size_t>(s.datasetIndex)], ctx)) {
+      std::string msg;
+      for (const auto& e : d.all())
+        if (e.severity == Severity::Error) {
+          msg = e.format();
+          break;
+        }
+      throw MaxqError("case model did not build: " + msg);
+    }
+  return q;
+}
+
+SweepTrimSummary rowTrim(const SweepModel& sm, const InpFile& m, int failedEngine) {
+  const Dataset* vd = m.find(kFlightVehicleKeyword, sm.trimVehicleTitle);
+  if (!vd) throw MaxqError("trim: vehicle '" + sm.trimVehicleTitle + "' not found");
+  Diagnostics d;
+  VehicleData v;
+  if (!parseVehicleDataset(*vd, v, d)) throw MaxqError("trim: the row's vehicle does not parse: " + d.toString());
+  TrimOptions o = sm.trimOptions;
+  if (failedEngine > 0 && std::find(o.failedEngines.begin(), o.failedEngines.end(), failedEngine) == o.failedEngines.end())
+    o.failedEngines.push_back(failedEngine);
+  const TrimResult t = computeTrim(v, o);
+  SweepTrimSummary out;
+  out.computed = true;
+  out.feasible = t.feasible;
+  for (const auto& e : t.effectors) {
+    out.values.push_back(e.displayValue());
+    if (std::abs(e.fraction) > out.maxFraction || out.maxFractionEffector.empty()) {
+      out.maxFraction = std::abs(e.fraction);
+      out.maxFractionEffector = e.name;
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    out.residualMoment[static_cast<size_t>(k)] = t.residualMoment(k);
+    out.authorityRatio[static_cast<size_t>(k)] = t.authority[static_cast<size_t>(k)].ratio;
+  }
+  out.binding = t.binding;
+  return out;
+}
+
+bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+SweepSimSummary rowSimulation(const SweepModel& sm, const QdrFile& before, const QdrFile& after, int failedEngine) {
+  SimScenario sc = sm.simulation.scenario;
+  const double tf = sm.spec.failureTime;
+  const StateSpace* pa = after.findSystem(sm.simulationSystem);
+  const StateSpace* pb = before.findSystem(sm.simulationSystem);
+  if (!pa || !pb) throw MaxqError("simulation: system '" + sm.simulationSystem + "' not built");
+  if (failedEngine > 0 && tf > sc.phases[0].startTime) {
+    sc.phases[0].plant = *pb;
+    SimPhase ph = sc.phases[0];
+    ph.plant = *pa;
+    ph.name = sm.simulationSystem + " (engine " + std::to_string(failedEngine) + " out)";
+    ph.startTime = tf;
+    ph.initialStates.clear();
+    sc.phases.push_back(std::move(ph));
+  } else {
+    sc.phases[0].plant = *pa;
+  }
+  const SimResult r = simulate(sc, sm.simulation.options);
+  SweepSimSummary out;
+  out.computed = true;
+  const long n = static_cast<long>(r.t.size());
+  constexpr double kDeg = 180.0 / M_PI;
+  for (const auto& [y, c] : sm.spec.attitudeErrors) {
+    const int col = r.column(y);
+    if (col < 0) throw MaxqError("simulation: attitude output '" + y + "' not recorded");
+    auto it = sc.inputs.find(c);
+    double peak = 0.0, peakAfter = 0.0;
+    for (long i = 0; i < n; ++i) {
+      const double cmd = it == sc.inputs.end() ? 0.0 : it->second.value(r.t(i));
+      const double e = std::abs(r.y(i, col) - cmd) * kDeg;
+      peak = std::max(peak, e);
+      if (r.t(i) >= tf) peakAfter = std::max(peakAfter, e);
+    }
+    out.peakAttitudeErrorDeg.push_back(peak);
+    out.peakAttitudeErrorAfterFailureDeg.push_back(peakAfter);
+  }
+  for (size_t c = 0; c < r.columns.size(); ++c) {
+    const std::string& name = r.columns[c].name;
+    const int kind = startsWith(name, "dp_") ? 0 : startsWith(name, "dy_") ? 1 : startsWith(name, "thr_") ? 2 : -1;
+    if (kind < 0) continue;
+    double peak = 0.0;
+    for (long i = 0; i < n; ++i) peak = std::max(peak, std::abs(r.y(i, static_cast<long>(c))));
+    if (kind < 2) peak *= kDeg;
+    double& best = kind == 0 ? out.peakPitchGimbalDeg : kind == 1 ? out.peakYawGimbalDeg : out.peakThrottle;
+    std::string& who = kind == 0 ? out.peakPitchGimbal : kind == 1 ? out.peakYawGimbal : out.peakThrottleName;
+    if (peak > best || who.empty()) {
+      best = peak;
+      who = name;
+    }
+  }
+  for (const auto& e : r.limitEvents) {
+    ++out.limitEpisodes;
+    out.limitDuration += e.duration();
+    out.longestEpisode = std::max(out.longestEpisode, e.duration());
+  }
+  return out;
+}
+
+}  // namespace
+
 SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysisResult* curves, InpFile* caseModelOut,
                      const SweepRowHook* hook) {
   const SweepSpec& spec = sm.spec;
@@ -926,26 +1164,15 @@ SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysis
       row.parameters[i] = v;
       setValue(m, p.ref, v);
     }
-    if (row.failedEngine > 0) applyFailure(spec, m, row.failedEngine, row.note);
-    QdrFile q = sm.base;
-    Diagnostics d;
-    RunContext ctx;
-    ctx.inp = &m;
-    ctx.qdr = &q;
-    ctx.qdrPath = "(sweep case in memory)";
-    ctx.projectDir = sm.projectDir;
-    ctx.overwrite = true;
-    ctx.diag = &d;
-    for (const auto& s : sm.rebuild)
-      if (!runDataset(m.datasets[static_cast<size_t>(s.datasetIndex)], ctx)) {
-        std::string msg;
-        for (const auto& e : d.all())
-          if (e.severity == Severity::Error) {
-            msg = e.format();
-            break;
-          }
-        throw MaxqError("case model did not build: " + msg);
-      }
+    // The row's model before the failure (the simulation's first phase).
+    const bool simBefore = !sm.simulationSystem.empty() && row.failedEngine > 0;
+    std::optional<InpFile> beforeFailure;
+    if (simBefore && !(spec.settings.empty() && spec.parameters.empty())) beforeFailure = m;
+    if (row.failedEngine > 0) {
+      applyFailure(spec, m, row.failedEngine, row.note);
+      for (const auto& s : spec.afterFailure) setValue(m, s.ref, s.value);
+    }
+    const QdrFile q = buildCase(sm, m);
     LoopAnalysisOptions lo;
     lo.freq.threads = 1;
     lo.bode = keepCurves;
@@ -973,6 +1200,15 @@ SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysis
       row.stable = allLoops;
       row.maxRealPole = NAN;
     }
+    if (!sm.trimVehicleTitle.empty()) row.trim = rowTrim(sm, m, row.failedEngine);
+    if (!sm.simulationSystem.empty()) {
+      if (beforeFailure) {
+        const QdrFile q0 = buildCase(sm, *beforeFailure);
+        row.sim = rowSimulation(sm, q0, q, row.failedEngine);
+      } else {
+        row.sim = rowSimulation(sm, sm.base, q, row.failedEngine);
+      }
+    }
     if (hook && *hook) (*hook)(m, q, row);
     if (curves) *curves = std::move(res);
     if (caseModelOut) *caseModelOut = m;
@@ -980,9 +1216,15 @@ SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysis
     row.error = true;
     row.stable = false;
     row.axes.assign(sm.analysis.loopNames.size(), SweepAxisResult{});
+    row.trim = SweepTrimSummary{};
+    row.sim = SweepSimSummary{};
     row.note += e.what();
   }
   return row;
+}
+
+double SweepTrimSummary::minAuthorityRatio() const {
+  return std::min({authorityRatio[0], authorityRatio[1], authorityRatio[2]});
 }
 
 std::vector<SweepRow> runSweep(const SweepModel& sm, const SweepRunOptions& opt) {
@@ -1072,23 +1314,35 @@ bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row) {
   if (row.error || !row.stable) return false;
   for (const auto& a : row.axes)
     if (!(a.gmDb >= meta.gmRequirementDb) || !(a.pmDeg >= meta.pmRequirementDeg)) return false;
+  if (meta.trim && row.trim.computed) {
+    if (!row.trim.feasible) return false;
+    if (meta.authorityRequirement > 0 && !(row.trim.minAuthorityRatio() >= meta.authorityRequirement)) return false;
+  }
   return true;
 }
 
-double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis, bool* isGm) {
+double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis, std::string* margin) {
   double worst = INFINITY;
   int wa = 0;
-  bool wg = true;
+  std::string wm = "GM";
   for (size_t i = 0; i < row.axes.size(); ++i) {
     const auto& a = row.axes[i];
     const double g = meta.gmRequirementDb > 0 ? a.gmDb / meta.gmRequirementDb : a.gmDb;
     const double p = meta.pmRequirementDeg > 0 ? a.pmDeg / meta.pmRequirementDeg : a.pmDeg;
-    if (g < worst) worst = g, wa = static_cast<int>(i), wg = true;
-    if (p < worst) worst = p, wa = static_cast<int>(i), wg = false;
+    if (g < worst) worst = g, wa = static_cast<int>(i), wm = "GM";
+    if (p < worst) worst = p, wa = static_cast<int>(i), wm = "PM";
+  }
+  if (meta.trim && row.trim.computed) {
+    if (meta.authorityRequirement > 0)
+      for (int k = 0; k < 3; ++k) {
+        const double q = row.trim.authorityRatio[static_cast<size_t>(k)] / meta.authorityRequirement;
+        if (q < worst) worst = q, wa = k, wm = "authority";
+      }
+    if (!row.trim.feasible && worst > 0) worst = 0, wm = "trim";
   }
   if (row.error || !row.stable) worst = -INFINITY;
   if (axis) *axis = wa;
-  if (isGm) *isGm = wg;
+  if (margin) *margin = wm;
   return worst;
 }
 
@@ -1138,6 +1392,58 @@ void rowParameters(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
   j.endObject();
 }
 
+const char* const kTrimAxes[3] = {"roll", "pitch", "yaw"};
+
+void rowTrimJson(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
+  const SweepTrimSummary& t = r.trim;
+  if (!t.computed) {
+    j.null();
+    return;
+  }
+  j.beginObject();
+  j.key("feasible").value(t.feasible);
+  j.key("max_fraction_of_limit").value(t.maxFraction);
+  j.key("max_fraction_effector").value(t.maxFractionEffector);
+  j.key("residual_moment_ftlb").beginObject();
+  for (int k = 0; k < 3; ++k) j.key(kTrimAxes[k]).value(t.residualMoment[static_cast<size_t>(k)]);
+  j.endObject();
+  j.key("binding").beginArray();
+  for (const auto& b : t.binding) j.value(b);
+  j.endArray();
+  j.key("authority_ratio").beginObject();
+  for (int k = 0; k < 3; ++k) j.key(kTrimAxes[k]).value(t.authorityRatio[static_cast<size_t>(k)]);
+  j.endObject();
+  j.key("min_authority_ratio").value(t.minAuthorityRatio());
+  j.key("values").beginObject();
+  for (size_t e = 0; e < m.trimEffectors.size() && e < t.values.size(); ++e) j.key(m.trimEffectors[e]).value(t.values[e]);
+  j.endObject();
+  j.endObject();
+}
+
+void rowSimJson(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
+  const SweepSimSummary& s = r.sim;
+  if (!s.computed) {
+    j.null();
+    return;
+  }
+  j.beginObject();
+  j.key("peak_attitude_error_deg").beginObject();
+  for (size_t a = 0; a < m.attitudeNames.size() && a < s.peakAttitudeErrorDeg.size(); ++a)
+    j.key(m.attitudeNames[a]).value(s.peakAttitudeErrorDeg[a]);
+  j.endObject();
+  j.key("peak_attitude_error_after_failure_deg").beginObject();
+  for (size_t a = 0; a < m.attitudeNames.size() && a < s.peakAttitudeErrorAfterFailureDeg.size(); ++a)
+    j.key(m.attitudeNames[a]).value(s.peakAttitudeErrorAfterFailureDeg[a]);
+  j.endObject();
+  j.key("peak_pitch_gimbal_deg").value(s.peakPitchGimbalDeg).key("peak_pitch_gimbal").value(s.peakPitchGimbal);
+  j.key("peak_yaw_gimbal_deg").value(s.peakYawGimbalDeg).key("peak_yaw_gimbal").value(s.peakYawGimbal);
+  j.key("peak_throttle").value(s.peakThrottle).key("peak_throttle_signal").value(s.peakThrottleName);
+  j.key("limit_episodes").value(static_cast<long>(s.limitEpisodes));
+  j.key("limit_duration_s").value(s.limitDuration);
+  j.key("longest_limit_episode_s").value(s.longestEpisode);
+  j.endObject();
+}
+
 std::vector<const SweepRow*> worstOrder(const SweepTable& t) {
   std::vector<std::pair<double, const SweepRow*>> v;
   for (const auto& r : t.rows) v.push_back({rowWorstMeasure(t.meta, r), &r});
@@ -1148,6 +1454,19 @@ std::vector<const SweepRow*> worstOrder(const SweepTable& t) {
   std::vector<const SweepRow*> out;
   for (auto& p : v) out.push_back(p.second);
   return out;
+}
+
+std::string worstAxisName(const SweepMeta& m, int wa, const std::string& margin) {
+  if (margin == "trim") return "trim";
+  if (margin == "authority") return wa >= 0 && wa < 3 ? kTrimAxes[wa] : "";
+  return wa >= 0 && wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "";
+}
+
+double worstValue(const SweepRow& w, int wa, const std::string& margin) {
+  if (margin == "trim") return w.trim.maxFraction;
+  if (margin == "authority") return wa >= 0 && wa < 3 ? w.trim.authorityRatio[static_cast<size_t>(wa)] : NAN;
+  if (w.axes.empty() || wa < 0 || wa >= static_cast<int>(w.axes.size())) return NAN;
+  return margin == "GM" ? w.axes[static_cast<size_t>(wa)].gmDb : w.axes[static_cast<size_t>(wa)].pmDeg;
 }
 
 std::string csvQuote(const std::string& s) {
@@ -1179,13 +1498,26 @@ std::string sweepJson(const SweepTable& t) {
   j.key("axes").beginArray();
   for (const auto& a : m.axisNames) j.value(a);
   j.endArray();
-  j.key("requirements").beginObject().key("gm_db").value(m.gmRequirementDb).key("pm_deg").value(m.pmRequirementDeg).endObject();
+  j.key("requirements").beginObject().key("gm_db").value(m.gmRequirementDb).key("pm_deg").value(m.pmRequirementDeg);
+  if (m.trim) j.key("trim_feasible").value(true).key("authority_ratio").value(m.authorityRequirement);
+  j.endObject();
+  j.key("trim").value(m.trim);
+  j.key("trim_effectors").beginArray();
+  for (const auto& e : m.trimEffectors) j.value(e);
+  j.endArray();
+  j.key("simulation").value(m.simulation);
+  if (m.simulation) {
+    j.key("failure_time_s").value(m.failureTime);
+    j.key("attitudes").beginArray();
+    for (const auto& a : m.attitudeNames) j.value(a);
+    j.endArray();
+  }
   j.key("convention").value("gm_db: smallest |GM| over every phase crossing; pm_deg: smallest PM over every gain crossing; "
                             "loop-at-a-time (one loop opened, the others closed), negative feedback; null = no crossing");
   j.key("cases").beginArray();
   for (const auto& r : t.rows) {
     int wa = 0;
-    bool wg = true;
+    std::string wg;
     const double wm = rowWorstMeasure(m, r, &wa, &wg);
     j.beginObject();
     j.key("row").value(r.index);
@@ -1206,9 +1538,17 @@ std::string sweepJson(const SweepTable& t) {
     j.key("stable").value(r.stable);
     j.key("max_real_pole").value(r.maxRealPole);
     j.key("meets_requirements").value(rowMeetsRequirements(m, r));
-    j.key("worst_axis").value(wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "");
-    j.key("worst_margin").value(wg ? "GM" : "PM");
+    j.key("worst_axis").value(worstAxisName(m, wa, wg));
+    j.key("worst_margin").value(wg);
     j.key("worst_measure").value(wm);
+    if (m.trim) {
+      j.key("trim");
+      rowTrimJson(j, m, r);
+    }
+    if (m.simulation) {
+      j.key("simulation");
+      rowSimJson(j, m, r);
+    }
     j.key("error").value(r.error);
     j.key("note").value(r.note);
     j.endObject();
@@ -1221,13 +1561,13 @@ std::string sweepJson(const SweepTable& t) {
   } else {
     const SweepRow& w = *order.front();
     int wa = 0;
-    bool wg = true;
+    std::string wg;
     const double wm = rowWorstMeasure(m, w, &wa, &wg);
     j.beginObject();
     j.key("row").value(w.index).key("case").value(w.caseIndex).key("failed_engine").value(w.failedEngine);
-    j.key("axis").value(wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "");
-    j.key("margin").value(wg ? "GM" : "PM");
-    j.key("value").value(w.axes.empty() ? NAN : (wg ? w.axes[static_cast<size_t>(wa)].gmDb : w.axes[static_cast<size_t>(wa)].pmDeg));
+    j.key("axis").value(worstAxisName(m, wa, wg));
+    j.key("margin").value(wg);
+    j.key("value").value(worstValue(w, wa, wg));
     j.key("measure").value(wm);
     j.key("parameters");
     rowParameters(j, m, w);
@@ -1247,15 +1587,51 @@ std::string sweepJson(const SweepTable& t) {
     j.endObject();
   }
   j.endArray();
+  if (m.trim) {
+    const SweepRow *frac = nullptr, *auth = nullptr;
+    long infeasible = 0, computed = 0;
+    for (const auto& r : t.rows) {
+      if (!r.trim.computed) continue;
+      ++computed;
+      if (!r.trim.feasible) ++infeasible;
+      if (!frac || r.trim.maxFraction > frac->trim.maxFraction) frac = &r;
+      if (!auth || r.trim.minAuthorityRatio() < auth->trim.minAuthorityRatio()) auth = &r;
+    }
+    j.key("worst_trim").beginObject();
+    j.key("rows_trimmed").value(computed).key("rows_infeasible").value(infeasible);
+    j.key("max_fraction_of_limit").value(frac ? frac->trim.maxFraction : NAN).key("max_fraction_row").value(frac ? frac->index : -1L);
+    j.key("min_authority_ratio").value(auth ? auth->trim.minAuthorityRatio() : NAN).key("min_authority_row").value(auth ? auth->index : -1L);
+    j.endObject();
+  }
+  if (m.simulation) {
+    j.key("worst_simulation").beginObject();
+    j.key("peak_attitude_error_after_failure_deg").beginArray();
+    for (size_t a = 0; a < m.attitudeNames.size(); ++a) {
+      const SweepRow* w = nullptr;
+      for (const auto& r : t.rows)
+        if (r.sim.computed && a < r.sim.peakAttitudeErrorAfterFailureDeg.size() &&
+            (!w || r.sim.peakAttitudeErrorAfterFailureDeg[a] > w->sim.peakAttitudeErrorAfterFailureDeg[a]))
+          w = &r;
+      j.beginObject().key("attitude").value(m.attitudeNames[a]);
+      j.key("value").value(w ? w->sim.peakAttitudeErrorAfterFailureDeg[a] : NAN).key("row").value(w ? w->index : -1L);
+      j.endObject();
+    }
+    j.endArray();
+    const SweepRow* e = nullptr;
+    for (const auto& r : t.rows)
+      if (r.sim.computed && (!e || r.sim.limitDuration > e->sim.limitDuration)) e = &r;
+    j.key("max_limit_duration_s").value(e ? e->sim.limitDuration : NAN).key("max_limit_duration_row").value(e ? e->index : -1L);
+    j.endObject();
+  }
   j.key("worst_cases").beginArray();
   for (size_t i = 0; i < order.size() && i < 10; ++i) {
     const SweepRow& w = *order[i];
     int wa = 0;
-    bool wg = true;
+    std::string wg;
     const double wm = rowWorstMeasure(m, w, &wa, &wg);
     j.beginObject().key("row").value(w.index).key("case").value(w.caseIndex).key("failed_engine").value(w.failedEngine);
-    j.key("axis").value(wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "");
-    j.key("margin").value(wg ? "GM" : "PM").key("measure").value(wm);
+    j.key("axis").value(worstAxisName(m, wa, wg));
+    j.key("margin").value(wg).key("measure").value(wm);
     j.key("parameters");
     rowParameters(j, m, w);
     j.endObject();
@@ -1300,18 +1676,58 @@ std::string sweepCsv(const SweepTable& t) {
   for (const auto& p : m.parameterNames) os << ',' << csvQuote(p);
   for (const auto& a : m.axisNames)
     os << ',' << a << "_gm_db," << a << "_lower_gm_db," << a << "_upper_gm_db," << a << "_pm_deg," << a << "_pm_w";
+  if (m.trim) {
+    os << ",trim_feasible,trim_max_fraction,trim_max_fraction_effector,trim_residual_roll_ftlb,trim_residual_pitch_ftlb,"
+          "trim_residual_yaw_ftlb,trim_binding,authority_roll,authority_pitch,authority_yaw,authority_min";
+    for (const auto& e : m.trimEffectors) os << ",trim_" << e;
+  }
+  if (m.simulation) {
+    for (const auto& a : m.attitudeNames) os << ",sim_peak_" << a << "_err_deg";
+    for (const auto& a : m.attitudeNames) os << ",sim_peak_" << a << "_err_after_failure_deg";
+    os << ",sim_peak_pitch_gimbal_deg,sim_peak_pitch_gimbal,sim_peak_yaw_gimbal_deg,sim_peak_yaw_gimbal,sim_peak_throttle,"
+          "sim_peak_throttle_signal,sim_limit_episodes,sim_limit_duration_s,sim_longest_limit_episode_s";
+  }
   os << ",stable,max_real_pole,meets_requirements,worst_axis,worst_margin,worst_measure,error,note\n";
   for (const auto& r : t.rows) {
     int wa = 0;
-    bool wg = true;
+    std::string wg;
     const double wm = rowWorstMeasure(m, r, &wa, &wg);
     os << r.index << ',' << r.caseIndex << ',' << r.failedEngine;
     for (double v : r.parameters) os << ',' << num17(v);
     for (const auto& a : r.axes)
       os << ',' << num17(a.gmDb) << ',' << num17(a.lowerGmDb) << ',' << num17(a.upperGmDb) << ',' << num17(a.pmDeg) << ','
          << num17(a.pmW);
+    if (m.trim) {
+      const SweepTrimSummary& tr = r.trim;
+      if (!tr.computed) {
+        for (size_t k = 0; k < 11 + m.trimEffectors.size(); ++k) os << ',';
+      } else {
+        std::string binding;
+        for (const auto& b : tr.binding) binding += (binding.empty() ? "" : " ") + b;
+        os << ',' << (tr.feasible ? 1 : 0) << ',' << num17(tr.maxFraction) << ',' << tr.maxFractionEffector;
+        for (double v : tr.residualMoment) os << ',' << num17(v);
+        os << ',' << csvQuote(binding);
+        for (double v : tr.authorityRatio) os << ',' << num17(v);
+        os << ',' << num17(tr.minAuthorityRatio());
+        for (size_t e = 0; e < m.trimEffectors.size(); ++e) os << ',' << (e < tr.values.size() ? num17(tr.values[e]) : "");
+      }
+    }
+    if (m.simulation) {
+      const SweepSimSummary& sr = r.sim;
+      if (!sr.computed) {
+        for (size_t k = 0; k < 9 + 2 * m.attitudeNames.size(); ++k) os << ',';
+      } else {
+        for (size_t a = 0; a < m.attitudeNames.size(); ++a)
+          os << ',' << (a < sr.peakAttitudeErrorDeg.size() ? num17(sr.peakAttitudeErrorDeg[a]) : "");
+        for (size_t a = 0; a < m.attitudeNames.size(); ++a)
+          os << ',' << (a < sr.peakAttitudeErrorAfterFailureDeg.size() ? num17(sr.peakAttitudeErrorAfterFailureDeg[a]) : "");
+        os << ',' << num17(sr.peakPitchGimbalDeg) << ',' << sr.peakPitchGimbal << ',' << num17(sr.peakYawGimbalDeg) << ','
+           << sr.peakYawGimbal << ',' << num17(sr.peakThrottle) << ',' << sr.peakThrottleName << ',' << sr.limitEpisodes << ','
+           << num17(sr.limitDuration) << ',' << num17(sr.longestEpisode);
+      }
+    }
     os << ',' << (r.stable ? 1 : 0) << ',' << num17(r.maxRealPole) << ',' << (rowMeetsRequirements(m, r) ? 1 : 0) << ','
-       << (wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "") << ',' << (wg ? "GM" : "PM")
+       << worstAxisName(m, wa, wg) << ',' << wg
        << ',' << num17(wm) << ',' << (r.error ? 1 : 0) << ',' << csvQuote(r.note) << '\n';
   }
   return os.str();
@@ -1323,23 +1739,48 @@ std::string sweepMarkdownTable(const SweepTable& t, size_t maxRows) {
   os << std::fixed;
   os << "| row | failed engine |";
   for (const auto& a : m.axisNames) os << ' ' << a << " GM / PM |";
+  if (m.trim) os << " trim, % of limit | min authority |";
+  if (m.simulation) {
+    os << " peak";
+    for (const auto& a : m.attitudeNames) os << ' ' << a;
+    os << " error after t_f (deg) | limit episodes |";
+  }
   os << " closed loop | worst |\n|---|---|";
   for (size_t i = 0; i < m.axisNames.size(); ++i) os << "---|";
+  if (m.trim) os << "---|---|";
+  if (m.simulation) os << "---|---|";
   os << "---|---|\n";
   const auto order = worstOrder(t);
   for (size_t i = 0; i < order.size() && i < maxRows; ++i) {
     const SweepRow& r = *order[i];
     int wa = 0;
-    bool wg = true;
+    std::string wg;
     rowWorstMeasure(m, r, &wa, &wg);
     os << "| " << r.index << " | " << (r.failedEngine ? std::to_string(r.failedEngine) : std::string("none")) << " |";
     for (size_t a = 0; a < r.axes.size(); ++a) {
       const bool mark = static_cast<int>(a) == wa;
-      os << ' ' << (mark && wg ? "**" : "") << std::setprecision(2) << r.axes[a].gmDb << (mark && wg ? "**" : "") << " / "
-         << (mark && !wg ? "**" : "") << std::setprecision(1) << r.axes[a].pmDeg << (mark && !wg ? "**" : "") << " |";
+      const bool g = mark && wg == "GM", p = mark && wg == "PM";
+      os << ' ' << (g ? "**" : "") << std::setprecision(2) << r.axes[a].gmDb << (g ? "**" : "") << " / " << (p ? "**" : "")
+         << std::setprecision(1) << r.axes[a].pmDeg << (p ? "**" : "") << " |";
+    }
+    if (m.trim) {
+      if (!r.trim.computed) os << " - | - |";
+      else
+        os << ' ' << (r.trim.feasible ? "" : "**INFEASIBLE** ") << std::setprecision(1) << 100.0 * r.trim.maxFraction << " | "
+           << std::setprecision(1) << r.trim.minAuthorityRatio() << " |";
+    }
+    if (m.simulation) {
+      if (!r.sim.computed) {
+        os << " - | - |";
+      } else {
+        os << ' ';
+        for (size_t k = 0; k < r.sim.peakAttitudeErrorAfterFailureDeg.size(); ++k)
+          os << (k ? " / " : "") << std::setprecision(2) << r.sim.peakAttitudeErrorAfterFailureDeg[k];
+        os << " | " << r.sim.limitEpisodes << " (" << std::setprecision(2) << r.sim.limitDuration << " s) |";
+      }
     }
     os << ' ' << (r.error ? "ERROR" : r.stable ? "stable" : "UNSTABLE") << " | "
-       << (wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "") << ' ' << (wg ? "GM" : "PM")
+       << worstAxisName(m, wa, wg) << ' ' << wg
        << (rowMeetsRequirements(m, r) ? "" : " (misses)") << " |\n";
   }
   return os.str();
@@ -1348,7 +1789,7 @@ std::string sweepMarkdownTable(const SweepTable& t, size_t maxRows) {
 // ---- case file ----
 std::string caseFileHeader(const SweepMeta& m) {
   std::ostringstream os;
-  os << "#maxq-sweep\t1\n";
+  os << "#maxq-sweep\t2\n";
   os << "#campaign\t" << m.campaign << '\n';
   os << "#seed\t" << m.seed << '\n';
   os << "#kind\t" << noTabs(m.kind) << '\n';
@@ -1361,7 +1802,13 @@ std::string caseFileHeader(const SweepMeta& m) {
   for (const auto& p : m.parameterNames) os << '\t' << noTabs(p);
   os << "\n#axes";
   for (const auto& a : m.axisNames) os << '\t' << noTabs(a);
-  os << "\n#requirements\t" << num17(m.gmRequirementDb) << '\t' << num17(m.pmRequirementDeg) << '\n';
+  os << "\n#requirements\t" << num17(m.gmRequirementDb) << '\t' << num17(m.pmRequirementDeg) << '\t'
+     << num17(m.authorityRequirement) << '\n';
+  os << "#trim\t" << (m.trim ? 1 : 0);
+  for (const auto& e : m.trimEffectors) os << '\t' << noTabs(e);
+  os << "\n#simulation\t" << (m.simulation ? 1 : 0) << '\t' << num17(m.failureTime);
+  for (const auto& a : m.attitudeNames) os << '\t' << noTabs(a);
+  os << '\n';
   os << "#end\n";
   return os.str();
 }
@@ -1375,6 +1822,27 @@ std::string caseFileLine(const SweepRow& r) {
   for (const auto& a : r.axes)
     os << '\t' << num17(a.gmDb) << '\t' << num17(a.lowerGmDb) << '\t' << num17(a.upperGmDb) << '\t' << num17(a.pmDeg) << '\t'
        << num17(a.pmW) << '\t' << (a.loopStable ? 1 : 0);
+  const SweepTrimSummary& t = r.trim;
+  os << '\t' << (t.computed ? 1 : 0);
+  if (t.computed) {
+    os << '\t' << (t.feasible ? 1 : 0) << '\t' << num17(t.maxFraction) << '\t' << noTabs(t.maxFractionEffector);
+    for (double v : t.residualMoment) os << '\t' << num17(v);
+    for (double v : t.authorityRatio) os << '\t' << num17(v);
+    os << '\t' << t.binding.size();
+    for (const auto& b : t.binding) os << '\t' << noTabs(b);
+    os << '\t' << t.values.size();
+    for (double v : t.values) os << '\t' << num17(v);
+  }
+  const SweepSimSummary& sm = r.sim;
+  os << '\t' << (sm.computed ? 1 : 0);
+  if (sm.computed) {
+    os << '\t' << sm.peakAttitudeErrorDeg.size();
+    for (double v : sm.peakAttitudeErrorDeg) os << '\t' << num17(v);
+    for (double v : sm.peakAttitudeErrorAfterFailureDeg) os << '\t' << num17(v);
+    os << '\t' << num17(sm.peakPitchGimbalDeg) << '\t' << noTabs(sm.peakPitchGimbal) << '\t' << num17(sm.peakYawGimbalDeg)
+       << '\t' << noTabs(sm.peakYawGimbal) << '\t' << num17(sm.peakThrottle) << '\t' << noTabs(sm.peakThrottleName) << '\t'
+       << sm.limitEpisodes << '\t' << num17(sm.limitDuration) << '\t' << num17(sm.longestEpisode);
+  }
   os << '\t' << noTabs(r.note);
   const std::string body = os.str();
   return body + '\t' + hex16(fnv1a(body)) + '\n';
@@ -1421,6 +1889,54 @@ bool parseRowLine(const std::string& line, SweepRow& r) {
       return false;
     a.loopStable = ls != 0;
   }
+  auto takeText = [&](std::string& v) {
+    const std::string* t = take();
+    if (!t) return false;
+    v = *t;
+    return true;
+  };
+  long tc = 0;
+  if (!takeLong(tc)) return false;
+  r.trim = SweepTrimSummary{};
+  if (tc) {
+    SweepTrimSummary& t = r.trim;
+    t.computed = true;
+    long feas = 0, nb = 0, nv = 0;
+    if (!takeLong(feas) || !takeDouble(t.maxFraction) || !takeText(t.maxFractionEffector)) return false;
+    t.feasible = feas != 0;
+    for (double& v : t.residualMoment)
+      if (!takeDouble(v)) return false;
+    for (double& v : t.authorityRatio)
+      if (!takeDouble(v)) return false;
+    if (!takeLong(nb) || nb < 0 || nb > 100000) return false;
+    t.binding.resize(static_cast<size_t>(nb));
+    for (auto& b : t.binding)
+      if (!takeText(b)) return false;
+    if (!takeLong(nv) || nv < 0 || nv > 100000) return false;
+    t.values.resize(static_cast<size_t>(nv));
+    for (double& v : t.values)
+      if (!takeDouble(v)) return false;
+  }
+  long sc = 0;
+  if (!takeLong(sc)) return false;
+  r.sim = SweepSimSummary{};
+  if (sc) {
+    SweepSimSummary& s = r.sim;
+    s.computed = true;
+    long na2 = 0, ep = 0;
+    if (!takeLong(na2) || na2 < 0 || na2 > 1000) return false;
+    s.peakAttitudeErrorDeg.resize(static_cast<size_t>(na2));
+    s.peakAttitudeErrorAfterFailureDeg.resize(static_cast<size_t>(na2));
+    for (double& v : s.peakAttitudeErrorDeg)
+      if (!takeDouble(v)) return false;
+    for (double& v : s.peakAttitudeErrorAfterFailureDeg)
+      if (!takeDouble(v)) return false;
+    if (!takeDouble(s.peakPitchGimbalDeg) || !takeText(s.peakPitchGimbal) || !takeDouble(s.peakYawGimbalDeg) ||
+        !takeText(s.peakYawGimbal) || !takeDouble(s.peakThrottle) || !takeText(s.peakThrottleName) || !takeLong(ep) ||
+        !takeDouble(s.limitDuration) || !takeDouble(s.longestEpisode))
+      return false;
+    s.limitEpisodes = static_cast<int>(ep);
+  }
   const std::string* note = take();
   if (!note || i != f.size()) return false;
   r.note = *note;
@@ -1458,6 +1974,11 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
           diag.error({path, n}, "not a MaxQ sweep case file (expected '#maxq-sweep' on line 1)");
           return false;
         }
+        if (f.size() < 2 || f[1] != "2") {
+          diag.error({path, n}, "sweep case file version '" + (f.size() < 2 ? std::string() : f[1]) +
+                                    "' is not 2 (written by another MaxQ version); run into a new output folder");
+          return false;
+        }
         sawMagic = true;
       } else if (k == "#campaign") {
         if (!need(2)) return false;
@@ -1488,10 +2009,22 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
       } else if (k == "#axes") {
         m.axisNames.assign(f.begin() + 1, f.end());
       } else if (k == "#requirements") {
-        if (!need(3) || !parseDoubleAny(f[1], m.gmRequirementDb) || !parseDoubleAny(f[2], m.pmRequirementDeg)) {
+        if (!need(4) || !parseDoubleAny(f[1], m.gmRequirementDb) || !parseDoubleAny(f[2], m.pmRequirementDeg) ||
+            !parseDoubleAny(f[3], m.authorityRequirement)) {
           diag.error({path, n}, "malformed requirements line");
           return false;
         }
+      } else if (k == "#trim") {
+        if (!need(2)) return false;
+        m.trim = f[1] == "1";
+        m.trimEffectors.assign(f.begin() + 2, f.end());
+      } else if (k == "#simulation") {
+        if (!need(3) || !parseDoubleAny(f[2], m.failureTime)) {
+          diag.error({path, n}, "malformed simulation line");
+          return false;
+        }
+        m.simulation = f[1] == "1";
+        m.attitudeNames.assign(f.begin() + 3, f.end());
       } else if (k == "#end") {
         end = true;
       } else {
@@ -1502,7 +2035,9 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
     }
     SweepRow r;
     if (!parseRowLine(line, r) || r.index < 0 || r.index >= m.rows || r.axes.size() != m.axisNames.size() ||
-        r.parameters.size() != m.parameterNames.size()) {
+        r.parameters.size() != m.parameterNames.size() ||
+        (r.trim.computed && r.trim.values.size() != m.trimEffectors.size()) ||
+        (r.sim.computed && r.sim.peakAttitudeErrorDeg.size() != m.attitudeNames.size())) {
       if (dropped) ++*dropped;
       continue;
     }

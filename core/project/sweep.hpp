@@ -32,8 +32,28 @@
 //         engine at y = y_cg keeps its thrust. A value above T_max is clipped to T_max (noted in
 //         the row). This is the example's rule (engines 4-6 0.8e6 lb, 7-8 1.2e6 lb) without the
 //         example's rounding: it gives 0.80083e6 and 1.20125e6 lb.
-//   "Recompute Ax : Yes" changes the sensed axial acceleration by the thrust change:
-//         Ax = Ax0 + (sum T - sum T0) / m  (thrust lines along x; drag unchanged).
+//   "Recompute Ax : Yes" changes the sensed axial acceleration by the change of the axial thrust
+//         force, each engine along its own mounted thrust direction d_i (thrustDirection(),
+//         d_x,i = cos E_i cos Az_i; ungimbaled, drag unchanged):
+//         Ax = Ax0 + sum_i (T_i - T0_i) d_x,i / m.
+//   "Set After Failure" lines (same form as Set) are applied last, to rows with a failed engine
+//         only: the engineer's own engine-out numbers (e.g. the hand-written thrusts of a file).
+//
+// Trim per row ("Trim Analysis : <title>" names a TRIM / STATIC PERFORMANCE ANALYSIS dataset of
+// the model file): computeTrim() (core/vehicle/trim.hpp) on the row's version of that dataset's
+// vehicle, with the dataset's options (forces, dispersions, failed engines) plus the row's failed
+// engine. Kept per row: feasible, the largest |value / limit| and its effector, the residual
+// moment, the binding limits, the authority ratio per axis and every effector's trim value.
+//
+// Simulation per row ("Simulation : <title>" names a SIMULATION dataset of the model file with
+// one phase; "Failure Time (sec) : t_f", default 0): the dataset's scenario with its phase-0
+// system taken from the row's model without the failure (the base model when the sweep has no
+// parameters and no Set lines) until t_f, and the same system of the row's model (with the
+// failure) from t_f on; a row without a failed engine runs the row's model throughout. Kept:
+// per attitude output (phi, theta, psi or the "Attitude Error" lines) the peak |y - command|
+// over the run and from t_f on (deg), the peak |dp_i|, |dy_i| (deg) and |thr_k| (dT/T) of the
+// recorded deflections and throttles with their names, and the limit episodes (count, summed
+// and longest duration).
 //
 // Parameters (dispersions) and Set lines name a number of a dataset by dataset title and field:
 //   Parameter : <dataset title> | <field> | <mode> <distribution>
@@ -52,6 +72,8 @@
 // u = (next >> 11) 2^-53; Normal by Box-Muller (u1 in (0, 1]).
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -62,6 +84,8 @@
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 #include "project/loop_analysis.hpp"
+#include "project/sim_processor.hpp"
+#include "vehicle/trim.hpp"
 
 namespace maxq {
 
@@ -113,6 +137,15 @@ struct SweepSpec {
   bool keepTotalThrust = false;
   bool recomputeAx = false;
   std::vector<FixedSetting> settings;
+  std::vector<FixedSetting> afterFailure;   // "Set After Failure" lines
+  std::string trimTitle;          // TRIM / STATIC PERFORMANCE ANALYSIS dataset of the model file ("" = no trim)
+  std::string simulationTitle;    // SIMULATION dataset of the model file ("" = no simulation)
+  double failureTime = 0.0;       // s, the failure in the simulation
+  // Attitude outputs and their command inputs of the simulation ("Attitude Error" lines;
+  // default phi/phi_cmd, theta/theta_cmd, psi/psi_cmd when the system has them).
+  std::vector<std::pair<std::string, std::string>> attitudeErrors;
+  double authorityRequirement = 0.0;  // every trim authority ratio >= this (0 = none)
+  SourceLocation whereTrim, whereSimulation;
   std::vector<UncertainParameter> parameters;
   int cases = 1;
   std::uint64_t seed = 0;
@@ -141,6 +174,31 @@ struct SweepAxisResult {
   bool loopStable = false;      // the axis loop closed alone (margins' closed-loop check)
 };
 
+// Trim of one row (see the header).
+struct SweepTrimSummary {
+  bool computed = false;
+  bool feasible = false;
+  double maxFraction = 0.0;            // largest |value / limit| over the effectors
+  std::string maxFractionEffector;     // its name (dp_<i>, dy_<i>, thr_<k>)
+  std::array<double, 3> residualMoment{0.0, 0.0, 0.0};  // ft-lb after trim, roll pitch yaw
+  std::array<double, 3> authorityRatio{INFINITY, INFINITY, INFINITY};  // roll pitch yaw (inf: no disturbance)
+  std::vector<std::string> binding;    // effectors at their limits
+  std::vector<double> values;          // per effector (SweepMeta::trimEffectors): deg or dT/T
+  double minAuthorityRatio() const;
+};
+
+// Simulation of one row (see the header).
+struct SweepSimSummary {
+  bool computed = false;
+  std::vector<double> peakAttitudeErrorDeg;              // per attitude output, whole run
+  std::vector<double> peakAttitudeErrorAfterFailureDeg;  // per attitude output, t >= t_f
+  double peakPitchGimbalDeg = 0.0, peakYawGimbalDeg = 0.0, peakThrottle = 0.0;
+  std::string peakPitchGimbal, peakYawGimbal, peakThrottleName;  // recorded signal names
+  int limitEpisodes = 0;
+  double limitDuration = 0.0;   // s, summed over the episodes
+  double longestEpisode = 0.0;  // s
+};
+
 struct SweepRow {
   long index = 0;             // row number
   int caseIndex = 0;
@@ -151,6 +209,8 @@ struct SweepRow {
   double maxRealPole = 0.0;
   std::string note;           // rebalance notes ("engine 8 clipped at T_max") or the error
   bool error = false;
+  SweepTrimSummary trim;      // computed when the sweep has a Trim Analysis line
+  SweepSimSummary sim;        // computed when the sweep has a Simulation line
 };
 
 // Everything a report needs, without the input file (merge works from files alone).
@@ -165,6 +225,12 @@ struct SweepMeta {
   std::vector<std::string> parameterNames;
   std::vector<std::string> axisNames;
   double gmRequirementDb = 6.0, pmRequirementDeg = 30.0;
+  double authorityRequirement = 0.0;       // 0 = none
+  bool trim = false;                       // rows carry a trim
+  std::vector<std::string> trimEffectors;  // names of SweepTrimSummary::values
+  bool simulation = false;                 // rows carry a simulation
+  std::vector<std::string> attitudeNames;  // the attitude outputs of SweepSimSummary
+  double failureTime = 0.0;
 };
 
 struct SweepTable {
@@ -178,6 +244,10 @@ struct SweepModel {
   InpFile model;
   QdrFile base;
   LoopAnalysisSpec analysis;
+  TrimOptions trimOptions;          // of the Trim Analysis dataset
+  std::string trimVehicleTitle;     // its vehicle
+  SimulationSpec simulation;        // parsed against the base (phase 0 = the nominal system)
+  std::string simulationSystem;     // title of its phase-0 system
   struct Step { int datasetIndex; SourceLocation where; };
   std::vector<Step> rebuild;   // re-run per row, in order
   std::string projectDir;
@@ -190,7 +260,7 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& model
 // The parameter values of case c (deterministic in (seed, c)).
 std::vector<double> drawCase(const SweepSpec& spec, int caseIndex);
 
-// Per-row extension point, see runSweepRow (trim per case: NOT done).
+// Per-row extension point, see runSweepRow (called after the margins, trim and simulation).
 using SweepRowHook = std::function<void(const InpFile& caseModel, const QdrFile& caseSystems, SweepRow& row)>;
 
 struct SweepRunOptions {
@@ -208,10 +278,7 @@ struct SweepRunOptions {
 // The rows of this shard not in `skip`, in index order.
 std::vector<long> shardRows(long rows, int shardIndex, int shardCount);
 
-// One row, evaluated alone (the engine-9 check, the GUI's "open this case").
-// Per-row extension point: called after the margins with the row's model and built systems.
-// Trim and authority per case are meant to come in here once the trim capability lands in the
-// core; that is NOT done: no trim is computed by the sweep today. (SweepRowHook above.)
+// Per-row extension point: called last with the row's model and built systems.
 // One row, evaluated alone (the engine-9 check, the GUI's "open this case"). `curves` gets the
 // loop analysis (with loop responses when keepCurves), `caseModelOut` the changed model file.
 SweepRow runSweepRow(const SweepModel& model, long rowIndex, bool keepCurves = false,
@@ -247,9 +314,11 @@ double percentile(std::vector<double> values, double p);
 double rankCorrelation(const std::vector<double>& x, const std::vector<double>& y);
 
 std::vector<AxisStatistics> sweepStatistics(const SweepTable& table);
-// The worst-case measure of a row: min over axes of min(gm / gmReq, pm / pmReq) (below 1: a
-// requirement is missed; errors and unstable closed loops give -inf). Sets the axis / margin.
-double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis = nullptr, bool* isGm = nullptr);
+// The worst-case measure of a row: min over axes of min(gm / gmReq, pm / pmReq) and, with an
+// authority requirement, of the trim authority ratio / requirement (below 1: a requirement is
+// missed); an infeasible trim gives at most 0, errors and unstable closed loops give -inf.
+// Sets the axis and the margin ("GM", "PM", "trim" or "authority").
+double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis = nullptr, std::string* margin = nullptr);
 bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row);
 
 std::string sweepJson(const SweepTable& table);

@@ -16,7 +16,9 @@
 #include "io/inp_file.hpp"
 #include "project/batch.hpp"
 #include "project/loop_analysis.hpp"
+#include "project/sim_processor.hpp"
 #include "project/sweep.hpp"
+#include "project/trim_processor.hpp"
 #include "project/vehicle_processors.hpp"
 #include "test_support.hpp"
 #include "vehicle/vehicle_data.hpp"
@@ -117,20 +119,27 @@ class TestSweep : public QObject {
   Q_OBJECT
 
  private slots:
-  // The sweep's engine-9 row with the hand-written file's thrusts and Ax (Set lines, rebalance
-  // None) equals Eng-Out-RLB.Inp's analysis crossing by crossing to 1e-9; the Side rule, which
-  // computes the thrusts without the file's rounding, is compared to it (documented difference).
+  // The sweep's engine-9 row with the hand-written file's thrusts and Ax (Set After Failure
+  // lines, rebalance None) equals Eng-Out-RLB.Inp's analysis crossing by crossing to 1e-9, its
+  // trim equals that file's TRIM dataset (the function of `maxq-cli trim`) to 1e-9, and its
+  // simulation (engine 9 failing at 8 s) gives the peaks of the file's own simulation CSV; the
+  // Side rule, which computes the thrusts without the file's rounding, is compared to it
+  // (documented difference), and its recomputed Ax is the axial force balance of the canted engines.
   void engine9MatchesHandWrittenEngineOutFile() {
     const std::string sweeps =
         header("ENGINE FAILURE SWEEP", "Engine 9 as Eng-Out-RLB") +
+        "Interconnection : Closed-Loop Simulation Model\n"
         "Engines : 9\nRebalance : None\n"
-        "Set : " + std::string(kVehicle) + " | Nominal Thrust #4 [1] | 8.00000E+05\n"
-        "Set : " + kVehicle + " | Nominal Thrust #5 [1] | 8.00000E+05\n"
-        "Set : " + kVehicle + " | Nominal Thrust #6 [1] | 8.00000E+05\n"
-        "Set : " + kVehicle + " | Nominal Thrust #7 [1] | 1.20000E+06\n"
-        "Set : " + kVehicle + " | Nominal Thrust #8 [1] | 1.20000E+06\n"
-        "Set : " + kVehicle + " | Sensed Body Axes Accelerations [1] | 36.8\n"
-        "Set : " + kVehicle + " | Sensed Body Axes Accelerations [3] | -8.2\n" + kEnd +
+        "Set After Failure : " + std::string(kVehicle) + " | Nominal Thrust #4 [1] | 8.00000E+05\n"
+        "Set After Failure : " + kVehicle + " | Nominal Thrust #5 [1] | 8.00000E+05\n"
+        "Set After Failure : " + kVehicle + " | Nominal Thrust #6 [1] | 8.00000E+05\n"
+        "Set After Failure : " + kVehicle + " | Nominal Thrust #7 [1] | 1.20000E+06\n"
+        "Set After Failure : " + kVehicle + " | Nominal Thrust #8 [1] | 1.20000E+06\n"
+        "Set After Failure : " + kVehicle + " | Sensed Body Axes Accelerations [1] | 36.8\n"
+        "Set After Failure : " + kVehicle + " | Sensed Body Axes Accelerations [3] | -8.2\n"
+        "Trim Analysis : Trim at Max-Q, 9 Engines\n"
+        "Simulation : Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg\n"
+        "Failure Time (sec) : 8.0\n" + kEnd +
         header("ENGINE FAILURE SWEEP", "Engine 9 by rule Side") +
         "Engines : 9\nRebalance : Side\nRecompute Ax : Yes\n" + kEnd;
     const std::string dir = makeProject("sweep_engine9", sweeps);
@@ -175,8 +184,27 @@ class TestSweep : public QObject {
     for (int e : {4, 5, 6}) MAXQ_VERIFY_REL_NEAR(v.engines[e - 1].thrustNominal, tRem / 2 / 3, 1e-15);
     for (int e : {7, 8}) MAXQ_VERIFY_REL_NEAR(v.engines[e - 1].thrustNominal, tRem / 2 / 2, 1e-15);
     QCOMPARE(v.engines[8].thrustNominal, 1.0);
-    const double lost = 6 * 9.60970e5 + 3 * 471000. - (3 * 471000. + tRem + 1.0);
-    MAXQ_VERIFY_REL_NEAR(v.flight.Ax, 43.6 - lost / 133650., 1e-14);  // the nominal file's Ax
+    // Recompute Ax: the axial force balance of the nominal vehicle gives the drag, the
+    // engine-out vehicle keeps it: Ax = (sum_i T_i cos E_i cos Az_i - D) / m (mounting angles
+    // read from the dataset here, not through the model's thrust directions).
+    {
+      VehicleData v0;
+      QVERIFY(parseVehicleDataset(*sm.model.find(kFlightVehicleKeyword, kVehicle), v0, diag));
+      const double deg = M_PI / 180.0;
+      auto axialThrust = [&](const VehicleData& x) {
+        double f = 0;
+        for (const auto& e : x.engines) f += e.thrustNominal * std::cos(e.elevationDeg * deg) * std::cos(e.azimuthDeg * deg);
+        return f;
+      };
+      QCOMPARE(v0.flight.Ax, 43.6);
+      QCOMPARE(v0.engines[3].elevationDeg, 21.5);  // the boosters are canted
+      const double drag = axialThrust(v0) - v0.mass.mass * v0.flight.Ax;
+      MAXQ_VERIFY_REL_NEAR(v.flight.Ax, (axialThrust(v) - drag) / v.mass.mass, 1e-13);
+      // (the canted thrust lines make the loss smaller than the uncanted (sum T - sum T0) / m)
+      const double lostAlongX = 6 * 9.60970e5 + 3 * 471000. - (3 * 471000. + tRem + 1.0);
+      QVERIFY(v.flight.Ax > 43.6 - lostAlongX / 133650. + 0.3);
+      qInfo("rule Side, engine 9 out: Ax = %.6f ft/s^2 (nominal 43.6)", v.flight.Ax);
+    }
     // The row exported as a standalone input file builds the same loops through its own batch.
     std::string out, err;
     QCOMPARE(runVerb({"sweep", dir + "/Sweeps.Inp", "--dataset", "Engine 9 as Eng-Out-RLB", "--export-row", "0", "--out",
@@ -193,6 +221,105 @@ class TestSweep : public QObject {
       QVERIFY(text.find("! Row 0 of the sweep 'Engine 9 as Eng-Out-RLB'") == 0);
       QVERIFY2(text.find("Failed Engines (none = 0)                       : 9\n") != std::string::npos, text.c_str());
     }
+    // Trim: the row's trim is Eng-Out-RLB.Inp's TRIM dataset (runTrimDataset, as maxq-cli trim).
+    {
+      TrimRun eoTrim;
+      QVERIFY2(runTrimDataset(*eo.find(kTrimKeyword, "Trim at Max-Q, Engine-9 Out"), eo, eoTrim, diag), diag.toString().c_str());
+      const TrimResult& t = eoTrim.point;
+      QVERIFY(row.trim.computed);
+      QCOMPARE(row.trim.feasible, t.feasible);
+      QCOMPARE(row.trim.values.size(), t.effectors.size());
+      QCOMPARE(sm.meta.trimEffectors.size(), t.effectors.size());
+      double maxFraction = 0;
+      for (size_t e = 0; e < t.effectors.size(); ++e) {
+        QCOMPARE(sm.meta.trimEffectors[e], t.effectors[e].name);
+        MAXQ_VERIFY_NEAR(row.trim.values[e], t.effectors[e].displayValue(), 1e-9, t.effectors[e].name.c_str());
+        maxFraction = std::max(maxFraction, std::abs(t.effectors[e].fraction));
+      }
+      MAXQ_VERIFY_NEAR(row.trim.maxFraction, maxFraction, 1e-9);
+      QVERIFY(maxFraction > 0.01);  // (the trim is not trivially zero)
+      for (int k = 0; k < 3; ++k) {
+        MAXQ_VERIFY_NEAR(row.trim.residualMoment[static_cast<size_t>(k)], t.residualMoment(k), 1e-9);
+        MAXQ_VERIFY_REL_NEAR(row.trim.authorityRatio[static_cast<size_t>(k)], t.authority[static_cast<size_t>(k)].ratio, 1e-9);
+      }
+      QCOMPARE(row.trim.binding, t.binding);
+      qInfo("engine 9 out trim: feasible %d, %.4f of a limit (%s), authority %.4f %.4f %.4f", row.trim.feasible,
+            row.trim.maxFraction, row.trim.maxFractionEffector.c_str(), row.trim.authorityRatio[0], row.trim.authorityRatio[1],
+            row.trim.authorityRatio[2]);
+    }
+    // Simulation: the peaks of the example's own engine-9 run (sim_engine_out.csv written by the
+    // batch of Eng-Out-RLB.Inp; its limit episodes from the same dataset run again).
+    {
+      QVERIFY(row.sim.computed);
+      const test::Csv csv = test::readCsv(dir + "/sim_engine_out.csv");
+      QVERIFY2(csv.error.empty(), csv.error.c_str());
+      const double deg = 180.0 / M_PI;
+      const double cmd[3] = {-0.03490658504, 0.03490658504, 0.03490658504};  // the dataset's steps at t = 0
+      const char* att[3] = {"phi", "theta", "psi"};
+      QCOMPARE(sm.meta.attitudeNames, (std::vector<std::string>{"phi", "theta", "psi"}));
+      const int tc = 0;
+      for (int a = 0; a < 3; ++a) {
+        const int c = csv.col(att[a]);
+        QVERIFY(c > 0);
+        double peak = 0, after = 0;
+        for (const auto& r : csv.rows) {
+          const double e = std::abs(r[static_cast<size_t>(c)] - cmd[a]) * deg;
+          peak = std::max(peak, e);
+          if (r[tc] >= 8.0) after = std::max(after, e);
+        }
+        MAXQ_VERIFY_NEAR(row.sim.peakAttitudeErrorDeg[static_cast<size_t>(a)], peak, 1e-9, att[a]);
+        MAXQ_VERIFY_NEAR(row.sim.peakAttitudeErrorAfterFailureDeg[static_cast<size_t>(a)], after, 1e-9, att[a]);
+      }
+      double pg = 0, yg = 0, th = 0;
+      for (size_t c = 1; c < csv.header.size(); ++c) {
+        const std::string& h = csv.header[c];
+        double peak = 0;
+        for (const auto& r : csv.rows) peak = std::max(peak, std::abs(r[c]));
+        if (h.rfind("dp_", 0) == 0) pg = std::max(pg, peak * deg);
+        if (h.rfind("dy_", 0) == 0) yg = std::max(yg, peak * deg);
+        if (h.rfind("thr_", 0) == 0) th = std::max(th, peak);
+      }
+      MAXQ_VERIFY_NEAR(row.sim.peakPitchGimbalDeg, pg, 1e-9);
+      MAXQ_VERIFY_NEAR(row.sim.peakYawGimbalDeg, yg, 1e-9);
+      MAXQ_VERIFY_NEAR(row.sim.peakThrottle, th, 1e-9);
+      QVERIFY(pg > 0.05 && th > 1e-4);
+      SimResult eoSim;
+      QVERIFY2(runSimulation(*eo.find(kSimulationKeyword, "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"),
+                             eoQdr, dir, dir + "/sim_check.csv", diag, nullptr, &eoSim),
+               diag.toString().c_str());
+      double total = 0, longest = 0;
+      for (const auto& e : eoSim.limitEvents) total += e.duration(), longest = std::max(longest, e.duration());
+      QCOMPARE(row.sim.limitEpisodes, static_cast<int>(eoSim.limitEvents.size()));
+      MAXQ_VERIFY_NEAR(row.sim.limitDuration, total, 1e-9);
+      MAXQ_VERIFY_NEAR(row.sim.longestEpisode, longest, 1e-9);
+      qInfo("engine 9 out at 8 s: peak errors after the failure %.4f %.4f %.4f deg, gimbal %.4f / %.4f deg, throttle %.4f, "
+            "%d limit episodes (%.3f s)",
+            row.sim.peakAttitudeErrorAfterFailureDeg[0], row.sim.peakAttitudeErrorAfterFailureDeg[1],
+            row.sim.peakAttitudeErrorAfterFailureDeg[2], row.sim.peakPitchGimbalDeg, row.sim.peakYawGimbalDeg,
+            row.sim.peakThrottle, row.sim.limitEpisodes, row.sim.limitDuration);
+    }
+    // The case-file line of the row reads back to the same line (trim and simulation included).
+    {
+      const std::string caseDir = test::freshTempDir("sweep_engine9_case");
+      SweepTable t1;
+      t1.meta = sm.meta;
+      t1.rows = {row};
+      QVERIFY(writeFileAtomically(caseDir + "/cases.tsv", caseFileText(t1), diag));
+      SweepTable back;
+      QVERIFY2(readCaseFile(caseDir + "/cases.tsv", back, diag), diag.toString().c_str());
+      QCOMPARE(back.rows.size(), size_t(1));
+      QCOMPARE(caseFileText(back), caseFileText(t1));
+      QCOMPARE(sweepJson(back), sweepJson(t1));
+      const std::string json = sweepJson(t1);
+      for (const char* key : {"\"trim\": {", "\"max_fraction_of_limit\"", "\"authority_ratio\"", "\"residual_moment_ftlb\"",
+                              "\"binding\"", "\"min_authority_ratio\"", "\"worst_trim\"", "\"simulation\": {",
+                              "\"peak_attitude_error_after_failure_deg\"", "\"limit_episodes\"", "\"worst_simulation\""})
+        QVERIFY2(json.find(key) != std::string::npos, key);
+      const std::string csvText = sweepCsv(t1);
+      for (const char* key : {",trim_feasible,", ",authority_min,", ",trim_dp_9,", ",sim_peak_theta_err_after_failure_deg,",
+                              ",sim_limit_episodes,"})
+        QVERIFY2(csvText.find(key) != std::string::npos, key);
+    }
     // The documented comparison: within 0.05 dB and 0.5 deg of the hand-written file.
     for (size_t a = 0; a < ref.axes.size(); ++a) {
       MAXQ_VERIFY_NEAR(srow.axes[a].gmDb, row.axes[a].gmDb, 0.05);
@@ -204,7 +331,8 @@ class TestSweep : public QObject {
   // sensors in pairs or on y = 0, Ixy = Iyz = 0, CG on y = 0): mirror failures give the same margins.
   void mirrorImageEnginesGiveIdenticalMargins() {
     const std::string dir = makeProject("sweep_mirror", header("ENGINE FAILURE SWEEP", "All") +
-                                                            "Engines : 1-9\nRebalance : Side\nRecompute Ax : Yes\n" + kEnd);
+                                                            "Engines : 1-9\nRebalance : Side\nRecompute Ax : Yes\n"
+                                                            "Trim Analysis : Trim at Max-Q, 9 Engines\n" + kEnd);
     Diagnostics diag;
     SweepModel sm;
     QVERIFY2(prepare(dir, "All", sm, diag), diag.toString().c_str());
@@ -223,7 +351,39 @@ class TestSweep : public QObject {
         MAXQ_VERIFY_NEAR(ra.axes[k].pmDeg, rb.axes[k].pmDeg, 1e-9);
       }
       MAXQ_VERIFY_NEAR(ra.maxRealPole, rb.maxRealPole, 1e-9);
+      // Mirror trims: pitch gimbals and throttles of mirror engines swap, yaw gimbals swap and
+      // change sign; the residual roll and yaw moments change sign; the authority ratios agree.
+      QVERIFY(ra.trim.computed && rb.trim.computed);
+      QCOMPARE(ra.trim.feasible, rb.trim.feasible);
+      MAXQ_VERIFY_NEAR(ra.trim.maxFraction, rb.trim.maxFraction, 1e-9);
+      const auto& names = sm.meta.trimEffectors;
+      auto valueOf = [&](const SweepRow& r, const std::string& n) {
+        const auto it = std::find(names.begin(), names.end(), n);
+        if (it == names.end()) return std::nan("");
+        return r.trim.values[static_cast<size_t>(it - names.begin())];
+      };
+      const int mirror[10] = {0, 1, 3, 2, 8, 9, 7, 6, 4, 5};
+      int compared = 0;
+      for (const auto& n : names) {
+        const auto us = n.find('_');
+        const std::string kind = n.substr(0, us);
+        const int e = std::stoi(n.substr(us + 1));
+        const std::string mn = kind + "_" + std::to_string(mirror[e]);
+        const double sign = kind == "dy" ? -1.0 : 1.0;
+        MAXQ_VERIFY_NEAR(valueOf(ra, n), sign * valueOf(rb, mn), 1e-9, (n + " vs " + mn).c_str());
+        ++compared;
+      }
+      QCOMPARE(compared, 24);
+      MAXQ_VERIFY_NEAR(ra.trim.residualMoment[0], -rb.trim.residualMoment[0], 1e-6);
+      MAXQ_VERIFY_NEAR(ra.trim.residualMoment[1], rb.trim.residualMoment[1], 1e-6);
+      MAXQ_VERIFY_NEAR(ra.trim.residualMoment[2], -rb.trim.residualMoment[2], 1e-6);
+      for (int k = 0; k < 3; ++k)
+        MAXQ_VERIFY_REL_NEAR(ra.trim.authorityRatio[static_cast<size_t>(k)], rb.trim.authorityRatio[static_cast<size_t>(k)], 1e-9);
     }
+    // ... a booster failure needs yaw trim on the mirror side (the check is not trivially 0 = 0).
+    QVERIFY(std::abs(rows[3].trim.values[static_cast<size_t>(std::find(sm.meta.trimEffectors.begin(), sm.meta.trimEffectors.end(), "dy_4") -
+                                                            sm.meta.trimEffectors.begin())]) > 1e-6 ||
+            rows[3].trim.maxFraction > 1e-3);
     // ... and a non-mirror pair differs (the check can fail).
     QVERIFY(std::abs(rows[0].axes[2].pmDeg - rows[3].axes[2].pmDeg) > 1e-3);
     // The dataset also runs as a batch step (processor table): it logs the table, worst first.
@@ -442,6 +602,14 @@ class TestSweep : public QObject {
     QTest::newRow("repeated label") << QString("Parameter : %1 | Nominal Thrust [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
                                     << "the label occurs 9 times; add #1 .. #9";
     QTest::newRow("zero cases") << "Number of Cases : 0" << "Sweeps.Inp:10: error: the number of cases must be an integer between 1 and 1e7";
+    QTest::newRow("unknown trim") << "Trim Analysis : No Such Trim"
+                                  << "Sweeps.Inp:10: error: no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled 'No Such Trim'";
+    QTest::newRow("unknown simulation") << "Simulation : No Such Run"
+                                        << "Sweeps.Inp:10: error: no SIMULATION dataset titled 'No Such Run'";
+    QTest::newRow("simulation system not rebuilt")
+        << "Simulation : Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"
+        << "Sweeps.Inp:10: error: the simulation's system 'Closed-Loop Simulation Model' is not rebuilt per row";
+    QTest::newRow("negative failure time") << "Failure Time (sec) : -1" << "Sweeps.Inp:10: error: the failure time must be >= 0 s";
   }
   void badInputIsReportedAtItsLine() {
     QFETCH(QString, line);
@@ -449,7 +617,7 @@ class TestSweep : public QObject {
     // Line 10 of Sweeps.Inp is the line under test.
     const std::string sweeps = header("DISPERSION ANALYSIS", "Bad") + "Seed : 1\nNumber of Cases : 3\n" +
                                line.toStdString() + "\n" +
-                               (line.startsWith("Number") ? "Parameter : " + std::string(kVehicle) + " | Normal Force [1] | Scale Uniform 0.9 1.1\n" : "") +
+                               (!line.startsWith("Parameter") ? "Parameter : " + std::string(kVehicle) + " | Normal Force [1] | Scale Uniform 0.9 1.1\n" : "") +
                                kEnd;
     const std::string dir = makeProject("sweep_bad", sweeps);
     std::string out, err;
@@ -505,6 +673,41 @@ class TestSweep : public QObject {
   }
 
   // Percentiles and rank correlation on known data.
+  // Trim in the requirements and the worst measure: an infeasible trim fails a row (measure at
+  // most 0, margin "trim"); an authority requirement adds ratio / requirement per axis.
+  void trimEntersTheRequirements() {
+    SweepMeta m;
+    m.axisNames = {"Roll", "Pitch", "Yaw"};
+    m.trim = true;
+    SweepRow r;
+    r.stable = true;
+    r.axes.assign(3, SweepAxisResult{});
+    for (auto& a : r.axes) a.gmDb = 12.0, a.pmDeg = 45.0;  // measures 2 and 1.5
+    r.trim.computed = true;
+    r.trim.feasible = true;
+    r.trim.authorityRatio = {50.0, 0.6, 20.0};
+    int axis = -1;
+    std::string margin;
+    QVERIFY(rowMeetsRequirements(m, r));
+    QCOMPARE(rowWorstMeasure(m, r, &axis, &margin), 1.5);
+    QCOMPARE(margin, std::string("PM"));
+    m.authorityRequirement = 1.0;  // "Requirement : Authority >= 1"
+    QVERIFY(!rowMeetsRequirements(m, r));
+    QCOMPARE(rowWorstMeasure(m, r, &axis, &margin), 0.6);
+    QCOMPARE(margin, std::string("authority"));
+    QCOMPARE(axis, 1);
+    r.trim.feasible = false;
+    QVERIFY(!rowMeetsRequirements(m, r));
+    QCOMPARE(rowWorstMeasure(m, r, &axis, &margin), 0.0);
+    QCOMPARE(margin, std::string("trim"));
+    r.stable = false;  // an unstable loop is still worse
+    QCOMPARE(rowWorstMeasure(m, r, &axis, &margin), -INFINITY);
+    // A sweep without trim ignores the (absent) trim.
+    m.trim = false;
+    r.stable = true;
+    QVERIFY(rowMeetsRequirements(m, r));
+  }
+
   void statisticsHelpers() {
     QCOMPARE(percentile({1, 2, 3, 4, 5}, 50), 3.0);
     QCOMPARE(percentile({1, 2, 3, 4, 5}, 0), 1.0);
