@@ -1,5 +1,6 @@
 // Benchmark of the sweep analyses (core/project/sweep) on the bundled example, margins only:
 //   1. the 9-engine failure sweep of Sweeps-RLB.Inp (27 loops at 25,000 points) on 2 threads;
+//      1b. the same with the example's per-row trim and 40 s simulation;
 //   2. the dispersion of Sweeps-RLB.Inp (default 1000 cases x 2 configurations = 6 loops per
 //      case at 25,000 points) on 2 threads;
 //   3. where a row's time goes (model rebuild vs loop analysis), on 1 thread;
@@ -10,6 +11,8 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "bench_util.hpp"
@@ -59,7 +62,19 @@ int main(int argc, char** argv) {
   }();
   const std::string key = "Number of Cases      : 1000";
   if (auto p = sweeps.find(key); p != std::string::npos) sweeps.replace(p, key.size(), "Number of Cases      : " + std::to_string(cases));
-  { std::ofstream(tmp / "Sweeps-RLB.Inp") << sweeps; }
+  // Margins only: without the per-row trim and simulation lines (they are timed apart, 1b).
+  {
+    std::ofstream(tmp / "Sweeps-Full.Inp") << sweeps;
+    std::istringstream in(sweeps);
+    std::string marginsOnly;
+    for (std::string l; std::getline(in, l);) {
+      const bool perRowExtra = l.rfind("Trim Analysis", 0) == 0 || l.rfind("Simulation ", 0) == 0 ||
+                               l.rfind("Failure Time", 0) == 0 || l.rfind("Requirement          : Authority", 0) == 0 ||
+                               l.rfind("Interconnection      : Closed-Loop Simulation Model", 0) == 0;
+      if (!perRowExtra) marginsOnly += l + "\n";
+    }
+    std::ofstream(tmp / "Sweeps-RLB.Inp") << marginsOnly;
+  }
 
   // 1. failure sweep
   SweepModel fsm;
@@ -74,6 +89,18 @@ int main(int argc, char** argv) {
   const double tFail = now() - t0, cFail = cpu() - c0;
   std::printf("failure sweep: %zu rows, model build %.3f s (once), rows %.3f s wall on 2 threads, %.3f s CPU\n",
               rows.size(), tPrepare, tFail, cFail);
+
+  // 1b. the failure sweep as the example writes it: margins, trim and authority, and the 40 s
+  // simulation with engine k failing at 8 s, per row.
+  {
+    SweepModel full;
+    if (!prepareFrom(tmp / "Sweeps-Full.Inp", "Every Engine Out, Max-Q", full)) return 1;
+    c0 = cpu();
+    t0 = now();
+    auto frows = runSweep(full, o2);
+    std::printf("failure sweep with trim + simulation per row: %zu rows, %.3f s wall on 2 threads, %.3f s CPU\n",
+                frows.size(), now() - t0, cpu() - c0);
+  }
 
   // 2. dispersion
   SweepModel dsm;

@@ -589,11 +589,26 @@ bool MainWindow::sweepFlow() {
   const int i = m_prompter->choose(what, tr("Sweep dataset of %1:").arg(QFileInfo(path).fileName()), titles);
   if (i < 0) return false;
   const std::string title = titles[i].toStdString();
+  // The rows go to the output folder of maxq-cli sweep, one line per finished row, so a
+  // cancelled or killed run resumes from there.
+  const std::string outDir = defaultSweepOutputDir(path.toStdString(), title);
+  long total = 0;
+  if (const long done = sweepRowsInDir(outDir, &total); done > 0) {
+    const int c = m_prompter->choose(what, tr("%1 holds %2 of %3 rows of an earlier run of this sweep:")
+                                               .arg(QString::fromStdString(outDir)).arg(done).arg(total),
+                                     {tr("Resume"), tr("Start over")});
+    if (c < 0) return false;
+    Diagnostics cd;
+    if (c == 1 && !clearSweepDir(outDir, cd)) {
+      m_prompter->showMessage(MessageKind::Error, what, QString::fromStdString(cd.toString()));
+      return false;
+    }
+  }
   auto model = std::make_shared<SweepModel>();
   auto table = std::make_shared<SweepTable>();
   auto file = std::make_shared<InpFile>(std::move(inp));
   return m_session->runJob(what + ": " + titles[i],
-      [model, table, file, title](RunContext& ctx) {
+      [model, table, file, title, outDir](RunContext& ctx) {
         const Dataset* ds = nullptr;
         for (const auto& x : file->datasets)
           if (x.title == title && (x.keyword == kEngineFailureSweepKeyword || x.keyword == kDispersionKeyword)) ds = &x;
@@ -604,10 +619,13 @@ bool MainWindow::sweepFlow() {
           return !ctx.progress || ctx.progress(static_cast<double>(done) / static_cast<double>(total),
                                                std::to_string(done) + "/" + std::to_string(total) + " rows");
         };
-        table->meta = model->meta;
-        table->rows = runSweep(*model, opt);
+        SweepDirResult res;
+        if (!runSweepToDir(*model, outDir, opt, *table, res, *ctx.diag)) return false;
         ctx.logLine("Sweep '" + title + "': " + std::to_string(table->rows.size()) + " of " +
-                    std::to_string(model->meta.rows) + " rows");
+                    std::to_string(model->meta.rows) + " rows in " + outDir + " (" + std::to_string(res.resumed) +
+                    " resumed, " + std::to_string(res.ran) + " computed now" +
+                    (res.dropped ? ", " + std::to_string(res.dropped) + " cut line(s) dropped" : std::string()) + ")" +
+                    (res.cancelled ? "; cancelled: run the sweep again to resume" : ""));
         return true;
       },
       [this, model, table, t = titles[i]](bool ok) {

@@ -92,7 +92,7 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
         << (known.empty() ? " (the file has none)" : " (it has: " + known + ")") << '\n';
     return 1;
   }
-  if (outDir.empty()) outDir = (fs::path(pos[0]).parent_path() / ("sweep_" + slugify(title))).string();
+  if (outDir.empty()) outDir = defaultSweepOutputDir(pos[0], ds->title);
   SweepModel model;
   out << "sweep: building the model of '" << ds->title << "'\n";
   if (!prepareSweep(*ds, inp, model, diag)) {

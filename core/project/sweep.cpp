@@ -2180,6 +2180,36 @@ bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions
   return writeSweepReports(all, dir, diag);
 }
 
+std::string defaultSweepOutputDir(const std::string& inputFile, const std::string& title) {
+  return (fs::path(inputFile).parent_path() / ("sweep_" + slugify(title))).string();
+}
+
+long sweepRowsInDir(const std::string& dir, long* total, std::string* campaign) {
+  if (total) *total = 0;
+  if (campaign) campaign->clear();
+  const std::string p = (fs::path(dir) / "cases.tsv").string();
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return 0;
+  SweepTable t;
+  Diagnostics d;
+  if (!readCaseFile(p, t, d)) return 0;
+  if (total) *total = t.meta.rows;
+  if (campaign) *campaign = t.meta.campaign;
+  return static_cast<long>(t.rows.size());
+}
+
+bool clearSweepDir(const std::string& dir, Diagnostics& diag) {
+  for (const char* f : {"cases.tsv", "sweep.json", "sweep.csv"}) {
+    std::error_code ec;
+    fs::remove(fs::path(dir) / f, ec);
+    if (ec) {
+      diag.error({(fs::path(dir) / f).string(), 0}, "cannot remove: " + ec.message());
+      return false;
+    }
+  }
+  return true;
+}
+
 std::string rowInputText(const SweepModel& sm, long r) {
   InpFile m;
   const SweepRow row = runSweepRow(sm, r, false, nullptr, &m);

@@ -348,6 +348,15 @@ bool writeSweepReports(const SweepTable& table, const std::string& dir, Diagnost
 // campaign (campaign id, seed or row count differ) is an error and is left untouched. At the
 // end DIR/sweep.json and DIR/sweep.csv are written from every row in DIR (this shard's and any
 // earlier ones). `table` gets those rows. Returns false with diagnostics on errors.
+// The default output folder of a sweep: <folder of the input file holding the dataset>/
+// sweep_<slugify(title)> (maxq-cli sweep and the GUI use it, so either resumes the other's run).
+std::string defaultSweepOutputDir(const std::string& inputFile, const std::string& title);
+// The finished rows in DIR/cases.tsv (0 when there is none or it cannot be read); *total gets
+// the campaign's row count and *campaign its id.
+long sweepRowsInDir(const std::string& dir, long* total = nullptr, std::string* campaign = nullptr);
+// Removes DIR/cases.tsv, DIR/sweep.json and DIR/sweep.csv (nothing else), to start a run over.
+bool clearSweepDir(const std::string& dir, Diagnostics& diag);
+
 struct SweepDirResult {
   long resumed = 0;   // rows found in DIR at the start
   long ran = 0;       // rows computed now

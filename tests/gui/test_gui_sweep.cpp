@@ -103,6 +103,84 @@ class TestGuiSweep : public QObject {
     QVERIFY(text.startsWith("! Row 8 of the sweep 'Every Engine Out, Max-Q'"));
     QVERIFY(text.contains("Failed Engines (none = 0)                       : 9\n"));
     QCOMPARE(p.errors(), QStringList{});
+    // The new columns: trim and simulation per row.
+    QStringList headers;
+    for (int c = 0; c < t->columnCount(); ++c) headers << t->horizontalHeaderItem(c)->text();
+    QVERIFY2(headers.contains("Trim") && headers.contains("Min authority") && headers.contains("Limit episodes"),
+             qPrintable(headers.join(" | ")));
+    QVERIFY(s.meta.trim && s.meta.simulation);
+    for (const auto& r : s.rows) QVERIFY(r.trim.computed && r.sim.computed);
+  }
+
+  // Cancel a run, cut its last line as a kill would, run the sweep again and resume: the pane
+  // shows every row once, and the rows equal a run from scratch (the core, one thread).
+  void resumeACancelledRun() {
+    const QString title = "Every Engine Out, Max-Q";
+    const QString outDir = QString::fromStdString(defaultSweepOutputDir(QDir(m_project).filePath("Sweeps-RLB.Inp").toStdString(),
+                                                                         title.toStdString()));
+    QDir(outDir).removeRecursively();
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    p.expectFile(QDir(m_project).filePath("Sweeps-RLB.Inp"), "Sweep");
+    p.expectChoice(title, "Sweep dataset");
+    bool cancelled = false;
+    auto conn = connect(w.session(), &Session::progress, this, [&](double fraction, const QString&) {
+      if (!cancelled && fraction > 0) {
+        cancelled = true;
+        w.session()->cancel();
+      }
+    });
+    const int before = w.tabs()->count();
+    w.action("actSweep")->trigger();
+    QVERIFY(w.session()->waitForIdle(120000));
+    disconnect(conn);
+    QVERIFY(cancelled);
+    QCOMPARE(w.tabs()->count(), before);  // a cancelled run opens no pane ...
+    long total = 0;
+    const long kept = sweepRowsInDir(outDir.toStdString(), &total);  // ... and keeps its rows
+    QCOMPARE(total, 9L);
+    QVERIFY2(kept >= 1 && kept < 9, qPrintable(QString("rows kept: %1").arg(kept)));
+    {  // a kill -9 cuts the line being written
+      QFile f(QDir(outDir).filePath("cases.tsv"));
+      QVERIFY(f.open(QIODevice::Append));
+      f.write("R\t8\t0\t9\t1\t0\t-0.02");
+    }
+    // Run again: the flow offers to resume.
+    p.expectFile(QDir(m_project).filePath("Sweeps-RLB.Inp"), "Sweep");
+    p.expectChoice(title, "Sweep dataset");
+    p.expectChoice("Resume", "earlier run");
+    w.action("actSweep")->trigger();
+    QVERIFY(w.session()->waitForIdle(120000));
+    QCOMPARE(p.failures(), QStringList{});
+    QVERIFY2(w.tabs()->count() == before + 1, w.session()->diagnostics().toString().c_str());
+    auto* pane = qobject_cast<SweepPane*>(w.tabs()->widget(before));
+    QVERIFY(pane);
+    QCOMPARE(pane->table()->rowCount(), 9);
+    QCOMPARE(static_cast<long>(pane->sweep().rows.size()), 9L);
+    QVERIFY(pane->sweep().meta.trim);
+    for (long r = 0; r < 9; ++r) QCOMPARE(pane->sweep().rows[static_cast<size_t>(r)].index, r);
+    QCOMPARE(sweepRowsInDir(outDir.toStdString()), 9L);
+    // The same rows as one uninterrupted run.
+    Diagnostics d;
+    InpFile inp = readInpFile(QDir(m_project).filePath("Sweeps-RLB.Inp").toStdString(), d);
+    SweepModel sm;
+    const Dataset* ds = inp.find(kEngineFailureSweepKeyword, title.toStdString());
+    QVERIFY(ds);
+    QVERIFY2(prepareSweep(*ds, inp, sm, d), d.toString().c_str());
+    SweepTable fresh;
+    fresh.meta = sm.meta;
+    fresh.rows = runSweep(sm, SweepRunOptions{});
+    QCOMPARE(QString::fromStdString(caseFileText(pane->sweep())), QString::fromStdString(caseFileText(fresh)));
+    // A third run offers the choice again; "Start over" clears the folder and recomputes.
+    p.expectFile(QDir(m_project).filePath("Sweeps-RLB.Inp"), "Sweep");
+    p.expectChoice(title, "Sweep dataset");
+    p.expectChoice("Start over", "earlier run");
+    w.action("actSweep")->trigger();
+    QVERIFY(w.session()->waitForIdle(120000));
+    QCOMPARE(p.failures(), QStringList{});
+    QCOMPARE(w.tabs()->count(), before + 2);
+    QVERIFY(w.session()->logTextSoFar().contains("0 resumed, 9 computed now"));
   }
 };
 

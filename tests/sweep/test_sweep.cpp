@@ -321,6 +321,10 @@ class TestSweep : public QObject {
         QVERIFY2(csvText.find(key) != std::string::npos, key);
     }
     // The documented comparison: within 0.05 dB and 0.5 deg of the hand-written file.
+    for (size_t a = 0; a < ref.axes.size(); ++a)
+      qInfo("%s: rule Side %.4f dB / %.4f deg, as Eng-Out-RLB.Inp %.4f dB / %.4f deg", ref.axes[a].name.c_str(),
+            srow.axes[a].gmDb, srow.axes[a].pmDeg, row.axes[a].gmDb, row.axes[a].pmDeg);
+    qInfo("max Re(pole): rule Side %.6f, as Eng-Out-RLB.Inp %.6f", srow.maxRealPole, row.maxRealPole);
     for (size_t a = 0; a < ref.axes.size(); ++a) {
       MAXQ_VERIFY_NEAR(srow.axes[a].gmDb, row.axes[a].gmDb, 0.05);
       MAXQ_VERIFY_NEAR(srow.axes[a].pmDeg, row.axes[a].pmDeg, 0.5);
