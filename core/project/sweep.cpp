@@ -984,12 +984,14 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
     rejoinValues(*l);
   }
   if (spec.recomputeAx) {
-    // The change of the axial thrust force: each engine along its mounted thrust direction.
-    double dFx = 0.0;
-    for (size_t i = 0; i < n; ++i) dFx += (T[i] - T0[i]) * thrustDirection(v.engines[i]).x();
+    // The change of the thrust force: each engine along its mounted thrust direction.
+    Eigen::Vector3d dF = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < n; ++i) dF += (T[i] - T0[i]) * thrustDirection(v.engines[i]);
     InpLine* l = lineAt(*vds, v.flight.whereAccel.line);
-    if (!l || l->values.empty()) throw MaxqError("sensed acceleration line not found", vds->where);
-    l->values[0] = num17(v.flight.Ax + dFx / v.mass.mass);
+    if (!l || l->values.size() < 3) throw MaxqError("sensed acceleration line not found", vds->where);
+    l->values[0] = num17(v.flight.Ax + dF.x() / v.mass.mass);
+    l->values[1] = num17(v.flight.Ay + dF.y() / v.mass.mass);
+    l->values[2] = num17(v.flight.Az + dF.z() / v.mass.mass);
     rejoinValues(*l);
   }
   // Mixing logic datasets of this vehicle: add k to the failed engines.

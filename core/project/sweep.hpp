@@ -32,10 +32,10 @@
 //         engine at y = y_cg keeps its thrust. A value above T_max is clipped to T_max (noted in
 //         the row). This is the example's rule (engines 4-6 0.8e6 lb, 7-8 1.2e6 lb) without the
 //         example's rounding: it gives 0.80083e6 and 1.20125e6 lb.
-//   "Recompute Ax : Yes" changes the sensed axial acceleration by the change of the axial thrust
-//         force, each engine along its own mounted thrust direction d_i (thrustDirection(),
-//         d_x,i = cos E_i cos Az_i; ungimbaled, drag unchanged):
-//         Ax = Ax0 + sum_i (T_i - T0_i) d_x,i / m.
+//   "Recompute Ax : Yes" changes the sensed specific force by the change of the thrust force,
+//         each engine along its own mounted thrust direction d_i (thrustDirection(),
+//         d_i = [cos E cos Az, cos E sin Az, -sin E]; ungimbaled, aero forces unchanged):
+//         [Ax Ay Az] = [Ax0 Ay0 Az0] + sum_i (T_i - T0_i) d_i / m  (Ax: the axial force balance).
 //   "Set After Failure" lines (same form as Set) are applied last, to rows with a failed engine
 //         only: the engineer's own engine-out numbers (e.g. the hand-written thrusts of a file).
 //

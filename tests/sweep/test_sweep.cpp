@@ -200,6 +200,17 @@ class TestSweep : public QObject {
       QCOMPARE(v0.engines[3].elevationDeg, 21.5);  // the boosters are canted
       const double drag = axialThrust(v0) - v0.mass.mass * v0.flight.Ax;
       MAXQ_VERIFY_REL_NEAR(v.flight.Ax, (axialThrust(v) - drag) / v.mass.mass, 1e-13);
+      // ... and the normal force balance likewise (thrust component -T sin E along z).
+      auto normalThrust = [&](const VehicleData& x) {
+        double f = 0;
+        for (const auto& e : x.engines) f -= e.thrustNominal * std::sin(e.elevationDeg * deg);
+        return f;
+      };
+      const double aeroZ = v0.mass.mass * v0.flight.Az - normalThrust(v0);
+      MAXQ_VERIFY_REL_NEAR(v.flight.Az, (normalThrust(v) + aeroZ) / v.mass.mass, 1e-13);
+      MAXQ_VERIFY_NEAR(v.flight.Az, -8.2, 0.1);  // the Flixan example's engine-out Az
+      MAXQ_VERIFY_NEAR(v.flight.Ay, 0.0, 1e-12);
+      qInfo("rule Side, engine 9 out: Az = %.6f ft/s^2 (nominal -10.8)", v.flight.Az);
       // (the canted thrust lines make the loss smaller than the uncanted (sum T - sum T0) / m)
       const double lostAlongX = 6 * 9.60970e5 + 3 * 471000. - (3 * 471000. + tRem + 1.0);
       QVERIFY(v.flight.Ax > 43.6 - lostAlongX / 133650. + 0.3);
