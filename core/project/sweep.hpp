@@ -31,7 +31,7 @@
 //         the nominal total of all throttling engines), each engine T = T_side / n_side; an
 //         engine at y = y_cg keeps its thrust. A value above T_max is clipped to T_max (noted in
 //         the row). This is the example's rule (engines 4-6 0.8e6 lb, 7-8 1.2e6 lb) without the
-//         example's rounding: it gives 0.80083e6 and 1.20125e6 lb.
+//         example's rounding: it gives 0.80081e6 and 1.20121e6 lb.
 //   "Recompute Ax : Yes" changes the sensed specific force by the change of the thrust force,
 //         each engine along its own mounted thrust direction d_i (thrustDirection(),
 //         d_i = [cos E cos Az, cos E sin Az, -sin E]; ungimbaled, aero forces unchanged):
