@@ -20,7 +20,11 @@ function(maxq_add_fuzzer name)
   target_compile_options(${name} PRIVATE ${MAXQ_WARNINGS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   if(F_KEYWORD)
-    target_compile_definitions(${name} PRIVATE MAXQ_FUZZ_KEYWORD="${F_KEYWORD}")
+    # fuzz_dataset.cpp is compiled once (maxq_fuzz_dataset); the keyword is a one-line TU.
+    set(_kw ${CMAKE_CURRENT_BINARY_DIR}/${name}_keyword.cpp)
+    file(CONFIGURE OUTPUT ${_kw} CONTENT
+      "extern const char* const maxqFuzzKeyword;\nconst char* const maxqFuzzKeyword = \"${F_KEYWORD}\";\n")
+    target_sources(${name} PRIVATE ${_kw})
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   if(MAXQ_BUILD_TESTS)
@@ -39,7 +43,10 @@ maxq_add_fuzzer(fuzz_input_table SOURCES fuzz_input_table.cpp ${CMAKE_SOURCE_DIR
 maxq_add_fuzzer(fuzz_run_csv SOURCES fuzz_run_csv.cpp ${CMAKE_SOURCE_DIR}/app/cli/run_csv.cpp LIBS maxq_io)
 target_include_directories(fuzz_run_csv PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
 
-# One harness per dataset kind (fuzz_dataset.cpp with the keyword compiled in).
+# One harness per dataset kind: fuzz_dataset.cpp compiled once, plus the keyword of each.
+add_library(maxq_fuzz_dataset OBJECT fuzz_dataset.cpp)
+target_link_libraries(maxq_fuzz_dataset PUBLIC maxq_fuzz_common)
+target_compile_options(maxq_fuzz_dataset PRIVATE ${MAXQ_WARNINGS})
 foreach(_kind
     "vehicle|FLIGHT VEHICLE INPUT DATA"
     "mixing|MIXING LOGIC MATRIX"
@@ -53,5 +60,5 @@ foreach(_kind
   string(REPLACE "|" ";" _kv "${_kind}")
   list(GET _kv 0 _n)
   list(GET _kv 1 _k)
-  maxq_add_fuzzer(fuzz_ds_${_n} SOURCES fuzz_dataset.cpp KEYWORD "${_k}" LIBS maxq_fuzz_common)
+  maxq_add_fuzzer(fuzz_ds_${_n} SOURCES $<TARGET_OBJECTS:maxq_fuzz_dataset> KEYWORD "${_k}" LIBS maxq_fuzz_common)
 endforeach()

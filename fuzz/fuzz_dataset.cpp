@@ -1,5 +1,6 @@
-// libFuzzer harness for one dataset kind (MAXQ_FUZZ_KEYWORD, set per executable by
-// fuzz/CMakeLists.txt). The input is a whole .Inp text: it is split by the .Inp reader and every
+// libFuzzer harness for one dataset kind (maxqFuzzKeyword: fuzz/CMakeLists.txt compiles this file
+// once and gives each executable a one-line TU that defines the keyword; a build by hand may
+// define MAXQ_FUZZ_KEYWORD instead). The input is a whole .Inp text: it is split by the .Inp reader and every
 // dataset of that keyword goes through its processor, as `maxq-cli batch` runs it (runDataset:
 // parse, build, save into an in-memory systems file), in a context whose project folder is the
 // harness's scratch folder. Processors that need systems get a copy of the example's systems.
@@ -20,14 +21,17 @@
 #include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
 
-#ifndef MAXQ_FUZZ_KEYWORD
-#error "MAXQ_FUZZ_KEYWORD must name the dataset keyword"
+#ifdef MAXQ_FUZZ_KEYWORD
+extern const char* const maxqFuzzKeyword;
+const char* const maxqFuzzKeyword = MAXQ_FUZZ_KEYWORD;
+#else
+extern const char* const maxqFuzzKeyword;  // the dataset keyword of this executable
 #endif
 
 using namespace maxq;
 
 namespace {
-const std::string kKeyword = MAXQ_FUZZ_KEYWORD;
+const std::string kKeyword = maxqFuzzKeyword;
 // MAXQ_FUZZ_VERBOSE=1: print what each input did (replaying a reproducer or a seed).
 const bool kVerbose = std::getenv("MAXQ_FUZZ_VERBOSE") != nullptr;
 void say(const std::string& what) {

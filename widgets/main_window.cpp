@@ -159,6 +159,19 @@ void MainWindow::buildMenus() {
   }, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   m_recentMenu = util->addMenu(tr("Recent Files"));
   util->addSeparator();
+  {  // The path policy's opt-in (Session::setAllowOutsideProject), kept in QSettings.
+    QAction* a = util->addAction(tr("Allow Files Outside the Project Folder"));
+    a->setObjectName("actAllowOutsideProject");
+    a->setCheckable(true);
+    a->setToolTip(tr("Let datasets name files outside the project folder ('..' or absolute paths)"));
+    a->setChecked(m_useSettings && QSettings().value("paths/allowOutsideProject", false).toBool());
+    m_session->setAllowOutsideProject(a->isChecked());
+    connect(a, &QAction::toggled, this, [this](bool on) {
+      m_session->setAllowOutsideProject(on);
+      if (m_useSettings) QSettings().setValue("paths/allowOutsideProject", on);
+    });
+  }
+  util->addSeparator();
   act(util, tr("Select Input and System Files..."), "actSelectFiles", [this] { selectFilesFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_O));
   util->addSeparator();

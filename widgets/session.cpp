@@ -222,11 +222,12 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
   const std::string qdrPath = m_qdrPath.toStdString();
   const std::string projectDir = m_projectDir.toStdString();
   const std::string before = m_qdr.toText();
+  const bool allowOutside = m_allowOutsideProject;
   m_log += QString("---- %1\n").arg(name);
   emit logText(QString("---- %1").arg(name));
 
   m_thread = QThread::create([this, name, job = std::move(job), done = std::move(done), inp, qdr, diag,
-                              qdrPath, projectDir, before]() mutable {
+                              qdrPath, projectDir, before, allowOutside]() mutable {
     LineBuf buf([this](const std::string& line) {
       const QString text = QString::fromStdString(line);
       QMetaObject::invokeMethod(this, [this, text] {
@@ -240,6 +241,7 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
     ctx.qdr = qdr.get();
     ctx.qdrPath = qdrPath;
     ctx.projectDir = projectDir;
+    ctx.allowOutsideProject = allowOutside;
     ctx.diag = diag.get();
     ctx.log = &log;
     ctx.askOverwrite = [this](const std::string& kind, const std::string& title) {

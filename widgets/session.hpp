@@ -69,6 +69,10 @@ class Session : public QObject {
 
   // ---- running core calls ----
   bool isBusy() const { return m_busy; }
+  // The path policy's opt-in (docs/limits.md; the CLI's --allow-outside-project): files named in
+  // datasets may leave the project folder. Off by default; passed to every run's RunContext.
+  void setAllowOutsideProject(bool allow) { m_allowOutsideProject = allow; }
+  bool allowOutsideProject() const { return m_allowOutsideProject; }
   void cancel() { m_cancel = true; }
   // Waits (processing events) until the running job ends; false on timeout.
   bool waitForIdle(int timeoutMs = 60000);
@@ -111,6 +115,7 @@ class Session : public QObject {
   QdrFile m_qdr;
   Diagnostics m_diag;
   bool m_busy = false;
+  bool m_allowOutsideProject = false;
   std::atomic<bool> m_cancel{false};
   QThread* m_thread = nullptr;
 };

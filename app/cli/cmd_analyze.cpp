@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_files_util.hpp"
 #include "cli_project_folder.hpp"
 #include "commands.hpp"
 #include "io/inp_file.hpp"
@@ -76,6 +77,16 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     if (e.is_regular_file() && ext == ".inp") paths.push_back(e.path());
   }
   std::sort(paths.begin(), paths.end());
+  // The path policy (docs/limits.md): --out may not be an input file being run or a systems file
+  // in use (nor be named like one).
+  {
+    std::vector<std::string> inUse;
+    for (const auto& p : paths) {
+      inUse.push_back(p.string());
+      inUse.push_back(defaultQdrPath(p.string()));
+    }
+    if (refuseOutput("analyze", "out", outDir, inUse, err)) return 2;
+  }
   for (const auto& p : paths) {
     InputFile f{p, readInpFile(p.string(), diag), false};
     f.imports = !f.inp.ofKeyword("IMPORT FROM MATLAB FORMAT").empty();

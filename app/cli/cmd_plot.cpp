@@ -22,6 +22,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "cli_files_util.hpp"
 #include "cli_project_folder.hpp"
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
@@ -147,6 +148,11 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   if (!pos.empty()) return usage("--kind time reads --csv files, not a positional argument ('" + pos[0] + "')");
   if (csvPath.empty() || path.empty()) return usage("--kind time needs --csv RUN.csv and --out PATH");
   if (!mayWriteBeside(path, err)) return 1;
+  {
+    std::vector<std::string> inUse{csvPath};
+    inUse.insert(inUse.end(), overlays.begin(), overlays.end());
+    if (refuseOutput("plot", "out", path, inUse, err)) return 2;
+  }
   if (legends.size() > 1) return usage("--legend is given more than once");
   if (!overlayLegends.empty() && overlayLegends.size() != overlays.size())
     return usage("give one --overlay-legend per --overlay-csv (" + std::to_string(overlays.size()) + " overlays, " +
@@ -280,6 +286,7 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
   int width = 0, height = 0;
   if (!parseSize(widthText, heightText, width, height, err)) return 2;
   if (!mayWriteBeside(path, err)) return 1;
+  if (refuseOutput("plot", "out", path, {pos[0], overlayFile}, err)) return 2;
 #ifndef MAXQ_HAVE_RENDER
   (void)out;
   (void)negate;

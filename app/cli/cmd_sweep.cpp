@@ -11,6 +11,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli_files_util.hpp"
 #include "commands.hpp"
 #include "io/inp_file.hpp"
 #include "project/loop_analysis.hpp"
@@ -53,6 +54,7 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     err << kSweepUsage;
     return 2;
   }
+  if (refuseOutput("sweep", "out", outDir, {pos[0]}, err)) return 2;  // the path policy (docs/limits.md)
   SweepRunOptions opt;
   {
     auto slash = shard.find('/');
@@ -109,6 +111,11 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     std::error_code ec;
     fs::create_directories(outDir, ec);
     const std::string path = (fs::path(outDir) / ("row_" + std::to_string(r) + ".Inp")).string();
+    if (sameFile(path, pos[0])) {  // the path policy: never over the input file being run
+      err << "maxq-cli sweep: --export-row " << r << " would write " << quoteForMessage(path, 200)
+          << ", the input file being run; choose another --out folder\n";
+      return 2;
+    }
     try {
       if (!writeFileAtomically(path, rowInputText(model, r), diag)) {
         diag.print(err);
@@ -208,6 +215,11 @@ int cmdMerge(const Args& args, std::ostream& out, std::ostream& err) {
     if (!ap.unused().empty()) err << "maxq-cli merge: unknown option " << ap.unused().front() << '\n';
     err << kMergeUsage;
     return 2;
+  }
+  {  // the path policy (docs/limits.md): the merged cases.tsv never replaces one it reads
+    std::vector<std::string> inUse;
+    for (const auto& d : pos) inUse.push_back((fs::path(d) / "cases.tsv").string());
+    if (refuseOutput("merge", "out", (fs::path(outDir) / "cases.tsv").string(), inUse, err)) return 2;
   }
   Diagnostics diag;
   std::vector<SweepTable> parts;

@@ -23,6 +23,7 @@ int cmdTrim(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const std::string path = p.positional()[0];
+  if (refuseOutput("trim", "csv", csv, {path}, err)) return 2;
   Diagnostics diag;
   InpFile inp = readInpFile(path, diag);
   if (diag.hasErrors()) {

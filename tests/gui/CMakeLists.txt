@@ -35,3 +35,5 @@ set_tests_properties(test_gui_sweep PROPERTIES TIMEOUT 300 LABELS "gui"
 # data; the hover read-out of the nearest Nichols point.
 maxq_add_qtest(test_gui_phase_branch SOURCES test_gui_phase_branch.cpp LIBS maxq_widgets LABELS "gui;example")
 maxq_add_qtest(test_gui_flex SOURCES test_gui_flex.cpp LIBS maxq_widgets LABELS "gui")
+# The path policy's GUI opt-in (Utilities > Allow Files Outside the Project Folder, QSettings).
+maxq_add_qtest(test_gui_path_policy SOURCES test_gui_path_policy.cpp LIBS maxq_widgets LABELS gui)

@@ -106,7 +106,7 @@ StateSpace plant() {
 
 // <scratch>/<name>/proj/ with Proj.Qdr (system Plant, matrix K) and Proj.Inp = `inp`.
 struct Project {
-  std::string outer, dir, inp, qdr, qdrBefore;
+  std::string outer, dir, inp, qdr, qdrBefore, inpBefore;
   std::set<std::string> outerBefore;
   explicit Project(const std::string& name, const std::string& inpText, bool withQdr = true) {
     outer = maxq::test::freshTempDir("hostile_" + name);
@@ -123,6 +123,7 @@ struct Project {
       qdrBefore = maxq::test::readFile(qdr);
     }
     maxq::test::writeFile(inp, inpText);
+    inpBefore = inpText;
     snapshotOuter();
   }
   void snapshotOuter() {
@@ -214,6 +215,30 @@ const std::vector<Case>& cases() {
        "maxq-cli freq: --csv 'Proj.Qdr' is the systems file in use"},
       {"cli_simulate_csv_is_inp", [] { return simulation(""); }, {"simulate", "Proj.Inp", "--dataset", "Step", "--csv", "Proj.Inp"},
        2, "maxq-cli simulate: --csv 'Proj.Inp' is the input file being run"},
+      // The other output flags of the command line: trim --csv, plot --out, analyze --out,
+      // merge --out (the same refusal, exit 2, before anything is read or written).
+      {"cli_trim_csv_is_inp", [] { return simulation(""); }, {"trim", "Proj.Inp", "--dataset", "Step", "--csv", "Proj.Inp"},
+       2, "maxq-cli trim: --csv 'Proj.Inp' is the input file being run; choose another output file"},
+      {"cli_plot_out_is_qdr", [] { return std::string(); },
+       {"plot", "Proj.Qdr", "--system", "Plant", "--kind", "bode", "--out", "Proj.Qdr"}, 2,
+       "maxq-cli plot: --out 'Proj.Qdr' is the systems file in use; choose another output file"},
+      {"cli_plot_out_is_qdr_by_link", [] { return std::string(); },
+       {"plot", "Proj.Qdr", "--system", "Plant", "--kind", "nichols", "--out", "link.png"}, 2,
+       "maxq-cli plot: --out 'link.png' is the systems file in use",
+       [](Project& p) { fs::create_symlink("Proj.Qdr", p.dir + "/link.png"); }},
+      {"cli_plot_time_out_is_its_csv", [] { return std::string(); }, {"plot", "--kind", "time", "--csv", "u.csv", "--out", "u.csv"},
+       2, "maxq-cli plot: --out 'u.csv' is an input of this command",
+       [](Project& p) { maxq::test::writeFile(p.dir + "/u.csv", "t,u1\n0,1\n1,1\n"); }},
+      {"cli_analyze_out_is_inp", [] { return simulation(""); }, {"analyze", ".", "--out", "Proj.Inp"}, 2,
+       "maxq-cli analyze: --out 'Proj.Inp' is the input file being run; choose another output file"},
+      {"cli_analyze_out_is_qdr", [] { return simulation(""); }, {"analyze", ".", "--out", "Proj.Qdr"}, 2,
+       "maxq-cli analyze: --out 'Proj.Qdr' is the systems file in use; choose another output file"},
+      {"cli_merge_out_is_its_input", [] { return std::string(); }, {"merge", "s1", "--out", "s1"}, 2,
+       "maxq-cli merge: --out 's1/cases.tsv' is an input of this command",
+       [](Project& p) {
+         fs::create_directories(p.dir + "/s1");
+         maxq::test::writeFile(p.dir + "/s1/cases.tsv", "case\n");
+       }},
       // 3. Unbounded memory and time.
       {"tf_order_5000",
        [] {
@@ -421,6 +446,7 @@ class TestHostileInputs : public QObject {
                ("the output echoes '" + bad + "' of a file outside the project").c_str());
     QVERIFY2(r.maxRssKb < 200 * 1024, ("peak memory " + std::to_string(r.maxRssKb / 1024) + " MB >= 200 MB").c_str());
     if (!p.qdrBefore.empty()) QVERIFY2(maxq::test::readFile(p.qdr) == p.qdrBefore, "the systems file changed");
+    QVERIFY2(maxq::test::readFile(p.inp) == p.inpBefore, "the input file changed");
     QVERIFY2(p.outerNow() == p.outerBefore, "a file was written outside the project folder");
     QCOMPARE(escapedBefore, std::string("no"));
     QVERIFY(!fs::exists("/tmp/maxq_hostile_abs.txt"));
