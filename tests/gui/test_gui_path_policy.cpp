@@ -44,9 +44,11 @@ struct Project {
   std::string outside() const { return outer + "/x.csv"; }
 };
 
-// Runs the export through the window's session; returns the diagnostics pane's lines.
+// Runs the export through the window's session; returns the diagnostics pane's lines of this run
+// (the session keeps diagnostics across runs until they are cleared).
 QStringList runExport(MainWindow& w) {
   Session* s = w.session();
+  s->clearDiagnostics();
   if (!s->runDataset("CONVERT TO MATLAB FORMAT", "Export")) return {"runDataset did not start"};
   if (!s->waitForIdle()) return {"the run did not finish"};
   QStringList lines;

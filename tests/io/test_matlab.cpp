@@ -249,6 +249,11 @@ void TestMatlab::matlabImportErrorsNameTheFileAndLine() {
       {"A = [1 2; 3 4];\nB = [1; 1; 1];\nC = [1 0];\nD = 0;",
        "bad.m:2: error: matrix B is 3x1, expected 2x1 (states 2, inputs 1, outputs 1)"},
       {"A = zeros(1000000,1000000);\nB=1;C=1;D=1;", "bad.m:1: error: size in zeros(...): '1000000' is out of range: expected an integer from 0 to 10000"},
+      // Sizes that were cast from double to long (undefined for 1e300 and inf: UBSan's
+      // float-cast-overflow) before the one number parser.
+      {"A = zeros(1e300);\nB=1;C=1;D=1;", "bad.m:1: error: size in zeros(...): '1e300' is out of range: expected an integer from 0 to 10000"},
+      {"A = eye(2, -1e300);\nB=1;C=1;D=1;", "bad.m:1: error: size in eye(...): '-1e300' is out of range: expected an integer from 0 to 10000"},
+      {"A = eye(Inf);\nB=1;C=1;D=1;", "bad.m:1: error: size in eye(...): 'Inf' is not an integer: expected an integer from 0 to 10000"},
       {"A = rand(3);\nB=1;C=1;D=1;",
        "bad.m:1: error: unsupported expression 'rand(3)': expected [ ... ], zeros(r,c), eye(n) or a number"},
   };

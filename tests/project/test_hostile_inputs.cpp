@@ -291,6 +291,11 @@ const std::vector<Case>& cases() {
        {"batch", "Proj.Inp", "--dataset", "Get"}, 1,
        "big.m:1: error: eye(10000,10000) has 100000000 elements; the limit for zeros(...) and eye(...) is 4000000 elements",
        [](Project& p) { maxq::test::writeFile(p.dir + "/big.m", "A = eye(10000);\nB = zeros(10000,1);\nC = zeros(1,10000);\nD = 0;\n"); }},
+      {"mfile_zeros_1e300",  // 7. was a double-to-long cast of 1e300 (UBSan float-cast-overflow)
+       [] { return "IMPORT FROM MATLAB FORMAT ......\nGet\nSystem Title : X\nM-File : big.m\n" + kSep + "\n"; },
+       {"batch", "Proj.Inp", "--dataset", "Get"}, 1,
+       "big.m:1: error: size in zeros(...): '1e300' is out of range: expected an integer from 0 to 10000",
+       [](Project& p) { maxq::test::writeFile(p.dir + "/big.m", "A = zeros(1e300);\nB = 1;\nC = 1;\nD = 0;\n"); }},
       {"newlines_20mb", [] { return std::string(20'000'000, '\n'); }, {"list", "Proj.Inp"}, 1,
        "Proj.Inp:200001: error: the file has more than 200000 lines; the limit is 200000 lines"},
       {"interconnection_2000_blocks",
