@@ -158,7 +158,11 @@ bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagn
                                   " endian byte order mark); MaxQ reads UTF-8 or ASCII text: save it as UTF-8");
     return false;
   }
-  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  // Every leading BOM (a file saved twice with one, found by fuzz_inp): a BOM left in the text
+  // would be the start of the first line, and a rewrite of the file would then lose it.
+  std::size_t bom = 0;
+  while (text.compare(bom, 3, "\xEF\xBB\xBF") == 0) bom += 3;
+  text.erase(0, bom);
   const std::size_t nul = text.find('\0');
   if (nul != std::string::npos) {
     int line = 1;

@@ -107,6 +107,13 @@ class TestInputPolicy : public QObject {
     std::string t = "\xEF\xBB\xBFTITLE";
     QVERIFY(normalizeTextEncoding(t, "f", d));
     QCOMPARE(t, std::string("TITLE"));
+    // Two BOMs (fuzz_inp's reproducer of 2026-12-22 was exactly these 6 bytes): both stripped.
+    t = "\xEF\xBB\xBF\xEF\xBB\xBF";
+    QVERIFY(normalizeTextEncoding(t, "f", d));
+    QCOMPARE(t, std::string());
+    t = "\xEF\xBB\xBF\xEF\xBB\xBFTITLE\n";
+    QVERIFY(normalizeTextEncoding(t, "f", d));
+    QCOMPARE(t, std::string("TITLE\n"));
     t = std::string("\xFE\xFF\0A", 4);
     QVERIFY(!normalizeTextEncoding(t, "f", d));
     QVERIFY(d.all().at(0).message.find("UTF-16 text (big endian") != std::string::npos);
