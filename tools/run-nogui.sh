@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The -DMAXQ_BUILD_GUI=OFF configuration (no Qt Widgets, no QCustomPlot: the engine core, the
-# command line and the non-GUI tests) builds and passes its tests, with GCC and no sanitizers.
-# For running by hand: CI's GUI-off build is the sanitized one of tools/run-sanitized.sh.
-# Build folder: $MAXQ_NOGUI_BUILD_DIR (default build-nogui).
+# command line and the non-GUI tests) builds and passes its tests. CI runs it after the README's
+# test command. Build folder: $MAXQ_NOGUI_BUILD_DIR (default build-nogui).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${MAXQ_NOGUI_BUILD_DIR:-build-nogui}
