@@ -1,20 +1,26 @@
-// Analysis panes: Frequency Control Analysis (one tab per axis: Nichols chart with the loops
-// opened one at a time, the others closed, and the margins in a table beside it; overlays such
-// as nominal vs engine-out) and time histories (stacked panels).
+// Analysis panes: Frequency Control Analysis (one tab per axis: Nichols chart and Bode plot of the
+// loop opened at a time, the others closed; every configuration overlaid, e.g. nominal and
+// engine out) with the margins table of the shown axis beside them.
 //
-// The numbers come from the core on the Session's worker: analysis/loops.hpp (loopAtATime,
-// loopFromOpenLoopSystem), analysis/bode.hpp (nichols, bode), analysis/margins.hpp (margins),
-// sim/simulator.hpp (simulate). This file only arranges them.
+// The numbers are the core's (project/loop_analysis.hpp: analyzeConfigurations, the same as
+// `maxq-cli analyze`), computed on the Session's worker; this file only arranges them. Legends are
+// the configuration names of the results (the dataset's Configuration Name, or the system title).
+//
+// Layout: one splitter for all axes, the axis tabs on the left and a stack of margin tables on
+// the right that follows the current axis tab, so a widened table applies to every axis. The
+// table columns are sized to their contents and the table keeps the width they need. The
+// governing margins of each configuration (the core's picks: the gain margin closest to 0 dB, the
+// smallest |phase margin|) are bold and marked "governing" in the last column.
 #pragma once
 
 #include <QWidget>
 #include <string>
 #include <vector>
 
-#include "analysis/margins.hpp"
-#include "io/qdr_file.hpp"
-#include "plot_builders.hpp"
+#include "project/loop_analysis.hpp"
 
+class QSplitter;
+class QStackedWidget;
 class QTabWidget;
 class QTableWidget;
 
@@ -22,50 +28,30 @@ namespace maxq::gui {
 
 class PlotPane;
 class Prompter;
-class Session;
-
-struct FrequencyAnalysisOptions {
-  struct Case {
-    std::string name;     // legend, e.g. "nominal"
-    std::string qdrPath;  // "" = the Session's current systems file
-    std::string title;    // open-loop system title: loop i from input i to output i, i < M = axes
-                          // (further inputs, e.g. gust, and outputs do not take part)
-  };
-  std::vector<Case> cases;                                  // 1 = single, 2+ = overlays
-  std::vector<std::string> axes = {"Roll", "Pitch", "Yaw"};  // one per loop, in loop order
-  // true: the system closes physically with u = +y (the open-loop systems built by the
-  // interconnection / Simulink linmod), so L = -G; false: the system is already the loop transfer.
-  bool positiveClosure = true;
-  double decadeLo = -4.0, decadeHi = 2.5;  // w = logspace(decadeLo, decadeHi, points) rad/s
-  int points = 25000;
-  // Empty when valid, else "FrequencyAnalysisOptions.<field> = <value>: <rule>".
-  std::string validate() const;
-};
-
-struct AxisAnalysis {
-  std::string axis;                          // "Pitch"
-  std::vector<plot::NamedNichols> loci;      // one per case
-  std::vector<plot::NamedBode> bode;         // one per case
-  std::vector<MarginReport> margins;         // one per case
-  std::vector<std::string> descriptions;     // the core's loop description, per case
-};
-
-// Runs the core analysis for every axis and case (call on a worker). Throws MaxqError.
-std::vector<AxisAnalysis> computeFrequencyAnalysis(const FrequencyAnalysisOptions& options,
-                                                   const QdrFile& current);
 
 class FrequencyAnalysisPane : public QWidget {
   Q_OBJECT
  public:
-  FrequencyAnalysisPane(Prompter* prompter, const std::vector<AxisAnalysis>& axes, QWidget* parent = nullptr);
+  // `configurations` as analyzeConfigurations returns them (on one phase branch); axis a of the
+  // pane is axes[a] of every configuration that has it.
+  FrequencyAnalysisPane(Prompter* prompter, std::vector<LoopAnalysisResult> configurations, QWidget* parent = nullptr);
   int axisCount() const { return static_cast<int>(m_plots.size()); }
   PlotPane* nicholsPane(int axis) const { return m_plots[static_cast<size_t>(axis)]; }
   PlotPane* bodePane(int axis) const { return m_bodes[static_cast<size_t>(axis)]; }
   QTableWidget* marginTable(int axis) const { return m_tables[static_cast<size_t>(axis)]; }
   QTabWidget* tabs() const { return m_tabs; }
+  QSplitter* splitter() const { return m_split; }
+  QStackedWidget* tableStack() const { return m_tableStack; }
+  const std::vector<LoopAnalysisResult>& configurations() const { return m_results; }
+
+  // Columns of the margin tables.
+  enum Column { CaseColumn, MarginColumn, ValueColumn, FrequencyColumn, GoverningColumn };
 
  private:
+  std::vector<LoopAnalysisResult> m_results;
+  QSplitter* m_split;
   QTabWidget* m_tabs;
+  QStackedWidget* m_tableStack;
   std::vector<PlotPane*> m_plots, m_bodes;
   std::vector<QTableWidget*> m_tables;
 };

@@ -1,6 +1,7 @@
 #include "dialogs.hpp"
 
 #include <QCheckBox>
+#include <algorithm>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
@@ -59,6 +60,11 @@ FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter
   buttons->addWidget(process);
   grid->addLayout(buttons, 2, 0, 1, 2);
   connect(create, &QPushButton::clicked, this, [this] { createNewInputSet(); });
+  // Choosing an input file chooses its systems file (same stem: what its batch writes), so the
+  // nominal vehicle is not built into the engine-out systems file by mistake.
+  connect(m_inp, &QListWidget::currentTextChanged, this, [this](const QString& inp) {
+    if (!inp.isEmpty()) selectIn(m_qdr, QFileInfo(inp).completeBaseName() + ".Qdr");
+  });
   connect(exitButton, &QPushButton::clicked, this, &QDialog::reject);
   connect(process, &QPushButton::clicked, this, [this] {
     if (!inpName().isEmpty() && !qdrName().isEmpty()) accept();
@@ -70,20 +76,24 @@ FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter
 
 void FileSelectDialog::setFiles(const QStringList& inps, const QStringList& qdrs, const QString& currentInp,
                                 const QString& currentQdr) {
+  m_inp->blockSignals(true);
   m_inp->clear();
   m_qdr->clear();
   m_inp->addItems(inps);
-  m_qdr->addItems(qdrs);
   // A systems file that does not exist yet (created on the first save) is offered too: the
-  // current one and one per input file without its own (Vehicle.Inp -> Vehicle.Qdr).
+  // current one and one per input file without its own (Vehicle.Inp -> Vehicle.Qdr). One sorted
+  // list, so its order does not depend on which file is current.
+  QStringList all = qdrs;
   QStringList extra;
   if (!currentQdr.isEmpty()) extra << currentQdr;
   for (const QString& i : inps) extra << QFileInfo(i).completeBaseName() + ".Qdr";
   for (const QString& q : extra)
-    if (!qdrs.contains(q, Qt::CaseInsensitive) && m_qdr->findItems(q, Qt::MatchFixedString).isEmpty())
-      m_qdr->addItem(q);
+    if (!all.contains(q, Qt::CaseInsensitive)) all << q;
+  std::sort(all.begin(), all.end(), [](const QString& a, const QString& b) { return a.compare(b, Qt::CaseInsensitive) < 0; });
+  m_qdr->addItems(all);
   if (!selectIn(m_inp, currentInp) && m_inp->count()) m_inp->setCurrentRow(0);
   if (!selectIn(m_qdr, currentQdr) && m_qdr->count()) m_qdr->setCurrentRow(0);
+  m_inp->blockSignals(false);
 }
 
 QString FileSelectDialog::inpName() const { return currentText(m_inp); }
@@ -295,14 +305,33 @@ ExportMatlabDialog::ExportMatlabDialog(const QString& qdrName, const QStringList
   connect(m_matrix, &QRadioButton::toggled, this, &ExportMatlabDialog::refill);
   connect(m_items, &QListWidget::currentTextChanged, this, [this](const QString& t) {
     if (m_file->text().isEmpty() || !m_file->isModified()) {
-      QString stem = t;
-      stem.replace(QRegularExpression("[^A-Za-z0-9_]"), "_");
-      if (!stem.isEmpty() && !stem[0].isLetter()) stem.prepend("m");
-      m_file->setText(stem.left(40));
+      // Unique among the items' defaults (two titles may sanitize alike): assigned in list order.
+      QStringList names;
+      QString mine;
+      for (const QString& item : m_matrix->isChecked() ? m_matrices : m_systems) {
+        names << defaultFileName(item, names);
+        if (item == t) mine = names.back();
+      }
+      m_file->setText(mine);
     }
   });
   setOptions(ExportMatlabOptions{});
   resize(620, 460);
+}
+
+QString ExportMatlabDialog::defaultFileName(const QString& title, const QStringList& taken) {
+  QString stem = title;
+  stem.replace(QRegularExpression("[^A-Za-z0-9_]+"), "_");
+  while (stem.endsWith('_')) stem.chop(1);
+  while (stem.startsWith('_')) stem.remove(0, 1);
+  if (stem.isEmpty() || !stem[0].isLetter()) stem.prepend("m");
+  if (stem.size() > 63) stem = stem.left(40) + "_" + stem.right(22);
+  QString name = stem;
+  for (int k = 2; taken.contains(name, Qt::CaseInsensitive); ++k) {
+    const QString suffix = QString("_%1").arg(k);
+    name = stem.left(63 - suffix.size()) + suffix;
+  }
+  return name;
 }
 
 void ExportMatlabDialog::refill() {

@@ -106,6 +106,11 @@ class ExportMatlabDialog : public QDialog {
   void setOptions(const ExportMatlabOptions& o);
   ExportMatlabOptions options() const;
   QListWidget* itemList() const { return m_items; }
+  // The default file name of a title: letters, digits and '_' (runs of others become one '_'),
+  // starting with a letter; a title longer than Matlab's 63 characters keeps its first 40 and its
+  // last 22 (so "..., Engine-9 Out" stays apart from the nominal title). Then "_2", "_3", ...
+  // until it is not in `taken`.
+  static QString defaultFileName(const QString& title, const QStringList& taken = {});
 
  private:
   void refill();

@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -39,9 +40,7 @@ class Gutter : public QWidget {
 }  // namespace
 
 CodeEditor::CodeEditor(QWidget* parent) : QPlainTextEdit(parent), m_gutter(new Gutter(this)) {
-  QFont mono("DejaVu Sans Mono");
-  mono.setStyleHint(QFont::Monospace);
-  setFont(mono);
+  setFont(InpEditor::editorFont());
   setLineWrapMode(QPlainTextEdit::NoWrap);
   connect(this, &QPlainTextEdit::blockCountChanged, this, [this] { setViewportMargins(gutterWidth(), 0, 0, 0); });
   connect(this, &QPlainTextEdit::updateRequest, this, [this](const QRect& r, int dy) {
@@ -94,6 +93,23 @@ void CodeEditor::gotoLine(int line) {
 
 // ---- InpEditor ----
 
+QFont InpEditor::editorFont() {
+  // The first monospace family whose underscore lies inside the line box (above the descent) at
+  // 10 pt; the point size grows until it does, since small sizes round the descent down.
+  for (int size = 10; size <= 14; ++size)
+    for (const char* family : {"DejaVu Sans Mono", "Liberation Mono", "Noto Sans Mono", "Monospace"}) {
+      QFont f(family, size);
+      f.setStyleHint(QFont::Monospace);
+      f.setFixedPitch(true);
+      const QFontMetrics fm(f);
+      const QRect u = fm.boundingRect(QLatin1Char('_'));
+      if (u.height() > 0 && u.bottom() < fm.descent() && fm.underlinePos() + fm.lineWidth() <= fm.descent()) return f;
+    }
+  QFont f("Monospace", 12);
+  f.setStyleHint(QFont::Monospace);
+  return f;
+}
+
 InpEditor::InpEditor(Session* session, QWidget* parent)
     : QWidget(parent), m_session(session), m_edit(new CodeEditor), m_log(new QPlainTextEdit), m_datasets(new QComboBox) {
   auto* v = new QVBoxLayout(this);
@@ -123,6 +139,32 @@ InpEditor::InpEditor(Session* session, QWidget* parent)
     m_edit->gotoLine(m_datasets->itemData(i).toInt());
   });
   connect(m_session, &Session::logText, m_log, &QPlainTextEdit::appendPlainText);
+  connect(m_edit->document(), &QTextDocument::modificationChanged, this, &InpEditor::modificationChanged);
+}
+
+bool InpEditor::isModified() const { return m_edit->document()->isModified(); }
+
+bool InpEditor::maybeClose() {
+  if (!isModified()) return true;
+  Prompter* p = m_session->prompter();
+  if (!p) return false;  // nobody to ask: keep the edits
+  const int c = p->choose(tr("Input File Editor"),
+                          tr("%1 has unsaved changes. Save them, discard them, or cancel?").arg(QFileInfo(m_path).fileName()),
+                          {tr("Save"), tr("Discard"), tr("Cancel")}, 0);
+  if (c == 0) return save();
+  if (c == 1) {
+    m_edit->document()->setModified(false);
+    return true;
+  }
+  return false;
+}
+
+bool InpEditor::confirmSaveBeforeRun(const QString& what) {
+  if (!isModified()) return true;
+  Prompter* p = m_session->prompter();
+  return p && p->askYesNo(what, tr("%1 has unsaved changes; the run reads the file on disk.\n"
+                                   "Save the changes to %1 and run?")
+                                    .arg(QFileInfo(m_path).fileName()));
 }
 
 bool InpEditor::openFile(const QString& path) {
@@ -186,12 +228,12 @@ bool InpEditor::processDatasetAtCursor() {
                                          tr("The cursor is not inside a dataset"));
     return false;
   }
-  if (!saveAndReload()) return false;
+  if (!confirmSaveBeforeRun(tr("Process Dataset")) || !saveAndReload()) return false;
   return m_session->runDataset({}, title);
 }
 
 bool InpEditor::processBatch() {
-  if (!saveAndReload()) return false;
+  if (!confirmSaveBeforeRun(tr("Process Batch Set")) || !saveAndReload()) return false;
   const QStringList batches = m_session->datasetTitles("BATCH MODE INSTRUCTIONS");
   if (batches.isEmpty()) {
     if (m_session->prompter())

@@ -46,11 +46,25 @@ class InpEditor : public QWidget {
   QPlainTextEdit* log() const { return m_log; }
   // Title of the dataset containing the cursor line ("" outside any dataset).
   QString datasetAtCursor() const;
-  // Saves, reloads the Session's input file, and runs the dataset at the cursor / the batch set.
+  // Runs the dataset at the cursor / the batch set from the file on disk: with unsaved edits it
+  // first asks (through the Session's Prompter) whether to save them and run, and does nothing
+  // when told no; then it reloads the Session's input file and runs.
   bool processDatasetAtCursor();
   bool processBatch();
+  // Unsaved edits (the tab title shows "*").
+  bool isModified() const;
+  // Before the editor closes (its tab, or the window on Exit): with unsaved edits, asks to
+  // "Save", "Discard" or "Cancel". True when it may close (saved, discarded, or unmodified).
+  bool maybeClose();
+  // The editor font: monospace, with the underscore inside the line box (it was clipped, so
+  // `theta_err` read `theta err`).
+  static QFont editorFont();
+
+ signals:
+  void modificationChanged(bool modified);
 
  private:
+  bool confirmSaveBeforeRun(const QString& what);
   bool saveAndReload();
   Session* m_session;
   QString m_path;

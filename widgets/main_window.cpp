@@ -29,6 +29,7 @@
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
 #include "project/flex_selection.hpp"
+#include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
 #include "project/trim_processor.hpp"
 #include "prompter.hpp"
@@ -66,6 +67,7 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
   m_tabs->setDocumentMode(true);
   connect(m_tabs, &QTabWidget::tabCloseRequested, this, [this](int i) {
     QWidget* w = m_tabs->widget(i);
+    if (auto* e = qobject_cast<InpEditor*>(w); e && !e->maybeClose()) return;  // unsaved edits: cancelled
     m_tabs->removeTab(i);
     w->deleteLater();
   });
@@ -80,10 +82,12 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
 
   auto* dock = new QDockWidget(tr("Diagnostics"), this);
   dock->setObjectName("diagnosticsDock");
+  m_diagDock = dock;
   m_diagList = new QListWidget(dock);
   m_diagList->setObjectName("diagnostics");
   dock->setWidget(m_diagList);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
+  dock->hide();  // shown when there is something to show (refreshDiagnostics)
   connect(m_diagList, &QListWidget::itemDoubleClicked, this,
           [this](QListWidgetItem* item) { openDiagnostic(m_diagList->row(item)); });
 
@@ -107,7 +111,10 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
   });
   connect(m_session, &Session::diagnosticsChanged, this, &MainWindow::refreshDiagnostics);
   connect(m_session, &Session::runFinished, this, [this](bool ok, const QString& name) {
-    statusBar()->showMessage(ok ? tr("%1: done").arg(name) : tr("%1: failed (see Diagnostics)").arg(name), 8000);
+    // A failure says why in the status bar (the run log says it too), and reopens the dock.
+    if (!ok) m_diagDock->show();
+    statusBar()->showMessage(ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_session->lastFailure()),
+                             ok ? 8000 : 0);
   });
   connect(m_session, &Session::projectChanged, this, &MainWindow::updateTitle);
   connect(m_session, &Session::inpChanged, this, &MainWindow::updateTitle);
@@ -275,13 +282,40 @@ void MainWindow::saveSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  // Exit with unsaved input-file edits: save, discard or cancel, editor by editor.
+  for (int i = 0; i < m_tabs->count(); ++i)
+    if (auto* e = qobject_cast<InpEditor*>(m_tabs->widget(i)); e && e->isModified()) {
+      m_tabs->setCurrentIndex(i);
+      if (!e->maybeClose()) {
+        event->ignore();
+        return;
+      }
+    }
   saveSettings();
   QMainWindow::closeEvent(event);
 }
 
 void MainWindow::refreshDiagnostics() {
   m_diagList->clear();
-  for (const Diagnostic& d : m_session->diagnostics().all()) {
+  const Diagnostics& diag = m_session->diagnostics();
+  if (diag.all().empty()) {
+    m_diagDock->hide();  // nothing wrong: the dock takes no room
+    return;
+  }
+  const QString source = m_session->diagnosticsSource();
+  int warnings = 0;
+  for (const Diagnostic& d : diag.all()) warnings += d.severity == Severity::Warning;
+  auto* header = new QListWidgetItem(tr("%1: %2 error(s), %3 warning(s)")
+                                         .arg(source.isEmpty() ? tr("Diagnostics") : source)
+                                         .arg(diag.errorCount())
+                                         .arg(warnings),
+                                     m_diagList);
+  QFont bold = header->font();
+  bold.setBold(true);
+  header->setFont(bold);
+  header->setFlags(Qt::ItemIsEnabled);
+  if (diag.hasErrors() || warnings > 0) m_diagDock->show();
+  for (const Diagnostic& d : diag.all()) {
     auto* item = new QListWidgetItem(QString::fromStdString(d.format()), m_diagList);
     item->setData(kFileRole, QString::fromStdString(d.where.file));
     item->setData(kLineRole, d.where.line);
@@ -450,6 +484,21 @@ bool MainWindow::exportMatlabFlow() {
     m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
     return false;
   }
+  {  // Files the export would replace: ask first.
+    const QString stem = QDir(m_session->projectDir()).filePath(QString::fromStdString(o.fileName));
+    QStringList targets;
+    if (o.format == ExportMatlabOptions::Format::FunctionMFile) targets << stem + ".m";
+    else if (o.item == ExportMatlabOptions::Item::Matrix) targets << stem + ".mat";
+    else
+      for (const char* m : {"A", "B", "C", "D"}) targets << stem + "_" + m + ".mat";
+    QStringList existing;
+    for (const QString& t : targets)
+      if (QFileInfo::exists(t)) existing << QFileInfo(t).fileName();
+    if (!existing.isEmpty() &&
+        !m_prompter->askYesNo(dlg.windowTitle(), tr("%1 already exists in %2.\nReplace it?")
+                                                     .arg(existing.join(", "), QDir(m_session->projectDir()).dirName())))
+      return false;
+  }
   return m_session->runJob(QString("Export to Matlab: %1").arg(QString::fromStdString(o.fileName)),
       [o](RunContext& ctx) {
         Diagnostics& diag = *ctx.diag;
@@ -497,64 +546,131 @@ bool MainWindow::transferFunctionsFlow() {
   return dlg.ranOk();
 }
 
+// Frequency Control Analysis. The configurations offered first are the FREQUENCY CONTROL
+// ANALYSIS datasets of the project's input files (the current file's first), each run on the
+// systems file of its input file; then "an open-loop system" of the current (or, for an
+// overlay, another) systems file, preselecting the first system whose inputs and outputs pair
+// up and warning when the chosen one does not. Legends are the configuration names (dataset
+// Configuration Name, or system title). The numbers are the core's analyzeConfigurations.
 bool MainWindow::frequencyAnalysisFlow() {
   if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
-  QStringList systems;
-  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
-  if (systems.isEmpty()) {
-    m_prompter->showMessage(MessageKind::Warning, tr("Frequency Control Analysis"),
-                            tr("The systems file %1 has no systems").arg(QFileInfo(m_session->qdrPath()).fileName()));
-    return false;
-  }
-  FrequencyAnalysisOptions opt;
-  const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
-                                   tr("Open-loop system (loops: roll, pitch, yaw), from %1:")
-                                       .arg(QFileInfo(m_session->qdrPath()).fileName()),
-                                   systems);
-  if (i < 0) return false;
-  opt.cases.push_back({"nominal", "", systems[i].toStdString()});
-  if (m_prompter->askYesNo(tr("Frequency Control Analysis"),
-                           tr("Overlay a second open-loop system (e.g. the engine-out vehicle)?"))) {
-    auto path = m_prompter->pickFile(tr("Systems File of the Overlay"), FileMode::Open, m_session->projectDir(),
-                                     tr("Systems files (*.Qdr *.qdr)"));
-    if (path) {
+  const QString what = tr("Frequency Control Analysis");
+  struct Candidate {
+    QString label;
+    LoopAnalysisCase c;
+  };
+  std::vector<Candidate> candidates;
+  {
+    QStringList inps{QFileInfo(m_session->inpPath()).fileName()};
+    for (const QString& f : m_session->inpFiles())
+      if (!inps.contains(f)) inps << f;
+    for (const QString& f : inps) {
+      if (f.isEmpty()) continue;
+      const bool current = f == QFileInfo(m_session->inpPath()).fileName();
       Diagnostics d;
-      const QdrFile other = QdrFile::load(path->toStdString(), d);
-      QStringList titles;
-      for (const auto& t : other.systemTitles()) titles << QString::fromStdString(t);
-      const int j = titles.isEmpty() ? -1
-                                     : m_prompter->choose(tr("Select a State-Space System from Quad File"),
-                                                          tr("Overlay system from %1:").arg(QFileInfo(*path).fileName()),
-                                                          titles);
-      if (j >= 0) {
-        auto name = m_prompter->getText(tr("Frequency Control Analysis"), tr("Legend name of the overlay:"), "engine out");
-        opt.cases.push_back({name ? name->toStdString() : "overlay", path->toStdString(), titles[j].toStdString()});
+      const InpFile other = current ? InpFile{} : readInpFile(QDir(m_session->projectDir()).filePath(f).toStdString(), d);
+      const InpFile& inp = current ? m_session->inp() : other;
+      for (const Dataset* ds : inp.ofKeyword(kFrequencyAnalysisKeyword)) {
+        LoopAnalysisSpec spec;
+        Diagnostics pd;
+        if (!parseLoopAnalysisSpec(*ds, spec, pd)) continue;  // a broken dataset is reported when it runs
+        const QString qdr = current ? QString() : QDir(m_session->projectDir()).filePath(m_session->pairedQdrName(f));
+        candidates.push_back({tr("%1: dataset '%2' of %3").arg(QString::fromStdString(spec.configuration),
+                                                               QString::fromStdString(spec.title), f),
+                              {spec, qdr.toStdString()}});
       }
     }
   }
-  if (const std::string err = opt.validate(); !err.empty()) {
-    m_prompter->showMessage(MessageKind::Error, tr("Frequency Control Analysis"), QString::fromStdString(err));
-    return false;
+  const int loops = 3;
+  // An open-loop system of a systems file ("" = the current one): the choice preselects the first
+  // system that looks like an open loop; a chosen one that does not is analysed only when confirmed.
+  auto pickSystem = [&](const QString& qdrPath, LoopAnalysisCase& out) {
+    QdrFile other;
+    if (!qdrPath.isEmpty()) {
+      Diagnostics d;
+      other = QdrFile::load(qdrPath.toStdString(), d);
+      if (d.hasErrors()) {
+        m_prompter->showMessage(MessageKind::Error, what, tr("Cannot read %1.").arg(qdrPath), QString::fromStdString(d.toString()));
+        return false;
+      }
+    }
+    const QdrFile& file = qdrPath.isEmpty() ? m_session->qdr() : other;
+    const QString fileName = QFileInfo(qdrPath.isEmpty() ? m_session->qdrPath() : qdrPath).fileName();
+    QStringList systems;
+    int preselect = -1;
+    for (const auto& t : file.systemTitles()) {
+      if (preselect < 0 && openLoopPairingProblem(*file.findSystem(t), loops).empty()) preselect = static_cast<int>(systems.size());
+      systems << QString::fromStdString(t);
+    }
+    if (systems.isEmpty()) {
+      m_prompter->showMessage(MessageKind::Warning, what, tr("The systems file %1 has no systems").arg(fileName));
+      return false;
+    }
+    const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
+                                     tr("Open-loop system (loops: roll, pitch, yaw), from %1:").arg(fileName), systems,
+                                     std::max(preselect, 0));
+    if (i < 0) return false;
+    const std::string title = systems[i].toStdString();
+    if (const std::string problem = openLoopPairingProblem(*file.findSystem(title), loops); !problem.empty())
+      if (!m_prompter->askYesNo(what, tr("%1.\nAnalyse '%2' as an open loop anyway?")
+                                          .arg(QString::fromStdString(problem), systems[i])))
+        return false;
+    out = {openLoopSpec(title, title), qdrPath.toStdString()};
+    return true;
+  };
+  auto pickCase = [&](bool overlay, int preselect, LoopAnalysisCase& out) {
+    const QString bySystem = tr("An open-loop system of %1").arg(QFileInfo(m_session->qdrPath()).fileName());
+    const QString byFile = tr("An open-loop system of another systems file");
+    if (candidates.empty() && !overlay) return pickSystem({}, out);
+    QStringList options;
+    for (const Candidate& c : candidates) options << c.label;
+    options << bySystem << byFile;
+    const int i = m_prompter->choose(what, overlay ? tr("Configuration to overlay:") : tr("Configuration to analyse:"),
+                                     options, preselect);
+    if (i < 0) return false;
+    if (i < static_cast<int>(candidates.size())) {
+      out = candidates[static_cast<size_t>(i)].c;
+      return true;
+    }
+    if (options[i] == bySystem) return pickSystem({}, out);
+    const auto path = m_prompter->pickFile(tr("Systems File of the Overlay"), FileMode::Open, m_session->projectDir(),
+                                           tr("Systems files (*.Qdr *.qdr)"));
+    return path && pickSystem(*path, out);
+  };
+  std::vector<LoopAnalysisCase> cases(1);
+  if (!pickCase(false, 0, cases[0])) return false;
+  if (m_prompter->askYesNo(what, tr("Overlay a second configuration (e.g. the engine-out vehicle)?"))) {
+    // Preselected: the first dataset not yet chosen (the engine-out one beside the nominal).
+    int next = static_cast<int>(candidates.size());
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (candidates[k].c.spec.title != cases[0].spec.title || candidates[k].c.qdrPath != cases[0].qdrPath) {
+        next = static_cast<int>(k);
+        break;
+      }
+    LoopAnalysisCase overlay;
+    if (pickCase(true, next, overlay)) cases.push_back(overlay);
   }
-  auto result = std::make_shared<std::vector<AxisAnalysis>>();
-  return m_session->runJob(tr("Frequency Control Analysis: %1").arg(systems[i]),
-      [opt, result](RunContext& ctx) {
-        if (ctx.progress) ctx.progress(0.1, "loop-at-a-time frequency responses and margins");
-        *result = computeFrequencyAnalysis(opt, *ctx.qdr);
-        for (const AxisAnalysis& a : *result)
-          for (size_t c = 0; c < a.margins.size(); ++c) {
-            const MarginReport& m = a.margins[c];
-            std::string line = a.axis + " (" + a.loci[c].name + "): " + (m.stable ? "stable" : "UNSTABLE");
-            if (m.gm) line += ", GM " + std::to_string(m.gm->db) + " dB at " + std::to_string(m.gm->w) + " rad/s";
-            if (m.pm) line += ", PM " + std::to_string(m.pm->deg) + " deg at " + std::to_string(m.pm->w) + " rad/s";
-            ctx.logLine(line);
-          }
+  // Two configurations of one name (the same title in two systems files) get their file names.
+  if (cases.size() == 2 && cases[0].spec.configuration == cases[1].spec.configuration)
+    for (LoopAnalysisCase& c : cases)
+      c.spec.configuration += " (" +
+          QFileInfo(c.qdrPath.empty() ? m_session->qdrPath() : QString::fromStdString(c.qdrPath)).fileName().toStdString() + ")";
+  auto result = std::make_shared<std::vector<LoopAnalysisResult>>();
+  const QString first = QString::fromStdString(cases[0].spec.configuration);
+  return m_session->runJob(tr("Frequency Control Analysis: %1").arg(first),
+      [cases, result](RunContext& ctx) {
+        LoopAnalysisOptions o;
+        o.sigmas = false;  // the pane shows loops and margins; singular values have their own flow
+        o.progress = ctx.progress;
+        *result = analyzeConfigurations(cases, *ctx.qdr, o);
+        for (const LoopAnalysisResult& r : *result)
+          for (const std::string& line : loopAnalysisLogLines(r)) ctx.logLine(line);
         return true;
       },
-      [this, result, title = systems[i]](bool ok) {
+      [this, result, first](bool ok) {
         if (!ok) return;
-        auto* pane = new FrequencyAnalysisPane(m_prompter, *result, this);
-        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Analysis: %1").arg(title)));
+        auto* pane = new FrequencyAnalysisPane(m_prompter, std::move(*result), this);
+        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Analysis: %1").arg(first)));
         m_lastAnalysis = pane;
       });
 }
@@ -880,6 +996,11 @@ InpEditor* MainWindow::openInputEditor(const QString& pathIn, int line) {
     return nullptr;
   }
   m_tabs->setCurrentIndex(m_tabs->addTab(e, QFileInfo(path).fileName()));
+  // The modified marker: "Name.Inp *" while there are unsaved edits.
+  connect(e, &InpEditor::modificationChanged, this, [this, e](bool modified) {
+    const int i = m_tabs->indexOf(e);
+    if (i >= 0) m_tabs->setTabText(i, QFileInfo(e->path()).fileName() + (modified ? " *" : ""));
+  });
   if (line > 0) e->editor()->gotoLine(std::min(line, e->editor()->blockCount()));
   addRecent(QFileInfo(path).absoluteFilePath());
   return e;

@@ -38,7 +38,10 @@ class MainWindow : public QMainWindow {
 
   Session* session() const { return m_session; }
   QTabWidget* tabs() const { return m_tabs; }
+  // The Diagnostics dock: the last run's messages under a header row naming the run and its time
+  // (row 0); hidden while there is nothing to show, reopened when a run fails.
   QListWidget* diagnosticsList() const { return m_diagList; }
+  class QDockWidget* diagnosticsDock() const { return m_diagDock; }
   QAction* action(const QString& objectName) const;  // menu actions by objectName
 
   using DialogHook = std::function<int(QDialog*)>;  // returns the dialog result
@@ -103,6 +106,7 @@ class MainWindow : public QMainWindow {
   Session* m_session;
   QTabWidget* m_tabs;
   QListWidget* m_diagList;
+  class QDockWidget* m_diagDock = nullptr;
   QProgressBar* m_progress;
   QMenu* m_recentMenu = nullptr;
   QStringList m_recent;

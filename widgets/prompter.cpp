@@ -13,9 +13,11 @@ bool WidgetPrompter::askYesNo(const QString& title, const QString& question) {
                                QMessageBox::Yes) == QMessageBox::Yes;
 }
 
-int WidgetPrompter::choose(const QString& title, const QString& question, const QStringList& options) {
+int WidgetPrompter::choose(const QString& title, const QString& question, const QStringList& options,
+                           int current) {
   bool ok = false;
-  const QString item = QInputDialog::getItem(m_parent, title, question, options, 0, false, &ok);
+  const int start = current >= 0 && current < options.size() ? current : 0;
+  const QString item = QInputDialog::getItem(m_parent, title, question, options, start, false, &ok);
   return ok ? static_cast<int>(options.indexOf(item)) : -1;
 }
 
@@ -89,7 +91,9 @@ bool ScriptedPrompter::askYesNo(const QString& title, const QString& question) {
   return a && a->yes;
 }
 
-int ScriptedPrompter::choose(const QString& title, const QString& question, const QStringList& options) {
+int ScriptedPrompter::choose(const QString& title, const QString& question, const QStringList& options,
+                             int current) {
+  m_choiceDefaults << (current >= 0 && current < options.size() ? options[current] : QString());
   auto a = take(Kind::Choose, title, question);
   if (!a || a->cancel) return -1;
   const int i = static_cast<int>(options.indexOf(a->text));

@@ -23,8 +23,10 @@ class Prompter {
  public:
   virtual ~Prompter() = default;
   virtual bool askYesNo(const QString& title, const QString& question) = 0;
-  // Index into `options`, or -1 when cancelled.
-  virtual int choose(const QString& title, const QString& question, const QStringList& options) = 0;
+  // Index into `options`, or -1 when cancelled; `current` is the option preselected (what Enter
+  // picks).
+  virtual int choose(const QString& title, const QString& question, const QStringList& options,
+                     int current = 0) = 0;
   // The text typed, or nullopt when cancelled.
   virtual std::optional<QString> getText(const QString& title, const QString& label,
                                          const QString& initial = {}) = 0;
@@ -38,7 +40,8 @@ class WidgetPrompter final : public Prompter {
  public:
   explicit WidgetPrompter(QWidget* parent) : m_parent(parent) {}
   bool askYesNo(const QString& title, const QString& question) override;
-  int choose(const QString& title, const QString& question, const QStringList& options) override;
+  int choose(const QString& title, const QString& question, const QStringList& options,
+             int current = 0) override;
   std::optional<QString> getText(const QString& title, const QString& label,
                                  const QString& initial = {}) override;
   std::optional<QString> pickFile(const QString& title, FileMode mode, const QString& dir,
@@ -72,7 +75,8 @@ class ScriptedPrompter final : public Prompter {
   void expectFile(const QString& path, const QString& match = {}) { m_script.push_back({Kind::File, match, false, path, false}); }
 
   bool askYesNo(const QString& title, const QString& question) override;
-  int choose(const QString& title, const QString& question, const QStringList& options) override;
+  int choose(const QString& title, const QString& question, const QStringList& options,
+             int current = 0) override;
   std::optional<QString> getText(const QString& title, const QString& label,
                                  const QString& initial = {}) override;
   std::optional<QString> pickFile(const QString& title, FileMode mode, const QString& dir,
@@ -81,6 +85,8 @@ class ScriptedPrompter final : public Prompter {
                    const QString& details = {}) override;
 
   const QStringList& questions() const { return m_questions; }  // every question asked, in order
+  // The preselected option of every choice asked, in order ("" when out of range).
+  const QStringList& choiceDefaults() const { return m_choiceDefaults; }
   const std::vector<Message>& messages() const { return m_messages; }
   const QStringList& failures() const { return m_failures; }
   int pending() const { return static_cast<int>(m_script.size()); }
@@ -93,6 +99,7 @@ class ScriptedPrompter final : public Prompter {
   QStringList m_questions;
   std::vector<Message> m_messages;
   QStringList m_failures;
+  QStringList m_choiceDefaults;
 };
 
 }  // namespace maxq::gui

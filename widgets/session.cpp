@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QThread>
+#include <QTime>
 #include <sstream>
 #include <streambuf>
 
@@ -75,10 +76,7 @@ bool Session::openProject(const QString& dir) {
   QString qdrName;
   if (!inpName.isEmpty()) {
     // The systems file of the same stem when present (Multi-Eng-RLB.Inp -> Multi-Eng-RLB.Qdr).
-    const QString stem = QFileInfo(inpName).completeBaseName();
-    for (const QString& q : qdrs)
-      if (QFileInfo(q).completeBaseName().compare(stem, Qt::CaseInsensitive) == 0) qdrName = q;
-    if (qdrName.isEmpty()) qdrName = stem + ".Qdr";
+    qdrName = pairedQdrName(inpName);
   } else if (!qdrs.isEmpty()) {
     qdrName = qdrs.front();
   }
@@ -88,6 +86,15 @@ bool Session::openProject(const QString& dir) {
 
 QStringList Session::inpFiles() const { return filesWithSuffix(m_projectDir, "inp"); }
 QStringList Session::qdrFiles() const { return filesWithSuffix(m_projectDir, "qdr"); }
+
+QString Session::pairedQdrName(const QString& inpName) const {
+  const QFileInfo inp(resolvePath(inpName));
+  const QString stem = inp.completeBaseName();
+  QString name = stem + ".Qdr";
+  for (const QString& q : filesWithSuffix(inp.absolutePath(), "qdr"))
+    if (QFileInfo(q).completeBaseName().compare(stem, Qt::CaseInsensitive) == 0) name = q;
+  return QFileInfo(inpName).isAbsolute() ? inp.dir().filePath(name) : name;
+}
 
 QString Session::resolvePath(const QString& name) const {
   if (name.isEmpty()) return {};
@@ -100,6 +107,7 @@ bool Session::selectFiles(const QString& inpName, const QString& qdrName) {
   m_inpPath = resolvePath(inpName);
   m_qdrPath = resolvePath(qdrName);
   m_diag.clear();
+  m_diagSource = tr("Reading %1, %2").arg(QFileInfo(m_inpPath).fileName(), QTime::currentTime().toString("HH:mm:ss"));
   const bool a = reloadInp();
   const bool b = reloadQdr();
   return a && b;
@@ -156,6 +164,7 @@ QString Session::programName(const QString& keyword) {
 
 void Session::clearDiagnostics() {
   m_diag.clear();
+  m_diagSource.clear();
   emit diagnosticsChanged();
 }
 
@@ -215,6 +224,12 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
   }
   m_busy = true;
   m_cancel = false;
+  // A run's diagnostics are its own: the previous run's are cleared, and the pane's header names
+  // this run and its start time.
+  m_diag.clear();
+  m_lastFailure.clear();
+  m_diagSource = QString("%1, %2").arg(name, QTime::currentTime().toString("HH:mm:ss"));
+  emit diagnosticsChanged();
   emit busyChanged(true);
   auto inp = std::make_shared<InpFile>(m_inp);
   auto qdr = std::make_shared<QdrFile>(m_qdr);
@@ -293,7 +308,14 @@ void Session::finishJob(bool ok, const QString& name, bool qdrModified, std::sha
   emit diagnosticsChanged();
   if (qdrModified) emit qdrChanged();
   emit busyChanged(false);
-  const QString summary = ok ? tr("%1: done").arg(name) : tr("%1: failed").arg(name);
+  if (!ok) {
+    // The reason, for the status bar and the run log (the dock may be closed).
+    for (Severity sev : {Severity::Error, Severity::Warning})
+      for (const Diagnostic& d : m_diag.all())
+        if (m_lastFailure.isEmpty() && d.severity == sev) m_lastFailure = QString::fromStdString(d.format());
+    if (m_lastFailure.isEmpty()) m_lastFailure = tr("no reason was reported");
+  }
+  const QString summary = ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_lastFailure);
   m_log += summary + "\n";
   emit logText(summary);
   if (done) done(ok);

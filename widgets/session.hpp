@@ -46,6 +46,10 @@ class Session : public QObject {
   QString projectDir() const { return m_projectDir; }
   QStringList inpFiles() const;  // file names (not paths) in the project folder, sorted
   QStringList qdrFiles() const;
+  // The systems file that belongs to input file `inpName` (a name in the project folder or a
+  // path): the .Qdr of the same stem in its folder (any case), else "<stem>.Qdr" there (what its
+  // batch writes, project/batch.hpp defaultQdrPath). A file name when `inpName` is one.
+  QString pairedQdrName(const QString& inpName) const;
   // Makes `inpName` / `qdrName` (names in the project folder, or absolute paths) current and
   // loads them. A missing .Qdr is fine (it is created on the first save). Diagnostics of the load
   // replace the current ones.
@@ -63,7 +67,13 @@ class Session : public QObject {
   static QString programName(const QString& keyword);
 
   // ---- diagnostics ----
+  // The diagnostics of the last run (a run starts with none: they never mix with the previous
+  // run's), or of the last file load when no run followed it.
   const Diagnostics& diagnostics() const { return m_diag; }
+  // What the diagnostics belong to: "<run name>, <HH:mm:ss>" for a run, "" for a file load.
+  QString diagnosticsSource() const { return m_diagSource; }
+  // Why the last run failed: its first error (or warning) message, "" when it did not fail.
+  QString lastFailure() const { return m_lastFailure; }
   void clearDiagnostics();
   QString logTextSoFar() const { return m_log; }
 
@@ -106,7 +116,7 @@ class Session : public QObject {
   QString uniqueName(const QString& base, bool system) const;
 
   Prompter* m_prompter;
-  QString m_projectDir, m_inpPath, m_qdrPath, m_log;
+  QString m_projectDir, m_inpPath, m_qdrPath, m_log, m_diagSource, m_lastFailure;
   InpFile m_inp;
   QdrFile m_qdr;
   Diagnostics m_diag;

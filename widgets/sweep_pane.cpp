@@ -136,18 +136,12 @@ FrequencyAnalysisPane* SweepPane::openRow(long row) {
     m_prompter->showMessage(MessageKind::Error, tr("Sweep"), tr("Row %1: %2").arg(row).arg(e.what()));
     return nullptr;
   }
-  const std::string name = "row " + std::to_string(row);
-  std::vector<AxisAnalysis> axes;
-  for (size_t a = 0; a < nominal.axes.size() && a < rowResult.axes.size(); ++a) {
-    AxisAnalysis ax;
-    ax.axis = nominal.axes[a].name;
-    ax.loci = {{"nominal", nichols(nominal.axes[a].bode)}, {name, nichols(rowResult.axes[a].bode)}};
-    ax.bode = {{"nominal", nominal.axes[a].bode}, {name, rowResult.axes[a].bode}};
-    ax.margins = {nominal.axes[a].margins, rowResult.axes[a].margins};
-    ax.descriptions = {nominal.axes[a].description, rowResult.axes[a].description};
-    axes.push_back(std::move(ax));
-  }
-  auto* pane = new FrequencyAnalysisPane(m_prompter, axes, this);
+  // The row over the nominal on one phase branch, labelled "nominal" and "row N".
+  nominal.spec.configuration = "nominal";
+  rowResult.spec.configuration = "row " + std::to_string(row);
+  std::vector<LoopAnalysisResult> configurations{std::move(nominal), std::move(rowResult)};
+  alignConfigurations(configurations);
+  auto* pane = new FrequencyAnalysisPane(m_prompter, std::move(configurations), this);
   m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Row %1 over nominal").arg(row)));
   return pane;
 }

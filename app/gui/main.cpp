@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   QCommandLineOption inp("inp", "Input file of the project folder to make current (with its .Qdr).", "name");
   QCommandLineOption overlay("overlay", "Nichols scene: systems file of the overlay.", "qdr");
   QCommandLineOption overlaySystem("overlay-system", "Nichols scene: overlay system title.", "title");
-  QCommandLineOption overlayName("overlay-name", "Nichols scene: legend of the overlay.", "legend");
+  QCommandLineOption overlayName("overlay-name", "Nichols scene: ignored (legends are the system titles).", "legend");
   QCommandLineOption axis("axis", "Nichols scene: axis tab shown (0 roll, 1 pitch, 2 yaw).", "n");
   QCommandLineOption dataset("dataset", "Simulation scene: SIMULATION dataset of the input file.", "title");
   QCommandLineOption compareInp("compare-inp", "Simulation scene: input file of the compared run.", "name");
@@ -139,8 +139,10 @@ int main(int argc, char** argv) {
     if (!b.isEmpty() && w.session()->runDataset("BATCH MODE INSTRUCTIONS", b.front(), true))
       w.session()->waitForIdle(120000);
   }
-  w.resize(1280, 800);
-  w.move(0, 0);
+  if (isScene) {  // screenshots: a fixed size; a user's window keeps its restored geometry
+    w.resize(1280, 800);
+    w.move(0, 0);
+  }
   w.show();
   if (isScene) {
     const QString name = cli.value(scene);
@@ -156,12 +158,22 @@ int main(int argc, char** argv) {
         d->move(200, 150);
         d->show();
       } else if (name == "nichols") {
+        // The menu flow: with FREQUENCY CONTROL ANALYSIS datasets in the project it first offers
+        // them; the scene picks "an open-loop system" by title instead. Legends are the titles.
+        bool datasets = false;
+        for (const QString& f : w.session()->inpFiles()) {
+          maxq::Diagnostics d;
+          datasets = datasets || !maxq::readInpFile(QDir(w.session()->projectDir()).filePath(f).toStdString(), d)
+                                      .ofKeyword("FREQUENCY CONTROL ANALYSIS").empty();
+        }
+        if (datasets)
+          scripted.expectChoice(QString("An open-loop system of %1").arg(QFileInfo(w.session()->qdrPath()).fileName()));
         scripted.expectChoice(title);
         scripted.expectYesNo(cli.isSet(overlay));
         if (cli.isSet(overlay)) {
+          scripted.expectChoice("An open-loop system of another systems file");
           scripted.expectFile(QDir(w.session()->projectDir()).filePath(cli.value(overlay)));
           scripted.expectChoice(cli.value(overlaySystem));
-          scripted.expectText(cli.isSet(overlayName) ? cli.value(overlayName) : QString("engine out"));
         }
         const int tab = cli.isSet(axis) ? cli.value(axis).toInt() : 0;
         QObject::connect(w.session(), &maxq::gui::Session::runFinished, &w, [&w, tab] {

@@ -241,6 +241,11 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   mo.freq = options.freq;
   const std::vector<FlexModePole> flexModes = flexModePoles(*G);
   for (int i = 0; i < M; ++i) {
+    if (options.progress &&
+        !options.progress(static_cast<double>(i) / M, spec.loopNames[i] + " loop of " + spec.configuration))
+      throw MaxqError("Frequency Control Analysis of '" + spec.configuration + "' cancelled before the " +
+                          spec.loopNames[i] + " loop (" + std::to_string(i) + " of " + std::to_string(M) + " loops done)",
+                      spec.where);
     LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
     AxisAnalysis ax;
     ax.name = spec.loopNames[i];
@@ -284,6 +289,57 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
     }
   }
   return r;
+}
+
+std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases, const QdrFile& current,
+                                                      const LoopAnalysisOptions& options) {
+  std::vector<LoopAnalysisResult> results;
+  std::vector<std::pair<std::string, QdrFile>> loaded;  // each other systems file once
+  const double n = static_cast<double>(cases.size());
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const QdrFile* qdr = &current;
+    if (!cases[c].qdrPath.empty()) {
+      auto it = std::find_if(loaded.begin(), loaded.end(), [&](const auto& p) { return p.first == cases[c].qdrPath; });
+      if (it == loaded.end()) {
+        Diagnostics d;
+        QdrFile q = QdrFile::load(cases[c].qdrPath, d);
+        if (d.hasErrors()) throw MaxqError(d.toString());
+        loaded.emplace_back(cases[c].qdrPath, std::move(q));
+        it = loaded.end() - 1;
+      }
+      qdr = &it->second;
+    }
+    LoopAnalysisOptions o = options;
+    if (options.progress)
+      o.progress = [&options, c, n](double f, const std::string& what) { return options.progress((c + f) / n, what); };
+    results.push_back(analyzeLoops(*qdr, cases[c].spec, o));
+  }
+  alignConfigurations(results);
+  return results;
+}
+
+LoopAnalysisSpec openLoopSpec(const std::string& openLoopTitle, const std::string& configuration) {
+  LoopAnalysisSpec s;
+  s.title = configuration;
+  s.configuration = configuration;
+  s.openLoopTitle = openLoopTitle;
+  return s;
+}
+
+std::string openLoopPairingProblem(const StateSpace& g, int loops) {
+  if (g.ninputs() < loops || g.noutputs() < loops)
+    return "'" + g.title + "' has " + std::to_string(g.ninputs()) + " inputs and " + std::to_string(g.noutputs()) +
+           " outputs; an open loop of " + std::to_string(loops) + " loops needs at least " + std::to_string(loops) +
+           " of each";
+  for (int k = 0; k < loops; ++k) {
+    const Signal& in = g.inputs[static_cast<size_t>(k)];
+    const Signal& out = g.outputs[static_cast<size_t>(k)];
+    if (!in.unit.empty() && !out.unit.empty() && in.unit != out.unit)
+      return "input " + std::to_string(k + 1) + " '" + in.label() + "' and output " + std::to_string(k + 1) + " '" +
+             out.label() + "' of '" + g.title +
+             "' do not pair up (different units): it does not look like a loop cut open at one interface";
+  }
+  return {};
 }
 
 void alignConfigurations(std::vector<LoopAnalysisResult>& results) {
@@ -552,29 +608,35 @@ std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& r, const
   return written;
 }
 
-bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx) {
-  LoopAnalysisSpec spec;
-  if (!parseLoopAnalysisSpec(dataset, spec, *ctx.diag)) return false;
-  LoopAnalysisResult r = analyzeLoops(*ctx.qdr, spec);
-  ctx.logLine("Frequency Control Analysis: " + spec.configuration);
+std::vector<std::string> loopAnalysisLogLines(const LoopAnalysisResult& r) {
+  std::vector<std::string> out;
+  out.push_back("Frequency Control Analysis: " + r.spec.configuration);
   for (const auto& a : r.axes) {
     auto lo = a.margins.lowerGm(), up = a.margins.upperGm();
-    ctx.logLine("  " + a.name + ": lower GM " + (lo ? fmt(lo->db, 2) + " dB" : std::string("none")) + ", upper GM " +
-                (up ? fmt(up->db, 2) + " dB" : std::string("none")) + ", PM " +
-                (a.margins.pm ? fmt(a.margins.pm->deg, 2) + " deg at " + fmt(a.margins.pm->w, 3) + " rad/s" : std::string("none")) +
-                (a.margins.stable ? ", stable" : ", UNSTABLE"));
+    out.push_back("  " + a.name + ": lower GM " + (lo ? fmt(lo->db, 2) + " dB" : std::string("none")) + ", upper GM " +
+                  (up ? fmt(up->db, 2) + " dB" : std::string("none")) + ", PM " +
+                  (a.margins.pm ? fmt(a.margins.pm->deg, 2) + " deg at " + fmt(a.margins.pm->w, 3) + " rad/s" : std::string("none")) +
+                  (a.margins.stable ? ", stable" : ", UNSTABLE"));
     if (!a.flexPeaks.empty()) {
       double worst = -INFINITY;
       std::string which;
       for (const auto& p : a.flexPeaks)
         if (p.magDb > worst) worst = p.magDb, which = p.mode + " at " + fmt(p.w / (2 * M_PI), 2) + " Hz";
-      ctx.logLine("    flex: " + std::to_string(a.flexPeaks.size()) + " bending peaks, highest " + fmt(worst, 1) +
-                  " dB (" + which + ")");
+      out.push_back("    flex: " + std::to_string(a.flexPeaks.size()) + " bending peaks, highest " + fmt(worst, 1) +
+                    " dB (" + which + ")");
     }
   }
-  if (!spec.closedLoopTitle.empty())
-    ctx.logLine(std::string("  closed loop ") + (r.closedLoopStable ? "stable" : "UNSTABLE") +
-                ", max Re(pole) = " + fmt(r.closedLoopMaxRealPole, 5));
+  if (!r.spec.closedLoopTitle.empty())
+    out.push_back(std::string("  closed loop ") + (r.closedLoopStable ? "stable" : "UNSTABLE") +
+                  ", max Re(pole) = " + fmt(r.closedLoopMaxRealPole, 5));
+  return out;
+}
+
+bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx) {
+  LoopAnalysisSpec spec;
+  if (!parseLoopAnalysisSpec(dataset, spec, *ctx.diag)) return false;
+  const LoopAnalysisResult r = analyzeLoops(*ctx.qdr, spec);
+  for (const std::string& line : loopAnalysisLogLines(r)) ctx.logLine(line);
   return true;
 }
 

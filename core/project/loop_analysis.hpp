@@ -26,6 +26,7 @@
 // same grid; responses are raw (rad/s, complex); dB and degrees only in the report.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -127,12 +128,41 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
 // many analyses in parallel), `bode = false` skips the stored loop responses (AxisAnalysis::bode
 // stays empty; margins are unchanged: they evaluate L(jw) themselves), `sigmas = false` skips
 // the singular values. Sweeps use this (core/project/sweep).
+// `progress` (optional) is called before each loop with the fraction done in [0, 1) and a label
+// ("Pitch loop of Nominal (9 engines)"); returning false cancels: analyzeLoops throws a MaxqError
+// naming the loop it stopped before.
 struct LoopAnalysisOptions {
   FreqOptions freq;
   bool bode = true;
   bool sigmas = true;
+  std::function<bool(double fraction, const std::string& what)> progress;
 };
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options);
+
+// One configuration of an analysis with overlays (nominal, engine out, ...): its spec and the
+// systems file holding its systems ("" = the caller's current systems file).
+struct LoopAnalysisCase {
+  LoopAnalysisSpec spec;
+  std::string qdrPath;
+};
+// Runs every case (analyzeLoops on its own systems file, each file loaded once) and puts the
+// overlays on the first case's phase branch (alignConfigurations): the data of the GUI's
+// Frequency Control Analysis pane, the same numbers as `maxq-cli analyze` for the same datasets.
+// options.progress sees the fraction over all cases and loops. Throws MaxqError (an unreadable
+// systems file, an unknown title, a cancelled run).
+std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases, const QdrFile& current,
+                                                      const LoopAnalysisOptions& options = {});
+
+// A spec for an open-loop system chosen by title rather than by a dataset: the dataset defaults
+// (Roll Pitch Yaw, positive closure, the Flixan example's grid) with `configuration` as its name.
+LoopAnalysisSpec openLoopSpec(const std::string& openLoopTitle, const std::string& configuration);
+
+// Whether `g` looks like an open-loop system of `loops` loops broken at one interface: it has at
+// least `loops` inputs and outputs, and input k pairs with output k for k < loops (the signal cut
+// open enters as input k and leaves as output k, so both carry the same units when both name
+// units). Returns "" when it does, else a sentence naming the first pair that does not (e.g. a
+// flight-control system: sensor inputs in rad, acceleration outputs in rad/s^2).
+std::string openLoopPairingProblem(const StateSpace& g, int loops);
 // Puts every configuration's loop of each axis on the phase branch of the first configuration's
 // (alignPhaseBranches), so the reports, CSV files and plots of overlays agree. Call before
 // writing them.
@@ -147,6 +177,10 @@ std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& result, 
                                               Diagnostics& diag);
 // "Nominal (9 engines)" -> "nominal_9_engines"
 std::string slugify(const std::string& text);
+
+// The run-log summary of one configuration: "Frequency Control Analysis: <configuration>", then
+// per axis its lower and upper GM, PM and stability (and flex peaks), then the closed loop.
+std::vector<std::string> loopAnalysisLogLines(const LoopAnalysisResult& result);
 
 // The processor of FREQUENCY CONTROL ANALYSIS datasets: analyses and logs a margin table.
 bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx);

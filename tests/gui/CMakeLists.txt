@@ -35,3 +35,7 @@ set_tests_properties(test_gui_sweep PROPERTIES TIMEOUT 300 LABELS "gui"
 # data; the hover read-out of the nearest Nichols point.
 maxq_add_qtest(test_gui_phase_branch SOURCES test_gui_phase_branch.cpp LIBS maxq_widgets LABELS "gui;example")
 maxq_add_qtest(test_gui_flex SOURCES test_gui_flex.cpp LIBS maxq_widgets LABELS "gui")
+# The workbench for daily use: GUI margins equal `maxq-cli analyze` on the bundled example;
+# diagnostics per run; the margins table layout; legend labels and system choice; the input-file
+# editor; file traps (tests/gui/test_gui_workbench.cpp says which).
+maxq_add_qtest(test_gui_workbench SOURCES test_gui_workbench.cpp LIBS maxq_widgets maxq_cli_lib LABELS "gui;example")

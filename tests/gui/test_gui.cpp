@@ -356,14 +356,19 @@ class TestGui : public QObject {
     ScriptedPrompter p;
     MainWindow w(nullptr, &p, false);
     QVERIFY(w.openProject(m_project));
+    // No FREQUENCY CONTROL ANALYSIS dataset in Test.Inp: a system of Test.Qdr, then the overlay
+    // from another systems file. The preselected system is the first that pairs up as an open
+    // loop (not the first-order lag); legends are the system titles.
     p.expectChoice("Open-Loop System", "Open-loop system");
     p.expectYesNo(true, "Overlay");
+    p.expectChoice("An open-loop system of another systems file", "overlay");
     p.expectFile(QDir(m_project).filePath("Eng-Out.Qdr"));
-    p.expectChoice("Open-Loop System, Engine-9 Out", "Overlay system");
-    p.expectText("engine 9 out", "Legend");
+    p.expectChoice("Open-Loop System, Engine-9 Out", "Open-loop system");
     QVERIFY(w.frequencyAnalysisFlow());
     QVERIFY(w.session()->waitForIdle());
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    QCOMPARE(p.pending(), 0);
+    QCOMPARE(p.choiceDefaults().value(0), QString("Open-Loop System"));
     FrequencyAnalysisPane* pane = w.lastAnalysis();
     QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
     QCOMPARE(pane->axisCount(), 3);
@@ -378,7 +383,7 @@ class TestGui : public QObject {
       QTableWidget* t = pane->marginTable(a);
       bool found = false;
       for (int r = 0; r < t->rowCount(); ++r)
-        if (t->item(r, 0)->text() == "nominal" && t->item(r, 1)->text().startsWith("gain margin")) {
+        if (t->item(r, 0)->text() == "Open-Loop System" && t->item(r, 1)->text().startsWith("gain margin")) {
           const double gm = t->item(r, 2)->text().split(' ').front().toDouble();
           const double wpc = t->item(r, 3)->text().toDouble();
           QVERIFY2(std::abs(gm - 20 * std::log10(6.0 / k[a])) < 0.01, qPrintable(t->item(r, 2)->text()));
@@ -390,7 +395,7 @@ class TestGui : public QObject {
     QCOMPARE(pane->tabs()->tabText(1), QString("Pitch"));
     QString err;
     QVERIFY(pane->nicholsPane(1)->exportTo(m_tmp.filePath("pitch_nichols.csv"), 800, 600, &err));
-    QVERIFY(readText(m_tmp.filePath("pitch_nichols.csv")).contains("engine 9 out"));
+    QVERIFY(readText(m_tmp.filePath("pitch_nichols.csv")).contains("Open-Loop System, Engine-9 Out"));
   }
 
   // Saving a result whose title exists: replace, or save under another name.

@@ -242,19 +242,23 @@ class TestGuiExample : public QObject {
     // ---- Frequency Control Analysis: nominal with the engine-out system overlaid ----
     script.steps = {{"fileSelectDialog", pickFiles(kNominalInp, kNominalQdr)}};
     QVERIFY(w.selectFilesFlow());
-    p.expectChoice("Open-Loop System", "Open-loop system");
+    // The FREQUENCY CONTROL ANALYSIS datasets of the two input files are offered, preselected in
+    // order (nominal, then the engine-out overlay); legends are their configuration names.
+    const QString nominalCase = "Nominal (9 engines): dataset 'Stability Analysis' of Multi-Eng-RLB.Inp";
+    const QString engineOutCase = "Engine 9 out (8 engines): dataset 'Stability Analysis, Engine-9 Out' of Eng-Out-RLB.Inp";
+    p.expectChoice(nominalCase, "Configuration to analyse");
     p.expectYesNo(true, "Overlay");
-    p.expectFile(file(kEngineOutQdr));
-    p.expectChoice("Open-Loop System, Engine-9 Out", "Overlay system");
-    p.expectText("engine 9 out", "Legend");
+    p.expectChoice(engineOutCase, "Configuration to overlay");
+    const int defaultsBefore = static_cast<int>(p.choiceDefaults().size());
     QVERIFY(w.frequencyAnalysisFlow());
     QVERIFY(w.session()->waitForIdle(kLongRunMs));
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
     QCOMPARE(p.pending(), 0);
+    QCOMPARE(p.choiceDefaults().mid(defaultsBefore), (QStringList{nominalCase, engineOutCase}));
     FrequencyAnalysisPane* pane = w.lastAnalysis();
     QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
     QCOMPARE(pane->axisCount(), 3);
-    const FrequencyAnalysisOptions defaults;
+    const LoopAnalysisSpec defaults;
     const QStringList axes{"Roll", "Pitch", "Yaw"};
     for (int a = 0; a < 3; ++a) {
       QCOMPARE(pane->tabs()->tabText(a), axes[a]);
@@ -277,7 +281,7 @@ class TestGuiExample : public QObject {
       QVERIFY2(outside == 0, qPrintable(QString("%1: %2 locus points outside the phase window [%3, %4]")
                                             .arg(axes[a]).arg(outside).arg(panel.x.lo).arg(panel.x.hi)));
       QTableWidget* t = pane->marginTable(a);
-      for (const QString& cs : {QString("nominal"), QString("engine 9 out")}) {
+      for (const QString& cs : {QString("Nominal (9 engines)"), QString("Engine 9 out (8 engines)")}) {
         int gms = 0, pms = 0;
         bool stable = false;
         double minAbsGm = 1e300, minPm = 1e300;

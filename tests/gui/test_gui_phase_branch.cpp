@@ -1,6 +1,7 @@
 // The engine-out comparison of the bundled example (data/examples/multi-engine-rlb) on one phase
 // branch, read from what is plotted: both batch sets run in a scratch copy, then
-//  * the GUI's Frequency Control Analysis pane (nominal with engine 9 out overlaid): on the yaw
+//  * the GUI's Frequency Control Analysis pane (nominal with engine 9 out overlaid, the core's
+//    analyzeConfigurations): on the yaw
 //    axis the two loci, read back from the QCustomPlot curves of the Nichols chart and the Bode
 //    phase panel, differ by less than 30 deg at the engine-out loop's first (rigid-body) gain
 //    crossover (computed by the core's margins, not hard-coded), and on every axis by less than
@@ -90,24 +91,25 @@ class TestGuiPhaseBranch : public QObject {
     Diagnostics d;
     const QdrFile nominal = QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
     QVERIFY2(!d.hasErrors(), d.toString().c_str());
-    FrequencyAnalysisOptions o;
-    o.cases = {{"nominal", "", "Open-Loop System"},
-               {"engine 9 out", QDir(m_dir).filePath("Eng-Out-RLB.Qdr").toStdString(), "Open-Loop System, Engine-9 Out"}};
-    const std::vector<gui::AxisAnalysis> axes = computeFrequencyAnalysis(o, nominal);
-    FrequencyAnalysisPane pane(nullptr, axes);
+    const std::vector<LoopAnalysisCase> cases{
+        {openLoopSpec("Open-Loop System", "nominal"), ""},
+        {openLoopSpec("Open-Loop System, Engine-9 Out", "engine 9 out"), QDir(m_dir).filePath("Eng-Out-RLB.Qdr").toStdString()}};
+    const std::vector<LoopAnalysisResult> configs = analyzeConfigurations(cases, nominal);
+    FrequencyAnalysisPane pane(nullptr, configs);
     pane.resize(1200, 800);
     pane.show();
     QCOMPARE(pane.axisCount(), 3);
     int checked = 0;
     for (int a = 0; a < pane.axisCount(); ++a) {
-      const MarginReport& eo = axes[static_cast<size_t>(a)].margins[1];
+      const MarginReport& eo = configs[1].axes[static_cast<size_t>(a)].margins;
+      const std::string axisName = configs[0].axes[static_cast<size_t>(a)].name;
       QVERIFY2(!eo.phaseMargins.empty(), "the engine-out loop has no gain crossover");
       // Nichols: x = phase, y = dB, in frequency order; the frequency of each point is the grid.
       std::vector<double> nx, ny, ex, ey;
       QCustomPlot* nich = pane.nicholsPane(a)->plotWidget();
       QVERIFY(plotted(nich, 0, "nominal", nx, ny));
       QVERIFY(plotted(nich, 0, "engine 9 out", ex, ey));
-      const std::vector<double>& w = axes[static_cast<size_t>(a)].bode[0].data.w;
+      const std::vector<double>& w = configs[0].axes[static_cast<size_t>(a)].bode.w;
       QCOMPARE(nx.size(), w.size());
       QCOMPARE(ex.size(), w.size());
       // Bode phase panel (panel 1): x = frequency, y = phase.
@@ -120,18 +122,18 @@ class TestGuiPhaseBranch : public QObject {
         const double dBode = std::abs(atFrequency(bwN, bpN, c.w) - atFrequency(bwE, bpE, c.w));
         qInfo("%s: engine-out gain crossover %.4g rad/s: phase nominal %.1f, engine out %.1f deg (Nichols), "
               "difference %.2f deg (Nichols), %.2f deg (Bode)",
-              axes[static_cast<size_t>(a)].axis.c_str(), c.w, atFrequency(w, nx, c.w), atFrequency(w, ex, c.w),
+              axisName.c_str(), c.w, atFrequency(w, nx, c.w), atFrequency(w, ex, c.w),
               dNichols, dBode);
         // Yaw, the comparison the example exists for: within 30 deg. Every axis: on one branch
         // (less than half a turn apart; the loops themselves differ, e.g. roll at its second
         // crossover).
         // The 30 deg bound applies at the engine-out loop's first (rigid-body) gain crossover;
         // its crossovers across the modes near 2.4 rad/s differ physically.
-        const double limit = axes[static_cast<size_t>(a)].axis == "Yaw" && &c == &eo.phaseMargins.front() ? 30.0 : 180.0;
+        const double limit = axisName == "Yaw" && &c == &eo.phaseMargins.front() ? 30.0 : 180.0;
         QVERIFY2(dNichols < limit, qPrintable(QString("%1 at %2 rad/s: Nichols loci %3 deg apart")
-                                                  .arg(axes[static_cast<size_t>(a)].axis.c_str()).arg(c.w).arg(dNichols)));
+                                                  .arg(axisName.c_str()).arg(c.w).arg(dNichols)));
         QVERIFY2(dBode < limit, qPrintable(QString("%1 at %2 rad/s: Bode phases %3 deg apart")
-                                               .arg(axes[static_cast<size_t>(a)].axis.c_str()).arg(c.w).arg(dBode)));
+                                               .arg(axisName.c_str()).arg(c.w).arg(dBode)));
         if (limit == 30.0) ++checked;
       }
     }
@@ -157,8 +159,8 @@ class TestGuiPhaseBranch : public QObject {
     QVERIFY2(critical, "no critical-point label '(k*360-180 deg, 0 dB)' on the yaw Nichols chart");
     const plot::PlotSpec& bs = pane.bodePane(2)->spec();
     char gmText[64], pmText[64];
-    std::snprintf(gmText, sizeof gmText, "GM %.1f dB", axes[2].margins[0].gainMargins.back().db);
-    std::snprintf(pmText, sizeof pmText, "PM %.1f deg", axes[2].margins[0].phaseMargins.front().deg);
+    std::snprintf(gmText, sizeof gmText, "GM %.1f dB", configs[0].axes[2].margins.gainMargins.back().db);
+    std::snprintf(pmText, sizeof pmText, "PM %.1f deg", configs[0].axes[2].margins.phaseMargins.front().deg);
     QVERIFY2(hasLabel(bs.panels[0], gmText), gmText);
     QVERIFY2(hasLabel(bs.panels[1], pmText), pmText);
     QCOMPARE(pane.tabs()->tabText(2), QString("Yaw"));
@@ -215,17 +217,16 @@ class TestGuiPhaseBranch : public QObject {
   void nicholsHoverNamesTheNearestPoint() {
     Diagnostics d;
     const QdrFile nominal = QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
-    FrequencyAnalysisOptions o;
-    o.cases = {{"nominal", "", "Open-Loop System"}};
-    o.points = 2000;
-    const std::vector<gui::AxisAnalysis> axes = computeFrequencyAnalysis(o, nominal);
-    FrequencyAnalysisPane pane(nullptr, axes);
+    LoopAnalysisSpec spec = openLoopSpec("Open-Loop System", "nominal");
+    spec.points = 2000;
+    const std::vector<LoopAnalysisResult> configs = analyzeConfigurations({{spec, ""}}, nominal);
+    FrequencyAnalysisPane pane(nullptr, configs);
     pane.resize(1200, 800);
     pane.show();
     PlotPane* p = pane.nicholsPane(2);
     QCustomPlot* plot = p->plotWidget();
     plot->replot();
-    const NicholsData& n = axes[2].loci[0].data;
+    const NicholsData n = nichols(configs[0].axes[2].bode);
     QCPAxisRect* rect = plot->axisRects().front();
     // a locus point inside the window, then the pixel 2 px beside it
     size_t k = n.w.size();

@@ -57,6 +57,9 @@ class TestLoopAnalysis : public QObject {
   void decoupledAxesGiveTheDocumentedSisoMargins();
   void coupledLoopsUseTheOtherLoopsClosed();
   void unknownTitleAndBadLinesPointAtTheirLines();
+  void configurationsOverlayASecondSystemsFile();
+  void progressPerLoopAndCancelBetweenLoops();
+  void openLoopPairing();
 };
 
 void TestLoopAnalysis::decoupledAxesGiveTheDocumentedSisoMargins() {
@@ -152,6 +155,102 @@ void TestLoopAnalysis::unknownTitleAndBadLinesPointAtTheirLines() {
   } catch (const MaxqError& e) {
     MAXQ_VERIFY_EQ(std::string(e.what()), std::string("b.Inp:3: error: open-loop system 'Nowhere' is not in the systems file"));
   }
+}
+
+// analyzeConfigurations: each case on its own systems file (the overlay's loaded from disk), the
+// same numbers as analyzeLoops on each, put on the first case's phase branch.
+void TestLoopAnalysis::configurationsOverlayASecondSystemsFile() {
+  QdrFile nominal = decoupledProject();
+  // The overlay: the same loops with the roll gain doubled, in another systems file.
+  QdrFile other;
+  {
+    StateSpace L = append({realize({{50.0}, {1, 10, 10, 10}}), realize({{50.0}, {1, 10, 10, 10}}),
+                           realize({{10.0}, {1, 10, 10, 10}})});
+    L.C = -L.C;
+    L.D = -L.D;
+    L.title = "Open-Loop System, Doubled";
+    other.putSystem(L, false);
+  }
+  const std::string dir = maxq::test::freshTempDir("loop-configurations");
+  const std::string otherPath = dir + "/Other.Qdr";
+  Diagnostics d;
+  QVERIFY(other.save(otherPath, d));
+  LoopAnalysisSpec a = openLoopSpec("Open-Loop System", "nominal");
+  a.points = 3000;
+  LoopAnalysisSpec b = openLoopSpec("Open-Loop System, Doubled", "doubled");
+  b.points = 3000;
+  const std::vector<LoopAnalysisResult> r = analyzeConfigurations({{a, ""}, {b, otherPath}}, nominal);
+  MAXQ_VERIFY_EQ(r.size(), 2u);
+  MAXQ_VERIFY_EQ(r[1].spec.configuration, "doubled");
+  // 25/(...) GM 3.6; 50/(...) GM 1.8 (allmargin's example scaled).
+  MAXQ_VERIFY_NEAR(r[0].axes[0].margins.upperGm()->db, 20 * std::log10(3.6), 1e-6);
+  MAXQ_VERIFY_NEAR(r[1].axes[0].margins.upperGm()->db, 20 * std::log10(1.8), 1e-6);
+  // Each case equals analyzeLoops on its own systems file.
+  const LoopAnalysisResult alone = analyzeLoops(QdrFile::load(otherPath, d), b);
+  for (size_t i = 0; i < 3; ++i) {
+    MAXQ_VERIFY_EQ(alone.axes[i].margins.gainMargins.size(), r[1].axes[i].margins.gainMargins.size());
+    for (size_t k = 0; k < alone.axes[i].margins.gainMargins.size(); ++k)
+      MAXQ_VERIFY_EQ(alone.axes[i].margins.gainMargins[k].db, r[1].axes[i].margins.gainMargins[k].db);
+    // On one branch: at each frequency the two phases differ by less than half a turn.
+    for (size_t k = 0; k < r[0].w.size(); k += 100)
+      QVERIFY(std::abs(r[0].axes[i].bode.phaseDeg[k] - r[1].axes[i].bode.phaseDeg[k]) < 180.0);
+  }
+  // An unreadable or missing overlay systems file is an error naming it.
+  try {
+    analyzeConfigurations({{a, ""}, {b, dir + "/Missing.Qdr"}}, nominal);
+    QFAIL("expected MaxqError");
+  } catch (const MaxqError& e) {
+    MAXQ_VERIFY_NE(std::string(e.what()).find("Doubled"), std::string::npos, e.what());
+  }
+}
+
+// Progress before every loop of every case, fractions increasing in [0, 1); returning false stops
+// before the next loop with an error that says how far it got.
+void TestLoopAnalysis::progressPerLoopAndCancelBetweenLoops() {
+  QdrFile q = decoupledProject();
+  LoopAnalysisSpec a = openLoopSpec("Open-Loop System", "first");
+  a.points = 500;
+  LoopAnalysisSpec b = openLoopSpec("Open-Loop System", "second");
+  b.points = 500;
+  std::vector<double> fractions;
+  std::vector<std::string> labels;
+  LoopAnalysisOptions o;
+  o.progress = [&](double f, const std::string& what) {
+    fractions.push_back(f);
+    labels.push_back(what);
+    return true;
+  };
+  analyzeConfigurations({{a, ""}, {b, ""}}, q, o);
+  MAXQ_VERIFY_EQ(fractions.size(), 6u);
+  for (size_t k = 0; k < fractions.size(); ++k) MAXQ_VERIFY_NEAR(fractions[k], k / 6.0, 1e-12);
+  MAXQ_VERIFY_EQ(labels[4], "Pitch loop of second");
+  int calls = 0;
+  o.progress = [&](double, const std::string&) { return ++calls < 5; };  // cancel at the 5th loop
+  try {
+    analyzeConfigurations({{a, ""}, {b, ""}}, q, o);
+    QFAIL("expected the cancelled run to throw");
+  } catch (const MaxqError& e) {
+    MAXQ_VERIFY_NE(std::string(e.what()).find("cancelled before the Pitch loop (1 of 3 loops done)"), std::string::npos,
+                   e.what());
+  }
+  MAXQ_VERIFY_EQ(calls, 5);
+}
+
+// An open loop cut at one interface: input k and output k pair up (same units); a flight-control
+// system (rad in, rad/s^2 out) does not, nor does a system with fewer signals than loops.
+void TestLoopAnalysis::openLoopPairing() {
+  StateSpace g = append({realize({{1.0}, {1, 1}}), realize({{1.0}, {1, 1}})});
+  g.title = "G";
+  g.inputs = {{"roll_demand", "rad/s^2"}, {"pitch_demand", "rad/s^2"}};
+  g.outputs = {{"roll_fcs", "rad/s^2"}, {"pitch_fcs", "rad/s^2"}};
+  MAXQ_VERIFY_EQ(openLoopPairingProblem(g, 2), "");
+  g.inputs[1] = {"theta_err", "rad"};
+  const std::string p = openLoopPairingProblem(g, 2);
+  MAXQ_VERIFY_NE(p.find("input 2 'theta_err (rad)' and output 2 'pitch_fcs (rad/s^2)'"), std::string::npos, p);
+  MAXQ_VERIFY_EQ(openLoopPairingProblem(g, 1), "");  // only the first pair takes part
+  MAXQ_VERIFY_NE(openLoopPairingProblem(g, 3).find("needs at least 3"), std::string::npos);
+  g.inputs[1].unit.clear();  // no units: nothing to contradict
+  MAXQ_VERIFY_EQ(openLoopPairingProblem(g, 2), "");
 }
 
 QTEST_GUILESS_MAIN(TestLoopAnalysis)
