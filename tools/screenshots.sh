@@ -39,7 +39,7 @@ NOMINAL=(--project "$EX" --inp Multi-Eng-RLB.Inp)
 shot main "$OUT/main_window.png" 4 "${NOMINAL[@]}"
 shot dialog "$OUT/select_files_dialog.png" 4 "${NOMINAL[@]}"
 shot nichols "$OUT/nichols_pane.png" ${NICHOLS_SETTLE:-20} "${NOMINAL[@]}" --system "Open-Loop System" \
-  --overlay Eng-Out-RLB.Qdr --overlay-system "Open-Loop System, Engine-9 Out" --overlay-name "engine 9 out" --axis 1
+  --overlay Eng-Out-RLB.Qdr --overlay-system "Open-Loop System, Engine-9 Out" --axis 1
 shot simulation "$OUT/simulation_pane.png" ${SIM_SETTLE:-30} --project "$EX" --inp Eng-Out-RLB.Inp \
   --dataset "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg" \
   --compare-inp Multi-Eng-RLB.Inp --compare-dataset "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"

@@ -132,11 +132,16 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
     QString dir = s.value("project/last").toString();
     // First start (or the last folder is gone): the user's copy of the bundled example.
     QString firstStartError;
+    const QString lastDir = dir;
     if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = firstStartProject(&firstStartError);
-    if (!dir.isEmpty())
-      openProject(dir);  // remembered as project/last
-    else
+    if (!dir.isEmpty() && openProject(dir)) {  // remembered as project/last
+      // The last input and systems files of that folder, when they are still there.
+      const QString inp = s.value("project/inp").toString(), qdr = s.value("project/qdr").toString();
+      if (m_session->projectDir() == lastDir && !inp.isEmpty() && QFileInfo::exists(QDir(lastDir).filePath(inp)))
+        m_session->selectFiles(inp, qdr.isEmpty() ? m_session->pairedQdrName(inp) : qdr);
+    } else if (dir.isEmpty()) {
       statusBar()->showMessage(tr("Could not copy the bundled example: %1").arg(firstStartError));
+    }
   }
 }
 
@@ -169,7 +174,9 @@ void MainWindow::buildMenus() {
   act(util, tr("Select Input and System Files..."), "actSelectFiles", [this] { selectFilesFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_O));
   util->addSeparator();
-  act(util, tr("Exit"), "actExit", [this] { close(); }, QKeySequence::Quit);
+  // Explicit keys: the standard keys (QKeySequence::Quit, HelpContents) are empty on some
+  // platforms (offscreen), so the uniqueness test would not see them.
+  act(util, tr("Exit"), "actExit", [this] { close(); }, QKeySequence(Qt::CTRL | Qt::Key_Q));
 
   QMenu* files = menuBar()->addMenu(tr("&File Management"));
   QMenu* inpMenu = files->addMenu(tr("Managing Input Files (.Inp)"));
@@ -221,15 +228,16 @@ void MainWindow::buildMenus() {
       QKeySequence(Qt::CTRL | Qt::Key_5));
 
   QMenu* view = menuBar()->addMenu(tr("&View Quad"));
+  // Ctrl+Q is Exit (QKeySequence::Quit); every shortcut is unique (tests/gui/test_gui_workbench).
   act(view, tr("View Systems File (.Qdr)"), "actViewQuad", [this] { openQdrViewer(); },
-      QKeySequence(Qt::CTRL | Qt::Key_Q));
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
 
   QMenu* help = menuBar()->addMenu(tr("&Help Files"));
   act(help, tr("About MaxQ"), "actAbout", [this] {
     QFile f(":/maxq/about.txt");
     QString text = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString("MaxQ");
     m_prompter->showMessage(MessageKind::Info, tr("About MaxQ"), text);
-  }, QKeySequence::HelpContents);
+  }, QKeySequence(Qt::Key_F1));
 }
 
 void MainWindow::updateTitle() {
@@ -278,6 +286,8 @@ void MainWindow::saveSettings() {
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
   s.setValue("project/last", m_session->projectDir());
+  s.setValue("project/inp", QFileInfo(m_session->inpPath()).fileName());
+  s.setValue("project/qdr", QFileInfo(m_session->qdrPath()).fileName());
   s.setValue("recent/files", m_recent);
 }
 

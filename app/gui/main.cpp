@@ -13,7 +13,7 @@
 //   maxq --version                   the version of project(MaxQ VERSION ...) in CMakeLists.txt
 //
 // Scene options:
-//   nichols:    --system TITLE [--overlay FILE.Qdr --overlay-system TITLE --overlay-name LEGEND]
+//   nichols:    --system TITLE [--overlay FILE.Qdr --overlay-system TITLE] (legends: the titles)
 //               [--axis N] (0 roll, 1 pitch, 2 yaw: the tab shown)
 //   simulation: --system TITLE (a step into its first input), or
 //               --dataset TITLE: the current input file's SIMULATION dataset run by the core

@@ -13,7 +13,8 @@
 //  * the input-file editor: modified marker, Save / Discard / Cancel on close and Exit, Process
 //    Dataset at Cursor asks before saving, a font that shows underscores;
 //  * file traps: the .Qdr follows the .Inp, one .Qdr list order, unique Matlab export names and
-//    a question before overwriting.
+//    a question before overwriting;
+//  * shortcuts unique; geometry and the last input and systems files restored from QSettings.
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -24,6 +25,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QListWidget>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -542,6 +545,49 @@ class TestGuiWorkbench : public QObject {
     QVERIFY(QString::fromUtf8(f.readAll()).contains("function [A,B,C,D] = existing"));
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
     QCOMPARE(p.pending(), 0);
+  }
+
+  // #12.7: no two actions share a shortcut (Ctrl+Q is Exit only); the window geometry and the
+  // last input and systems files round-trip through QSettings.
+  void shortcutsUniqueAndSettingsRoundTrip() {
+    {
+      ScriptedPrompter p;
+      MainWindow w(nullptr, &p, false);
+      QMap<QString, QString> owner;
+      int bound = 0;
+      for (QAction* a : w.findChildren<QAction*>())
+        for (const QKeySequence& k : a->shortcuts()) {
+          const QString key = k.toString(QKeySequence::PortableText);
+          QVERIFY2(!owner.contains(key), qPrintable(QString("%1 is bound to both %2 and %3")
+                                                        .arg(key, owner.value(key), a->objectName())));
+          owner[key] = a->objectName();
+          ++bound;
+        }
+      QVERIFY(bound >= 15);
+      QCOMPARE(owner.value("Ctrl+Q"), QString("actExit"));
+      QCOMPARE(owner.value("Ctrl+Shift+V"), QString("actViewQuad"));
+    }
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("MaxQWorkbenchTest");
+    QCoreApplication::setApplicationName("MaxQWorkbenchTest");
+    QSettings().clear();
+    QSettings().setValue("project/last", QFileInfo(m_project).absoluteFilePath());
+    ScriptedPrompter p;
+    {
+      MainWindow w(nullptr, &p, true);
+      QCOMPARE(w.session()->projectDir(), QFileInfo(m_project).absoluteFilePath());
+      QVERIFY(w.session()->selectFiles("Other.Inp", "Other.Qdr"));
+      w.resize(910, 630);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.close());
+    }
+    MainWindow again(nullptr, &p, true);
+    QCOMPARE(again.size(), QSize(910, 630));
+    QCOMPARE(QFileInfo(again.session()->inpPath()).fileName(), QString("Other.Inp"));
+    QCOMPARE(QFileInfo(again.session()->qdrPath()).fileName(), QString("Other.Qdr"));
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    QSettings().clear();
   }
 };
 
