@@ -1,5 +1,6 @@
 #include "plot_pane.hpp"
 
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -42,8 +43,15 @@ void PlotPane::setSpec(plot::PlotSpec spec) {
 
 std::vector<plot::DrawnPanel> PlotPane::drawn() const { return plot::describe(m_plot); }
 
+QString PlotPane::exportPathFor(const QString& path) {
+  // A name without an extension (or ending in '.') is a PNG: "pitch" -> "pitch.png".
+  QString p = path;
+  while (p.endsWith('.')) p.chop(1);
+  return QFileInfo(p).suffix().isEmpty() ? p + ".png" : p;
+}
+
 bool PlotPane::exportTo(const QString& path, int width, int height, QString* error) {
-  return plot::exportPlot(m_spec, m_plot, path, width, height, error);
+  return plot::exportPlot(m_spec, m_plot, exportPathFor(path), width, height, error);
 }
 
 void PlotPane::resetView() { plot::resetRanges(m_spec, m_plot); }

@@ -27,8 +27,10 @@ class PlotPane : public QWidget {
   const plot::PlotSpec& spec() const { return m_spec; }
   // What is drawn (panels, plottables, point counts, axis ranges), for tests.
   std::vector<plot::DrawnPanel> drawn() const;
-  // Exports to `path` (format by extension); error text in *error.
+  // Exports to `path` (format by extension: .png .pdf .svg .csv; no extension = PNG, written to
+  // exportPathFor(path)); error text in *error. The CSV is one block per data curve (toCsv).
   bool exportTo(const QString& path, int width, int height, QString* error);
+  static QString exportPathFor(const QString& path);
   void resetView();
   // The read-out text for a widget pixel, e.g. "frequency = 1.23 rad/s, magnitude = -3.1 dB".
   // On a Nichols chart: the nearest locus point (in pixels), "nominal: w = 2.75 rad/s (0.438 Hz),

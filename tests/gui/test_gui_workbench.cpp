@@ -14,7 +14,9 @@
 //    Dataset at Cursor asks before saving, a font that shows underscores;
 //  * file traps: the .Qdr follows the .Inp, one .Qdr list order, unique Matlab export names and
 //    a question before overwriting;
-//  * shortcuts unique; geometry and the last input and systems files restored from QSettings.
+//  * shortcuts unique; geometry and the last input and systems files restored from QSettings;
+//  * the analysis reports progress per loop and Cancel stops it between loops;
+//  * plot export without an extension writes a PNG; the CSV is one block per curve.
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -25,6 +27,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QSplitter>
@@ -588,6 +591,100 @@ class TestGuiWorkbench : public QObject {
     QCOMPARE(QFileInfo(again.session()->qdrPath()).fileName(), QString("Other.Qdr"));
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
     QSettings().clear();
+  }
+
+  // #12.12: Frequency Control Analysis reports progress per loop and configuration; Cancel takes
+  // effect between loops (before the last one) and opens no pane.
+  void analysisProgressPerLoopAndCancel() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    QVERIFY(w.session()->selectFiles("Test.Inp", "Test.Qdr"));
+    QStringList labels;
+    QList<double> fractions;
+    connect(w.session(), &Session::progress, this, [&](double f, const QString& what) {
+      labels << what;
+      fractions << f;
+    });
+    auto script = [&p] {
+      p.expectChoice("Test nominal: dataset 'Stability Analysis' of Test.Inp", "Configuration to analyse");
+      p.expectYesNo(true, "Overlay");
+      p.expectChoice("Test engine out: dataset 'Stability Analysis, Engine Out' of Other.Inp", "Configuration to overlay");
+    };
+    script();
+    QVERIFY(w.frequencyAnalysisFlow());
+    QVERIFY(w.session()->waitForIdle());
+    QApplication::processEvents();
+    QCOMPARE(labels, (QStringList{"Roll loop of Test nominal", "Pitch loop of Test nominal", "Yaw loop of Test nominal",
+                                  "Roll loop of Test engine out", "Pitch loop of Test engine out",
+                                  "Yaw loop of Test engine out"}));
+    for (int k = 0; k < fractions.size(); ++k) QVERIFY(std::abs(fractions[k] - k / 6.0) < 1e-12);
+    FrequencyAnalysisPane* done = w.lastAnalysis();
+    QVERIFY(done);
+    const int tabs = w.tabs()->count();
+    // Cancel as soon as the run starts: it stops between loops, before the last one.
+    labels.clear();
+    script();
+    QVERIFY(w.frequencyAnalysisFlow());
+    w.session()->cancel();
+    QVERIFY(w.session()->waitForIdle());
+    QApplication::processEvents();
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    QVERIFY2(labels.size() < 6, qPrintable(labels.join(" | ")));
+    QVERIFY2(w.session()->lastFailure().contains("cancelled before the"), qPrintable(w.session()->lastFailure()));
+    QCOMPARE(w.lastAnalysis(), done);
+    QCOMPARE(w.tabs()->count(), tabs);
+  }
+
+  // #12.9: a plot exported without an extension is a PNG; the CSV is one block per data curve
+  // ("# panel,curve,x,y", a header "panel,curve,x label,y label", x,y rows, a blank line).
+  void plotExportDefaultsToPngAndCsvBlocks() {
+    plot::PlotSpec spec;
+    plot::PlotPanel& panel = spec.addPanel("Attitude");
+    panel.x.label = "t (s)";
+    panel.y.label = "(deg)";
+    panel.curves.push_back(plot::PlotCurve::of("theta", {0, 1, 2, 3}, {0, 1, 4, 9}));
+    panel.curves.push_back(plot::PlotCurve::of("psi", {0, 2}, {1, -1}));
+    ScriptedPrompter p;
+    PlotPane pane(&p);
+    pane.setSpec(spec);
+    pane.resize(640, 480);
+    const QString stem = m_tmp.filePath("exported");
+    p.expectFile(stem, "Export Plot");
+    auto* button = pane.findChild<QPushButton*>("exportPlot");
+    QVERIFY(button);
+    button->click();
+    QVERIFY2(p.errors().isEmpty(), qPrintable(p.errors().join("\n")));
+    QCOMPARE(p.pending(), 0);
+    QVERIFY(!QFileInfo::exists(stem));
+    QFile png(stem + ".png");
+    QVERIFY(png.open(QIODevice::ReadOnly));
+    QCOMPARE(png.read(8), QByteArray("\x89PNG\r\n\x1a\n", 8));
+    QCOMPARE(PlotPane::exportPathFor("a."), QString("a.png"));
+    QCOMPARE(PlotPane::exportPathFor("a.svg"), QString("a.svg"));
+    // CSV blocks
+    QString err;
+    QVERIFY2(pane.exportTo(m_tmp.filePath("exported.csv"), 640, 480, &err), qPrintable(err));
+    QFile csv(m_tmp.filePath("exported.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QStringList blocks = QString::fromUtf8(csv.readAll()).split("\n\n", Qt::SkipEmptyParts);
+    QCOMPARE(blocks.size(), 2);
+    const QList<int> sizes{4, 2};
+    const QStringList names{"theta", "psi"};
+    for (int b = 0; b < 2; ++b) {
+      const QStringList lines = blocks[b].split('\n', Qt::SkipEmptyParts);
+      QCOMPARE(lines.value(0), QString("# panel,curve,x,y"));
+      QCOMPARE(lines.value(1), QString("Attitude,%1,t (s),(deg)").arg(names[b]));
+      QCOMPARE(lines.size(), 2 + sizes[b]);
+      for (int r = 2; r < lines.size(); ++r) {
+        const QStringList f = lines[r].split(',');
+        QCOMPARE(f.size(), 2);
+        bool okX = false, okY = false;
+        f[0].toDouble(&okX);
+        f[1].toDouble(&okY);
+        QVERIFY(okX && okY);
+      }
+    }
   }
 };
 
