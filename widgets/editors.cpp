@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "analysis/frequency_response.hpp"
+#include "common/text.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
 
@@ -331,9 +332,11 @@ void QdrViewer::showRow(int row) {
   }
   const QdrFile::Entry& e = entries[static_cast<size_t>(row)];
   if (auto* s = std::get_if<StateSpace>(&e)) {
-    m_summary->setText(tr("<b>%1</b><br>%2 inputs, %3 outputs, %4 states")
-                           .arg(QString::fromStdString(s->title).toHtmlEscaped())
-                           .arg(s->ninputs()).arg(s->noutputs()).arg(s->nstates()));
+    m_summary->setText(tr("<b>%1</b><br>%2, %3, %4")
+                           .arg(QString::fromStdString(s->title).toHtmlEscaped(),
+                                QString::fromStdString(countOf(s->ninputs(), "input")),
+                                QString::fromStdString(countOf(s->noutputs(), "output")),
+                                QString::fromStdString(countOf(s->nstates(), "state"))));
     fillMatrix(m_tables[0], s->A, &s->states, &s->states);
     fillMatrix(m_tables[1], s->B, &s->states, &s->inputs);
     fillMatrix(m_tables[2], s->C, &s->outputs, &s->states);

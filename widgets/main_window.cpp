@@ -16,12 +16,15 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <qcustomplot.h>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 #include <thread>
 
 #include "analysis_panes.hpp"
+#include "common/version.hpp"
+#include "sim/integrator_options.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
 #include "first_start.hpp"
@@ -71,12 +74,12 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
     m_tabs->removeTab(i);
     w->deleteLater();
   });
-  auto* welcome = new QLabel(tr("<h2>MaxQ</h2><p>Launch-vehicle flight-control analysis.</p>"
-                                "<p>Program Functions &gt; Flight Vehicle/Spacecraft Modeling Tools &gt; "
-                                "Flight Vehicle State-Space to start, or File Management &gt; "
-                                "Managing Input Files to edit and run the input datasets.</p>"));
+  auto* welcome = new QLabel;
+  welcome->setObjectName("startPage");
   welcome->setAlignment(Qt::AlignCenter);
   welcome->setWordWrap(true);
+  welcome->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  m_welcome = welcome;
   m_tabs->addTab(welcome, tr("Start"));
   setCentralWidget(m_tabs);
 
@@ -234,13 +237,36 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help Files"));
   act(help, tr("About MaxQ"), "actAbout", [this] {
-    QFile f(":/maxq/about.txt");
-    QString text = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString("MaxQ");
-    m_prompter->showMessage(MessageKind::Info, tr("About MaxQ"), text);
+    m_prompter->showMessage(MessageKind::Info, tr("About MaxQ"), aboutText());
   }, QKeySequence(Qt::Key_F1));
 }
 
+QString MainWindow::aboutText() {
+  QFile f(":/maxq/about.txt");
+  const QString blurb = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()).trimmed() : QString("MaxQ");
+  return tr("%1\n\nVersion %2\n\nLibraries: Qt %3 (run time %4), Eigen %5.%6.%7, QCustomPlot %8, SUNDIALS %9 "
+            "(CVODE).\n\nLicence: GNU General Public License, version 3 (the LICENSE file).")
+      .arg(blurb, QString::fromUtf8(kVersion), QString::fromUtf8(QT_VERSION_STR), QString::fromUtf8(qVersion()))
+      .arg(EIGEN_WORLD_VERSION)
+      .arg(EIGEN_MAJOR_VERSION)
+      .arg(EIGEN_MINOR_VERSION)
+      .arg(QString::fromUtf8(QCUSTOMPLOT_VERSION_STR), QString::fromStdString(sundialsVersion()));
+}
+
 void MainWindow::updateTitle() {
+  // The Start page names the project folder and the current files.
+  QString files;
+  if (!m_session->projectDir().isEmpty())
+    files = tr("<p>Project folder: <b>%1</b><br>Input file: %2<br>Systems file: %3</p>")
+                .arg(QDir::toNativeSeparators(m_session->projectDir()).toHtmlEscaped(),
+                     m_session->inpPath().isEmpty() ? tr("(none)") : QFileInfo(m_session->inpPath()).fileName().toHtmlEscaped(),
+                     m_session->qdrPath().isEmpty() ? tr("(none)") : QFileInfo(m_session->qdrPath()).fileName().toHtmlEscaped());
+  else
+    files = tr("<p>No project folder: Utilities &gt; Select Project Folder.</p>");
+  m_welcome->setText(tr("<h2>MaxQ</h2><p>Launch-vehicle flight-control analysis.</p>") + files +
+                     tr("<p>Program Functions &gt; Flight Vehicle/Spacecraft Modeling Tools &gt; "
+                        "Flight Vehicle State-Space to start, or File Management &gt; "
+                        "Managing Input Files to edit and run the input datasets.</p>"));
   QString t = "MaxQ";
   if (!m_session->projectDir().isEmpty()) t += " - " + QFileInfo(m_session->projectDir()).fileName();
   if (!m_session->inpPath().isEmpty()) t += " - " + QFileInfo(m_session->inpPath()).fileName();
@@ -505,8 +531,8 @@ bool MainWindow::exportMatlabFlow() {
     for (const QString& t : targets)
       if (QFileInfo::exists(t)) existing << QFileInfo(t).fileName();
     if (!existing.isEmpty() &&
-        !m_prompter->askYesNo(dlg.windowTitle(), tr("%1 already exists in %2.\nReplace it?")
-                                                     .arg(existing.join(", "), QDir(m_session->projectDir()).dirName())))
+        m_session->askReplace(dlg.windowTitle(), existing.size() == 1 ? tr("File") : tr("Files"), existing.join(", "),
+                              tr("project folder %1").arg(QDir(m_session->projectDir()).dirName()), false) != 0)
       return false;
   }
   return m_session->runJob(QString("Export to Matlab: %1").arg(QString::fromStdString(o.fileName)),
@@ -680,7 +706,7 @@ bool MainWindow::frequencyAnalysisFlow() {
       [this, result, first](bool ok) {
         if (!ok) return;
         auto* pane = new FrequencyAnalysisPane(m_prompter, std::move(*result), this);
-        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Analysis: %1").arg(first)));
+        m_tabs->setCurrentIndex(m_tabs->addTab(pane, resultTabTitle(tr("Analysis: %1").arg(first), m_session->qdrPath())));
         m_lastAnalysis = pane;
       });
 }
@@ -739,7 +765,7 @@ bool MainWindow::sweepFlow() {
       [this, model, table, t = titles[i]](bool ok) {
         if (!ok) return;
         auto* pane = new SweepPane(m_prompter, model, *table, this);
-        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Sweep: %1").arg(t)));
+        m_tabs->setCurrentIndex(m_tabs->addTab(pane, resultTabTitle(tr("Sweep: %1").arg(t), m_session->inpPath())));
       });
 }
 
@@ -906,7 +932,8 @@ bool MainWindow::trimFlow() {
       [this, run, title](bool ok) {
         if (!ok) return;
         auto* pane = new TrimPane(*run, this);
-        m_tabs->setCurrentIndex(m_tabs->addTab(pane, tr("Trim: %1").arg(QString::fromStdString(title))));
+        m_tabs->setCurrentIndex(
+            m_tabs->addTab(pane, resultTabTitle(tr("Trim: %1").arg(QString::fromStdString(title)), m_session->inpPath())));
         if (run->trajectory.empty()) return;
         // Trim histories along the trajectory: gimbals, throttles, authority ratios.
         auto hist = std::make_shared<SimResult>();
@@ -1028,10 +1055,24 @@ QdrViewer* MainWindow::openQdrViewer() {
   return v;
 }
 
+QString MainWindow::resultTabTitle(const QString& base, const QString& file) const {
+  // The file the result comes from, then a number when the title is still taken.
+  const QString name = QFileInfo(file).fileName();
+  const QString withFile = name.isEmpty() || base.contains(name) ? base : tr("%1 [%2]").arg(base, name);
+  auto taken = [this](const QString& t) {
+    for (int i = 0; i < m_tabs->count(); ++i)
+      if (m_tabs->tabText(i) == t) return true;
+    return false;
+  };
+  QString title = withFile;
+  for (int k = 2; taken(title); ++k) title = tr("%1 (%2)").arg(withFile).arg(k);
+  return title;
+}
+
 PlotPane* MainWindow::openPlot(const plot::PlotSpec& spec, const QString& tabTitle) {
   auto* pane = new PlotPane(m_prompter, this);
   pane->setSpec(spec);
-  m_tabs->setCurrentIndex(m_tabs->addTab(pane, tabTitle));
+  m_tabs->setCurrentIndex(m_tabs->addTab(pane, resultTabTitle(tabTitle, m_session->qdrPath())));
   return pane;
 }
 

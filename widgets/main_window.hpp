@@ -14,6 +14,8 @@
 #include "plot_spec.hpp"
 
 class QDialog;
+class QDockWidget;
+class QLabel;
 class QListWidget;
 class QMenu;
 class QProgressBar;
@@ -41,7 +43,7 @@ class MainWindow : public QMainWindow {
   // The Diagnostics dock: the last run's messages under a header row naming the run and its time
   // (row 0); hidden while there is nothing to show, reopened when a run fails.
   QListWidget* diagnosticsList() const { return m_diagList; }
-  class QDockWidget* diagnosticsDock() const { return m_diagDock; }
+  QDockWidget* diagnosticsDock() const { return m_diagDock; }
   QAction* action(const QString& objectName) const;  // menu actions by objectName
 
   using DialogHook = std::function<int(QDialog*)>;  // returns the dialog result
@@ -89,6 +91,11 @@ class MainWindow : public QMainWindow {
   QdrViewer* openQdrViewer();
   PlotPane* openPlot(const plot::PlotSpec& spec, const QString& tabTitle);
   void openDiagnostic(int row);
+  // A result tab's title: `base` with the name of the file it comes from ("Analysis: X
+  // [Multi-Eng-RLB.Qdr]"), numbered "(2)", "(3)" when a tab already has it.
+  QString resultTabTitle(const QString& base, const QString& file) const;
+  // Help > About: the version, the libraries with their versions, the licence.
+  static QString aboutText();
 
  protected:
   void closeEvent(class QCloseEvent* event) override;
@@ -106,7 +113,8 @@ class MainWindow : public QMainWindow {
   Session* m_session;
   QTabWidget* m_tabs;
   QListWidget* m_diagList;
-  class QDockWidget* m_diagDock = nullptr;
+  QLabel* m_welcome = nullptr;
+  QDockWidget* m_diagDock = nullptr;
   QProgressBar* m_progress;
   QMenu* m_recentMenu = nullptr;
   QStringList m_recent;

@@ -179,14 +179,28 @@ bool Session::waitForIdle(int timeoutMs) {
   return true;
 }
 
+int Session::askReplace(const QString& dialogTitle, const QString& kind, const QString& name, const QString& where,
+                        bool offerRename) const {
+  if (!m_prompter) return -1;
+  QStringList options{tr("Replace")};
+  if (offerRename) options << tr("Save under another name");
+  options << tr("Cancel");
+  const int c = m_prompter->choose(dialogTitle,
+                                   tr("%1 '%2' is already in %3.\nReplace it%4?")
+                                       .arg(kind, name, where, offerRename ? tr(", or save it under another name") : QString()),
+                                   options, 0);
+  if (c == 0) return 0;
+  if (offerRename && c == 1) return 1;
+  return -1;
+}
+
 bool Session::askOverwriteOnMainThread(const std::string& kind, const std::string& title) {
   bool answer = false;
   auto ask = [&] {
-    answer = m_prompter &&
-             m_prompter->askYesNo(tr("Replace?"),
-                                  tr("The %1 '%2' already exists in systems file %3.\nReplace it?")
-                                      .arg(QString::fromStdString(kind), QString::fromStdString(title),
-                                           QFileInfo(m_qdrPath).fileName()));
+    QString k = QString::fromStdString(kind);
+    if (!k.isEmpty()) k[0] = k[0].toUpper();
+    answer = askReplace(tr("Replace?"), k, QString::fromStdString(title),
+                        tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), false) == 0;
   };
   if (QThread::currentThread() == thread()) ask();
   else QMetaObject::invokeMethod(this, ask, Qt::BlockingQueuedConnection);
@@ -335,12 +349,7 @@ bool Session::saveSystem(StateSpace system) {
   if (m_busy) return false;
   QString title = QString::fromStdString(system.title);
   while (m_qdr.findSystem(title.toStdString())) {
-    const int c = m_prompter ? m_prompter->choose(tr("Save System"),
-                                                  tr("System '%1' is already in systems file %2.\n"
-                                                     "Replace it, or save it under a different name?")
-                                                      .arg(title, QFileInfo(m_qdrPath).fileName()),
-                                                  {tr("Replace"), tr("Save under another name"), tr("Cancel")})
-                             : 2;
+    const int c = askReplace(tr("Save System"), tr("System"), title, tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
     if (c == 0) break;
     if (c != 1) return false;
     auto name = m_prompter->getText(tr("Save System"), tr("New system title:"), uniqueName(title, true));
@@ -356,12 +365,7 @@ bool Session::saveMatrix(NamedMatrix matrix) {
   if (m_busy) return false;
   QString name = QString::fromStdString(matrix.name);
   while (m_qdr.findMatrix(name.toStdString())) {
-    const int c = m_prompter ? m_prompter->choose(tr("Save Matrix"),
-                                                  tr("Matrix '%1' is already in systems file %2.\n"
-                                                     "Replace it, or save it under a different name?")
-                                                      .arg(name, QFileInfo(m_qdrPath).fileName()),
-                                                  {tr("Replace"), tr("Save under another name"), tr("Cancel")})
-                             : 2;
+    const int c = askReplace(tr("Save Matrix"), tr("Matrix"), name, tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
     if (c == 0) break;
     if (c != 1) return false;
     auto n = m_prompter->getText(tr("Save Matrix"), tr("New matrix name:"), name + "_2");

@@ -95,6 +95,12 @@ class Session : public QObject {
   // Saves a system / matrix produced by a dialog. When the title exists the Prompter offers
   // "Replace", "Save under another name" (asks for the name) or "Cancel". Saves the file.
   bool saveSystem(StateSpace system);
+  // The one "already exists" question of the workbench (saving a system or matrix, a processor
+  // run replacing an entry, an export replacing a file): "<kind> '<name>' is already in <where>.
+  // Replace it?" with the options "Replace", ("Save under another name",) "Cancel". Returns 0 to
+  // replace, 1 for another name, -1 to cancel (also without a Prompter).
+  int askReplace(const QString& dialogTitle, const QString& kind, const QString& name, const QString& where,
+                 bool offerRename) const;
   bool saveMatrix(NamedMatrix matrix);
   bool saveQdr();
 

@@ -1,5 +1,7 @@
 #include "tf_dialog.hpp"
 
+#include "common/text.hpp"
+
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -188,8 +190,10 @@ bool TfInterconnectionDialog::run() {
       });
   if (!started || !m_session->waitForIdle()) return false;
   m_result = *result;
-  m_status->setText(m_result ? tr("Run: %1 inputs, %2 outputs, %3 states")
-                                   .arg(m_result->ninputs()).arg(m_result->noutputs()).arg(m_result->nstates())
+  m_status->setText(m_result ? tr("Run: %1, %2, %3")
+                                   .arg(QString::fromStdString(countOf(m_result->ninputs(), "input")),
+                                        QString::fromStdString(countOf(m_result->noutputs(), "output")),
+                                        QString::fromStdString(countOf(m_result->nstates(), "state")))
                              : tr("Run failed: see the Diagnostics pane"));
   return m_result.has_value();
 }

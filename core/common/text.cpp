@@ -226,4 +226,12 @@ bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
   return normalizeTextEncoding(text, path, diag);
 }
 
+std::string countOf(long long n, std::string_view noun, std::string_view plural) {
+  std::string out = std::to_string(n) + " ";
+  if (n == 1) out += noun;
+  else if (!plural.empty()) out += plural;
+  else out += std::string(noun) + "s";
+  return out;
+}
+
 }  // namespace maxq

@@ -28,6 +28,10 @@ std::vector<std::string> splitTrimmed(const std::string& text, char separator);
 // whole hostile line or raw binary.
 std::string quoteForMessage(std::string_view s, std::size_t maxChars = 60);
 
+// "1 output", "3 outputs", "0 states": the count and the noun, with an "s" unless the count is 1
+// (`plural` when the noun does not take an "s").
+std::string countOf(long long n, std::string_view noun, std::string_view plural = {});
+
 // UTF-8 policy (docs/limits.md): input files are UTF-8 or ASCII; a UTF-8 byte order mark is
 // accepted and removed; UTF-16 (byte order mark FF FE / FE FF, or NUL bytes) is rejected.
 bool isValidUtf8(std::string_view s);

@@ -5,6 +5,8 @@
 
 #include "common/diagnostics.hpp"
 
+#include <sundials/sundials_config.h>
+
 namespace maxq {
 
 namespace {
@@ -38,5 +40,7 @@ std::string methodName(IntegratorOptions::Method m) {
   }
   return "?";
 }
+
+std::string sundialsVersion() { return SUNDIALS_VERSION; }
 
 }  // namespace maxq

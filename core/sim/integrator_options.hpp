@@ -22,6 +22,9 @@
 
 namespace maxq {
 
+// The SUNDIALS (CVODE) version the core was built with, e.g. "6.4.1" (for the About box).
+std::string sundialsVersion();
+
 struct IntegratorOptions {
   // Exact: no CVODE; the matrix-exponential stepper of simulator.hpp ("Exact method"), exact for
   // the linear dynamics between events up to rounding; tolerances and step options are unused.

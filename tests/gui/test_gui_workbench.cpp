@@ -16,7 +16,9 @@
 //    a question before overwriting;
 //  * shortcuts unique; geometry and the last input and systems files restored from QSettings;
 //  * the analysis reports progress per loop and Cancel stops it between loops;
-//  * plot export without an extension writes a PNG; the CSV is one block per curve.
+//  * plot export without an extension writes a PNG; the CSV is one block per curve;
+//  * small things: one "already exists" question, "1 output", result tabs with their file name,
+//    the About box, the Start page's project folder.
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -26,6 +28,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
@@ -42,6 +45,8 @@
 #include <cmath>
 
 #include "analysis_panes.hpp"
+#include "common/text.hpp"
+#include "common/version.hpp"
 #include "cli_run.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
@@ -139,6 +144,17 @@ class TestGuiWorkbench : public QObject {
                   "Good export\n"
                   "System Title : Open-Loop System\n"
                   "File Name    : openloop.m\n"
+                  "-----------------------------------------\n"
+                  "SYSTEM OF TRANSFER FUNCTIONS ......\n"
+                  "Lag\n"
+                  "Continuous\n"
+                  "TF 1 : Lag\n"
+                  "  Numerator   : 1.0\n"
+                  "  Denominator : 1.0  1.0\n"
+                  "Input 1 -> TF 1 {Lag}, Gain : 1.0\n"
+                  "TF 1 {Lag} -> Output 1, Gain : 1.0\n"
+                  "Input 1 Name : u (rad)\n"
+                  "Output 1 Name : y (rad)\n"
                   "-----------------------------------------\n");
     writeText(QDir(m_project).filePath("Other.Inp"),
               fcaDataset("Stability Analysis, Engine Out", "Test engine out", "Open-Loop System, Engine Out"));
@@ -534,14 +550,14 @@ class TestGuiWorkbench : public QObject {
       return int(QDialog::Accepted);
     };
     w.setDialogHook(exportTo);
-    p.expectYesNo(false, "existing.m already exists");
+    p.expectChoice("Cancel", "File 'existing.m' is already in project folder project");
     QVERIFY(!w.exportMatlabFlow());
     QVERIFY(w.session()->waitForIdle());
     QFile f(target);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(QString::fromUtf8(f.readAll()), QString("% keep me\n"));
     f.close();
-    p.expectYesNo(true, "existing.m already exists");
+    p.expectChoice("Replace", "File 'existing.m' is already in project folder project");
     QVERIFY(w.exportMatlabFlow());
     QVERIFY(w.session()->waitForIdle());
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -685,6 +701,62 @@ class TestGuiWorkbench : public QObject {
         QVERIFY(okX && okY);
       }
     }
+  }
+
+  // #12.13: one "already exists" question everywhere; "1 output"; result tabs name their file
+  // and never repeat a title; the About box gives the version, libraries and licence; the Start
+  // page names the project folder and files.
+  void smallThings() {
+    ScriptedPrompter p;
+    MainWindow w(nullptr, &p, false);
+    QVERIFY(w.openProject(m_project));
+    QVERIFY(w.session()->selectFiles("Test.Inp", "Test.Qdr"));
+    // The Start page.
+    auto* start = w.findChild<QLabel*>("startPage");
+    QVERIFY(start);
+    QVERIFY2(start->text().contains(QDir::toNativeSeparators(QFileInfo(m_project).absoluteFilePath())), qPrintable(start->text()));
+    QVERIFY(start->text().contains("Test.Inp") && start->text().contains("Test.Qdr"));
+    // A processor run that would replace a system, and saving a system under an existing title:
+    // the same question, the same options (without renaming for the run).
+    QVERIFY(w.session()->runDataset("SYSTEM OF TRANSFER FUNCTIONS", "Lag"));
+    QVERIFY(w.session()->waitForIdle());
+    QVERIFY2(w.session()->qdr().findSystem("Lag"), w.session()->diagnostics().toString().c_str());
+    p.expectChoice("Cancel", "System 'Lag' is already in systems file Test.Qdr");
+    QVERIFY(w.session()->runDataset("SYSTEM OF TRANSFER FUNCTIONS", "Lag"));
+    QVERIFY(w.session()->waitForIdle());
+    p.expectChoice("Cancel", "System 'Lag' is already in systems file Test.Qdr");
+    QVERIFY(!w.session()->saveSystem(*w.session()->qdr().findSystem("Lag")));
+    QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
+    QCOMPARE(p.pending(), 0);
+    QStringList asked;
+    for (const QString& q : p.questions())
+      if (q.contains("already")) asked << q.section(": ", 1).section('\n', 0, 0);
+    QCOMPARE(asked, (QStringList{"System 'Lag' is already in systems file Test.Qdr.",
+                                 "System 'Lag' is already in systems file Test.Qdr."}));
+    // "1 input, 1 output, 1 state" in the systems viewer.
+    QdrViewer* viewer = w.openQdrViewer();
+    QVERIFY(viewer->showEntry("Lag"));
+    auto* summary = viewer->findChild<QLabel*>();
+    bool found = false;
+    for (QLabel* l : viewer->findChildren<QLabel*>())
+      if (l->text().contains("1 input, 1 output, 1 state")) found = true;
+    QVERIFY2(found, summary ? qPrintable(summary->text()) : "no label");
+    // Result tabs: the file name, and a number for a repeated title.
+    plot::PlotSpec spec;
+    spec.addPanel("p").curves.push_back(plot::PlotCurve::of("a", {0, 1}, {0, 1}));
+    PlotPane* first = w.openPlot(spec, "Sigma: Lag");
+    PlotPane* second = w.openPlot(spec, "Sigma: Lag");
+    QCOMPARE(w.tabs()->tabText(w.tabs()->indexOf(first)), QString("Sigma: Lag [Test.Qdr]"));
+    QCOMPARE(w.tabs()->tabText(w.tabs()->indexOf(second)), QString("Sigma: Lag [Test.Qdr] (2)"));
+    // About.
+    w.action("actAbout")->trigger();
+    QVERIFY(!p.messages().empty());
+    const QString about = p.messages().back().text;
+    for (const QString& part : {QString("Version ") + kVersion, QString("Qt ") + QT_VERSION_STR, QString("Eigen 3."),
+                                QString("QCustomPlot 2."), QString("SUNDIALS "), QString("GNU General Public License, version 3")})
+      QVERIFY2(about.contains(part), qPrintable(part + " not in: " + about));
+    QCOMPARE(QString::fromStdString(countOf(1, "output")), QString("1 output"));
+    QCOMPARE(QString::fromStdString(countOf(3, "output")), QString("3 outputs"));
   }
 };
 
