@@ -117,7 +117,15 @@ void drawPlot(const PlotSpec& spec, QCustomPlot* plot) {
     QCPLegend* legend = nullptr;
     if (panel.legend && panel.dataCurveCount() + 1 > 1) {
       legend = new QCPLegend;
-      rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+      if (spec.legendsBeside) {
+        // Beside the plot area (column 1 of the panel's row): it never covers the axes or the
+        // ends of the curves.
+        plot->plotLayout()->addElement(row - 1, 1, legend);
+        legend->setMaximumSize(220, QWIDGETSIZE_MAX);
+        legend->setProperty("maxqPanel", QVariant::fromValue(reinterpret_cast<quintptr>(rect)));
+      } else {
+        rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+      }
       legend->setLayer("legend");
       legend->setFont(QFont("DejaVu Sans", 8));
       legend->setBrush(QBrush(QColor(255, 255, 255, 220)));
@@ -172,6 +180,57 @@ void drawPlot(const PlotSpec& spec, QCustomPlot* plot) {
     }
     fitAxis(xAxis, panel.x, panel, true);
     fitAxis(yAxis, panel.y, panel, false);
+    for (const PlotMark& m : spec.marks) {
+      const QColor color(m.x1 > m.x0 ? "#d62728" : "#404040");
+      if (m.x1 > m.x0) {
+        auto* band = new QCPItemRect(plot);
+        band->setClipAxisRect(rect);
+        band->setClipToAxisRect(true);
+        band->topLeft->setAxes(xAxis, yAxis);
+        band->bottomRight->setAxes(xAxis, yAxis);
+        band->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
+        band->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        band->bottomRight->setTypeX(QCPItemPosition::ptPlotCoords);
+        band->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        band->topLeft->setAxisRect(rect);
+        band->bottomRight->setAxisRect(rect);
+        band->topLeft->setCoords(m.x0, 0.0);
+        band->bottomRight->setCoords(m.x1, 1.0);
+        band->setPen(Qt::NoPen);
+        band->setBrush(QColor(color.red(), color.green(), color.blue(), 40));
+        band->setObjectName(QString::fromStdString(m.text));
+      } else {
+        auto* line = new QCPItemStraightLine(plot);
+        line->setClipAxisRect(rect);
+        line->setClipToAxisRect(true);
+        line->point1->setAxes(xAxis, yAxis);
+        line->point2->setAxes(xAxis, yAxis);
+        line->point1->setCoords(m.x0, 0.0);
+        line->point2->setCoords(m.x0, 1.0);
+        line->setPen(QPen(color, 1.0, Qt::DashLine));
+        line->setObjectName(QString::fromStdString(m.text));
+      }
+    }
+  }
+  if (spec.legendsBeside && plot->plotLayout()->columnCount() > 1) {
+    plot->plotLayout()->setColumnStretchFactor(0, 1.0);
+    plot->plotLayout()->setColumnStretchFactor(1, 0.001);  // the legends take only their own width
+  }
+  // One time axis: zoom and pan on a panel move every panel of the figure.
+  if (spec.linkX) {
+    const auto linked = panelRects(plot);
+    auto busy = std::make_shared<bool>(false);  // no echo back to the panel that moved
+    for (QCPAxisRect* r : linked) {
+      QCPAxis* source = r->axis(QCPAxis::atBottom);
+      QObject::connect(source, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot,
+                       [linked, source, busy](const QCPRange& range) {
+                         if (*busy) return;
+                         *busy = true;
+                         for (QCPAxisRect* other : linked)
+                           if (other->axis(QCPAxis::atBottom) != source) other->axis(QCPAxis::atBottom)->setRange(range);
+                         *busy = false;
+                       });
+    }
   }
   // Align the left edges of stacked panels so their x axes line up.
   auto rects = panelRects(plot);
@@ -247,6 +306,10 @@ std::vector<DrawnPanel> describe(QCustomPlot* plot) {
     }
     for (QCPLayoutElement* e : r->insetLayout()->elements(false))
       if (auto* leg = qobject_cast<QCPLegend*>(e)) d.legendItems += leg->itemCount();
+    for (QCPLayoutElement* e : plot->plotLayout()->elements(false))  // legends beside the panel
+      if (auto* leg = qobject_cast<QCPLegend*>(e);
+          leg && leg->property("maxqPanel").value<quintptr>() == reinterpret_cast<quintptr>(r))
+        d.legendItems += leg->itemCount();
     out.push_back(d);
   }
   return out;

@@ -251,6 +251,16 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
       }
     }
   }
+  // Events of the first run on every panel: model switches, limit episodes.
+  if (!runs.empty() && runs.front().result) {
+    const SimResult& r = *runs.front().result;
+    for (const PhaseSwitch& sw : r.switches)
+      spec.marks.push_back({sw.time, sw.time, "switch to " + sw.to});
+    for (const LimitEvent& e : r.limitEvents)
+      spec.marks.push_back({e.start, e.end, e.channel + (e.upper ? " at upper limit" : " at lower limit")});
+  }
+  spec.linkX = true;
+  spec.legendsBeside = true;
   return spec;
 }
 

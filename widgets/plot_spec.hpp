@@ -83,10 +83,20 @@ struct PlotPanel {
 
 enum class PlotKind { Generic, Nichols, Bode, Sigma, TimeHistory };
 
+// An event marked on every panel at the same x (time): a line when x0 == x1 (e.g. the model
+// switch at 8 s), a band from x0 to x1 otherwise (e.g. an actuator at its limit).
+struct PlotMark {
+  double x0 = 0.0, x1 = 0.0;
+  std::string text;
+};
+
 struct PlotSpec {
   std::string title;
   PlotKind kind = PlotKind::Generic;
   std::vector<PlotPanel> panels;  // stacked top to bottom; an empty spec draws nothing
+  std::vector<PlotMark> marks;    // drawn on every panel
+  bool linkX = false;             // one x range for every panel: zoom and pan move them together
+  bool legendsBeside = false;     // each panel's legend right of its plot area, not inside it
 
   PlotPanel& addPanel(std::string title = {});
   // Empty when consistent, else e.g. "panel 1 curve 'nominal': x has 10 points, y has 9".

@@ -18,7 +18,8 @@
 //  * the analysis reports progress per loop and Cancel stops it between loops;
 //  * plot export without an extension writes a PNG; the CSV is one block per curve;
 //  * small things: one "already exists" question, "1 output", result tabs with their file name,
-//    the About box, the Start page's project folder.
+//    the About box, the Start page's project folder;
+//  * time histories: legends beside the panels, events marked on every panel, one time axis.
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -52,7 +53,10 @@
 #include "editors.hpp"
 #include "linear/state_space.hpp"
 #include "main_window.hpp"
+#include "plot_builders.hpp"
 #include "plot_pane.hpp"
+#include "sim/simulator.hpp"
+#include <qcustomplot.h>
 #include "prompter.hpp"
 #include "session.hpp"
 
@@ -757,6 +761,85 @@ class TestGuiWorkbench : public QObject {
       QVERIFY2(about.contains(part), qPrintable(part + " not in: " + about));
     QCOMPARE(QString::fromStdString(countOf(1, "output")), QString("1 output"));
     QCOMPARE(QString::fromStdString(countOf(3, "output")), QString("3 outputs"));
+  }
+
+  // #12.8: time-history panes: each legend lies outside its panel's plot rectangle; the model
+  // switch and the limit episodes are marked on every panel; zoom and pan of the time axis move
+  // every panel together.
+  void timeHistoryLegendsEventsAndLinkedTime() {
+    SimResult run;
+    run.columns = {{"theta", "rad"}, {"q", "rad/s"}, {"dp_9", "rad"}};
+    const int n = 401;
+    run.t.resize(n);
+    run.y.resize(n, 3);
+    for (int i = 0; i < n; ++i) {
+      run.t(i) = 0.05 * i;
+      for (int j = 0; j < 3; ++j) run.y(i, j) = std::sin(0.3 * (j + 1) * run.t(i));
+    }
+    PhaseSwitch sw;
+    sw.time = 8.0;
+    sw.from = "nominal";
+    sw.to = "engine 9 out";
+    run.switches = {sw};
+    LimitEvent lim;
+    lim.channel = "dp_9";
+    lim.start = 8.2;
+    lim.end = 9.5;
+    run.limitEvents = {lim};
+    const std::vector<plot::PanelGroup> groups{{"Attitude", "", {"theta"}, 1.0, false},
+                                               {"Rate", "", {"q"}, 1.0, false},
+                                               {"Gimbal", "", {"dp_9"}, 1.0, false}};
+    const plot::PlotSpec spec = plot::timeHistorySpec("run", {{"engine out", &run}, {"nominal", &run}}, groups);
+    QCOMPARE(spec.marks.size(), size_t(2));
+    QCOMPARE(spec.marks[0].x0, 8.0);
+    QCOMPARE(QString::fromStdString(spec.marks[0].text), QString("switch to engine 9 out"));
+    QCOMPARE(spec.marks[1].x1, 9.5);
+    PlotPane pane(nullptr);
+    pane.setSpec(spec);
+    pane.resize(900, 700);
+    pane.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&pane));
+    QCustomPlot* plot = pane.plotWidget();
+    plot->replot();
+    const QList<QCPAxisRect*> rects = plot->axisRects();
+    QCOMPARE(rects.size(), 3);
+    int legends = 0;
+    for (int i = 0; i < plot->plotLayout()->elementCount(); ++i)
+      if (auto* legend = qobject_cast<QCPLegend*>(plot->plotLayout()->elementAt(i))) {
+        ++legends;
+        QCOMPARE(legend->itemCount(), 2);  // the run and its overlay
+        for (QCPAxisRect* r : rects)
+          QVERIFY2(!legend->outerRect().intersects(r->rect()),
+                   qPrintable(QString("legend at x %1..%2 overlaps a plot area at x %3..%4")
+                                  .arg(legend->outerRect().left()).arg(legend->outerRect().right())
+                                  .arg(r->rect().left()).arg(r->rect().right())));
+        QVERIFY(legend->outerRect().height() <= plot->height());
+      }
+    QCOMPARE(legends, 3);
+    for (QCPAxisRect* r : rects) QVERIFY2(r->rect().width() > 450, "the legends took the plot's width");
+    // Marks on every panel: a line at 8 s and a band 8.2..9.5 s.
+    for (QCPAxisRect* r : rects) {
+      int lines = 0, bands = 0;
+      for (int i = 0; i < plot->itemCount(); ++i) {
+        QCPAbstractItem* item = plot->item(i);
+        if (item->clipAxisRect() != r) continue;
+        if (auto* l = qobject_cast<QCPItemStraightLine*>(item)) {
+          lines += l->point1->coords().x() == 8.0 && l->objectName() == "switch to engine 9 out";
+        } else if (auto* b = qobject_cast<QCPItemRect*>(item)) {
+          bands += b->topLeft->coords().x() == 8.2 && b->bottomRight->coords().x() == 9.5;
+        }
+      }
+      QCOMPARE(lines, 1);
+      QCOMPARE(bands, 1);
+    }
+    // Linked time axis: zooming the gimbal panel moves the others.
+    rects[2]->axis(QCPAxis::atBottom)->setRange(5.0, 12.0);
+    for (QCPAxisRect* r : rects) {
+      QCOMPARE(r->axis(QCPAxis::atBottom)->range().lower, 5.0);
+      QCOMPARE(r->axis(QCPAxis::atBottom)->range().upper, 12.0);
+    }
+    rects[0]->axis(QCPAxis::atBottom)->moveRange(1.0);  // pan
+    QCOMPARE(rects[1]->axis(QCPAxis::atBottom)->range().lower, 6.0);
   }
 };
 
