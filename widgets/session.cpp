@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QThread>
+#include <QTime>
 #include <sstream>
 #include <streambuf>
 
@@ -75,10 +76,7 @@ bool Session::openProject(const QString& dir) {
   QString qdrName;
   if (!inpName.isEmpty()) {
     // The systems file of the same stem when present (Multi-Eng-RLB.Inp -> Multi-Eng-RLB.Qdr).
-    const QString stem = QFileInfo(inpName).completeBaseName();
-    for (const QString& q : qdrs)
-      if (QFileInfo(q).completeBaseName().compare(stem, Qt::CaseInsensitive) == 0) qdrName = q;
-    if (qdrName.isEmpty()) qdrName = stem + ".Qdr";
+    qdrName = pairedQdrName(inpName);
   } else if (!qdrs.isEmpty()) {
     qdrName = qdrs.front();
   }
@@ -88,6 +86,15 @@ bool Session::openProject(const QString& dir) {
 
 QStringList Session::inpFiles() const { return filesWithSuffix(m_projectDir, "inp"); }
 QStringList Session::qdrFiles() const { return filesWithSuffix(m_projectDir, "qdr"); }
+
+QString Session::pairedQdrName(const QString& inpName) const {
+  const QFileInfo inp(resolvePath(inpName));
+  const QString stem = inp.completeBaseName();
+  QString name = stem + ".Qdr";
+  for (const QString& q : filesWithSuffix(inp.absolutePath(), "qdr"))
+    if (QFileInfo(q).completeBaseName().compare(stem, Qt::CaseInsensitive) == 0) name = q;
+  return QFileInfo(inpName).isAbsolute() ? inp.dir().filePath(name) : name;
+}
 
 QString Session::resolvePath(const QString& name) const {
   if (name.isEmpty()) return {};
@@ -100,6 +107,7 @@ bool Session::selectFiles(const QString& inpName, const QString& qdrName) {
   m_inpPath = resolvePath(inpName);
   m_qdrPath = resolvePath(qdrName);
   m_diag.clear();
+  m_diagSource = tr("Reading %1, %2").arg(QFileInfo(m_inpPath).fileName(), QTime::currentTime().toString("HH:mm:ss"));
   const bool a = reloadInp();
   const bool b = reloadQdr();
   return a && b;
@@ -156,6 +164,7 @@ QString Session::programName(const QString& keyword) {
 
 void Session::clearDiagnostics() {
   m_diag.clear();
+  m_diagSource.clear();
   emit diagnosticsChanged();
 }
 
@@ -170,14 +179,28 @@ bool Session::waitForIdle(int timeoutMs) {
   return true;
 }
 
+int Session::askReplace(const QString& dialogTitle, const QString& kind, const QString& name, const QString& where,
+                        bool offerRename) const {
+  if (!m_prompter) return -1;
+  QStringList options{tr("Replace")};
+  if (offerRename) options << tr("Save under another name");
+  options << tr("Cancel");
+  const int c = m_prompter->choose(dialogTitle,
+                                   tr("%1 '%2' is already in %3.\nReplace it%4?")
+                                       .arg(kind, name, where, offerRename ? tr(", or save it under another name") : QString()),
+                                   options, 0);
+  if (c == 0) return 0;
+  if (offerRename && c == 1) return 1;
+  return -1;
+}
+
 bool Session::askOverwriteOnMainThread(const std::string& kind, const std::string& title) {
   bool answer = false;
   auto ask = [&] {
-    answer = m_prompter &&
-             m_prompter->askYesNo(tr("Replace?"),
-                                  tr("The %1 '%2' already exists in systems file %3.\nReplace it?")
-                                      .arg(QString::fromStdString(kind), QString::fromStdString(title),
-                                           QFileInfo(m_qdrPath).fileName()));
+    QString k = QString::fromStdString(kind);
+    if (!k.isEmpty()) k[0] = k[0].toUpper();
+    answer = askReplace(tr("Replace?"), k, QString::fromStdString(title),
+                        tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), false) == 0;
   };
   if (QThread::currentThread() == thread()) ask();
   else QMetaObject::invokeMethod(this, ask, Qt::BlockingQueuedConnection);
@@ -215,6 +238,12 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
   }
   m_busy = true;
   m_cancel = false;
+  // A run's diagnostics are its own: the previous run's are cleared, and the pane's header names
+  // this run and its start time.
+  m_diag.clear();
+  m_lastFailure.clear();
+  m_diagSource = QString("%1, %2").arg(name, QTime::currentTime().toString("HH:mm:ss"));
+  emit diagnosticsChanged();
   emit busyChanged(true);
   auto inp = std::make_shared<InpFile>(m_inp);
   auto qdr = std::make_shared<QdrFile>(m_qdr);
@@ -295,7 +324,14 @@ void Session::finishJob(bool ok, const QString& name, bool qdrModified, std::sha
   emit diagnosticsChanged();
   if (qdrModified) emit qdrChanged();
   emit busyChanged(false);
-  const QString summary = ok ? tr("%1: done").arg(name) : tr("%1: failed").arg(name);
+  if (!ok) {
+    // The reason, for the status bar and the run log (the dock may be closed).
+    for (Severity sev : {Severity::Error, Severity::Warning})
+      for (const Diagnostic& d : m_diag.all())
+        if (m_lastFailure.isEmpty() && d.severity == sev) m_lastFailure = QString::fromStdString(d.format());
+    if (m_lastFailure.isEmpty()) m_lastFailure = tr("no reason was reported");
+  }
+  const QString summary = ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_lastFailure);
   m_log += summary + "\n";
   emit logText(summary);
   if (done) done(ok);
@@ -315,12 +351,7 @@ bool Session::saveSystem(StateSpace system) {
   if (m_busy) return false;
   QString title = QString::fromStdString(system.title);
   while (m_qdr.findSystem(title.toStdString())) {
-    const int c = m_prompter ? m_prompter->choose(tr("Save System"),
-                                                  tr("System '%1' is already in systems file %2.\n"
-                                                     "Replace it, or save it under a different name?")
-                                                      .arg(title, QFileInfo(m_qdrPath).fileName()),
-                                                  {tr("Replace"), tr("Save under another name"), tr("Cancel")})
-                             : 2;
+    const int c = askReplace(tr("Save System"), tr("System"), title, tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
     if (c == 0) break;
     if (c != 1) return false;
     auto name = m_prompter->getText(tr("Save System"), tr("New system title:"), uniqueName(title, true));
@@ -336,12 +367,7 @@ bool Session::saveMatrix(NamedMatrix matrix) {
   if (m_busy) return false;
   QString name = QString::fromStdString(matrix.name);
   while (m_qdr.findMatrix(name.toStdString())) {
-    const int c = m_prompter ? m_prompter->choose(tr("Save Matrix"),
-                                                  tr("Matrix '%1' is already in systems file %2.\n"
-                                                     "Replace it, or save it under a different name?")
-                                                      .arg(name, QFileInfo(m_qdrPath).fileName()),
-                                                  {tr("Replace"), tr("Save under another name"), tr("Cancel")})
-                             : 2;
+    const int c = askReplace(tr("Save Matrix"), tr("Matrix"), name, tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
     if (c == 0) break;
     if (c != 1) return false;
     auto n = m_prompter->getText(tr("Save Matrix"), tr("New matrix name:"), name + "_2");

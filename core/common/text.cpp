@@ -266,4 +266,12 @@ bool startsWithIgnoreCase(const std::string& text, const std::string& prefix) {
   return text.size() >= prefix.size() && equalsIgnoreCase(text.substr(0, prefix.size()), prefix);
 }
 
+std::string countOf(long long n, std::string_view noun, std::string_view plural) {
+  std::string out = std::to_string(n) + " ";
+  if (n == 1) out += noun;
+  else if (!plural.empty()) out += plural;
+  else out += std::string(noun) + "s";
+  return out;
+}
+
 }  // namespace maxq

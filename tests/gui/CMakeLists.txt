@@ -37,3 +37,7 @@ maxq_add_qtest(test_gui_phase_branch SOURCES test_gui_phase_branch.cpp LIBS maxq
 maxq_add_qtest(test_gui_flex SOURCES test_gui_flex.cpp LIBS maxq_widgets LABELS "gui")
 # The path policy's GUI opt-in (Utilities > Allow Files Outside the Project Folder, QSettings).
 maxq_add_qtest(test_gui_path_policy SOURCES test_gui_path_policy.cpp LIBS maxq_widgets LABELS gui)
+# The workbench for daily use: GUI margins equal `maxq-cli analyze` on the bundled example;
+# diagnostics per run; the margins table layout; legend labels and system choice; the input-file
+# editor; file traps (tests/gui/test_gui_workbench.cpp says which).
+maxq_add_qtest(test_gui_workbench SOURCES test_gui_workbench.cpp LIBS maxq_widgets maxq_cli_lib LABELS "gui;example")
