@@ -31,6 +31,7 @@
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
+#include "project/dataset_kinds.hpp"
 #include "project/flex_selection.hpp"
 #include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
@@ -47,12 +48,11 @@ namespace maxq::gui {
 namespace {
 constexpr int kFileRole = Qt::UserRole + 1;
 constexpr int kLineRole = Qt::UserRole + 2;
-const char* kVehicleKeyword = "FLIGHT VEHICLE INPUT DATA";
-const char* kActuatorKeyword = "ACTUATOR MODEL";
-const char* kMixingKeyword = "MIXING LOGIC MATRIX";
-const char* kTfKeyword = "SYSTEM OF TRANSFER FUNCTIONS";
-const char* kInterconnectKeyword = "INTERCONNECTION OF SYSTEMS";
-const char* kBatchKeyword = "BATCH MODE INSTRUCTIONS";
+// A menu entry's text: the GUI menu column of the dataset-kind table (project/dataset_kinds.hpp).
+QString menuLabel(const char* keyword) {
+  const DatasetKind* k = findDatasetKind(keyword);
+  return QString::fromUtf8(k && k->menuLabel ? k->menuLabel : keyword);
+}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings)
@@ -211,36 +211,36 @@ void MainWindow::buildMenus() {
       QKeySequence(Qt::CTRL | Qt::Key_E));
   QMenu* qdrMenu = files->addMenu(tr("Managing System Files (.Qdr)"));
   act(qdrMenu, tr("View Systems File"), "actViewQdr", [this] { openQdrViewer(); });
-  act(qdrMenu, tr("Export Systems to Matlab..."), "actExportMatlab", [this] { exportMatlabFlow(); },
+  act(qdrMenu, menuLabel(kConvertKeyword), "actExportMatlab", [this] { exportMatlabFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_M));
 
   QMenu* prog = menuBar()->addMenu(tr("&Program Functions"));
   QMenu* veh = prog->addMenu(tr("Flight Vehicle/Spacecraft Modeling Tools"));
-  act(veh, tr("Flight Vehicle State-Space"), "actVehicle",
-      [this] { runProgramFlow(kVehicleKeyword, "FLIGHT VEHICLE"); }, QKeySequence(Qt::CTRL | Qt::Key_1));
-  act(veh, tr("Actuator State-Space"), "actActuator",
-      [this] { runProgramFlow(kActuatorKeyword, "ACTUATOR"); }, QKeySequence(Qt::CTRL | Qt::Key_2));
-  act(veh, tr("Create Mixing Logic/ TVC"), "actMixing", [this] { mixingLogicFlow(); },
+  act(veh, menuLabel(kFlightVehicleKeyword), "actVehicle",
+      [this] { runProgramFlow(kFlightVehicleKeyword, kFlightVehicleKeyword); }, QKeySequence(Qt::CTRL | Qt::Key_1));
+  act(veh, menuLabel(kActuatorModelKeyword), "actActuator",
+      [this] { runProgramFlow(kActuatorModelKeyword, kActuatorModelKeyword); }, QKeySequence(Qt::CTRL | Qt::Key_2));
+  act(veh, menuLabel(kMixingLogicKeyword), "actMixing", [this] { mixingLogicFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_3));
-  act(veh, tr("Trim/ Static Performance Analysis"), "actTrim", [this] { trimFlow(); },
+  act(veh, menuLabel(kTrimKeyword), "actTrim", [this] { trimFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_6));
-  act(veh, tr("Flex Mode Selection"), "actFlexModes", [this] { flexModeSelectionFlow(); });
+  act(veh, menuLabel(kFlexModeSelectionKeyword), "actFlexModes", [this] { flexModeSelectionFlow(); });
   act(veh, tr("Modal Data Viewer"), "actModalViewer", [this] { modalDataViewerFlow(); });
   QMenu* freq = prog->addMenu(tr("Frequency Control Analysis"));
-  act(freq, tr("Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)"), "actFreqAnalysis",
+  act(freq, menuLabel(kFrequencyAnalysisKeyword), "actFreqAnalysis",
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
   act(freq, tr("Closed-Loop Time Response"), "actSimulation", [this] { simulationFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_T));
-  act(freq, tr("Time Simulation (Simulation Data Sets)"), "actTimeSimulation", [this] { timeSimulationFlow(); },
+  act(freq, menuLabel(kSimulationKeyword), "actTimeSimulation", [this] { timeSimulationFlow(); },
       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
   act(freq, tr("Closed-Loop Singular Values (Sigma)"), "actSigma", [this] { sigmaFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_G));
-  act(freq, tr("Sweeps: Every Engine Failure, Dispersions"), "actSweep", [this] { sweepFlow(); });
+  act(freq, menuLabel(kEngineFailureSweepKeyword), "actSweep", [this] { sweepFlow(); });
   QMenu* lin = prog->addMenu(tr("Creating and Modifying Linear Systems"));
-  act(lin, tr("Combine State-Space Systems and Matrices"), "actCombine",
-      [this] { runProgramFlow(kInterconnectKeyword, "INTERCONNECTION OF SYSTEMS"); },
+  act(lin, menuLabel(kInterconnectionKeyword), "actCombine",
+      [this] { runProgramFlow(kInterconnectionKeyword, kInterconnectionKeyword); },
       QKeySequence(Qt::CTRL | Qt::Key_4));
-  act(lin, tr("Combine Transfer Functions to State System"), "actTf", [this] { transferFunctionsFlow(); },
+  act(lin, menuLabel(kTransferFunctionsKeyword), "actTf", [this] { transferFunctionsFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_5));
 
   QMenu* view = menuBar()->addMenu(tr("&View Quad"));
@@ -422,8 +422,8 @@ bool MainWindow::runProgramFlow(const QString& keyword, const QString& kindLabel
 bool MainWindow::flexModeSelectionFlow() {
   if (!selectFilesFlow()) return false;
   const QString title = tr("Flex Mode Selection");
-  DatasetSelectDialog pick("FLIGHT VEHICLE", QFileInfo(m_session->inpPath()).fileName(),
-                           m_session->datasetTitles(kVehicleKeyword), this);
+  DatasetSelectDialog pick(kFlightVehicleKeyword, QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kFlightVehicleKeyword), this);
   if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
   Diagnostics diag;
   FlexRanking r;
@@ -450,8 +450,8 @@ bool MainWindow::flexModeSelectionFlow() {
 bool MainWindow::modalDataViewerFlow() {
   if (!selectFilesFlow()) return false;
   const QString title = tr("Modal Data Viewer");
-  DatasetSelectDialog pick("FLIGHT VEHICLE", QFileInfo(m_session->inpPath()).fileName(),
-                           m_session->datasetTitles(kVehicleKeyword), this);
+  DatasetSelectDialog pick(kFlightVehicleKeyword, QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kFlightVehicleKeyword), this);
   if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
   Diagnostics diag;
   FlexRanking r;
@@ -468,8 +468,8 @@ bool MainWindow::modalDataViewerFlow() {
 
 bool MainWindow::mixingLogicFlow() {
   if (!selectFilesFlow()) return false;
-  DatasetSelectDialog pick("FLIGHT VEHICLE", QFileInfo(m_session->inpPath()).fileName(),
-                           m_session->datasetTitles(kVehicleKeyword), this);
+  DatasetSelectDialog pick(kFlightVehicleKeyword, QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kFlightVehicleKeyword), this);
   if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
   const QString vehicle = pick.title();
   MixingLogicDialog dlg(this);
@@ -484,7 +484,7 @@ bool MainWindow::mixingLogicFlow() {
   // saved only after the user says so.
   std::string dirs;
   for (const std::string& d : opt.directions()) dirs += (dirs.empty() ? "" : " ") + d;
-  const std::string text = std::string(kMixingKeyword) + " ......\n" + opt.matrixName + " " +
+  const std::string text = std::string(kMixingLogicKeyword) + " ......\n" + opt.matrixName + " " +
                            vehicle.toStdString() + "\nVehicle Title                    : " +
                            vehicle.toStdString() + "\nControlled Directions            : " + dirs +
                            "\nFailed Engines (none = 0)        : 0\nOutput Matrix Name               : " +
@@ -585,10 +585,10 @@ bool MainWindow::exportMatlabFlow() {
 
 bool MainWindow::transferFunctionsFlow() {
   if (!selectFilesFlow()) return false;
-  DatasetSelectDialog pick("SYSTEM OF TRANSFER FUNCT", QFileInfo(m_session->inpPath()).fileName(),
-                           m_session->datasetTitles(kTfKeyword), this);
+  DatasetSelectDialog pick(kTransferFunctionsKeyword, QFileInfo(m_session->inpPath()).fileName(),
+                           m_session->datasetTitles(kTransferFunctionsKeyword), this);
   if (execDialog(&pick) != DatasetSelectDialog::Run) return false;
-  const Dataset* ds = m_session->dataset(kTfKeyword, pick.title());
+  const Dataset* ds = m_session->dataset(kTransferFunctionsKeyword, pick.title());
   if (!ds) return false;
   TfInterconnectionDialog dlg(m_session, *ds, this);
   execDialog(&dlg);
