@@ -20,6 +20,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "analysis/frequency_response.hpp"
+#include "analysis/loops.hpp"
 #include "bench_util.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
@@ -39,8 +41,8 @@ struct Node {
   double x, y, z;
 };
 const Node kNodes[] = {{101, -172, 0, -32}, {102, -174, -4.5, -27}, {103, -174, 4.5, -27}, {104, -176, -24, 30},
-                       {105, -176, -16, 30}, {106, -176, -8, 30},   {107, -176, 8, 30},     {108, -176, 16, 30},
-                       {109, -176, 24, 30},  {201, -35, 0, 0},      {202, -115, 0, 0},      {203, -70, -8, 28},
+                       {105, -176, -16, 30}, {106, -176, -8, 30},   {107, -176, 8, 30},     {108, -176, 24, 30},
+                       {109, -176, 16, 30},  {201, -35, 0, 0},      {202, -115, 0, 0},      {203, -70, -8, 28},
                        {204, -70, 8, 28},    {205, -130, -8, 28},   {206, -130, 8, 28},     {301, -60, 0, 0},
                        {302, -80, 0, 0},     {401, 0, 0, 0},        {402, -190, 0, 0}};
 
@@ -156,11 +158,25 @@ int main(int argc, char** argv) {
     const LoopAnalysisSpec spec = loopSpec(tmp / "Multi-Eng-RLB-Flex.Inp", "Stability Analysis");
     LoopAnalysisResult lr;
     const Timing tAn = timed(n >= 400 ? 1 : 2, [&] { lr = analyzeLoops(qdr, spec); });
-    Timing tAnEo{NAN, NAN};
+    Timing tAnEo{NAN, NAN}, tOld{NAN, NAN}, tOldEo{NAN, NAN};
+    LoopAnalysisOptions perPiece;
+    perPiece.shareReductions = false;  // the path before the reductions were shared (same numbers)
+    tOld = timed(1, [&] { analyzeLoops(qdr, spec, perPiece); });
     if (both) {
       const QdrFile qeo = QdrFile::load((tmp / "Eng-Out-RLB-Flex.Qdr").string(), d);
       const LoopAnalysisSpec seo = loopSpec(tmp / "Eng-Out-RLB-Flex.Inp", "Stability Analysis, Engine-9 Out");
       tAnEo = timed(1, [&] { analyzeLoops(qeo, seo); });
+      tOldEo = timed(1, [&] { analyzeLoops(qeo, seo, perPiece); });
+    }
+    // Where the time goes: the O(n^3) pieces on the open loop's loop-1 transfer.
+    Timing tRed{NAN, NAN}, tEig{NAN, NAN}, tEigV{NAN, NAN};
+    {
+      const StateSpace* G = qdr.findSystem(spec.openLoopTitle);
+      const StateSpace Lg = loopFromOpenLoopSystem(selectOutputs(selectInputs(*G, {0, 1, 2}), {0, 1, 2})).L;
+      const StateSpace L1 = loopAtATime(Lg, 1).L;
+      tRed = timed(1, [&] { FrequencyEvaluator ev(L1); });
+      tEig = timed(1, [&] { Eigen::EigenSolver<Eigen::MatrixXd> es(L1.A, false); });
+      tEigV = timed(1, [&] { Eigen::EigenSolver<Eigen::MatrixXd> es(G->A, true); });
     }
     // Simulation.
     const Dataset* sds = inp.find(kSimulationKeyword, "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
@@ -178,6 +194,12 @@ int main(int argc, char** argv) {
                 lr.closedLoopStable ? "stable" : "UNSTABLE");
     std::printf("  %5s %6s %6s %9.4fs %9.4fs %11.3fs %13.3fs %11.3fs   CPU (all threads)\n", "", "", "", tRead.cpu,
                 tBuild.cpu, tAn.cpu, tAnEo.cpu, tSim.cpu);
+    std::printf("  %5s %6s %6s %10s %10s %11.3fs %13.3fs %12s   wall, per-piece path (before sharing)\n", "", "", "", "", "",
+                tOld.wall, tOldEo.wall, "");
+    std::printf("  %5s %6s %6s %10s %10s %11.3fs %13.3fs %12s   CPU, per-piece path\n", "", "", "", "", "", tOld.cpu,
+                tOldEo.cpu, "");
+    std::printf("        one loop's pieces (CPU): reduction (balance + real Schur + block split) %.3f s, eigenvalues %.3f s, "
+                "eigenvectors of the open loop %.3f s\n", tRed.cpu, tEig.cpu, tEigV.cpu);
     if (n == 200 && !noOctave) {
       const StateSpace* cl = qdr.findSystem("Closed-Loop Simulation");
       Eigen::MatrixXd u(sr.t.size(), cl->ninputs());

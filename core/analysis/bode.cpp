@@ -52,14 +52,20 @@ SigmaData sigma(const StateSpace& sys, const std::vector<double>& w, const FreqO
 
 BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>& w,
               const FreqOptions& options) {
+  const StateSpace g = sisoChannel(sys, out, in);
+  return bode(FrequencyEvaluator(g, options), w, options);
+}
+
+BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const FreqOptions& options) {
+  if (ev.ninputs() != 1 || ev.noutputs() != 1)
+    throw MaxqError("bode: the evaluator must be SISO, it has " + std::to_string(ev.noutputs()) + " outputs and " +
+                    std::to_string(ev.ninputs()) + " inputs");
   for (size_t k = 0; k < w.size(); ++k) {
     if (!(w[k] > 0.0) || !std::isfinite(w[k]))
       throw MaxqError("bode: frequency " + std::to_string(k + 1) + " = " + num(w[k]) + " must be finite and > 0");
     if (k > 0 && !(w[k] > w[k - 1]))
       throw MaxqError("bode: frequencies must increase (point " + std::to_string(k + 1) + ")");
   }
-  StateSpace g = sisoChannel(sys, out, in);
-  FrequencyEvaluator ev(g, options);
   BodeData b;
   b.w = w;
   b.response = freqResponse(ev, w, options).channel(0, 0);

@@ -44,6 +44,9 @@ struct BodeData {
 // Channel (out, in), 0-based, of sys on the grid w (positive, increasing).
 BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>& w,
               const FreqOptions& options = {});
+// The same on an existing evaluator of a SISO system (1 input, 1 output; MaxqError otherwise), so
+// that one reduction of A serves the Bode data and the margins of a loop (core/project/loop_analysis).
+BodeData bode(const FrequencyEvaluator& siso, const std::vector<double>& w, const FreqOptions& options = {});
 
 // Overlays on one phase branch (e.g. nominal and engine-out loci of one axis). Every curve after
 // the first is shifted by one whole number of turns (360 k deg, the same k at every frequency) so

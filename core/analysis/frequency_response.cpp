@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -136,9 +137,22 @@ struct FrequencyEvaluator::Impl {
   FreqMethod method = FreqMethod::Schur;
   Eigen::MatrixXd D;  // p x m
 
-  // Hessenberg data (row-major H, Bt n x m, Ct p x n)
+  // Hessenberg data (row-major H, Bt n x m, Ct p x n). With the Schur method it serves only the
+  // cancellation refinement, so it is built on first use (most systems never need it): the
+  // balanced A, B, C are kept until then. Thread-safe (std::call_once).
   std::vector<double> H;
   Eigen::MatrixXd Bt, Ct;
+  Eigen::MatrixXd Ab, Bb, Cb;
+  mutable std::once_flag hessOnce;
+  void ensureHessenberg() const {
+    std::call_once(hessOnce, [this] {
+      auto* self = const_cast<Impl*>(this);
+      self->buildHessenberg(Ab, Bb, Cb);
+      self->Ab.resize(0, 0);
+      self->Bb.resize(0, 0);
+      self->Cb.resize(0, 0);
+    });
+  }
 
   // Schur data
   int n1 = 0;                      // number of 1x1 blocks
@@ -397,6 +411,7 @@ Eigen::MatrixXcd FrequencyEvaluator::Impl::schurAt(cd s) const {
 }
 
 void FrequencyEvaluator::Impl::hessPoint(double w, HessWork& ws, cd* o) const {
+  ensureHessenberg();
   hessSolve(n, m, H, Bt, 0.0, w, ws);
   for (int c = 0; c < m; ++c) {
     const double* cr = ws.xr.data() + static_cast<size_t>(c) * n;
@@ -416,6 +431,7 @@ void FrequencyEvaluator::Impl::hessRange(const double* w, size_t count, cd* out)
 }
 
 Eigen::MatrixXcd FrequencyEvaluator::Impl::hessAt(cd s) const {
+  ensureHessenberg();
   HessWork ws(n, m);
   hessSolve(n, m, H, Bt, s.real(), s.imag(), ws);
   Eigen::MatrixXcd G(p, m);
@@ -451,8 +467,17 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOption
     C = C * s.asDiagonal();
   }
   d.refine = options.refineCancellation;
-  if (d.method == FreqMethod::Hessenberg || d.refine) d.buildHessenberg(A, B, C);
-  if (d.method == FreqMethod::Schur) d.buildSchur(A, B, C, options.blockCouplingBound);
+  if (d.method == FreqMethod::Hessenberg) {
+    d.buildHessenberg(A, B, C);
+    std::call_once(d.hessOnce, [] {});
+  } else {
+    d.buildSchur(A, B, C, options.blockCouplingBound);
+    if (d.refine) {  // the Hessenberg engine for the cancellation refinement, built on first use
+      d.Ab = std::move(A);
+      d.Bb = std::move(B);
+      d.Cb = std::move(C);
+    }
+  }
 }
 
 FrequencyEvaluator::~FrequencyEvaluator() = default;
@@ -467,6 +492,7 @@ std::vector<int> FrequencyEvaluator::blockSizes() const { return m_impl->sizes; 
 
 Eigen::VectorXcd FrequencyEvaluator::poles() const {
   if (m_impl->haveEig) return m_impl->eig;
+  m_impl->ensureHessenberg();
   Eigen::MatrixXd Hm(m_impl->n, m_impl->n);
   for (int i = 0; i < m_impl->n; ++i)
     for (int j = 0; j < m_impl->n; ++j) Hm(i, j) = m_impl->H[static_cast<size_t>(i) * m_impl->n + j];

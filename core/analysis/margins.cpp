@@ -134,9 +134,9 @@ std::optional<GainMargin> MarginReport::upperGm() const {
   return best;
 }
 
-MarginReport margins(const StateSpace& Lin, const MarginOptions& options) {
-  options.validate();
-  StateSpace L = Lin;
+namespace {
+// The loop checks shared by both overloads (SISO, finite, 1 + D != 0).
+void checkLoop(StateSpace& L) {
   L.validate();
   if (L.ninputs() != 1 || L.noutputs() != 1)
     throw MaxqError("margins: loop transfer '" + L.title + "' must be SISO, it has " +
@@ -145,15 +145,37 @@ MarginReport margins(const StateSpace& Lin, const MarginOptions& options) {
   auto allFinite = [](const Eigen::MatrixXd& M) { return M.size() == 0 || M.allFinite(); };
   if (!allFinite(L.A) || !allFinite(L.B) || !allFinite(L.C) || !allFinite(L.D))
     throw MaxqError("margins: loop transfer '" + L.title + "' has a non-finite entry (NaN or Inf) in A, B, C or D");
+  if (1.0 + L.D(0, 0) == 0.0) throw MaxqError("margins: 1 + D = 0 for '" + L.title + "': the closed loop is ill-posed");
+}
+}  // namespace
+
+MarginReport margins(const StateSpace& Lin, const MarginOptions& options) {
+  options.validate();
+  StateSpace L = Lin;
+  checkLoop(L);
+  return margins(L, FrequencyEvaluator(L, options.freq), options, nullptr);
+}
+
+MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const MarginOptions& options,
+                     const Eigen::VectorXcd* closedLoopPoles) {
+  options.validate();
+  StateSpace L = Lin;
+  checkLoop(L);
   MarginReport rep;
   const double d = L.D(0, 0);
-  if (1.0 + d == 0.0) throw MaxqError("margins: 1 + D = 0 for '" + L.title + "': the closed loop is ill-posed");
 
   // Closed-loop stability.
   const int n = L.nstates();
+  if (ev.nstates() != n || ev.ninputs() != 1 || ev.noutputs() != 1)
+    throw MaxqError("margins: the evaluator given for '" + L.title + "' has " + std::to_string(ev.nstates()) +
+                    " states, " + std::to_string(ev.noutputs()) + " outputs and " + std::to_string(ev.ninputs()) +
+                    " inputs; the loop has " + std::to_string(n) + " states and is SISO");
+  if (closedLoopPoles && closedLoopPoles->size() != n)
+    throw MaxqError("margins: " + std::to_string(closedLoopPoles->size()) + " closed-loop poles given for '" +
+                    L.title + "', which has " + std::to_string(n) + " states");
   if (n > 0) {
     Eigen::MatrixXd Acl = L.A - L.B * (1.0 / (1.0 + d)) * L.C;
-    rep.closedLoopPoles = Eigen::EigenSolver<Eigen::MatrixXd>(Acl, false).eigenvalues();
+    rep.closedLoopPoles = closedLoopPoles ? *closedLoopPoles : Eigen::EigenSolver<Eigen::MatrixXd>(Acl, false).eigenvalues();
     const double tol = 1e-12 * std::max(1.0, Acl.cwiseAbs().colwise().sum().maxCoeff());
     rep.stable = (rep.closedLoopPoles.real().array() < -tol).all();
   } else {
@@ -161,7 +183,6 @@ MarginReport margins(const StateSpace& Lin, const MarginOptions& options) {
   }
 
   rep.dc = zeroFrequencyValue(L);
-  FrequencyEvaluator ev(L, options.freq);
   auto Lat = [&ev](double w) { return ev.atFrequency(w)(0, 0); };
   const Eigen::VectorXcd poles = ev.poles();
   const bool constantLoop = n == 0 || L.B.isZero(0.0) || L.C.isZero(0.0);

@@ -99,5 +99,12 @@ struct MarginReport {
 // L must be SISO (1 input, 1 output); throws MaxqError otherwise, when an entry of A, B, C or D
 // is not finite, or when 1 + D = 0.
 MarginReport margins(const StateSpace& L, const MarginOptions& options = {});
+// The same with the reduction of L shared with the caller: `ev` must be an evaluator of L itself
+// (same n, SISO; MaxqError otherwise), e.g. the one that also gives the loop's Bode data. With
+// `closedLoopPoles`, the eigenvalues of A - B (1 + D)^-1 C are taken from the caller (for
+// loop-at-a-time transfers of one system every loop closes to the same all-loops-closed matrix,
+// so one eigenvalue computation serves them all) instead of being computed here.
+MarginReport margins(const StateSpace& L, const FrequencyEvaluator& ev, const MarginOptions& options,
+                     const Eigen::VectorXcd* closedLoopPoles = nullptr);
 
 }  // namespace maxq

@@ -50,6 +50,9 @@ struct InpFile {
   std::string path;                  // as given to readInpFile
   std::vector<Dataset> datasets;     // in file order
   std::vector<std::string> trailer;  // lines after the last dataset, verbatim
+  // The project's selected modal-data file (the GUI's file selection; not part of the file's
+  // text): vehicle datasets whose "Modal Data File" is '*' read it. Empty = none selected.
+  std::string selectedModalFile;
 
   const Dataset* find(const std::string& keyword, const std::string& title) const;
   const Dataset* findByTitle(const std::string& title) const;  // first match of any keyword

@@ -55,7 +55,7 @@ bool rankModes(const InpFile& inp, const std::string& title, const std::string& 
     }
   }
   out.vehicleDataset = ds;
-  if (!parseVehicleDataset(*ds, out.vehicle, diag)) return false;
+  if (!parseVehicleDataset(*ds, out.vehicle, diag, inp.selectedModalFile)) return false;
   if (!out.vehicle.flex.enabled) {
     diag.error(ds->titleWhere, "vehicle " + q(ds->title) + " has no flex lines (Modal Data File ...): nothing to rank");
     return false;

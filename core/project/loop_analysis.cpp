@@ -5,7 +5,12 @@
 #include "common/text.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
+#include <exception>
+#include <functional>
+#include <future>
+#include <thread>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +52,29 @@ std::vector<int> signalIndices(const std::vector<Signal>& list, const std::vecto
     idx.push_back(k);
   }
   return idx;
+}
+
+// Runs the tasks on `threads` workers (0 = hardware concurrency), each task once; the first
+// exception (in task order) is rethrown after all have finished.
+void runTasks(const std::vector<std::function<void()>>& tasks, int threads) {
+  std::vector<std::exception_ptr> errors(tasks.size());
+  const size_t workers = std::min(tasks.size(), static_cast<size_t>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())));
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t k = next++; k < tasks.size(); k = next++) {
+      try {
+        tasks[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace
@@ -206,6 +234,60 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   return analyzeLoops(qdr, spec, LoopAnalysisOptions{});
 }
 
+namespace {
+// The per-piece path (LoopAnalysisOptions::shareReductions = false): each piece with its own
+// reduction, sequentially.
+LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options,
+                                        const StateSpace& G, const StateSpace& L, const std::string& base,
+                                        const MarginOptions& mo, LoopAnalysisResult r) {
+  const int M = static_cast<int>(spec.loopNames.size());
+  const std::vector<FlexModePole> flexModes = flexModePoles(G);
+  for (int i = 0; i < M; ++i) {
+    LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
+    AxisAnalysis ax;
+    ax.name = spec.loopNames[i];
+    ax.description = base + spec.loopNames[i] + " loop opened";
+    if (M > 1) {
+      ax.description += ", ";
+      for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
+        if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
+      ax.description += " closed (negative feedback)";
+    }
+    if (options.bode) ax.bode = bode(li.L, 0, 0, r.w);
+    ax.margins = margins(li.L, mo);
+    ax.flexPeaks = findFlexPeaks(flexModes, ax.bode);
+    r.axes.push_back(std::move(ax));
+  }
+  if (!spec.closedLoopTitle.empty()) {
+    const StateSpace* T = qdr.findSystem(spec.closedLoopTitle);
+    if (!T)
+      throw MaxqError("closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file", spec.whereClosedLoop);
+    r.closedLoopStates = T->nstates();
+    if (T->nstates() > 0) {
+      Eigen::VectorXcd ev = T->A.eigenvalues();
+      r.closedLoopMaxRealPole = ev.real().maxCoeff();
+      r.closedLoopStable = r.closedLoopMaxRealPole < 0;
+    } else {
+      r.closedLoopStable = true;
+      r.closedLoopMaxRealPole = -INFINITY;
+    }
+    for (const auto& s : spec.sigmas) {
+      if (!options.sigmas) break;
+      std::vector<int> in = signalIndices(T->inputs, s.inputs, T->title, "input", s.where);
+      std::vector<int> out = signalIndices(T->outputs, s.outputs, T->title, "output", s.where);
+      StateSpace sub = selectOutputs(selectInputs(*T, in), out);
+      SigmaAnalysis sa;
+      sa.name = s.name;
+      sa.inputs = s.inputs;
+      sa.outputs = s.outputs;
+      sa.sigma = sigma(sub, r.w);
+      r.sigmas.push_back(std::move(sa));
+    }
+  }
+  return r;
+}
+}  // namespace
+
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options) {
   spec.validate();
   LoopAnalysisResult r;
@@ -239,49 +321,143 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   MarginOptions mo;
   mo.grid = r.w;
   mo.freq = options.freq;
-  const std::vector<FlexModePole> flexModes = flexModePoles(*G);
-  for (int i = 0; i < M; ++i) {
-    LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
-    AxisAnalysis ax;
-    ax.name = spec.loopNames[i];
-    ax.description = base + spec.loopNames[i] + " loop opened";
-    if (M > 1) {
-      ax.description += ", ";
-      for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
-        if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
-      ax.description += " closed (negative feedback)";
+  if (!options.shareReductions) return analyzeLoopsPerPiece(qdr, spec, options, *G, L, base, mo, std::move(r));
+
+  // The O(n^3) work is shared wherever the matrices are the same, and the independent pieces run
+  // in parallel (results do not depend on the thread count):
+  //  * per loop, ONE reduction of A_i (FrequencyEvaluator) serves its Bode data and its margins
+  //    (the Bode pass uses the default engine options; when options.freq asks for another engine
+  //    the two keep separate reductions, as before);
+  //  * every loop-at-a-time transfer closes (negative unity feedback of its open loop) to the same
+  //    all-loops-closed matrix A - B (I + D)^-1 C of L, so its eigenvalues are computed once and
+  //    handed to every loop's margins;
+  //  * the singular-value sets are channels of one closed-loop system: one reduction of the
+  //    closed loop restricted to the union of their inputs and outputs serves all of them and
+  //    gives the closed-loop eigenvalues.
+  // A_i itself differs from loop to loop (A - B E_i C), so each loop keeps its own reduction.
+  const FreqOptions bodeOptions;
+  const bool shareBode = bodeOptions.method == options.freq.method && bodeOptions.balance == options.freq.balance &&
+                         bodeOptions.blockCouplingBound == options.freq.blockCouplingBound &&
+                         bodeOptions.refineCancellation == options.freq.refineCancellation;
+  std::vector<FlexModePole> flexModes;
+  Eigen::VectorXcd allClosedPoles;
+  bool haveAllClosedPoles = false;
+  std::vector<AxisAnalysis> axes(M);
+  const StateSpace* T = nullptr;
+  if (!spec.closedLoopTitle.empty()) {
+    T = qdr.findSystem(spec.closedLoopTitle);
+    if (!T)
+      throw MaxqError("closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file", spec.whereClosedLoop);
+  }
+  // Signal lookups first (they throw at the dataset line), then the heavy work.
+  std::vector<int> sigmaIn, sigmaOut;  // union of the sets' closed-loop inputs / outputs
+  std::vector<std::vector<int>> setIn, setOut;  // each set's positions in the union
+  if (T && options.sigmas) {
+    auto position = [](std::vector<int>& list, int k) {
+      for (size_t j = 0; j < list.size(); ++j)
+        if (list[j] == k) return static_cast<int>(j);
+      list.push_back(k);
+      return static_cast<int>(list.size() - 1);
+    };
+    for (const auto& s : spec.sigmas) {
+      std::vector<int> in = signalIndices(T->inputs, s.inputs, T->title, "input", s.where);
+      std::vector<int> out = signalIndices(T->outputs, s.outputs, T->title, "output", s.where);
+      setIn.emplace_back();
+      setOut.emplace_back();
+      for (int k : in) setIn.back().push_back(position(sigmaIn, k));
+      for (int k : out) setOut.back().push_back(position(sigmaOut, k));
     }
-    if (options.bode) ax.bode = bode(li.L, 0, 0, r.w);
-    ax.margins = margins(li.L, mo);
+  }
+  Eigen::VectorXcd closedPolesT;
+  std::vector<SigmaAnalysis> sigmas;
+
+  // Tasks are taken in this order, so the all-loops-closed poles are being computed (or done)
+  // before any loop task waits for them: no deadlock with any number of workers.
+  std::vector<std::function<void()>> tasks;
+  std::promise<void> polesPromise;
+  const std::shared_future<void> polesReady = polesPromise.get_future().share();
+  tasks.push_back([&] { flexModes = flexModePoles(*G); });
+  tasks.push_back([&] {
+    try {
+      const int m = L.ninputs();
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(m, m) + L.D);
+      // not invertible: each loop's margins() computes (and judges) its own closure
+      if (M > 1 && L.nstates() > 0 && lu.isInvertible()) {
+        const Eigen::MatrixXd Acl = L.A - L.B * lu.solve(L.C);
+        allClosedPoles = Eigen::EigenSolver<Eigen::MatrixXd>(Acl, false).eigenvalues();
+        haveAllClosedPoles = true;
+      }
+    } catch (...) {
+      haveAllClosedPoles = false;
+    }
+    polesPromise.set_value();
+  });
+  for (int i = 0; i < M; ++i) {
+    tasks.push_back([&, i] {
+      LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
+      AxisAnalysis& ax = axes[i];
+      ax.name = spec.loopNames[i];
+      ax.description = base + spec.loopNames[i] + " loop opened";
+      if (M > 1) {
+        ax.description += ", ";
+        for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
+          if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
+        ax.description += " closed (negative feedback)";
+      }
+      li.L.validate();
+      FrequencyEvaluator ev(li.L, options.freq);
+      if (options.bode) ax.bode = shareBode ? bode(ev, r.w, bodeOptions) : bode(li.L, 0, 0, r.w, bodeOptions);
+      polesReady.wait();
+      ax.margins = margins(li.L, ev, mo, haveAllClosedPoles ? &allClosedPoles : nullptr);
+    });
+  }
+  if (T) {
+    tasks.push_back([&] {
+      if (T->nstates() == 0) return;
+      if (sigmaIn.empty()) {
+        closedPolesT = T->A.eigenvalues();
+        return;
+      }
+      const StateSpace sub = selectOutputs(selectInputs(*T, sigmaIn), sigmaOut);
+      const FrequencyEvaluator ev(sub);
+      closedPolesT = ev.poles();
+      const FrequencyResponse all = freqResponse(ev, r.w);
+      for (size_t k = 0; k < spec.sigmas.size(); ++k) {
+        FrequencyResponse part;
+        part.w = all.w;
+        part.noutputs = static_cast<int>(setOut[k].size());
+        part.ninputs = static_cast<int>(setIn[k].size());
+        part.values.resize(all.size() * part.noutputs * part.ninputs);
+        for (size_t q = 0; q < all.size(); ++q)
+          for (int c = 0; c < part.ninputs; ++c)
+            for (int o = 0; o < part.noutputs; ++o)
+              part.values[q * part.noutputs * part.ninputs + static_cast<size_t>(c) * part.noutputs + o] =
+                  all.value(q, setOut[k][o], setIn[k][c]);
+        SigmaAnalysis sa;
+        sa.name = spec.sigmas[k].name;
+        sa.inputs = spec.sigmas[k].inputs;
+        sa.outputs = spec.sigmas[k].outputs;
+        sa.sigma = sigma(part);
+        sigmas.push_back(std::move(sa));
+      }
+    });
+  }
+  runTasks(tasks, options.freq.threads == 1 ? 1 : 0);
+
+  for (auto& ax : axes) {
     ax.flexPeaks = findFlexPeaks(flexModes, ax.bode);
     r.axes.push_back(std::move(ax));
   }
-
-  if (!spec.closedLoopTitle.empty()) {
-    const StateSpace* T = qdr.findSystem(spec.closedLoopTitle);
-    if (!T)
-      throw MaxqError("closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file", spec.whereClosedLoop);
+  if (T) {
     r.closedLoopStates = T->nstates();
     if (T->nstates() > 0) {
-      Eigen::VectorXcd ev = T->A.eigenvalues();
-      r.closedLoopMaxRealPole = ev.real().maxCoeff();
+      r.closedLoopMaxRealPole = closedPolesT.real().maxCoeff();
       r.closedLoopStable = r.closedLoopMaxRealPole < 0;
     } else {
       r.closedLoopStable = true;
       r.closedLoopMaxRealPole = -INFINITY;
     }
-    for (const auto& s : spec.sigmas) {
-      if (!options.sigmas) break;
-      std::vector<int> in = signalIndices(T->inputs, s.inputs, T->title, "input", s.where);
-      std::vector<int> out = signalIndices(T->outputs, s.outputs, T->title, "output", s.where);
-      StateSpace sub = selectOutputs(selectInputs(*T, in), out);
-      SigmaAnalysis sa;
-      sa.name = s.name;
-      sa.inputs = s.inputs;
-      sa.outputs = s.outputs;
-      sa.sigma = sigma(sub, r.w);
-      r.sigmas.push_back(std::move(sa));
-    }
+    r.sigmas = std::move(sigmas);
   }
   return r;
 }

@@ -127,10 +127,15 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
 // many analyses in parallel), `bode = false` skips the stored loop responses (AxisAnalysis::bode
 // stays empty; margins are unchanged: they evaluate L(jw) themselves), `sigmas = false` skips
 // the singular values. Sweeps use this (core/project/sweep).
+// `shareReductions = false` runs the per-piece path instead of the shared one (every loop's Bode
+// data and margins with their own reduction, every closure's eigenvalues, one reduction per
+// singular-value set, one after the other): the same numbers to rounding (tests/example/
+// test_flex_example), kept for the before/after measurement of bench/bench_flex.
 struct LoopAnalysisOptions {
   FreqOptions freq;
   bool bode = true;
   bool sigmas = true;
+  bool shareReductions = true;
 };
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options);
 // Puts every configuration's loop of each axis on the phase branch of the first configuration's

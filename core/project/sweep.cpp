@@ -685,7 +685,7 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   if (vds) {
     spec.vehicleTitle = vds->title;
     VehicleData v;
-    if (parseVehicleDataset(*vds, v, diag)) {
+    if (parseVehicleDataset(*vds, v, diag, model.selectedModalFile)) {
       const int n = static_cast<int>(v.engines.size());
       if (spec.configurations.size() == 1 && spec.configurations[0] == -1) {
         spec.configurations.clear();
@@ -820,7 +820,7 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
   if (!vds) throw MaxqError("vehicle '" + spec.vehicleTitle + "' not found", spec.where);
   Diagnostics d;
   VehicleData v;
-  if (!parseVehicleDataset(*vds, v, d)) throw MaxqError("the vehicle dataset does not parse after the overrides", vds->where);
+  if (!parseVehicleDataset(*vds, v, d, m.selectedModalFile)) throw MaxqError("the vehicle dataset does not parse after the overrides", vds->where);
   const size_t n = v.engines.size();
   std::vector<double> T0(n), T(n);
   for (size_t i = 0; i < n; ++i) T0[i] = T[i] = v.engines[i].thrustNominal;

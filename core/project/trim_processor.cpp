@@ -193,7 +193,7 @@ bool runTrimDataset(const Dataset& ds, const InpFile& inp, TrimRun& out, Diagnos
                                    (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
     return false;
   }
-  if (!parseVehicleDataset(*vds, out.vehicle, diag)) return false;
+  if (!parseVehicleDataset(*vds, out.vehicle, diag, inp.selectedModalFile)) return false;
   const int nEng = static_cast<int>(out.vehicle.engines.size());
   bool ok = true;
   for (int e : r.options.failedEngines)

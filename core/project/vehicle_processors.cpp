@@ -239,7 +239,8 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
 // The optional flexibility lines at the end of a vehicle dataset (docs/file-formats/vehicle.md):
 // modal-data file, gimbal nodes, tank nodes, sensor nodes, mode selection. Reads the modal file
 // (relative to the input file's folder), resolves the shapes and applies the selection.
-void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagnostics& diag) {
+void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagnostics& diag,
+                    const std::string& selectedModalFile) {
   const int before = diag.errorCount();
   FlexData& fx = v.flex;
   fx.enabled = true;
@@ -263,6 +264,14 @@ void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagno
   }
   if (const InpLine* l = rd.next("the mode selection (All, List .., Band f1 f2 Hz, Largest N)")) parseModeSelection(*l, rd, fx.selection);
   if (diag.errorCount() > before || fx.modalFile.empty()) return;
+  if (fx.modalFile == "*") {  // the project's selected modal-data file
+    if (selectedModalFile.empty()) {
+      diag.error(fx.whereFile, "'Modal Data File : *' names the project's selected modal-data file, but none is selected "
+                               "(GUI: Select Input and System Filenames, Modal Data File)");
+      return;
+    }
+    fx.modalFile = selectedModalFile;
+  }
   std::filesystem::path p(fx.modalFile);
   if (p.is_relative()) p = std::filesystem::path(ds.where.file).parent_path() / p;
   fx.modalPath = p.lexically_normal().string();
@@ -283,7 +292,7 @@ void extraLines(DatasetReader& rd, const Dataset& ds) {
 // ---------------------------------------------------------------------------------------------
 // FLIGHT VEHICLE INPUT DATA
 
-bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag) {
+bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, const std::string& selectedModalFile) {
   const int before = diag.errorCount();
   DatasetReader rd(ds, diag);
   v = VehicleData{};
@@ -427,7 +436,7 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag) {
   v.sensors.gyro = vec3(n);
   if (!ended) {
     const InpLine* l = rd.peek();
-    if (l && startsWithWord(l->label, "Modal Data File")) parseFlexLines(rd, ds, v, diag);
+    if (l && startsWithWord(l->label, "Modal Data File")) parseFlexLines(rd, ds, v, diag, selectedModalFile);
   }
   if (!ended) extraLines(rd, ds);
 
@@ -454,7 +463,7 @@ bool parseModeSelectionText(const std::string& text, const SourceLocation& where
 
 bool processFlightVehicleDataset(const Dataset& ds, RunContext& ctx) {
   VehicleData v;
-  if (!parseVehicleDataset(ds, v, *ctx.diag)) return false;
+  if (!parseVehicleDataset(ds, v, *ctx.diag, ctx.inp ? ctx.inp->selectedModalFile : std::string())) return false;
   StateSpace g;
   try {
     g = buildVehicleModel(v);
@@ -528,7 +537,7 @@ bool buildMixingLogic(const Dataset& ds, const InpFile& inp, MixingLogic& out, D
     return false;
   }
   VehicleData v;
-  if (!parseVehicleDataset(*vds, v, diag)) return false;
+  if (!parseVehicleDataset(*vds, v, diag, inp.selectedModalFile)) return false;
   const int nEng = static_cast<int>(v.engines.size());
   for (int e : r.options.failedEngines)
     if (e > nEng) {
@@ -619,7 +628,7 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
       return false;
     }
     VehicleData v;
-    if (!parseVehicleDataset(*vds, v, diag)) return false;
+    if (!parseVehicleDataset(*vds, v, diag, inp->selectedModalFile)) return false;
     try {
       out = buildActuatorSystem(v, o);
     } catch (const MaxqError& e) {

@@ -23,8 +23,11 @@ inline constexpr const char* kMixingLogicKeyword = "MIXING LOGIC MATRIX";
 inline constexpr const char* kActuatorModelKeyword = "ACTUATOR MODEL";
 
 // Parse a vehicle dataset (syntax and value checks, including validate()). Returns false when
-// any error was reported; `out` then holds what could be read.
-bool parseVehicleDataset(const Dataset& dataset, VehicleData& out, Diagnostics& diag);
+// any error was reported; `out` then holds what could be read. `selectedModalFile` is the
+// project's selected modal-data file (InpFile::selectedModalFile), read when the dataset's
+// "Modal Data File" is '*'; '*' without one is an error at that line.
+bool parseVehicleDataset(const Dataset& dataset, VehicleData& out, Diagnostics& diag,
+                         const std::string& selectedModalFile = {});
 
 struct MixingRequest {
   std::string title;          // dataset title

@@ -28,8 +28,8 @@ Node  Id, Name, X Y Z (ft)                          : 104  Gimbal-LRB-4L  -176.0
 Node  Id, Name, X Y Z (ft)                          : 105  Gimbal-LRB-5L  -176.00  -16.00  30.00
 Node  Id, Name, X Y Z (ft)                          : 106  Gimbal-LRB-6L  -176.00  -8.00  30.00
 Node  Id, Name, X Y Z (ft)                          : 107  Gimbal-LRB-7R  -176.00  8.00  30.00
-Node  Id, Name, X Y Z (ft)                          : 108  Gimbal-LRB-8R  -176.00  16.00  30.00
-Node  Id, Name, X Y Z (ft)                          : 109  Gimbal-LRB-9R  -176.00  24.00  30.00
+Node  Id, Name, X Y Z (ft)                          : 108  Gimbal-LRB-8R  -176.00  24.00  30.00
+Node  Id, Name, X Y Z (ft)                          : 109  Gimbal-LRB-9R  -176.00  16.00  30.00
 Node  Id, Name, X Y Z (ft)                          : 201  Tank-ET-LO2  -35.00  0.00  0.00
 Node  Id, Name, X Y Z (ft)                          : 202  Tank-ET-LH2  -115.00  0.00  0.00
 Node  Id, Name, X Y Z (ft)                          : 203  Tank-LRB-LOX-L  -70.00  -8.00  28.00
@@ -180,8 +180,8 @@ Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 104  0.000000e+00 2.7253
 Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 105  0.000000e+00 2.725314e+01 1.557323e+01  -9.733266e-01 0.000000e+00 0.000000e+00
 Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 106  0.000000e+00 2.725314e+01 7.786613e+00  -9.733266e-01 0.000000e+00 0.000000e+00
 Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 107  0.000000e+00 2.725314e+01 -7.786613e+00  -9.733266e-01 0.000000e+00 0.000000e+00
-Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 108  0.000000e+00 2.725314e+01 -1.557323e+01  -9.733266e-01 0.000000e+00 0.000000e+00
-Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 109  0.000000e+00 2.725314e+01 -2.335984e+01  -9.733266e-01 0.000000e+00 0.000000e+00
+Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 108  0.000000e+00 2.725314e+01 -2.335984e+01  -9.733266e-01 0.000000e+00 0.000000e+00
+Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 109  0.000000e+00 2.725314e+01 -1.557323e+01  -9.733266e-01 0.000000e+00 0.000000e+00
 Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 201  0.000000e+00 1.674333e+00 0.000000e+00  8.371665e-01 0.000000e+00 0.000000e+00
 Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 202  0.000000e+00 -6.493989e-01 -0.000000e+00  -3.246995e-01 0.000000e+00 0.000000e+00
 Shape Mode, Node, phi xyz (ft), sigma xyz (rad)     : 8 203  0.000000e+00 -1.044408e+01 -3.213563e+00  4.016954e-01 0.000000e+00 0.000000e+00
