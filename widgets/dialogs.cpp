@@ -38,7 +38,8 @@ bool validName(const std::string& s) {
 // ---- Select Input and System Filenames ----
 
 FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter, QWidget* parent)
-    : QDialog(parent), m_dir(projectDir), m_prompter(prompter), m_inp(new QListWidget), m_qdr(new QListWidget) {
+    : QDialog(parent), m_dir(projectDir), m_prompter(prompter), m_inp(new QListWidget), m_qdr(new QListWidget),
+      m_modal(new QLineEdit) {
   setWindowTitle(tr("Select Input and System Filenames"));
   setObjectName("fileSelectDialog");
   auto* grid = new QGridLayout(this);
@@ -48,6 +49,16 @@ FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter
   m_qdr->setObjectName("qdrList");
   grid->addWidget(m_inp, 1, 0);
   grid->addWidget(m_qdr, 1, 1);
+  auto* modalRow = new QHBoxLayout;
+  modalRow->addWidget(new QLabel(tr("Modal Data File (x.Mod or CSV), for 'Modal Data File : *'")));
+  m_modal->setObjectName("modalEdit");
+  m_modal->setPlaceholderText(tr("none"));
+  modalRow->addWidget(m_modal, 1);
+  auto* browse = new QPushButton(tr("Browse..."));
+  browse->setObjectName("modalBrowse");
+  modalRow->addWidget(browse);
+  grid->addLayout(modalRow, 2, 0, 1, 2);
+  connect(browse, &QPushButton::clicked, this, [this] { browseModalFile(); });
   auto* buttons = new QHBoxLayout;
   auto* create = new QPushButton(tr("Create New Input Set"));
   auto* exitButton = new QPushButton(tr("Exit"));
@@ -57,7 +68,7 @@ FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter
   buttons->addStretch(1);
   buttons->addWidget(exitButton);
   buttons->addWidget(process);
-  grid->addLayout(buttons, 2, 0, 1, 2);
+  grid->addLayout(buttons, 3, 0, 1, 2);
   connect(create, &QPushButton::clicked, this, [this] { createNewInputSet(); });
   connect(exitButton, &QPushButton::clicked, this, &QDialog::reject);
   connect(process, &QPushButton::clicked, this, [this] {
@@ -90,6 +101,20 @@ QString FileSelectDialog::inpName() const { return currentText(m_inp); }
 QString FileSelectDialog::qdrName() const { return currentText(m_qdr); }
 bool FileSelectDialog::selectInp(const QString& name) { return selectIn(m_inp, name); }
 bool FileSelectDialog::selectQdr(const QString& name) { return selectIn(m_qdr, name); }
+
+QString FileSelectDialog::modalName() const { return m_modal->text().trimmed(); }
+void FileSelectDialog::setModalName(const QString& name) { m_modal->setText(name); }
+
+bool FileSelectDialog::browseModalFile() {
+  if (!m_prompter) return false;
+  auto f = m_prompter->pickFile(tr("Modal Data File"), FileMode::Open, m_dir,
+                                tr("Modal data (*.Mod *.mod *.csv *.CSV);;All files (*)"));
+  if (!f || f->trimmed().isEmpty()) return false;
+  const QString abs = QFileInfo(QDir(m_dir), *f).absoluteFilePath();
+  const QString rel = QDir(m_dir).relativeFilePath(abs);
+  m_modal->setText(rel.startsWith("..") || QFileInfo(rel).isAbsolute() ? abs : rel);
+  return true;
+}
 
 bool FileSelectDialog::createNewInputSet() {
   if (!m_prompter) return false;

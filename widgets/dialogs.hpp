@@ -1,8 +1,8 @@
 // The dialogs of the original program's flow. Each dialog edits plain data (names, a copy of an
 // options struct) and never calls the core: the MainWindow hands the result to the Session.
 //
-//   FileSelectDialog      "Select Input and System Filenames": .Inp list, .Qdr list,
-//                         Create New Input Set, Exit, Process Files
+//   FileSelectDialog      "Select Input and System Filenames": .Inp list, .Qdr list, the
+//                         modal-data file (field + Browse), Create New Input Set, Exit, Process Files
 //   DatasetSelectDialog   "Select a Set of Data from Input File": titles of one dataset kind,
 //                         Run Input Set, Create New, Exit
 //   MixingLogicDialog     "Acceleration Control": matrix name, P-dot Q-dot R-dot Ax Ay Az
@@ -39,14 +39,23 @@ class FileSelectDialog : public QDialog {
   bool selectQdr(const QString& name);
   // "Create New Input Set": asks a file name, creates an empty .Inp in the folder, lists it.
   bool createNewInputSet();
+  // The project's modal-data file (.Mod or CSV; vehicle datasets with 'Modal Data File : *' read
+  // it): a name relative to the project folder (or an absolute path), empty for none.
+  QString modalName() const;
+  void setModalName(const QString& name);
+  // "Browse...": picks the file through the Prompter; a file inside the project folder is kept
+  // relative to it. False when cancelled.
+  bool browseModalFile();
   QListWidget* inpList() const { return m_inp; }
   QListWidget* qdrList() const { return m_qdr; }
+  QLineEdit* modalEdit() const { return m_modal; }
 
  private:
   QString m_dir;
   Prompter* m_prompter;
   QListWidget* m_inp;
   QListWidget* m_qdr;
+  QLineEdit* m_modal;
 };
 
 class DatasetSelectDialog : public QDialog {

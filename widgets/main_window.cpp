@@ -315,7 +315,9 @@ bool MainWindow::selectFilesFlow() {
   FileSelectDialog dlg(m_session->projectDir(), m_prompter, this);
   dlg.setFiles(m_session->inpFiles(), m_session->qdrFiles(), QFileInfo(m_session->inpPath()).fileName(),
                QFileInfo(m_session->qdrPath()).fileName());
+  dlg.setModalName(m_session->modalFile());
   if (execDialog(&dlg) != QDialog::Accepted) return false;
+  m_session->setModalFile(dlg.modalName());
   const bool ok = m_session->selectFiles(dlg.inpName(), dlg.qdrName());
   addRecent(m_session->inpPath());
   if (!ok)

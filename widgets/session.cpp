@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QSettings>
 #include <QThread>
 #include <sstream>
 #include <streambuf>
@@ -65,6 +66,7 @@ bool Session::openProject(const QString& dir) {
     return false;
   }
   m_projectDir = fi.absoluteFilePath();
+  m_modalFile = QSettings(projectStateFile(m_projectDir), QSettings::IniFormat).value("files/modal").toString();
   m_inpPath.clear();
   m_qdrPath.clear();
   m_inp = InpFile{};
@@ -116,8 +118,21 @@ bool Session::reloadInp() {
     m_diag.append(d);
     emit diagnosticsChanged();
   }
+  m_inp.selectedModalFile = modalPath().toStdString();
   emit inpChanged();
   return ok;
+}
+
+QString Session::projectStateFile(const QString& dir) { return QDir(dir).filePath("maxq-project.ini"); }
+
+void Session::setModalFile(const QString& name) {
+  m_modalFile = name.trimmed();
+  m_inp.selectedModalFile = modalPath().toStdString();
+  if (m_projectDir.isEmpty()) return;
+  QSettings s(projectStateFile(m_projectDir), QSettings::IniFormat);
+  if (m_modalFile.isEmpty()) s.remove("files/modal");
+  else s.setValue("files/modal", m_modalFile);
+  s.sync();  // a read-only project folder (the installed example) keeps it for this session only
 }
 
 bool Session::reloadQdr() {

@@ -52,6 +52,14 @@ class Session : public QObject {
   bool selectFiles(const QString& inpName, const QString& qdrName);
   bool reloadInp();
   bool reloadQdr();
+  // The project's modal-data file (a name relative to the project folder, or an absolute path;
+  // empty = none): vehicle datasets whose "Modal Data File" is '*' read it (InpFile::
+  // selectedModalFile of every run). Remembered with the project in <project>/maxq-project.ini
+  // (key files/modal), read back by openProject. Reloads nothing; takes effect on the next run.
+  void setModalFile(const QString& name);
+  QString modalFile() const { return m_modalFile; }
+  QString modalPath() const { return resolvePath(m_modalFile); }
+  static QString projectStateFile(const QString& dir);
   QString inpPath() const { return m_inpPath; }
   QString qdrPath() const { return m_qdrPath; }
   const InpFile& inp() const { return m_inp; }
@@ -106,7 +114,7 @@ class Session : public QObject {
   QString uniqueName(const QString& base, bool system) const;
 
   Prompter* m_prompter;
-  QString m_projectDir, m_inpPath, m_qdrPath, m_log;
+  QString m_projectDir, m_inpPath, m_qdrPath, m_log, m_modalFile;
   InpFile m_inp;
   QdrFile m_qdr;
   Diagnostics m_diag;
