@@ -9,7 +9,8 @@
 // same 40 s / 5 ms grid, and freqresp of openloop.m's 3 x 3 loop channels (timed on 200
 // points, scaled to 25,000).
 //
-// Usage: bench_flex [--no-octave] [--modes N] [--out DIR]. Octave: `octave-cli` or $MAXQ_OCTAVE.
+// Usage: bench_flex [--no-octave] [--modes N] [--shape-scale S] [--out DIR] (S scales every
+// synthetic shape; default 0.3). Octave: `octave-cli` or $MAXQ_OCTAVE.
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -47,6 +48,9 @@ const Node kNodes[] = {{101, -172, 0, -32}, {102, -174, -4.5, -27}, {103, -174, 
                        {302, -80, 0, 0},     {401, 0, 0, 0},        {402, -190, 0, 0}};
 
 // N modes: alternately pitch and yaw, beam-like cos shapes with k + 1/2 half-waves over the stack.
+// 0.3: with the example's pitch FCS (14 rad/s roll-off, gain 1.8) the 200-mode set at full
+// amplitude destabilizes the closed loop (docs/performance.md); at 0.3 it is stable for N = 50..200.
+double gShapeScale = 0.3;
 std::string syntheticModes(int n) {
   std::ostringstream os;
   os.precision(10);
@@ -62,7 +66,7 @@ std::string syntheticModes(int n) {
     for (const Node& d : kNodes) {
       const double a = M_PI * (k + 0.5) * (-d.x) / L + 0.3 * i;
       // Amplitude falling as 1/k^2 (modal gain of the higher modes falls off, as in a real stack).
-      const double amp = 1.0 / (k * k);
+      const double amp = gShapeScale / (k * k);
       const double phi = amp * std::cos(a), slope = amp * M_PI * (k + 0.5) / L * std::sin(a);
       if (i % 2 == 0) os << "Shape : " << i + 1 << " " << d.id << " 0 0 " << phi << " 0 " << -slope << " 0\n";
       else os << "Shape : " << i + 1 << " " << d.id << " 0 " << phi << " 0 0 0 " << slope << "\n";
@@ -123,6 +127,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--no-octave") noOctave = true;
+    if (a == "--shape-scale" && i + 1 < argc) gShapeScale = std::atof(argv[++i]);
     if (a == "--out") ++i;
     if (a == "--modes" && i + 1 < argc) sizes = {std::atoi(argv[++i])};
   }
@@ -211,7 +216,7 @@ int main(int argc, char** argv) {
       bench::writeAscii(tmp / "U.txt", u);
       LinearSimResult foh;
       const double tFoh = timed(2, [&] { foh = simulateLinear(*cl, sr.t, u); }).cpu;
-      const fs::path scripts = fs::path(__FILE__).parent_path() / "octave";
+      const fs::path scripts = fs::path(MAXQ_SOURCE_DIR_FOR_BENCH) / "bench/octave";  // absolute: Octave runs in tmp
       std::printf("    running Octave (lsim, then freqresp on 200 points) ...\n");
       const std::string o1 = bench::runOctave(scripts, "flex_lsim('" + tmp.string() + "')", tmp);
       std::printf("    %s", o1.c_str());

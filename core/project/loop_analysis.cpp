@@ -331,9 +331,8 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   //  * every loop-at-a-time transfer closes (negative unity feedback of its open loop) to the same
   //    all-loops-closed matrix A - B (I + D)^-1 C of L, so its eigenvalues are computed once and
   //    handed to every loop's margins;
-  //  * the singular-value sets are channels of one closed-loop system: one reduction of the
-  //    closed loop restricted to the union of their inputs and outputs serves all of them and
-  //    gives the closed-loop eigenvalues.
+  //  * the closed-loop eigenvalues come from the first singular-value set's reduction (the same
+  //    closed-loop A) instead of a separate eigenvalue problem.
   // A_i itself differs from loop to loop (A - B E_i C), so each loop keeps its own reduction.
   const FreqOptions bodeOptions;
   const bool shareBode = bodeOptions.method == options.freq.method && bodeOptions.balance == options.freq.balance &&
@@ -411,35 +410,25 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       ax.margins = margins(li.L, ev, mo, haveAllClosedPoles ? &allClosedPoles : nullptr);
     });
   }
-  if (T) {
-    tasks.push_back([&] {
-      if (T->nstates() == 0) return;
-      if (sigmaIn.empty()) {
-        closedPolesT = T->A.eigenvalues();
-        return;
-      }
-      const StateSpace sub = selectOutputs(selectInputs(*T, sigmaIn), sigmaOut);
+  // One task per singular-value set, each with its own reduction of its channels (a union of
+  // all sets' channels would re-solve a cancelling point for every channel, which costs more
+  // than the reduction it saves); the first set's reduction also gives the closed-loop poles.
+  sigmas.resize(spec.sigmas.size());
+  if (T && T->nstates() > 0 && (setIn.empty()))
+    tasks.push_back([&] { closedPolesT = T->A.eigenvalues(); });
+  for (size_t k = 0; T && k < setIn.size(); ++k) {
+    tasks.push_back([&, k] {
+      std::vector<int> in, out;
+      for (int j : setIn[k]) in.push_back(sigmaIn[j]);
+      for (int j : setOut[k]) out.push_back(sigmaOut[j]);
+      const StateSpace sub = selectOutputs(selectInputs(*T, in), out);
       const FrequencyEvaluator ev(sub);
-      closedPolesT = ev.poles();
-      const FrequencyResponse all = freqResponse(ev, r.w);
-      for (size_t k = 0; k < spec.sigmas.size(); ++k) {
-        FrequencyResponse part;
-        part.w = all.w;
-        part.noutputs = static_cast<int>(setOut[k].size());
-        part.ninputs = static_cast<int>(setIn[k].size());
-        part.values.resize(all.size() * part.noutputs * part.ninputs);
-        for (size_t q = 0; q < all.size(); ++q)
-          for (int c = 0; c < part.ninputs; ++c)
-            for (int o = 0; o < part.noutputs; ++o)
-              part.values[q * part.noutputs * part.ninputs + static_cast<size_t>(c) * part.noutputs + o] =
-                  all.value(q, setOut[k][o], setIn[k][c]);
-        SigmaAnalysis sa;
-        sa.name = spec.sigmas[k].name;
-        sa.inputs = spec.sigmas[k].inputs;
-        sa.outputs = spec.sigmas[k].outputs;
-        sa.sigma = sigma(part);
-        sigmas.push_back(std::move(sa));
-      }
+      if (k == 0 && T->nstates() > 0) closedPolesT = ev.poles();
+      SigmaAnalysis& sa = sigmas[k];
+      sa.name = spec.sigmas[k].name;
+      sa.inputs = spec.sigmas[k].inputs;
+      sa.outputs = spec.sigmas[k].outputs;
+      sa.sigma = sigma(freqResponse(ev, r.w));
     });
   }
   runTasks(tasks, options.freq.threads == 1 ? 1 : 0);
@@ -457,7 +446,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       r.closedLoopStable = true;
       r.closedLoopMaxRealPole = -INFINITY;
     }
-    r.sigmas = std::move(sigmas);
+    if (options.sigmas) r.sigmas = std::move(sigmas);
   }
   return r;
 }
