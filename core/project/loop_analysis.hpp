@@ -129,12 +129,18 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
 // the singular values. Sweeps use this (core/project/sweep).
 // `progress` (optional) is called before each loop with the fraction done in [0, 1) and a label
 // ("Pitch loop of Nominal (9 engines)"); returning false cancels: analyzeLoops throws a MaxqError
-// naming the loop it stopped before.
+// naming the loop it stopped before. With `progress` set the loops run one after the other on
+// the per-piece path below.
+// `shareReductions = false` runs the per-piece path instead of the shared one (every loop's Bode
+// data and margins with their own reduction, every closure's eigenvalues, one reduction per
+// singular-value set, one after the other): the same numbers to rounding (tests/example/
+// test_flex_example), kept for the before/after measurement of bench/bench_flex.
 struct LoopAnalysisOptions {
   FreqOptions freq;
   bool bode = true;
   bool sigmas = true;
   std::function<bool(double fraction, const std::string& what)> progress;
+  bool shareReductions = true;
 };
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options);
 
