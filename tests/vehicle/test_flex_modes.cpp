@@ -39,7 +39,12 @@ FlexMode zeroMode(const VehicleData& v, int number, double hz, double zeta, doub
 
 // Deterministic "random" shapes in [-a, a].
 double pseudo(int k) { return std::sin(12.9898 * k + 78.233 * std::sin(0.7 * k)); }
-V3 shape(int& k, double a) { return a * V3(pseudo(k++), pseudo(k++), pseudo(k++)); }
+// The three draws in a fixed order (z first, as GCC evaluated the arguments of the earlier
+// one-line form that left the order unspecified).
+V3 shape(int& k, double a) {
+  const double z = pseudo(k++), y = pseudo(k++), x = pseudo(k++);
+  return a * V3(x, y, z);
+}
 
 FlexMode coupledMode(const VehicleData& v, int number, double hz, double zeta, double mass, int seed, double scale = 1.0) {
   FlexMode m = zeroMode(v, number, hz, zeta, mass);
