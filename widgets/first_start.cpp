@@ -25,7 +25,7 @@ QString firstStartProject(QString* error) {
   const QString target = userExampleDir();
   if (QFileInfo(target).isDir()) return target;
   Diagnostics diag;
-  if (!copyProjectFolder(bundledExampleDir().toStdString(), target.toStdString(), diag)) {
+  if (!copyProjectFolder(bundledExampleDir().toStdString(), target.toStdString(), diag, /*onlyExampleFiles=*/true)) {
     if (error) *error = QString::fromStdString(diag.toString()).trimmed();
     return {};
   }

@@ -16,7 +16,7 @@ int cmdExample(const Args& args, std::ostream& out, std::ostream& err) {
   const std::filesystem::path to = std::filesystem::path(p.positional()[0]) / kBundledExampleName;
   if (!mayWriteFolder(p.positional()[0], err)) return 1;
   Diagnostics diag;
-  const bool ok = copyProjectFolder(from, to, diag);
+  const bool ok = copyProjectFolder(from, to, diag, /*onlyExampleFiles=*/true);
   diag.print(err);
   if (!ok) return 1;
   out << "Copied the example to " << to.string() << "; run it there:\n"

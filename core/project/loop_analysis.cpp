@@ -227,6 +227,19 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
 }
 
 namespace {
+// "L = G (...); Pitch loop opened, Roll and Yaw closed (negative feedback)": what loop i of the
+// spec's loops is, for the report (both paths below).
+std::string loopDescription(const LoopAnalysisSpec& spec, const std::string& base, int i) {
+  std::string d = base + spec.loopNames[i] + " loop opened";
+  if (spec.loopNames.size() > 1) {
+    d += ", ";
+    for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
+      if (static_cast<int>(k) != i) d += (c++ ? " and " : "") + spec.loopNames[k];
+    d += " closed (negative feedback)";
+  }
+  return d;
+}
+
 // The per-piece path (LoopAnalysisOptions::shareReductions = false): each piece with its own
 // reduction, sequentially.
 LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options,
@@ -243,13 +256,7 @@ LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSp
     LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
     AxisAnalysis ax;
     ax.name = spec.loopNames[i];
-    ax.description = base + spec.loopNames[i] + " loop opened";
-    if (M > 1) {
-      ax.description += ", ";
-      for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
-        if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
-      ax.description += " closed (negative feedback)";
-    }
+    ax.description = loopDescription(spec, base, i);
     if (options.bode) ax.bode = bode(li.L, 0, 0, r.w);
     ax.margins = margins(li.L, mo);
     ax.flexPeaks = findFlexPeaks(flexModes, ax.bode);
@@ -396,13 +403,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
       AxisAnalysis& ax = axes[i];
       ax.name = spec.loopNames[i];
-      ax.description = base + spec.loopNames[i] + " loop opened";
-      if (M > 1) {
-        ax.description += ", ";
-        for (size_t k = 0, c = 0; k < spec.loopNames.size(); ++k)
-          if (static_cast<int>(k) != i) ax.description += (c++ ? " and " : "") + spec.loopNames[k];
-        ax.description += " closed (negative feedback)";
-      }
+      ax.description = loopDescription(spec, base, i);
       li.L.validate();
       FrequencyEvaluator ev(li.L, options.freq);
       if (options.bode) ax.bode = shareBode ? bode(ev, r.w, bodeOptions) : bode(li.L, 0, 0, r.w, bodeOptions);

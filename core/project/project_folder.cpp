@@ -65,7 +65,13 @@ std::string projectWriteRefusal(const fs::path& dir, const fs::path& exeDir) {
   return {};
 }
 
-bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& diag) {
+bool isBundledExampleFile(const fs::path& rel) {
+  if (rel.has_parent_path()) return false;
+  const std::string ext = rel.extension().string();
+  return ext == ".Inp" || ext == ".Mod" || rel == "README.md";
+}
+
+bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& diag, bool onlyExampleFiles) {
   std::error_code ec;
   if (!fs::is_directory(from, ec)) {
     diag.error({from.string(), 0}, "no such project folder to copy");
@@ -96,6 +102,10 @@ bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& di
     const fs::path rel = fs::relative(it->path(), from, ec);
     if (ec) return fail(it->path(), "cannot copy: " + ec.message());
     const fs::path dst = scratch / rel;
+    if (onlyExampleFiles && !isBundledExampleFile(rel)) {
+      if (it->is_directory(ec)) it.disable_recursion_pending();
+      continue;
+    }
     if (it->is_directory(ec)) {
       fs::create_directory(dst, ec);
     } else if (it->is_regular_file(ec)) {

@@ -39,7 +39,14 @@ std::string projectWriteRefusal(const std::filesystem::path& dir, const std::fil
 // Copies the project folder `from` (its files and subfolders, not following links) to `to`,
 // which must not exist. The copy is made in a sibling scratch folder and renamed into place, so
 // `to` is either complete or absent. The copy is made writable by its owner. Errors (with the
-// folder or file named) go to `diag`; returns false on error.
-bool copyProjectFolder(const std::filesystem::path& from, const std::filesystem::path& to, Diagnostics& diag);
+// folder or file named) go to `diag`; returns false on error. With `onlyExampleFiles` only the
+// files a bundled example is made of are copied (isBundledExampleFile): a source-tree example
+// folder also holds the outputs of earlier runs, which the installed one never has.
+bool copyProjectFolder(const std::filesystem::path& from, const std::filesystem::path& to, Diagnostics& diag,
+                       bool onlyExampleFiles = false);
+
+// The files of a bundled example, as packaging/CMakeLists.txt installs them: the input files
+// (.Inp), modal data (.Mod) and README.md at the top of the folder. `rel` is relative to it.
+bool isBundledExampleFile(const std::filesystem::path& rel);
 
 }  // namespace maxq

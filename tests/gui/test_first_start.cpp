@@ -12,6 +12,7 @@
 #include <QStatusBar>
 #include <QtTest/QtTest>
 
+#include "project/project_folder.hpp"
 #include "first_start.hpp"
 #include "main_window.hpp"
 #include "prompter.hpp"
@@ -35,6 +36,15 @@ QMap<QString, QByteArray> snapshot(const QString& dir) {
 }
 
 QString canonical(const QString& p) { return QFileInfo(p).canonicalFilePath(); }
+
+// The part of a snapshot that a copy of the bundled example holds (maxq::isBundledExampleFile):
+// a source-tree example folder may also hold the outputs of earlier runs.
+QMap<QString, QByteArray> exampleFiles(const QMap<QString, QByteArray>& all) {
+  QMap<QString, QByteArray> out;
+  for (auto it = all.begin(); it != all.end(); ++it)
+    if (maxq::isBundledExampleFile(it.key().toStdString())) out.insert(it.key(), it.value());
+  return out;
+}
 
 }  // namespace
 
@@ -76,7 +86,7 @@ class TestFirstStart : public QObject {
     QCOMPARE(canonical(w.session()->projectDir()), canonical(expected));
     // the current files are the copy's, and the copy holds the bundled files byte for byte
     QCOMPARE(canonical(QFileInfo(w.session()->inpPath()).absolutePath()), canonical(expected));
-    QCOMPARE(snapshot(expected), before);
+    QCOMPARE(snapshot(expected), exampleFiles(before));
     QVERIFY(QFileInfo(expected + "/Multi-Eng-RLB.Inp").isWritable());
     // the bundled folder is untouched, and the copy is what the next start opens
     QCOMPARE(snapshot(bundled), before);

@@ -5,6 +5,8 @@
 #include <sys/stat.h>
 
 #include <QtTest/QtTest>
+
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -55,6 +57,22 @@ class TestProjectFolder : public QObject {
     QVERIFY((fs::status(m_tmp / "dst" / "project" / "a.Inp").permissions() & fs::perms::owner_write) != fs::perms::none);
     // the scratch folder is gone: only the copy is left beside it
     QCOMPARE(std::distance(fs::directory_iterator(m_tmp / "dst"), fs::directory_iterator()), 1L);
+  }
+
+  // A source-tree example folder also holds the outputs of earlier runs (run-example.sh writes
+  // them there); the example copy takes only what the package installs.
+  void exampleCopyTakesOnlyTheExampleFiles() {
+    const fs::path src = m_tmp / "src";
+    fs::create_directories(src / "analysis");
+    for (const char* f : {"a.Inp", "m.Mod", "README.md", "a.Qdr", "sim.csv", "analysis/report.md"})
+      test::writeFile((src / f).string(), "x\n");
+    Diagnostics diag;
+    QVERIFY2(copyProjectFolder(src, m_tmp / "dst", diag, true), diag.toString().c_str());
+    std::vector<std::string> copied;
+    for (const auto& e : fs::recursive_directory_iterator(m_tmp / "dst"))
+      copied.push_back(fs::relative(e.path(), m_tmp / "dst").string());
+    std::sort(copied.begin(), copied.end());
+    QCOMPARE(copied, (std::vector<std::string>{"README.md", "a.Inp", "m.Mod"}));
   }
 
   void copyNeverReplacesAnExistingFolder() {
@@ -150,7 +168,9 @@ class TestProjectFolder : public QObject {
     QCOMPARE(runMaxqCli({"example", m_tmp.string()}, &err), 0);
     const fs::path copy = m_tmp / kBundledExampleName;
     const fs::path bundled = fs::path(test::sourceDir()) / "data/examples" / kBundledExampleName;
-    QCOMPARE(snapshot(copy), snapshot(bundled));
+    auto expected = snapshot(bundled);  // a source-tree folder may also hold earlier runs' outputs
+    std::erase_if(expected, [](const auto& kv) { return !isBundledExampleFile(kv.first); });
+    QCOMPARE(snapshot(copy), expected);
     // a second copy is refused and leaves the first alone
     test::writeFile((copy / "mine.txt").string(), "keep\n");
     QCOMPARE(runMaxqCli({"example", m_tmp.string()}, &err), 1);
