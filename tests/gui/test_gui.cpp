@@ -27,6 +27,7 @@
 #include "prompter.hpp"
 #include "render_plot.hpp"
 #include "session.hpp"
+#include "gui_test_systems.hpp"
 #include "tf_dialog.hpp"
 
 using namespace maxq;
@@ -34,25 +35,7 @@ using namespace maxq::gui;
 
 namespace {
 
-// L(s) = k / (s (s+1) (s+2)): phase crossover at sqrt(2) rad/s, |L| = k/6 there, so
-// GM = 20 log10(6/k) dB. The open-loop system G = -L closes physically with u = +y.
-StateSpace thirdOrderLoop(double k, const std::string& name) {
-  Eigen::MatrixXd A(3, 3), B(3, 1), C(1, 3), D(1, 1);
-  A << 0, 1, 0, 0, 0, 1, 0, -2, -3;
-  B << 0, 0, 1;
-  C << -k, 0, 0;
-  D << 0;
-  StateSpace s = makeStateSpace(A, B, C, D, name);
-  s.inputs = {{name + " demand", "rad/s^2"}};
-  s.outputs = {{name + " fcs", "rad/s^2"}};
-  return s;
-}
-
-StateSpace openLoop3(double kRoll, double kPitch, double kYaw, const std::string& title) {
-  StateSpace g = append({thirdOrderLoop(kRoll, "roll"), thirdOrderLoop(kPitch, "pitch"), thirdOrderLoop(kYaw, "yaw")});
-  g.title = title;
-  return g;
-}
+using fixtures::thirdOrderLoop;
 
 void writeText(const QString& path, const QString& text) {
   QFile f(path);
@@ -118,13 +101,13 @@ class TestGui : public QObject {
     plant.inputs = {{"command", "rad"}};
     plant.outputs = {{"attitude", "rad"}};
     q.putSystem(plant, false);
-    q.putSystem(openLoop3(2.0, 1.0, 3.0, "Open-Loop System"), false);
+    q.putSystem(fixtures::threeAxisOpenLoop(2.0, 1.0, 3.0, "Open-Loop System"), false);
     NamedMatrix k{"Kmix", "test gains", Eigen::MatrixXd::Identity(3, 2), {}, {}};
     q.putMatrix(k, false);
     Diagnostics d;
     QVERIFY(q.save(QDir(m_project).filePath("Test.Qdr").toStdString(), d));
     QdrFile eo;
-    eo.putSystem(openLoop3(2.5, 1.5, 3.5, "Open-Loop System, Engine-9 Out"), false);
+    eo.putSystem(fixtures::threeAxisOpenLoop(2.5, 1.5, 3.5, "Open-Loop System, Engine-9 Out"), false);
     QVERIFY(eo.save(QDir(m_project).filePath("Eng-Out.Qdr").toStdString(), d));
     writeText(QDir(m_project).filePath("Test.Inp"),
               "BATCH MODE INSTRUCTIONS ......\n"

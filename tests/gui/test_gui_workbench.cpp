@@ -57,6 +57,7 @@
 #include "plot_pane.hpp"
 #include "sim/simulator.hpp"
 #include <qcustomplot.h>
+#include "gui_test_systems.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
 
@@ -65,23 +66,10 @@ using namespace maxq::gui;
 
 namespace {
 
-// L(s) = k / (s (s+1) (s+2)) per axis, as the open-loop system G = -L (closes with u = +y);
-// input k and output k carry the same units, so it pairs up as an open loop.
-StateSpace axisLoop(double k, const std::string& name) {
-  Eigen::MatrixXd A(3, 3), B(3, 1), C(1, 3), D(1, 1);
-  A << 0, 1, 0, 0, 0, 1, 0, -2, -3;
-  B << 0, 0, 1;
-  C << -k, 0, 0;
-  D << 0;
-  StateSpace s = makeStateSpace(A, B, C, D, name);
-  s.inputs = {{name + " demand", "rad/s^2"}};
-  s.outputs = {{name + " fcs", "rad/s^2"}};
-  return s;
-}
+// L(s) = k / (s (s+1) (s+2)) per axis (gui_test_systems.hpp).
+using fixtures::thirdOrderLoop;
 StateSpace openLoop(double kRoll, double kPitch, double kYaw, const std::string& title) {
-  StateSpace g = append({axisLoop(kRoll, "roll"), axisLoop(kPitch, "pitch"), axisLoop(kYaw, "yaw")});
-  g.title = title;
-  return g;
+  return fixtures::threeAxisOpenLoop(kRoll, kPitch, kYaw, title);
 }
 // A flight-control system: attitude errors in rad to acceleration demands in rad/s^2.
 StateSpace flightControl() {
@@ -401,7 +389,7 @@ class TestGuiWorkbench : public QObject {
     // The core's pairing check itself.
     QVERIFY(openLoopPairingProblem(openLoop(1, 1, 1, "G"), 3).empty());
     QVERIFY(!openLoopPairingProblem(flightControl(), 3).empty());
-    QVERIFY(!openLoopPairingProblem(axisLoop(1, "roll"), 3).empty());  // 1 input, 3 loops
+    QVERIFY(!openLoopPairingProblem(thirdOrderLoop(1, "roll"), 3).empty());  // 1 input, 3 loops
   }
 
   // #12.4: the input-file editor shows a modified marker; closing its tab or the window with
