@@ -31,6 +31,8 @@ void FreqOptions::validate() const {
   if (minPointsPerThread < 1) bad("minPointsPerThread", std::to_string(minPointsPerThread), "must be >= 1");
   if (!(blockCouplingBound >= 1.0) || !std::isfinite(blockCouplingBound))
     bad("blockCouplingBound", numText(blockCouplingBound), "must be finite and >= 1");
+  if (!(cancellationRatio > 0.0 && cancellationRatio <= 1.0))
+    bad("cancellationRatio", numText(cancellationRatio), "must be in (0, 1]");
   if (method != FreqMethod::Schur && method != FreqMethod::Hessenberg)
     bad("method", std::to_string(static_cast<int>(method)), "must be Schur or Hessenberg");
 }
@@ -161,7 +163,7 @@ struct FrequencyEvaluator::Impl {
   Eigen::MatrixXd Rabs;            // |R_k| entrywise, for the cancellation estimate
   Eigen::RowVectorXd Rmax;         // max_e |R_k(e)|, 1 x n1
   bool refine = true;              // re-solve cancelling points with the Hessenberg engine
-  double refineRatio = 1e-3;       // |G_e| < refineRatio * sum of |terms| => cancelling
+  double refineRatio = 1e-5;       // |G_e| < refineRatio * sum of |terms| => cancelling
   struct Block {
     Eigen::MatrixXcd T, B, C;      // s x s upper triangular, s x m, p x s
   };
@@ -308,8 +310,15 @@ static Eigen::MatrixXcd blockSolve(const Eigen::MatrixXcd& T, const Eigen::Matri
     X.row(i) /= (s - T(i, i));
   }
   if (absOut) {
+    // The magnitudes carried through the back substitution (|X| alone misses a cancellation
+    // inside it, e.g. at a zero of a defective cluster's block).
+    Eigen::MatrixXd Xa = B.cwiseAbs();
+    for (Eigen::Index i = sz - 1; i >= 0; --i) {
+      for (Eigen::Index l = i + 1; l < sz; ++l) Xa.row(i) += std::abs(T(i, l)) * Xa.row(l);
+      Xa.row(i) /= std::abs(s - T(i, i));
+    }
     const Eigen::Index p = C.rows();
-    const Eigen::MatrixXd a = C.cwiseAbs() * X.cwiseAbs();
+    const Eigen::MatrixXd a = C.cwiseAbs() * Xa;
     for (Eigen::Index c = 0; c < X.cols(); ++c)
       for (Eigen::Index o = 0; o < p; ++o) (*absOut)(o + p * c, col) += a(o, c);
   }
@@ -467,6 +476,7 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOption
     C = C * s.asDiagonal();
   }
   d.refine = options.refineCancellation;
+  d.refineRatio = options.cancellationRatio;
   if (d.method == FreqMethod::Hessenberg) {
     d.buildHessenberg(A, B, C);
     std::call_once(d.hessOnce, [] {});

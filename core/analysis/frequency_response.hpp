@@ -17,9 +17,10 @@
 //   Frequencies are processed in chunks so the 1x1 part is two real matrix products.
 //
 // Low magnitudes (Schur): the modal sum has an absolute error of about eps times the sum of the
-// magnitudes of its terms, so where an entry cancels (|G_e| < 1e-3 of that sum: far below the
+// magnitudes of its terms, so where an entry cancels (|G_e| < 1e-5 of that sum: far below the
 // largest gain, e.g. -280 dB on s/(s^2+2s+2)^4, or near a defective cluster) the whole point is
-// re-solved with the Hessenberg engine (O(n^2) per point), whose error is relative to |G|.
+// re-solved with the Hessenberg engine (O(n^2) per point), whose error is relative to |G|
+// (the threshold is FreqOptions::cancellationRatio, default 1e-5: estimated error <= 2.2e-11).
 // FreqOptions::refineCancellation = false keeps the raw modal sum.
 //
 // At a frequency exactly on a pole (jw an eigenvalue of A) the entries are inf or NaN; nothing
@@ -45,9 +46,13 @@ struct FreqOptions {
   bool balance = true;              // diagonal (power-of-2) balancing of A before the reduction
   FreqMethod method = FreqMethod::Schur;
   double blockCouplingBound = 1e3;  // Schur block split accepted when max|X_ij| <= this (>= 1)
-  // Schur: a point where an entry cancels, |G_e| < 1e-3 sum_k |terms of G_e|, is re-solved with
-  // the Hessenberg engine.
+  // Schur: a point where an entry cancels, |G_e| < cancellationRatio * sum_k |terms of G_e|, is
+  // re-solved with the Hessenberg engine. The modal sum's rounding error is about eps times the
+  // sum of its terms, so the default 1e-5 accepts an estimated relative error up to about
+  // 2.2e-11: below what the problem's own conditioning gives either engine on the example's
+  // loops (about 1e-10 to 1e-8 relative against a long-double solve; docs/performance.md).
   bool refineCancellation = true;
+  double cancellationRatio = 1e-5;  // in (0, 1]
   // Throws MaxqError quoting the field, its value and the rule.
   void validate() const;
 };

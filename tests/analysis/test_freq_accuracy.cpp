@@ -13,6 +13,7 @@
 
 #include "analysis/frequency_response.hpp"
 #include "test_support.hpp"
+#include "long_double_response.hpp"
 #include "tf_helpers.hpp"
 
 using namespace maxq;
@@ -21,41 +22,6 @@ using namespace maxq::test;
 namespace {
 
 using cld = std::complex<long double>;
-
-// C (jw I - A)^-1 B + D for a SISO system in long double.
-cld denseLongDouble(const StateSpace& s, double w) {
-  const int n = s.nstates();
-  std::vector<cld> M(static_cast<size_t>(n) * n), x(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) M[static_cast<size_t>(i) * n + j] = -static_cast<long double>(s.A(i, j));
-    M[static_cast<size_t>(i) * n + i] += cld(0.0L, w);
-    x[static_cast<size_t>(i)] = static_cast<long double>(s.B(i, 0));
-  }
-  for (int k = 0; k < n; ++k) {
-    int piv = k;
-    for (int i = k + 1; i < n; ++i)
-      if (std::abs(M[static_cast<size_t>(i) * n + k]) > std::abs(M[static_cast<size_t>(piv) * n + k])) piv = i;
-    if (piv != k) {
-      for (int j = 0; j < n; ++j) std::swap(M[static_cast<size_t>(k) * n + j], M[static_cast<size_t>(piv) * n + j]);
-      std::swap(x[static_cast<size_t>(k)], x[static_cast<size_t>(piv)]);
-    }
-    const cld p = M[static_cast<size_t>(k) * n + k];
-    for (int i = k + 1; i < n; ++i) {
-      const cld l = M[static_cast<size_t>(i) * n + k] / p;
-      if (l == cld(0.0L)) continue;
-      for (int j = k; j < n; ++j) M[static_cast<size_t>(i) * n + j] -= l * M[static_cast<size_t>(k) * n + j];
-      x[static_cast<size_t>(i)] -= l * x[static_cast<size_t>(k)];
-    }
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    cld acc = x[static_cast<size_t>(i)];
-    for (int j = i + 1; j < n; ++j) acc -= M[static_cast<size_t>(i) * n + j] * x[static_cast<size_t>(j)];
-    x[static_cast<size_t>(i)] = acc / M[static_cast<size_t>(i) * n + i];
-  }
-  cld g = static_cast<long double>(s.D(0, 0));
-  for (int j = 0; j < n; ++j) g += static_cast<long double>(s.C(0, j)) * x[static_cast<size_t>(j)];
-  return g;
-}
 
 Poly power(const Poly& p, int k) {
   Poly r{1.0};
@@ -90,7 +56,7 @@ class TestFreqAccuracy : public QObject {
     const FrequencyResponse r0 = freqResponse(sys, w, raw);
     double worst = 0.0, worstRaw = 0.0, wWorst = 0.0, minDb = 1e300;
     for (size_t k = 0; k < w.size(); ++k) {
-      const cld ref = denseLongDouble(sys, w[k]);
+      const cld ref = longDoubleResponse(sys, w[k]);
       const long double a = std::abs(ref);
       const std::complex<double> g = r.value(k, 0, 0), g0 = r0.value(k, 0, 0);
       const double e = static_cast<double>(std::abs(cld(g.real(), g.imag()) - ref) / a);

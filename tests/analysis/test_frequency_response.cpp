@@ -182,6 +182,17 @@ void TestFrequencyResponse::staticGainAndValidation() {
   o = {};
   o.blockCouplingBound = 0.5;
   QVERIFY_THROWS_EXCEPTION(MaxqError, o.validate());
+  for (double ratio : {0.0, -1e-5, 1.5, static_cast<double>(NAN)}) {
+    o = {};
+    o.cancellationRatio = ratio;
+    try {
+      o.validate();
+      QFAIL("expected MaxqError");
+    } catch (const MaxqError& e) {
+      MAXQ_VERIFY_NE(std::string(e.what()).find("FreqOptions.cancellationRatio"), std::string::npos, e.what());
+      MAXQ_VERIFY_NE(std::string(e.what()).find("must be in (0, 1]"), std::string::npos, e.what());
+    }
+  }
   QVERIFY_THROWS_EXCEPTION(MaxqError, freqResponse(staticGain(K), 1.0, 0.5, 10));
   QVERIFY_THROWS_EXCEPTION(MaxqError, freqResponse(staticGain(K), {1.0, NAN}));
   QVERIFY_THROWS_EXCEPTION(MaxqError, r.channel(2, 0));

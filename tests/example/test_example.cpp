@@ -20,6 +20,9 @@
 #include "project/batch.hpp"
 #include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/loops.hpp"
+#include "long_double_response.hpp"
 #include "test_support.hpp"
 
 #ifdef MAXQ_HAVE_RENDER
@@ -73,6 +76,7 @@ class TestExample : public QObject {
   void batchWritesTheExampleFiles();
   void bothConfigurationsStableWithMarginsKeptAfterEngine9Fails();
   void engineOutMixingLogicIdlesEngine9();
+  void loopResponsesAgreeWithALongDoubleSolve();
   void octaveReproducesMatricesAndClosesTheLoopIndependently();
   void engineFailsAtEightSecondsAndTheVehicleStaysStable();
   void simulationsAgreeWithTightCvodeAndOctaveLsim();
@@ -147,6 +151,46 @@ void TestExample::engineOutMixingLogicIdlesEngine9() {
   const NamedMatrix* kn = p.nominal.findMatrix("ThVC");
   MAXQ_VERIFY_NE(kn, nullptr);
   MAXQ_VERIFY_GT(kmax, kn->value.cwiseAbs().maxCoeff());
+}
+
+// Every loop-at-a-time transfer of both configurations (86 states) on every 50th point of the
+// analysis grid: the default engine (Schur modal sum, cancelling points re-solved) and the
+// Hessenberg engine against a long-double LU solve of the same matrices. Measured 2026-12-22:
+// worst 1.3e-8 relative (yaw, engine 9 out) for both engines, 1e-10 to 8e-9 elsewhere; the default engine's
+// cancellation threshold (FreqOptions::cancellationRatio) re-solves no point of these loops.
+void TestExample::loopResponsesAgreeWithALongDoubleSolve() {
+  const Project& p = project();
+  for (const auto& r : p.results) {
+    const QdrFile& qdr = r.spec.configuration == p.results.front().spec.configuration ? p.nominal : p.engineOut;
+    const StateSpace* g = qdr.findSystem(r.spec.openLoopTitle);
+    MAXQ_VERIFY_NE(g, nullptr);
+    const int M = static_cast<int>(r.spec.loopNames.size());
+    std::vector<int> first(M);
+    for (int k = 0; k < M; ++k) first[k] = k;
+    const StateSpace L = loopFromOpenLoopSystem(selectOutputs(selectInputs(*g, first), first)).L;
+    std::vector<double> w;
+    for (size_t k = 0; k < r.w.size(); k += 50) w.push_back(r.w[k]);
+    for (int i = 0; i < M; ++i) {
+      MAXQ_SCOPED_TRACE(r.spec.configuration << ", " << r.spec.loopNames[i]);
+      const StateSpace li = loopAtATime(L, i).L;
+      FreqOptions hess;
+      hess.method = FreqMethod::Hessenberg;
+      const FrequencyResponse schur = freqResponse(li, w), hessenberg = freqResponse(li, w, hess);
+      double worstSchur = 0.0, worstHess = 0.0;
+      for (size_t k = 0; k < w.size(); ++k) {
+        const std::complex<long double> ref = test::longDoubleResponse(li, w[k]);
+        const auto err = [&](std::complex<double> v) {
+          return static_cast<double>(std::abs(std::complex<long double>(v.real(), v.imag()) - ref) / std::abs(ref));
+        };
+        worstSchur = std::max(worstSchur, err(schur.value(k, 0, 0)));
+        worstHess = std::max(worstHess, err(hessenberg.value(k, 0, 0)));
+      }
+      qInfo("%s, %s: worst relative error Schur %.3g (%zu of %zu points re-solved), Hessenberg %.3g",
+            r.spec.configuration.c_str(), r.spec.loopNames[i].c_str(), worstSchur, schur.refinedPoints, w.size(), worstHess);
+      MAXQ_VERIFY_LE(worstSchur, 1e-7);
+      MAXQ_VERIFY_LE(worstHess, 1e-7);
+    }
+  }
 }
 
 void TestExample::octaveReproducesMatricesAndClosesTheLoopIndependently() {
