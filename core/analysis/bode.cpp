@@ -47,7 +47,9 @@ SigmaData sigma(const FrequencyResponse& r) {
 }
 
 SigmaData sigma(const StateSpace& sys, const std::vector<double>& w, const FreqOptions& options) {
-  return sigma(freqResponse(sys, w, options));
+  FreqOptions o = options;
+  o.normwiseCancellation = true;  // singular values are accurate to eps sigma_max at best
+  return sigma(freqResponse(sys, w, o));
 }
 
 BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>& w,

@@ -3,6 +3,8 @@
 //
 // * sigma: the singular values of G(jw) (p x m), descending, min(p, m) per frequency, plus the
 //   largest value over the grid and its frequency (a grid peak, not an H-infinity norm).
+//   sigma(sys, w, options) evaluates G with FreqOptions::normwiseCancellation set: singular
+//   values are accurate to about eps sigma_max in any case, so a weak channel is not re-solved.
 // * bode: |G_ij(jw)| in dB and the phase in degrees on a CONSISTENT branch, independent of the
 //   grid: the branch is fixed at a reference frequency far below the grid where
 //   G(s) ~ K s^-k (k = integrators minus zeros at the origin, found from the slope of |G|), so

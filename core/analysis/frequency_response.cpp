@@ -163,6 +163,7 @@ struct FrequencyEvaluator::Impl {
   Eigen::MatrixXd Rabs;            // |R_k| entrywise, for the cancellation estimate
   Eigen::RowVectorXd Rmax;         // max_e |R_k(e)|, 1 x n1
   bool refine = true;              // re-solve cancelling points with the Hessenberg engine
+  bool normwise = false;           // judge cancellation against max_e |G_e| (FreqOptions)
   double refineRatio = 1e-5;       // |G_e| < refineRatio * sum of |terms| => cancelling
   struct Block {
     Eigen::MatrixXcd T, B, C;      // s x s upper triangular, s x m, p x s
@@ -375,14 +376,30 @@ size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* o
       }
       if (!refine) continue;
       // Cheap test on the bound first; the exact sum of magnitudes only where the bound fails.
-      bool maybe = false;
-      for (int e = 0; e < pm && !maybe; ++e)
-        maybe = std::abs(o[e]) < refineRatio * (bound(q) + oAbs(e, q) + std::abs(D(e % p, e / p)));
-      if (!maybe) continue;
       bool cancels = false;
-      for (int e = 0; e < pm && !cancels; ++e) {
-        const double modal = n1 > 0 ? Rabs.row(e).dot(invAbs.col(q)) : 0.0;
-        cancels = std::abs(o[e]) < refineRatio * (modal + oAbs(e, q) + std::abs(D(e % p, e / p)));
+      if (normwise) {
+        double gmax = 0.0, termsBound = 0.0;
+        for (int e = 0; e < pm; ++e) {
+          gmax = std::max(gmax, std::abs(o[e]));
+          termsBound = std::max(termsBound, bound(q) + oAbs(e, q) + std::abs(D(e % p, e / p)));
+        }
+        if (gmax < refineRatio * termsBound) {
+          double terms = 0.0;
+          for (int e = 0; e < pm; ++e) {
+            const double modal = n1 > 0 ? Rabs.row(e).dot(invAbs.col(q)) : 0.0;
+            terms = std::max(terms, modal + oAbs(e, q) + std::abs(D(e % p, e / p)));
+          }
+          cancels = gmax < refineRatio * terms;
+        }
+      } else {
+        bool maybe = false;
+        for (int e = 0; e < pm && !maybe; ++e)
+          maybe = std::abs(o[e]) < refineRatio * (bound(q) + oAbs(e, q) + std::abs(D(e % p, e / p)));
+        if (!maybe) continue;
+        for (int e = 0; e < pm && !cancels; ++e) {
+          const double modal = n1 > 0 ? Rabs.row(e).dot(invAbs.col(q)) : 0.0;
+          cancels = std::abs(o[e]) < refineRatio * (modal + oAbs(e, q) + std::abs(D(e % p, e / p)));
+        }
       }
       if (!cancels) continue;
       // The modal sum cancels here (|G| far below the sum of the magnitudes of its terms):
@@ -411,9 +428,15 @@ Eigen::MatrixXcd FrequencyEvaluator::Impl::schurAt(cd s) const {
   for (const auto& b : blocks) G += blockSolve(b.T, b.B, b.C, s, refine ? &blockAbs : nullptr, 0);
   if (refine) {
     bool cancels = false;
+    double gmax = 0.0, terms = 0.0;
     for (int c = 0; c < m; ++c)
-      for (int o = 0; o < p; ++o)
-        cancels = cancels || std::abs(G(o, c)) < refineRatio * (mag(o, c) + blockAbs(o + p * c, 0));
+      for (int o = 0; o < p; ++o) {
+        const double t = mag(o, c) + blockAbs(o + p * c, 0);
+        gmax = std::max(gmax, std::abs(G(o, c)));
+        terms = std::max(terms, t);
+        cancels = cancels || std::abs(G(o, c)) < refineRatio * t;
+      }
+    if (normwise) cancels = gmax < refineRatio * terms;
     if (cancels) return hessAt(s);
   }
   return G;
@@ -477,6 +500,7 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOption
   }
   d.refine = options.refineCancellation;
   d.refineRatio = options.cancellationRatio;
+  d.normwise = options.normwiseCancellation;
   if (d.method == FreqMethod::Hessenberg) {
     d.buildHessenberg(A, B, C);
     std::call_once(d.hessOnce, [] {});

@@ -53,6 +53,11 @@ struct FreqOptions {
   // loops (about 1e-10 to 1e-8 relative against a long-double solve; docs/performance.md).
   bool refineCancellation = true;
   double cancellationRatio = 1e-5;  // in (0, 1]
+  // Normwise test: a point is re-solved only when the LARGEST |G_e| is below cancellationRatio
+  // times the largest sum of terms, i.e. the error is judged relative to ||G||, not to each
+  // entry. For singular values: any backward-stable method gives them to about eps sigma_max, so
+  // entrywise accuracy of a weak channel buys nothing (a MIMO G nearly always has one).
+  bool normwiseCancellation = false;
   // Throws MaxqError quoting the field, its value and the rule.
   void validate() const;
 };

@@ -423,13 +423,15 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       for (int j : setIn[k]) in.push_back(sigmaIn[j]);
       for (int j : setOut[k]) out.push_back(sigmaOut[j]);
       const StateSpace sub = selectOutputs(selectInputs(*T, in), out);
-      const FrequencyEvaluator ev(sub);
+      FreqOptions sigmaOptions;  // singular values: cancellation judged against ||G||
+      sigmaOptions.normwiseCancellation = true;
+      const FrequencyEvaluator ev(sub, sigmaOptions);
       if (k == 0 && T->nstates() > 0) closedPolesT = ev.poles();
       SigmaAnalysis& sa = sigmas[k];
       sa.name = spec.sigmas[k].name;
       sa.inputs = spec.sigmas[k].inputs;
       sa.outputs = spec.sigmas[k].outputs;
-      sa.sigma = sigma(freqResponse(ev, r.w));
+      sa.sigma = sigma(freqResponse(ev, r.w, sigmaOptions));
     });
   }
   runTasks(tasks, options.freq.threads == 1 ? 1 : 0);

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <random>
 
+#include "analysis/bode.hpp"
 #include "analysis/frequency_response.hpp"
+#include "tf_helpers.hpp"
 #include "test_systems.hpp"
 #include "common/diagnostics.hpp"
 #include "test_support.hpp"
@@ -87,6 +89,7 @@ class TestFrequencyResponse : public QObject {
   void threadsGiveTheSameAnswer();
   void staticGainAndValidation();
   void matchesOctaveFreqrespOnSeededSystems();
+  void normwiseCancellationForSingularValues();
 };
 
 void TestFrequencyResponse::firstAndSecondOrderAnalytic() {
@@ -256,6 +259,40 @@ void TestFrequencyResponse::matchesOctaveFreqrespOnSeededSystems() {
       }
     }
   }
+}
+
+// G = [s/(s^2+2s+2)^4, 10/(s+1)] (1 x 2): the first entry cancels in the modal sum over most of
+// the grid, the second dominates ||G||. The entrywise test re-solves those points, the normwise
+// one (used for singular values) does not need to, and the singular value still agrees with the
+// Hessenberg engine's to 1e-12 relative (sigma = ||G||_2 here).
+void TestFrequencyResponse::normwiseCancellationForSingularValues() {
+  using namespace maxq::test;
+  Poly den{1};
+  for (int i = 0; i < 4; ++i) den = conv(den, {1, 2, 2});
+  const StateSpace a = tfToSs({1, 0}, den), b = tfToSs({10}, {1, 1});
+  StateSpace g;
+  const int na = a.nstates(), nb = b.nstates();
+  g.A = Eigen::MatrixXd::Zero(na + nb, na + nb);
+  g.A.topLeftCorner(na, na) = a.A;
+  g.A.bottomRightCorner(nb, nb) = b.A;
+  g.B = Eigen::MatrixXd::Zero(na + nb, 2);
+  g.B.block(0, 0, na, 1) = a.B;
+  g.B.block(na, 1, nb, 1) = b.B;
+  g.C.resize(1, na + nb);
+  g.C << a.C, b.C;
+  g.D = Eigen::MatrixXd::Zero(1, 2);
+  const std::vector<double> w = logspace(-3, 3, 4000);
+  FreqOptions entrywise, normwise, hess;
+  normwise.normwiseCancellation = true;
+  hess.method = FreqMethod::Hessenberg;
+  const FrequencyResponse re = freqResponse(g, w, entrywise), rn = freqResponse(g, w, normwise);
+  qInfo("points re-solved: entrywise %zu, normwise %zu of %zu", re.refinedPoints, rn.refinedPoints, w.size());
+  MAXQ_VERIFY_GT(re.refinedPoints, w.size() / 4);
+  MAXQ_VERIFY_EQ(rn.refinedPoints, 0u);
+  const SigmaData sv = sigma(g, w), sh = sigma(freqResponse(g, w, hess));
+  for (size_t k = 0; k < w.size(); ++k)
+    MAXQ_VERIFY_LE(std::abs(sv.sv(0, static_cast<Eigen::Index>(k)) - sh.sv(0, static_cast<Eigen::Index>(k))),
+                   1e-12 * sh.sv(0, static_cast<Eigen::Index>(k)), "w = " << w[k]);
 }
 
 QTEST_GUILESS_MAIN(TestFrequencyResponse)
