@@ -172,6 +172,10 @@ int main(int argc, char** argv) {
       const LoopAnalysisSpec seo = loopSpec(tmp / "Eng-Out-RLB-Flex.Inp", "Stability Analysis, Engine-9 Out");
       tAnEo = timed(1, [&] { analyzeLoops(qeo, seo); });
       tOldEo = timed(1, [&] { analyzeLoops(qeo, seo, perPiece); });
+      // `analyze` itself: both configurations side by side (analyzeLoopsAll).
+      const Timing tAll = timed(1, [&] { analyzeLoopsAll({{&qdr, spec}, {&qeo, seo}}); });
+      std::printf("  N = %d, both configurations together as `analyze` runs them (analyzeLoopsAll): %.3f s wall, %.3f s CPU\n",
+                  n, tAll.wall, tAll.cpu);
     }
     // Where the time goes: the O(n^3) pieces on the open loop's loop-1 transfer.
     Timing tRed{NAN, NAN}, tEig{NAN, NAN}, tEigV{NAN, NAN};

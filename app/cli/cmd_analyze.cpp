@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <list>
 
 #include "cli_files_util.hpp"
 #include "cli_project_folder.hpp"
@@ -98,7 +99,8 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
   }
   std::stable_sort(inputs.begin(), inputs.end(), [](const InputFile& a, const InputFile& b) { return !a.imports && b.imports; });
 
-  std::vector<LoopAnalysisResult> results;
+  std::list<QdrFile> systemsFiles;    // one per input file with analyses (stable addresses)
+  std::vector<LoopAnalysisJob> jobs;  // every analysis, run together below
   std::vector<TrimRun> trims;  // the TRIM datasets of every input file, beside the margins
   for (const auto& f : inputs) {
     for (const Dataset* ds : f.inp.ofKeyword(kTrimKeyword)) {
@@ -124,7 +126,7 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
         return 1;
       }
     }
-    QdrFile qdr = QdrFile::load(qdrPath, diag);
+    systemsFiles.push_back(QdrFile::load(qdrPath, diag));
     if (diag.hasErrors()) {
       diag.print(err);
       return 1;
@@ -135,13 +137,15 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
         diag.print(err);
         return 1;
       }
-      try {
-        results.push_back(analyzeLoops(qdr, spec));
-      } catch (const MaxqError& e) {
-        err << e.what() << '\n';
-        return 1;
-      }
+      jobs.push_back({&systemsFiles.back(), std::move(spec)});
     }
+  }
+  std::vector<LoopAnalysisResult> results;
+  try {
+    results = analyzeLoopsAll(jobs);
+  } catch (const MaxqError& e) {
+    err << e.what() << '\n';
+    return 1;
   }
   if (results.empty()) {
     err << pos[0] << ": error: no FREQUENCY CONTROL ANALYSIS dataset in the project's input files\n";

@@ -117,6 +117,9 @@ void MarginOptions::validate() const {
     if (k > 0 && !(grid[k] > grid[k - 1]))
       bad("grid[" + std::to_string(k) + "]", num(grid[k]), "must be greater than the previous point");
   }
+  if (gridValues && gridValues->size() != grid.size())
+    bad("gridValues", std::to_string(gridValues->size()) + " values",
+        "must have one value per grid point (" + std::to_string(grid.size()) + ")");
   freq.validate();
 }
 
@@ -242,7 +245,9 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
   rep.wmin = grid.front();
   rep.wmax = grid.back();
   rep.gridPoints = static_cast<int>(grid.size());
-  const std::vector<cd> Lg = freqResponse(ev, grid, options.freq).channel(0, 0);
+  const bool haveValues = options.gridValues && !options.grid.empty();
+  const std::vector<cd> evaluated = haveValues ? std::vector<cd>() : freqResponse(ev, grid, options.freq).channel(0, 0);
+  const std::vector<cd>& Lg = haveValues ? *options.gridValues : evaluated;
 
   auto finite = [](cd z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); };
 

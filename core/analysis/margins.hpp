@@ -42,6 +42,10 @@ struct MarginOptions {
   double wmin = 0.0;          // rad/s; 0 = automatic (1/100 of the smallest nonzero |pole|)
   double wmax = 0.0;          // rad/s; 0 = automatic (100 x the largest |pole|)
   std::vector<double> grid;   // explicit grid (positive, increasing); overrides the above
+  // L(jw) already evaluated on `grid` (e.g. the Bode pass of the same loop, same evaluator), so
+  // the grid pass is not repeated; must have grid.size() entries. Not owned: it must outlive
+  // the margins() call. nullptr = evaluate here.
+  const std::vector<std::complex<double>>* gridValues = nullptr;
   FreqOptions freq;           // engine and thread options for the grid pass
   void validate() const;      // throws MaxqError quoting field, value and rule
 };

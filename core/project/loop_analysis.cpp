@@ -1,5 +1,6 @@
 #include "project/loop_analysis.hpp"
 
+#include "common/demand.hpp"
 #include "common/limits.hpp"
 #include "common/parse_number.hpp"
 #include "common/text.hpp"
@@ -10,6 +11,7 @@
 #include <exception>
 #include <functional>
 #include <future>
+#include <list>
 #include <thread>
 #include <cmath>
 #include <filesystem>
@@ -344,7 +346,9 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   const FreqOptions bodeOptions;
   const bool shareBode = bodeOptions.method == options.freq.method && bodeOptions.balance == options.freq.balance &&
                          bodeOptions.blockCouplingBound == options.freq.blockCouplingBound &&
-                         bodeOptions.refineCancellation == options.freq.refineCancellation;
+                         bodeOptions.refineCancellation == options.freq.refineCancellation &&
+                         bodeOptions.cancellationRatio == options.freq.cancellationRatio &&
+                         bodeOptions.normwiseCancellation == options.freq.normwiseCancellation;
   std::vector<FlexModePole> flexModes;
   Eigen::VectorXcd allClosedPoles;
   bool haveAllClosedPoles = false;
@@ -407,8 +411,10 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       li.L.validate();
       FrequencyEvaluator ev(li.L, options.freq);
       if (options.bode) ax.bode = shareBode ? bode(ev, r.w, bodeOptions) : bode(li.L, 0, 0, r.w, bodeOptions);
+      MarginOptions loopOptions = mo;  // the Bode pass already evaluated L on the margin grid
+      if (options.bode && shareBode && ax.bode.response.size() == r.w.size()) loopOptions.gridValues = &ax.bode.response;
       polesReady.wait();
-      ax.margins = margins(li.L, ev, mo, haveAllClosedPoles ? &allClosedPoles : nullptr);
+      ax.margins = margins(li.L, ev, loopOptions, haveAllClosedPoles ? &allClosedPoles : nullptr);
     });
   }
   // One task per singular-value set, each with its own reduction of its channels (a union of
@@ -454,11 +460,34 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   return r;
 }
 
+std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJob>& jobs, const LoopAnalysisOptions& options) {
+  for (const auto& j : jobs)
+    MAXQ_DEMAND(j.qdr != nullptr);
+  std::vector<LoopAnalysisResult> results(jobs.size());
+  const double n = static_cast<double>(jobs.size());
+  if (jobs.size() <= 1 || options.progress) {
+    for (size_t c = 0; c < jobs.size(); ++c) {
+      LoopAnalysisOptions o = options;
+      if (options.progress)
+        o.progress = [&options, c, n](double f, const std::string& what) { return options.progress((c + f) / n, what); };
+      results[c] = analyzeLoops(*jobs[c].qdr, jobs[c].spec, o);
+    }
+    return results;
+  }
+  const int threads = options.freq.threads > 0 ? options.freq.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  LoopAnalysisOptions each = options;
+  each.freq.threads = std::max(1, threads / static_cast<int>(jobs.size()));
+  std::vector<std::function<void()>> tasks;
+  for (size_t c = 0; c < jobs.size(); ++c)
+    tasks.push_back([&, c] { results[c] = analyzeLoops(*jobs[c].qdr, jobs[c].spec, each); });
+  runTasks(tasks, threads);
+  return results;
+}
+
 std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases, const QdrFile& current,
                                                       const LoopAnalysisOptions& options) {
-  std::vector<LoopAnalysisResult> results;
-  std::vector<std::pair<std::string, QdrFile>> loaded;  // each other systems file once
-  const double n = static_cast<double>(cases.size());
+  std::list<std::pair<std::string, QdrFile>> loaded;  // each other systems file once (stable addresses)
+  std::vector<LoopAnalysisJob> jobs;
   for (size_t c = 0; c < cases.size(); ++c) {
     const QdrFile* qdr = &current;
     if (!cases[c].qdrPath.empty()) {
@@ -468,15 +497,13 @@ std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnal
         QdrFile q = QdrFile::load(cases[c].qdrPath, d);
         if (d.hasErrors()) throw MaxqError(d.toString());
         loaded.emplace_back(cases[c].qdrPath, std::move(q));
-        it = loaded.end() - 1;
+        it = std::prev(loaded.end());
       }
       qdr = &it->second;
     }
-    LoopAnalysisOptions o = options;
-    if (options.progress)
-      o.progress = [&options, c, n](double f, const std::string& what) { return options.progress((c + f) / n, what); };
-    results.push_back(analyzeLoops(*qdr, cases[c].spec, o));
+    jobs.push_back({qdr, cases[c].spec});
   }
+  std::vector<LoopAnalysisResult> results = analyzeLoopsAll(jobs, options);
   alignConfigurations(results);
   return results;
 }

@@ -144,6 +144,18 @@ struct LoopAnalysisOptions {
 };
 LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options);
 
+// Several analyses at once (e.g. the nominal and the engine-out configuration of `analyze`):
+// the same results as analyzeLoops on each, in the order given, whatever the thread count. The
+// analyses run side by side, each on max(1, threads / jobs) threads (threads = options.freq.threads,
+// 0 = hardware concurrency), so one analysis's serial tail does not leave a core idle. With
+// options.progress set they run one after the other (progress as for analyzeLoops, the fraction
+// over all jobs). The first error, in job order, is rethrown.
+struct LoopAnalysisJob {
+  const QdrFile* qdr = nullptr;
+  LoopAnalysisSpec spec;
+};
+std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJob>& jobs, const LoopAnalysisOptions& options = {});
+
 // One configuration of an analysis with overlays (nominal, engine out, ...): its spec and the
 // systems file holding its systems ("" = the caller's current systems file).
 struct LoopAnalysisCase {

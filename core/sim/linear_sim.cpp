@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "common/demand.hpp"
 #include "common/diagnostics.hpp"
 #include "sim/simulator.hpp"
 
@@ -143,9 +144,7 @@ LinearSimResult simulateLinear(const StateSpace& sysIn, const Eigen::VectorXd& t
     sc.phases[0].plant = aug;
   }
   const SimResult s = simulate(sc, so);
-  if (s.t.size() != N)
-    throw MaxqError(who + ": internal error: " + std::to_string(s.t.size()) + " output rows for " +
-                    std::to_string(N) + " time points");
+  MAXQ_DEMAND(static_cast<size_t>(s.t.size()) == static_cast<size_t>(N));  // one output row per time point
   r.y = s.y.leftCols(p);
   if (opt.keepStates) r.x = s.y.rightCols(n);
   return r;

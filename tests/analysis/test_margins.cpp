@@ -67,6 +67,7 @@ class TestMargins : public QObject {
   void marginsAeroUnstableLoopHasLowerGainMarginAtDc();
   void marginsNegativePhaseMarginAndUnstableLoop();
   void marginsRefinementAgreesWithDenseGridOnHighOrderLoop();
+  void marginsFromGivenGridValuesAreTheSame();
   void loopsLoopAtATimeMatchesOctaveFeedback();
   void loopsOpenLoopSystemSignAndErrors();
 };
@@ -194,6 +195,38 @@ void TestMargins::marginsRefinementAgreesWithDenseGridOnHighOrderLoop() {
     MAXQ_VERIFY_LE(std::abs(l.imag()), 1e-9 * std::abs(l), k);
   }
   MAXQ_VERIFY_EQ(r.gainMargins.size(), 14u, "the oracle notes report 14 phase crossings");
+}
+
+// MarginOptions::gridValues (the Bode pass's response handed over) gives the same report as
+// evaluating the grid inside margins(), bit for bit; a wrong count is an options error.
+void TestMargins::marginsFromGivenGridValuesAreTheSame() {
+  const StateSpace L = sisoChannel(oracleModalSystem(100, 3, 3, 42), 0, 0);
+  MarginOptions mo;
+  mo.grid = logspace(-4, 2.5, 25000);
+  const FrequencyEvaluator ev(L);
+  const MarginReport a = margins(L, ev, mo);
+  const std::vector<cd> values = freqResponse(ev, mo.grid).channel(0, 0);
+  MarginOptions given = mo;
+  given.gridValues = &values;
+  const MarginReport b = margins(L, ev, given);
+  MAXQ_VERIFY_EQ(a.gainMargins.size(), b.gainMargins.size());
+  MAXQ_VERIFY_EQ(a.phaseMargins.size(), b.phaseMargins.size());
+  for (size_t k = 0; k < a.gainMargins.size(); ++k) {
+    MAXQ_VERIFY_EQ(a.gainMargins[k].w, b.gainMargins[k].w, k);
+    MAXQ_VERIFY_EQ(a.gainMargins[k].db, b.gainMargins[k].db, k);
+  }
+  for (size_t k = 0; k < a.phaseMargins.size(); ++k) {
+    MAXQ_VERIFY_EQ(a.phaseMargins[k].w, b.phaseMargins[k].w, k);
+    MAXQ_VERIFY_EQ(a.phaseMargins[k].deg, b.phaseMargins[k].deg, k);
+  }
+  const std::vector<cd> shortValues(values.begin(), values.end() - 1);
+  given.gridValues = &shortValues;
+  try {
+    (void)margins(L, ev, given);
+    QFAIL("expected MaxqError");
+  } catch (const MaxqError& e) {
+    MAXQ_VERIFY_NE(std::string(e.what()).find("MarginOptions.gridValues = 24999 values"), std::string::npos, e.what());
+  }
 }
 
 void TestMargins::loopsLoopAtATimeMatchesOctaveFeedback() {

@@ -2,8 +2,10 @@
 //   - no file under core/ includes Qt (the engine builds and runs without it);
 //   - no string literal under core/ names a command-line flag ("--overwrite"): the core speaks
 //     of options (Diagnostic::option) and each front end words them (setOptionHints).
-// And the option-hint mechanism itself.
+// And the option-hint mechanism itself, and MAXQ_DEMAND (an internal invariant aborts with its
+// file, line and condition; it is never reported as an input error).
 #include <QtTest/QtTest>
+#include <QProcess>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/demand.hpp"
 #include "common/diagnostics.hpp"
 
 namespace fs = std::filesystem;
@@ -77,7 +80,29 @@ class TestCoreHygiene : public QObject {
     setOptionHints(nullptr);
     QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
   }
+
+  // The test program runs itself with --demand-child, which breaks an invariant (main below).
+  void brokenInvariantAbortsWithFileLineAndCondition() {
+    QProcess child;
+    child.start(QCoreApplication::applicationFilePath(), {"--demand-child"});
+    QVERIFY2(child.waitForFinished(30000), "the child did not finish");
+    const QString err = QString::fromUtf8(child.readAllStandardError());
+    QCOMPARE(child.exitStatus(), QProcess::CrashExit);  // abort(), not an exit code
+    QVERIFY2(err.contains(QRegularExpression(
+                 "maxq: internal error: tests/common/test_core_hygiene\\.cpp:[0-9]+: MAXQ_DEMAND\\(lanes == 3\\) failed")),
+             qPrintable(err));
+  }
 };
 
-QTEST_GUILESS_MAIN(TestCoreHygiene)
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--demand-child") {
+    const int lanes = argc;  // 2 here
+    MAXQ_DEMAND(lanes == 3);
+    return 0;
+  }
+  QCoreApplication app(argc, argv);
+  TestCoreHygiene t;
+  return QTest::qExec(&t, argc, argv);
+}
+
 #include "test_core_hygiene.moc"

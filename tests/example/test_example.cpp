@@ -77,6 +77,7 @@ class TestExample : public QObject {
   void bothConfigurationsStableWithMarginsKeptAfterEngine9Fails();
   void engineOutMixingLogicIdlesEngine9();
   void loopResponsesAgreeWithALongDoubleSolve();
+  void bothConfigurationsTogetherGiveTheSameResults();
   void octaveReproducesMatricesAndClosesTheLoopIndependently();
   void engineFailsAtEightSecondsAndTheVehicleStaysStable();
   void simulationsAgreeWithTightCvodeAndOctaveLsim();
@@ -190,6 +191,36 @@ void TestExample::loopResponsesAgreeWithALongDoubleSolve() {
       MAXQ_VERIFY_LE(worstSchur, 1e-7);
       MAXQ_VERIFY_LE(worstHess, 1e-7);
     }
+  }
+}
+
+// analyzeLoopsAll (how `analyze` runs the two configurations, side by side on fewer threads
+// each) gives the results of analyzeLoops one at a time, bit for bit.
+void TestExample::bothConfigurationsTogetherGiveTheSameResults() {
+  const Project& p = project();
+  MAXQ_VERIFY_EQ(p.results.size(), 2u);
+  const std::vector<LoopAnalysisResult> together =
+      analyzeLoopsAll({{&p.nominal, p.results[0].spec}, {&p.engineOut, p.results[1].spec}});
+  MAXQ_VERIFY_EQ(together.size(), 2u);
+  for (size_t c = 0; c < 2; ++c) {
+    const auto& a = p.results[c];
+    const auto& b = together[c];
+    MAXQ_SCOPED_TRACE(a.spec.configuration);
+    MAXQ_VERIFY_EQ(b.spec.configuration, a.spec.configuration);
+    MAXQ_VERIFY_EQ(b.closedLoopMaxRealPole, a.closedLoopMaxRealPole);
+    MAXQ_VERIFY_EQ(b.axes.size(), a.axes.size());
+    for (size_t i = 0; i < a.axes.size(); ++i) {
+      const auto& ma = a.axes[i].margins;
+      const auto& mb = b.axes[i].margins;
+      MAXQ_VERIFY_EQ(mb.gainMargins.size(), ma.gainMargins.size(), i);
+      MAXQ_VERIFY_EQ(mb.phaseMargins.size(), ma.phaseMargins.size(), i);
+      for (size_t k = 0; k < ma.gainMargins.size(); ++k) MAXQ_VERIFY_EQ(mb.gainMargins[k].db, ma.gainMargins[k].db, i << "," << k);
+      for (size_t k = 0; k < ma.phaseMargins.size(); ++k) MAXQ_VERIFY_EQ(mb.phaseMargins[k].deg, ma.phaseMargins[k].deg, i << "," << k);
+      MAXQ_VERIFY_EQ(b.axes[i].bode.response.size(), a.axes[i].bode.response.size(), i);
+      QVERIFY2(b.axes[i].bode.response == a.axes[i].bode.response, MAXQ_MSG("axis " << i));
+    }
+    MAXQ_VERIFY_EQ(b.sigmas.size(), a.sigmas.size());
+    for (size_t k = 0; k < a.sigmas.size(); ++k) QVERIFY2(b.sigmas[k].sigma.sv == a.sigmas[k].sigma.sv, MAXQ_MSG("sigma set " << k));
   }
 }
 
