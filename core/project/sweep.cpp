@@ -524,8 +524,10 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       if (!v.empty() && v[0] < 0) diag.error(at, "the failed thrust must be >= 0 lb");
     } else if (startsWithCi(k, "rebalance")) {
       std::string w;
-      if (rd.word(*l, 0, {"None", "Side"}, w, "the rebalance rule (None or Side)"))
-        spec.rebalance = equalsIgnoreCase(w, "Side") ? RebalanceRule::Side : RebalanceRule::None;
+      if (rd.word(*l, 0, {"None", "Side", "Moments"}, w, "the rebalance rule (None, Side or Moments)"))
+        spec.rebalance = equalsIgnoreCase(w, "Side")      ? RebalanceRule::Side
+                         : equalsIgnoreCase(w, "Moments") ? RebalanceRule::Moments
+                                                          : RebalanceRule::None;
     } else if (startsWithCi(k, "keep total thrust")) {
       yesNo(*l, spec.keepTotalThrust);
     } else if (startsWithCi(k, "recompute ax")) {
@@ -928,6 +930,91 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
 
 namespace {
 
+// Rule Moments (sweep.hpp): per engine the row [d_x, ((r - r_cg) x d)_y, ((r - r_cg) x d)_z]
+// times T gives its axial thrust and its pitch and yaw moments about the CG.
+void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_t failed, bool keepTotal,
+                      std::vector<double>& T, std::string& note) {
+  const size_t n = v.engines.size();
+  auto effect = [&](size_t i) {
+    const Eigen::Vector3d d = thrustDirection(v.engines[i]);
+    const Eigen::Vector3d m = (v.engines[i].gimbal - v.mass.cg).cross(d);
+    return Eigen::Vector3d(d.x(), m.y(), m.z());
+  };
+  Eigen::Vector3d target = Eigen::Vector3d::Zero(), scale = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    target += T0[i] * effect(i);
+    scale += T0[i] * effect(i).cwiseAbs();
+  }
+  if (!keepTotal) target.x() -= (T0[failed] - T[failed]) * effect(failed).x();  // the lost thrust is not made up
+  std::vector<size_t> free;
+  for (size_t i = 0; i < n; ++i)
+    if (v.engines[i].throttling && i != failed && !v.engines[i].failed() && T0[i] > 0.0) free.push_back(i);
+  Eigen::Vector3d now = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < n; ++i) now += T[i] * effect(i);
+  Eigen::Vector3d residual = target - now;
+  if (!free.empty()) {
+    // Unknowns u_i = dT_i / T0_i. Rows scaled by the size of their terms (units drop out).
+    const Eigen::Index m = static_cast<Eigen::Index>(free.size());
+    Eigen::MatrixXd W(3, m);
+    Eigen::VectorXd lo(m), hi(m);
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const size_t i = free[static_cast<size_t>(c)];
+      W.col(c) = T0[i] * effect(i);
+      lo(c) = -T[i] / T0[i];
+      hi(c) = (v.engines[i].thrustMax - T[i]) / T0[i];
+    }
+    const Eigen::Vector3d rowScale = scale.cwiseMax(1e-300).cwiseInverse();
+    const Eigen::MatrixXd Ws = rowScale.asDiagonal() * W;
+    const Eigen::VectorXd rs = rowScale.asDiagonal() * residual;
+    // A = {u : Ws u is nearest to rs} (the solutions when the equations can be met, else the
+    // least-squares set; pseudo-inverse with a relative rank threshold: the boosters' axial and
+    // pitch rows are parallel), B = the box of the thrust bounds. Dykstra's alternating
+    // projections from u = 0 converge to the point of A and B nearest to 0: the smallest
+    // relative change within the bounds. An empty intersection leaves a residual, noted below.
+    auto svd = Ws.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV);
+    svd.setThreshold(1e-10);
+    const Eigen::VectorXd uLs = svd.solve(rs);  // the minimum-norm point of A
+    const Eigen::MatrixXd Vr = svd.matrixV().leftCols(svd.rank());  // A = uLs + null(Ws)
+    auto projectA = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd { return z - Vr * (Vr.transpose() * (z - uLs)); };
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(m), p = x, q = x;
+    for (int it = 0; it < 200000; ++it) {
+      const Eigen::VectorXd y = projectA(x + p);
+      p = x + p - y;
+      const Eigen::VectorXd xn = (y + q).cwiseMax(lo).cwiseMin(hi);
+      q = y + q - xn;
+      const double step = (xn - x).lpNorm<Eigen::Infinity>();
+      x = xn;
+      if (step < 1e-15 && (projectA(x) - x).lpNorm<Eigen::Infinity>() < 1e-13) break;
+    }
+    // Out of reach within the bounds: the nearest balance the bounds allow instead (projected
+    // gradient on |Ws u - rs|^2 over the box, from Dykstra's point).
+    if ((Ws * x - rs).lpNorm<Eigen::Infinity>() > 1e-11) {
+      const double sigmaMax = svd.singularValues()(0);
+      const double stepSize = sigmaMax > 0.0 ? 1.0 / (sigmaMax * sigmaMax) : 0.0;
+      for (int it = 0; it < 200000; ++it) {
+        const Eigen::VectorXd xn = (x - stepSize * (Ws.transpose() * (Ws * x - rs))).cwiseMax(lo).cwiseMin(hi);
+        const double moved = (xn - x).lpNorm<Eigen::Infinity>();
+        x = xn;
+        if (moved < 1e-15) break;
+      }
+    }
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const size_t i = free[static_cast<size_t>(c)];
+      T[i] = std::clamp(T[i] + T0[i] * x(c), 0.0, v.engines[i].thrustMax);
+      if (T[i] >= v.engines[i].thrustMax) note += "rebalance Moments: engine " + std::to_string(i + 1) + " at T_max; ";
+      if (T[i] <= 0.0) note += "rebalance Moments: engine " + std::to_string(i + 1) + " at 0 lb; ";
+    }
+    now.setZero();
+    for (size_t i = 0; i < n; ++i) now += T[i] * effect(i);
+    residual = target - now;
+  }
+  const char* names[3] = {"axial thrust", "pitch moment", "yaw moment"};
+  for (int r = 0; r < 3; ++r)
+    if (std::abs(residual(r)) > 1e-9 * std::max(1.0, scale(r)))
+      note += std::string("rebalance Moments: ") + names[r] + " not restored (residual " + numShort(residual(r)) +
+              (r == 0 ? " lb" : " lb-ft") + "); ";
+}
+
 // Applies engine failure `k` (1-based) with the rebalance rule; notes go to `note`.
 void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
   Dataset* vds = nullptr;
@@ -972,6 +1059,7 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
       setSide(right);
     }
   }
+  if (spec.rebalance == RebalanceRule::Moments) rebalanceMoments(v, T0, f, spec.keepTotalThrust, T, note);
   for (size_t i = 0; i < n; ++i) {
     if (T[i] == T0[i]) continue;
     InpLine* l = lineAt(*vds, v.engines[i].whereThrust.line);

@@ -32,6 +32,18 @@
 //         engine at y = y_cg keeps its thrust. A value above T_max is clipped to T_max (noted in
 //         the row). This is the example's rule (engines 4-6 0.8e6 lb, 7-8 1.2e6 lb) without the
 //         example's rounding: it gives 0.80081e6 and 1.20121e6 lb.
+//   Moments  the throttling engines still running (i in R) change by the smallest relative
+//         change (min sum_i (dT_i / T0_i)^2) that restores the nominal thrust moments about the
+//         CG in pitch and yaw, M = sum_i (r_i - r_cg) x (T_i d_i) (components y and z; r_i the
+//         gimbal, d_i the mounted thrust direction), and the axial thrust sum_i T_i d_i,x: kept at
+//         the running engines' value (the lost thrust is not made up), or with "Keep Total
+//         Thrust : Yes" at the nominal value. Three linear equations in dT_R with the bounds
+//         0 <= T_i <= T_max: Dykstra's alternating projections between their solution set
+//         (pseudo-inverse, relative rank threshold 1e-10) and the box give the bounded
+//         minimum-norm change; when no change within the bounds meets them, the nearest balance
+//         the bounds allow (projected gradient on the scaled residual), and the row's note names
+//         each quantity not restored with its residual and each engine at a bound. Unlike Side it
+//         also acts when a non-throttling engine fails. docs/sweeps.md has the example's cases.
 //   "Recompute Ax : Yes" changes the sensed specific force by the change of the thrust force,
 //         each engine along its own mounted thrust direction d_i (thrustDirection(),
 //         d_i = [cos E cos Az, cos E sin Az, -sin E]; ungimbaled, aero forces unchanged):
@@ -91,7 +103,7 @@ namespace maxq {
 
 
 enum class SweepKind { EngineFailure, Dispersion };
-enum class RebalanceRule { None, Side };
+enum class RebalanceRule { None, Side, Moments };
 enum class ApplyMode { Offset, Scale, Value };
 enum class Distribution { Uniform, Normal, List };
 

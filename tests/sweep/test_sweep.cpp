@@ -412,6 +412,83 @@ class TestSweep : public QObject {
     QVERIFY2(log.str().find("| 6 | 7 | ") != std::string::npos, log.str().c_str());  // engine 7 out is the worst
   }
 
+  // Rule Moments: after the failure of inner booster 6 the running throttling engines restore
+  // the nominal pitch and yaw thrust moments about the CG and, with Keep Total Thrust, the
+  // nominal axial thrust, within T_max; after outer booster 4 the yaw balance is out of reach
+  // within T_max, after SSME 1 (not throttling) pitch and axial thrust conflict: both noted. Recomputed here from the dataset's mounting
+  // angles and gimbal points, not through the model's thrust directions.
+  void momentsRuleRestoresThrustMoments() {
+    const std::string dir = makeProject("sweep_moments", header("ENGINE FAILURE SWEEP", "Moments", "Coarse Stability Analysis") +
+                                                             "Engines : 1 4 6\nRebalance : Moments\nKeep Total Thrust : Yes\n"
+                                                             "Recompute Ax : Yes\n" + kEnd,
+                                        true);
+    Diagnostics diag;
+    SweepModel sm;
+    QVERIFY2(prepare(dir, "Moments", sm, diag), diag.toString().c_str());
+    VehicleData v0;
+    QVERIFY(parseVehicleDataset(*sm.model.find(kFlightVehicleKeyword, kVehicle), v0, diag));
+    const double deg = M_PI / 180.0;
+    // [axial thrust, pitch moment, yaw moment] of a vehicle's thrusts, and the sum of magnitudes
+    auto effects = [&](const VehicleData& x, Eigen::Vector3d& scale) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      scale.setZero();
+      for (const auto& e : x.engines) {
+        const double E = e.elevationDeg * deg, A = e.azimuthDeg * deg;
+        const Eigen::Vector3d d(std::cos(E) * std::cos(A), std::cos(E) * std::sin(A), -std::sin(E));
+        const Eigen::Vector3d r = e.gimbal - x.mass.cg;
+        const Eigen::Vector3d f(d.x(), r.z() * d.x() - r.x() * d.z(), r.x() * d.y() - r.y() * d.x());
+        sum += e.thrustNominal * f;
+        scale += e.thrustNominal * f.cwiseAbs();
+      }
+      return sum;
+    };
+    Eigen::Vector3d scale0;
+    const Eigen::Vector3d nominal = effects(v0, scale0);
+    const int engines[3] = {1, 4, 6};
+    for (long r = 0; r < 3; ++r) {
+      MAXQ_SCOPED_TRACE("engine " << engines[r] << " out");
+      LoopAnalysisResult lr;
+      InpFile caseModel;
+      const SweepRow row = runSweepRow(sm, r, false, &lr, &caseModel);
+      QVERIFY2(!row.error, row.note.c_str());
+      QCOMPARE(row.failedEngine, engines[r]);
+      VehicleData v;
+      QVERIFY(parseVehicleDataset(*caseModel.find(kFlightVehicleKeyword, kVehicle), v, diag));
+      Eigen::Vector3d scale;
+      const Eigen::Vector3d after = effects(v, scale);
+      qInfo("engine %d out: axial %.6e -> %.6e lb, pitch %.6e -> %.6e, yaw %.6e -> %.6e lb-ft; note '%s'", engines[r],
+            nominal(0), after(0), nominal(1), after(1), nominal(2), after(2), row.note.c_str());
+      if (engines[r] == 1) {
+        // The boosters' thrust lines pass within 0.02 ft of the CG in pitch (canted 21.5 deg), so
+        // their axial and pitch effects are parallel: after an SSME failure the two cannot both
+        // be restored (least-squares compromise, noted); the yaw moment is.
+        MAXQ_VERIFY_NEAR(after(2), nominal(2), 1e-9 * scale0(2));
+        QVERIFY2(row.note.find("rebalance Moments: axial thrust not restored") != std::string::npos, row.note.c_str());
+        QVERIFY2(row.note.find("rebalance Moments: pitch moment not restored") != std::string::npos, row.note.c_str());
+      } else if (engines[r] == 4) {
+        // The outer left booster: the yaw moment cannot be balanced within T_max (engines 5
+        // and 6, the left side's only levers, at 1.4e6 lb cannot match the right side's
+        // 2.97e6 lb at 8-24 ft), so the row says so and the bounds hold.
+        QVERIFY2(row.note.find("rebalance Moments: yaw moment not restored") != std::string::npos, row.note.c_str());
+        QVERIFY2(row.note.find("engine 5 at T_max") != std::string::npos, row.note.c_str());
+      } else {
+        for (int k = 0; k < 3; ++k) MAXQ_VERIFY_NEAR(after(k), nominal(k), 1e-9 * scale0(k), k);
+        QVERIFY2(row.note.find("not restored") == std::string::npos, row.note.c_str());
+      }
+      QCOMPARE(v.engines[static_cast<size_t>(engines[r] - 1)].thrustNominal, 1.0);
+      int changed = 0;
+      for (size_t i = 0; i < v.engines.size(); ++i) {
+        if (static_cast<int>(i) == engines[r] - 1) continue;
+        if (!v0.engines[i].throttling) MAXQ_VERIFY_EQ(v.engines[i].thrustNominal, v0.engines[i].thrustNominal, i + 1);
+        MAXQ_VERIFY_LE(v.engines[i].thrustNominal, v.engines[i].thrustMax, i + 1);
+        MAXQ_VERIFY_GE(v.engines[i].thrustNominal, 0.0, i + 1);
+        if (v.engines[i].thrustNominal != v0.engines[i].thrustNominal) ++changed;
+      }
+      MAXQ_VERIFY_GE(changed, 3);  // the rule did act
+      QVERIFY2(row.stable, row.note.c_str());
+    }
+  }
+
   // Zero-width dispersions: N cases equal to each other and to the nominal analysis.
   void zeroWidthDispersionsGiveTheNominal() {
     const std::string sweeps = header("DISPERSION ANALYSIS", "Zero width") +
@@ -624,6 +701,7 @@ class TestSweep : public QObject {
     QTest::newRow("simulation system not rebuilt")
         << "Simulation : Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"
         << "Sweeps.Inp:10: error: the simulation's system 'Closed-Loop Simulation Model' is not rebuilt per row";
+    QTest::newRow("unknown rebalance rule") << "Rebalance : Moment" << "Sweeps.Inp:10: error: ";
     QTest::newRow("negative failure time") << "Failure Time (sec) : -1" << "Sweeps.Inp:10: error: the failure time must be >= 0 s";
   }
   void badInputIsReportedAtItsLine() {
