@@ -39,7 +39,7 @@ const char* kUsage = "usage: maxq-cli analyze PROJECT_DIR --out DIR [--rerun] [-
 
 bool writeText(const std::string& path, const std::string& text, std::ostream& err) {
   Diagnostics d;
-  if (!writeFileAtomically(path, text, d)) {
+  if (!writeFileAtomically(path, text, d, FileDurability::Regenerable)) {
     d.print(err);
     return false;
   }

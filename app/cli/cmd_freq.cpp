@@ -167,7 +167,7 @@ int cmdFreq(const Args& args, std::ostream& out, std::ostream& err) {
     csv << g17(b.w[k]) << ',' << g17(b.response[k].real()) << ',' << g17(b.response[k].imag()) << ','
         << g17(b.magDb[k]) << ',' << g17(b.phaseDeg[k]) << '\n';
   Diagnostics diag;
-  if (!writeFileAtomically(csvPath, csv.str(), diag)) {
+  if (!writeFileAtomically(csvPath, csv.str(), diag, FileDurability::Regenerable)) {
     diag.print(err);
     return 1;
   }

@@ -105,7 +105,7 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
     csv << '\n';
   }
   Diagnostics diag;
-  if (!writeFileAtomically(csvPath, csv.str(), diag)) {
+  if (!writeFileAtomically(csvPath, csv.str(), diag, FileDurability::Regenerable)) {
     diag.print(err);
     return 1;
   }

@@ -96,7 +96,7 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
   std::vector<std::string> header{"t"};
   for (const auto& o : system.outputs) header.push_back(o.label());
   const std::string text = formatCsv(header, r.t, r.y);
-  if (!writeFileAtomically(csvPath, text, diag)) {
+  if (!writeFileAtomically(csvPath, text, diag, FileDurability::Regenerable)) {
     diag.print(err);
     return 1;
   }

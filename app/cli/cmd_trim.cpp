@@ -42,7 +42,7 @@ int cmdTrim(const Args& args, std::ostream& out, std::ostream& err) {
   const bool ok = runTrimDataset(*ds, inp, run, diag);
   diag.print(err);
   if (!ok) return 1;
-  if (!csv.empty() && !writeFileAtomically(csv, trimTrajectoryCsv(run), diag)) {
+  if (!csv.empty() && !writeFileAtomically(csv, trimTrajectoryCsv(run), diag, FileDurability::Regenerable)) {
     diag.print(err);
     return 1;
   }

@@ -661,7 +661,8 @@ int removeStaleTemporaryFiles(const std::string& path, double maxAgeSeconds) {
   return removed;
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag) {
+bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag,
+                         FileDurability durability) {
   const fs::path target(path);
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
@@ -706,8 +707,9 @@ bool writeFileAtomically(const std::string& path, const std::string& text, Diagn
     done += static_cast<size_t>(n);
   }
   if (faultWrite) return abort("writing", ENOSPC);
-  if (injected("fsync")) return abort("flushing to disk", EIO);
-  if (::fsync(fd) != 0) return abort("flushing to disk", errno);
+  const bool durable = durability == FileDurability::Durable;
+  if (durable && injected("fsync")) return abort("flushing to disk", EIO);
+  if (durable && ::fsync(fd) != 0) return abort("flushing to disk", errno);
   if (::close(fd) != 0) {
     fd = -1;
     return abort("closing", errno);
@@ -715,6 +717,7 @@ bool writeFileAtomically(const std::string& path, const std::string& text, Diagn
   fd = -1;
   if (injected("rename")) return abort("renaming the temporary file over the target", EACCES);
   if (::rename(tmpPath.c_str(), path.c_str()) != 0) return abort("renaming the temporary file over the target", errno);
+  if (!durable) return true;
   // Make the rename durable (best effort).
   int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
   if (dfd >= 0) {

@@ -79,7 +79,17 @@ class QdrFile {
 // The temporary file is ".<name>.tmp-<pid>-XXXXXX" (pid of the writer, 6 mkstemp characters).
 // Before writing, the temporary files that killed writers of the same `path` left behind are
 // removed (removeStaleTemporaryFiles).
-bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag);
+// Durability: Durable (systems files, input files, exports, a sweep's resumable case file)
+// flushes the temporary file to disk before the rename and the folder after it, so the new
+// content survives a power loss. Regenerable (results a rerun writes again: simulation, trim,
+// frequency-response and analysis CSV/report files) skips both flushes: still atomic for every
+// reader (the old file stays in place until the rename, a half-written file is never visible),
+// but after a power loss the file may be the previous one (or, on file systems without
+// ext4's rename-replace flush, empty). The flush of a 6 MB simulation CSV costs about 35 ms, a
+// third of `maxq-cli simulate` (docs/performance.md).
+enum class FileDurability { Durable, Regenerable };
+bool writeFileAtomically(const std::string& path, const std::string& text, Diagnostics& diag,
+                         FileDurability durability = FileDurability::Durable);
 
 // Removes, in the folder of `path`, the temporary files of writeFileAtomically for this `path`
 // that no writer will finish: regular files (not symlinks, not folders) owned by this user, named

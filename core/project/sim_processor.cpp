@@ -284,7 +284,7 @@ bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& poli
     diag.error(ds.titleWhere, "simulation '" + ds.title + "': " + e.message());
     return false;
   }
-  if (!writeFileAtomically(path, simResultCsv(r), diag)) return false;
+  if (!writeFileAtomically(path, simResultCsv(r), diag, FileDurability::Regenerable)) return false;
   if (log) {
     *log << "Simulation: " << ds.title << ": " << r.t.size() << " rows x " << r.columns.size() << " signals, "
          << r.stats.steps << " steps -> " << path << '\n';

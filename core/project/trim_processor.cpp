@@ -416,7 +416,7 @@ bool processTrimDataset(const Dataset& ds, RunContext& ctx) {
   if (ctx.log) *ctx.log << trimReportText(run.point);
   if (!run.request.outputFile.empty()) {
     const std::string path = ctx.resolve(run.request.outputFile);
-    if (!writeFileAtomically(path, trimTrajectoryCsv(run), *ctx.diag)) return false;
+    if (!writeFileAtomically(path, trimTrajectoryCsv(run), *ctx.diag, FileDurability::Regenerable)) return false;
     int feasible = 0;
     for (const auto& p : run.trajectory) feasible += p.result.feasible ? 1 : 0;
     ctx.logLine("  " + std::to_string(std::max<size_t>(1, run.trajectory.size())) + " row(s)" +

@@ -84,6 +84,7 @@ class TestQdrFile : public QObject {
   void qdrFileMalformedFilesReportFileAndLine();
   void atomicWriteInjectedFailuresLeaveTheOldFileByteIdentical();
   void atomicWriteReadOnlyFolderFailsAndKeepsTheOldFile();
+  void regenerableWritesSkipTheFlushOnly();
 };
 
 void TestQdrFile::qdrFileRoundTripIsBitExact() {
@@ -249,6 +250,37 @@ void TestQdrFile::atomicWriteInjectedFailuresLeaveTheOldFileByteIdentical() {
   MAXQ_VERIFY_NE(maxq::test::readFile(path), before);
   Diagnostics d2;
   MAXQ_VERIFY_NE(QdrFile::load(path, d2).findSystem("Added later"), nullptr);
+}
+
+// FileDurability::Regenerable: the same atomic replacement (other steps' failures still leave the
+// old file byte-identical and no temporary), without the flush (an injected fsync failure does
+// not reach it, where it fails a Durable write).
+void TestQdrFile::regenerableWritesSkipTheFlushOnly() {
+  const std::string dir = maxq::test::freshTempDir("qdr_regenerable");
+  const std::string path = dir + "/result.csv";
+  Diagnostics diag;
+  QVERIFY(writeFileAtomically(path, "old\n", diag, FileDurability::Regenerable));
+  for (const char* step : {"create", "write", "rename"}) {
+    setWriteFaultHookForTesting([&](const std::string& s) { return s == step; });
+    Diagnostics d;
+    QVERIFY2(!writeFileAtomically(path, "new\n", d, FileDurability::Regenerable), MAXQ_MSG(step));
+    setWriteFaultHookForTesting(nullptr);
+    MAXQ_VERIFY_EQ(maxq::test::readFile(path), std::string("old\n"), step);
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      (void)e;
+      ++files;
+    }
+    MAXQ_VERIFY_EQ(files, 1, step);
+  }
+  setWriteFaultHookForTesting([](const std::string& s) { return s == "fsync"; });
+  Diagnostics durable, regenerable;
+  const bool durableOk = writeFileAtomically(path, "durable\n", durable);
+  const bool regenerableOk = writeFileAtomically(path, "new\n", regenerable, FileDurability::Regenerable);
+  setWriteFaultHookForTesting(nullptr);
+  QVERIFY(!durableOk);
+  QVERIFY2(regenerableOk, regenerable.toString().c_str());
+  MAXQ_VERIFY_EQ(maxq::test::readFile(path), std::string("new\n"));
 }
 
 void TestQdrFile::atomicWriteReadOnlyFolderFailsAndKeepsTheOldFile() {
