@@ -40,8 +40,7 @@ maxq_add_fuzzer(fuzz_mfile SOURCES fuzz_mfile.cpp LIBS maxq_io)
 maxq_add_fuzzer(fuzz_ascii SOURCES fuzz_ascii.cpp LIBS maxq_io)
 maxq_add_fuzzer(fuzz_input_table SOURCES fuzz_input_table.cpp ${CMAKE_SOURCE_DIR}/core/sim/input_table.cpp
                 LIBS maxq_io)
-maxq_add_fuzzer(fuzz_run_csv SOURCES fuzz_run_csv.cpp ${CMAKE_SOURCE_DIR}/app/cli/run_csv.cpp LIBS maxq_io)
-target_include_directories(fuzz_run_csv PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
+maxq_add_fuzzer(fuzz_run_csv SOURCES fuzz_run_csv.cpp LIBS maxq_sim)
 
 # One harness per dataset kind: fuzz_dataset.cpp compiled once, plus the keyword of each.
 add_library(maxq_fuzz_dataset OBJECT fuzz_dataset.cpp)

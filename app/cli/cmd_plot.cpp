@@ -28,7 +28,7 @@
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "common/text.hpp"
-#include "run_csv.hpp"
+#include "sim/run_csv.hpp"
 #include "sim/simulator.hpp"
 
 #ifdef MAXQ_HAVE_RENDER

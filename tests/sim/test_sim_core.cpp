@@ -10,6 +10,7 @@
 #include "linear/interconnect.hpp"
 #include "sim/input_table.hpp"
 #include "sim/linear_sim.hpp"
+#include "sim/run_csv.hpp"
 #include "sim/simulator.hpp"
 #include "test_support.hpp"
 
@@ -72,6 +73,7 @@ class TestSimCore : public QObject {
   void inputSignalGeneratorsReproduceTheSignalsExactly();
   void simulatorSimultaneousCrossingsSwitchTogether();
   void simulatorOneSidedLimit();
+  void runCsvReadsBackWhatSimResultCsvWrites();
 };
 
 void TestSimCore::inputSignalAnalyticTermsAndBreakpoints() {
@@ -682,6 +684,36 @@ void TestSimCore::simulatorOneSidedLimit() {
     MAXQ_VERIFY_NEAR(r.limitEvents[0].end, 11 * pi / 6 - ph0, 1e-6);
     MAXQ_VERIFY_LT((r.y.col(0).array() - (2 * (r.t.array() + ph0).sin()).max(-1.0)).abs().maxCoeff(), 1e-12);
   }
+}
+
+// parseRunCsv (sim/run_csv.hpp) is the inverse of simResultCsv: every value comes back bit for
+// bit (17 significant digits), with the column names and units; a bad row is an error at its line.
+void TestSimCore::runCsvReadsBackWhatSimResultCsvWrites() {
+  SimResult r;
+  r.columns = {{"phi", "rad"}, {"dp_9", "deg"}, {"Nz", ""}};
+  std::mt19937 gen(7);
+  std::normal_distribution<double> nd;
+  r.t.resize(50);
+  r.y.resize(50, 3);
+  for (int k = 0; k < 50; ++k) {
+    r.t(k) = 0.005 * k;
+    for (int j = 0; j < 3; ++j) r.y(k, j) = nd(gen) * std::pow(10.0, j - 4);
+  }
+  const std::string text = simResultCsv(r);
+  SimResult back;
+  Diagnostics diag;
+  QVERIFY2(parseRunCsv(text, "run.csv", back, diag), diag.toString().c_str());
+  MAXQ_VERIFY_EQ(back.columns.size(), r.columns.size());
+  for (size_t j = 0; j < r.columns.size(); ++j) {
+    MAXQ_VERIFY_EQ(back.columns[j].name, r.columns[j].name, j);
+    MAXQ_VERIFY_EQ(back.columns[j].unit, r.columns[j].unit, j);
+  }
+  QVERIFY(back.t == r.t);
+  QVERIFY(back.y == r.y);
+  Diagnostics bad;
+  SimResult badRun;
+  QVERIFY(!parseRunCsv(text + "1.0,2,x,4\n", "run.csv", badRun, bad));
+  MAXQ_VERIFY_NE(bad.toString().find("run.csv:52: error:"), std::string::npos, bad.toString());
 }
 
 QTEST_GUILESS_MAIN(TestSimCore)

@@ -6,7 +6,8 @@
 //
 // Result: run.columns (m signals, name and unit split at the last " (...)"), run.t (N),
 // run.y (N x m). Every problem is "file:line: error: ..."; at most 20 errors, then a note.
-// Needs no plot library (built also with MAXQ_BUILD_GUI=OFF; fuzzed by fuzz/fuzz_run_csv).
+// The reader of the files simResultCsv writes (sim/simulator.hpp); fuzzed by
+// fuzz/fuzz_run_csv.
 #pragma once
 
 #include <string>
@@ -14,11 +15,11 @@
 #include "common/diagnostics.hpp"
 #include "sim/simulator.hpp"
 
-namespace maxq::cli {
+namespace maxq {
 
 // Parses `text`; `path` names the file in messages. False (with diagnostics) on any error.
 bool parseRunCsv(const std::string& text, const std::string& path, SimResult& run, Diagnostics& diag);
 // Reads the file at `path` and parses it; a file that cannot be opened is an error.
 bool readRunCsv(const std::string& path, SimResult& run, Diagnostics& diag);
 
-}  // namespace maxq::cli
+}  // namespace maxq

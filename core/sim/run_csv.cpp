@@ -1,4 +1,4 @@
-#include "run_csv.hpp"
+#include "sim/run_csv.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "common/text.hpp"
 
-namespace maxq::cli {
+namespace maxq {
 
 namespace {
 bool toFiniteNumber(const std::string& s, double& v) {
@@ -117,4 +117,4 @@ bool readRunCsv(const std::string& path, SimResult& run, Diagnostics& diag) {
   return parseRunCsv(os.str(), path, run, diag);
 }
 
-}  // namespace maxq::cli
+}  // namespace maxq
