@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <functional>
 
 #include "common/diagnostics.hpp"
@@ -106,6 +107,7 @@ BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const 
     const double r1 = std::round(s1);
     order = static_cast<int>(-r1);
     if (std::abs(s1 - r1) < 0.01 && std::abs(s2 - r1) < 0.01) break;
+    if (wr / 1000.0 < std::numeric_limits<double>::min()) break;  // a (sub)normal grid start: no lower
     wr /= 100.0;
   }
   b.lowFrequencyOrder = order;
@@ -141,7 +143,8 @@ BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const 
   if (finite(ga) && ga != 0.0) {
     phase = wrap180(std::arg(ga) * kDeg + 90.0 * order) - 90.0 * order;
     // walk from wr to the first grid point, 10 points per decade
-    const int nsteps = std::max(1, static_cast<int>(std::ceil(10.0 * std::log10(w.front() / wr))));
+    const double decades = std::log10(w.front() / wr);  // finite and <= about 630 for wr > 0
+    const int nsteps = std::isfinite(decades) && decades > 0.0 ? std::max(1, static_cast<int>(std::ceil(10.0 * std::min(decades, 700.0)))) : 1;
     for (int j = 1; j <= nsteps; ++j) {
       const double wb = j == nsteps ? w.front() : wr * std::pow(w.front() / wr, double(j) / nsteps);
       const cd gb = j == nsteps ? b.response.front() : G(wb);

@@ -3,13 +3,14 @@
 //   * exit 1 (input error) or 2 (usage error), never crash (no signal),
 //   * print "file:LINE: error: <message>" naming the problem and, for a limit, the limit,
 //   * leave the systems file byte-identical and write nothing outside the project folder,
-//   * stay bounded: the child's peak memory (wait4 ru_maxrss) below 200 MB; a watchdog kills it
+//   * stay bounded: the child's peak memory (wait4 ru_maxrss) below 200 MB (600 MB under ASan); a watchdog kills it
 //     after 30 s (the wall times are printed, not asserted: speed belongs to bench/).
 // The big reproducers (40 KB lines, 20 MB of newlines, 150,000 bad lines, 2000 blocks) are
 // generated here rather than committed.
 #include <QtTest/QtTest>
 
 #include <fcntl.h>
+#include <sstream>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -34,6 +35,22 @@ using namespace maxq;
 namespace fs = std::filesystem;
 
 namespace {
+
+// The memory bound of every reproducer: 200 MB, and 3x that when the CLI runs under
+// AddressSanitizer (its shadow memory and freed-memory quarantine; tools/run-sanitized.sh), which
+// builds this test and the CLI alike. Measured: 150,000 bad lines peak at 215 MB under ASan.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kPeakMemoryMb = 600;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr long kPeakMemoryMb = 600;
+#else
+constexpr long kPeakMemoryMb = 200;
+#endif
+#else
+constexpr long kPeakMemoryMb = 200;
+#endif
+
 
 struct ProcRun {
   int exitCode = -1;
@@ -449,7 +466,8 @@ class TestHostileInputs : public QObject {
     for (const auto& bad : c.mustNotContain)
       QVERIFY2(r.err.find(bad) == std::string::npos && r.out.find(bad) == std::string::npos,
                ("the output echoes '" + bad + "' of a file outside the project").c_str());
-    QVERIFY2(r.maxRssKb < 200 * 1024, ("peak memory " + std::to_string(r.maxRssKb / 1024) + " MB >= 200 MB").c_str());
+    QVERIFY2(r.maxRssKb < kPeakMemoryMb * 1024,
+             ("peak memory " + std::to_string(r.maxRssKb / 1024) + " MB >= " + std::to_string(kPeakMemoryMb) + " MB").c_str());
     if (!p.qdrBefore.empty()) QVERIFY2(maxq::test::readFile(p.qdr) == p.qdrBefore, "the systems file changed");
     QVERIFY2(maxq::test::readFile(p.inp) == p.inpBefore, "the input file changed");
     QVERIFY2(p.outerNow() == p.outerBefore, "a file was written outside the project folder");
@@ -548,6 +566,20 @@ class TestHostileInputs : public QObject {
                              p.dir);
     QVERIFY2(r.exitCode == 0, r.err.c_str());
     QVERIFY(r.err.find("not a number") == std::string::npos);
+    // ... and the response starts there: the phase walk from a reference frequency below the
+    // grid cannot go lower than the smallest normal number (it was a cast of inf to int, found
+    // by clang's float-cast-overflow check in tools/run-sanitized.sh).
+    const std::string csv = maxq::test::readFile(p.dir + "/f.csv");
+    std::istringstream in(csv);
+    std::string line;
+    int rows = 0;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      ++rows;
+      QVERIFY2(line.find("nan") == std::string::npos && line.find("inf") == std::string::npos, line.c_str());
+    }
+    QCOMPARE(rows, 5);
   }
 };
 
