@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "common/diagnostics.hpp"
+#include "common/option_check.hpp"
 
 namespace maxq {
 
@@ -230,14 +231,15 @@ NicholsData nichols(const StateSpace& sys, int out, int in, const std::vector<do
 }
 
 void NicholsGridOptions::validate() const {
-  auto bad = [](const std::string& field, const std::string& value, const std::string& rule) {
-    throw MaxqError("NicholsGridOptions." + field + " = " + value + ": " + rule);
-  };
-  if (!(phaseMax > phaseMin)) bad("phaseMax", num(phaseMax), "must exceed phaseMin = " + num(phaseMin));
-  if (!(dbMax > dbMin)) bad("dbMax", num(dbMax), "must exceed dbMin = " + num(dbMin));
-  if (pointsPerCurve < 16) bad("pointsPerCurve", std::to_string(pointsPerCurve), "must be >= 16");
-  for (double p : phasesDeg)
-    if (!(p < 0.0 && p > -360.0)) bad("phasesDeg", num(p), "closed-loop phases must be in (-360, 0)");
+  MAXQ_CHECK_OPTION(phaseMax > phaseMin, NicholsGridOptions, phaseMax, "must exceed phaseMin = " + optionValueText(phaseMin));
+  MAXQ_CHECK_OPTION(dbMax > dbMin, NicholsGridOptions, dbMax, "must exceed dbMin = " + optionValueText(dbMin));
+  MAXQ_CHECK_OPTION(pointsPerCurve >= 16, NicholsGridOptions, pointsPerCurve, "must be >= 16");
+  for (size_t k = 0; k < phasesDeg.size(); ++k) {
+    const std::string field = "phasesDeg[" + std::to_string(k) + "]";
+    if (!(phasesDeg[k] < 0.0 && phasesDeg[k] > -360.0))
+      throwOptionError("NicholsGridOptions", field.c_str(), optionValueText(phasesDeg[k]),
+                       "closed-loop phases must be in (-360, 0)");
+  }
 }
 
 std::vector<NicholsGridLine> nicholsGrid(const NicholsGridOptions& o) {

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "common/diagnostics.hpp"
+#include "common/option_check.hpp"
 #include "linear/block_diagonal.hpp"
 
 namespace maxq {
@@ -24,17 +25,13 @@ std::string numText(double v) {
 }  // namespace
 
 void FreqOptions::validate() const {
-  auto bad = [](const std::string& field, const std::string& value, const std::string& rule) {
-    throw MaxqError("FreqOptions." + field + " = " + value + ": " + rule);
-  };
-  if (threads < 0) bad("threads", std::to_string(threads), "must be >= 0 (0 = hardware concurrency)");
-  if (minPointsPerThread < 1) bad("minPointsPerThread", std::to_string(minPointsPerThread), "must be >= 1");
-  if (!(blockCouplingBound >= 1.0) || !std::isfinite(blockCouplingBound))
-    bad("blockCouplingBound", numText(blockCouplingBound), "must be finite and >= 1");
-  if (!(cancellationRatio > 0.0 && cancellationRatio <= 1.0))
-    bad("cancellationRatio", numText(cancellationRatio), "must be in (0, 1]");
-  if (method != FreqMethod::Schur && method != FreqMethod::Hessenberg)
-    bad("method", std::to_string(static_cast<int>(method)), "must be Schur or Hessenberg");
+  MAXQ_CHECK_OPTION(threads >= 0, FreqOptions, threads, "must be >= 0 (0 = hardware concurrency)");
+  MAXQ_CHECK_OPTION(minPointsPerThread >= 1, FreqOptions, minPointsPerThread, "must be >= 1");
+  MAXQ_CHECK_OPTION(blockCouplingBound >= 1.0 && std::isfinite(blockCouplingBound), FreqOptions, blockCouplingBound,
+                    "must be finite and >= 1");
+  MAXQ_CHECK_OPTION(cancellationRatio > 0.0 && cancellationRatio <= 1.0, FreqOptions, cancellationRatio, "must be in (0, 1]");
+  MAXQ_CHECK_OPTION(method == FreqMethod::Schur || method == FreqMethod::Hessenberg, FreqOptions, method,
+                    "must be Schur or Hessenberg");
 }
 
 Eigen::Map<const Eigen::MatrixXcd> FrequencyResponse::at(size_t k) const {

@@ -8,18 +8,13 @@
 #include <Eigen/QR>
 
 #include "common/diagnostics.hpp"
+#include "common/option_check.hpp"
 
 namespace maxq {
 
 namespace {
 using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 // Bisection in log w on the sign of f between lo and hi (f(lo) and f(hi) differ in sign class
 // `f >= 0`), to a relative bracket of 1e-13 (or 200 halvings).
@@ -104,22 +99,21 @@ ZeroFrequencyValue zeroFrequencyValue(const StateSpace& L) {
 }
 
 void MarginOptions::validate() const {
-  auto bad = [](const std::string& field, const std::string& value, const std::string& rule) {
-    throw MaxqError("MarginOptions." + field + " = " + value + ": " + rule);
-  };
-  if (grid.empty() && points < 16) bad("points", std::to_string(points), "must be >= 16");
-  if (!(wmin >= 0.0) || !std::isfinite(wmin)) bad("wmin", num(wmin), "must be finite and >= 0 (0 = automatic)");
-  if (!(wmax >= 0.0) || !std::isfinite(wmax)) bad("wmax", num(wmax), "must be finite and >= 0 (0 = automatic)");
-  if (wmin > 0.0 && wmax > 0.0 && !(wmax > wmin)) bad("wmax", num(wmax), "must exceed wmin = " + num(wmin));
+  MAXQ_CHECK_OPTION(!grid.empty() || points >= 16, MarginOptions, points, "must be >= 16");
+  MAXQ_CHECK_OPTION(wmin >= 0.0 && std::isfinite(wmin), MarginOptions, wmin, "must be finite and >= 0 (0 = automatic)");
+  MAXQ_CHECK_OPTION(wmax >= 0.0 && std::isfinite(wmax), MarginOptions, wmax, "must be finite and >= 0 (0 = automatic)");
+  MAXQ_CHECK_OPTION(!(wmin > 0.0 && wmax > 0.0) || wmax > wmin, MarginOptions, wmax,
+                    "must exceed wmin = " + optionValueText(wmin));
   for (size_t k = 0; k < grid.size(); ++k) {
+    const std::string field = "grid[" + std::to_string(k) + "]";
     if (!(grid[k] > 0.0) || !std::isfinite(grid[k]))
-      bad("grid[" + std::to_string(k) + "]", num(grid[k]), "must be finite and > 0");
+      throwOptionError("MarginOptions", field.c_str(), optionValueText(grid[k]), "must be finite and > 0");
     if (k > 0 && !(grid[k] > grid[k - 1]))
-      bad("grid[" + std::to_string(k) + "]", num(grid[k]), "must be greater than the previous point");
+      throwOptionError("MarginOptions", field.c_str(), optionValueText(grid[k]), "must be greater than the previous point");
   }
   if (gridValues && gridValues->size() != grid.size())
-    bad("gridValues", std::to_string(gridValues->size()) + " values",
-        "must have one value per grid point (" + std::to_string(grid.size()) + ")");
+    throwOptionError("MarginOptions", "gridValues", std::to_string(gridValues->size()) + " values",
+                     "must have one value per grid point (" + std::to_string(grid.size()) + ")");
   freq.validate();
 }
 

@@ -1,5 +1,7 @@
 #include "project/loop_analysis.hpp"
 
+#include "common/option_check.hpp"
+
 #include "common/demand.hpp"
 #include "common/limits.hpp"
 #include "common/parse_number.hpp"
@@ -144,16 +146,13 @@ std::vector<FlexPeak> findFlexPeaks(const std::vector<FlexModePole>& modes, cons
 }
 
 void LoopAnalysisSpec::validate() const {
-  auto bad = [&](const std::string& field, const std::string& value, const std::string& rule) {
-    throw MaxqError("LoopAnalysisSpec." + field + " = " + value + ": " + rule, where);
-  };
-  if (openLoopTitle.empty()) bad("openLoopTitle", "''", "must name an open-loop system");
-  if (!(wmin > 0)) bad("wmin", std::to_string(wmin), "must be > 0");
-  if (!(wmax > wmin)) bad("wmax", std::to_string(wmax), "must be > wmin");
-  if (points < 2) bad("points", std::to_string(points), "must be >= 2");
-  if (loopNames.empty()) bad("loopNames", "[]", "must name at least one loop");
-  if (!sigmas.empty() && closedLoopTitle.empty())
-    bad("closedLoopTitle", "''", "singular values need a closed-loop system");
+  MAXQ_CHECK_OPTION_AT(!openLoopTitle.empty(), LoopAnalysisSpec, openLoopTitle, "must name an open-loop system", where);
+  MAXQ_CHECK_OPTION_AT(wmin > 0, LoopAnalysisSpec, wmin, "must be > 0", where);
+  MAXQ_CHECK_OPTION_AT(wmax > wmin, LoopAnalysisSpec, wmax, "must be > wmin = " + optionValueText(wmin), where);
+  MAXQ_CHECK_OPTION_AT(points >= 2, LoopAnalysisSpec, points, "must be >= 2", where);
+  MAXQ_CHECK_OPTION_AT(!loopNames.empty(), LoopAnalysisSpec, loopNames, "must name at least one loop", where);
+  MAXQ_CHECK_OPTION_AT(sigmas.empty() || !closedLoopTitle.empty(), LoopAnalysisSpec, closedLoopTitle,
+                       "singular values need a closed-loop system", where);
 }
 
 bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostics& diag) {

@@ -1,5 +1,7 @@
 #include "project/sweep.hpp"
 
+#include "common/option_check.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cctype>
@@ -468,18 +470,17 @@ std::vector<std::string> fieldNames(const Dataset& ds) {
 }
 
 void SweepSpec::validate() const {
-  auto bad = [&](const std::string& field, const std::string& value, const std::string& rule, const SourceLocation& w) {
-    throw MaxqError("SweepSpec." + field + " = " + value + ": " + rule, w.known() ? w : where);
-  };
-  if (cases < 1) bad("cases", std::to_string(cases), "the number of cases must be >= 1", whereCases);
-  if (cases > 10000000) bad("cases", std::to_string(cases), "at most 1e7 cases", whereCases);
-  if (configurations.empty()) bad("configurations", "[]", "needs at least one configuration", whereEngines);
-  if (!(failedThrust >= 0)) bad("failedThrust", num17(failedThrust), "must be >= 0 lb", where);
-  if (analysisTitle.empty()) bad("analysisTitle", "''", "must name a FREQUENCY CONTROL ANALYSIS dataset", whereAnalysis);
-  if (!(gmRequirementDb >= 0)) bad("gmRequirementDb", num17(gmRequirementDb), "must be >= 0", where);
-  if (!(pmRequirementDeg >= 0)) bad("pmRequirementDeg", num17(pmRequirementDeg), "must be >= 0", where);
-  if (!(authorityRequirement >= 0)) bad("authorityRequirement", num17(authorityRequirement), "must be >= 0", where);
-  if (!(failureTime >= 0)) bad("failureTime", num17(failureTime), "must be >= 0 s", whereSimulation);
+  auto at = [&](const SourceLocation& w) { return w.known() ? w : where; };
+  MAXQ_CHECK_OPTION_AT(cases >= 1, SweepSpec, cases, "the number of cases must be >= 1", at(whereCases));
+  MAXQ_CHECK_OPTION_AT(cases <= 10000000, SweepSpec, cases, "at most 1e7 cases", at(whereCases));
+  MAXQ_CHECK_OPTION_AT(!configurations.empty(), SweepSpec, configurations, "needs at least one configuration", at(whereEngines));
+  MAXQ_CHECK_OPTION_AT(failedThrust >= 0, SweepSpec, failedThrust, "must be >= 0 lb", where);
+  MAXQ_CHECK_OPTION_AT(!analysisTitle.empty(), SweepSpec, analysisTitle, "must name a FREQUENCY CONTROL ANALYSIS dataset",
+                       at(whereAnalysis));
+  MAXQ_CHECK_OPTION_AT(gmRequirementDb >= 0, SweepSpec, gmRequirementDb, "must be >= 0", where);
+  MAXQ_CHECK_OPTION_AT(pmRequirementDeg >= 0, SweepSpec, pmRequirementDeg, "must be >= 0", where);
+  MAXQ_CHECK_OPTION_AT(authorityRequirement >= 0, SweepSpec, authorityRequirement, "must be >= 0", where);
+  MAXQ_CHECK_OPTION_AT(failureTime >= 0, SweepSpec, failureTime, "must be >= 0 s", at(whereSimulation));
 }
 
 bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag) {
@@ -1099,13 +1100,10 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
 }  // namespace
 
 void SweepRunOptions::validate() const {
-  auto bad = [](const std::string& field, const std::string& value, const std::string& rule) {
-    throw MaxqError("SweepRunOptions." + field + " = " + value + ": " + rule);
-  };
-  if (threads < 1 || threads > 256) bad("threads", std::to_string(threads), "must be between 1 and 256");
-  if (shardCount < 1) bad("shardCount", std::to_string(shardCount), "must be >= 1");
-  if (shardIndex < 1 || shardIndex > shardCount)
-    bad("shardIndex", std::to_string(shardIndex), "must be between 1 and shardCount = " + std::to_string(shardCount));
+  MAXQ_CHECK_OPTION(threads >= 1 && threads <= 256, SweepRunOptions, threads, "must be between 1 and 256");
+  MAXQ_CHECK_OPTION(shardCount >= 1, SweepRunOptions, shardCount, "must be >= 1");
+  MAXQ_CHECK_OPTION(shardIndex >= 1 && shardIndex <= shardCount, SweepRunOptions, shardIndex,
+                    "must be between 1 and shardCount = " + std::to_string(shardCount));
 }
 
 std::vector<long> shardRows(long rows, int shardIndex, int shardCount) {

@@ -139,7 +139,11 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
   }
   if (!r.columns.empty() && r.rows.empty() && r.whereColumns.known())
     diag.error(r.whereColumns, "'Trajectory Columns' without any 'Trajectory Row'");
-  if (auto m = r.options.validate()) diag.error(ds.titleWhere, *m);
+  try {
+    r.options.validate();
+  } catch (const MaxqError& e) {
+    diag.error(ds.titleWhere, e.message());
+  }
   return diag.errorCount() == before;
 }
 

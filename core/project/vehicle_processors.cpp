@@ -616,7 +616,12 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
       if (rd.word(*l, 0, {"Yes", "No"}, yn, "load-torque inputs")) o.loadTorqueInputs = yn == "Yes";
     }
     extraLines(rd, ds);
-    if (auto m = o.gimbal.validate()) diag.error(ds.titleWhere, *m);
+    try {
+      o.gimbal.validate();
+      o.throttle.validate();
+    } catch (const MaxqError& e) {
+      diag.error(ds.titleWhere, e.message());
+    }
     if (diag.errorCount() > before) return false;
     if (!inp) {
       diag.error(whereVehicle, "a Combined actuator model needs the input file that holds the vehicle dataset");

@@ -4,32 +4,23 @@
 #include <sstream>
 
 #include "common/diagnostics.hpp"
+#include "common/option_check.hpp"
 
 #include <sundials/sundials_config.h>
 
 namespace maxq {
 
-namespace {
-template <class T>
-[[noreturn]] void bad(const char* field, T value, const char* rule) {
-  std::ostringstream os;
-  os << "integrator option " << field << " = " << value << ": " << rule;
-  throw MaxqError(os.str());
-}
-}  // namespace
-
 void IntegratorOptions::validate() const {
-  if (!(relTol > 0 && relTol < 1)) bad("relTol", relTol, "must be > 0 and < 1");
-  if (!(absTol > 0 && std::isfinite(absTol))) bad("absTol", absTol, "must be > 0 and finite");
-  if (!(maxStep >= 0 && std::isfinite(maxStep))) bad("maxStep", maxStep, "must be 0 (no limit) or > 0");
-  if (!(initialStep >= 0 && std::isfinite(initialStep)))
-    bad("initialStep", initialStep, "must be 0 (automatic) or > 0");
+  MAXQ_CHECK_OPTION(relTol > 0 && relTol < 1, IntegratorOptions, relTol, "must be > 0 and < 1");
+  MAXQ_CHECK_OPTION(absTol > 0 && std::isfinite(absTol), IntegratorOptions, absTol, "must be > 0 and finite");
+  MAXQ_CHECK_OPTION(maxStep >= 0 && std::isfinite(maxStep), IntegratorOptions, maxStep, "must be 0 (no limit) or > 0");
+  MAXQ_CHECK_OPTION(initialStep >= 0 && std::isfinite(initialStep), IntegratorOptions, initialStep,
+                    "must be 0 (automatic) or > 0");
   const int top = method == Method::Adams ? 12 : 5;
-  if (maxOrder < 0 || maxOrder > top)
-    bad("maxOrder", maxOrder, method != Method::Adams ? "must be 0 (default) or 1..5 for BDF"
-                                                    : "must be 0 (default) or 1..12 for Adams");
-  if (maxStepsPerOutput < 1) bad("maxStepsPerOutput", maxStepsPerOutput, "must be >= 1");
-  if (maxEvents < 1) bad("maxEvents", maxEvents, "must be >= 1");
+  MAXQ_CHECK_OPTION(maxOrder >= 0 && maxOrder <= top, IntegratorOptions, maxOrder,
+                    method != Method::Adams ? "must be 0 (default) or 1..5 for BDF" : "must be 0 (default) or 1..12 for Adams");
+  MAXQ_CHECK_OPTION(maxStepsPerOutput >= 1, IntegratorOptions, maxStepsPerOutput, "must be >= 1");
+  MAXQ_CHECK_OPTION(maxEvents >= 1, IntegratorOptions, maxEvents, "must be >= 1");
 }
 
 std::string methodName(IntegratorOptions::Method m) {

@@ -43,7 +43,8 @@ struct IntegratorOptions {
   bool stabilityLimitDetection = true;  // BDF only: guard orders 3..5 near the imaginary axis
   int maxEvents = 100000;     // saturation entries/exits per run before giving up (chatter); >= 1
 
-  // Throws MaxqError "integrator option <field> = <value>: <rule>" on the first bad field.
+  // Throws MaxqError "IntegratorOptions.<field> = <value>: <rule>" on the first bad field
+  // (common/option_check.hpp).
   void validate() const;
 };
 

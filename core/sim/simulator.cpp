@@ -14,6 +14,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "common/diagnostics.hpp"
+#include "common/option_check.hpp"
 #include "sim/input_table.hpp"
 #include "sim/sim_internal.hpp"
 
@@ -289,18 +290,14 @@ struct ContextGuard {
 void SimOptions::validate() const {
   integrator.validate();
   if (outputTimes.empty()) {
-    if (!(outputInterval > 0 && std::isfinite(outputInterval))) {
-      std::ostringstream os;
-      os << "simulation option outputInterval = " << outputInterval << ": must be > 0 (seconds)";
-      throw MaxqError(os.str());
-    }
+    MAXQ_CHECK_OPTION(outputInterval > 0 && std::isfinite(outputInterval), SimOptions, outputInterval,
+                      "must be > 0 (seconds)");
   } else {
     for (size_t i = 0; i < outputTimes.size(); ++i) {
       if (!std::isfinite(outputTimes[i]) || (i && !(outputTimes[i] > outputTimes[i - 1]))) {
-        std::ostringstream os;
-        os << std::setprecision(17) << "simulation option outputTimes[" << i << "] = " << outputTimes[i]
-           << ": output times must be finite and strictly increasing";
-        throw MaxqError(os.str());
+        const std::string field = "outputTimes[" + std::to_string(i) + "]";
+        throwOptionError("SimOptions", field.c_str(), optionValueText(outputTimes[i]),
+                         "output times must be finite and strictly increasing");
       }
     }
   }

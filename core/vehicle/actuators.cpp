@@ -1,5 +1,7 @@
 #include "vehicle/actuators.hpp"
 
+#include "common/option_check.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -115,24 +117,18 @@ Channel gimbalChannel(const GimbalActuatorOptions& o, const std::string& tag, do
 
 }  // namespace
 
-std::optional<std::string> GimbalActuatorOptions::validate() const {
-  if (!(bandwidthHz > 0.0))
-    return "GimbalActuatorOptions::bandwidthHz = " + num(bandwidthHz) + ". Violated constraint: bandwidthHz > 0";
-  if (order == Order::Second && !(damping > 0.0))
-    return "GimbalActuatorOptions::damping = " + num(damping) + ". Violated constraint: damping > 0";
-  if (!(nozzleInertia >= 0.0))
-    return "GimbalActuatorOptions::nozzleInertia = " + num(nozzleInertia) + ". Violated constraint: nozzleInertia >= 0";
-  return std::nullopt;
+void GimbalActuatorOptions::validate() const {
+  MAXQ_CHECK_OPTION(bandwidthHz > 0.0, GimbalActuatorOptions, bandwidthHz, "must be > 0 (Hz)");
+  MAXQ_CHECK_OPTION(order != Order::Second || damping > 0.0, GimbalActuatorOptions, damping, "must be > 0 (second order)");
+  MAXQ_CHECK_OPTION(nozzleInertia >= 0.0, GimbalActuatorOptions, nozzleInertia, "must be >= 0 (slug-ft^2)");
 }
 
-std::optional<std::string> ThrottleActuatorOptions::validate() const {
-  if (!(bandwidth > 0.0))
-    return "ThrottleActuatorOptions::bandwidth = " + num(bandwidth) + ". Violated constraint: bandwidth > 0";
-  return std::nullopt;
+void ThrottleActuatorOptions::validate() const {
+  MAXQ_CHECK_OPTION(bandwidth > 0.0, ThrottleActuatorOptions, bandwidth, "must be > 0 (rad/s)");
 }
 
 StateSpace gimbalActuator(const GimbalActuatorOptions& o, const std::string& tag, const std::string& title) {
-  if (auto msg = o.validate()) throw MaxqError(*msg);
+  o.validate();
   if (o.order == GimbalActuatorOptions::Order::Second && o.loadTorqueInput && !(o.nozzleInertia > 0.0))
     throw MaxqError("gimbal actuator '" + title + "': the load-torque input needs nozzleInertia > 0 (found " +
                     num(o.nozzleInertia) + " slug-ft^2)");
@@ -140,7 +136,7 @@ StateSpace gimbalActuator(const GimbalActuatorOptions& o, const std::string& tag
 }
 
 StateSpace throttleActuator(const ThrottleActuatorOptions& o, const std::string& tag, const std::string& title) {
-  if (auto msg = o.validate()) throw MaxqError(*msg);
+  o.validate();
   Channel c{Kind::Throttle1, tag, o.bandwidth, 0.0, 0.0, false};
   StateSpace s = assemble({c}, title);
   if (tag.empty()) {
@@ -152,7 +148,7 @@ StateSpace throttleActuator(const ThrottleActuatorOptions& o, const std::string&
 
 StateSpace gimbalActuatorBank(const GimbalActuatorOptions& o, const std::vector<int>& engines,
                               const std::string& title) {
-  if (auto msg = o.validate()) throw MaxqError(*msg);
+  o.validate();
   if (o.order == GimbalActuatorOptions::Order::Second && o.loadTorqueInput && !(o.nozzleInertia > 0.0))
     throw MaxqError("gimbal actuators '" + title + "': the load-torque input needs nozzleInertia > 0");
   std::vector<Channel> ch;
@@ -163,15 +159,15 @@ StateSpace gimbalActuatorBank(const GimbalActuatorOptions& o, const std::vector<
 
 StateSpace throttleActuatorBank(const ThrottleActuatorOptions& o, const std::vector<int>& engines,
                                 const std::string& title) {
-  if (auto msg = o.validate()) throw MaxqError(*msg);
+  o.validate();
   std::vector<Channel> ch;
   for (int e : engines) ch.push_back({Kind::Throttle1, std::to_string(e), o.bandwidth, 0.0, 0.0, false});
   return assemble(ch, title);
 }
 
 StateSpace buildActuatorSystem(const VehicleData& v, const ActuatorSetOptions& o) {
-  if (auto msg = o.gimbal.validate()) throw MaxqError(*msg);
-  if (auto msg = o.throttle.validate()) throw MaxqError(*msg);
+  o.gimbal.validate();
+  o.throttle.validate();
   const bool tl = o.loadTorqueInputs && v.options.tailWagsDog &&
                   o.gimbal.order == GimbalActuatorOptions::Order::Second;
   std::vector<Channel> ch;

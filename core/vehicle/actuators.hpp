@@ -41,13 +41,12 @@ struct GimbalActuatorOptions {
   double damping = 0.7;       // zeta, 2nd order only
   double nozzleInertia = 0.0;  // I_e, slug-ft^2, for the load-torque input (2nd order)
   bool loadTorqueInput = true;  // 2nd order: add the T_L input (needs nozzleInertia > 0)
-  // Empty when valid, else "GimbalActuatorOptions::bandwidthHz = -1. Violated constraint: > 0".
-  std::optional<std::string> validate() const;
+  void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
 
 struct ThrottleActuatorOptions {
   double bandwidth = 8.0;  // rad/s
-  std::optional<std::string> validate() const;
+  void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
 
 // One gimbal actuator; `tag` names its signals: inputs "<p>c<tag>" / "TL<tag>" ... e.g. tag "p_1"

@@ -1,5 +1,7 @@
 #include "vehicle/mixing_logic.hpp"
 
+#include "common/option_check.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -39,20 +41,15 @@ std::optional<MixingDirection> parseDirection(const std::string& word) {
   return std::nullopt;
 }
 
-std::optional<std::string> MixingOptions::validate() const {
-  if (directions.empty()) return "MixingOptions::directions is empty. Violated constraint: at least one direction";
+void MixingOptions::validate() const {
+  MAXQ_CHECK_OPTION(!directions.empty(), MixingOptions, directions, "must hold at least one direction");
   for (size_t i = 0; i < directions.size(); ++i)
     for (size_t j = i + 1; j < directions.size(); ++j)
       if (directions[i] == directions[j])
-        return std::string("MixingOptions::directions: '") + directionName(directions[i]) +
-               "' appears twice. Violated constraint: each direction at most once";
-  if (!(rankTolerance > 0.0 && rankTolerance < 1.0)) {
-    std::ostringstream os;
-    os << "MixingOptions::rankTolerance = " << rankTolerance << ". Violated constraint: 0 < rankTolerance < 1";
-    return os.str();
-  }
-  if (matrixName.empty()) return "MixingOptions::matrixName is empty. Violated constraint: a non-empty name";
-  return std::nullopt;
+        throwOptionError("MixingOptions", ("directions[" + std::to_string(j) + "]").c_str(),
+                         optionValueText(std::string(directionName(directions[j]))), "each direction at most once");
+  MAXQ_CHECK_OPTION(rankTolerance > 0.0 && rankTolerance < 1.0, MixingOptions, rankTolerance, "must be > 0 and < 1");
+  MAXQ_CHECK_OPTION(!matrixName.empty(), MixingOptions, matrixName, "must be a non-empty name");
 }
 
 Eigen::VectorXd effectorAuthority(const VehicleData& v, const MixingOptions& opt) {
@@ -100,7 +97,7 @@ Eigen::MatrixXd weightedPseudoInverse(const Eigen::MatrixXd& Bc, const Eigen::Ve
 }
 
 MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
-  if (auto msg = opt.validate()) throw MaxqError(*msg);
+  opt.validate();
 
   for (int e : opt.failedEngines)
     if (e < 1 || e > static_cast<int>(v.engines.size()))

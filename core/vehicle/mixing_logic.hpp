@@ -53,8 +53,7 @@ struct MixingOptions {
   std::vector<int> failedEngines;
   double rankTolerance = 1e-8;    // sigma_min / sigma_max below this is a lost direction
   std::string matrixName = "Kmix";
-  // Empty when valid, else e.g. "MixingOptions::directions: 'Pitch' appears twice".
-  std::optional<std::string> validate() const;
+  void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
 
 struct MixingLogic {

@@ -1,5 +1,7 @@
 #include "vehicle/trim.hpp"
 
+#include "common/option_check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -50,22 +52,18 @@ const char* effectorKindName(EffectorKind k) {
 double TrimEffector::displayValue() const { return kind == EffectorKind::Throttle ? value : value * kPerDeg; }
 double TrimEffector::displayLimit() const { return kind == EffectorKind::Throttle ? limit : limit * kPerDeg; }
 
-std::optional<std::string> TrimOptions::validate() const {
-  auto bad = [](const char* field, double v, const char* rule) {
-    std::ostringstream os;
-    os << "TrimOptions::" << field << " = " << v << ". Violated constraint: " << rule;
-    return os.str();
-  };
-  if (!(dispersionAlphaDeg >= 0.0 && dispersionAlphaDeg < 90.0))
-    return bad("dispersionAlphaDeg", dispersionAlphaDeg, "0 <= value < 90");
-  if (!(dispersionBetaDeg >= 0.0 && dispersionBetaDeg < 90.0))
-    return bad("dispersionBetaDeg", dispersionBetaDeg, "0 <= value < 90");
-  if (!(regularization > 0.0 && regularization < 1e-4)) return bad("regularization", regularization, "0 < value < 1e-4");
-  if (!(feasibilityTolerance > 0.0 && feasibilityTolerance < 1e-2))
-    return bad("feasibilityTolerance", feasibilityTolerance, "0 < value < 1e-2");
-  for (int e : failedEngines)
-    if (e < 1) return bad("failedEngines", e, "engine numbers >= 1");
-  return std::nullopt;
+void TrimOptions::validate() const {
+  MAXQ_CHECK_OPTION(dispersionAlphaDeg >= 0.0 && dispersionAlphaDeg < 90.0, TrimOptions, dispersionAlphaDeg,
+                    "must be >= 0 and < 90 (deg)");
+  MAXQ_CHECK_OPTION(dispersionBetaDeg >= 0.0 && dispersionBetaDeg < 90.0, TrimOptions, dispersionBetaDeg,
+                    "must be >= 0 and < 90 (deg)");
+  MAXQ_CHECK_OPTION(regularization > 0.0 && regularization < 1e-4, TrimOptions, regularization, "must be > 0 and < 1e-4");
+  MAXQ_CHECK_OPTION(feasibilityTolerance > 0.0 && feasibilityTolerance < 1e-2, TrimOptions, feasibilityTolerance,
+                    "must be > 0 and < 1e-2");
+  for (size_t k = 0; k < failedEngines.size(); ++k)
+    if (failedEngines[k] < 1)
+      throwOptionError("TrimOptions", ("failedEngines[" + std::to_string(k) + "]").c_str(), optionValueText(failedEngines[k]),
+                       "engine numbers are >= 1");
 }
 
 Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
@@ -159,7 +157,7 @@ Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::Vecto
 }
 
 TrimResult computeTrim(const VehicleData& v, const TrimOptions& opt) {
-  if (auto msg = opt.validate()) throw MaxqError(*msg);
+  opt.validate();
   throwOnInputErrors(v);
   for (int e : opt.failedEngines)
     if (e > static_cast<int>(v.engines.size()))

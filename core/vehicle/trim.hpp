@@ -60,8 +60,7 @@ struct TrimOptions {
   double dispersionBetaDeg = 0.0;   // Delta beta, deg (>= 0)
   double regularization = 1e-10;    // Tikhonov weight on |z|^2 in the active-set search (> 0, < 1e-4)
   double feasibilityTolerance = 1e-9;  // residual (units of full authority) counted as exact
-  // Empty when valid, else e.g. "TrimOptions::dispersionAlphaDeg = -1. Violated constraint: >= 0".
-  std::optional<std::string> validate() const;
+  void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
 
 enum class EffectorKind { PitchGimbal, YawGimbal, Throttle };

@@ -68,6 +68,27 @@ class TestCoreHygiene : public QObject {
     QVERIFY2(found.empty(), found.c_str());
   }
 
+  // One validate() convention (common/option_check.hpp): `void validate() const` that throws
+  // "Type.field = value: rule"; no core struct returns its message (std::optional / std::string)
+  // or words it another way ("Violated constraint", "Type::field").
+  void oneValidateConvention() {
+    const std::regex returning("(std::optional<std::string>|std::string)\\s+(\\w+::)?validate\\(\\)\\s*const");
+    const std::regex otherWording("Violated constraint|\"[A-Z]\\w*(Options|Spec)::\\w+ = ");
+    std::string found;
+    int validators = 0;
+    for (const auto& f : coreSources()) {
+      std::ifstream in(f);
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n) {
+        if (line.find("validate() const") != std::string::npos) ++validators;
+        if (std::regex_search(line, returning) || std::regex_search(line, otherWording))
+          found += f.string() + ":" + std::to_string(n) + ": " + line + "\n";
+      }
+    }
+    QVERIFY2(validators >= 20, "the core's validate() declarations were not found");
+    QVERIFY2(found.empty(), found.c_str());
+  }
+
   void optionHintsAreTheFrontEndsWording() {
     Diagnostics d;
     d.error({"P.Inp", 4}, "system 'S' already exists in P.Qdr", "overwrite");

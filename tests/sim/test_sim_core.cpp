@@ -432,7 +432,7 @@ void TestSimCore::simulatorBadScenariosAndOptions() {
   expectThrowsWith([&] { simulate(sc, o); }, "end time 0 must be after the start time 0");
   sc.tEnd = 1;
   o.integrator.relTol = 0;
-  expectThrowsWith([&] { simulate(sc, o); }, "integrator option relTol = 0: must be > 0 and < 1");
+  expectThrowsWith([&] { simulate(sc, o); }, "IntegratorOptions.relTol = 0: must be > 0 and < 1");
   o.integrator.relTol = 1e-6;
   o.integrator.maxOrder = 7;
   expectThrowsWith([&] { o.validate(); }, "maxOrder = 7");

@@ -49,7 +49,7 @@ void TestActuators::secondOrderGimbal() {
   // Static: a load torque T_L deflects the nozzle by T_L / (I_e wn^2) (finite stiffness).
   MAXQ_VERIFY_NEAR(freq(a, 0, 1, 0.0).real(), 1.0 / (7600.0 * wn * wn), 1e-15);
   o.damping = 0.0;
-  QVERIFY(o.validate().has_value());
+  QVERIFY_THROWS_EXCEPTION(MaxqError, o.validate());
   QVERIFY_THROWS_EXCEPTION(MaxqError, gimbalActuator(o));
 }
 
@@ -69,8 +69,12 @@ void TestActuators::firstOrderAndThrottle() {
   MAXQ_VERIFY_LT(std::abs(freq(t, 0, 0, {0, 8.0}) - 8.0 / cd(8.0, 8.0)), 1e-14);  // -3 dB at 8 rad/s
   ThrottleActuatorOptions bad;
   bad.bandwidth = -1;
-  QVERIFY(bad.validate().has_value());
-  MAXQ_VERIFY_NE(bad.validate()->find("bandwidth = -1"), std::string::npos);
+  try {
+    bad.validate();
+    QFAIL("expected MaxqError");
+  } catch (const MaxqError& e) {
+    MAXQ_VERIFY_EQ(e.message(), std::string("ThrottleActuatorOptions.bandwidth = -1: must be > 0 (rad/s)"));
+  }
 }
 
 void TestActuators::combinedSystemMatchesVehicleNames() {
