@@ -11,8 +11,10 @@
 namespace maxq::limits {
 
 // ---- text files (.Inp, .Qdr, m-files, ASCII matrices, CSV tables) ----
-// Size of any text file read as input.
-inline constexpr std::uintmax_t kMaxFileBytes = 64u * 1024u * 1024u;
+// Size of any text file read as input. A systems file must hold what kMaxStates allows: one
+// 2000-state system is about 100 MB of text at 17 digits (a 400-mode flexible vehicle's .Qdr is
+// 82 MB), so the bound is 1 GiB (read whole, then parsed: about twice that in memory at most).
+inline constexpr std::uintmax_t kMaxFileBytes = 1024u * 1024u * 1024u;
 // Lines of any text file (counted before the file is split, so 20 MB of newlines costs nothing).
 inline constexpr std::size_t kMaxFileLines = 2'000'000;
 // Characters per line of an input file (.Inp).

@@ -196,7 +196,7 @@ bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
   if (!S_ISREG(st.st_mode)) return fail("it is not a regular file");
   if (static_cast<std::uintmax_t>(st.st_size) > limits::kMaxFileBytes)
     return fail("it has " + std::to_string(st.st_size) + " bytes; the limit is " +
-                std::to_string(limits::kMaxFileBytes) + " bytes (64 MiB, docs/limits.md)");
+                std::to_string(limits::kMaxFileBytes) + " bytes (1 GiB, docs/limits.md)");
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return fail(std::strerror(errno));
   struct stat fst {};
@@ -223,7 +223,7 @@ bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
       ::close(fd);
       text.clear();
       return fail("it has more than " + std::to_string(limits::kMaxFileBytes) + " bytes; the limit is " +
-                  std::to_string(limits::kMaxFileBytes) + " bytes (64 MiB, docs/limits.md)");
+                  std::to_string(limits::kMaxFileBytes) + " bytes (1 GiB, docs/limits.md)");
     }
   }
   ::close(fd);

@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "common/diagnostics.hpp"
 #include "common/limits.hpp"
@@ -124,6 +125,29 @@ class TestInputPolicy : public QObject {
     QCOMPARE(toValidUtf8("a\xFF" "b"), std::string("a\xEF\xBF\xBD" "b"));
     QCOMPARE(quoteForMessage("ab\x01"), std::string("'ab\\x01'"));
     QCOMPARE(quoteForMessage(std::string(100, 'z'), 5), std::string("'zzzzz...' (100 characters)"));
+  }
+
+  // The file-size bound (limits::kMaxFileBytes, 1 GiB) is checked before reading: a sparse
+  // file one byte over it is refused at once, naming the limit, and a 70 MB file (over the old
+  // 64 MiB bound, under the 400-mode flexible vehicle's 82 MB systems file) is read.
+  void fileSizeBound() {
+    const std::string dir = maxq::test::freshTempDir("input_policy_size");
+    const std::string over = dir + "/over.Qdr", big = dir + "/big.txt";
+    { std::ofstream(over).put('x'); }
+    fs::resize_file(over, limits::kMaxFileBytes + 1);  // sparse: no disk used
+    std::string text;
+    Diagnostics d;
+    QVERIFY(!readTextFile(over, text, d, {}, "systems file"));
+    MAXQ_VERIFY_NE(d.toString().find("the limit is 1073741824 bytes (1 GiB"), std::string::npos, d.toString());
+    QVERIFY(text.empty());
+    {
+      std::ofstream out(big);
+      const std::string line(99, '1');
+      for (int k = 0; k < 700000; ++k) out << line << '\n';
+    }
+    Diagnostics ok;
+    QVERIFY2(readTextFile(big, text, ok, {}, "table"), ok.toString().c_str());
+    MAXQ_VERIFY_EQ(text.size(), std::size_t(70000000));
   }
 
   void messageCap() {
