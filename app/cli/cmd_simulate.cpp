@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
+#include "project/batch.hpp"
 #include "project/sim_processor.hpp"
 
 namespace maxq::cli {
@@ -33,7 +34,7 @@ int cmdSimulate(const Args& args, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
   // The dataset's Output File goes beside the input file, the table to --csv.
   if (!mayWriteBeside(pos[0], err) || !mayWriteBeside(csv, err)) return 1;
-  if (qdrPath.empty()) qdrPath = fs::path(pos[0]).replace_extension(".Qdr").string();
+  if (qdrPath.empty()) qdrPath = defaultQdrPath(pos[0]);
   if (refuseOutput("simulate", "csv", csv, {pos[0], qdrPath}, err)) return 2;
   Diagnostics diag;
   const InpFile inp = readInpFile(pos[0], diag);
