@@ -802,57 +802,84 @@ bool MainWindow::sweepFlow() {
       });
 }
 
-bool MainWindow::sigmaFlow() {
-  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
-  QStringList systems;
-  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
-  if (systems.isEmpty()) return false;
-  const QString what = tr("Closed-Loop Singular Values");
-  const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
-                                   tr("Closed-loop system for the singular values:"), systems);
-  if (i < 0) return false;
-  const StateSpace* sys = m_session->qdr().findSystem(systems[i].toStdString());
-  auto names = [](const std::vector<Signal>& list) {
-    QStringList n;
-    for (const Signal& s : list) n << QString::fromStdString(s.name);
-    return n.join(' ');
-  };
-  auto ins = m_prompter->getText(what, tr("Input names (blank separated):"), names(sys->inputs));
-  auto outs = ins ? m_prompter->getText(what, tr("Output names (blank separated):"), names(sys->outputs)) : std::nullopt;
-  if (!ins || !outs) return false;
-  // Names to indices; an unknown name is reported with the candidates.
-  auto indices = [&](const QString& text, const std::vector<Signal>& list, const QString& kind, std::vector<int>& idx) {
-    for (const QString& n : text.split(' ', Qt::SkipEmptyParts)) {
-      const int k = findSignal(list, n.toStdString());
-      if (k < 0) {
-        m_prompter->showMessage(MessageKind::Error, what,
-                                tr("'%1' has no %2 named '%3' (it has: %4)").arg(systems[i], kind, n, names(list)));
-        return false;
-      }
-      idx.push_back(k);
+std::vector<SystemSignals> MainWindow::systemSignals() const {
+  std::vector<SystemSignals> out;
+  for (const auto& t : m_session->qdr().systemTitles()) {
+    const StateSpace* s = m_session->qdr().findSystem(t);
+    if (!s) continue;
+    SystemSignals x;
+    x.title = QString::fromStdString(t);
+    for (const Signal& g : s->inputs) {
+      x.inputs << QString::fromStdString(g.name);
+      x.inputLabels << QString::fromStdString(g.label());
     }
-    if (idx.empty()) {
-      m_prompter->showMessage(MessageKind::Error, what, tr("choose at least one %1").arg(kind));
+    for (const Signal& g : s->outputs) {
+      x.outputs << QString::fromStdString(g.name);
+      x.outputLabels << QString::fromStdString(g.label());
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+namespace {
+// Indices of `names` in `list`; false (with the message) when one is missing.
+bool signalIndices(const std::vector<std::string>& names, const std::vector<Signal>& list, const std::string& kind,
+                   const std::string& system, std::vector<int>& idx, std::string& err) {
+  for (const std::string& n : names) {
+    const int k = findSignal(list, n);
+    if (k < 0) {
+      err = "'" + system + "' has no " + kind + " named '" + n + "'";
       return false;
     }
-    return true;
-  };
+    idx.push_back(k);
+  }
+  return true;
+}
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+}  // namespace
+
+bool MainWindow::sigmaFlow() {
+  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
+  const QString what = tr("Closed-Loop Singular Values");
+  auto systems = systemSignals();
+  if (systems.empty()) {
+    m_prompter->showMessage(MessageKind::Warning, what, tr("The systems file holds no state-space system."));
+    return false;
+  }
+  SigmaDialog dlg(std::move(systems), this);
+  dlg.setOptions(m_sigmaOptions);
+  if (execDialog(&dlg) != QDialog::Accepted) return false;
+  std::string err;
+  const SigmaOptions o = dlg.options(&err);
+  const StateSpace* sys = m_session->qdr().findSystem(o.system);
   std::vector<int> in, out;
-  if (!indices(*ins, sys->inputs, tr("input"), in) || !indices(*outs, sys->outputs, tr("output"), out)) return false;
-  const std::string title = systems[i].toStdString();
-  const std::string label = ins->toStdString() + " -> " + outs->toStdString();
+  if (err.empty() && !sys) err = "no system '" + o.system + "' in the systems file";
+  if (err.empty()) signalIndices(o.inputs, sys->inputs, "input", o.system, in, err);
+  if (err.empty()) signalIndices(o.outputs, sys->outputs, "output", o.system, out, err);
+  if (!err.empty()) {
+    m_prompter->showMessage(MessageKind::Error, what, QString::fromStdString(err));
+    return false;
+  }
+  m_sigmaOptions = o;
+  const std::string label = joined(o.inputs) + " -> " + joined(o.outputs);
   auto result = std::make_shared<SigmaData>();
-  return m_session->runJob(tr("Singular values: %1").arg(systems[i]),
-      [title, in, out, result, label](RunContext& ctx) {
-        const StateSpace* s = ctx.qdr->findSystem(title);
+  return m_session->runJob(tr("Singular values: %1").arg(QString::fromStdString(o.system)),
+      [o, in, out, result, label](RunContext& ctx) {
+        const StateSpace* s = ctx.qdr->findSystem(o.system);
         if (!s) return false;
-        if (ctx.progress) ctx.progress(0.1, "singular values on 25,000 frequencies");
-        *result = sigma(selectOutputs(selectInputs(*s, in), out), logspace(-4.0, 2.5, 25000));
-        ctx.logLine("singular values of '" + title + "' (" + label + "): peak " + std::to_string(result->peak) +
+        if (ctx.progress) ctx.progress(0.1, "singular values on " + std::to_string(o.points) + " frequencies");
+        *result = sigma(selectOutputs(selectInputs(*s, in), out),
+                        logspace(std::log10(o.wmin), std::log10(o.wmax), o.points));
+        ctx.logLine("singular values of '" + o.system + "' (" + label + "): peak " + std::to_string(result->peak) +
                     " at " + std::to_string(result->wPeak) + " rad/s");
         return true;
       },
-      [this, result, title, label](bool ok) {
+      [this, result, title = o.system, label](bool ok) {
         if (!ok) return;
         openPlot(plot::sigmaSpec(title + ": " + label, *result, label),
                  tr("Sigma: %1").arg(QString::fromStdString(title)));
@@ -995,55 +1022,63 @@ bool MainWindow::trimFlow() {
 
 bool MainWindow::simulationFlow() {
   if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
-  QStringList systems;
-  for (const auto& t : m_session->qdr().systemTitles()) systems << QString::fromStdString(t);
-  if (systems.isEmpty()) return false;
-  const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
-                                   tr("Closed-loop system to simulate:"), systems);
-  if (i < 0) return false;
-  const StateSpace* sys = m_session->qdr().findSystem(systems[i].toStdString());
-  QStringList inputs;
-  for (const Signal& s : sys->inputs) inputs << QString::fromStdString(s.label());
-  const int in = m_prompter->choose(tr("Closed-Loop Time Response"), tr("Step input:"), inputs);
-  if (in < 0) return false;
-  auto amp = m_prompter->getText(tr("Closed-Loop Time Response"), tr("Step amplitude (input units):"), "1");
-  auto tend = amp ? m_prompter->getText(tr("Closed-Loop Time Response"), tr("Final time (s):"), "20") : std::nullopt;
-  if (!amp || !tend) return false;
-  bool ok1 = false, ok2 = false;
-  const double a = amp->toDouble(&ok1), tEnd = tend->toDouble(&ok2);
-  if (!ok1 || !ok2 || !(tEnd > 0)) {
-    m_prompter->showMessage(MessageKind::Error, tr("Closed-Loop Time Response"),
-                            tr("amplitude '%1' and final time '%2' must be numbers, final time > 0").arg(*amp, *tend));
+  const QString what = tr("Closed-Loop Time Response");
+  auto systems = systemSignals();
+  if (systems.empty()) {
+    m_prompter->showMessage(MessageKind::Warning, what, tr("The systems file holds no state-space system."));
     return false;
   }
-  const std::string title = systems[i].toStdString();
-  const std::string inputName = sys->inputs[static_cast<size_t>(in)].name;
-  auto result = std::make_shared<SimResult>();
-  return m_session->runJob(tr("Simulation: %1").arg(systems[i]),
-      [title, inputName, a, tEnd, result](RunContext& ctx) {
-        const StateSpace* s = ctx.qdr->findSystem(title);
+  StepResponseDialog dlg(std::move(systems), this);
+  dlg.setOptions(m_stepOptions);
+  if (execDialog(&dlg) != QDialog::Accepted) return false;
+  std::string err;
+  const StepResponseOptions o = dlg.options(&err);
+  const StateSpace* sys = m_session->qdr().findSystem(o.system);
+  std::vector<int> in, out;
+  if (err.empty() && !sys) err = "no system '" + o.system + "' in the systems file";
+  if (err.empty()) signalIndices(o.inputs, sys->inputs, "input", o.system, in, err);
+  if (err.empty()) signalIndices(o.outputs, sys->outputs, "output", o.system, out, err);
+  if (!err.empty()) {
+    m_prompter->showMessage(MessageKind::Error, what, QString::fromStdString(err));
+    return false;
+  }
+  m_stepOptions = o;
+  auto results = std::make_shared<std::vector<SimResult>>(o.inputs.size());
+  return m_session->runJob(tr("Simulation: %1").arg(QString::fromStdString(o.system)),
+      [o, results](RunContext& ctx) {
+        const StateSpace* s = ctx.qdr->findSystem(o.system);
         if (!s) return false;
-        SimScenario sc;
-        SimPhase ph;
-        ph.plant = *s;
-        sc.phases.push_back(ph);
-        sc.inputs[inputName] = InputSignal::step(a, 0.0);
-        sc.tEnd = tEnd;
-        SimOptions so;
-        so.outputInterval = tEnd / 2000.0;
-        *result = simulate(sc, so);
-        ctx.logLine("simulated '" + title + "' to t = " + std::to_string(tEnd) + " s: " +
-                    std::to_string(result->t.size()) + " rows, " + std::to_string(result->stats.steps) + " steps");
+        // One run per stepped input (the others held at 0), recording the chosen outputs.
+        for (size_t k = 0; k < o.inputs.size(); ++k) {
+          if (ctx.progress && !ctx.progress(static_cast<double>(k) / static_cast<double>(o.inputs.size()),
+                                            "step in " + o.inputs[k]))
+            return false;
+          SimScenario sc;
+          SimPhase ph;
+          ph.plant = *s;
+          sc.phases.push_back(ph);
+          sc.inputs[o.inputs[k]] = InputSignal::step(o.amplitude, 0.0);
+          sc.tEnd = o.tEnd;
+          sc.record = o.outputs;
+          SimOptions so;
+          so.outputInterval = o.dt;
+          (*results)[k] = simulate(sc, so);
+          ctx.logLine("simulated '" + o.system + "', step in " + o.inputs[k] + ", to t = " + std::to_string(o.tEnd) +
+                      " s: " + std::to_string((*results)[k].t.size()) + " rows, " +
+                      std::to_string((*results)[k].stats.steps) + " steps");
+        }
         return true;
       },
-      [this, result, title, inputName](bool ok) {
+      [this, results, o](bool ok) {
         if (!ok) return;
+        std::vector<plot::NamedRun> runs;
+        for (size_t k = 0; k < o.inputs.size(); ++k) runs.push_back({"step in " + o.inputs[k], &(*results)[k]});
         // Stacked panels, one per output (like the Flixan example's figures 13.1 / 13.3), at most six.
         std::vector<plot::PanelGroup> groups;
-        for (const Signal& c : result->columns) groups.push_back({c.name, c.label(), {c.name}, 1.0, false});
+        for (const Signal& c : results->front().columns) groups.push_back({c.name, c.label(), {c.name}, 1.0, false});
         if (groups.size() > 6) groups.resize(6);
-        openPlot(plot::timeHistorySpec(title + ": step in " + inputName, {{"run", result.get()}}, groups),
-                 tr("Simulation: %1").arg(QString::fromStdString(title)));
+        const std::string title = o.inputs.size() == 1 ? o.system + ": step in " + o.inputs.front() : o.system + ": steps";
+        openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation: %1").arg(QString::fromStdString(o.system)));
       });
 }
 

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "plot_spec.hpp"
+#include "response_dialogs.hpp"
 
 class QDialog;
 class QDockWidget;
@@ -69,6 +70,10 @@ class MainWindow : public QMainWindow {
   bool exportMatlabFlow();
   bool transferFunctionsFlow();
   bool frequencyAnalysisFlow();
+  // Program Functions > Frequency Control Analysis > Closed-Loop Time Response: one dialog
+  // (StepResponseDialog: system, inputs to step, outputs, amplitude, tEnd, dt), then one core
+  // simulate() run per chosen input on the worker; a plot pane of the chosen outputs (at most six
+  // panels), one curve per run. The dialog starts from the last options.
   bool simulationFlow();
   // Program Functions > Frequency Control Analysis > Time Simulation (Simulation Data Sets): picks
   // a SIMULATION dataset of the current input file, runs it on the worker (writing its Output
@@ -76,8 +81,12 @@ class MainWindow : public QMainWindow {
   // when the run records none of their signals, one pane of up to six recorded signals).
   bool timeSimulationFlow();
   // Singular values of a closed-loop system from chosen inputs to chosen outputs (e.g. gust to
-  // alpha and beta, attitude command to attitude), logspace(-4, 2.5, 25000), off the GUI thread.
+  // alpha and beta, attitude command to attitude): one dialog (SigmaDialog: system, inputs,
+  // outputs, wmin, wmax, points; default logspace(-4, 2.5, 25000)), then the core's sigma() on
+  // the worker. The dialog starts from the last options.
   bool sigmaFlow();
+  // The system list handed to the two dialogs above.
+  std::vector<SystemSignals> systemSignals() const;
   // Program Functions > Flight Vehicle/Spacecraft Modeling Tools > Trim/ Static Performance
   // Analysis: picks a TRIM dataset of the current input file, trims on the worker and opens the
   // results pane (TrimPane), plus the trim histories when the dataset has a trajectory table.
@@ -120,6 +129,8 @@ class MainWindow : public QMainWindow {
   QStringList m_recent;
   bool m_useSettings;
   DialogHook m_dialogHook;
+  SigmaOptions m_sigmaOptions;
+  StepResponseOptions m_stepOptions;
   class FrequencyAnalysisPane* m_lastAnalysis = nullptr;
 };
 

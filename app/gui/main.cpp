@@ -185,11 +185,20 @@ int main(int argc, char** argv) {
       } else if (name == "simulation") {
         const maxq::StateSpace* s = w.session()->qdr().findSystem(title.toStdString());
         if (!s) return;
-        scripted.expectChoice(title);
-        scripted.expectChoice(QString::fromStdString(s->inputs.front().label()));
-        scripted.expectText("1");
-        scripted.expectText("0.6");
+        maxq::gui::StepResponseOptions o;
+        o.system = title.toStdString();
+        o.inputs = {s->inputs.front().name};
+        o.amplitude = 1;
+        o.tEnd = 0.6;
+        o.dt = 0.6 / 2000;
+        w.setDialogHook([o](QDialog* d) {
+          auto* step = qobject_cast<maxq::gui::StepResponseDialog*>(d);
+          if (!step) return int(QDialog::Rejected);
+          step->setOptions(o);
+          return int(QDialog::Accepted);
+        });
         w.simulationFlow();
+        w.setDialogHook({});
       } else if (name == "main") {
         w.openInputEditor();
       }

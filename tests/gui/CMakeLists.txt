@@ -41,3 +41,6 @@ maxq_add_qtest(test_gui_path_policy SOURCES test_gui_path_policy.cpp LIBS maxq_w
 # diagnostics per run; the margins table layout; legend labels and system choice; the input-file
 # editor; file traps (tests/gui/test_gui_workbench.cpp says which).
 maxq_add_qtest(test_gui_workbench SOURCES test_gui_workbench.cpp LIBS maxq_widgets maxq_cli_lib LABELS "gui;example")
+# Closed-Loop Singular Values and Closed-Loop Time Response as one dialog each (issue 12, item 11):
+# validation in place; the plotted data equal the core's sigma() and simulate().
+maxq_add_qtest(test_gui_response_dialogs SOURCES test_gui_response_dialogs.cpp LIBS maxq_widgets LABELS gui)

@@ -6,6 +6,7 @@
 #include <QFontDatabase>
 #include <QFontInfo>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -26,6 +27,7 @@
 #include "plot_pane.hpp"
 #include "prompter.hpp"
 #include "render_plot.hpp"
+#include "response_dialogs.hpp"
 #include "session.hpp"
 #include "gui_test_systems.hpp"
 #include "tf_dialog.hpp"
@@ -515,10 +517,18 @@ class TestGui : public QObject {
     lag.title = "Lag For Simulation";
     lag.D(0, 0) = 0.0;
     QVERIFY(w.session()->saveSystem(lag));
-    p.expectChoice("Lag For Simulation");
-    p.expectChoice("command (rad)");
-    p.expectText("2");
-    p.expectText("5");
+    w.setDialogHook([](QDialog* d) {
+      auto* s = qobject_cast<StepResponseDialog*>(d);
+      if (!s) return int(QDialog::Rejected);
+      StepResponseOptions o;
+      o.system = "Lag For Simulation";
+      o.inputs = {"command"};
+      o.amplitude = 2;
+      o.tEnd = 5;
+      o.dt = 5.0 / 2000;
+      s->setOptions(o);
+      return int(s->okButton()->isEnabled() ? QDialog::Accepted : QDialog::Rejected);
+    });
     QVERIFY(w.simulationFlow());
     QVERIFY(w.session()->waitForIdle());
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
@@ -547,9 +557,19 @@ class TestGui : public QObject {
     t.inputs = {{"c1", "rad"}, {"c2", "rad"}};
     t.outputs = {{"y1", "rad"}, {"y2", "rad"}};
     QVERIFY(w.session()->saveSystem(t));
-    p.expectChoice("Two Lags");
-    p.expectText("c1 c2");
-    p.expectText("y1 y2");
+    auto pick = [](std::vector<std::string> in, std::vector<std::string> out) {
+      return [in, out](QDialog* d) {
+        auto* s = qobject_cast<SigmaDialog*>(d);
+        if (!s) return int(QDialog::Rejected);
+        SigmaOptions o;
+        o.system = "Two Lags";
+        o.inputs = in;
+        o.outputs = out;
+        s->setOptions(o);
+        return int(s->okButton()->isEnabled() ? QDialog::Accepted : QDialog::Rejected);
+      };
+    };
+    w.setDialogHook(pick({"c1", "c2"}, {"y1", "y2"}));
     QVERIFY(w.sigmaFlow());
     QVERIFY(w.session()->waitForIdle());
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
@@ -564,12 +584,11 @@ class TestGui : public QObject {
     QVERIFY2(std::abs(top.y.front()) < 1e-6, qPrintable(QString::number(top.y.front())));
     QVERIFY2(std::abs(top.y.back() - 20 * std::log10(2.0 / std::abs(std::complex<double>(2.0, std::pow(10.0, 2.5))))) < 1e-6,
              qPrintable(QString::number(top.y.back())));
-    // An unknown signal name is an error message, not a crash.
-    p.expectChoice("Two Lags");
-    p.expectText("c1 nope");
-    p.expectText("y1");
+    // Signals are picked from lists, so a typo cannot name a missing one; a channel choice the
+    // dialog does not offer leaves nothing selected there: OK stays disabled and nothing runs.
+    w.setDialogHook(pick({"nope"}, {"y1"}));
     QVERIFY(!w.sigmaFlow());
-    QVERIFY2(p.errors().join("\n").contains("has no input named 'nope'"), qPrintable(p.errors().join("\n")));
+    QVERIFY(p.errors().isEmpty());
   }
 
   // Zoom, pan and reset: a wheel step over the plot narrows the axis ranges (QCustomPlot range
