@@ -1,6 +1,8 @@
 #include "editors.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QLocale>
 #include <QFile>
 #include <QFileInfo>
 #include <QFontMetrics>
@@ -16,8 +18,10 @@
 #include <QTextBlock>
 #include <QVBoxLayout>
 #include <cmath>
+#include <functional>
 
 #include "analysis/frequency_response.hpp"
+#include "analysis/pole_table.hpp"
 #include "common/text.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
@@ -248,20 +252,32 @@ bool InpEditor::processBatch() {
 // ---- QdrViewer ----
 
 namespace {
-void fillMatrix(QTableWidget* t, const Eigen::MatrixXd& m, const std::vector<Signal>* rows = nullptr,
-                const std::vector<Signal>* cols = nullptr) {
+void fillMatrix(QTableWidget* t, const Eigen::MatrixXd& m, const std::function<QString(double)>& number,
+                const std::vector<Signal>* rows = nullptr, const std::vector<Signal>* cols = nullptr) {
   t->clear();
   t->setRowCount(static_cast<int>(m.rows()));
   t->setColumnCount(static_cast<int>(m.cols()));
   for (int i = 0; i < m.rows(); ++i)
-    for (int j = 0; j < m.cols(); ++j)
-      t->setItem(i, j, new QTableWidgetItem(QString::number(m(i, j), 'g', 8)));
+    for (int j = 0; j < m.cols(); ++j) {
+      auto* item = new QTableWidgetItem(number(m(i, j)));
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      t->setItem(i, j, item);
+    }
   if (rows && static_cast<int>(rows->size()) == m.rows())
     for (int i = 0; i < m.rows(); ++i)
       t->setVerticalHeaderItem(i, new QTableWidgetItem(QString::fromStdString((*rows)[i].name)));
   if (cols && static_cast<int>(cols->size()) == m.cols())
     for (int j = 0; j < m.cols(); ++j)
       t->setHorizontalHeaderItem(j, new QTableWidgetItem(QString::fromStdString((*cols)[j].name)));
+}
+// Every column as wide as its widest cell or its header (which is never clipped).
+void fitColumns(QTableWidget* t) {
+  t->resizeColumnsToContents();
+  QHeaderView* h = t->horizontalHeader();
+  for (int j = 0; j < t->columnCount(); ++j) {
+    const int need = h->sectionSizeHint(j);
+    if (t->columnWidth(j) < need) t->setColumnWidth(j, need);
+  }
 }
 const char* kTabNames[7] = {"A", "B", "C", "D", "Matrix", "Definitions", "Eigenvalues"};
 }  // namespace
@@ -276,6 +292,12 @@ QdrViewer::QdrViewer(Session* session, QWidget* parent)
   auto* v = new QVBoxLayout(right);
   m_summary->setWordWrap(true);
   v->addWidget(m_summary);
+  m_precisionBox = new QCheckBox(tr("Full precision"));
+  m_precisionBox->setObjectName("fullPrecision");
+  m_precisionBox->setToolTip(tr("Show every number as the shortest text that reads back as the stored value "
+                                "(otherwise 6 significant digits)"));
+  v->addWidget(m_precisionBox);
+  connect(m_precisionBox, &QCheckBox::toggled, this, &QdrViewer::setFullPrecision);
   for (int i = 0; i < 7; ++i) {
     m_tables[i] = new QTableWidget;
     m_tables[i]->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -288,6 +310,22 @@ QdrViewer::QdrViewer(Session* session, QWidget* parent)
   connect(m_entries, &QListWidget::currentRowChanged, this, &QdrViewer::showRow);
   connect(m_session, &Session::qdrChanged, this, &QdrViewer::refresh);
   refresh();
+}
+
+QString QdrViewer::number(double v) const {
+  return m_fullPrecision ? QString::number(v, 'g', QLocale::FloatingPointShortest) : QString::number(v, 'g', 6);
+}
+
+void QdrViewer::setFullPrecision(bool on) {
+  if (on == m_fullPrecision) return;
+  m_fullPrecision = on;
+  {
+    QSignalBlocker b(m_precisionBox);
+    m_precisionBox->setChecked(on);
+  }
+  const int tab = m_tabs->currentIndex();
+  showRow(m_entries->currentRow());
+  m_tabs->setCurrentIndex(tab);
 }
 
 QTableWidget* QdrViewer::table(const QString& which) const {
@@ -337,10 +375,11 @@ void QdrViewer::showRow(int row) {
                                 QString::fromStdString(countOf(s->ninputs(), "input")),
                                 QString::fromStdString(countOf(s->noutputs(), "output")),
                                 QString::fromStdString(countOf(s->nstates(), "state"))));
-    fillMatrix(m_tables[0], s->A, &s->states, &s->states);
-    fillMatrix(m_tables[1], s->B, &s->states, &s->inputs);
-    fillMatrix(m_tables[2], s->C, &s->outputs, &s->states);
-    fillMatrix(m_tables[3], s->D, &s->outputs, &s->inputs);
+    const auto num = [this](double x) { return number(x); };
+    fillMatrix(m_tables[0], s->A, num, &s->states, &s->states);
+    fillMatrix(m_tables[1], s->B, num, &s->states, &s->inputs);
+    fillMatrix(m_tables[2], s->C, num, &s->outputs, &s->states);
+    fillMatrix(m_tables[3], s->D, num, &s->outputs, &s->inputs);
     QTableWidget* defs = m_tables[5];
     const int n = static_cast<int>(s->states.size() + s->inputs.size() + s->outputs.size());
     defs->setColumnCount(4);
@@ -361,14 +400,17 @@ void QdrViewer::showRow(int row) {
     eig->setHorizontalHeaderLabels({tr("Real"), tr("Imaginary"), tr("Frequency (rad/s)"), tr("Damping")});
     if (s->nstates() > 0) {
       try {
-        const Eigen::VectorXcd p = FrequencyEvaluator(*s).poles();
-        eig->setRowCount(static_cast<int>(p.size()));
-        for (int i = 0; i < p.size(); ++i) {
-          const double wn = std::abs(p[i]);
-          eig->setItem(i, 0, new QTableWidgetItem(QString::number(p[i].real(), 'g', 8)));
-          eig->setItem(i, 1, new QTableWidgetItem(QString::number(p[i].imag(), 'g', 8)));
-          eig->setItem(i, 2, new QTableWidgetItem(QString::number(wn, 'g', 6)));
-          eig->setItem(i, 3, new QTableWidgetItem(wn > 0 ? QString::number(-p[i].real() / wn, 'g', 4) : "-"));
+        const std::vector<PoleRow> poles = poleTable(FrequencyEvaluator(*s).poles());
+        eig->setRowCount(static_cast<int>(poles.size()));
+        for (int i = 0; i < static_cast<int>(poles.size()); ++i) {
+          const PoleRow& p = poles[static_cast<size_t>(i)];
+          const QString cells[4] = {number(p.pole.real()), number(p.pole.imag()), number(p.wn),
+                                    std::isnan(p.zeta) ? QString("-") : number(p.zeta)};
+          for (int c = 0; c < 4; ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            eig->setItem(i, c, item);
+          }
         }
       } catch (const std::exception& ex) {
         m_summary->setText(m_summary->text() + "<br>" + QString::fromStdString(ex.what()).toHtmlEscaped());
@@ -381,7 +423,7 @@ void QdrViewer::showRow(int row) {
                            .arg(QString::fromStdString(m.name).toHtmlEscaped())
                            .arg(m.value.rows()).arg(m.value.cols())
                            .arg(QString::fromStdString(m.description).toHtmlEscaped()));
-    fillMatrix(m_tables[4], m.value);
+    fillMatrix(m_tables[4], m.value, [this](double x) { return number(x); });
     if (static_cast<int>(m.rowNames.size()) == m.value.rows())
       for (int i = 0; i < m.value.rows(); ++i)
         m_tables[4]->setVerticalHeaderItem(i, new QTableWidgetItem(QString::fromStdString(m.rowNames[i])));
@@ -390,6 +432,7 @@ void QdrViewer::showRow(int row) {
         m_tables[4]->setHorizontalHeaderItem(j, new QTableWidgetItem(QString::fromStdString(m.colNames[j])));
     m_tabs->setCurrentIndex(4);
   }
+  for (QTableWidget* t : m_tables) fitColumns(t);
 }
 
 }  // namespace maxq::gui

@@ -9,6 +9,7 @@
 #include <QPlainTextEdit>
 #include <QWidget>
 
+class QCheckBox;
 class QListWidget;
 class QTabWidget;
 class QTableWidget;
@@ -81,14 +82,23 @@ class QdrViewer : public QWidget {
   bool showEntry(const QString& name);  // system title or matrix name
   QListWidget* entries() const { return m_entries; }
   QTableWidget* table(const QString& which) const;  // "A" "B" "C" "D" "Matrix" "Definitions" "Eigenvalues"
+  // Numbers show 6 significant digits; with full precision on, the shortest text that reads back
+  // as the stored double (the "Full precision" check box). Columns are sized to their contents
+  // and headers. Eigenvalues: the core's poleTable (sorted by frequency, with wn and zeta).
+  void setFullPrecision(bool on);
+  bool fullPrecision() const { return m_fullPrecision; }
+  QCheckBox* fullPrecisionBox() const { return m_precisionBox; }
 
  private:
   void showRow(int row);
+  QString number(double v) const;
   Session* m_session;
   QListWidget* m_entries;
   QTabWidget* m_tabs;
   QLabel* m_summary;
   QTableWidget* m_tables[7];
+  QCheckBox* m_precisionBox;
+  bool m_fullPrecision = false;
 };
 
 }  // namespace maxq::gui

@@ -7,6 +7,7 @@
 
 #include "analysis/bode.hpp"
 #include "analysis/frequency_response.hpp"
+#include "analysis/pole_table.hpp"
 #include "tf_helpers.hpp"
 #include "test_systems.hpp"
 #include "common/diagnostics.hpp"
@@ -90,6 +91,7 @@ class TestFrequencyResponse : public QObject {
   void staticGainAndValidation();
   void matchesOctaveFreqrespOnSeededSystems();
   void normwiseCancellationForSingularValues();
+  void poleTableFrequencyAndDamping();
 };
 
 void TestFrequencyResponse::firstAndSecondOrderAnalytic() {
@@ -293,6 +295,34 @@ void TestFrequencyResponse::normwiseCancellationForSingularValues() {
   for (size_t k = 0; k < w.size(); ++k)
     MAXQ_VERIFY_LE(std::abs(sv.sv(0, static_cast<Eigen::Index>(k)) - sh.sv(0, static_cast<Eigen::Index>(k))),
                    1e-12 * sh.sv(0, static_cast<Eigen::Index>(k)), "w = " << w[k]);
+}
+
+// poleTable on s^2 + 2 zeta wn s + wn^2 (wn = 3, zeta = 0.2) in companion form, beside a stable
+// real pole at -0.5, an unstable one at +7 and an integrator: sorted by wn, the pair +j first.
+void TestFrequencyResponse::poleTableFrequencyAndDamping() {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(5, 5);
+  A(0, 1) = 1;
+  A(1, 0) = -9;
+  A(1, 1) = -2 * 0.2 * 3;
+  A(2, 2) = 7;
+  A(3, 3) = -0.5;
+  A(4, 4) = 0;
+  StateSpace s = makeStateSpace(A, Eigen::MatrixXd::Ones(5, 1), Eigen::MatrixXd::Ones(1, 5), Eigen::MatrixXd::Zero(1, 1), "poles");
+  const std::vector<PoleRow> t = poleTable(FrequencyEvaluator(s).poles());
+  QCOMPARE(t.size(), size_t(5));
+  QCOMPARE(t[0].wn, 0.0);
+  QVERIFY(std::isnan(t[0].zeta));
+  MAXQ_VERIFY_NEAR(t[1].wn, 0.5, 1e-14);
+  MAXQ_VERIFY_NEAR(t[1].zeta, 1.0, 1e-14);
+  for (int k : {2, 3}) {
+    MAXQ_VERIFY_NEAR(t[static_cast<size_t>(k)].wn, 3.0, 1e-13);
+    MAXQ_VERIFY_NEAR(t[static_cast<size_t>(k)].zeta, 0.2, 1e-13);
+    MAXQ_VERIFY_NEAR(t[static_cast<size_t>(k)].pole.real(), -0.6, 1e-13);
+  }
+  MAXQ_VERIFY_NEAR(t[2].pole.imag(), 3.0 * std::sqrt(1 - 0.04), 1e-13);
+  MAXQ_VERIFY_NEAR(t[3].pole.imag(), -3.0 * std::sqrt(1 - 0.04), 1e-13);
+  MAXQ_VERIFY_NEAR(t[4].wn, 7.0, 1e-13);
+  MAXQ_VERIFY_NEAR(t[4].zeta, -1.0, 1e-14);
 }
 
 QTEST_GUILESS_MAIN(TestFrequencyResponse)

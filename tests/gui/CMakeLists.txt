@@ -44,3 +44,6 @@ maxq_add_qtest(test_gui_workbench SOURCES test_gui_workbench.cpp LIBS maxq_widge
 # Closed-Loop Singular Values and Closed-Loop Time Response as one dialog each (issue 12, item 11):
 # validation in place; the plotted data equal the core's sigma() and simulate().
 maxq_add_qtest(test_gui_response_dialogs SOURCES test_gui_response_dialogs.cpp LIBS maxq_widgets LABELS gui)
+# The systems viewer: 6 significant digits or full precision, headers not clipped, eigenvalues
+# sorted with frequency and damping (core poleTable) (issue 12, item 10).
+maxq_add_qtest(test_gui_systems_viewer SOURCES test_gui_systems_viewer.cpp LIBS maxq_widgets LABELS gui)
