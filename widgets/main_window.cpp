@@ -1051,8 +1051,11 @@ bool MainWindow::simulationFlow() {
         // One run per stepped input (the others held at 0), recording the chosen outputs.
         for (size_t k = 0; k < o.inputs.size(); ++k) {
           if (ctx.progress && !ctx.progress(static_cast<double>(k) / static_cast<double>(o.inputs.size()),
-                                            "step in " + o.inputs[k]))
+                                            "step in " + o.inputs[k])) {
+            ctx.diag->warning({}, "cancelled before the step in " + o.inputs[k] + " (" + std::to_string(k) + " of " +
+                                      std::to_string(o.inputs.size()) + " runs done)");
             return false;
+          }
           SimScenario sc;
           SimPhase ph;
           ph.plant = *s;
