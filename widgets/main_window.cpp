@@ -36,6 +36,7 @@
 #include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
 #include "project/trim_processor.hpp"
+#include "project/vehicle_processors.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
 #include "trim_pane.hpp"
@@ -481,45 +482,35 @@ bool MainWindow::mixingLogicFlow() {
     m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
     return false;
   }
-  // The run goes through the core's mixing-logic processor with a dataset built from the dialog
-  // (the MIXING LOGIC MATRIX layout of docs/file-formats/vehicle.md); its result lands in a scratch copy of the systems file, and is
-  // saved only after the user says so.
-  std::string dirs;
-  for (const std::string& d : opt.directions()) dirs += (dirs.empty() ? "" : " ") + d;
-  const std::string text = std::string(kMixingLogicKeyword) + " ......\n" + opt.matrixName + " " +
-                           vehicle.toStdString() + "\nVehicle Title                    : " +
-                           vehicle.toStdString() + "\nControlled Directions            : " + dirs +
-                           "\nFailed Engines (none = 0)        : 0\nOutput Matrix Name               : " +
-                           opt.matrixName + "\n----------------------------------------\n";
-  auto result = std::make_shared<std::optional<NamedMatrix>>();
-  const std::string matrixName = opt.matrixName;
-  const std::string inpPath = m_session->inpPath().toStdString();
-  return m_session->runJob(QString("Mixing Logic %1").arg(QString::fromStdString(matrixName)),
-      [text, result, matrixName, inpPath](RunContext& ctx) {
-        Diagnostics& diag = *ctx.diag;
-        InpFile generated = parseInpText(text, "(Acceleration Control dialog)", diag);
-        if (generated.datasets.empty()) return false;
-        // The vehicle dataset is found by title in the real input file: give the processor both.
-        InpFile combined = *ctx.inp;
-        combined.datasets.push_back(generated.datasets.front());
-        QdrFile scratch = *ctx.qdr;
-        RunContext c2 = ctx;
-        c2.inp = &combined;
-        c2.qdr = &scratch;
-        c2.overwrite = true;
-        if (!maxq::runDataset(combined.datasets.back(), c2)) return false;
-        if (const NamedMatrix* m = scratch.findMatrix(matrixName)) *result = *m;
-        else diag.error({}, "the mixing-logic run produced no matrix '" + matrixName + "'");
-        return result->has_value();
+  // The dialog's choices become the core's mixing request for the chosen vehicle of the input
+  // file (no dataset text is generated); the result is shown (K and its check) and saved only
+  // after the user says so.
+  MixingRequest request;
+  request.title = "Mixing Logic " + opt.matrixName;
+  request.vehicleTitle = vehicle.toStdString();
+  request.options.matrixName = opt.matrixName;
+  request.options.directions.clear();  // (the options' default is roll, pitch, yaw)
+  for (const std::string& d : opt.directions())
+    if (const auto dir = parseDirection(d)) request.options.directions.push_back(*dir);
+  auto result = std::make_shared<std::optional<MixingLogic>>();
+  return m_session->runJob(QString("Mixing Logic %1").arg(QString::fromStdString(opt.matrixName)),
+      [request, result](RunContext& ctx) {
+        MixingLogic mix;
+        if (!buildMixingLogic(request, *ctx.inp, mix, *ctx.diag)) return false;
+        const std::string summary = mixingLogicSummary(mix);
+        ctx.logLine(summary.substr(0, summary.find('\n')));
+        *result = std::move(mix);
+        return true;
       },
       [this, result](bool ok) {
         if (!ok || !*result) return;
-        const NamedMatrix& m = **result;
+        const MixingLogic& m = **result;
         if (m_prompter->askYesNo(tr("Mixing Logic"),
-                                 tr("Mixing logic matrix %1 (%2 x %3) created.\nSave it in systems file %4?")
-                                     .arg(QString::fromStdString(m.name)).arg(m.value.rows()).arg(m.value.cols())
-                                     .arg(QFileInfo(m_session->qdrPath()).fileName())))
-          m_session->saveMatrix(m);
+                                 QString::fromStdString(mixingLogicSummary(m)) +
+                                     tr("\nSave it in systems file %1 as matrix %2 (%3 x %4)?")
+                                         .arg(QFileInfo(m_session->qdrPath()).fileName())
+                                         .arg(QString::fromStdString(m.name)).arg(m.K.rows()).arg(m.K.cols())))
+          m_session->saveMatrix(m.toNamedMatrix());
       });
 }
 

@@ -528,6 +528,38 @@ bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) 
 bool buildMixingLogic(const Dataset& ds, const InpFile& inp, MixingLogic& out, Diagnostics& diag) {
   MixingRequest r;
   if (!parseMixingDataset(ds, r, diag)) return false;
+  return buildMixingLogic(r, inp, out, diag);
+}
+
+std::string mixingLogicSummary(const MixingLogic& mix) {
+  std::ostringstream os;
+  os << std::setprecision(4);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols());
+  os << "Mixing logic " << q(mix.name) << " for " << q(mix.vehicleTitle) << ": " << mix.K.rows() << " x " << mix.K.cols()
+     << ", max |check - I| = " << (mix.check - I).cwiseAbs().maxCoeff() << ", condition number " << mix.conditionNumber
+     << "\n\nK (rows: actuator commands; columns: demands)\n";
+  auto header = [&] {
+    os << std::setw(10) << "";
+    for (const auto& c : mix.cols) os << std::setw(12) << c.name;
+    os << '\n';
+  };
+  header();
+  for (Eigen::Index i = 0; i < mix.K.rows(); ++i) {
+    os << std::setw(10) << (static_cast<size_t>(i) < mix.rows.size() ? mix.rows[static_cast<size_t>(i)].name : "");
+    for (Eigen::Index j = 0; j < mix.K.cols(); ++j) os << std::setw(12) << mix.K(i, j);
+    os << '\n';
+  }
+  os << "\nCheck = effectiveness x K (ideally the identity)\n";
+  header();
+  for (Eigen::Index i = 0; i < mix.check.rows(); ++i) {
+    os << std::setw(10) << (static_cast<size_t>(i) < mix.cols.size() ? mix.cols[static_cast<size_t>(i)].name : "");
+    for (Eigen::Index j = 0; j < mix.check.cols(); ++j) os << std::setw(12) << mix.check(i, j);
+    os << '\n';
+  }
+  return os.str();
+}
+
+bool buildMixingLogic(const MixingRequest& r, const InpFile& inp, MixingLogic& out, Diagnostics& diag) {
   const Dataset* vds = inp.find(kFlightVehicleKeyword, r.vehicleTitle);
   if (!vds) {
     std::string known;
@@ -548,7 +580,7 @@ bool buildMixingLogic(const Dataset& ds, const InpFile& inp, MixingLogic& out, D
   try {
     out = computeMixingLogic(v, r.options);
   } catch (const MaxqError& e) {
-    report(diag, e, r.whereDirections);
+    report(diag, e, r.whereDirections.known() ? r.whereDirections : vds->where);
     return false;
   }
   return true;

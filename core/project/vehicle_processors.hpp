@@ -35,6 +35,14 @@ struct MixingRequest {
 bool parseMixingDataset(const Dataset& dataset, MixingRequest& out, Diagnostics& diag);
 // Resolves the vehicle by title in `inp`, parses it and computes K. Errors go to `diag`.
 bool buildMixingLogic(const Dataset& dataset, const InpFile& inp, MixingLogic& out, Diagnostics& diag);
+// The same from a request built by a front end (the GUI's mixing dialog) instead of a dataset:
+// the vehicle `request.vehicleTitle` of `inp`, the options of `request`. Errors at the request's
+// locations when known, else at the vehicle dataset.
+bool buildMixingLogic(const MixingRequest& request, const InpFile& inp, MixingLogic& out, Diagnostics& diag);
+// What the mixing logic is, for a person deciding whether to keep it: K (rows = actuator
+// commands, columns = demanded directions) and its check (the full model's effectiveness times K,
+// ideally the identity) to 4 significant digits, max |check - I| and the condition number.
+std::string mixingLogicSummary(const MixingLogic& mix);
 
 // Parse an ACTUATOR MODEL dataset and build its system (the combined kind resolves the vehicle
 // by title in `inp`).

@@ -19,6 +19,8 @@
 #include <thread>
 
 #include "analysis_panes.hpp"
+#include "io/inp_file.hpp"
+#include "project/vehicle_processors.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
 #include "linear/state_space.hpp"
@@ -497,6 +499,26 @@ class TestGui : public QObject {
     QCOMPARE(k->value.rows(), 24);
     QCOMPARE(k->value.cols(), 3);
     QVERIFY(script.steps.empty());
+    // The save question showed what was built: K and its check, from the core's summary of the
+    // same computation (the core's mixing logic of that vehicle, computed here independently of
+    // the GUI flow, gives the saved matrix bit for bit).
+    QVERIFY(!p.questions().isEmpty());
+    const QString asked = p.questions().back();
+    QVERIFY2(asked.contains("K (rows: actuator commands; columns: demands)") && asked.contains("Check = effectiveness x K") &&
+                 asked.contains("max |check - I|") && asked.contains("dpc_1"),
+             qPrintable(asked));
+    {
+      Diagnostics d;
+      const InpFile inp = readInpFile(QDir(m_project).filePath("Vehicle.Inp").toStdString(), d);
+      MixingRequest req;
+      req.vehicleTitle = title.toStdString();
+      req.options.matrixName = "ThVC";
+      req.options.directions = {MixingDirection::Roll, MixingDirection::Pitch, MixingDirection::Yaw};
+      MixingLogic mix;
+      QVERIFY2(buildMixingLogic(req, inp, mix, d), d.toString().c_str());
+      QVERIFY(mix.K == k->value);
+      QVERIFY2(asked.contains(QString::fromStdString(mixingLogicSummary(mix))), qPrintable(asked));
+    }
 
     QdrViewer* viewer = w.openQdrViewer();
     QVERIFY(viewer->showEntry(title));

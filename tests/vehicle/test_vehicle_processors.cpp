@@ -204,6 +204,24 @@ void TestVehicleProcessors::mixingDatasetErrors() {
     MAXQ_VERIFY_NE(K, nullptr);
     MAXQ_VERIFY_EQ(K->value.row(8).cwiseAbs().maxCoeff(), 0.0);
     MAXQ_VERIFY_EQ(K->value.row(23).cwiseAbs().maxCoeff(), 0.0);
+    // The request form (the GUI's mixing dialog) gives the dataset's matrix bit for bit, and its
+    // summary shows K and the check with their row and column names.
+    MixingRequest req;
+    req.vehicleTitle = title;
+    req.options.matrixName = "Ktest";
+    req.options.failedEngines = {9};
+    MixingLogic mix;
+    Diagnostics d;
+    QVERIFY2(buildMixingLogic(req, r.inp, mix, d), d.toString().c_str());
+    QVERIFY(mix.K == K->value);
+    const std::string summary = mixingLogicSummary(mix);
+    for (const char* part : {"Mixing logic 'Ktest' for 'Throttable", "24 x 3, max |check - I| = ", "K (rows: actuator commands; columns: demands)",
+                             "Check = effectiveness x K (ideally the identity)", "dpc_1", "thrc_9", "pdot_cmd"})
+      MAXQ_VERIFY_NE(summary.find(part), std::string::npos, part << "\n" << summary);
+    req.vehicleTitle = "No such vehicle";
+    Diagnostics bad;
+    QVERIFY(!buildMixingLogic(req, r.inp, mix, bad));
+    MAXQ_VERIFY_NE(bad.toString().find("no FLIGHT VEHICLE INPUT DATA dataset titled 'No such vehicle'"), std::string::npos, bad.toString());
   }
 }
 
