@@ -834,6 +834,18 @@ std::string joined(const std::vector<std::string>& v) {
 }
 }  // namespace
 
+bool MainWindow::resolveChannels(const QString& what, std::string err, const std::string& system,
+                                 const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
+                                 std::vector<int>& in, std::vector<int>& out) {
+  const StateSpace* sys = m_session->qdr().findSystem(system);
+  if (err.empty() && !sys) err = "no system '" + system + "' in the systems file";
+  if (err.empty()) signalIndices(inputs, sys->inputs, "input", system, in, err);
+  if (err.empty()) signalIndices(outputs, sys->outputs, "output", system, out, err);
+  if (err.empty()) return true;
+  m_prompter->showMessage(MessageKind::Error, what, QString::fromStdString(err));
+  return false;
+}
+
 bool MainWindow::sigmaFlow() {
   if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
   const QString what = tr("Closed-Loop Singular Values");
@@ -847,15 +859,8 @@ bool MainWindow::sigmaFlow() {
   if (execDialog(&dlg) != QDialog::Accepted) return false;
   std::string err;
   const SigmaOptions o = dlg.options(&err);
-  const StateSpace* sys = m_session->qdr().findSystem(o.system);
   std::vector<int> in, out;
-  if (err.empty() && !sys) err = "no system '" + o.system + "' in the systems file";
-  if (err.empty()) signalIndices(o.inputs, sys->inputs, "input", o.system, in, err);
-  if (err.empty()) signalIndices(o.outputs, sys->outputs, "output", o.system, out, err);
-  if (!err.empty()) {
-    m_prompter->showMessage(MessageKind::Error, what, QString::fromStdString(err));
-    return false;
-  }
+  if (!resolveChannels(what, err, o.system, o.inputs, o.outputs, in, out)) return false;
   m_sigmaOptions = o;
   const std::string label = joined(o.inputs) + " -> " + joined(o.outputs);
   auto result = std::make_shared<SigmaData>();
@@ -1024,15 +1029,8 @@ bool MainWindow::simulationFlow() {
   if (execDialog(&dlg) != QDialog::Accepted) return false;
   std::string err;
   const StepResponseOptions o = dlg.options(&err);
-  const StateSpace* sys = m_session->qdr().findSystem(o.system);
   std::vector<int> in, out;
-  if (err.empty() && !sys) err = "no system '" + o.system + "' in the systems file";
-  if (err.empty()) signalIndices(o.inputs, sys->inputs, "input", o.system, in, err);
-  if (err.empty()) signalIndices(o.outputs, sys->outputs, "output", o.system, out, err);
-  if (!err.empty()) {
-    m_prompter->showMessage(MessageKind::Error, what, QString::fromStdString(err));
-    return false;
-  }
+  if (!resolveChannels(what, err, o.system, o.inputs, o.outputs, in, out)) return false;
   m_stepOptions = o;
   auto results = std::make_shared<std::vector<SimResult>>(o.inputs.size());
   return m_session->runJob(tr("Simulation: %1").arg(QString::fromStdString(o.system)),

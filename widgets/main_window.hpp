@@ -87,6 +87,11 @@ class MainWindow : public QMainWindow {
   bool sigmaFlow();
   // The system list handed to the two dialogs above.
   std::vector<SystemSignals> systemSignals() const;
+  // The chosen system's input and output positions for a response dialog's choice; `err` is the
+  // dialog's own complaint ("" when none). Shows the error (titled `what`) and returns false.
+  bool resolveChannels(const QString& what, std::string err, const std::string& system,
+                       const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
+                       std::vector<int>& in, std::vector<int>& out);
   // Program Functions > Flight Vehicle/Spacecraft Modeling Tools > Trim/ Static Performance
   // Analysis: picks a TRIM dataset of the current input file, trims on the worker and opens the
   // results pane (TrimPane), plus the trim histories when the dataset has a trajectory table.
