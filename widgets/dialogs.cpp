@@ -17,7 +17,9 @@
 #include <QRegularExpression>
 #include <QVBoxLayout>
 
+#include "project/batch.hpp"
 #include "prompter.hpp"
+#include "session.hpp"
 
 namespace maxq::gui {
 
@@ -74,7 +76,7 @@ FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter
   // Choosing an input file chooses its systems file (same stem: what its batch writes), so the
   // nominal vehicle is not built into the engine-out systems file by mistake.
   connect(m_inp, &QListWidget::currentTextChanged, this, [this](const QString& inp) {
-    if (!inp.isEmpty()) selectIn(m_qdr, QFileInfo(inp).completeBaseName() + ".Qdr");
+    if (!inp.isEmpty()) selectIn(m_qdr, pairedQdrName(m_dir, inp));
   });
   connect(exitButton, &QPushButton::clicked, this, &QDialog::reject);
   connect(process, &QPushButton::clicked, this, [this] {
@@ -97,7 +99,7 @@ void FileSelectDialog::setFiles(const QStringList& inps, const QStringList& qdrs
   QStringList all = qdrs;
   QStringList extra;
   if (!currentQdr.isEmpty()) extra << currentQdr;
-  for (const QString& i : inps) extra << QFileInfo(i).completeBaseName() + ".Qdr";
+  for (const QString& i : inps) extra << pairedQdrName(m_dir, i);
   for (const QString& q : extra)
     if (!all.contains(q, Qt::CaseInsensitive)) all << q;
   std::sort(all.begin(), all.end(), [](const QString& a, const QString& b) { return a.compare(b, Qt::CaseInsensitive) < 0; });
@@ -146,7 +148,7 @@ bool FileSelectDialog::createNewInputSet() {
   f.close();
   m_inp->addItem(n);
   selectIn(m_inp, n);
-  const QString qdr = QFileInfo(n).completeBaseName() + ".Qdr";
+  const QString qdr = pairedQdrName(m_dir, n);
   if (!selectIn(m_qdr, qdr)) {
     m_qdr->addItem(qdr);
     selectIn(m_qdr, qdr);

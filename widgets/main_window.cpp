@@ -31,6 +31,7 @@
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
 #include "plot_builders.hpp"
+#include "project/batch.hpp"
 #include "project/dataset_kinds.hpp"
 #include "project/flex_selection.hpp"
 #include "project/loop_analysis.hpp"
@@ -313,7 +314,7 @@ void MainWindow::updateRecentMenu() {
     connect(a, &QAction::triggered, this, [this, p] {
       const QFileInfo fi(p);
       if (fi.absolutePath() != m_session->projectDir()) m_session->openProject(fi.absolutePath());
-      m_session->selectFiles(fi.fileName(), fi.completeBaseName() + ".Qdr");
+      m_session->selectFiles(fi.fileName(), pairedQdrName(fi.absolutePath(), fi.fileName()));
       openInputEditor(p);
     });
   }
@@ -526,52 +527,35 @@ bool MainWindow::exportMatlabFlow() {
     m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
     return false;
   }
+  MatlabExportSpec spec;
+  spec.item = o.item == ExportMatlabOptions::Item::Matrix ? MatlabExportSpec::Item::Matrix : MatlabExportSpec::Item::System;
+  spec.name = o.name;
+  const bool mfile = o.format == ExportMatlabOptions::Format::FunctionMFile;
+  spec.format = mfile ? MatlabExportSpec::Format::MFile : MatlabExportSpec::Format::Ascii;
+  spec.path = o.fileName + (mfile ? ".m" : ".mat");  // relative to the project folder
   {  // Files the export would replace: ask first.
-    const QString stem = QDir(m_session->projectDir()).filePath(QString::fromStdString(o.fileName));
-    QStringList targets;
-    if (o.format == ExportMatlabOptions::Format::FunctionMFile) targets << stem + ".m";
-    else if (o.item == ExportMatlabOptions::Item::Matrix) targets << stem + ".mat";
-    else
-      for (const char* m : {"A", "B", "C", "D"}) targets << stem + "_" + m + ".mat";
     QStringList existing;
-    for (const QString& t : targets)
-      if (QFileInfo::exists(t)) existing << QFileInfo(t).fileName();
+    for (const std::string& t : matlabExportFiles(spec))
+      if (QFileInfo::exists(QDir(m_session->projectDir()).filePath(QString::fromStdString(t))))
+        existing << QFileInfo(QString::fromStdString(t)).fileName();
     if (!existing.isEmpty() &&
         m_session->askReplace(dlg.windowTitle(), existing.size() == 1 ? tr("File") : tr("Files"), existing.join(", "),
                               tr("project folder %1").arg(QDir(m_session->projectDir()).dirName()), false) != 0)
       return false;
   }
   return m_session->runJob(QString("Export to Matlab: %1").arg(QString::fromStdString(o.fileName)),
-      [o](RunContext& ctx) {
-        Diagnostics& diag = *ctx.diag;
-        const std::string src = ctx.qdrPath;
-        auto path = [&](const std::string& stem, const char* ext) { return ctx.resolve(stem + ext); };
-        if (o.item == ExportMatlabOptions::Item::Matrix) {
-          const NamedMatrix* m = ctx.qdr->findMatrix(o.name);
-          if (!m) {
-            diag.error({ctx.qdrPath, 0}, "no matrix '" + o.name + "' in " + ctx.qdrPath);
-            return false;
-          }
-          const bool ok = o.format == ExportMatlabOptions::Format::FunctionMFile
-                              ? exportMatrixMFile(*m, path(o.fileName, ".m"), diag, {}, src)
-                              : exportMatrixAscii(m->value, path(o.fileName, ".mat"), diag);
-          if (ok) ctx.logLine("Matrix " + o.name + " exported to " + o.fileName);
-          return ok;
+      [spec](RunContext& ctx) {
+        MatlabExportSpec s = spec;
+        s.path = ctx.resolve(spec.path);
+        s.source = std::filesystem::path(ctx.qdrPath).filename().string();
+        s.nameWhere = {ctx.qdrPath, 0};
+        const bool ok = exportToMatlab(*ctx.qdr, s, *ctx.diag);
+        if (ok) {
+          std::string files;
+          for (const std::string& f : matlabExportFiles(spec)) files += (files.empty() ? "" : ", ") + f;
+          ctx.logLine(std::string(spec.item == MatlabExportSpec::Item::System ? "System '" : "Matrix '") + spec.name +
+                      "' exported to " + files);
         }
-        const StateSpace* s = ctx.qdr->findSystem(o.name);
-        if (!s) {
-          diag.error({ctx.qdrPath, 0}, "no system '" + o.name + "' in " + ctx.qdrPath);
-          return false;
-        }
-        if (o.format == ExportMatlabOptions::Format::FunctionMFile) {
-          const bool ok = exportSystemMFile(*s, path(o.fileName, ".m"), diag, {}, src);
-          if (ok) ctx.logLine("System '" + o.name + "' exported to " + o.fileName + ".m");
-          return ok;
-        }
-        bool ok = true;
-        for (auto [m, n] : {std::pair{&s->A, "A"}, {&s->B, "B"}, {&s->C, "C"}, {&s->D, "D"}})
-          ok = exportMatrixAscii(*m, path(o.fileName + "_" + n, ".mat"), diag) && ok;
-        if (ok) ctx.logLine("System '" + o.name + "' exported to " + o.fileName + "_[ABCD].mat");
         return ok;
       });
 }
@@ -914,7 +898,7 @@ bool MainWindow::timeSimulationFlow() {
       if (j >= 0) {
         auto name = m_prompter->getText(tr("Time Simulation"), tr("Legend name of the overlay:"), "nominal");
         const QFileInfo fi(*path);
-        overlay = Overlay{path->toStdString(), fi.dir().filePath(fi.completeBaseName() + ".Qdr").toStdString(),
+        overlay = Overlay{path->toStdString(), defaultQdrPath(fi.absoluteFilePath().toStdString()),
                           titles[j].toStdString(), name ? name->toStdString() : "overlay"};
       }
     }

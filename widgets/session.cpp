@@ -10,6 +10,7 @@
 #include <sstream>
 #include <streambuf>
 
+#include "project/batch.hpp"
 #include "prompter.hpp"
 
 namespace maxq::gui {
@@ -89,14 +90,14 @@ bool Session::openProject(const QString& dir) {
 QStringList Session::inpFiles() const { return filesWithSuffix(m_projectDir, "inp"); }
 QStringList Session::qdrFiles() const { return filesWithSuffix(m_projectDir, "qdr"); }
 
-QString Session::pairedQdrName(const QString& inpName) const {
-  const QFileInfo inp(resolvePath(inpName));
-  const QString stem = inp.completeBaseName();
-  QString name = stem + ".Qdr";
-  for (const QString& q : filesWithSuffix(inp.absolutePath(), "qdr"))
-    if (QFileInfo(q).completeBaseName().compare(stem, Qt::CaseInsensitive) == 0) name = q;
-  return QFileInfo(inpName).isAbsolute() ? inp.dir().filePath(name) : name;
+QString pairedQdrName(const QString& dir, const QString& inpName) {
+  const bool absolute = QFileInfo(inpName).isAbsolute();
+  const QString inp = absolute ? inpName : QDir(dir).filePath(inpName);
+  const QString qdr = QString::fromStdString(defaultQdrPath(inp.toStdString()));
+  return absolute ? qdr : QFileInfo(qdr).fileName();
 }
+
+QString Session::pairedQdrName(const QString& inpName) const { return maxq::gui::pairedQdrName(m_projectDir, inpName); }
 
 QString Session::resolvePath(const QString& name) const {
   if (name.isEmpty()) return {};

@@ -31,6 +31,10 @@ namespace maxq::gui {
 
 class Prompter;
 
+// The systems file of input file `inpName` (a name in folder `dir`, or an absolute path), by
+// the core's rule (project/batch.hpp defaultQdrPath): a file name, or a path when `inpName` is one.
+QString pairedQdrName(const QString& dir, const QString& inpName);
+
 class Session : public QObject {
   Q_OBJECT
  public:
@@ -47,8 +51,8 @@ class Session : public QObject {
   QStringList inpFiles() const;  // file names (not paths) in the project folder, sorted
   QStringList qdrFiles() const;
   // The systems file that belongs to input file `inpName` (a name in the project folder or a
-  // path): the .Qdr of the same stem in its folder (any case), else "<stem>.Qdr" there (what its
-  // batch writes, project/batch.hpp defaultQdrPath). A file name when `inpName` is one.
+  // path): the core's rule, project/batch.hpp defaultQdrPath (the .Qdr of the same stem in its
+  // folder, any case, else "<stem>.Qdr", what its batch writes). A file name when `inpName` is one.
   QString pairedQdrName(const QString& inpName) const;
   // Makes `inpName` / `qdrName` (names in the project folder, or absolute paths) current and
   // loads them. A missing .Qdr is fine (it is created on the first save). Diagnostics of the load

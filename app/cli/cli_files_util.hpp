@@ -80,12 +80,5 @@ inline bool refuseOutput(const char* verb, const char* flag, const std::string& 
   return false;
 }
 
-inline std::string listOf(const std::vector<std::string>& names) {
-  if (names.empty()) return "it has none";
-  std::string out = "it has: ";
-  for (size_t k = 0; k < names.size() && k < 10; ++k) out += (k ? ", '" : "'") + names[k] + "'";
-  if (names.size() > 10) out += ", ...";
-  return out;
-}
 
 }  // namespace maxq::cli

@@ -27,54 +27,21 @@ int cmdExport(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const std::string path = p.positional()[0];
-  if (!mayWriteBeside(hasMFile ? mfile : mat, err)) return 1;
-  if (refuseOutput("export", hasMFile ? "mfile" : "mat", hasMFile ? mfile : mat, {path}, err)) return 2;
-  if (hasSystem && hasMat && !mat5) {
-    const fs::path base(mat);
-    for (const char* part : {"A", "B", "C", "D"})
-      if (refuseOutput("export", "mat", (base.parent_path() / (base.stem().string() + "_" + part + base.extension().string())).string(),
-                       {path}, err))
-        return 2;
-  }
+  MatlabExportSpec spec;
+  spec.item = hasSystem ? MatlabExportSpec::Item::System : MatlabExportSpec::Item::Matrix;
+  spec.name = hasSystem ? system : matrix;
+  spec.format = hasMFile ? MatlabExportSpec::Format::MFile : mat5 ? MatlabExportSpec::Format::Mat5
+                                                                  : MatlabExportSpec::Format::Ascii;
+  spec.path = hasMFile ? mfile : mat;
+  spec.source = fs::path(path).filename().string();
+  spec.nameWhere = {path, 0};
+  if (!mayWriteBeside(spec.path, err)) return 1;
+  for (const std::string& f : matlabExportFiles(spec))
+    if (refuseOutput("export", hasMFile ? "mfile" : "mat", f, {path}, err)) return 2;
   auto q = loadExistingQdr(path, err);
   if (!q) return 1;
   Diagnostics diag;
-  bool ok = true;
-  const std::string source = fs::path(path).filename().string();
-  if (hasSystem) {
-    const StateSpace* s = q->findSystem(system);
-    if (!s) {
-      err << path << ": error: no system titled '" << system << "' (" << listOf(q->systemTitles()) << ")\n";
-      return 1;
-    }
-    if (hasMFile) {
-      ok = exportSystemMFile(*s, mfile, diag, {}, source);
-    } else if (mat5) {
-      ok = exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, mat, diag);
-    } else {
-      fs::path base(mat);
-      for (const char* part : {"A", "B", "C", "D"}) {
-        const Eigen::MatrixXd& m = part[0] == 'A' ? s->A : part[0] == 'B' ? s->B : part[0] == 'C' ? s->C : s->D;
-        fs::path f = base.parent_path() / (base.stem().string() + "_" + part + base.extension().string());
-        ok = exportMatrixAscii(m, f.string(), diag) && ok;
-      }
-    }
-  } else {
-    const NamedMatrix* m = q->findMatrix(matrix);
-    if (!m) {
-      err << path << ": error: no matrix named '" << matrix << "' (" << listOf(q->matrixNames()) << ")\n";
-      return 1;
-    }
-    if (hasMFile) {
-      ok = exportMatrixMFile(*m, mfile, diag, {}, source);
-    } else if (mat5) {
-      std::string var = fs::path(mat).stem().string();
-      if (!isMatlabIdentifier(var)) var = m->name;
-      ok = exportMat5({{var, m->value}}, mat, diag);
-    } else {
-      ok = exportMatrixAscii(m->value, mat, diag);
-    }
-  }
+  const bool ok = exportToMatlab(*q, spec, diag);
   diag.print(err);
   if (!ok || diag.hasErrors()) return 1;
   out << "exported " << (hasSystem ? "system '" + system + "'" : "matrix '" + matrix + "'") << " to "

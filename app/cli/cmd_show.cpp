@@ -75,7 +75,7 @@ int cmdShow(const Args& args, std::ostream& out, std::ostream& err) {
   if (hasSystem) {
     const StateSpace* s = q->findSystem(system);
     if (!s) {
-      err << path << ": error: no system titled '" << system << "' (" << listOf(q->systemTitles()) << ")\n";
+      err << path << ": error: no system titled '" << system << "' (" << namesOnOffer(q->systemTitles()) << ")\n";
       return 1;
     }
     if (json) {
@@ -99,7 +99,7 @@ int cmdShow(const Args& args, std::ostream& out, std::ostream& err) {
   }
   const NamedMatrix* m = q->findMatrix(matrix);
   if (!m) {
-    err << path << ": error: no matrix named '" << matrix << "' (" << listOf(q->matrixNames()) << ")\n";
+    err << path << ": error: no matrix named '" << matrix << "' (" << namesOnOffer(q->matrixNames()) << ")\n";
     return 1;
   }
   if (json) {

@@ -35,7 +35,7 @@ int cmdTrim(const Args& args, std::ostream& out, std::ostream& err) {
     std::vector<std::string> names;
     for (const Dataset* d : inp.ofKeyword(kTrimKeyword)) names.push_back(d->title);
     err << path << ": error: no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" << title << "' ("
-        << listOf(names) << ")\n";
+        << namesOnOffer(names) << ")\n";
     return 1;
   }
   TrimRun run;

@@ -36,6 +36,7 @@
 #include "dialogs.hpp"
 #include "main_window.hpp"
 #include "plot_builders.hpp"
+#include "project/batch.hpp"
 #include "project/sim_processor.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
@@ -69,7 +70,7 @@ void simulationDatasetScene(maxq::gui::MainWindow& w, const QString& title, cons
         if (!run(*ctx.inp, *ctx.qdr, t1, "engine 9 out")) return false;
         if (inp2.empty()) return true;
         InpFile other = readInpFile(inp2, *ctx.diag);
-        const std::string qdr2 = std::filesystem::path(inp2).replace_extension(".Qdr").string();
+        const std::string qdr2 = maxq::defaultQdrPath(inp2);
         const QdrFile q2 = QdrFile::load(qdr2, *ctx.diag);
         if (ctx.diag->hasErrors()) return false;
         return run(other, q2, t2, "nominal");
@@ -130,10 +131,10 @@ int main(int argc, char** argv) {
       const bool isQdr = fi.suffix().compare("qdr", Qt::CaseInsensitive) == 0;
       const QString stem = fi.completeBaseName();
       const QString pairedInp = QFileInfo::exists(fi.dir().filePath(stem + ".Inp")) ? stem + ".Inp" : QString();
-      w.session()->selectFiles(isQdr ? pairedInp : fi.fileName(), isQdr ? fi.fileName() : stem + ".Qdr");
+      w.session()->selectFiles(isQdr ? pairedInp : fi.fileName(), isQdr ? fi.fileName() : w.session()->pairedQdrName(fi.fileName()));
     }
   }
-  if (cli.isSet(inp)) w.session()->selectFiles(cli.value(inp), QFileInfo(cli.value(inp)).completeBaseName() + ".Qdr");
+  if (cli.isSet(inp)) w.session()->selectFiles(cli.value(inp), w.session()->pairedQdrName(cli.value(inp)));
   if (cli.isSet(runBatch)) {
     const QStringList b = w.session()->datasetTitles("BATCH MODE INSTRUCTIONS");
     if (!b.isEmpty() && w.session()->runDataset("BATCH MODE INSTRUCTIONS", b.front(), true))

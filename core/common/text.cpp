@@ -266,6 +266,19 @@ bool startsWithIgnoreCase(const std::string& text, const std::string& prefix) {
   return text.size() >= prefix.size() && equalsIgnoreCase(text.substr(0, prefix.size()), prefix);
 }
 
+std::string quotedName(std::string_view name) { return quoteForMessage(name, 200); }
+
+std::string quotedList(const std::vector<std::string>& names, std::size_t maxShown) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size() && k < maxShown; ++k) out += (k ? ", " : "") + quotedName(names[k]);
+  if (names.size() > maxShown) out += ", ... (" + std::to_string(names.size() - maxShown) + " more)";
+  return out;
+}
+
+std::string namesOnOffer(const std::vector<std::string>& names, std::size_t maxShown) {
+  return names.empty() ? "it has none" : "it has: " + quotedList(names, maxShown);
+}
+
 std::string countOf(long long n, std::string_view noun, std::string_view plural) {
   std::string out = std::to_string(n) + " ";
   if (n == 1) out += noun;

@@ -27,6 +27,14 @@ std::vector<std::string> splitTrimmed(const std::string& text, char separator);
 // control characters and bytes that are not UTF-8 written as \xNN, so a message never carries a
 // whole hostile line or raw binary.
 std::string quoteForMessage(std::string_view s, std::size_t maxChars = 60);
+// A name (system title, signal, matrix, dataset) quoted for a message: quoteForMessage with room
+// for a long title (200 bytes).
+std::string quotedName(std::string_view name);
+// "'a', 'b', 'c'": each name quotedName(), at most `maxShown` of them, then ", ... (N more)".
+std::string quotedList(const std::vector<std::string>& names, std::size_t maxShown = 12);
+// The names a file or system offers, for a "not found" message: "it has: 'a', 'b'" or
+// "it has none".
+std::string namesOnOffer(const std::vector<std::string>& names, std::size_t maxShown = 12);
 
 // "1 output", "3 outputs", "0 states": the count and the noun, with an "s" unless the count is 1
 // (`plural` when the noun does not take an "s").

@@ -646,4 +646,79 @@ std::optional<StateSpace> importSystemMFile(const std::string& path, const std::
   return parseSystemMFile(text, path, title, diag);
 }
 
+const char* formatName(MatlabExportSpec::Format format) {
+  switch (format) {
+    case MatlabExportSpec::Format::MFile: return "m-file";
+    case MatlabExportSpec::Format::Ascii: return "ascii";
+    case MatlabExportSpec::Format::Mat5: return "mat5";
+  }
+  return "?";
+}
+
+MatlabExportSpec::Format formatFromExtension(const std::string& path) {
+  return fs::path(path).extension() == ".m" ? MatlabExportSpec::Format::MFile : MatlabExportSpec::Format::Ascii;
+}
+
+namespace {
+const char* const kSystemParts[] = {"A", "B", "C", "D"};
+std::string partPath(const std::string& path, const char* part) {
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_" + part + p.extension().string())).string();
+}
+}  // namespace
+
+std::vector<std::string> matlabExportFiles(const MatlabExportSpec& spec) {
+  if (spec.item == MatlabExportSpec::Item::System && spec.format == MatlabExportSpec::Format::Ascii) {
+    std::vector<std::string> out;
+    for (const char* part : kSystemParts) out.push_back(partPath(spec.path, part));
+    return out;
+  }
+  return {spec.path};
+}
+
+bool exportToMatlab(const QdrFile& qdr, const MatlabExportSpec& spec, Diagnostics& diag) {
+  using Format = MatlabExportSpec::Format;
+  const SourceLocation at = spec.nameWhere.known() ? spec.nameWhere : SourceLocation{spec.path, 0};
+  const std::string in = spec.source.empty() ? "the systems file" : spec.source;
+  if (spec.format == Format::MFile) {
+    std::string fn;  // the file name is checked before anything is written
+    if (!mFileFunctionName(spec.path, fn, diag, spec.pathWhere)) return false;
+  }
+  if (spec.item == MatlabExportSpec::Item::System) {
+    const StateSpace* s = qdr.findSystem(spec.name);
+    if (!s) {
+      diag.error(at, "cannot export system " + quotedName(spec.name) + ": no system with this title in " + in + " (" +
+                         namesOnOffer(qdr.systemTitles()) + ")");
+      return false;
+    }
+    switch (spec.format) {
+      case Format::MFile: return exportSystemMFile(*s, spec.path, diag, spec.pathWhere, spec.source);
+      case Format::Mat5: return exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, spec.path, diag, spec.pathWhere);
+      case Format::Ascii: {
+        bool ok = true;
+        const Eigen::MatrixXd* m[] = {&s->A, &s->B, &s->C, &s->D};
+        for (int k = 0; k < 4; ++k) ok = exportMatrixAscii(*m[k], partPath(spec.path, kSystemParts[k]), diag) && ok;
+        return ok;
+      }
+    }
+    return false;
+  }
+  const NamedMatrix* m = qdr.findMatrix(spec.name);
+  if (!m) {
+    diag.error(at, "cannot export matrix " + quotedName(spec.name) + ": no matrix with this name in " + in + " (" +
+                       namesOnOffer(qdr.matrixNames()) + ")");
+    return false;
+  }
+  switch (spec.format) {
+    case Format::MFile: return exportMatrixMFile(*m, spec.path, diag, spec.pathWhere, spec.source);
+    case Format::Mat5: {
+      std::string var = fs::path(spec.path).stem().string();
+      if (!isMatlabIdentifier(var)) var = m->name;
+      return exportMat5({{var, m->value}}, spec.path, diag, spec.pathWhere);
+    }
+    case Format::Ascii: return exportMatrixAscii(m->value, spec.path, diag);
+  }
+  return false;
+}
+
 }  // namespace maxq

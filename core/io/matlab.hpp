@@ -69,6 +69,38 @@ std::string mat5Bytes(const std::vector<MatVariable>& variables);
 bool exportMat5(const std::vector<MatVariable>& variables, const std::string& path, Diagnostics& diag,
                 const SourceLocation& where = {});
 
+// One export of a system or a matrix of a systems file: the one path that the CONVERT TO
+// MATLAB FORMAT dataset, `maxq-cli export` and the GUI's Export to Matlab all call.
+//   Item System, Format MFile  : `path` is the function m-file (A n x n, B n x m, C p x n, D p x m)
+//   Item System, Format Ascii  : four files <stem>_A<ext> .. <stem>_D<ext> beside `path`
+//   Item System, Format Mat5   : one MAT v5 file with variables A, B, C, D
+//   Item Matrix, Format MFile  : `path` is the function m-file "function K = <stem>"
+//   Item Matrix, Format Ascii  : `path` (one row per line)
+//   Item Matrix, Format Mat5   : `path`, the variable named after the file's stem when that is a
+//                                Matlab identifier (as `load K.mat -ascii` would), else the matrix name
+struct MatlabExportSpec {
+  enum class Item { System, Matrix };
+  enum class Format { MFile, Ascii, Mat5 };
+  Item item = Item::System;
+  std::string name;       // the system title or the matrix name in the systems file
+  Format format = Format::MFile;
+  std::string path;       // the output (see above); resolved by the caller's path policy
+  SourceLocation nameWhere;  // where the item is named: "not found" goes here (else: at `path`)
+  SourceLocation pathWhere;  // where the file is named: bad m-file names and MAT names go here
+  std::string source;     // the systems file's name, written into the m-file's header comment
+};
+// "m-file", "ascii", "mat5".
+const char* formatName(MatlabExportSpec::Format format);
+// The format a file name implies: ".m" -> MFile, anything else -> Ascii.
+MatlabExportSpec::Format formatFromExtension(const std::string& path);
+// The files the export writes, in order (the caller checks each against its output policy and
+// asks before replacing one).
+std::vector<std::string> matlabExportFiles(const MatlabExportSpec& spec);
+// Writes them atomically. False with the reasons in `diag` when the system or matrix is not in
+// `qdr` (the message lists what it has), the m-file name is not a Matlab identifier, or a write
+// fails; nothing is written when the name or the item is wrong.
+bool exportToMatlab(const QdrFile& qdr, const MatlabExportSpec& spec, Diagnostics& diag);
+
 // Import. `title` names the system (for the m-file, "" = the title in its comments, else the
 // function name). Sizes are checked against each other; errors name the file and line.
 std::optional<StateSpace> importSystemAscii(const std::string& pathA, const std::string& pathB,

@@ -54,7 +54,6 @@ std::string plural(long n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
 
 bool allDigits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -87,13 +86,13 @@ std::string candidates(const std::vector<Signal>& list, const std::string& want)
   std::ostringstream os;
   if (!close.empty()) {
     os << "did you mean ";
-    for (size_t i = 0; i < close.size() && i < 10; ++i) os << (i ? ", " : "") << q(close[i]);
+    for (size_t i = 0; i < close.size() && i < 10; ++i) os << (i ? ", " : "") << quotedName(close[i]);
     os << "?";
     return os.str();
   }
   os << "the names are: ";
   for (size_t i = 0; i < list.size() && i < 40; ++i)
-    os << (i ? ", " : "") << q(list[i].name);
+    os << (i ? ", " : "") << quotedName(list[i].name);
   if (list.size() > 40) os << ", ... (" << list.size() - 40 << " more)";
   return os.str();
 }
@@ -104,15 +103,15 @@ int Interconnection::addBlock(StateSpace system, std::string name, SourceLocatio
   name = trimCopy(name);
   if (name.empty()) throw MaxqError("addBlock: a block needs a name (system '" + system.title + "')", where);
   if (name.find('.') != std::string::npos)
-    throw MaxqError("addBlock: block name " + q(name) + " must not contain '.' (it separates block and signal in 'block.signal')", where);
+    throw MaxqError("addBlock: block name " + quotedName(name) + " must not contain '.' (it separates block and signal in 'block.signal')", where);
   if (int k = blockIndex(name); k >= 0)
-    throw MaxqError("addBlock: block name " + q(name) + " is already used by block " +
+    throw MaxqError("addBlock: block name " + quotedName(name) + " is already used by block " +
                         std::to_string(k + 1) + " (system '" + m_blocks[k].system.title + "')",
                     where);
   try {
     system.validate();
   } catch (const MaxqError& e) {
-    throw MaxqError("addBlock " + q(name) + ": " + e.message(), where);
+    throw MaxqError("addBlock " + quotedName(name) + ": " + e.message(), where);
   }
   Block b;
   b.system = std::move(system);
@@ -136,7 +135,7 @@ int Interconnection::blockIndex(const std::string& name) const {
 
 std::string Interconnection::portText(int block, int index, bool output) const {
   std::ostringstream os;
-  os << q(m_blocks[block].name) << (output ? " output " : " input ") << index + 1;
+  os << quotedName(m_blocks[block].name) << (output ? " output " : " input ") << index + 1;
   const auto& list = output ? m_blocks[block].system.outputs : m_blocks[block].system.inputs;
   if (index >= 0 && index < static_cast<int>(list.size())) os << " (" << list[index].name << ")";
   return os.str();
@@ -158,8 +157,8 @@ void Interconnection::checkPort(const char* op, int block, int index, bool outpu
   const int count = output ? g.noutputs() : g.ninputs();
   if (index < 0 || index >= count) {
     std::ostringstream os;
-    os << op << ": " << q(m_blocks[block].name) << (output ? " output " : " input ") << index + 1
-       << " does not exist: " << q(m_blocks[block].name) << " has "
+    os << op << ": " << quotedName(m_blocks[block].name) << (output ? " output " : " input ") << index + 1
+       << " does not exist: " << quotedName(m_blocks[block].name) << " has "
        << plural(count, output ? "output" : "input");
     if (!context.empty()) os << " (" << context << ")";
     throw MaxqError(os.str(), where);
@@ -195,8 +194,8 @@ void Interconnection::connect(int fromBlock, int fromOutput, int toBlock, int to
   const StateSpace& gf = m_blocks[fromBlock].system;
   const StateSpace& gt = m_blocks[toBlock].system;
   std::ostringstream ctx;
-  ctx << "connecting " << q(m_blocks[fromBlock].name) << " output " << fromOutput + 1 << " of "
-      << gf.noutputs() << " to " << q(m_blocks[toBlock].name) << " input " << toInput + 1 << " of "
+  ctx << "connecting " << quotedName(m_blocks[fromBlock].name) << " output " << fromOutput + 1 << " of "
+      << gf.noutputs() << " to " << quotedName(m_blocks[toBlock].name) << " input " << toInput + 1 << " of "
       << gt.ninputs();
   checkPort("connect", fromBlock, fromOutput, true, ctx.str(), where);
   checkPort("connect", toBlock, toInput, false, ctx.str(), where);
@@ -228,7 +227,7 @@ void Interconnection::connectMatrix(int fromBlock, std::vector<int> fromOutputs,
                                     SourceLocation where) {
   checkBlock("connectMatrix", "source", fromBlock, where);
   checkBlock("connectMatrix", "destination", toBlock, where);
-  const std::string fromName = q(m_blocks[fromBlock].name), toName = q(m_blocks[toBlock].name);
+  const std::string fromName = quotedName(m_blocks[fromBlock].name), toName = quotedName(m_blocks[toBlock].name);
   if (M.rows() != static_cast<long>(toInputs.size()) || M.cols() != static_cast<long>(fromOutputs.size()))
     throw MaxqError(vectorSizes("connectMatrix", fromName, fromOutputs.size(), toName,
                                 toInputs.size(), M),
@@ -261,7 +260,7 @@ void Interconnection::feedInput(int systemInput, int toBlock, int toInput, doubl
   checkBlock("feedInput", "destination", toBlock, where);
   std::ostringstream ctx;
   ctx << "feeding system input " << systemInput + 1 << " of " << numInputs() << " to "
-      << q(m_blocks[toBlock].name) << " input " << toInput + 1 << " of "
+      << quotedName(m_blocks[toBlock].name) << " input " << toInput + 1 << " of "
       << m_blocks[toBlock].system.ninputs();
   checkSystemInput("feedInput", systemInput, ctx.str(), where);
   checkPort("feedInput", toBlock, toInput, false, ctx.str(), where);
@@ -272,7 +271,7 @@ void Interconnection::feedInputMatrix(std::vector<int> systemInputs, int toBlock
                                       std::vector<int> toInputs, const Eigen::MatrixXd& M,
                                       SourceLocation where) {
   checkBlock("feedInputMatrix", "destination", toBlock, where);
-  const std::string toName = q(m_blocks[toBlock].name);
+  const std::string toName = quotedName(m_blocks[toBlock].name);
   if (M.rows() != static_cast<long>(toInputs.size()) || M.cols() != static_cast<long>(systemInputs.size()))
     throw MaxqError(vectorSizes("feedInputMatrix", "the system inputs", systemInputs.size(),
                                 toName, toInputs.size(), M),
@@ -318,7 +317,7 @@ void Interconnection::feedOutput(int systemOutput, int fromBlock, int fromOutput
                                  SourceLocation where) {
   checkBlock("feedOutput", "source", fromBlock, where);
   std::ostringstream ctx;
-  ctx << "feeding " << q(m_blocks[fromBlock].name) << " output " << fromOutput + 1 << " of "
+  ctx << "feeding " << quotedName(m_blocks[fromBlock].name) << " output " << fromOutput + 1 << " of "
       << m_blocks[fromBlock].system.noutputs() << " to system output " << systemOutput + 1
       << " of " << numOutputs();
   checkPort("feedOutput", fromBlock, fromOutput, true, ctx.str(), where);
@@ -330,7 +329,7 @@ void Interconnection::feedOutputMatrix(std::vector<int> systemOutputs, int fromB
                                        std::vector<int> fromOutputs, const Eigen::MatrixXd& M,
                                        SourceLocation where) {
   checkBlock("feedOutputMatrix", "source", fromBlock, where);
-  const std::string fromName = q(m_blocks[fromBlock].name);
+  const std::string fromName = quotedName(m_blocks[fromBlock].name);
   if (M.rows() != static_cast<long>(systemOutputs.size()) || M.cols() != static_cast<long>(fromOutputs.size()))
     throw MaxqError(vectorSizes("feedOutputMatrix", fromName, fromOutputs.size(),
                                 "the system outputs", systemOutputs.size(), M),
@@ -364,14 +363,14 @@ Interconnection::Port Interconnection::findPort(const std::string& refIn, bool o
   const char* kind = output ? "output" : "input";
   const size_t dot = ref.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 >= ref.size())
-    throw MaxqError("signal reference " + q(ref) + " must be 'block.name' or 'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')", where);
+    throw MaxqError("signal reference " + quotedName(ref) + " must be 'block.name' or 'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')", where);
   const std::string blockName = trimCopy(ref.substr(0, dot));
   const std::string sig = trimCopy(ref.substr(dot + 1));
   const int b = blockIndex(blockName);
   if (b < 0) {
     std::ostringstream os;
-    os << "unknown block " << q(blockName) << " in " << q(ref) << "; the blocks are: ";
-    for (int i = 0; i < numBlocks(); ++i) os << (i ? ", " : "") << q(m_blocks[i].name);
+    os << "unknown block " << quotedName(blockName) << " in " << quotedName(ref) << "; the blocks are: ";
+    for (int i = 0; i < numBlocks(); ++i) os << (i ? ", " : "") << quotedName(m_blocks[i].name);
     if (numBlocks() == 0) os << "(none)";
     throw MaxqError(os.str(), where);
   }
@@ -382,15 +381,15 @@ Interconnection::Port Interconnection::findPort(const std::string& refIn, bool o
     if (!parseInteger(sig, 0LL, LLONG_MAX, k)) k = LLONG_MAX;  // beyond any size: reported below
     if (k < 1 || k > static_cast<long>(list.size())) {
       std::ostringstream os;
-      os << q(blockName) << " " << kind << " " << sig << " does not exist: " << q(blockName)
-         << " has " << plural(static_cast<long>(list.size()), kind) << " (in " << q(ref) << ")";
+      os << quotedName(blockName) << " " << kind << " " << sig << " does not exist: " << quotedName(blockName)
+         << " has " << plural(static_cast<long>(list.size()), kind) << " (in " << quotedName(ref) << ")";
       throw MaxqError(os.str(), where);
     }
     return {b, static_cast<int>(k - 1)};  // 1 <= k <= list.size()
   }
   const int k = findSignal(list, sig);
   if (k < 0)
-    throw MaxqError(q(blockName) + " has no " + kind + " named " + q(sig) + "; " +
+    throw MaxqError(quotedName(blockName) + " has no " + kind + " named " + quotedName(sig) + "; " +
                         candidates(list, sig),
                     where);
   return {b, k};
@@ -485,7 +484,7 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
       for (int v = 0; v < ny; ++v)
         if (index[v] < 0) visit(v);
       std::ostringstream os;
-      os << "interconnection " << q(title)
+      os << "interconnection " << quotedName(title)
          << ": algebraic loop is singular (I - D*G is not invertible, rcond=" << std::setprecision(3)
          << rc << "); the loop passes through ";
       bool first = true;
@@ -494,7 +493,7 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
         for (int i = 0; i < b.system.noutputs(); ++i)
           if (inLoop[b.outputOffset + i]) outs.push_back(i);
         if (outs.empty()) continue;
-        os << (first ? "" : ", ") << "block " << q(b.name) << " (outputs " << rangesText(outs) << ")";
+        os << (first ? "" : ", ") << "block " << quotedName(b.name) << " (outputs " << rangesText(outs) << ")";
         first = false;
       }
       if (first) os << "the direct feedthrough of the blocks";
@@ -535,7 +534,7 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
       for (int i = 0; i < b.system.ninputs(); ++i)
         if (!fed[b.inputOffset + i]) open.push_back(i);
       if (!open.empty())
-        notes->note(b.where, "block " + q(b.name) + ": " +
+        notes->note(b.where, "block " + quotedName(b.name) + ": " +
                                  (open.size() == 1 ? "input " : "inputs ") + rangesText(open) +
                                  " of " + std::to_string(b.system.ninputs()) +
                                  (open.size() == 1 ? " is not connected and stays zero"
@@ -545,7 +544,7 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
     for (int k = 0; k < m; ++k)
       if (!used[k]) unused.push_back(k);
     if (!unused.empty())
-      notes->note(where, "interconnection " + q(r.title) + ": system " +
+      notes->note(where, "interconnection " + quotedName(r.title) + ": system " +
                           (unused.size() == 1 ? "input " : "inputs ") + rangesText(unused) +
                           (unused.size() == 1 ? " drives nothing" : " drive nothing"));
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common/paths.hpp"
+#include "common/text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -172,8 +173,24 @@ bool BatchOptions::validate(Diagnostics& diag) const {
 
 std::string defaultQdrPath(const std::string& inpPath) {
   fs::path p(inpPath);
+  const std::string stem = p.stem().string();
   p.replace_extension(".Qdr");
-  return p.string();
+  std::error_code ec;
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (fs::exists(p, ec)) return p.string();
+  // One pass over the folder, bounded (a folder of a million files is not searched); of several
+  // matches ("x.qdr", "X.QDR") the first in byte order, so the choice does not depend on the
+  // directory's order.
+  std::string best;
+  std::size_t seen = 0;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && seen < 100000; it.increment(ec), ++seen) {
+    const fs::path& f = it->path();
+    const std::string name = f.filename().string();
+    if (equalsIgnoreCase(f.extension().string(), ".qdr") && equalsIgnoreCase(f.stem().string(), stem) &&
+        (best.empty() || name < best) && it->is_regular_file(ec))
+      best = name;
+  }
+  return best.empty() ? p.string() : (p.parent_path() / best).string();
 }
 
 bool processBatchDataset(const Dataset& dataset, RunContext& ctx) {

@@ -77,7 +77,10 @@ struct BatchResult {
   Diagnostics diagnostics;       // everything reported, file:line formatted
 };
 
-// The .Qdr path next to an input file: "dir/Name.Inp" -> "dir/Name.Qdr".
+// The systems file of an input file, the one rule that the batch, the command line and the GUI
+// follow: the .Qdr of the same stem in the input file's folder, in any case of the stem and the
+// extension ("dir/Name.Inp" -> an existing "dir/name.qdr"), else "dir/Name.Qdr" (what a batch
+// then creates). The folder part is kept as given (empty for a bare file name).
 std::string defaultQdrPath(const std::string& inpPath);
 
 BatchResult runBatch(const std::string& inpPath, const BatchOptions& options);

@@ -36,66 +36,32 @@ struct ExportItem {
   std::string format;  // "" = from the extension
 };
 
-std::string available(const std::vector<std::string>& names) {
-  if (names.empty()) return "it has none";
-  std::string out = "it has: ";
-  for (size_t k = 0; k < names.size() && k < 8; ++k) out += (k ? ", '" : "'") + names[k] + "'";
-  if (names.size() > 8) out += ", ...";
-  return out;
-}
-
+// Resolves every file the export writes through the project's output policy, then calls the
+// one export path (exportToMatlab).
 bool exportItem(const ExportItem& it, RunContext& ctx) {
-  Diagnostics& diag = *ctx.diag;
-  std::string path;
-  if (!ctx.resolveOutput(it.file, it.fileWhere, path, "output file")) return false;
-  std::string format = it.format;
-  if (format.empty()) format = fs::path(it.file).extension() == ".m" ? "m-file" : "ascii";
-  const std::string source = fs::path(ctx.qdrPath).filename().string();
-  if (it.system) {
-    const StateSpace* s = ctx.qdr->findSystem(it.name);
-    if (!s) {
-      diag.error(it.where, "cannot convert system '" + it.name + "': no system with this title in " + ctx.qdrPath +
-                               " (" + available(ctx.qdr->systemTitles()) + ")");
-      return false;
-    }
-    bool ok = true;
-    if (format == "m-file") {
-      ok = exportSystemMFile(*s, path, diag, it.fileWhere, source);
-    } else if (format == "mat5") {
-      ok = exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, path, diag, it.fileWhere);
-    } else {
-      fs::path p(it.file);
-      for (const char* part : {"A", "B", "C", "D"}) {
-        std::string q;
-        if (!ctx.resolveOutput((p.parent_path() / (p.stem().string() + "_" + part + p.extension().string())).string(),
-                               it.fileWhere, q, "output file")) {
-          ok = false;
-          break;
-        }
-        const Eigen::MatrixXd& m = part[0] == 'A' ? s->A : part[0] == 'B' ? s->B : part[0] == 'C' ? s->C : s->D;
-        ok = exportMatrixAscii(m, q, diag) && ok;
-      }
-    }
-    if (ok) ctx.logLine("  system '" + it.name + "' exported to " + it.file + " (" + format + ")");
-    return ok;
+  MatlabExportSpec spec;
+  spec.item = it.system ? MatlabExportSpec::Item::System : MatlabExportSpec::Item::Matrix;
+  spec.name = it.name;
+  spec.format = it.format == "m-file" ? MatlabExportSpec::Format::MFile
+                : it.format == "mat5" ? MatlabExportSpec::Format::Mat5
+                : it.format == "ascii" ? MatlabExportSpec::Format::Ascii
+                                       : formatFromExtension(it.file);
+  spec.source = fs::path(ctx.qdrPath).filename().string();
+  // Every file it writes, as the dataset names it (relative to the .Inp folder), passes the
+  // project's output policy first.
+  MatlabExportSpec named = spec;
+  named.path = it.file;
+  for (const std::string& f : matlabExportFiles(named)) {
+    std::string resolved;
+    if (!ctx.resolveOutput(f, it.fileWhere, resolved, "output file")) return false;
   }
-  const NamedMatrix* m = ctx.qdr->findMatrix(it.name);
-  if (!m) {
-    diag.error(it.where, "cannot convert matrix '" + it.name + "': no matrix with this name in " + ctx.qdrPath + " (" +
-                             available(ctx.qdr->matrixNames()) + ")");
-    return false;
-  }
-  bool ok = true;
-  if (format == "m-file") {
-    ok = exportMatrixMFile(*m, path, diag, it.fileWhere, source);
-  } else if (format == "mat5") {
-    std::string var = fs::path(path).stem().string();
-    if (!isMatlabIdentifier(var)) var = m->name;
-    ok = exportMat5({{var, m->value}}, path, diag, it.fileWhere);
-  } else {
-    ok = exportMatrixAscii(m->value, path, diag);
-  }
-  if (ok) ctx.logLine("  matrix '" + it.name + "' exported to " + it.file + " (" + format + ")");
+  if (!ctx.resolveOutput(it.file, it.fileWhere, spec.path, "output file")) return false;
+  spec.nameWhere = it.where;
+  spec.pathWhere = it.fileWhere;
+  const bool ok = exportToMatlab(*ctx.qdr, spec, *ctx.diag);
+  if (ok)
+    ctx.logLine(std::string("  ") + (it.system ? "system '" : "matrix '") + it.name + "' exported to " + it.file +
+                " (" + formatName(spec.format) + ")");
   return ok;
 }
 

@@ -1,11 +1,11 @@
 #include "project/flex_selection.hpp"
 
+#include "common/text.hpp"
 #include "project/vehicle_processors.hpp"
 
 namespace maxq {
 
 namespace {
-std::string q(const std::string& s) { return "'" + s + "'"; }
 
 void markSelected(FlexRanking& r) {
   for (auto& k : r.ranks) {
@@ -25,7 +25,7 @@ bool rankModes(const InpFile& inp, const std::string& title, const std::string& 
   if (!ds) {
     const Dataset* fs = inp.find(kFlexModeSelectionKeyword, title);
     if (!fs) {
-      diag.error({inp.path, 0}, "no FLIGHT VEHICLE INPUT DATA or FLEX MODE SELECTION dataset titled " + q(title));
+      diag.error({inp.path, 0}, "no FLIGHT VEHICLE INPUT DATA or FLEX MODE SELECTION dataset titled " + quotedName(title));
       return false;
     }
     DatasetReader rd(*fs, diag);
@@ -45,19 +45,19 @@ bool rankModes(const InpFile& inp, const std::string& title, const std::string& 
       if (sel.empty()) sel = t;
     }
     if (const InpLine* l = rd.peek()) {
-      diag.error(rd.at(*l), "unexpected line in a FLEX MODE SELECTION dataset: " + q(trimCopy(l->text)));
+      diag.error(rd.at(*l), "unexpected line in a FLEX MODE SELECTION dataset: " + quotedName(trimCopy(l->text)));
       return false;
     }
     ds = inp.find(kFlightVehicleKeyword, vehicle);
     if (!ds) {
-      diag.error(at, "no FLIGHT VEHICLE INPUT DATA dataset titled " + q(vehicle) + " in " + inp.path);
+      diag.error(at, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(vehicle) + " in " + inp.path);
       return false;
     }
   }
   out.vehicleDataset = ds;
   if (!parseVehicleDataset(*ds, out.vehicle, diag, inp.selectedModalFile)) return false;
   if (!out.vehicle.flex.enabled) {
-    diag.error(ds->titleWhere, "vehicle " + q(ds->title) + " has no flex lines (Modal Data File ...): nothing to rank");
+    diag.error(ds->titleWhere, "vehicle " + quotedName(ds->title) + " has no flex lines (Modal Data File ...): nothing to rank");
     return false;
   }
   if (!sel.empty()) {
@@ -88,7 +88,7 @@ bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking&
       if (!l.comment && !l.blank && l.line > 0 && upperCopy(l.label).rfind("MODE SELECTION", 0) == 0) line = &l;
     const int idx = line ? line->line - d.where.line : -1;
     if (!line || idx < 0 || idx >= static_cast<int>(d.rawLines.size())) {
-      diag.error(at, "cannot find the Mode Selection line of vehicle " + q(d.title));
+      diag.error(at, "cannot find the Mode Selection line of vehicle " + quotedName(d.title));
       return false;
     }
     std::string raw = d.rawLines[idx];
@@ -97,7 +97,7 @@ bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking&
     d.rawLines[idx] = raw;
     return saveInpFile(inp, path, diag);
   }
-  diag.error(at, "vehicle dataset " + q(r.vehicleDataset->title) + " not found in " + path);
+  diag.error(at, "vehicle dataset " + quotedName(r.vehicleDataset->title) + " not found in " + path);
   return false;
 }
 

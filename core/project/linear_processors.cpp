@@ -36,7 +36,6 @@ std::string trimRight(std::string_view s) {
   return std::string(s.substr(0, e));
 }
 
-std::string q(const std::string& s) { return quoteForMessage(s, 120); }
 
 std::string plural(long n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -184,17 +183,17 @@ std::string tfEndText(const TfEnd& e) {
 bool readPolynomial(DatasetReader& rd, const char* word, const TfBlock& b,
                     std::vector<double>& out) {
   const InpLine* l = rd.peek();
-  const std::string what = std::string(word) + " coefficients of TF " + q(b.name) + ", highest power of s first";
+  const std::string what = std::string(word) + " coefficients of TF " + quotedName(b.name) + ", highest power of s first";
   if (!l || !startsWithWordIgnoreCase(l->label, word)) {
     SourceLocation where = l ? rd.at(*l) : b.where;
     rd.diagnostics().error(where, std::string("expected '") + word + " : <" + what + ">' after the line of TF " +
-                                      q(b.name) + (l ? ", found " + q(trimCopy(l->text)) : std::string(", found the end of the dataset")));
+                                      quotedName(b.name) + (l ? ", found " + quotedName(trimCopy(l->text)) : std::string(", found the end of the dataset")));
     return false;
   }
   rd.next(word);
   if (!rd.numbersAtLeast(*l, 1, out, what)) return false;
   if (static_cast<long>(out.size()) > limits::kMaxTransferFunctionOrder + 1) {
-    rd.diagnostics().error(rd.at(*l), std::string(word) + " of TF " + q(b.name) + " has " + std::to_string(out.size()) +
+    rd.diagnostics().error(rd.at(*l), std::string(word) + " of TF " + quotedName(b.name) + " has " + std::to_string(out.size()) +
                                           " coefficients (order " + std::to_string(out.size() - 1) +
                                           "); the limit is order " + std::to_string(limits::kMaxTransferFunctionOrder) +
                                           " (docs/limits.md)");
@@ -236,11 +235,11 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
         diag.error(rd.at(*l), "discrete transfer-function systems are not supported: expected 'Continuous'");
       else
         diag.error(rd.at(*l), "expected 'Continuous' as the first line after the title, found " +
-                                  q(trimCopy(l->text)));
+                                  quotedName(trimCopy(l->text)));
     }
   } else {
     diag.error(l ? rd.at(*l) : ds.where, "expected 'Continuous' as the first line after the title" +
-                                             (l ? ", found " + q(trimCopy(l->text)) : std::string()));
+                                             (l ? ", found " + quotedName(trimCopy(l->text)) : std::string()));
   }
 
   long totalOrder = 0;  // states of the realised blocks so far
@@ -265,12 +264,12 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       }
       if (!rd.text(line, b.name, "the transfer function's name")) ok = false;
       if (ok && (b.name.find_first_of(". \t{}") != std::string::npos)) {
-        diag.error(b.where, "TF name " + q(b.name) + " must be one word without '.', '{' or '}'");
+        diag.error(b.where, "TF name " + quotedName(b.name) + " must be one word without '.', '{' or '}'");
         ok = false;
       }
       for (const auto& o : blocks)
         if (ok && o.name == b.name) {
-          diag.error(b.where, "TF name " + q(b.name) + " is already used at line " + std::to_string(o.where.line));
+          diag.error(b.where, "TF name " + quotedName(b.name) + " is already used at line " + std::to_string(o.where.line));
           ok = false;
         }
       const bool n = readPolynomial(rd, "Numerator", b, b.tf.num);
@@ -303,11 +302,11 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
         continue;
       }
       if (!a || a->kind == TfEndKind::Output) {
-        diag.error(rd.at(line), "the source " + q(from) + " must be 'Input i' or 'TF k' (optionally followed by {label})");
+        diag.error(rd.at(line), "the source " + quotedName(from) + " must be 'Input i' or 'TF k' (optionally followed by {label})");
         continue;
       }
       if (!b || b->kind == TfEndKind::Input) {
-        diag.error(rd.at(line), "the destination " + q(to) + " must be 'TF k' or 'Output j' (optionally followed by {label})");
+        diag.error(rd.at(line), "the destination " + quotedName(to) + " must be 'TF k' or 'Output j' (optionally followed by {label})");
         continue;
       }
       std::vector<double> g;
@@ -329,8 +328,8 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       b.complete = false;
     }
   }
-  if (defs.inputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + q(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
-  if (defs.outputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + q(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
+  if (defs.inputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + quotedName(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
+  if (defs.outputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + quotedName(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
   for (const auto& s : defs.inputs) ic.addInput(s);
   for (const auto& s : defs.outputs) ic.addOutput(s);
   if (diag.errorCount() > errorsBefore) return false;
@@ -345,8 +344,8 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       return false;
     }
     if (e.kind == TfEndKind::Tf && !e.label.empty() && e.label != blocks[e.index].name) {
-      diag.error(where, "TF " + std::to_string(e.index + 1) + " is " + q(blocks[e.index].name) +
-                            ", not " + q(e.label));
+      diag.error(where, "TF " + std::to_string(e.index + 1) + " is " + quotedName(blocks[e.index].name) +
+                            ", not " + quotedName(e.label));
       return false;
     }
     return true;
@@ -390,13 +389,6 @@ struct End {
   std::string text;        // for messages
 };
 
-std::string listNames(const std::vector<std::string>& names) {
-  if (names.empty()) return "it has none";
-  std::string out = "it has: ";
-  for (size_t k = 0; k < names.size() && k < 12; ++k) out += (k ? ", " : "") + q(names[k]);
-  if (names.size() > 12) out += ", ... (" + std::to_string(names.size() - 12) + " more)";
-  return out;
-}
 
 std::vector<int> span(int a, int b) {
   std::vector<int> v;
@@ -434,13 +426,13 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
   }
   if (sysMatch) {
     if (input != source)
-      throw MaxqError(std::string("a system ") + (input ? "input" : "output") + " (" + q(text) +
+      throw MaxqError(std::string("a system ") + (input ? "input" : "output") + " (" + quotedName(text) +
                           ") cannot be the " + (source ? "source" : "destination") +
                           " of a connection", where);
     e.kind = input ? EndKind::SystemInput : EndKind::SystemOutput;
     const int a = index(d1), b = hasRange ? index(d2) : a;
     const int count = input ? nin : nout;
-    if (b < a) throw MaxqError("empty range " + q(text) + ": the last index is smaller than the first", where);
+    if (b < a) throw MaxqError("empty range " + quotedName(text) + ": the last index is smaller than the first", where);
     if (a < 1 || b > count)
       throw MaxqError(std::string(input ? "Input " : "Output ") + std::to_string(b > count ? b : a) +
                           " is not defined: the dataset defines " + plural(count, input ? "input" : "output") +
@@ -467,10 +459,10 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
       std::string_view r1, r2;
       if (rs.digits(r1) && (rs.skipBlanks(), rs.literal('-')) && (rs.skipBlanks(), rs.digits(r2)) && rs.end()) {
         const int a = index(r1), z = index(r2);
-        if (z < a) throw MaxqError("empty range " + q(text) + ": the last index is smaller than the first", where);
+        if (z < a) throw MaxqError("empty range " + quotedName(text) + ": the last index is smaller than the first", where);
         if (a < 1 || z > count)
-          throw MaxqError(q(blockName) + " " + kind + "s " + rest + " do not exist: " + q(blockName) +
-                              " has " + plural(count, kind) + " (in " + q(text) + ")", where);
+          throw MaxqError(quotedName(blockName) + " " + kind + "s " + rest + " do not exist: " + quotedName(blockName) +
+                              " has " + plural(count, kind) + " (in " + quotedName(text) + ")", where);
         e.index = span(a - 1, z - 1);
         return e;
       }
@@ -494,10 +486,10 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
 
 std::string endSizeText(const End& e, const Interconnection& ic) {
   std::ostringstream os;
-  os << q(e.text) << " (" << plural(static_cast<long>(e.index.size()), "signal");
+  os << quotedName(e.text) << " (" << plural(static_cast<long>(e.index.size()), "signal");
   if (e.kind == EndKind::Block) {
     const StateSpace& g = ic.block(e.block);
-    os << " of " << q(ic.blockName(e.block)) << ", which has " << plural(g.ninputs(), "input")
+    os << " of " << quotedName(ic.blockName(e.block)) << ", which has " << plural(g.ninputs(), "input")
        << " and " << plural(g.noutputs(), "output");
   }
   os << ")";
@@ -565,15 +557,15 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       const std::string ref = trimCopy(line.text.substr(colon + 1));
       if (ref.empty()) {
         diag.error(at, std::string("expected the ") + (isMatrix ? "matrix name" : "system title") +
-                           " after ':' for block " + q(name));
+                           " after ':' for block " + quotedName(name));
         continue;
       }
       StateSpace sys;
       if (isMatrix) {
         const NamedMatrix* mat = qdr.findMatrix(ref);
         if (!mat) {
-          diag.error(at, "matrix " + q(ref) + " (block " + q(name) + ") is not in the systems file; " +
-                             listNames(qdr.matrixNames()));
+          diag.error(at, "matrix " + quotedName(ref) + " (block " + quotedName(name) + ") is not in the systems file; " +
+                             namesOnOffer(qdr.matrixNames()));
           continue;
         }
         sys = staticGain(mat->value, mat->name);
@@ -582,22 +574,22 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       } else {
         const StateSpace* s = qdr.findSystem(ref);
         if (!s) {
-          diag.error(at, "system " + q(ref) + " (block " + q(name) + ") is not in the systems file; " +
-                             listNames(qdr.systemTitles()));
+          diag.error(at, "system " + quotedName(ref) + " (block " + quotedName(name) + ") is not in the systems file; " +
+                             namesOnOffer(qdr.systemTitles()));
           continue;
         }
         sys = *s;
       }
       // The limits of docs/limits.md, checked before anything of the block is built.
       if (ic.numBlocks() >= limits::kMaxBlocks) {
-        diag.error(at, "block " + q(name) + ": an interconnection has at most " + std::to_string(limits::kMaxBlocks) +
+        diag.error(at, "block " + quotedName(name) + ": an interconnection has at most " + std::to_string(limits::kMaxBlocks) +
                            " blocks (docs/limits.md)");
         continue;
       }
       if (totalStates + sys.nstates() > limits::kMaxStates ||
           totalInputs + sys.ninputs() > limits::kMaxBlockSignals ||
           totalOutputs + sys.noutputs() > limits::kMaxBlockSignals) {
-        diag.error(at, "block " + q(name) + " brings the interconnection to " +
+        diag.error(at, "block " + quotedName(name) + " brings the interconnection to " +
                            std::to_string(totalStates + sys.nstates()) + " states, " +
                            std::to_string(totalInputs + sys.ninputs()) + " block inputs and " +
                            std::to_string(totalOutputs + sys.noutputs()) + " block outputs; the limits are " +
@@ -623,9 +615,9 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
     diag.error(at, "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " + dataLineHint(false));
   }
   if (ic.numBlocks() == 0 && diag.errorCount() == errorsBefore)
-    diag.error(ds.titleWhere, "interconnection " + q(ds.title) + " has no blocks: add 'Subsystem <block> : <system title>'");
-  if (defs.inputs.empty()) diag.error(ds.titleWhere, "interconnection " + q(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
-  if (defs.outputs.empty()) diag.error(ds.titleWhere, "interconnection " + q(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
+    diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) + " has no blocks: add 'Subsystem <block> : <system title>'");
+  if (defs.inputs.empty()) diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
+  if (defs.outputs.empty()) diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
   for (const auto& s : defs.inputs) ic.addInput(s);
   for (const auto& s : defs.outputs) ic.addOutput(s);
 
@@ -660,13 +652,13 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       if (!matrixName.empty()) {
         const NamedMatrix* mat = qdr.findMatrix(matrixName);
         if (!mat) {
-          diag.error(at, "matrix " + q(matrixName) + " is not in the systems file; " + listNames(qdr.matrixNames()));
+          diag.error(at, "matrix " + quotedName(matrixName) + " is not in the systems file; " + namesOnOffer(qdr.matrixNames()));
           continue;
         }
         if (mat->value.rows() != static_cast<long>(b.index.size()) ||
             mat->value.cols() != static_cast<long>(a.index.size())) {
           std::ostringstream os;
-          os << "matrix " << q(matrixName) << " is " << mat->value.rows() << "x" << mat->value.cols()
+          os << "matrix " << quotedName(matrixName) << " is " << mat->value.rows() << "x" << mat->value.cols()
              << " but the link goes from " << endSizeText(a, ic) << " to " << endSizeText(b, ic)
              << " (it needs " << b.index.size() << "x" << a.index.size() << ")";
           diag.error(at, os.str());

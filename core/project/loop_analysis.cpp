@@ -342,7 +342,12 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   //  * the closed-loop eigenvalues come from the first singular-value set's reduction (the same
   //    closed-loop A) instead of a separate eigenvalue problem.
   // A_i itself differs from loop to loop (A - B E_i C), so each loop keeps its own reduction.
-  const FreqOptions bodeOptions;
+  // The pieces run on a pool of workers (below); the frequency passes inside a piece share the
+  // rest of the machine: threads / pieces each (at least 1), so the process has about as many
+  // busy threads as cores (nested pools of P workers x P grid threads oversubscribed P-fold).
+  // Set just before the pool starts, when the number of pieces is known.
+  int innerThreads = 1;
+  FreqOptions bodeOptions;
   const bool shareBode = bodeOptions.method == options.freq.method && bodeOptions.balance == options.freq.balance &&
                          bodeOptions.blockCouplingBound == options.freq.blockCouplingBound &&
                          bodeOptions.refineCancellation == options.freq.refineCancellation &&
@@ -430,6 +435,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       const StateSpace sub = selectOutputs(selectInputs(*T, in), out);
       FreqOptions sigmaOptions;  // singular values: cancellation judged against ||G||
       sigmaOptions.normwiseCancellation = true;
+      sigmaOptions.threads = innerThreads;
       const FrequencyEvaluator ev(sub, sigmaOptions);
       if (k == 0 && T->nstates() > 0) closedPolesT = ev.poles();
       SigmaAnalysis& sa = sigmas[k];
@@ -439,7 +445,12 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       sa.sigma = sigma(freqResponse(ev, r.w, sigmaOptions));
     });
   }
-  runTasks(tasks, options.freq.threads == 1 ? 1 : 0);
+  const int poolWorkers = options.freq.threads == 1 ? 1 : 0;
+  const int cores = options.freq.threads > 0 ? options.freq.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  innerThreads = std::max(1, cores / static_cast<int>(tasks.size()));
+  bodeOptions.threads = innerThreads;
+  mo.freq.threads = innerThreads;
+  runTasks(tasks, poolWorkers);
 
   for (auto& ax : axes) {
     ax.flexPeaks = findFlexPeaks(flexModes, ax.bode);

@@ -30,7 +30,7 @@ PathPolicy policyOf(const std::string& projectDir) {
 class LineParser {
  public:
   LineParser(const Dataset& d, const InpLine& l, Diagnostics& diag)
-      : m_at(d.at(l)), m_line(l), m_diag(diag), m_f(splitTrimmed(l.valueText, ',')) {}
+      : m_at(d.at(l)), m_diag(diag), m_f(splitTrimmed(l.valueText, ',')) {}
   const std::vector<std::string>& fields() const { return m_f; }
   bool count(size_t minN, size_t maxN, const std::string& what) {
     if (m_f.size() >= minN && m_f.size() <= maxN && !(m_f.size() == 1 && m_f[0].empty())) return true;
@@ -51,7 +51,6 @@ class LineParser {
 
  private:
   SourceLocation m_at;
-  const InpLine& m_line;
   Diagnostics& m_diag;
   std::vector<std::string> m_f;
 };

@@ -16,7 +16,6 @@ namespace maxq {
 
 namespace {
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
 const char* const kAxis[3] = {"roll", "pitch", "yaw"};
 const std::vector<std::string> kFixedColumns = {"time", "mass", "xcg", "ycg", "zcg", "v",  "qbar",
                                                 "alpha", "beta", "ax",  "ay",  "az"};
@@ -62,7 +61,7 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
         for (const auto& w : l->values) {
           double x = 0;
           if (!parseNumber(w, x) || x != std::floor(x) || x < 1 || x > 1000)
-            diag.error(rd.at(*l), "expected engine numbers >= 1 in the failed engines, found " + q(w));
+            diag.error(rd.at(*l), "expected engine numbers >= 1 in the failed engines, found " + quotedName(w));
           else if (std::find(r.options.failedEngines.begin(), r.options.failedEngines.end(), static_cast<int>(x)) !=
                    r.options.failedEngines.end())
             diag.error(rd.at(*l), "engine " + w + " is listed twice");
@@ -87,7 +86,7 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
     const SourceLocation at = rd.at(*l);
     if (!l->hasColon) {
       diag.error(at, "expected 'Output File : name.csv', 'Trajectory Columns : ...' or 'Trajectory Row : ...', found " +
-                         q(trimCopy(l->text)));
+                         quotedName(trimCopy(l->text)));
     } else if (label.starts_with("output file")) {
       r.whereOutput = at;
       r.outputFile = l->valueText;
@@ -95,23 +94,23 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
       if (r.outputFile.empty())
         diag.error(at, "expected a CSV file name after ':'");
       else if (p.is_absolute() || std::any_of(p.begin(), p.end(), [](const auto& c) { return c == ".."; }))
-        diag.error(at, "output file " + q(r.outputFile) + " must be a relative path inside the project folder (no '..')");
+        diag.error(at, "output file " + quotedName(r.outputFile) + " must be a relative path inside the project folder (no '..')");
     } else if (label.starts_with("trajectory columns")) {
       if (!r.columns.empty()) diag.error(at, "a second 'Trajectory Columns' line");
       r.whereColumns = at;
       r.columns = l->values;
       if (r.columns.empty() || lowerCopy(r.columns[0]) != "time")
         diag.error(at, "the first trajectory column must be 'time', found " +
-                           (r.columns.empty() ? std::string("nothing") : q(r.columns[0])));
+                           (r.columns.empty() ? std::string("nothing") : quotedName(r.columns[0])));
       for (size_t k = 0; k < r.columns.size(); ++k) {
         const std::string c = lowerCopy(r.columns[k]);
         const bool known = std::find(kFixedColumns.begin(), kFixedColumns.end(), c) != kFixedColumns.end() ||
                            thrustColumnEngine(r.columns[k]) > 0;
         if (!known)
-          diag.error(at, "unknown trajectory column " + q(r.columns[k]) +
+          diag.error(at, "unknown trajectory column " + quotedName(r.columns[k]) +
                              " (known: time mass Xcg Ycg Zcg V qbar alpha beta Ax Ay Az T<engine>)");
         for (size_t j = 0; j < k; ++j)
-          if (lowerCopy(r.columns[j]) == c) diag.error(at, "trajectory column " + q(r.columns[k]) + " appears twice");
+          if (lowerCopy(r.columns[j]) == c) diag.error(at, "trajectory column " + quotedName(r.columns[k]) + " appears twice");
       }
     } else if (label.starts_with("trajectory row")) {
       if (r.columns.empty()) {
@@ -134,7 +133,7 @@ bool parseTrimDataset(const Dataset& ds, TrimRequest& r, Diagnostics& diag) {
         break;
       }
     } else {
-      diag.error(at, "unknown line " + q(l->label) + " (expected Output File, Trajectory Columns or Trajectory Row)");
+      diag.error(at, "unknown line " + quotedName(l->label) + " (expected Output File, Trajectory Columns or Trajectory Row)");
     }
   }
   if (!r.columns.empty() && r.rows.empty() && r.whereColumns.known())
@@ -187,8 +186,8 @@ bool runTrimDataset(const Dataset& ds, const InpFile& inp, TrimRun& out, Diagnos
   const Dataset* vds = inp.find(kFlightVehicleKeyword, r.vehicleTitle);
   if (!vds) {
     std::string known;
-    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword)) known += (known.empty() ? "" : ", ") + q(d->title);
-    diag.error(r.whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + q(r.vehicleTitle) + " in " + inp.path +
+    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword)) known += (known.empty() ? "" : ", ") + quotedName(d->title);
+    diag.error(r.whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(r.vehicleTitle) + " in " + inp.path +
                                    (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
     return false;
   }
@@ -197,14 +196,14 @@ bool runTrimDataset(const Dataset& ds, const InpFile& inp, TrimRun& out, Diagnos
   bool ok = true;
   for (int e : r.options.failedEngines)
     if (e > nEng) {
-      diag.error(r.whereFailed, "failed engine " + std::to_string(e) + " is out of range: vehicle " + q(out.vehicle.title) +
+      diag.error(r.whereFailed, "failed engine " + std::to_string(e) + " is out of range: vehicle " + quotedName(out.vehicle.title) +
                                     " has engines 1.." + std::to_string(nEng));
       ok = false;
     }
   for (const auto& c : r.columns)
     if (int e = thrustColumnEngine(c); e > nEng) {
-      diag.error(r.whereColumns, "trajectory column " + q(c) + " names engine " + std::to_string(e) + ", but vehicle " +
-                                     q(out.vehicle.title) + " has engines 1.." + std::to_string(nEng));
+      diag.error(r.whereColumns, "trajectory column " + quotedName(c) + " names engine " + std::to_string(e) + ", but vehicle " +
+                                     quotedName(out.vehicle.title) + " has engines 1.." + std::to_string(nEng));
       ok = false;
     }
   if (!ok) return false;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "common/text.hpp"
 #include "vehicle/flex_modes.hpp"
 #include "vehicle/modal_data.hpp"
 #include "vehicle/slosh_sp106.hpp"
@@ -16,7 +17,6 @@ namespace maxq {
 
 namespace {
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
 std::string num(double v) {
   std::ostringstream os;
   os << std::setprecision(6) << v;
@@ -71,18 +71,18 @@ void parseOptions(const InpLine& line, DatasetReader& rd, VehicleOptions& o) {
     if (equalsIgnoreCase(key, "Attitude")) {
       if (equalsIgnoreCase(val, "Euler")) o.attitude = AttitudeKind::Euler;
       else if (equalsIgnoreCase(val, "Body")) o.attitude = AttitudeKind::Body;
-      else rd.diagnostics().error(rd.at(line), "option Attitude must be Euler or Body, found " + q(val));
+      else rd.diagnostics().error(rd.at(line), "option Attitude must be Euler or Body, found " + quotedName(val));
     } else if (equalsIgnoreCase(key, "TWD") || equalsIgnoreCase(key, "AngAccel") ||
                equalsIgnoreCase(key, "NozzleMoment")) {
       if (!onOff(val, flag)) {
-        rd.diagnostics().error(rd.at(line), "option " + key + " must be On or Off, found " + q(val));
+        rd.diagnostics().error(rd.at(line), "option " + key + " must be On or Off, found " + quotedName(val));
         continue;
       }
       if (equalsIgnoreCase(key, "TWD")) o.tailWagsDog = flag;
       else if (equalsIgnoreCase(key, "AngAccel")) o.angularAccelerationOutputs = flag;
       else o.nozzleMassMoment = flag;
     } else {
-      rd.diagnostics().error(rd.at(line), "unknown option " + q(tok) +
+      rd.diagnostics().error(rd.at(line), "unknown option " + quotedName(tok) +
                                               " (known: Attitude=Euler/Body, TWD=On/Off, AngAccel=On/Off, NozzleMoment=On/Off)");
     }
   }
@@ -104,12 +104,12 @@ bool parseEngineList(const InpLine& line, DatasetReader& rd, int maxEngine, std:
     bool good = dash == std::string::npos ? parseNumber(tok, a) && (b = a, true)
                                           : parseNumber(tok.substr(0, dash), a) && parseNumber(tok.substr(dash + 1), b);
     if (!good || a != std::floor(a) || b != std::floor(b) || b < a) {
-      rd.diagnostics().error(rd.at(line), "expected engine numbers or ranges like 4-9 in " + what + ", found " + q(tok));
+      rd.diagnostics().error(rd.at(line), "expected engine numbers or ranges like 4-9 in " + what + ", found " + quotedName(tok));
       ok = false;
       continue;
     }
     if (a < 1 || b > maxEngine) {
-      rd.diagnostics().error(rd.at(line), "engine number " + q(tok) + " is out of range 1.." + std::to_string(maxEngine));
+      rd.diagnostics().error(rd.at(line), "engine number " + quotedName(tok) + " is out of range 1.." + std::to_string(maxEngine));
       ok = false;
       continue;
     }
@@ -139,7 +139,7 @@ bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& ra
   } else if (equalsIgnoreCase(u, "rad/s") || equalsIgnoreCase(u, "rad/sec")) {
     hz = v / (2.0 * M_PI);
   } else {
-    rd.diagnostics().error(rd.at(line), "bandwidth unit must be Hz or rad/s, found " + q(u));
+    rd.diagnostics().error(rd.at(line), "bandwidth unit must be Hz or rad/s, found " + quotedName(u));
     return false;
   }
   radPerSec = 2.0 * M_PI * hz;
@@ -163,7 +163,7 @@ bool nodeIds(const InpLine& line, DatasetReader& rd, size_t count, std::vector<i
   for (const auto& t : line.values) {
     double d = 0;
     if (!parseNumber(t, d) || d != std::floor(d) || std::abs(d) > 1e9) {
-      rd.diagnostics().error(rd.at(line), "expected integer node ids in " + what + ", found " + q(t));
+      rd.diagnostics().error(rd.at(line), "expected integer node ids in " + what + ", found " + quotedName(t));
       return false;
     }
     out.push_back(static_cast<int>(d));
@@ -191,7 +191,7 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
   if (equalsIgnoreCase(k, "Largest") && v.size() == 2) {
     double n = 0;
     if (!parseNumber(v[1], n) || n != std::floor(n) || n < 1 || n > 100000) {
-      diag.error(s.where, "Largest needs a mode count >= 1, found " + q(v[1]));
+      diag.error(s.where, "Largest needs a mode count >= 1, found " + quotedName(v[1]));
       return false;
     }
     s.kind = ModeSelection::Kind::Largest;
@@ -203,7 +203,7 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
     const bool hz = equalsIgnoreCase(v[3], "Hz");
     if (!parseNumber(v[1], a) || !parseNumber(v[2], b) || !(a >= 0) || !(b > a) ||
         !(hz || equalsIgnoreCase(v[3], "rad/s") || equalsIgnoreCase(v[3], "rad/sec"))) {
-      diag.error(s.where, "Band needs 0 <= f1 < f2 and a unit Hz or rad/s, found " + q(line.valueText));
+      diag.error(s.where, "Band needs 0 <= f1 < f2 and a unit Hz or rad/s, found " + quotedName(line.valueText));
       return false;
     }
     s.kind = ModeSelection::Kind::Band;
@@ -219,7 +219,7 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
       const bool good = dash == std::string::npos ? parseNumber(v[i], a) && (b = a, true)
                                                   : parseNumber(v[i].substr(0, dash), a) && parseNumber(v[i].substr(dash + 1), b);
       if (!good || a != std::floor(a) || b != std::floor(b) || b < a || b - a > 100000) {
-        diag.error(s.where, "expected mode numbers or ranges like 3-7 in the mode list, found " + q(v[i]));
+        diag.error(s.where, "expected mode numbers or ranges like 3-7 in the mode list, found " + quotedName(v[i]));
         return false;
       }
       for (int m = static_cast<int>(a); m <= static_cast<int>(b); ++m) {
@@ -232,7 +232,7 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
     }
     return true;
   }
-  diag.error(s.where, "unknown mode selection " + q(line.valueText) + usage);
+  diag.error(s.where, "unknown mode selection " + quotedName(line.valueText) + usage);
   return false;
 }
 
@@ -283,8 +283,8 @@ void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagno
 
 void extraLines(DatasetReader& rd, const Dataset& ds) {
   if (const InpLine* l = rd.peek())
-    rd.diagnostics().error(rd.at(*l), "unexpected line after the end of dataset " + q(ds.title) + ": " +
-                                          q(trimCopy(l->text)));
+    rd.diagnostics().error(rd.at(*l), "unexpected line after the end of dataset " + quotedName(ds.title) + ": " +
+                                          quotedName(trimCopy(l->text)));
 }
 
 }  // namespace
@@ -497,7 +497,7 @@ bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) 
       for (const auto& w : l->values) {
         auto d = parseDirection(w);
         if (!d) {
-          diag.error(rd.at(*l), "unknown direction " + q(w) + " (known: Roll Pitch Yaw Ax Ay Az)");
+          diag.error(rd.at(*l), "unknown direction " + quotedName(w) + " (known: Roll Pitch Yaw Ax Ay Az)");
         } else if (std::find(r.options.directions.begin(), r.options.directions.end(), *d) != r.options.directions.end()) {
           diag.error(rd.at(*l), std::string("direction ") + directionName(*d) + " is listed twice");
         } else {
@@ -519,7 +519,7 @@ bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) 
     r.whereName = rd.at(*l);
     if (rd.text(*l, r.options.matrixName, "the output matrix name") &&
         r.options.matrixName.find_first_of(" \t") != std::string::npos)
-      diag.error(rd.at(*l), "matrix name " + q(r.options.matrixName) + " must be one word (it becomes a Matlab name)");
+      diag.error(rd.at(*l), "matrix name " + quotedName(r.options.matrixName) + " must be one word (it becomes a Matlab name)");
   }
   extraLines(rd, ds);
   return diag.errorCount() == before;
@@ -535,7 +535,7 @@ std::string mixingLogicSummary(const MixingLogic& mix) {
   std::ostringstream os;
   os << std::setprecision(4);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols());
-  os << "Mixing logic " << q(mix.name) << " for " << q(mix.vehicleTitle) << ": " << mix.K.rows() << " x " << mix.K.cols()
+  os << "Mixing logic " << quotedName(mix.name) << " for " << quotedName(mix.vehicleTitle) << ": " << mix.K.rows() << " x " << mix.K.cols()
      << ", max |check - I| = " << (mix.check - I).cwiseAbs().maxCoeff() << ", condition number " << mix.conditionNumber
      << "\n\nK (rows: actuator commands; columns: demands)\n";
   auto header = [&] {
@@ -563,8 +563,8 @@ bool buildMixingLogic(const MixingRequest& r, const InpFile& inp, MixingLogic& o
   const Dataset* vds = inp.find(kFlightVehicleKeyword, r.vehicleTitle);
   if (!vds) {
     std::string known;
-    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword)) known += (known.empty() ? "" : ", ") + q(d->title);
-    diag.error(r.whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + q(r.vehicleTitle) + " in " + inp.path +
+    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword)) known += (known.empty() ? "" : ", ") + quotedName(d->title);
+    diag.error(r.whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(r.vehicleTitle) + " in " + inp.path +
                                    (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
     return false;
   }
@@ -573,7 +573,7 @@ bool buildMixingLogic(const MixingRequest& r, const InpFile& inp, MixingLogic& o
   const int nEng = static_cast<int>(v.engines.size());
   for (int e : r.options.failedEngines)
     if (e > nEng) {
-      diag.error(r.whereFailed, "failed engine " + std::to_string(e) + " is out of range: vehicle " + q(v.title) +
+      diag.error(r.whereFailed, "failed engine " + std::to_string(e) + " is out of range: vehicle " + quotedName(v.title) +
                                     " has engines 1.." + std::to_string(nEng));
       return false;
     }
@@ -594,7 +594,7 @@ bool processMixingLogicDataset(const Dataset& ds, RunContext& ctx) {
   MixingLogic mix;
   if (!buildMixingLogic(ds, *ctx.inp, mix, *ctx.diag)) return false;
   std::ostringstream os;
-  os << "Mixing Logic: " << ds.title << " -> matrix " << q(mix.name) << " (" << mix.K.rows() << " x "
+  os << "Mixing Logic: " << ds.title << " -> matrix " << quotedName(mix.name) << " (" << mix.K.rows() << " x "
      << mix.K.cols() << "), max |check - I| = " << (mix.check - Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols())).cwiseAbs().maxCoeff();
   ctx.logLine(os.str());
   return ctx.saveMatrix(mix.toNamedMatrix(), ds.titleWhere);
@@ -661,7 +661,7 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
     }
     const Dataset* vds = inp->find(kFlightVehicleKeyword, vehicleTitle);
     if (!vds) {
-      diag.error(whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + q(vehicleTitle) + " in " + inp->path);
+      diag.error(whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(vehicleTitle) + " in " + inp->path);
       return false;
     }
     VehicleData v;
@@ -691,7 +691,7 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
         g.bandwidthHz = hz;
         t.bandwidth = w;
         if (second && (!parseNumber(l->values[2], g.damping) || !(g.damping > 0.0)))
-          diag.error(rd.at(*l), "damping zeta must be a number > 0, found " + q(l->values[2]));
+          diag.error(rd.at(*l), "damping zeta must be a number > 0, found " + quotedName(l->values[2]));
       }
     }
   }

@@ -19,16 +19,15 @@ constexpr int kMaxModes = 5000;
 constexpr int kMaxNodes = 20000;
 constexpr long kMaxShapes = 4000000;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
 
 // One value as a number; NaN and infinities get their own message.
 bool toNumber(const std::string& tok, double& v, const SourceLocation& at, const std::string& what, Diagnostics& diag) {
   if (parseNumber(tok, v)) return true;
   const std::string l = lowerCopy(trimCopy(tok));
   if (l.find("nan") != std::string::npos || l.find("inf") != std::string::npos)
-    diag.error(at, what + ": " + q(tok) + " is not a finite number (NaN and infinite values are not allowed)");
+    diag.error(at, what + ": " + quotedName(tok) + " is not a finite number (NaN and infinite values are not allowed)");
   else
-    diag.error(at, what + ": expected a number, found " + q(tok));
+    diag.error(at, what + ": expected a number, found " + quotedName(tok));
   return false;
 }
 
@@ -36,7 +35,7 @@ bool toInteger(const std::string& tok, int& v, const SourceLocation& at, const s
   double d = 0;
   if (!toNumber(tok, d, at, what, diag)) return false;
   if (d != std::floor(d) || std::abs(d) > 1e9) {
-    diag.error(at, what + ": expected an integer, found " + q(tok));
+    diag.error(at, what + ": expected an integer, found " + quotedName(tok));
     return false;
   }
   v = static_cast<int>(d);
@@ -176,7 +175,7 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
       }
       ds = &d;
     } else {
-      diag.error(d.where, "unexpected dataset " + q(d.keyword) + " in a modal-data file (expected MODAL DATA ......)");
+      diag.error(d.where, "unexpected dataset " + quotedName(d.keyword) + " in a modal-data file (expected MODAL DATA ......)");
     }
   }
   if (!ds) {
@@ -208,7 +207,7 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
     const SourceLocation at = rd.at(*l);
     if (!l->hasColon) {
       diag.error(at, "expected 'Mode ... : number frequency damping mass', 'Node ... : id name X Y Z' or "
-                     "'Shape ... : mode node phi_x phi_y phi_z sigma_x sigma_y sigma_z', found " + q(trimCopy(l->text)));
+                     "'Shape ... : mode node phi_x phi_y phi_z sigma_x sigma_y sigma_z', found " + quotedName(trimCopy(l->text)));
       continue;
     }
     std::istringstream ls(l->label);
@@ -248,7 +247,7 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
       if (!ok) continue;
       b.shape(mode, node, {s[0], s[1], s[2]}, {s[3], s[4], s[5]}, at);
     } else {
-      diag.error(at, "unknown line " + q(l->label) + " (a modal-data line starts with Mode, Node or Shape)");
+      diag.error(at, "unknown line " + quotedName(l->label) + " (a modal-data line starts with Mode, Node or Shape)");
     }
   }
   if (nModes >= 0 && modeLines != nModes)
@@ -314,7 +313,7 @@ bool parseModalCsv(const std::string& text, const std::string& fileName, ModalDa
       if (!ok) continue;
       b.shape(mode, node, {s[0], s[1], s[2]}, {s[3], s[4], s[5]}, at);
     } else {
-      diag.error(at, "unknown record " + q(f[0]) + " (expected MODE, NODE or SHAPE, or a '#' comment)");
+      diag.error(at, "unknown record " + quotedName(f[0]) + " (expected MODE, NODE or SHAPE, or a '#' comment)");
     }
   }
   if (diag.errorCount() > before) return false;
@@ -324,17 +323,17 @@ bool parseModalCsv(const std::string& text, const std::string& fileName, ModalDa
 bool readModalFile(const std::string& path, const SourceLocation& requestedAt, ModalData& out, Diagnostics& diag) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    diag.error(requestedAt, "modal-data file " + q(path) + " does not exist (or is not a file)");
+    diag.error(requestedAt, "modal-data file " + quotedName(path) + " does not exist (or is not a file)");
     return false;
   }
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size > 512u * 1024u * 1024u) {
-    diag.error(requestedAt, "modal-data file " + q(path) + " cannot be read" + (ec ? "" : " (larger than 512 MB)"));
+    diag.error(requestedAt, "modal-data file " + quotedName(path) + " cannot be read" + (ec ? "" : " (larger than 512 MB)"));
     return false;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    diag.error(requestedAt, "cannot open modal-data file " + q(path));
+    diag.error(requestedAt, "cannot open modal-data file " + quotedName(path));
     return false;
   }
   std::ostringstream ss;

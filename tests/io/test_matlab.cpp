@@ -45,12 +45,82 @@ class TestMatlab : public QObject {
   Q_OBJECT
  private slots:
   void matlabNamesIdentifierRules();
+  void exportToMatlabIsOnePathForEveryItemAndFormat();
   void matlabExportMFileLayout();
   void matlabExportOctaveReadsEveryExportedFile();
   void matlabImportOwnMFileRoundTripIsBitExact();
   void matlabImportSimpleAssignmentForms();
   void matlabImportErrorsNameTheFileAndLine();
 };
+
+// exportToMatlab (the path of the CONVERT dataset, `maxq-cli export` and the GUI): each item and
+// format writes the files matlabExportFiles names, with the same bytes as the single-purpose
+// writers; a missing item lists what the file has; a bad m-file name writes nothing.
+void TestMatlab::exportToMatlabIsOnePathForEveryItemAndFormat() {
+  const std::string dir = maxq::test::freshTempDir("matlab_one_path");
+  QdrFile q;
+  const StateSpace s = system("Plant", 3, 2, 1, 7);
+  q.putSystem(s, false);
+  NamedMatrix k;
+  k.name = "Kmix";
+  k.value = randomMatrix(2, 3, 9);
+  q.putMatrix(k, false);
+  using Spec = MatlabExportSpec;
+  struct Case {
+    Spec::Item item;
+    Spec::Format format;
+    std::string file;
+    std::vector<std::string> written;
+  };
+  const std::vector<Case> cases = {
+      {Spec::Item::System, Spec::Format::MFile, "plant.m", {"plant.m"}},
+      {Spec::Item::System, Spec::Format::Ascii, "abcd.txt", {"abcd_A.txt", "abcd_B.txt", "abcd_C.txt", "abcd_D.txt"}},
+      {Spec::Item::System, Spec::Format::Mat5, "plant5.mat", {"plant5.mat"}},
+      {Spec::Item::Matrix, Spec::Format::MFile, "kmix.m", {"kmix.m"}},
+      {Spec::Item::Matrix, Spec::Format::Ascii, "ThVC.mat", {"ThVC.mat"}},
+      {Spec::Item::Matrix, Spec::Format::Mat5, "K5.mat", {"K5.mat"}},
+  };
+  for (const Case& c : cases) {
+    Spec spec;
+    spec.item = c.item;
+    spec.name = c.item == Spec::Item::System ? "Plant" : "Kmix";
+    spec.format = c.format;
+    spec.path = dir + "/" + c.file;
+    spec.source = "P.Qdr";
+    std::vector<std::string> expected;
+    for (const auto& w : c.written) expected.push_back(dir + "/" + w);
+    MAXQ_VERIFY_EQ(matlabExportFiles(spec), expected);
+    Diagnostics d;
+    QVERIFY2(exportToMatlab(q, spec, d), MAXQ_MSG(d.toString()));
+    for (const auto& f : expected) QVERIFY2(fs::exists(f), MAXQ_MSG(f));
+  }
+  // Same bytes as the writers each front end used to call.
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/plant.m"), systemMFileText(s, "plant", "P.Qdr"));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/abcd_C.txt"), asciiMatrixText(s.C));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/plant5.mat"), mat5Bytes({{"A", s.A}, {"B", s.B}, {"C", s.C}, {"D", s.D}}));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/kmix.m"), matrixMFileText(*q.findMatrix("Kmix"), "kmix", "P.Qdr"));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/K5.mat"), mat5Bytes({{"K5", q.findMatrix("Kmix")->value}}));
+  QCOMPARE(formatFromExtension("x.m"), Spec::Format::MFile);
+  QCOMPARE(formatFromExtension("x.mat"), Spec::Format::Ascii);
+
+  Spec missing;
+  missing.name = "Nope";
+  missing.path = dir + "/nope.m";
+  missing.source = "P.Qdr";
+  missing.nameWhere = {"P.Inp", 12};
+  Diagnostics d;
+  QVERIFY(!exportToMatlab(q, missing, d));
+  MAXQ_VERIFY_EQ(d.all().at(0).format(),
+                 "P.Inp:12: error: cannot export system 'Nope': no system with this title in P.Qdr (it has: 'Plant')");
+  Spec badName;
+  badName.name = "Plant";
+  badName.path = dir + "/bad-name.m";
+  badName.pathWhere = {"P.Inp", 13};
+  Diagnostics d2;
+  QVERIFY(!exportToMatlab(q, badName, d2));
+  MAXQ_VERIFY_EQ(d2.all().at(0).where.line, 13);
+  QVERIFY(!fs::exists(dir + "/bad-name.m"));
+}
 
 void TestMatlab::matlabNamesIdentifierRules() {
   std::string why;

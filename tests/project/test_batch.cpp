@@ -95,6 +95,7 @@ class TestBatch : public QObject {
   void cancelStopsBeforeTheNextStepAndSavesNothing();
   void malformedSystemsFileIsNeverOverwritten();
   void optionsValidateQuotesFieldValueAndRule();
+  void systemsFileOfAnInputFileIsFoundInAnyCase();
 };
 
 void TestBatch::runsTheBatchDatasetAndSavesTheSystemsFile() {
@@ -273,6 +274,34 @@ void TestBatch::optionsValidateQuotesFieldValueAndRule() {
   MAXQ_VERIFY_EQ(d.all()[1].format(), "error: BatchOptions.batchTitle = 'B': give either a batch title or a list of datasets, not both");
   QVERIFY(BatchOptions{}.validate(d));
   MAXQ_VERIFY_EQ(defaultQdrPath("/a/b/Multi-Eng-RLB.Inp"), "/a/b/Multi-Eng-RLB.Qdr");
+}
+
+// defaultQdrPath is the one rule (batch, CLI, GUI): an existing same-stem .Qdr in any case,
+// the first in byte order of several; else <stem>.Qdr; the folder part as given.
+void TestBatch::systemsFileOfAnInputFileIsFoundInAnyCase() {
+  const std::string dir = maxq::test::freshTempDir("qdr_pairing");
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/Vehicle.Qdr");  // none yet: what a batch creates
+  maxq::test::writeFile(dir + "/vehicle.qdr", "");
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/vehicle.qdr");
+  maxq::test::writeFile(dir + "/VEHICLE.QDR", "");
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/VEHICLE.QDR");  // 'V' < 'v'
+  maxq::test::writeFile(dir + "/Vehicle.Qdr", "");
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/Vehicle.Qdr");  // the exact name wins
+  fs::create_directory(dir + "/Other.qdr");  // a folder is not a systems file
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Other.Inp"), dir + "/Other.Qdr");
+  MAXQ_VERIFY_EQ(defaultQdrPath("Rel.Inp"), "Rel.Qdr");
+  // The batch writes into the file found.
+  Project p("qdr_pairing_batch");
+  if (QTest::currentTestFailed()) return;
+  const std::string lower = p.dir + "/proj.qdr";
+  BatchOptions opt;
+  QVERIFY(runBatch(p.inp, opt).ok);
+  fs::rename(p.qdr, lower);
+  opt.overwrite = true;
+  const BatchResult r = runBatch(p.inp, opt);
+  QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
+  MAXQ_VERIFY_EQ(r.qdrPath, lower);
+  QVERIFY(!fs::exists(p.qdr));
 }
 
 // Run by test_batch_main.cpp (one program for the project tests).

@@ -51,9 +51,9 @@ const MalformedCase kCases[] = {
     {"no_batch_dataset", "", 0,
      "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run"},
     {"convert_unknown_system", "Export vehicle", 3,
-     "cannot convert system 'Vehicle at Max-Q': no system with this title in {qdr} (it has: 'Vehicle')"},
+     "cannot export system 'Vehicle at Max-Q': no system with this title in {qdrName} (it has: 'Vehicle')"},
     {"convert_unknown_matrix", "Export mixing matrix", 3,
-     "cannot convert matrix 'ThVC': no matrix with this name in {qdr} (it has none)"},
+     "cannot export matrix 'ThVC': no matrix with this name in {qdrName} (it has none)"},
     {"convert_bad_mfile_name", "Export engine-out vehicle", 4,
      "bad m-file name 'vehicle-eo.m': the function name 'vehicle-eo' is not a Matlab identifier (it contains '-'; "
      "only letters, digits and '_' are allowed)"},
@@ -171,7 +171,9 @@ void TestMalformed::everyFileGivesItsExactMessageAndLine() {
   const Diagnostic& first = diag.all()[0];
   MAXQ_VERIFY_EQ(first.where.file, path);
   MAXQ_VERIFY_EQ(first.where.line, c.line);
-  std::string expected = replaceAll(replaceAll(c.message, "{file}", path), "{qdr}", qdr);
+  std::string expected = replaceAll(replaceAll(replaceAll(c.message, "{file}", path), "{qdrName}",
+                                                         std::filesystem::path(qdr).filename().string()),
+                                              "{qdr}", qdr);
   if (expected.size() > 3 && expected.compare(expected.size() - 3, 3, "...") == 0) {
     expected.resize(expected.size() - 3);
     MAXQ_VERIFY_EQ(first.message.substr(0, expected.size()), expected);
