@@ -134,55 +134,9 @@ std::string dataLineHint(bool tf) {
 // ---------------------------------------------------------------------------------------------
 // SYSTEM OF TRANSFER FUNCTIONS
 
-struct TfBlock {
-  std::string name;
-  TransferFunction tf;
-  SourceLocation where;
-  bool complete = false;
-};
 
-enum class TfEndKind { Input, Tf, Output };
-struct TfEnd {
-  TfEndKind kind;
-  int index;          // 0-based
-  std::string label;  // text in braces, "" when absent
-};
-struct TfLink {
-  TfEnd from, to;
-  double gain = 1.0;
-  SourceLocation where;
-};
-
-// "(input|tf|output) <digits> [{label}]", case-insensitive; *why says why an index is bad.
-std::optional<TfEnd> parseTfEnd(const std::string& text, std::string* why) {
-  Scanner sc(text);
-  TfEnd e;
-  if (sc.word("input")) e.kind = TfEndKind::Input;
-  else if (sc.word("tf")) e.kind = TfEndKind::Tf;
-  else if (sc.word("output")) e.kind = TfEndKind::Output;
-  else return std::nullopt;
-  std::string_view digits, label;
-  if (!(sc.blanks() && sc.digits(digits))) return std::nullopt;
-  sc.skipBlanks();
-  if (sc.literal('{')) {
-    if (!sc.until('}', label)) return std::nullopt;
-    sc.literal('}');
-    e.label = trimCopy(std::string(label));
-  }
-  if (!sc.end()) return std::nullopt;
-  long k = 0;
-  if (!parseIndex(digits, k, why)) return std::nullopt;
-  e.index = static_cast<int>(k) - 1;
-  return e;
-}
-
-std::string tfEndText(const TfEnd& e) {
-  const char* w = e.kind == TfEndKind::Input ? "Input" : e.kind == TfEndKind::Tf ? "TF" : "Output";
-  return std::string(w) + " " + std::to_string(e.index + 1);
-}
-
-bool readPolynomial(DatasetReader& rd, const char* word, const TfBlock& b,
-                    std::vector<double>& out) {
+bool readPolynomial(DatasetReader& rd, const char* word, const TfSystemBlock& b,
+                    std::vector<double>& out, int& lineOut) {
   const InpLine* l = rd.peek();
   const std::string what = std::string(word) + " coefficients of TF " + q(b.name) + ", highest power of s first";
   if (!l || !startsWithWordIgnoreCase(l->label, word)) {
@@ -192,6 +146,7 @@ bool readPolynomial(DatasetReader& rd, const char* word, const TfBlock& b,
     return false;
   }
   rd.next(word);
+  lineOut = l->line;
   if (!rd.numbersAtLeast(*l, 1, out, what)) return false;
   if (static_cast<long>(out.size()) > limits::kMaxTransferFunctionOrder + 1) {
     rd.diagnostics().error(rd.at(*l), std::string(word) + " of TF " + q(b.name) + " has " + std::to_string(out.size()) +
@@ -221,11 +176,42 @@ Signal parseSignalText(const std::string& textIn) {
   return {text, ""};
 }
 
-bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics& diag) {
+std::optional<TfEndpoint> parseTfEndpoint(const std::string& text, std::string* why) {
+  std::string whyLocal;
+  std::string& w = why ? *why : whyLocal;
+  w.clear();
+  Scanner sc(text);
+  TfEndpoint e;
+  if (sc.word("input")) e.kind = TfEndKind::Input;
+  else if (sc.word("tf")) e.kind = TfEndKind::Tf;
+  else if (sc.word("output")) e.kind = TfEndKind::Output;
+  else return std::nullopt;
+  std::string_view digits, label;
+  if (!(sc.blanks() && sc.digits(digits))) return std::nullopt;
+  sc.skipBlanks();
+  if (sc.literal('{')) {
+    if (!sc.until('}', label)) return std::nullopt;
+    sc.literal('}');
+    e.label = trimCopy(std::string(label));
+  }
+  if (!sc.end()) return std::nullopt;
+  long k = 0;
+  if (!parseIndex(digits, k, &w)) return std::nullopt;
+  e.index = static_cast<int>(k) - 1;
+  return e;
+}
+
+std::string tfEndpointText(const TfEndpoint& e) {
+  const char* w = e.kind == TfEndKind::Input ? "Input" : e.kind == TfEndKind::Tf ? "TF" : "Output";
+  return std::string(w) + " " + std::to_string(e.index + 1);
+}
+
+bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnostics& diag) {
   const int errorsBefore = diag.errorCount();
+  spec = {};
   DatasetReader rd(ds, diag);
-  std::vector<TfBlock> blocks;
-  std::vector<TfLink> links;
+  std::vector<TfSystemBlock>& blocks = spec.blocks;
+  std::vector<TfSystemLink>& links = spec.links;
   SignalDefs defs;
 
   // "Continuous" (the only supported kind) first.
@@ -249,7 +235,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
     Scanner tfScan(line.label);
     std::string_view tfDigits;
     if (line.hasColon && tfScan.word("tf") && tfScan.blanks() && tfScan.digits(tfDigits) && tfScan.end()) {
-      TfBlock b;
+      TfSystemBlock b;
       b.where = rd.at(line);
       long k = 0;
       std::string why;
@@ -273,8 +259,8 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
           diag.error(b.where, "TF name " + q(b.name) + " is already used at line " + std::to_string(o.where.line));
           ok = false;
         }
-      const bool n = readPolynomial(rd, "Numerator", b, b.tf.num);
-      const bool d = n && readPolynomial(rd, "Denominator", b, b.tf.den);
+      const bool n = readPolynomial(rd, "Numerator", b, b.tf.num, b.numeratorLine);
+      const bool d = n && readPolynomial(rd, "Denominator", b, b.tf.den, b.denominatorLine);
       b.complete = ok && n && d;
       if (d) totalOrder += static_cast<long>(b.tf.den.size()) - 1;
       if (ok && d && totalOrder > limits::kMaxStates) {
@@ -296,7 +282,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       if (!splitGainLabel(line, rd, body)) continue;
       splitArrow(body, from, to);
       std::string whyA, whyB;
-      auto a = parseTfEnd(from, &whyA), b = parseTfEnd(to, &whyB);
+      auto a = parseTfEndpoint(from, &whyA), b = parseTfEndpoint(to, &whyB);
       if (!whyA.empty() || !whyB.empty()) {
         diag.error(rd.at(line), "index in " + quoteForMessage(!whyA.empty() ? from : to, 120) + ": " +
                                     (!whyA.empty() ? whyA : whyB));
@@ -317,6 +303,18 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
     }
     diag.error(rd.at(line), "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " + dataLineHint(true));
   }
+  spec.inputs = std::move(defs.inputs);
+  spec.outputs = std::move(defs.outputs);
+  spec.inputAt = std::move(defs.inputAt);
+  spec.outputAt = std::move(defs.outputAt);
+  return diag.errorCount() == errorsBefore;
+}
+
+bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics& diag) {
+  const int errorsBefore = diag.errorCount();
+  TfSystemSpec spec;
+  parseTransferFunctionSystem(ds, spec, diag);
+  std::vector<TfSystemBlock>& blocks = spec.blocks;
 
   // Realise the blocks and check the connection ends against the definitions.
   Interconnection ic;
@@ -329,19 +327,19 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       b.complete = false;
     }
   }
-  if (defs.inputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + q(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
-  if (defs.outputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + q(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
-  for (const auto& s : defs.inputs) ic.addInput(s);
-  for (const auto& s : defs.outputs) ic.addOutput(s);
+  if (spec.inputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + q(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
+  if (spec.outputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + q(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
+  for (const auto& s : spec.inputs) ic.addInput(s);
+  for (const auto& s : spec.outputs) ic.addOutput(s);
   if (diag.errorCount() > errorsBefore) return false;
 
-  auto checkEnd = [&](const TfEnd& e, const SourceLocation& where) {
-    const int count = e.kind == TfEndKind::Input  ? static_cast<int>(defs.inputs.size())
+  auto checkEnd = [&](const TfEndpoint& e, const SourceLocation& where) {
+    const int count = e.kind == TfEndKind::Input  ? static_cast<int>(spec.inputs.size())
                       : e.kind == TfEndKind::Tf   ? static_cast<int>(blocks.size())
-                                                  : static_cast<int>(defs.outputs.size());
+                                                  : static_cast<int>(spec.outputs.size());
     const char* what = e.kind == TfEndKind::Input ? "input" : e.kind == TfEndKind::Tf ? "transfer function" : "output";
     if (e.index < 0 || e.index >= count) {
-      diag.error(where, tfEndText(e) + " does not exist: the system has " + plural(count, what));
+      diag.error(where, tfEndpointText(e) + " does not exist: the system has " + plural(count, what));
       return false;
     }
     if (e.kind == TfEndKind::Tf && !e.label.empty() && e.label != blocks[e.index].name) {
@@ -351,7 +349,7 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
     }
     return true;
   };
-  for (const auto& l : links) {
+  for (const auto& l : spec.links) {
     if (!checkEnd(l.from, l.where) || !checkEnd(l.to, l.where)) continue;
     try {
       if (l.from.kind == TfEndKind::Input && l.to.kind == TfEndKind::Tf)
