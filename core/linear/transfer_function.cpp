@@ -39,20 +39,25 @@ std::complex<double> TransferFunction::evaluate(std::complex<double> s) const {
   return horner(num, s) / horner(den, s);
 }
 
-StateSpace realize(const TransferFunction& tf, const std::string& name) {
-  const std::vector<double> den = trimLeadingZeros(tf.den);
-  std::vector<double> num = trimLeadingZeros(tf.num);
+std::string realizationProblem(const TransferFunction& tf, const std::string& name) {
   const std::string who = "transfer function '" + name + "'";
-  if (den.empty())
-    throw MaxqError(who + ": the denominator " + polyText(tf.den) + " is zero");
-  const int n = static_cast<int>(den.size()) - 1;
-  const int m = static_cast<int>(num.size()) - 1;
+  const int n = tf.denDegree(), m = tf.numDegree();
+  if (n < 0) return who + ": the denominator " + polyText(tf.den) + " is zero";
   if (m > n) {
     std::ostringstream os;
     os << who << " is improper: numerator degree " << m << " > denominator degree " << n
        << " (numerator " << polyText(tf.num) << ", denominator " << polyText(tf.den) << ")";
-    throw MaxqError(os.str());
+    return os.str();
   }
+  return {};
+}
+
+StateSpace realize(const TransferFunction& tf, const std::string& name) {
+  if (std::string why = realizationProblem(tf, name); !why.empty()) throw MaxqError(why);
+  const std::vector<double> den = trimLeadingZeros(tf.den);
+  std::vector<double> num = trimLeadingZeros(tf.num);
+  const int n = static_cast<int>(den.size()) - 1;
+  const int m = static_cast<int>(num.size()) - 1;
   // Normalise: monic denominator, numerator padded to n+1 coefficients.
   const double d0 = den[0];
   Eigen::VectorXd a(n + 1), b = Eigen::VectorXd::Zero(n + 1);

@@ -53,6 +53,9 @@ std::vector<double> trimLeadingZeros(const std::vector<double>& p);
 // the output "<name>.y". Throws MaxqError "transfer function '<name>': ..." when the denominator
 // is zero or the function is improper (quoting both degrees).
 StateSpace realize(const TransferFunction& tf, const std::string& name = {});
+// The message realize() would throw for `tf` ("transfer function '<name>' is improper: ..."), or
+// "" when it can be realised. Lets a caller check an edit without catching.
+std::string realizationProblem(const TransferFunction& tf, const std::string& name = {});
 
 // Evaluates C (sI - A)^-1 B + D of any state-space system at one complex frequency
 // (p x m complex matrix). Direct dense solve; meant for tests and small systems.

@@ -47,3 +47,6 @@ maxq_add_qtest(test_gui_response_dialogs SOURCES test_gui_response_dialogs.cpp L
 # The systems viewer: 6 significant digits or full precision, headers not clipped, eigenvalues
 # sorted with frequency and damping (core poleTable) (issue 12, item 10).
 maxq_add_qtest(test_gui_systems_viewer SOURCES test_gui_systems_viewer.cpp LIBS maxq_widgets LABELS gui)
+# The Transfer Functions Interconnection dialog (issue 12, item 10): signal names in the connection
+# tables, the TF coefficients editable and validated, written by Run and Update Input File.
+maxq_add_qtest(test_gui_tf_dialog SOURCES test_gui_tf_dialog.cpp LIBS maxq_widgets LABELS "gui;example")

@@ -434,8 +434,9 @@ class TestGui : public QObject {
     QVERIFY(dlg.modifyConnection(TfInterconnectionDialog::TfToOutput, 1, "TF 2", "Output 2", 0.5));
     dlg.addConnection(TfInterconnectionDialog::TfToTf, "TF 1", "TF 2", 0.0);
     const std::string text = dlg.datasetText();
-    QVERIFY(text.find("TF 2 -> Output 2, Gain : 0.5") != std::string::npos);
-    QVERIFY(text.find("TF 1 -> TF 2, Gain : 0") != std::string::npos);
+    // Added and modified rows carry the names (TF titles, Output j Name definitions).
+    QVERIFY(text.find("TF 2 {Accel} -> Output 2 {Gimbal Acceleration}, Gain : 0.5") != std::string::npos);
+    QVERIFY(text.find("TF 1 {Position} -> TF 2 {Accel}, Gain : 0") != std::string::npos);
     QVERIFY(text.find("Input 1 -> Output 3") == std::string::npos);
     QVERIFY(text.find("Input 1 -> TF 1 {Position}, Gain : 1.0") != std::string::npos);  // kept verbatim
     QVERIFY2(dlg.run(), s.diagnostics().toString().c_str());
