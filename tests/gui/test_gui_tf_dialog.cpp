@@ -293,7 +293,18 @@ class TestGuiTfDialog : public QObject {
     const QString dir = copyExample();
     QVERIFY(!dir.isEmpty());
     const QString path = QDir(dir).filePath(kInp);
+    {
+      // Text between two datasets (kept verbatim by the file's reader) must survive the update.
+      QString text = readText(path);
+      const int header = text.indexOf("SYSTEM OF TRANSFER FUNCTIONS ......\n" + kPitchFcs);
+      QVERIFY(header > 0);
+      text.insert(header, "Notes between datasets: the pitch FCS follows.\n");
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      f.write(text.toUtf8());
+    }
     const QStringList before = readText(path).split('\n');
+    QVERIFY(before.contains("Notes between datasets: the pitch FCS follows."));
     ScriptedPrompter p;
     Session s(&p);
     QVERIFY(open(s, dir));

@@ -54,6 +54,7 @@ class TestLinearDatasets : public QObject {
  private slots:
   void signalTextNameAndUnit();
   void transferFunctionDatasetDocExamplePitchFcs();
+  void transferFunctionDatasetParsedStruct();
   void transferFunctionDatasetDocExampleActuatorWithDirectPath();
   void transferFunctionDatasetSaveThroughRunContext();
   void transferFunctionDatasetMalformedLinesReportFileAndLine();
@@ -108,6 +109,92 @@ void TestLinearDatasets::transferFunctionDatasetDocExamplePitchFcs() {
                         mro.evaluate(z) * 0.002 * mnz.evaluate(z)};
     for (int k = 0; k < 3; ++k) MAXQ_VERIFY_LE(std::abs(h(0, k) - want[k]), 1e-12 * std::abs(want[k]), z << " " << k);
   }
+}
+
+// parseTransferFunctionSystem: what the lines say, as data (blocks with coefficients as written and
+// their lines, links with kinds, indices, labels and gains, the definitions), before any check
+// against the definitions; malformed lines are reported and left out, the rest is kept.
+void TestLinearDatasets::transferFunctionDatasetParsedStruct() {
+  const auto blocks = test::inpBlocks(tfDoc());
+  MAXQ_VERIFY_EQ(blocks.size(), 2u);
+  Diagnostics diag;
+  InpFile f = parseInpText(blocks[0], "fcs.Inp", diag);
+  QCOMPARE(f.datasets.size(), size_t(1));
+  TfSystemSpec spec;
+  QVERIFY2(parseTransferFunctionSystem(f.datasets[0], spec, diag), MAXQ_MSG(diag.toString()));
+  MAXQ_VERIFY_EQ(diag.toString(), "");
+  // Line numbers: header 1, title 2, comment 3, Continuous 4, TF 1 at 5.
+  MAXQ_VERIFY_EQ(spec.blocks.size(), 4u);
+  const char* names[] = {"MQHP", "MNZ_LAG", "MRO", "Integrator"};
+  const std::vector<double> nums[] = {{1.0, 0.0}, {1.0}, {400.0}, {1.0}};
+  const std::vector<double> dens[] = {{1.0, 0.2}, {0.5, 1.0}, {1.0, 28.0, 400.0}, {1.0, 0.0}};
+  for (int k = 0; k < 4; ++k) {
+    const TfSystemBlock& b = spec.blocks[size_t(k)];
+    MAXQ_VERIFY_EQ(b.name, names[k]);
+    QCOMPARE(b.tf.num, nums[k]);
+    QCOMPARE(b.tf.den, dens[k]);
+    MAXQ_VERIFY_EQ(b.where.line, 5 + 3 * k);
+    MAXQ_VERIFY_EQ(b.where.file, "fcs.Inp");
+    MAXQ_VERIFY_EQ(b.numeratorLine, 6 + 3 * k);
+    MAXQ_VERIFY_EQ(b.denominatorLine, 7 + 3 * k);
+    QVERIFY(b.complete);
+  }
+  MAXQ_VERIFY_EQ(spec.links.size(), 9u);
+  const TfSystemLink& first = spec.links[0];  // Input 2 {Pitch Rate} -> TF 1 {MQHP}, Gain : 1.0
+  QVERIFY(first.from.kind == TfEndKind::Input && first.from.index == 1 && first.from.label == "Pitch Rate");
+  QVERIFY(first.to.kind == TfEndKind::Tf && first.to.index == 0 && first.to.label == "MQHP");
+  MAXQ_VERIFY_EQ(first.gain, 1.0);
+  MAXQ_VERIFY_EQ(first.where.line, 17);
+  const TfSystemLink& fb = spec.links[5];  // TF 1 {MQHP} -> TF 3 {MRO}, Gain : -0.5
+  QVERIFY(fb.from.kind == TfEndKind::Tf && fb.from.index == 0 && fb.to.kind == TfEndKind::Tf && fb.to.index == 2);
+  MAXQ_VERIFY_EQ(fb.gain, -0.5);
+  const TfSystemLink& out = spec.links[8];  // TF 3 {MRO} -> Output 1 {Pitch Accel Demand}, Gain : 1.0
+  QVERIFY(out.from.kind == TfEndKind::Tf && out.from.index == 2 && out.to.kind == TfEndKind::Output && out.to.index == 0);
+  MAXQ_VERIFY_EQ(out.to.label, "Pitch Accel Demand");
+  MAXQ_VERIFY_EQ(spec.inputs.size(), 3u);
+  MAXQ_VERIFY_EQ(spec.inputs[1], (Signal{"Pitch Rate", "rad/sec"}));
+  MAXQ_VERIFY_EQ(spec.inputAt[1].line, 27);
+  MAXQ_VERIFY_EQ(spec.outputs.size(), 1u);
+  MAXQ_VERIFY_EQ(spec.outputs[0], (Signal{"Pitch Accel Demand", "rad/sec^2"}));
+  MAXQ_VERIFY_EQ(spec.outputAt[0].line, 29);
+
+  // Malformed lines: reported with the builder's messages, left out; the good ones are kept.
+  const std::string bad = std::string(kTfHead) +
+                          "TF 1 : A\n"                        // 4
+                          "  Numerator : 1\n"                 // 5
+                          "  Denominator : 1 x\n"             // 6
+                          "Input 1 -> TF 1, Gain : 2\n"       // 7
+                          "Output 1 -> TF 1, Gain : 1\n"      // 8
+                          "Input 1 -> TF 5 {Z}, Gain : 3\n"   // 9: index checks come later
+                          "Input 1 Name : u (rad)\n" +        // 10
+                          kEnd;
+  Diagnostics d2;
+  InpFile g = parseInpText(bad, "fcs.Inp", d2);
+  TfSystemSpec s2;
+  QVERIFY(!parseTransferFunctionSystem(g.datasets.at(0), s2, d2));
+  MAXQ_VERIFY_EQ(d2.toString(),
+                 "fcs.Inp:6: error: expected a number for value 2 of Denominator coefficients of TF 'A', highest power of s first, found 'x'\n"
+                 "fcs.Inp:8: error: the source 'Output 1' must be 'Input i' or 'TF k' (optionally followed by {label})\n");
+  MAXQ_VERIFY_EQ(s2.blocks.size(), 1u);
+  QVERIFY(!s2.blocks[0].complete);
+  MAXQ_VERIFY_EQ(s2.blocks[0].denominatorLine, 6);
+  MAXQ_VERIFY_EQ(s2.links.size(), 2u);
+  MAXQ_VERIFY_EQ(s2.links[1].to.index, 4);
+  MAXQ_VERIFY_EQ(s2.links[1].to.label, "Z");
+  MAXQ_VERIFY_EQ(s2.links[1].gain, 3.0);
+  MAXQ_VERIFY_EQ(s2.inputs.size(), 1u);
+  MAXQ_VERIFY_EQ(s2.outputs.size(), 0u);
+
+  // parseTfEndpoint / tfEndpointText.
+  auto e = parseTfEndpoint("output 3 {Gimbal Cmd}");
+  QVERIFY(e && e->kind == TfEndKind::Output && e->index == 2 && e->label == "Gimbal Cmd");
+  MAXQ_VERIFY_EQ(tfEndpointText(*e), "Output 3");
+  QVERIFY(!parseTfEndpoint("TF x"));
+  QVERIFY(!parseTfEndpoint("Input 2 {open"));
+  QVERIFY(!parseTfEndpoint("Plant 1"));
+  std::string why;
+  QVERIFY(!parseTfEndpoint("Input 99999999999999999999", &why));
+  QVERIFY(!why.empty());
 }
 
 void TestLinearDatasets::transferFunctionDatasetDocExampleActuatorWithDirectPath() {

@@ -92,6 +92,13 @@ void TestTransferFunction::errorsNameTheFunctionAndDegrees() {
             "(numerator [1 0 0], denominator [1 1])");
   MAXQ_VERIFY_EQ(errorText({{1.0}, {0.0, 0.0}}, "bad"), "error: transfer function 'bad': the denominator [0 0] is zero");
   QVERIFY(!((TransferFunction{{1.0, 0.0}, {0.0, 2.0}}).proper()));
+  // realizationProblem: the same messages without throwing, "" when realisable.
+  MAXQ_VERIFY_EQ(realizationProblem({{1.0, 0.0, 0.0}, {1.0, 1.0}}, "MRO"),
+                 "transfer function 'MRO' is improper: numerator degree 2 > denominator degree 1 "
+                 "(numerator [1 0 0], denominator [1 1])");
+  MAXQ_VERIFY_EQ(realizationProblem({{1.0}, {0.0, 0.0}}, "bad"), "transfer function 'bad': the denominator [0 0] is zero");
+  MAXQ_VERIFY_EQ(realizationProblem({{1.0, 0.0}, {0.0, 1.0, 2.0}}, "ok"), "");  // leading zeros ignored
+  MAXQ_VERIFY_EQ(realizationProblem({{}, {1.0}}), "");
 }
 
 QTEST_GUILESS_MAIN(TestTransferFunction)
