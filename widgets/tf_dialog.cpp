@@ -151,6 +151,12 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
       connect(m_tables[t], &QTableWidget::itemChanged, this, [this] { refreshNames(); });
   }
 
+  for (int t = 0; t <= TfToTf; ++t)  // open on the first connection tab that has rows
+    if (m_tables[t]->rowCount() > 0) {
+      m_tabs->setCurrentIndex(t);
+      break;
+    }
+
   v->addWidget(new QLabel(tr("Use the Tabs below to View or Modify the Transf. Function Interconnections, "
                              "Modify the Input/Output Labels, or write Notes and Comments")));
   v->addWidget(m_tabs, 1);
@@ -188,7 +194,7 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
   connect(save, &QPushButton::clicked, this, [this] { saveInSystemsFile(); });
   connect(update, &QPushButton::clicked, this, [this] { updateInputFile(); });
   connect(exitButton, &QPushButton::clicked, this, &QDialog::reject);
-  resize(900, 680);
+  resize(980, 680);
 }
 
 QString TfInterconnectionDialog::statusText() const { return m_status->text(); }

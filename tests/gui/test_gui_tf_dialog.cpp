@@ -104,6 +104,7 @@ class TestGuiTfDialog : public QObject {
     QVERIFY(ds);
     D dlg(&s, *ds);
     QVERIFY2(dlg.parseProblems().isEmpty(), qPrintable(dlg.parseProblems()));
+    QCOMPARE(dlg.tabs()->currentIndex(), int(D::InputsToTf));  // the first tab with connections
 
     // The expected cells, from the file's text.
     const QStringList lines = pitchFcsLines(readText(QDir(dir).filePath(kInp)));
