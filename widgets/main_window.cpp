@@ -922,8 +922,9 @@ bool MainWindow::timeSimulationFlow() {
   const std::string legend = QFileInfo(m_session->inpPath()).completeBaseName().toStdString();
   auto result = std::make_shared<SimResult>();
   auto overlayResult = std::make_shared<SimResult>();
+  auto figures = std::make_shared<std::vector<SimFigure>>();
   return m_session->runJob(tr("Simulation: %1").arg(dlg.title()),
-      [title, projectDir, result, overlay, overlayResult](RunContext& ctx) {
+      [title, projectDir, result, overlay, overlayResult, figures](RunContext& ctx) {
         const Dataset* ds = ctx.inp->find(kSimulationKeyword, title);
         if (!ds) {
           ctx.diag->error({}, "no SIMULATION dataset '" + title + "' in the input file");
@@ -933,7 +934,13 @@ bool MainWindow::timeSimulationFlow() {
         bool ok = runSimulation(*ds, *ctx.qdr, projectDir, "", *ctx.diag, &log, result.get());
         std::istringstream lines(log.str());
         for (std::string l; std::getline(lines, l);) ctx.logLine(l);
-        if (!ok || !overlay) return ok;
+        if (!ok) return false;
+        // The dataset's Figure / Plot Panel lines (already checked by runSimulation), else the
+        // default figures from the run's columns.
+        Diagnostics quiet;
+        parseSimulationFigures(*ds, quiet, *figures);
+        if (figures->empty()) *figures = defaultSimulationFigures(result->columns);
+        if (!overlay) return true;
         const InpFile other = readInpFile(overlay->inp, *ctx.diag);
         const QdrFile otherQdr = QdrFile::load(overlay->qdr, *ctx.diag);
         const Dataset* ods = other.find(kSimulationKeyword, overlay->title);
@@ -946,16 +953,16 @@ bool MainWindow::timeSimulationFlow() {
         ctx.logLine("overlay '" + overlay->title + "': " + std::to_string(overlayResult->t.size()) + " rows");
         return true;
       },
-      [this, result, overlayResult, overlay, title, legend](bool ok) {
+      [this, result, overlayResult, overlay, title, legend, figures](bool ok) {
         if (!ok) return;
         std::vector<plot::NamedRun> runs{{legend, result.get()}};
         if (overlay) runs.push_back({overlay->legend, overlayResult.get()});
         int opened = 0;
-        for (auto [fig, name] : {std::pair{plot::ExampleFigure::VehicleResponse, tr("vehicle response")},
-                                 std::pair{plot::ExampleFigure::Controls, tr("controls")}}) {
-          const auto groups = plot::presentPanels(plot::exampleSimulationPanels(fig), runs);
+        for (const SimFigure& fig : *figures) {
+          const auto groups = plot::presentPanels(fig.panels, runs);
           if (groups.empty()) continue;
-          openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation %1: %2").arg(name, QString::fromStdString(title)));
+          openPlot(plot::timeHistorySpec(title, runs, groups),
+                   tr("Simulation %1: %2").arg(QString::fromStdString(fig.name).toLower(), QString::fromStdString(title)));
           ++opened;
         }
         if (opened) return;

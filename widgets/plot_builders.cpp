@@ -264,18 +264,6 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
   return spec;
 }
 
-std::vector<PanelGroup> exampleSimulationPanels(ExampleFigure which) {
-  const double deg = 180.0 / std::acos(-1.0);
-  if (which == ExampleFigure::VehicleResponse)
-    return {{"Euler attitudes", "", {"phi", "theta", "psi"}, deg, true},
-            {"Body rates", "", {"p", "q", "r"}, deg, true},
-            {"Angle of attack and sideslip", "", {"alpha", "beta"}, deg, true},
-            {"Accelerometers", "", {"Nz", "Ny"}, 1.0, false}};
-  return {{"Engine 9 gimbal deflections (pitch, yaw)", "", {"dp_9", "dy_9"}, deg, true},
-          {"Engine 4 gimbal deflections (pitch, yaw)", "", {"dp_4", "dy_4"}, deg, true},
-          {"Throttles, engines 4 and 9", "", {"thr_4", "thr_9"}, 1.0, false}};
-}
-
 std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels, const std::vector<NamedRun>& runs,
                                       std::vector<std::string>* missing) {
   std::vector<PanelGroup> out;

@@ -10,6 +10,7 @@
 #include "analysis/bode.hpp"
 #include "analysis/margins.hpp"
 #include "plot_spec.hpp"
+#include "project/sim_figures.hpp"
 #include "sim/simulator.hpp"
 
 namespace maxq::plot {
@@ -46,22 +47,11 @@ struct NamedRun {
   std::string name;
   const SimResult* result = nullptr;
 };
-struct PanelGroup {
-  std::string title;    // panel title, e.g. "Attitude errors"
-  std::string yLabel;   // e.g. "(deg)"; empty = derived from the unit
-  std::vector<std::string> columns;
-  double scale = 1.0;   // display scale, e.g. 180/pi for rad -> deg
-  bool degrees = false; // the scale is 180/pi: radians shown in degrees
-};
+// The panel and figure structs are core data (project/sim_figures.hpp: a SIMULATION dataset's
+// Figure / Plot Panel lines, or defaultSimulationFigures); this library only draws them.
+using PanelGroup = maxq::PanelGroup;
 PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& runs,
                          const std::vector<PanelGroup>& panels);
-
-// The Flixan example's simulation figures on the example's signal names (docs/simulation.md §9):
-//   VehicleResponse (figure 13.1): Euler attitudes, body rates, alpha and beta (deg), Nz and Ny;
-//   Controls (figure 13.3): gimbal deflections of engine 9 (the one that fails) and of booster
-//   engine 4 (one that takes over), in deg, and the throttles of engines 4 and 9.
-enum class ExampleFigure { VehicleResponse, Controls };
-std::vector<PanelGroup> exampleSimulationPanels(ExampleFigure which);
 
 // The groups of `panels` with at least one column present in some run, each keeping only those
 // columns. `missing` (optional) receives the titles of the groups left out.

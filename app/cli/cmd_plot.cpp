@@ -2,7 +2,8 @@
 //                [--input I --output O] [--overlay FILE2.Qdr --overlay-system TITLE2]
 //                [--wmin W --wmax W --points N] [--width PX --height PX]
 // maxq-cli plot --kind time --csv RUN.csv [--legend NAME] [--overlay-csv RUN2.csv [--overlay-legend NAME2]]...
-//                [--preset vehicle|controls|all] [--panel "TITLE|Y LABEL|COL1,COL2,...[|SCALE]"]...
+//                [--inp FILE.Inp [--dataset TITLE]] [--preset FIGURE|all]
+//                [--panel "TITLE|Y LABEL|COL1,COL2,...[|SCALE]"]...
 //                [--title TEXT] --out PATH [--width PX --height PX]
 //
 // Renders one plot offscreen (no display needed) with the same adapter the workbench draws with.
@@ -11,7 +12,9 @@
 //                  as an open loop closed by u = +y (L = -G, as Frequency Control Analysis does)
 //   sigma:         singular values of the whole system
 //   time:          stacked time-history panels of the CSVs written by `simulate` (or `sim`), the
-//                  overlaid runs dashed (the Flixan example's figures 13.1 / 13.3)
+//                  overlaid runs dashed; the figures are the Figure / Plot Panel lines of the
+//                  SIMULATION dataset (--inp/--dataset, else the dataset beside the CSV whose
+//                  Output File it is), else the default figures (project/sim_figures.hpp)
 // --overlay adds the same channel of a second system (e.g. engine-out over nominal).
 // Exit 0 ok, 1 input errors, 2 usage errors (also when MaxQ was built without the GUI).
 #include <algorithm>
@@ -28,6 +31,9 @@
 #include "commands.hpp"
 #include "common/diagnostics.hpp"
 #include "common/text.hpp"
+#include "io/inp_file.hpp"
+#include "project/dataset_kinds.hpp"
+#include "project/sim_figures.hpp"
 #include "sim/run_csv.hpp"
 #include "sim/simulator.hpp"
 
@@ -47,7 +53,8 @@ const char* kPlotUsage =
     "[--input I --output O] [--negate] [--overlay FILE2.Qdr --overlay-system TITLE2] "
     "[--wmin W --wmax W --points N] [--width PX --height PX]\n"
     "       maxq-cli plot --kind time --csv RUN.csv [--legend NAME] "
-    "[--overlay-csv RUN2.csv [--overlay-legend NAME2]]... [--preset vehicle|controls|all] "
+    "[--overlay-csv RUN2.csv [--overlay-legend NAME2]]... [--inp FILE.Inp [--dataset TITLE]] "
+    "[--preset FIGURE|all] "
     "[--panel \"TITLE|Y LABEL|COL1,COL2,...[|SCALE]\"]... [--title TEXT] --out PATH "
     "[--width PX --height PX]\n";
 
@@ -64,59 +71,12 @@ bool parseSize(const std::string& widthText, const std::string& heightText, int&
 
 // ---- --kind time ----
 
-// One stacked panel: the named CSV columns (header names without the unit) times `scale`.
+// One stacked panel (core PanelGroup); preset columns that no run has are skipped, --panel ones
+// are errors.
 struct TimePanel {
-  std::string title, yLabel;  // an empty label is derived from the first column's unit
-  std::vector<std::string> columns;
-  double scale = 1.0;
-  bool degrees = false;       // scale given as "deg" (180/pi): the label's "rad" becomes "deg"
-  bool fromPreset = false;    // preset columns that no run has are skipped, --panel ones are errors
+  PanelGroup group;
+  bool fromPreset = false;
 };
-
-const double kRadToDeg = 180.0 / std::acos(-1.0);
-
-#ifdef MAXQ_HAVE_RENDER
-// The Flixan example's figures 13.1 and 13.3 (plot::exampleSimulationPanels, shared with the workbench).
-std::vector<TimePanel> presetPanels(const std::string& name) {
-  std::vector<TimePanel> out;
-  for (auto fig : {plot::ExampleFigure::VehicleResponse, plot::ExampleFigure::Controls}) {
-    if ((name == "vehicle" && fig != plot::ExampleFigure::VehicleResponse) ||
-        (name == "controls" && fig != plot::ExampleFigure::Controls))
-      continue;
-    for (const auto& g : plot::exampleSimulationPanels(fig))
-      out.push_back({g.title, g.yLabel, g.columns, g.scale, g.degrees, true});
-  }
-  return out;
-}
-#endif  // MAXQ_HAVE_RENDER
-
-// "TITLE|Y LABEL|COL1,COL2,...[|SCALE]"; SCALE is a number or "deg" (180/pi). False on bad syntax.
-bool parsePanel(const std::string& text, TimePanel& panel, std::string& why) {
-  const auto fields = splitTrimmed(text, '|');
-  if (fields.size() < 3 || fields.size() > 4) {
-    why = "expected 3 or 4 '|'-separated fields, found " + std::to_string(fields.size());
-    return false;
-  }
-  panel.title = fields[0];
-  panel.yLabel = fields[1];
-  for (const auto& c : splitTrimmed(fields[2], ',')) {
-    if (c.empty()) {
-      why = "empty column name in '" + fields[2] + "'";
-      return false;
-    }
-    panel.columns.push_back(c);
-  }
-  if (fields.size() == 4 && !fields[3].empty()) {
-    if (fields[3] == "deg") {
-      panel.scale = kRadToDeg;
-      panel.degrees = true;
-    } else if (!parseDouble(fields[3], panel.scale) || panel.scale == 0.0) {
-      why = "scale '" + fields[3] + "' is not a non-zero number or 'deg'";
-      return false;
-    }
-  }
-  return true;
-}
 
 #ifdef MAXQ_HAVE_RENDER
 struct TimeRun {
@@ -124,6 +84,50 @@ struct TimeRun {
   SimResult result;
 };
 
+// The SIMULATION dataset whose figures the plot draws: --inp FILE [--dataset TITLE], else the
+// dataset of an input file beside the CSV whose Output File is the CSV. Sets `ds` to nullptr when
+// no dataset names the CSV (the default figures are drawn then). False (diagnostics) on errors.
+bool figureDataset(const std::string& inpPath, const std::string& title, const std::string& csvPath, InpFile& inp,
+                   const Dataset*& ds, Diagnostics& diag) {
+  namespace fs = std::filesystem;
+  ds = nullptr;
+  if (!inpPath.empty()) {
+    inp = readInpFile(inpPath, diag);
+    if (diag.hasErrors()) return false;
+    const auto sims = inp.ofKeyword(kSimulationKeyword);
+    if (!title.empty()) {
+      ds = inp.find(kSimulationKeyword, title);
+    } else {
+      ds = simulationDatasetWriting(inp, fs::path(inpPath).parent_path().string(), csvPath);
+      if (!ds && sims.size() == 1) ds = sims.front();
+    }
+    if (ds) return true;
+    std::string titles;
+    for (const Dataset* d : sims) titles += (titles.empty() ? "" : ", ") + quoteForMessage(d->title);
+    diag.error({inpPath, 1}, (title.empty() ? std::string("no SIMULATION dataset writes ") + quoteForMessage(csvPath)
+                                            : "no SIMULATION dataset " + quoteForMessage(title)) +
+                                 (titles.empty() ? "; the file has none" : "; give --dataset, one of: " + titles));
+    return false;
+  }
+  // The input files beside the CSV (at most 50, in name order), the first dataset writing it.
+  std::vector<fs::path> inps;
+  std::error_code ec;
+  const fs::path dir = fs::absolute(csvPath, ec).parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && inps.size() < 50; it.increment(ec))
+    if (it->is_regular_file(ec) && endsWithIgnoreCase(it->path().filename().string(), ".inp")) inps.push_back(it->path());
+  std::sort(inps.begin(), inps.end());
+  for (const fs::path& f : inps) {
+    Diagnostics quiet;  // an unrelated broken input file beside the CSV is not this plot's error
+    InpFile candidate = readInpFile(f.string(), quiet);
+    if (quiet.hasErrors()) continue;
+    if (simulationDatasetWriting(candidate, dir.string(), csvPath)) {
+      inp = std::move(candidate);
+      ds = simulationDatasetWriting(inp, dir.string(), csvPath);
+      return true;
+    }
+  }
+  return true;
+}
 #endif  // MAXQ_HAVE_RENDER
 
 int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
@@ -134,6 +138,8 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string title = ap.value("title");
   const bool presetGiven = ap.has("preset");
   const std::string preset = ap.value("preset", "all");
+  const std::string inpPath = ap.value("inp");
+  const std::string datasetTitle = ap.value("dataset");
   const auto legends = ap.values("legend");
   const auto overlays = ap.values("overlay-csv");
   const auto overlayLegends = ap.values("overlay-legend");
@@ -147,9 +153,10 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   if (!ap.unused().empty()) return usage("unknown option " + ap.unused().front() + " for --kind time");
   if (!pos.empty()) return usage("--kind time reads --csv files, not a positional argument ('" + pos[0] + "')");
   if (csvPath.empty() || path.empty()) return usage("--kind time needs --csv RUN.csv and --out PATH");
+  if (!datasetTitle.empty() && inpPath.empty()) return usage("--dataset needs --inp FILE.Inp");
   if (!mayWriteBeside(path, err)) return 1;
   {
-    std::vector<std::string> inUse{csvPath};
+    std::vector<std::string> inUse{csvPath, inpPath};
     inUse.insert(inUse.end(), overlays.begin(), overlays.end());
     if (refuseOutput("plot", "out", path, inUse, err)) return 2;
   }
@@ -157,28 +164,21 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   if (!overlayLegends.empty() && overlayLegends.size() != overlays.size())
     return usage("give one --overlay-legend per --overlay-csv (" + std::to_string(overlays.size()) + " overlays, " +
                  std::to_string(overlayLegends.size()) + " legends)");
-  if (preset != "vehicle" && preset != "controls" && preset != "all")
-    return usage("--preset must be vehicle, controls or all, not '" + preset + "'");
-  std::vector<TimePanel> panels;
-#ifdef MAXQ_HAVE_RENDER
-  if (presetGiven || panelTexts.empty()) panels = presetPanels(preset);
-#else
-  (void)presetGiven;  // the presets live in the plot library
-#endif
+  if (preset.empty()) return usage("--preset needs a figure name or 'all'");
+  std::vector<TimePanel> explicitPanels;
   for (const auto& text : panelTexts) {
     TimePanel p;
     std::string why;
-    if (!parsePanel(text, p, why))
+    if (!parsePanelText(text, p.group, why))
       return usage("--panel '" + text + "': " + why + "; expected \"TITLE|Y LABEL|COL1,COL2,...[|SCALE]\"");
-    panels.push_back(std::move(p));
+    explicitPanels.push_back(std::move(p));
   }
-  int width = 0, height = 0;
-  // Default height: 200 px per panel and 100 for the title, at least 700.
-  const std::string autoHeight = std::to_string(std::max<size_t>(700, 100 + 200 * panels.size()));
-  if (!parseSize(widthText, heightText.empty() ? autoHeight : heightText, width, height, err)) return 2;
 #ifndef MAXQ_HAVE_RENDER
   (void)out;
   (void)title;
+  (void)presetGiven;
+  (void)widthText;
+  (void)heightText;
   err << "maxq-cli plot: this maxq-cli was built without the plot library (MAXQ_BUILD_GUI=OFF)\n";
   return 2;
 #else
@@ -199,22 +199,60 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
+  // The figures: the SIMULATION dataset's Figure / Plot Panel lines, else the default figures
+  // from the runs' columns (no engine numbers); --preset NAME picks one, all of them by default.
+  std::vector<TimePanel> panels;
+  if (presetGiven || panelTexts.empty()) {
+    InpFile inp;
+    const Dataset* ds = nullptr;
+    std::vector<SimFigure> figures;
+    if (!figureDataset(inpPath, datasetTitle, csvPath, inp, ds, diag) ||
+        (ds && !parseSimulationFigures(*ds, diag, figures))) {
+      diag.print(err);
+      return 1;
+    }
+    if (figures.empty()) {
+      std::vector<Signal> all;
+      for (const auto& r : runs)
+        for (const Signal& s : r.result.columns)
+          if (findSignal(all, s.name) < 0) all.push_back(s);
+      figures = defaultSimulationFigures(all);
+    }
+    std::vector<const SimFigure*> chosen;
+    if (preset == "all") {
+      for (const SimFigure& f : figures) chosen.push_back(&f);
+    } else {
+      std::string why;
+      const SimFigure* f = findFigure(figures, preset, &why);
+      if (!f)
+        return usage("--preset: " + why +
+                     (ds ? " (SIMULATION dataset " + quoteForMessage(ds->title) + ")" : std::string(" (default figures)")));
+      chosen.push_back(f);
+    }
+    for (const SimFigure* f : chosen)
+      for (const PanelGroup& g : f->panels) panels.push_back({g, true});
+  }
+  panels.insert(panels.end(), explicitPanels.begin(), explicitPanels.end());
+  int width = 0, height = 0;
+  // Default height: 200 px per panel and 100 for the title, at least 700.
+  const std::string autoHeight = std::to_string(std::max<size_t>(700, 100 + 200 * panels.size()));
+  if (!parseSize(widthText, heightText.empty() ? autoHeight : heightText, width, height, err)) return 2;
   // Columns: a --panel column that no run has is an error; preset columns are skipped, and a
   // preset panel with none of its columns is left out.
   auto inAnyRun = [&](const std::string& c) {
     return std::any_of(runs.begin(), runs.end(), [&](const TimeRun& r) { return findSignal(r.result.columns, c) >= 0; });
   };
-  std::vector<TimePanel> drawn;
+  std::vector<PanelGroup> drawn;
   std::vector<std::string> leftOut;  // preset panels without any of their columns
   for (const auto& p : panels) {
-    TimePanel kept = p;
+    PanelGroup kept = p.group;
     kept.columns.clear();
-    for (const auto& c : p.columns) {
+    for (const auto& c : p.group.columns) {
       if (inAnyRun(c)) {
         kept.columns.push_back(c);
         for (const auto& r : runs)
           if (!p.fromPreset && findSignal(r.result.columns, c) < 0)
-            diag.note({r.path, 1}, "column '" + c + "' of panel '" + p.title + "' is not in this file; drawn for the other runs");
+            diag.note({r.path, 1}, "column '" + c + "' of panel '" + p.group.title + "' is not in this file; drawn for the other runs");
         continue;
       }
       if (p.fromPreset) continue;
@@ -223,16 +261,16 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
       std::string also;
       for (size_t i = 1; i < runs.size(); ++i) also += (also.empty() ? " (nor in " : ", ") + runs[i].path;
       if (!also.empty()) also += ")";
-      diag.error({runs[0].path, 1}, "no column '" + c + "' for panel '" + p.title + "'" + also + "; the columns are: " + have);
+      diag.error({runs[0].path, 1}, "no column '" + c + "' for panel '" + p.group.title + "'" + also + "; the columns are: " + have);
     }
     if (kept.columns.empty()) {
-      if (p.fromPreset) leftOut.push_back(p.title);
+      if (p.fromPreset) leftOut.push_back(p.group.title);
       continue;
     }
     drawn.push_back(std::move(kept));
   }
   if (!diag.hasErrors() && drawn.empty())
-    diag.error({runs[0].path, 1}, "none of the columns of the '" + preset + "' panels is in the CSV files; name columns with --panel");
+    diag.error({runs[0].path, 1}, "none of the columns of the '" + preset + "' figure panels is in the CSV files; name columns with --panel");
   else
     for (const auto& t : leftOut) diag.note({}, "panel '" + t + "' left out: none of its columns is in the CSV files");
   diag.print(err);
@@ -240,14 +278,12 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
 
   std::vector<plot::NamedRun> named;
   for (const auto& r : runs) named.push_back({r.legend, &r.result});
-  std::vector<plot::PanelGroup> groups;
-  for (const auto& p : drawn) groups.push_back({p.title, p.yLabel, p.columns, p.scale, p.degrees});
   std::string figureTitle = title;
   if (figureTitle.empty()) {
     figureTitle = "Time histories: " + runs[0].legend;
     for (size_t i = 1; i < runs.size(); ++i) figureTitle += (i == 1 ? " vs " : ", ") + runs[i].legend;
   }
-  plot::PlotSpec spec = plot::timeHistorySpec(figureTitle, named, groups);
+  plot::PlotSpec spec = plot::timeHistorySpec(figureTitle, named, drawn);
   int curves = 0;
   for (const auto& panel : spec.panels) curves += static_cast<int>(panel.curves.size());
   std::string error;

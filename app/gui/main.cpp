@@ -16,9 +16,10 @@
 //   nichols:    --system TITLE [--overlay FILE.Qdr --overlay-system TITLE] (legends: the titles)
 //               [--axis N] (0 roll, 1 pitch, 2 yaw: the tab shown)
 //   simulation: --system TITLE (a step into its first input), or
-//               --dataset TITLE: the current input file's SIMULATION dataset run by the core
-//               simulator, [--compare-inp NAME --compare-dataset TITLE] overlaid (dashed; that
-//               input file's dataset against its own systems file NAME.Qdr)
+//               --dataset TITLE: the Time Simulation flow on the current input file's SIMULATION
+//               dataset, [--compare-inp NAME --compare-dataset TITLE] overlaid (dashed; that
+//               input file's dataset against its own systems file NAME.Qdr), [--figure NAME]
+//               the figure tab shown (the dataset's Figure lines; default the first)
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -27,65 +28,48 @@
 #include <QIcon>
 #include <QTabWidget>
 #include <QTimer>
-#include <cmath>
-#include <filesystem>
-#include <memory>
 
 #include "analysis_panes.hpp"
 #include "common/version.hpp"
 #include "dialogs.hpp"
+#include "io/inp_file.hpp"
 #include "main_window.hpp"
-#include "plot_builders.hpp"
-#include "project/sim_processor.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
 
 namespace {
 
-// The simulation scene from SIMULATION datasets: runs (on the Session's worker) the current input
-// file's dataset `title` and optionally `compareTitle` of input file `compareInp` (against its own
-// systems file), then opens stacked panels of the Flixan example's quantities with the runs overlaid.
-void simulationDatasetScene(maxq::gui::MainWindow& w, const QString& title, const QString& compareInp,
-                            const QString& compareTitle) {
-  using namespace maxq;
-  auto runs = std::make_shared<std::vector<std::pair<std::string, SimResult>>>();
-  const std::string dir = w.session()->projectDir().toStdString();
-  const std::string t1 = title.toStdString();
-  const std::string inp2 = compareInp.isEmpty() ? "" : QDir(w.session()->projectDir()).filePath(compareInp).toStdString();
-  const std::string t2 = compareTitle.toStdString();
-  w.session()->runJob("Simulation scene", [runs, dir, t1, inp2, t2](RunContext& ctx) {
-        auto run = [&](const InpFile& inp, const QdrFile& qdr, const std::string& t, const std::string& legend) {
-          for (const Dataset* ds : inp.ofKeyword(kSimulationKeyword))
-            if (ds->title == t) {
-              SimResult r;
-              const std::string csv = (std::filesystem::temp_directory_path() / "maxq_scene_sim.csv").string();
-              if (!runSimulation(*ds, qdr, dir, csv, *ctx.diag, nullptr, &r)) return false;
-              runs->push_back({legend, std::move(r)});
-              return true;
-            }
-          ctx.diag->error({}, "no SIMULATION dataset '" + t + "'");
-          return false;
-        };
-        if (!run(*ctx.inp, *ctx.qdr, t1, "engine 9 out")) return false;
-        if (inp2.empty()) return true;
-        InpFile other = readInpFile(inp2, *ctx.diag);
-        const std::string qdr2 = std::filesystem::path(inp2).replace_extension(".Qdr").string();
-        const QdrFile q2 = QdrFile::load(qdr2, *ctx.diag);
-        if (ctx.diag->hasErrors()) return false;
-        return run(other, q2, t2, "nominal");
-      },
-      [&w, runs, title](bool ok) {
-        if (!ok || runs->empty()) return;
-        const double deg = 180.0 / std::acos(-1.0);
-        const std::vector<plot::PanelGroup> groups = {
-            {"Attitude", "(deg)", {"phi", "theta", "psi"}, deg},
-            {"Angle of attack and sideslip", "(deg)", {"alpha", "beta"}, deg},
-            {"Engine 9 gimbal deflections", "(deg)", {"dp_9", "dy_9"}, deg},
-            {"Engine 9 throttle", "(dT/T)", {"thr_9"}, 1.0}};
-        std::vector<plot::NamedRun> named;
-        for (const auto& [legend, r] : *runs) named.push_back({legend, &r});
-        w.openPlot(plot::timeHistorySpec(title.toStdString(), named, groups), QString("Simulation: %1").arg(title));
-      });
+// The simulation scene from SIMULATION datasets: the Time Simulation menu flow driven by the
+// scripted prompter. The current input file's dataset `title` is run, optionally with dataset
+// `compareTitle` of input file `compareInp` overlaid (dashed; against its own systems file); the
+// legends are the input files' names and the figures are the dataset's Figure / Plot Panel lines
+// (or the default figures). The tab of figure `figure` (a name or its start; empty: the first
+// figure) is shown.
+void simulationDatasetScene(maxq::gui::MainWindow& w, maxq::gui::ScriptedPrompter& scripted, const QString& title,
+                            const QString& compareInp, const QString& compareTitle, const QString& figure) {
+  using namespace maxq::gui;
+  w.setDialogHook([title](QDialog* d) {
+    if (auto* ds = qobject_cast<DatasetSelectDialog*>(d))
+      return ds->selectTitle(title) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+    return int(QDialog::Accepted);  // the file selection as it is (--inp)
+  });
+  scripted.expectYesNo(!compareInp.isEmpty());
+  if (!compareInp.isEmpty()) {
+    scripted.expectFile(QDir(w.session()->projectDir()).filePath(compareInp));
+    scripted.expectChoice(compareTitle);
+    scripted.expectText(QFileInfo(compareInp).completeBaseName());
+  }
+  const int before = w.tabs()->count();
+  QObject::connect(w.session(), &Session::runFinished, &w, [&w, before, figure] {
+    QTabWidget* tabs = w.tabs();
+    for (int i = before; i < tabs->count(); ++i)
+      if (figure.isEmpty() || tabs->tabText(i).startsWith("Simulation " + figure.toLower(), Qt::CaseInsensitive)) {
+        tabs->setCurrentIndex(i);
+        return;
+      }
+  }, Qt::QueuedConnection);
+  w.timeSimulationFlow();
+  w.setDialogHook({});
 }
 
 }  // namespace
@@ -114,8 +98,9 @@ int main(int argc, char** argv) {
   QCommandLineOption dataset("dataset", "Simulation scene: SIMULATION dataset of the input file.", "title");
   QCommandLineOption compareInp("compare-inp", "Simulation scene: input file of the compared run.", "name");
   QCommandLineOption compareDataset("compare-dataset", "Simulation scene: SIMULATION dataset compared.", "title");
+  QCommandLineOption figure("figure", "Simulation scene: the figure shown (name or its start; default the first).", "name");
   cli.addOptions({project, scene, quitAfter, system, runBatch, inp, overlay, overlaySystem, overlayName, axis, dataset,
-                  compareInp, compareDataset});
+                  compareInp, compareDataset, figure});
   cli.process(app);
 
   maxq::gui::ScriptedPrompter scripted;
@@ -181,7 +166,8 @@ int main(int argc, char** argv) {
         }, Qt::QueuedConnection);
         w.frequencyAnalysisFlow();
       } else if (name == "simulation" && cli.isSet(dataset)) {
-        simulationDatasetScene(w, cli.value(dataset), cli.value(compareInp), cli.value(compareDataset));
+        simulationDatasetScene(w, scripted, cli.value(dataset), cli.value(compareInp), cli.value(compareDataset),
+                               cli.value(figure));
       } else if (name == "simulation") {
         const maxq::StateSpace* s = w.session()->qdr().findSystem(title.toStdString());
         if (!s) return;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "project/sim_figures.hpp"
 #include "sim/input_table.hpp"
 
 namespace maxq {
@@ -84,6 +85,7 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
       diag.error(at, "expected 'label : values', found '" + trimCopy(l.text) + "'");
       continue;
     }
+    if (isFigureLineLabel(l.label)) continue;  // Figure / Plot Panel: parseSimulationFigures below
     LineParser p(ds, l, diag);
     const std::string label = lowerCopy(l.label);
     const auto& f = p.fields();
@@ -214,9 +216,10 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
     } else {
       diag.error(at, "unknown line '" + l.label +
                          "' (known: Phase, Limit, Input <kind>, Duration, Output Interval, Output File, Record, "
-                         "Initial State, Method, Relative Tolerance, Absolute Tolerance)");
+                         "Initial State, Method, Relative Tolerance, Absolute Tolerance, Figure, Plot Panel)");
     }
   }
+  parseSimulationFigures(ds, diag, spec.figures);
   if (haveDuration && haveInterval) {
     const double dt = spec.options.outputInterval, rows = spec.scenario.tEnd / dt + 1;
     if (!(dt > 0))
@@ -284,6 +287,8 @@ bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& poli
     diag.error(ds.titleWhere, "simulation '" + ds.title + "': " + e.message());
     return false;
   }
+  // The figures' columns exist only now: each unknown one is an error at its Plot Panel line.
+  if (!checkFigureColumns(spec.figures, r.columns, diag)) return false;
   if (!writeFileAtomically(path, simResultCsv(r), diag, FileDurability::Regenerable)) return false;
   if (log) {
     *log << "Simulation: " << ds.title << ": " << r.t.size() << " rows x " << r.columns.size() << " signals, "

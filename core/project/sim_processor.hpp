@@ -13,9 +13,13 @@
 //   Output Interval (sec)                      : 0.005
 //   Record (signals)                           : phi , theta , psi
 //   Output File                                : eng_out.csv
+//   Figure                                     : Attitudes
+//   Plot Panel                                 : Pitch and yaw | | theta, psi | deg
 //   -----
 //
 // Values are comma separated (names may contain blanks). Every problem is reported at its line.
+// Figure and Plot Panel lines (project/sim_figures.hpp) name the figures the front ends draw; a
+// figure column that is not an output of the run is an error of runSimulation at its line.
 #pragma once
 
 #include <ostream>
@@ -26,6 +30,7 @@
 #include "io/inp_file.hpp"
 #include "io/qdr_file.hpp"
 #include "project/run_context.hpp"
+#include "project/sim_figures.hpp"
 #include "sim/simulator.hpp"
 
 namespace maxq {
@@ -36,6 +41,7 @@ struct SimulationSpec {
   SimOptions options;
   std::string outputFile;  // as written in the dataset (relative to the project folder)
   SourceLocation outputWhere;  // its line
+  std::vector<SimFigure> figures;  // its Figure / Plot Panel lines (project/sim_figures.hpp)
 };
 
 // Parses the dataset against the systems in `qdr`; tables named by "Input Table" lines are read
