@@ -47,3 +47,6 @@ maxq_add_qtest(test_gui_response_dialogs SOURCES test_gui_response_dialogs.cpp L
 # The systems viewer: 6 significant digits or full precision, headers not clipped, eigenvalues
 # sorted with frequency and damping (core poleTable) (issue 12, item 10).
 maxq_add_qtest(test_gui_systems_viewer SOURCES test_gui_systems_viewer.cpp LIBS maxq_widgets LABELS gui)
+# Simulation figures from the SIMULATION dataset (issue 16 item 7): a second vehicle (engines 2
+# and 7) gets its own panels in `maxq-cli plot --kind time` and in the Time Simulation flow.
+maxq_add_qtest(test_gui_sim_figures SOURCES test_gui_sim_figures.cpp LIBS maxq_widgets maxq_cli_lib LABELS gui)
