@@ -5,7 +5,8 @@
 # and built there by `maxq-cli batch` (nominal first: the engine-out file imports its fcs.m and
 # closedloop_sim.m): the main window, the file selection dialog, the pitch Nichols chart of
 # "Open-Loop System" with "Open-Loop System, Engine-9 Out" overlaid, and the engine-9 failure
-# simulation (SIMULATION dataset run by the core simulator) overlaid on the nominal one.
+# simulation (the Time Simulation flow on the SIMULATION dataset, its "Controls" figure) overlaid on
+# the nominal one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${1:-${MAXQ_BUILD_DIR:-build}}
@@ -42,4 +43,5 @@ shot nichols "$OUT/nichols_pane.png" ${NICHOLS_SETTLE:-20} "${NOMINAL[@]}" --sys
   --overlay Eng-Out-RLB.Qdr --overlay-system "Open-Loop System, Engine-9 Out" --axis 1
 shot simulation "$OUT/simulation_pane.png" ${SIM_SETTLE:-30} --project "$EX" --inp Eng-Out-RLB.Inp \
   --dataset "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg" \
-  --compare-inp Multi-Eng-RLB.Inp --compare-dataset "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"
+  --compare-inp Multi-Eng-RLB.Inp --compare-dataset "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg" \
+  --figure Controls
