@@ -17,7 +17,8 @@ EX=data/examples/multi-engine-rlb
 QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$BUILD_DIR"/bin/maxq-cli analyze "$EX" --out "$EX"/analysis
 # The Flixan example's simulation figures 13.1 (vehicle response) and 13.3 (gimbals, throttles): engine 9
 # failing at 8 s with the nominal run overlaid, rendered offscreen next to the report (only when
-# built with the GUI libraries, like the report's plots).
+# built with the GUI libraries, like the report's plots). The figures are the "Vehicle response"
+# and "Controls" Figure lines of the SIMULATION dataset whose Output File is sim_engine_out.csv.
 sim_figure() {  # sim_figure OUT.png PRESET
   QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} "$BUILD_DIR"/bin/maxq-cli plot --kind time \
     --csv "$EX"/sim_engine_out.csv --legend "engine 9 out" \
