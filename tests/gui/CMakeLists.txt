@@ -50,3 +50,6 @@ maxq_add_qtest(test_gui_systems_viewer SOURCES test_gui_systems_viewer.cpp LIBS 
 # The Transfer Functions Interconnection dialog (issue 12, item 10): signal names in the connection
 # tables, the TF coefficients editable and validated, written by Run and Update Input File.
 maxq_add_qtest(test_gui_tf_dialog SOURCES test_gui_tf_dialog.cpp LIBS maxq_widgets LABELS "gui;example")
+# Simulation figures from the SIMULATION dataset (issue 16 item 7): a second vehicle (engines 2
+# and 7) gets its own panels in `maxq-cli plot --kind time` and in the Time Simulation flow.
+maxq_add_qtest(test_gui_sim_figures SOURCES test_gui_sim_figures.cpp LIBS maxq_widgets maxq_cli_lib LABELS gui)
