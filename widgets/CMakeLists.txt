@@ -1,4 +1,4 @@
-# The widget layer, in four targets:
+# The widget layer, in four targets (the Qt-free part in widgets/plot/):
 #   maxq_plotspec       - PlotSpec (plain data) and the builders that turn core results into
 #                         specs (Nichols, Bode, sigma, time histories, sweeps). No Qt: built even with
 #                         MAXQ_BUILD_GUI=OFF, used by the CLI.
@@ -9,10 +9,13 @@
 # qcustomplot.h is included only by plot_adapter.cpp and plot_pane.cpp (about 10 s per TU).
 set(MAXQ_RENDER_ABI "${PROJECT_VERSION}-${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}"
     CACHE INTERNAL "ABI tag shared by maxq-cli and its render plugin")
+# widgets/plot/ holds the Qt-free headers and sources: PlotSpec, its builders and the render
+# interface (render_plot.hpp); included as "plot/plot_spec.hpp" etc.
+set(_plot ${CMAKE_CURRENT_SOURCE_DIR}/plot)
 add_library(maxq_plotspec STATIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.hpp)
+  ${_plot}/plot_spec.cpp ${_plot}/plot_spec.hpp
+  ${_plot}/plot_builders.cpp ${_plot}/plot_builders.hpp
+  ${_plot}/sweep_plots.cpp ${_plot}/sweep_plots.hpp)
 target_include_directories(maxq_plotspec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxq_plotspec PUBLIC maxq_analysis maxq_sim maxq_project)
 target_compile_options(maxq_plotspec PRIVATE ${MAXQ_WARNINGS})
@@ -24,7 +27,7 @@ endif()
 
 set(_render_src
   ${CMAKE_CURRENT_SOURCE_DIR}/plot_adapter.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_adapter.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/render_plot.hpp)
+  ${_plot}/render_plot.hpp)
 add_library(maxq_render STATIC ${_render_src})
 target_include_directories(maxq_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxq_render PUBLIC maxq_plotspec Qt6::Widgets Qt6::PrintSupport Qt6::Svg
@@ -44,10 +47,7 @@ set_target_properties(maxq_render_plugin PROPERTIES PREFIX "" CXX_VISIBILITY_PRE
 install(TARGETS maxq_render_plugin LIBRARY DESTINATION lib/maxq/plugins)
 
 file(GLOB _w_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-list(REMOVE_ITEM _w_src ${_render_src} ${CMAKE_CURRENT_SOURCE_DIR}/render_plugin.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_spec.hpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot_builders.hpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sweep_plots.hpp)
+list(REMOVE_ITEM _w_src ${_render_src} ${CMAKE_CURRENT_SOURCE_DIR}/render_plugin.cpp)
 add_library(maxq_widgets STATIC ${_w_src} ${CMAKE_SOURCE_DIR}/resources/maxq.qrc)
 target_include_directories(maxq_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxq_widgets PUBLIC maxq_core maxq_render Qt6::Widgets Qt6::PrintSupport

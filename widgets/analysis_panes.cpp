@@ -8,7 +8,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "plot_builders.hpp"
+#include "plot/plot_builders.hpp"
 #include "plot_pane.hpp"
 
 namespace maxq::gui {

@@ -30,7 +30,7 @@
 #include "first_start.hpp"
 #include "io/matlab.hpp"
 #include "plot_pane.hpp"
-#include "plot_builders.hpp"
+#include "plot/plot_builders.hpp"
 #include "project/batch.hpp"
 #include "project/dataset_kinds.hpp"
 #include "project/flex_selection.hpp"

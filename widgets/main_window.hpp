@@ -11,7 +11,7 @@
 #include <functional>
 #include <memory>
 
-#include "plot_spec.hpp"
+#include "plot/plot_spec.hpp"
 #include "response_dialogs.hpp"
 
 class QDialog;

@@ -10,7 +10,7 @@
 #include <memory>
 #include <qcustomplot.h>
 
-#include "render_plot.hpp"
+#include "plot/render_plot.hpp"
 
 namespace maxq::plot {
 

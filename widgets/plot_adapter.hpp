@@ -6,7 +6,7 @@
 #include <QString>
 #include <vector>
 
-#include "plot_spec.hpp"
+#include "plot/plot_spec.hpp"
 
 class QCustomPlot;
 

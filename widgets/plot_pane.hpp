@@ -8,7 +8,7 @@
 #include <string>
 
 #include "plot_adapter.hpp"
-#include "plot_spec.hpp"
+#include "plot/plot_spec.hpp"
 
 class QCustomPlot;
 class QLabel;

@@ -6,7 +6,7 @@
 // from one tree, and maxq_render_abi() lets the loader refuse a plugin of another build.
 #include <string>
 
-#include "render_plot.hpp"
+#include "plot/render_plot.hpp"
 
 extern "C" {
 

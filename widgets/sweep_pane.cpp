@@ -16,7 +16,7 @@
 #include "io/qdr_file.hpp"
 #include "plot_pane.hpp"
 #include "prompter.hpp"
-#include "sweep_plots.hpp"
+#include "plot/sweep_plots.hpp"
 
 namespace maxq::gui {
 

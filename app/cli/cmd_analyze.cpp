@@ -26,7 +26,7 @@
 #include "project/loop_analysis.hpp"
 
 #ifdef MAXQ_HAVE_RENDER
-#include "plot_builders.hpp"
+#include "plot/plot_builders.hpp"
 #include "render_client.hpp"
 #endif
 

@@ -39,7 +39,7 @@
 
 #ifdef MAXQ_HAVE_RENDER
 #include "analysis/bode.hpp"
-#include "plot_builders.hpp"
+#include "plot/plot_builders.hpp"
 #include "render_client.hpp"
 #endif
 

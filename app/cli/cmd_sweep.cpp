@@ -19,7 +19,7 @@
 
 #ifdef MAXQ_HAVE_RENDER
 #include "render_client.hpp"
-#include "sweep_plots.hpp"
+#include "plot/sweep_plots.hpp"
 #endif
 
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 
 #include <string>
 
-#include "plot_spec.hpp"
+#include "plot/plot_spec.hpp"
 
 namespace maxq::cli {
 

@@ -20,14 +20,15 @@ namespace fs = std::filesystem;
 using namespace maxq;
 
 namespace {
-std::vector<fs::path> coreSources() {
+std::vector<fs::path> sourcesUnder(const char* folder) {
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(MAXQ_SOURCE_DIR) / "core")) {
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(MAXQ_SOURCE_DIR) / folder)) {
     const auto ext = e.path().extension();
     if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".in")) files.push_back(e.path());
   }
   return files;
 }
+std::vector<fs::path> coreSources() { return sourcesUnder("core"); }
 
 std::string hint(const std::string& option) { return option == "overwrite" ? "say yes to replace it" : ""; }
 }  // namespace
@@ -35,10 +36,15 @@ std::string hint(const std::string& option) { return option == "overwrite" ? "sa
 class TestCoreHygiene : public QObject {
   Q_OBJECT
  private slots:
+  // The core, and widgets/plot/ (PlotSpec, its builders, the render interface: built without the
+  // GUI, used by the command line), include no Qt header.
   void coreIncludesNoQt() {
     const std::regex qtInclude("^\\s*#\\s*include\\s*[<\"](Q[A-Za-z]|Qt)");
-    const auto files = coreSources();
+    auto files = coreSources();
     QVERIFY2(files.size() > 50, "the core's sources were not found");
+    const auto plot = sourcesUnder("widgets/plot");
+    QVERIFY2(plot.size() >= 7, "widgets/plot/ was not found");
+    files.insert(files.end(), plot.begin(), plot.end());
     std::string found;
     for (const auto& f : files) {
       std::ifstream in(f);

@@ -53,7 +53,7 @@
 #include "editors.hpp"
 #include "linear/state_space.hpp"
 #include "main_window.hpp"
-#include "plot_builders.hpp"
+#include "plot/plot_builders.hpp"
 #include "plot_pane.hpp"
 #include "sim/simulator.hpp"
 #include <qcustomplot.h>
