@@ -309,234 +309,262 @@ double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& 
   return tau;
 }
 
-}  // namespace
+// The exact stepper in the phase loop: the input generators and saturation modes of the current
+// phase, the state xi in the block-diagonal coordinates of the current mode, gh of the inputs.
+class ExactDriver final : public PhaseDriver {
+ public:
+  explicit ExactDriver(LoopContext& c)
+      : m_c(c), m_nrec(static_cast<int>(c.p.record.size())), m_exo(std::make_unique<Exo>(*c.pm)),
+        m_mode(static_cast<size_t>(c.pm->nl()), 0), m_row(m_nrec) {
+    m_md = &modeFor();
+  }
 
-void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res) {
-  const int nrec = static_cast<int>(p.record.size());
-  RowSink sink(nrec, p.mergeTol, p.grid);
-  LimitLog log(res, opt.integrator.maxEvents);
-  const double tEnd = sc.tEnd;
-  size_t phaseIdx = 0;
-  const PhaseModel* pm = &p.models[0];
-  auto exo = std::make_unique<Exo>(*pm);
-  std::map<std::vector<int>, Mode> cache;
-  std::vector<int> mode(static_cast<size_t>(pm->nl()), 0);
-  auto modeFor = [&]() -> Mode& {
-    auto it = cache.find(mode);
-    if (it == cache.end()) it = cache.emplace(mode, makeMode(*pm, *exo, mode)).first;
-    return it->second;
-  };
-  Mode* md = &modeFor();
+  void restart(double t, const Eigen::VectorXd& x, Restart, bool row) override {
+    m_gh = m_exo->state(t);  // right-continuous: the input just after the breakpoint
+    settle(t, x, m_gh);
+    m_xi = m_md->Vinv * x;
+    if (row) recordPoint(t, m_xi, m_gh);
+  }
 
-  auto stepFor = [&](double h, bool keep) -> const StepMap* {
-    for (const auto& s : md->steps)
-      if (std::abs(s.h - h) <= 1e-10 * h) return &s;
-    if (!keep || md->steps.size() >= kMaxCachedSteps) return nullptr;
-    md->steps.push_back(computeStep(*md, *exo, h));
-    return &md->steps.back();
-  };
-  Eigen::VectorXd row(nrec);
-  auto recordPoint = [&](double t, const Eigen::VectorXd& xi, const Eigen::VectorXd& gh) {
-    if (nrec) row.noalias() = md->Yx * xi + md->Yg * gh;
-    sink.add(t, row.data());
-  };
-  // Modes at a restart (not at a located crossing): outside a limit -> saturated there; at a
-  // limit -> by the direction z moves under the current modes.
-  auto settle = [&](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& gh) {
-    const Point pt = pointAt(*md, md->Vinv * x, gh);
-    bool changed = false;
-    for (int k = 0; k < pm->nl(); ++k) {
-      const int m = mode[static_cast<size_t>(k)];
-      const int nm = restartMode(pt.z(k), pt.zd(k), pm->lower(k), pm->upper(k), m);
-      if (nm != m) {
-        log.change(*pm, k, m, nm, t);
-        mode[static_cast<size_t>(k)] = nm;
-        changed = true;
-      }
-    }
-    if (changed) md = &modeFor();
-  };
-
-  double t = p.t0;
-  Eigen::VectorXd x = initialState(sc, *pm);
-  Eigen::VectorXd gh = exo->state(t);
-  settle(t, x, gh);
-  Eigen::VectorXd xi = md->Vinv * x;
-  if (sink.isGrid(t) || opt.eventRows) recordPoint(t, xi, gh);
-
-  const auto& grid = p.grid;
-  const double mt = p.mergeTol;
-  const double maxStep = opt.integrator.maxStep;
-  size_t gi = 0, bi = 0;
-  Eigen::MatrixXd Gh, Fc, Xc, Zc, Zd, Yc;
-  std::vector<double> targets;
-  while (t < tEnd) {
-    while (bi < p.brk.size() && p.brk[bi] <= t + p.tolT) ++bi;
-    const double tStop = bi < p.brk.size() ? p.brk[bi] : tEnd;
-    ++res.stats.restarts;
+  void segment(double& t, double tStop) override {
+    ++m_c.res.stats.restarts;
     while (t < tStop) {
-      // The next steps: grid times up to the segment end, then the segment end.
-      while (gi < grid.size() && grid[gi] <= t + mt) ++gi;
-      targets.clear();
-      double prev = t;
-      auto push = [&](double tt) {  // with substeps when the gap exceeds maxStep
-        if (maxStep > 0 && tt - prev > maxStep * (1 + 1e-12)) {
-          const double m = std::ceil((tt - prev) / maxStep);
-          for (double i = 1; i < m; ++i) targets.push_back(prev + (tt - prev) * (i / m));
-        }
-        targets.push_back(tt);
-        prev = tt;
-      };
-      for (size_t g = gi; g < grid.size() && grid[g] < tStop - mt && targets.size() < kChunk; ++g) push(grid[g]);
-      if (targets.size() < kChunk) push(tStop);
-      const double h = targets[0] - t;
-      int c = 1;  // steps of the same length h
-      while (c < static_cast<int>(targets.size()) &&
-             std::abs((targets[c] - targets[c - 1]) - h) <= 1e-10 * h)
-        ++c;
+      const int c = planChunk(t, tStop);
+      const double h = m_targets[0] - t;
       const StepMap* sp = stepFor(h, c > 1);
       StepMap tmp;
       if (!sp) {
-        tmp = computeStep(*md, *exo, h);
+        tmp = computeStep(*m_md, *m_exo, h);
         sp = &tmp;
       }
-      const int n = static_cast<int>(xi.size());
-      Gh.resize(exo->ne1, c + 1);
-      Gh.col(0) = gh;
-      for (int j = 0; j < c; ++j) Gh.col(j + 1).noalias() = sp->PhiG * Gh.col(j);
-      Fc.noalias() = sp->Gam * Gh.leftCols(c);
-      Xc.resize(n, c + 1);
-      Xc.col(0) = xi;
-      for (int j = 0; j < c; ++j) stepBlocks(*md, *sp, Xc.col(j).data(), Fc.col(j).data(), Xc.col(j + 1).data());
-      int jv = c;        // first step in which a limit is crossed
-      double tauV = h;   // where the crossing is known to have happened (step end or a peak)
+      stepChunk(*sp, c);
+      double tauV = h;  // where the crossing is known to have happened (step end or a peak)
       Point peV;
-      if (pm->nl()) {
-        Zc.noalias() = md->Zx * Xc;
-        Zc.noalias() += md->Zg * Gh;
-        Zd.noalias() = md->ZdX * Xc;
-        Zd.noalias() += md->ZdG * Gh;
-        for (int j = 0; j < c && jv == c; ++j) {
-          for (int k = 0; k < pm->nl(); ++k)
-            if (!std::isnan(crossedLimit(*pm, k, mode[static_cast<size_t>(k)], Zc(k, j + 1)))) {
-              jv = j;
-              break;
-            }
-          if (jv < c) break;
-          // Inside at both ends: a peak of the cubic Hermite interpolant of z beyond a limit
-          // is checked on the exact solution.
-          double sPeak = 2.0;
-          for (int k = 0; k < pm->nl(); ++k) {
-            const double s1 = hermitePeakBeyond(*pm, k, mode[static_cast<size_t>(k)], Zc(k, j), Zc(k, j + 1),
-                                                Zd(k, j) * h, Zd(k, j + 1) * h);
-            sPeak = std::min(sPeak, s1);
-          }
-          if (sPeak < 1.0) {
-            const Point q0 = pointAt(*md, Xc.col(j), Gh.col(j));
-            Point q = advanceExact(*md, *exo, q0, sPeak * h);
-            ++res.stats.rootEvals;
-            for (int k = 0; k < pm->nl(); ++k)
-              if (!std::isnan(crossedLimit(*pm, k, mode[static_cast<size_t>(k)], q.z(k)))) {
-                jv = j;
-                tauV = sPeak * h;
-                peV = std::move(q);
-                break;
-              }
-          }
-        }
-      }
-      // Accept the steps before jv.
-      res.stats.steps += jv;
-      if (jv > 0) {
-        if (nrec) {
-          Yc.noalias() = md->Yx * Xc.middleCols(1, jv);
-          Yc.noalias() += md->Yg * Gh.middleCols(1, jv);
-        }
-        for (int j = 0; j < jv; ++j)
-          if (sink.isGrid(targets[static_cast<size_t>(j)]))
-            sink.add(targets[static_cast<size_t>(j)], nrec ? Yc.col(j).data() : row.data());
-        t = targets[static_cast<size_t>(jv - 1)];
-        xi = Xc.col(jv);
-        gh = Gh.col(jv);
-      }
+      const int jv = firstViolation(c, h, tauV, peV);
+      accept(jv, t);
       if (jv == c) continue;
-      // A limit is crossed in the step (t, t + h]: find the earliest crossing.
-      const Point p0 = pointAt(*md, xi, gh);
-      double tau = tauV;
-      int located = -1;  // the channel whose crossing is the earliest found so far
-      Point pe = tauV < h ? peV : pointAt(*md, Xc.col(jv + 1), Gh.col(jv + 1));
-      // Every channel beyond its limit at tau crossed earlier: each round finds the earliest such
-      // crossing and moves tau back to it, until no channel is beyond at tau.
-      for (int round = 0; round < 4 * pm->nl() + 4; ++round) {
-        int kFirst = -1;
-        double best = tau;
-        for (int k = 0; k < pm->nl(); ++k) {
-          const double L = crossedLimit(*pm, k, mode[static_cast<size_t>(k)], pe.z(k));
-          if (std::isnan(L)) continue;
-          const double r = locateRoot(*md, *exo, p0, pe, tau, k, L, std::abs(t), res.stats.rootEvals);
-          if (kFirst < 0 || r < best) {
-            best = r;
-            kFirst = k;
-          }
-        }
-        if (kFirst < 0 || (located >= 0 && best >= tau)) break;
-        located = kFirst;
-        tau = best;
-        pe = advanceExact(*md, *exo, p0, tau);
-        ++res.stats.rootEvals;
-      }
-      const double te = t + tau;
-      ++res.stats.steps;  // the partial step to the event
-      // The located channel switches; others on a limit at the same instant (symmetric engines
-      // commanded alike, within 1e-10 of the limit's scale) switch when z moves across it.
-      for (int k = 0; k < pm->nl(); ++k) {
-        const int m = mode[static_cast<size_t>(k)];
-        int nm;
-        if (k == located) {
-          nm = m != 0 ? 0 : std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
-        } else {
-          nm = restartMode(pe.z(k), pe.zd(k), pm->lower(k), pm->upper(k), m, 1e-10);
-        }
-        if (nm != m) {
-          log.change(*pm, k, m, nm, te);
-          mode[static_cast<size_t>(k)] = nm;
-        }
-      }
-      x = md->V * pe.xi;
-      md = &modeFor();
-      xi = md->Vinv * x;
-      gh = pe.gh;
-      t = te;
-      if (opt.eventRows || sink.isGrid(t)) recordPoint(t, xi, gh);
-      if (t >= tStop - mt) t = tStop;  // the crossing is at the segment end
+      crossLimit(t, tauV, tauV < h ? peV : pointAt(*m_md, m_Xc.col(jv + 1), m_Gh.col(jv + 1)));
+      if (t >= tStop - m_c.p.mergeTol) t = tStop;  // the crossing is at the segment end
     }
-    t = tStop;
-    if (t >= tEnd) break;
-    const bool gridHere = sink.isGrid(t);
-    x = md->V * xi;
-    const bool phaseSwitch = phaseIdx + 1 < sc.phases.size() && std::abs(sc.phases[phaseIdx + 1].startTime - t) <= p.tolT;
-    if (phaseSwitch) {
-      const PhaseModel* newPm = &p.models[phaseIdx + 1];
-      Carried carried = carryAcross(sc.phases[phaseIdx], sc.phases[phaseIdx + 1], *pm, *newPm, x, mode, t);
-      log.endMissing(*pm, *newPm, t);
-      ++phaseIdx;
-      pm = newPm;
-      exo = std::make_unique<Exo>(*pm);
-      cache.clear();
-      mode = carried.modes;
-      md = &modeFor();
-      x = carried.x;
-      res.switches.push_back(std::move(carried.report));
-    }
-    gh = exo->state(t);  // right-continuous: the input just after the breakpoint
-    settle(t, x, gh);
-    xi = md->Vinv * x;
-    if (opt.eventRows || gridHere) recordPoint(t, xi, gh);
   }
-  log.finish(tEnd);
-  sink.finish(res);
-  res.finalState = md->V * xi;
-  for (const auto& s : sc.phases[phaseIdx].plant.states) res.finalStateNames.push_back(s.name);
+
+  Eigen::VectorXd state() override { return m_md->V * m_xi; }
+  const std::vector<int>& modes() const override { return m_mode; }
+
+  void enterPhase(const std::vector<int>& modes) override {
+    m_exo = std::make_unique<Exo>(*m_c.pm);
+    m_cache.clear();
+    m_mode = modes;
+    m_md = &modeFor();
+  }
+
+ private:
+  Mode& modeFor() {
+    auto it = m_cache.find(m_mode);
+    if (it == m_cache.end()) it = m_cache.emplace(m_mode, makeMode(*m_c.pm, *m_exo, m_mode)).first;
+    return it->second;
+  }
+
+  const StepMap* stepFor(double h, bool keep) {
+    for (const auto& s : m_md->steps)
+      if (std::abs(s.h - h) <= 1e-10 * h) return &s;
+    if (!keep || m_md->steps.size() >= kMaxCachedSteps) return nullptr;
+    m_md->steps.push_back(computeStep(*m_md, *m_exo, h));
+    return &m_md->steps.back();
+  }
+
+  void recordPoint(double t, const Eigen::VectorXd& xi, const Eigen::VectorXd& gh) {
+    if (m_nrec) m_row.noalias() = m_md->Yx * xi + m_md->Yg * gh;
+    m_c.sink.add(t, m_row.data());
+  }
+
+  // Modes at a restart (not at a located crossing): outside a limit -> saturated there; at a
+  // limit -> by the direction z moves under the current modes.
+  void settle(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& gh) {
+    const PhaseModel* pm = m_c.pm;
+    const Point pt = pointAt(*m_md, m_md->Vinv * x, gh);
+    bool changed = false;
+    for (int k = 0; k < pm->nl(); ++k) {
+      const int m = m_mode[static_cast<size_t>(k)];
+      const int nm = restartMode(pt.z(k), pt.zd(k), pm->lower(k), pm->upper(k), m);
+      if (nm != m) {
+        m_c.log.change(*pm, k, m, nm, t);
+        m_mode[static_cast<size_t>(k)] = nm;
+        changed = true;
+      }
+    }
+    if (changed) m_md = &modeFor();
+  }
+
+  // The next steps: grid times up to the segment end, then the segment end (with substeps when a
+  // gap exceeds maxStep). Returns c, the number of leading steps of the same length.
+  int planChunk(double t, double tStop) {
+    const auto& grid = m_c.p.grid;
+    const double mt = m_c.p.mergeTol, maxStep = m_c.opt.integrator.maxStep;
+    while (m_gi < grid.size() && grid[m_gi] <= t + mt) ++m_gi;
+    m_targets.clear();
+    double prev = t;
+    auto push = [&](double tt) {
+      if (maxStep > 0 && tt - prev > maxStep * (1 + 1e-12)) {
+        const double m = std::ceil((tt - prev) / maxStep);
+        for (double i = 1; i < m; ++i) m_targets.push_back(prev + (tt - prev) * (i / m));
+      }
+      m_targets.push_back(tt);
+      prev = tt;
+    };
+    for (size_t g = m_gi; g < grid.size() && grid[g] < tStop - mt && m_targets.size() < kChunk; ++g) push(grid[g]);
+    if (m_targets.size() < kChunk) push(tStop);
+    const double h = m_targets[0] - t;
+    int c = 1;
+    while (c < static_cast<int>(m_targets.size()) && std::abs((m_targets[c] - m_targets[c - 1]) - h) <= 1e-10 * h)
+      ++c;
+    return c;
+  }
+
+  // c steps of the map sp from (xi, gh): columns 0..c of Gh and Xc.
+  void stepChunk(const StepMap& sp, int c) {
+    const int n = static_cast<int>(m_xi.size());
+    m_Gh.resize(m_exo->ne1, c + 1);
+    m_Gh.col(0) = m_gh;
+    for (int j = 0; j < c; ++j) m_Gh.col(j + 1).noalias() = sp.PhiG * m_Gh.col(j);
+    m_Fc.noalias() = sp.Gam * m_Gh.leftCols(c);
+    m_Xc.resize(n, c + 1);
+    m_Xc.col(0) = m_xi;
+    for (int j = 0; j < c; ++j)
+      stepBlocks(*m_md, sp, m_Xc.col(j).data(), m_Fc.col(j).data(), m_Xc.col(j + 1).data());
+  }
+
+  // Whether channel k is beyond a limit for its current mode at z.
+  bool beyond(int k, double z) const {
+    return !std::isnan(crossedLimit(*m_c.pm, k, m_mode[static_cast<size_t>(k)], z));
+  }
+
+  // The first step of the chunk in which a limit is crossed (c when none); for a crossing seen
+  // only at an interior peak, tauV and peV are the peak's time in the step and point.
+  int firstViolation(int c, double h, double& tauV, Point& peV) {
+    const PhaseModel* pm = m_c.pm;
+    if (!pm->nl()) return c;
+    m_Zc.noalias() = m_md->Zx * m_Xc;
+    m_Zc.noalias() += m_md->Zg * m_Gh;
+    m_Zd.noalias() = m_md->ZdX * m_Xc;
+    m_Zd.noalias() += m_md->ZdG * m_Gh;
+    for (int j = 0; j < c; ++j) {
+      for (int k = 0; k < pm->nl(); ++k)
+        if (beyond(k, m_Zc(k, j + 1))) return j;
+      // Inside at both ends: a peak of the cubic Hermite interpolant of z beyond a limit
+      // is checked on the exact solution.
+      double sPeak = 2.0;
+      for (int k = 0; k < pm->nl(); ++k) {
+        const double s1 = hermitePeakBeyond(*pm, k, m_mode[static_cast<size_t>(k)], m_Zc(k, j), m_Zc(k, j + 1),
+                                            m_Zd(k, j) * h, m_Zd(k, j + 1) * h);
+        sPeak = std::min(sPeak, s1);
+      }
+      if (sPeak < 1.0) {
+        const Point q0 = pointAt(*m_md, m_Xc.col(j), m_Gh.col(j));
+        Point q = advanceExact(*m_md, *m_exo, q0, sPeak * h);
+        ++m_c.res.stats.rootEvals;
+        for (int k = 0; k < pm->nl(); ++k)
+          if (beyond(k, q.z(k))) {
+            tauV = sPeak * h;
+            peV = std::move(q);
+            return j;
+          }
+      }
+    }
+    return c;
+  }
+
+  // Accepts the steps before jv: their grid rows, and t, xi, gh at the last of them.
+  void accept(int jv, double& t) {
+    m_c.res.stats.steps += jv;
+    if (jv == 0) return;
+    if (m_nrec) {
+      m_Yc.noalias() = m_md->Yx * m_Xc.middleCols(1, jv);
+      m_Yc.noalias() += m_md->Yg * m_Gh.middleCols(1, jv);
+    }
+    for (int j = 0; j < jv; ++j)
+      if (m_c.sink.isGrid(m_targets[static_cast<size_t>(j)]))
+        m_c.sink.add(m_targets[static_cast<size_t>(j)], m_nrec ? m_Yc.col(j).data() : m_row.data());
+    t = m_targets[static_cast<size_t>(jv - 1)];
+    m_xi = m_Xc.col(jv);
+    m_gh = m_Gh.col(jv);
+  }
+
+  // A limit is crossed in the step from t, beyond at tauV into it (point pe): the earliest crossing,
+  // the mode changes there, the event row; t becomes the event time.
+  void crossLimit(double& t, double tauV, Point pe) {
+    const PhaseModel* pm = m_c.pm;
+    const Point p0 = pointAt(*m_md, m_xi, m_gh);
+    double tau = tauV;
+    int located = -1;  // the channel whose crossing is the earliest found so far
+    // Every channel beyond its limit at tau crossed earlier: each round finds the earliest such
+    // crossing and moves tau back to it, until no channel is beyond at tau.
+    for (int round = 0; round < 4 * pm->nl() + 4; ++round) {
+      int kFirst = -1;
+      double best = tau;
+      for (int k = 0; k < pm->nl(); ++k) {
+        const double L = crossedLimit(*pm, k, m_mode[static_cast<size_t>(k)], pe.z(k));
+        if (std::isnan(L)) continue;
+        const double r = locateRoot(*m_md, *m_exo, p0, pe, tau, k, L, std::abs(t), m_c.res.stats.rootEvals);
+        if (kFirst < 0 || r < best) {
+          best = r;
+          kFirst = k;
+        }
+      }
+      if (kFirst < 0 || (located >= 0 && best >= tau)) break;
+      located = kFirst;
+      tau = best;
+      pe = advanceExact(*m_md, *m_exo, p0, tau);
+      ++m_c.res.stats.rootEvals;
+    }
+    const double te = t + tau;
+    ++m_c.res.stats.steps;  // the partial step to the event
+    switchModes(pe, located, te);
+    t = te;
+    if (m_c.opt.eventRows || m_c.sink.isGrid(t)) recordPoint(t, m_xi, m_gh);
+  }
+
+  // The located channel switches; others on a limit at the same instant (symmetric engines
+  // commanded alike, within 1e-10 of the limit's scale) switch when z moves across it.
+  void switchModes(const Point& pe, int located, double te) {
+    const PhaseModel* pm = m_c.pm;
+    for (int k = 0; k < pm->nl(); ++k) {
+      const int m = m_mode[static_cast<size_t>(k)];
+      int nm;
+      if (k == located) {
+        nm = m != 0 ? 0 : std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
+      } else {
+        nm = restartMode(pe.z(k), pe.zd(k), pm->lower(k), pm->upper(k), m, 1e-10);
+      }
+      if (nm != m) {
+        m_c.log.change(*pm, k, m, nm, te);
+        m_mode[static_cast<size_t>(k)] = nm;
+      }
+    }
+    const Eigen::VectorXd x = m_md->V * pe.xi;
+    m_md = &modeFor();
+    m_xi = m_md->Vinv * x;
+    m_gh = pe.gh;
+  }
+
+  LoopContext& m_c;
+  int m_nrec;
+  std::unique_ptr<Exo> m_exo;
+  std::map<std::vector<int>, Mode> m_cache;
+  std::vector<int> m_mode;
+  Mode* m_md = nullptr;
+  Eigen::VectorXd m_row, m_xi, m_gh;
+  size_t m_gi = 0;
+  std::vector<double> m_targets;
+  Eigen::MatrixXd m_Gh, m_Fc, m_Xc, m_Zc, m_Zd, m_Yc;
+};
+
+}  // namespace
+
+void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res) {
+  LoopContext c(sc, opt, p, res);
+  ExactDriver driver(c);
+  runPhaseLoop(c, driver);
 }
 
 }  // namespace maxq::sim_detail

@@ -1,6 +1,6 @@
 // Internal to core/sim: the parts of simulate() shared by its two drivers, the CVODE integrator
-// (simulator.cpp) and the exact matrix-exponential stepper (exact_sim.cpp). Not installed, not
-// used outside core/sim.
+// (cvode_sim.cpp) and the exact matrix-exponential stepper (exact_sim.cpp), and the phase loop
+// both run in (phase_loop.cpp). Not installed, not used outside core/sim.
 #pragma once
 
 #include <Eigen/Dense>
@@ -98,8 +98,54 @@ bool onLimit(double z, double lower, double upper, double relTol = 1e-12);
 // relTol) -> by the direction z moves.
 int restartMode(double z, double zdot, double lower, double upper, int m, double relTol = 1e-12);
 
+// What both drivers share while they run: the scenario, the output rows, the limit episodes and
+// the current phase (index into sc.phases and p.models).
+struct LoopContext {
+  LoopContext(const SimScenario& scenario, const SimOptions& options, const Prepared& prepared, SimResult& result)
+      : sc(scenario), opt(options), p(prepared), res(result),
+        sink(static_cast<int>(prepared.record.size()), prepared.mergeTol, prepared.grid),
+        log(result, options.integrator.maxEvents), pm(&prepared.models[0]) {}
+  const SimScenario& sc;
+  const SimOptions& opt;
+  const Prepared& p;
+  SimResult& res;
+  RowSink sink;
+  LimitLog log;
+  const PhaseModel* pm;  // the current phase
+  size_t phaseIdx = 0;
+};
+
+// One integrator as seen by runPhaseLoop. States handed in and out are in the original
+// coordinates x of the current phase c.pm; a driver may integrate in others.
+class PhaseDriver {
+ public:
+  enum class Restart { First, NewPhase, Breakpoint };
+  virtual ~PhaseDriver() = default;
+  // (Re)starts at t from x: settles the saturation modes (restartMode), sets the state (a fresh
+  // integrator for First and NewPhase) and, when row, records the row at t (right-continuous).
+  virtual void restart(double t, const Eigen::VectorXd& x, Restart kind, bool row) = 0;
+  // Integrates from t to tStop (no breakpoint or phase switch strictly inside), recording the grid
+  // rows before tStop and the located limit events; leaves t = tStop.
+  virtual void segment(double& t, double tStop) = 0;
+  // At tStop before any jump: gridHere says tStop is an output grid time.
+  virtual void segmentEnd(double /*t*/, bool /*gridHere*/) {}
+  virtual Eigen::VectorXd state() = 0;
+  virtual const std::vector<int>& modes() const = 0;
+  // The phase has changed to c.pm, with these saturation modes carried by channel name.
+  virtual void enterPhase(const std::vector<int>& modes) = 0;
+  // Run end, before the result is filled (e.g. integrator statistics).
+  virtual void finish() {}
+};
+
+// The phase loop: from p.t0 to sc.tEnd, stops at every breakpoint of p.brk; at a phase switch
+// maps the state across it (carryAcross, LimitLog::endMissing, SimResult::switches); then the
+// restart row. Fills res.t, res.y, res.limitEvents, res.finalState and res.finalStateNames.
+void runPhaseLoop(LoopContext& c, PhaseDriver& d);
+
 // The exact driver (exact_sim.cpp): integrates with matrix exponentials instead of CVODE.
 void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res);
+// The CVODE driver (cvode_sim.cpp): IntegratorOptions::Method::Bdf and Adams.
+void simulateCvode(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res);
 
 std::string fmtNum(double v);
 

@@ -30,10 +30,11 @@
 //    the block-diagonal coordinates of A + B_v S C_z (linear/block_diagonal.hpp). z is checked at
 //    every step end and on the cubic Hermite interpolant inside the step; a crossing is located
 //    by Newton iterations on the exact solution, the mode changes there and stepping resumes.
-//  - CVODE: the Jacobian is given exactly; CVODE's root finding watches z_k - upper_k and
-//    z_k - lower_k; at a root the mode changes (entry when z crosses outward, exit inward) and
-//    the integrator restarts.
-// Both stop and restart at every input breakpoint (InputSignal) and at every phase switch.
+//  - CVODE (cvode_sim.cpp): the Jacobian is given exactly; CVODE's root finding watches
+//    z_k - upper_k and z_k - lower_k; at a root the mode changes (entry when z crosses outward,
+//    exit inward) and the integrator restarts.
+// Both stop and restart at every input breakpoint (InputSignal) and at every phase switch, in
+// one phase loop (phase_loop.cpp).
 //
 // Phase switch at time t_s (phases[i].startTime): P is replaced and the state is carried BY NAME:
 //  - a state present in both phases keeps its value; if its unit differs, simulate() throws;
