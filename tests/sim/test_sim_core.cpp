@@ -74,6 +74,7 @@ class TestSimCore : public QObject {
   void simulatorSimultaneousCrossingsSwitchTogether();
   void simulatorOneSidedLimit();
   void runCsvReadsBackWhatSimResultCsvWrites();
+  void simulatorEventRowsOffKeepsTheGridOnly();
 };
 
 void TestSimCore::inputSignalAnalyticTermsAndBreakpoints() {
@@ -714,6 +715,42 @@ void TestSimCore::runCsvReadsBackWhatSimResultCsvWrites() {
   SimResult badRun;
   QVERIFY(!parseRunCsv(text + "1.0,2,x,4\n", "run.csv", badRun, bad));
   MAXQ_VERIFY_NE(bad.toString().find("run.csv:52: error:"), std::string::npos, bad.toString());
+}
+
+// SimOptions::eventRows = false: both drivers (the shared phase loop) write exactly the output
+// grid, with the values the run with event rows has at those times, and the same limit episode
+// (the lag loop into saturation, its closed form in checkLagLoop).
+void TestSimCore::simulatorEventRowsOffKeepsTheGridOnly() {
+  const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0, dt = 0.02;
+  for (auto method : {IntegratorOptions::Method::Exact, IntegratorOptions::Method::Bdf}) {
+    SimScenario sc;
+    SimPhase ph;
+    ph.plant = lagLoop(tau, k);
+    ph.limits.push_back({"", "z", "v", -L, L});
+    sc.phases.push_back(ph);
+    sc.inputs["r"] = InputSignal::step(R, 0.0);
+    sc.tEnd = 3.0;
+    SimOptions on;
+    on.integrator.method = method;
+    on.outputInterval = dt;
+    SimOptions off = on;
+    off.eventRows = false;
+    const auto a = simulate(sc, on), b = simulate(sc, off);
+    MAXQ_VERIFY_EQ(b.t.size(), Eigen::Index(151));
+    for (Eigen::Index i = 0; i < b.t.size(); ++i) MAXQ_VERIFY_NEAR(b.t(i), dt * static_cast<double>(i), 1e-12, i);
+    MAXQ_VERIFY_EQ(a.t.size(), b.t.size() + 1);  // the exit from the limit, between grid times
+    const double tol = method == IntegratorOptions::Method::Exact ? 1e-13 : 1e-7;
+    checkLagLoop(b, tau, k, R, L, 0, tol);
+    MAXQ_VERIFY_EQ(a.limitEvents.size(), b.limitEvents.size());
+    MAXQ_VERIFY_DOUBLE_EQ(a.limitEvents[0].end, b.limitEvents[0].end);
+    Eigen::Index j = 0;
+    for (Eigen::Index i = 0; i < b.t.size(); ++i) {
+      while (j < a.t.size() && a.t(j) < b.t(i) - 1e-9) ++j;
+      QVERIFY(j < a.t.size());
+      MAXQ_VERIFY_NEAR(a.t(j), b.t(i), 1e-12, i);
+      MAXQ_VERIFY_NEAR(a.y(j, 0), b.y(i, 0), 1e-14, i);
+    }
+  }
 }
 
 QTEST_GUILESS_MAIN(TestSimCore)
