@@ -53,7 +53,8 @@ struct Timing {
   bool ok = true;
 };
 
-Timing timeIt(int reps, const std::vector<std::vector<std::string>>& commands, const fs::path& cwd) {
+Timing timeIt(int reps, const std::vector<std::vector<std::string>>& commands,
+              const fs::path& cwd) {
   std::vector<double> t;
   Timing r;
   for (int k = 0; k < reps; ++k) {
@@ -86,7 +87,8 @@ int main(int argc, char** argv) {
   const std::string cli = MAXQ_CLI_FOR_BENCH;
   const fs::path tmp = fs::temp_directory_path() / ("maxq_bench_cli_" + std::to_string(::getpid()));
   if (!maxq::bench::runExampleBatches(MAXQ_SOURCE_DIR_FOR_BENCH, tmp)) return 1;
-  const std::string nominalSim = "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
+  const std::string nominalSim =
+      "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
   const std::string failureSim =
       "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
   struct Case {
@@ -107,9 +109,11 @@ int main(int argc, char** argv) {
       {"maxq-cli simulate, engine-9 failure 40 s",
        {{cli, "simulate", "Eng-Out-RLB.Inp", "--dataset", failureSim, "--csv", "failure.csv"}},
        reps},
-      {"maxq-cli analyze, no plots", {{cli, "analyze", ".", "--out", "an_noplots", "--no-plots"}},
+      {"maxq-cli analyze, no plots",
+       {{cli, "analyze", ".", "--out", "an_noplots", "--no-plots"}},
        std::max(1, reps / 3)},
-      {"maxq-cli analyze, PNGs included", {{cli, "analyze", ".", "--out", "an"}},
+      {"maxq-cli analyze, PNGs included",
+       {{cli, "analyze", ".", "--out", "an"}},
        std::max(1, reps / 3)},
   };
   std::printf("bench_cli_process: whole-process wall-clock times, %s\n", cli.c_str());

@@ -23,8 +23,10 @@ int main(int argc, char** argv) {
   int repeats = 15;
   fs::path dir = fs::temp_directory_path() / "maxq_bench_example_batch";
   for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[++i]));
-    else if (std::strcmp(argv[i], "--out") == 0) dir = argv[++i];
+    if (std::strcmp(argv[i], "--repeats") == 0)
+      repeats = std::max(1, std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--out") == 0)
+      dir = argv[++i];
   }
   const fs::path source = MAXQ_SOURCE_DIR_FOR_BENCH;
   if (!maxq::bench::runExampleBatches(source, dir)) return 1;  // warm-up, not timed
@@ -35,7 +37,8 @@ int main(int argc, char** argv) {
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(t.begin(), t.end());
-  std::printf("example batch (Multi-Eng-RLB.Inp then Eng-Out-RLB.Inp), %d repeats: best %.4f s, median %.4f s\n",
-              repeats, t.front(), t[t.size() / 2]);
+  std::printf(
+      "example batch (Multi-Eng-RLB.Inp then Eng-Out-RLB.Inp), %d repeats: best %.4f s, median %.4f s\n",
+      repeats, t.front(), t[t.size() / 2]);
   return 0;
 }

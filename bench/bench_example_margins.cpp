@@ -21,15 +21,23 @@ int main(int argc, char** argv) {
   std::string src = MAXQ_SOURCE_DIR_FOR_BENCH;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--out") { ++i; continue; }
+    if (a == "--out") {
+      ++i;
+      continue;
+    }
     src = a;
   }
   const fs::path tmp = fs::temp_directory_path() / "maxq_bench_example";
   if (!bench::runExampleBatches(src, tmp)) return 1;
-  struct Case { const char* file; const char* title; };
-  const Case cases[] = {{"Multi-Eng-RLB.Qdr", "Open-Loop System"}, {"Eng-Out-RLB.Qdr", "Open-Loop System, Engine-9 Out"}};
+  struct Case {
+    const char* file;
+    const char* title;
+  };
+  const Case cases[] = {{"Multi-Eng-RLB.Qdr", "Open-Loop System"},
+                        {"Eng-Out-RLB.Qdr", "Open-Loop System, Engine-9 Out"}};
   const char* axes[] = {"roll", "pitch", "yaw"};
-  std::printf("| configuration | axis | states | gain / phase crossings | margins time (median of 7) |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| configuration | axis | states | gain / phase crossings | margins time (median of 7) |\n|---|---|---|---|---|\n");
   for (const Case& c : cases) {
     Diagnostics d;
     QdrFile q = QdrFile::load((tmp / c.file).string(), d);
@@ -46,11 +54,12 @@ int main(int argc, char** argv) {
         auto t0 = std::chrono::steady_clock::now();
         StateSpace Li = loopAtATime(L, i).L;
         m = margins(Li, mo);
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        times.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       }
       std::sort(times.begin(), times.end());
-      std::printf("| %s | %s | %d | %zu / %zu | %.1f ms |\n", c.title, axes[i], L.nstates(), m.phaseMargins.size(),
-                  m.gainMargins.size(), 1e3 * times[3]);
+      std::printf("| %s | %s | %d | %zu / %zu | %.1f ms |\n", c.title, axes[i], L.nstates(),
+                  m.phaseMargins.size(), m.gainMargins.size(), 1e3 * times[3]);
     }
   }
   fs::remove_all(tmp);

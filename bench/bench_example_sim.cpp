@@ -80,7 +80,8 @@ int main(int argc, char** argv) {
     if (a == "--no-octave") noOctave = true;
     if (a == "--out") ++i;
   }
-  const fs::path tmp = fs::temp_directory_path() / ("maxq_bench_example_sim_" + std::to_string(::getpid()));
+  const fs::path tmp =
+      fs::temp_directory_path() / ("maxq_bench_example_sim_" + std::to_string(::getpid()));
   if (!bench::runExampleBatches(MAXQ_SOURCE_DIR_FOR_BENCH, tmp)) return 1;
   struct Case {
     const char* inp;
@@ -88,8 +89,10 @@ int main(int argc, char** argv) {
     const char* title;
   };
   const Case cases[] = {
-      {"Multi-Eng-RLB.Inp", "Multi-Eng-RLB.Qdr", "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"},
-      {"Eng-Out-RLB.Inp", "Eng-Out-RLB.Qdr", "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"}};
+      {"Multi-Eng-RLB.Inp", "Multi-Eng-RLB.Qdr",
+       "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"},
+      {"Eng-Out-RLB.Inp", "Eng-Out-RLB.Qdr",
+       "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"}};
   std::printf("bench_example_sim: the example's SIMULATION datasets, 40 s, output every 5 ms\n");
   SimResult nominalExact;
   std::map<std::string, InputSignal> nominalInputs;
@@ -105,14 +108,17 @@ int main(int argc, char** argv) {
     std::string csv;
     const double tc = bestOf(3, [&] { csv = simResultCsv(re); });
     std::printf("  %s\n", c.title);
-    std::printf("    %d states, %zu limit channels, %zu phases, %ld rows x %ld signals, %zu limit episodes\n",
-                l.spec.scenario.phases[0].plant.nstates(), l.spec.scenario.phases[0].limits.size(),
-                l.spec.scenario.phases.size(), long(re.t.size()), long(re.y.cols()), re.limitEvents.size());
-    std::printf("    parse .Inp + load .Qdr + dataset: %.4f s;  CSV text (%.1f MB): %.4f s\n", l.parseSec,
-                csv.size() / 1e6, tc);
+    std::printf(
+        "    %d states, %zu limit channels, %zu phases, %ld rows x %ld signals, %zu limit episodes\n",
+        l.spec.scenario.phases[0].plant.nstates(), l.spec.scenario.phases[0].limits.size(),
+        l.spec.scenario.phases.size(), long(re.t.size()), long(re.y.cols()), re.limitEvents.size());
+    std::printf("    parse .Inp + load .Qdr + dataset: %.4f s;  CSV text (%.1f MB): %.4f s\n",
+                l.parseSec, csv.size() / 1e6, tc);
     std::printf("    simulate, exact stepper:     %.4f s  (%ld steps)\n", te, re.stats.steps);
-    std::printf("    simulate, CVODE BDF default: %.4f s  (%ld steps, %ld rhs)\n", tb, rb.stats.steps, rb.stats.rhsEvals);
-    std::printf("    exact vs BDF: max column-relative difference %.2e\n", relColumnErr(rb.y, re.y));
+    std::printf("    simulate, CVODE BDF default: %.4f s  (%ld steps, %ld rhs)\n", tb,
+                rb.stats.steps, rb.stats.rhsEvals);
+    std::printf("    exact vs BDF: max column-relative difference %.2e\n",
+                relColumnErr(rb.y, re.y));
     if (&c == &cases[0]) {
       nominalExact = re;
       nominalInputs = l.spec.scenario.inputs;
@@ -132,7 +138,8 @@ int main(int argc, char** argv) {
   MatrixXd u(N, cl->ninputs());
   for (int j = 0; j < cl->ninputs(); ++j) {
     auto it = nominalInputs.find(cl->inputs[j].name);
-    for (Eigen::Index k = 0; k < N; ++k) u(k, j) = it == nominalInputs.end() ? 0.0 : it->second.value(nominalExact.t(k));
+    for (Eigen::Index k = 0; k < N; ++k)
+      u(k, j) = it == nominalInputs.end() ? 0.0 : it->second.value(nominalExact.t(k));
   }
   writeAscii(tmp / "T.txt", nominalExact.t);
   writeAscii(tmp / "U.txt", u);
@@ -153,13 +160,17 @@ int main(int argc, char** argv) {
     const int c = nominalExact.column(cl->outputs[j].name);
     ysim.col(j) = c >= 0 ? VectorXd(nominalExact.y.col(c)) : VectorXd::Zero(N);
   }
-  std::printf("  Octave lsim of closedloop.m (86 states, 4 inputs, 34 outputs, %ld points, best of 3): %.4f s\n",
-              long(N), oct);
-  std::printf("  MaxQ exact FOH linear simulation of the same system and samples: %.4f s; vs Octave %.2e\n", fohSec,
-              relColumnErr(foh.y, yo));
-  std::printf("  MaxQ limited exact simulation vs Octave lsim: max column-relative difference %.2e\n",
-              relColumnErr(ysim, yo));
-  std::printf("  speed-up of the limited exact simulation over Octave lsim: %.1fx\n", oct / nominalExactSec);
+  std::printf(
+      "  Octave lsim of closedloop.m (86 states, 4 inputs, 34 outputs, %ld points, best of 3): %.4f s\n",
+      long(N), oct);
+  std::printf(
+      "  MaxQ exact FOH linear simulation of the same system and samples: %.4f s; vs Octave %.2e\n",
+      fohSec, relColumnErr(foh.y, yo));
+  std::printf(
+      "  MaxQ limited exact simulation vs Octave lsim: max column-relative difference %.2e\n",
+      relColumnErr(ysim, yo));
+  std::printf("  speed-up of the limited exact simulation over Octave lsim: %.1fx\n",
+              oct / nominalExactSec);
   fs::remove_all(tmp);
   return 0;
 }

@@ -36,7 +36,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 // CPU time of this process (all threads), seconds: less sensitive than wall time to other
 // processes sharing the cores.
@@ -73,7 +75,8 @@ using maxq::test::writeAsciiMatrix;
 
 void writeBinary(const std::string& path, const std::vector<double>& v) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double)));
+  out.write(reinterpret_cast<const char*>(v.data()),
+            static_cast<std::streamsize>(v.size() * sizeof(double)));
 }
 
 double normwiseDiff(const FrequencyResponse& a, const FrequencyResponse& b) {
@@ -119,14 +122,17 @@ int main(int argc, char** argv) {
   std::string outDir = "bench-out";
   int repeats = 5;
   for (int i = 1; i + 1 < argc; ++i) {
-    if (std::string(argv[i]) == "--out") outDir = argv[++i];
-    else if (std::string(argv[i]) == "--repeats") repeats = std::max(1, std::atoi(argv[++i]));
+    if (std::string(argv[i]) == "--out")
+      outDir = argv[++i];
+    else if (std::string(argv[i]) == "--repeats")
+      repeats = std::max(1, std::atoi(argv[++i]));
   }
   std::filesystem::create_directories(outDir);
   Results res;
   res.file.open(outDir + "/bench_freq_results.txt");
   const unsigned hw = std::thread::hardware_concurrency();
-  std::cout << "bench_freq: hardware threads " << hw << ", repeats " << repeats << ", output " << outDir << "\n\n";
+  std::cout << "bench_freq: hardware threads " << hw << ", repeats " << repeats << ", output "
+            << outDir << "\n\n";
   res.put("hardware_threads", hw);
 
   // ---- 1. n = 100, 3x3, 25,000 points ----
@@ -146,7 +152,8 @@ int main(int argc, char** argv) {
   auto [s1Min, s1Med] = timeIt(repeats, [&] { rs = freqResponse(sys, w, schur1); });
   auto [setupMin, setupMed] = timeIt(repeats, [&] { FrequencyEvaluator ev(sys, schur1); });
   auto [h1Min, h1Med] = timeIt(std::min(repeats, 3), [&] { rh = freqResponse(sys, w, hess1); });
-  auto [hAllMin, hAllMed] = timeIt(std::min(repeats, 3), [&] { rh = freqResponse(sys, w, hessAll); });
+  auto [hAllMin, hAllMed] =
+      timeIt(std::min(repeats, 3), [&] { rh = freqResponse(sys, w, hessAll); });
   const double cpuS1 = cpuTimeIt(repeats, [&] { rs = freqResponse(sys, w, schur1); });
   const double cpuH1 = cpuTimeIt(1, [&] { rh = freqResponse(sys, w, hess1); });
   FreqOptions schur1raw = schur1;  // the cost of the cancellation estimate and refinement
@@ -162,16 +169,20 @@ int main(int argc, char** argv) {
     }
     writeBinary(outDir + "/freq100_ours.bin", flat);
   }
-  std::cout << "## n = 100, 3x3, 25,000 points logspace(-4, 2.5) (setup + all points; min / median of runs)\n"
-            << "| engine | threads | time s |\n|---|---|---|\n"
-            << "| Schur block-diagonal (default) | all (" << hw << ") | " << sAllMin << " / " << sAllMed << " |\n"
-            << "| Schur block-diagonal | 1 | " << s1Min << " / " << s1Med << " |\n"
-            << "| (Schur setup alone: balance, Schur, block split) | 1 | " << setupMin << " / " << setupMed << " |\n"
-            << "| Hessenberg LU | all | " << hAllMin << " / " << hAllMed << " |\n"
-            << "| Hessenberg LU | 1 | " << h1Min << " / " << h1Med << " |\n"
-            << "CPU time, 1 thread: Schur " << cpuS1 << " s (" << rs.refinedPoints
-            << " points re-solved; without the cancellation check " << cpuS1raw << " s), Hessenberg " << cpuH1 << " s\n"
-            << "Schur vs Hessenberg max normwise relative difference: " << diffSH << "\n\n";
+  std::cout
+      << "## n = 100, 3x3, 25,000 points logspace(-4, 2.5) (setup + all points; min / median of runs)\n"
+      << "| engine | threads | time s |\n|---|---|---|\n"
+      << "| Schur block-diagonal (default) | all (" << hw << ") | " << sAllMin << " / " << sAllMed
+      << " |\n"
+      << "| Schur block-diagonal | 1 | " << s1Min << " / " << s1Med << " |\n"
+      << "| (Schur setup alone: balance, Schur, block split) | 1 | " << setupMin << " / "
+      << setupMed << " |\n"
+      << "| Hessenberg LU | all | " << hAllMin << " / " << hAllMed << " |\n"
+      << "| Hessenberg LU | 1 | " << h1Min << " / " << h1Med << " |\n"
+      << "CPU time, 1 thread: Schur " << cpuS1 << " s (" << rs.refinedPoints
+      << " points re-solved; without the cancellation check " << cpuS1raw << " s), Hessenberg "
+      << cpuH1 << " s\n"
+      << "Schur vs Hessenberg max normwise relative difference: " << diffSH << "\n\n";
   res.put("ours_freq100_schur_1_cpu_s", cpuS1);
   res.put("ours_freq100_hess_1_cpu_s", cpuH1);
   res.put("ours_freq100_schur_all_s", sAllMin);
@@ -190,7 +201,8 @@ int main(int argc, char** argv) {
   };
   std::vector<Loop> loops = {
       {"allmargin example 25/(s^3+10s^2+10s+10)", tfToSs({25}, {1, 10, 10, 10})},
-      {"aero-unstable rigid body (oracle notes)", tfToSs({2000, 4000}, conv(conv({1, 0, -4}, {1, 28, 400}), {0.01, 1}))},
+      {"aero-unstable rigid body (oracle notes)",
+       tfToSs({2000, 4000}, conv(conv({1, 0, -4}, {1, 28, 400}), {0.01, 1}))},
       {"n=100 oracle system channel (1,1)", sisoChannel(sys, 0, 0)},
       {"n=100 loop 1 open, loops 2-3 closed", loopAtATime(sys, 0).L},
   };
@@ -200,17 +212,18 @@ int main(int argc, char** argv) {
     MarginReport r;
     auto [mMin, mMed] = timeIt(repeats, [&] { r = margins(loops[i].L, mo); });
     (void)mMed;
-    std::cout << "| " << loops[i].name << " | " << loops[i].L.nstates() << " | " << r.phaseMargins.size() << " / "
-              << r.gainMargins.size() << " | " << mMin << " |\n";
+    std::cout << "| " << loops[i].name << " | " << loops[i].L.nstates() << " | "
+              << r.phaseMargins.size() << " / " << r.gainMargins.size() << " | " << mMin << " |\n";
     res.put("ours_margins_loop" + std::to_string(i) + "_s", mMin);
   }
   std::cout << '\n';
 
   // ---- 3. scaling ----
-  std::cout << "## Scaling, 3x3, 25,000 points (min of runs)\n"
-            << "| n | Schur setup s | Schur total, all threads s | Schur total, 1 thread s | max block | "
-               "Hessenberg 1 thread s (from 1,000 pts, extrapolated) | Schur vs Hessenberg |\n"
-            << "|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "## Scaling, 3x3, 25,000 points (min of runs)\n"
+      << "| n | Schur setup s | Schur total, all threads s | Schur total, 1 thread s | max block | "
+         "Hessenberg 1 thread s (from 1,000 pts, extrapolated) | Schur vs Hessenberg |\n"
+      << "|---|---|---|---|---|---|---|\n";
   for (int n : {50, 100, 200, 400, 800}) {
     const StateSpace g = oracleModalSystem(n, 3, 3, 42);
     writeAsciiMatrix(outDir + "/scale" + std::to_string(n) + "_A.txt", g.A);
@@ -221,7 +234,9 @@ int main(int argc, char** argv) {
     auto [setup, setupMd] = timeIt(rep, [&] { FrequencyEvaluator ev(g, schur1); });
     auto [tAll, tAllMd] = timeIt(rep, [&] { r = freqResponse(g, w, schurAll); });
     auto [t1, t1Md] = timeIt(rep, [&] { r = freqResponse(g, w, schur1); });
-    (void)setupMd; (void)tAllMd; (void)t1Md;
+    (void)setupMd;
+    (void)tAllMd;
+    (void)t1Md;
     FrequencyEvaluator ev(g, schur1);
     int maxBlock = 0;
     for (int b : ev.blockSizes()) maxBlock = std::max(maxBlock, b);
@@ -234,8 +249,8 @@ int main(int argc, char** argv) {
     FrequencyResponse rss = freqResponse(ev, wsub, schur1);
     const double thExtrap = th * 25000.0 / wsub.size();
     const double d = normwiseDiff(rss, rhs);
-    std::cout << "| " << n << " | " << setup << " | " << tAll << " | " << t1 << " | " << maxBlock << " | " << thExtrap
-              << " | " << d << " |\n";
+    std::cout << "| " << n << " | " << setup << " | " << tAll << " | " << t1 << " | " << maxBlock
+              << " | " << thExtrap << " | " << d << " |\n";
     const std::string k = "ours_scale" + std::to_string(n);
     res.put(k + "_schur_setup_s", setup);
     res.put(k + "_schur_all_s", tAll);

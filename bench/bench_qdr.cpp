@@ -25,8 +25,10 @@ int main(int argc, char** argv) {
   std::string dir = std::filesystem::temp_directory_path().string();
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) dir = argv[++i];
-    else pos.push_back(a);
+    if (a == "--out" && i + 1 < argc)
+      dir = argv[++i];
+    else
+      pos.push_back(a);
   }
   if (!pos.empty()) dir = pos[0];
   const int repeats = pos.size() > 1 ? std::max(1, std::atoi(pos[1].c_str())) : 5;
@@ -64,9 +66,11 @@ int main(int argc, char** argv) {
   }
   std::filesystem::remove(path);
   const double mb = static_cast<double>(bytes) / 1e6;
-  std::printf("systems file: %d systems x %d states (%d inputs, %d outputs), %.1f MB, %d repeats\n", nsys, n, m, p, mb,
-              repeats);
-  std::printf("write (format + fsync + rename): median %.3f s, %.1f MB/s\n", median(tw), mb / median(tw));
-  std::printf("read  (load + parse):            median %.3f s, %.1f MB/s\n", median(tr), mb / median(tr));
+  std::printf("systems file: %d systems x %d states (%d inputs, %d outputs), %.1f MB, %d repeats\n",
+              nsys, n, m, p, mb, repeats);
+  std::printf("write (format + fsync + rename): median %.3f s, %.1f MB/s\n", median(tw),
+              mb / median(tw));
+  std::printf("read  (load + parse):            median %.3f s, %.1f MB/s\n", median(tr),
+              mb / median(tr));
   return 0;
 }

@@ -120,14 +120,17 @@ int main(int argc, char** argv) {
     SimScenario sc;
     SimPhase ph;
     ph.plant = P;
-    ph.limits = {{"u1", "z1", "v1", -lim1, lim1}, {"u2", "z2", "v2", -10, 10}, {"u3", "z3", "v3", -lim3, lim3}};
+    ph.limits = {{"u1", "z1", "v1", -lim1, lim1},
+                 {"u2", "z2", "v2", -10, 10},
+                 {"u3", "z3", "v3", -lim3, lim3}};
     sc.phases.push_back(ph);
     sc.inputs = inputs;
     sc.tEnd = tEnd;
     sc.record = {"y1", "y2", "y3"};
     return sc;
   };
-  std::printf("bench_sim: %s, 40 s, output every 5 ms (%d rows), 3 saturation channels\n", sys.title.c_str(), N);
+  std::printf("bench_sim: %s, 40 s, output every 5 ms (%d rows), 3 saturation channels\n",
+              sys.title.c_str(), N);
 
   struct Setting {
     const char* name;
@@ -158,8 +161,8 @@ int main(int argc, char** argv) {
     const auto sc = scenario(100, 100);
     SimResult r;
     const double sec = bestOf(3, [&] { r = simulate(sc, o); });
-    std::printf("  wide limits, %-38s %8.4f s  steps %6ld  rhs %6ld  jac %4ld  rows %ld\n", s.name, sec,
-                r.stats.steps, r.stats.rhsEvals, r.stats.jacEvals, long(r.t.size()));
+    std::printf("  wide limits, %-38s %8.4f s  steps %6ld  rhs %6ld  jac %4ld  rows %ld\n", s.name,
+                sec, r.stats.steps, r.stats.rhsEvals, r.stats.jacEvals, long(r.t.size()));
     wide.push_back(r);
     wideTime.push_back(sec);
   }
@@ -170,8 +173,9 @@ int main(int argc, char** argv) {
     const auto sc = scenario(0.8, 0.6);
     SimResult r;
     const double sec = bestOf(3, [&] { r = simulate(sc, o); });
-    std::printf("  tight limits (|u1|<=0.8, |u3|<=0.6), %s: %.4f s, %zu limit episodes, steps %ld\n", s->name, sec,
-                r.limitEvents.size(), r.stats.steps);
+    std::printf(
+        "  tight limits (|u1|<=0.8, |u3|<=0.6), %s: %.4f s, %zu limit episodes, steps %ld\n",
+        s->name, sec, r.limitEvents.size(), r.stats.steps);
     std::istringstream rep(r.limitReport());
     std::string line;
     for (int i = 0; i < 4 && std::getline(rep, line); ++i) std::printf("    %s\n", line.c_str());
@@ -180,7 +184,8 @@ int main(int argc, char** argv) {
   const double fohSec = bestOf(3, [&] { foh = simulateLinear(sys, t, u); });
   std::printf("  exact FOH linear simulation (sampled input): %.4f s\n", fohSec);
   for (size_t i = 0; i < wide.size(); ++i)
-    std::printf("  %-38s vs exact FOH: max rel diff %.2e\n", settings[i].name, relErr(wide[i].y, foh.y));
+    std::printf("  %-38s vs exact FOH: max rel diff %.2e\n", settings[i].name,
+                relErr(wide[i].y, foh.y));
 
   if (noOctave) return 0;
   const fs::path dir = fs::temp_directory_path() / ("maxq_bench_sim_" + std::to_string(::getpid()));
@@ -200,7 +205,8 @@ int main(int argc, char** argv) {
   }
   const MatrixXd yo = readAscii(dir / "Y_octave.txt");
   std::printf("  Octave lsim (best of 3): %.4f s\n", oct);
-  std::printf("  exact FOH vs Octave lsim: max rel diff %.2e; speed-up %.1fx\n", relErr(foh.y, yo), oct / fohSec);
+  std::printf("  exact FOH vs Octave lsim: max rel diff %.2e; speed-up %.1fx\n", relErr(foh.y, yo),
+              oct / fohSec);
   for (size_t i = 0; i < wide.size(); ++i)
     std::printf("  %-38s vs Octave lsim: max rel diff %.2e; speed-up %.1fx\n", settings[i].name,
                 relErr(wide[i].y, yo), oct / wideTime[i]);

@@ -57,7 +57,8 @@ SimScenario loop(int n) {
 
 int main() {
   std::printf("bench_sim_scaling: random loop, 2 saturating channels, 40 s, output every 5 ms\n");
-  std::printf("| n | limit episodes | modes visited | exact stepper | CVODE BDF | exact vs BDF |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| n | limit episodes | modes visited | exact stepper | CVODE BDF | exact vs BDF |\n|---|---|---|---|---|---|\n");
   for (int n : {50, 100, 200, 400}) {
     const SimScenario sc = loop(n);
     SimOptions ex, bdf;
@@ -70,9 +71,17 @@ int main() {
     // Modes visited: the distinct sets of saturated channels over the run.
     std::set<std::pair<int, int>> modes{{0, 0}};
     for (Eigen::Index k = 0; k < a.t.size(); ++k)
-      modes.insert({a.y(k, 2) >= 0.5 ? 1 : a.y(k, 2) <= -0.5 ? -1 : 0, a.y(k, 3) >= 0.5 ? 1 : a.y(k, 3) <= -0.5 ? -1 : 0});
-    const double diff = a.t.size() == b.t.size() ? (a.y - b.y).cwiseAbs().maxCoeff() / b.y.cwiseAbs().maxCoeff() : NAN;
-    std::printf("| %d | %zu | %zu | %.3f s | %.3f s | %.1e |\n", n, a.limitEvents.size(), modes.size(), te, tb, diff);
+      modes.insert({a.y(k, 2) >= 0.5    ? 1
+                    : a.y(k, 2) <= -0.5 ? -1
+                                        : 0,
+                    a.y(k, 3) >= 0.5    ? 1
+                    : a.y(k, 3) <= -0.5 ? -1
+                                        : 0});
+    const double diff = a.t.size() == b.t.size()
+                            ? (a.y - b.y).cwiseAbs().maxCoeff() / b.y.cwiseAbs().maxCoeff()
+                            : NAN;
+    std::printf("| %d | %zu | %zu | %.3f s | %.3f s | %.1e |\n", n, a.limitEvents.size(),
+                modes.size(), te, tb, diff);
   }
   return 0;
 }

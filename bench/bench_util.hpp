@@ -26,18 +26,24 @@ double bestOf(int reps, F&& f) {
   for (int r = 0; r < reps; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return best;
 }
 
 // ASCII matrices as Octave's load/save -ascii read and write them (tests/support/test_systems.hpp).
-inline void writeAscii(const std::filesystem::path& p, const Eigen::MatrixXd& m) { test::writeAsciiMatrix(p.string(), m); }
-inline Eigen::MatrixXd readAscii(const std::filesystem::path& p) { return test::readAsciiMatrix(p.string()); }
+inline void writeAscii(const std::filesystem::path& p, const Eigen::MatrixXd& m) {
+  test::writeAsciiMatrix(p.string(), m);
+}
+inline Eigen::MatrixXd readAscii(const std::filesystem::path& p) {
+  return test::readAsciiMatrix(p.string());
+}
 
 // Copies the example's two input files into `dir` (created afresh) and runs their batch sets
 // there, nominal first. Returns false after printing the diagnostics of a failed batch.
-inline bool runExampleBatches(const std::filesystem::path& sourceDir, const std::filesystem::path& dir) {
+inline bool runExampleBatches(const std::filesystem::path& sourceDir,
+                              const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   const fs::path ex = sourceDir / "data/examples/multi-engine-rlb";
   fs::remove_all(dir);
@@ -73,9 +79,11 @@ inline std::string runOctave(const std::filesystem::path& scriptsDir, const std:
                              const std::filesystem::path& workDir) {
   const char* env = std::getenv("MAXQ_OCTAVE");
   const std::string octave = env && *env ? env : "octave-cli";
-  return capture("cd '" + workDir.string() + "' && OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 "
-                 "MALLOC_TRIM_THRESHOLD_=1000000000 " + octave + " --no-gui --no-history --quiet --path '" +
-                 scriptsDir.string() + "' --eval \"" + evalExpr + "\" 2>&1");
+  return capture("cd '" + workDir.string() +
+                 "' && OPENBLAS_NUM_THREADS=1 MALLOC_MMAP_THRESHOLD_=100000000 "
+                 "MALLOC_TRIM_THRESHOLD_=1000000000 " +
+                 octave + " --no-gui --no-history --quiet --path '" + scriptsDir.string() +
+                 "' --eval \"" + evalExpr + "\" 2>&1");
 }
 
 // The number printed after `key` in Octave's output, or NaN.

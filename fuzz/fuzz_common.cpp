@@ -53,8 +53,10 @@ bool namesPathOutside(const InpFile& inp) {
   for (const auto& ds : inp.datasets)
     for (const auto& l : ds.lines) {
       const std::string label = upperCopy(l.label);
-      if (label.find("FILE") == std::string::npos && label.find("TABLE") == std::string::npos) continue;
-      if (l.valueText.find('/') != std::string::npos || l.valueText.find("..") != std::string::npos) return true;
+      if (label.find("FILE") == std::string::npos && label.find("TABLE") == std::string::npos)
+        continue;
+      if (l.valueText.find('/') != std::string::npos || l.valueText.find("..") != std::string::npos)
+        return true;
     }
   return false;
 }
@@ -81,10 +83,12 @@ const QdrFile& exampleQdr() {
       BatchOptions opt;
       opt.overwrite = true;
       for (const auto& ds : inp.datasets)
-        if (ds.keyword != kBatchKeyword && ds.keyword != kSimulationKeyword) opt.datasets.push_back(ds.title);
+        if (ds.keyword != kBatchKeyword && ds.keyword != kSimulationKeyword)
+          opt.datasets.push_back(ds.title);
       BatchResult r = runBatch(inpPath.string(), opt);
       if (!r.ok) {
-        std::fprintf(stderr, "maxq fuzz: building the example systems failed:\n%s\n", r.diagnostics.toString().c_str());
+        std::fprintf(stderr, "maxq fuzz: building the example systems failed:\n%s\n",
+                     r.diagnostics.toString().c_str());
         std::abort();
       }
       Diagnostics ld;
@@ -99,7 +103,8 @@ const QdrFile& exampleQdr() {
   return qdr;
 }
 
-RunContext makeContext(const InpFile& inp, QdrFile& qdr, Diagnostics& diag, const std::string& projectDir) {
+RunContext makeContext(const InpFile& inp, QdrFile& qdr, Diagnostics& diag,
+                       const std::string& projectDir) {
   RunContext ctx;
   ctx.inp = &inp;
   ctx.qdr = &qdr;

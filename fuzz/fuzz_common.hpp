@@ -35,6 +35,7 @@ const QdrFile& exampleQdr();
 const std::string& exampleDir();
 
 // A RunContext over `qdr` and `inp`, exporting into `projectDir`, overwrite on, no log.
-RunContext makeContext(const InpFile& inp, QdrFile& qdr, Diagnostics& diag, const std::string& projectDir);
+RunContext makeContext(const InpFile& inp, QdrFile& qdr, Diagnostics& diag,
+                       const std::string& projectDir);
 
 }  // namespace maxq::fuzz

@@ -51,7 +51,8 @@ void runOne(const Dataset& ds, const InpFile& inp) {
   QdrFile qdr = needsExampleSystems() ? fuzz::exampleQdr() : QdrFile{};
   Diagnostics diag;
   // Imports read the example's exported m-files and ASCII matrices; the others work in scratch.
-  const std::string dir = kKeyword == "IMPORT FROM MATLAB FORMAT" ? fuzz::exampleDir() : fuzz::scratchDir();
+  const std::string dir =
+      kKeyword == "IMPORT FROM MATLAB FORMAT" ? fuzz::exampleDir() : fuzz::scratchDir();
   RunContext ctx = fuzz::makeContext(inp, qdr, diag, dir);
   if (kKeyword == "FREQUENCY CONTROL ANALYSIS") {
     LoopAnalysisSpec spec;
@@ -62,7 +63,8 @@ void runOne(const Dataset& ds, const InpFile& inp) {
     // than libFuzzer's 10 s per input on a loaded machine (its analysis is tested elsewhere).
     spec.points = std::min(spec.points, 500);
     const StateSpace* open = qdr.findSystem(spec.openLoopTitle);
-    const StateSpace* closed = spec.closedLoopTitle.empty() ? nullptr : qdr.findSystem(spec.closedLoopTitle);
+    const StateSpace* closed =
+        spec.closedLoopTitle.empty() ? nullptr : qdr.findSystem(spec.closedLoopTitle);
     if ((open && open->nstates() > 40) || (closed && closed->nstates() > 40))
       return say("'" + ds.title + "': parsed; not analysed (more than 40 states)");
     try {
@@ -77,10 +79,12 @@ void runOne(const Dataset& ds, const InpFile& inp) {
   if (kKeyword == kSimulationKeyword) {
     SimulationSpec spec;
     Diagnostics pd;
-    if (!parseSimulationDataset(ds, qdr, dir, pd, spec)) return say("not simulated:\n" + pd.toString());
+    if (!parseSimulationDataset(ds, qdr, dir, pd, spec))
+      return say("not simulated:\n" + pd.toString());
     const double t0 = spec.scenario.phases.empty() ? 0.0 : spec.scenario.phases.front().startTime;
     const double rows = (spec.scenario.tEnd - t0) / spec.options.outputInterval;
-    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000) return say("not simulated: too many rows");
+    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000)
+      return say("not simulated: too many rows");
   }
   const bool ok = runDataset(ds, ctx);
   const std::string messages = diag.toString();  // every message must format

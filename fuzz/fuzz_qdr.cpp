@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Diagnostics d2;
   const QdrFile again = QdrFile::parseText(once, "fuzz.Qdr", d2);
   if (d2.hasErrors() || again.toText() != once) {
-    std::fprintf(stderr, "maxq fuzz: the saved .Qdr does not load back identically:\n%s\n", d2.toString().c_str());
+    std::fprintf(stderr, "maxq fuzz: the saved .Qdr does not load back identically:\n%s\n",
+                 d2.toString().c_str());
     std::abort();
   }
   return 0;

@@ -19,7 +19,8 @@ void fillMargins(QTableWidget* t, const std::vector<LoopAnalysisResult>& results
   t->setColumnCount(5);
   t->setHorizontalHeaderLabels({QObject::tr("Case"), QObject::tr("Margin"), QObject::tr("Value"),
                                 QObject::tr("Frequency (rad/s)"), QString()});
-  auto add = [t](const QString& c, const QString& m, const QString& v, const QString& f, bool governing) {
+  auto add = [t](const QString& c, const QString& m, const QString& v, const QString& f,
+                 bool governing) {
     const int r = t->rowCount();
     t->insertRow(r);
     const QStringList cells{c, m, v, f, governing ? QObject::tr("governing") : QString()};
@@ -38,16 +39,18 @@ void fillMargins(QTableWidget* t, const std::vector<LoopAnalysisResult>& results
     if (axis >= res.axes.size()) continue;
     const QString name = QString::fromStdString(res.spec.configuration);
     const MarginReport& m = res.axes[axis].margins;
-    add(name, QObject::tr("closed loop"), m.stable ? QObject::tr("stable") : QObject::tr("UNSTABLE"), "", false);
+    add(name, QObject::tr("closed loop"),
+        m.stable ? QObject::tr("stable") : QObject::tr("UNSTABLE"), "", false);
     for (const GainMargin& g : m.gainMargins)
       add(name, g.db >= 0 ? QObject::tr("gain margin (upper)") : QObject::tr("gain margin (lower)"),
           QString("%1 dB").arg(g.db, 0, 'f', 2), QString::number(g.w, 'g', 5),
           m.gm && m.gm->w == g.w && m.gm->db == g.db);
     for (const PhaseMargin& p : m.phaseMargins)
-      add(name, QObject::tr("phase margin"), QString("%1 deg").arg(p.deg, 0, 'f', 2), QString::number(p.w, 'g', 5),
-          m.pm && m.pm->w == p.w && m.pm->deg == p.deg);
+      add(name, QObject::tr("phase margin"), QString("%1 deg").arg(p.deg, 0, 'f', 2),
+          QString::number(p.w, 'g', 5), m.pm && m.pm->w == p.w && m.pm->deg == p.deg);
     for (const DelayMargin& d : m.delayMargins)
-      add(name, QObject::tr("delay margin"), QString("%1 s").arg(d.s, 0, 'g', 4), QString::number(d.w, 'g', 5), false);
+      add(name, QObject::tr("delay margin"), QString("%1 s").arg(d.s, 0, 'g', 4),
+          QString::number(d.w, 'g', 5), false);
   }
   t->setEditTriggers(QAbstractItemView::NoEditTriggers);
   t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -61,14 +64,17 @@ void fillMargins(QTableWidget* t, const std::vector<LoopAnalysisResult>& results
 // The width that shows every column of `t` without a horizontal scroll bar.
 int neededWidth(QTableWidget* t) {
   t->resizeColumnsToContents();
-  int w = t->verticalHeader()->sizeHint().width() + 2 * t->frameWidth() + t->verticalScrollBar()->sizeHint().width() + 4;
-  for (int c = 0; c < t->columnCount(); ++c) w += std::max(t->columnWidth(c), t->horizontalHeader()->sectionSizeHint(c));
+  int w = t->verticalHeader()->sizeHint().width() + 2 * t->frameWidth() +
+          t->verticalScrollBar()->sizeHint().width() + 4;
+  for (int c = 0; c < t->columnCount(); ++c)
+    w += std::max(t->columnWidth(c), t->horizontalHeader()->sectionSizeHint(c));
   return w;
 }
 
 }  // namespace
 
-FrequencyAnalysisPane::FrequencyAnalysisPane(Prompter* prompter, std::vector<LoopAnalysisResult> configurations,
+FrequencyAnalysisPane::FrequencyAnalysisPane(Prompter* prompter,
+                                             std::vector<LoopAnalysisResult> configurations,
                                              QWidget* parent)
     : QWidget(parent),
       m_results(std::move(configurations)),

@@ -34,7 +34,8 @@ class FrequencyAnalysisPane : public QWidget {
  public:
   // `configurations` as analyzeConfigurations returns them (on one phase branch); axis a of the
   // pane is axes[a] of every configuration that has it.
-  FrequencyAnalysisPane(Prompter* prompter, std::vector<LoopAnalysisResult> configurations, QWidget* parent = nullptr);
+  FrequencyAnalysisPane(Prompter* prompter, std::vector<LoopAnalysisResult> configurations,
+                        QWidget* parent = nullptr);
   int axisCount() const { return static_cast<int>(m_plots.size()); }
   PlotPane* nicholsPane(int axis) const { return m_plots[static_cast<size_t>(axis)]; }
   PlotPane* bodePane(int axis) const { return m_bodes[static_cast<size_t>(axis)]; }

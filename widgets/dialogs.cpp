@@ -32,16 +32,24 @@ bool selectIn(QListWidget* list, const QString& name) {
     }
   return false;
 }
-QString currentText(QListWidget* list) { return list->currentItem() ? list->currentItem()->text() : QString(); }
+QString currentText(QListWidget* list) {
+  return list->currentItem() ? list->currentItem()->text() : QString();
+}
 bool validName(const std::string& s) {
-  return QRegularExpression("^[A-Za-z][A-Za-z0-9_]{0,62}$").match(QString::fromStdString(s)).hasMatch();
+  return QRegularExpression("^[A-Za-z][A-Za-z0-9_]{0,62}$")
+      .match(QString::fromStdString(s))
+      .hasMatch();
 }
 }  // namespace
 
 // ---- Select Input and System Filenames ----
 
 FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter, QWidget* parent)
-    : QDialog(parent), m_dir(projectDir), m_prompter(prompter), m_inp(new QListWidget), m_qdr(new QListWidget),
+    : QDialog(parent),
+      m_dir(projectDir),
+      m_prompter(prompter),
+      m_inp(new QListWidget),
+      m_qdr(new QListWidget),
       m_modal(new QLineEdit) {
   setWindowTitle(tr("Select Input and System Filenames"));
   setObjectName("fileSelectDialog");
@@ -80,15 +88,17 @@ FileSelectDialog::FileSelectDialog(const QString& projectDir, Prompter* prompter
   });
   connect(exitButton, &QPushButton::clicked, this, &QDialog::reject);
   connect(process, &QPushButton::clicked, this, [this] {
-    if (!inpName().isEmpty() && !qdrName().isEmpty()) accept();
+    if (!inpName().isEmpty() && !qdrName().isEmpty())
+      accept();
     else if (m_prompter)
-      m_prompter->showMessage(MessageKind::Warning, windowTitle(), tr("Select an input file and a systems file"));
+      m_prompter->showMessage(MessageKind::Warning, windowTitle(),
+                              tr("Select an input file and a systems file"));
   });
   resize(640, 360);
 }
 
-void FileSelectDialog::setFiles(const QStringList& inps, const QStringList& qdrs, const QString& currentInp,
-                                const QString& currentQdr) {
+void FileSelectDialog::setFiles(const QStringList& inps, const QStringList& qdrs,
+                                const QString& currentInp, const QString& currentQdr) {
   m_inp->blockSignals(true);
   m_inp->clear();
   m_qdr->clear();
@@ -102,7 +112,9 @@ void FileSelectDialog::setFiles(const QStringList& inps, const QStringList& qdrs
   for (const QString& i : inps) extra << pairedQdrName(m_dir, i);
   for (const QString& q : extra)
     if (!all.contains(q, Qt::CaseInsensitive)) all << q;
-  std::sort(all.begin(), all.end(), [](const QString& a, const QString& b) { return a.compare(b, Qt::CaseInsensitive) < 0; });
+  std::sort(all.begin(), all.end(), [](const QString& a, const QString& b) {
+    return a.compare(b, Qt::CaseInsensitive) < 0;
+  });
   m_qdr->addItems(all);
   if (!selectIn(m_inp, currentInp) && m_inp->count()) m_inp->setCurrentRow(0);
   if (!selectIn(m_qdr, currentQdr) && m_qdr->count()) m_qdr->setCurrentRow(0);
@@ -130,13 +142,15 @@ bool FileSelectDialog::browseModalFile() {
 
 bool FileSelectDialog::createNewInputSet() {
   if (!m_prompter) return false;
-  auto name = m_prompter->getText(tr("Create New Input Set"), tr("Name of the new input file (.Inp):"), "NewFile.Inp");
+  auto name = m_prompter->getText(tr("Create New Input Set"),
+                                  tr("Name of the new input file (.Inp):"), "NewFile.Inp");
   if (!name || name->trimmed().isEmpty()) return false;
   QString n = name->trimmed();
   if (!n.endsWith(".inp", Qt::CaseInsensitive)) n += ".Inp";
   const QString path = QDir(m_dir).filePath(n);
   if (QFile::exists(path)) {
-    m_prompter->showMessage(MessageKind::Error, tr("Create New Input Set"), tr("'%1' already exists").arg(n));
+    m_prompter->showMessage(MessageKind::Error, tr("Create New Input Set"),
+                            tr("'%1' already exists").arg(n));
     return false;
   }
   QFile f(path);
@@ -164,7 +178,8 @@ DatasetSelectDialog::DatasetSelectDialog(const QString& kindLabel, const QString
   setWindowTitle(tr("Select a Set of Data from Input File"));
   setObjectName("datasetSelectDialog");
   auto* grid = new QGridLayout(this);
-  grid->addWidget(new QLabel(tr("Select a Set of Input Data for \"%1\" from an Input File: %2").arg(kindLabel, inpName)),
+  grid->addWidget(new QLabel(tr("Select a Set of Input Data for \"%1\" from an Input File: %2")
+                                 .arg(kindLabel, inpName)),
                   0, 0, 1, 2);
   m_list->setObjectName("datasetList");
   m_list->addItems(titles);
@@ -206,11 +221,13 @@ std::string MixingDialogOptions::validate() const {
   if (!validName(matrixName))
     return "matrixName = '" + matrixName +
            "' violates: a name of letters, digits and '_', starting with a letter, at most 63 characters";
-  if (directions().empty()) return "directions = none violates: select at least one acceleration direction";
+  if (directions().empty())
+    return "directions = none violates: select at least one acceleration direction";
   return {};
 }
 
-MixingLogicDialog::MixingLogicDialog(QWidget* parent) : QDialog(parent), m_name(new QLineEdit), m_error(new QLabel) {
+MixingLogicDialog::MixingLogicDialog(QWidget* parent)
+    : QDialog(parent), m_name(new QLineEdit), m_error(new QLabel) {
   setWindowTitle(tr("Acceleration Control"));
   setObjectName("mixingLogicDialog");
   auto* v = new QVBoxLayout(this);
@@ -219,15 +236,17 @@ MixingLogicDialog::MixingLogicDialog(QWidget* parent) : QDialog(parent), m_name(
   m_name->setObjectName("matrixName");
   nameRow->addWidget(m_name);
   v->addLayout(nameRow);
-  auto* help = new QLabel(tr("Select the directions along which the mixing logic will steer the vehicle. "
-                             "Typically it is 3 rotations (roll, pitch, yaw). You may add a few translations "
-                             "along X, Y, and Z axes assuming of course there are enough effectors along "
-                             "these directions"));
+  auto* help = new QLabel(
+      tr("Select the directions along which the mixing logic will steer the vehicle. "
+         "Typically it is 3 rotations (roll, pitch, yaw). You may add a few translations "
+         "along X, Y, and Z axes assuming of course there are enough effectors along "
+         "these directions"));
   help->setWordWrap(true);
   v->addWidget(help);
-  const char* labels[6] = {"P-dot  Roll Accel Demand About X Axis",    "Q-dot  Pitch Accel Demand About Y Axis",
-                           "R-dot  Yaw Accel Demand About Z Axis",     "Ax  Forward Accel Demand Along X Axis",
-                           "Ay  Side Accel Demand Along Y Axis",       "Az  Normal Accel Demand Along Z Axis"};
+  const char* labels[6] = {
+      "P-dot  Roll Accel Demand About X Axis", "Q-dot  Pitch Accel Demand About Y Axis",
+      "R-dot  Yaw Accel Demand About Z Axis",  "Ax  Forward Accel Demand Along X Axis",
+      "Ay  Side Accel Demand Along Y Axis",    "Az  Normal Accel Demand Along Z Axis"};
   const char* names[6] = {"pdot", "qdot", "rdot", "ax", "ay", "az"};
   for (int i = 0; i < 6; ++i) {
     m_box[i] = new QCheckBox(tr(labels[i]));
@@ -288,7 +307,8 @@ ExportMatlabDialog::ExportMatlabDialog(const QString& qdrName, const QStringList
   setWindowTitle(tr("Export Systems to Matlab"));
   setObjectName("exportMatlabDialog");
   auto* v = new QVBoxLayout(this);
-  auto* what = new QGroupBox(tr("Select a Matrix or System to Read from Systems File: %1").arg(qdrName));
+  auto* what =
+      new QGroupBox(tr("Select a Matrix or System to Read from Systems File: %1").arg(qdrName));
   auto* wl = new QHBoxLayout(what);
   m_matrix = new QRadioButton(tr("Single Matrix"));
   m_system = new QRadioButton(tr("System [A,B,C,D]"));
@@ -297,8 +317,9 @@ ExportMatlabDialog::ExportMatlabDialog(const QString& qdrName, const QStringList
   wl->addWidget(m_matrix);
   wl->addWidget(m_system);
   v->addWidget(what);
-  auto* fmt = new QGroupBox(tr("Save the System Data as Separate Matrix Files \"A.Mat, B.Mat, C.Mat\" "
-                               "or as a Single Function File: \"abcd.m\""));
+  auto* fmt =
+      new QGroupBox(tr("Save the System Data as Separate Matrix Files \"A.Mat, B.Mat, C.Mat\" "
+                       "or as a Single Function File: \"abcd.m\""));
   auto* fl = new QHBoxLayout(fmt);
   m_matFiles = new QRadioButton(tr("Matrix Files (*.Mat)"));
   m_mfile = new QRadioButton(tr("Function (m-file)"));
@@ -377,7 +398,8 @@ void ExportMatlabDialog::setOptions(const ExportMatlabOptions& o) {
 
 ExportMatlabOptions ExportMatlabDialog::options() const {
   ExportMatlabOptions o;
-  o.item = m_matrix->isChecked() ? ExportMatlabOptions::Item::Matrix : ExportMatlabOptions::Item::System;
+  o.item =
+      m_matrix->isChecked() ? ExportMatlabOptions::Item::Matrix : ExportMatlabOptions::Item::System;
   o.format = m_matFiles->isChecked() ? ExportMatlabOptions::Format::MatrixFiles
                                      : ExportMatlabOptions::Format::FunctionMFile;
   o.name = currentText(m_items).toStdString();

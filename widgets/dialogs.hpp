@@ -110,8 +110,8 @@ struct ExportMatlabOptions {
 class ExportMatlabDialog : public QDialog {
   Q_OBJECT
  public:
-  ExportMatlabDialog(const QString& qdrName, const QStringList& systems, const QStringList& matrices,
-                     QWidget* parent = nullptr);
+  ExportMatlabDialog(const QString& qdrName, const QStringList& systems,
+                     const QStringList& matrices, QWidget* parent = nullptr);
   void setOptions(const ExportMatlabOptions& o);
   ExportMatlabOptions options() const;
   QListWidget* itemList() const { return m_items; }

@@ -47,10 +47,13 @@ class Gutter : public QWidget {
 CodeEditor::CodeEditor(QWidget* parent) : QPlainTextEdit(parent), m_gutter(new Gutter(this)) {
   setFont(InpEditor::editorFont());
   setLineWrapMode(QPlainTextEdit::NoWrap);
-  connect(this, &QPlainTextEdit::blockCountChanged, this, [this] { setViewportMargins(gutterWidth(), 0, 0, 0); });
+  connect(this, &QPlainTextEdit::blockCountChanged, this,
+          [this] { setViewportMargins(gutterWidth(), 0, 0, 0); });
   connect(this, &QPlainTextEdit::updateRequest, this, [this](const QRect& r, int dy) {
-    if (dy) m_gutter->scroll(0, dy);
-    else m_gutter->update(0, r.y(), m_gutter->width(), r.height());
+    if (dy)
+      m_gutter->scroll(0, dy);
+    else
+      m_gutter->update(0, r.y(), m_gutter->width(), r.height());
   });
   setViewportMargins(gutterWidth(), 0, 0, 0);
 }
@@ -102,13 +105,16 @@ QFont InpEditor::editorFont() {
   // The first monospace family whose underscore lies inside the line box (above the descent) at
   // 10 pt; the point size grows until it does, since small sizes round the descent down.
   for (int size = 10; size <= 14; ++size)
-    for (const char* family : {"DejaVu Sans Mono", "Liberation Mono", "Noto Sans Mono", "Monospace"}) {
+    for (const char* family :
+         {"DejaVu Sans Mono", "Liberation Mono", "Noto Sans Mono", "Monospace"}) {
       QFont f(family, size);
       f.setStyleHint(QFont::Monospace);
       f.setFixedPitch(true);
       const QFontMetrics fm(f);
       const QRect u = fm.boundingRect(QLatin1Char('_'));
-      if (u.height() > 0 && u.bottom() < fm.descent() && fm.underlinePos() + fm.lineWidth() <= fm.descent()) return f;
+      if (u.height() > 0 && u.bottom() < fm.descent() &&
+          fm.underlinePos() + fm.lineWidth() <= fm.descent())
+        return f;
     }
   QFont f("Monospace", 12);
   f.setStyleHint(QFont::Monospace);
@@ -116,7 +122,11 @@ QFont InpEditor::editorFont() {
 }
 
 InpEditor::InpEditor(Session* session, QWidget* parent)
-    : QWidget(parent), m_session(session), m_edit(new CodeEditor), m_log(new QPlainTextEdit), m_datasets(new QComboBox) {
+    : QWidget(parent),
+      m_session(session),
+      m_edit(new CodeEditor),
+      m_log(new QPlainTextEdit),
+      m_datasets(new QComboBox) {
   auto* v = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   auto* saveButton = new QPushButton(tr("Save"));
@@ -140,11 +150,11 @@ InpEditor::InpEditor(Session* session, QWidget* parent)
   connect(saveButton, &QPushButton::clicked, this, [this] { save(); });
   connect(runHere, &QPushButton::clicked, this, [this] { processDatasetAtCursor(); });
   connect(runBatch, &QPushButton::clicked, this, [this] { processBatch(); });
-  connect(m_datasets, &QComboBox::activated, this, [this](int i) {
-    m_edit->gotoLine(m_datasets->itemData(i).toInt());
-  });
+  connect(m_datasets, &QComboBox::activated, this,
+          [this](int i) { m_edit->gotoLine(m_datasets->itemData(i).toInt()); });
   connect(m_session, &Session::logText, m_log, &QPlainTextEdit::appendPlainText);
-  connect(m_edit->document(), &QTextDocument::modificationChanged, this, &InpEditor::modificationChanged);
+  connect(m_edit->document(), &QTextDocument::modificationChanged, this,
+          &InpEditor::modificationChanged);
 }
 
 bool InpEditor::isModified() const { return m_edit->document()->isModified(); }
@@ -154,7 +164,8 @@ bool InpEditor::maybeClose() {
   Prompter* p = m_session->prompter();
   if (!p) return false;  // nobody to ask: keep the edits
   const int c = p->choose(tr("Input File Editor"),
-                          tr("%1 has unsaved changes. Save them, discard them, or cancel?").arg(QFileInfo(m_path).fileName()),
+                          tr("%1 has unsaved changes. Save them, discard them, or cancel?")
+                              .arg(QFileInfo(m_path).fileName()),
                           {tr("Save"), tr("Discard"), tr("Cancel")}, 0);
   if (c == 0) return save();
   if (c == 1) {
@@ -187,8 +198,9 @@ bool InpEditor::openFile(const QString& path) {
   Diagnostics d;
   const InpFile parsed = parseInpText(m_edit->toPlainText().toStdString(), path.toStdString(), d);
   for (const Dataset& ds : parsed.datasets)
-    m_datasets->addItem(QString("%1: %2").arg(QString::fromStdString(ds.keyword), QString::fromStdString(ds.title)),
-                        ds.where.line);
+    m_datasets->addItem(
+        QString("%1: %2").arg(QString::fromStdString(ds.keyword), QString::fromStdString(ds.title)),
+        ds.where.line);
   return true;
 }
 
@@ -242,8 +254,9 @@ bool InpEditor::processBatch() {
   const QStringList batches = m_session->datasetTitles("BATCH MODE INSTRUCTIONS");
   if (batches.isEmpty()) {
     if (m_session->prompter())
-      m_session->prompter()->showMessage(MessageKind::Warning, tr("Process Batch Set"),
-                                         tr("The input file has no BATCH MODE INSTRUCTIONS dataset"));
+      m_session->prompter()->showMessage(
+          MessageKind::Warning, tr("Process Batch Set"),
+          tr("The input file has no BATCH MODE INSTRUCTIONS dataset"));
     return false;
   }
   return m_session->runDataset("BATCH MODE INSTRUCTIONS", batches.front());
@@ -252,8 +265,10 @@ bool InpEditor::processBatch() {
 // ---- QdrViewer ----
 
 namespace {
-void fillMatrix(QTableWidget* t, const Eigen::MatrixXd& m, const std::function<QString(double)>& number,
-                const std::vector<Signal>* rows = nullptr, const std::vector<Signal>* cols = nullptr) {
+void fillMatrix(QTableWidget* t, const Eigen::MatrixXd& m,
+                const std::function<QString(double)>& number,
+                const std::vector<Signal>* rows = nullptr,
+                const std::vector<Signal>* cols = nullptr) {
   t->clear();
   t->setRowCount(static_cast<int>(m.rows()));
   t->setColumnCount(static_cast<int>(m.cols()));
@@ -283,7 +298,11 @@ const char* kTabNames[7] = {"A", "B", "C", "D", "Matrix", "Definitions", "Eigenv
 }  // namespace
 
 QdrViewer::QdrViewer(Session* session, QWidget* parent)
-    : QWidget(parent), m_session(session), m_entries(new QListWidget), m_tabs(new QTabWidget), m_summary(new QLabel) {
+    : QWidget(parent),
+      m_session(session),
+      m_entries(new QListWidget),
+      m_tabs(new QTabWidget),
+      m_summary(new QLabel) {
   auto* h = new QHBoxLayout(this);
   auto* split = new QSplitter;
   m_entries->setObjectName("qdrEntries");
@@ -294,8 +313,9 @@ QdrViewer::QdrViewer(Session* session, QWidget* parent)
   v->addWidget(m_summary);
   m_precisionBox = new QCheckBox(tr("Full precision"));
   m_precisionBox->setObjectName("fullPrecision");
-  m_precisionBox->setToolTip(tr("Show every number as the shortest text that reads back as the stored value "
-                                "(otherwise 6 significant digits)"));
+  m_precisionBox->setToolTip(
+      tr("Show every number as the shortest text that reads back as the stored value "
+         "(otherwise 6 significant digits)"));
   v->addWidget(m_precisionBox);
   connect(m_precisionBox, &QCheckBox::toggled, this, &QdrViewer::setFullPrecision);
   for (int i = 0; i < 7; ++i) {
@@ -313,7 +333,8 @@ QdrViewer::QdrViewer(Session* session, QWidget* parent)
 }
 
 QString QdrViewer::number(double v) const {
-  return m_fullPrecision ? QString::number(v, 'g', QLocale::FloatingPointShortest) : QString::number(v, 'g', 6);
+  return m_fullPrecision ? QString::number(v, 'g', QLocale::FloatingPointShortest)
+                         : QString::number(v, 'g', 6);
 }
 
 void QdrViewer::setFullPrecision(bool on) {
@@ -338,8 +359,10 @@ void QdrViewer::refresh() {
   const QString current = m_entries->currentItem() ? m_entries->currentItem()->text() : QString();
   m_entries->clear();
   for (const QdrFile::Entry& e : m_session->qdr().entries()) {
-    if (auto* s = std::get_if<StateSpace>(&e)) m_entries->addItem("System: " + QString::fromStdString(s->title));
-    else m_entries->addItem("Matrix: " + QString::fromStdString(std::get<NamedMatrix>(e).name));
+    if (auto* s = std::get_if<StateSpace>(&e))
+      m_entries->addItem("System: " + QString::fromStdString(s->title));
+    else
+      m_entries->addItem("Matrix: " + QString::fromStdString(std::get<NamedMatrix>(e).name));
   }
   for (int i = 0; i < m_entries->count(); ++i)
     if (m_entries->item(i)->text() == current) m_entries->setCurrentRow(i);
@@ -386,7 +409,8 @@ void QdrViewer::showRow(int row) {
     defs->setHorizontalHeaderLabels({tr("Kind"), tr("#"), tr("Name"), tr("Unit")});
     defs->setRowCount(n);
     int r = 0;
-    for (auto [kind, list] : {std::pair{"State", &s->states}, {"Input", &s->inputs}, {"Output", &s->outputs}}) {
+    for (auto [kind, list] :
+         {std::pair{"State", &s->states}, {"Input", &s->inputs}, {"Output", &s->outputs}}) {
       for (size_t i = 0; i < list->size(); ++i, ++r) {
         defs->setItem(r, 0, new QTableWidgetItem(tr(kind)));
         defs->setItem(r, 1, new QTableWidgetItem(QString::number(i + 1)));
@@ -397,7 +421,8 @@ void QdrViewer::showRow(int row) {
     defs->horizontalHeader()->setStretchLastSection(true);
     QTableWidget* eig = m_tables[6];
     eig->setColumnCount(4);
-    eig->setHorizontalHeaderLabels({tr("Real"), tr("Imaginary"), tr("Frequency (rad/s)"), tr("Damping")});
+    eig->setHorizontalHeaderLabels(
+        {tr("Real"), tr("Imaginary"), tr("Frequency (rad/s)"), tr("Damping")});
     if (s->nstates() > 0) {
       try {
         const std::vector<PoleRow> poles = poleTable(FrequencyEvaluator(*s).poles());
@@ -413,7 +438,8 @@ void QdrViewer::showRow(int row) {
           }
         }
       } catch (const std::exception& ex) {
-        m_summary->setText(m_summary->text() + "<br>" + QString::fromStdString(ex.what()).toHtmlEscaped());
+        m_summary->setText(m_summary->text() + "<br>" +
+                           QString::fromStdString(ex.what()).toHtmlEscaped());
       }
     }
     m_tabs->setCurrentIndex(0);
@@ -421,15 +447,18 @@ void QdrViewer::showRow(int row) {
     const NamedMatrix& m = std::get<NamedMatrix>(e);
     m_summary->setText(tr("<b>%1</b> (%2 x %3)<br>%4")
                            .arg(QString::fromStdString(m.name).toHtmlEscaped())
-                           .arg(m.value.rows()).arg(m.value.cols())
+                           .arg(m.value.rows())
+                           .arg(m.value.cols())
                            .arg(QString::fromStdString(m.description).toHtmlEscaped()));
     fillMatrix(m_tables[4], m.value, [this](double x) { return number(x); });
     if (static_cast<int>(m.rowNames.size()) == m.value.rows())
       for (int i = 0; i < m.value.rows(); ++i)
-        m_tables[4]->setVerticalHeaderItem(i, new QTableWidgetItem(QString::fromStdString(m.rowNames[i])));
+        m_tables[4]->setVerticalHeaderItem(
+            i, new QTableWidgetItem(QString::fromStdString(m.rowNames[i])));
     if (static_cast<int>(m.colNames.size()) == m.value.cols())
       for (int j = 0; j < m.value.cols(); ++j)
-        m_tables[4]->setHorizontalHeaderItem(j, new QTableWidgetItem(QString::fromStdString(m.colNames[j])));
+        m_tables[4]->setHorizontalHeaderItem(
+            j, new QTableWidgetItem(QString::fromStdString(m.colNames[j])));
     m_tabs->setCurrentIndex(4);
   }
   for (QTableWidget* t : m_tables) fitColumns(t);

@@ -81,7 +81,8 @@ class QdrViewer : public QWidget {
   void refresh();
   bool showEntry(const QString& name);  // system title or matrix name
   QListWidget* entries() const { return m_entries; }
-  QTableWidget* table(const QString& which) const;  // "A" "B" "C" "D" "Matrix" "Definitions" "Eigenvalues"
+  QTableWidget* table(
+      const QString& which) const;  // "A" "B" "C" "D" "Matrix" "Definitions" "Eigenvalues"
   // Numbers show 6 significant digits; with full precision on, the shortest text that reads back
   // as the stored double (the "Full precision" check box). Columns are sized to their contents
   // and headers. Eigenvalues: the core's poleTable (sorted by frequency, with wn and zeta).

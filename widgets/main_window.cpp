@@ -72,7 +72,8 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
   m_tabs->setDocumentMode(true);
   connect(m_tabs, &QTabWidget::tabCloseRequested, this, [this](int i) {
     QWidget* w = m_tabs->widget(i);
-    if (auto* e = qobject_cast<InpEditor*>(w); e && !e->maybeClose()) return;  // unsaved edits: cancelled
+    if (auto* e = qobject_cast<InpEditor*>(w); e && !e->maybeClose())
+      return;  // unsaved edits: cancelled
     m_tabs->removeTab(i);
     w->deleteLater();
   });
@@ -118,8 +119,9 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
   connect(m_session, &Session::runFinished, this, [this](bool ok, const QString& name) {
     // A failure says why in the status bar (the run log says it too), and reopens the dock.
     if (!ok) m_diagDock->show();
-    statusBar()->showMessage(ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_session->lastFailure()),
-                             ok ? 8000 : 0);
+    statusBar()->showMessage(
+        ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_session->lastFailure()),
+        ok ? 8000 : 0);
   });
   connect(m_session, &Session::projectChanged, this, &MainWindow::updateTitle);
   connect(m_session, &Session::inpChanged, this, &MainWindow::updateTitle);
@@ -141,8 +143,10 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
     if (dir.isEmpty() || !QFileInfo(dir).isDir()) dir = firstStartProject(&firstStartError);
     if (!dir.isEmpty() && openProject(dir)) {  // remembered as project/last
       // The last input and systems files of that folder, when they are still there.
-      const QString inp = s.value("project/inp").toString(), qdr = s.value("project/qdr").toString();
-      if (m_session->projectDir() == lastDir && !inp.isEmpty() && QFileInfo::exists(QDir(lastDir).filePath(inp)))
+      const QString inp = s.value("project/inp").toString(),
+                    qdr = s.value("project/qdr").toString();
+      if (m_session->projectDir() == lastDir && !inp.isEmpty() &&
+          QFileInfo::exists(QDir(lastDir).filePath(inp)))
         m_session->selectFiles(inp, qdr.isEmpty() ? m_session->pairedQdrName(inp) : qdr);
     } else if (dir.isEmpty()) {
       statusBar()->showMessage(tr("Could not copy the bundled example: %1").arg(firstStartError));
@@ -152,7 +156,9 @@ MainWindow::MainWindow(QWidget* parent, Prompter* prompter, bool restoreSettings
 
 MainWindow::~MainWindow() = default;
 
-QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
+QAction* MainWindow::action(const QString& objectName) const {
+  return findChild<QAction*>(objectName);
+}
 
 int MainWindow::execDialog(QDialog* dialog) {
   if (m_dialogHook) return m_dialogHook(dialog);
@@ -170,17 +176,22 @@ void MainWindow::buildMenus() {
   };
 
   QMenu* util = menuBar()->addMenu(tr("&Utilities"));
-  act(util, tr("Select Project Folder..."), "actProject", [this] {
-    if (auto d = m_prompter->pickFile(tr("Select Project Folder"), FileMode::Directory, m_session->projectDir()))
-      openProject(*d);
-  }, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  act(
+      util, tr("Select Project Folder..."), "actProject",
+      [this] {
+        if (auto d = m_prompter->pickFile(tr("Select Project Folder"), FileMode::Directory,
+                                          m_session->projectDir()))
+          openProject(*d);
+      },
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   m_recentMenu = util->addMenu(tr("Recent Files"));
   util->addSeparator();
   {  // The path policy's opt-in (Session::setAllowOutsideProject), kept in QSettings.
     QAction* a = util->addAction(tr("Allow Files Outside the Project Folder"));
     a->setObjectName("actAllowOutsideProject");
     a->setCheckable(true);
-    a->setToolTip(tr("Let datasets name files outside the project folder ('..' or absolute paths)"));
+    a->setToolTip(
+        tr("Let datasets name files outside the project folder ('..' or absolute paths)"));
     a->setChecked(m_useSettings && QSettings().value("paths/allowOutsideProject", false).toBool());
     m_session->setAllowOutsideProject(a->isChecked());
     connect(a, &QAction::toggled, this, [this](bool on) {
@@ -189,79 +200,106 @@ void MainWindow::buildMenus() {
     });
   }
   util->addSeparator();
-  act(util, tr("Select Input and System Files..."), "actSelectFiles", [this] { selectFilesFlow(); },
+  act(
+      util, tr("Select Input and System Files..."), "actSelectFiles", [this] { selectFilesFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_O));
   util->addSeparator();
   // Explicit keys: the standard keys (QKeySequence::Quit, HelpContents) are empty on some
   // platforms (offscreen), so the uniqueness test would not see them.
-  act(util, tr("Exit"), "actExit", [this] { close(); }, QKeySequence(Qt::CTRL | Qt::Key_Q));
+  act(
+      util, tr("Exit"), "actExit", [this] { close(); }, QKeySequence(Qt::CTRL | Qt::Key_Q));
 
   QMenu* files = menuBar()->addMenu(tr("&File Management"));
   QMenu* inpMenu = files->addMenu(tr("Managing Input Files (.Inp)"));
-  act(inpMenu, tr("Edit / Process Batch Data Sets"), "actBatch", [this] {
-    if (InpEditor* e = openInputEditor()) {
-      const QStringList b = m_session->datasetTitles(kBatchKeyword);
-      if (!b.isEmpty()) {
-        if (const Dataset* d = m_session->dataset(kBatchKeyword, b.front())) e->editor()->gotoLine(d->where.line);
-        if (m_prompter->askYesNo(tr("Batch"), tr("Execute the batch set '%1'?\nExisting systems in %2 are replaced.")
-                                                  .arg(b.front(), QFileInfo(m_session->qdrPath()).fileName())))
-          m_session->runDataset(kBatchKeyword, b.front(), true);
-      }
-    }
-  }, QKeySequence(Qt::CTRL | Qt::Key_B));
-  act(inpMenu, tr("Edit / Process Input Data Files"), "actEditInp", [this] { openInputEditor(); },
+  act(
+      inpMenu, tr("Edit / Process Batch Data Sets"), "actBatch",
+      [this] {
+        if (InpEditor* e = openInputEditor()) {
+          const QStringList b = m_session->datasetTitles(kBatchKeyword);
+          if (!b.isEmpty()) {
+            if (const Dataset* d = m_session->dataset(kBatchKeyword, b.front()))
+              e->editor()->gotoLine(d->where.line);
+            if (m_prompter->askYesNo(
+                    tr("Batch"),
+                    tr("Execute the batch set '%1'?\nExisting systems in %2 are replaced.")
+                        .arg(b.front(), QFileInfo(m_session->qdrPath()).fileName())))
+              m_session->runDataset(kBatchKeyword, b.front(), true);
+          }
+        }
+      },
+      QKeySequence(Qt::CTRL | Qt::Key_B));
+  act(
+      inpMenu, tr("Edit / Process Input Data Files"), "actEditInp", [this] { openInputEditor(); },
       QKeySequence(Qt::CTRL | Qt::Key_E));
   QMenu* qdrMenu = files->addMenu(tr("Managing System Files (.Qdr)"));
   act(qdrMenu, tr("View Systems File"), "actViewQdr", [this] { openQdrViewer(); });
-  act(qdrMenu, menuLabel(kConvertKeyword), "actExportMatlab", [this] { exportMatlabFlow(); },
+  act(
+      qdrMenu, menuLabel(kConvertKeyword), "actExportMatlab", [this] { exportMatlabFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_M));
 
   QMenu* prog = menuBar()->addMenu(tr("&Program Functions"));
   QMenu* veh = prog->addMenu(tr("Flight Vehicle/Spacecraft Modeling Tools"));
-  act(veh, menuLabel(kFlightVehicleKeyword), "actVehicle",
-      [this] { runProgramFlow(kFlightVehicleKeyword, kFlightVehicleKeyword); }, QKeySequence(Qt::CTRL | Qt::Key_1));
-  act(veh, menuLabel(kActuatorModelKeyword), "actActuator",
-      [this] { runProgramFlow(kActuatorModelKeyword, kActuatorModelKeyword); }, QKeySequence(Qt::CTRL | Qt::Key_2));
-  act(veh, menuLabel(kMixingLogicKeyword), "actMixing", [this] { mixingLogicFlow(); },
+  act(
+      veh, menuLabel(kFlightVehicleKeyword), "actVehicle",
+      [this] { runProgramFlow(kFlightVehicleKeyword, kFlightVehicleKeyword); },
+      QKeySequence(Qt::CTRL | Qt::Key_1));
+  act(
+      veh, menuLabel(kActuatorModelKeyword), "actActuator",
+      [this] { runProgramFlow(kActuatorModelKeyword, kActuatorModelKeyword); },
+      QKeySequence(Qt::CTRL | Qt::Key_2));
+  act(
+      veh, menuLabel(kMixingLogicKeyword), "actMixing", [this] { mixingLogicFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_3));
-  act(veh, menuLabel(kTrimKeyword), "actTrim", [this] { trimFlow(); },
+  act(
+      veh, menuLabel(kTrimKeyword), "actTrim", [this] { trimFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_6));
-  act(veh, menuLabel(kFlexModeSelectionKeyword), "actFlexModes", [this] { flexModeSelectionFlow(); });
+  act(veh, menuLabel(kFlexModeSelectionKeyword), "actFlexModes",
+      [this] { flexModeSelectionFlow(); });
   act(veh, tr("Modal Data Viewer"), "actModalViewer", [this] { modalDataViewerFlow(); });
   QMenu* freq = prog->addMenu(tr("Frequency Control Analysis"));
-  act(freq, menuLabel(kFrequencyAnalysisKeyword), "actFreqAnalysis",
+  act(
+      freq, menuLabel(kFrequencyAnalysisKeyword), "actFreqAnalysis",
       [this] { frequencyAnalysisFlow(); }, QKeySequence(Qt::CTRL | Qt::Key_F));
-  act(freq, tr("Closed-Loop Time Response"), "actSimulation", [this] { simulationFlow(); },
+  act(
+      freq, tr("Closed-Loop Time Response"), "actSimulation", [this] { simulationFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_T));
-  act(freq, menuLabel(kSimulationKeyword), "actTimeSimulation", [this] { timeSimulationFlow(); },
+  act(
+      freq, menuLabel(kSimulationKeyword), "actTimeSimulation", [this] { timeSimulationFlow(); },
       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
-  act(freq, tr("Closed-Loop Singular Values (Sigma)"), "actSigma", [this] { sigmaFlow(); },
+  act(
+      freq, tr("Closed-Loop Singular Values (Sigma)"), "actSigma", [this] { sigmaFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_G));
   act(freq, menuLabel(kEngineFailureSweepKeyword), "actSweep", [this] { sweepFlow(); });
   QMenu* lin = prog->addMenu(tr("Creating and Modifying Linear Systems"));
-  act(lin, menuLabel(kInterconnectionKeyword), "actCombine",
+  act(
+      lin, menuLabel(kInterconnectionKeyword), "actCombine",
       [this] { runProgramFlow(kInterconnectionKeyword, kInterconnectionKeyword); },
       QKeySequence(Qt::CTRL | Qt::Key_4));
-  act(lin, menuLabel(kTransferFunctionsKeyword), "actTf", [this] { transferFunctionsFlow(); },
+  act(
+      lin, menuLabel(kTransferFunctionsKeyword), "actTf", [this] { transferFunctionsFlow(); },
       QKeySequence(Qt::CTRL | Qt::Key_5));
 
   QMenu* view = menuBar()->addMenu(tr("&View Quad"));
   // Ctrl+Q is Exit (QKeySequence::Quit); every shortcut is unique (tests/gui/test_gui_workbench).
-  act(view, tr("View Systems File (.Qdr)"), "actViewQuad", [this] { openQdrViewer(); },
+  act(
+      view, tr("View Systems File (.Qdr)"), "actViewQuad", [this] { openQdrViewer(); },
       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
 
   QMenu* help = menuBar()->addMenu(tr("&Help Files"));
-  act(help, tr("About MaxQ"), "actAbout", [this] {
-    m_prompter->showMessage(MessageKind::Info, tr("About MaxQ"), aboutText());
-  }, QKeySequence(Qt::Key_F1));
+  act(
+      help, tr("About MaxQ"), "actAbout",
+      [this] { m_prompter->showMessage(MessageKind::Info, tr("About MaxQ"), aboutText()); },
+      QKeySequence(Qt::Key_F1));
 }
 
 QString MainWindow::aboutText() {
   QFile f(":/maxq/about.txt");
-  const QString blurb = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()).trimmed() : QString("MaxQ");
+  const QString blurb =
+      f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()).trimmed() : QString("MaxQ");
   return tr("%1\n\nVersion %2\n\nLibraries: Qt %3 (run time %4), Eigen %5.%6.%7, QCustomPlot %8, SUNDIALS %9 "
             "(CVODE).\n\nLicence: GNU General Public License, version 3 (the LICENSE file).")
-      .arg(blurb, QString::fromUtf8(kVersion), QString::fromUtf8(QT_VERSION_STR), QString::fromUtf8(qVersion()))
+      .arg(blurb, QString::fromUtf8(kVersion), QString::fromUtf8(QT_VERSION_STR),
+           QString::fromUtf8(qVersion()))
       .arg(EIGEN_WORLD_VERSION)
       .arg(EIGEN_MAJOR_VERSION)
       .arg(EIGEN_MINOR_VERSION)
@@ -274,8 +312,12 @@ void MainWindow::updateTitle() {
   if (!m_session->projectDir().isEmpty())
     files = tr("<p>Project folder: <b>%1</b><br>Input file: %2<br>Systems file: %3</p>")
                 .arg(QDir::toNativeSeparators(m_session->projectDir()).toHtmlEscaped(),
-                     m_session->inpPath().isEmpty() ? tr("(none)") : QFileInfo(m_session->inpPath()).fileName().toHtmlEscaped(),
-                     m_session->qdrPath().isEmpty() ? tr("(none)") : QFileInfo(m_session->qdrPath()).fileName().toHtmlEscaped());
+                     m_session->inpPath().isEmpty()
+                         ? tr("(none)")
+                         : QFileInfo(m_session->inpPath()).fileName().toHtmlEscaped(),
+                     m_session->qdrPath().isEmpty()
+                         ? tr("(none)")
+                         : QFileInfo(m_session->qdrPath()).fileName().toHtmlEscaped());
   else
     files = tr("<p>No project folder: Utilities &gt; Select Project Folder.</p>");
   m_welcome->setText(tr("<h2>MaxQ</h2><p>Launch-vehicle flight-control analysis.</p>") + files +
@@ -283,7 +325,8 @@ void MainWindow::updateTitle() {
                         "Flight Vehicle State-Space to start, or File Management &gt; "
                         "Managing Input Files to edit and run the input datasets.</p>"));
   QString t = "MaxQ";
-  if (!m_session->projectDir().isEmpty()) t += " - " + QFileInfo(m_session->projectDir()).fileName();
+  if (!m_session->projectDir().isEmpty())
+    t += " - " + QFileInfo(m_session->projectDir()).fileName();
   if (!m_session->inpPath().isEmpty()) t += " - " + QFileInfo(m_session->inpPath()).fileName();
   setWindowTitle(t);
 }
@@ -398,7 +441,8 @@ bool MainWindow::selectFilesFlow() {
     if (!d || !openProject(*d)) return false;
   }
   FileSelectDialog dlg(m_session->projectDir(), m_prompter, this);
-  dlg.setFiles(m_session->inpFiles(), m_session->qdrFiles(), QFileInfo(m_session->inpPath()).fileName(),
+  dlg.setFiles(m_session->inpFiles(), m_session->qdrFiles(),
+               QFileInfo(m_session->inpPath()).fileName(),
                QFileInfo(m_session->qdrPath()).fileName());
   dlg.setModalName(m_session->modalFile());
   if (execDialog(&dlg) != QDialog::Accepted) return false;
@@ -413,7 +457,8 @@ bool MainWindow::selectFilesFlow() {
 
 bool MainWindow::runProgramFlow(const QString& keyword, const QString& kindLabel) {
   if (!selectFilesFlow()) return false;
-  DatasetSelectDialog dlg(kindLabel, QFileInfo(m_session->inpPath()).fileName(), m_session->datasetTitles(keyword), this);
+  DatasetSelectDialog dlg(kindLabel, QFileInfo(m_session->inpPath()).fileName(),
+                          m_session->datasetTitles(keyword), this);
   const int r = execDialog(&dlg);
   if (r == DatasetSelectDialog::CreateNew) {
     openInputEditor(m_session->inpPath(), 1 << 30);
@@ -432,19 +477,26 @@ bool MainWindow::flexModeSelectionFlow() {
   Diagnostics diag;
   FlexRanking r;
   if (!rankModes(m_session->inp(), pick.title().toStdString(), "", r, diag)) {
-    m_prompter->showMessage(MessageKind::Error, title, tr("Cannot rank the modes of '%1'.").arg(pick.title()),
+    m_prompter->showMessage(MessageKind::Error, title,
+                            tr("Cannot rank the modes of '%1'.").arg(pick.title()),
                             QString::fromStdString(diag.toString()));
     return false;
   }
   const QString current = QString::fromStdString(selectionText(r.vehicle.flex.selection));
   m_prompter->showMessage(MessageKind::Info, title,
-                          tr("%1 modes, selection '%2' keeps %3.").arg(r.ranks.size()).arg(current).arg(r.vehicle.flex.modes.size()),
+                          tr("%1 modes, selection '%2' keeps %3.")
+                              .arg(r.ranks.size())
+                              .arg(current)
+                              .arg(r.vehicle.flex.modes.size()),
                           QString::fromStdString(modeRankingTable(r.vehicle, r.ranks)));
-  const auto sel = m_prompter->getText(title, tr("Mode selection to save (All, List 1 3 5-7, Band 1 8 Hz, Largest N):"), current);
+  const auto sel = m_prompter->getText(
+      title, tr("Mode selection to save (All, List 1 3 5-7, Band 1 8 Hz, Largest N):"), current);
   if (!sel || sel->trimmed().isEmpty() || sel->trimmed() == current) return true;
   InpFile copy = m_session->inp();
-  if (!saveModeSelection(copy, m_session->inpPath().toStdString(), r, sel->trimmed().toStdString(), diag)) {
-    m_prompter->showMessage(MessageKind::Error, title, tr("The selection was not saved."), QString::fromStdString(diag.toString()));
+  if (!saveModeSelection(copy, m_session->inpPath().toStdString(), r, sel->trimmed().toStdString(),
+                         diag)) {
+    m_prompter->showMessage(MessageKind::Error, title, tr("The selection was not saved."),
+                            QString::fromStdString(diag.toString()));
     return false;
   }
   m_session->reloadInp();
@@ -460,13 +512,15 @@ bool MainWindow::modalDataViewerFlow() {
   Diagnostics diag;
   FlexRanking r;
   if (!rankModes(m_session->inp(), pick.title().toStdString(), "", r, diag)) {
-    m_prompter->showMessage(MessageKind::Error, title, tr("Cannot read the modal data of '%1'.").arg(pick.title()),
+    m_prompter->showMessage(MessageKind::Error, title,
+                            tr("Cannot read the modal data of '%1'.").arg(pick.title()),
                             QString::fromStdString(diag.toString()));
     return false;
   }
-  m_prompter->showMessage(MessageKind::Info, title,
-                          tr("%1: %2 modes").arg(QString::fromStdString(r.vehicle.flex.modalFile)).arg(r.ranks.size()),
-                          QString::fromStdString(modalDataText(r.vehicle)));
+  m_prompter->showMessage(
+      MessageKind::Info, title,
+      tr("%1: %2 modes").arg(QString::fromStdString(r.vehicle.flex.modalFile)).arg(r.ranks.size()),
+      QString::fromStdString(modalDataText(r.vehicle)));
   return true;
 }
 
@@ -494,7 +548,8 @@ bool MainWindow::mixingLogicFlow() {
   for (const std::string& d : opt.directions())
     if (const auto dir = parseDirection(d)) request.options.directions.push_back(*dir);
   auto result = std::make_shared<std::optional<MixingLogic>>();
-  return m_session->runJob(QString("Mixing Logic %1").arg(QString::fromStdString(opt.matrixName)),
+  return m_session->runJob(
+      QString("Mixing Logic %1").arg(QString::fromStdString(opt.matrixName)),
       [request, result](RunContext& ctx) {
         MixingLogic mix;
         if (!buildMixingLogic(request, *ctx.inp, mix, *ctx.diag)) return false;
@@ -510,7 +565,9 @@ bool MainWindow::mixingLogicFlow() {
                                  QString::fromStdString(mixingLogicSummary(m)) +
                                      tr("\nSave it in systems file %1 as matrix %2 (%3 x %4)?")
                                          .arg(QFileInfo(m_session->qdrPath()).fileName())
-                                         .arg(QString::fromStdString(m.name)).arg(m.K.rows()).arg(m.K.cols())))
+                                         .arg(QString::fromStdString(m.name))
+                                         .arg(m.K.rows())
+                                         .arg(m.K.cols())))
           m_session->saveMatrix(m.toNamedMatrix());
       });
 }
@@ -528,22 +585,25 @@ bool MainWindow::exportMatlabFlow() {
     return false;
   }
   MatlabExportSpec spec;
-  spec.item = o.item == ExportMatlabOptions::Item::Matrix ? MatlabExportSpec::Item::Matrix : MatlabExportSpec::Item::System;
+  spec.item = o.item == ExportMatlabOptions::Item::Matrix ? MatlabExportSpec::Item::Matrix
+                                                          : MatlabExportSpec::Item::System;
   spec.name = o.name;
   const bool mfile = o.format == ExportMatlabOptions::Format::FunctionMFile;
   spec.format = mfile ? MatlabExportSpec::Format::MFile : MatlabExportSpec::Format::Ascii;
   spec.path = o.fileName + (mfile ? ".m" : ".mat");  // relative to the project folder
-  {  // Files the export would replace: ask first.
+  {                                                  // Files the export would replace: ask first.
     QStringList existing;
     for (const std::string& t : matlabExportFiles(spec))
       if (QFileInfo::exists(QDir(m_session->projectDir()).filePath(QString::fromStdString(t))))
         existing << QFileInfo(QString::fromStdString(t)).fileName();
     if (!existing.isEmpty() &&
-        m_session->askReplace(dlg.windowTitle(), existing.size() == 1 ? tr("File") : tr("Files"), existing.join(", "),
-                              tr("project folder %1").arg(QDir(m_session->projectDir()).dirName()), false) != 0)
+        m_session->askReplace(
+            dlg.windowTitle(), existing.size() == 1 ? tr("File") : tr("Files"), existing.join(", "),
+            tr("project folder %1").arg(QDir(m_session->projectDir()).dirName()), false) != 0)
       return false;
   }
-  return m_session->runJob(QString("Export to Matlab: %1").arg(QString::fromStdString(o.fileName)),
+  return m_session->runJob(
+      QString("Export to Matlab: %1").arg(QString::fromStdString(o.fileName)),
       [spec](RunContext& ctx) {
         MatlabExportSpec s = spec;
         s.path = ctx.resolve(spec.path);
@@ -552,9 +612,11 @@ bool MainWindow::exportMatlabFlow() {
         const bool ok = exportToMatlab(*ctx.qdr, s, *ctx.diag);
         if (ok) {
           std::string files;
-          for (const std::string& f : matlabExportFiles(spec)) files += (files.empty() ? "" : ", ") + f;
-          ctx.logLine(std::string(spec.item == MatlabExportSpec::Item::System ? "System '" : "Matrix '") + spec.name +
-                      "' exported to " + files);
+          for (const std::string& f : matlabExportFiles(spec))
+            files += (files.empty() ? "" : ", ") + f;
+          ctx.logLine(
+              std::string(spec.item == MatlabExportSpec::Item::System ? "System '" : "Matrix '") +
+              spec.name + "' exported to " + files);
         }
         return ok;
       });
@@ -594,15 +656,21 @@ bool MainWindow::frequencyAnalysisFlow() {
       if (f.isEmpty()) continue;
       const bool current = f == QFileInfo(m_session->inpPath()).fileName();
       Diagnostics d;
-      const InpFile other = current ? InpFile{} : readInpFile(QDir(m_session->projectDir()).filePath(f).toStdString(), d);
+      const InpFile other =
+          current ? InpFile{}
+                  : readInpFile(QDir(m_session->projectDir()).filePath(f).toStdString(), d);
       const InpFile& inp = current ? m_session->inp() : other;
       for (const Dataset* ds : inp.ofKeyword(kFrequencyAnalysisKeyword)) {
         LoopAnalysisSpec spec;
         Diagnostics pd;
-        if (!parseLoopAnalysisSpec(*ds, spec, pd)) continue;  // a broken dataset is reported when it runs
-        const QString qdr = current ? QString() : QDir(m_session->projectDir()).filePath(m_session->pairedQdrName(f));
-        candidates.push_back({tr("%1: dataset '%2' of %3").arg(QString::fromStdString(spec.configuration),
-                                                               QString::fromStdString(spec.title), f),
+        if (!parseLoopAnalysisSpec(*ds, spec, pd))
+          continue;  // a broken dataset is reported when it runs
+        const QString qdr =
+            current ? QString()
+                    : QDir(m_session->projectDir()).filePath(m_session->pairedQdrName(f));
+        candidates.push_back({tr("%1: dataset '%2' of %3")
+                                  .arg(QString::fromStdString(spec.configuration),
+                                       QString::fromStdString(spec.title), f),
                               {spec, qdr.toStdString()}});
       }
     }
@@ -616,28 +684,34 @@ bool MainWindow::frequencyAnalysisFlow() {
       Diagnostics d;
       other = QdrFile::load(qdrPath.toStdString(), d);
       if (d.hasErrors()) {
-        m_prompter->showMessage(MessageKind::Error, what, tr("Cannot read %1.").arg(qdrPath), QString::fromStdString(d.toString()));
+        m_prompter->showMessage(MessageKind::Error, what, tr("Cannot read %1.").arg(qdrPath),
+                                QString::fromStdString(d.toString()));
         return false;
       }
     }
     const QdrFile& file = qdrPath.isEmpty() ? m_session->qdr() : other;
-    const QString fileName = QFileInfo(qdrPath.isEmpty() ? m_session->qdrPath() : qdrPath).fileName();
+    const QString fileName =
+        QFileInfo(qdrPath.isEmpty() ? m_session->qdrPath() : qdrPath).fileName();
     QStringList systems;
     int preselect = -1;
     for (const auto& t : file.systemTitles()) {
-      if (preselect < 0 && openLoopPairingProblem(*file.findSystem(t), loops).empty()) preselect = static_cast<int>(systems.size());
+      if (preselect < 0 && openLoopPairingProblem(*file.findSystem(t), loops).empty())
+        preselect = static_cast<int>(systems.size());
       systems << QString::fromStdString(t);
     }
     if (systems.isEmpty()) {
-      m_prompter->showMessage(MessageKind::Warning, what, tr("The systems file %1 has no systems").arg(fileName));
+      m_prompter->showMessage(MessageKind::Warning, what,
+                              tr("The systems file %1 has no systems").arg(fileName));
       return false;
     }
-    const int i = m_prompter->choose(tr("Select a State-Space System from Quad File"),
-                                     tr("Open-loop system (loops: roll, pitch, yaw), from %1:").arg(fileName), systems,
-                                     std::max(preselect, 0));
+    const int i =
+        m_prompter->choose(tr("Select a State-Space System from Quad File"),
+                           tr("Open-loop system (loops: roll, pitch, yaw), from %1:").arg(fileName),
+                           systems, std::max(preselect, 0));
     if (i < 0) return false;
     const std::string title = systems[i].toStdString();
-    if (const std::string problem = openLoopPairingProblem(*file.findSystem(title), loops); !problem.empty())
+    if (const std::string problem = openLoopPairingProblem(*file.findSystem(title), loops);
+        !problem.empty())
       if (!m_prompter->askYesNo(what, tr("%1.\nAnalyse '%2' as an open loop anyway?")
                                           .arg(QString::fromStdString(problem), systems[i])))
         return false;
@@ -645,31 +719,36 @@ bool MainWindow::frequencyAnalysisFlow() {
     return true;
   };
   auto pickCase = [&](bool overlay, int preselect, LoopAnalysisCase& out) {
-    const QString bySystem = tr("An open-loop system of %1").arg(QFileInfo(m_session->qdrPath()).fileName());
+    const QString bySystem =
+        tr("An open-loop system of %1").arg(QFileInfo(m_session->qdrPath()).fileName());
     const QString byFile = tr("An open-loop system of another systems file");
     if (candidates.empty() && !overlay) return pickSystem({}, out);
     QStringList options;
     for (const Candidate& c : candidates) options << c.label;
     options << bySystem << byFile;
-    const int i = m_prompter->choose(what, overlay ? tr("Configuration to overlay:") : tr("Configuration to analyse:"),
-                                     options, preselect);
+    const int i = m_prompter->choose(
+        what, overlay ? tr("Configuration to overlay:") : tr("Configuration to analyse:"), options,
+        preselect);
     if (i < 0) return false;
     if (i < static_cast<int>(candidates.size())) {
       out = candidates[static_cast<size_t>(i)].c;
       return true;
     }
     if (options[i] == bySystem) return pickSystem({}, out);
-    const auto path = m_prompter->pickFile(tr("Systems File of the Overlay"), FileMode::Open, m_session->projectDir(),
-                                           tr("Systems files (*.Qdr *.qdr)"));
+    const auto path =
+        m_prompter->pickFile(tr("Systems File of the Overlay"), FileMode::Open,
+                             m_session->projectDir(), tr("Systems files (*.Qdr *.qdr)"));
     return path && pickSystem(*path, out);
   };
   std::vector<LoopAnalysisCase> cases(1);
   if (!pickCase(false, 0, cases[0])) return false;
-  if (m_prompter->askYesNo(what, tr("Overlay a second configuration (e.g. the engine-out vehicle)?"))) {
+  if (m_prompter->askYesNo(what,
+                           tr("Overlay a second configuration (e.g. the engine-out vehicle)?"))) {
     // Preselected: the first dataset not yet chosen (the engine-out one beside the nominal).
     int next = static_cast<int>(candidates.size());
     for (size_t k = 0; k < candidates.size(); ++k)
-      if (candidates[k].c.spec.title != cases[0].spec.title || candidates[k].c.qdrPath != cases[0].qdrPath) {
+      if (candidates[k].c.spec.title != cases[0].spec.title ||
+          candidates[k].c.qdrPath != cases[0].qdrPath) {
         next = static_cast<int>(k);
         break;
       }
@@ -679,11 +758,16 @@ bool MainWindow::frequencyAnalysisFlow() {
   // Two configurations of one name (the same title in two systems files) get their file names.
   if (cases.size() == 2 && cases[0].spec.configuration == cases[1].spec.configuration)
     for (LoopAnalysisCase& c : cases)
-      c.spec.configuration += " (" +
-          QFileInfo(c.qdrPath.empty() ? m_session->qdrPath() : QString::fromStdString(c.qdrPath)).fileName().toStdString() + ")";
+      c.spec.configuration +=
+          " (" +
+          QFileInfo(c.qdrPath.empty() ? m_session->qdrPath() : QString::fromStdString(c.qdrPath))
+              .fileName()
+              .toStdString() +
+          ")";
   auto result = std::make_shared<std::vector<LoopAnalysisResult>>();
   const QString first = QString::fromStdString(cases[0].spec.configuration);
-  return m_session->runJob(tr("Frequency Control Analysis: %1").arg(first),
+  return m_session->runJob(
+      tr("Frequency Control Analysis: %1").arg(first),
       [cases, result](RunContext& ctx) {
         LoopAnalysisOptions o;
         o.sigmas = false;  // the pane shows loops and margins; singular values have their own flow
@@ -696,7 +780,8 @@ bool MainWindow::frequencyAnalysisFlow() {
       [this, result, first](bool ok) {
         if (!ok) return;
         auto* pane = new FrequencyAnalysisPane(m_prompter, std::move(*result), this);
-        m_tabs->setCurrentIndex(m_tabs->addTab(pane, resultTabTitle(tr("Analysis: %1").arg(first), m_session->qdrPath())));
+        m_tabs->setCurrentIndex(m_tabs->addTab(
+            pane, resultTabTitle(tr("Analysis: %1").arg(first), m_session->qdrPath())));
         m_lastAnalysis = pane;
       });
 }
@@ -707,7 +792,8 @@ bool MainWindow::sweepFlow() {
   auto sweepTitles = [](const InpFile& f) {
     QStringList t;
     for (const auto& d : f.datasets)
-      if (d.keyword == kEngineFailureSweepKeyword || d.keyword == kDispersionKeyword) t << QString::fromStdString(d.title);
+      if (d.keyword == kEngineFailureSweepKeyword || d.keyword == kDispersionKeyword)
+        t << QString::fromStdString(d.title);
     return t;
   };
   Diagnostics d;
@@ -723,12 +809,14 @@ bool MainWindow::sweepFlow() {
     titles = sweepTitles(inp);
     if (titles.isEmpty()) {
       m_prompter->showMessage(MessageKind::Warning, what,
-                              tr("%1 has no ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset").arg(QFileInfo(path).fileName()),
+                              tr("%1 has no ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset")
+                                  .arg(QFileInfo(path).fileName()),
                               QString::fromStdString(d.toString()));
       return false;
     }
   }
-  const int i = m_prompter->choose(what, tr("Sweep dataset of %1:").arg(QFileInfo(path).fileName()), titles);
+  const int i =
+      m_prompter->choose(what, tr("Sweep dataset of %1:").arg(QFileInfo(path).fileName()), titles);
   if (i < 0) return false;
   const std::string title = titles[i].toStdString();
   // The rows go to the output folder of maxq-cli sweep, one line per finished row, so a
@@ -736,8 +824,11 @@ bool MainWindow::sweepFlow() {
   const std::string outDir = defaultSweepOutputDir(path.toStdString(), title);
   long total = 0;
   if (const long done = sweepRowsInDir(outDir, &total); done > 0) {
-    const int c = m_prompter->choose(what, tr("%1 holds %2 of %3 rows of an earlier run of this sweep:")
-                                               .arg(QString::fromStdString(outDir)).arg(done).arg(total),
+    const int c = m_prompter->choose(what,
+                                     tr("%1 holds %2 of %3 rows of an earlier run of this sweep:")
+                                         .arg(QString::fromStdString(outDir))
+                                         .arg(done)
+                                         .arg(total),
                                      {tr("Resume"), tr("Start over")});
     if (c < 0) return false;
     Diagnostics cd;
@@ -749,31 +840,38 @@ bool MainWindow::sweepFlow() {
   auto model = std::make_shared<SweepModel>();
   auto table = std::make_shared<SweepTable>();
   auto file = std::make_shared<InpFile>(std::move(inp));
-  return m_session->runJob(what + ": " + titles[i],
+  return m_session->runJob(
+      what + ": " + titles[i],
       [model, table, file, title, outDir](RunContext& ctx) {
         const Dataset* ds = nullptr;
         for (const auto& x : file->datasets)
-          if (x.title == title && (x.keyword == kEngineFailureSweepKeyword || x.keyword == kDispersionKeyword)) ds = &x;
+          if (x.title == title &&
+              (x.keyword == kEngineFailureSweepKeyword || x.keyword == kDispersionKeyword))
+            ds = &x;
         if (!ds || !prepareSweep(*ds, *file, *model, *ctx.diag)) return false;
         SweepRunOptions opt;
         opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         opt.onRow = [&ctx](const SweepRow&, long done, long total) {
-          return !ctx.progress || ctx.progress(static_cast<double>(done) / static_cast<double>(total),
-                                               std::to_string(done) + "/" + std::to_string(total) + " rows");
+          return !ctx.progress ||
+                 ctx.progress(static_cast<double>(done) / static_cast<double>(total),
+                              std::to_string(done) + "/" + std::to_string(total) + " rows");
         };
         SweepDirResult res;
         if (!runSweepToDir(*model, outDir, opt, *table, res, *ctx.diag)) return false;
         ctx.logLine("Sweep '" + title + "': " + std::to_string(table->rows.size()) + " of " +
-                    std::to_string(model->meta.rows) + " rows in " + outDir + " (" + std::to_string(res.resumed) +
-                    " resumed, " + std::to_string(res.ran) + " computed now" +
-                    (res.dropped ? ", " + std::to_string(res.dropped) + " cut line(s) dropped" : std::string()) + ")" +
-                    (res.cancelled ? "; cancelled: run the sweep again to resume" : ""));
+                    std::to_string(model->meta.rows) + " rows in " + outDir + " (" +
+                    std::to_string(res.resumed) + " resumed, " + std::to_string(res.ran) +
+                    " computed now" +
+                    (res.dropped ? ", " + std::to_string(res.dropped) + " cut line(s) dropped"
+                                 : std::string()) +
+                    ")" + (res.cancelled ? "; cancelled: run the sweep again to resume" : ""));
         return true;
       },
       [this, model, table, t = titles[i]](bool ok) {
         if (!ok) return;
         auto* pane = new SweepPane(m_prompter, model, *table, this);
-        m_tabs->setCurrentIndex(m_tabs->addTab(pane, resultTabTitle(tr("Sweep: %1").arg(t), m_session->inpPath())));
+        m_tabs->setCurrentIndex(
+            m_tabs->addTab(pane, resultTabTitle(tr("Sweep: %1").arg(t), m_session->inpPath())));
       });
 }
 
@@ -799,8 +897,9 @@ std::vector<SystemSignals> MainWindow::systemSignals() const {
 
 namespace {
 // Indices of `names` in `list`; false (with the message) when one is missing.
-bool signalIndices(const std::vector<std::string>& names, const std::vector<Signal>& list, const std::string& kind,
-                   const std::string& system, std::vector<int>& idx, std::string& err) {
+bool signalIndices(const std::vector<std::string>& names, const std::vector<Signal>& list,
+                   const std::string& kind, const std::string& system, std::vector<int>& idx,
+                   std::string& err) {
   for (const std::string& n : names) {
     const int k = findSignal(list, n);
     if (k < 0) {
@@ -819,8 +918,9 @@ std::string joined(const std::vector<std::string>& v) {
 }  // namespace
 
 bool MainWindow::resolveChannels(const QString& what, std::string err, const std::string& system,
-                                 const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
-                                 std::vector<int>& in, std::vector<int>& out) {
+                                 const std::vector<std::string>& inputs,
+                                 const std::vector<std::string>& outputs, std::vector<int>& in,
+                                 std::vector<int>& out) {
   const StateSpace* sys = m_session->qdr().findSystem(system);
   if (err.empty() && !sys) err = "no system '" + system + "' in the systems file";
   if (err.empty()) signalIndices(inputs, sys->inputs, "input", system, in, err);
@@ -835,7 +935,8 @@ bool MainWindow::sigmaFlow() {
   const QString what = tr("Closed-Loop Singular Values");
   auto systems = systemSignals();
   if (systems.empty()) {
-    m_prompter->showMessage(MessageKind::Warning, what, tr("The systems file holds no state-space system."));
+    m_prompter->showMessage(MessageKind::Warning, what,
+                            tr("The systems file holds no state-space system."));
     return false;
   }
   SigmaDialog dlg(std::move(systems), this);
@@ -848,15 +949,18 @@ bool MainWindow::sigmaFlow() {
   m_sigmaOptions = o;
   const std::string label = joined(o.inputs) + " -> " + joined(o.outputs);
   auto result = std::make_shared<SigmaData>();
-  return m_session->runJob(tr("Singular values: %1").arg(QString::fromStdString(o.system)),
+  return m_session->runJob(
+      tr("Singular values: %1").arg(QString::fromStdString(o.system)),
       [o, in, out, result, label](RunContext& ctx) {
         const StateSpace* s = ctx.qdr->findSystem(o.system);
         if (!s) return false;
-        if (ctx.progress) ctx.progress(0.1, "singular values on " + std::to_string(o.points) + " frequencies");
+        if (ctx.progress)
+          ctx.progress(0.1, "singular values on " + std::to_string(o.points) + " frequencies");
         *result = sigma(selectOutputs(selectInputs(*s, in), out),
                         logspace(std::log10(o.wmin), std::log10(o.wmax), o.points));
-        ctx.logLine("singular values of '" + o.system + "' (" + label + "): peak " + std::to_string(result->peak) +
-                    " at " + std::to_string(result->wPeak) + " rad/s");
+        ctx.logLine("singular values of '" + o.system + "' (" + label + "): peak " +
+                    std::to_string(result->peak) + " at " + std::to_string(result->wPeak) +
+                    " rad/s");
         return true;
       },
       [this, result, title = o.system, label](bool ok) {
@@ -879,24 +983,29 @@ bool MainWindow::timeSimulationFlow() {
     std::string inp, qdr, title, legend;
   };
   std::optional<Overlay> overlay;
-  if (m_prompter->askYesNo(tr("Time Simulation"),
-                           tr("Overlay a run from another input file (e.g. the nominal vehicle)?"))) {
-    auto path = m_prompter->pickFile(tr("Input File of the Overlay"), FileMode::Open, m_session->projectDir(),
-                                     tr("Input files (*.Inp *.inp)"));
+  if (m_prompter->askYesNo(
+          tr("Time Simulation"),
+          tr("Overlay a run from another input file (e.g. the nominal vehicle)?"))) {
+    auto path = m_prompter->pickFile(tr("Input File of the Overlay"), FileMode::Open,
+                                     m_session->projectDir(), tr("Input files (*.Inp *.inp)"));
     if (path) {
       Diagnostics d;
       const InpFile other = readInpFile(path->toStdString(), d);
       QStringList titles;
-      for (const Dataset* ds : other.ofKeyword(kSimulationKeyword)) titles << QString::fromStdString(ds->title);
-      const int j = titles.isEmpty() ? -1
-                                     : m_prompter->choose(tr("Time Simulation"),
-                                                          tr("Overlay run from %1:").arg(QFileInfo(*path).fileName()),
-                                                          titles);
+      for (const Dataset* ds : other.ofKeyword(kSimulationKeyword))
+        titles << QString::fromStdString(ds->title);
+      const int j = titles.isEmpty()
+                        ? -1
+                        : m_prompter->choose(
+                              tr("Time Simulation"),
+                              tr("Overlay run from %1:").arg(QFileInfo(*path).fileName()), titles);
       if (titles.isEmpty())
-        m_prompter->showMessage(MessageKind::Warning, tr("Time Simulation"),
-                                tr("%1 has no SIMULATION dataset; no overlay.").arg(QFileInfo(*path).fileName()));
+        m_prompter->showMessage(
+            MessageKind::Warning, tr("Time Simulation"),
+            tr("%1 has no SIMULATION dataset; no overlay.").arg(QFileInfo(*path).fileName()));
       if (j >= 0) {
-        auto name = m_prompter->getText(tr("Time Simulation"), tr("Legend name of the overlay:"), "nominal");
+        auto name = m_prompter->getText(tr("Time Simulation"), tr("Legend name of the overlay:"),
+                                        "nominal");
         const QFileInfo fi(*path);
         overlay = Overlay{path->toStdString(), defaultQdrPath(fi.absoluteFilePath().toStdString()),
                           titles[j].toStdString(), name ? name->toStdString() : "overlay"};
@@ -907,7 +1016,8 @@ bool MainWindow::timeSimulationFlow() {
   auto result = std::make_shared<SimResult>();
   auto overlayResult = std::make_shared<SimResult>();
   auto figures = std::make_shared<std::vector<SimFigure>>();
-  return m_session->runJob(tr("Simulation: %1").arg(dlg.title()),
+  return m_session->runJob(
+      tr("Simulation: %1").arg(dlg.title()),
       [title, projectDir, result, overlay, overlayResult, figures](RunContext& ctx) {
         const Dataset* ds = ctx.inp->find(kSimulationKeyword, title);
         if (!ds) {
@@ -930,11 +1040,13 @@ bool MainWindow::timeSimulationFlow() {
         const Dataset* ods = other.find(kSimulationKeyword, overlay->title);
         SimulationSpec spec;
         if (ctx.diag->hasErrors() || !ods ||
-            !parseSimulationDataset(*ods, otherQdr, std::filesystem::path(overlay->inp).parent_path().string(),
+            !parseSimulationDataset(*ods, otherQdr,
+                                    std::filesystem::path(overlay->inp).parent_path().string(),
                                     *ctx.diag, spec))
           return false;
         *overlayResult = simulate(spec.scenario, spec.options);
-        ctx.logLine("overlay '" + overlay->title + "': " + std::to_string(overlayResult->t.size()) + " rows");
+        ctx.logLine("overlay '" + overlay->title + "': " + std::to_string(overlayResult->t.size()) +
+                    " rows");
         return true;
       },
       [this, result, overlayResult, overlay, title, legend, figures](bool ok) {
@@ -945,30 +1057,37 @@ bool MainWindow::timeSimulationFlow() {
         for (const SimFigure& fig : *figures) {
           const auto groups = plot::presentPanels(fig.panels, runs);
           if (groups.empty()) continue;
-          openPlot(plot::timeHistorySpec(title, runs, groups),
-                   tr("Simulation %1: %2").arg(QString::fromStdString(fig.name).toLower(), QString::fromStdString(title)));
+          openPlot(
+              plot::timeHistorySpec(title, runs, groups),
+              tr("Simulation %1: %2")
+                  .arg(QString::fromStdString(fig.name).toLower(), QString::fromStdString(title)));
           ++opened;
         }
         if (opened) return;
         std::vector<plot::PanelGroup> groups;
-        for (const Signal& c : result->columns) groups.push_back({c.name, "", {c.name}, 1.0, false});
+        for (const Signal& c : result->columns)
+          groups.push_back({c.name, "", {c.name}, 1.0, false});
         if (groups.size() > 6) groups.resize(6);
-        openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation: %1").arg(QString::fromStdString(title)));
+        openPlot(plot::timeHistorySpec(title, runs, groups),
+                 tr("Simulation: %1").arg(QString::fromStdString(title)));
       });
 }
 
 bool MainWindow::trimFlow() {
   if (!selectFilesFlow()) return false;
-  DatasetSelectDialog dlg("TRIM / STATIC PERFORMANCE ANALYSIS", QFileInfo(m_session->inpPath()).fileName(),
+  DatasetSelectDialog dlg("TRIM / STATIC PERFORMANCE ANALYSIS",
+                          QFileInfo(m_session->inpPath()).fileName(),
                           m_session->datasetTitles(kTrimKeyword), this);
   if (execDialog(&dlg) != DatasetSelectDialog::Run) return false;
   const std::string title = dlg.title().toStdString();
   auto run = std::make_shared<TrimRun>();
-  return m_session->runJob(tr("Trim: %1").arg(dlg.title()),
+  return m_session->runJob(
+      tr("Trim: %1").arg(dlg.title()),
       [title, run](RunContext& ctx) {
         const Dataset* ds = ctx.inp->find(kTrimKeyword, title);
         if (!ds) {
-          ctx.diag->error({}, "no TRIM / STATIC PERFORMANCE ANALYSIS dataset '" + title + "' in the input file");
+          ctx.diag->error({}, "no TRIM / STATIC PERFORMANCE ANALYSIS dataset '" + title +
+                                  "' in the input file");
           return false;
         }
         if (!runTrimDataset(*ds, *ctx.inp, *run, *ctx.diag)) return false;
@@ -980,28 +1099,40 @@ bool MainWindow::trimFlow() {
         if (!ok) return;
         auto* pane = new TrimPane(*run, this);
         m_tabs->setCurrentIndex(
-            m_tabs->addTab(pane, resultTabTitle(tr("Trim: %1").arg(QString::fromStdString(title)), m_session->inpPath())));
+            m_tabs->addTab(pane, resultTabTitle(tr("Trim: %1").arg(QString::fromStdString(title)),
+                                                m_session->inpPath())));
         if (run->trajectory.empty()) return;
         // Trim histories along the trajectory: gimbals, throttles, authority ratios.
         auto hist = std::make_shared<SimResult>();
         const auto& eff = run->point.effectors;
-        const int n = static_cast<int>(run->trajectory.size()), m = static_cast<int>(eff.size()) + 3;
+        const int n = static_cast<int>(run->trajectory.size()),
+                  m = static_cast<int>(eff.size()) + 3;
         hist->t.resize(n);
         hist->y.resize(n, m);
-        for (const auto& e : eff) hist->columns.push_back({e.name, e.kind == EffectorKind::Throttle ? "dT/T" : "deg"});
-        for (const char* a : {"ratio_roll", "ratio_pitch", "ratio_yaw"}) hist->columns.push_back({a, ""});
+        for (const auto& e : eff)
+          hist->columns.push_back({e.name, e.kind == EffectorKind::Throttle ? "dT/T" : "deg"});
+        for (const char* a : {"ratio_roll", "ratio_pitch", "ratio_yaw"})
+          hist->columns.push_back({a, ""});
         for (int i = 0; i < n; ++i) {
           const TrimResult& r = run->trajectory[static_cast<size_t>(i)].result;
           hist->t(i) = run->trajectory[static_cast<size_t>(i)].time;
-          for (size_t j = 0; j < r.effectors.size(); ++j) hist->y(i, static_cast<int>(j)) = r.effectors[j].displayValue();
+          for (size_t j = 0; j < r.effectors.size(); ++j)
+            hist->y(i, static_cast<int>(j)) = r.effectors[j].displayValue();
           for (int k = 0; k < 3; ++k)
-            hist->y(i, m - 3 + k) = std::isfinite(r.authority[static_cast<size_t>(k)].ratio) ? r.authority[static_cast<size_t>(k)].ratio : 0.0;
+            hist->y(i, m - 3 + k) = std::isfinite(r.authority[static_cast<size_t>(k)].ratio)
+                                        ? r.authority[static_cast<size_t>(k)].ratio
+                                        : 0.0;
         }
         std::vector<plot::PanelGroup> groups(3);
         groups[0] = {"Pitch gimbal trim", "(deg)", {}, 1.0, false};
         groups[1] = {"Yaw gimbal and throttle trim", "(deg, dT/T)", {}, 1.0, false};
-        groups[2] = {"Authority ratio (> 1: controllable)", "", {"ratio_roll", "ratio_pitch", "ratio_yaw"}, 1.0, false};
-        for (const auto& e : eff) (e.kind == EffectorKind::PitchGimbal ? groups[0] : groups[1]).columns.push_back(e.name);
+        groups[2] = {"Authority ratio (> 1: controllable)",
+                     "",
+                     {"ratio_roll", "ratio_pitch", "ratio_yaw"},
+                     1.0,
+                     false};
+        for (const auto& e : eff)
+          (e.kind == EffectorKind::PitchGimbal ? groups[0] : groups[1]).columns.push_back(e.name);
         openPlot(plot::timeHistorySpec(title, {{"trim", hist.get()}}, groups),
                  tr("Trim history: %1").arg(QString::fromStdString(title)));
       });
@@ -1012,7 +1143,8 @@ bool MainWindow::simulationFlow() {
   const QString what = tr("Closed-Loop Time Response");
   auto systems = systemSignals();
   if (systems.empty()) {
-    m_prompter->showMessage(MessageKind::Warning, what, tr("The systems file holds no state-space system."));
+    m_prompter->showMessage(MessageKind::Warning, what,
+                            tr("The systems file holds no state-space system."));
     return false;
   }
   StepResponseDialog dlg(std::move(systems), this);
@@ -1024,16 +1156,19 @@ bool MainWindow::simulationFlow() {
   if (!resolveChannels(what, err, o.system, o.inputs, o.outputs, in, out)) return false;
   m_stepOptions = o;
   auto results = std::make_shared<std::vector<SimResult>>(o.inputs.size());
-  return m_session->runJob(tr("Simulation: %1").arg(QString::fromStdString(o.system)),
+  return m_session->runJob(
+      tr("Simulation: %1").arg(QString::fromStdString(o.system)),
       [o, results](RunContext& ctx) {
         const StateSpace* s = ctx.qdr->findSystem(o.system);
         if (!s) return false;
         // One run per stepped input (the others held at 0), recording the chosen outputs.
         for (size_t k = 0; k < o.inputs.size(); ++k) {
-          if (ctx.progress && !ctx.progress(static_cast<double>(k) / static_cast<double>(o.inputs.size()),
-                                            "step in " + o.inputs[k])) {
-            ctx.diag->warning({}, "cancelled before the step in " + o.inputs[k] + " (" + std::to_string(k) + " of " +
-                                      std::to_string(o.inputs.size()) + " runs done)");
+          if (ctx.progress &&
+              !ctx.progress(static_cast<double>(k) / static_cast<double>(o.inputs.size()),
+                            "step in " + o.inputs[k])) {
+            ctx.diag->warning({}, "cancelled before the step in " + o.inputs[k] + " (" +
+                                      std::to_string(k) + " of " + std::to_string(o.inputs.size()) +
+                                      " runs done)");
             return false;
           }
           SimScenario sc;
@@ -1046,22 +1181,26 @@ bool MainWindow::simulationFlow() {
           SimOptions so;
           so.outputInterval = o.dt;
           (*results)[k] = simulate(sc, so);
-          ctx.logLine("simulated '" + o.system + "', step in " + o.inputs[k] + ", to t = " + std::to_string(o.tEnd) +
-                      " s: " + std::to_string((*results)[k].t.size()) + " rows, " +
-                      std::to_string((*results)[k].stats.steps) + " steps");
+          ctx.logLine("simulated '" + o.system + "', step in " + o.inputs[k] + ", to t = " +
+                      std::to_string(o.tEnd) + " s: " + std::to_string((*results)[k].t.size()) +
+                      " rows, " + std::to_string((*results)[k].stats.steps) + " steps");
         }
         return true;
       },
       [this, results, o](bool ok) {
         if (!ok) return;
         std::vector<plot::NamedRun> runs;
-        for (size_t k = 0; k < o.inputs.size(); ++k) runs.push_back({"step in " + o.inputs[k], &(*results)[k]});
+        for (size_t k = 0; k < o.inputs.size(); ++k)
+          runs.push_back({"step in " + o.inputs[k], &(*results)[k]});
         // Stacked panels, one per output (like the Flixan example's figures 13.1 / 13.3), at most six.
         std::vector<plot::PanelGroup> groups;
-        for (const Signal& c : results->front().columns) groups.push_back({c.name, c.label(), {c.name}, 1.0, false});
+        for (const Signal& c : results->front().columns)
+          groups.push_back({c.name, c.label(), {c.name}, 1.0, false});
         if (groups.size() > 6) groups.resize(6);
-        const std::string title = o.inputs.size() == 1 ? o.system + ": step in " + o.inputs.front() : o.system + ": steps";
-        openPlot(plot::timeHistorySpec(title, runs, groups), tr("Simulation: %1").arg(QString::fromStdString(o.system)));
+        const std::string title = o.inputs.size() == 1 ? o.system + ": step in " + o.inputs.front()
+                                                       : o.system + ": steps";
+        openPlot(plot::timeHistorySpec(title, runs, groups),
+                 tr("Simulation: %1").arg(QString::fromStdString(o.system)));
       });
 }
 
@@ -1102,14 +1241,16 @@ QdrViewer* MainWindow::openQdrViewer() {
       return v;
     }
   auto* v = new QdrViewer(m_session, this);
-  m_tabs->setCurrentIndex(m_tabs->addTab(v, tr("Systems: %1").arg(QFileInfo(m_session->qdrPath()).fileName())));
+  m_tabs->setCurrentIndex(
+      m_tabs->addTab(v, tr("Systems: %1").arg(QFileInfo(m_session->qdrPath()).fileName())));
   return v;
 }
 
 QString MainWindow::resultTabTitle(const QString& base, const QString& file) const {
   // The file the result comes from, then a number when the title is still taken.
   const QString name = QFileInfo(file).fileName();
-  const QString withFile = name.isEmpty() || base.contains(name) ? base : tr("%1 [%2]").arg(base, name);
+  const QString withFile =
+      name.isEmpty() || base.contains(name) ? base : tr("%1 [%2]").arg(base, name);
   auto taken = [this](const QString& t) {
     for (int i = 0; i < m_tabs->count(); ++i)
       if (m_tabs->tabText(i) == t) return true;

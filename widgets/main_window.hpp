@@ -36,7 +36,8 @@ class MainWindow : public QMainWindow {
  public:
   // `prompter` null = message boxes (WidgetPrompter). `restoreSettings` false skips QSettings
   // (tests), and no project is opened until openProject().
-  explicit MainWindow(QWidget* parent = nullptr, Prompter* prompter = nullptr, bool restoreSettings = true);
+  explicit MainWindow(QWidget* parent = nullptr, Prompter* prompter = nullptr,
+                      bool restoreSettings = true);
   ~MainWindow() override;
 
   Session* session() const { return m_session; }
@@ -90,8 +91,9 @@ class MainWindow : public QMainWindow {
   // The chosen system's input and output positions for a response dialog's choice; `err` is the
   // dialog's own complaint ("" when none). Shows the error (titled `what`) and returns false.
   bool resolveChannels(const QString& what, std::string err, const std::string& system,
-                       const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
-                       std::vector<int>& in, std::vector<int>& out);
+                       const std::vector<std::string>& inputs,
+                       const std::vector<std::string>& outputs, std::vector<int>& in,
+                       std::vector<int>& out);
   // Program Functions > Flight Vehicle/Spacecraft Modeling Tools > Trim/ Static Performance
   // Analysis: picks a TRIM dataset of the current input file, trims on the worker and opens the
   // results pane (TrimPane), plus the trim histories when the dataset has a trajectory table.
@@ -100,7 +102,9 @@ class MainWindow : public QMainWindow {
   // DISPERSION ANALYSIS dataset of the current input file (or of a chosen .Inp when it has
   // none), runs every row on the worker (all cores; progress, cancel) and opens a SweepPane.
   bool sweepFlow();
-  class FrequencyAnalysisPane* lastAnalysis() const { return m_lastAnalysis; }
+  class FrequencyAnalysisPane* lastAnalysis() const {
+    return m_lastAnalysis;
+  }
   InpEditor* openInputEditor(const QString& path = {}, int line = 0);
   QdrViewer* openQdrViewer();
   PlotPane* openPlot(const plot::PlotSpec& spec, const QString& tabTitle);

@@ -17,7 +17,8 @@ namespace maxq::plot {
 namespace {
 
 QPen penFor(const PlotCurve& c, int& paletteIndex) {
-  QColor color = c.color.empty() ? QColor(kPalette[paletteIndex++ % 10]) : QColor(QString::fromStdString(c.color));
+  QColor color = c.color.empty() ? QColor(kPalette[paletteIndex++ % 10])
+                                 : QColor(QString::fromStdString(c.color));
   QPen pen(color);
   pen.setWidthF(c.width);
   switch (c.line) {
@@ -93,13 +94,15 @@ void drawPlot(const PlotSpec& spec, QCustomPlot* plot) {
 
   int row = 0;
   if (!spec.title.empty()) {
-    auto* title = new QCPTextElement(plot, QString::fromStdString(spec.title), QFont("DejaVu Sans", 11, QFont::Bold));
+    auto* title = new QCPTextElement(plot, QString::fromStdString(spec.title),
+                                     QFont("DejaVu Sans", 11, QFont::Bold));
     plot->plotLayout()->addElement(row++, 0, title);
   }
   int paletteIndex = 0;
   for (const PlotPanel& panel : spec.panels) {
     if (!panel.title.empty()) {
-      auto* t = new QCPTextElement(plot, QString::fromStdString(panel.title), QFont("DejaVu Sans", 9, QFont::Bold));
+      auto* t = new QCPTextElement(plot, QString::fromStdString(panel.title),
+                                   QFont("DejaVu Sans", 9, QFont::Bold));
       plot->plotLayout()->addElement(row++, 0, t);
     }
     auto* rect = new QCPAxisRect(plot);
@@ -146,7 +149,8 @@ void drawPlot(const PlotSpec& spec, QCustomPlot* plot) {
         curve->setData(t, x, y, true);
         curve->setPen(pen);
         if (c.line == LineStyle::None) curve->setLineStyle(QCPCurve::lsNone);
-        if (c.markers) curve->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssPlus, pen.color(), 10));
+        if (c.markers)
+          curve->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssPlus, pen.color(), 10));
         plottable = curve;
       } else {
         auto* graph = new QCPGraph(xAxis, yAxis);
@@ -159,7 +163,8 @@ void drawPlot(const PlotSpec& spec, QCustomPlot* plot) {
         graph->setAdaptiveSampling(true);
         graph->setPen(pen);
         if (c.line == LineStyle::None) graph->setLineStyle(QCPGraph::lsNone);
-        if (c.markers) graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, pen.color(), 6));
+        if (c.markers)
+          graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, pen.color(), 6));
         plottable = graph;
       }
       plottable->setName(QString::fromStdString(c.name));
@@ -227,7 +232,8 @@ void drawPlot(const PlotSpec& spec, QCustomPlot* plot) {
                          if (*busy) return;
                          *busy = true;
                          for (QCPAxisRect* other : linked)
-                           if (other->axis(QCPAxis::atBottom) != source) other->axis(QCPAxis::atBottom)->setRange(range);
+                           if (other->axis(QCPAxis::atBottom) != source)
+                             other->axis(QCPAxis::atBottom)->setRange(range);
                          *busy = false;
                        });
     }
@@ -300,9 +306,12 @@ std::vector<DrawnPanel> describe(QCustomPlot* plot) {
     d.yLog = y->scaleType() == QCPAxis::stLogarithmic;
     for (QCPAbstractPlottable* p : r->plottables()) {
       ++d.plottables;
-      if (auto* g = qobject_cast<QCPGraph*>(p)) d.pointCounts.push_back(g->data()->size());
-      else if (auto* c = qobject_cast<QCPCurve*>(p)) d.pointCounts.push_back(c->data()->size());
-      else d.pointCounts.push_back(0);
+      if (auto* g = qobject_cast<QCPGraph*>(p))
+        d.pointCounts.push_back(g->data()->size());
+      else if (auto* c = qobject_cast<QCPCurve*>(p))
+        d.pointCounts.push_back(c->data()->size());
+      else
+        d.pointCounts.push_back(0);
     }
     for (QCPLayoutElement* e : r->insetLayout()->elements(false))
       if (auto* leg = qobject_cast<QCPLegend*>(e)) d.legendItems += leg->itemCount();
@@ -353,8 +362,10 @@ bool renderPlot(const PlotSpec& spec, const std::string& path, int width, int he
     static QtMessageHandler previous = qInstallMessageHandler(
         [](QtMsgType type, const QMessageLogContext& context, const QString& message) {
           if (message.startsWith(QLatin1String("QStandardPaths: "))) return;
-          if (previous) previous(type, context, message);
-          else fprintf(stderr, "%s\n", qPrintable(message));
+          if (previous)
+            previous(type, context, message);
+          else
+            fprintf(stderr, "%s\n", qPrintable(message));
         });
     static int argc = 1;
     static char name[] = "maxq-render";
@@ -365,7 +376,8 @@ bool renderPlot(const PlotSpec& spec, const std::string& path, int width, int he
       ownApp = nullptr;
     });
   } else if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
-    return fail("cannot write '" + path + "': a QCoreApplication exists but widgets need a QApplication");
+    return fail("cannot write '" + path +
+                "': a QCoreApplication exists but widgets need a QApplication");
   }
   QCustomPlot plot;
   plot.resize(width, height);

@@ -12,7 +12,10 @@
 namespace maxq::gui {
 
 PlotPane::PlotPane(Prompter* prompter, QWidget* parent)
-    : QWidget(parent), m_prompter(prompter), m_plot(new QCustomPlot(this)), m_readout(new QLabel(this)) {
+    : QWidget(parent),
+      m_prompter(prompter),
+      m_plot(new QCustomPlot(this)),
+      m_readout(new QLabel(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   auto* bar = new QHBoxLayout;
@@ -59,7 +62,8 @@ void PlotPane::resetView() { plot::resetRanges(m_spec, m_plot); }
 QString PlotPane::readoutAt(double px, double py) const {
   int panel = 0;
   double x = 0, y = 0;
-  if (!plot::coordinatesAt(m_plot, px, py, panel, x, y) || panel >= static_cast<int>(m_spec.panels.size()))
+  if (!plot::coordinatesAt(m_plot, px, py, panel, x, y) ||
+      panel >= static_cast<int>(m_spec.panels.size()))
     return {};
   const plot::PlotPanel& p = m_spec.panels[static_cast<size_t>(panel)];
   if (m_spec.kind == plot::PlotKind::Nichols) {
@@ -67,7 +71,9 @@ QString PlotPane::readoutAt(double px, double py) const {
     if (n.found && n.pixels <= 40.0) {
       QString text = QString("%1: ").arg(QString::fromStdString(n.curve));
       if (std::isfinite(n.w))
-        text += QString("w = %1 rad/s (%2 Hz), ").arg(n.w, 0, 'g', 4).arg(n.w / (2.0 * M_PI), 0, 'g', 4);
+        text += QString("w = %1 rad/s (%2 Hz), ")
+                    .arg(n.w, 0, 'g', 4)
+                    .arg(n.w / (2.0 * M_PI), 0, 'g', 4);
       return text + QString("gain = %1 dB, phase = %2 deg").arg(n.y, 0, 'f', 2).arg(n.x, 0, 'f', 1);
     }
   }
@@ -80,7 +86,9 @@ PlotPane::NearestPoint PlotPane::nearestPointAt(double px, double py) const {
   NearestPoint best;
   int panel = 0;
   double x = 0, y = 0;
-  if (!plot::coordinatesAt(m_plot, px, py, panel, x, y) || panel >= static_cast<int>(m_spec.panels.size())) return best;
+  if (!plot::coordinatesAt(m_plot, px, py, panel, x, y) ||
+      panel >= static_cast<int>(m_spec.panels.size()))
+    return best;
   QCPAxisRect* rect = m_plot->axisRects().at(panel);
   QCPAxis* xa = rect->axis(QCPAxis::atBottom);
   QCPAxis* ya = rect->axis(QCPAxis::atLeft);
@@ -113,8 +121,9 @@ void PlotPane::onMouseMove(QMouseEvent* event) {
 
 void PlotPane::exportInteractive() {
   if (!m_prompter) return;
-  auto path = m_prompter->pickFile(tr("Export Plot"), FileMode::Save, {},
-                                   tr("PNG image (*.png);;PDF (*.pdf);;SVG (*.svg);;CSV data (*.csv)"));
+  auto path =
+      m_prompter->pickFile(tr("Export Plot"), FileMode::Save, {},
+                           tr("PNG image (*.png);;PDF (*.pdf);;SVG (*.svg);;CSV data (*.csv)"));
   if (!path) return;
   QString error;
   if (!exportTo(*path, 1000, 700, &error))

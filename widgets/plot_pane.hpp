@@ -42,8 +42,8 @@ class PlotPane : public QWidget {
     std::string curve;
     size_t index = 0;
     double x = 0.0, y = 0.0;
-    double w = NAN;      // the curve's parameter there (frequency, rad/s), NaN when it has none
-    double pixels = 0.0; // distance
+    double w = NAN;       // the curve's parameter there (frequency, rad/s), NaN when it has none
+    double pixels = 0.0;  // distance
   };
   NearestPoint nearestPointAt(double px, double py) const;
   QCustomPlot* plotWidget() const { return m_plot; }

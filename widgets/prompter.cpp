@@ -13,8 +13,8 @@ bool WidgetPrompter::askYesNo(const QString& title, const QString& question) {
                                QMessageBox::Yes) == QMessageBox::Yes;
 }
 
-int WidgetPrompter::choose(const QString& title, const QString& question, const QStringList& options,
-                           int current) {
+int WidgetPrompter::choose(const QString& title, const QString& question,
+                           const QStringList& options, int current) {
   bool ok = false;
   const int start = current >= 0 && current < options.size() ? current : 0;
   const QString item = QInputDialog::getItem(m_parent, title, question, options, start, false, &ok);
@@ -24,13 +24,14 @@ int WidgetPrompter::choose(const QString& title, const QString& question, const 
 std::optional<QString> WidgetPrompter::getText(const QString& title, const QString& label,
                                                const QString& initial) {
   bool ok = false;
-  const QString text = QInputDialog::getText(m_parent, title, label, QLineEdit::Normal, initial, &ok);
+  const QString text =
+      QInputDialog::getText(m_parent, title, label, QLineEdit::Normal, initial, &ok);
   if (!ok) return std::nullopt;
   return text;
 }
 
-std::optional<QString> WidgetPrompter::pickFile(const QString& title, FileMode mode, const QString& dir,
-                                                const QString& filter) {
+std::optional<QString> WidgetPrompter::pickFile(const QString& title, FileMode mode,
+                                                const QString& dir, const QString& filter) {
   QString path;
   switch (mode) {
     case FileMode::Open: path = QFileDialog::getOpenFileName(m_parent, title, dir, filter); break;
@@ -67,7 +68,8 @@ std::optional<ScriptedPrompter::Answer> ScriptedPrompter::take(Kind kind, const 
                                                                const QString& question) {
   m_questions << QString("%1: %2").arg(title, question);
   if (m_script.empty()) {
-    m_failures << QString("unexpected %1 question (script is empty): %2: %3").arg(kindName(kind), title, question);
+    m_failures << QString("unexpected %1 question (script is empty): %2: %3")
+                      .arg(kindName(kind), title, question);
     return std::nullopt;
   }
   Answer a = m_script.front();
@@ -91,23 +93,26 @@ bool ScriptedPrompter::askYesNo(const QString& title, const QString& question) {
   return a && a->yes;
 }
 
-int ScriptedPrompter::choose(const QString& title, const QString& question, const QStringList& options,
-                             int current) {
+int ScriptedPrompter::choose(const QString& title, const QString& question,
+                             const QStringList& options, int current) {
   m_choiceDefaults << (current >= 0 && current < options.size() ? options[current] : QString());
   auto a = take(Kind::Choose, title, question);
   if (!a || a->cancel) return -1;
   const int i = static_cast<int>(options.indexOf(a->text));
-  if (i < 0) m_failures << QString("option '%1' not offered; options: %2").arg(a->text, options.join(" | "));
+  if (i < 0)
+    m_failures << QString("option '%1' not offered; options: %2").arg(a->text, options.join(" | "));
   return i;
 }
 
-std::optional<QString> ScriptedPrompter::getText(const QString& title, const QString& label, const QString&) {
+std::optional<QString> ScriptedPrompter::getText(const QString& title, const QString& label,
+                                                 const QString&) {
   auto a = take(Kind::Text, title, label);
   if (!a || a->cancel) return std::nullopt;
   return a->text;
 }
 
-std::optional<QString> ScriptedPrompter::pickFile(const QString& title, FileMode, const QString&, const QString&) {
+std::optional<QString> ScriptedPrompter::pickFile(const QString& title, FileMode, const QString&,
+                                                  const QString&) {
   auto a = take(Kind::File, title, title);
   if (!a || a->cancel) return std::nullopt;
   return a->text;

@@ -58,9 +58,9 @@ class ScriptedPrompter final : public Prompter {
   enum class Kind { YesNo, Choose, Text, File };
   struct Answer {
     Kind kind;
-    QString match;       // the question (or title) must contain this; empty = any
-    bool yes = false;    // YesNo
-    QString text;        // Choose: the option text to pick; Text/File: the answer
+    QString match;     // the question (or title) must contain this; empty = any
+    bool yes = false;  // YesNo
+    QString text;      // Choose: the option text to pick; Text/File: the answer
     bool cancel = false;
   };
   struct Message {
@@ -68,11 +68,21 @@ class ScriptedPrompter final : public Prompter {
     QString title, text, details;
   };
 
-  void expectYesNo(bool yes, const QString& match = {}) { m_script.push_back({Kind::YesNo, match, yes, {}, false}); }
-  void expectChoice(const QString& option, const QString& match = {}) { m_script.push_back({Kind::Choose, match, false, option, false}); }
-  void expectText(const QString& text, const QString& match = {}) { m_script.push_back({Kind::Text, match, false, text, false}); }
-  void expectTextCancel(const QString& match = {}) { m_script.push_back({Kind::Text, match, false, {}, true}); }
-  void expectFile(const QString& path, const QString& match = {}) { m_script.push_back({Kind::File, match, false, path, false}); }
+  void expectYesNo(bool yes, const QString& match = {}) {
+    m_script.push_back({Kind::YesNo, match, yes, {}, false});
+  }
+  void expectChoice(const QString& option, const QString& match = {}) {
+    m_script.push_back({Kind::Choose, match, false, option, false});
+  }
+  void expectText(const QString& text, const QString& match = {}) {
+    m_script.push_back({Kind::Text, match, false, text, false});
+  }
+  void expectTextCancel(const QString& match = {}) {
+    m_script.push_back({Kind::Text, match, false, {}, true});
+  }
+  void expectFile(const QString& path, const QString& match = {}) {
+    m_script.push_back({Kind::File, match, false, path, false});
+  }
 
   bool askYesNo(const QString& title, const QString& question) override;
   int choose(const QString& title, const QString& question, const QStringList& options,

@@ -13,8 +13,8 @@ extern "C" {
 __attribute__((visibility("default"))) const char* maxq_render_abi() { return MAXQ_RENDER_ABI; }
 
 __attribute__((visibility("default"))) int maxq_render_plot(const maxq::plot::PlotSpec* spec,
-                                                            const char* path, int width,
-                                                            int height, std::string* error) {
+                                                            const char* path, int width, int height,
+                                                            std::string* error) {
   return maxq::plot::renderPlot(*spec, path, width, height, error) ? 1 : 0;
 }
 

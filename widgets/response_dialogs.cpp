@@ -31,10 +31,12 @@ std::string SigmaOptions::validate() const {
   if (system.empty()) return "system = '' violates: choose a system of the systems file";
   if (inputs.empty()) return "inputs = none violates: choose at least one input";
   if (outputs.empty()) return "outputs = none violates: choose at least one output";
-  if (!(std::isfinite(wmin) && wmin > 0)) return "wmin = " + num(wmin) + " violates: 0 < wmin (rad/s), finite";
+  if (!(std::isfinite(wmin) && wmin > 0))
+    return "wmin = " + num(wmin) + " violates: 0 < wmin (rad/s), finite";
   if (!(std::isfinite(wmax) && wmax > wmin))
     return "wmax = " + num(wmax) + " violates: wmax > wmin = " + num(wmin) + " (rad/s), finite";
-  if (points < 2 || points > 1000000) return "points = " + std::to_string(points) + " violates: 2 <= points <= 1000000";
+  if (points < 2 || points > 1000000)
+    return "points = " + std::to_string(points) + " violates: 2 <= points <= 1000000";
   return {};
 }
 
@@ -44,10 +46,13 @@ std::string StepResponseOptions::validate() const {
   if (outputs.empty()) return "outputs = none violates: choose at least one output";
   if (!(std::isfinite(amplitude) && amplitude != 0))
     return "amplitude = " + num(amplitude) + " violates: a finite, nonzero number (input units)";
-  if (!(std::isfinite(tEnd) && tEnd > 0)) return "tEnd = " + num(tEnd) + " violates: 0 < tEnd (s), finite";
+  if (!(std::isfinite(tEnd) && tEnd > 0))
+    return "tEnd = " + num(tEnd) + " violates: 0 < tEnd (s), finite";
   if (!(std::isfinite(dt) && dt > 0 && dt <= tEnd))
     return "dt = " + num(dt) + " violates: 0 < dt <= tEnd = " + num(tEnd) + " (s)";
-  if (tEnd / dt > 1e6) return "dt = " + num(dt) + " violates: tEnd / dt <= 1000000 output rows (tEnd = " + num(tEnd) + ")";
+  if (tEnd / dt > 1e6)
+    return "dt = " + num(dt) + " violates: tEnd / dt <= 1000000 output rows (tEnd = " + num(tEnd) +
+           ")";
   return {};
 }
 
@@ -55,8 +60,13 @@ std::string StepResponseOptions::validate() const {
 
 ResponseDialogBase::ResponseDialogBase(const QString& title, const QString& objectName,
                                        std::vector<SystemSignals> systems, QWidget* parent)
-    : QDialog(parent), m_systems(std::move(systems)), m_system(new QComboBox), m_inputs(new QListWidget),
-      m_outputs(new QListWidget), m_form(new QFormLayout), m_error(new QLabel) {
+    : QDialog(parent),
+      m_systems(std::move(systems)),
+      m_system(new QComboBox),
+      m_inputs(new QListWidget),
+      m_outputs(new QListWidget),
+      m_form(new QFormLayout),
+      m_error(new QLabel) {
   setWindowTitle(title);
   setObjectName(objectName);
   auto* v = new QVBoxLayout(this);
@@ -70,7 +80,8 @@ ResponseDialogBase::ResponseDialogBase(const QString& title, const QString& obje
   lists->addWidget(new QLabel(tr("Outputs")), 0, 1);
   m_inputs->setObjectName("inputList");
   m_outputs->setObjectName("outputList");
-  for (QListWidget* l : {m_inputs, m_outputs}) l->setSelectionMode(QAbstractItemView::MultiSelection);
+  for (QListWidget* l : {m_inputs, m_outputs})
+    l->setSelectionMode(QAbstractItemView::MultiSelection);
   lists->addWidget(m_inputs, 1, 0);
   lists->addWidget(m_outputs, 1, 1);
   v->addLayout(lists, 1);
@@ -101,8 +112,10 @@ void ResponseDialogBase::finishLayout() {
     refillLists(firstOnly);
     updateOk();
   });
-  for (QListWidget* l : {m_inputs, m_outputs}) connect(l, &QListWidget::itemSelectionChanged, this, [this] { updateOk(); });
-  for (QLineEdit* e : findChildren<QLineEdit*>()) connect(e, &QLineEdit::textChanged, this, [this] { updateOk(); });
+  for (QListWidget* l : {m_inputs, m_outputs})
+    connect(l, &QListWidget::itemSelectionChanged, this, [this] { updateOk(); });
+  for (QLineEdit* e : findChildren<QLineEdit*>())
+    connect(e, &QLineEdit::textChanged, this, [this] { updateOk(); });
   refillLists(firstOnly);
 }
 
@@ -121,15 +134,20 @@ void ResponseDialogBase::refillLists(bool firstInputOnly) {
   };
   fill(m_inputs, s.inputs, s.inputLabels);
   fill(m_outputs, s.outputs, s.outputLabels);
-  for (int k = 0; k < m_inputs->count(); ++k) m_inputs->item(k)->setSelected(!firstInputOnly || k == 0);
+  for (int k = 0; k < m_inputs->count(); ++k)
+    m_inputs->item(k)->setSelected(!firstInputOnly || k == 0);
   for (int k = 0; k < m_outputs->count(); ++k) m_outputs->item(k)->setSelected(true);
 }
 
-void ResponseDialogBase::selectChannels(const std::string& system, const std::vector<std::string>& inputs,
-                                        const std::vector<std::string>& outputs, bool firstInputOnly) {
+void ResponseDialogBase::selectChannels(const std::string& system,
+                                        const std::vector<std::string>& inputs,
+                                        const std::vector<std::string>& outputs,
+                                        bool firstInputOnly) {
   const int i = m_system->findText(QString::fromStdString(system));
-  if (i >= 0 && i != m_system->currentIndex()) m_system->setCurrentIndex(i);  // refills the lists
-  else refillLists(firstInputOnly);
+  if (i >= 0 && i != m_system->currentIndex())
+    m_system->setCurrentIndex(i);  // refills the lists
+  else
+    refillLists(firstInputOnly);
   auto pick = [](QListWidget* l, const std::vector<std::string>& names) {
     if (names.empty()) return;
     QSignalBlocker b(l);
@@ -142,12 +160,15 @@ void ResponseDialogBase::selectChannels(const std::string& system, const std::ve
   pick(m_outputs, outputs);
 }
 
-std::string ResponseDialogBase::systemTitle() const { return m_system->currentText().toStdString(); }
+std::string ResponseDialogBase::systemTitle() const {
+  return m_system->currentText().toStdString();
+}
 
 std::vector<std::string> ResponseDialogBase::chosen(QListWidget* list) const {
   std::vector<std::string> out;  // in the system's order
   for (int k = 0; k < list->count(); ++k)
-    if (list->item(k)->isSelected()) out.push_back(list->item(k)->data(kNameRole).toString().toStdString());
+    if (list->item(k)->isSelected())
+      out.push_back(list->item(k)->data(kNameRole).toString().toStdString());
   return out;
 }
 
@@ -155,7 +176,8 @@ bool ResponseDialogBase::number(QLineEdit* e, const char* field, double& v, std:
   bool ok = false;
   const QString t = e->text().trimmed();
   v = t.toDouble(&ok);
-  if (!ok && err.empty()) err = std::string(field) + " = '" + t.toStdString() + "' violates: a number";
+  if (!ok && err.empty())
+    err = std::string(field) + " = '" + t.toStdString() + "' violates: a number";
   return ok;
 }
 
@@ -169,7 +191,8 @@ QString ResponseDialogBase::errorText() const { return m_error->text(); }
 // ---- Closed-Loop Singular Values ----
 
 SigmaDialog::SigmaDialog(std::vector<SystemSignals> systems, QWidget* parent)
-    : ResponseDialogBase(tr("Closed-Loop Singular Values"), "sigmaDialog", std::move(systems), parent) {
+    : ResponseDialogBase(tr("Closed-Loop Singular Values"), "sigmaDialog", std::move(systems),
+                         parent) {
   m_wmin = addField(tr("Lowest frequency wmin (rad/s):"), "wmin");
   m_wmax = addField(tr("Highest frequency wmax (rad/s):"), "wmax");
   m_points = addField(tr("Points (logarithmically spaced):"), "points");
@@ -211,7 +234,8 @@ void SigmaDialog::updateOk() {
 // ---- Closed-Loop Time Response ----
 
 StepResponseDialog::StepResponseDialog(std::vector<SystemSignals> systems, QWidget* parent)
-    : ResponseDialogBase(tr("Closed-Loop Time Response"), "stepResponseDialog", std::move(systems), parent) {
+    : ResponseDialogBase(tr("Closed-Loop Time Response"), "stepResponseDialog", std::move(systems),
+                         parent) {
   m_amp = addField(tr("Step amplitude (input units):"), "amplitude");
   m_tEnd = addField(tr("Final time tEnd (s):"), "tEnd");
   m_dt = addField(tr("Output step dt (s):"), "dt");

@@ -36,11 +36,11 @@ struct SystemSignals {
 };
 
 struct SigmaOptions {
-  std::string system;                            // title in the systems file
-  std::vector<std::string> inputs, outputs;      // signal names, at least one each
-  double wmin = 1e-4;                            // rad/s, > 0
-  double wmax = 316.22776601683796;              // rad/s, > wmin (10^2.5: the Flixan example's grid)
-  int points = 25000;                            // 2 .. 1,000,000, logarithmically spaced
+  std::string system;                        // title in the systems file
+  std::vector<std::string> inputs, outputs;  // signal names, at least one each
+  double wmin = 1e-4;                        // rad/s, > 0
+  double wmax = 316.22776601683796;          // rad/s, > wmin (10^2.5: the Flixan example's grid)
+  int points = 25000;                        // 2 .. 1,000,000, logarithmically spaced
   // Empty when valid, else e.g. "wmax = 0.001 violates: wmax > wmin = 0.01".
   std::string validate() const;
 };
@@ -68,8 +68,8 @@ class ResponseDialogBase : public QDialog {
   QString errorText() const;
 
  protected:
-  ResponseDialogBase(const QString& title, const QString& objectName, std::vector<SystemSignals> systems,
-                     QWidget* parent);
+  ResponseDialogBase(const QString& title, const QString& objectName,
+                     std::vector<SystemSignals> systems, QWidget* parent);
   // Adds a labelled number field below the lists.
   QLineEdit* addField(const QString& label, const QString& objectName);
   // Selects the system and the named signals (all inputs / outputs when a list is empty unless

@@ -30,8 +30,10 @@ class LineBuf : public std::streambuf {
  protected:
   int overflow(int ch) override {
     if (ch == traits_type::eof()) return 0;
-    if (ch == '\n') flushLine();
-    else m_line += static_cast<char>(ch);
+    if (ch == '\n')
+      flushLine();
+    else
+      m_line += static_cast<char>(ch);
     return ch;
   }
 
@@ -68,7 +70,9 @@ bool Session::openProject(const QString& dir) {
     return false;
   }
   m_projectDir = fi.absoluteFilePath();
-  m_modalFile = QSettings(projectStateFile(m_projectDir), QSettings::IniFormat).value("files/modal").toString();
+  m_modalFile = QSettings(projectStateFile(m_projectDir), QSettings::IniFormat)
+                    .value("files/modal")
+                    .toString();
   m_inpPath.clear();
   m_qdrPath.clear();
   m_inp = InpFile{};
@@ -97,7 +101,9 @@ QString pairedQdrName(const QString& dir, const QString& inpName) {
   return absolute ? qdr : QFileInfo(qdr).fileName();
 }
 
-QString Session::pairedQdrName(const QString& inpName) const { return maxq::gui::pairedQdrName(m_projectDir, inpName); }
+QString Session::pairedQdrName(const QString& inpName) const {
+  return maxq::gui::pairedQdrName(m_projectDir, inpName);
+}
 
 QString Session::resolvePath(const QString& name) const {
   if (name.isEmpty()) return {};
@@ -110,7 +116,9 @@ bool Session::selectFiles(const QString& inpName, const QString& qdrName) {
   m_inpPath = resolvePath(inpName);
   m_qdrPath = resolvePath(qdrName);
   m_diag.clear();
-  m_diagSource = tr("Reading %1, %2").arg(QFileInfo(m_inpPath).fileName(), QTime::currentTime().toString("HH:mm:ss"));
+  m_diagSource =
+      tr("Reading %1, %2")
+          .arg(QFileInfo(m_inpPath).fileName(), QTime::currentTime().toString("HH:mm:ss"));
   const bool a = reloadInp();
   const bool b = reloadQdr();
   return a && b;
@@ -132,15 +140,19 @@ bool Session::reloadInp() {
   return ok;
 }
 
-QString Session::projectStateFile(const QString& dir) { return QDir(dir).filePath("maxq-project.ini"); }
+QString Session::projectStateFile(const QString& dir) {
+  return QDir(dir).filePath("maxq-project.ini");
+}
 
 void Session::setModalFile(const QString& name) {
   m_modalFile = name.trimmed();
   m_inp.selectedModalFile = modalPath().toStdString();
   if (m_projectDir.isEmpty()) return;
   QSettings s(projectStateFile(m_projectDir), QSettings::IniFormat);
-  if (m_modalFile.isEmpty()) s.remove("files/modal");
-  else s.setValue("files/modal", m_modalFile);
+  if (m_modalFile.isEmpty())
+    s.remove("files/modal");
+  else
+    s.setValue("files/modal", m_modalFile);
   s.sync();  // a read-only project folder (the installed example) keeps it for this session only
 }
 
@@ -195,16 +207,17 @@ bool Session::waitForIdle(int timeoutMs) {
   return true;
 }
 
-int Session::askReplace(const QString& dialogTitle, const QString& kind, const QString& name, const QString& where,
-                        bool offerRename) const {
+int Session::askReplace(const QString& dialogTitle, const QString& kind, const QString& name,
+                        const QString& where, bool offerRename) const {
   if (!m_prompter) return -1;
   QStringList options{tr("Replace")};
   if (offerRename) options << tr("Save under another name");
   options << tr("Cancel");
-  const int c = m_prompter->choose(dialogTitle,
-                                   tr("%1 '%2' is already in %3.\nReplace it%4?")
-                                       .arg(kind, name, where, offerRename ? tr(", or save it under another name") : QString()),
-                                   options, 0);
+  const int c = m_prompter->choose(
+      dialogTitle,
+      tr("%1 '%2' is already in %3.\nReplace it%4?")
+          .arg(kind, name, where, offerRename ? tr(", or save it under another name") : QString()),
+      options, 0);
   if (c == 0) return 0;
   if (offerRename && c == 1) return 1;
   return -1;
@@ -218,8 +231,10 @@ bool Session::askOverwriteOnMainThread(const std::string& kind, const std::strin
     answer = askReplace(tr("Replace?"), k, QString::fromStdString(title),
                         tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), false) == 0;
   };
-  if (QThread::currentThread() == thread()) ask();
-  else QMetaObject::invokeMethod(this, ask, Qt::BlockingQueuedConnection);
+  if (QThread::currentThread() == thread())
+    ask();
+  else
+    QMetaObject::invokeMethod(this, ask, Qt::BlockingQueuedConnection);
   return answer;
 }
 
@@ -233,16 +248,17 @@ bool Session::runDataset(const QString& keyword, const QString& title, bool over
                 " in the input file";
     m_diag.add(d);
     emit diagnosticsChanged();
-    if (m_prompter) m_prompter->showMessage(MessageKind::Error, tr("Run Input Set"), QString::fromStdString(d.format()));
+    if (m_prompter)
+      m_prompter->showMessage(MessageKind::Error, tr("Run Input Set"),
+                              QString::fromStdString(d.format()));
     return false;
   }
   const std::string kw = ds->keyword, t = ds->title;
-  return runJob(QString::fromStdString(t),
-                [kw, t, overwrite](RunContext& ctx) {
-                  const Dataset* d = ctx.inp->find(kw, t);
-                  ctx.overwrite = overwrite;
-                  return d && maxq::runDataset(*d, ctx);
-                });
+  return runJob(QString::fromStdString(t), [kw, t, overwrite](RunContext& ctx) {
+    const Dataset* d = ctx.inp->find(kw, t);
+    ctx.overwrite = overwrite;
+    return d && maxq::runDataset(*d, ctx);
+  });
 }
 
 bool Session::runJob(const QString& name, Job job, std::function<void(bool)> done) {
@@ -271,14 +287,17 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
   m_log += QString("---- %1\n").arg(name);
   emit logText(QString("---- %1").arg(name));
 
-  m_thread = QThread::create([this, name, job = std::move(job), done = std::move(done), inp, qdr, diag,
-                              qdrPath, projectDir, before, allowOutside]() mutable {
+  m_thread = QThread::create([this, name, job = std::move(job), done = std::move(done), inp, qdr,
+                              diag, qdrPath, projectDir, before, allowOutside]() mutable {
     LineBuf buf([this](const std::string& line) {
       const QString text = QString::fromStdString(line);
-      QMetaObject::invokeMethod(this, [this, text] {
-        m_log += text + "\n";
-        emit logText(text);
-      }, Qt::QueuedConnection);
+      QMetaObject::invokeMethod(
+          this,
+          [this, text] {
+            m_log += text + "\n";
+            emit logText(text);
+          },
+          Qt::QueuedConnection);
     });
     std::ostream log(&buf);
     RunContext ctx;
@@ -294,7 +313,8 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
     };
     ctx.progress = [this](double fraction, const std::string& what) {
       const QString w = QString::fromStdString(what);
-      QMetaObject::invokeMethod(this, [this, fraction, w] { emit progress(fraction, w); }, Qt::QueuedConnection);
+      QMetaObject::invokeMethod(
+          this, [this, fraction, w] { emit progress(fraction, w); }, Qt::QueuedConnection);
       return !m_cancel.load();
     };
     bool ok = false;
@@ -313,16 +333,17 @@ bool Session::runJob(const QString& name, Job job, std::function<void(bool)> don
       diag->error({}, "run '" + name.toStdString() + "' failed");
     buf.flushLine();
     const bool modified = qdr->toText() != before;
-    QMetaObject::invokeMethod(this, [=, this] { finishJob(ok, name, modified, qdr, diag, done); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [=, this] { finishJob(ok, name, modified, qdr, diag, done); }, Qt::QueuedConnection);
   });
   connect(m_thread, &QThread::finished, m_thread, &QObject::deleteLater);
   m_thread->start();
   return true;
 }
 
-void Session::finishJob(bool ok, const QString& name, bool qdrModified, std::shared_ptr<QdrFile> qdr,
-                        std::shared_ptr<Diagnostics> diag, std::function<void(bool)> done) {
+void Session::finishJob(bool ok, const QString& name, bool qdrModified,
+                        std::shared_ptr<QdrFile> qdr, std::shared_ptr<Diagnostics> diag,
+                        std::function<void(bool)> done) {
   if (m_thread) {
     m_thread->wait();
     m_thread = nullptr;
@@ -344,10 +365,12 @@ void Session::finishJob(bool ok, const QString& name, bool qdrModified, std::sha
     // The reason, for the status bar and the run log (the dock may be closed).
     for (Severity sev : {Severity::Error, Severity::Warning})
       for (const Diagnostic& d : m_diag.all())
-        if (m_lastFailure.isEmpty() && d.severity == sev) m_lastFailure = QString::fromStdString(d.format());
+        if (m_lastFailure.isEmpty() && d.severity == sev)
+          m_lastFailure = QString::fromStdString(d.format());
     if (m_lastFailure.isEmpty()) m_lastFailure = tr("no reason was reported");
   }
-  const QString summary = ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_lastFailure);
+  const QString summary =
+      ok ? tr("%1: done").arg(name) : tr("%1: failed: %2").arg(name, m_lastFailure);
   m_log += summary + "\n";
   emit logText(summary);
   if (done) done(ok);
@@ -367,10 +390,12 @@ bool Session::saveSystem(StateSpace system) {
   if (m_busy) return false;
   QString title = QString::fromStdString(system.title);
   while (m_qdr.findSystem(title.toStdString())) {
-    const int c = askReplace(tr("Save System"), tr("System"), title, tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
+    const int c = askReplace(tr("Save System"), tr("System"), title,
+                             tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
     if (c == 0) break;
     if (c != 1) return false;
-    auto name = m_prompter->getText(tr("Save System"), tr("New system title:"), uniqueName(title, true));
+    auto name =
+        m_prompter->getText(tr("Save System"), tr("New system title:"), uniqueName(title, true));
     if (!name || name->trimmed().isEmpty()) return false;
     title = name->trimmed();
   }
@@ -383,7 +408,8 @@ bool Session::saveMatrix(NamedMatrix matrix) {
   if (m_busy) return false;
   QString name = QString::fromStdString(matrix.name);
   while (m_qdr.findMatrix(name.toStdString())) {
-    const int c = askReplace(tr("Save Matrix"), tr("Matrix"), name, tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
+    const int c = askReplace(tr("Save Matrix"), tr("Matrix"), name,
+                             tr("systems file %1").arg(QFileInfo(m_qdrPath).fileName()), true);
     if (c == 0) break;
     if (c != 1) return false;
     auto n = m_prompter->getText(tr("Save Matrix"), tr("New matrix name:"), name + "_2");
@@ -398,7 +424,8 @@ bool Session::saveMatrix(NamedMatrix matrix) {
 bool Session::saveQdr() {
   if (m_qdrPath.isEmpty()) {
     if (m_prompter)
-      m_prompter->showMessage(MessageKind::Error, tr("Save"), tr("No systems file (.Qdr) is selected"));
+      m_prompter->showMessage(MessageKind::Error, tr("Save"),
+                              tr("No systems file (.Qdr) is selected"));
     return false;
   }
   Diagnostics d;

@@ -115,8 +115,8 @@ class Session : public QObject {
   // run replacing an entry, an export replacing a file): "<kind> '<name>' is already in <where>.
   // Replace it?" with the options "Replace", ("Save under another name",) "Cancel". Returns 0 to
   // replace, 1 for another name, -1 to cancel (also without a Prompter).
-  int askReplace(const QString& dialogTitle, const QString& kind, const QString& name, const QString& where,
-                 bool offerRename) const;
+  int askReplace(const QString& dialogTitle, const QString& kind, const QString& name,
+                 const QString& where, bool offerRename) const;
   bool saveMatrix(NamedMatrix matrix);
   bool saveQdr();
 

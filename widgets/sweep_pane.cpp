@@ -23,8 +23,10 @@ namespace maxq::gui {
 namespace {
 QTableWidgetItem* numberItem(double v, int decimals) {
   auto* it = new QTableWidgetItem;
-  if (std::isfinite(v)) it->setData(Qt::DisplayRole, QString::number(v, 'f', decimals).toDouble());
-  else it->setData(Qt::DisplayRole, v > 0 ? QStringLiteral("none") : QStringLiteral("-"));
+  if (std::isfinite(v))
+    it->setData(Qt::DisplayRole, QString::number(v, 'f', decimals).toDouble());
+  else
+    it->setData(Qt::DisplayRole, v > 0 ? QStringLiteral("none") : QStringLiteral("-"));
   it->setFlags(it->flags() & ~Qt::ItemIsEditable);
   return it;
 }
@@ -35,20 +37,22 @@ QTableWidgetItem* textItem(const QString& s) {
 }
 }  // namespace
 
-SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model, SweepTable table, QWidget* parent)
+SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model, SweepTable table,
+                     QWidget* parent)
     : QWidget(parent), m_prompter(prompter), m_model(std::move(model)), m_data(std::move(table)) {
   auto* layout = new QVBoxLayout(this);
   const SweepMeta& m = m_data.meta;
   long meeting = 0;
   for (const auto& r : m_data.rows) meeting += rowMeetsRequirements(m, r);
-  layout->addWidget(new QLabel(tr("%1 (%2): %3 of %4 rows, %5 meet GM >= %6 dB and PM >= %7 deg. Double-click a row "
-                                  "for its Nichols loci over the nominal.")
-                                   .arg(QString::fromStdString(m.title), QString::fromStdString(m.kind))
-                                   .arg(m_data.rows.size())
-                                   .arg(m.rows)
-                                   .arg(meeting)
-                                   .arg(m.gmRequirementDb)
-                                   .arg(m.pmRequirementDeg)));
+  layout->addWidget(new QLabel(
+      tr("%1 (%2): %3 of %4 rows, %5 meet GM >= %6 dB and PM >= %7 deg. Double-click a row "
+         "for its Nichols loci over the nominal.")
+          .arg(QString::fromStdString(m.title), QString::fromStdString(m.kind))
+          .arg(m_data.rows.size())
+          .arg(m.rows)
+          .arg(meeting)
+          .arg(m.gmRequirementDb)
+          .arg(m.pmRequirementDeg)));
   m_tabs = new QTabWidget(this);
   layout->addWidget(m_tabs, 1);
 
@@ -58,10 +62,13 @@ SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model
   m_table->setObjectName("sweepTable");
   QStringList headers = {tr("Worst"), tr("Row"), tr("Failed engine")};
   for (const auto& p : m.parameterNames) headers << QString::fromStdString(p);
-  for (const auto& a : m.axisNames) headers << QString::fromStdString(a) + tr(" GM (dB)") << QString::fromStdString(a) + tr(" PM (deg)");
+  for (const auto& a : m.axisNames)
+    headers << QString::fromStdString(a) + tr(" GM (dB)")
+            << QString::fromStdString(a) + tr(" PM (deg)");
   if (m.trim) headers << tr("Trim") << tr("Trim, % of limit") << tr("Min authority");
   if (m.simulation) {
-    for (const auto& a : m.attitudeNames) headers << tr("Peak %1 error after failure (deg)").arg(QString::fromStdString(a));
+    for (const auto& a : m.attitudeNames)
+      headers << tr("Peak %1 error after failure (deg)").arg(QString::fromStdString(a));
     headers << tr("Limit episodes") << tr("Limit time (s)");
   }
   headers << tr("Closed loop") << tr("Worst axis");
@@ -94,28 +101,45 @@ SweepPane::SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model
       m_table->setItem(i, c++, g);
       m_table->setItem(i, c++, p);
     }
-    m_table->setItem(i, c++, textItem(r.error ? tr("ERROR: %1").arg(QString::fromStdString(r.note)) : r.stable ? tr("stable") : tr("UNSTABLE")));
+    m_table->setItem(i, c++,
+                     textItem(r.error    ? tr("ERROR: %1").arg(QString::fromStdString(r.note))
+                              : r.stable ? tr("stable")
+                                         : tr("UNSTABLE")));
     if (m.trim) {
-      m_table->setItem(i, c++, textItem(!r.trim.computed ? QString("-") : r.trim.feasible ? tr("feasible") : tr("INFEASIBLE")));
+      m_table->setItem(i, c++,
+                       textItem(!r.trim.computed  ? QString("-")
+                                : r.trim.feasible ? tr("feasible")
+                                                  : tr("INFEASIBLE")));
       m_table->setItem(i, c++, numberItem(r.trim.computed ? 100.0 * r.trim.maxFraction : NAN, 1));
       m_table->setItem(i, c++, numberItem(r.trim.computed ? r.trim.minAuthorityRatio() : NAN, 1));
     }
     if (m.simulation)
       for (size_t a = 0; a < m.attitudeNames.size(); ++a)
-        m_table->setItem(i, c++, numberItem(r.sim.computed && a < r.sim.peakAttitudeErrorAfterFailureDeg.size()
-                                                ? r.sim.peakAttitudeErrorAfterFailureDeg[a]
-                                                : NAN,
-                                            3));
+        m_table->setItem(
+            i, c++,
+            numberItem(r.sim.computed && a < r.sim.peakAttitudeErrorAfterFailureDeg.size()
+                           ? r.sim.peakAttitudeErrorAfterFailureDeg[a]
+                           : NAN,
+                       3));
     if (m.simulation) {
       m_table->setItem(i, c++, numberItem(r.sim.computed ? r.sim.limitEpisodes : NAN, 0));
       m_table->setItem(i, c++, numberItem(r.sim.computed ? r.sim.limitDuration : NAN, 3));
     }
-    m_table->setItem(i, c++, textItem(r.error ? tr("ERROR: %1").arg(QString::fromStdString(r.note)) : r.stable ? tr("stable") : tr("UNSTABLE")));
-    m_table->setItem(i, c++, textItem(margin == "trim" ? tr("trim infeasible")
-                                      : margin == "authority" ? tr("%1 authority").arg(QString::fromLatin1(std::array{"roll", "pitch", "yaw"}[static_cast<size_t>(std::clamp(axis, 0, 2))]))
-                                      : axis < static_cast<int>(m.axisNames.size())
-                                          ? QString::fromStdString(m.axisNames[static_cast<size_t>(axis)]) + (isGm ? " GM" : " PM")
-                                          : QString()));
+    m_table->setItem(i, c++,
+                     textItem(r.error    ? tr("ERROR: %1").arg(QString::fromStdString(r.note))
+                              : r.stable ? tr("stable")
+                                         : tr("UNSTABLE")));
+    m_table->setItem(i, c++,
+                     textItem(margin == "trim" ? tr("trim infeasible")
+                              : margin == "authority"
+                                  ? tr("%1 authority")
+                                        .arg(QString::fromLatin1(std::array{
+                                            "roll", "pitch",
+                                            "yaw"}[static_cast<size_t>(std::clamp(axis, 0, 2))]))
+                              : axis < static_cast<int>(m.axisNames.size())
+                                  ? QString::fromStdString(m.axisNames[static_cast<size_t>(axis)]) +
+                                        (isGm ? " GM" : " PM")
+                                  : QString()));
   }
   m_table->setSortingEnabled(true);
   m_table->sortItems(0, Qt::AscendingOrder);  // worst first
@@ -159,7 +183,8 @@ FrequencyAnalysisPane* SweepPane::openRow(long row) {
     const SweepRow r = runSweepRow(*m_model, row, true, &rowResult);
     if (r.error) throw MaxqError(r.note);
   } catch (const std::exception& e) {
-    m_prompter->showMessage(MessageKind::Error, tr("Sweep"), tr("Row %1: %2").arg(row).arg(e.what()));
+    m_prompter->showMessage(MessageKind::Error, tr("Sweep"),
+                            tr("Row %1: %2").arg(row).arg(e.what()));
     return nullptr;
   }
   // The row over the nominal on one phase branch, labelled "nominal" and "row N".
@@ -185,18 +210,20 @@ bool SweepPane::exportRow(long row, const QString& path, QString* error) {
 }
 
 void SweepPane::exportSelected() {
-  const auto sel = m_table->selectionModel() ? m_table->selectionModel()->selectedRows() : QModelIndexList{};
+  const auto sel =
+      m_table->selectionModel() ? m_table->selectionModel()->selectedRows() : QModelIndexList{};
   const long row = rowAt(sel.isEmpty() ? 0 : sel.front().row());
   if (row < 0) return;
   const QString dir = QFileInfo(QString::fromStdString(m_model->spec.modelFile)).absolutePath();
-  auto path = m_prompter->pickFile(tr("Export Case %1 as an Input File").arg(row), FileMode::Save, dir,
-                                   tr("Input files (*.Inp)"));
+  auto path = m_prompter->pickFile(tr("Export Case %1 as an Input File").arg(row), FileMode::Save,
+                                   dir, tr("Input files (*.Inp)"));
   if (!path) return;
   QString error;
   if (!exportRow(row, *path, &error))
     m_prompter->showMessage(MessageKind::Error, tr("Export Case"), error);
   else
-    m_prompter->showMessage(MessageKind::Info, tr("Export Case"), tr("Row %1 written to %2").arg(row).arg(*path));
+    m_prompter->showMessage(MessageKind::Info, tr("Export Case"),
+                            tr("Row %1 written to %2").arg(row).arg(*path));
 }
 
 }  // namespace maxq::gui

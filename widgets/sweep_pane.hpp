@@ -22,7 +22,8 @@ class Prompter;
 class SweepPane : public QWidget {
   Q_OBJECT
  public:
-  SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model, SweepTable table, QWidget* parent = nullptr);
+  SweepPane(Prompter* prompter, std::shared_ptr<const SweepModel> model, SweepTable table,
+            QWidget* parent = nullptr);
 
   QTableWidget* table() const { return m_table; }
   QTabWidget* tabs() const { return m_tabs; }

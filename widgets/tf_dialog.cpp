@@ -24,19 +24,31 @@ namespace maxq::gui {
 
 namespace {
 constexpr int kRawRole = Qt::UserRole + 7;
-const char* kTabTitles[] = {"Input to Output Direct", "Inputs to TF", "TF to Output", "TF to TF",
-                            "System Input Definitions", "System Output Definitions", "User Comments"};
+const char* kTabTitles[] = {"Input to Output Direct",
+                            "Inputs to TF",
+                            "TF to Output",
+                            "TF to TF",
+                            "System Input Definitions",
+                            "System Output Definitions",
+                            "User Comments"};
 bool isConnectionTab(int t) { return t <= TfInterconnectionDialog::TfToTf; }
 }  // namespace
 
-TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset& ds, QWidget* parent)
-    : QDialog(parent), m_session(session), m_keyword(ds.keyword), m_title(ds.title), m_tabs(new QTabWidget),
-      m_coeffs(new QTableWidget(0, CoefficientColumnCount)), m_status(new QLabel) {
+TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset& ds,
+                                                 QWidget* parent)
+    : QDialog(parent),
+      m_session(session),
+      m_keyword(ds.keyword),
+      m_title(ds.title),
+      m_tabs(new QTabWidget),
+      m_coeffs(new QTableWidget(0, CoefficientColumnCount)),
+      m_status(new QLabel) {
   setWindowTitle(tr("Transfer Functions Interconnection"));
   setObjectName("tfDialog");
   m_headerLine = !ds.rawLines.empty() ? ds.rawLines.front() : m_keyword + " ......";
   m_separatorLine = ds.terminated && ds.rawLines.size() > 1 && isSeparatorLine(ds.rawLines.back())
-                        ? ds.rawLines.back() : std::string(60, '-');
+                        ? ds.rawLines.back()
+                        : std::string(60, '-');
 
   // The core reads the lines (one path: the processor's own parser).
   TfSystemSpec spec;
@@ -58,19 +70,23 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
   std::map<int, std::pair<int, HeadLine::Role>> blockLineAt;
   for (int b = 0; b < static_cast<int>(spec.blocks.size()); ++b) {
     blockLineAt[spec.blocks[b].where.line] = {b, HeadLine::Title};
-    if (spec.blocks[b].numeratorLine > 0) blockLineAt[spec.blocks[b].numeratorLine] = {b, HeadLine::Numerator};
-    if (spec.blocks[b].denominatorLine > 0) blockLineAt[spec.blocks[b].denominatorLine] = {b, HeadLine::Denominator};
+    if (spec.blocks[b].numeratorLine > 0)
+      blockLineAt[spec.blocks[b].numeratorLine] = {b, HeadLine::Numerator};
+    if (spec.blocks[b].denominatorLine > 0)
+      blockLineAt[spec.blocks[b].denominatorLine] = {b, HeadLine::Denominator};
   }
   m_blockCoeffs.resize(spec.blocks.size());
 
   auto* v = new QVBoxLayout(this);
   v->addWidget(new QLabel(tr("Combined Transfer Functions System Title: <b>%1</b>")
                               .arg(QString::fromStdString(m_title).toHtmlEscaped())));
-  v->addWidget(new QLabel(tr("Transfer functions to be combined (systems file %1); coefficients in descending "
-                             "powers of s, editable:")
-                              .arg(QFileInfo(session->qdrPath()).fileName())));
+  v->addWidget(new QLabel(
+      tr("Transfer functions to be combined (systems file %1); coefficients in descending "
+         "powers of s, editable:")
+          .arg(QFileInfo(session->qdrPath()).fileName())));
   m_coeffs->setObjectName("tfCoefficients");
-  m_coeffs->setHorizontalHeaderLabels({tr("Transfer Function"), tr("Numerator"), tr("Denominator")});
+  m_coeffs->setHorizontalHeaderLabels(
+      {tr("Transfer Function"), tr("Numerator"), tr("Denominator")});
   m_coeffs->horizontalHeader()->setSectionResizeMode(TfColumn, QHeaderView::ResizeToContents);
   m_coeffs->horizontalHeader()->setSectionResizeMode(NumeratorColumn, QHeaderView::Stretch);
   m_coeffs->horizontalHeader()->setSectionResizeMode(DenominatorColumn, QHeaderView::Stretch);
@@ -78,8 +94,10 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
   v->addWidget(m_coeffs);
   for (int t = 0; t < TabCount; ++t) {
     m_tables[t] = new QTableWidget(0, isConnectionTab(t) ? 3 : 1);
-    if (isConnectionTab(t)) m_tables[t]->setHorizontalHeaderLabels({tr("From"), tr("To"), tr("Gain")});
-    else m_tables[t]->setHorizontalHeaderLabels({tr("Text")});
+    if (isConnectionTab(t))
+      m_tables[t]->setHorizontalHeaderLabels({tr("From"), tr("To"), tr("Gain")});
+    else
+      m_tables[t]->setHorizontalHeaderLabels({tr("Text")});
     if (isConnectionTab(t)) {
       m_tables[t]->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
       m_tables[t]->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
@@ -90,8 +108,10 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
 
   std::map<int, const InpLine*> lineAt;
   for (const InpLine& l : ds.lines) lineAt[l.line] = &l;
-  auto endCell = [this](const TfEndpoint& e) { return namedEnd(QString::fromStdString(tfEndpointText(e) +
-                                                    (e.label.empty() ? std::string() : " {" + e.label + "}"))); };
+  auto endCell = [this](const TfEndpoint& e) {
+    return namedEnd(QString::fromStdString(
+        tfEndpointText(e) + (e.label.empty() ? std::string() : " {" + e.label + "}")));
+  };
   for (const InpLine& l : ds.lines) {
     const QString raw = QString::fromStdString(l.text);
     if (l.blank) continue;
@@ -112,8 +132,10 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
       QStringList values;
       for (const std::string& x : l.values) values << QString::fromStdString(x);
       if (b->second.second == HeadLine::Title) m_blockLines << raw.trimmed();
-      if (b->second.second == HeadLine::Numerator) c.numerator = c.originalNumerator = values.join("  ");
-      if (b->second.second == HeadLine::Denominator) c.denominator = c.originalDenominator = values.join("  ");
+      if (b->second.second == HeadLine::Numerator)
+        c.numerator = c.originalNumerator = values.join("  ");
+      if (b->second.second == HeadLine::Denominator)
+        c.denominator = c.originalDenominator = values.join("  ");
     } else {
       m_headLines.push_back({raw, -1, HeadLine::Other});
     }
@@ -126,10 +148,12 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
     m_coeffs->setItem(b, TfColumn, title);
     const bool editable = spec.blocks[b].numeratorLine > 0 && spec.blocks[b].denominatorLine > 0;
     for (int c : {int(NumeratorColumn), int(DenominatorColumn)}) {
-      auto* item = new QTableWidgetItem(c == NumeratorColumn ? m_blockCoeffs[b].numerator : m_blockCoeffs[b].denominator);
+      auto* item = new QTableWidgetItem(c == NumeratorColumn ? m_blockCoeffs[b].numerator
+                                                             : m_blockCoeffs[b].denominator);
       if (!editable) {
         item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-        item->setToolTip(tr("this TF's numerator or denominator line is missing: edit the input file"));
+        item->setToolTip(
+            tr("this TF's numerator or denominator line is missing: edit the input file"));
       } else {
         item->setToolTip(tr("coefficients, highest power of s first, separated by blanks"));
       }
@@ -146,7 +170,8 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
   connect(m_coeffs, &QTableWidget::itemChanged, this, &TfInterconnectionDialog::coefficientEdited);
   for (int t = 0; t < TabCount; ++t) {
     if (isConnectionTab(t))
-      connect(m_tables[t], &QTableWidget::itemChanged, this, [this, t](QTableWidgetItem* it) { connectionEdited(Tab(t), it); });
+      connect(m_tables[t], &QTableWidget::itemChanged, this,
+              [this, t](QTableWidgetItem* it) { connectionEdited(Tab(t), it); });
     else if (t == InputDefs || t == OutputDefs)
       connect(m_tables[t], &QTableWidget::itemChanged, this, [this] { refreshNames(); });
   }
@@ -157,8 +182,9 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
       break;
     }
 
-  v->addWidget(new QLabel(tr("Use the Tabs below to View or Modify the Transf. Function Interconnections, "
-                             "Modify the Input/Output Labels, or write Notes and Comments")));
+  v->addWidget(
+      new QLabel(tr("Use the Tabs below to View or Modify the Transf. Function Interconnections, "
+                    "Modify the Input/Output Labels, or write Notes and Comments")));
   v->addWidget(m_tabs, 1);
   auto* row = new QHBoxLayout;
   auto* modify = new QPushButton(tr("Modify a Connection"));
@@ -173,8 +199,10 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
   m_status->setWordWrap(true);
   m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
   if (!m_parseProblems.isEmpty())
-    m_status->setText(tr("The dataset has errors (lines the core could not read are kept as written; Run "
-                         "reports them):\n%1").arg(m_parseProblems));
+    m_status->setText(
+        tr("The dataset has errors (lines the core could not read are kept as written; Run "
+           "reports them):\n%1")
+            .arg(m_parseProblems));
   v->addWidget(m_status);
   connect(modify, &QPushButton::clicked, this, [this] {
     QTableWidget* t = m_tables[m_tabs->currentIndex()];
@@ -182,9 +210,11 @@ TfInterconnectionDialog::TfInterconnectionDialog(Session* session, const Dataset
   });
   connect(add, &QPushButton::clicked, this, [this] {
     const int t = m_tabs->currentIndex();
-    if (isConnectionTab(t)) addConnection(Tab(t), t == TfToTf || t == TfToOutput ? "TF 1" : "Input 1",
-                                          t == Direct || t == TfToOutput ? "Output 1" : "TF 1", 1.0);
-    else addRow(Tab(t), {QString()}, QString());
+    if (isConnectionTab(t))
+      addConnection(Tab(t), t == TfToTf || t == TfToOutput ? "TF 1" : "Input 1",
+                    t == Direct || t == TfToOutput ? "Output 1" : "TF 1", 1.0);
+    else
+      addRow(Tab(t), {QString()}, QString());
   });
   connect(del, &QPushButton::clicked, this, [this] {
     QTableWidget* t = m_tables[m_tabs->currentIndex()];
@@ -228,7 +258,8 @@ void TfInterconnectionDialog::connectionEdited(Tab, QTableWidgetItem* item) {
 void TfInterconnectionDialog::refreshNames() {
   if (m_updating) return;
   Diagnostics quiet;
-  const InpFile parsed = parseInpText(datasetText(), "(Transfer Functions Interconnection dialog)", quiet);
+  const InpFile parsed =
+      parseInpText(datasetText(), "(Transfer Functions Interconnection dialog)", quiet);
   if (parsed.datasets.empty()) return;
   TfSystemSpec spec;
   parseTransferFunctionSystem(parsed.datasets.front(), spec, quiet);
@@ -252,10 +283,12 @@ void TfInterconnectionDialog::coefficientEdited(QTableWidgetItem* item) {
   const int b = item->row();
   if (b < 0 || b >= static_cast<int>(m_blockCoeffs.size())) return;
   const QString num = item->column() == NumeratorColumn ? item->text() : m_blockCoeffs[b].numerator;
-  const QString den = item->column() == DenominatorColumn ? item->text() : m_blockCoeffs[b].denominator;
+  const QString den =
+      item->column() == DenominatorColumn ? item->text() : m_blockCoeffs[b].denominator;
   if (!setCoefficients(b, num, den)) {
     m_updating = true;  // back to the accepted text
-    item->setText(item->column() == NumeratorColumn ? m_blockCoeffs[b].numerator : m_blockCoeffs[b].denominator);
+    item->setText(item->column() == NumeratorColumn ? m_blockCoeffs[b].numerator
+                                                    : m_blockCoeffs[b].denominator);
     m_updating = false;
   }
 }
@@ -263,10 +296,12 @@ void TfInterconnectionDialog::coefficientEdited(QTableWidgetItem* item) {
 void TfInterconnectionDialog::refuse(const QString& why) {
   m_status->setText(why);
   if (m_session->prompter())
-    m_session->prompter()->showMessage(MessageKind::Warning, tr("Transfer Functions Interconnection"), why);
+    m_session->prompter()->showMessage(MessageKind::Warning,
+                                       tr("Transfer Functions Interconnection"), why);
 }
 
-bool TfInterconnectionDialog::setCoefficients(int b, const QString& numerator, const QString& denominator, QString* why) {
+bool TfInterconnectionDialog::setCoefficients(int b, const QString& numerator,
+                                              const QString& denominator, QString* why) {
   auto fail = [&](const QString& w) {
     if (why) *why = w;
     refuse(w);
@@ -275,7 +310,8 @@ bool TfInterconnectionDialog::setCoefficients(int b, const QString& numerator, c
   if (b < 0 || b >= m_coeffs->rowCount()) return fail(tr("there is no TF %1").arg(b + 1));
   const QString who = tr("TF %1 (%2)").arg(b + 1).arg(m_blockNames.value(b));
   if (!(m_coeffs->item(b, NumeratorColumn)->flags() & Qt::ItemIsEditable))
-    return fail(tr("%1: its numerator or denominator line is missing; edit the input file").arg(who));
+    return fail(
+        tr("%1: its numerator or denominator line is missing; edit the input file").arg(who));
   // Blank- or comma-separated tokens, shown and written joined by two blanks.
   static const QRegularExpression sep(R"([\s,]+)");
   for (const QString& t : {numerator, denominator})
@@ -285,20 +321,24 @@ bool TfInterconnectionDialog::setCoefficients(int b, const QString& numerator, c
   const QString den = denominator.split(sep, Qt::SkipEmptyParts).join("  ");
   // The core reads the dataset as it would be written: numbers, their count, the order limit.
   Diagnostics d;
-  const InpFile parsed = parseInpText(textWith(b, num, den), "(Transfer Functions Interconnection dialog)", d);
+  const InpFile parsed =
+      parseInpText(textWith(b, num, den), "(Transfer Functions Interconnection dialog)", d);
   TfSystemSpec spec;
   if (parsed.datasets.size() == 1) parseTransferFunctionSystem(parsed.datasets.front(), spec, d);
   if (b >= static_cast<int>(spec.blocks.size()))
-    return fail(tr("%1: the edited dataset cannot be read: %2").arg(who, QString::fromStdString(d.toString())));
+    return fail(tr("%1: the edited dataset cannot be read: %2")
+                    .arg(who, QString::fromStdString(d.toString())));
   const TfSystemBlock& nb = spec.blocks[b];
   for (const Diagnostic& x : d.all())
     if (x.severity == Severity::Error &&
-        (x.where.line == nb.where.line || x.where.line == nb.numeratorLine || x.where.line == nb.denominatorLine))
+        (x.where.line == nb.where.line || x.where.line == nb.numeratorLine ||
+         x.where.line == nb.denominatorLine))
       return fail(tr("%1: %2").arg(who, QString::fromStdString(x.message)));
   if (!nb.complete) return fail(tr("%1: the coefficients cannot be read").arg(who));
   if (nb.tf.den.front() == 0.0)
-    return fail(tr("%1: the leading (highest power of s) denominator coefficient must be non-zero; found '%2'")
-                    .arg(who, den));
+    return fail(
+        tr("%1: the leading (highest power of s) denominator coefficient must be non-zero; found '%2'")
+            .arg(who, den));
   if (const std::string p = realizationProblem(nb.tf, nb.name); !p.empty())
     return fail(tr("%1: %2").arg(who, QString::fromStdString(p)));
   m_blockCoeffs[b].numerator = num;
@@ -307,7 +347,8 @@ bool TfInterconnectionDialog::setCoefficients(int b, const QString& numerator, c
   m_coeffs->item(b, NumeratorColumn)->setText(num);
   m_coeffs->item(b, DenominatorColumn)->setText(den);
   m_updating = false;
-  m_status->setText(tr("%1: numerator %2, denominator %3 (Run to rebuild the system)").arg(who, num, den));
+  m_status->setText(
+      tr("%1: numerator %2, denominator %3 (Run to rebuild the system)").arg(who, num, den));
   if (why) why->clear();
   return true;
 }
@@ -325,11 +366,13 @@ void TfInterconnectionDialog::addRow(Tab t, const QStringList& cells, const QStr
   table->item(r, 0)->setData(kRawRole + 1, cells.join("\x1f"));
 }
 
-void TfInterconnectionDialog::addConnection(Tab t, const QString& from, const QString& to, double gain) {
+void TfInterconnectionDialog::addConnection(Tab t, const QString& from, const QString& to,
+                                            double gain) {
   addRow(t, {namedEnd(from), namedEnd(to), QString::number(gain, 'g', 10)}, QString());
 }
 
-bool TfInterconnectionDialog::modifyConnection(Tab t, int row, const QString& from, const QString& to, double gain) {
+bool TfInterconnectionDialog::modifyConnection(Tab t, int row, const QString& from,
+                                               const QString& to, double gain) {
   QTableWidget* table = m_tables[t];
   if (row < 0 || row >= table->rowCount() || !isConnectionTab(t)) return false;
   m_updating = true;
@@ -348,13 +391,15 @@ bool TfInterconnectionDialog::deleteConnection(Tab t, int row) {
 
 std::string TfInterconnectionDialog::datasetText() const { return textWith(-1, {}, {}); }
 
-std::string TfInterconnectionDialog::textWith(int block, const QString& numerator, const QString& denominator) const {
+std::string TfInterconnectionDialog::textWith(int block, const QString& numerator,
+                                              const QString& denominator) const {
   QStringList out;
   out << QString::fromStdString(m_headerLine) << QString::fromStdString(m_title);
   for (int r = 0; r < m_tables[Comments]->rowCount(); ++r) {
     const QString raw = m_tables[Comments]->item(r, 0)->data(kRawRole).toString();
     const QString text = m_tables[Comments]->item(r, 0)->text();
-    const bool unchanged = !raw.isEmpty() && m_tables[Comments]->item(r, 0)->data(kRawRole + 1).toString() == text;
+    const bool unchanged =
+        !raw.isEmpty() && m_tables[Comments]->item(r, 0)->data(kRawRole + 1).toString() == text;
     out << (unchanged ? raw : "! " + text);
   }
   for (const HeadLine& h : m_headLines) {
@@ -364,20 +409,28 @@ std::string TfInterconnectionDialog::textWith(int block, const QString& numerato
     }
     const Coefficients& c = m_blockCoeffs[h.block];
     const bool isNum = h.role == HeadLine::Numerator;
-    const QString now = h.block == block ? (isNum ? numerator : denominator) : (isNum ? c.numerator : c.denominator);
-    if (now == (isNum ? c.originalNumerator : c.originalDenominator)) out << h.raw;
-    else out << h.raw.left(h.raw.lastIndexOf(':') + 1) + " " + now;
+    const QString now = h.block == block ? (isNum ? numerator : denominator)
+                                         : (isNum ? c.numerator : c.denominator);
+    if (now == (isNum ? c.originalNumerator : c.originalDenominator))
+      out << h.raw;
+    else
+      out << h.raw.left(h.raw.lastIndexOf(':') + 1) + " " + now;
   }
   for (int t : {InputsToTf, TfToTf, TfToOutput, Direct, InputDefs, OutputDefs}) {
     QTableWidget* table = m_tables[t];
     for (int r = 0; r < table->rowCount(); ++r) {
       QStringList cells;
-      for (int c = 0; c < table->columnCount(); ++c) cells << (table->item(r, c) ? table->item(r, c)->text() : QString());
+      for (int c = 0; c < table->columnCount(); ++c)
+        cells << (table->item(r, c) ? table->item(r, c)->text() : QString());
       const QString raw = table->item(r, 0)->data(kRawRole).toString();
-      const bool unchanged = !raw.isEmpty() && table->item(r, 0)->data(kRawRole + 1).toString() == cells.join("\x1f");
-      if (unchanged) out << raw;
-      else if (isConnectionTab(t)) out << QString("%1 -> %2, Gain : %3").arg(cells[0], cells[1], cells[2]);
-      else out << cells[0];
+      const bool unchanged =
+          !raw.isEmpty() && table->item(r, 0)->data(kRawRole + 1).toString() == cells.join("\x1f");
+      if (unchanged)
+        out << raw;
+      else if (isConnectionTab(t))
+        out << QString("%1 -> %2, Gain : %3").arg(cells[0], cells[1], cells[2]);
+      else
+        out << cells[0];
     }
   }
   out << QString::fromStdString(m_separatorLine);
@@ -389,29 +442,34 @@ bool TfInterconnectionDialog::run() {
   const std::string text = datasetText();
   const std::string title = m_title;
   auto result = std::make_shared<std::optional<StateSpace>>();
-  const bool started = m_session->runJob(QString("Transfer Functions: %1").arg(QString::fromStdString(title)),
-      [text, title, result](RunContext& ctx) {
-        InpFile parsed = parseInpText(text, "(Transfer Functions Interconnection dialog)", *ctx.diag);
-        if (parsed.datasets.empty()) return false;
-        InpFile combined = *ctx.inp;
-        combined.datasets.push_back(parsed.datasets.front());
-        QdrFile scratch = *ctx.qdr;
-        RunContext c2 = ctx;
-        c2.inp = &combined;
-        c2.qdr = &scratch;
-        c2.overwrite = true;
-        if (!maxq::runDataset(combined.datasets.back(), c2)) return false;
-        if (const StateSpace* s = scratch.findSystem(title)) *result = *s;
-        else ctx.diag->error({}, "the run produced no system '" + title + "'");
-        return result->has_value();
-      });
+  const bool started =
+      m_session->runJob(QString("Transfer Functions: %1").arg(QString::fromStdString(title)),
+                        [text, title, result](RunContext& ctx) {
+                          InpFile parsed = parseInpText(
+                              text, "(Transfer Functions Interconnection dialog)", *ctx.diag);
+                          if (parsed.datasets.empty()) return false;
+                          InpFile combined = *ctx.inp;
+                          combined.datasets.push_back(parsed.datasets.front());
+                          QdrFile scratch = *ctx.qdr;
+                          RunContext c2 = ctx;
+                          c2.inp = &combined;
+                          c2.qdr = &scratch;
+                          c2.overwrite = true;
+                          if (!maxq::runDataset(combined.datasets.back(), c2)) return false;
+                          if (const StateSpace* s = scratch.findSystem(title))
+                            *result = *s;
+                          else
+                            ctx.diag->error({}, "the run produced no system '" + title + "'");
+                          return result->has_value();
+                        });
   if (!started || !m_session->waitForIdle()) return false;
   m_result = *result;
-  m_status->setText(m_result ? tr("Run: %1, %2, %3")
-                                   .arg(QString::fromStdString(countOf(m_result->ninputs(), "input")),
-                                        QString::fromStdString(countOf(m_result->noutputs(), "output")),
-                                        QString::fromStdString(countOf(m_result->nstates(), "state")))
-                             : tr("Run failed: see the Diagnostics pane"));
+  m_status->setText(m_result
+                        ? tr("Run: %1, %2, %3")
+                              .arg(QString::fromStdString(countOf(m_result->ninputs(), "input")),
+                                   QString::fromStdString(countOf(m_result->noutputs(), "output")),
+                                   QString::fromStdString(countOf(m_result->nstates(), "state")))
+                        : tr("Run failed: see the Diagnostics pane"));
   return m_result.has_value();
 }
 
@@ -428,7 +486,8 @@ bool TfInterconnectionDialog::updateInputFile() {
   bool replaced = false;
   for (Dataset& ds : file.datasets)
     if (ds.keyword == m_keyword && ds.title == m_title) {
-      std::vector<std::string> preamble = std::move(ds.preamble);  // the text before the header stays
+      std::vector<std::string> preamble =
+          std::move(ds.preamble);  // the text before the header stays
       ds = parsed.datasets.front();
       ds.preamble = std::move(preamble);
       replaced = true;

@@ -69,7 +69,8 @@ class TfInterconnectionDialog : public QDialog {
   // Sets TF `block`'s (0-based) coefficients, blank- or comma-separated, highest power of s
   // first. Refused (false, *why set, the table and the text unchanged) unless the checks at the
   // top of this file pass; a refusal is also shown through the Session's Prompter.
-  bool setCoefficients(int block, const QString& numerator, const QString& denominator, QString* why = nullptr);
+  bool setCoefficients(int block, const QString& numerator, const QString& denominator,
+                       QString* why = nullptr);
   // The dataset text as it would be written now.
   std::string datasetText() const;
   // Runs the dataset (worker thread; waits for it). True when the core produced a system.
@@ -88,7 +89,7 @@ class TfInterconnectionDialog : public QDialog {
     enum Role { Other, Title, Numerator, Denominator } role = Other;
   };
   struct Coefficients {
-    QString numerator, denominator;          // as shown and written (tokens joined by 2 blanks)
+    QString numerator, denominator;  // as shown and written (tokens joined by 2 blanks)
     QString originalNumerator, originalDenominator;
   };
   void addRow(Tab t, const QStringList& cells, const QString& raw);

@@ -22,7 +22,9 @@ class TrimPane : public QWidget {
   QTableWidget* effectorTable() const { return m_effectors; }
   QLabel* summary() const { return m_summary; }
   // Axis 0 roll, 1 pitch, 2 yaw; sign +1 / -1. Value in per mille of the attainable bound.
-  QProgressBar* authorityBar(int axis, int sign) const { return m_bars[static_cast<size_t>(2 * axis + (sign > 0 ? 0 : 1))]; }
+  QProgressBar* authorityBar(int axis, int sign) const {
+    return m_bars[static_cast<size_t>(2 * axis + (sign > 0 ? 0 : 1))];
+  }
   const TrimRun& run() const { return m_run; }
 
  private:

@@ -14,8 +14,8 @@ namespace maxq::cli::analysis_verbs {
 bool loadSystem(const std::string& verb, const std::string& path, const std::string& title,
                 StateSpace& sys, std::ostream& err);
 // --input / --output as 1-based indices (0-based in `index`); returns 0 ok, 1 out of range, 2 not a number.
-int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, int count, int fallback,
-               const std::string& title, int& index, std::ostream& err);
+int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, int count,
+               int fallback, const std::string& title, int& index, std::ostream& err);
 // --wmin --wmax --points (default logspace(-4, 2.5, 25000); --points at most 1e7, as the
 // dataset's Frequency Range); returns 0 ok, 2 usage error.
 int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, std::ostream& err,

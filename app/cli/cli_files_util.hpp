@@ -16,16 +16,16 @@
 namespace maxq::cli {
 
 // Reports unknown options and a wrong number of positional arguments; returns false (exit 2).
-inline bool checkUsage(const ArgParser& p, size_t positional, const char* verb, const char* synopsis,
-                       std::ostream& err) {
+inline bool checkUsage(const ArgParser& p, size_t positional, const char* verb,
+                       const char* synopsis, std::ostream& err) {
   bool ok = true;
   for (const auto& u : p.unused()) {
     err << "maxq-cli " << verb << ": unknown option or missing value '" << u << "'\n";
     ok = false;
   }
   if (p.positional().size() != positional) {
-    err << "maxq-cli " << verb << ": expected " << positional << " file argument" << (positional == 1 ? "" : "s")
-        << ", got " << p.positional().size() << "\n";
+    err << "maxq-cli " << verb << ": expected " << positional << " file argument"
+        << (positional == 1 ? "" : "s") << ", got " << p.positional().size() << "\n";
     ok = false;
   }
   if (!ok) err << "usage: maxq-cli " << verb << " " << synopsis << "\n";
@@ -37,7 +37,8 @@ inline bool hasExtension(const std::string& path, const char* ext) {
   std::string want = ext;
   if (e.size() != want.size()) return false;
   for (size_t i = 0; i < e.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(e[i])) != std::tolower(static_cast<unsigned char>(want[i])))
+    if (std::tolower(static_cast<unsigned char>(e[i])) !=
+        std::tolower(static_cast<unsigned char>(want[i])))
       return false;
   return true;
 }
@@ -65,8 +66,9 @@ inline bool refuseOutput(const char* verb, const char* flag, const std::string& 
   for (const auto& f : inUse) {
     if (!f.empty() && sameFile(output, f)) {
       err << "maxq-cli " << verb << ": --" << flag << " " << quoteForMessage(output, 200) << " is "
-          << (hasExtension(f, ".Qdr") ? "the systems file in use" : hasExtension(f, ".Inp") ? "the input file being run"
-                                                                                            : "an input of this command")
+          << (hasExtension(f, ".Qdr")   ? "the systems file in use"
+              : hasExtension(f, ".Inp") ? "the input file being run"
+                                        : "an input of this command")
           << "; choose another output file\n";
       return true;
     }
@@ -79,6 +81,5 @@ inline bool refuseOutput(const char* verb, const char* flag, const std::string& 
   }
   return false;
 }
-
 
 }  // namespace maxq::cli

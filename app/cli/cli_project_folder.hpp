@@ -18,7 +18,8 @@ inline std::filesystem::path cliBundledExamplesDir() {
 
 // True when the folder `dir` may be written; otherwise prints the reason to `err`.
 inline bool mayWriteFolder(const std::filesystem::path& dir, std::ostream& err) {
-  const std::string why = projectWriteRefusal(dir.empty() ? std::filesystem::path(".") : dir, currentExecutableDir());
+  const std::string why =
+      projectWriteRefusal(dir.empty() ? std::filesystem::path(".") : dir, currentExecutableDir());
   if (why.empty()) return true;
   err << why << '\n';
   return false;

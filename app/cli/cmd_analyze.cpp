@@ -54,7 +54,8 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
   const bool noPlots = ap.flag("no-plots");
   auto pos = ap.positional();
   if (!ap.unused().empty() || pos.size() != 1 || outDir.empty()) {
-    if (!ap.unused().empty()) err << "maxq-cli analyze: unknown option " << ap.unused().front() << '\n';
+    if (!ap.unused().empty())
+      err << "maxq-cli analyze: unknown option " << ap.unused().front() << '\n';
     err << kUsage;
     return 2;
   }
@@ -68,7 +69,11 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
       (fs::is_directory(outDir) && !mayWriteFolder(outDir, err)))
     return 1;
   // Input files, those without IMPORT datasets first.
-  struct InputFile { fs::path path; InpFile inp; bool imports; };
+  struct InputFile {
+    fs::path path;
+    InpFile inp;
+    bool imports;
+  };
   std::vector<InputFile> inputs;
   Diagnostics diag;
   std::vector<fs::path> paths;
@@ -97,11 +102,12 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
-  std::stable_sort(inputs.begin(), inputs.end(), [](const InputFile& a, const InputFile& b) { return !a.imports && b.imports; });
+  std::stable_sort(inputs.begin(), inputs.end(),
+                   [](const InputFile& a, const InputFile& b) { return !a.imports && b.imports; });
 
   std::list<QdrFile> systemsFiles;    // one per input file with analyses (stable addresses)
   std::vector<LoopAnalysisJob> jobs;  // every analysis, run together below
-  std::vector<TrimRun> trims;  // the TRIM datasets of every input file, beside the margins
+  std::vector<TrimRun> trims;         // the TRIM datasets of every input file, beside the margins
   for (const auto& f : inputs) {
     for (const Dataset* ds : f.inp.ofKeyword(kTrimKeyword)) {
       TrimRun run;
@@ -114,7 +120,8 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     auto specs = f.inp.ofKeyword(kFrequencyAnalysisKeyword);
     if (specs.empty()) continue;
     const std::string qdrPath = defaultQdrPath(f.path.string());
-    const bool stale = !fs::exists(qdrPath) || fs::last_write_time(qdrPath) < fs::last_write_time(f.path);
+    const bool stale =
+        !fs::exists(qdrPath) || fs::last_write_time(qdrPath) < fs::last_write_time(f.path);
     if ((rerun || stale) && !f.inp.ofKeyword(kBatchKeyword).empty()) {
       out << "analyze: running the batch of " << f.path.filename().string() << '\n';
       BatchOptions bo;
@@ -148,16 +155,20 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     return 1;
   }
   if (results.empty()) {
-    err << pos[0] << ": error: no FREQUENCY CONTROL ANALYSIS dataset in the project's input files\n";
+    err << pos[0]
+        << ": error: no FREQUENCY CONTROL ANALYSIS dataset in the project's input files\n";
     return 1;
   }
 
   alignConfigurations(results);  // overlays on one phase branch (CSV files and plots agree)
   std::error_code ec;
   fs::create_directories(outDir, ec);
-  if (!writeText((fs::path(outDir) / "report.json").string(), loopAnalysisJson(results), err)) return 1;
+  if (!writeText((fs::path(outDir) / "report.json").string(), loopAnalysisJson(results), err))
+    return 1;
   if (!writeText((fs::path(outDir) / "report.md").string(),
-                 loopAnalysisMarkdown(results) + (trims.empty() ? std::string() : "\n" + trimMarkdown(trims)), err))
+                 loopAnalysisMarkdown(results) +
+                     (trims.empty() ? std::string() : "\n" + trimMarkdown(trims)),
+                 err))
     return 1;
   size_t files = 2;
   for (const auto& r : results) files += writeLoopAnalysisCsv(r, outDir, diag).size();
@@ -179,10 +190,13 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
       }
       const std::string axis = results.front().axes[i].name;
       const std::string slug = slugify(axis);
-      if (!renderPlot(plot::nicholsSpec(axis + " Axis Open-Loop Stability (" + axis + " loop opened, others closed)", loci),
-                            (fs::path(outDir) / ("nichols_" + slug + ".png")).string(), 1000, 700, &error) ||
+      if (!renderPlot(plot::nicholsSpec(axis + " Axis Open-Loop Stability (" + axis +
+                                            " loop opened, others closed)",
+                                        loci),
+                      (fs::path(outDir) / ("nichols_" + slug + ".png")).string(), 1000, 700,
+                      &error) ||
           !renderPlot(plot::bodeSpec(axis + " Axis Loop Transfer", curves),
-                            (fs::path(outDir) / ("bode_" + slug + ".png")).string(), 1000, 800, &error)) {
+                      (fs::path(outDir) / ("bode_" + slug + ".png")).string(), 1000, 800, &error)) {
         err << "analyze: " << error << '\n';
         return 1;
       }
@@ -191,8 +205,10 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
     for (const auto& r : results)
       for (const auto& s : r.sigmas) {
         if (!renderPlot(plot::sigmaSpec(s.name + ", " + r.spec.configuration, s.sigma),
-                              (fs::path(outDir) / ("sigma_" + slugify(r.spec.configuration) + "_" + slugify(s.name) + ".png")).string(),
-                              1000, 600, &error)) {
+                        (fs::path(outDir) / ("sigma_" + slugify(r.spec.configuration) + "_" +
+                                             slugify(s.name) + ".png"))
+                            .string(),
+                        1000, 600, &error)) {
           err << "analyze: " << error << '\n';
           return 1;
         }
@@ -202,13 +218,16 @@ int cmdAnalyze(const Args& args, std::ostream& out, std::ostream& err) {
 #else
   (void)noPlots;
 #endif
-  out << "analyze: " << results.size() << " configuration(s), " << files << " files written to " << outDir << '\n';
+  out << "analyze: " << results.size() << " configuration(s), " << files << " files written to "
+      << outDir << '\n';
   for (const auto& r : results) {
-    out << "  " << r.spec.configuration << ": closed loop " << (r.closedLoopStable ? "stable" : "UNSTABLE") << '\n';
+    out << "  " << r.spec.configuration << ": closed loop "
+        << (r.closedLoopStable ? "stable" : "UNSTABLE") << '\n';
     for (const auto& a : r.axes) {
       auto lo = a.margins.lowerGm(), up = a.margins.upperGm();
-      out << "    " << a.name << ": GM " << (lo ? std::to_string(lo->db) : "-") << " / " << (up ? std::to_string(up->db) : "-")
-          << " dB, PM " << (a.margins.pm ? std::to_string(a.margins.pm->deg) : "-") << " deg\n";
+      out << "    " << a.name << ": GM " << (lo ? std::to_string(lo->db) : "-") << " / "
+          << (up ? std::to_string(up->db) : "-") << " dB, PM "
+          << (a.margins.pm ? std::to_string(a.margins.pm->deg) : "-") << " deg\n";
     }
   }
   return 0;

@@ -19,10 +19,11 @@ int cmdBatch(const Args& args, std::ostream& out, std::ostream& err) {
   if (p.flag("keep-succeeded")) opt.savePolicy = SavePolicy::KeepSucceeded;
   opt.allowOutsideProject = p.flag("allow-outside-project");
   const bool quiet = p.flag("quiet");
-  if (!checkUsage(p, 1, "batch",
-                  "FILE.Inp [--dataset TITLE]... [--batch TITLE] [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet] "
-                  "[--allow-outside-project]",
-                  err))
+  if (!checkUsage(
+          p, 1, "batch",
+          "FILE.Inp [--dataset TITLE]... [--batch TITLE] [--overwrite] [--qdr PATH] [--keep-succeeded] [--quiet] "
+          "[--allow-outside-project]",
+          err))
     return 2;
   std::error_code ec;
   if (!opt.qdrPath.empty() && std::filesystem::is_directory(opt.qdrPath, ec)) {
@@ -31,7 +32,8 @@ int cmdBatch(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   if (!opt.qdrPath.empty() && sameFile(opt.qdrPath, p.positional()[0])) {
-    err << "maxq-cli batch: --qdr " << quoteForMessage(opt.qdrPath, 200) << " is the input file being run\n";
+    err << "maxq-cli batch: --qdr " << quoteForMessage(opt.qdrPath, 200)
+        << " is the input file being run\n";
     return 2;
   }
   Diagnostics check;
@@ -45,7 +47,9 @@ int cmdBatch(const Args& args, std::ostream& out, std::ostream& err) {
   BatchResult r = runBatch(p.positional()[0], opt);
   r.diagnostics.print(err);
   if (!r.ok) {
-    err << "batch failed; " << (r.saved ? r.qdrPath + " keeps the steps that succeeded" : r.qdrPath + " was not changed")
+    err << "batch failed; "
+        << (r.saved ? r.qdrPath + " keeps the steps that succeeded"
+                    : r.qdrPath + " was not changed")
         << "\n";
     return 1;
   }

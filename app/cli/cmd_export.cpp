@@ -19,7 +19,8 @@ int cmdExport(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string system = p.value("system"), matrix = p.value("matrix");
   const std::string mfile = p.value("mfile"), mat = p.value("mat");
   const bool mat5 = p.flag("mat5");
-  const char* synopsis = "FILE.Qdr (--system TITLE | --matrix NAME) (--mfile PATH.m | --mat PATH [--mat5])";
+  const char* synopsis =
+      "FILE.Qdr (--system TITLE | --matrix NAME) (--mfile PATH.m | --mat PATH [--mat5])";
   if (!checkUsage(p, 1, "export", synopsis, err)) return 2;
   if (hasSystem == hasMatrix || hasMFile == hasMat || (mat5 && !hasMat)) {
     err << "maxq-cli export: give one of --system/--matrix and one of --mfile/--mat (--mat5 only with --mat)\n"
@@ -30,8 +31,9 @@ int cmdExport(const Args& args, std::ostream& out, std::ostream& err) {
   MatlabExportSpec spec;
   spec.item = hasSystem ? MatlabExportSpec::Item::System : MatlabExportSpec::Item::Matrix;
   spec.name = hasSystem ? system : matrix;
-  spec.format = hasMFile ? MatlabExportSpec::Format::MFile : mat5 ? MatlabExportSpec::Format::Mat5
-                                                                  : MatlabExportSpec::Format::Ascii;
+  spec.format = hasMFile ? MatlabExportSpec::Format::MFile
+                : mat5   ? MatlabExportSpec::Format::Mat5
+                         : MatlabExportSpec::Format::Ascii;
   spec.path = hasMFile ? mfile : mat;
   spec.source = fs::path(path).filename().string();
   spec.nameWhere = {path, 0};
@@ -44,8 +46,8 @@ int cmdExport(const Args& args, std::ostream& out, std::ostream& err) {
   const bool ok = exportToMatlab(*q, spec, diag);
   diag.print(err);
   if (!ok || diag.hasErrors()) return 1;
-  out << "exported " << (hasSystem ? "system '" + system + "'" : "matrix '" + matrix + "'") << " to "
-      << (hasMFile ? mfile : mat) << "\n";
+  out << "exported " << (hasSystem ? "system '" + system + "'" : "matrix '" + matrix + "'")
+      << " to " << (hasMFile ? mfile : mat) << "\n";
   return 0;
 }
 

@@ -47,7 +47,8 @@ bool loadSystem(const std::string& verb, const std::string& path, const std::str
   if (!s) {
     err << path << ": error: no system titled '" << title << "'";
     const auto titles = qdr.systemTitles();
-    if (titles.empty()) err << " (the file has no systems)";
+    if (titles.empty())
+      err << " (the file has no systems)";
     else {
       err << "; the file has:";
       for (const auto& t : titles) err << "\n  " << t;
@@ -68,8 +69,8 @@ bool parseInt(const std::string& s, int& v, std::string* why) {
 
 // 1-based index option `--name` in [1, count] -> 0-based `index`; `fallback` (1-based) when absent.
 // Returns 0 ok, 1 out of range (input error), 2 malformed (usage error).
-int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, int count, int fallback,
-               const std::string& title, int& index, std::ostream& err) {
+int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, int count,
+               int fallback, const std::string& title, int& index, std::ostream& err) {
   const std::string v = ap.value(name);
   int i = fallback;
   std::string why;
@@ -78,8 +79,8 @@ int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, 
     return 2;
   }
   if (i < 1 || i > count) {
-    err << "maxq-cli " << verb << ": --" << name << " " << i << " is out of range: system '" << title
-        << "' has " << count << " " << name << (count == 1 ? "" : "s") << " (1-based)\n";
+    err << "maxq-cli " << verb << ": --" << name << " " << i << " is out of range: system '"
+        << title << "' has " << count << " " << name << (count == 1 ? "" : "s") << " (1-based)\n";
     return 1;
   }
   index = i - 1;
@@ -94,16 +95,23 @@ int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, st
   double wmin = 1e-4, wmax = std::pow(10.0, 2.5);
   long long n = 25000;
   std::string why;
-  if (!smin.empty() && !parseDouble(smin, wmin, &why)) { err << "maxq-cli " << verb << ": --wmin: " << why << "\n"; return 2; }
-  if (!smax.empty() && !parseDouble(smax, wmax, &why)) { err << "maxq-cli " << verb << ": --wmax: " << why << "\n"; return 2; }
+  if (!smin.empty() && !parseDouble(smin, wmin, &why)) {
+    err << "maxq-cli " << verb << ": --wmin: " << why << "\n";
+    return 2;
+  }
+  if (!smax.empty() && !parseDouble(smax, wmax, &why)) {
+    err << "maxq-cli " << verb << ": --wmax: " << why << "\n";
+    return 2;
+  }
   // The same cap as the FREQUENCY CONTROL ANALYSIS dataset (docs/limits.md).
-  if (!sn.empty() && !parseInteger(sn, 2LL, static_cast<long long>(limits::kMaxFrequencyPoints), n, &why)) {
+  if (!sn.empty() &&
+      !parseInteger(sn, 2LL, static_cast<long long>(limits::kMaxFrequencyPoints), n, &why)) {
     err << "maxq-cli " << verb << ": --points: " << why << "\n";
     return 2;
   }
   if (!(wmin > 0.0) || !(wmax > wmin) || n < 2) {
-    err << "maxq-cli " << verb << ": need 0 < --wmin < --wmax and --points >= 2 (got " << wmin << ", "
-        << wmax << ", " << n << ")\n";
+    err << "maxq-cli " << verb << ": need 0 < --wmin < --wmax and --points >= 2 (got " << wmin
+        << ", " << wmax << ", " << n << ")\n";
     return 2;
   }
   w = logspace(std::log10(wmin), std::log10(wmax), static_cast<int>(n));
@@ -133,7 +141,10 @@ int cmdFreq(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string title = ap.value("system"), csvPath = ap.value("csv");
   const bool haveIn = ap.has("input"), haveOut = ap.has("output");
   std::vector<double> w;
-  if (int rc = parseGrid(ap, "freq", w, err)) { err << kFreqUsage; return rc; }
+  if (int rc = parseGrid(ap, "freq", w, err)) {
+    err << kFreqUsage;
+    return rc;
+  }
   // indices are checked once the system is known; consume them before reading positionals
   const std::string inText = ap.value("input"), outText = ap.value("output");
   const auto pos = ap.positional();
@@ -143,7 +154,8 @@ int cmdFreq(const Args& args, std::ostream& out, std::ostream& err) {
     return 2;
   }
   if (pos.size() != 1 || title.empty() || csvPath.empty() || !haveIn || !haveOut) {
-    err << "maxq-cli freq: need a systems file, --system, --input, --output and --csv\n" << kFreqUsage;
+    err << "maxq-cli freq: need a systems file, --system, --input, --output and --csv\n"
+        << kFreqUsage;
     return 2;
   }
   if (!mayWriteBeside(csvPath, err)) return 1;
@@ -164,16 +176,16 @@ int cmdFreq(const Args& args, std::ostream& out, std::ostream& err) {
   std::ostringstream csv;
   csv << "w_rad_s,re,im,mag_db,phase_deg\n";
   for (size_t k = 0; k < b.w.size(); ++k)
-    csv << g17(b.w[k]) << ',' << g17(b.response[k].real()) << ',' << g17(b.response[k].imag()) << ','
-        << g17(b.magDb[k]) << ',' << g17(b.phaseDeg[k]) << '\n';
+    csv << g17(b.w[k]) << ',' << g17(b.response[k].real()) << ',' << g17(b.response[k].imag())
+        << ',' << g17(b.magDb[k]) << ',' << g17(b.phaseDeg[k]) << '\n';
   Diagnostics diag;
   if (!writeFileAtomically(csvPath, csv.str(), diag, FileDurability::Regenerable)) {
     diag.print(err);
     return 1;
   }
-  out << "freq: '" << title << "' input " << in + 1 << " (" << sys.inputs[in].label() << ") -> output "
-      << o + 1 << " (" << sys.outputs[o].label() << "), " << b.w.size() << " frequencies " << b.w.front()
-      << ".." << b.w.back() << " rad/s -> " << csvPath << '\n';
+  out << "freq: '" << title << "' input " << in + 1 << " (" << sys.inputs[in].label()
+      << ") -> output " << o + 1 << " (" << sys.outputs[o].label() << "), " << b.w.size()
+      << " frequencies " << b.w.front() << ".." << b.w.back() << " rad/s -> " << csvPath << '\n';
   return 0;
 }
 

@@ -23,8 +23,8 @@ int cmdImport(const Args& args, std::ostream& out, std::ostream& err) {
   if (!checkUsage(p, 1, "import", synopsis, err)) return 2;
   const int abcd = !a.empty() + !b.empty() + !c.empty() + !d.empty();
   const int modes = (abcd > 0) + hasMFile + hasMatrix;
-  if (modes != 1 || (abcd > 0 && (abcd != 4 || !hasTitle)) || (hasMatrix && (ascii.empty() || hasTitle)) ||
-      (!hasMatrix && !ascii.empty())) {
+  if (modes != 1 || (abcd > 0 && (abcd != 4 || !hasTitle)) ||
+      (hasMatrix && (ascii.empty() || hasTitle)) || (!hasMatrix && !ascii.empty())) {
     err << "maxq-cli import: give --title with all of --A --B --C --D, or --mfile, or --matrix with --ascii\n"
         << "usage: maxq-cli import " << synopsis << "\n";
     return 2;
@@ -46,10 +46,13 @@ int cmdImport(const Args& args, std::ostream& out, std::ostream& err) {
       diag.print(err);
       return 1;
     }
-    r = q.putMatrix({matrix, "imported from " + std::filesystem::path(ascii).filename().string(), *m, {}, {}}, overwrite);
+    r = q.putMatrix(
+        {matrix, "imported from " + std::filesystem::path(ascii).filename().string(), *m, {}, {}},
+        overwrite);
     what = "matrix '" + matrix + "'";
   } else {
-    auto s = hasMFile ? importSystemMFile(mfile, title, diag) : importSystemAscii(a, b, c, d, title, diag);
+    auto s = hasMFile ? importSystemMFile(mfile, title, diag)
+                      : importSystemAscii(a, b, c, d, title, diag);
     if (!s) {
       diag.print(err);
       return 1;
@@ -66,7 +69,8 @@ int cmdImport(const Args& args, std::ostream& out, std::ostream& err) {
     return 1;
   }
   diag.print(err);
-  out << (r == QdrFile::PutResult::Replaced ? "replaced " : "added ") << what << " in " << path << "\n";
+  out << (r == QdrFile::PutResult::Replaced ? "replaced " : "added ") << what << " in " << path
+      << "\n";
   return 0;
 }
 

@@ -28,7 +28,8 @@ int cmdList(const Args& args, std::ostream& out, std::ostream& err) {
     }
     return 0;
   }
-  err << "maxq-cli list: '" << path << "' is neither an input file (.Inp) nor a systems file (.Qdr)\n";
+  err << "maxq-cli list: '" << path
+      << "' is neither an input file (.Inp) nor a systems file (.Qdr)\n";
   return 2;
 }
 

@@ -13,7 +13,8 @@
 namespace maxq::cli {
 
 int cmdModes(const Args& args, std::ostream& out, std::ostream& err) {
-  const char* usage = "usage: maxq-cli modes FILE.Inp --dataset TITLE [--select TEXT] [--save] [--json]\n";
+  const char* usage =
+      "usage: maxq-cli modes FILE.Inp --dataset TITLE [--select TEXT] [--save] [--json]\n";
   ArgParser ap(args);
   const std::string title = ap.value("dataset"), select = ap.value("select");
   const bool save = ap.flag("save"), json = ap.flag("json");
@@ -47,7 +48,9 @@ int cmdModes(const Args& args, std::ostream& out, std::ostream& err) {
       diag.print(err);
       return 1;
     }
-    if (!json) out << "saved 'Mode Selection : " << selectionText(r.vehicle.flex.selection) << "' in " << pos[0] << "\n";
+    if (!json)
+      out << "saved 'Mode Selection : " << selectionText(r.vehicle.flex.selection) << "' in "
+          << pos[0] << "\n";
   }
   diag.print(err);
   return 0;

@@ -87,8 +87,8 @@ struct TimeRun {
 // The SIMULATION dataset whose figures the plot draws: --inp FILE [--dataset TITLE], else the
 // dataset of an input file beside the CSV whose Output File is the CSV. Sets `ds` to nullptr when
 // no dataset names the CSV (the default figures are drawn then). False (diagnostics) on errors.
-bool figureDataset(const std::string& inpPath, const std::string& title, const std::string& csvPath, InpFile& inp,
-                   const Dataset*& ds, Diagnostics& diag) {
+bool figureDataset(const std::string& inpPath, const std::string& title, const std::string& csvPath,
+                   InpFile& inp, const Dataset*& ds, Diagnostics& diag) {
   namespace fs = std::filesystem;
   ds = nullptr;
   if (!inpPath.empty()) {
@@ -103,18 +103,23 @@ bool figureDataset(const std::string& inpPath, const std::string& title, const s
     }
     if (ds) return true;
     std::string titles;
-    for (const Dataset* d : sims) titles += (titles.empty() ? "" : ", ") + quoteForMessage(d->title);
-    diag.error({inpPath, 1}, (title.empty() ? std::string("no SIMULATION dataset writes ") + quoteForMessage(csvPath)
-                                            : "no SIMULATION dataset " + quoteForMessage(title)) +
-                                 (titles.empty() ? "; the file has none" : "; give --dataset, one of: " + titles));
+    for (const Dataset* d : sims)
+      titles += (titles.empty() ? "" : ", ") + quoteForMessage(d->title);
+    diag.error(
+        {inpPath, 1},
+        (title.empty() ? std::string("no SIMULATION dataset writes ") + quoteForMessage(csvPath)
+                       : "no SIMULATION dataset " + quoteForMessage(title)) +
+            (titles.empty() ? "; the file has none" : "; give --dataset, one of: " + titles));
     return false;
   }
   // The input files beside the CSV (at most 50, in name order), the first dataset writing it.
   std::vector<fs::path> inps;
   std::error_code ec;
   const fs::path dir = fs::absolute(csvPath, ec).parent_path();
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && inps.size() < 50; it.increment(ec))
-    if (it->is_regular_file(ec) && endsWithIgnoreCase(it->path().filename().string(), ".inp")) inps.push_back(it->path());
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && inps.size() < 50;
+       it.increment(ec))
+    if (it->is_regular_file(ec) && endsWithIgnoreCase(it->path().filename().string(), ".inp"))
+      inps.push_back(it->path());
   std::sort(inps.begin(), inps.end());
   for (const fs::path& f : inps) {
     Diagnostics quiet;  // an unrelated broken input file beside the CSV is not this plot's error
@@ -150,9 +155,12 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli plot: " << why << '\n' << kPlotUsage;
     return 2;
   };
-  if (!ap.unused().empty()) return usage("unknown option " + ap.unused().front() + " for --kind time");
-  if (!pos.empty()) return usage("--kind time reads --csv files, not a positional argument ('" + pos[0] + "')");
-  if (csvPath.empty() || path.empty()) return usage("--kind time needs --csv RUN.csv and --out PATH");
+  if (!ap.unused().empty())
+    return usage("unknown option " + ap.unused().front() + " for --kind time");
+  if (!pos.empty())
+    return usage("--kind time reads --csv files, not a positional argument ('" + pos[0] + "')");
+  if (csvPath.empty() || path.empty())
+    return usage("--kind time needs --csv RUN.csv and --out PATH");
   if (!datasetTitle.empty() && inpPath.empty()) return usage("--dataset needs --inp FILE.Inp");
   if (!mayWriteBeside(path, err)) return 1;
   {
@@ -162,15 +170,16 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   }
   if (legends.size() > 1) return usage("--legend is given more than once");
   if (!overlayLegends.empty() && overlayLegends.size() != overlays.size())
-    return usage("give one --overlay-legend per --overlay-csv (" + std::to_string(overlays.size()) + " overlays, " +
-                 std::to_string(overlayLegends.size()) + " legends)");
+    return usage("give one --overlay-legend per --overlay-csv (" + std::to_string(overlays.size()) +
+                 " overlays, " + std::to_string(overlayLegends.size()) + " legends)");
   if (preset.empty()) return usage("--preset needs a figure name or 'all'");
   std::vector<TimePanel> explicitPanels;
   for (const auto& text : panelTexts) {
     TimePanel p;
     std::string why;
     if (!parsePanelText(text, p.group, why))
-      return usage("--panel '" + text + "': " + why + "; expected \"TITLE|Y LABEL|COL1,COL2,...[|SCALE]\"");
+      return usage("--panel '" + text + "': " + why +
+                   "; expected \"TITLE|Y LABEL|COL1,COL2,...[|SCALE]\"");
     explicitPanels.push_back(std::move(p));
   }
 #ifndef MAXQ_HAVE_RENDER
@@ -191,7 +200,8 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
     TimeRun r;
     r.path = files[i];
     r.legend = i == 0 ? (legends.empty() ? fs::path(files[i]).stem().string() : legends[0])
-                      : (overlayLegends.empty() ? fs::path(files[i]).stem().string() : overlayLegends[i - 1]);
+                      : (overlayLegends.empty() ? fs::path(files[i]).stem().string()
+                                                : overlayLegends[i - 1]);
     readRunCsv(files[i], r.result, diag);
     runs.push_back(std::move(r));
   }
@@ -226,7 +236,8 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
       const SimFigure* f = findFigure(figures, preset, &why);
       if (!f)
         return usage("--preset: " + why +
-                     (ds ? " (SIMULATION dataset " + quoteForMessage(ds->title) + ")" : std::string(" (default figures)")));
+                     (ds ? " (SIMULATION dataset " + quoteForMessage(ds->title) + ")"
+                         : std::string(" (default figures)")));
       chosen.push_back(f);
     }
     for (const SimFigure* f : chosen)
@@ -236,11 +247,13 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   int width = 0, height = 0;
   // Default height: 200 px per panel and 100 for the title, at least 700.
   const std::string autoHeight = std::to_string(std::max<size_t>(700, 100 + 200 * panels.size()));
-  if (!parseSize(widthText, heightText.empty() ? autoHeight : heightText, width, height, err)) return 2;
+  if (!parseSize(widthText, heightText.empty() ? autoHeight : heightText, width, height, err))
+    return 2;
   // Columns: a --panel column that no run has is an error; preset columns are skipped, and a
   // preset panel with none of its columns is left out.
   auto inAnyRun = [&](const std::string& c) {
-    return std::any_of(runs.begin(), runs.end(), [&](const TimeRun& r) { return findSignal(r.result.columns, c) >= 0; });
+    return std::any_of(runs.begin(), runs.end(),
+                       [&](const TimeRun& r) { return findSignal(r.result.columns, c) >= 0; });
   };
   std::vector<PanelGroup> drawn;
   std::vector<std::string> leftOut;  // preset panels without any of their columns
@@ -252,16 +265,19 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
         kept.columns.push_back(c);
         for (const auto& r : runs)
           if (!p.fromPreset && findSignal(r.result.columns, c) < 0)
-            diag.note({r.path, 1}, "column '" + c + "' of panel '" + p.group.title + "' is not in this file; drawn for the other runs");
+            diag.note({r.path, 1}, "column '" + c + "' of panel '" + p.group.title +
+                                       "' is not in this file; drawn for the other runs");
         continue;
       }
       if (p.fromPreset) continue;
       std::string have;
       for (const auto& s : runs[0].result.columns) have += (have.empty() ? "" : ", ") + s.name;
       std::string also;
-      for (size_t i = 1; i < runs.size(); ++i) also += (also.empty() ? " (nor in " : ", ") + runs[i].path;
+      for (size_t i = 1; i < runs.size(); ++i)
+        also += (also.empty() ? " (nor in " : ", ") + runs[i].path;
       if (!also.empty()) also += ")";
-      diag.error({runs[0].path, 1}, "no column '" + c + "' for panel '" + p.group.title + "'" + also + "; the columns are: " + have);
+      diag.error({runs[0].path, 1}, "no column '" + c + "' for panel '" + p.group.title + "'" +
+                                        also + "; the columns are: " + have);
     }
     if (kept.columns.empty()) {
       if (p.fromPreset) leftOut.push_back(p.group.title);
@@ -270,9 +286,12 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
     drawn.push_back(std::move(kept));
   }
   if (!diag.hasErrors() && drawn.empty())
-    diag.error({runs[0].path, 1}, "none of the columns of the '" + preset + "' figure panels is in the CSV files; name columns with --panel");
+    diag.error({runs[0].path, 1},
+               "none of the columns of the '" + preset +
+                   "' figure panels is in the CSV files; name columns with --panel");
   else
-    for (const auto& t : leftOut) diag.note({}, "panel '" + t + "' left out: none of its columns is in the CSV files");
+    for (const auto& t : leftOut)
+      diag.note({}, "panel '" + t + "' left out: none of its columns is in the CSV files");
   diag.print(err);
   if (diag.hasErrors()) return 1;
 
@@ -281,7 +300,8 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
   std::string figureTitle = title;
   if (figureTitle.empty()) {
     figureTitle = "Time histories: " + runs[0].legend;
-    for (size_t i = 1; i < runs.size(); ++i) figureTitle += (i == 1 ? " vs " : ", ") + runs[i].legend;
+    for (size_t i = 1; i < runs.size(); ++i)
+      figureTitle += (i == 1 ? " vs " : ", ") + runs[i].legend;
   }
   plot::PlotSpec spec = plot::timeHistorySpec(figureTitle, named, drawn);
   int curves = 0;
@@ -291,8 +311,10 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
     err << "maxq-cli plot: " << error << '\n';
     return 1;
   }
-  out << "plot: time histories (" << spec.panels.size() << " panel" << (spec.panels.size() == 1 ? "" : "s") << ", "
-      << curves << " curve" << (curves == 1 ? "" : "s") << ", " << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << ") written to " << path << '\n';
+  out << "plot: time histories (" << spec.panels.size() << " panel"
+      << (spec.panels.size() == 1 ? "" : "s") << ", " << curves << " curve"
+      << (curves == 1 ? "" : "s") << ", " << runs.size() << " run" << (runs.size() == 1 ? "" : "s")
+      << ") written to " << path << '\n';
   return 0;
 #endif
 }
@@ -314,8 +336,10 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string inText = ap.value("input", "1"), outText = ap.value("output", "1");
   auto pos = ap.positional();
   if (!ap.unused().empty() || pos.size() != 1 || title.empty() || path.empty() ||
-      (kind != "nichols" && kind != "bode" && kind != "sigma") || (overlayFile.empty() != overlayTitle.empty())) {
-    if (!ap.unused().empty()) err << "maxq-cli plot: unknown option " << ap.unused().front() << '\n';
+      (kind != "nichols" && kind != "bode" && kind != "sigma") ||
+      (overlayFile.empty() != overlayTitle.empty())) {
+    if (!ap.unused().empty())
+      err << "maxq-cli plot: unknown option " << ap.unused().front() << '\n';
     err << kPlotUsage;
     return 2;
   }
@@ -329,7 +353,10 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
   err << "maxq-cli plot: this maxq-cli was built without the plot library (MAXQ_BUILD_GUI=OFF)\n";
   return 2;
 #else
-  struct Item { std::string name; StateSpace sys; };
+  struct Item {
+    std::string name;
+    StateSpace sys;
+  };
   std::vector<Item> items;
   StateSpace s;
   if (!loadSystem("plot", pos[0], title, s, err)) return 1;
@@ -347,8 +374,10 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
     for (auto& it : items) {
       ArgParser channel({"--input", inText, "--output", outText});
       int in = 0, o = 0;
-      if (int rc = parseIndex(channel, "plot", "input", it.sys.ninputs(), 1, it.name, in, err)) return rc;
-      if (int rc = parseIndex(channel, "plot", "output", it.sys.noutputs(), 1, it.name, o, err)) return rc;
+      if (int rc = parseIndex(channel, "plot", "input", it.sys.ninputs(), 1, it.name, in, err))
+        return rc;
+      if (int rc = parseIndex(channel, "plot", "output", it.sys.noutputs(), 1, it.name, o, err))
+        return rc;
       if (negate) {
         it.sys.C = -it.sys.C;
         it.sys.D = -it.sys.D;
@@ -359,8 +388,10 @@ int cmdPlot(const Args& args, std::ostream& out, std::ostream& err) {
     for (auto& c : curves) branch.push_back(&c.data);
     alignPhaseBranches(branch);  // the overlay on the first curve's phase branch
     for (const auto& c : curves) loci.push_back({c.name, nichols(c.data)});
-    const std::string what = title + " (input " + inText + " -> output " + outText + (negate ? ", L = -G" : "") + ")";
-    spec = kind == "nichols" ? plot::nicholsSpec("Nichols: " + what, loci) : plot::bodeSpec("Bode: " + what, curves);
+    const std::string what =
+        title + " (input " + inText + " -> output " + outText + (negate ? ", L = -G" : "") + ")";
+    spec = kind == "nichols" ? plot::nicholsSpec("Nichols: " + what, loci)
+                             : plot::bodeSpec("Bode: " + what, curves);
   }
   std::string error;
   if (!renderPlot(spec, path, width, height, &error)) {

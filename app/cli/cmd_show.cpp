@@ -33,7 +33,8 @@ std::string jsonMatrix(const Eigen::MatrixXd& m) {
 std::string jsonSignals(const std::vector<Signal>& list) {
   std::string out = "[";
   for (size_t k = 0; k < list.size(); ++k)
-    out += std::string(k ? "," : "") + "{\"name\":" + jsonString(list[k].name) + ",\"unit\":" + jsonString(list[k].unit) + "}";
+    out += std::string(k ? "," : "") + "{\"name\":" + jsonString(list[k].name) +
+           ",\"unit\":" + jsonString(list[k].unit) + "}";
   return out + "]";
 }
 
@@ -66,7 +67,8 @@ int cmdShow(const Args& args, std::ostream& out, std::ostream& err) {
   const char* synopsis = "FILE.Qdr (--system TITLE | --matrix NAME) [--json]";
   if (!checkUsage(p, 1, "show", synopsis, err)) return 2;
   if (hasSystem == hasMatrix) {
-    err << "maxq-cli show: give exactly one of --system TITLE or --matrix NAME\nusage: maxq-cli show " << synopsis << "\n";
+    err << "maxq-cli show: give exactly one of --system TITLE or --matrix NAME\nusage: maxq-cli show "
+        << synopsis << "\n";
     return 2;
   }
   const std::string path = p.positional()[0];
@@ -75,18 +77,21 @@ int cmdShow(const Args& args, std::ostream& out, std::ostream& err) {
   if (hasSystem) {
     const StateSpace* s = q->findSystem(system);
     if (!s) {
-      err << path << ": error: no system titled '" << system << "' (" << namesOnOffer(q->systemTitles()) << ")\n";
+      err << path << ": error: no system titled '" << system << "' ("
+          << namesOnOffer(q->systemTitles()) << ")\n";
       return 1;
     }
     if (json) {
-      out << "{\"kind\":\"system\",\"title\":" << jsonString(s->title) << ",\"nstates\":" << s->nstates()
-          << ",\"ninputs\":" << s->ninputs() << ",\"noutputs\":" << s->noutputs()
-          << ",\"states\":" << jsonSignals(s->states) << ",\"inputs\":" << jsonSignals(s->inputs)
-          << ",\"outputs\":" << jsonSignals(s->outputs) << ",\"A\":" << jsonMatrix(s->A) << ",\"B\":" << jsonMatrix(s->B)
+      out << "{\"kind\":\"system\",\"title\":" << jsonString(s->title)
+          << ",\"nstates\":" << s->nstates() << ",\"ninputs\":" << s->ninputs()
+          << ",\"noutputs\":" << s->noutputs() << ",\"states\":" << jsonSignals(s->states)
+          << ",\"inputs\":" << jsonSignals(s->inputs) << ",\"outputs\":" << jsonSignals(s->outputs)
+          << ",\"A\":" << jsonMatrix(s->A) << ",\"B\":" << jsonMatrix(s->B)
           << ",\"C\":" << jsonMatrix(s->C) << ",\"D\":" << jsonMatrix(s->D) << "}\n";
     } else {
-      out << "System: " << s->title << "\n" << s->nstates() << " states, " << s->ninputs() << " inputs, "
-          << s->noutputs() << " outputs\n";
+      out << "System: " << s->title << "\n"
+          << s->nstates() << " states, " << s->ninputs() << " inputs, " << s->noutputs()
+          << " outputs\n";
       textSignals(out, "States", s->states);
       textSignals(out, "Inputs", s->inputs);
       textSignals(out, "Outputs", s->outputs);
@@ -99,13 +104,16 @@ int cmdShow(const Args& args, std::ostream& out, std::ostream& err) {
   }
   const NamedMatrix* m = q->findMatrix(matrix);
   if (!m) {
-    err << path << ": error: no matrix named '" << matrix << "' (" << namesOnOffer(q->matrixNames()) << ")\n";
+    err << path << ": error: no matrix named '" << matrix << "' (" << namesOnOffer(q->matrixNames())
+        << ")\n";
     return 1;
   }
   if (json) {
-    out << "{\"kind\":\"matrix\",\"name\":" << jsonString(m->name) << ",\"description\":" << jsonString(m->description)
-        << ",\"rows\":" << m->value.rows() << ",\"cols\":" << m->value.cols() << ",\"rowNames\":" << jsonNames(m->rowNames)
-        << ",\"colNames\":" << jsonNames(m->colNames) << ",\"value\":" << jsonMatrix(m->value) << "}\n";
+    out << "{\"kind\":\"matrix\",\"name\":" << jsonString(m->name)
+        << ",\"description\":" << jsonString(m->description) << ",\"rows\":" << m->value.rows()
+        << ",\"cols\":" << m->value.cols() << ",\"rowNames\":" << jsonNames(m->rowNames)
+        << ",\"colNames\":" << jsonNames(m->colNames) << ",\"value\":" << jsonMatrix(m->value)
+        << "}\n";
   } else {
     out << "Matrix: " << m->name << "\n";
     if (!m->description.empty()) out << m->description << "\n";

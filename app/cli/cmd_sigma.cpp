@@ -16,7 +16,6 @@
 #include "common/diagnostics.hpp"
 #include "io/qdr_file.hpp"
 
-
 namespace maxq::cli {
 
 using namespace analysis_verbs;
@@ -44,8 +43,8 @@ int parseList(const std::string& text, const std::string& what, int count, const
       return 2;
     }
     if (v < 1 || v > count) {
-      err << "maxq-cli sigma: --" << what << " " << v << " is out of range: system '" << title << "' has "
-          << count << " " << what << " (1-based)\n";
+      err << "maxq-cli sigma: --" << what << " " << v << " is out of range: system '" << title
+          << "' has " << count << " " << what << " (1-based)\n";
       return 1;
     }
     idx.push_back(v - 1);
@@ -59,7 +58,10 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string title = ap.value("system"), csvPath = ap.value("csv");
   const std::string inText = ap.value("inputs"), outText = ap.value("outputs");
   std::vector<double> w;
-  if (int rc = parseGrid(ap, "sigma", w, err, nullptr)) { err << kSigmaUsage; return rc; }
+  if (int rc = parseGrid(ap, "sigma", w, err, nullptr)) {
+    err << kSigmaUsage;
+    return rc;
+  }
   const auto pos = ap.positional();
   const auto unknown = ap.unused();
   if (!unknown.empty()) {
@@ -84,8 +86,14 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
   sub.B.resize(sys.nstates(), ins.size());
   sub.C.resize(outs.size(), sys.nstates());
   sub.D.resize(outs.size(), ins.size());
-  for (size_t j = 0; j < ins.size(); ++j) { sub.B.col(j) = sys.B.col(ins[j]); sub.inputs.push_back(sys.inputs[ins[j]]); }
-  for (size_t i = 0; i < outs.size(); ++i) { sub.C.row(i) = sys.C.row(outs[i]); sub.outputs.push_back(sys.outputs[outs[i]]); }
+  for (size_t j = 0; j < ins.size(); ++j) {
+    sub.B.col(j) = sys.B.col(ins[j]);
+    sub.inputs.push_back(sys.inputs[ins[j]]);
+  }
+  for (size_t i = 0; i < outs.size(); ++i) {
+    sub.C.row(i) = sys.C.row(outs[i]);
+    sub.outputs.push_back(sys.outputs[outs[i]]);
+  }
   for (size_t i = 0; i < outs.size(); ++i)
     for (size_t j = 0; j < ins.size(); ++j) sub.D(i, j) = sys.D(outs[i], ins[j]);
   SigmaData s;
@@ -109,9 +117,9 @@ int cmdSigma(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
-  out << "sigma: '" << title << "' " << outs.size() << " outputs x " << ins.size() << " inputs, " << s.w.size()
-      << " frequencies; peak " << g17(s.peak) << " (" << g17(20 * std::log10(s.peak)) << " dB) at "
-      << g17(s.wPeak) << " rad/s -> " << csvPath << '\n';
+  out << "sigma: '" << title << "' " << outs.size() << " outputs x " << ins.size() << " inputs, "
+      << s.w.size() << " frequencies; peak " << g17(s.peak) << " (" << g17(20 * std::log10(s.peak))
+      << " dB) at " << g17(s.wPeak) << " rad/s -> " << csvPath << '\n';
   return 0;
 }
 

@@ -81,16 +81,18 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
   }
   if (table.ninputs() != system.ninputs()) {
     err << inputPath << ":1: error: the table has " << table.ninputs() << " input column"
-        << (table.ninputs() == 1 ? "" : "s") << " but system '" << title << "' has " << system.ninputs()
-        << " input" << (system.ninputs() == 1 ? "" : "s") << "\n";
+        << (table.ninputs() == 1 ? "" : "s") << " but system '" << title << "' has "
+        << system.ninputs() << " input" << (system.ninputs() == 1 ? "" : "s") << "\n";
     return 1;
   }
   LinearSimResult r;
   try {
     r = simulateLinear(system, table.t, table.u, opt);
   } catch (const MaxqError& e) {
-    if (e.where().known()) err << e.what() << '\n';
-    else err << pos[0] << ": error: " << e.message() << '\n';  // the systems file the system came from
+    if (e.where().known())
+      err << e.what() << '\n';
+    else
+      err << pos[0] << ": error: " << e.message() << '\n';  // the systems file the system came from
     return 1;
   }
   std::vector<std::string> header{"t"};
@@ -100,9 +102,10 @@ int cmdSim(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
-  out << "sim: '" << title << "' (" << system.nstates() << " states, " << system.ninputs() << " inputs, "
-      << system.noutputs() << " outputs), " << table.npoints() << " points, "
-      << (opt.method == LinearSimOptions::Method::Cvode ? "CVODE" : "exact FOH") << " -> " << csvPath << '\n';
+  out << "sim: '" << title << "' (" << system.nstates() << " states, " << system.ninputs()
+      << " inputs, " << system.noutputs() << " outputs), " << table.npoints() << " points, "
+      << (opt.method == LinearSimOptions::Method::Cvode ? "CVODE" : "exact FOH") << " -> "
+      << csvPath << '\n';
   return 0;
 }
 

@@ -49,19 +49,23 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string exportRow = ap.value("export-row");
   auto pos = ap.positional();
   if (!ap.unused().empty() || pos.size() != 1 || title.empty()) {
-    if (!ap.unused().empty()) err << "maxq-cli sweep: unknown option " << ap.unused().front() << '\n';
+    if (!ap.unused().empty())
+      err << "maxq-cli sweep: unknown option " << ap.unused().front() << '\n';
     if (title.empty()) err << "maxq-cli sweep: --dataset TITLE is required\n";
     err << kSweepUsage;
     return 2;
   }
-  if (refuseOutput("sweep", "out", outDir, {pos[0]}, err)) return 2;  // the path policy (docs/limits.md)
+  if (refuseOutput("sweep", "out", outDir, {pos[0]}, err))
+    return 2;  // the path policy (docs/limits.md)
   SweepRunOptions opt;
   {
     auto slash = shard.find('/');
     int k = 0, n = 0;
-    if (slash == std::string::npos || !parsePositive(shard.substr(0, slash), k) || !parsePositive(shard.substr(slash + 1), n) ||
-        n < 1 || k < 1 || k > n) {
-      err << "maxq-cli sweep: --shard '" << shard << "': expected K/N with 1 <= K <= N (e.g. --shard 2/4)\n" << kSweepUsage;
+    if (slash == std::string::npos || !parsePositive(shard.substr(0, slash), k) ||
+        !parsePositive(shard.substr(slash + 1), n) || n < 1 || k < 1 || k > n) {
+      err << "maxq-cli sweep: --shard '" << shard
+          << "': expected K/N with 1 <= K <= N (e.g. --shard 2/4)\n"
+          << kSweepUsage;
       return 2;
     }
     opt.shardIndex = k;
@@ -71,7 +75,9 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   if (!threadsText.empty()) {
     int t = 0;
     if (!parsePositive(threadsText, t) || t < 1 || t > 256) {
-      err << "maxq-cli sweep: --threads '" << threadsText << "': expected an integer between 1 and 256\n" << kSweepUsage;
+      err << "maxq-cli sweep: --threads '" << threadsText
+          << "': expected an integer between 1 and 256\n"
+          << kSweepUsage;
       return 2;
     }
     opt.threads = t;
@@ -90,8 +96,9 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     if (trimCopy(d.title) == trimCopy(title)) ds = &d;
   }
   if (!ds) {
-    err << pos[0] << ": error: no ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset titled '" << title << "'"
-        << (known.empty() ? " (the file has none)" : " (it has: " + known + ")") << '\n';
+    err << pos[0] << ": error: no ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset titled '"
+        << title << "'" << (known.empty() ? " (the file has none)" : " (it has: " + known + ")")
+        << '\n';
     return 1;
   }
   if (outDir.empty()) outDir = defaultSweepOutputDir(pos[0], ds->title);
@@ -104,8 +111,8 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   if (!exportRow.empty()) {
     int r = -1;
     if (!parsePositive(exportRow, r) || r >= model.spec.rows()) {
-      err << "maxq-cli sweep: --export-row '" << exportRow << "': expected a row number between 0 and " << model.spec.rows() - 1
-          << '\n';
+      err << "maxq-cli sweep: --export-row '" << exportRow
+          << "': expected a row number between 0 and " << model.spec.rows() - 1 << '\n';
       return 2;
     }
     std::error_code ec;
@@ -128,9 +135,11 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     out << "sweep: row " << r << " written to " << path << '\n';
     return 0;
   }
-  const long total = static_cast<long>(shardRows(model.spec.rows(), opt.shardIndex, opt.shardCount).size());
-  out << "sweep: " << model.meta.kind << ", campaign " << model.meta.campaign << ", " << model.spec.rows() << " rows ("
-      << total << " in shard " << opt.shardIndex << "/" << opt.shardCount << "), " << opt.threads << " thread(s)\n";
+  const long total =
+      static_cast<long>(shardRows(model.spec.rows(), opt.shardIndex, opt.shardCount).size());
+  out << "sweep: " << model.meta.kind << ", campaign " << model.meta.campaign << ", "
+      << model.spec.rows() << " rows (" << total << " in shard " << opt.shardIndex << "/"
+      << opt.shardCount << "), " << opt.threads << " thread(s)\n";
   long lastPct = -1;
   opt.onRow = [&](const SweepRow&, long done, long todo) {
     const long pct = todo ? 100 * done / todo : 100;
@@ -147,10 +156,11 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     return 1;
   }
   diag.print(err);
-  if (res.resumed) out << "sweep: resumed, " << res.resumed << " row(s) already in " << outDir << "\n";
+  if (res.resumed)
+    out << "sweep: resumed, " << res.resumed << " row(s) already in " << outDir << "\n";
   if (res.dropped) out << "sweep: dropped " << res.dropped << " cut line(s) of the case file\n";
-  out << "sweep: " << res.ran << " row(s) computed; " << table.rows.size() << " of " << table.meta.rows << " rows in "
-      << outDir << " (sweep.json, sweep.csv, cases.tsv)\n";
+  out << "sweep: " << res.ran << " row(s) computed; " << table.rows.size() << " of "
+      << table.meta.rows << " rows in " << outDir << " (sweep.json, sweep.csv, cases.tsv)\n";
 #ifdef MAXQ_HAVE_RENDER
   if (!noPlots && !table.rows.empty()) {
     std::string error;
@@ -167,7 +177,9 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     if (!table.meta.parameterNames.empty()) {
       if (!render(plot::sweepHistogramSpec(table), "histograms.png", 800)) return 1;
       for (size_t p = 0; p < table.meta.parameterNames.size(); ++p)
-        if (!render(plot::sweepScatterSpec(table, p), "scatter_" + std::to_string(p + 1) + ".png", 800)) return 1;
+        if (!render(plot::sweepScatterSpec(table, p), "scatter_" + std::to_string(p + 1) + ".png",
+                    800))
+          return 1;
     }
     // Nichols loci per axis: the nominal model and every row (at most the 20 worst), recomputed
     // with their loop responses.
@@ -177,7 +189,8 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
       return rowWorstMeasure(table.meta, *a) < rowWorstMeasure(table.meta, *b);
     });
     if (shown.size() > 20) shown.resize(20);
-    std::sort(shown.begin(), shown.end(), [](const SweepRow* a, const SweepRow* b) { return a->index < b->index; });
+    std::sort(shown.begin(), shown.end(),
+              [](const SweepRow* a, const SweepRow* b) { return a->index < b->index; });
     const LoopAnalysisResult nominal = analyzeLoops(model.base, model.analysis);
     std::vector<LoopAnalysisResult> curves;
     std::vector<std::string> names;
@@ -186,7 +199,9 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
       const SweepRow again = runSweepRow(model, r->index, true, &c);
       if (again.error) continue;
       curves.push_back(std::move(c));
-      names.push_back("row " + std::to_string(r->index) + (r->failedEngine ? ", engine " + std::to_string(r->failedEngine) + " out" : ""));
+      names.push_back(
+          "row " + std::to_string(r->index) +
+          (r->failedEngine ? ", engine " + std::to_string(r->failedEngine) + " out" : ""));
     }
     for (size_t a = 0; a < nominal.axes.size(); ++a) {
       std::vector<plot::NamedNichols> loci;
@@ -194,7 +209,9 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
       for (size_t k = 0; k < curves.size(); ++k)
         if (a < curves[k].axes.size()) loci.push_back({names[k], nichols(curves[k].axes[a].bode)});
       const std::string axis = nominal.axes[a].name;
-      if (!render(plot::nicholsSpec(axis + " Axis, " + table.meta.title + " (" + axis + " loop opened, others closed)", loci),
+      if (!render(plot::nicholsSpec(axis + " Axis, " + table.meta.title + " (" + axis +
+                                        " loop opened, others closed)",
+                                    loci),
                   "nichols_" + slugify(axis) + ".png", 700))
         return 1;
     }
@@ -212,14 +229,16 @@ int cmdMerge(const Args& args, std::ostream& out, std::ostream& err) {
   const std::string outDir = ap.value("out");
   auto pos = ap.positional();
   if (!ap.unused().empty() || pos.empty() || outDir.empty()) {
-    if (!ap.unused().empty()) err << "maxq-cli merge: unknown option " << ap.unused().front() << '\n';
+    if (!ap.unused().empty())
+      err << "maxq-cli merge: unknown option " << ap.unused().front() << '\n';
     err << kMergeUsage;
     return 2;
   }
   {  // the path policy (docs/limits.md): the merged cases.tsv never replaces one it reads
     std::vector<std::string> inUse;
     for (const auto& d : pos) inUse.push_back((fs::path(d) / "cases.tsv").string());
-    if (refuseOutput("merge", "out", (fs::path(outDir) / "cases.tsv").string(), inUse, err)) return 2;
+    if (refuseOutput("merge", "out", (fs::path(outDir) / "cases.tsv").string(), inUse, err))
+      return 2;
   }
   Diagnostics diag;
   std::vector<SweepTable> parts;
@@ -252,9 +271,11 @@ int cmdMerge(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
-  out << "merge: " << merged.rows.size() << " of " << merged.meta.rows << " rows of campaign " << merged.meta.campaign
-      << " from " << pos.size() << " folder(s) into " << outDir
-      << (static_cast<long>(merged.rows.size()) == merged.meta.rows ? " (complete)" : " (INCOMPLETE: rows missing)") << '\n';
+  out << "merge: " << merged.rows.size() << " of " << merged.meta.rows << " rows of campaign "
+      << merged.meta.campaign << " from " << pos.size() << " folder(s) into " << outDir
+      << (static_cast<long>(merged.rows.size()) == merged.meta.rows ? " (complete)"
+                                                                    : " (INCOMPLETE: rows missing)")
+      << '\n';
   return 0;
 }
 

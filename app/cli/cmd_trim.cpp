@@ -34,22 +34,24 @@ int cmdTrim(const Args& args, std::ostream& out, std::ostream& err) {
   if (!ds) {
     std::vector<std::string> names;
     for (const Dataset* d : inp.ofKeyword(kTrimKeyword)) names.push_back(d->title);
-    err << path << ": error: no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" << title << "' ("
-        << namesOnOffer(names) << ")\n";
+    err << path << ": error: no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" << title
+        << "' (" << namesOnOffer(names) << ")\n";
     return 1;
   }
   TrimRun run;
   const bool ok = runTrimDataset(*ds, inp, run, diag);
   diag.print(err);
   if (!ok) return 1;
-  if (!csv.empty() && !writeFileAtomically(csv, trimTrajectoryCsv(run), diag, FileDurability::Regenerable)) {
+  if (!csv.empty() &&
+      !writeFileAtomically(csv, trimTrajectoryCsv(run), diag, FileDurability::Regenerable)) {
     diag.print(err);
     return 1;
   }
   if (json) {
     out << trimResultJson(run);
   } else {
-    out << "Trim / Static Performance: " << ds->title << " (vehicle '" << run.vehicle.title << "')\n"
+    out << "Trim / Static Performance: " << ds->title << " (vehicle '" << run.vehicle.title
+        << "')\n"
         << trimReportText(run.point);
     if (!run.trajectory.empty()) {
       int feasible = 0;

@@ -26,11 +26,11 @@ int runCli(const Args& argv, std::ostream& out, std::ostream& err);
 // Returns the value after `--name`, or `fallback` when absent; sets *present when given.
 struct ArgParser {
   explicit ArgParser(const Args& args);
-  bool flag(const std::string& name);                          // consumes "--name"
+  bool flag(const std::string& name);  // consumes "--name"
   std::string value(const std::string& name, const std::string& fallback = {});
-  std::vector<std::string> values(const std::string& name);    // repeated --name v
+  std::vector<std::string> values(const std::string& name);  // repeated --name v
   bool has(const std::string& name) const;
-  std::vector<std::string> positional() const;                  // what is not an option
+  std::vector<std::string> positional() const;  // what is not an option
   // Unknown options left after all flag()/value() calls; empty when all were recognised.
   std::vector<std::string> unused() const;
 

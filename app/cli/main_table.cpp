@@ -31,23 +31,37 @@ int cmdModes(const Args&, std::ostream& out, std::ostream& err);
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"version", "print the MaxQ version", cmdVersion},
-      {"batch", "run the batch dataset (or --dataset TITLE ...) of an .Inp into its .Qdr", cmdBatch},
+      {"batch", "run the batch dataset (or --dataset TITLE ...) of an .Inp into its .Qdr",
+       cmdBatch},
       {"list", "list the datasets of an .Inp or the systems and matrices of a .Qdr", cmdList},
       {"show", "show one system or matrix of a .Qdr (--json for JSON)", cmdShow},
-      {"export", "export a system or matrix of a .Qdr to Matlab (m-file, ASCII, MAT v5)", cmdExport},
+      {"export", "export a system or matrix of a .Qdr to Matlab (m-file, ASCII, MAT v5)",
+       cmdExport},
       {"import", "import a system (ASCII matrices or m-file) or a matrix into a .Qdr", cmdImport},
       {"sim", "simulate one linear system of a .Qdr from rest with a CSV input table", cmdSim},
-      {"simulate", "run a SIMULATION dataset (phases, limits, inputs) and write its CSV", cmdSimulate},
+      {"simulate", "run a SIMULATION dataset (phases, limits, inputs) and write its CSV",
+       cmdSimulate},
       {"freq", "frequency response of one channel of a .Qdr system to CSV", cmdFreq},
-      {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop", cmdMargins},
+      {"margins", "gain/phase/delay margins of one channel as a negative-feedback loop",
+       cmdMargins},
       {"sigma", "singular values of a .Qdr system over frequency to CSV", cmdSigma},
-      {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots", cmdAnalyze},
-      {"trim", "trim and static performance (control authority) of a TRIM dataset (--json for JSON)", cmdTrim},
-      {"plot", "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)", cmdPlot},
-      {"example", "copy the bundled example project into DIR/multi-engine-rlb, to run it there", cmdExample},
-      {"sweep", "run an ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset (--out DIR, --shard K/N, --threads N; resumable)", cmdSweep},
+      {"analyze", "Frequency Control Analysis of a project folder: report.json/.md, CSVs, plots",
+       cmdAnalyze},
+      {"trim",
+       "trim and static performance (control authority) of a TRIM dataset (--json for JSON)",
+       cmdTrim},
+      {"plot",
+       "render a Nichols, Bode or sigma plot of a .Qdr system, or simulation time histories (--kind time), offscreen (PNG/PDF/SVG/CSV)",
+       cmdPlot},
+      {"example", "copy the bundled example project into DIR/multi-engine-rlb, to run it there",
+       cmdExample},
+      {"sweep",
+       "run an ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset (--out DIR, --shard K/N, --threads N; resumable)",
+       cmdSweep},
       {"merge", "merge sweep shard folders of one campaign into one report (--out DIR)", cmdMerge},
-      {"modes", "Flex Mode Selection: rank a flexible vehicle's bending modes (--select, --save, --json)", cmdModes},
+      {"modes",
+       "Flex Mode Selection: rank a flexible vehicle's bending modes (--select, --save, --json)",
+       cmdModes},
   };
   return table;
 }
@@ -86,7 +100,8 @@ int runCli(const Args& argv, std::ostream& out, std::ostream& err) {
       try {
         return c.run(Args(argv.begin() + 1, argv.end()), out, err);
       } catch (const std::bad_alloc&) {
-        err << "maxq-cli " << c.name << ": error: out of memory: a size in the input is too large for this "
+        err << "maxq-cli " << c.name
+            << ": error: out of memory: a size in the input is too large for this "
             << "machine (see docs/limits.md)\n";
         return 1;
       } catch (const std::exception& e) {

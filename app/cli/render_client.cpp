@@ -84,7 +84,8 @@ bool renderPlot(const plot::PlotSpec& spec, const std::string& path, int width, 
     if (error)
       *error = "cannot write '" + path +
                "': plot rendering is not available (this MaxQ was built without the GUI, or the "
-               "render plugin is missing: " + p.error + ")";
+               "render plugin is missing: " +
+               p.error + ")";
     return false;
   }
   return p.render(&spec, path.c_str(), width, height, error) != 0;

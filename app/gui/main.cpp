@@ -45,12 +45,14 @@ namespace {
 // legends are the input files' names and the figures are the dataset's Figure / Plot Panel lines
 // (or the default figures). The tab of figure `figure` (a name or its start; empty: the first
 // figure) is shown.
-void simulationDatasetScene(maxq::gui::MainWindow& w, maxq::gui::ScriptedPrompter& scripted, const QString& title,
-                            const QString& compareInp, const QString& compareTitle, const QString& figure) {
+void simulationDatasetScene(maxq::gui::MainWindow& w, maxq::gui::ScriptedPrompter& scripted,
+                            const QString& title, const QString& compareInp,
+                            const QString& compareTitle, const QString& figure) {
   using namespace maxq::gui;
   w.setDialogHook([title](QDialog* d) {
     if (auto* ds = qobject_cast<DatasetSelectDialog*>(d))
-      return ds->selectTitle(title) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+      return ds->selectTitle(title) ? int(DatasetSelectDialog::Run)
+                                    : int(DatasetSelectDialog::Exit);
     return int(QDialog::Accepted);  // the file selection as it is (--inp)
   });
   scripted.expectYesNo(!compareInp.isEmpty());
@@ -60,14 +62,18 @@ void simulationDatasetScene(maxq::gui::MainWindow& w, maxq::gui::ScriptedPrompte
     scripted.expectText(QFileInfo(compareInp).completeBaseName());
   }
   const int before = w.tabs()->count();
-  QObject::connect(w.session(), &Session::runFinished, &w, [&w, before, figure] {
-    QTabWidget* tabs = w.tabs();
-    for (int i = before; i < tabs->count(); ++i)
-      if (figure.isEmpty() || tabs->tabText(i).startsWith("Simulation " + figure.toLower(), Qt::CaseInsensitive)) {
-        tabs->setCurrentIndex(i);
-        return;
-      }
-  }, Qt::QueuedConnection);
+  QObject::connect(
+      w.session(), &Session::runFinished, &w,
+      [&w, before, figure] {
+        QTabWidget* tabs = w.tabs();
+        for (int i = before; i < tabs->count(); ++i)
+          if (figure.isEmpty() ||
+              tabs->tabText(i).startsWith("Simulation " + figure.toLower(), Qt::CaseInsensitive)) {
+            tabs->setCurrentIndex(i);
+            return;
+          }
+      },
+      Qt::QueuedConnection);
   w.timeSimulationFlow();
   w.setDialogHook({});
 }
@@ -84,23 +90,33 @@ int main(int argc, char** argv) {
   QCommandLineParser cli;
   cli.addHelpOption();
   cli.addVersionOption();
-  cli.addPositionalArgument("file", "An input file (.Inp), systems file (.Qdr) or project folder to open.", "[file]");
+  cli.addPositionalArgument(
+      "file", "An input file (.Inp), systems file (.Qdr) or project folder to open.", "[file]");
   QCommandLineOption project("project", "Project folder to open.", "dir");
   QCommandLineOption scene("scene", "Screenshot scene: main, dialog, nichols, simulation.", "name");
   QCommandLineOption quitAfter("quit-after", "Quit after this many milliseconds.", "ms");
   QCommandLineOption system("system", "Scene system title (nichols, simulation).", "title");
-  QCommandLineOption runBatch("run-batch", "Run the input file's batch set first (replacing existing systems).");
-  QCommandLineOption inp("inp", "Input file of the project folder to make current (with its .Qdr).", "name");
+  QCommandLineOption runBatch("run-batch",
+                              "Run the input file's batch set first (replacing existing systems).");
+  QCommandLineOption inp("inp", "Input file of the project folder to make current (with its .Qdr).",
+                         "name");
   QCommandLineOption overlay("overlay", "Nichols scene: systems file of the overlay.", "qdr");
-  QCommandLineOption overlaySystem("overlay-system", "Nichols scene: overlay system title.", "title");
-  QCommandLineOption overlayName("overlay-name", "Nichols scene: ignored (legends are the system titles).", "legend");
+  QCommandLineOption overlaySystem("overlay-system", "Nichols scene: overlay system title.",
+                                   "title");
+  QCommandLineOption overlayName(
+      "overlay-name", "Nichols scene: ignored (legends are the system titles).", "legend");
   QCommandLineOption axis("axis", "Nichols scene: axis tab shown (0 roll, 1 pitch, 2 yaw).", "n");
-  QCommandLineOption dataset("dataset", "Simulation scene: SIMULATION dataset of the input file.", "title");
-  QCommandLineOption compareInp("compare-inp", "Simulation scene: input file of the compared run.", "name");
-  QCommandLineOption compareDataset("compare-dataset", "Simulation scene: SIMULATION dataset compared.", "title");
-  QCommandLineOption figure("figure", "Simulation scene: the figure shown (name or its start; default the first).", "name");
-  cli.addOptions({project, scene, quitAfter, system, runBatch, inp, overlay, overlaySystem, overlayName, axis, dataset,
-                  compareInp, compareDataset, figure});
+  QCommandLineOption dataset("dataset", "Simulation scene: SIMULATION dataset of the input file.",
+                             "title");
+  QCommandLineOption compareInp("compare-inp", "Simulation scene: input file of the compared run.",
+                                "name");
+  QCommandLineOption compareDataset("compare-dataset",
+                                    "Simulation scene: SIMULATION dataset compared.", "title");
+  QCommandLineOption figure(
+      "figure", "Simulation scene: the figure shown (name or its start; default the first).",
+      "name");
+  cli.addOptions({project, scene, quitAfter, system, runBatch, inp, overlay, overlaySystem,
+                  overlayName, axis, dataset, compareInp, compareDataset, figure});
   cli.process(app);
 
   maxq::gui::ScriptedPrompter scripted;
@@ -114,11 +130,14 @@ int main(int argc, char** argv) {
     } else if (w.openProject(fi.absolutePath())) {
       const bool isQdr = fi.suffix().compare("qdr", Qt::CaseInsensitive) == 0;
       const QString stem = fi.completeBaseName();
-      const QString pairedInp = QFileInfo::exists(fi.dir().filePath(stem + ".Inp")) ? stem + ".Inp" : QString();
-      w.session()->selectFiles(isQdr ? pairedInp : fi.fileName(), isQdr ? fi.fileName() : w.session()->pairedQdrName(fi.fileName()));
+      const QString pairedInp =
+          QFileInfo::exists(fi.dir().filePath(stem + ".Inp")) ? stem + ".Inp" : QString();
+      w.session()->selectFiles(isQdr ? pairedInp : fi.fileName(),
+                               isQdr ? fi.fileName() : w.session()->pairedQdrName(fi.fileName()));
     }
   }
-  if (cli.isSet(inp)) w.session()->selectFiles(cli.value(inp), w.session()->pairedQdrName(cli.value(inp)));
+  if (cli.isSet(inp))
+    w.session()->selectFiles(cli.value(inp), w.session()->pairedQdrName(cli.value(inp)));
   if (cli.isSet(runBatch)) {
     const QStringList b = w.session()->datasetTitles("BATCH MODE INSTRUCTIONS");
     if (!b.isEmpty() && w.session()->runDataset("BATCH MODE INSTRUCTIONS", b.front(), true))
@@ -138,7 +157,8 @@ int main(int argc, char** argv) {
     QTimer::singleShot(200, &w, [&, name, title] {
       if (name == "dialog") {
         auto* d = new maxq::gui::FileSelectDialog(w.session()->projectDir(), &scripted, &w);
-        d->setFiles(w.session()->inpFiles(), w.session()->qdrFiles(), QFileInfo(w.session()->inpPath()).fileName(),
+        d->setFiles(w.session()->inpFiles(), w.session()->qdrFiles(),
+                    QFileInfo(w.session()->inpPath()).fileName(),
                     QFileInfo(w.session()->qdrPath()).fileName());
         d->move(200, 150);
         d->show();
@@ -148,11 +168,14 @@ int main(int argc, char** argv) {
         bool datasets = false;
         for (const QString& f : w.session()->inpFiles()) {
           maxq::Diagnostics d;
-          datasets = datasets || !maxq::readInpFile(QDir(w.session()->projectDir()).filePath(f).toStdString(), d)
-                                      .ofKeyword("FREQUENCY CONTROL ANALYSIS").empty();
+          datasets = datasets || !maxq::readInpFile(
+                                      QDir(w.session()->projectDir()).filePath(f).toStdString(), d)
+                                      .ofKeyword("FREQUENCY CONTROL ANALYSIS")
+                                      .empty();
         }
         if (datasets)
-          scripted.expectChoice(QString("An open-loop system of %1").arg(QFileInfo(w.session()->qdrPath()).fileName()));
+          scripted.expectChoice(QString("An open-loop system of %1")
+                                    .arg(QFileInfo(w.session()->qdrPath()).fileName()));
         scripted.expectChoice(title);
         scripted.expectYesNo(cli.isSet(overlay));
         if (cli.isSet(overlay)) {
@@ -161,13 +184,16 @@ int main(int argc, char** argv) {
           scripted.expectChoice(cli.value(overlaySystem));
         }
         const int tab = cli.isSet(axis) ? cli.value(axis).toInt() : 0;
-        QObject::connect(w.session(), &maxq::gui::Session::runFinished, &w, [&w, tab] {
-          if (auto* pane = w.lastAnalysis()) pane->tabs()->setCurrentIndex(tab);
-        }, Qt::QueuedConnection);
+        QObject::connect(
+            w.session(), &maxq::gui::Session::runFinished, &w,
+            [&w, tab] {
+              if (auto* pane = w.lastAnalysis()) pane->tabs()->setCurrentIndex(tab);
+            },
+            Qt::QueuedConnection);
         w.frequencyAnalysisFlow();
       } else if (name == "simulation" && cli.isSet(dataset)) {
-        simulationDatasetScene(w, scripted, cli.value(dataset), cli.value(compareInp), cli.value(compareDataset),
-                               cli.value(figure));
+        simulationDatasetScene(w, scripted, cli.value(dataset), cli.value(compareInp),
+                               cli.value(compareDataset), cli.value(figure));
       } else if (name == "simulation") {
         const maxq::StateSpace* s = w.session()->qdr().findSystem(title.toStdString());
         if (!s) return;
@@ -190,6 +216,7 @@ int main(int argc, char** argv) {
       }
     });
   }
-  if (cli.isSet(quitAfter)) QTimer::singleShot(cli.value(quitAfter).toInt(), &app, &QApplication::quit);
+  if (cli.isSet(quitAfter))
+    QTimer::singleShot(cli.value(quitAfter).toInt(), &app, &QApplication::quit);
   return QApplication::exec();
 }

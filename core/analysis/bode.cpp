@@ -60,13 +60,15 @@ BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>&
   return bode(FrequencyEvaluator(g, options), w, options);
 }
 
-BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const FreqOptions& options) {
+BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w,
+              const FreqOptions& options) {
   if (ev.ninputs() != 1 || ev.noutputs() != 1)
-    throw MaxqError("bode: the evaluator must be SISO, it has " + std::to_string(ev.noutputs()) + " outputs and " +
-                    std::to_string(ev.ninputs()) + " inputs");
+    throw MaxqError("bode: the evaluator must be SISO, it has " + std::to_string(ev.noutputs()) +
+                    " outputs and " + std::to_string(ev.ninputs()) + " inputs");
   for (size_t k = 0; k < w.size(); ++k) {
     if (!(w[k] > 0.0) || !std::isfinite(w[k]))
-      throw MaxqError("bode: frequency " + std::to_string(k + 1) + " = " + num(w[k]) + " must be finite and > 0");
+      throw MaxqError("bode: frequency " + std::to_string(k + 1) + " = " + num(w[k]) +
+                      " must be finite and > 0");
     if (k > 0 && !(w[k] > w[k - 1]))
       throw MaxqError("bode: frequencies must increase (point " + std::to_string(k + 1) + ")");
   }
@@ -108,13 +110,15 @@ BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const 
     const double r1 = std::round(s1);
     order = static_cast<int>(-r1);
     if (std::abs(s1 - r1) < 0.01 && std::abs(s2 - r1) < 0.01) break;
-    if (wr / 1000.0 < std::numeric_limits<double>::min()) break;  // a (sub)normal grid start: no lower
+    if (wr / 1000.0 < std::numeric_limits<double>::min())
+      break;  // a (sub)normal grid start: no lower
     wr /= 100.0;
   }
   b.lowFrequencyOrder = order;
 
   // Continuous phase: advance with subdivision of big steps.
-  std::function<double(double, cd, double, cd, int)> step = [&](double wa, cd ga, double wb, cd gb, int depth) {
+  std::function<double(double, cd, double, cd, int)> step = [&](double wa, cd ga, double wb, cd gb,
+                                                                int depth) {
     const double d = wrap180((std::arg(gb) - std::arg(ga)) * kDeg);
     if (std::abs(d) <= 30.0 || depth >= 40 || !(wb > wa * (1.0 + 1e-14))) return d;
     const double wm = std::sqrt(wa * wb);
@@ -145,7 +149,10 @@ BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const 
     phase = wrap180(std::arg(ga) * kDeg + 90.0 * order) - 90.0 * order;
     // walk from wr to the first grid point, 10 points per decade
     const double decades = std::log10(w.front() / wr);  // finite and <= about 630 for wr > 0
-    const int nsteps = std::isfinite(decades) && decades > 0.0 ? std::max(1, static_cast<int>(std::ceil(10.0 * std::min(decades, 700.0)))) : 1;
+    const int nsteps =
+        std::isfinite(decades) && decades > 0.0
+            ? std::max(1, static_cast<int>(std::ceil(10.0 * std::min(decades, 700.0))))
+            : 1;
     for (int j = 1; j <= nsteps; ++j) {
       const double wb = j == nsteps ? w.front() : wr * std::pow(w.front() / wr, double(j) / nsteps);
       const cd gb = j == nsteps ? b.response.front() : G(wb);
@@ -164,8 +171,10 @@ BodeData bode(const FrequencyEvaluator& ev, const std::vector<double>& w, const 
   for (size_t k = started ? 1 : 0; k < w.size(); ++k) {
     const cd gb = b.response[k];
     if (!finite(gb) || gb == 0.0) continue;  // exactly on a pole or zero: NaN phase here
-    if (!finite(ga) || ga == 0.0) { phase = std::arg(gb) * kDeg; }
-    else phase = advance(wa, ga, phase, w[k], gb);
+    if (!finite(ga) || ga == 0.0) {
+      phase = std::arg(gb) * kDeg;
+    } else
+      phase = advance(wa, ga, phase, w[k], gb);
     b.phaseDeg[k] = phase;
     wa = w[k];
     ga = gb;
@@ -195,7 +204,8 @@ std::vector<double> alignPhaseBranches(const std::vector<BodeData*>& curves) {
     // the overlay's gain crossovers on its grid
     std::vector<size_t> at;
     for (size_t k = 0; k + 1 < b->w.size(); ++k)
-      if (std::isfinite(b->magDb[k]) && std::isfinite(b->magDb[k + 1]) && (b->magDb[k] >= 0.0) != (b->magDb[k + 1] >= 0.0))
+      if (std::isfinite(b->magDb[k]) && std::isfinite(b->magDb[k + 1]) &&
+          (b->magDb[k] >= 0.0) != (b->magDb[k + 1] >= 0.0))
         at.push_back(std::abs(b->magDb[k]) <= std::abs(b->magDb[k + 1]) ? k : k + 1);
     if (at.empty()) {
       size_t best = b->w.size();
@@ -231,8 +241,10 @@ NicholsData nichols(const StateSpace& sys, int out, int in, const std::vector<do
 }
 
 void NicholsGridOptions::validate() const {
-  MAXQ_CHECK_OPTION(phaseMax > phaseMin, NicholsGridOptions, phaseMax, "must exceed phaseMin = " + optionValueText(phaseMin));
-  MAXQ_CHECK_OPTION(dbMax > dbMin, NicholsGridOptions, dbMax, "must exceed dbMin = " + optionValueText(dbMin));
+  MAXQ_CHECK_OPTION(phaseMax > phaseMin, NicholsGridOptions, phaseMax,
+                    "must exceed phaseMin = " + optionValueText(phaseMin));
+  MAXQ_CHECK_OPTION(dbMax > dbMin, NicholsGridOptions, dbMax,
+                    "must exceed dbMin = " + optionValueText(dbMin));
   MAXQ_CHECK_OPTION(pointsPerCurve >= 16, NicholsGridOptions, pointsPerCurve, "must be >= 16");
   for (size_t k = 0; k < phasesDeg.size(); ++k) {
     const std::string field = "phasesDeg[" + std::to_string(k) + "]";
@@ -259,7 +271,8 @@ std::vector<NicholsGridLine> nicholsGrid(const NicholsGridOptions& o) {
       mg.push_back(20.0 * std::log10(std::abs(L)));
     }
     if (ph.empty()) return;
-    const double lo = *std::min_element(ph.begin(), ph.end()), hi = *std::max_element(ph.begin(), ph.end());
+    const double lo = *std::min_element(ph.begin(), ph.end()),
+                 hi = *std::max_element(ph.begin(), ph.end());
     const int j0 = static_cast<int>(std::floor((o.phaseMin - hi) / 360.0));
     const int j1 = static_cast<int>(std::ceil((o.phaseMax - lo) / 360.0));
     for (int j = j0; j <= j1; ++j) {

@@ -34,21 +34,23 @@ struct SigmaData {
   double wPeak = 0.0;     // its frequency
 };
 SigmaData sigma(const FrequencyResponse& r);
-SigmaData sigma(const StateSpace& sys, const std::vector<double>& w, const FreqOptions& options = {});
+SigmaData sigma(const StateSpace& sys, const std::vector<double>& w,
+                const FreqOptions& options = {});
 
 struct BodeData {
-  std::vector<double> w;                      // rad/s
-  std::vector<std::complex<double>> response; // G_ij(jw)
-  std::vector<double> magDb;                  // 20 log10 |G|
-  std::vector<double> phaseDeg;               // continuous phase on the branch described above
-  int lowFrequencyOrder = 0;                  // k: G ~ K s^-k as w -> 0
+  std::vector<double> w;                       // rad/s
+  std::vector<std::complex<double>> response;  // G_ij(jw)
+  std::vector<double> magDb;                   // 20 log10 |G|
+  std::vector<double> phaseDeg;                // continuous phase on the branch described above
+  int lowFrequencyOrder = 0;                   // k: G ~ K s^-k as w -> 0
 };
 // Channel (out, in), 0-based, of sys on the grid w (positive, increasing).
 BodeData bode(const StateSpace& sys, int out, int in, const std::vector<double>& w,
               const FreqOptions& options = {});
 // The same on an existing evaluator of a SISO system (1 input, 1 output; MaxqError otherwise), so
 // that one reduction of A serves the Bode data and the margins of a loop (core/project/loop_analysis).
-BodeData bode(const FrequencyEvaluator& siso, const std::vector<double>& w, const FreqOptions& options = {});
+BodeData bode(const FrequencyEvaluator& siso, const std::vector<double>& w,
+              const FreqOptions& options = {});
 
 // Overlays on one phase branch (e.g. nominal and engine-out loci of one axis). Every curve after
 // the first is shifted by one whole number of turns (360 k deg, the same k at every frequency) so
@@ -67,8 +69,8 @@ NicholsData nichols(const BodeData& b);
 
 struct NicholsGridOptions {
   std::vector<double> magnitudesDb = {-20, -12, -6, -3, -1, -0.5, 0, 0.25, 0.5, 1, 3, 6, 12};
-  std::vector<double> phasesDeg = {-1, -5, -10, -20, -30, -45, -60, -90, -120, -150, -180,
-                                   -210, -240, -270, -300, -330, -359};
+  std::vector<double> phasesDeg = {-1,   -5,   -10,  -20,  -30,  -45,  -60,  -90, -120,
+                                   -150, -180, -210, -240, -270, -300, -330, -359};
   double phaseMin = -360.0, phaseMax = 0.0;  // open-loop phase window, deg
   double dbMin = -40.0, dbMax = 40.0;        // open-loop magnitude window, dB
   int pointsPerCurve = 721;
@@ -76,9 +78,9 @@ struct NicholsGridOptions {
 };
 struct NicholsGridLine {
   enum class Kind { ClosedLoopMagnitude, ClosedLoopPhase } kind;
-  double value = 0.0;              // |T| in dB or arg T in deg
-  std::vector<double> phaseDeg;    // open-loop phase, deg
-  std::vector<double> magDb;       // open-loop magnitude, dB
+  double value = 0.0;            // |T| in dB or arg T in deg
+  std::vector<double> phaseDeg;  // open-loop phase, deg
+  std::vector<double> magDb;     // open-loop magnitude, dB
 };
 // One line per (value, 360-deg copy, connected piece) inside the window.
 std::vector<NicholsGridLine> nicholsGrid(const NicholsGridOptions& options = {});

@@ -27,23 +27,25 @@ std::string numText(double v) {
 void FreqOptions::validate() const {
   MAXQ_CHECK_OPTION(threads >= 0, FreqOptions, threads, "must be >= 0 (0 = hardware concurrency)");
   MAXQ_CHECK_OPTION(minPointsPerThread >= 1, FreqOptions, minPointsPerThread, "must be >= 1");
-  MAXQ_CHECK_OPTION(blockCouplingBound >= 1.0 && std::isfinite(blockCouplingBound), FreqOptions, blockCouplingBound,
-                    "must be finite and >= 1");
-  MAXQ_CHECK_OPTION(cancellationRatio > 0.0 && cancellationRatio <= 1.0, FreqOptions, cancellationRatio, "must be in (0, 1]");
-  MAXQ_CHECK_OPTION(method == FreqMethod::Schur || method == FreqMethod::Hessenberg, FreqOptions, method,
-                    "must be Schur or Hessenberg");
+  MAXQ_CHECK_OPTION(blockCouplingBound >= 1.0 && std::isfinite(blockCouplingBound), FreqOptions,
+                    blockCouplingBound, "must be finite and >= 1");
+  MAXQ_CHECK_OPTION(cancellationRatio > 0.0 && cancellationRatio <= 1.0, FreqOptions,
+                    cancellationRatio, "must be in (0, 1]");
+  MAXQ_CHECK_OPTION(method == FreqMethod::Schur || method == FreqMethod::Hessenberg, FreqOptions,
+                    method, "must be Schur or Hessenberg");
 }
 
 Eigen::Map<const Eigen::MatrixXcd> FrequencyResponse::at(size_t k) const {
-  return Eigen::Map<const Eigen::MatrixXcd>(values.data() + k * static_cast<size_t>(noutputs) * ninputs,
-                                            noutputs, ninputs);
+  return Eigen::Map<const Eigen::MatrixXcd>(
+      values.data() + k * static_cast<size_t>(noutputs) * ninputs, noutputs, ninputs);
 }
 
 std::vector<std::complex<double>> FrequencyResponse::channel(int out, int in) const {
   if (out < 0 || out >= noutputs || in < 0 || in >= ninputs)
-    throw MaxqError("channel (output " + std::to_string(out + 1) + ", input " + std::to_string(in + 1) +
-                    ") out of range: response has " + std::to_string(noutputs) + " outputs and " +
-                    std::to_string(ninputs) + " inputs");
+    throw MaxqError("channel (output " + std::to_string(out + 1) + ", input " +
+                    std::to_string(in + 1) + ") out of range: response has " +
+                    std::to_string(noutputs) + " outputs and " + std::to_string(ninputs) +
+                    " inputs");
   std::vector<cd> c(size());
   for (size_t k = 0; k < size(); ++k) c[k] = value(k, out, in);
   return c;
@@ -53,8 +55,12 @@ std::vector<double> logspace(double decadeLo, double decadeHi, int n) {
   std::vector<double> w;
   if (n <= 0) return w;
   w.resize(n);
-  if (n == 1) { w[0] = std::pow(10.0, decadeHi); return w; }
-  for (int k = 0; k < n; ++k) w[k] = std::pow(10.0, decadeLo + (decadeHi - decadeLo) * k / (n - 1.0));
+  if (n == 1) {
+    w[0] = std::pow(10.0, decadeHi);
+    return w;
+  }
+  for (int k = 0; k < n; ++k)
+    w[k] = std::pow(10.0, decadeLo + (decadeHi - decadeLo) * k / (n - 1.0));
   return w;
 }
 
@@ -64,8 +70,10 @@ namespace {
 struct HessWork {
   std::vector<double> wr, wi, xr, xi;
   explicit HessWork(int n, int m)
-      : wr(static_cast<size_t>(n) * n), wi(static_cast<size_t>(n) * n),
-        xr(static_cast<size_t>(n) * m), xi(static_cast<size_t>(n) * m) {}
+      : wr(static_cast<size_t>(n) * n),
+        wi(static_cast<size_t>(n) * n),
+        xr(static_cast<size_t>(n) * m),
+        xi(static_cast<size_t>(n) * m) {}
 };
 
 void hessSolve(int n, int m, const std::vector<double>& H, const Eigen::MatrixXd& Bt, double sre,
@@ -76,19 +84,28 @@ void hessSolve(int n, int m, const std::vector<double>& H, const Eigen::MatrixXd
   double* xi = ws.xi.data();
   for (int i = 0; i < n; ++i) {
     const size_t r = static_cast<size_t>(i) * n;
-    for (int j = std::max(0, i - 1); j < n; ++j) { wr[r + j] = -H[r + j]; wi[r + j] = 0.0; }
+    for (int j = std::max(0, i - 1); j < n; ++j) {
+      wr[r + j] = -H[r + j];
+      wi[r + j] = 0.0;
+    }
     wr[r + i] += sre;
     wi[r + i] += sim;
   }
   for (int c = 0; c < m; ++c)
-    for (int i = 0; i < n; ++i) { xr[static_cast<size_t>(c) * n + i] = Bt(i, c); xi[static_cast<size_t>(c) * n + i] = 0.0; }
+    for (int i = 0; i < n; ++i) {
+      xr[static_cast<size_t>(c) * n + i] = Bt(i, c);
+      xi[static_cast<size_t>(c) * n + i] = 0.0;
+    }
   for (int k = 0; k + 1 < n; ++k) {
     double* r0r = wr + static_cast<size_t>(k) * n;
     double* r0i = wi + static_cast<size_t>(k) * n;
     double* r1r = r0r + n;
     double* r1i = r0i + n;
     if (std::abs(r1r[k]) + std::abs(r1i[k]) > std::abs(r0r[k]) + std::abs(r0i[k])) {
-      for (int j = k; j < n; ++j) { std::swap(r0r[j], r1r[j]); std::swap(r0i[j], r1i[j]); }
+      for (int j = k; j < n; ++j) {
+        std::swap(r0r[j], r1r[j]);
+        std::swap(r0i[j], r1i[j]);
+      }
       for (int c = 0; c < m; ++c) {
         std::swap(xr[static_cast<size_t>(c) * n + k], xr[static_cast<size_t>(c) * n + k + 1]);
         std::swap(xi[static_cast<size_t>(c) * n + k], xi[static_cast<size_t>(c) * n + k + 1]);
@@ -154,23 +171,24 @@ struct FrequencyEvaluator::Impl {
   }
 
   // Schur data
-  int n1 = 0;                      // number of 1x1 blocks
-  Eigen::VectorXd lre, lim;        // their poles
-  Eigen::MatrixXd Rre, Rim;        // (p*m) x n1 residues, column k = vec(c_k b_k^T)
-  Eigen::MatrixXd Rabs;            // |R_k| entrywise, for the cancellation estimate
-  Eigen::RowVectorXd Rmax;         // max_e |R_k(e)|, 1 x n1
-  bool refine = true;              // re-solve cancelling points with the Hessenberg engine
-  bool normwise = false;           // judge cancellation against max_e |G_e| (FreqOptions)
-  double refineRatio = 1e-5;       // |G_e| < refineRatio * sum of |terms| => cancelling
+  int n1 = 0;                 // number of 1x1 blocks
+  Eigen::VectorXd lre, lim;   // their poles
+  Eigen::MatrixXd Rre, Rim;   // (p*m) x n1 residues, column k = vec(c_k b_k^T)
+  Eigen::MatrixXd Rabs;       // |R_k| entrywise, for the cancellation estimate
+  Eigen::RowVectorXd Rmax;    // max_e |R_k(e)|, 1 x n1
+  bool refine = true;         // re-solve cancelling points with the Hessenberg engine
+  bool normwise = false;      // judge cancellation against max_e |G_e| (FreqOptions)
+  double refineRatio = 1e-5;  // |G_e| < refineRatio * sum of |terms| => cancelling
   struct Block {
-    Eigen::MatrixXcd T, B, C;      // s x s upper triangular, s x m, p x s
+    Eigen::MatrixXcd T, B, C;  // s x s upper triangular, s x m, p x s
   };
-  std::vector<Block> blocks;       // blocks of size >= 2
-  std::vector<int> sizes;          // all block sizes in order
+  std::vector<Block> blocks;  // blocks of size >= 2
+  std::vector<int> sizes;     // all block sizes in order
   Eigen::VectorXcd eig;
   bool haveEig = false;
 
-  void buildHessenberg(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C);
+  void buildHessenberg(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                       const Eigen::MatrixXd& C);
   void buildSchur(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
                   double bound);
   void hessRange(const double* w, size_t count, cd* out) const;
@@ -264,7 +282,8 @@ void FrequencyEvaluator::Impl::buildSchur(const Eigen::MatrixXd& A, const Eigen:
     s0 = k;
   }
   n1 = 0;
-  for (auto& r : ranges) if (r.second == 1) ++n1;
+  for (auto& r : ranges)
+    if (r.second == 1) ++n1;
   lre.resize(n1);
   lim.resize(n1);
   Rre.resize(static_cast<Eigen::Index>(p) * m, n1);
@@ -355,11 +374,13 @@ size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* o
       oIm.setZero();
     }
     auto oAbs = gAbs.leftCols(K);  // magnitudes of the block terms (added by blockSolve)
-    Eigen::RowVectorXd bound;       // sum_k max_e |R_k(e)| / |jw - l_k|: >= every entry's sum
+    Eigen::RowVectorXd bound;      // sum_k max_e |R_k(e)| / |jw - l_k|: >= every entry's sum
     if (refine) {
       oAbs.setZero();
-      if (n1 > 0) bound.noalias() = Rmax * invAbs.leftCols(K);
-      else bound.setZero(K);
+      if (n1 > 0)
+        bound.noalias() = Rmax * invAbs.leftCols(K);
+      else
+        bound.setZero(K);
     }
     for (int q = 0; q < K; ++q) {
       cd* o = out + (start + q) * pm;
@@ -391,7 +412,8 @@ size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* o
       } else {
         bool maybe = false;
         for (int e = 0; e < pm && !maybe; ++e)
-          maybe = std::abs(o[e]) < refineRatio * (bound(q) + oAbs(e, q) + std::abs(D(e % p, e / p)));
+          maybe =
+              std::abs(o[e]) < refineRatio * (bound(q) + oAbs(e, q) + std::abs(D(e % p, e / p)));
         if (!maybe) continue;
         for (int e = 0; e < pm && !cancels; ++e) {
           const double modal = n1 > 0 ? Rabs.row(e).dot(invAbs.col(q)) : 0.0;
@@ -401,7 +423,10 @@ size_t FrequencyEvaluator::Impl::schurRange(const double* w, size_t count, cd* o
       if (!cancels) continue;
       // The modal sum cancels here (|G| far below the sum of the magnitudes of its terms):
       // re-solve this point with the Hessenberg engine, whose error is relative to |G|.
-      if (!ws) { wsOwner = std::make_unique<HessWork>(n, m); ws = wsOwner.get(); }
+      if (!ws) {
+        wsOwner = std::make_unique<HessWork>(n, m);
+        ws = wsOwner.get();
+      }
       hessPoint(w[start + q], *ws, o);
       ++refined;
     }
@@ -447,7 +472,10 @@ void FrequencyEvaluator::Impl::hessPoint(double w, HessWork& ws, cd* o) const {
     const double* ci = ws.xi.data() + static_cast<size_t>(c) * n;
     for (int r = 0; r < p; ++r) {
       double gr = D(r, c), gi = 0.0;
-      for (int j = 0; j < n; ++j) { gr += Ct(r, j) * cr[j]; gi += Ct(r, j) * ci[j]; }
+      for (int j = 0; j < n; ++j) {
+        gr += Ct(r, j) * cr[j];
+        gi += Ct(r, j) * ci[j];
+      }
       o[r + p * c] = cd(gr, gi);
     }
   }
@@ -468,7 +496,8 @@ Eigen::MatrixXcd FrequencyEvaluator::Impl::hessAt(cd s) const {
     for (int r = 0; r < p; ++r) {
       cd g = D(r, c);
       for (int j = 0; j < n; ++j)
-        g += Ct(r, j) * cd(ws.xr[static_cast<size_t>(c) * n + j], ws.xi[static_cast<size_t>(c) * n + j]);
+        g += Ct(r, j) *
+             cd(ws.xr[static_cast<size_t>(c) * n + j], ws.xi[static_cast<size_t>(c) * n + j]);
       G(r, c) = g;
     }
   return G;
@@ -488,7 +517,11 @@ FrequencyEvaluator::FrequencyEvaluator(const StateSpace& sysIn, const FreqOption
   auto finite = [](const Eigen::MatrixXd& M) { return M.size() == 0 || M.allFinite(); };
   if (!finite(sys.A) || !finite(sys.B) || !finite(sys.C) || !finite(sys.D))
     throw MaxqError("system '" + sys.title + "': A, B, C or D has a non-finite entry");
-  if (d.n == 0) { d.eig.resize(0); d.haveEig = true; return; }
+  if (d.n == 0) {
+    d.eig.resize(0);
+    d.haveEig = true;
+    return;
+  }
   Eigen::MatrixXd A = sys.A, B = sys.B, C = sys.C;
   if (options.balance) {
     Eigen::VectorXd s = balanceDiagonal(A);
@@ -526,7 +559,8 @@ Eigen::VectorXcd FrequencyEvaluator::poles() const {
   m_impl->ensureHessenberg();
   Eigen::MatrixXd Hm(m_impl->n, m_impl->n);
   for (int i = 0; i < m_impl->n; ++i)
-    for (int j = 0; j < m_impl->n; ++j) Hm(i, j) = m_impl->H[static_cast<size_t>(i) * m_impl->n + j];
+    for (int j = 0; j < m_impl->n; ++j)
+      Hm(i, j) = m_impl->H[static_cast<size_t>(i) * m_impl->n + j];
   return Eigen::EigenSolver<Eigen::MatrixXd>(Hm, false).eigenvalues();
 }
 
@@ -535,7 +569,8 @@ Eigen::MatrixXcd FrequencyEvaluator::evaluate(std::complex<double> s) const {
   return m_impl->method == FreqMethod::Hessenberg ? m_impl->hessAt(s) : m_impl->schurAt(s);
 }
 
-size_t FrequencyEvaluator::evaluateRange(const double* w, size_t count, std::complex<double>* out) const {
+size_t FrequencyEvaluator::evaluateRange(const double* w, size_t count,
+                                         std::complex<double>* out) const {
   const auto& d = *m_impl;
   if (d.n == 0) {
     for (size_t k = 0; k < count; ++k)
@@ -578,7 +613,9 @@ FrequencyResponse freqResponse(const FrequencyEvaluator& eval, const std::vector
   for (size_t t = 0; t < threads; ++t) {
     const size_t b = t * per, e = std::min(w.size(), b + per);
     if (b >= e) break;
-    pool.emplace_back([&, b, e, t] { refined[t] = eval.evaluateRange(w.data() + b, e - b, r.values.data() + b * pm); });
+    pool.emplace_back([&, b, e, t] {
+      refined[t] = eval.evaluateRange(w.data() + b, e - b, r.values.data() + b * pm);
+    });
   }
   for (auto& th : pool) th.join();
   for (size_t c : refined) r.refinedPoints += c;
@@ -595,15 +632,17 @@ FrequencyResponse freqResponse(const StateSpace& sys, double wmin, double wmax, 
                                const FreqOptions& options) {
   if (!(wmin > 0.0) || !(wmax > wmin) || !std::isfinite(wmax) || points < 2)
     throw MaxqError("log frequency grid needs 0 < wmin < wmax and points >= 2 (got wmin " +
-                    numText(wmin) + ", wmax " + numText(wmax) + ", points " + std::to_string(points) + ")");
+                    numText(wmin) + ", wmax " + numText(wmax) + ", points " +
+                    std::to_string(points) + ")");
   return freqResponse(sys, logspace(std::log10(wmin), std::log10(wmax), points), options);
 }
 
 StateSpace sisoChannel(const StateSpace& sys, int out, int in) {
   if (out < 0 || out >= sys.noutputs() || in < 0 || in >= sys.ninputs())
-    throw MaxqError("system '" + sys.title + "' has " + std::to_string(sys.noutputs()) + " outputs and " +
-                    std::to_string(sys.ninputs()) + " inputs; channel output " + std::to_string(out + 1) +
-                    ", input " + std::to_string(in + 1) + " does not exist");
+    throw MaxqError("system '" + sys.title + "' has " + std::to_string(sys.noutputs()) +
+                    " outputs and " + std::to_string(sys.ninputs()) + " inputs; channel output " +
+                    std::to_string(out + 1) + ", input " + std::to_string(in + 1) +
+                    " does not exist");
   StateSpace s;
   s.title = sys.title;
   s.A = sys.A;

@@ -41,9 +41,9 @@ namespace maxq {
 enum class FreqMethod { Schur, Hessenberg };
 
 struct FreqOptions {
-  int threads = 0;                  // worker threads; 0 = std::thread::hardware_concurrency()
-  int minPointsPerThread = 512;     // fewer points than this per thread => fewer threads
-  bool balance = true;              // diagonal (power-of-2) balancing of A before the reduction
+  int threads = 0;               // worker threads; 0 = std::thread::hardware_concurrency()
+  int minPointsPerThread = 512;  // fewer points than this per thread => fewer threads
+  bool balance = true;           // diagonal (power-of-2) balancing of A before the reduction
   FreqMethod method = FreqMethod::Schur;
   double blockCouplingBound = 1e3;  // Schur block split accepted when max|X_ij| <= this (>= 1)
   // Schur: a point where an entry cancels, |G_e| < cancellationRatio * sum_k |terms of G_e|, is
@@ -74,7 +74,8 @@ struct FrequencyResponse {
   size_t size() const { return w.size(); }
   Eigen::Map<const Eigen::MatrixXcd> at(size_t k) const;
   std::complex<double> value(size_t k, int out, int in) const {
-    return values[k * static_cast<size_t>(noutputs) * ninputs + static_cast<size_t>(in) * noutputs + out];
+    return values[k * static_cast<size_t>(noutputs) * ninputs + static_cast<size_t>(in) * noutputs +
+                  out];
   }
   // One SISO channel over all frequencies (0-based indices; throws MaxqError when out of range).
   std::vector<std::complex<double>> channel(int out, int in) const;

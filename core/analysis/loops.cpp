@@ -19,8 +19,8 @@ LoopTransfer loopAtATime(const StateSpace& Lin, int i) {
     throw MaxqError("loopAtATime: loop transfer '" + L.title + "' must be square, it has " +
                     std::to_string(L.noutputs()) + " outputs and " + std::to_string(M) + " inputs");
   if (i < 0 || i >= M)
-    throw MaxqError("loopAtATime: loop " + std::to_string(i + 1) + " does not exist in '" + L.title +
-                    "' (" + std::to_string(M) + " loops)");
+    throw MaxqError("loopAtATime: loop " + std::to_string(i + 1) + " does not exist in '" +
+                    L.title + "' (" + std::to_string(M) + " loops)");
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(M, M);
   E(i, i) = 0.0;
   Eigen::MatrixXd IED = Eigen::MatrixXd::Identity(M, M) + E * L.D;

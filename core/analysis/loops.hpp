@@ -28,7 +28,8 @@ struct LoopTransfer {
   StateSpace L;             // the negative-feedback loop transfer
   int openLoop = -1;        // 0-based loop opened (-1 when all loops are open, e.g. L = -G)
   std::vector<int> closed;  // 0-based loops closed by negative unity feedback
-  std::string description;  // e.g. "loop 1 (u1 -> y1) opened; loops 2, 3 closed (negative feedback)"
+  std::string
+      description;  // e.g. "loop 1 (u1 -> y1) opened; loops 2, 3 closed (negative feedback)"
 };
 
 // Throws MaxqError when L is not square, i is out of range or (I + E_i D) is singular.

@@ -23,8 +23,10 @@ double bisect(double lo, double hi, const std::function<double(double)>& f) {
   double a = std::log(lo), b = std::log(hi);
   for (int it = 0; it < 200 && (b - a) > 1e-13; ++it) {
     const double mid = 0.5 * (a + b);
-    if ((f(std::exp(mid)) >= 0.0) == posLo) a = mid;
-    else b = mid;
+    if ((f(std::exp(mid)) >= 0.0) == posLo)
+      a = mid;
+    else
+      b = mid;
   }
   return std::exp(0.5 * (a + b));
 }
@@ -71,7 +73,8 @@ ZeroFrequencyValue zeroFrequencyValue(const StateSpace& L) {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qrCl(Acl);
   if (qrCl.rank() == n) {
     z.infinite = true;
-    z.rule = "A singular (nullity " + std::to_string(z.nullity) + "), A - B C nonsingular: a pole at s = 0, |L(0)| = inf";
+    z.rule = "A singular (nullity " + std::to_string(z.nullity) +
+             "), A - B C nonsingular: a pole at s = 0, |L(0)| = inf";
     return z;
   }
   // Both singular: the order at s = 0 from the slope of |L| far below the smallest nonzero pivot.
@@ -90,26 +93,32 @@ ZeroFrequencyValue zeroFrequencyValue(const StateSpace& L) {
   const double slope = (std::log10(std::abs(l2)) - std::log10(std::abs(l1)));
   if (!std::isfinite(std::abs(l1)) || slope <= -0.5) {
     z.infinite = true;
-    z.rule = "A and A - B C singular; |L| rises as w -> 0 (slope " + freqText(slope) + "): |L(0)| = inf";
+    z.rule =
+        "A and A - B C singular; |L| rises as w -> 0 (slope " + freqText(slope) + "): |L(0)| = inf";
   } else {
     z.value = l1.real();
-    z.rule = "A and A - B C singular; |L| flat as w -> 0 (slope " + freqText(slope) + "): L(0) ~ L(j" + freqText(w1) + ")";
+    z.rule = "A and A - B C singular; |L| flat as w -> 0 (slope " + freqText(slope) +
+             "): L(0) ~ L(j" + freqText(w1) + ")";
   }
   return z;
 }
 
 void MarginOptions::validate() const {
   MAXQ_CHECK_OPTION(!grid.empty() || points >= 16, MarginOptions, points, "must be >= 16");
-  MAXQ_CHECK_OPTION(wmin >= 0.0 && std::isfinite(wmin), MarginOptions, wmin, "must be finite and >= 0 (0 = automatic)");
-  MAXQ_CHECK_OPTION(wmax >= 0.0 && std::isfinite(wmax), MarginOptions, wmax, "must be finite and >= 0 (0 = automatic)");
+  MAXQ_CHECK_OPTION(wmin >= 0.0 && std::isfinite(wmin), MarginOptions, wmin,
+                    "must be finite and >= 0 (0 = automatic)");
+  MAXQ_CHECK_OPTION(wmax >= 0.0 && std::isfinite(wmax), MarginOptions, wmax,
+                    "must be finite and >= 0 (0 = automatic)");
   MAXQ_CHECK_OPTION(!(wmin > 0.0 && wmax > 0.0) || wmax > wmin, MarginOptions, wmax,
                     "must exceed wmin = " + optionValueText(wmin));
   for (size_t k = 0; k < grid.size(); ++k) {
     const std::string field = "grid[" + std::to_string(k) + "]";
     if (!(grid[k] > 0.0) || !std::isfinite(grid[k]))
-      throwOptionError("MarginOptions", field.c_str(), optionValueText(grid[k]), "must be finite and > 0");
+      throwOptionError("MarginOptions", field.c_str(), optionValueText(grid[k]),
+                       "must be finite and > 0");
     if (k > 0 && !(grid[k] > grid[k - 1]))
-      throwOptionError("MarginOptions", field.c_str(), optionValueText(grid[k]), "must be greater than the previous point");
+      throwOptionError("MarginOptions", field.c_str(), optionValueText(grid[k]),
+                       "must be greater than the previous point");
   }
   if (gridValues && gridValues->size() != grid.size())
     throwOptionError("MarginOptions", "gridValues", std::to_string(gridValues->size()) + " values",
@@ -141,8 +150,10 @@ void checkLoop(StateSpace& L) {
                     " inputs (pick a channel or open one loop with loopAtATime)");
   auto allFinite = [](const Eigen::MatrixXd& M) { return M.size() == 0 || M.allFinite(); };
   if (!allFinite(L.A) || !allFinite(L.B) || !allFinite(L.C) || !allFinite(L.D))
-    throw MaxqError("margins: loop transfer '" + L.title + "' has a non-finite entry (NaN or Inf) in A, B, C or D");
-  if (1.0 + L.D(0, 0) == 0.0) throw MaxqError("margins: 1 + D = 0 for '" + L.title + "': the closed loop is ill-posed");
+    throw MaxqError("margins: loop transfer '" + L.title +
+                    "' has a non-finite entry (NaN or Inf) in A, B, C or D");
+  if (1.0 + L.D(0, 0) == 0.0)
+    throw MaxqError("margins: 1 + D = 0 for '" + L.title + "': the closed loop is ill-posed");
 }
 }  // namespace
 
@@ -153,8 +164,8 @@ MarginReport margins(const StateSpace& Lin, const MarginOptions& options) {
   return margins(L, FrequencyEvaluator(L, options.freq), options, nullptr);
 }
 
-MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const MarginOptions& options,
-                     const Eigen::VectorXcd* closedLoopPoles) {
+MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev,
+                     const MarginOptions& options, const Eigen::VectorXcd* closedLoopPoles) {
   options.validate();
   StateSpace L = Lin;
   checkLoop(L);
@@ -164,15 +175,19 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
   // Closed-loop stability.
   const int n = L.nstates();
   if (ev.nstates() != n || ev.ninputs() != 1 || ev.noutputs() != 1)
-    throw MaxqError("margins: the evaluator given for '" + L.title + "' has " + std::to_string(ev.nstates()) +
-                    " states, " + std::to_string(ev.noutputs()) + " outputs and " + std::to_string(ev.ninputs()) +
-                    " inputs; the loop has " + std::to_string(n) + " states and is SISO");
+    throw MaxqError("margins: the evaluator given for '" + L.title + "' has " +
+                    std::to_string(ev.nstates()) + " states, " + std::to_string(ev.noutputs()) +
+                    " outputs and " + std::to_string(ev.ninputs()) + " inputs; the loop has " +
+                    std::to_string(n) + " states and is SISO");
   if (closedLoopPoles && closedLoopPoles->size() != n)
-    throw MaxqError("margins: " + std::to_string(closedLoopPoles->size()) + " closed-loop poles given for '" +
-                    L.title + "', which has " + std::to_string(n) + " states");
+    throw MaxqError("margins: " + std::to_string(closedLoopPoles->size()) +
+                    " closed-loop poles given for '" + L.title + "', which has " +
+                    std::to_string(n) + " states");
   if (n > 0) {
     Eigen::MatrixXd Acl = L.A - L.B * (1.0 / (1.0 + d)) * L.C;
-    rep.closedLoopPoles = closedLoopPoles ? *closedLoopPoles : Eigen::EigenSolver<Eigen::MatrixXd>(Acl, false).eigenvalues();
+    rep.closedLoopPoles = closedLoopPoles
+                              ? *closedLoopPoles
+                              : Eigen::EigenSolver<Eigen::MatrixXd>(Acl, false).eigenvalues();
     const double tol = 1e-12 * std::max(1.0, Acl.cwiseAbs().colwise().sum().maxCoeff());
     rep.stable = (rep.closedLoopPoles.real().array() < -tol).all();
   } else {
@@ -184,8 +199,11 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
   const Eigen::VectorXcd poles = ev.poles();
   const bool constantLoop = n == 0 || L.B.isZero(0.0) || L.C.isZero(0.0);
   if (constantLoop)
-    rep.notes.push_back(d == 0.0 ? "L = 0 at every frequency: no gain or phase crossing"
-                                 : "L = D = " + freqText(d) + " at every frequency: no gain crossing; a phase crossing only at w = 0, when D < 0");
+    rep.notes.push_back(
+        d == 0.0
+            ? "L = 0 at every frequency: no gain or phase crossing"
+            : "L = D = " + freqText(d) +
+                  " at every frequency: no gain crossing; a phase crossing only at w = 0, when D < 0");
   // Undamped poles away from the origin: |L| is infinite there, Im L may change sign through them.
   std::vector<double> axisPoles;
   for (Eigen::Index k = 0; k < poles.size(); ++k) {
@@ -194,8 +212,9 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
   }
   std::sort(axisPoles.begin(), axisPoles.end());
   for (double wp : axisPoles)
-    rep.notes.push_back("pole on the imaginary axis at w = " + freqText(wp) +
-                        " rad/s: |L| is infinite there; a sign change of Im L through it is not a phase crossing");
+    rep.notes.push_back(
+        "pole on the imaginary axis at w = " + freqText(wp) +
+        " rad/s: |L| is infinite there; a sign change of Im L through it is not a phase crossing");
   auto nearAxisPole = [&](double w) {
     for (double wp : axisPoles)
       if (std::abs(w - wp) <= 1e-8 * wp) return true;
@@ -211,8 +230,10 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
     // (n eps ||A||)^(1/n) around the origin; they do not set the low end of the grid.
     double zeroRadius = 1e-10 * std::max(1.0, pmax);
     if (rep.dc.nullity > 0)
-      zeroRadius = std::max(zeroRadius, std::pow(n * 2.2e-16 * std::max(1.0, L.A.cwiseAbs().colwise().sum().maxCoeff()),
-                                                  1.0 / std::max(1, n)));
+      zeroRadius =
+          std::max(zeroRadius,
+                   std::pow(n * 2.2e-16 * std::max(1.0, L.A.cwiseAbs().colwise().sum().maxCoeff()),
+                            1.0 / std::max(1, n)));
     for (Eigen::Index k = 0; k < poles.size(); ++k) {
       const double a = std::abs(poles(k));
       if (a > zeroRadius) pmin = std::min(pmin, a);
@@ -224,7 +245,8 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
       for (int k = 0; k < 12 && std::abs(Lat(whi)) >= 1.0 && std::abs(d) < 1.0; ++k) whi *= 10.0;
     if (options.wmin == 0.0) {  // a crossing between 0 and wlo (none when |L(0)| is on the line)
       const int dcSide = rep.dc.infinite ? 1 : gainSide(std::abs(rep.dc.value));
-      for (int k = 0; k < 12 && dcSide != 0 && gainSide(std::abs(Lat(wlo))) == -dcSide; ++k) wlo /= 10.0;
+      for (int k = 0; k < 12 && dcSide != 0 && gainSide(std::abs(Lat(wlo))) == -dcSide; ++k)
+        wlo /= 10.0;
     }
     if (!(whi > wlo)) whi = wlo * 1e4;
     grid = logspace(std::log10(wlo), std::log10(whi), options.points);
@@ -240,7 +262,8 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
   rep.wmax = grid.back();
   rep.gridPoints = static_cast<int>(grid.size());
   const bool haveValues = options.gridValues && !options.grid.empty();
-  const std::vector<cd> evaluated = haveValues ? std::vector<cd>() : freqResponse(ev, grid, options.freq).channel(0, 0);
+  const std::vector<cd> evaluated =
+      haveValues ? std::vector<cd>() : freqResponse(ev, grid, options.freq).channel(0, 0);
   const std::vector<cd>& Lg = haveValues ? *options.gridValues : evaluated;
 
   auto finite = [](cd z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); };
@@ -266,7 +289,11 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
   size_t lastSided = grid.size();
   int lastSide = 0;
   for (size_t k = 0; k < grid.size(); ++k) {
-    if (!finite(Lg[k])) { lastSided = grid.size(); lastSide = 0; continue; }
+    if (!finite(Lg[k])) {
+      lastSided = grid.size();
+      lastSide = 0;
+      continue;
+    }
     const int side = gainSide(std::abs(Lg[k]));
     if (side == 0) continue;
     if (lastSide != 0 && side != lastSide && lastSided < k) {
@@ -287,7 +314,8 @@ MarginReport margins(const StateSpace& Lin, const FrequencyEvaluator& ev, const 
     if ((a.imag() >= 0.0) != (b.imag() >= 0.0) && (a.real() < 0.0 || b.real() < 0.0)) {
       const double wp = bisect(grid[k], grid[k + 1], imagPart);
       const cd lp = Lat(wp);
-      if (finite(lp) && lp.real() < 0.0 && std::abs(lp.imag()) <= 1e-6 * std::abs(lp) && !nearAxisPole(wp))
+      if (finite(lp) && lp.real() < 0.0 && std::abs(lp.imag()) <= 1e-6 * std::abs(lp) &&
+          !nearAxisPole(wp))
         rep.gainMargins.push_back({wp, -20.0 * std::log10(std::abs(lp))});
     }
   }

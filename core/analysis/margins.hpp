@@ -38,16 +38,16 @@
 namespace maxq {
 
 struct MarginOptions {
-  int points = 25000;         // log grid points (ignored when `grid` is given)
-  double wmin = 0.0;          // rad/s; 0 = automatic (1/100 of the smallest nonzero |pole|)
-  double wmax = 0.0;          // rad/s; 0 = automatic (100 x the largest |pole|)
-  std::vector<double> grid;   // explicit grid (positive, increasing); overrides the above
+  int points = 25000;        // log grid points (ignored when `grid` is given)
+  double wmin = 0.0;         // rad/s; 0 = automatic (1/100 of the smallest nonzero |pole|)
+  double wmax = 0.0;         // rad/s; 0 = automatic (100 x the largest |pole|)
+  std::vector<double> grid;  // explicit grid (positive, increasing); overrides the above
   // L(jw) already evaluated on `grid` (e.g. the Bode pass of the same loop, same evaluator), so
   // the grid pass is not repeated; must have grid.size() entries. Not owned: it must outlive
   // the margins() call. nullptr = evaluate here.
   const std::vector<std::complex<double>>* gridValues = nullptr;
-  FreqOptions freq;           // engine and thread options for the grid pass
-  void validate() const;      // throws MaxqError quoting field, value and rule
+  FreqOptions freq;       // engine and thread options for the grid pass
+  void validate() const;  // throws MaxqError quoting field, value and rule
 };
 
 struct GainMargin {
@@ -75,9 +75,9 @@ struct DelayMargin {
 //    1e-9 and 1e-8 times the scale of A; slope <= -0.5 means infinite, else L(0) ~ L(j 1e-9 s).
 // `rule` names the case used, for the report.
 struct ZeroFrequencyValue {
-  bool infinite = false;            // a pole at s = 0 reaches L: |L(0)| = inf
-  std::complex<double> value = 0.0; // L(0) when finite
-  int nullity = 0;                  // n - rank(A)
+  bool infinite = false;             // a pole at s = 0 reaches L: |L(0)| = inf
+  std::complex<double> value = 0.0;  // L(0) when finite
+  int nullity = 0;                   // n - rank(A)
   std::string rule;
 };
 // L must be SISO with finite entries.
@@ -91,10 +91,10 @@ struct MarginReport {
   std::optional<PhaseMargin> pm;          // smallest |PM|
   bool stable = false;                    // closed loop (unity negative feedback)
   Eigen::VectorXcd closedLoopPoles;
-  double wmin = 0.0, wmax = 0.0;          // grid actually scanned
+  double wmin = 0.0, wmax = 0.0;  // grid actually scanned
   int gridPoints = 0;
-  ZeroFrequencyValue dc;                  // L(0), decided from the structure
-  std::vector<std::string> notes;         // e.g. "L = 0 at every frequency: no crossing"
+  ZeroFrequencyValue dc;           // L(0), decided from the structure
+  std::vector<std::string> notes;  // e.g. "L = 0 at every frequency: no crossing"
   // The lower (most negative dB, closest to 0) and upper (closest to 0 dB above 0) margins.
   std::optional<GainMargin> lowerGm() const;
   std::optional<GainMargin> upperGm() const;
@@ -108,7 +108,8 @@ MarginReport margins(const StateSpace& L, const MarginOptions& options = {});
 // `closedLoopPoles`, the eigenvalues of A - B (1 + D)^-1 C are taken from the caller (for
 // loop-at-a-time transfers of one system every loop closes to the same all-loops-closed matrix,
 // so one eigenvalue computation serves them all) instead of being computed here.
-MarginReport margins(const StateSpace& L, const FrequencyEvaluator& ev, const MarginOptions& options,
+MarginReport margins(const StateSpace& L, const FrequencyEvaluator& ev,
+                     const MarginOptions& options,
                      const Eigen::VectorXcd* closedLoopPoles = nullptr);
 
 }  // namespace maxq

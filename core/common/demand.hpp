@@ -15,12 +15,17 @@ namespace maxq::detail {
 [[noreturn]] inline void demandFailed(const char* condition, const char* file, int line) {
   // the path inside the source tree, not the build machine's
   for (const char* top : {"/core/", "/app/", "/widgets/", "/tests/", "/bench/"})
-    if (const char* at = std::strstr(file, top)) { file = at + 1; break; }
-  std::fprintf(stderr, "maxq: internal error: %s:%d: MAXQ_DEMAND(%s) failed\n", file, line, condition);
+    if (const char* at = std::strstr(file, top)) {
+      file = at + 1;
+      break;
+    }
+  std::fprintf(stderr, "maxq: internal error: %s:%d: MAXQ_DEMAND(%s) failed\n", file, line,
+               condition);
   std::fflush(stderr);
   std::abort();
 }
 }  // namespace maxq::detail
 
-#define MAXQ_DEMAND(condition) \
-  ((condition) ? static_cast<void>(0) : ::maxq::detail::demandFailed(#condition, __FILE__, __LINE__))
+#define MAXQ_DEMAND(condition)        \
+  ((condition) ? static_cast<void>(0) \
+               : ::maxq::detail::demandFailed(#condition, __FILE__, __LINE__))

@@ -70,8 +70,8 @@ void Diagnostics::add(Diagnostic d) {
     const size_t from = m_items.size() > 256 ? m_items.size() - 256 : 0;
     for (size_t k = from; k < m_items.size(); ++k) {
       const Diagnostic& e = m_items[k];
-      if (e.severity == d.severity && e.where.line == d.where.line && e.where.file == d.where.file &&
-          e.message == d.message)
+      if (e.severity == d.severity && e.where.line == d.where.line &&
+          e.where.file == d.where.file && e.message == d.message)
         return;
     }
   }
@@ -90,8 +90,8 @@ void Diagnostics::clear() {
 void Diagnostics::print(std::ostream& os) const {
   for (const auto& d : m_items) os << d.format() << '\n';
   if (m_suppressed > 0)
-    os << "and " << m_suppressed << " more error" << (m_suppressed == 1 ? "" : "s") << " (only the first "
-       << limits::kMaxErrorsShown << " are listed, docs/limits.md)\n";
+    os << "and " << m_suppressed << " more error" << (m_suppressed == 1 ? "" : "s")
+       << " (only the first " << limits::kMaxErrorsShown << " are listed, docs/limits.md)\n";
 }
 std::string Diagnostics::toString() const {
   std::ostringstream os;

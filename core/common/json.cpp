@@ -113,9 +113,7 @@ JsonWriter& JsonWriter::value(const std::string& v) {
   m_out << quote(v);
   return *this;
 }
-JsonWriter& JsonWriter::value(const std::optional<double>& v) {
-  return v ? value(*v) : null();
-}
+JsonWriter& JsonWriter::value(const std::optional<double>& v) { return v ? value(*v) : null(); }
 JsonWriter& JsonWriter::null() {
   beforeValue();
   m_out << "null";

@@ -28,13 +28,11 @@ inline std::string optionValueText(bool v) { return v ? "true" : "false"; }
 inline std::string optionValueText(const std::string& v) { return "'" + v + "'"; }
 inline std::string optionValueText(const char* v) { return optionValueText(std::string(v)); }
 template <class T>
-  requires(std::is_integral_v<T> && !std::is_same_v<T, bool>)
-std::string optionValueText(T v) {
+requires(std::is_integral_v<T> && !std::is_same_v<T, bool>) std::string optionValueText(T v) {
   return std::to_string(v);
 }
 template <class E>
-  requires std::is_enum_v<E>
-std::string optionValueText(E v) {
+requires std::is_enum_v<E> std::string optionValueText(E v) {
   return std::to_string(static_cast<long long>(v));
 }
 template <class T>
@@ -42,19 +40,22 @@ std::string optionValueText(const std::vector<T>& v) {
   return "[" + std::to_string(v.size()) + (v.size() == 1 ? " value]" : " values]");
 }
 
-[[noreturn]] inline void throwOptionError(const char* type, const char* field, const std::string& value,
-                                          const std::string& rule, const SourceLocation& where = {}) {
+[[noreturn]] inline void throwOptionError(const char* type, const char* field,
+                                          const std::string& value, const std::string& rule,
+                                          const SourceLocation& where = {}) {
   throw MaxqError(std::string(type) + "." + field + " = " + value + ": " + rule, where);
 }
 
 }  // namespace maxq
 
-#define MAXQ_CHECK_OPTION(condition, Type, field, rule)                                           \
-  do {                                                                                            \
-    if (!(condition)) ::maxq::throwOptionError(#Type, #field, ::maxq::optionValueText(field), rule); \
+#define MAXQ_CHECK_OPTION(condition, Type, field, rule)                              \
+  do {                                                                               \
+    if (!(condition))                                                                \
+      ::maxq::throwOptionError(#Type, #field, ::maxq::optionValueText(field), rule); \
   } while (false)
 
-#define MAXQ_CHECK_OPTION_AT(condition, Type, field, rule, where)                                           \
-  do {                                                                                                      \
-    if (!(condition)) ::maxq::throwOptionError(#Type, #field, ::maxq::optionValueText(field), rule, where); \
+#define MAXQ_CHECK_OPTION_AT(condition, Type, field, rule, where)                           \
+  do {                                                                                      \
+    if (!(condition))                                                                       \
+      ::maxq::throwOptionError(#Type, #field, ::maxq::optionValueText(field), rule, where); \
   } while (false)

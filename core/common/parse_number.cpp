@@ -35,8 +35,10 @@ double strtodC(const std::string& s, char** end) {
 }  // namespace
 
 std::string rangeText(long long minValue, long long maxValue) {
-  if (minValue == std::numeric_limits<long long>::min()) return "of at most " + std::to_string(maxValue);
-  if (maxValue == std::numeric_limits<long long>::max()) return "of at least " + std::to_string(minValue);
+  if (minValue == std::numeric_limits<long long>::min())
+    return "of at most " + std::to_string(maxValue);
+  if (maxValue == std::numeric_limits<long long>::max())
+    return "of at least " + std::to_string(minValue);
   return "from " + std::to_string(minValue) + " to " + std::to_string(maxValue);
 }
 
@@ -46,8 +48,8 @@ bool parseInteger(std::string_view textIn, long long minValue, long long maxValu
   // The message is built only on failure (this runs for every integer of every input).
   auto fail = [&](const char* what) {
     if (why)
-      *why = (t.empty() ? std::string("nothing") : quoteForMessage(t)) + what + "expected an integer " +
-             rangeText(minValue, maxValue);
+      *why = (t.empty() ? std::string("nothing") : quoteForMessage(t)) + what +
+             "expected an integer " + rangeText(minValue, maxValue);
     return false;
   };
   std::string_view digits = t;
@@ -55,16 +57,20 @@ bool parseInteger(std::string_view textIn, long long minValue, long long maxValu
   if (digits.empty() || digits[0] == '+') return fail(" is not an integer: ");
   long long v = 0;
   const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v, 10);
-  if (r.ptr != digits.data() + digits.size() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
+  if (r.ptr != digits.data() + digits.size() ||
+      (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
     return fail(" is not an integer: ");
-  if (r.ec == std::errc::result_out_of_range || v < minValue || v > maxValue) return fail(" is out of range: ");
+  if (r.ec == std::errc::result_out_of_range || v < minValue || v > maxValue)
+    return fail(" is out of range: ");
   out = v;
   return true;
 }
 
 bool parseInteger(std::string_view text, int minValue, int maxValue, int& out, std::string* why) {
   long long v = 0;
-  if (!parseInteger(text, static_cast<long long>(minValue), static_cast<long long>(maxValue), v, why)) return false;
+  if (!parseInteger(text, static_cast<long long>(minValue), static_cast<long long>(maxValue), v,
+                    why))
+    return false;
   out = static_cast<int>(v);  // in [minValue, maxValue]
   return true;
 }
@@ -87,20 +93,23 @@ bool parseReal(std::string_view textIn, double& out, std::string* why) {
   s.erase(0, start);
   // Fortran exponent: a 'd' or 'D' after a digit or '.', followed by a sign or a digit.
   for (size_t i = 1; i < s.size(); ++i) {
-    if ((s[i] == 'd' || s[i] == 'D') && (std::isdigit(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '.')) {
+    if ((s[i] == 'd' || s[i] == 'D') &&
+        (std::isdigit(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '.')) {
       s[i] = 'e';
       break;
     }
   }
   for (char c : s) {
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-')) {
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' ||
+          c == '+' || c == '-')) {
       say(why, quoteForMessage(t) + " is not a number");  // rejects "inf", "nan", hex
       return false;
     }
   }
   double v = 0.0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  if (r.ptr != s.data() + s.size() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) {
+  if (r.ptr != s.data() + s.size() ||
+      (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) {
     say(why, quoteForMessage(t) + " is not a number");
     return false;
   }
@@ -109,12 +118,16 @@ bool parseReal(std::string_view textIn, double& out, std::string* why) {
     char* end = nullptr;
     v = strtodC(s, &end);
     if (end != s.c_str() + s.size() || !std::isfinite(v)) {
-      say(why, quoteForMessage(t) + " is out of range: numbers must be finite, at most 1.7976931348623157e+308 in magnitude");
+      say(why,
+          quoteForMessage(t) +
+              " is out of range: numbers must be finite, at most 1.7976931348623157e+308 in magnitude");
       return false;
     }
   }
   if (!std::isfinite(v)) {
-    say(why, quoteForMessage(t) + " is out of range: numbers must be finite, at most 1.7976931348623157e+308 in magnitude");
+    say(why,
+        quoteForMessage(t) +
+            " is out of range: numbers must be finite, at most 1.7976931348623157e+308 in magnitude");
     return false;
   }
   out = v;
@@ -135,7 +148,8 @@ bool wholeNumberInRange(double value, long long minValue, long long maxValue, lo
 bool parseWholeNumber(std::string_view text, long long minValue, long long maxValue, long long& out,
                       std::string* why) {
   auto fail = [&](const char* what) {
-    say(why, quoteForMessage(trimView(text)) + what + "expected an integer " + rangeText(minValue, maxValue));
+    say(why, quoteForMessage(trimView(text)) + what + "expected an integer " +
+                 rangeText(minValue, maxValue));
     return false;
   };
   double v = 0.0;

@@ -24,7 +24,8 @@ namespace maxq {
 // An integer (optional sign, decimal digits only) in [minValue, maxValue].
 bool parseInteger(std::string_view text, long long minValue, long long maxValue, long long& out,
                   std::string* why = nullptr);
-bool parseInteger(std::string_view text, int minValue, int maxValue, int& out, std::string* why = nullptr);
+bool parseInteger(std::string_view text, int minValue, int maxValue, int& out,
+                  std::string* why = nullptr);
 
 // A finite real number.
 bool parseReal(std::string_view text, double& out, std::string* why = nullptr);

@@ -30,7 +30,8 @@ class Scanner {
   bool word(std::string_view w) {
     if (m_s.size() - m_i < w.size()) return false;
     for (size_t k = 0; k < w.size(); ++k)
-      if (std::tolower(static_cast<unsigned char>(m_s[m_i + k])) != std::tolower(static_cast<unsigned char>(w[k])))
+      if (std::tolower(static_cast<unsigned char>(m_s[m_i + k])) !=
+          std::tolower(static_cast<unsigned char>(w[k])))
         return false;
     const size_t e = m_i + w.size();
     if (e < m_s.size() && std::isalnum(static_cast<unsigned char>(m_s[e]))) return false;
@@ -83,7 +84,8 @@ inline bool startsWithWordIgnoreCase(std::string_view text, std::string_view pre
   while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
   if (text.size() - i < prefix.size()) return false;
   for (size_t k = 0; k < prefix.size(); ++k)
-    if (std::tolower(static_cast<unsigned char>(text[i + k])) != std::tolower(static_cast<unsigned char>(prefix[k])))
+    if (std::tolower(static_cast<unsigned char>(text[i + k])) !=
+        std::tolower(static_cast<unsigned char>(prefix[k])))
       return false;
   return true;
 }

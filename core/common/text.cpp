@@ -16,12 +16,14 @@ namespace maxq {
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;
   Diagnostics none;
-  splitLinesChecked(text, {}, static_cast<std::size_t>(-1), static_cast<std::size_t>(-1), none, lines);
+  splitLinesChecked(text, {}, static_cast<std::size_t>(-1), static_cast<std::size_t>(-1), none,
+                    lines);
   return lines;
 }
 
 bool splitLinesChecked(const std::string& text, const std::string& fileName, std::size_t maxLines,
-                       std::size_t maxLineLength, Diagnostics& diag, std::vector<std::string>& lines) {
+                       std::size_t maxLineLength, Diagnostics& diag,
+                       std::vector<std::string>& lines) {
   lines.clear();
   bool ok = true;
   const char* p = text.data();
@@ -33,14 +35,15 @@ bool splitLinesChecked(const std::string& text, const std::string& fileName, std
     if (lineNo > maxLines) {
       diag.error({fileName, static_cast<int>(lineNo)},
                  "the file has more than " + std::to_string(maxLines) + " lines; the limit is " +
-                     std::to_string(maxLines) + " lines (docs/limits.md); the rest of the file is ignored");
+                     std::to_string(maxLines) +
+                     " lines (docs/limits.md); the rest of the file is ignored");
       return false;
     }
     const std::size_t len = static_cast<std::size_t>(e - p);
     if (len > maxLineLength) {
       diag.error({fileName, static_cast<int>(lineNo)},
-                 "line is " + std::to_string(len) + " characters long; the limit is " + std::to_string(maxLineLength) +
-                     " characters per line (docs/limits.md)");
+                 "line is " + std::to_string(len) + " characters long; the limit is " +
+                     std::to_string(maxLineLength) + " characters per line (docs/limits.md)");
       lines.emplace_back();
       ok = false;
     } else {
@@ -73,16 +76,24 @@ std::size_t utf8Length(std::string_view s, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n = 0;
   unsigned int cp = 0;
-  if (c >= 0xC2 && c <= 0xDF) { n = 2; cp = c & 0x1F; }
-  else if (c >= 0xE0 && c <= 0xEF) { n = 3; cp = c & 0x0F; }
-  else if (c >= 0xF0 && c <= 0xF4) { n = 4; cp = c & 0x07; }
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+    cp = c & 0x1F;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    cp = c & 0x0F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    cp = c & 0x07;
+  } else
+    return 0;
   if (i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     if ((u(i + k) & 0xC0) != 0x80) return 0;
     cp = (cp << 6) | (u(i + k) & 0x3F);
   }
-  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) || (cp >= 0xD800 && cp <= 0xDFFF))
+  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
+      (cp >= 0xD800 && cp <= 0xDFFF))
     return 0;
   return n;
 }
@@ -122,8 +133,10 @@ std::string quoteForMessage(std::string_view s, std::size_t maxChars) {
       ++i;
     }
   }
-  if (i < s.size()) out += "...' (" + std::to_string(s.size()) + " characters)";
-  else out += "'";
+  if (i < s.size())
+    out += "...' (" + std::to_string(s.size()) + " characters)";
+  else
+    out += "'";
   return out;
 }
 
@@ -153,10 +166,11 @@ std::string toValidUtf8(std::string_view s) {
 }
 
 bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagnostics& diag) {
-  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'))) {
-    diag.error({fileName, 1}, std::string("the file is UTF-16 text (") +
-                                  (text[0] == '\xFF' ? "little" : "big") +
-                                  " endian byte order mark); MaxQ reads UTF-8 or ASCII text: save it as UTF-8");
+  if (text.size() >= 2 &&
+      ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'))) {
+    diag.error({fileName, 1},
+               std::string("the file is UTF-16 text (") + (text[0] == '\xFF' ? "little" : "big") +
+                   " endian byte order mark); MaxQ reads UTF-8 or ASCII text: save it as UTF-8");
     return false;
   }
   // Every leading BOM (a file saved twice with one, found by fuzz_inp): a BOM left in the text
@@ -169,27 +183,30 @@ bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagn
     int line = 1;
     for (std::size_t k = 0; k < nul; ++k)
       if (text[k] == '\n') ++line;
-    diag.error({fileName, line}, "the file contains a NUL byte: it is UTF-16 or binary data, not text; MaxQ reads "
-                                 "UTF-8 or ASCII text");
+    diag.error({fileName, line},
+               "the file contains a NUL byte: it is UTF-16 or binary data, not text; MaxQ reads "
+               "UTF-8 or ASCII text");
     return false;
   }
   return true;
 }
 
-bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag, const SourceLocation& namedAt,
-                  const std::string& what) {
+bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
+                  const SourceLocation& namedAt, const std::string& what) {
   text.clear();
   // "cannot open the input file for reading" (no such file) / "...: it is a folder, not a file".
   auto fail = [&](const std::string& why) {
     if (namedAt.known())
-      diag.error(namedAt, "cannot open the " + what + " " + quoteForMessage(path, 200) + " for reading: " +
-                              (why.empty() ? std::string("no such file") : why));
+      diag.error(namedAt, "cannot open the " + what + " " + quoteForMessage(path, 200) +
+                              " for reading: " + (why.empty() ? std::string("no such file") : why));
     else
-      diag.error({path, 0}, "cannot open the " + what + " for reading" + (why.empty() ? std::string() : ": " + why));
+      diag.error({path, 0}, "cannot open the " + what + " for reading" +
+                                (why.empty() ? std::string() : ": " + why));
     return false;
   };
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return fail(errno == ENOENT ? std::string() : std::string(std::strerror(errno)));
+  if (::stat(path.c_str(), &st) != 0)
+    return fail(errno == ENOENT ? std::string() : std::string(std::strerror(errno)));
   if (S_ISDIR(st.st_mode)) return fail("it is a folder, not a file");
   if (S_ISFIFO(st.st_mode)) return fail("it is a FIFO (named pipe), not a regular file");
   if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return fail("it is a device, not a regular file");
@@ -208,7 +225,8 @@ bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
   std::size_t got = 0;
   char buf[65536];
   while (true) {
-    const ssize_t n = got < text.size() ? ::read(fd, text.data() + got, text.size() - got) : ::read(fd, buf, sizeof buf);
+    const ssize_t n = got < text.size() ? ::read(fd, text.data() + got, text.size() - got)
+                                        : ::read(fd, buf, sizeof buf);
     if (n < 0) {
       if (errno == EINTR) continue;
       const int err = errno;
@@ -222,8 +240,9 @@ bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
     if (got > limits::kMaxFileBytes) {
       ::close(fd);
       text.clear();
-      return fail("it has more than " + std::to_string(limits::kMaxFileBytes) + " bytes; the limit is " +
-                  std::to_string(limits::kMaxFileBytes) + " bytes (1 GiB, docs/limits.md)");
+      return fail("it has more than " + std::to_string(limits::kMaxFileBytes) +
+                  " bytes; the limit is " + std::to_string(limits::kMaxFileBytes) +
+                  " bytes (1 GiB, docs/limits.md)");
     }
   }
   ::close(fd);
@@ -247,7 +266,8 @@ std::string upperCopy(const std::string& s) {
 bool equalsIgnoreCase(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
       return false;
   return true;
 }
@@ -259,7 +279,8 @@ std::string lowerCopy(const std::string& s) {
 }
 
 bool endsWithIgnoreCase(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && equalsIgnoreCase(text.substr(text.size() - suffix.size()), suffix);
+  return text.size() >= suffix.size() &&
+         equalsIgnoreCase(text.substr(text.size() - suffix.size()), suffix);
 }
 
 bool startsWithIgnoreCase(const std::string& text, const std::string& prefix) {
@@ -270,8 +291,10 @@ std::string quotedName(std::string_view name) { return quoteForMessage(name, 200
 
 std::string quotedList(const std::vector<std::string>& names, std::size_t maxShown) {
   std::string out;
-  for (std::size_t k = 0; k < names.size() && k < maxShown; ++k) out += (k ? ", " : "") + quotedName(names[k]);
-  if (names.size() > maxShown) out += ", ... (" + std::to_string(names.size() - maxShown) + " more)";
+  for (std::size_t k = 0; k < names.size() && k < maxShown; ++k)
+    out += (k ? ", " : "") + quotedName(names[k]);
+  if (names.size() > maxShown)
+    out += ", ... (" + std::to_string(names.size() - maxShown) + " more)";
   return out;
 }
 
@@ -281,9 +304,12 @@ std::string namesOnOffer(const std::vector<std::string>& names, std::size_t maxS
 
 std::string countOf(long long n, std::string_view noun, std::string_view plural) {
   std::string out = std::to_string(n) + " ";
-  if (n == 1) out += noun;
-  else if (!plural.empty()) out += plural;
-  else out += std::string(noun) + "s";
+  if (n == 1)
+    out += noun;
+  else if (!plural.empty())
+    out += plural;
+  else
+    out += std::string(noun) + "s";
   return out;
 }
 

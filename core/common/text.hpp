@@ -18,7 +18,8 @@ std::vector<std::string> splitLines(const std::string& text);
 // the line numbers stay right and nothing of it is echoed); at most `maxLines` lines are split,
 // the next one is reported and the rest ignored. Returns false when anything was reported.
 bool splitLinesChecked(const std::string& text, const std::string& fileName, std::size_t maxLines,
-                       std::size_t maxLineLength, Diagnostics& diag, std::vector<std::string>& lines);
+                       std::size_t maxLineLength, Diagnostics& diag,
+                       std::vector<std::string>& lines);
 // Fields of `text` split at `separator`, each trimmed of blanks, tabs and '\r'; "a, ,b" gives
 // {"a", "", "b"} and "" gives {""}.
 std::vector<std::string> splitTrimmed(const std::string& text, char separator);
@@ -58,7 +59,7 @@ bool readTextFile(const std::string& path, std::string& text, Diagnostics& diag,
                   const SourceLocation& namedAt = {}, const std::string& what = "file");
 
 // The one set of small text helpers (ASCII case rules; blanks are std::isspace).
-std::string trimCopy(const std::string& s);   // leading and trailing blanks removed
+std::string trimCopy(const std::string& s);  // leading and trailing blanks removed
 std::string upperCopy(const std::string& s);
 std::string lowerCopy(const std::string& s);
 bool equalsIgnoreCase(const std::string& a, const std::string& b);

@@ -19,7 +19,6 @@ namespace maxq {
 // ---------------------------------------------------------------------------------------------
 // Text helpers
 
-
 namespace {
 
 std::string collapseBlanks(const std::string& s) {
@@ -74,7 +73,6 @@ InpLine makeLine(int number, const std::string& text) {
   }
   return l;
 }
-
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -154,7 +152,8 @@ InpFile parseInpText(const std::string& text, const std::string& fileName, Diagn
   std::string normalized = text;
   if (!normalizeTextEncoding(normalized, fileName, diag)) return file;
   std::vector<std::string> lines;
-  splitLinesChecked(normalized, fileName, limits::kMaxInpLines, limits::kMaxInpLineLength, diag, lines);
+  splitLinesChecked(normalized, fileName, limits::kMaxInpLines, limits::kMaxInpLineLength, diag,
+                    lines);
   normalized.clear();
   std::vector<std::string> pending;  // text outside datasets since the last one
   std::map<std::pair<std::string, std::string>, int> seen;  // (keyword, title) -> title line
@@ -189,13 +188,13 @@ InpFile parseInpText(const std::string& text, const std::string& fileName, Diagn
     }
     if (!titleOk) {
       SourceLocation at{fileName, static_cast<int>(i < lines.size() ? i + 1 : d.where.line)};
-      diag.error(at, "missing title: expected the title of the '" + kw +
-                         "' dataset on the line after its header (found " +
-                         (i < lines.size() ? (trimCopy(lines[i]).empty()
-                                                  ? std::string("a blank line")
-                                                  : quoted(trimCopy(lines[i])))
-                                           : std::string("the end of the file")) +
-                         ")");
+      diag.error(at,
+                 "missing title: expected the title of the '" + kw +
+                     "' dataset on the line after its header (found " +
+                     (i < lines.size() ? (trimCopy(lines[i]).empty() ? std::string("a blank line")
+                                                                     : quoted(trimCopy(lines[i])))
+                                       : std::string("the end of the file")) +
+                     ")");
       d.titleWhere = at;
     } else {
       auto key = std::make_pair(d.keyword, d.title);
@@ -218,9 +217,10 @@ InpFile parseInpText(const std::string& text, const std::string& fileName, Diagn
         break;
       }
       if (!headerKeyword(l).empty()) {
-        diag.error({fileName, static_cast<int>(i + 1)},
-                   "dataset '" + d.title + "' (header at line " + std::to_string(d.where.line) +
-                       ") is not terminated: expected a line of dashes '-----' before the next header");
+        diag.error(
+            {fileName, static_cast<int>(i + 1)},
+            "dataset '" + d.title + "' (header at line " + std::to_string(d.where.line) +
+                ") is not terminated: expected a line of dashes '-----' before the next header");
         break;
       }
       d.lines.push_back(makeLine(static_cast<int>(i + 1), l));
@@ -228,8 +228,10 @@ InpFile parseInpText(const std::string& text, const std::string& fileName, Diagn
       ++i;
     }
     if (!d.terminated && i >= lines.size()) {
-      diag.error(d.where, "dataset '" + d.title +
-                              "' is not terminated: expected a line of dashes '-----' before the end of the file");
+      diag.error(
+          d.where,
+          "dataset '" + d.title +
+              "' is not terminated: expected a line of dashes '-----' before the end of the file");
     }
     file.datasets.push_back(std::move(d));
   }
@@ -287,8 +289,8 @@ const InpLine* DatasetReader::next(const std::string& what) {
 
 bool DatasetReader::requireColon(const InpLine& line, const std::string& what) {
   if (line.hasColon) return true;
-  m_diag.error(at(line), "missing ':' in '" + trimCopy(line.text) + "': expected '" + what +
-                             " : value(s)'");
+  m_diag.error(at(line),
+               "missing ':' in '" + trimCopy(line.text) + "': expected '" + what + " : value(s)'");
   return false;
 }
 
@@ -314,8 +316,9 @@ bool DatasetReader::numbers(const InpLine& line, int count, std::vector<double>&
                             const std::string& what) {
   if (!requireColon(line, what)) return false;
   if (static_cast<int>(line.values.size()) != count) {
-    m_diag.error(at(line), "expected " + std::to_string(count) + (count == 1 ? " value (" : " values (") +
-                               what + ") after ':', found " + std::to_string(line.values.size()));
+    m_diag.error(at(line), "expected " + std::to_string(count) +
+                               (count == 1 ? " value (" : " values (") + what +
+                               ") after ':', found " + std::to_string(line.values.size()));
     return false;
   }
   return convertAll(line, at(line), out, what, m_diag);
@@ -335,10 +338,11 @@ bool DatasetReader::numbersAtLeast(const InpLine& line, int minCount, std::vecto
 bool DatasetReader::integer(const InpLine& line, int& out, const std::string& what, int minValue,
                             int maxValue) {
   if (!requireColon(line, what)) return false;
-  const std::string range = "between " + std::to_string(minValue) + " and " + std::to_string(maxValue);
+  const std::string range =
+      "between " + std::to_string(minValue) + " and " + std::to_string(maxValue);
   if (line.values.size() != 1) {
-    m_diag.error(at(line), "expected 1 value (" + what + ", an integer " + range + ") after ':', found " +
-                               std::to_string(line.values.size()));
+    m_diag.error(at(line), "expected 1 value (" + what + ", an integer " + range +
+                               ") after ':', found " + std::to_string(line.values.size()));
     return false;
   }
   long long v = 0;
@@ -357,8 +361,9 @@ bool DatasetReader::word(const InpLine& line, size_t index, const std::vector<st
   std::string list;
   for (size_t k = 0; k < choices.size(); ++k) list += (k ? " / " : "") + choices[k];
   if (index >= line.values.size()) {
-    m_diag.error(at(line), "expected " + what + " (" + list + ") as value " + std::to_string(index + 1) +
-                               " after ':', found " + std::to_string(line.values.size()) + " values");
+    m_diag.error(at(line), "expected " + what + " (" + list + ") as value " +
+                               std::to_string(index + 1) + " after ':', found " +
+                               std::to_string(line.values.size()) + " values");
     return false;
   }
   for (const auto& c : choices) {
@@ -367,7 +372,8 @@ bool DatasetReader::word(const InpLine& line, size_t index, const std::vector<st
       return true;
     }
   }
-  m_diag.error(at(line), "expected " + what + " (" + list + "), found '" + line.values[index] + "'");
+  m_diag.error(at(line),
+               "expected " + what + " (" + list + "), found '" + line.values[index] + "'");
   return false;
 }
 

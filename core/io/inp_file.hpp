@@ -31,16 +31,16 @@ struct InpLine {
 };
 
 struct Dataset {
-  std::string keyword;        // canonical upper-case keyword, e.g. "FLIGHT VEHICLE INPUT DATA"
-  std::string title;          // trimmed title line
-  SourceLocation where;       // the header line
-  SourceLocation titleWhere;  // the title line
-  std::vector<InpLine> lines;         // lines after the title up to (not including) the separator
+  std::string keyword;         // canonical upper-case keyword, e.g. "FLIGHT VEHICLE INPUT DATA"
+  std::string title;           // trimmed title line
+  SourceLocation where;        // the header line
+  SourceLocation titleWhere;   // the title line
+  std::vector<InpLine> lines;  // lines after the title up to (not including) the separator
   std::vector<std::string> rawLines;  // header..separator verbatim, for rewriting the file
   // Lines between the previous dataset (or the file start) and this header, verbatim: text
   // outside datasets is kept when the file is rewritten.
   std::vector<std::string> preamble;
-  bool terminated = false;            // a line of dashes closed the dataset
+  bool terminated = false;  // a line of dashes closed the dataset
 
   SourceLocation at(const InpLine& l) const { return {where.file, l.line}; }
   // Data lines only (no comments, no blanks), in order.

@@ -34,7 +34,9 @@ std::string g17(double v) {
   return s;
 }
 
-std::string sizeText(Eigen::Index r, Eigen::Index c) { return std::to_string(r) + "x" + std::to_string(c); }
+std::string sizeText(Eigen::Index r, Eigen::Index c) {
+  return std::to_string(r) + "x" + std::to_string(c);
+}
 
 void mMatrix(std::string& out, const std::string& name, const Eigen::MatrixXd& m) {
   if (m.size() == 0) {
@@ -73,7 +75,8 @@ void mSignals(std::string& out, const char* what, const std::vector<Signal>& lis
 bool readText(const std::string& path, std::string& text, Diagnostics& diag) {
   std::error_code ec;
   if (!fs::exists(path, ec)) {
-    diag.error({path, 0}, std::string("cannot open the file for reading: ") + std::strerror(ENOENT));
+    diag.error({path, 0},
+               std::string("cannot open the file for reading: ") + std::strerror(ENOENT));
     return false;
   }
   return readTextFile(path, text, diag);
@@ -109,8 +112,10 @@ bool isMatlabIdentifier(const std::string& name, std::string* why) {
     return false;
   };
   if (name.empty()) return no("it is empty");
-  if (name.size() > 63) return no("it has " + std::to_string(name.size()) + " characters, at most 63 are allowed");
-  if (!std::isalpha(static_cast<unsigned char>(name[0])) || static_cast<unsigned char>(name[0]) > 127)
+  if (name.size() > 63)
+    return no("it has " + std::to_string(name.size()) + " characters, at most 63 are allowed");
+  if (!std::isalpha(static_cast<unsigned char>(name[0])) ||
+      static_cast<unsigned char>(name[0]) > 127)
     return no("it must start with a letter");
   for (char c : name) {
     unsigned char u = static_cast<unsigned char>(c);
@@ -139,13 +144,16 @@ bool mFileFunctionName(const std::string& path, std::string& name, Diagnostics& 
   return true;
 }
 
-std::string systemMFileText(const StateSpace& s, const std::string& functionName, const std::string& source) {
+std::string systemMFileText(const StateSpace& s, const std::string& functionName,
+                            const std::string& source) {
   std::string out = "function [A,B,C,D] = " + functionName + "\n";
   out += "% System: " + commentLine(s.title) + "\n";
-  out += "% Exported by MaxQ" + (source.empty() ? std::string() : " from " + commentLine(source)) + "\n";
+  out += "% Exported by MaxQ" + (source.empty() ? std::string() : " from " + commentLine(source)) +
+         "\n";
   out += "%   dx/dt = A x + B u,  y = C x + D u;  sys = ss(A,B,C,D)\n";
-  out += "%   A " + sizeText(s.A.rows(), s.A.cols()) + ", B " + sizeText(s.B.rows(), s.B.cols()) + ", C " +
-         sizeText(s.C.rows(), s.C.cols()) + ", D " + sizeText(s.D.rows(), s.D.cols()) + "\n";
+  out += "%   A " + sizeText(s.A.rows(), s.A.cols()) + ", B " + sizeText(s.B.rows(), s.B.cols()) +
+         ", C " + sizeText(s.C.rows(), s.C.cols()) + ", D " + sizeText(s.D.rows(), s.D.cols()) +
+         "\n";
   mSignals(out, "States", s.states);
   mSignals(out, "Inputs", s.inputs);
   mSignals(out, "Outputs", s.outputs);
@@ -157,11 +165,14 @@ std::string systemMFileText(const StateSpace& s, const std::string& functionName
   return out;
 }
 
-std::string matrixMFileText(const NamedMatrix& m, const std::string& functionName, const std::string& source) {
+std::string matrixMFileText(const NamedMatrix& m, const std::string& functionName,
+                            const std::string& source) {
   std::string out = "function K = " + functionName + "\n";
-  out += "% Matrix: " + commentLine(m.name) + " (" + sizeText(m.value.rows(), m.value.cols()) + ")\n";
+  out +=
+      "% Matrix: " + commentLine(m.name) + " (" + sizeText(m.value.rows(), m.value.cols()) + ")\n";
   if (!m.description.empty()) out += "% " + commentLine(m.description) + "\n";
-  out += "% Exported by MaxQ" + (source.empty() ? std::string() : " from " + commentLine(source)) + "\n";
+  out += "% Exported by MaxQ" + (source.empty() ? std::string() : " from " + commentLine(source)) +
+         "\n";
   if (!m.rowNames.empty()) {
     out += "% Rows (" + std::to_string(m.rowNames.size()) + "):\n";
     for (size_t k = 0; k < m.rowNames.size(); ++k)
@@ -213,13 +224,14 @@ bool exportMatrixAscii(const Eigen::MatrixXd& m, const std::string& path, Diagno
   return writeFileAtomically(path, asciiMatrixText(m), diag);
 }
 
-std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text, const std::string& fileName,
-                                                Diagnostics& diag) {
+std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text,
+                                                const std::string& fileName, Diagnostics& diag) {
   std::vector<std::vector<double>> rows;
   std::string normalized = text;
   std::vector<std::string> lines;
   bool ok = normalizeTextEncoding(normalized, fileName, diag) &&
-            splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, lines);
+            splitLinesChecked(normalized, fileName, limits::kMaxFileLines,
+                              limits::kMaxDataLineLength, diag, lines);
   if (!ok) return std::nullopt;
   normalized.clear();
   int lineNo = 0, firstRowLine = 0;
@@ -253,9 +265,11 @@ std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text, const s
     rows.push_back(std::move(row));
   }
   if (!ok) return std::nullopt;
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
   for (size_t r = 0; r < rows.size(); ++r)
-    for (size_t c = 0; c < rows[r].size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
+    for (size_t c = 0; c < rows[r].size(); ++c)
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
   return m;
 }
 
@@ -270,9 +284,9 @@ std::string mat5Bytes(const std::vector<MatVariable>& variables) {
   std::string header = "MATLAB 5.0 MAT-file, Platform: GLNXA64, Created by: MaxQ";
   header.resize(116, ' ');
   b += header;
-  b.append(8, '\0');    // subsystem data offset: none
-  put16(b, 0x0100);     // version
-  b += "IM";            // endian indicator: 'M''I' as a 16-bit value, written little endian
+  b.append(8, '\0');  // subsystem data offset: none
+  put16(b, 0x0100);   // version
+  b += "IM";          // endian indicator: 'M''I' as a 16-bit value, written little endian
   for (const auto& [name, m] : variables) {
     std::string e;
     put32(e, miUINT32);  // array flags
@@ -299,19 +313,21 @@ std::string mat5Bytes(const std::vector<MatVariable>& variables) {
   return b;
 }
 
-bool exportMat5(const std::vector<MatVariable>& variables, const std::string& path, Diagnostics& diag,
-                const SourceLocation& where) {
+bool exportMat5(const std::vector<MatVariable>& variables, const std::string& path,
+                Diagnostics& diag, const SourceLocation& where) {
   SourceLocation at = where.known() ? where : SourceLocation{path, 0};
   for (const auto& v : variables) {
     if (v.second.rows() > INT32_MAX || v.second.cols() > INT32_MAX ||
         static_cast<double>(v.second.size()) * 8.0 > static_cast<double>(UINT32_MAX) - 1024.0) {
-      diag.error(at, "MAT-file variable '" + v.first + "' is " + sizeText(v.second.rows(), v.second.cols()) +
+      diag.error(at, "MAT-file variable '" + v.first + "' is " +
+                         sizeText(v.second.rows(), v.second.cols()) +
                          ", too large for a MAT v5 file (at most 4 GB of data per variable)");
       return false;
     }
     std::string why;
     if (!isMatlabIdentifier(v.first, &why)) {
-      diag.error(at, "MAT-file variable name '" + v.first + "' is not a Matlab identifier (" + why + ")");
+      diag.error(
+          at, "MAT-file variable name '" + v.first + "' is not a Matlab identifier (" + why + ")");
       return false;
     }
   }
@@ -350,15 +366,18 @@ bool sizesFromParts(Eigen::MatrixXd& A, Eigen::MatrixXd& B, Eigen::MatrixXd& C, 
   fix(C, p, n);
   fix(D, p, m);
   if (n > limits::kMaxStates) {
-    diag.error(where[0], "matrix A is " + sizeText(A.rows(), A.cols()) + ": the system would have " + std::to_string(n) +
-                             " states; the limit is " + std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
+    diag.error(where[0], "matrix A is " + sizeText(A.rows(), A.cols()) +
+                             ": the system would have " + std::to_string(n) +
+                             " states; the limit is " + std::to_string(limits::kMaxStates) +
+                             " states (docs/limits.md)");
     return false;
   }
   auto check = [&](const char* name, const Eigen::MatrixXd& M, long r, long c) {
     if (M.rows() == r && M.cols() == c) return true;
-    diag.error(where[name[0] - 'A'], std::string("matrix ") + name + " is " + sizeText(M.rows(), M.cols()) + ", expected " +
-                               sizeText(r, c) + " (states " + std::to_string(n) + ", inputs " + std::to_string(m) +
-                               ", outputs " + std::to_string(p) + ")");
+    diag.error(where[name[0] - 'A'],
+               std::string("matrix ") + name + " is " + sizeText(M.rows(), M.cols()) +
+                   ", expected " + sizeText(r, c) + " (states " + std::to_string(n) + ", inputs " +
+                   std::to_string(m) + ", outputs " + std::to_string(p) + ")");
     return false;
   };
   bool ok = check("A", A, n, n);
@@ -408,15 +427,18 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
       }
       if (row.empty()) continue;
       if (!rows.empty() && row.size() != rows[0].size()) {
-        diag.error(at, "matrix row " + std::to_string(rows.size() + 1) + " has " + std::to_string(row.size()) +
-                           " values, expected " + std::to_string(rows[0].size()));
+        diag.error(at, "matrix row " + std::to_string(rows.size() + 1) + " has " +
+                           std::to_string(row.size()) + " values, expected " +
+                           std::to_string(rows[0].size()));
         return std::nullopt;
       }
       rows.push_back(std::move(row));
     }
-    Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                      rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
     for (size_t r = 0; r < rows.size(); ++r)
-      for (size_t c = 0; c < rows[r].size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
+      for (size_t c = 0; c < rows[r].size(); ++c)
+        m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
     return m;
   }
   for (const char* fn : {"zeros", "eye"}) {
@@ -439,9 +461,11 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
       }
       if (dims.size() == 1) dims.push_back(dims[0]);
       if (dims.size() == 2 && dims[0] * dims[1] > limits::kMaxGeneratedElements) {
-        diag.error(at, f + "(" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + ") has " +
-                           std::to_string(dims[0] * dims[1]) + " elements; the limit for zeros(...) and eye(...) is " +
-                           std::to_string(limits::kMaxGeneratedElements) + " elements (docs/limits.md)");
+        diag.error(at, f + "(" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) +
+                           ") has " + std::to_string(dims[0] * dims[1]) +
+                           " elements; the limit for zeros(...) and eye(...) is " +
+                           std::to_string(limits::kMaxGeneratedElements) +
+                           " elements (docs/limits.md)");
         return std::nullopt;
       }
       if (dims.size() != 2) {
@@ -454,7 +478,8 @@ std::optional<Eigen::MatrixXd> parseMExpression(const std::string& exprIn, const
   }
   double v = 0.0;
   if (parseQdrNumber(expr, v)) return Eigen::MatrixXd::Constant(1, 1, v);
-  diag.error(at, "unsupported expression " + quoteForMessage(expr) + ": expected [ ... ], zeros(r,c), eye(n) or a number");
+  diag.error(at, "unsupported expression " + quoteForMessage(expr) +
+                     ": expected [ ... ], zeros(r,c), eye(n) or a number");
   return std::nullopt;
 }
 
@@ -485,7 +510,8 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
   std::string normalized = text;
   std::vector<std::string> textLines;
   if (!normalizeTextEncoding(normalized, fileName, diag) ||
-      !splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, textLines))
+      !splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength,
+                         diag, textLines))
     return std::nullopt;
   normalized.clear();
   int lineNo = 0;
@@ -560,7 +586,9 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
         std::string n;
         while (os >> n) names.push_back(n);
         if (names.size() != 4) {
-          diag.error({fileName, lineNo}, "expected a function with four outputs '[A,B,C,D]', found " + quoteForMessage(t));
+          diag.error(
+              {fileName, lineNo},
+              "expected a function with four outputs '[A,B,C,D]', found " + quoteForMessage(t));
           return std::nullopt;
         }
         outNames = names;
@@ -597,7 +625,8 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
     size_t eq = st.text.find('=');
     SourceLocation at{fileName, st.line};
     if (eq == std::string::npos) {
-      diag.error(at, "expected an assignment 'NAME = [ ... ];', found " + quoteForMessage(trimCopy(st.text)));
+      diag.error(at, "expected an assignment 'NAME = [ ... ];', found " +
+                         quoteForMessage(trimCopy(st.text)));
       ok = false;
       continue;
     }
@@ -613,8 +642,9 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
   if (!ok) return std::nullopt;
   for (const auto& n : outNames) {
     if (!values.count(n)) {
-      diag.error({fileName, 0}, "matrix '" + n + "' is not assigned in the m-file (expected " + outNames[0] + ", " +
-                                    outNames[1] + ", " + outNames[2] + " and " + outNames[3] + ")");
+      diag.error({fileName, 0}, "matrix '" + n + "' is not assigned in the m-file (expected " +
+                                    outNames[0] + ", " + outNames[1] + ", " + outNames[2] +
+                                    " and " + outNames[3] + ")");
       ok = false;
     }
   }
@@ -625,7 +655,8 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
   s.C = values[outNames[2]];
   s.D = values[outNames[3]];
   SourceLocation where[4];
-  for (int k = 0; k < 4; ++k) where[k] = {fileName, lines.count(outNames[k]) ? lines[outNames[k]] : 0};
+  for (int k = 0; k < 4; ++k)
+    where[k] = {fileName, lines.count(outNames[k]) ? lines[outNames[k]] : 0};
   if (!sizesFromParts(s.A, s.B, s.C, s.D, where, diag)) return std::nullopt;
   s.title = !titleIn.empty() ? titleIn : !commentTitle.empty() ? commentTitle : functionName;
   if (s.title.empty()) s.title = fs::path(fileName).stem().string();
@@ -640,7 +671,8 @@ std::optional<StateSpace> parseSystemMFile(const std::string& text, const std::s
   return s;
 }
 
-std::optional<StateSpace> importSystemMFile(const std::string& path, const std::string& title, Diagnostics& diag) {
+std::optional<StateSpace> importSystemMFile(const std::string& path, const std::string& title,
+                                            Diagnostics& diag) {
   std::string text;
   if (!readText(path, text, diag)) return std::nullopt;
   return parseSystemMFile(text, path, title, diag);
@@ -656,7 +688,8 @@ const char* formatName(MatlabExportSpec::Format format) {
 }
 
 MatlabExportSpec::Format formatFromExtension(const std::string& path) {
-  return fs::path(path).extension() == ".m" ? MatlabExportSpec::Format::MFile : MatlabExportSpec::Format::Ascii;
+  return fs::path(path).extension() == ".m" ? MatlabExportSpec::Format::MFile
+                                            : MatlabExportSpec::Format::Ascii;
 }
 
 namespace {
@@ -668,7 +701,8 @@ std::string partPath(const std::string& path, const char* part) {
 }  // namespace
 
 std::vector<std::string> matlabExportFiles(const MatlabExportSpec& spec) {
-  if (spec.item == MatlabExportSpec::Item::System && spec.format == MatlabExportSpec::Format::Ascii) {
+  if (spec.item == MatlabExportSpec::Item::System &&
+      spec.format == MatlabExportSpec::Format::Ascii) {
     std::vector<std::string> out;
     for (const char* part : kSystemParts) out.push_back(partPath(spec.path, part));
     return out;
@@ -687,17 +721,22 @@ bool exportToMatlab(const QdrFile& qdr, const MatlabExportSpec& spec, Diagnostic
   if (spec.item == MatlabExportSpec::Item::System) {
     const StateSpace* s = qdr.findSystem(spec.name);
     if (!s) {
-      diag.error(at, "cannot export system " + quotedName(spec.name) + ": no system with this title in " + in + " (" +
+      diag.error(at, "cannot export system " + quotedName(spec.name) +
+                         ": no system with this title in " + in + " (" +
                          namesOnOffer(qdr.systemTitles()) + ")");
       return false;
     }
     switch (spec.format) {
-      case Format::MFile: return exportSystemMFile(*s, spec.path, diag, spec.pathWhere, spec.source);
-      case Format::Mat5: return exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, spec.path, diag, spec.pathWhere);
+      case Format::MFile:
+        return exportSystemMFile(*s, spec.path, diag, spec.pathWhere, spec.source);
+      case Format::Mat5:
+        return exportMat5({{"A", s->A}, {"B", s->B}, {"C", s->C}, {"D", s->D}}, spec.path, diag,
+                          spec.pathWhere);
       case Format::Ascii: {
         bool ok = true;
         const Eigen::MatrixXd* m[] = {&s->A, &s->B, &s->C, &s->D};
-        for (int k = 0; k < 4; ++k) ok = exportMatrixAscii(*m[k], partPath(spec.path, kSystemParts[k]), diag) && ok;
+        for (int k = 0; k < 4; ++k)
+          ok = exportMatrixAscii(*m[k], partPath(spec.path, kSystemParts[k]), diag) && ok;
         return ok;
       }
     }
@@ -705,7 +744,8 @@ bool exportToMatlab(const QdrFile& qdr, const MatlabExportSpec& spec, Diagnostic
   }
   const NamedMatrix* m = qdr.findMatrix(spec.name);
   if (!m) {
-    diag.error(at, "cannot export matrix " + quotedName(spec.name) + ": no matrix with this name in " + in + " (" +
+    diag.error(at, "cannot export matrix " + quotedName(spec.name) +
+                       ": no matrix with this name in " + in + " (" +
                        namesOnOffer(qdr.matrixNames()) + ")");
     return false;
   }

@@ -59,15 +59,15 @@ bool exportMatrixMFile(const NamedMatrix& matrix, const std::string& path, Diagn
 std::string asciiMatrixText(const Eigen::MatrixXd& m);
 bool exportMatrixAscii(const Eigen::MatrixXd& m, const std::string& path, Diagnostics& diag);
 // Parses an ASCII matrix; every row must have the same number of values.
-std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text, const std::string& fileName,
-                                                Diagnostics& diag);
+std::optional<Eigen::MatrixXd> parseAsciiMatrix(const std::string& text,
+                                                const std::string& fileName, Diagnostics& diag);
 std::optional<Eigen::MatrixXd> readAsciiMatrixFile(const std::string& path, Diagnostics& diag);
 
 // MAT v5. Variable names must be Matlab identifiers.
 using MatVariable = std::pair<std::string, Eigen::MatrixXd>;
 std::string mat5Bytes(const std::vector<MatVariable>& variables);
-bool exportMat5(const std::vector<MatVariable>& variables, const std::string& path, Diagnostics& diag,
-                const SourceLocation& where = {});
+bool exportMat5(const std::vector<MatVariable>& variables, const std::string& path,
+                Diagnostics& diag, const SourceLocation& where = {});
 
 // One export of a system or a matrix of a systems file: the one path that the CONVERT TO
 // MATLAB FORMAT dataset, `maxq-cli export` and the GUI's Export to Matlab all call.
@@ -82,12 +82,12 @@ struct MatlabExportSpec {
   enum class Item { System, Matrix };
   enum class Format { MFile, Ascii, Mat5 };
   Item item = Item::System;
-  std::string name;       // the system title or the matrix name in the systems file
+  std::string name;  // the system title or the matrix name in the systems file
   Format format = Format::MFile;
-  std::string path;       // the output (see above); resolved by the caller's path policy
+  std::string path;          // the output (see above); resolved by the caller's path policy
   SourceLocation nameWhere;  // where the item is named: "not found" goes here (else: at `path`)
   SourceLocation pathWhere;  // where the file is named: bad m-file names and MAT names go here
-  std::string source;     // the systems file's name, written into the m-file's header comment
+  std::string source;        // the systems file's name, written into the m-file's header comment
 };
 // "m-file", "ascii", "mat5".
 const char* formatName(MatlabExportSpec::Format format);

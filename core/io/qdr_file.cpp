@@ -41,7 +41,6 @@ std::string oneLine(const std::string& s) {
   return trimCopy(out);
 }
 
-
 std::vector<std::string> tokens(const std::string& s) {
   std::vector<std::string> out;
   std::istringstream is(s);
@@ -74,7 +73,8 @@ void writeNames(std::string& out, const char* what, const std::vector<std::strin
   out += std::string(what) + " = " + std::to_string(list.size()) + "\n";
   for (size_t k = 0; k < list.size(); ++k) {
     std::string idx = std::to_string(k + 1);
-    out += std::string(idx.size() < 5 ? 5 - idx.size() : 0, ' ') + idx + "  " + oneLine(list[k]) + "\n";
+    out += std::string(idx.size() < 5 ? 5 - idx.size() : 0, ' ') + idx + "  " + oneLine(list[k]) +
+           "\n";
   }
 }
 
@@ -115,8 +115,9 @@ class QdrParser {
         auto& seen = kw == kSystemKeyword ? systems : matrices;
         auto it = seen.find(key);
         if (it != seen.end()) {
-          error(titleIndex, std::string("duplicate ") + (kw == kSystemKeyword ? "system title '" : "matrix name '") +
-                                key + "': already defined at line " + std::to_string(it->second) +
+          error(titleIndex, std::string("duplicate ") +
+                                (kw == kSystemKeyword ? "system title '" : "matrix name '") + key +
+                                "': already defined at line " + std::to_string(it->second) +
                                 "; this entry is ignored");
           continue;
         }
@@ -127,7 +128,9 @@ class QdrParser {
           entries.emplace_back(std::move(mat));
         continue;
       }
-      error(m_i, "expected an entry header 'STATE-SPACE SYSTEM ......' or 'MATRIX ......', found '" + t + "'");
+      error(m_i,
+            "expected an entry header 'STATE-SPACE SYSTEM ......' or 'MATRIX ......', found '" + t +
+                "'");
       ++m_i;
       skipToSeparator();
     }
@@ -160,7 +163,8 @@ class QdrParser {
       }
       ++m_i;
     }
-    m_diag.error({m_file, static_cast<int>(m_lines.size())}, "unexpected end of file: expected " + expected);
+    m_diag.error({m_file, static_cast<int>(m_lines.size())},
+                 "unexpected end of file: expected " + expected);
     return false;
   }
 
@@ -203,8 +207,8 @@ class QdrParser {
       out.push_back(v);
     }
     if (out.size() != count) {
-      error(m_i, "expected " + std::to_string(count) + " integers after '" + prefix + " =', found " +
-                     std::to_string(out.size()));
+      error(m_i, "expected " + std::to_string(count) + " integers after '" + prefix +
+                     " =', found " + std::to_string(out.size()));
       return false;
     }
     ++m_i;
@@ -253,8 +257,8 @@ class QdrParser {
         if (r.ec != std::errc() || r.ptr != c || !std::isfinite(v)) {
           if (!parseQdrNumber(std::string(t0, c), v)) {
             if (firstToken)
-              error(m_i, what + ": expected " + std::to_string(total) + " values, found " + std::to_string(got) +
-                             " before '" + trimCopy(line) + "'");
+              error(m_i, what + ": expected " + std::to_string(total) + " values, found " +
+                             std::to_string(got) + " before '" + trimCopy(line) + "'");
             else
               error(m_i, what + ": expected a number, found '" + std::string(t0, c) + "'");
             return false;
@@ -281,10 +285,10 @@ class QdrParser {
     size_t eq = t.find('=');
     std::string head = eq == std::string::npos ? t : trimCopy(t.substr(0, eq));
     auto ht = tokens(head);
-    if (eq == std::string::npos || ht.size() != 3 || !equalsIgnoreCase(ht[0], "Matrix") || ht[1] != name ||
-        !equalsIgnoreCase(ht[2], "Size")) {
-      error(m_i, "expected '" + prefix + "   Size = " + std::to_string(rows) + " X " + std::to_string(cols) +
-                     "', found '" + t + "'");
+    if (eq == std::string::npos || ht.size() != 3 || !equalsIgnoreCase(ht[0], "Matrix") ||
+        ht[1] != name || !equalsIgnoreCase(ht[2], "Size")) {
+      error(m_i, "expected '" + prefix + "   Size = " + std::to_string(rows) + " X " +
+                     std::to_string(cols) + "', found '" + t + "'");
       return false;
     }
     std::string rest = t.substr(eq + 1);
@@ -297,8 +301,9 @@ class QdrParser {
       std::from_chars(tok[1].data(), tok[1].data() + tok[1].size(), c);
     }
     if (r != rows || c != cols) {
-      error(m_i, "matrix " + std::string(name) + " has size '" + trimCopy(t.substr(eq + 1)) + "', expected " +
-                     std::to_string(rows) + " X " + std::to_string(cols) + " (from 'Number of Inputs, Outputs, States')");
+      error(m_i, "matrix " + std::string(name) + " has size '" + trimCopy(t.substr(eq + 1)) +
+                     "', expected " + std::to_string(rows) + " X " + std::to_string(cols) +
+                     " (from 'Number of Inputs, Outputs, States')");
       return false;
     }
     ++m_i;
@@ -309,8 +314,8 @@ class QdrParser {
     std::vector<long> n;
     if (!countsLine(std::string("Definitions of ") + what, 1, n)) return false;
     if (n[0] != count) {
-      error(m_i - 1, std::string("expected ") + std::to_string(count) + " definitions of " + what + ", found " +
-                         std::to_string(n[0]));
+      error(m_i - 1, std::string("expected ") + std::to_string(count) + " definitions of " + what +
+                         ", found " + std::to_string(n[0]));
       return false;
     }
     std::vector<std::string> texts;
@@ -323,7 +328,8 @@ class QdrParser {
   bool indexedLines(long count, const std::string& what, std::vector<std::string>& out) {
     for (long k = 1; k <= count; ++k) {
       if (m_i >= m_lines.size()) {
-        error(m_lines.size() - 1, "unexpected end of file: expected " + what + " " + std::to_string(k));
+        error(m_lines.size() - 1,
+              "unexpected end of file: expected " + what + " " + std::to_string(k));
         return false;
       }
       std::string t = trimCopy(m_lines[m_i]);
@@ -359,10 +365,11 @@ class QdrParser {
     if (!countsLine("Number of Inputs, Outputs, States", 3, n)) return false;
     const long ni = n[0], no = n[1], ns = n[2];
     if (ns > limits::kMaxStates || ni > limits::kMaxSignals || no > limits::kMaxSignals) {
-      error(m_i - 1, "system '" + s.title + "' has " + std::to_string(ni) + " inputs, " + std::to_string(no) +
-                         " outputs and " + std::to_string(ns) + " states; the limits are " +
-                         std::to_string(limits::kMaxSignals) + " inputs, " + std::to_string(limits::kMaxSignals) +
-                         " outputs and " + std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
+      error(m_i - 1, "system '" + s.title + "' has " + std::to_string(ni) + " inputs, " +
+                         std::to_string(no) + " outputs and " + std::to_string(ns) +
+                         " states; the limits are " + std::to_string(limits::kMaxSignals) +
+                         " inputs, " + std::to_string(limits::kMaxSignals) + " outputs and " +
+                         std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
       return false;
     }
     if (!matrixBlock("A", ns, ns, s.A) || !matrixBlock("B", ns, ni, s.B) ||
@@ -393,7 +400,8 @@ class QdrParser {
       std::vector<long> c;
       if (!countsLine("Row Names", 1, c)) return false;
       if (c[0] != n[0]) {
-        error(m_i - 1, "expected " + std::to_string(n[0]) + " row names, found " + std::to_string(c[0]));
+        error(m_i - 1,
+              "expected " + std::to_string(n[0]) + " row names, found " + std::to_string(c[0]));
         return false;
       }
       if (!indexedLines(c[0], "row name", m.rowNames)) return false;
@@ -403,7 +411,8 @@ class QdrParser {
       std::vector<long> c;
       if (!countsLine("Column Names", 1, c)) return false;
       if (c[0] != n[1]) {
-        error(m_i - 1, "expected " + std::to_string(n[1]) + " column names, found " + std::to_string(c[0]));
+        error(m_i - 1,
+              "expected " + std::to_string(n[1]) + " column names, found " + std::to_string(c[0]));
         return false;
       }
       if (!indexedLines(c[0], "column name", m.colNames)) return false;
@@ -477,7 +486,8 @@ Signal parseSignalDefinition(const std::string& text) {
   return s;
 }
 
-QdrFile QdrFile::parseText(const std::string& text, const std::string& fileName, Diagnostics& diag) {
+QdrFile QdrFile::parseText(const std::string& text, const std::string& fileName,
+                           Diagnostics& diag) {
   QdrFile f;
   QdrParser(text, fileName, diag).run(f.m_entries);
   return f;
@@ -503,7 +513,8 @@ std::string QdrFile::toText() const {
       out += oneLine(s->title) + "\n";
       out += "Number of Inputs, Outputs, States = " + std::to_string(s->ninputs()) + " " +
              std::to_string(s->noutputs()) + " " + std::to_string(s->nstates()) + "\n";
-      const std::pair<const char*, const Eigen::MatrixXd*> ms[] = {{"A", &s->A}, {"B", &s->B}, {"C", &s->C}, {"D", &s->D}};
+      const std::pair<const char*, const Eigen::MatrixXd*> ms[] = {
+          {"A", &s->A}, {"B", &s->B}, {"C", &s->C}, {"D", &s->D}};
       for (const auto& [name, m] : ms) {
         out += std::string("Matrix ") + name + "   Size = " + std::to_string(m->rows()) + " X " +
                std::to_string(m->cols()) + "\n";
@@ -517,7 +528,8 @@ std::string QdrFile::toText() const {
       out += std::string(kMatrixKeyword) + " ......\n";
       out += oneLine(m.name) + "\n";
       if (!oneLine(m.description).empty()) out += "! " + oneLine(m.description) + "\n";
-      out += "Size = " + std::to_string(m.value.rows()) + " X " + std::to_string(m.value.cols()) + "\n";
+      out += "Size = " + std::to_string(m.value.rows()) + " X " + std::to_string(m.value.cols()) +
+             "\n";
       writeMatrixRows(out, m.value);
       if (!m.rowNames.empty()) writeNames(out, "Row Names", m.rowNames);
       if (!m.colNames.empty()) writeNames(out, "Column Names", m.colNames);
@@ -531,14 +543,17 @@ bool QdrFile::save(const std::string& path, Diagnostics& diag) const {
   for (const auto& e : m_entries) {
     if (const auto* s = std::get_if<StateSpace>(&e)) {
       if (!s->consistent()) {
-        diag.error({path, 0}, "system '" + s->title + "' has inconsistent matrix or signal sizes; nothing was written");
+        diag.error({path, 0}, "system '" + s->title +
+                                  "' has inconsistent matrix or signal sizes; nothing was written");
         return false;
       }
     } else {
       const auto& m = std::get<NamedMatrix>(e);
       if ((!m.rowNames.empty() && static_cast<long>(m.rowNames.size()) != m.value.rows()) ||
           (!m.colNames.empty() && static_cast<long>(m.colNames.size()) != m.value.cols())) {
-        diag.error({path, 0}, "matrix '" + m.name + "' has a wrong number of row or column names; nothing was written");
+        diag.error({path, 0},
+                   "matrix '" + m.name +
+                       "' has a wrong number of row or column names; nothing was written");
         return false;
       }
     }
@@ -622,7 +637,8 @@ void setWriteFaultHookForTesting(WriteFaultHook hook) { faultHook() = std::move(
 namespace {
 // "XXXXXX" as mkstemp fills it: 6 letters or digits.
 bool isMkstempSuffix(const std::string& s) {
-  return s.size() == 6 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) != 0; });
+  return s.size() == 6 &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) != 0; });
 }
 }  // namespace
 
@@ -642,15 +658,20 @@ int removeStaleTemporaryFiles(const std::string& path, double maxAgeSeconds) {
     long pid = 0;  // 0: the older pattern without a pid
     if (!isMkstempSuffix(rest)) {
       const auto dash = rest.find('-');
-      if (dash == std::string::npos || dash == 0 || dash > 9 || !isMkstempSuffix(rest.substr(dash + 1))) continue;
+      if (dash == std::string::npos || dash == 0 || dash > 9 ||
+          !isMkstempSuffix(rest.substr(dash + 1)))
+        continue;
       const std::string digits = rest.substr(0, dash);
-      if (!std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) continue;
+      if (!std::all_of(digits.begin(), digits.end(),
+                       [](unsigned char c) { return std::isdigit(c) != 0; }))
+        continue;
       pid = std::stol(digits);  // at most 9 digits: in range
       if (pid <= 0) continue;
     }
     struct stat st {};
     const std::string full = it->path().string();
-    if (::lstat(full.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != ::geteuid()) continue;
+    if (::lstat(full.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != ::geteuid())
+      continue;
     const double age = std::difftime(std::time(nullptr), st.st_mtime);
     const bool writerGone = pid > 0 && pid != static_cast<long>(::getpid()) &&
                             ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
@@ -668,13 +689,14 @@ bool writeFileAtomically(const std::string& path, const std::string& text, Diagn
   if (dir.empty()) dir = ".";
   removeStaleTemporaryFiles(path);
   std::string tmpl =
-      (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-XXXXXX")).string();
+      (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-XXXXXX"))
+          .string();
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
 
   auto fail = [&](const char* step, int err) {
-    diag.error({path, 0}, std::string("cannot write the file (") + step + " failed: " + std::strerror(err) +
-                              "); any existing file was left unchanged");
+    diag.error({path, 0}, std::string("cannot write the file (") + step + " failed: " +
+                              std::strerror(err) + "); any existing file was left unchanged");
     return false;
   };
 
@@ -716,7 +738,8 @@ bool writeFileAtomically(const std::string& path, const std::string& text, Diagn
   }
   fd = -1;
   if (injected("rename")) return abort("renaming the temporary file over the target", EACCES);
-  if (::rename(tmpPath.c_str(), path.c_str()) != 0) return abort("renaming the temporary file over the target", errno);
+  if (::rename(tmpPath.c_str(), path.c_str()) != 0)
+    return abort("renaming the temporary file over the target", errno);
   if (!durable) return true;
   // Make the rename durable (best effort).
   int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);

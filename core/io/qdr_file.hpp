@@ -36,8 +36,8 @@
 namespace maxq {
 
 struct NamedMatrix {
-  std::string name;                   // e.g. "ThVC"; unique among the file's matrices
-  std::string description;            // free text (one line)
+  std::string name;         // e.g. "ThVC"; unique among the file's matrices
+  std::string description;  // free text (one line)
   Eigen::MatrixXd value;
   std::vector<std::string> rowNames;  // optional, empty or one per row
   std::vector<std::string> colNames;  // optional, empty or one per column

@@ -20,9 +20,15 @@ Eigen::VectorXd balanceDiagonal(Eigen::MatrixXd& A) {
       const double s = c + r;
       double f = 1.0;
       double g = r / radix;
-      while (c < g && f < 1e150) { f *= radix; c *= radix2; }
+      while (c < g && f < 1e150) {
+        f *= radix;
+        c *= radix2;
+      }
       g = r * radix;
-      while (c >= g && f > 1e-150) { f /= radix; c /= radix2; }
+      while (c >= g && f > 1e-150) {
+        f /= radix;
+        c /= radix2;
+      }
       if ((c + r) / f < 0.95 * s) {
         changed = true;
         A.row(i) /= f;
@@ -59,8 +65,9 @@ bool finiteBounded(const Eigen::MatrixXd& X, double bound) {
 // Solves T11 X - X T22 = -T12 with T11 = T(s0:k, s0:k), T22 = T(k:n, k:n), T12 = T(s0:k, k:n),
 // column block by column block of the quasi-triangular T22 (blocks `tail`). Returns false as soon
 // as a column block is non-finite or exceeds `bound`.
-bool quasiTriangularSylvester(const Eigen::MatrixXd& T, int s0, int k, const std::vector<DiagonalBlock>& tail,
-                              double bound, Eigen::MatrixXd& X) {
+bool quasiTriangularSylvester(const Eigen::MatrixXd& T, int s0, int k,
+                              const std::vector<DiagonalBlock>& tail, double bound,
+                              Eigen::MatrixXd& X) {
   const int n = static_cast<int>(T.rows());
   const int k1 = k - s0, k2 = n - k;
   X.setZero(k1, k2);
@@ -81,8 +88,7 @@ bool quasiTriangularSylvester(const Eigen::MatrixXd& T, int s0, int k, const std
       Eigen::MatrixXd M = Eigen::MatrixXd::Zero(2 * k1, 2 * k1);
       for (int c = 0; c < 2; ++c) {
         M.block(c * k1, c * k1, k1, k1) = T11;
-        for (int r = 0; r < 2; ++r)
-          M.block(c * k1, r * k1, k1, k1).diagonal().array() -= S(r, c);
+        for (int r = 0; r < 2; ++r) M.block(c * k1, r * k1, k1, k1).diagonal().array() -= S(r, c);
       }
       Eigen::VectorXd rhs(2 * k1);
       rhs << R.col(0), R.col(1);
@@ -101,8 +107,9 @@ bool quasiTriangularSylvester(const Eigen::MatrixXd& T, int s0, int k, const std
 
 BlockDiagonalForm blockDiagonalize(const Eigen::MatrixXd& Ain, double couplingBound) {
   const int n = static_cast<int>(Ain.rows());
-  if (Ain.cols() != n) throw MaxqError("blockDiagonalize: the matrix is " + std::to_string(Ain.rows()) + " x " +
-                                       std::to_string(Ain.cols()) + ", not square");
+  if (Ain.cols() != n)
+    throw MaxqError("blockDiagonalize: the matrix is " + std::to_string(Ain.rows()) + " x " +
+                    std::to_string(Ain.cols()) + ", not square");
   if (!Ain.allFinite()) throw MaxqError("blockDiagonalize: the matrix has non-finite entries");
   BlockDiagonalForm f;
   if (n == 0) return f;
@@ -125,7 +132,8 @@ BlockDiagonalForm blockDiagonalize(const Eigen::MatrixXd& Ain, double couplingBo
     bool split = false;
     for (; last + 1 < sb.size(); ++last) {
       const int k = sb[last + 1].start;
-      const std::vector<DiagonalBlock> tail(sb.begin() + static_cast<std::ptrdiff_t>(last + 1), sb.end());
+      const std::vector<DiagonalBlock> tail(sb.begin() + static_cast<std::ptrdiff_t>(last + 1),
+                                            sb.end());
       if (quasiTriangularSylvester(T, s0, k, tail, couplingBound, X)) {
         // V <- V S, V^-1 <- S^-1 V^-1 with S = [I X; 0 I] on rows/cols s0..n.
         f.V.rightCols(n - k).noalias() += f.V.middleCols(s0, k - s0) * X;
@@ -140,7 +148,8 @@ BlockDiagonalForm blockDiagonalize(const Eigen::MatrixXd& Ain, double couplingBo
     first = last + 1;
   }
   f.T = Eigen::MatrixXd::Zero(n, n);
-  for (const auto& b : f.blocks) f.T.block(b.start, b.start, b.size, b.size) = T.block(b.start, b.start, b.size, b.size);
+  for (const auto& b : f.blocks)
+    f.T.block(b.start, b.start, b.size, b.size) = T.block(b.start, b.start, b.size, b.size);
   return f;
 }
 

@@ -31,8 +31,8 @@ struct DiagonalBlock {
 };
 
 struct BlockDiagonalForm {
-  Eigen::MatrixXd V, Vinv;           // n x n
-  Eigen::MatrixXd T;                 // n x n, zero outside the diagonal blocks
+  Eigen::MatrixXd V, Vinv;            // n x n
+  Eigen::MatrixXd T;                  // n x n, zero outside the diagonal blocks
   std::vector<DiagonalBlock> blocks;  // in order, covering 0..n-1
 };
 

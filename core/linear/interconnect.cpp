@@ -37,8 +37,16 @@ double balancedRcond(Eigen::MatrixXd M) {
       if (c == 0.0 || r == 0.0) continue;
       double f = 1.0;
       const double total = c + r;
-      while (c < r / 2) { c *= 2; r /= 2; f *= 2; }
-      while (c >= r * 2) { c /= 2; r *= 2; f /= 2; }
+      while (c < r / 2) {
+        c *= 2;
+        r /= 2;
+        f *= 2;
+      }
+      while (c >= r * 2) {
+        c /= 2;
+        r *= 2;
+        f /= 2;
+      }
       if (f != 1.0 && (c + r) < 0.95 * total) {
         M.row(i) /= f;
         M.col(i) *= f;
@@ -49,11 +57,9 @@ double balancedRcond(Eigen::MatrixXd M) {
   return Eigen::PartialPivLU<Eigen::MatrixXd>(M).rcond();
 }
 
-
 std::string plural(long n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
-
 
 bool allDigits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -80,13 +86,15 @@ std::string candidates(const std::vector<Signal>& list, const std::string& want)
   const std::string lw = lowerCopy(want);
   for (const auto& s : list) {
     const std::string ls = lowerCopy(s.name);
-    if (!lw.empty() && (ls == lw || ls.find(lw) != std::string::npos || lw.find(ls) != std::string::npos))
+    if (!lw.empty() &&
+        (ls == lw || ls.find(lw) != std::string::npos || lw.find(ls) != std::string::npos))
       close.push_back(s.name);
   }
   std::ostringstream os;
   if (!close.empty()) {
     os << "did you mean ";
-    for (size_t i = 0; i < close.size() && i < 10; ++i) os << (i ? ", " : "") << quotedName(close[i]);
+    for (size_t i = 0; i < close.size() && i < 10; ++i)
+      os << (i ? ", " : "") << quotedName(close[i]);
     os << "?";
     return os.str();
   }
@@ -101,9 +109,12 @@ std::string candidates(const std::vector<Signal>& list, const std::string& want)
 
 int Interconnection::addBlock(StateSpace system, std::string name, SourceLocation where) {
   name = trimCopy(name);
-  if (name.empty()) throw MaxqError("addBlock: a block needs a name (system '" + system.title + "')", where);
+  if (name.empty())
+    throw MaxqError("addBlock: a block needs a name (system '" + system.title + "')", where);
   if (name.find('.') != std::string::npos)
-    throw MaxqError("addBlock: block name " + quotedName(name) + " must not contain '.' (it separates block and signal in 'block.signal')", where);
+    throw MaxqError("addBlock: block name " + quotedName(name) +
+                        " must not contain '.' (it separates block and signal in 'block.signal')",
+                    where);
   if (int k = blockIndex(name); k >= 0)
     throw MaxqError("addBlock: block name " + quotedName(name) + " is already used by block " +
                         std::to_string(k + 1) + " (system '" + m_blocks[k].system.title + "')",
@@ -157,8 +168,8 @@ void Interconnection::checkPort(const char* op, int block, int index, bool outpu
   const int count = output ? g.noutputs() : g.ninputs();
   if (index < 0 || index >= count) {
     std::ostringstream os;
-    os << op << ": " << quotedName(m_blocks[block].name) << (output ? " output " : " input ") << index + 1
-       << " does not exist: " << quotedName(m_blocks[block].name) << " has "
+    os << op << ": " << quotedName(m_blocks[block].name) << (output ? " output " : " input ")
+       << index + 1 << " does not exist: " << quotedName(m_blocks[block].name) << " has "
        << plural(count, output ? "output" : "input");
     if (!context.empty()) os << " (" << context << ")";
     throw MaxqError(os.str(), where);
@@ -194,9 +205,9 @@ void Interconnection::connect(int fromBlock, int fromOutput, int toBlock, int to
   const StateSpace& gf = m_blocks[fromBlock].system;
   const StateSpace& gt = m_blocks[toBlock].system;
   std::ostringstream ctx;
-  ctx << "connecting " << quotedName(m_blocks[fromBlock].name) << " output " << fromOutput + 1 << " of "
-      << gf.noutputs() << " to " << quotedName(m_blocks[toBlock].name) << " input " << toInput + 1 << " of "
-      << gt.ninputs();
+  ctx << "connecting " << quotedName(m_blocks[fromBlock].name) << " output " << fromOutput + 1
+      << " of " << gf.noutputs() << " to " << quotedName(m_blocks[toBlock].name) << " input "
+      << toInput + 1 << " of " << gt.ninputs();
   checkPort("connect", fromBlock, fromOutput, true, ctx.str(), where);
   checkPort("connect", toBlock, toInput, false, ctx.str(), where);
   m_G.push_back({m_blocks[toBlock].inputOffset + toInput,
@@ -216,8 +227,8 @@ std::string vectorSizes(const char* op, const std::string& fromText, size_t nFro
   std::ostringstream os;
   os << op << ": the matrix is " << M.rows() << "x" << M.cols() << " but the link goes from "
      << plural(static_cast<long>(nFrom), "signal") << " of " << fromText << " to "
-     << plural(static_cast<long>(nTo), "signal") << " of " << toText << " (it needs " << nTo
-     << "x" << nFrom << ")";
+     << plural(static_cast<long>(nTo), "signal") << " of " << toText << " (it needs " << nTo << "x"
+     << nFrom << ")";
   return os.str();
 }
 }  // namespace
@@ -227,11 +238,13 @@ void Interconnection::connectMatrix(int fromBlock, std::vector<int> fromOutputs,
                                     SourceLocation where) {
   checkBlock("connectMatrix", "source", fromBlock, where);
   checkBlock("connectMatrix", "destination", toBlock, where);
-  const std::string fromName = quotedName(m_blocks[fromBlock].name), toName = quotedName(m_blocks[toBlock].name);
-  if (M.rows() != static_cast<long>(toInputs.size()) || M.cols() != static_cast<long>(fromOutputs.size()))
-    throw MaxqError(vectorSizes("connectMatrix", fromName, fromOutputs.size(), toName,
-                                toInputs.size(), M),
-                    where);
+  const std::string fromName = quotedName(m_blocks[fromBlock].name),
+                    toName = quotedName(m_blocks[toBlock].name);
+  if (M.rows() != static_cast<long>(toInputs.size()) ||
+      M.cols() != static_cast<long>(fromOutputs.size()))
+    throw MaxqError(
+        vectorSizes("connectMatrix", fromName, fromOutputs.size(), toName, toInputs.size(), M),
+        where);
   const std::string ctx = "linking " + plural(static_cast<long>(fromOutputs.size()), "output") +
                           " of " + fromName + " (" +
                           plural(m_blocks[fromBlock].system.noutputs(), "output") + ") to " +
@@ -272,14 +285,15 @@ void Interconnection::feedInputMatrix(std::vector<int> systemInputs, int toBlock
                                       SourceLocation where) {
   checkBlock("feedInputMatrix", "destination", toBlock, where);
   const std::string toName = quotedName(m_blocks[toBlock].name);
-  if (M.rows() != static_cast<long>(toInputs.size()) || M.cols() != static_cast<long>(systemInputs.size()))
-    throw MaxqError(vectorSizes("feedInputMatrix", "the system inputs", systemInputs.size(),
-                                toName, toInputs.size(), M),
+  if (M.rows() != static_cast<long>(toInputs.size()) ||
+      M.cols() != static_cast<long>(systemInputs.size()))
+    throw MaxqError(vectorSizes("feedInputMatrix", "the system inputs", systemInputs.size(), toName,
+                                toInputs.size(), M),
                     where);
-  const std::string ctx = "linking " + plural(static_cast<long>(systemInputs.size()), "system input") +
-                          " (of " + std::to_string(numInputs()) + ") to " +
-                          plural(static_cast<long>(toInputs.size()), "input") + " of " + toName +
-                          " (" + plural(m_blocks[toBlock].system.ninputs(), "input") + ")";
+  const std::string ctx =
+      "linking " + plural(static_cast<long>(systemInputs.size()), "system input") + " (of " +
+      std::to_string(numInputs()) + ") to " + plural(static_cast<long>(toInputs.size()), "input") +
+      " of " + toName + " (" + plural(m_blocks[toBlock].system.ninputs(), "input") + ")";
   for (int k : systemInputs) checkSystemInput("feedInputMatrix", k, ctx, where);
   for (int i : toInputs) checkPort("feedInputMatrix", toBlock, i, false, ctx, where);
   for (size_t i = 0; i < toInputs.size(); ++i)
@@ -300,14 +314,17 @@ int Interconnection::addOutput(Signal s) {
 int Interconnection::addOutput(Signal s, int fromBlock, int fromOutput, double gain,
                                SourceLocation where) {
   checkBlock("addOutput", "source", fromBlock, where);
-  checkPort("addOutput", fromBlock, fromOutput, true, "defining system output " + std::to_string(numOutputs() + 1), where);
+  checkPort("addOutput", fromBlock, fromOutput, true,
+            "defining system output " + std::to_string(numOutputs() + 1), where);
   const int k = addOutput(std::move(s));
   feedOutput(k, fromBlock, fromOutput, gain, where);
   return k;
 }
 
-int Interconnection::addOutputFromInput(Signal s, int systemInput, double gain, SourceLocation where) {
-  checkSystemInput("addOutputFromInput", systemInput, "defining system output " + std::to_string(numOutputs() + 1), where);
+int Interconnection::addOutputFromInput(Signal s, int systemInput, double gain,
+                                        SourceLocation where) {
+  checkSystemInput("addOutputFromInput", systemInput,
+                   "defining system output " + std::to_string(numOutputs() + 1), where);
   const int k = addOutput(std::move(s));
   feedOutputFromInput(k, systemInput, gain, where);
   return k;
@@ -317,8 +334,8 @@ void Interconnection::feedOutput(int systemOutput, int fromBlock, int fromOutput
                                  SourceLocation where) {
   checkBlock("feedOutput", "source", fromBlock, where);
   std::ostringstream ctx;
-  ctx << "feeding " << quotedName(m_blocks[fromBlock].name) << " output " << fromOutput + 1 << " of "
-      << m_blocks[fromBlock].system.noutputs() << " to system output " << systemOutput + 1
+  ctx << "feeding " << quotedName(m_blocks[fromBlock].name) << " output " << fromOutput + 1
+      << " of " << m_blocks[fromBlock].system.noutputs() << " to system output " << systemOutput + 1
       << " of " << numOutputs();
   checkPort("feedOutput", fromBlock, fromOutput, true, ctx.str(), where);
   checkSystemOutput("feedOutput", systemOutput, ctx.str(), where);
@@ -330,7 +347,8 @@ void Interconnection::feedOutputMatrix(std::vector<int> systemOutputs, int fromB
                                        SourceLocation where) {
   checkBlock("feedOutputMatrix", "source", fromBlock, where);
   const std::string fromName = quotedName(m_blocks[fromBlock].name);
-  if (M.rows() != static_cast<long>(systemOutputs.size()) || M.cols() != static_cast<long>(fromOutputs.size()))
+  if (M.rows() != static_cast<long>(systemOutputs.size()) ||
+      M.cols() != static_cast<long>(fromOutputs.size()))
     throw MaxqError(vectorSizes("feedOutputMatrix", fromName, fromOutputs.size(),
                                 "the system outputs", systemOutputs.size(), M),
                     where);
@@ -363,13 +381,16 @@ Interconnection::Port Interconnection::findPort(const std::string& refIn, bool o
   const char* kind = output ? "output" : "input";
   const size_t dot = ref.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 >= ref.size())
-    throw MaxqError("signal reference " + quotedName(ref) + " must be 'block.name' or 'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')", where);
+    throw MaxqError("signal reference " + quotedName(ref) +
+                        " must be 'block.name' or 'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')",
+                    where);
   const std::string blockName = trimCopy(ref.substr(0, dot));
   const std::string sig = trimCopy(ref.substr(dot + 1));
   const int b = blockIndex(blockName);
   if (b < 0) {
     std::ostringstream os;
-    os << "unknown block " << quotedName(blockName) << " in " << quotedName(ref) << "; the blocks are: ";
+    os << "unknown block " << quotedName(blockName) << " in " << quotedName(ref)
+       << "; the blocks are: ";
     for (int i = 0; i < numBlocks(); ++i) os << (i ? ", " : "") << quotedName(m_blocks[i].name);
     if (numBlocks() == 0) os << "(none)";
     throw MaxqError(os.str(), where);
@@ -381,8 +402,9 @@ Interconnection::Port Interconnection::findPort(const std::string& refIn, bool o
     if (!parseInteger(sig, 0LL, LLONG_MAX, k)) k = LLONG_MAX;  // beyond any size: reported below
     if (k < 1 || k > static_cast<long>(list.size())) {
       std::ostringstream os;
-      os << quotedName(blockName) << " " << kind << " " << sig << " does not exist: " << quotedName(blockName)
-         << " has " << plural(static_cast<long>(list.size()), kind) << " (in " << quotedName(ref) << ")";
+      os << quotedName(blockName) << " " << kind << " " << sig
+         << " does not exist: " << quotedName(blockName) << " has "
+         << plural(static_cast<long>(list.size()), kind) << " (in " << quotedName(ref) << ")";
       throw MaxqError(os.str(), where);
     }
     return {b, static_cast<int>(k - 1)};  // 1 <= k <= list.size()
@@ -395,24 +417,27 @@ Interconnection::Port Interconnection::findPort(const std::string& refIn, bool o
   return {b, k};
 }
 
-Interconnection::Port Interconnection::findOutput(const std::string& ref, const SourceLocation& where) const {
+Interconnection::Port Interconnection::findOutput(const std::string& ref,
+                                                  const SourceLocation& where) const {
   return findPort(ref, true, where);
 }
-Interconnection::Port Interconnection::findInput(const std::string& ref, const SourceLocation& where) const {
+Interconnection::Port Interconnection::findInput(const std::string& ref,
+                                                 const SourceLocation& where) const {
   return findPort(ref, false, where);
 }
 
 StateSpace Interconnection::build(std::string title, Diagnostics* notes,
-                                   SourceLocation where) const {
+                                  SourceLocation where) const {
   using Eigen::MatrixXd;
   const int nx = m_nx, nu = m_nu, ny = m_ny, m = numInputs(), p = numOutputs();
   // The limits of docs/limits.md: the dense matrices below are (nx + nu + ny)^2 at most.
   if (nx > limits::kMaxStates || nu > limits::kMaxBlockSignals || ny > limits::kMaxBlockSignals ||
       m > limits::kMaxSignals || p > limits::kMaxSignals)
-    throw MaxqError("system '" + title + "' would have " + std::to_string(nx) + " states, " + std::to_string(nu) +
-                        " block inputs and " + std::to_string(ny) + " block outputs; the limits are " +
-                        std::to_string(limits::kMaxStates) + " states and " +
-                        std::to_string(limits::kMaxBlockSignals) + " block inputs and outputs (docs/limits.md)",
+    throw MaxqError("system '" + title + "' would have " + std::to_string(nx) + " states, " +
+                        std::to_string(nu) + " block inputs and " + std::to_string(ny) +
+                        " block outputs; the limits are " + std::to_string(limits::kMaxStates) +
+                        " states and " + std::to_string(limits::kMaxBlockSignals) +
+                        " block inputs and outputs (docs/limits.md)",
                     where);
   MatrixXd Ab = MatrixXd::Zero(nx, nx), Bb = MatrixXd::Zero(nx, nu), Cb = MatrixXd::Zero(ny, nx),
            Db = MatrixXd::Zero(ny, nu);
@@ -485,15 +510,16 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
         if (index[v] < 0) visit(v);
       std::ostringstream os;
       os << "interconnection " << quotedName(title)
-         << ": algebraic loop is singular (I - D*G is not invertible, rcond=" << std::setprecision(3)
-         << rc << "); the loop passes through ";
+         << ": algebraic loop is singular (I - D*G is not invertible, rcond="
+         << std::setprecision(3) << rc << "); the loop passes through ";
       bool first = true;
       for (const auto& b : m_blocks) {
         std::vector<int> outs;
         for (int i = 0; i < b.system.noutputs(); ++i)
           if (inLoop[b.outputOffset + i]) outs.push_back(i);
         if (outs.empty()) continue;
-        os << (first ? "" : ", ") << "block " << quotedName(b.name) << " (outputs " << rangesText(outs) << ")";
+        os << (first ? "" : ", ") << "block " << quotedName(b.name) << " (outputs "
+           << rangesText(outs) << ")";
         first = false;
       }
       if (first) os << "the direct feedthrough of the blocks";
@@ -538,15 +564,15 @@ StateSpace Interconnection::build(std::string title, Diagnostics* notes,
                                  (open.size() == 1 ? "input " : "inputs ") + rangesText(open) +
                                  " of " + std::to_string(b.system.ninputs()) +
                                  (open.size() == 1 ? " is not connected and stays zero"
-                                                  : " are not connected and stay zero"));
+                                                   : " are not connected and stay zero"));
     }
     std::vector<int> unused;
     for (int k = 0; k < m; ++k)
       if (!used[k]) unused.push_back(k);
     if (!unused.empty())
       notes->note(where, "interconnection " + quotedName(r.title) + ": system " +
-                          (unused.size() == 1 ? "input " : "inputs ") + rangesText(unused) +
-                          (unused.size() == 1 ? " drives nothing" : " drive nothing"));
+                             (unused.size() == 1 ? "input " : "inputs ") + rangesText(unused) +
+                             (unused.size() == 1 ? " drives nothing" : " drive nothing"));
   }
   r.validate();
   return r;

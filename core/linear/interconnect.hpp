@@ -97,9 +97,8 @@ class Interconnection {
   void feedOutput(int systemOutput, int fromBlock, int fromOutput, double gain = 1.0,
                   SourceLocation where = {});
   // y[systemOutputs] += M * y[fromBlock][fromOutputs]
-  void feedOutputMatrix(std::vector<int> systemOutputs, int fromBlock,
-                        std::vector<int> fromOutputs, const Eigen::MatrixXd& M,
-                        SourceLocation where = {});
+  void feedOutputMatrix(std::vector<int> systemOutputs, int fromBlock, std::vector<int> fromOutputs,
+                        const Eigen::MatrixXd& M, SourceLocation where = {});
   // y[systemOutput] += gain * r[systemInput]
   void feedOutputFromInput(int systemOutput, int systemInput, double gain = 1.0,
                            SourceLocation where = {});
@@ -112,7 +111,8 @@ class Interconnection {
   // Reduces the diagram (formulas above). Unconnected block inputs are zero; they and system
   // inputs that drive nothing are reported as notes to `notes` when given. Throws MaxqError
   // (at `where`, e.g. the dataset's title line) when the algebraic loop is singular.
-  StateSpace build(std::string title, Diagnostics* notes = nullptr, SourceLocation where = {}) const;
+  StateSpace build(std::string title, Diagnostics* notes = nullptr,
+                   SourceLocation where = {}) const;
 
  private:
   struct Block {

@@ -45,7 +45,8 @@ void StateSpace::validate() {
   fillDefaults(outputs, static_cast<int>(p), "y");
   auto badList = [&](const char* what, size_t have, long want) {
     std::ostringstream os;
-    os << "system '" << title << "': " << have << " " << what << " names for " << want << " " << what;
+    os << "system '" << title << "': " << have << " " << what << " names for " << want << " "
+       << what;
     throw MaxqError(os.str());
   };
   if (static_cast<long>(states.size()) != n) badList("state", states.size(), n);
@@ -167,8 +168,8 @@ StateSpace feedback(const StateSpace& gin, const StateSpace& hin, double sign) {
     std::ostringstream os;
     os << "feedback: " << quoted(g) << " has " << plural(g.ninputs(), "input") << " and "
        << plural(g.noutputs(), "output") << " but the feedback path " << quoted(h) << " has "
-       << plural(h.ninputs(), "input") << " and " << plural(h.noutputs(), "output")
-       << " (it needs " << g.noutputs() << " inputs and " << g.ninputs() << " outputs)";
+       << plural(h.ninputs(), "input") << " and " << plural(h.noutputs(), "output") << " (it needs "
+       << g.noutputs() << " inputs and " << g.ninputs() << " outputs)";
     throw MaxqError(os.str());
   }
   const int ng = g.nstates(), nh = h.nstates(), m = g.ninputs(), p = g.noutputs();
@@ -180,8 +181,8 @@ StateSpace feedback(const StateSpace& gin, const StateSpace& hin, double sign) {
   if (!(rc > 1e3 * std::numeric_limits<double>::epsilon())) {
     std::ostringstream os;
     os << "feedback: algebraic loop is singular (I - sign*D_g*D_h is not invertible, rcond="
-       << std::setprecision(3) << rc << ") for " << quoted(g) << " with " << quoted(h)
-       << ", sign " << sign;
+       << std::setprecision(3) << rc << ") for " << quoted(g) << " with " << quoted(h) << ", sign "
+       << sign;
     throw MaxqError(os.str());
   }
   Eigen::MatrixXd yx(p, ng + nh);  // y_g as a function of [x_g; x_h]

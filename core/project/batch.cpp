@@ -46,7 +46,8 @@ struct Runner {
 bool Runner::runStep(PlannedStep& s, double fraction, int depth) {
   if (ctx.progress && !ctx.progress(fraction, s.info.program + " : " + s.info.title)) {
     if (cancelled) *cancelled = true;
-    ctx.diag->error(s.info.where, "run cancelled before '" + s.info.program + " : " + s.info.title + "'");
+    ctx.diag->error(s.info.where,
+                    "run cancelled before '" + s.info.program + " : " + s.info.title + "'");
     return false;
   }
   ctx.logLine(s.info.program + " : " + s.info.title);
@@ -65,7 +66,8 @@ bool Runner::runStep(PlannedStep& s, double fraction, int depth) {
 bool Runner::runBatchLines(const Dataset& batch, int depth) {
   Diagnostics& diag = *ctx.diag;
   if (depth > 0) {
-    diag.error(batch.where, "batch dataset '" + batch.title + "' cannot be run from another batch dataset");
+    diag.error(batch.where,
+               "batch dataset '" + batch.title + "' cannot be run from another batch dataset");
     return false;
   }
   DatasetReader rd(batch, diag);
@@ -97,7 +99,8 @@ bool Runner::runBatchLines(const Dataset& batch, int depth) {
     }
     const std::vector<std::string> kws = keywordsForLabel(l->label);
     if (kws.empty()) {
-      diag.error(at, "unknown program '" + l->label + "' in batch line: expected one of " + knownLabels());
+      diag.error(
+          at, "unknown program '" + l->label + "' in batch line: expected one of " + knownLabels());
       ok = false;
       continue;
     }
@@ -118,12 +121,12 @@ bool Runner::runBatchLines(const Dataset& batch, int depth) {
     if (!s.dataset) {
       const Dataset* other = ctx.inp->findByTitle(l->valueText);
       if (other)
-        diag.error(at, "batch line refers to '" + l->valueText + "', which is a '" + other->keyword +
-                           "' dataset (line " + std::to_string(other->where.line) + "), not a '" + kws[0] +
-                           "' dataset for '" + l->label + "'");
+        diag.error(at, "batch line refers to '" + l->valueText + "', which is a '" +
+                           other->keyword + "' dataset (line " + std::to_string(other->where.line) +
+                           "), not a '" + kws[0] + "' dataset for '" + l->label + "'");
       else
-        diag.error(at, "batch line refers to a missing dataset: no '" + kws[0] + "' dataset titled '" +
-                           l->valueText + "' in " + batch.where.file);
+        diag.error(at, "batch line refers to a missing dataset: no '" + kws[0] +
+                           "' dataset titled '" + l->valueText + "' in " + batch.where.file);
       ok = false;
       continue;
     }
@@ -137,9 +140,11 @@ bool Runner::runBatchLines(const Dataset& batch, int depth) {
   for (size_t k = 0; k < plan.size(); ++k) {
     if (!runStep(plan[k], static_cast<double>(k) / static_cast<double>(plan.size()), depth)) {
       const size_t rest = plan.size() - k - 1;
-      diag.error(plan[k].info.where, "batch '" + batch.title + "' stopped at '" + plan[k].info.program + " : " +
-                                         plan[k].info.title + "'" +
-                                         (rest ? "; " + std::to_string(rest) + " later line(s) not run" : std::string()));
+      diag.error(
+          plan[k].info.where,
+          "batch '" + batch.title + "' stopped at '" + plan[k].info.program + " : " +
+              plan[k].info.title + "'" +
+              (rest ? "; " + std::to_string(rest) + " later line(s) not run" : std::string()));
       allOk = false;
       break;
     }
@@ -183,11 +188,13 @@ std::string defaultQdrPath(const std::string& inpPath) {
   // directory's order.
   std::string best;
   std::size_t seen = 0;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && seen < 100000; it.increment(ec), ++seen) {
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && seen < 100000;
+       it.increment(ec), ++seen) {
     const fs::path& f = it->path();
     const std::string name = f.filename().string();
-    if (equalsIgnoreCase(f.extension().string(), ".qdr") && equalsIgnoreCase(f.stem().string(), stem) &&
-        (best.empty() || name < best) && it->is_regular_file(ec))
+    if (equalsIgnoreCase(f.extension().string(), ".qdr") &&
+        equalsIgnoreCase(f.stem().string(), stem) && (best.empty() || name < best) &&
+        it->is_regular_file(ec))
       best = name;
   }
   return best.empty() ? p.string() : (p.parent_path() / best).string();
@@ -210,12 +217,14 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
   }
   result.qdrPath = options.qdrPath.empty() ? defaultQdrPath(inpPath) : options.qdrPath;
   if (sameFile(result.qdrPath, inpPath)) {
-    diag.error({result.qdrPath, 0}, "the systems file is the input file being run; nothing was run");
+    diag.error({result.qdrPath, 0},
+               "the systems file is the input file being run; nothing was run");
     return result;
   }
   QdrFile qdr = QdrFile::load(result.qdrPath, diag);
   if (diag.hasErrors()) {
-    diag.error({result.qdrPath, 0}, "the systems file has errors and is left as it is; nothing was run");
+    diag.error({result.qdrPath, 0},
+               "the systems file has errors and is left as it is; nothing was run");
     return result;
   }
   const std::string originalText = qdr.toText();
@@ -247,7 +256,8 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
       if (found.size() > 1) {
         std::string kws;
         for (const Dataset* d : found)
-          kws += (kws.empty() ? "" : ", ") + d->keyword + " (line " + std::to_string(d->where.line) + ")";
+          kws += (kws.empty() ? "" : ", ") + d->keyword + " (line " +
+                 std::to_string(d->where.line) + ")";
         diag.error({inpPath, 0}, "dataset title '" + trimCopy(title) + "' is ambiguous: " + kws);
         ok = false;
         continue;
@@ -263,7 +273,8 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
     }
     if (ok) {
       for (size_t k = 0; k < plan.size(); ++k) {
-        if (!runner.runStep(plan[k], static_cast<double>(k) / static_cast<double>(plan.size()), -1)) {
+        if (!runner.runStep(plan[k], static_cast<double>(k) / static_cast<double>(plan.size()),
+                            -1)) {
           ok = false;
           break;
         }
@@ -274,9 +285,12 @@ BatchResult runBatch(const std::string& inpPath, const BatchOptions& options) {
     const Dataset* batch = nullptr;
     if (!options.batchTitle.empty()) {
       batch = inp.find(kBatchKeyword, options.batchTitle);
-      if (!batch) diag.error({inpPath, 0}, "no BATCH MODE INSTRUCTIONS dataset titled '" + options.batchTitle + "'");
+      if (!batch)
+        diag.error({inpPath, 0},
+                   "no BATCH MODE INSTRUCTIONS dataset titled '" + options.batchTitle + "'");
     } else if (batches.empty()) {
-      diag.error({inpPath, 0}, "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run",
+      diag.error({inpPath, 0},
+                 "the input file has no BATCH MODE INSTRUCTIONS dataset; name the datasets to run",
                  "datasets");
     } else {
       batch = batches.front();

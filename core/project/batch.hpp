@@ -61,18 +61,18 @@ struct BatchOptions {
 };
 
 struct BatchStep {
-  std::string program;  // batch label ("Flight Vehicle") or the processor's program name
-  std::string title;    // dataset title
-  std::string keyword;  // dataset keyword ("" when not found)
-  SourceLocation where; // the batch line (or the dataset header for --dataset runs)
+  std::string program;   // batch label ("Flight Vehicle") or the processor's program name
+  std::string title;     // dataset title
+  std::string keyword;   // dataset keyword ("" when not found)
+  SourceLocation where;  // the batch line (or the dataset header for --dataset runs)
   bool ok = false;
 };
 
 struct BatchResult {
-  bool ok = false;         // every step succeeded and the systems file was saved
-  bool cancelled = false;  // the progress callback returned false
-  bool saved = false;      // the systems file was written
-  std::string qdrPath;     // the systems file used
+  bool ok = false;               // every step succeeded and the systems file was saved
+  bool cancelled = false;        // the progress callback returned false
+  bool saved = false;            // the systems file was written
+  std::string qdrPath;           // the systems file used
   std::vector<BatchStep> steps;  // the steps that ran, in order (the last one failed if !ok)
   Diagnostics diagnostics;       // everything reported, file:line formatted
 };
@@ -86,7 +86,6 @@ std::string defaultQdrPath(const std::string& inpPath);
 BatchResult runBatch(const std::string& inpPath, const BatchOptions& options);
 
 // ---- the batch dataset itself (also a row of the processor table) ----
-
 
 // Batch labels: "Flight Vehicle : <title>" runs the dataset of keyword FLIGHT VEHICLE INPUT DATA
 // with that title; the labels are the batchLabel column of datasetKinds()

@@ -42,8 +42,8 @@ bool exportItem(const ExportItem& it, RunContext& ctx) {
   MatlabExportSpec spec;
   spec.item = it.system ? MatlabExportSpec::Item::System : MatlabExportSpec::Item::Matrix;
   spec.name = it.name;
-  spec.format = it.format == "m-file" ? MatlabExportSpec::Format::MFile
-                : it.format == "mat5" ? MatlabExportSpec::Format::Mat5
+  spec.format = it.format == "m-file"  ? MatlabExportSpec::Format::MFile
+                : it.format == "mat5"  ? MatlabExportSpec::Format::Mat5
                 : it.format == "ascii" ? MatlabExportSpec::Format::Ascii
                                        : formatFromExtension(it.file);
   spec.source = fs::path(ctx.qdrPath).filename().string();
@@ -60,8 +60,8 @@ bool exportItem(const ExportItem& it, RunContext& ctx) {
   spec.pathWhere = it.fileWhere;
   const bool ok = exportToMatlab(*ctx.qdr, spec, *ctx.diag);
   if (ok)
-    ctx.logLine(std::string("  ") + (it.system ? "system '" : "matrix '") + it.name + "' exported to " + it.file +
-                " (" + formatName(spec.format) + ")");
+    ctx.logLine(std::string("  ") + (it.system ? "system '" : "matrix '") + it.name +
+                "' exported to " + it.file + " (" + formatName(spec.format) + ")");
   return ok;
 }
 
@@ -79,8 +79,9 @@ bool processConvertDataset(const Dataset& dataset, RunContext& ctx) {
   while (!rd.atEnd()) {
     const InpLine* l = rd.next("a conversion line");
     const std::string label = lowerCopy(l->label);
-    const std::string what = "'System Title : <title>', 'Matrix Name : <name>', 'File Name : <path>' or "
-                             "'Format : m-file / ascii / mat5'";
+    const std::string what =
+        "'System Title : <title>', 'Matrix Name : <name>', 'File Name : <path>' or "
+        "'Format : m-file / ascii / mat5'";
     if (!l->hasColon) {
       diag.error(rd.at(*l), "missing ':' in '" + trimCopy(l->text) + "': expected " + what);
       ok = false;
@@ -107,8 +108,10 @@ bool processConvertDataset(const Dataset& dataset, RunContext& ctx) {
         diag.error(rd.at(*l), "'File Name' before any 'System Title' or 'Matrix Name' line");
         ok = false;
       } else if (!items.back().file.empty()) {
-        diag.error(rd.at(*l), "a second 'File Name' for " + std::string(items.back().system ? "system '" : "matrix '") +
-                                  items.back().name + "' (first at line " + std::to_string(items.back().fileWhere.line) + ")");
+        diag.error(rd.at(*l), "a second 'File Name' for " +
+                                  std::string(items.back().system ? "system '" : "matrix '") +
+                                  items.back().name + "' (first at line " +
+                                  std::to_string(items.back().fileWhere.line) + ")");
         ok = false;
       } else if (rd.text(*l, f, "the Matlab file name")) {
         items.back().file = f;
@@ -131,8 +134,9 @@ bool processConvertDataset(const Dataset& dataset, RunContext& ctx) {
   }
   for (const auto& it : items) {
     if (it.file.empty()) {
-      diag.error(it.where, "expected a 'File Name : <path>' line after '" + std::string(it.system ? "System" : "Matrix") +
-                               " : " + it.name + "'");
+      diag.error(it.where, "expected a 'File Name : <path>' line after '" +
+                               std::string(it.system ? "System" : "Matrix") + " : " + it.name +
+                               "'");
       ok = false;
     } else if (it.format == "m-file") {
       std::string fn;  // check the file name before touching anything
@@ -190,9 +194,10 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
       abcd[label[0] - 'a'] = v;
       abcdAt[label[0] - 'a'] = rd.at(*l);
     } else {
-      diag.error(rd.at(*l), "unexpected line '" + l->label +
-                                " : ...': expected 'System Title', 'Matrix Name', 'M-File', 'Matrix File' or "
-                                "'A/B/C/D Matrix File'");
+      diag.error(rd.at(*l),
+                 "unexpected line '" + l->label +
+                     " : ...': expected 'System Title', 'Matrix Name', 'M-File', 'Matrix File' or "
+                     "'A/B/C/D Matrix File'");
       ok = false;
     }
   }
@@ -229,13 +234,18 @@ bool processImportDataset(const Dataset& dataset, RunContext& ctx) {
     std::string paths[4];
     bool found = true;
     for (int k = 0; k < 4; ++k)
-      found = ctx.resolveInput(abcd[k], abcdAt[k], paths[k], std::string(1, static_cast<char>('A' + k)) + " matrix file") && found;
+      found = ctx.resolveInput(abcd[k], abcdAt[k], paths[k],
+                               std::string(1, static_cast<char>('A' + k)) + " matrix file") &&
+              found;
     if (!found) return false;
     s = importSystemAscii(paths[0], paths[1], paths[2], paths[3], systemTitle, fileDiag);
     ctx.reportFileDiagnostics(fileDiag, paths[0]);
   } else {
-    diag.error(titleAt, "expected an 'M-File : <path>' line or all four 'A/B/C/D Matrix File : <path>' lines for "
-                        "system '" + systemTitle + "'");
+    diag.error(
+        titleAt,
+        "expected an 'M-File : <path>' line or all four 'A/B/C/D Matrix File : <path>' lines for "
+        "system '" +
+            systemTitle + "'");
     return false;
   }
   if (!s) return false;

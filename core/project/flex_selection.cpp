@@ -16,8 +16,8 @@ void markSelected(FlexRanking& r) {
 }
 }  // namespace
 
-bool rankModes(const InpFile& inp, const std::string& title, const std::string& selection, FlexRanking& out,
-               Diagnostics& diag) {
+bool rankModes(const InpFile& inp, const std::string& title, const std::string& selection,
+               FlexRanking& out, Diagnostics& diag) {
   out = FlexRanking{};
   const Dataset* ds = inp.find(kFlightVehicleKeyword, title);
   std::string sel = selection;
@@ -25,7 +25,9 @@ bool rankModes(const InpFile& inp, const std::string& title, const std::string& 
   if (!ds) {
     const Dataset* fs = inp.find(kFlexModeSelectionKeyword, title);
     if (!fs) {
-      diag.error({inp.path, 0}, "no FLIGHT VEHICLE INPUT DATA or FLEX MODE SELECTION dataset titled " + quotedName(title));
+      diag.error({inp.path, 0},
+                 "no FLIGHT VEHICLE INPUT DATA or FLEX MODE SELECTION dataset titled " +
+                     quotedName(title));
       return false;
     }
     DatasetReader rd(*fs, diag);
@@ -45,19 +47,22 @@ bool rankModes(const InpFile& inp, const std::string& title, const std::string& 
       if (sel.empty()) sel = t;
     }
     if (const InpLine* l = rd.peek()) {
-      diag.error(rd.at(*l), "unexpected line in a FLEX MODE SELECTION dataset: " + quotedName(trimCopy(l->text)));
+      diag.error(rd.at(*l), "unexpected line in a FLEX MODE SELECTION dataset: " +
+                                quotedName(trimCopy(l->text)));
       return false;
     }
     ds = inp.find(kFlightVehicleKeyword, vehicle);
     if (!ds) {
-      diag.error(at, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(vehicle) + " in " + inp.path);
+      diag.error(at, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(vehicle) + " in " +
+                         inp.path);
       return false;
     }
   }
   out.vehicleDataset = ds;
   if (!parseVehicleDataset(*ds, out.vehicle, diag, inp.selectedModalFile)) return false;
   if (!out.vehicle.flex.enabled) {
-    diag.error(ds->titleWhere, "vehicle " + quotedName(ds->title) + " has no flex lines (Modal Data File ...): nothing to rank");
+    diag.error(ds->titleWhere, "vehicle " + quotedName(ds->title) +
+                                   " has no flex lines (Modal Data File ...): nothing to rank");
     return false;
   }
   if (!sel.empty()) {
@@ -71,8 +76,8 @@ bool rankModes(const InpFile& inp, const std::string& title, const std::string& 
   return true;
 }
 
-bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking& r, const std::string& selection,
-                       Diagnostics& diag) {
+bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking& r,
+                       const std::string& selection, Diagnostics& diag) {
   if (!r.vehicleDataset) return false;
   const SourceLocation at = r.vehicle.flex.selection.where;
   ModeSelection s;
@@ -85,7 +90,9 @@ bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking&
     // The Mode Selection line: the last flex line of the dataset.
     const InpLine* line = nullptr;
     for (const InpLine& l : d.lines)
-      if (!l.comment && !l.blank && l.line > 0 && upperCopy(l.label).rfind("MODE SELECTION", 0) == 0) line = &l;
+      if (!l.comment && !l.blank && l.line > 0 &&
+          upperCopy(l.label).rfind("MODE SELECTION", 0) == 0)
+        line = &l;
     const int idx = line ? line->line - d.where.line : -1;
     if (!line || idx < 0 || idx >= static_cast<int>(d.rawLines.size())) {
       diag.error(at, "cannot find the Mode Selection line of vehicle " + quotedName(d.title));
@@ -97,19 +104,22 @@ bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking&
     d.rawLines[idx] = raw;
     return saveInpFile(inp, path, diag);
   }
-  diag.error(at, "vehicle dataset " + quotedName(r.vehicleDataset->title) + " not found in " + path);
+  diag.error(at,
+             "vehicle dataset " + quotedName(r.vehicleDataset->title) + " not found in " + path);
   return false;
 }
 
 bool processFlexModeSelectionDataset(const Dataset& ds, RunContext& ctx) {
   if (!ctx.inp) {
-    ctx.diag->error(ds.where, "flex mode selection needs the input file that holds the vehicle dataset");
+    ctx.diag->error(ds.where,
+                    "flex mode selection needs the input file that holds the vehicle dataset");
     return false;
   }
   FlexRanking r;
   if (!rankModes(*ctx.inp, ds.title, "", r, *ctx.diag)) return false;
-  ctx.logLine("Flex Mode Selection: " + ds.title + " (" + std::to_string(r.ranks.size()) + " modes, selection " +
-              selectionText(r.vehicle.flex.selection) + " keeps " + std::to_string(r.vehicle.flex.modes.size()) + ")");
+  ctx.logLine("Flex Mode Selection: " + ds.title + " (" + std::to_string(r.ranks.size()) +
+              " modes, selection " + selectionText(r.vehicle.flex.selection) + " keeps " +
+              std::to_string(r.vehicle.flex.modes.size()) + ")");
   ctx.logLine(modeRankingTable(r.vehicle, r.ranks));
   return true;
 }

@@ -23,7 +23,6 @@
 
 namespace maxq {
 
-
 struct FlexRanking {
   VehicleData vehicle;          // with flex.candidates and flex.modes (the applied selection)
   std::vector<ModeRank> ranks;  // one per candidate, file order; `selected` set
@@ -32,13 +31,13 @@ struct FlexRanking {
 
 // `title` names a FLIGHT VEHICLE INPUT DATA dataset with flex lines or a FLEX MODE SELECTION
 // dataset. `selection` (e.g. "Largest 6"; empty = the dataset's) overrides the selection.
-bool rankModes(const InpFile& inp, const std::string& title, const std::string& selection, FlexRanking& out,
-               Diagnostics& diag);
+bool rankModes(const InpFile& inp, const std::string& title, const std::string& selection,
+               FlexRanking& out, Diagnostics& diag);
 
 // Replaces the Mode Selection line of the ranked vehicle dataset by `selection` (checked first:
 // it must pick at least one mode) and saves the input file to `path` atomically.
-bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking& ranking, const std::string& selection,
-                       Diagnostics& diag);
+bool saveModeSelection(InpFile& inp, const std::string& path, const FlexRanking& ranking,
+                       const std::string& selection, Diagnostics& diag);
 
 bool processFlexModeSelectionDataset(const Dataset& dataset, RunContext& ctx);
 

@@ -36,7 +36,6 @@ std::string trimRight(std::string_view s) {
   return std::string(s.substr(0, e));
 }
 
-
 std::string plural(long n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
@@ -49,8 +48,8 @@ void report(Diagnostics& diag, const MaxqError& e, const SourceLocation& fallbac
 
 // The last step of both dataset builders: stop if the lines already reported errors, else build
 // the interconnection, reporting a build error at the title line.
-bool buildReported(const Interconnection& ic, const Dataset& ds, Diagnostics& diag, int errorsBefore,
-                   StateSpace& out) {
+bool buildReported(const Interconnection& ic, const Dataset& ds, Diagnostics& diag,
+                   int errorsBefore, StateSpace& out) {
   if (diag.errorCount() > errorsBefore) return false;
   try {
     out = ic.build(ds.title, &diag, ds.titleWhere);
@@ -75,7 +74,8 @@ bool parseDefinition(const InpLine& line, DatasetReader& rd, SignalDefs& defs) {
   std::string_view digits;
   const bool input = sc.word("input");
   if (!input && !sc.word("output")) return false;
-  if (!(sc.blanks() && sc.digits(digits) && sc.blanks() && sc.word("name") && sc.end())) return false;
+  if (!(sc.blanks() && sc.digits(digits) && sc.blanks() && sc.word("name") && sc.end()))
+    return false;
   auto& list = input ? defs.inputs : defs.outputs;
   auto& at = input ? defs.inputAt : defs.outputAt;
   const char* kind = input ? "Input" : "Output";
@@ -105,7 +105,8 @@ bool parseDefinition(const InpLine& line, DatasetReader& rd, SignalDefs& defs) {
 bool splitGainLabel(const InpLine& line, DatasetReader& rd, std::string& body) {
   // "<body>, gain" (case-insensitive): the body is what precedes the last ','.
   const size_t comma = line.hasColon ? line.label.rfind(',') : std::string::npos;
-  if (comma == std::string::npos || !equalsIgnoreCase(trimCopy(line.label.substr(comma + 1)), "gain") ||
+  if (comma == std::string::npos ||
+      !equalsIgnoreCase(trimCopy(line.label.substr(comma + 1)), "gain") ||
       trimCopy(line.label.substr(0, comma)).empty()) {
     rd.diagnostics().error(rd.at(line), "connection " + quoteForMessage(trimCopy(line.text), 120) +
                                             " must end with ', Gain : <value>'");
@@ -133,25 +134,28 @@ std::string dataLineHint(bool tf) {
 // ---------------------------------------------------------------------------------------------
 // SYSTEM OF TRANSFER FUNCTIONS
 
-
 bool readPolynomial(DatasetReader& rd, const char* word, const TfSystemBlock& b,
                     std::vector<double>& out, int& lineOut) {
   const InpLine* l = rd.peek();
-  const std::string what = std::string(word) + " coefficients of TF " + quotedName(b.name) + ", highest power of s first";
+  const std::string what = std::string(word) + " coefficients of TF " + quotedName(b.name) +
+                           ", highest power of s first";
   if (!l || !startsWithWordIgnoreCase(l->label, word)) {
     SourceLocation where = l ? rd.at(*l) : b.where;
-    rd.diagnostics().error(where, std::string("expected '") + word + " : <" + what + ">' after the line of TF " +
-                                      quotedName(b.name) + (l ? ", found " + quotedName(trimCopy(l->text)) : std::string(", found the end of the dataset")));
+    rd.diagnostics().error(where, std::string("expected '") + word + " : <" + what +
+                                      ">' after the line of TF " + quotedName(b.name) +
+                                      (l ? ", found " + quotedName(trimCopy(l->text))
+                                         : std::string(", found the end of the dataset")));
     return false;
   }
   rd.next(word);
   lineOut = l->line;
   if (!rd.numbersAtLeast(*l, 1, out, what)) return false;
   if (static_cast<long>(out.size()) > limits::kMaxTransferFunctionOrder + 1) {
-    rd.diagnostics().error(rd.at(*l), std::string(word) + " of TF " + quotedName(b.name) + " has " + std::to_string(out.size()) +
-                                          " coefficients (order " + std::to_string(out.size() - 1) +
-                                          "); the limit is order " + std::to_string(limits::kMaxTransferFunctionOrder) +
-                                          " (docs/limits.md)");
+    rd.diagnostics().error(
+        rd.at(*l), std::string(word) + " of TF " + quotedName(b.name) + " has " +
+                       std::to_string(out.size()) + " coefficients (order " +
+                       std::to_string(out.size() - 1) + "); the limit is order " +
+                       std::to_string(limits::kMaxTransferFunctionOrder) + " (docs/limits.md)");
     return false;
   }
   return true;
@@ -181,10 +185,14 @@ std::optional<TfEndpoint> parseTfEndpoint(const std::string& text, std::string* 
   w.clear();
   Scanner sc(text);
   TfEndpoint e;
-  if (sc.word("input")) e.kind = TfEndKind::Input;
-  else if (sc.word("tf")) e.kind = TfEndKind::Tf;
-  else if (sc.word("output")) e.kind = TfEndKind::Output;
-  else return std::nullopt;
+  if (sc.word("input"))
+    e.kind = TfEndKind::Input;
+  else if (sc.word("tf"))
+    e.kind = TfEndKind::Tf;
+  else if (sc.word("output"))
+    e.kind = TfEndKind::Output;
+  else
+    return std::nullopt;
   std::string_view digits, label;
   if (!(sc.blanks() && sc.digits(digits))) return std::nullopt;
   sc.skipBlanks();
@@ -218,14 +226,16 @@ bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnost
     rd.next("Continuous");
     if (!equalsIgnoreCase(trimCopy(l->text), "Continuous")) {
       if (startsWithWordIgnoreCase(l->text, "discrete"))
-        diag.error(rd.at(*l), "discrete transfer-function systems are not supported: expected 'Continuous'");
+        diag.error(rd.at(*l),
+                   "discrete transfer-function systems are not supported: expected 'Continuous'");
       else
         diag.error(rd.at(*l), "expected 'Continuous' as the first line after the title, found " +
                                   quotedName(trimCopy(l->text)));
     }
   } else {
-    diag.error(l ? rd.at(*l) : ds.where, "expected 'Continuous' as the first line after the title" +
-                                             (l ? ", found " + quotedName(trimCopy(l->text)) : std::string()));
+    diag.error(l ? rd.at(*l) : ds.where,
+               "expected 'Continuous' as the first line after the title" +
+                   (l ? ", found " + quotedName(trimCopy(l->text)) : std::string()));
   }
 
   long totalOrder = 0;  // states of the realised blocks so far
@@ -233,7 +243,8 @@ bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnost
     const InpLine& line = *rd.next("a line");
     Scanner tfScan(line.label);
     std::string_view tfDigits;
-    if (line.hasColon && tfScan.word("tf") && tfScan.blanks() && tfScan.digits(tfDigits) && tfScan.end()) {
+    if (line.hasColon && tfScan.word("tf") && tfScan.blanks() && tfScan.digits(tfDigits) &&
+        tfScan.end()) {
       TfSystemBlock b;
       b.where = rd.at(line);
       long k = 0;
@@ -245,17 +256,20 @@ bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnost
       }
       if (k != static_cast<long>(blocks.size()) + 1) {
         diag.error(b.where, "TF " + std::to_string(k) + " defined out of order: expected TF " +
-                                std::to_string(blocks.size() + 1) + " next (numbered 1, 2, 3, ... in order)");
+                                std::to_string(blocks.size() + 1) +
+                                " next (numbered 1, 2, 3, ... in order)");
         ok = false;
       }
       if (!rd.text(line, b.name, "the transfer function's name")) ok = false;
       if (ok && (b.name.find_first_of(". \t{}") != std::string::npos)) {
-        diag.error(b.where, "TF name " + quotedName(b.name) + " must be one word without '.', '{' or '}'");
+        diag.error(b.where,
+                   "TF name " + quotedName(b.name) + " must be one word without '.', '{' or '}'");
         ok = false;
       }
       for (const auto& o : blocks)
         if (ok && o.name == b.name) {
-          diag.error(b.where, "TF name " + quotedName(b.name) + " is already used at line " + std::to_string(o.where.line));
+          diag.error(b.where, "TF name " + quotedName(b.name) + " is already used at line " +
+                                  std::to_string(o.where.line));
           ok = false;
         }
       const bool n = readPolynomial(rd, "Numerator", b, b.tf.num, b.numeratorLine);
@@ -263,13 +277,15 @@ bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnost
       b.complete = ok && n && d;
       if (d) totalOrder += static_cast<long>(b.tf.den.size()) - 1;
       if (ok && d && totalOrder > limits::kMaxStates) {
-        diag.error(b.where, "TF " + std::to_string(k) + " brings the system to " + std::to_string(totalOrder) +
-                                " states; the limit is " + std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
+        diag.error(b.where, "TF " + std::to_string(k) + " brings the system to " +
+                                std::to_string(totalOrder) + " states; the limit is " +
+                                std::to_string(limits::kMaxStates) + " states (docs/limits.md)");
         ok = false;
       }
       if (ok && static_cast<int>(blocks.size()) >= limits::kMaxBlocks) {
-        diag.error(b.where, "TF " + std::to_string(k) + ": a transfer-function system has at most " +
-                                std::to_string(limits::kMaxBlocks) + " transfer functions (docs/limits.md)");
+        diag.error(b.where,
+                   "TF " + std::to_string(k) + ": a transfer-function system has at most " +
+                       std::to_string(limits::kMaxBlocks) + " transfer functions (docs/limits.md)");
         ok = false;
       }
       if (ok) blocks.push_back(std::move(b));
@@ -283,16 +299,20 @@ bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnost
       std::string whyA, whyB;
       auto a = parseTfEndpoint(from, &whyA), b = parseTfEndpoint(to, &whyB);
       if (!whyA.empty() || !whyB.empty()) {
-        diag.error(rd.at(line), "index in " + quoteForMessage(!whyA.empty() ? from : to, 120) + ": " +
-                                    (!whyA.empty() ? whyA : whyB));
+        diag.error(rd.at(line), "index in " + quoteForMessage(!whyA.empty() ? from : to, 120) +
+                                    ": " + (!whyA.empty() ? whyA : whyB));
         continue;
       }
       if (!a || a->kind == TfEndKind::Output) {
-        diag.error(rd.at(line), "the source " + quotedName(from) + " must be 'Input i' or 'TF k' (optionally followed by {label})");
+        diag.error(rd.at(line),
+                   "the source " + quotedName(from) +
+                       " must be 'Input i' or 'TF k' (optionally followed by {label})");
         continue;
       }
       if (!b || b->kind == TfEndKind::Input) {
-        diag.error(rd.at(line), "the destination " + quotedName(to) + " must be 'TF k' or 'Output j' (optionally followed by {label})");
+        diag.error(rd.at(line),
+                   "the destination " + quotedName(to) +
+                       " must be 'TF k' or 'Output j' (optionally followed by {label})");
         continue;
       }
       std::vector<double> g;
@@ -300,7 +320,8 @@ bool parseTransferFunctionSystem(const Dataset& ds, TfSystemSpec& spec, Diagnost
       links.push_back({*a, *b, g[0], rd.at(line)});
       continue;
     }
-    diag.error(rd.at(line), "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " + dataLineHint(true));
+    diag.error(rd.at(line), "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) +
+                                ": " + dataLineHint(true));
   }
   spec.inputs = std::move(defs.inputs);
   spec.outputs = std::move(defs.outputs);
@@ -326,24 +347,31 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
       b.complete = false;
     }
   }
-  if (spec.inputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + quotedName(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
-  if (spec.outputs.empty()) diag.error(ds.titleWhere, "transfer-function system " + quotedName(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
+  if (spec.inputs.empty())
+    diag.error(ds.titleWhere, "transfer-function system " + quotedName(ds.title) +
+                                  " defines no inputs: add 'Input 1 Name : <name (unit)>'");
+  if (spec.outputs.empty())
+    diag.error(ds.titleWhere, "transfer-function system " + quotedName(ds.title) +
+                                  " defines no outputs: add 'Output 1 Name : <name (unit)>'");
   for (const auto& s : spec.inputs) ic.addInput(s);
   for (const auto& s : spec.outputs) ic.addOutput(s);
   if (diag.errorCount() > errorsBefore) return false;
 
   auto checkEnd = [&](const TfEndpoint& e, const SourceLocation& where) {
-    const int count = e.kind == TfEndKind::Input  ? static_cast<int>(spec.inputs.size())
-                      : e.kind == TfEndKind::Tf   ? static_cast<int>(blocks.size())
-                                                  : static_cast<int>(spec.outputs.size());
-    const char* what = e.kind == TfEndKind::Input ? "input" : e.kind == TfEndKind::Tf ? "transfer function" : "output";
+    const int count = e.kind == TfEndKind::Input ? static_cast<int>(spec.inputs.size())
+                      : e.kind == TfEndKind::Tf  ? static_cast<int>(blocks.size())
+                                                 : static_cast<int>(spec.outputs.size());
+    const char* what = e.kind == TfEndKind::Input ? "input"
+                       : e.kind == TfEndKind::Tf  ? "transfer function"
+                                                  : "output";
     if (e.index < 0 || e.index >= count) {
-      diag.error(where, tfEndpointText(e) + " does not exist: the system has " + plural(count, what));
+      diag.error(where,
+                 tfEndpointText(e) + " does not exist: the system has " + plural(count, what));
       return false;
     }
     if (e.kind == TfEndKind::Tf && !e.label.empty() && e.label != blocks[e.index].name) {
-      diag.error(where, "TF " + std::to_string(e.index + 1) + " is " + quotedName(blocks[e.index].name) +
-                            ", not " + quotedName(e.label));
+      diag.error(where, "TF " + std::to_string(e.index + 1) + " is " +
+                            quotedName(blocks[e.index].name) + ", not " + quotedName(e.label));
       return false;
     }
     return true;
@@ -369,8 +397,9 @@ bool buildTransferFunctionSystem(const Dataset& ds, StateSpace& out, Diagnostics
 bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx) {
   StateSpace sys;
   if (!buildTransferFunctionSystem(dataset, sys, *ctx.diag)) return false;
-  ctx.logLine("Transfer Functions: " + dataset.title + " (" + plural(sys.nstates(), "state") + ", " +
-              plural(sys.ninputs(), "input") + ", " + plural(sys.noutputs(), "output") + ")");
+  ctx.logLine("Transfer Functions: " + dataset.title + " (" + plural(sys.nstates(), "state") +
+              ", " + plural(sys.ninputs(), "input") + ", " + plural(sys.noutputs(), "output") +
+              ")");
   return ctx.saveSystem(std::move(sys), dataset.titleWhere);
 }
 
@@ -386,7 +415,6 @@ struct End {
   std::vector<int> index;  // 0-based
   std::string text;        // for messages
 };
-
 
 std::vector<int> span(int a, int b) {
   std::vector<int> v;
@@ -404,7 +432,8 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
   auto index = [&](std::string_view digits) {
     long v = 0;
     std::string why;
-    if (!parseIndex(digits, v, &why)) throw MaxqError("index in " + quoteForMessage(text, 120) + ": " + why, where);
+    if (!parseIndex(digits, v, &why))
+      throw MaxqError("index in " + quoteForMessage(text, 120) + ": " + why, where);
     return static_cast<int>(v);
   };
   Scanner sc(text);
@@ -424,18 +453,23 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
   }
   if (sysMatch) {
     if (input != source)
-      throw MaxqError(std::string("a system ") + (input ? "input" : "output") + " (" + quotedName(text) +
-                          ") cannot be the " + (source ? "source" : "destination") +
-                          " of a connection", where);
+      throw MaxqError(std::string("a system ") + (input ? "input" : "output") + " (" +
+                          quotedName(text) + ") cannot be the " +
+                          (source ? "source" : "destination") + " of a connection",
+                      where);
     e.kind = input ? EndKind::SystemInput : EndKind::SystemOutput;
     const int a = index(d1), b = hasRange ? index(d2) : a;
     const int count = input ? nin : nout;
-    if (b < a) throw MaxqError("empty range " + quotedName(text) + ": the last index is smaller than the first", where);
+    if (b < a)
+      throw MaxqError(
+          "empty range " + quotedName(text) + ": the last index is smaller than the first", where);
     if (a < 1 || b > count)
-      throw MaxqError(std::string(input ? "Input " : "Output ") + std::to_string(b > count ? b : a) +
-                          " is not defined: the dataset defines " + plural(count, input ? "input" : "output") +
-                          " (add '" + (input ? "Input " : "Output ") + std::to_string(count + 1) +
-                          " Name : <name (unit)>')", where);
+      throw MaxqError(
+          std::string(input ? "Input " : "Output ") + std::to_string(b > count ? b : a) +
+              " is not defined: the dataset defines " + plural(count, input ? "input" : "output") +
+              " (add '" + (input ? "Input " : "Output ") + std::to_string(count + 1) +
+              " Name : <name (unit)>')",
+          where);
     e.index = span(a - 1, b - 1);
     return e;
   }
@@ -455,12 +489,18 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
       }
       Scanner rs(rest);
       std::string_view r1, r2;
-      if (rs.digits(r1) && (rs.skipBlanks(), rs.literal('-')) && (rs.skipBlanks(), rs.digits(r2)) && rs.end()) {
+      if (rs.digits(r1) && (rs.skipBlanks(), rs.literal('-')) && (rs.skipBlanks(), rs.digits(r2)) &&
+          rs.end()) {
         const int a = index(r1), z = index(r2);
-        if (z < a) throw MaxqError("empty range " + quotedName(text) + ": the last index is smaller than the first", where);
+        if (z < a)
+          throw MaxqError(
+              "empty range " + quotedName(text) + ": the last index is smaller than the first",
+              where);
         if (a < 1 || z > count)
-          throw MaxqError(quotedName(blockName) + " " + kind + "s " + rest + " do not exist: " + quotedName(blockName) +
-                              " has " + plural(count, kind) + " (in " + quotedName(text) + ")", where);
+          throw MaxqError(quotedName(blockName) + " " + kind + "s " + rest +
+                              " do not exist: " + quotedName(blockName) + " has " +
+                              plural(count, kind) + " (in " + quotedName(text) + ")",
+                          where);
         e.index = span(a - 1, z - 1);
         return e;
       }
@@ -470,7 +510,8 @@ End parseEnd(const std::string& textIn, bool source, const Interconnection& ic, 
   if (dot != std::string::npos) {
     const int b = ic.blockIndex(trimCopy(text.substr(0, dot)));
     const std::string rest = trimCopy(text.substr(dot + 1));
-    if (b >= 0 && !rest.empty() && std::all_of(rest.begin(), rest.end(), ::isdigit) && rest.size() < 9) {
+    if (b >= 0 && !rest.empty() && std::all_of(rest.begin(), rest.end(), ::isdigit) &&
+        rest.size() < 9) {
       e.block = b;
       e.index = {index(rest) - 1};
       return e;
@@ -487,8 +528,8 @@ std::string endSizeText(const End& e, const Interconnection& ic) {
   os << quotedName(e.text) << " (" << plural(static_cast<long>(e.index.size()), "signal");
   if (e.kind == EndKind::Block) {
     const StateSpace& g = ic.block(e.block);
-    os << " of " << quotedName(ic.blockName(e.block)) << ", which has " << plural(g.ninputs(), "input")
-       << " and " << plural(g.noutputs(), "output");
+    os << " of " << quotedName(ic.blockName(e.block)) << ", which has "
+       << plural(g.ninputs(), "input") << " and " << plural(g.noutputs(), "output");
   }
   os << ")";
   return os.str();
@@ -496,7 +537,8 @@ std::string endSizeText(const End& e, const Interconnection& ic) {
 
 void applyLink(Interconnection& ic, const End& from, const End& to, const Eigen::MatrixXd& M,
                const SourceLocation& where) {
-  const bool fromInput = from.kind == EndKind::SystemInput, toOutput = to.kind == EndKind::SystemOutput;
+  const bool fromInput = from.kind == EndKind::SystemInput,
+             toOutput = to.kind == EndKind::SystemOutput;
   if (from.index.size() == 1 && to.index.size() == 1) {
     const double g = M(0, 0);
     if (!fromInput && !toOutput)
@@ -519,7 +561,8 @@ void applyLink(Interconnection& ic, const End& from, const End& to, const Eigen:
     for (size_t i = 0; i < to.index.size(); ++i)
       for (size_t j = 0; j < from.index.size(); ++j)
         if (M(static_cast<long>(i), static_cast<long>(j)) != 0.0)
-          ic.feedOutputFromInput(to.index[i], from.index[j], M(static_cast<long>(i), static_cast<long>(j)), where);
+          ic.feedOutputFromInput(to.index[i], from.index[j],
+                                 M(static_cast<long>(i), static_cast<long>(j)), where);
   }
 }
 
@@ -539,7 +582,8 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
     const SourceLocation at = rd.at(line);
     // Block lines split at the FIRST ':' so system titles may contain ':'.
     const size_t colon = line.text.find(':');
-    const std::string left = colon == std::string::npos ? std::string() : line.text.substr(0, colon);
+    const std::string left =
+        colon == std::string::npos ? std::string() : line.text.substr(0, colon);
     // "(subsystem|matrix) <name>", case-insensitive.
     Scanner bs(left);
     std::string_view blockName;
@@ -562,26 +606,28 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       if (isMatrix) {
         const NamedMatrix* mat = qdr.findMatrix(ref);
         if (!mat) {
-          diag.error(at, "matrix " + quotedName(ref) + " (block " + quotedName(name) + ") is not in the systems file; " +
-                             namesOnOffer(qdr.matrixNames()));
+          diag.error(at, "matrix " + quotedName(ref) + " (block " + quotedName(name) +
+                             ") is not in the systems file; " + namesOnOffer(qdr.matrixNames()));
           continue;
         }
         sys = staticGain(mat->value, mat->name);
-        for (size_t k = 0; k < mat->colNames.size() && k < sys.inputs.size(); ++k) sys.inputs[k].name = mat->colNames[k];
-        for (size_t k = 0; k < mat->rowNames.size() && k < sys.outputs.size(); ++k) sys.outputs[k].name = mat->rowNames[k];
+        for (size_t k = 0; k < mat->colNames.size() && k < sys.inputs.size(); ++k)
+          sys.inputs[k].name = mat->colNames[k];
+        for (size_t k = 0; k < mat->rowNames.size() && k < sys.outputs.size(); ++k)
+          sys.outputs[k].name = mat->rowNames[k];
       } else {
         const StateSpace* s = qdr.findSystem(ref);
         if (!s) {
-          diag.error(at, "system " + quotedName(ref) + " (block " + quotedName(name) + ") is not in the systems file; " +
-                             namesOnOffer(qdr.systemTitles()));
+          diag.error(at, "system " + quotedName(ref) + " (block " + quotedName(name) +
+                             ") is not in the systems file; " + namesOnOffer(qdr.systemTitles()));
           continue;
         }
         sys = *s;
       }
       // The limits of docs/limits.md, checked before anything of the block is built.
       if (ic.numBlocks() >= limits::kMaxBlocks) {
-        diag.error(at, "block " + quotedName(name) + ": an interconnection has at most " + std::to_string(limits::kMaxBlocks) +
-                           " blocks (docs/limits.md)");
+        diag.error(at, "block " + quotedName(name) + ": an interconnection has at most " +
+                           std::to_string(limits::kMaxBlocks) + " blocks (docs/limits.md)");
         continue;
       }
       if (totalStates + sys.nstates() > limits::kMaxStates ||
@@ -590,8 +636,9 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
         diag.error(at, "block " + quotedName(name) + " brings the interconnection to " +
                            std::to_string(totalStates + sys.nstates()) + " states, " +
                            std::to_string(totalInputs + sys.ninputs()) + " block inputs and " +
-                           std::to_string(totalOutputs + sys.noutputs()) + " block outputs; the limits are " +
-                           std::to_string(limits::kMaxStates) + " states and " + std::to_string(limits::kMaxBlockSignals) +
+                           std::to_string(totalOutputs + sys.noutputs()) +
+                           " block outputs; the limits are " + std::to_string(limits::kMaxStates) +
+                           " states and " + std::to_string(limits::kMaxBlockSignals) +
                            " block inputs and outputs (docs/limits.md)");
         continue;
       }
@@ -610,12 +657,18 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       connections.push_back(&line);
       continue;
     }
-    diag.error(at, "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " + dataLineHint(false));
+    diag.error(at, "unrecognised line " + quoteForMessage(trimCopy(line.text), 120) + ": " +
+                       dataLineHint(false));
   }
   if (ic.numBlocks() == 0 && diag.errorCount() == errorsBefore)
-    diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) + " has no blocks: add 'Subsystem <block> : <system title>'");
-  if (defs.inputs.empty()) diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) + " defines no inputs: add 'Input 1 Name : <name (unit)>'");
-  if (defs.outputs.empty()) diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) + " defines no outputs: add 'Output 1 Name : <name (unit)>'");
+    diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) +
+                                  " has no blocks: add 'Subsystem <block> : <system title>'");
+  if (defs.inputs.empty())
+    diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) +
+                                  " defines no inputs: add 'Input 1 Name : <name (unit)>'");
+  if (defs.outputs.empty())
+    diag.error(ds.titleWhere, "interconnection " + quotedName(ds.title) +
+                                  " defines no outputs: add 'Output 1 Name : <name (unit)>'");
   for (const auto& s : defs.inputs) ic.addInput(s);
   for (const auto& s : defs.outputs) ic.addOutput(s);
 
@@ -650,15 +703,17 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
       if (!matrixName.empty()) {
         const NamedMatrix* mat = qdr.findMatrix(matrixName);
         if (!mat) {
-          diag.error(at, "matrix " + quotedName(matrixName) + " is not in the systems file; " + namesOnOffer(qdr.matrixNames()));
+          diag.error(at, "matrix " + quotedName(matrixName) + " is not in the systems file; " +
+                             namesOnOffer(qdr.matrixNames()));
           continue;
         }
         if (mat->value.rows() != static_cast<long>(b.index.size()) ||
             mat->value.cols() != static_cast<long>(a.index.size())) {
           std::ostringstream os;
-          os << "matrix " << quotedName(matrixName) << " is " << mat->value.rows() << "x" << mat->value.cols()
-             << " but the link goes from " << endSizeText(a, ic) << " to " << endSizeText(b, ic)
-             << " (it needs " << b.index.size() << "x" << a.index.size() << ")";
+          os << "matrix " << quotedName(matrixName) << " is " << mat->value.rows() << "x"
+             << mat->value.cols() << " but the link goes from " << endSizeText(a, ic) << " to "
+             << endSizeText(b, ic) << " (it needs " << b.index.size() << "x" << a.index.size()
+             << ")";
           diag.error(at, os.str());
           continue;
         }
@@ -670,7 +725,8 @@ bool buildInterconnectedSystem(const Dataset& ds, const QdrFile& qdr, StateSpace
                              "through a matrix ('... via <matrix>, Gain : 1')");
           continue;
         }
-        M = g[0] * Eigen::MatrixXd::Identity(static_cast<long>(a.index.size()), static_cast<long>(a.index.size()));
+        M = g[0] * Eigen::MatrixXd::Identity(static_cast<long>(a.index.size()),
+                                             static_cast<long>(a.index.size()));
       }
       applyLink(ic, a, b, M, at);
     } catch (const MaxqError& e) {

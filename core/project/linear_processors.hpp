@@ -43,29 +43,29 @@ std::optional<TfEndpoint> parseTfEndpoint(const std::string& text, std::string* 
 std::string tfEndpointText(const TfEndpoint& e);
 
 struct TfSystemBlock {
-  std::string name;        // "TF k : <name>"
-  TransferFunction tf;     // as written (leading zeros kept)
-  SourceLocation where;    // the "TF k : name" line
-  int numeratorLine = 0;   // file line numbers of "Numerator : ..." / "Denominator : ..."; 0 when missing
+  std::string name;      // "TF k : <name>"
+  TransferFunction tf;   // as written (leading zeros kept)
+  SourceLocation where;  // the "TF k : name" line
+  int numeratorLine =
+      0;  // file line numbers of "Numerator : ..." / "Denominator : ..."; 0 when missing
   int denominatorLine = 0;
-  bool complete = false;   // both polynomials read without error
+  bool complete = false;  // both polynomials read without error
 };
 struct TfSystemLink {
-  TfEndpoint from, to;     // from: Input or Tf; to: Tf or Output
+  TfEndpoint from, to;  // from: Input or Tf; to: Tf or Output
   double gain = 1.0;
   SourceLocation where;
 };
 struct TfSystemSpec {
-  std::vector<TfSystemBlock> blocks;         // TF 1..n; a block line with errors is left out
-  std::vector<TfSystemLink> links;           // in file order; a line with errors is left out
-  std::vector<Signal> inputs, outputs;       // "Input i Name : name (unit)" (parseSignalText)
+  std::vector<TfSystemBlock> blocks;    // TF 1..n; a block line with errors is left out
+  std::vector<TfSystemLink> links;      // in file order; a line with errors is left out
+  std::vector<Signal> inputs, outputs;  // "Input i Name : name (unit)" (parseSignalText)
   std::vector<SourceLocation> inputAt, outputAt;
 };
 // Reads every line of the dataset into `spec`, reporting each malformed line at file:line (the
 // messages of buildTransferFunctionSystem's parsing stage). Indices in connections are not yet
 // checked against the definitions, and no TF is realised. True when no error was added.
 bool parseTransferFunctionSystem(const Dataset& dataset, TfSystemSpec& spec, Diagnostics& diag);
-
 
 // Parse and reduce, without saving. Every problem goes to `diag` (errors with file:line; notes
 // for unconnected inputs). Returns false (and leaves `out` unspecified) when there were errors.

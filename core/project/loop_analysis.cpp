@@ -35,15 +35,19 @@ std::string fmt(double v, int prec = 4) {
   return os.str();
 }
 
-std::vector<int> signalIndices(const std::vector<Signal>& list, const std::vector<std::string>& names,
-                               const std::string& systemTitle, const char* what, const SourceLocation& where) {
+std::vector<int> signalIndices(const std::vector<Signal>& list,
+                               const std::vector<std::string>& names,
+                               const std::string& systemTitle, const char* what,
+                               const SourceLocation& where) {
   std::vector<int> idx;
   for (const auto& n : names) {
     int k = findSignal(list, n);
     if (k < 0) {
       std::string known;
       for (size_t i = 0; i < list.size() && i < 60; ++i) known += (i ? ", " : "") + list[i].name;
-      throw MaxqError("system '" + systemTitle + "' has no " + what + " named '" + n + "' (it has: " + known + ")", where);
+      throw MaxqError("system '" + systemTitle + "' has no " + what + " named '" + n +
+                          "' (it has: " + known + ")",
+                      where);
     }
     idx.push_back(k);
   }
@@ -54,7 +58,9 @@ std::vector<int> signalIndices(const std::vector<Signal>& list, const std::vecto
 // exception (in task order) is rethrown after all have finished.
 void runTasks(const std::vector<std::function<void()>>& tasks, int threads) {
   std::vector<std::exception_ptr> errors(tasks.size());
-  const size_t workers = std::min(tasks.size(), static_cast<size_t>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())));
+  const size_t workers = std::min(
+      tasks.size(), static_cast<size_t>(
+                        threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())));
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t k = next++; k < tasks.size(); k = next++) {
@@ -141,18 +147,22 @@ std::vector<FlexPeak> findFlexPeaks(const std::vector<FlexModePole>& modes, cons
     p.gainStabilized = p.magDb < -6.0;
     out.push_back(p);
   }
-  std::sort(out.begin(), out.end(), [](const FlexPeak& a, const FlexPeak& c) { return a.modeW < c.modeW; });
+  std::sort(out.begin(), out.end(),
+            [](const FlexPeak& a, const FlexPeak& c) { return a.modeW < c.modeW; });
   return out;
 }
 
 void LoopAnalysisSpec::validate() const {
-  MAXQ_CHECK_OPTION_AT(!openLoopTitle.empty(), LoopAnalysisSpec, openLoopTitle, "must name an open-loop system", where);
+  MAXQ_CHECK_OPTION_AT(!openLoopTitle.empty(), LoopAnalysisSpec, openLoopTitle,
+                       "must name an open-loop system", where);
   MAXQ_CHECK_OPTION_AT(wmin > 0, LoopAnalysisSpec, wmin, "must be > 0", where);
-  MAXQ_CHECK_OPTION_AT(wmax > wmin, LoopAnalysisSpec, wmax, "must be > wmin = " + optionValueText(wmin), where);
+  MAXQ_CHECK_OPTION_AT(wmax > wmin, LoopAnalysisSpec, wmax,
+                       "must be > wmin = " + optionValueText(wmin), where);
   MAXQ_CHECK_OPTION_AT(points >= 2, LoopAnalysisSpec, points, "must be >= 2", where);
-  MAXQ_CHECK_OPTION_AT(!loopNames.empty(), LoopAnalysisSpec, loopNames, "must name at least one loop", where);
-  MAXQ_CHECK_OPTION_AT(sigmas.empty() || !closedLoopTitle.empty(), LoopAnalysisSpec, closedLoopTitle,
-                       "singular values need a closed-loop system", where);
+  MAXQ_CHECK_OPTION_AT(!loopNames.empty(), LoopAnalysisSpec, loopNames,
+                       "must name at least one loop", where);
+  MAXQ_CHECK_OPTION_AT(sigmas.empty() || !closedLoopTitle.empty(), LoopAnalysisSpec,
+                       closedLoopTitle, "singular values need a closed-loop system", where);
 }
 
 bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostics& diag) {
@@ -166,13 +176,16 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
     const SourceLocation at = ds.at(*l);
     const std::string& label = l->label;
     if (!l->hasColon) {
-      diag.error(at, "expected 'label : value' (e.g. 'Open-Loop System : <title>'), found '" + l->text + "'");
+      diag.error(at, "expected 'label : value' (e.g. 'Open-Loop System : <title>'), found '" +
+                         l->text + "'");
     } else if (startsWithIgnoreCase(label, "Configuration")) {
       rd.text(*l, spec.configuration, "a configuration name");
-    } else if (startsWithIgnoreCase(label, "Open-Loop System") || startsWithIgnoreCase(label, "Open Loop System")) {
+    } else if (startsWithIgnoreCase(label, "Open-Loop System") ||
+               startsWithIgnoreCase(label, "Open Loop System")) {
       rd.text(*l, spec.openLoopTitle, "the open-loop system title");
       spec.whereOpenLoop = at;
-    } else if (startsWithIgnoreCase(label, "Closed-Loop System") || startsWithIgnoreCase(label, "Closed Loop System")) {
+    } else if (startsWithIgnoreCase(label, "Closed-Loop System") ||
+               startsWithIgnoreCase(label, "Closed Loop System")) {
       rd.text(*l, spec.closedLoopTitle, "the closed-loop system title");
       spec.whereClosedLoop = at;
     } else if (startsWithIgnoreCase(label, "Loop Closure")) {
@@ -180,8 +193,10 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
       if (rd.word(*l, 0, {"Positive", "Negative"}, w, "the loop closure"))
         spec.positiveClosure = equalsIgnoreCase(w, "Positive");
     } else if (startsWithIgnoreCase(label, "Loop Names")) {
-      if (l->values.empty()) diag.error(at, "expected the loop names after ':' (e.g. Roll Pitch Yaw)");
-      else spec.loopNames = l->values;
+      if (l->values.empty())
+        diag.error(at, "expected the loop names after ':' (e.g. Roll Pitch Yaw)");
+      else
+        spec.loopNames = l->values;
     } else if (startsWithIgnoreCase(label, "Singular Values")) {
       SigmaSpec s;
       s.where = at;
@@ -189,15 +204,22 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
       s.name = trimCopy(comma == std::string::npos ? label : label.substr(comma + 1));
       int mode = 0;
       for (const auto& v : l->values) {
-        if (equalsIgnoreCase(v, "inputs")) mode = 1;
-        else if (equalsIgnoreCase(v, "outputs")) mode = 2;
-        else if (mode == 1) s.inputs.push_back(v);
-        else if (mode == 2) s.outputs.push_back(v);
-        else mode = -1;
+        if (equalsIgnoreCase(v, "inputs"))
+          mode = 1;
+        else if (equalsIgnoreCase(v, "outputs"))
+          mode = 2;
+        else if (mode == 1)
+          s.inputs.push_back(v);
+        else if (mode == 2)
+          s.outputs.push_back(v);
+        else
+          mode = -1;
       }
       if (mode < 0 || s.inputs.empty() || s.outputs.empty())
-        diag.error(at, "expected 'inputs <names> outputs <names>' after ':', found '" + l->valueText + "'");
-      else spec.sigmas.push_back(s);
+        diag.error(at, "expected 'inputs <names> outputs <names>' after ':', found '" +
+                           l->valueText + "'");
+      else
+        spec.sigmas.push_back(s);
     } else if (startsWithIgnoreCase(label, "Frequency Range")) {
       std::vector<double> v;
       spec.whereGrid = at;
@@ -205,21 +227,29 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
         spec.wmin = v[0];
         spec.wmax = v[1];
         long long points = 0;
-        if (!(v[0] > 0) || !(v[1] > v[0])) diag.error(at, "the frequency range needs 0 < Wmin < Wmax");
+        if (!(v[0] > 0) || !(v[1] > v[0]))
+          diag.error(at, "the frequency range needs 0 < Wmin < Wmax");
         if (!wholeNumberInRange(v[2], 2, limits::kMaxFrequencyPoints, points))
-          diag.error(at, "the number of points must be an integer between 2 and 1e7 (docs/limits.md), found " +
-                             quoteForMessage(l->values[2]));
+          diag.error(
+              at,
+              "the number of points must be an integer between 2 and 1e7 (docs/limits.md), found " +
+                  quoteForMessage(l->values[2]));
         else
           spec.points = static_cast<int>(points);
       }
     } else {
-      diag.error(at, "unknown line '" + label + "' in a FREQUENCY CONTROL ANALYSIS dataset (expected Configuration Name, "
-                     "Open-Loop System, Loop Closure, Loop Names, Closed-Loop System, Singular Values, Frequency Range)");
+      diag.error(
+          at,
+          "unknown line '" + label +
+              "' in a FREQUENCY CONTROL ANALYSIS dataset (expected Configuration Name, "
+              "Open-Loop System, Loop Closure, Loop Names, Closed-Loop System, Singular Values, Frequency Range)");
     }
   }
-  if (spec.openLoopTitle.empty()) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Open-Loop System : <title>' line");
+  if (spec.openLoopTitle.empty())
+    diag.error(ds.where, "dataset '" + ds.title + "' has no 'Open-Loop System : <title>' line");
   if (!spec.sigmas.empty() && spec.closedLoopTitle.empty())
-    diag.error(spec.sigmas.front().where, "singular values need a 'Closed-Loop System : <title>' line");
+    diag.error(spec.sigmas.front().where,
+               "singular values need a 'Closed-Loop System : <title>' line");
   return diag.errorCount() == before;
 }
 
@@ -243,16 +273,18 @@ std::string loopDescription(const LoopAnalysisSpec& spec, const std::string& bas
 
 // The per-piece path (LoopAnalysisOptions::shareReductions = false): each piece with its own
 // reduction, sequentially.
-LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options,
-                                        const StateSpace& G, const StateSpace& L, const std::string& base,
+LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSpec& spec,
+                                        const LoopAnalysisOptions& options, const StateSpace& G,
+                                        const StateSpace& L, const std::string& base,
                                         const MarginOptions& mo, LoopAnalysisResult r) {
   const int M = static_cast<int>(spec.loopNames.size());
   const std::vector<FlexModePole> flexModes = flexModePoles(G);
   for (int i = 0; i < M; ++i) {
-    if (options.progress &&
-        !options.progress(static_cast<double>(i) / M, spec.loopNames[i] + " loop of " + spec.configuration))
-      throw MaxqError("Frequency Control Analysis of '" + spec.configuration + "' cancelled before the " +
-                          spec.loopNames[i] + " loop (" + std::to_string(i) + " of " + std::to_string(M) + " loops done)",
+    if (options.progress && !options.progress(static_cast<double>(i) / M,
+                                              spec.loopNames[i] + " loop of " + spec.configuration))
+      throw MaxqError("Frequency Control Analysis of '" + spec.configuration +
+                          "' cancelled before the " + spec.loopNames[i] + " loop (" +
+                          std::to_string(i) + " of " + std::to_string(M) + " loops done)",
                       spec.where);
     LoopTransfer li = M == 1 ? LoopTransfer{L, 0, {}, "single loop"} : loopAtATime(L, i);
     AxisAnalysis ax;
@@ -266,7 +298,9 @@ LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSp
   if (!spec.closedLoopTitle.empty()) {
     const StateSpace* T = qdr.findSystem(spec.closedLoopTitle);
     if (!T)
-      throw MaxqError("closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file", spec.whereClosedLoop);
+      throw MaxqError(
+          "closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file",
+          spec.whereClosedLoop);
     r.closedLoopStates = T->nstates();
     if (T->nstates() > 0) {
       Eigen::VectorXcd ev = T->A.eigenvalues();
@@ -293,18 +327,21 @@ LoopAnalysisResult analyzeLoopsPerPiece(const QdrFile& qdr, const LoopAnalysisSp
 }
 }  // namespace
 
-LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options) {
+LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec,
+                                const LoopAnalysisOptions& options) {
   spec.validate();
   LoopAnalysisResult r;
   r.spec = spec;
   const StateSpace* G = qdr.findSystem(spec.openLoopTitle);
   if (!G)
-    throw MaxqError("open-loop system '" + spec.openLoopTitle + "' is not in the systems file", spec.whereOpenLoop);
+    throw MaxqError("open-loop system '" + spec.openLoopTitle + "' is not in the systems file",
+                    spec.whereOpenLoop);
   const int M = static_cast<int>(spec.loopNames.size());
   if (G->ninputs() < M || G->noutputs() < M)
-    throw MaxqError("open-loop system '" + G->title + "' has " + std::to_string(G->ninputs()) + " inputs and " +
-                        std::to_string(G->noutputs()) + " outputs, but " + std::to_string(M) +
-                        " loops are named (the loops are its first " + std::to_string(M) + " inputs and outputs)",
+    throw MaxqError("open-loop system '" + G->title + "' has " + std::to_string(G->ninputs()) +
+                        " inputs and " + std::to_string(G->noutputs()) + " outputs, but " +
+                        std::to_string(M) + " loops are named (the loops are its first " +
+                        std::to_string(M) + " inputs and outputs)",
                     spec.whereOpenLoop);
   r.openLoopStates = G->nstates();
   // The loops are the first M inputs and outputs; further inputs (commands, gust) and outputs
@@ -348,7 +385,8 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   // Set just before the pool starts, when the number of pieces is known.
   int innerThreads = 1;
   FreqOptions bodeOptions;
-  const bool shareBode = bodeOptions.method == options.freq.method && bodeOptions.balance == options.freq.balance &&
+  const bool shareBode = bodeOptions.method == options.freq.method &&
+                         bodeOptions.balance == options.freq.balance &&
                          bodeOptions.blockCouplingBound == options.freq.blockCouplingBound &&
                          bodeOptions.refineCancellation == options.freq.refineCancellation &&
                          bodeOptions.cancellationRatio == options.freq.cancellationRatio &&
@@ -361,10 +399,12 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   if (!spec.closedLoopTitle.empty()) {
     T = qdr.findSystem(spec.closedLoopTitle);
     if (!T)
-      throw MaxqError("closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file", spec.whereClosedLoop);
+      throw MaxqError(
+          "closed-loop system '" + spec.closedLoopTitle + "' is not in the systems file",
+          spec.whereClosedLoop);
   }
   // Signal lookups first (they throw at the dataset line), then the heavy work.
-  std::vector<int> sigmaIn, sigmaOut;  // union of the sets' closed-loop inputs / outputs
+  std::vector<int> sigmaIn, sigmaOut;           // union of the sets' closed-loop inputs / outputs
   std::vector<std::vector<int>> setIn, setOut;  // each set's positions in the union
   if (T && options.sigmas) {
     auto position = [](std::vector<int>& list, int k) {
@@ -414,9 +454,11 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
       ax.description = loopDescription(spec, base, i);
       li.L.validate();
       FrequencyEvaluator ev(li.L, options.freq);
-      if (options.bode) ax.bode = shareBode ? bode(ev, r.w, bodeOptions) : bode(li.L, 0, 0, r.w, bodeOptions);
+      if (options.bode)
+        ax.bode = shareBode ? bode(ev, r.w, bodeOptions) : bode(li.L, 0, 0, r.w, bodeOptions);
       MarginOptions loopOptions = mo;  // the Bode pass already evaluated L on the margin grid
-      if (options.bode && shareBode && ax.bode.response.size() == r.w.size()) loopOptions.gridValues = &ax.bode.response;
+      if (options.bode && shareBode && ax.bode.response.size() == r.w.size())
+        loopOptions.gridValues = &ax.bode.response;
       polesReady.wait();
       ax.margins = margins(li.L, ev, loopOptions, haveAllClosedPoles ? &allClosedPoles : nullptr);
     });
@@ -446,7 +488,9 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
     });
   }
   const int poolWorkers = options.freq.threads == 1 ? 1 : 0;
-  const int cores = options.freq.threads > 0 ? options.freq.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = options.freq.threads > 0
+                        ? options.freq.threads
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   innerThreads = std::max(1, cores / static_cast<int>(tasks.size()));
   bodeOptions.threads = innerThreads;
   mo.freq.threads = innerThreads;
@@ -470,21 +514,25 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   return r;
 }
 
-std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJob>& jobs, const LoopAnalysisOptions& options) {
-  for (const auto& j : jobs)
-    MAXQ_DEMAND(j.qdr != nullptr);
+std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJob>& jobs,
+                                                const LoopAnalysisOptions& options) {
+  for (const auto& j : jobs) MAXQ_DEMAND(j.qdr != nullptr);
   std::vector<LoopAnalysisResult> results(jobs.size());
   const double n = static_cast<double>(jobs.size());
   if (jobs.size() <= 1 || options.progress) {
     for (size_t c = 0; c < jobs.size(); ++c) {
       LoopAnalysisOptions o = options;
       if (options.progress)
-        o.progress = [&options, c, n](double f, const std::string& what) { return options.progress((c + f) / n, what); };
+        o.progress = [&options, c, n](double f, const std::string& what) {
+          return options.progress((c + f) / n, what);
+        };
       results[c] = analyzeLoops(*jobs[c].qdr, jobs[c].spec, o);
     }
     return results;
   }
-  const int threads = options.freq.threads > 0 ? options.freq.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = options.freq.threads > 0
+                          ? options.freq.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   LoopAnalysisOptions each = options;
   each.freq.threads = std::max(1, threads / static_cast<int>(jobs.size()));
   std::vector<std::function<void()>> tasks;
@@ -494,14 +542,17 @@ std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJo
   return results;
 }
 
-std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases, const QdrFile& current,
+std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases,
+                                                      const QdrFile& current,
                                                       const LoopAnalysisOptions& options) {
-  std::list<std::pair<std::string, QdrFile>> loaded;  // each other systems file once (stable addresses)
+  std::list<std::pair<std::string, QdrFile>>
+      loaded;  // each other systems file once (stable addresses)
   std::vector<LoopAnalysisJob> jobs;
   for (size_t c = 0; c < cases.size(); ++c) {
     const QdrFile* qdr = &current;
     if (!cases[c].qdrPath.empty()) {
-      auto it = std::find_if(loaded.begin(), loaded.end(), [&](const auto& p) { return p.first == cases[c].qdrPath; });
+      auto it = std::find_if(loaded.begin(), loaded.end(),
+                             [&](const auto& p) { return p.first == cases[c].qdrPath; });
       if (it == loaded.end()) {
         Diagnostics d;
         QdrFile q = QdrFile::load(cases[c].qdrPath, d);
@@ -528,15 +579,15 @@ LoopAnalysisSpec openLoopSpec(const std::string& openLoopTitle, const std::strin
 
 std::string openLoopPairingProblem(const StateSpace& g, int loops) {
   if (g.ninputs() < loops || g.noutputs() < loops)
-    return "'" + g.title + "' has " + std::to_string(g.ninputs()) + " inputs and " + std::to_string(g.noutputs()) +
-           " outputs; an open loop of " + std::to_string(loops) + " loops needs at least " + std::to_string(loops) +
-           " of each";
+    return "'" + g.title + "' has " + std::to_string(g.ninputs()) + " inputs and " +
+           std::to_string(g.noutputs()) + " outputs; an open loop of " + std::to_string(loops) +
+           " loops needs at least " + std::to_string(loops) + " of each";
   for (int k = 0; k < loops; ++k) {
     const Signal& in = g.inputs[static_cast<size_t>(k)];
     const Signal& out = g.outputs[static_cast<size_t>(k)];
     if (!in.unit.empty() && !out.unit.empty() && in.unit != out.unit)
-      return "input " + std::to_string(k + 1) + " '" + in.label() + "' and output " + std::to_string(k + 1) + " '" +
-             out.label() + "' of '" + g.title +
+      return "input " + std::to_string(k + 1) + " '" + in.label() + "' and output " +
+             std::to_string(k + 1) + " '" + out.label() + "' of '" + g.title +
              "' do not pair up (different units): it does not look like a loop cut open at one interface";
   }
   return {};
@@ -556,8 +607,10 @@ void alignConfigurations(std::vector<LoopAnalysisResult>& results) {
 std::string slugify(const std::string& text) {
   std::string s;
   for (unsigned char c : text) {
-    if (std::isalnum(c)) s += static_cast<char>(std::tolower(c));
-    else if (!s.empty() && s.back() != '_') s += '_';
+    if (std::isalnum(c))
+      s += static_cast<char>(std::tolower(c));
+    else if (!s.empty() && s.back() != '_')
+      s += '_';
   }
   while (!s.empty() && s.back() == '_') s.pop_back();
   return s.empty() ? "config" : s;
@@ -566,27 +619,48 @@ std::string slugify(const std::string& text) {
 namespace {
 void writeMargins(JsonWriter& j, const MarginReport& m) {
   j.key("gain_margins").beginArray();
-  for (const auto& g : m.gainMargins) j.beginObject().key("w").value(g.w).key("db").value(g.db).endObject();
+  for (const auto& g : m.gainMargins)
+    j.beginObject().key("w").value(g.w).key("db").value(g.db).endObject();
   j.endArray();
   j.key("phase_margins").beginArray();
-  for (const auto& p : m.phaseMargins) j.beginObject().key("w").value(p.w).key("deg").value(p.deg).endObject();
+  for (const auto& p : m.phaseMargins)
+    j.beginObject().key("w").value(p.w).key("deg").value(p.deg).endObject();
   j.endArray();
   j.key("delay_margins").beginArray();
-  for (const auto& d : m.delayMargins) j.beginObject().key("w").value(d.w).key("s").value(d.s).endObject();
+  for (const auto& d : m.delayMargins)
+    j.beginObject().key("w").value(d.w).key("s").value(d.s).endObject();
   j.endArray();
   auto lower = m.lowerGm(), upper = m.upperGm();
   j.key("gm_db");
-  if (m.gm) j.value(m.gm->db); else j.null();
+  if (m.gm)
+    j.value(m.gm->db);
+  else
+    j.null();
   j.key("gm_w");
-  if (m.gm) j.value(m.gm->w); else j.null();
+  if (m.gm)
+    j.value(m.gm->w);
+  else
+    j.null();
   j.key("pm_deg");
-  if (m.pm) j.value(m.pm->deg); else j.null();
+  if (m.pm)
+    j.value(m.pm->deg);
+  else
+    j.null();
   j.key("pm_w");
-  if (m.pm) j.value(m.pm->w); else j.null();
+  if (m.pm)
+    j.value(m.pm->w);
+  else
+    j.null();
   j.key("lower_gm_db");
-  if (lower) j.value(lower->db); else j.null();
+  if (lower)
+    j.value(lower->db);
+  else
+    j.null();
   j.key("upper_gm_db");
-  if (upper) j.value(upper->db); else j.null();
+  if (upper)
+    j.value(upper->db);
+  else
+    j.null();
   j.key("stable").value(m.stable);
   j.key("dc_gain_infinite").value(m.dc.infinite);  // a free integrator: no crossing at w = 0
   j.key("dc_rule").value(m.dc.rule);
@@ -612,8 +686,10 @@ double worstGm(const MarginReport& m) {
 std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
   JsonWriter j;
   j.beginObject();
-  j.key("convention").value("negative feedback; L = -G for an open-loop system closed by u = +y; "
-                            "loop-at-a-time: one loop opened, the others closed");
+  j.key("convention")
+      .value(
+          "negative feedback; L = -G for an open-loop system closed by u = +y; "
+          "loop-at-a-time: one loop opened, the others closed");
   j.key("configurations").beginArray();
   for (const auto& r : results) {
     j.beginObject();
@@ -625,8 +701,15 @@ std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
     j.key("closed_loop_states").value(r.closedLoopStates);
     j.key("closed_loop_stable").value(r.closedLoopStable);
     j.key("closed_loop_max_real_pole").value(r.closedLoopMaxRealPole);
-    j.key("grid").beginObject().key("wmin").value(r.spec.wmin).key("wmax").value(r.spec.wmax)
-        .key("points").value(r.spec.points).endObject();
+    j.key("grid")
+        .beginObject()
+        .key("wmin")
+        .value(r.spec.wmin)
+        .key("wmax")
+        .value(r.spec.wmax)
+        .key("points")
+        .value(r.spec.points)
+        .endObject();
     j.key("axes").beginArray();
     for (const auto& a : r.axes) {
       j.beginObject();
@@ -637,9 +720,26 @@ std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
       j.key("worst_pm_deg").value(worstPm(a.margins));
       j.key("flex_peaks").beginArray();
       for (const auto& p : a.flexPeaks)
-        j.beginObject().key("mode").value(p.mode).key("mode_w").value(p.modeW).key("mode_zeta").value(p.modeZeta).key("resonant").value(p.resonant).key("w").value(p.w)
-            .key("mag_db").value(p.magDb).key("phase_deg").value(p.phaseDeg).key("phase_from_180_deg")
-            .value(p.phaseFrom180).key("gain_stabilized").value(p.gainStabilized).endObject();
+        j.beginObject()
+            .key("mode")
+            .value(p.mode)
+            .key("mode_w")
+            .value(p.modeW)
+            .key("mode_zeta")
+            .value(p.modeZeta)
+            .key("resonant")
+            .value(p.resonant)
+            .key("w")
+            .value(p.w)
+            .key("mag_db")
+            .value(p.magDb)
+            .key("phase_deg")
+            .value(p.phaseDeg)
+            .key("phase_from_180_deg")
+            .value(p.phaseFrom180)
+            .key("gain_stabilized")
+            .value(p.gainStabilized)
+            .endObject();
       j.endArray();
       j.endObject();
     }
@@ -662,7 +762,10 @@ std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
       if (s.sigma.sv.cols() > 0) {
         double ref = s.sigma.sv(0, 0);
         for (Eigen::Index k = 0; k < s.sigma.sv.cols(); ++k)
-          if (s.sigma.sv(0, k) < ref / std::sqrt(2.0) && s.sigma.w[k] > s.sigma.wPeak) { bw = s.sigma.w[k]; break; }
+          if (s.sigma.sv(0, k) < ref / std::sqrt(2.0) && s.sigma.w[k] > s.sigma.wPeak) {
+            bw = s.sigma.w[k];
+            break;
+          }
       }
       j.key("bandwidth_w").value(bw);
       j.endObject();
@@ -697,14 +800,17 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
     c << " / ";
     c << (up ? "+" + fmt(up->db, 1) + " dB @" + fmt(up->w, 2) : std::string("none"));
     c << "; PM ";
-    if (m.pm) c << fmt(m.pm->deg, 1) << " deg @" << fmt(m.pm->w, 3);
-    else c << "none";
+    if (m.pm)
+      c << fmt(m.pm->deg, 1) << " deg @" << fmt(m.pm->w, 3);
+    else
+      c << "none";
     c << "; " << (m.stable ? "stable" : "UNSTABLE");
     return c.str();
   };
   for (size_t i = 0; i < M; ++i) {
     os << "| " << results.front().axes[i].name << " |";
-    for (const auto& r : results) os << ' ' << (i < r.axes.size() ? cell(r.axes[i].margins) : "-") << " |";
+    for (const auto& r : results)
+      os << ' ' << (i < r.axes.size() ? cell(r.axes[i].margins) : "-") << " |";
     os << '\n';
   }
   os << "\n## All crossings\n";
@@ -712,17 +818,19 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
     os << "\n### " << r.spec.configuration << "\n\n";
     os << "Open loop '" << r.spec.openLoopTitle << "' (" << r.openLoopStates << " states)";
     if (!r.spec.closedLoopTitle.empty())
-      os << "; closed loop '" << r.spec.closedLoopTitle << "' (" << r.closedLoopStates << " states): "
-         << (r.closedLoopStable ? "stable" : "UNSTABLE") << ", max Re(pole) = " << fmt(r.closedLoopMaxRealPole, 5)
-         << " 1/s";
+      os << "; closed loop '" << r.spec.closedLoopTitle << "' (" << r.closedLoopStates
+         << " states): " << (r.closedLoopStable ? "stable" : "UNSTABLE")
+         << ", max Re(pole) = " << fmt(r.closedLoopMaxRealPole, 5) << " 1/s";
     os << ".\n\n";
     for (const auto& a : r.axes) {
       os << "- **" << a.name << "** (" << a.description << "): gain margins";
       if (a.margins.gainMargins.empty()) os << " none";
-      for (const auto& g : a.margins.gainMargins) os << ' ' << fmt(g.db, 2) << " dB @ " << fmt(g.w, 4) << " rad/s;";
+      for (const auto& g : a.margins.gainMargins)
+        os << ' ' << fmt(g.db, 2) << " dB @ " << fmt(g.w, 4) << " rad/s;";
       os << " phase margins";
       if (a.margins.phaseMargins.empty()) os << " none";
-      for (const auto& p : a.margins.phaseMargins) os << ' ' << fmt(p.deg, 2) << " deg @ " << fmt(p.w, 4) << " rad/s;";
+      for (const auto& p : a.margins.phaseMargins)
+        os << ' ' << fmt(p.deg, 2) << " deg @ " << fmt(p.w, 4) << " rad/s;";
       os << " delay margins";
       if (a.margins.delayMargins.empty()) os << " none";
       for (const auto& d : a.margins.delayMargins) os << ' ' << fmt(d.s, 3) << " s;";
@@ -732,7 +840,8 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
     }
     for (const auto& s : r.sigmas)
       os << "- Singular values, " << s.name << ": peak " << fmt(s.sigma.peak, 4) << " ("
-         << fmt(20 * std::log10(s.sigma.peak), 2) << " dB) at " << fmt(s.sigma.wPeak, 4) << " rad/s\n";
+         << fmt(20 * std::log10(s.sigma.peak), 2) << " dB) at " << fmt(s.sigma.wPeak, 4)
+         << " rad/s\n";
   }
   bool anyFlex = false;
   for (const auto& r : results)
@@ -742,22 +851,28 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
           "open-loop pole (the pole most concentrated on its eta state pair), within 0.9..1.1 of its frequency. Gain-stabilized: peak below -6 dB; "
           "otherwise the phase at the peak, and its distance from -180 deg, decide.\n";
     for (const auto& r : results) {
-      os << "\n### " << r.spec.configuration << "\n\n| axis | mode | pole f (Hz) | zeta | peak f (Hz) | |L| (dB) | phase (deg) | from -180 (deg) | |\n"
+      os << "\n### " << r.spec.configuration
+         << "\n\n| axis | mode | pole f (Hz) | zeta | peak f (Hz) | |L| (dB) | phase (deg) | from -180 (deg) | |\n"
          << "|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& a : r.axes)
         for (const auto& p : a.flexPeaks)
-          os << "| " << a.name << " | " << p.mode << " | " << fmt(p.modeW / (2 * M_PI), 3) << " | " << fmt(p.modeZeta, 4) << " | "
-             << fmt(p.w / (2 * M_PI), 3) << (p.resonant ? "" : " (no peak)") << " | " << fmt(p.magDb, 1) << " | " << fmt(p.phaseDeg, 1) << " | "
-             << fmt(p.phaseFrom180, 1) << " | " << (p.gainStabilized ? "gain-stabilized" : "NOT gain-stabilized") << " |\n";
+          os << "| " << a.name << " | " << p.mode << " | " << fmt(p.modeW / (2 * M_PI), 3) << " | "
+             << fmt(p.modeZeta, 4) << " | " << fmt(p.w / (2 * M_PI), 3)
+             << (p.resonant ? "" : " (no peak)") << " | " << fmt(p.magDb, 1) << " | "
+             << fmt(p.phaseDeg, 1) << " | " << fmt(p.phaseFrom180, 1) << " | "
+             << (p.gainStabilized ? "gain-stabilized" : "NOT gain-stabilized") << " |\n";
     }
   }
   if (results.size() == 2) {
-    os << "\n## Differences (" << results[1].spec.configuration << " minus " << results[0].spec.configuration << ")\n\n";
+    os << "\n## Differences (" << results[1].spec.configuration << " minus "
+       << results[0].spec.configuration << ")\n\n";
     for (size_t i = 0; i < M && i < results[1].axes.size(); ++i) {
       const auto& a = results[0].axes[i].margins;
       const auto& b = results[1].axes[i].margins;
       os << "- " << results[0].axes[i].name << ": ";
-      if (a.pm && b.pm) os << "PM " << fmt(b.pm->deg - a.pm->deg, 2) << " deg, crossover " << fmt(b.pm->w - a.pm->w, 4) << " rad/s";
+      if (a.pm && b.pm)
+        os << "PM " << fmt(b.pm->deg - a.pm->deg, 2) << " deg, crossover "
+           << fmt(b.pm->w - a.pm->w, 4) << " rad/s";
       auto ua = a.upperGm(), ub = b.upperGm();
       if (ua && ub) os << "; upper GM " << fmt(ub->db - ua->db, 2) << " dB";
       auto la = a.lowerGm(), lb = b.lowerGm();
@@ -768,7 +883,8 @@ std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results)
   return os.str();
 }
 
-std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& r, const std::string& dir, Diagnostics& diag) {
+std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& r, const std::string& dir,
+                                              Diagnostics& diag) {
   namespace fs = std::filesystem;
   std::vector<std::string> written;
   std::error_code ec;
@@ -790,8 +906,8 @@ std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& r, const
     if (!open(slug + "_" + slugify(a.name) + "_loop.csv", out)) continue;
     out << "w_rad_s,re,im,mag_db,phase_deg\n";
     for (size_t k = 0; k < a.bode.w.size(); ++k)
-      out << a.bode.w[k] << ',' << a.bode.response[k].real() << ',' << a.bode.response[k].imag() << ','
-          << a.bode.magDb[k] << ',' << a.bode.phaseDeg[k] << '\n';
+      out << a.bode.w[k] << ',' << a.bode.response[k].real() << ',' << a.bode.response[k].imag()
+          << ',' << a.bode.magDb[k] << ',' << a.bode.phaseDeg[k] << '\n';
   }
   for (const auto& s : r.sigmas) {
     std::ofstream out;
@@ -801,7 +917,8 @@ std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& r, const
     out << '\n';
     for (size_t k = 0; k < s.sigma.w.size(); ++k) {
       out << s.sigma.w[k];
-      for (Eigen::Index i = 0; i < s.sigma.sv.rows(); ++i) out << ',' << s.sigma.sv(i, static_cast<Eigen::Index>(k));
+      for (Eigen::Index i = 0; i < s.sigma.sv.rows(); ++i)
+        out << ',' << s.sigma.sv(i, static_cast<Eigen::Index>(k));
       out << '\n';
     }
   }
@@ -813,17 +930,20 @@ std::vector<std::string> loopAnalysisLogLines(const LoopAnalysisResult& r) {
   out.push_back("Frequency Control Analysis: " + r.spec.configuration);
   for (const auto& a : r.axes) {
     auto lo = a.margins.lowerGm(), up = a.margins.upperGm();
-    out.push_back("  " + a.name + ": lower GM " + (lo ? fmt(lo->db, 2) + " dB" : std::string("none")) + ", upper GM " +
-                  (up ? fmt(up->db, 2) + " dB" : std::string("none")) + ", PM " +
-                  (a.margins.pm ? fmt(a.margins.pm->deg, 2) + " deg at " + fmt(a.margins.pm->w, 3) + " rad/s" : std::string("none")) +
-                  (a.margins.stable ? ", stable" : ", UNSTABLE"));
+    out.push_back(
+        "  " + a.name + ": lower GM " + (lo ? fmt(lo->db, 2) + " dB" : std::string("none")) +
+        ", upper GM " + (up ? fmt(up->db, 2) + " dB" : std::string("none")) + ", PM " +
+        (a.margins.pm ? fmt(a.margins.pm->deg, 2) + " deg at " + fmt(a.margins.pm->w, 3) + " rad/s"
+                      : std::string("none")) +
+        (a.margins.stable ? ", stable" : ", UNSTABLE"));
     if (!a.flexPeaks.empty()) {
       double worst = -INFINITY;
       std::string which;
       for (const auto& p : a.flexPeaks)
-        if (p.magDb > worst) worst = p.magDb, which = p.mode + " at " + fmt(p.w / (2 * M_PI), 2) + " Hz";
-      out.push_back("    flex: " + std::to_string(a.flexPeaks.size()) + " bending peaks, highest " + fmt(worst, 1) +
-                    " dB (" + which + ")");
+        if (p.magDb > worst)
+          worst = p.magDb, which = p.mode + " at " + fmt(p.w / (2 * M_PI), 2) + " Hz";
+      out.push_back("    flex: " + std::to_string(a.flexPeaks.size()) + " bending peaks, highest " +
+                    fmt(worst, 1) + " dB (" + which + ")");
     }
   }
   if (!r.spec.closedLoopTitle.empty())

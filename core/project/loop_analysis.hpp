@@ -40,7 +40,6 @@
 
 namespace maxq {
 
-
 struct SigmaSpec {
   std::string name;                  // e.g. "Gust to Alpha/Beta"
   std::vector<std::string> inputs;   // closed-loop input names
@@ -49,14 +48,15 @@ struct SigmaSpec {
 };
 
 struct LoopAnalysisSpec {
-  std::string title;                 // dataset title
-  std::string configuration;         // e.g. "Nominal (9 engines)"
+  std::string title;          // dataset title
+  std::string configuration;  // e.g. "Nominal (9 engines)"
   std::string openLoopTitle;
-  bool positiveClosure = true;       // true: physical closure u = +y, so L = -G; false: L = G
+  bool positiveClosure = true;  // true: physical closure u = +y, so L = -G; false: L = G
   std::vector<std::string> loopNames = {"Roll", "Pitch", "Yaw"};
-  std::string closedLoopTitle;       // optional
+  std::string closedLoopTitle;  // optional
   std::vector<SigmaSpec> sigmas;
-  double wmin = 1e-4, wmax = 316.22776601683796;  // rad/s (the Flixan example's logspace(-4, 2.5, 25000))
+  double wmin = 1e-4,
+         wmax = 316.22776601683796;  // rad/s (the Flixan example's logspace(-4, 2.5, 25000))
   int points = 25000;
   SourceLocation where, whereOpenLoop, whereClosedLoop, whereGrid;
 
@@ -81,21 +81,21 @@ std::vector<FlexModePole> flexModePoles(const StateSpace& openLoop);
 // nearest w: `resonant` false). Gain-stabilized: below -6 dB; otherwise the phase at the peak
 // (its distance to the nearest -180 + 360 n) decides.
 struct FlexPeak {
-  std::string mode;          // "eta_3"
-  double modeW = 0.0;        // pole frequency, rad/s
+  std::string mode;    // "eta_3"
+  double modeW = 0.0;  // pole frequency, rad/s
   double modeZeta = 0.0;
-  double w = 0.0;            // peak frequency, rad/s
+  double w = 0.0;  // peak frequency, rad/s
   double magDb = 0.0;
-  double phaseDeg = 0.0;     // wrapped to (-360, 0]
-  double phaseFrom180 = 0.0; // phase - (-180 + 360 n), in (-180, 180]
+  double phaseDeg = 0.0;      // wrapped to (-360, 0]
+  double phaseFrom180 = 0.0;  // phase - (-180 + 360 n), in (-180, 180]
   bool resonant = true;
   bool gainStabilized = false;
 };
 
 struct AxisAnalysis {
-  std::string name;           // "Roll"
-  std::string description;    // which loops are open / closed
-  BodeData bode;              // L_i(jw) with dB and continuous phase
+  std::string name;         // "Roll"
+  std::string description;  // which loops are open / closed
+  BodeData bode;            // L_i(jw) with dB and continuous phase
   MarginReport margins;
   std::vector<FlexPeak> flexPeaks;  // empty for a rigid vehicle
 };
@@ -114,8 +114,8 @@ struct LoopAnalysisResult {
   std::vector<double> w;
   std::vector<AxisAnalysis> axes;
   std::vector<SigmaAnalysis> sigmas;
-  bool closedLoopStable = false;      // all eigenvalues of the closed-loop system's A in Re < 0
-  double closedLoopMaxRealPole = 0.0; // max Re(eig(A_closed)), 1/s
+  bool closedLoopStable = false;       // all eigenvalues of the closed-loop system's A in Re < 0
+  double closedLoopMaxRealPole = 0.0;  // max Re(eig(A_closed)), 1/s
   int openLoopStates = 0, closedLoopStates = 0;
 };
 
@@ -142,7 +142,8 @@ struct LoopAnalysisOptions {
   std::function<bool(double fraction, const std::string& what)> progress;
   bool shareReductions = true;
 };
-LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec, const LoopAnalysisOptions& options);
+LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec,
+                                const LoopAnalysisOptions& options);
 
 // Several analyses at once (e.g. the nominal and the engine-out configuration of `analyze`):
 // the same results as analyzeLoops on each, in the order given, whatever the thread count. The
@@ -154,7 +155,8 @@ struct LoopAnalysisJob {
   const QdrFile* qdr = nullptr;
   LoopAnalysisSpec spec;
 };
-std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJob>& jobs, const LoopAnalysisOptions& options = {});
+std::vector<LoopAnalysisResult> analyzeLoopsAll(const std::vector<LoopAnalysisJob>& jobs,
+                                                const LoopAnalysisOptions& options = {});
 
 // One configuration of an analysis with overlays (nominal, engine out, ...): its spec and the
 // systems file holding its systems ("" = the caller's current systems file).
@@ -167,7 +169,8 @@ struct LoopAnalysisCase {
 // Frequency Control Analysis pane, the same numbers as `maxq-cli analyze` for the same datasets.
 // options.progress sees the fraction over all cases and loops. Throws MaxqError (an unreadable
 // systems file, an unknown title, a cancelled run).
-std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases, const QdrFile& current,
+std::vector<LoopAnalysisResult> analyzeConfigurations(const std::vector<LoopAnalysisCase>& cases,
+                                                      const QdrFile& current,
                                                       const LoopAnalysisOptions& options = {});
 
 // A spec for an open-loop system chosen by title rather than by a dataset: the dataset defaults
@@ -190,8 +193,8 @@ std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results);
 std::string loopAnalysisMarkdown(const std::vector<LoopAnalysisResult>& results);
 // CSV files of every curve into `dir` (created): <slug>_<axis>_loop.csv (w, re, im, mag_db,
 // phase_deg) and <slug>_sigma_<k>.csv (w, sv1..). Returns the paths written.
-std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& result, const std::string& dir,
-                                              Diagnostics& diag);
+std::vector<std::string> writeLoopAnalysisCsv(const LoopAnalysisResult& result,
+                                              const std::string& dir, Diagnostics& diag);
 // "Nominal (9 engines)" -> "nominal_9_engines"
 std::string slugify(const std::string& text);
 

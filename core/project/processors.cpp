@@ -14,37 +14,44 @@ namespace maxq {
 // Processors (each in its own file of core/project/).
 bool processConvertDataset(const Dataset& dataset, RunContext& ctx);  // convert_processor.cpp
 bool processFrequencyAnalysisDataset(const Dataset& dataset, RunContext& ctx);  // loop_analysis.cpp
-bool processTransferFunctionsDataset(const Dataset& dataset, RunContext& ctx);  // linear_processors.cpp
-bool processInterconnectionDataset(const Dataset& dataset, RunContext& ctx);    // linear_processors.cpp
-bool processImportDataset(const Dataset& dataset, RunContext& ctx);   // convert_processor.cpp
+bool processTransferFunctionsDataset(const Dataset& dataset,
+                                     RunContext& ctx);  // linear_processors.cpp
+bool processInterconnectionDataset(const Dataset& dataset,
+                                   RunContext& ctx);                     // linear_processors.cpp
+bool processImportDataset(const Dataset& dataset, RunContext& ctx);      // convert_processor.cpp
 bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);  // sim_processor.cpp
-bool processSweepDataset(const Dataset& dataset, RunContext& ctx);  // sweep.cpp
+bool processSweepDataset(const Dataset& dataset, RunContext& ctx);       // sweep.cpp
 
 const std::vector<DatasetKind>& datasetKinds() {
   // keyword, program name, batch label, GUI menu entry, processor
   static const std::vector<DatasetKind> table = {
-      {kConvertKeyword, "Convert to Matlab", "Convert to Matlab", "Export Systems to Matlab...", processConvertDataset},
+      {kConvertKeyword, "Convert to Matlab", "Convert to Matlab", "Export Systems to Matlab...",
+       processConvertDataset},
       {kImportKeyword, "Import from Matlab", "Import from Matlab", nullptr, processImportDataset},
       {kBatchKeyword, "Batch Mode", nullptr, "Run Batch Mode Instructions", processBatchDataset},
       {kFrequencyAnalysisKeyword, "Frequency Control Analysis", "Frequency Analysis",
-       "Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)", processFrequencyAnalysisDataset},
+       "Open-Loop Stability, Loop at a Time (Nichols, Bode, Margins)",
+       processFrequencyAnalysisDataset},
       {kTransferFunctionsKeyword, "Transfer Functions", "Transfer Functions",
        "Combine Transfer Functions to State System", processTransferFunctionsDataset},
-      {kInterconnectionKeyword, "System Connection", "System Connection", "Combine State-Space Systems and Matrices",
-       processInterconnectionDataset},
-      {kFlightVehicleKeyword, "Flight Vehicle State-Space", "Flight Vehicle", "Flight Vehicle State-Space",
-       processFlightVehicleDataset},
-      {kMixingLogicKeyword, "Mixing Logic", "Mixing Logic", "Create Mixing Logic/ TVC", processMixingLogicDataset},
-      {kActuatorModelKeyword, "Actuator Model", "Actuator Model", "Actuator State-Space", processActuatorModelDataset},
+      {kInterconnectionKeyword, "System Connection", "System Connection",
+       "Combine State-Space Systems and Matrices", processInterconnectionDataset},
+      {kFlightVehicleKeyword, "Flight Vehicle State-Space", "Flight Vehicle",
+       "Flight Vehicle State-Space", processFlightVehicleDataset},
+      {kMixingLogicKeyword, "Mixing Logic", "Mixing Logic", "Create Mixing Logic/ TVC",
+       processMixingLogicDataset},
+      {kActuatorModelKeyword, "Actuator Model", "Actuator Model", "Actuator State-Space",
+       processActuatorModelDataset},
       {kSimulationKeyword, "Simulation", "Simulation", "Time Simulation (Simulation Data Sets)",
        processSimulationDataset},
-      {kTrimKeyword, "Trim / Static Performance", "Trim", "Trim/ Static Performance Analysis", processTrimDataset},
+      {kTrimKeyword, "Trim / Static Performance", "Trim", "Trim/ Static Performance Analysis",
+       processTrimDataset},
       {kEngineFailureSweepKeyword, "Engine Failure Sweep", "Engine Failure Sweep",
        "Sweeps: Every Engine Failure, Dispersions", processSweepDataset},
-      {kDispersionKeyword, "Dispersion Analysis", "Dispersion Analysis", "Sweeps: Every Engine Failure, Dispersions",
-       processSweepDataset},
-      {kFlexModeSelectionKeyword, "Flex Mode Selection", "Flex Mode Selection", "Flex Mode Selection",
-       processFlexModeSelectionDataset},
+      {kDispersionKeyword, "Dispersion Analysis", "Dispersion Analysis",
+       "Sweeps: Every Engine Failure, Dispersions", processSweepDataset},
+      {kFlexModeSelectionKeyword, "Flex Mode Selection", "Flex Mode Selection",
+       "Flex Mode Selection", processFlexModeSelectionDataset},
   };
   return table;
 }
@@ -70,8 +77,10 @@ bool runDataset(const Dataset& dataset, RunContext& ctx) {
   const DatasetKind* p = findDatasetKind(dataset.keyword);
   if (!p) {
     std::string known;
-    for (const auto& q : datasetKinds()) known += std::string(known.empty() ? "" : ", ") + q.keyword;
-    ctx.diag->error(dataset.where, "no program processes '" + dataset.keyword + "' datasets (known: " + known + ")");
+    for (const auto& q : datasetKinds())
+      known += std::string(known.empty() ? "" : ", ") + q.keyword;
+    ctx.diag->error(dataset.where, "no program processes '" + dataset.keyword +
+                                       "' datasets (known: " + known + ")");
     return false;
   }
   const int before = ctx.diag->errorCount();
@@ -84,8 +93,9 @@ bool runDataset(const Dataset& dataset, RunContext& ctx) {
     ctx.diag->add(d);
     ok = false;
   } catch (const std::bad_alloc&) {
-    ctx.diag->error(dataset.where, std::string(p->programName) + ": out of memory on dataset '" + dataset.title +
-                                       "': a size in it is too large for this machine (see docs/limits.md)");
+    ctx.diag->error(dataset.where,
+                    std::string(p->programName) + ": out of memory on dataset '" + dataset.title +
+                        "': a size in it is too large for this machine (see docs/limits.md)");
     ok = false;
   } catch (const std::exception& e) {
     ctx.diag->error(dataset.where, std::string(p->programName) + " failed: " + e.what());
@@ -94,7 +104,8 @@ bool runDataset(const Dataset& dataset, RunContext& ctx) {
   // A processor that reported an error has failed, whatever it returned.
   if (ctx.diag->errorCount() > before) ok = false;
   if (!ok && ctx.diag->errorCount() == before)
-    ctx.diag->error(dataset.where, std::string(p->programName) + " failed on dataset '" + dataset.title + "'");
+    ctx.diag->error(dataset.where,
+                    std::string(p->programName) + " failed on dataset '" + dataset.title + "'");
   return ok;
 }
 

@@ -53,15 +53,20 @@ std::string projectWriteRefusal(const fs::path& dir, const fs::path& exeDir) {
   const fs::path d = dir.empty() ? fs::path(".") : dir;
   const fs::path installed = installedExamplesDir(exeDir);
   if (!installed.empty() && isInside(d, installed))
-    return d.string() + ": error: this is the installed example folder, which is read-only; nothing was written. "
-                        "Copy the example first with 'maxq-cli example DIR' and run in DIR/" +
-           std::string(kBundledExampleName) + " (the workbench maxq makes the same copy in Documents/MaxQ on first start)";
+    return d.string() +
+           ": error: this is the installed example folder, which is read-only; nothing was written. "
+           "Copy the example first with 'maxq-cli example DIR' and run in DIR/" +
+           std::string(kBundledExampleName) +
+           " (the workbench maxq makes the same copy in Documents/MaxQ on first start)";
   if (!fs::is_directory(d, ec)) return {};
   const fs::perms p = fs::status(d, ec).permissions();
-  const bool anyWriteBit = (p & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) != fs::perms::none;
+  const bool anyWriteBit =
+      (p & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) !=
+      fs::perms::none;
   if (ec || !anyWriteBit || ::access(d.c_str(), W_OK) != 0)
-    return d.string() + ": error: the folder is read-only; nothing was written. Copy the project to a folder of yours first "
-                        "(the bundled example: 'maxq-cli example DIR')";
+    return d.string() +
+           ": error: the folder is read-only; nothing was written. Copy the project to a folder of yours first "
+           "(the bundled example: 'maxq-cli example DIR')";
   return {};
 }
 
@@ -71,7 +76,8 @@ bool isBundledExampleFile(const fs::path& rel) {
   return ext == ".Inp" || ext == ".Mod" || rel == "README.md";
 }
 
-bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& diag, bool onlyExampleFiles) {
+bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& diag,
+                       bool onlyExampleFiles) {
   std::error_code ec;
   if (!fs::is_directory(from, ec)) {
     diag.error({from.string(), 0}, "no such project folder to copy");
@@ -88,7 +94,8 @@ bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& di
     return false;
   }
   std::random_device rd;
-  const fs::path scratch = parent / ("." + to.filename().string() + ".partial-" + std::to_string(rd() % 1000000));
+  const fs::path scratch =
+      parent / ("." + to.filename().string() + ".partial-" + std::to_string(rd() % 1000000));
   auto fail = [&](const fs::path& what, const std::string& why) {
     diag.error({what.string(), 0}, why);
     std::error_code ignored;
@@ -97,8 +104,8 @@ bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& di
   };
   fs::create_directory(scratch, ec);
   if (ec) return fail(scratch, "cannot create the folder: " + ec.message());
-  for (auto it = fs::recursive_directory_iterator(from, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(from, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     const fs::path rel = fs::relative(it->path(), from, ec);
     if (ec) return fail(it->path(), "cannot copy: " + ec.message());
     const fs::path dst = scratch / rel;

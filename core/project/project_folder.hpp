@@ -34,7 +34,8 @@ std::filesystem::path currentExecutableDir();
 // permissions say: root may write anywhere), a folder without any write permission bit, and a
 // folder the process cannot write (access(W_OK)). A folder that does not exist is not refused
 // here (the writer reports it).
-std::string projectWriteRefusal(const std::filesystem::path& dir, const std::filesystem::path& exeDir);
+std::string projectWriteRefusal(const std::filesystem::path& dir,
+                                const std::filesystem::path& exeDir);
 
 // Copies the project folder `from` (its files and subfolders, not following links) to `to`,
 // which must not exist. The copy is made in a sibling scratch folder and renamed into place, so
@@ -42,8 +43,8 @@ std::string projectWriteRefusal(const std::filesystem::path& dir, const std::fil
 // folder or file named) go to `diag`; returns false on error. With `onlyExampleFiles` only the
 // files a bundled example is made of are copied (isBundledExampleFile): a source-tree example
 // folder also holds the outputs of earlier runs, which the installed one never has.
-bool copyProjectFolder(const std::filesystem::path& from, const std::filesystem::path& to, Diagnostics& diag,
-                       bool onlyExampleFiles = false);
+bool copyProjectFolder(const std::filesystem::path& from, const std::filesystem::path& to,
+                       Diagnostics& diag, bool onlyExampleFiles = false);
 
 // The files of a bundled example, as packaging/CMakeLists.txt installs them: the input files
 // (.Inp), modal data (.Mod) and README.md at the top of the folder. `rel` is relative to it.

@@ -33,7 +33,8 @@ bool RunContext::saveSystem(StateSpace system, const SourceLocation& where) {
       return false;
     }
   }
-  logLine("  system '" + title + "' " + (r == QdrFile::PutResult::Replaced ? "replaced in " : "saved in ") + qdrPath);
+  logLine("  system '" + title + "' " +
+          (r == QdrFile::PutResult::Replaced ? "replaced in " : "saved in ") + qdrPath);
   return true;
 }
 
@@ -43,11 +44,14 @@ bool RunContext::saveMatrix(NamedMatrix matrix, const SourceLocation& where) {
     diag->error(where, "cannot save a matrix without a name");
     return false;
   }
-  if ((!matrix.rowNames.empty() && static_cast<long>(matrix.rowNames.size()) != matrix.value.rows()) ||
-      (!matrix.colNames.empty() && static_cast<long>(matrix.colNames.size()) != matrix.value.cols())) {
-    diag->error(where, "matrix '" + matrix.name + "' is " + std::to_string(matrix.value.rows()) + "x" +
-                           std::to_string(matrix.value.cols()) + " but has " + std::to_string(matrix.rowNames.size()) +
-                           " row names and " + std::to_string(matrix.colNames.size()) + " column names");
+  if ((!matrix.rowNames.empty() &&
+       static_cast<long>(matrix.rowNames.size()) != matrix.value.rows()) ||
+      (!matrix.colNames.empty() &&
+       static_cast<long>(matrix.colNames.size()) != matrix.value.cols())) {
+    diag->error(where, "matrix '" + matrix.name + "' is " + std::to_string(matrix.value.rows()) +
+                           "x" + std::to_string(matrix.value.cols()) + " but has " +
+                           std::to_string(matrix.rowNames.size()) + " row names and " +
+                           std::to_string(matrix.colNames.size()) + " column names");
     return false;
   }
   const std::string name = matrix.name;
@@ -60,7 +64,8 @@ bool RunContext::saveMatrix(NamedMatrix matrix, const SourceLocation& where) {
       return false;
     }
   }
-  logLine("  matrix '" + name + "' " + (r == QdrFile::PutResult::Replaced ? "replaced in " : "saved in ") + qdrPath);
+  logLine("  matrix '" + name + "' " +
+          (r == QdrFile::PutResult::Replaced ? "replaced in " : "saved in ") + qdrPath);
   return true;
 }
 
@@ -79,17 +84,18 @@ PathPolicy RunContext::pathPolicy() const {
   return p;
 }
 
-bool RunContext::resolveInput(const std::string& name, const SourceLocation& where, std::string& out,
-                              const std::string& what) const {
+bool RunContext::resolveInput(const std::string& name, const SourceLocation& where,
+                              std::string& out, const std::string& what) const {
   return resolveProjectPath(pathPolicy(), name, PathUse::Input, where, *diag, out, what);
 }
 
-bool RunContext::resolveOutput(const std::string& name, const SourceLocation& where, std::string& out,
-                               const std::string& what) const {
+bool RunContext::resolveOutput(const std::string& name, const SourceLocation& where,
+                               std::string& out, const std::string& what) const {
   return resolveProjectPath(pathPolicy(), name, PathUse::Output, where, *diag, out, what);
 }
 
-void RunContext::reportFileDiagnostics(const Diagnostics& fileDiag, const std::string& resolvedPath) const {
+void RunContext::reportFileDiagnostics(const Diagnostics& fileDiag,
+                                       const std::string& resolvedPath) const {
   if (diag) appendFileDiagnostics(*diag, fileDiag, resolvedPath, projectDir);
 }
 

@@ -21,15 +21,15 @@
 namespace maxq {
 
 struct RunContext {
-  const InpFile* inp = nullptr;  // the input file the dataset came from
-  QdrFile* qdr = nullptr;        // the systems file being built (saved by the caller)
-  std::string qdrPath;           // where `qdr` lives (for messages)
-  std::string projectDir;        // folder of the input file; exports are written here
-  std::string inpPath;           // the input file being run ("" when not from a file)
+  const InpFile* inp = nullptr;      // the input file the dataset came from
+  QdrFile* qdr = nullptr;            // the systems file being built (saved by the caller)
+  std::string qdrPath;               // where `qdr` lives (for messages)
+  std::string projectDir;            // folder of the input file; exports are written here
+  std::string inpPath;               // the input file being run ("" when not from a file)
   bool allowOutsideProject = false;  // files named in datasets may leave projectDir (opt-in)
-  bool overwrite = false;        // replace same-title entries without asking
+  bool overwrite = false;            // replace same-title entries without asking
   Diagnostics* diag = nullptr;
-  std::ostream* log = nullptr;   // progress text ("Flight Vehicle: <title> ... saved"); may be null
+  std::ostream* log = nullptr;  // progress text ("Flight Vehicle: <title> ... saved"); may be null
   // Asked when a title exists and overwrite is false; true = replace. Null = refuse with an error.
   std::function<bool(const std::string& kind, const std::string& title)> askOverwrite;
   // Progress in [0,1] with a short label; returning false cancels the run.

@@ -37,8 +37,9 @@ bool isFigureLineLabel(const std::string& label) {
 bool parsePanelText(const std::string& text, PanelGroup& panel, std::string& why) {
   const auto fields = splitTrimmed(text, '|');
   if (fields.size() < 3 || fields.size() > 4) {
-    why = "expected 3 or 4 '|'-separated fields (TITLE | Y LABEL | COL1, COL2, ... [| SCALE]), found " +
-          std::to_string(fields.size());
+    why =
+        "expected 3 or 4 '|'-separated fields (TITLE | Y LABEL | COL1, COL2, ... [| SCALE]), found " +
+        std::to_string(fields.size());
     return false;
   }
   panel.title = fields[0];
@@ -58,15 +59,16 @@ bool parsePanelText(const std::string& text, PanelGroup& panel, std::string& why
     panel.columns.push_back(c);
   }
   if (panel.columns.size() > kMaxPanelColumns) {
-    why = std::to_string(panel.columns.size()) + " columns; the limit is " + std::to_string(kMaxPanelColumns) +
-          " per panel (docs/limits.md)";
+    why = std::to_string(panel.columns.size()) + " columns; the limit is " +
+          std::to_string(kMaxPanelColumns) + " per panel (docs/limits.md)";
     return false;
   }
   if (fields.size() == 4 && !fields[3].empty() && fields[3] != "-") {
     if (lowerCopy(fields[3]) == "deg") {
       panel.scale = kRadToDeg;
       panel.degrees = true;
-    } else if (!parseNumber(fields[3], panel.scale) || panel.scale == 0.0 || !std::isfinite(panel.scale)) {
+    } else if (!parseNumber(fields[3], panel.scale) || panel.scale == 0.0 ||
+               !std::isfinite(panel.scale)) {
       why = "scale " + quoteForMessage(fields[3]) + " is not a non-zero number, 'deg' or '-'";
       return false;
     }
@@ -90,8 +92,9 @@ bool parseSimulationFigures(const Dataset& ds, Diagnostics& diag, std::vector<Si
         continue;
       }
       if (value.size() > kMaxFigureNameLength) {
-        diag.error(at, "the figure name has " + std::to_string(value.size()) + " characters; the limit is " +
-                           std::to_string(kMaxFigureNameLength) + " (docs/limits.md)");
+        diag.error(at, "the figure name has " + std::to_string(value.size()) +
+                           " characters; the limit is " + std::to_string(kMaxFigureNameLength) +
+                           " (docs/limits.md)");
         continue;
       }
       bool repeated = false;
@@ -103,7 +106,8 @@ bool parseSimulationFigures(const Dataset& ds, Diagnostics& diag, std::vector<Si
         }
       if (repeated) continue;
       if (figures.size() >= kMaxSimFigures) {
-        diag.error(at, "more than " + std::to_string(kMaxSimFigures) + " figures in one dataset (docs/limits.md)");
+        diag.error(at, "more than " + std::to_string(kMaxSimFigures) +
+                           " figures in one dataset (docs/limits.md)");
         continue;
       }
       figures.push_back({value, {}, at, {}});
@@ -125,8 +129,8 @@ bool parseSimulationFigures(const Dataset& ds, Diagnostics& diag, std::vector<Si
       continue;
     }
     if (fig.panels.size() >= kMaxFigurePanels) {
-      diag.error(at, "figure " + quoteForMessage(fig.name) + " has more than " + std::to_string(kMaxFigurePanels) +
-                         " panels (docs/limits.md)");
+      diag.error(at, "figure " + quoteForMessage(fig.name) + " has more than " +
+                         std::to_string(kMaxFigurePanels) + " panels (docs/limits.md)");
       continue;
     }
     fig.panels.push_back(std::move(p));
@@ -138,15 +142,18 @@ bool parseSimulationFigures(const Dataset& ds, Diagnostics& diag, std::vector<Si
   return diag.errorCount() == errors0;
 }
 
-bool checkFigureColumns(const std::vector<SimFigure>& figures, const std::vector<Signal>& columns, Diagnostics& diag) {
+bool checkFigureColumns(const std::vector<SimFigure>& figures, const std::vector<Signal>& columns,
+                        Diagnostics& diag) {
   bool ok = true;
   for (const SimFigure& f : figures)
     for (size_t i = 0; i < f.panels.size(); ++i)
       for (const std::string& c : f.panels[i].columns)
         if (const PanelGroup& p = f.panels[i]; findSignal(columns, c) < 0) {
-          diag.error(i < f.panelWhere.size() ? f.panelWhere[i] : f.where, "column " + quoteForMessage(c) + " of panel " + quoteForMessage(p.title) + " (figure " +
-                                  quoteForMessage(f.name) + ") is not an output of this simulation; the outputs are: " +
-                                  columnList(columns));
+          diag.error(
+              i < f.panelWhere.size() ? f.panelWhere[i] : f.where,
+              "column " + quoteForMessage(c) + " of panel " + quoteForMessage(p.title) +
+                  " (figure " + quoteForMessage(f.name) +
+                  ") is not an output of this simulation; the outputs are: " + columnList(columns));
           ok = false;
         }
   return ok;
@@ -162,14 +169,16 @@ std::vector<SimFigure> defaultSimulationFigures(const std::vector<Signal>& colum
   auto withPrefix = [&](const std::string& prefix) {
     std::vector<std::string> kept;
     for (const Signal& s : columns)
-      if (s.name.size() > prefix.size() && s.name.starts_with(prefix) && kept.size() < kMaxPanelColumns)
+      if (s.name.size() > prefix.size() && s.name.starts_with(prefix) &&
+          kept.size() < kMaxPanelColumns)
         kept.push_back(s.name);
     return kept;
   };
   std::vector<SimFigure> out;
   SimFigure vehicle{"Vehicle response", {}, {}, {}};
   SimFigure controls{"Controls", {}, {}, {}};
-  auto add = [](SimFigure& f, const std::string& title, std::vector<std::string> cols, bool degrees) {
+  auto add = [](SimFigure& f, const std::string& title, std::vector<std::string> cols,
+                bool degrees) {
     if (cols.empty()) return;
     f.panels.push_back({title, "", std::move(cols), degrees ? kRadToDeg : 1.0, degrees});
   };
@@ -187,7 +196,8 @@ std::vector<SimFigure> defaultSimulationFigures(const std::vector<Signal>& colum
   return out;
 }
 
-const SimFigure* findFigure(const std::vector<SimFigure>& figures, const std::string& name, std::string* why) {
+const SimFigure* findFigure(const std::vector<SimFigure>& figures, const std::string& name,
+                            std::string* why) {
   for (const SimFigure& f : figures)
     if (equalsIgnoreCase(f.name, name)) return &f;
   const SimFigure* found = nullptr;
@@ -200,21 +210,25 @@ const SimFigure* findFigure(const std::vector<SimFigure>& figures, const std::st
   if (n == 1 && !name.empty()) return found;
   if (why) {
     std::string names;
-    for (const SimFigure& f : figures) names += (names.empty() ? "" : ", ") + quoteForMessage(f.name);
-    *why = (n > 1 ? "several figures start with " : "no figure ") + quoteForMessage(name) +
-           (figures.empty() ? std::string("; there are no figures") : "; the figures are: " + names);
+    for (const SimFigure& f : figures)
+      names += (names.empty() ? "" : ", ") + quoteForMessage(f.name);
+    *why =
+        (n > 1 ? "several figures start with " : "no figure ") + quoteForMessage(name) +
+        (figures.empty() ? std::string("; there are no figures") : "; the figures are: " + names);
   }
   return nullptr;
 }
 
-const Dataset* simulationDatasetWriting(const InpFile& inp, const std::string& projectDir, const std::string& csvPath) {
+const Dataset* simulationDatasetWriting(const InpFile& inp, const std::string& projectDir,
+                                        const std::string& csvPath) {
   namespace fs = std::filesystem;
   for (const Dataset* ds : inp.ofKeyword(kSimulationKeyword))
     for (const InpLine* l : ds->dataLines())
       if (l->hasColon && lowerCopy(trimCopy(l->label)).starts_with("output file")) {
         const std::string name = trimCopy(l->valueText);
         if (name.empty()) continue;
-        const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(projectDir) / name;
+        const fs::path p =
+            fs::path(name).is_absolute() ? fs::path(name) : fs::path(projectDir) / name;
         if (sameFile(p.string(), csvPath)) return ds;
       }
   return nullptr;

@@ -32,19 +32,19 @@ inline constexpr std::size_t kMaxFigureNameLength = 200;
 
 // One stacked panel: the named columns of every run times `scale`.
 struct PanelGroup {
-  std::string title;    // panel title, e.g. "Attitude errors"
-  std::string yLabel;   // e.g. "(deg)"; empty = derived from the unit
+  std::string title;   // panel title, e.g. "Attitude errors"
+  std::string yLabel;  // e.g. "(deg)"; empty = derived from the unit
   std::vector<std::string> columns;
-  double scale = 1.0;   // display scale, e.g. 180/pi for rad -> deg
-  bool degrees = false; // the scale is 180/pi: radians shown in degrees
+  double scale = 1.0;    // display scale, e.g. 180/pi for rad -> deg
+  bool degrees = false;  // the scale is 180/pi: radians shown in degrees
 };
 
 // One figure: a name ("Vehicle response") and its panels, top to bottom.
 struct SimFigure {
   std::string name;
   std::vector<PanelGroup> panels;
-  SourceLocation where;                   // its "Figure" line (empty when not from a file)
-  std::vector<SourceLocation> panelWhere; // panelWhere[i]: the "Plot Panel" line of panels[i]
+  SourceLocation where;                    // its "Figure" line (empty when not from a file)
+  std::vector<SourceLocation> panelWhere;  // panelWhere[i]: the "Plot Panel" line of panels[i]
 };
 
 // True for the labels of figure lines ("Figure", "Plot Panel"; case-insensitive).
@@ -58,7 +58,8 @@ bool parsePanelText(const std::string& text, PanelGroup& panel, std::string& why
 // ignored). Every problem is an error at its line: a panel before any Figure line, an empty or
 // repeated figure name, a figure without panels, bad panel syntax, the limits above. Returns
 // false on any error; `figures` then holds what parsed.
-bool parseSimulationFigures(const Dataset& dataset, Diagnostics& diag, std::vector<SimFigure>& figures);
+bool parseSimulationFigures(const Dataset& dataset, Diagnostics& diag,
+                            std::vector<SimFigure>& figures);
 
 // Checks every figure column against the simulation's output columns: each unknown name is an
 // error at its Plot Panel line that lists the columns there are. False on any error.
@@ -74,10 +75,12 @@ std::vector<SimFigure> defaultSimulationFigures(const std::vector<Signal>& colum
 
 // The figure called `name`: equal ignoring case, else the one figure whose name starts with it
 // ("vehicle" finds "Vehicle response"). nullptr when none or several (`why` says which).
-const SimFigure* findFigure(const std::vector<SimFigure>& figures, const std::string& name, std::string* why = nullptr);
+const SimFigure* findFigure(const std::vector<SimFigure>& figures, const std::string& name,
+                            std::string* why = nullptr);
 
 // The SIMULATION dataset of `inp` whose "Output File" (relative to `projectDir`) is the file
 // `csvPath`, or nullptr.
-const Dataset* simulationDatasetWriting(const InpFile& inp, const std::string& projectDir, const std::string& csvPath);
+const Dataset* simulationDatasetWriting(const InpFile& inp, const std::string& projectDir,
+                                        const std::string& csvPath);
 
 }  // namespace maxq

@@ -34,9 +34,12 @@ class LineParser {
       : m_at(d.at(l)), m_diag(diag), m_f(splitTrimmed(l.valueText, ',')) {}
   const std::vector<std::string>& fields() const { return m_f; }
   bool count(size_t minN, size_t maxN, const std::string& what) {
-    if (m_f.size() >= minN && m_f.size() <= maxN && !(m_f.size() == 1 && m_f[0].empty())) return true;
+    if (m_f.size() >= minN && m_f.size() <= maxN && !(m_f.size() == 1 && m_f[0].empty()))
+      return true;
     std::ostringstream os;
-    os << "expected " << (minN == maxN ? std::to_string(minN) : std::to_string(minN) + " to " + std::to_string(maxN))
+    os << "expected "
+       << (minN == maxN ? std::to_string(minN)
+                        : std::to_string(minN) + " to " + std::to_string(maxN))
        << " comma-separated values (" << what << ") after ':', found "
        << (m_f.size() == 1 && m_f[0].empty() ? 0 : m_f.size());
     m_diag.error(m_at, os.str());
@@ -44,8 +47,8 @@ class LineParser {
   }
   bool number(size_t i, double& v, const std::string& what) {
     if (i < m_f.size() && parseNumber(m_f[i], v)) return true;
-    m_diag.error(m_at, "value " + std::to_string(i + 1) + " (" + what + "): '" + (i < m_f.size() ? m_f[i] : "") +
-                           "' is not a number");
+    m_diag.error(m_at, "value " + std::to_string(i + 1) + " (" + what + "): '" +
+                           (i < m_f.size() ? m_f[i] : "") + "' is not a number");
     return false;
   }
   const SourceLocation& at() const { return m_at; }
@@ -58,13 +61,13 @@ class LineParser {
 
 }  // namespace
 
-bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir, Diagnostics& diag,
-                            SimulationSpec& spec) {
+bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir,
+                            Diagnostics& diag, SimulationSpec& spec) {
   return parseSimulationDataset(ds, qdr, policyOf(projectDir), diag, spec);
 }
 
-bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPolicy& policy, Diagnostics& diag,
-                            SimulationSpec& spec) {
+bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPolicy& policy,
+                            Diagnostics& diag, SimulationSpec& spec) {
   const int errors0 = diag.errorCount();
   spec = {};
   struct PhaseLine {
@@ -98,8 +101,8 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
       }
     } else if (label.starts_with("limit")) {
       LimitChannel ch;
-      if (p.count(4, 5, "z output, v input, lower, upper[, name]") && p.number(2, ch.lower, "lower limit") &&
-          p.number(3, ch.upper, "upper limit")) {
+      if (p.count(4, 5, "z output, v input, lower, upper[, name]") &&
+          p.number(2, ch.lower, "lower limit") && p.number(3, ch.upper, "upper limit")) {
         ch.output = f[0];
         ch.input = f[1];
         ch.name = f.size() > 4 ? f[4] : "";
@@ -126,7 +129,8 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
           if (ok) sig = InputSignal::step(v[1], v[2]);
         } else if (kind.starts_with("ramp")) {
           ok = nums(3, 4, "input, slope, start[, end]");
-          if (ok) sig = InputSignal::ramp(v[1], v[2], f.size() > 3 ? v[3] : InputSignal::INFINITY_TIME);
+          if (ok)
+            sig = InputSignal::ramp(v[1], v[2], f.size() > 3 ? v[3] : InputSignal::INFINITY_TIME);
         } else if (kind.starts_with("lag")) {
           ok = nums(4, 4, "input, amplitude, time, tau");
           if (ok) sig = InputSignal::lag(v[1], v[2], v[3]);
@@ -135,14 +139,18 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
           if (ok) sig = InputSignal::secondOrder(v[1], v[2], v[3], v[4]);
         } else if (kind.starts_with("sine")) {
           ok = nums(3, 5, "input, amplitude, omega[, phase, time]");
-          if (ok) sig = InputSignal::sine(v[1], v[2], f.size() > 3 ? v[3] : 0.0, f.size() > 4 ? v[4] : 0.0);
+          if (ok)
+            sig =
+                InputSignal::sine(v[1], v[2], f.size() > 3 ? v[3] : 0.0, f.size() > 4 ? v[4] : 0.0);
         } else if (kind.starts_with("constant")) {
           ok = nums(2, 2, "input, value");
           if (ok) sig = InputSignal::constant(v[1]);
         } else if (kind.starts_with("table")) {
           ok = p.count(2, 3, "input, csv file[, column]");
           std::string tablePath;
-          if (ok && !resolveProjectPath(policy, f[1], PathUse::Input, at, diag, tablePath, "input table")) ok = false;
+          if (ok &&
+              !resolveProjectPath(policy, f[1], PathUse::Input, at, diag, tablePath, "input table"))
+            ok = false;
           if (ok) {
             Diagnostics td;
             const InputTable tab = readInputTableCsv(tablePath, td);
@@ -162,15 +170,18 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
               } else if (f.size() > 2 && parseNumber(f[2], c)) {
                 col -= 1;
               } else if (f.size() > 2) {
-                col = findSignal([&] {
-                  std::vector<Signal> s;
-                  for (const auto& n : tab.names) s.push_back({n, ""});
-                  return s;
-                }(), f[2]);
+                col = findSignal(
+                    [&] {
+                      std::vector<Signal> s;
+                      for (const auto& n : tab.names) s.push_back({n, ""});
+                      return s;
+                    }(),
+                    f[2]);
               }
               if (!ok) {
               } else if (col < 0 || col >= tab.ninputs()) {
-                diag.error(at, "input table '" + f[1] + "' has no column '" + (f.size() > 2 ? f[2] : "1") + "'");
+                diag.error(at, "input table '" + f[1] + "' has no column '" +
+                                   (f.size() > 2 ? f[2] : "1") + "'");
                 ok = false;
               } else {
                 std::vector<double> tt(tab.t.data(), tab.t.data() + tab.t.size()), uu(tab.t.size());
@@ -189,9 +200,11 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
         diag.error(at, e.message());
       }
     } else if (label.starts_with("duration")) {
-      if (p.count(1, 1, "seconds") && p.number(0, spec.scenario.tEnd, "duration")) haveDuration = true;
+      if (p.count(1, 1, "seconds") && p.number(0, spec.scenario.tEnd, "duration"))
+        haveDuration = true;
     } else if (label.starts_with("output interval")) {
-      if (p.count(1, 1, "seconds") && p.number(0, spec.options.outputInterval, "output interval")) haveInterval = true;
+      if (p.count(1, 1, "seconds") && p.number(0, spec.options.outputInterval, "output interval"))
+        haveInterval = true;
       intervalAt = at;
     } else if (label.starts_with("output file")) {
       spec.outputFile = trimCopy(l.valueText);
@@ -204,18 +217,24 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
       if (p.count(2, 2, "state name, value") && p.number(1, v, "value")) initial[f[0]] = v;
     } else if (label.starts_with("method")) {
       const std::string m = lowerCopy(trimCopy(l.valueText));
-      if (m == "bdf") spec.options.integrator.method = IntegratorOptions::Method::Bdf;
-      else if (m == "adams") spec.options.integrator.method = IntegratorOptions::Method::Adams;
-      else if (m == "exact") spec.options.integrator.method = IntegratorOptions::Method::Exact;
-      else diag.error(at, "method must be Exact, BDF or Adams, not '" + trimCopy(l.valueText) + "'");
+      if (m == "bdf")
+        spec.options.integrator.method = IntegratorOptions::Method::Bdf;
+      else if (m == "adams")
+        spec.options.integrator.method = IntegratorOptions::Method::Adams;
+      else if (m == "exact")
+        spec.options.integrator.method = IntegratorOptions::Method::Exact;
+      else
+        diag.error(at, "method must be Exact, BDF or Adams, not '" + trimCopy(l.valueText) + "'");
     } else if (label.starts_with("relative tolerance")) {
       p.count(1, 1, "relTol") && p.number(0, spec.options.integrator.relTol, "relative tolerance");
     } else if (label.starts_with("absolute tolerance")) {
       p.count(1, 1, "absTol") && p.number(0, spec.options.integrator.absTol, "absolute tolerance");
     } else {
-      diag.error(at, "unknown line '" + l.label +
-                         "' (known: Phase, Limit, Input <kind>, Duration, Output Interval, Output File, Record, "
-                         "Initial State, Method, Relative Tolerance, Absolute Tolerance, Figure, Plot Panel)");
+      diag.error(
+          at,
+          "unknown line '" + l.label +
+              "' (known: Phase, Limit, Input <kind>, Duration, Output Interval, Output File, Record, "
+              "Initial State, Method, Relative Tolerance, Absolute Tolerance, Figure, Plot Panel)");
     }
   }
   parseSimulationFigures(ds, diag, spec.figures);
@@ -226,14 +245,18 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
     else if (!(spec.scenario.tEnd > 0))
       diag.error(intervalAt, "the duration must be > 0 s, found " + fmtNumber(spec.scenario.tEnd));
     else if (!(rows <= static_cast<double>(limits::kMaxSimulationRows)))
-      diag.error(intervalAt, "duration " + fmtNumber(spec.scenario.tEnd) + " s / output interval " + fmtNumber(dt) +
-                                 " s gives " + fmtNumber(rows) + " output rows; the limit is " +
-                                 std::to_string(limits::kMaxSimulationRows) + " rows (docs/limits.md)");
+      diag.error(intervalAt,
+                 "duration " + fmtNumber(spec.scenario.tEnd) + " s / output interval " +
+                     fmtNumber(dt) + " s gives " + fmtNumber(rows) + " output rows; the limit is " +
+                     std::to_string(limits::kMaxSimulationRows) + " rows (docs/limits.md)");
   }
   if (phases.empty() && diag.errorCount() == errors0)
-    diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Phase (start time, system title)' line");
-  if (!haveDuration) diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Duration (sec)' line");
-  if (!haveInterval) diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output Interval (sec)' line");
+    diag.error(ds.titleWhere,
+               "simulation '" + ds.title + "' has no 'Phase (start time, system title)' line");
+  if (!haveDuration)
+    diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Duration (sec)' line");
+  if (!haveInterval)
+    diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output Interval (sec)' line");
   for (size_t i = 0; i < phases.size(); ++i) {
     SimPhase ph;
     ph.plant = *qdr.findSystem(phases[i].title);
@@ -253,29 +276,34 @@ bool parseSimulationDataset(const Dataset& ds, const QdrFile& qdr, const PathPol
   return diag.errorCount() == errors0;
 }
 
-bool runSimulation(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir, const std::string& csvPath,
-                   Diagnostics& diag, std::ostream* log, SimResult* out) {
+bool runSimulation(const Dataset& ds, const QdrFile& qdr, const std::string& projectDir,
+                   const std::string& csvPath, Diagnostics& diag, std::ostream* log,
+                   SimResult* out) {
   return runSimulation(ds, qdr, policyOf(projectDir), csvPath, diag, log, out);
 }
 
-bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& policy, const std::string& csvPath,
-                   Diagnostics& diag, std::ostream* log, SimResult* out) {
+bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& policy,
+                   const std::string& csvPath, Diagnostics& diag, std::ostream* log,
+                   SimResult* out) {
   SimulationSpec spec;
   if (!parseSimulationDataset(ds, qdr, policy, diag, spec)) return false;
   std::string path = csvPath;
   if (path.empty()) {
     if (spec.outputFile.empty()) {
-      diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output File' line", "csvPath");
+      diag.error(ds.titleWhere, "simulation '" + ds.title + "' has no 'Output File' line",
+                 "csvPath");
       return false;
     }
-    if (!resolveProjectPath(policy, spec.outputFile, PathUse::Output, spec.outputWhere, diag, path, "output file"))
+    if (!resolveProjectPath(policy, spec.outputFile, PathUse::Output, spec.outputWhere, diag, path,
+                            "output file"))
       return false;
   } else {
     for (const auto& f : policy.protectedFiles)
       if (!f.empty() && sameFile(path, f)) {
-        diag.error({}, "the output file " + quoteForMessage(path, 200) + " is " +
-                           (f == ds.where.file ? "the input file being run" : "the systems file in use") +
-                           ", which must not be overwritten; choose another name");
+        diag.error(
+            {}, "the output file " + quoteForMessage(path, 200) + " is " +
+                    (f == ds.where.file ? "the input file being run" : "the systems file in use") +
+                    ", which must not be overwritten; choose another name");
         return false;
       }
   }
@@ -290,12 +318,12 @@ bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& poli
   if (!checkFigureColumns(spec.figures, r.columns, diag)) return false;
   if (!writeFileAtomically(path, simResultCsv(r), diag, FileDurability::Regenerable)) return false;
   if (log) {
-    *log << "Simulation: " << ds.title << ": " << r.t.size() << " rows x " << r.columns.size() << " signals, "
-         << r.stats.steps << " steps -> " << path << '\n';
+    *log << "Simulation: " << ds.title << ": " << r.t.size() << " rows x " << r.columns.size()
+         << " signals, " << r.stats.steps << " steps -> " << path << '\n';
     for (const auto& s : r.switches)
-      *log << "  switch at t = " << s.time << " s to '" << s.to << "': " << s.carried.size() << " states carried, "
-           << s.startedAtZero.size() << " new at 0, " << s.givenInitial.size() << " given, " << s.dropped.size()
-           << " dropped\n";
+      *log << "  switch at t = " << s.time << " s to '" << s.to << "': " << s.carried.size()
+           << " states carried, " << s.startedAtZero.size() << " new at 0, "
+           << s.givenInitial.size() << " given, " << s.dropped.size() << " dropped\n";
     std::istringstream rep(r.limitReport());
     std::string line;
     while (std::getline(rep, line)) *log << "  " << line << '\n';

@@ -35,19 +35,18 @@
 
 namespace maxq {
 
-
 struct SimulationSpec {
   SimScenario scenario;
   SimOptions options;
-  std::string outputFile;  // as written in the dataset (relative to the project folder)
-  SourceLocation outputWhere;  // its line
+  std::string outputFile;          // as written in the dataset (relative to the project folder)
+  SourceLocation outputWhere;      // its line
   std::vector<SimFigure> figures;  // its Figure / Plot Panel lines (project/sim_figures.hpp)
 };
 
 // Parses the dataset against the systems in `qdr`; tables named by "Input Table" lines are read
 // relative to `projectDir`. Returns false (with diagnostics) on any error.
-bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr, const std::string& projectDir,
-                            Diagnostics& diag, SimulationSpec& spec);
+bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr,
+                            const std::string& projectDir, Diagnostics& diag, SimulationSpec& spec);
 
 // The same under a path policy (common/paths.hpp): the files the dataset names (input tables,
 // the output file) must be inside policy.projectDir unless policy.allowOutsideProject, and the
@@ -56,12 +55,14 @@ bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr, const st
 bool parseSimulationDataset(const Dataset& dataset, const QdrFile& qdr, const PathPolicy& policy,
                             Diagnostics& diag, SimulationSpec& spec);
 bool runSimulation(const Dataset& dataset, const QdrFile& qdr, const PathPolicy& policy,
-                   const std::string& csvPath, Diagnostics& diag, std::ostream* log, SimResult* result = nullptr);
+                   const std::string& csvPath, Diagnostics& diag, std::ostream* log,
+                   SimResult* result = nullptr);
 
 // Parses, simulates and writes the CSV (to `csvPath` when not empty, else the dataset's Output
 // File relative to projectDir). Logs a summary and the limit report to `log` when given.
 bool runSimulation(const Dataset& dataset, const QdrFile& qdr, const std::string& projectDir,
-                   const std::string& csvPath, Diagnostics& diag, std::ostream* log, SimResult* result = nullptr);
+                   const std::string& csvPath, Diagnostics& diag, std::ostream* log,
+                   SimResult* result = nullptr);
 
 // The dataset processor (registered under kSimulationKeyword).
 bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);

@@ -87,9 +87,18 @@ std::string numShort(double v) {
 }
 
 bool parseDoubleAny(const std::string& s, double& v) {
-  if (s == "inf") { v = INFINITY; return true; }
-  if (s == "-inf") { v = -INFINITY; return true; }
-  if (s == "nan") { v = NAN; return true; }
+  if (s == "inf") {
+    v = INFINITY;
+    return true;
+  }
+  if (s == "-inf") {
+    v = -INFINITY;
+    return true;
+  }
+  if (s == "nan") {
+    v = NAN;
+    return true;
+  }
   auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
@@ -162,10 +171,10 @@ std::string noTabs(std::string s) {
 // ---- fields of a dataset ----
 struct FieldLine {
   int lineIndex;
-  std::string label;  // collapsed
-  std::string key;    // normalized
-  int occurrence;     // 1-based among lines of the same key
-  int occurrences;    // how many lines share the key
+  std::string label;         // collapsed
+  std::string key;           // normalized
+  int occurrence;            // 1-based among lines of the same key
+  int occurrences;           // how many lines share the key
   std::vector<int> numeric;  // value indices that are numbers
 };
 
@@ -202,8 +211,9 @@ std::string joinNames(const std::vector<std::string>& names, size_t max = 400) {
   return s;
 }
 
-const char* const kModelKeywords[] = {"FLIGHT VEHICLE INPUT DATA", "ACTUATOR MODEL", "SYSTEM OF TRANSFER FUNCTIONS",
-                                      "MIXING LOGIC MATRIX", "INTERCONNECTION OF SYSTEMS"};
+const char* const kModelKeywords[] = {"FLIGHT VEHICLE INPUT DATA", "ACTUATOR MODEL",
+                                      "SYSTEM OF TRANSFER FUNCTIONS", "MIXING LOGIC MATRIX",
+                                      "INTERCONNECTION OF SYSTEMS"};
 
 bool isModelKeyword(const std::string& kw) {
   for (const char* k : kModelKeywords)
@@ -229,8 +239,10 @@ bool resolveField(const InpFile& model, const std::string& title, const std::str
     std::vector<std::string> titles;
     for (const auto& d : model.datasets)
       if (isModelKeyword(d.keyword)) titles.push_back("'" + d.title + "' (" + d.keyword + ")");
-    diag.error(where, "no vehicle, actuator, transfer-function, mixing-logic or interconnection dataset titled '" + title +
-                          "' in " + model.path + " (it has: " + joinNames(titles) + ")");
+    diag.error(
+        where,
+        "no vehicle, actuator, transfer-function, mixing-logic or interconnection dataset titled '" +
+            title + "' in " + model.path + " (it has: " + joinNames(titles) + ")");
     return false;
   }
   const Dataset& ds = model.datasets[static_cast<size_t>(dsIndex)];
@@ -243,7 +255,8 @@ bool resolveField(const InpFile& model, const std::string& title, const std::str
       std::string inner = trimCopy(f.substr(open + 1, f.size() - open - 2));
       auto r = std::from_chars(inner.data(), inner.data() + inner.size(), k);
       if (r.ec != std::errc() || r.ptr != inner.data() + inner.size() || k < 1) {
-        diag.error(where, "field '" + fieldText + "': the value index in [...] must be a positive integer");
+        diag.error(where, "field '" + fieldText +
+                              "': the value index in [...] must be a positive integer");
         return false;
       }
       valueIndex = k - 1;
@@ -270,13 +283,15 @@ bool resolveField(const InpFile& model, const std::string& title, const std::str
     if (l.occurrences > 1) n += " #1..#" + std::to_string(l.occurrences);
     if (l.numeric.size() > 1) {
       n += " [";
-      for (size_t i = 0; i < l.numeric.size(); ++i) n += (i ? "," : "") + std::to_string(l.numeric[i] + 1);
+      for (size_t i = 0; i < l.numeric.size(); ++i)
+        n += (i ? "," : "") + std::to_string(l.numeric[i] + 1);
       n += "]";
     }
     valid.push_back(n);
   }
   auto failList = [&](const std::string& why) {
-    diag.error(where, "field '" + fieldText + "' of dataset '" + title + "': " + why + "; valid names: " + joinNames(valid));
+    diag.error(where, "field '" + fieldText + "' of dataset '" + title + "': " + why +
+                          "; valid names: " + joinNames(valid));
     return false;
   };
   if (key.empty()) return failList("no field named");
@@ -290,7 +305,8 @@ bool resolveField(const InpFile& model, const std::string& title, const std::str
   if (keys.empty()) return failList("no such field");
   if (keys.size() > 1) {
     std::vector<std::string> c(keys.begin(), keys.end());
-    return failList("'" + f + "' is ambiguous (it starts " + std::to_string(c.size()) + " labels: " + joinNames(c, 8) + ")");
+    return failList("'" + f + "' is ambiguous (it starts " + std::to_string(c.size()) +
+                    " labels: " + joinNames(c, 8) + ")");
   }
   const std::string chosen = *keys.begin();
   const FieldLine* line = nullptr;
@@ -301,21 +317,27 @@ bool resolveField(const InpFile& model, const std::string& title, const std::str
       if (occurrence < 0 ? l.occurrence == 1 : l.occurrence == occurrence) line = &l;
     }
   if (occurrence < 0 && occurrences > 1)
-    return failList("the label occurs " + std::to_string(occurrences) + " times; add #1 .. #" + std::to_string(occurrences));
-  if (!line) return failList("occurrence #" + std::to_string(occurrence) + " does not exist (the label occurs " +
-                             std::to_string(occurrences) + " times)");
+    return failList("the label occurs " + std::to_string(occurrences) + " times; add #1 .. #" +
+                    std::to_string(occurrences));
+  if (!line)
+    return failList("occurrence #" + std::to_string(occurrence) +
+                    " does not exist (the label occurs " + std::to_string(occurrences) + " times)");
   if (valueIndex < 0) {
     if (line->numeric.size() > 1)
-      return failList("the line has " + std::to_string(line->numeric.size()) + " numbers; add [k] to choose one");
+      return failList("the line has " + std::to_string(line->numeric.size()) +
+                      " numbers; add [k] to choose one");
     valueIndex = line->numeric.front();
-  } else if (std::find(line->numeric.begin(), line->numeric.end(), valueIndex) == line->numeric.end()) {
+  } else if (std::find(line->numeric.begin(), line->numeric.end(), valueIndex) ==
+             line->numeric.end()) {
     return failList("value [" + std::to_string(valueIndex + 1) + "] is not a number of that line");
   }
   ref.datasetIndex = dsIndex;
   ref.lineIndex = line->lineIndex;
   ref.valueIndex = valueIndex;
   ref.canonical = canonicalName(*line, valueIndex);
-  parseNumber(ds.lines[static_cast<size_t>(line->lineIndex)].values[static_cast<size_t>(valueIndex)], ref.nominal);
+  parseNumber(
+      ds.lines[static_cast<size_t>(line->lineIndex)].values[static_cast<size_t>(valueIndex)],
+      ref.nominal);
   return true;
 }
 
@@ -327,14 +349,16 @@ void rejoinValues(InpLine& l) {
 
 double currentValue(const InpFile& m, const FieldRef& ref) {
   double v = 0;
-  parseNumber(m.datasets[static_cast<size_t>(ref.datasetIndex)].lines[static_cast<size_t>(ref.lineIndex)]
+  parseNumber(m.datasets[static_cast<size_t>(ref.datasetIndex)]
+                  .lines[static_cast<size_t>(ref.lineIndex)]
                   .values[static_cast<size_t>(ref.valueIndex)],
               v);
   return v;
 }
 
 void setValue(InpFile& m, const FieldRef& ref, double v) {
-  InpLine& l = m.datasets[static_cast<size_t>(ref.datasetIndex)].lines[static_cast<size_t>(ref.lineIndex)];
+  InpLine& l =
+      m.datasets[static_cast<size_t>(ref.datasetIndex)].lines[static_cast<size_t>(ref.lineIndex)];
   l.values[static_cast<size_t>(ref.valueIndex)] = num17(v);
   rejoinValues(l);
 }
@@ -345,7 +369,8 @@ InpLine* lineAt(Dataset& ds, int lineNumber) {
   return nullptr;
 }
 
-bool parseEngines(const InpLine& l, const SourceLocation& at, bool allowZero, std::vector<int>& out, Diagnostics& diag) {
+bool parseEngines(const InpLine& l, const SourceLocation& at, bool allowZero, std::vector<int>& out,
+                  Diagnostics& diag) {
   out.clear();
   for (const auto& w : l.values) {
     auto dash = w.find('-');
@@ -356,7 +381,8 @@ bool parseEngines(const InpLine& l, const SourceLocation& at, bool allowZero, st
     };
     if (dash != std::string::npos && dash > 0) {
       if (!toInt(w.substr(0, dash), a) || !toInt(w.substr(dash + 1), b) || b < a) {
-        diag.error(at, "engine range '" + w + "' must be 'first-last' with first <= last (e.g. 1-9)");
+        diag.error(at,
+                   "engine range '" + w + "' must be 'first-last' with first <= last (e.g. 1-9)");
         return false;
       }
     } else if (equalsIgnoreCase(w, "none")) {
@@ -368,7 +394,8 @@ bool parseEngines(const InpLine& l, const SourceLocation& at, bool allowZero, st
       b = a;
     }
     if (a < (allowZero ? 0 : 1) || b > 1000) {
-      diag.error(at, "engine number '" + w + "' out of range (" + (allowZero ? "0 = none, " : "") + "engines are numbered from 1)");
+      diag.error(at, "engine number '" + w + "' out of range (" + (allowZero ? "0 = none, " : "") +
+                         "engines are numbered from 1)");
       return false;
     }
     for (int e = a; e <= b; ++e) out.push_back(e);
@@ -380,17 +407,20 @@ bool parseEngines(const InpLine& l, const SourceLocation& at, bool allowZero, st
   return true;
 }
 
-bool parseDistribution(const std::vector<std::string>& words, const SourceLocation& at, UncertainParameter& p,
-                       Diagnostics& diag) {
+bool parseDistribution(const std::vector<std::string>& words, const SourceLocation& at,
+                       UncertainParameter& p, Diagnostics& diag) {
   const std::string usage =
       "expected '<Offset|Scale|Value> <Uniform a b | Normal mean sigma k | List v1 v2 ...>' (e.g. 'Scale Normal 1 0.05 3')";
   if (words.size() < 2) {
     diag.error(at, usage);
     return false;
   }
-  if (equalsIgnoreCase(words[0], "Offset")) p.mode = ApplyMode::Offset;
-  else if (equalsIgnoreCase(words[0], "Scale")) p.mode = ApplyMode::Scale;
-  else if (equalsIgnoreCase(words[0], "Value")) p.mode = ApplyMode::Value;
+  if (equalsIgnoreCase(words[0], "Offset"))
+    p.mode = ApplyMode::Offset;
+  else if (equalsIgnoreCase(words[0], "Scale"))
+    p.mode = ApplyMode::Scale;
+  else if (equalsIgnoreCase(words[0], "Value"))
+    p.mode = ApplyMode::Value;
   else {
     diag.error(at, "unknown mode '" + words[0] + "': " + usage);
     return false;
@@ -413,25 +443,29 @@ bool parseDistribution(const std::vector<std::string>& words, const SourceLocati
     p.a = v[0];
     p.b = v[1];
     if (p.b < p.a) {
-      diag.error(at, "Uniform " + numShort(p.a) + " " + numShort(p.b) + " has a negative width (b - a = " + numShort(p.b - p.a) +
+      diag.error(at, "Uniform " + numShort(p.a) + " " + numShort(p.b) +
+                         " has a negative width (b - a = " + numShort(p.b - p.a) +
                          "): give a <= b");
       return false;
     }
   } else if (equalsIgnoreCase(words[1], "Normal")) {
     p.dist = Distribution::Normal;
     if (v.size() != 3) {
-      diag.error(at, "Normal needs 3 numbers (mean sigma k: truncated at mean +- k sigma), found " + std::to_string(v.size()));
+      diag.error(at, "Normal needs 3 numbers (mean sigma k: truncated at mean +- k sigma), found " +
+                         std::to_string(v.size()));
       return false;
     }
     p.a = v[0];
     p.b = v[1];
     p.k = v[2];
     if (p.b < 0) {
-      diag.error(at, "Normal sigma = " + numShort(p.b) + " is a negative width: sigma must be >= 0");
+      diag.error(at,
+                 "Normal sigma = " + numShort(p.b) + " is a negative width: sigma must be >= 0");
       return false;
     }
     if (!(p.k >= 0.5 && p.k <= 10)) {
-      diag.error(at, "Normal truncation k = " + numShort(p.k) + ": must be between 0.5 and 10 (sigmas)");
+      diag.error(
+          at, "Normal truncation k = " + numShort(p.k) + ": must be between 0.5 and 10 (sigmas)");
       return false;
     }
   } else if (equalsIgnoreCase(words[1], "List")) {
@@ -471,28 +505,38 @@ std::vector<std::string> fieldNames(const Dataset& ds) {
 
 void SweepSpec::validate() const {
   auto at = [&](const SourceLocation& w) { return w.known() ? w : where; };
-  MAXQ_CHECK_OPTION_AT(cases >= 1, SweepSpec, cases, "the number of cases must be >= 1", at(whereCases));
+  MAXQ_CHECK_OPTION_AT(cases >= 1, SweepSpec, cases, "the number of cases must be >= 1",
+                       at(whereCases));
   MAXQ_CHECK_OPTION_AT(cases <= 10000000, SweepSpec, cases, "at most 1e7 cases", at(whereCases));
-  MAXQ_CHECK_OPTION_AT(!configurations.empty(), SweepSpec, configurations, "needs at least one configuration", at(whereEngines));
+  MAXQ_CHECK_OPTION_AT(!configurations.empty(), SweepSpec, configurations,
+                       "needs at least one configuration", at(whereEngines));
   MAXQ_CHECK_OPTION_AT(failedThrust >= 0, SweepSpec, failedThrust, "must be >= 0 lb", where);
-  MAXQ_CHECK_OPTION_AT(!analysisTitle.empty(), SweepSpec, analysisTitle, "must name a FREQUENCY CONTROL ANALYSIS dataset",
-                       at(whereAnalysis));
+  MAXQ_CHECK_OPTION_AT(!analysisTitle.empty(), SweepSpec, analysisTitle,
+                       "must name a FREQUENCY CONTROL ANALYSIS dataset", at(whereAnalysis));
   MAXQ_CHECK_OPTION_AT(gmRequirementDb >= 0, SweepSpec, gmRequirementDb, "must be >= 0", where);
   MAXQ_CHECK_OPTION_AT(pmRequirementDeg >= 0, SweepSpec, pmRequirementDeg, "must be >= 0", where);
-  MAXQ_CHECK_OPTION_AT(authorityRequirement >= 0, SweepSpec, authorityRequirement, "must be >= 0", where);
-  MAXQ_CHECK_OPTION_AT(failureTime >= 0, SweepSpec, failureTime, "must be >= 0 s", at(whereSimulation));
+  MAXQ_CHECK_OPTION_AT(authorityRequirement >= 0, SweepSpec, authorityRequirement, "must be >= 0",
+                       where);
+  MAXQ_CHECK_OPTION_AT(failureTime >= 0, SweepSpec, failureTime, "must be >= 0 s",
+                       at(whereSimulation));
 }
 
-bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag) {
+bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model,
+                    Diagnostics& diag) {
   const int before = diag.errorCount();
-  static const SweepSpec kFresh;  // (copying a named default avoids a GCC 12 -Wmaybe-uninitialized false positive)
+  static const SweepSpec
+      kFresh;  // (copying a named default avoids a GCC 12 -Wmaybe-uninitialized false positive)
   spec = kFresh;
   spec.title = ds.title;
   spec.where = ds.where;
   spec.kind = ds.keyword == kDispersionKeyword ? SweepKind::Dispersion : SweepKind::EngineFailure;
   if (spec.kind == SweepKind::EngineFailure) spec.configurations.clear();
   bool haveCases = false, haveSeed = false;
-  struct Pending { const InpLine* line; bool isSet; bool afterFailure = false; };
+  struct Pending {
+    const InpLine* line;
+    bool isSet;
+    bool afterFailure = false;
+  };
   std::vector<Pending> pending;
   DatasetReader rd(ds, diag);
   auto yesNo = [&](const InpLine& l, bool& out) {
@@ -514,18 +558,23 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       rd.text(*l, spec.vehicleTitle, "the flight vehicle dataset title");
     } else if (startsWithCi(k, "interconnection")) {
       std::string t;
-      if (rd.text(*l, t, "an INTERCONNECTION OF SYSTEMS dataset title")) spec.interconnections.push_back(t);
-    } else if (startsWithCi(k, "engines") || startsWithCi(k, "configurations") || startsWithCi(k, "failed engines")) {
+      if (rd.text(*l, t, "an INTERCONNECTION OF SYSTEMS dataset title"))
+        spec.interconnections.push_back(t);
+    } else if (startsWithCi(k, "engines") || startsWithCi(k, "configurations") ||
+               startsWithCi(k, "failed engines")) {
       spec.whereEngines = at;
-      if (l->values.size() == 1 && equalsIgnoreCase(l->values[0], "all")) spec.configurations = {-1};
-      else parseEngines(*l, at, spec.kind == SweepKind::Dispersion, spec.configurations, diag);
+      if (l->values.size() == 1 && equalsIgnoreCase(l->values[0], "all"))
+        spec.configurations = {-1};
+      else
+        parseEngines(*l, at, spec.kind == SweepKind::Dispersion, spec.configurations, diag);
     } else if (startsWithCi(k, "failed thrust")) {
       std::vector<double> v;
       if (rd.numbers(*l, 1, v, "the thrust of a failed engine (lb)")) spec.failedThrust = v[0];
       if (!v.empty() && v[0] < 0) diag.error(at, "the failed thrust must be >= 0 lb");
     } else if (startsWithCi(k, "rebalance")) {
       std::string w;
-      if (rd.word(*l, 0, {"None", "Side", "Moments"}, w, "the rebalance rule (None, Side or Moments)"))
+      if (rd.word(*l, 0, {"None", "Side", "Moments"}, w,
+                  "the rebalance rule (None, Side or Moments)"))
         spec.rebalance = equalsIgnoreCase(w, "Side")      ? RebalanceRule::Side
                          : equalsIgnoreCase(w, "Moments") ? RebalanceRule::Moments
                                                           : RebalanceRule::None;
@@ -553,7 +602,10 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       // "phi , phi_cmd"
       auto w = splitWords(l->valueText);
       if (w.size() != 2)
-        diag.error(at, "expected 'Attitude Error (output, command input) : <output> , <command input>', found '" + l->valueText + "'");
+        diag.error(
+            at,
+            "expected 'Attitude Error (output, command input) : <output> , <command input>', found '" +
+                l->valueText + "'");
       else
         spec.attitudeErrors.push_back({w[0], w[1]});
     } else if (startsWithCi(k, "parameter")) {
@@ -564,8 +616,10 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       std::vector<double> v;
       if (rd.numbers(*l, 1, v, "the number of cases")) {
         if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > 1e7)
-          diag.error(at, "the number of cases must be an integer between 1 and 1e7, found " + l->valueText);
-        else spec.cases = static_cast<int>(v[0]);
+          diag.error(at, "the number of cases must be an integer between 1 and 1e7, found " +
+                             l->valueText);
+        else
+          spec.cases = static_cast<int>(v[0]);
       }
     } else if (startsWithCi(k, "seed")) {
       haveSeed = true;
@@ -573,36 +627,53 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       const std::string t = trimCopy(l->valueText);
       auto r = std::from_chars(t.data(), t.data() + t.size(), s);
       if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-        diag.error(at, "'Seed' must be a non-negative integer (the random-number seed), found '" + t + "'");
-      else spec.seed = s;
+        diag.error(at, "'Seed' must be a non-negative integer (the random-number seed), found '" +
+                           t + "'");
+      else
+        spec.seed = s;
     } else if (startsWithCi(k, "requirement")) {
       // "GM >= 6 dB" or "PM >= 30 deg"
       auto w = splitWords(l->valueText);
       double v = 0;
       if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) ||
-          !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM") || equalsIgnoreCase(w[0], "Authority")))
-        diag.error(at, "expected 'GM >= <dB> dB', 'PM >= <deg> deg' or 'Authority >= <ratio>', found '" + l->valueText + "'");
+          !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM") ||
+            equalsIgnoreCase(w[0], "Authority")))
+        diag.error(
+            at, "expected 'GM >= <dB> dB', 'PM >= <deg> deg' or 'Authority >= <ratio>', found '" +
+                    l->valueText + "'");
       else if (v < 0)
         diag.error(at, "a requirement must be >= 0, found " + w[2]);
-      else if (equalsIgnoreCase(w[0], "GM")) spec.gmRequirementDb = v;
-      else if (equalsIgnoreCase(w[0], "PM")) spec.pmRequirementDeg = v;
-      else spec.authorityRequirement = v;
+      else if (equalsIgnoreCase(w[0], "GM"))
+        spec.gmRequirementDb = v;
+      else if (equalsIgnoreCase(w[0], "PM"))
+        spec.pmRequirementDeg = v;
+      else
+        spec.authorityRequirement = v;
     } else {
-      diag.error(at, "unknown line '" + label + "' in a " + ds.keyword +
-                         " dataset (expected Model Input File, Frequency Analysis, Vehicle, Interconnection, Engines, "
-                         "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Set After Failure, Parameter, "
-                         "Number of Cases, Seed, Requirement, Trim Analysis, Simulation, Failure Time, Attitude Error)");
+      diag.error(
+          at,
+          "unknown line '" + label + "' in a " + ds.keyword +
+              " dataset (expected Model Input File, Frequency Analysis, Vehicle, Interconnection, Engines, "
+              "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Set After Failure, Parameter, "
+              "Number of Cases, Seed, Requirement, Trim Analysis, Simulation, Failure Time, Attitude Error)");
     }
   }
-  if (spec.kind == SweepKind::EngineFailure && spec.configurations.empty() && diag.errorCount() == before)
-    diag.error(ds.where, "dataset '" + ds.title + "' has no 'Engines : <list>' line (e.g. 'Engines : 1-9')");
+  if (spec.kind == SweepKind::EngineFailure && spec.configurations.empty() &&
+      diag.errorCount() == before)
+    diag.error(ds.where,
+               "dataset '" + ds.title + "' has no 'Engines : <list>' line (e.g. 'Engines : 1-9')");
   if (spec.kind == SweepKind::Dispersion) {
-    if (!haveCases) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Number of Cases : <n>' line");
-    if (!haveSeed) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Seed : <integer>' line");
+    if (!haveCases)
+      diag.error(ds.where, "dataset '" + ds.title + "' has no 'Number of Cases : <n>' line");
+    if (!haveSeed)
+      diag.error(ds.where, "dataset '" + ds.title + "' has no 'Seed : <integer>' line");
   } else if (haveCases && spec.cases != 1) {
-    diag.error(spec.whereCases, "an ENGINE FAILURE SWEEP has one case per failed engine; use a DISPERSION ANALYSIS for cases");
+    diag.error(
+        spec.whereCases,
+        "an ENGINE FAILURE SWEEP has one case per failed engine; use a DISPERSION ANALYSIS for cases");
   }
-  if (spec.analysisTitle.empty()) diag.error(ds.where, "dataset '" + ds.title + "' has no 'Frequency Analysis : <title>' line");
+  if (spec.analysisTitle.empty())
+    diag.error(ds.where, "dataset '" + ds.title + "' has no 'Frequency Analysis : <title>' line");
 
   // The model file.
   const fs::path here = fs::path(file.path).parent_path();
@@ -628,10 +699,12 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
     const SourceLocation at = ds.at(*pl.line);
     auto parts = splitBar(pl.line->valueText);
     if (parts.size() != 3) {
-      diag.error(at, std::string("expected '") + (pl.isSet ? (pl.afterFailure ? "Set After Failure" : "Set") : "Parameter") +
-                         " : <dataset title> | <field> | " +
-                         (pl.isSet ? "<value>" : "<mode> <distribution>") + "' (three parts separated by '|'), found " +
-                         std::to_string(parts.size()));
+      diag.error(at,
+                 std::string("expected '") +
+                     (pl.isSet ? (pl.afterFailure ? "Set After Failure" : "Set") : "Parameter") +
+                     " : <dataset title> | <field> | " +
+                     (pl.isSet ? "<value>" : "<mode> <distribution>") +
+                     "' (three parts separated by '|'), found " + std::to_string(parts.size()));
       continue;
     }
     FieldRef ref;
@@ -651,7 +724,9 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
     }
   }
   if (spec.kind == SweepKind::Dispersion && spec.parameters.empty() && diag.errorCount() == before)
-    diag.error(ds.where, "dataset '" + ds.title + "' declares no 'Parameter : <dataset> | <field> | <distribution>' line");
+    diag.error(ds.where,
+               "dataset '" + ds.title +
+                   "' declares no 'Parameter : <dataset> | <field> | <distribution>' line");
   return diag.errorCount() == before;
 }
 
@@ -661,9 +736,7 @@ std::vector<double> drawCase(const SweepSpec& spec, int caseIndex) {
   for (const auto& p : spec.parameters) {
     double x = 0;
     switch (p.dist) {
-      case Distribution::Uniform:
-        x = p.a + (p.b - p.a) * rng.uniform();
-        break;
+      case Distribution::Uniform: x = p.a + (p.b - p.a) * rng.uniform(); break;
       case Distribution::Normal: {
         double z = 0;
         for (int t = 0; t < 1000; ++t) {
@@ -700,15 +773,21 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   auto vehicles = model.ofKeyword(kFlightVehicleKeyword);
   const Dataset* vds = nullptr;
   if (spec.vehicleTitle.empty()) {
-    if (vehicles.size() == 1) vds = vehicles.front();
+    if (vehicles.size() == 1)
+      vds = vehicles.front();
     else if (!vehicles.empty() || !spec.configurations.empty())
-      if (vehicles.size() != 1 && (spec.kind == SweepKind::EngineFailure ||
-                                   std::any_of(spec.configurations.begin(), spec.configurations.end(), [](int e) { return e != 0; })))
-        diag.error(dataset.where, "the model file has " + std::to_string(vehicles.size()) +
-                                      " FLIGHT VEHICLE datasets; name one with 'Vehicle : <title>'");
+      if (vehicles.size() != 1 &&
+          (spec.kind == SweepKind::EngineFailure ||
+           std::any_of(spec.configurations.begin(), spec.configurations.end(),
+                       [](int e) { return e != 0; })))
+        diag.error(dataset.where,
+                   "the model file has " + std::to_string(vehicles.size()) +
+                       " FLIGHT VEHICLE datasets; name one with 'Vehicle : <title>'");
   } else {
     vds = model.find(kFlightVehicleKeyword, spec.vehicleTitle);
-    if (!vds) diag.error(dataset.where, "no FLIGHT VEHICLE INPUT DATA dataset titled '" + spec.vehicleTitle + "' in " + model.path);
+    if (!vds)
+      diag.error(dataset.where, "no FLIGHT VEHICLE INPUT DATA dataset titled '" +
+                                    spec.vehicleTitle + "' in " + model.path);
   }
   if (vds) {
     spec.vehicleTitle = vds->title;
@@ -722,7 +801,8 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
       for (int e : spec.configurations)
         if (e > n) {
           diag.error(spec.whereEngines.known() ? spec.whereEngines : dataset.where,
-                     "engine " + std::to_string(e) + " does not exist: vehicle '" + v.title + "' has engines 1.." + std::to_string(n));
+                     "engine " + std::to_string(e) + " does not exist: vehicle '" + v.title +
+                         "' has engines 1.." + std::to_string(n));
           break;
         }
     }
@@ -735,9 +815,11 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     if (trimCopy(d->title) == trimCopy(spec.analysisTitle)) fa = d;
   if (!fa) {
     std::string known;
-    for (const Dataset* d : model.ofKeyword(kFrequencyAnalysisKeyword)) known += (known.empty() ? "'" : ", '") + d->title + "'";
-    diag.error(spec.whereAnalysis, "no FREQUENCY CONTROL ANALYSIS dataset titled '" + spec.analysisTitle + "' in " + model.path +
-                                       (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
+    for (const Dataset* d : model.ofKeyword(kFrequencyAnalysisKeyword))
+      known += (known.empty() ? "'" : ", '") + d->title + "'";
+    diag.error(spec.whereAnalysis,
+               "no FREQUENCY CONTROL ANALYSIS dataset titled '" + spec.analysisTitle + "' in " +
+                   model.path + (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
     return false;
   }
   if (!parseLoopAnalysisSpec(*fa, sm.analysis, diag)) return false;
@@ -746,7 +828,8 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   // The batch plan.
   auto batches = model.ofKeyword(kBatchKeyword);
   if (batches.empty()) {
-    diag.error(dataset.where, "the model file " + model.path + " has no BATCH MODE INSTRUCTIONS dataset to build the model");
+    diag.error(dataset.where, "the model file " + model.path +
+                                  " has no BATCH MODE INSTRUCTIONS dataset to build the model");
     return false;
   }
   const Dataset& batch = *batches.front();
@@ -756,14 +839,18 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     std::string kw;
     for (const auto& k : datasetKinds())
       if (k.batchLabel && equalsIgnoreCase(trimCopy(l->label), k.batchLabel)) kw = k.keyword;
-    if (kw.empty() || kw == "CONVERT TO MATLAB FORMAT" || kw == "SIMULATION" || kw == kFrequencyAnalysisKeyword) continue;
+    if (kw.empty() || kw == "CONVERT TO MATLAB FORMAT" || kw == "SIMULATION" ||
+        kw == kFrequencyAnalysisKeyword)
+      continue;
     if (kw == kBatchKeyword) {
-      diag.error(batch.at(*l), "a sweep cannot follow a nested batch line; list the model datasets in one batch");
+      diag.error(batch.at(*l),
+                 "a sweep cannot follow a nested batch line; list the model datasets in one batch");
       return false;
     }
     int idx = -1;
     for (size_t i = 0; i < model.datasets.size(); ++i)
-      if (model.datasets[i].keyword == kw && trimCopy(model.datasets[i].title) == trimCopy(l->valueText)) {
+      if (model.datasets[i].keyword == kw &&
+          trimCopy(model.datasets[i].title) == trimCopy(l->valueText)) {
         idx = static_cast<int>(i);
         break;
       }
@@ -777,15 +864,19 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   for (const auto& t : spec.interconnections) {
     bool found = false;
     for (const auto& s : baseSteps)
-      if (model.datasets[static_cast<size_t>(s.datasetIndex)].keyword == "INTERCONNECTION OF SYSTEMS" &&
+      if (model.datasets[static_cast<size_t>(s.datasetIndex)].keyword ==
+              "INTERCONNECTION OF SYSTEMS" &&
           trimCopy(model.datasets[static_cast<size_t>(s.datasetIndex)].title) == trimCopy(t))
         found = true;
     if (!found) {
       std::string known;
       for (const auto& s : baseSteps)
-        if (model.datasets[static_cast<size_t>(s.datasetIndex)].keyword == "INTERCONNECTION OF SYSTEMS")
-          known += (known.empty() ? "'" : ", '") + model.datasets[static_cast<size_t>(s.datasetIndex)].title + "'";
-      diag.error(dataset.where, "interconnection '" + t + "' is not built by the batch of " + model.path + " (it builds: " + known + ")");
+        if (model.datasets[static_cast<size_t>(s.datasetIndex)].keyword ==
+            "INTERCONNECTION OF SYSTEMS")
+          known += (known.empty() ? "'" : ", '") +
+                   model.datasets[static_cast<size_t>(s.datasetIndex)].title + "'";
+      diag.error(dataset.where, "interconnection '" + t + "' is not built by the batch of " +
+                                    model.path + " (it builds: " + known + ")");
       return false;
     }
   }
@@ -808,7 +899,8 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   ctx.diag = &diag;
   for (const auto& s : baseSteps)
     if (!runDataset(model.datasets[static_cast<size_t>(s.datasetIndex)], ctx)) {
-      diag.error(dataset.where, "building the model of the sweep failed at " + s.where.file + ":" + std::to_string(s.where.line));
+      diag.error(dataset.where, "building the model of the sweep failed at " + s.where.file + ":" +
+                                    std::to_string(s.where.line));
       return false;
     }
   try {
@@ -827,15 +919,18 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
       if (trimCopy(d->title) == trimCopy(spec.trimTitle)) td = d;
     }
     if (!td) {
-      diag.error(spec.whereTrim, "no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" + spec.trimTitle + "' in " + model.path +
-                                     (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
+      diag.error(spec.whereTrim,
+                 "no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" + spec.trimTitle +
+                     "' in " + model.path +
+                     (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
       return false;
     }
     TrimRequest req;
     if (!parseTrimDataset(*td, req, diag)) return false;
     const Dataset* tv = model.find(kFlightVehicleKeyword, req.vehicleTitle);
     if (!tv) {
-      diag.error(req.whereVehicle, "the trim's vehicle '" + req.vehicleTitle + "' is not a FLIGHT VEHICLE dataset of " + model.path);
+      diag.error(req.whereVehicle, "the trim's vehicle '" + req.vehicleTitle +
+                                       "' is not a FLIGHT VEHICLE dataset of " + model.path);
       return false;
     }
     sm.trimOptions = req.options;
@@ -860,8 +955,9 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
       if (trimCopy(d->title) == trimCopy(spec.simulationTitle)) sd = d;
     }
     if (!sd) {
-      diag.error(spec.whereSimulation, "no SIMULATION dataset titled '" + spec.simulationTitle + "' in " + model.path +
-                                           (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
+      diag.error(spec.whereSimulation,
+                 "no SIMULATION dataset titled '" + spec.simulationTitle + "' in " + model.path +
+                     (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
       return false;
     }
     PathPolicy policy;
@@ -869,37 +965,47 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     if (!parseSimulationDataset(*sd, sm.base, policy, diag, sm.simulation)) return false;
     auto& sc = sm.simulation.scenario;
     if (sc.phases.size() != 1) {
-      diag.error(spec.whereSimulation, "the simulation '" + sd->title + "' has " + std::to_string(sc.phases.size()) +
-                                           " phases; a sweep adds the failure phase itself and needs a dataset with one phase");
+      diag.error(
+          spec.whereSimulation,
+          "the simulation '" + sd->title + "' has " + std::to_string(sc.phases.size()) +
+              " phases; a sweep adds the failure phase itself and needs a dataset with one phase");
       return false;
     }
     sm.simulationSystem = sc.phases[0].name;
     bool rebuilt = false;
     for (const auto& st : sm.rebuild)
-      if (trimCopy(model.datasets[static_cast<size_t>(st.datasetIndex)].title) == trimCopy(sm.simulationSystem)) rebuilt = true;
+      if (trimCopy(model.datasets[static_cast<size_t>(st.datasetIndex)].title) ==
+          trimCopy(sm.simulationSystem))
+        rebuilt = true;
     if (!rebuilt) {
       diag.error(spec.whereSimulation, "the simulation's system '" + sm.simulationSystem +
-                                           "' is not rebuilt per row; add 'Interconnection : " + sm.simulationSystem + "'");
+                                           "' is not rebuilt per row; add 'Interconnection : " +
+                                           sm.simulationSystem + "'");
       return false;
     }
     if (!(spec.failureTime >= sc.phases[0].startTime && spec.failureTime < sc.tEnd)) {
-      diag.error(spec.whereSimulation, "the failure time " + numShort(spec.failureTime) + " s is outside the simulation (" +
-                                           numShort(sc.phases[0].startTime) + " .. " + numShort(sc.tEnd) + " s)");
+      diag.error(spec.whereSimulation, "the failure time " + numShort(spec.failureTime) +
+                                           " s is outside the simulation (" +
+                                           numShort(sc.phases[0].startTime) + " .. " +
+                                           numShort(sc.tEnd) + " s)");
       return false;
     }
     const StateSpace& plant = sc.phases[0].plant;
     if (spec.attitudeErrors.empty()) {
       for (const char* a : {"phi", "theta", "psi"})
-        if (findSignal(plant.outputs, a) >= 0 && findSignal(plant.inputs, std::string(a) + "_cmd") >= 0)
+        if (findSignal(plant.outputs, a) >= 0 &&
+            findSignal(plant.inputs, std::string(a) + "_cmd") >= 0)
           spec.attitudeErrors.push_back({a, std::string(a) + "_cmd"});
     }
     for (const auto& [y, c] : spec.attitudeErrors) {
       if (findSignal(plant.outputs, y) < 0 || findSignal(plant.inputs, c) < 0) {
-        diag.error(spec.whereSimulation, "attitude error '" + y + " - " + c + "': the system '" + sm.simulationSystem +
-                                             "' needs an output '" + y + "' and an input '" + c + "'");
+        diag.error(spec.whereSimulation, "attitude error '" + y + " - " + c + "': the system '" +
+                                             sm.simulationSystem + "' needs an output '" + y +
+                                             "' and an input '" + c + "'");
         return false;
       }
-      if (!sc.record.empty() && std::find(sc.record.begin(), sc.record.end(), y) == sc.record.end()) sc.record.push_back(y);
+      if (!sc.record.empty() && std::find(sc.record.begin(), sc.record.end(), y) == sc.record.end())
+        sc.record.push_back(y);
     }
     sm.simulation.outputFile.clear();  // never written by a sweep
   }
@@ -933,8 +1039,8 @@ namespace {
 
 // Rule Moments (sweep.hpp): per engine the row [d_x, ((r - r_cg) x d)_y, ((r - r_cg) x d)_z]
 // times T gives its axial thrust and its pitch and yaw moments about the CG.
-void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_t failed, bool keepTotal,
-                      std::vector<double>& T, std::string& note) {
+void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_t failed,
+                      bool keepTotal, std::vector<double>& T, std::string& note) {
   const size_t n = v.engines.size();
   auto effect = [&](size_t i) {
     const Eigen::Vector3d d = thrustDirection(v.engines[i]);
@@ -946,10 +1052,12 @@ void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_
     target += T0[i] * effect(i);
     scale += T0[i] * effect(i).cwiseAbs();
   }
-  if (!keepTotal) target.x() -= (T0[failed] - T[failed]) * effect(failed).x();  // the lost thrust is not made up
+  if (!keepTotal)
+    target.x() -= (T0[failed] - T[failed]) * effect(failed).x();  // the lost thrust is not made up
   std::vector<size_t> free;
   for (size_t i = 0; i < n; ++i)
-    if (v.engines[i].throttling && i != failed && !v.engines[i].failed() && T0[i] > 0.0) free.push_back(i);
+    if (v.engines[i].throttling && i != failed && !v.engines[i].failed() && T0[i] > 0.0)
+      free.push_back(i);
   Eigen::Vector3d now = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < n; ++i) now += T[i] * effect(i);
   Eigen::Vector3d residual = target - now;
@@ -974,9 +1082,11 @@ void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_
     // relative change within the bounds. An empty intersection leaves a residual, noted below.
     auto svd = Ws.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV);
     svd.setThreshold(1e-10);
-    const Eigen::VectorXd uLs = svd.solve(rs);  // the minimum-norm point of A
+    const Eigen::VectorXd uLs = svd.solve(rs);                      // the minimum-norm point of A
     const Eigen::MatrixXd Vr = svd.matrixV().leftCols(svd.rank());  // A = uLs + null(Ws)
-    auto projectA = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd { return z - Vr * (Vr.transpose() * (z - uLs)); };
+    auto projectA = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd {
+      return z - Vr * (Vr.transpose() * (z - uLs));
+    };
     Eigen::VectorXd x = Eigen::VectorXd::Zero(m), p = x, q = x;
     for (int it = 0; it < 200000; ++it) {
       const Eigen::VectorXd y = projectA(x + p);
@@ -993,7 +1103,8 @@ void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_
       const double sigmaMax = svd.singularValues()(0);
       const double stepSize = sigmaMax > 0.0 ? 1.0 / (sigmaMax * sigmaMax) : 0.0;
       for (int it = 0; it < 200000; ++it) {
-        const Eigen::VectorXd xn = (x - stepSize * (Ws.transpose() * (Ws * x - rs))).cwiseMax(lo).cwiseMin(hi);
+        const Eigen::VectorXd xn =
+            (x - stepSize * (Ws.transpose() * (Ws * x - rs))).cwiseMax(lo).cwiseMin(hi);
         const double moved = (xn - x).lpNorm<Eigen::Infinity>();
         x = xn;
         if (moved < 1e-15) break;
@@ -1002,7 +1113,8 @@ void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_
     for (Eigen::Index c = 0; c < m; ++c) {
       const size_t i = free[static_cast<size_t>(c)];
       T[i] = std::clamp(T[i] + T0[i] * x(c), 0.0, v.engines[i].thrustMax);
-      if (T[i] >= v.engines[i].thrustMax) note += "rebalance Moments: engine " + std::to_string(i + 1) + " at T_max; ";
+      if (T[i] >= v.engines[i].thrustMax)
+        note += "rebalance Moments: engine " + std::to_string(i + 1) + " at T_max; ";
       if (T[i] <= 0.0) note += "rebalance Moments: engine " + std::to_string(i + 1) + " at 0 lb; ";
     }
     now.setZero();
@@ -1012,19 +1124,21 @@ void rebalanceMoments(const VehicleData& v, const std::vector<double>& T0, size_
   const char* names[3] = {"axial thrust", "pitch moment", "yaw moment"};
   for (int r = 0; r < 3; ++r)
     if (std::abs(residual(r)) > 1e-9 * std::max(1.0, scale(r)))
-      note += std::string("rebalance Moments: ") + names[r] + " not restored (residual " + numShort(residual(r)) +
-              (r == 0 ? " lb" : " lb-ft") + "); ";
+      note += std::string("rebalance Moments: ") + names[r] + " not restored (residual " +
+              numShort(residual(r)) + (r == 0 ? " lb" : " lb-ft") + "); ";
 }
 
 // Applies engine failure `k` (1-based) with the rebalance rule; notes go to `note`.
 void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
   Dataset* vds = nullptr;
   for (auto& d : m.datasets)
-    if (d.keyword == kFlightVehicleKeyword && trimCopy(d.title) == trimCopy(spec.vehicleTitle)) vds = &d;
+    if (d.keyword == kFlightVehicleKeyword && trimCopy(d.title) == trimCopy(spec.vehicleTitle))
+      vds = &d;
   if (!vds) throw MaxqError("vehicle '" + spec.vehicleTitle + "' not found", spec.where);
   Diagnostics d;
   VehicleData v;
-  if (!parseVehicleDataset(*vds, v, d, m.selectedModalFile)) throw MaxqError("the vehicle dataset does not parse after the overrides", vds->where);
+  if (!parseVehicleDataset(*vds, v, d, m.selectedModalFile))
+    throw MaxqError("the vehicle dataset does not parse after the overrides", vds->where);
   const size_t n = v.engines.size();
   std::vector<double> T0(n), T(n);
   for (size_t i = 0; i < n; ++i) T0[i] = T[i] = v.engines[i].thrustNominal;
@@ -1039,13 +1153,17 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
       allThrottle += T0[i];
       if (i == f || v.engines[i].failed()) continue;
       const double y = v.engines[i].gimbal.y() - ycg;
-      if (y < 0) left.push_back(i), remaining += T0[i];
-      else if (y > 0) right.push_back(i), remaining += T0[i];
+      if (y < 0)
+        left.push_back(i), remaining += T0[i];
+      else if (y > 0)
+        right.push_back(i), remaining += T0[i];
     }
     if (left.empty() || right.empty()) {
       note += "rebalance Side: no throttling engine left on one side, thrusts kept; ";
     } else {
-      const double side = (spec.keepTotalThrust ? allThrottle - (v.engines[f].throttling ? 0.0 : 0.0) : remaining) / 2.0;
+      const double side =
+          (spec.keepTotalThrust ? allThrottle - (v.engines[f].throttling ? 0.0 : 0.0) : remaining) /
+          2.0;
       auto setSide = [&](const std::vector<size_t>& list) {
         const double each = side / static_cast<double>(list.size());
         for (size_t i : list) {
@@ -1060,7 +1178,8 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
       setSide(right);
     }
   }
-  if (spec.rebalance == RebalanceRule::Moments) rebalanceMoments(v, T0, f, spec.keepTotalThrust, T, note);
+  if (spec.rebalance == RebalanceRule::Moments)
+    rebalanceMoments(v, T0, f, spec.keepTotalThrust, T, note);
   for (size_t i = 0; i < n; ++i) {
     if (T[i] == T0[i]) continue;
     InpLine* l = lineAt(*vds, v.engines[i].whereThrust.line);
@@ -1073,7 +1192,8 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
     Eigen::Vector3d dF = Eigen::Vector3d::Zero();
     for (size_t i = 0; i < n; ++i) dF += (T[i] - T0[i]) * thrustDirection(v.engines[i]);
     InpLine* l = lineAt(*vds, v.flight.whereAccel.line);
-    if (!l || l->values.size() < 3) throw MaxqError("sensed acceleration line not found", vds->where);
+    if (!l || l->values.size() < 3)
+      throw MaxqError("sensed acceleration line not found", vds->where);
     l->values[0] = num17(v.flight.Ax + dF.x() / v.mass.mass);
     l->values[1] = num17(v.flight.Ay + dF.y() / v.mass.mass);
     l->values[2] = num17(v.flight.Az + dF.z() / v.mass.mass);
@@ -1100,7 +1220,8 @@ void applyFailure(const SweepSpec& spec, InpFile& m, int k, std::string& note) {
 }  // namespace
 
 void SweepRunOptions::validate() const {
-  MAXQ_CHECK_OPTION(threads >= 1 && threads <= 256, SweepRunOptions, threads, "must be between 1 and 256");
+  MAXQ_CHECK_OPTION(threads >= 1 && threads <= 256, SweepRunOptions, threads,
+                    "must be between 1 and 256");
   MAXQ_CHECK_OPTION(shardCount >= 1, SweepRunOptions, shardCount, "must be >= 1");
   MAXQ_CHECK_OPTION(shardIndex >= 1 && shardIndex <= shardCount, SweepRunOptions, shardIndex,
                     "must be between 1 and shardCount = " + std::to_string(shardCount));
@@ -1143,9 +1264,11 @@ SweepTrimSummary rowTrim(const SweepModel& sm, const InpFile& m, int failedEngin
   if (!vd) throw MaxqError("trim: vehicle '" + sm.trimVehicleTitle + "' not found");
   Diagnostics d;
   VehicleData v;
-  if (!parseVehicleDataset(*vd, v, d)) throw MaxqError("trim: the row's vehicle does not parse: " + d.toString());
+  if (!parseVehicleDataset(*vd, v, d))
+    throw MaxqError("trim: the row's vehicle does not parse: " + d.toString());
   TrimOptions o = sm.trimOptions;
-  if (failedEngine > 0 && std::find(o.failedEngines.begin(), o.failedEngines.end(), failedEngine) == o.failedEngines.end())
+  if (failedEngine > 0 && std::find(o.failedEngines.begin(), o.failedEngines.end(), failedEngine) ==
+                              o.failedEngines.end())
     o.failedEngines.push_back(failedEngine);
   const TrimResult t = computeTrim(v, o);
   SweepTrimSummary out;
@@ -1168,7 +1291,8 @@ SweepTrimSummary rowTrim(const SweepModel& sm, const InpFile& m, int failedEngin
 
 bool startsWith(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 
-SweepSimSummary rowSimulation(const SweepModel& sm, const QdrFile& before, const QdrFile& after, int failedEngine) {
+SweepSimSummary rowSimulation(const SweepModel& sm, const QdrFile& before, const QdrFile& after,
+                              int failedEngine) {
   SimScenario sc = sm.simulation.scenario;
   const double tf = sm.spec.failureTime;
   const StateSpace* pa = after.findSystem(sm.simulationSystem);
@@ -1206,13 +1330,20 @@ SweepSimSummary rowSimulation(const SweepModel& sm, const QdrFile& before, const
   }
   for (size_t c = 0; c < r.columns.size(); ++c) {
     const std::string& name = r.columns[c].name;
-    const int kind = startsWith(name, "dp_") ? 0 : startsWith(name, "dy_") ? 1 : startsWith(name, "thr_") ? 2 : -1;
+    const int kind = startsWith(name, "dp_")    ? 0
+                     : startsWith(name, "dy_")  ? 1
+                     : startsWith(name, "thr_") ? 2
+                                                : -1;
     if (kind < 0) continue;
     double peak = 0.0;
     for (long i = 0; i < n; ++i) peak = std::max(peak, std::abs(r.y(i, static_cast<long>(c))));
     if (kind < 2) peak *= kDeg;
-    double& best = kind == 0 ? out.peakPitchGimbalDeg : kind == 1 ? out.peakYawGimbalDeg : out.peakThrottle;
-    std::string& who = kind == 0 ? out.peakPitchGimbal : kind == 1 ? out.peakYawGimbal : out.peakThrottleName;
+    double& best = kind == 0   ? out.peakPitchGimbalDeg
+                   : kind == 1 ? out.peakYawGimbalDeg
+                               : out.peakThrottle;
+    std::string& who = kind == 0   ? out.peakPitchGimbal
+                       : kind == 1 ? out.peakYawGimbal
+                                   : out.peakThrottleName;
     if (peak > best || who.empty()) {
       best = peak;
       who = name;
@@ -1228,8 +1359,8 @@ SweepSimSummary rowSimulation(const SweepModel& sm, const QdrFile& before, const
 
 }  // namespace
 
-SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysisResult* curves, InpFile* caseModelOut,
-                     const SweepRowHook* hook) {
+SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysisResult* curves,
+                     InpFile* caseModelOut, const SweepRowHook* hook) {
   const SweepSpec& spec = sm.spec;
   const long nConf = static_cast<long>(spec.configurations.size());
   SweepRow row;
@@ -1244,7 +1375,9 @@ SweepRow runSweepRow(const SweepModel& sm, long r, bool keepCurves, LoopAnalysis
       const auto& p = spec.parameters[i];
       const double nominal = currentValue(m, p.ref);
       const double x = row.parameters[i];
-      const double v = p.mode == ApplyMode::Offset ? nominal + x : p.mode == ApplyMode::Scale ? nominal * x : x;
+      const double v = p.mode == ApplyMode::Offset  ? nominal + x
+                       : p.mode == ApplyMode::Scale ? nominal * x
+                                                    : x;
       row.parameters[i] = v;
       setValue(m, p.ref, v);
     }
@@ -1400,7 +1533,9 @@ bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row) {
     if (!(a.gmDb >= meta.gmRequirementDb) || !(a.pmDeg >= meta.pmRequirementDeg)) return false;
   if (meta.trim && row.trim.computed) {
     if (!row.trim.feasible) return false;
-    if (meta.authorityRequirement > 0 && !(row.trim.minAuthorityRatio() >= meta.authorityRequirement)) return false;
+    if (meta.authorityRequirement > 0 &&
+        !(row.trim.minAuthorityRatio() >= meta.authorityRequirement))
+      return false;
   }
   return true;
 }
@@ -1419,7 +1554,8 @@ double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis, st
   if (meta.trim && row.trim.computed) {
     if (meta.authorityRequirement > 0)
       for (int k = 0; k < 3; ++k) {
-        const double q = row.trim.authorityRatio[static_cast<size_t>(k)] / meta.authorityRequirement;
+        const double q =
+            row.trim.authorityRatio[static_cast<size_t>(k)] / meta.authorityRequirement;
         if (q < worst) worst = q, wa = k, wm = "authority";
       }
     if (!row.trim.feasible && worst > 0) worst = 0, wm = "trim";
@@ -1464,15 +1600,18 @@ std::vector<AxisStatistics> sweepStatistics(const SweepTable& t) {
 }
 
 namespace {
-void axisObject(JsonWriter& j, const SweepMeta& m, const SweepRow& r, double SweepAxisResult::*field) {
+void axisObject(JsonWriter& j, const SweepMeta& m, const SweepRow& r,
+                double SweepAxisResult::*field) {
   j.beginObject();
-  for (size_t a = 0; a < m.axisNames.size() && a < r.axes.size(); ++a) j.key(m.axisNames[a]).value(r.axes[a].*field);
+  for (size_t a = 0; a < m.axisNames.size() && a < r.axes.size(); ++a)
+    j.key(m.axisNames[a]).value(r.axes[a].*field);
   j.endObject();
 }
 
 void rowParameters(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
   j.beginObject();
-  for (size_t p = 0; p < m.parameterNames.size() && p < r.parameters.size(); ++p) j.key(m.parameterNames[p]).value(r.parameters[p]);
+  for (size_t p = 0; p < m.parameterNames.size() && p < r.parameters.size(); ++p)
+    j.key(m.parameterNames[p]).value(r.parameters[p]);
   j.endObject();
 }
 
@@ -1499,7 +1638,8 @@ void rowTrimJson(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
   j.endObject();
   j.key("min_authority_ratio").value(t.minAuthorityRatio());
   j.key("values").beginObject();
-  for (size_t e = 0; e < m.trimEffectors.size() && e < t.values.size(); ++e) j.key(m.trimEffectors[e]).value(t.values[e]);
+  for (size_t e = 0; e < m.trimEffectors.size() && e < t.values.size(); ++e)
+    j.key(m.trimEffectors[e]).value(t.values[e]);
   j.endObject();
   j.endObject();
 }
@@ -1516,12 +1656,22 @@ void rowSimJson(JsonWriter& j, const SweepMeta& m, const SweepRow& r) {
     j.key(m.attitudeNames[a]).value(s.peakAttitudeErrorDeg[a]);
   j.endObject();
   j.key("peak_attitude_error_after_failure_deg").beginObject();
-  for (size_t a = 0; a < m.attitudeNames.size() && a < s.peakAttitudeErrorAfterFailureDeg.size(); ++a)
+  for (size_t a = 0; a < m.attitudeNames.size() && a < s.peakAttitudeErrorAfterFailureDeg.size();
+       ++a)
     j.key(m.attitudeNames[a]).value(s.peakAttitudeErrorAfterFailureDeg[a]);
   j.endObject();
-  j.key("peak_pitch_gimbal_deg").value(s.peakPitchGimbalDeg).key("peak_pitch_gimbal").value(s.peakPitchGimbal);
-  j.key("peak_yaw_gimbal_deg").value(s.peakYawGimbalDeg).key("peak_yaw_gimbal").value(s.peakYawGimbal);
-  j.key("peak_throttle").value(s.peakThrottle).key("peak_throttle_signal").value(s.peakThrottleName);
+  j.key("peak_pitch_gimbal_deg")
+      .value(s.peakPitchGimbalDeg)
+      .key("peak_pitch_gimbal")
+      .value(s.peakPitchGimbal);
+  j.key("peak_yaw_gimbal_deg")
+      .value(s.peakYawGimbalDeg)
+      .key("peak_yaw_gimbal")
+      .value(s.peakYawGimbal);
+  j.key("peak_throttle")
+      .value(s.peakThrottle)
+      .key("peak_throttle_signal")
+      .value(s.peakThrottleName);
   j.key("limit_episodes").value(static_cast<long>(s.limitEpisodes));
   j.key("limit_duration_s").value(s.limitDuration);
   j.key("longest_limit_episode_s").value(s.longestEpisode);
@@ -1543,14 +1693,17 @@ std::vector<const SweepRow*> worstOrder(const SweepTable& t) {
 std::string worstAxisName(const SweepMeta& m, int wa, const std::string& margin) {
   if (margin == "trim") return "trim";
   if (margin == "authority") return wa >= 0 && wa < 3 ? kTrimAxes[wa] : "";
-  return wa >= 0 && wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)] : "";
+  return wa >= 0 && wa < static_cast<int>(m.axisNames.size()) ? m.axisNames[static_cast<size_t>(wa)]
+                                                              : "";
 }
 
 double worstValue(const SweepRow& w, int wa, const std::string& margin) {
   if (margin == "trim") return w.trim.maxFraction;
-  if (margin == "authority") return wa >= 0 && wa < 3 ? w.trim.authorityRatio[static_cast<size_t>(wa)] : NAN;
+  if (margin == "authority")
+    return wa >= 0 && wa < 3 ? w.trim.authorityRatio[static_cast<size_t>(wa)] : NAN;
   if (w.axes.empty() || wa < 0 || wa >= static_cast<int>(w.axes.size())) return NAN;
-  return margin == "GM" ? w.axes[static_cast<size_t>(wa)].gmDb : w.axes[static_cast<size_t>(wa)].pmDeg;
+  return margin == "GM" ? w.axes[static_cast<size_t>(wa)].gmDb
+                        : w.axes[static_cast<size_t>(wa)].pmDeg;
 }
 
 std::string csvQuote(const std::string& s) {
@@ -1582,8 +1735,14 @@ std::string sweepJson(const SweepTable& t) {
   j.key("axes").beginArray();
   for (const auto& a : m.axisNames) j.value(a);
   j.endArray();
-  j.key("requirements").beginObject().key("gm_db").value(m.gmRequirementDb).key("pm_deg").value(m.pmRequirementDeg);
-  if (m.trim) j.key("trim_feasible").value(true).key("authority_ratio").value(m.authorityRequirement);
+  j.key("requirements")
+      .beginObject()
+      .key("gm_db")
+      .value(m.gmRequirementDb)
+      .key("pm_deg")
+      .value(m.pmRequirementDeg);
+  if (m.trim)
+    j.key("trim_feasible").value(true).key("authority_ratio").value(m.authorityRequirement);
   j.endObject();
   j.key("trim").value(m.trim);
   j.key("trim_effectors").beginArray();
@@ -1596,8 +1755,10 @@ std::string sweepJson(const SweepTable& t) {
     for (const auto& a : m.attitudeNames) j.value(a);
     j.endArray();
   }
-  j.key("convention").value("gm_db: smallest |GM| over every phase crossing; pm_deg: smallest PM over every gain crossing; "
-                            "loop-at-a-time (one loop opened, the others closed), negative feedback; null = no crossing");
+  j.key("convention")
+      .value(
+          "gm_db: smallest |GM| over every phase crossing; pm_deg: smallest PM over every gain crossing; "
+          "loop-at-a-time (one loop opened, the others closed), negative feedback; null = no crossing");
   j.key("cases").beginArray();
   for (const auto& r : t.rows) {
     int wa = 0;
@@ -1648,7 +1809,12 @@ std::string sweepJson(const SweepTable& t) {
     std::string wg;
     const double wm = rowWorstMeasure(m, w, &wa, &wg);
     j.beginObject();
-    j.key("row").value(w.index).key("case").value(w.caseIndex).key("failed_engine").value(w.failedEngine);
+    j.key("row")
+        .value(w.index)
+        .key("case")
+        .value(w.caseIndex)
+        .key("failed_engine")
+        .value(w.failedEngine);
     j.key("axis").value(worstAxisName(m, wa, wg));
     j.key("margin").value(wg);
     j.key("value").value(worstValue(w, wa, wg));
@@ -1683,8 +1849,14 @@ std::string sweepJson(const SweepTable& t) {
     }
     j.key("worst_trim").beginObject();
     j.key("rows_trimmed").value(computed).key("rows_infeasible").value(infeasible);
-    j.key("max_fraction_of_limit").value(frac ? frac->trim.maxFraction : NAN).key("max_fraction_row").value(frac ? frac->index : -1L);
-    j.key("min_authority_ratio").value(auth ? auth->trim.minAuthorityRatio() : NAN).key("min_authority_row").value(auth ? auth->index : -1L);
+    j.key("max_fraction_of_limit")
+        .value(frac ? frac->trim.maxFraction : NAN)
+        .key("max_fraction_row")
+        .value(frac ? frac->index : -1L);
+    j.key("min_authority_ratio")
+        .value(auth ? auth->trim.minAuthorityRatio() : NAN)
+        .key("min_authority_row")
+        .value(auth ? auth->index : -1L);
     j.endObject();
   }
   if (m.simulation) {
@@ -1694,17 +1866,24 @@ std::string sweepJson(const SweepTable& t) {
       const SweepRow* w = nullptr;
       for (const auto& r : t.rows)
         if (r.sim.computed && a < r.sim.peakAttitudeErrorAfterFailureDeg.size() &&
-            (!w || r.sim.peakAttitudeErrorAfterFailureDeg[a] > w->sim.peakAttitudeErrorAfterFailureDeg[a]))
+            (!w || r.sim.peakAttitudeErrorAfterFailureDeg[a] >
+                       w->sim.peakAttitudeErrorAfterFailureDeg[a]))
           w = &r;
       j.beginObject().key("attitude").value(m.attitudeNames[a]);
-      j.key("value").value(w ? w->sim.peakAttitudeErrorAfterFailureDeg[a] : NAN).key("row").value(w ? w->index : -1L);
+      j.key("value")
+          .value(w ? w->sim.peakAttitudeErrorAfterFailureDeg[a] : NAN)
+          .key("row")
+          .value(w ? w->index : -1L);
       j.endObject();
     }
     j.endArray();
     const SweepRow* e = nullptr;
     for (const auto& r : t.rows)
       if (r.sim.computed && (!e || r.sim.limitDuration > e->sim.limitDuration)) e = &r;
-    j.key("max_limit_duration_s").value(e ? e->sim.limitDuration : NAN).key("max_limit_duration_row").value(e ? e->index : -1L);
+    j.key("max_limit_duration_s")
+        .value(e ? e->sim.limitDuration : NAN)
+        .key("max_limit_duration_row")
+        .value(e ? e->index : -1L);
     j.endObject();
   }
   j.key("worst_cases").beginArray();
@@ -1713,7 +1892,13 @@ std::string sweepJson(const SweepTable& t) {
     int wa = 0;
     std::string wg;
     const double wm = rowWorstMeasure(m, w, &wa, &wg);
-    j.beginObject().key("row").value(w.index).key("case").value(w.caseIndex).key("failed_engine").value(w.failedEngine);
+    j.beginObject()
+        .key("row")
+        .value(w.index)
+        .key("case")
+        .value(w.caseIndex)
+        .key("failed_engine")
+        .value(w.failedEngine);
     j.key("axis").value(worstAxisName(m, wa, wg));
     j.key("margin").value(wg).key("measure").value(wm);
     j.key("parameters");
@@ -1723,9 +1908,35 @@ std::string sweepJson(const SweepTable& t) {
   j.endArray();
   j.key("statistics").beginArray();
   for (const auto& s : sweepStatistics(t)) {
-    j.beginObject().key("failed_engine").value(s.configuration).key("axis").value(s.axis).key("count").value(s.count);
-    j.key("gm_db").beginObject().key("min").value(s.gmMin).key("p1").value(s.gmP1).key("p5").value(s.gmP5).key("p50").value(s.gmP50).endObject();
-    j.key("pm_deg").beginObject().key("min").value(s.pmMin).key("p1").value(s.pmP1).key("p5").value(s.pmP5).key("p50").value(s.pmP50).endObject();
+    j.beginObject()
+        .key("failed_engine")
+        .value(s.configuration)
+        .key("axis")
+        .value(s.axis)
+        .key("count")
+        .value(s.count);
+    j.key("gm_db")
+        .beginObject()
+        .key("min")
+        .value(s.gmMin)
+        .key("p1")
+        .value(s.gmP1)
+        .key("p5")
+        .value(s.gmP5)
+        .key("p50")
+        .value(s.gmP50)
+        .endObject();
+    j.key("pm_deg")
+        .beginObject()
+        .key("min")
+        .value(s.pmMin)
+        .key("p1")
+        .value(s.pmP1)
+        .key("p5")
+        .value(s.pmP5)
+        .key("p50")
+        .value(s.pmP50)
+        .endObject();
     j.key("fraction_meeting_requirements").value(s.fractionMeeting);
     j.endObject();
   }
@@ -1737,12 +1948,19 @@ std::string sweepJson(const SweepTable& t) {
         for (size_t p = 0; p < m.parameterNames.size(); ++p) {
           std::vector<double> x, g, ph;
           for (const auto& r : t.rows) {
-            if (r.failedEngine != conf || r.error || a >= r.axes.size() || p >= r.parameters.size()) continue;
+            if (r.failedEngine != conf || r.error || a >= r.axes.size() || p >= r.parameters.size())
+              continue;
             x.push_back(r.parameters[p]);
             g.push_back(r.axes[a].gmDb);
             ph.push_back(r.axes[a].pmDeg);
           }
-          j.beginObject().key("failed_engine").value(conf).key("axis").value(m.axisNames[a]).key("parameter").value(m.parameterNames[p]);
+          j.beginObject()
+              .key("failed_engine")
+              .value(conf)
+              .key("axis")
+              .value(m.axisNames[a])
+              .key("parameter")
+              .value(m.parameterNames[p]);
           j.key("gm_db_rank_correlation").value(rankCorrelation(x, g));
           j.key("pm_deg_rank_correlation").value(rankCorrelation(x, ph));
           j.endObject();
@@ -1759,7 +1977,8 @@ std::string sweepCsv(const SweepTable& t) {
   os << "row,case,failed_engine";
   for (const auto& p : m.parameterNames) os << ',' << csvQuote(p);
   for (const auto& a : m.axisNames)
-    os << ',' << a << "_gm_db," << a << "_lower_gm_db," << a << "_upper_gm_db," << a << "_pm_deg," << a << "_pm_w";
+    os << ',' << a << "_gm_db," << a << "_lower_gm_db," << a << "_upper_gm_db," << a << "_pm_deg,"
+       << a << "_pm_w";
   if (m.trim) {
     os << ",trim_feasible,trim_max_fraction,trim_max_fraction_effector,trim_residual_roll_ftlb,trim_residual_pitch_ftlb,"
           "trim_residual_yaw_ftlb,trim_binding,authority_roll,authority_pitch,authority_yaw,authority_min";
@@ -1779,8 +1998,8 @@ std::string sweepCsv(const SweepTable& t) {
     os << r.index << ',' << r.caseIndex << ',' << r.failedEngine;
     for (double v : r.parameters) os << ',' << num17(v);
     for (const auto& a : r.axes)
-      os << ',' << num17(a.gmDb) << ',' << num17(a.lowerGmDb) << ',' << num17(a.upperGmDb) << ',' << num17(a.pmDeg) << ','
-         << num17(a.pmW);
+      os << ',' << num17(a.gmDb) << ',' << num17(a.lowerGmDb) << ',' << num17(a.upperGmDb) << ','
+         << num17(a.pmDeg) << ',' << num17(a.pmW);
     if (m.trim) {
       const SweepTrimSummary& tr = r.trim;
       if (!tr.computed) {
@@ -1788,12 +2007,14 @@ std::string sweepCsv(const SweepTable& t) {
       } else {
         std::string binding;
         for (const auto& b : tr.binding) binding += (binding.empty() ? "" : " ") + b;
-        os << ',' << (tr.feasible ? 1 : 0) << ',' << num17(tr.maxFraction) << ',' << tr.maxFractionEffector;
+        os << ',' << (tr.feasible ? 1 : 0) << ',' << num17(tr.maxFraction) << ','
+           << tr.maxFractionEffector;
         for (double v : tr.residualMoment) os << ',' << num17(v);
         os << ',' << csvQuote(binding);
         for (double v : tr.authorityRatio) os << ',' << num17(v);
         os << ',' << num17(tr.minAuthorityRatio());
-        for (size_t e = 0; e < m.trimEffectors.size(); ++e) os << ',' << (e < tr.values.size() ? num17(tr.values[e]) : "");
+        for (size_t e = 0; e < m.trimEffectors.size(); ++e)
+          os << ',' << (e < tr.values.size() ? num17(tr.values[e]) : "");
       }
     }
     if (m.simulation) {
@@ -1802,16 +2023,21 @@ std::string sweepCsv(const SweepTable& t) {
         for (size_t k = 0; k < 9 + 2 * m.attitudeNames.size(); ++k) os << ',';
       } else {
         for (size_t a = 0; a < m.attitudeNames.size(); ++a)
-          os << ',' << (a < sr.peakAttitudeErrorDeg.size() ? num17(sr.peakAttitudeErrorDeg[a]) : "");
+          os << ','
+             << (a < sr.peakAttitudeErrorDeg.size() ? num17(sr.peakAttitudeErrorDeg[a]) : "");
         for (size_t a = 0; a < m.attitudeNames.size(); ++a)
-          os << ',' << (a < sr.peakAttitudeErrorAfterFailureDeg.size() ? num17(sr.peakAttitudeErrorAfterFailureDeg[a]) : "");
-        os << ',' << num17(sr.peakPitchGimbalDeg) << ',' << sr.peakPitchGimbal << ',' << num17(sr.peakYawGimbalDeg) << ','
-           << sr.peakYawGimbal << ',' << num17(sr.peakThrottle) << ',' << sr.peakThrottleName << ',' << sr.limitEpisodes << ','
+          os << ','
+             << (a < sr.peakAttitudeErrorAfterFailureDeg.size()
+                     ? num17(sr.peakAttitudeErrorAfterFailureDeg[a])
+                     : "");
+        os << ',' << num17(sr.peakPitchGimbalDeg) << ',' << sr.peakPitchGimbal << ','
+           << num17(sr.peakYawGimbalDeg) << ',' << sr.peakYawGimbal << ',' << num17(sr.peakThrottle)
+           << ',' << sr.peakThrottleName << ',' << sr.limitEpisodes << ','
            << num17(sr.limitDuration) << ',' << num17(sr.longestEpisode);
       }
     }
-    os << ',' << (r.stable ? 1 : 0) << ',' << num17(r.maxRealPole) << ',' << (rowMeetsRequirements(m, r) ? 1 : 0) << ','
-       << worstAxisName(m, wa, wg) << ',' << wg
+    os << ',' << (r.stable ? 1 : 0) << ',' << num17(r.maxRealPole) << ','
+       << (rowMeetsRequirements(m, r) ? 1 : 0) << ',' << worstAxisName(m, wa, wg) << ',' << wg
        << ',' << num17(wm) << ',' << (r.error ? 1 : 0) << ',' << csvQuote(r.note) << '\n';
   }
   return os.str();
@@ -1840,18 +2066,22 @@ std::string sweepMarkdownTable(const SweepTable& t, size_t maxRows) {
     int wa = 0;
     std::string wg;
     rowWorstMeasure(m, r, &wa, &wg);
-    os << "| " << r.index << " | " << (r.failedEngine ? std::to_string(r.failedEngine) : std::string("none")) << " |";
+    os << "| " << r.index << " | "
+       << (r.failedEngine ? std::to_string(r.failedEngine) : std::string("none")) << " |";
     for (size_t a = 0; a < r.axes.size(); ++a) {
       const bool mark = static_cast<int>(a) == wa;
       const bool g = mark && wg == "GM", p = mark && wg == "PM";
-      os << ' ' << (g ? "**" : "") << std::setprecision(2) << r.axes[a].gmDb << (g ? "**" : "") << " / " << (p ? "**" : "")
-         << std::setprecision(1) << r.axes[a].pmDeg << (p ? "**" : "") << " |";
+      os << ' ' << (g ? "**" : "") << std::setprecision(2) << r.axes[a].gmDb << (g ? "**" : "")
+         << " / " << (p ? "**" : "") << std::setprecision(1) << r.axes[a].pmDeg << (p ? "**" : "")
+         << " |";
     }
     if (m.trim) {
-      if (!r.trim.computed) os << " - | - |";
+      if (!r.trim.computed)
+        os << " - | - |";
       else
-        os << ' ' << (r.trim.feasible ? "" : "**INFEASIBLE** ") << std::setprecision(1) << 100.0 * r.trim.maxFraction << " | "
-           << std::setprecision(1) << r.trim.minAuthorityRatio() << " |";
+        os << ' ' << (r.trim.feasible ? "" : "**INFEASIBLE** ") << std::setprecision(1)
+           << 100.0 * r.trim.maxFraction << " | " << std::setprecision(1)
+           << r.trim.minAuthorityRatio() << " |";
     }
     if (m.simulation) {
       if (!r.sim.computed) {
@@ -1859,12 +2089,17 @@ std::string sweepMarkdownTable(const SweepTable& t, size_t maxRows) {
       } else {
         os << ' ';
         for (size_t k = 0; k < r.sim.peakAttitudeErrorAfterFailureDeg.size(); ++k)
-          os << (k ? " / " : "") << std::setprecision(2) << r.sim.peakAttitudeErrorAfterFailureDeg[k];
-        os << " | " << r.sim.limitEpisodes << " (" << std::setprecision(2) << r.sim.limitDuration << " s) |";
+          os << (k ? " / " : "") << std::setprecision(2)
+             << r.sim.peakAttitudeErrorAfterFailureDeg[k];
+        os << " | " << r.sim.limitEpisodes << " (" << std::setprecision(2) << r.sim.limitDuration
+           << " s) |";
       }
     }
-    os << ' ' << (r.error ? "ERROR" : r.stable ? "stable" : "UNSTABLE") << " | "
-       << worstAxisName(m, wa, wg) << ' ' << wg
+    os << ' '
+       << (r.error    ? "ERROR"
+           : r.stable ? "stable"
+                      : "UNSTABLE")
+       << " | " << worstAxisName(m, wa, wg) << ' ' << wg
        << (rowMeetsRequirements(m, r) ? "" : " (misses)") << " |\n";
   }
   return os.str();
@@ -1899,17 +2134,19 @@ std::string caseFileHeader(const SweepMeta& m) {
 
 std::string caseFileLine(const SweepRow& r) {
   std::ostringstream os;
-  os << "R\t" << r.index << '\t' << r.caseIndex << '\t' << r.failedEngine << '\t' << (r.stable ? 1 : 0) << '\t'
-     << (r.error ? 1 : 0) << '\t' << num17(r.maxRealPole) << '\t' << r.parameters.size();
+  os << "R\t" << r.index << '\t' << r.caseIndex << '\t' << r.failedEngine << '\t'
+     << (r.stable ? 1 : 0) << '\t' << (r.error ? 1 : 0) << '\t' << num17(r.maxRealPole) << '\t'
+     << r.parameters.size();
   for (double v : r.parameters) os << '\t' << num17(v);
   os << '\t' << r.axes.size();
   for (const auto& a : r.axes)
-    os << '\t' << num17(a.gmDb) << '\t' << num17(a.lowerGmDb) << '\t' << num17(a.upperGmDb) << '\t' << num17(a.pmDeg) << '\t'
-       << num17(a.pmW) << '\t' << (a.loopStable ? 1 : 0);
+    os << '\t' << num17(a.gmDb) << '\t' << num17(a.lowerGmDb) << '\t' << num17(a.upperGmDb) << '\t'
+       << num17(a.pmDeg) << '\t' << num17(a.pmW) << '\t' << (a.loopStable ? 1 : 0);
   const SweepTrimSummary& t = r.trim;
   os << '\t' << (t.computed ? 1 : 0);
   if (t.computed) {
-    os << '\t' << (t.feasible ? 1 : 0) << '\t' << num17(t.maxFraction) << '\t' << noTabs(t.maxFractionEffector);
+    os << '\t' << (t.feasible ? 1 : 0) << '\t' << num17(t.maxFraction) << '\t'
+       << noTabs(t.maxFractionEffector);
     for (double v : t.residualMoment) os << '\t' << num17(v);
     for (double v : t.authorityRatio) os << '\t' << num17(v);
     os << '\t' << t.binding.size();
@@ -1923,9 +2160,10 @@ std::string caseFileLine(const SweepRow& r) {
     os << '\t' << sm.peakAttitudeErrorDeg.size();
     for (double v : sm.peakAttitudeErrorDeg) os << '\t' << num17(v);
     for (double v : sm.peakAttitudeErrorAfterFailureDeg) os << '\t' << num17(v);
-    os << '\t' << num17(sm.peakPitchGimbalDeg) << '\t' << noTabs(sm.peakPitchGimbal) << '\t' << num17(sm.peakYawGimbalDeg)
-       << '\t' << noTabs(sm.peakYawGimbal) << '\t' << num17(sm.peakThrottle) << '\t' << noTabs(sm.peakThrottleName) << '\t'
-       << sm.limitEpisodes << '\t' << num17(sm.limitDuration) << '\t' << num17(sm.longestEpisode);
+    os << '\t' << num17(sm.peakPitchGimbalDeg) << '\t' << noTabs(sm.peakPitchGimbal) << '\t'
+       << num17(sm.peakYawGimbalDeg) << '\t' << noTabs(sm.peakYawGimbal) << '\t'
+       << num17(sm.peakThrottle) << '\t' << noTabs(sm.peakThrottleName) << '\t' << sm.limitEpisodes
+       << '\t' << num17(sm.limitDuration) << '\t' << num17(sm.longestEpisode);
   }
   os << '\t' << noTabs(r.note);
   const std::string body = os.str();
@@ -1954,7 +2192,8 @@ bool parseRowLine(const std::string& line, SweepRow& r) {
   const std::string* tag = take();
   if (!tag || *tag != "R") return false;
   long idx, c, e, st, er, np, na;
-  if (!takeLong(idx) || !takeLong(c) || !takeLong(e) || !takeLong(st) || !takeLong(er)) return false;
+  if (!takeLong(idx) || !takeLong(c) || !takeLong(e) || !takeLong(st) || !takeLong(er))
+    return false;
   r.index = idx;
   r.caseIndex = static_cast<int>(c);
   r.failedEngine = static_cast<int>(e);
@@ -1968,8 +2207,8 @@ bool parseRowLine(const std::string& line, SweepRow& r) {
   r.axes.resize(static_cast<size_t>(na));
   for (auto& a : r.axes) {
     long ls;
-    if (!takeDouble(a.gmDb) || !takeDouble(a.lowerGmDb) || !takeDouble(a.upperGmDb) || !takeDouble(a.pmDeg) ||
-        !takeDouble(a.pmW) || !takeLong(ls))
+    if (!takeDouble(a.gmDb) || !takeDouble(a.lowerGmDb) || !takeDouble(a.upperGmDb) ||
+        !takeDouble(a.pmDeg) || !takeDouble(a.pmW) || !takeLong(ls))
       return false;
     a.loopStable = ls != 0;
   }
@@ -1986,7 +2225,8 @@ bool parseRowLine(const std::string& line, SweepRow& r) {
     SweepTrimSummary& t = r.trim;
     t.computed = true;
     long feas = 0, nb = 0, nv = 0;
-    if (!takeLong(feas) || !takeDouble(t.maxFraction) || !takeText(t.maxFractionEffector)) return false;
+    if (!takeLong(feas) || !takeDouble(t.maxFraction) || !takeText(t.maxFractionEffector))
+      return false;
     t.feasible = feas != 0;
     for (double& v : t.residualMoment)
       if (!takeDouble(v)) return false;
@@ -2015,8 +2255,9 @@ bool parseRowLine(const std::string& line, SweepRow& r) {
       if (!takeDouble(v)) return false;
     for (double& v : s.peakAttitudeErrorAfterFailureDeg)
       if (!takeDouble(v)) return false;
-    if (!takeDouble(s.peakPitchGimbalDeg) || !takeText(s.peakPitchGimbal) || !takeDouble(s.peakYawGimbalDeg) ||
-        !takeText(s.peakYawGimbal) || !takeDouble(s.peakThrottle) || !takeText(s.peakThrottleName) || !takeLong(ep) ||
+    if (!takeDouble(s.peakPitchGimbalDeg) || !takeText(s.peakPitchGimbal) ||
+        !takeDouble(s.peakYawGimbalDeg) || !takeText(s.peakYawGimbal) ||
+        !takeDouble(s.peakThrottle) || !takeText(s.peakThrottleName) || !takeLong(ep) ||
         !takeDouble(s.limitDuration) || !takeDouble(s.longestEpisode))
       return false;
     s.limitEpisodes = static_cast<int>(ep);
@@ -2059,8 +2300,10 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
           return false;
         }
         if (f.size() < 2 || f[1] != "2") {
-          diag.error({path, n}, "sweep case file version '" + (f.size() < 2 ? std::string() : f[1]) +
-                                    "' is not 2 (written by another MaxQ version); run into a new output folder");
+          diag.error(
+              {path, n},
+              "sweep case file version '" + (f.size() < 2 ? std::string() : f[1]) +
+                  "' is not 2 (written by another MaxQ version); run into a new output folder");
           return false;
         }
         sawMagic = true;
@@ -2093,7 +2336,8 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
       } else if (k == "#axes") {
         m.axisNames.assign(f.begin() + 1, f.end());
       } else if (k == "#requirements") {
-        if (!need(4) || !parseDoubleAny(f[1], m.gmRequirementDb) || !parseDoubleAny(f[2], m.pmRequirementDeg) ||
+        if (!need(4) || !parseDoubleAny(f[1], m.gmRequirementDb) ||
+            !parseDoubleAny(f[2], m.pmRequirementDeg) ||
             !parseDoubleAny(f[3], m.authorityRequirement)) {
           diag.error({path, n}, "malformed requirements line");
           return false;
@@ -2118,8 +2362,8 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
       continue;
     }
     SweepRow r;
-    if (!parseRowLine(line, r) || r.index < 0 || r.index >= m.rows || r.axes.size() != m.axisNames.size() ||
-        r.parameters.size() != m.parameterNames.size() ||
+    if (!parseRowLine(line, r) || r.index < 0 || r.index >= m.rows ||
+        r.axes.size() != m.axisNames.size() || r.parameters.size() != m.parameterNames.size() ||
         (r.trim.computed && r.trim.values.size() != m.trimEffectors.size()) ||
         (r.sim.computed && r.sim.peakAttitudeErrorDeg.size() != m.attitudeNames.size())) {
       if (dropped) ++*dropped;
@@ -2128,7 +2372,8 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
     auto it = rows.find(r.index);
     if (it != rows.end()) {
       if (caseFileLine(it->second) != caseFileLine(r)) {
-        diag.error({path, n}, "row " + std::to_string(r.index) + " appears twice with different results");
+        diag.error({path, n},
+                   "row " + std::to_string(r.index) + " appears twice with different results");
         return false;
       }
       continue;
@@ -2143,7 +2388,8 @@ bool readCaseFile(const std::string& path, SweepTable& t, Diagnostics& diag, int
   return true;
 }
 
-bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::string>& names, SweepTable& out, Diagnostics& diag) {
+bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::string>& names,
+                 SweepTable& out, Diagnostics& diag) {
   out = SweepTable{};
   if (parts.empty()) {
     diag.error({}, "nothing to merge");
@@ -2156,16 +2402,19 @@ bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::st
     const std::string who = i < names.size() ? names[i] : "part " + std::to_string(i + 1);
     const std::string first = names.empty() ? "part 1" : names[0];
     if (m.campaign != out.meta.campaign || m.seed != out.meta.seed || m.rows != out.meta.rows) {
-      diag.error({who, 0}, "belongs to another campaign (campaign " + m.campaign + ", seed " + std::to_string(m.seed) + ", " +
-                               std::to_string(m.rows) + " rows) than " + first + " (campaign " + out.meta.campaign + ", seed " +
-                               std::to_string(out.meta.seed) + ", " + std::to_string(out.meta.rows) + " rows); not merged");
+      diag.error({who, 0}, "belongs to another campaign (campaign " + m.campaign + ", seed " +
+                               std::to_string(m.seed) + ", " + std::to_string(m.rows) +
+                               " rows) than " + first + " (campaign " + out.meta.campaign +
+                               ", seed " + std::to_string(out.meta.seed) + ", " +
+                               std::to_string(out.meta.rows) + " rows); not merged");
       return false;
     }
     for (const auto& r : parts[i].rows) {
       auto it = rows.find(r.index);
       if (it != rows.end()) {
         if (caseFileLine(it->second) != caseFileLine(r)) {
-          diag.error({who, 0}, "row " + std::to_string(r.index) + " differs from the same row of an earlier part");
+          diag.error({who, 0}, "row " + std::to_string(r.index) +
+                                   " differs from the same row of an earlier part");
           return false;
         }
         continue;
@@ -2194,8 +2443,8 @@ bool writeSweepReports(const SweepTable& t, const std::string& dir, Diagnostics&
          writeFileAtomically((fs::path(dir) / "sweep.csv").string(), sweepCsv(t), diag);
 }
 
-bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions opt, SweepTable& table,
-                   SweepDirResult& result, Diagnostics& diag) {
+bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions opt,
+                   SweepTable& table, SweepDirResult& result, Diagnostics& diag) {
   result = SweepDirResult{};
   try {
     opt.validate();
@@ -2215,12 +2464,14 @@ bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions
   if (fs::exists(casePath)) {
     SweepTable onDisk;
     if (!readCaseFile(casePath, onDisk, diag, &result.dropped)) return false;
-    if (onDisk.meta.campaign != sm.meta.campaign || onDisk.meta.seed != sm.meta.seed || onDisk.meta.rows != sm.meta.rows) {
-      diag.error({casePath, 1}, "holds another campaign (campaign " + onDisk.meta.campaign + ", seed " +
-                                    std::to_string(onDisk.meta.seed) + ", " + std::to_string(onDisk.meta.rows) +
-                                    " rows) than this run (campaign " + sm.meta.campaign + ", seed " +
-                                    std::to_string(sm.meta.seed) + ", " + std::to_string(sm.meta.rows) +
-                                    " rows); use another output folder (the dataset or its model changed?)");
+    if (onDisk.meta.campaign != sm.meta.campaign || onDisk.meta.seed != sm.meta.seed ||
+        onDisk.meta.rows != sm.meta.rows) {
+      diag.error({casePath, 1},
+                 "holds another campaign (campaign " + onDisk.meta.campaign + ", seed " +
+                     std::to_string(onDisk.meta.seed) + ", " + std::to_string(onDisk.meta.rows) +
+                     " rows) than this run (campaign " + sm.meta.campaign + ", seed " +
+                     std::to_string(sm.meta.seed) + ", " + std::to_string(sm.meta.rows) +
+                     " rows); use another output folder (the dataset or its model changed?)");
       return false;
     }
     existing.rows = std::move(onDisk.rows);
@@ -2249,10 +2500,12 @@ bool runSweepToDir(const SweepModel& sm, const std::string& dir, SweepRunOptions
   std::fclose(f);
   result.ran = static_cast<long>(ran.size());
   if (writeFailed) {
-    diag.error({casePath, 0}, "writing the case file failed (disk full?); the rows written so far are kept");
+    diag.error({casePath, 0},
+               "writing the case file failed (disk full?); the rows written so far are kept");
     return false;
   }
-  const long expected = static_cast<long>(shardRows(sm.spec.rows(), opt.shardIndex, opt.shardCount).size());
+  const long expected =
+      static_cast<long>(shardRows(sm.spec.rows(), opt.shardIndex, opt.shardCount).size());
   SweepTable all;
   int dropped = 0;
   if (!readCaseFile(casePath, all, diag, &dropped)) return false;
@@ -2297,7 +2550,8 @@ bool clearSweepDir(const std::string& dir, Diagnostics& diag) {
 std::string rowInputText(const SweepModel& sm, long r) {
   InpFile m;
   const SweepRow row = runSweepRow(sm, r, false, nullptr, &m);
-  if (row.error) throw MaxqError("row " + std::to_string(r) + " does not build: " + row.note, sm.spec.where);
+  if (row.error)
+    throw MaxqError("row " + std::to_string(r) + " does not build: " + row.note, sm.spec.where);
   for (size_t d = 0; d < m.datasets.size() && d < sm.model.datasets.size(); ++d) {
     Dataset& ds = m.datasets[d];
     const Dataset& orig = sm.model.datasets[d];
@@ -2316,9 +2570,12 @@ std::string rowInputText(const SweepModel& sm, long r) {
   }
   if (!m.datasets.empty()) {
     std::vector<std::string> note = {
-        "! Row " + std::to_string(r) + " of the sweep '" + sm.spec.title + "' (campaign " + sm.meta.campaign + ", seed " +
-            std::to_string(sm.meta.seed) + "): case " + std::to_string(row.caseIndex) +
-            (row.failedEngine ? ", engine " + std::to_string(row.failedEngine) + " failed" : std::string()) + ".",
+        "! Row " + std::to_string(r) + " of the sweep '" + sm.spec.title + "' (campaign " +
+            sm.meta.campaign + ", seed " + std::to_string(sm.meta.seed) + "): case " +
+            std::to_string(row.caseIndex) +
+            (row.failedEngine ? ", engine " + std::to_string(row.failedEngine) + " failed"
+                              : std::string()) +
+            ".",
         "! Exported by the MaxQ sweep from " + fs::path(sm.spec.modelFile).filename().string() +
             "; the lines holding the row's numbers are rewritten, every other line is the model file's."};
     auto& pre = m.datasets.front().preamble;
@@ -2339,7 +2596,8 @@ bool processSweepDataset(const Dataset& dataset, RunContext& ctx) {
   SweepTable t;
   t.meta = sm.meta;
   t.rows = runSweep(sm, opt);
-  ctx.logLine(std::string(dataset.keyword == kDispersionKeyword ? "Dispersion Analysis: " : "Engine Failure Sweep: ") +
+  ctx.logLine(std::string(dataset.keyword == kDispersionKeyword ? "Dispersion Analysis: "
+                                                                : "Engine Failure Sweep: ") +
               dataset.title + " (" + std::to_string(t.rows.size()) + " rows, worst first)");
   std::istringstream is(sweepMarkdownTable(t));
   for (std::string l; std::getline(is, l);) ctx.logLine("  " + l);

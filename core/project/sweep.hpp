@@ -101,7 +101,6 @@
 
 namespace maxq {
 
-
 enum class SweepKind { EngineFailure, Dispersion };
 enum class RebalanceRule { None, Side, Moments };
 enum class ApplyMode { Offset, Scale, Value };
@@ -110,13 +109,13 @@ enum class Distribution { Uniform, Normal, List };
 // One number of one dataset of the model file.
 struct FieldRef {
   std::string datasetTitle;
-  std::string field;       // as written
-  std::string canonical;   // "<label> #n [k]"
-  int datasetIndex = -1;   // into InpFile::datasets
-  int lineIndex = -1;      // into Dataset::lines
-  int valueIndex = -1;     // into InpLine::values
+  std::string field;      // as written
+  std::string canonical;  // "<label> #n [k]"
+  int datasetIndex = -1;  // into InpFile::datasets
+  int lineIndex = -1;     // into Dataset::lines
+  int valueIndex = -1;    // into InpLine::values
   double nominal = 0.0;
-  SourceLocation where;    // the sweep line naming it
+  SourceLocation where;  // the sweep line naming it
 };
 
 struct UncertainParameter {
@@ -137,20 +136,21 @@ struct SweepSpec {
   SweepKind kind = SweepKind::EngineFailure;
   std::string title;
   SourceLocation where;
-  std::string modelFile;         // path of the model input file (resolved)
-  std::string analysisTitle;     // FREQUENCY CONTROL ANALYSIS dataset of the model file
-  std::string vehicleTitle;      // "" = the model file's only FLIGHT VEHICLE dataset
+  std::string modelFile;      // path of the model input file (resolved)
+  std::string analysisTitle;  // FREQUENCY CONTROL ANALYSIS dataset of the model file
+  std::string vehicleTitle;   // "" = the model file's only FLIGHT VEHICLE dataset
   std::vector<std::string> interconnections;  // empty = every interconnection of the batch
   std::vector<int> configurations = {0};      // failed engine per configuration, 0 = none
-  double failedThrust = 1.0;     // lb
+  double failedThrust = 1.0;                  // lb
   RebalanceRule rebalance = RebalanceRule::None;
   bool keepTotalThrust = false;
   bool recomputeAx = false;
   std::vector<FixedSetting> settings;
-  std::vector<FixedSetting> afterFailure;   // "Set After Failure" lines
-  std::string trimTitle;          // TRIM / STATIC PERFORMANCE ANALYSIS dataset of the model file ("" = no trim)
-  std::string simulationTitle;    // SIMULATION dataset of the model file ("" = no simulation)
-  double failureTime = 0.0;       // s, the failure in the simulation
+  std::vector<FixedSetting> afterFailure;  // "Set After Failure" lines
+  std::string
+      trimTitle;  // TRIM / STATIC PERFORMANCE ANALYSIS dataset of the model file ("" = no trim)
+  std::string simulationTitle;  // SIMULATION dataset of the model file ("" = no simulation)
+  double failureTime = 0.0;     // s, the failure in the simulation
   // Attitude outputs and their command inputs of the simulation ("Attitude Error" lines;
   // default phi/phi_cmd, theta/theta_cmd, psi/psi_cmd when the system has them).
   std::vector<std::pair<std::string, std::string>> attitudeErrors;
@@ -159,8 +159,8 @@ struct SweepSpec {
   std::vector<UncertainParameter> parameters;
   int cases = 1;
   std::uint64_t seed = 0;
-  double gmRequirementDb = 6.0;   // every |GM| >= this
-  double pmRequirementDeg = 30.0; // every PM >= this
+  double gmRequirementDb = 6.0;    // every |GM| >= this
+  double pmRequirementDeg = 30.0;  // every PM >= this
   SourceLocation whereCases, whereEngines, whereAnalysis;
 
   long rows() const { return static_cast<long>(cases) * static_cast<long>(configurations.size()); }
@@ -170,30 +170,32 @@ struct SweepSpec {
 
 // Reads a sweep dataset (either keyword) of `file`; the model file is read into `model` and
 // every field reference is resolved against it. All problems are reported at their lines.
-bool parseSweepSpec(const Dataset& dataset, const InpFile& file, SweepSpec& spec, InpFile& model, Diagnostics& diag);
+bool parseSweepSpec(const Dataset& dataset, const InpFile& file, SweepSpec& spec, InpFile& model,
+                    Diagnostics& diag);
 
 // The valid field names of one dataset (for messages and the GUI).
 std::vector<std::string> fieldNames(const Dataset& dataset);
 
 struct SweepAxisResult {
-  double gmDb = INFINITY;       // smallest |GM| over every phase crossing (inf: none)
-  double lowerGmDb = -INFINITY; // the lower margin closest to 0 dB (-inf: none)
-  double upperGmDb = INFINITY;  // the upper margin closest to 0 dB (inf: none)
-  double pmDeg = INFINITY;      // smallest PM over every gain crossing (inf: none)
-  double pmW = 0.0;             // its frequency, rad/s
-  bool loopStable = false;      // the axis loop closed alone (margins' closed-loop check)
+  double gmDb = INFINITY;        // smallest |GM| over every phase crossing (inf: none)
+  double lowerGmDb = -INFINITY;  // the lower margin closest to 0 dB (-inf: none)
+  double upperGmDb = INFINITY;   // the upper margin closest to 0 dB (inf: none)
+  double pmDeg = INFINITY;       // smallest PM over every gain crossing (inf: none)
+  double pmW = 0.0;              // its frequency, rad/s
+  bool loopStable = false;       // the axis loop closed alone (margins' closed-loop check)
 };
 
 // Trim of one row (see the header).
 struct SweepTrimSummary {
   bool computed = false;
   bool feasible = false;
-  double maxFraction = 0.0;            // largest |value / limit| over the effectors
-  std::string maxFractionEffector;     // its name (dp_<i>, dy_<i>, thr_<k>)
+  double maxFraction = 0.0;         // largest |value / limit| over the effectors
+  std::string maxFractionEffector;  // its name (dp_<i>, dy_<i>, thr_<k>)
   std::array<double, 3> residualMoment{0.0, 0.0, 0.0};  // ft-lb after trim, roll pitch yaw
-  std::array<double, 3> authorityRatio{INFINITY, INFINITY, INFINITY};  // roll pitch yaw (inf: no disturbance)
-  std::vector<std::string> binding;    // effectors at their limits
-  std::vector<double> values;          // per effector (SweepMeta::trimEffectors): deg or dT/T
+  std::array<double, 3> authorityRatio{INFINITY, INFINITY,
+                                       INFINITY};  // roll pitch yaw (inf: no disturbance)
+  std::vector<std::string> binding;                // effectors at their limits
+  std::vector<double> values;  // per effector (SweepMeta::trimEffectors): deg or dT/T
   double minAuthorityRatio() const;
 };
 
@@ -210,24 +212,24 @@ struct SweepSimSummary {
 };
 
 struct SweepRow {
-  long index = 0;             // row number
+  long index = 0;  // row number
   int caseIndex = 0;
-  int failedEngine = 0;       // 0 = none
-  std::vector<double> parameters;       // one value per spec parameter
+  int failedEngine = 0;            // 0 = none
+  std::vector<double> parameters;  // one value per spec parameter
   std::vector<SweepAxisResult> axes;
-  bool stable = false;        // closed-loop system stable (every Re(pole) < 0) and no error
+  bool stable = false;  // closed-loop system stable (every Re(pole) < 0) and no error
   double maxRealPole = 0.0;
-  std::string note;           // rebalance notes ("engine 8 clipped at T_max") or the error
+  std::string note;  // rebalance notes ("engine 8 clipped at T_max") or the error
   bool error = false;
-  SweepTrimSummary trim;      // computed when the sweep has a Trim Analysis line
-  SweepSimSummary sim;        // computed when the sweep has a Simulation line
+  SweepTrimSummary trim;  // computed when the sweep has a Trim Analysis line
+  SweepSimSummary sim;    // computed when the sweep has a Simulation line
 };
 
 // Everything a report needs, without the input file (merge works from files alone).
 struct SweepMeta {
-  std::string campaign;       // 16 hex digits: hash of the sweep dataset and the model file
+  std::string campaign;  // 16 hex digits: hash of the sweep dataset and the model file
   std::uint64_t seed = 0;
-  std::string kind;           // "engine failure sweep" / "dispersion"
+  std::string kind;  // "engine failure sweep" / "dispersion"
   std::string title;
   long rows = 0;
   int cases = 0;
@@ -254,35 +256,40 @@ struct SweepModel {
   InpFile model;
   QdrFile base;
   LoopAnalysisSpec analysis;
-  TrimOptions trimOptions;          // of the Trim Analysis dataset
-  std::string trimVehicleTitle;     // its vehicle
-  SimulationSpec simulation;        // parsed against the base (phase 0 = the nominal system)
-  std::string simulationSystem;     // title of its phase-0 system
-  struct Step { int datasetIndex; SourceLocation where; };
-  std::vector<Step> rebuild;   // re-run per row, in order
+  TrimOptions trimOptions;       // of the Trim Analysis dataset
+  std::string trimVehicleTitle;  // its vehicle
+  SimulationSpec simulation;     // parsed against the base (phase 0 = the nominal system)
+  std::string simulationSystem;  // title of its phase-0 system
+  struct Step {
+    int datasetIndex;
+    SourceLocation where;
+  };
+  std::vector<Step> rebuild;  // re-run per row, in order
   std::string projectDir;
   SweepMeta meta;
 };
 
 // Builds the base model (runs the model file's batch in memory). Diagnostics at file:line.
-bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& model, Diagnostics& diag);
+bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& model,
+                  Diagnostics& diag);
 
 // The parameter values of case c (deterministic in (seed, c)).
 std::vector<double> drawCase(const SweepSpec& spec, int caseIndex);
 
 // Per-row extension point, see runSweepRow (called after the margins, trim and simulation).
-using SweepRowHook = std::function<void(const InpFile& caseModel, const QdrFile& caseSystems, SweepRow& row)>;
+using SweepRowHook =
+    std::function<void(const InpFile& caseModel, const QdrFile& caseSystems, SweepRow& row)>;
 
 struct SweepRunOptions {
-  int threads = 1;            // worker threads (>= 1); results do not depend on it
-  int shardIndex = 1;         // K of --shard K/N (1-based)
-  int shardCount = 1;         // N
-  std::vector<long> skip;     // rows already done (resume), sorted
-  bool keepCurves = false;    // keep each axis' loop response (Nichols plots); memory ~ rows
+  int threads = 1;          // worker threads (>= 1); results do not depend on it
+  int shardIndex = 1;       // K of --shard K/N (1-based)
+  int shardCount = 1;       // N
+  std::vector<long> skip;   // rows already done (resume), sorted
+  bool keepCurves = false;  // keep each axis' loop response (Nichols plots); memory ~ rows
   SweepRowHook hook;
   // Called (from the worker threads, serialized) after each row; false cancels.
   std::function<bool(const SweepRow& row, long done, long total)> onRow;
-  void validate() const;      // throws MaxqError quoting field, value and rule
+  void validate() const;  // throws MaxqError quoting field, value and rule
 };
 
 // The rows of this shard not in `skip`, in index order.
@@ -311,7 +318,7 @@ std::vector<SweepRow> runSweep(const SweepModel& model, const SweepRunOptions& o
 // ---- reports ----
 struct AxisStatistics {
   std::string axis;
-  int configuration = 0;      // failed engine, 0 = none
+  int configuration = 0;  // failed engine, 0 = none
   long count = 0;
   double gmMin = 0, gmP1 = 0, gmP5 = 0, gmP50 = 0;
   double pmMin = 0, pmP1 = 0, pmP5 = 0, pmP50 = 0;
@@ -328,7 +335,8 @@ std::vector<AxisStatistics> sweepStatistics(const SweepTable& table);
 // authority requirement, of the trim authority ratio / requirement (below 1: a requirement is
 // missed); an infeasible trim gives at most 0, errors and unstable closed loops give -inf.
 // Sets the axis and the margin ("GM", "PM", "trim" or "authority").
-double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis = nullptr, std::string* margin = nullptr);
+double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis = nullptr,
+                       std::string* margin = nullptr);
 bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row);
 
 std::string sweepJson(const SweepTable& table);
@@ -342,10 +350,11 @@ std::string caseFileHeader(const SweepMeta& meta);
 std::string caseFileLine(const SweepRow& row);
 // Reads a case file: false (and an error at file:line) when it cannot be read or its header is
 // malformed; torn or corrupt trailing lines are dropped (counted in *dropped).
-bool readCaseFile(const std::string& path, SweepTable& table, Diagnostics& diag, int* dropped = nullptr);
+bool readCaseFile(const std::string& path, SweepTable& table, Diagnostics& diag,
+                  int* dropped = nullptr);
 // Merges tables of one campaign (same campaign id, seed and rows); duplicates must agree.
-bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::string>& names, SweepTable& out,
-                 Diagnostics& diag);
+bool mergeTables(const std::vector<SweepTable>& parts, const std::vector<std::string>& names,
+                 SweepTable& out, Diagnostics& diag);
 
 // The whole case file of a table (header + one line per row, in index order).
 std::string caseFileText(const SweepTable& table);
@@ -368,12 +377,12 @@ long sweepRowsInDir(const std::string& dir, long* total = nullptr, std::string* 
 bool clearSweepDir(const std::string& dir, Diagnostics& diag);
 
 struct SweepDirResult {
-  long resumed = 0;   // rows found in DIR at the start
-  long ran = 0;       // rows computed now
-  int dropped = 0;    // cut or corrupt lines dropped from DIR/cases.tsv
+  long resumed = 0;  // rows found in DIR at the start
+  long ran = 0;      // rows computed now
+  int dropped = 0;   // cut or corrupt lines dropped from DIR/cases.tsv
   bool cancelled = false;
 };
-bool runSweepToDir(const SweepModel& model, const std::string& dir, SweepRunOptions options, SweepTable& table,
-                   SweepDirResult& result, Diagnostics& diag);
+bool runSweepToDir(const SweepModel& model, const std::string& dir, SweepRunOptions options,
+                   SweepTable& table, SweepDirResult& result, Diagnostics& diag);
 
 }  // namespace maxq

@@ -30,7 +30,6 @@
 
 namespace maxq {
 
-
 struct TrimRequest {
   std::string title;
   std::string vehicleTitle;
@@ -50,7 +49,7 @@ struct TrimTrajectoryPoint {
 struct TrimRun {
   TrimRequest request;
   VehicleData vehicle;
-  TrimResult point;                          // at the vehicle dataset's flight condition
+  TrimResult point;                             // at the vehicle dataset's flight condition
   std::vector<TrimTrajectoryPoint> trajectory;  // one per row
 };
 

@@ -31,8 +31,9 @@ void report(Diagnostics& diag, const MaxqError& e, const SourceLocation& fallbac
 
 // Reads the next line and exactly `count` numbers; fills `out` with zeros on failure so parsing
 // continues. Returns the line (or nullptr at the end of the dataset).
-const InpLine* readNumbers(DatasetReader& rd, int count, std::vector<double>& out, const std::string& what,
-                           SourceLocation* where = nullptr, bool* ended = nullptr) {
+const InpLine* readNumbers(DatasetReader& rd, int count, std::vector<double>& out,
+                           const std::string& what, SourceLocation* where = nullptr,
+                           bool* ended = nullptr) {
   out.assign(count, 0.0);
   if (ended && *ended) return nullptr;
   const InpLine* line = rd.next(what);
@@ -46,7 +47,9 @@ const InpLine* readNumbers(DatasetReader& rd, int count, std::vector<double>& ou
   return line;
 }
 
-Eigen::Vector3d vec3(const std::vector<double>& v, size_t k = 0) { return {v[k], v[k + 1], v[k + 2]}; }
+Eigen::Vector3d vec3(const std::vector<double>& v, size_t k = 0) {
+  return {v[k], v[k + 1], v[k + 2]};
+}
 
 bool startsWithWord(const std::string& label, const std::string& prefix) {
   return label.size() >= prefix.size() && equalsIgnoreCase(label.substr(0, prefix.size()), prefix);
@@ -61,7 +64,8 @@ bool onOff(const std::string& value, bool& out) {
 // "Attitude=Euler TWD=On AngAccel=Off NozzleMoment=Off" (any order, each optional).
 void parseOptions(const InpLine& line, DatasetReader& rd, VehicleOptions& o) {
   o.where = rd.at(line);
-  if (!rd.requireColon(line, "the options (Attitude=Euler/Body TWD=On/Off AngAccel=On/Off NozzleMoment=On/Off)"))
+  if (!rd.requireColon(
+          line, "the options (Attitude=Euler/Body TWD=On/Off AngAccel=On/Off NozzleMoment=On/Off)"))
     return;
   for (const std::string& tok : line.values) {
     const auto eq = tok.find('=');
@@ -69,21 +73,31 @@ void parseOptions(const InpLine& line, DatasetReader& rd, VehicleOptions& o) {
     const std::string val = eq == std::string::npos ? "" : tok.substr(eq + 1);
     bool flag = false;
     if (equalsIgnoreCase(key, "Attitude")) {
-      if (equalsIgnoreCase(val, "Euler")) o.attitude = AttitudeKind::Euler;
-      else if (equalsIgnoreCase(val, "Body")) o.attitude = AttitudeKind::Body;
-      else rd.diagnostics().error(rd.at(line), "option Attitude must be Euler or Body, found " + quotedName(val));
+      if (equalsIgnoreCase(val, "Euler"))
+        o.attitude = AttitudeKind::Euler;
+      else if (equalsIgnoreCase(val, "Body"))
+        o.attitude = AttitudeKind::Body;
+      else
+        rd.diagnostics().error(rd.at(line),
+                               "option Attitude must be Euler or Body, found " + quotedName(val));
     } else if (equalsIgnoreCase(key, "TWD") || equalsIgnoreCase(key, "AngAccel") ||
                equalsIgnoreCase(key, "NozzleMoment")) {
       if (!onOff(val, flag)) {
-        rd.diagnostics().error(rd.at(line), "option " + key + " must be On or Off, found " + quotedName(val));
+        rd.diagnostics().error(rd.at(line),
+                               "option " + key + " must be On or Off, found " + quotedName(val));
         continue;
       }
-      if (equalsIgnoreCase(key, "TWD")) o.tailWagsDog = flag;
-      else if (equalsIgnoreCase(key, "AngAccel")) o.angularAccelerationOutputs = flag;
-      else o.nozzleMassMoment = flag;
+      if (equalsIgnoreCase(key, "TWD"))
+        o.tailWagsDog = flag;
+      else if (equalsIgnoreCase(key, "AngAccel"))
+        o.angularAccelerationOutputs = flag;
+      else
+        o.nozzleMassMoment = flag;
     } else {
-      rd.diagnostics().error(rd.at(line), "unknown option " + quotedName(tok) +
-                                              " (known: Attitude=Euler/Body, TWD=On/Off, AngAccel=On/Off, NozzleMoment=On/Off)");
+      rd.diagnostics().error(
+          rd.at(line),
+          "unknown option " + quotedName(tok) +
+              " (known: Attitude=Euler/Body, TWD=On/Off, AngAccel=On/Off, NozzleMoment=On/Off)");
     }
   }
 }
@@ -101,15 +115,18 @@ bool parseEngineList(const InpLine& line, DatasetReader& rd, int maxEngine, std:
   for (const std::string& tok : line.values) {
     const auto dash = tok.find('-', 1);
     double a = 0, b = 0;
-    bool good = dash == std::string::npos ? parseNumber(tok, a) && (b = a, true)
-                                          : parseNumber(tok.substr(0, dash), a) && parseNumber(tok.substr(dash + 1), b);
+    bool good = dash == std::string::npos
+                    ? parseNumber(tok, a) && (b = a, true)
+                    : parseNumber(tok.substr(0, dash), a) && parseNumber(tok.substr(dash + 1), b);
     if (!good || a != std::floor(a) || b != std::floor(b) || b < a) {
-      rd.diagnostics().error(rd.at(line), "expected engine numbers or ranges like 4-9 in " + what + ", found " + quotedName(tok));
+      rd.diagnostics().error(rd.at(line), "expected engine numbers or ranges like 4-9 in " + what +
+                                              ", found " + quotedName(tok));
       ok = false;
       continue;
     }
     if (a < 1 || b > maxEngine) {
-      rd.diagnostics().error(rd.at(line), "engine number " + quotedName(tok) + " is out of range 1.." + std::to_string(maxEngine));
+      rd.diagnostics().error(rd.at(line), "engine number " + quotedName(tok) +
+                                              " is out of range 1.." + std::to_string(maxEngine));
       ok = false;
       continue;
     }
@@ -126,11 +143,13 @@ bool parseEngineList(const InpLine& line, DatasetReader& rd, int maxEngine, std:
 }
 
 // "3.5 Hz" / "8 rad/s" at value positions k, k+1 -> rad/s.
-bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& radPerSec, double& hz) {
+bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& radPerSec,
+                    double& hz) {
   double v = 0;
   if (line.values.size() < k + 2 || !parseNumber(line.values[k], v)) {
-    rd.diagnostics().error(rd.at(line), "expected a bandwidth and its unit (e.g. '3.5 Hz' or '8 rad/s') as values " +
-                                            std::to_string(k + 1) + "-" + std::to_string(k + 2));
+    rd.diagnostics().error(
+        rd.at(line), "expected a bandwidth and its unit (e.g. '3.5 Hz' or '8 rad/s') as values " +
+                         std::to_string(k + 1) + "-" + std::to_string(k + 2));
     return false;
   }
   const std::string& u = line.values[k + 1];
@@ -139,7 +158,8 @@ bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& ra
   } else if (equalsIgnoreCase(u, "rad/s") || equalsIgnoreCase(u, "rad/sec")) {
     hz = v / (2.0 * M_PI);
   } else {
-    rd.diagnostics().error(rd.at(line), "bandwidth unit must be Hz or rad/s, found " + quotedName(u));
+    rd.diagnostics().error(rd.at(line),
+                           "bandwidth unit must be Hz or rad/s, found " + quotedName(u));
     return false;
   }
   radPerSec = 2.0 * M_PI * hz;
@@ -151,19 +171,24 @@ bool parseBandwidth(const InpLine& line, DatasetReader& rd, size_t k, double& ra
 }
 
 // Node ids after the ':' of `line`: exactly `count` integers ("none" when count is 0).
-bool nodeIds(const InpLine& line, DatasetReader& rd, size_t count, std::vector<int>& out, const std::string& what) {
+bool nodeIds(const InpLine& line, DatasetReader& rd, size_t count, std::vector<int>& out,
+             const std::string& what) {
   out.clear();
   if (!rd.requireColon(line, what)) return false;
-  if (count == 0 && line.values.size() == 1 && equalsIgnoreCase(line.values[0], "none")) return true;
+  if (count == 0 && line.values.size() == 1 && equalsIgnoreCase(line.values[0], "none"))
+    return true;
   if (line.values.size() != count) {
-    rd.diagnostics().error(rd.at(line), "expected " + std::to_string(count) + " node id(s) (" + what + ") after ':', found " +
-                                            std::to_string(line.values.size()) + (count == 0 ? " (write 'none')" : ""));
+    rd.diagnostics().error(rd.at(line), "expected " + std::to_string(count) + " node id(s) (" +
+                                            what + ") after ':', found " +
+                                            std::to_string(line.values.size()) +
+                                            (count == 0 ? " (write 'none')" : ""));
     return false;
   }
   for (const auto& t : line.values) {
     double d = 0;
     if (!parseNumber(t, d) || d != std::floor(d) || std::abs(d) > 1e9) {
-      rd.diagnostics().error(rd.at(line), "expected integer node ids in " + what + ", found " + quotedName(t));
+      rd.diagnostics().error(rd.at(line),
+                             "expected integer node ids in " + what + ", found " + quotedName(t));
       return false;
     }
     out.push_back(static_cast<int>(d));
@@ -176,7 +201,8 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
   s = ModeSelection{};
   s.where = rd.at(line);
   Diagnostics& diag = rd.diagnostics();
-  const std::string usage = " (expected All, List <modes and ranges>, Band <f1> <f2> Hz|rad/s, or Largest <N>)";
+  const std::string usage =
+      " (expected All, List <modes and ranges>, Band <f1> <f2> Hz|rad/s, or Largest <N>)";
   if (!rd.requireColon(line, "the mode selection")) return false;
   const auto& v = line.values;
   if (v.empty()) {
@@ -203,7 +229,8 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
     const bool hz = equalsIgnoreCase(v[3], "Hz");
     if (!parseNumber(v[1], a) || !parseNumber(v[2], b) || !(a >= 0) || !(b > a) ||
         !(hz || equalsIgnoreCase(v[3], "rad/s") || equalsIgnoreCase(v[3], "rad/sec"))) {
-      diag.error(s.where, "Band needs 0 <= f1 < f2 and a unit Hz or rad/s, found " + quotedName(line.valueText));
+      diag.error(s.where, "Band needs 0 <= f1 < f2 and a unit Hz or rad/s, found " +
+                              quotedName(line.valueText));
       return false;
     }
     s.kind = ModeSelection::Kind::Band;
@@ -217,9 +244,11 @@ bool parseModeSelection(const InpLine& line, DatasetReader& rd, ModeSelection& s
       const auto dash = v[i].find('-', 1);
       double a = 0, b = 0;
       const bool good = dash == std::string::npos ? parseNumber(v[i], a) && (b = a, true)
-                                                  : parseNumber(v[i].substr(0, dash), a) && parseNumber(v[i].substr(dash + 1), b);
+                                                  : parseNumber(v[i].substr(0, dash), a) &&
+                                                        parseNumber(v[i].substr(dash + 1), b);
       if (!good || a != std::floor(a) || b != std::floor(b) || b < a || b - a > 100000) {
-        diag.error(s.where, "expected mode numbers or ranges like 3-7 in the mode list, found " + quotedName(v[i]));
+        diag.error(s.where, "expected mode numbers or ranges like 3-7 in the mode list, found " +
+                                quotedName(v[i]));
         return false;
       }
       for (int m = static_cast<int>(a); m <= static_cast<int>(b); ++m) {
@@ -262,12 +291,15 @@ void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagno
     if (nodeIds(*l, rd, 3, s, "the gyro, attitude sensor and accelerometer nodes"))
       fx.gyroNode = s[0], fx.attitudeNode = s[1], fx.accelNode = s[2];
   }
-  if (const InpLine* l = rd.next("the mode selection (All, List .., Band f1 f2 Hz, Largest N)")) parseModeSelection(*l, rd, fx.selection);
+  if (const InpLine* l = rd.next("the mode selection (All, List .., Band f1 f2 Hz, Largest N)"))
+    parseModeSelection(*l, rd, fx.selection);
   if (diag.errorCount() > before || fx.modalFile.empty()) return;
   if (fx.modalFile == "*") {  // the project's selected modal-data file
     if (selectedModalFile.empty()) {
-      diag.error(fx.whereFile, "'Modal Data File : *' names the project's selected modal-data file, but none is selected "
-                               "(GUI: Select Input and System Filenames, Modal Data File)");
+      diag.error(
+          fx.whereFile,
+          "'Modal Data File : *' names the project's selected modal-data file, but none is selected "
+          "(GUI: Select Input and System Filenames, Modal Data File)");
       return;
     }
     fx.modalFile = selectedModalFile;
@@ -283,7 +315,8 @@ void parseFlexLines(DatasetReader& rd, const Dataset& ds, VehicleData& v, Diagno
 
 void extraLines(DatasetReader& rd, const Dataset& ds) {
   if (const InpLine* l = rd.peek())
-    rd.diagnostics().error(rd.at(*l), "unexpected line after the end of dataset " + quotedName(ds.title) + ": " +
+    rd.diagnostics().error(rd.at(*l), "unexpected line after the end of dataset " +
+                                          quotedName(ds.title) + ": " +
                                           quotedName(trimCopy(l->text)));
 }
 
@@ -292,7 +325,8 @@ void extraLines(DatasetReader& rd, const Dataset& ds) {
 // ---------------------------------------------------------------------------------------------
 // FLIGHT VEHICLE INPUT DATA
 
-bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, const std::string& selectedModalFile) {
+bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag,
+                         const std::string& selectedModalFile) {
   const int before = diag.errorCount();
   DatasetReader rd(ds, diag);
   v = VehicleData{};
@@ -312,16 +346,19 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, c
     readNumbers(rd, count, n, what, where, &ended);
   };
 
-  if (const InpLine* l = L("the options line (Options : Attitude=Euler TWD=On ...)")) parseOptions(*l, rd, v.options);
+  if (const InpLine* l = L("the options line (Options : Attitude=Euler TWD=On ...)"))
+    parseOptions(*l, rd, v.options);
   R(2, "mass (slug) and gravity g (ft/sec^2)", &v.mass.whereMass);
   v.mass.mass = n[0];
   v.mass.gravity = n[1];
   R(6, "Ixx Iyy Izz Ixy Ixz Iyz", &v.mass.whereInertia);
-  v.mass.Ixx = n[0], v.mass.Iyy = n[1], v.mass.Izz = n[2], v.mass.Ixy = n[3], v.mass.Ixz = n[4], v.mass.Iyz = n[5];
+  v.mass.Ixx = n[0], v.mass.Iyy = n[1], v.mass.Izz = n[2], v.mass.Ixy = n[3], v.mass.Ixz = n[4],
+  v.mass.Iyz = n[5];
   R(3, "CG location Xcg Ycg Zcg", &v.mass.whereCg);
   v.mass.cg = vec3(n);
   R(4, "Mach, V0, dynamic pressure, altitude", &v.flight.whereSpeed);
-  v.flight.mach = n[0], v.flight.velocity = n[1], v.flight.dynamicPressure = n[2], v.flight.altitude = n[3];
+  v.flight.mach = n[0], v.flight.velocity = n[1], v.flight.dynamicPressure = n[2],
+  v.flight.altitude = n[3];
   R(3, "sensed accelerations Ax Ay Az", &v.flight.whereAccel);
   v.flight.Ax = n[0], v.flight.Ay = n[1], v.flight.Az = n[2];
   R(2, "alpha beta", &v.flight.whereIncidence);
@@ -359,8 +396,10 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, c
       e.whereName = rd.at(*l);
       if (rd.requireColon(*l, who + " name and type")) {
         if (l->values.size() < 2) {
-          diag.error(rd.at(*l), "expected " + who + " name and type (Gimbaling and/or Throttling) after ':', found " +
-                                    std::to_string(l->values.size()) + " value(s)");
+          diag.error(rd.at(*l),
+                     "expected " + who +
+                         " name and type (Gimbaling and/or Throttling) after ':', found " +
+                         std::to_string(l->values.size()) + " value(s)");
         } else {
           e.name = l->values[0];
           e.gimbaling = false;
@@ -414,18 +453,22 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, c
       t.location = vec3(n);
       if (!(radius > 0.0) || !(depth > 0.0) || !(liquid > 0.0)) {
         if (t.whereData.line > 0)
-          diag.error(t.whereData, who + ": SP-106 tank radius, liquid depth and liquid mass must be > 0, found " +
-                                      num(radius) + " " + num(depth) + " " + num(liquid));
-        t.mass = t.freqY1g = t.freqZ1g = 1.0;  // the dataset has failed; no second error for the same line
+          diag.error(t.whereData,
+                     who +
+                         ": SP-106 tank radius, liquid depth and liquid mass must be > 0, found " +
+                         num(radius) + " " + num(depth) + " " + num(liquid));
+        t.mass = t.freqY1g = t.freqZ1g =
+            1.0;  // the dataset has failed; no second error for the same line
       } else {
         const Sp106Slosh sl = sp106CylinderSlosh(radius, depth, liquid);
         t.mass = sl.mass;
         t.freqY1g = t.freqZ1g = sl.freq1g;
         t.location.x() -= sl.depth;  // the liquid settles aft (thrust along +x)
-        diag.note(t.whereData, who + " (SP-106, h/R = " + num(depth / radius) + "): slosh mass " + num(sl.mass) +
-                                   " slug of " + num(liquid) + ", 1-g frequency " + num(sl.freq1g) +
-                                   " rad/s, " + num(sl.depth) + " ft below the free surface (X = " +
-                                   num(t.location.x()) + " ft)");
+        diag.note(t.whereData, who + " (SP-106, h/R = " + num(depth / radius) + "): slosh mass " +
+                                   num(sl.mass) + " slug of " + num(liquid) + ", 1-g frequency " +
+                                   num(sl.freq1g) + " rad/s, " + num(sl.depth) +
+                                   " ft below the free surface (X = " + num(t.location.x()) +
+                                   " ft)");
       }
     }
     v.tanks.push_back(t);
@@ -436,7 +479,8 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, c
   v.sensors.gyro = vec3(n);
   if (!ended) {
     const InpLine* l = rd.peek();
-    if (l && startsWithWord(l->label, "Modal Data File")) parseFlexLines(rd, ds, v, diag, selectedModalFile);
+    if (l && startsWithWord(l->label, "Modal Data File"))
+      parseFlexLines(rd, ds, v, diag, selectedModalFile);
   }
   if (!ended) extraLines(rd, ds);
 
@@ -444,12 +488,14 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag, c
   return diag.errorCount() == before;
 }
 
-bool parseModeSelectionText(const std::string& text, const SourceLocation& where, ModeSelection& out, Diagnostics& diag) {
+bool parseModeSelectionText(const std::string& text, const SourceLocation& where,
+                            ModeSelection& out, Diagnostics& diag) {
   Dataset ds;
   ds.where = where;
   ds.title = "mode selection";
   Diagnostics local;
-  InpFile f = parseInpText("X ......\nselection\nMode Selection : " + text + "\n", where.file, local);
+  InpFile f =
+      parseInpText("X ......\nselection\nMode Selection : " + text + "\n", where.file, local);
   if (f.datasets.empty() || f.datasets[0].lines.empty()) {
     diag.error(where, "cannot read the mode selection '" + text + "'");
     return false;
@@ -463,7 +509,8 @@ bool parseModeSelectionText(const std::string& text, const SourceLocation& where
 
 bool processFlightVehicleDataset(const Dataset& ds, RunContext& ctx) {
   VehicleData v;
-  if (!parseVehicleDataset(ds, v, *ctx.diag, ctx.inp ? ctx.inp->selectedModalFile : std::string())) return false;
+  if (!parseVehicleDataset(ds, v, *ctx.diag, ctx.inp ? ctx.inp->selectedModalFile : std::string()))
+    return false;
   StateSpace g;
   try {
     g = buildVehicleModel(v);
@@ -471,9 +518,12 @@ bool processFlightVehicleDataset(const Dataset& ds, RunContext& ctx) {
     report(*ctx.diag, e, ds.titleWhere);
     return false;
   }
-  ctx.logLine("Flight Vehicle: " + ds.title + " (" + std::to_string(g.nstates()) + " states, " +
-              std::to_string(g.ninputs()) + " inputs, " + std::to_string(g.noutputs()) + " outputs" +
-              (v.flex.modes.empty() ? std::string() : ", " + std::to_string(v.flex.modes.size()) + " bending modes") + ")");
+  ctx.logLine(
+      "Flight Vehicle: " + ds.title + " (" + std::to_string(g.nstates()) + " states, " +
+      std::to_string(g.ninputs()) + " inputs, " + std::to_string(g.noutputs()) + " outputs" +
+      (v.flex.modes.empty() ? std::string()
+                            : ", " + std::to_string(v.flex.modes.size()) + " bending modes") +
+      ")");
   return ctx.saveSystem(std::move(g), ds.titleWhere);
 }
 
@@ -493,12 +543,16 @@ bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) 
     r.whereDirections = rd.at(*l);
     r.options.directions.clear();
     if (rd.requireColon(*l, "the controlled directions")) {
-      if (l->values.empty()) diag.error(rd.at(*l), "expected at least one controlled direction (Roll Pitch Yaw Ax Ay Az)");
+      if (l->values.empty())
+        diag.error(rd.at(*l),
+                   "expected at least one controlled direction (Roll Pitch Yaw Ax Ay Az)");
       for (const auto& w : l->values) {
         auto d = parseDirection(w);
         if (!d) {
-          diag.error(rd.at(*l), "unknown direction " + quotedName(w) + " (known: Roll Pitch Yaw Ax Ay Az)");
-        } else if (std::find(r.options.directions.begin(), r.options.directions.end(), *d) != r.options.directions.end()) {
+          diag.error(rd.at(*l),
+                     "unknown direction " + quotedName(w) + " (known: Roll Pitch Yaw Ax Ay Az)");
+        } else if (std::find(r.options.directions.begin(), r.options.directions.end(), *d) !=
+                   r.options.directions.end()) {
           diag.error(rd.at(*l), std::string("direction ") + directionName(*d) + " is listed twice");
         } else {
           r.options.directions.push_back(*d);
@@ -509,9 +563,11 @@ bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) 
   if (const InpLine* l = rd.next("the failed engines (none = 0)")) {
     r.whereFailed = rd.at(*l);
     if (rd.requireColon(*l, "the failed engines")) {
-      if (!(l->values.size() == 1 && (l->values[0] == "0" || equalsIgnoreCase(l->values[0], "none")))) {
+      if (!(l->values.size() == 1 &&
+            (l->values[0] == "0" || equalsIgnoreCase(l->values[0], "none")))) {
         std::vector<int> list;
-        if (parseEngineList(*l, rd, 100, list, "the failed engines")) r.options.failedEngines = list;
+        if (parseEngineList(*l, rd, 100, list, "the failed engines"))
+          r.options.failedEngines = list;
       }
     }
   }
@@ -519,7 +575,8 @@ bool parseMixingDataset(const Dataset& ds, MixingRequest& r, Diagnostics& diag) 
     r.whereName = rd.at(*l);
     if (rd.text(*l, r.options.matrixName, "the output matrix name") &&
         r.options.matrixName.find_first_of(" \t") != std::string::npos)
-      diag.error(rd.at(*l), "matrix name " + quotedName(r.options.matrixName) + " must be one word (it becomes a Matlab name)");
+      diag.error(rd.at(*l), "matrix name " + quotedName(r.options.matrixName) +
+                                " must be one word (it becomes a Matlab name)");
   }
   extraLines(rd, ds);
   return diag.errorCount() == before;
@@ -535,9 +592,10 @@ std::string mixingLogicSummary(const MixingLogic& mix) {
   std::ostringstream os;
   os << std::setprecision(4);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols());
-  os << "Mixing logic " << quotedName(mix.name) << " for " << quotedName(mix.vehicleTitle) << ": " << mix.K.rows() << " x " << mix.K.cols()
-     << ", max |check - I| = " << (mix.check - I).cwiseAbs().maxCoeff() << ", condition number " << mix.conditionNumber
-     << "\n\nK (rows: actuator commands; columns: demands)\n";
+  os << "Mixing logic " << quotedName(mix.name) << " for " << quotedName(mix.vehicleTitle) << ": "
+     << mix.K.rows() << " x " << mix.K.cols()
+     << ", max |check - I| = " << (mix.check - I).cwiseAbs().maxCoeff() << ", condition number "
+     << mix.conditionNumber << "\n\nK (rows: actuator commands; columns: demands)\n";
   auto header = [&] {
     os << std::setw(10) << "";
     for (const auto& c : mix.cols) os << std::setw(12) << c.name;
@@ -545,27 +603,33 @@ std::string mixingLogicSummary(const MixingLogic& mix) {
   };
   header();
   for (Eigen::Index i = 0; i < mix.K.rows(); ++i) {
-    os << std::setw(10) << (static_cast<size_t>(i) < mix.rows.size() ? mix.rows[static_cast<size_t>(i)].name : "");
+    os << std::setw(10)
+       << (static_cast<size_t>(i) < mix.rows.size() ? mix.rows[static_cast<size_t>(i)].name : "");
     for (Eigen::Index j = 0; j < mix.K.cols(); ++j) os << std::setw(12) << mix.K(i, j);
     os << '\n';
   }
   os << "\nCheck = effectiveness x K (ideally the identity)\n";
   header();
   for (Eigen::Index i = 0; i < mix.check.rows(); ++i) {
-    os << std::setw(10) << (static_cast<size_t>(i) < mix.cols.size() ? mix.cols[static_cast<size_t>(i)].name : "");
+    os << std::setw(10)
+       << (static_cast<size_t>(i) < mix.cols.size() ? mix.cols[static_cast<size_t>(i)].name : "");
     for (Eigen::Index j = 0; j < mix.check.cols(); ++j) os << std::setw(12) << mix.check(i, j);
     os << '\n';
   }
   return os.str();
 }
 
-bool buildMixingLogic(const MixingRequest& r, const InpFile& inp, MixingLogic& out, Diagnostics& diag) {
+bool buildMixingLogic(const MixingRequest& r, const InpFile& inp, MixingLogic& out,
+                      Diagnostics& diag) {
   const Dataset* vds = inp.find(kFlightVehicleKeyword, r.vehicleTitle);
   if (!vds) {
     std::string known;
-    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword)) known += (known.empty() ? "" : ", ") + quotedName(d->title);
-    diag.error(r.whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(r.vehicleTitle) + " in " + inp.path +
-                                   (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
+    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword))
+      known += (known.empty() ? "" : ", ") + quotedName(d->title);
+    diag.error(r.whereVehicle,
+               "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(r.vehicleTitle) +
+                   " in " + inp.path +
+                   (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
     return false;
   }
   VehicleData v;
@@ -573,7 +637,8 @@ bool buildMixingLogic(const MixingRequest& r, const InpFile& inp, MixingLogic& o
   const int nEng = static_cast<int>(v.engines.size());
   for (int e : r.options.failedEngines)
     if (e > nEng) {
-      diag.error(r.whereFailed, "failed engine " + std::to_string(e) + " is out of range: vehicle " + quotedName(v.title) +
+      diag.error(r.whereFailed, "failed engine " + std::to_string(e) +
+                                    " is out of range: vehicle " + quotedName(v.title) +
                                     " has engines 1.." + std::to_string(nEng));
       return false;
     }
@@ -594,8 +659,11 @@ bool processMixingLogicDataset(const Dataset& ds, RunContext& ctx) {
   MixingLogic mix;
   if (!buildMixingLogic(ds, *ctx.inp, mix, *ctx.diag)) return false;
   std::ostringstream os;
-  os << "Mixing Logic: " << ds.title << " -> matrix " << quotedName(mix.name) << " (" << mix.K.rows() << " x "
-     << mix.K.cols() << "), max |check - I| = " << (mix.check - Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols())).cwiseAbs().maxCoeff();
+  os << "Mixing Logic: " << ds.title << " -> matrix " << quotedName(mix.name) << " ("
+     << mix.K.rows() << " x " << mix.K.cols() << "), max |check - I| = "
+     << (mix.check - Eigen::MatrixXd::Identity(mix.check.rows(), mix.check.cols()))
+            .cwiseAbs()
+            .maxCoeff();
   ctx.logLine(os.str());
   return ctx.saveMatrix(mix.toNamedMatrix(), ds.titleWhere);
 }
@@ -607,9 +675,12 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
   const int before = diag.errorCount();
   DatasetReader rd(ds, diag);
   std::string kind;
-  const InpLine* kindLine = rd.next("the actuator kind (Gimbal-2nd-Order / Gimbal-1st-Order / Throttle-1st-Order / Combined)");
+  const InpLine* kindLine = rd.next(
+      "the actuator kind (Gimbal-2nd-Order / Gimbal-1st-Order / Throttle-1st-Order / Combined)");
   if (!kindLine ||
-      !rd.word(*kindLine, 0, {"Gimbal-2nd-Order", "Gimbal-1st-Order", "Throttle-1st-Order", "Combined"}, kind, "the actuator kind"))
+      !rd.word(*kindLine, 0,
+               {"Gimbal-2nd-Order", "Gimbal-1st-Order", "Throttle-1st-Order", "Combined"}, kind,
+               "the actuator kind"))
     return false;
 
   if (kind == "Combined") {
@@ -621,27 +692,34 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
       whereVehicle = rd.at(*l);
       rd.text(*l, vehicleTitle, "the vehicle title");
     }
-    if (const InpLine* l = rd.next("the gimbal actuator order (1 or 2), bandwidth, unit, damping")) {
+    if (const InpLine* l =
+            rd.next("the gimbal actuator order (1 or 2), bandwidth, unit, damping")) {
       int order = 0;
       double v = 0, w = 0;
       if (rd.requireColon(*l, "the gimbal actuator order, bandwidth, unit, damping")) {
         if (l->values.empty() || !parseNumber(l->values[0], v) || (v != 1 && v != 2))
           diag.error(rd.at(*l), "expected the gimbal actuator order 1 or 2 as value 1");
-        else order = static_cast<int>(v);
+        else
+          order = static_cast<int>(v);
         parseBandwidth(*l, rd, 1, w, o.gimbal.bandwidthHz);
         if (order == 2) {
           if (l->values.size() != 4 || !parseNumber(l->values[3], o.gimbal.damping))
-            diag.error(rd.at(*l), "expected the damping zeta as value 4 for a 2nd-order gimbal actuator");
+            diag.error(rd.at(*l),
+                       "expected the damping zeta as value 4 for a 2nd-order gimbal actuator");
         } else if (l->values.size() != 3 && order == 1) {
-          diag.error(rd.at(*l), "expected 3 values (order, bandwidth, unit) for a 1st-order gimbal actuator, found " +
-                                    std::to_string(l->values.size()));
+          diag.error(
+              rd.at(*l),
+              "expected 3 values (order, bandwidth, unit) for a 1st-order gimbal actuator, found " +
+                  std::to_string(l->values.size()));
         }
-        o.gimbal.order = order == 1 ? GimbalActuatorOptions::Order::First : GimbalActuatorOptions::Order::Second;
+        o.gimbal.order =
+            order == 1 ? GimbalActuatorOptions::Order::First : GimbalActuatorOptions::Order::Second;
       }
     }
     if (const InpLine* l = rd.next("the throttle actuator bandwidth and unit")) {
       double hz = 0;
-      if (rd.requireColon(*l, "the throttle actuator bandwidth and unit")) parseBandwidth(*l, rd, 0, o.throttle.bandwidth, hz);
+      if (rd.requireColon(*l, "the throttle actuator bandwidth and unit"))
+        parseBandwidth(*l, rd, 0, o.throttle.bandwidth, hz);
     }
     if (const InpLine* l = rd.next("load-torque inputs (Yes/No)")) {
       std::string yn;
@@ -656,12 +734,14 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
     }
     if (diag.errorCount() > before) return false;
     if (!inp) {
-      diag.error(whereVehicle, "a Combined actuator model needs the input file that holds the vehicle dataset");
+      diag.error(whereVehicle,
+                 "a Combined actuator model needs the input file that holds the vehicle dataset");
       return false;
     }
     const Dataset* vds = inp->find(kFlightVehicleKeyword, vehicleTitle);
     if (!vds) {
-      diag.error(whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(vehicleTitle) + " in " + inp->path);
+      diag.error(whereVehicle, "no FLIGHT VEHICLE INPUT DATA dataset titled " +
+                                   quotedName(vehicleTitle) + " in " + inp->path);
       return false;
     }
     VehicleData v;
@@ -679,38 +759,44 @@ bool buildActuatorModel(const Dataset& ds, const InpFile* inp, StateSpace& out, 
   GimbalActuatorOptions g;
   g.order = second ? GimbalActuatorOptions::Order::Second : GimbalActuatorOptions::Order::First;
   ThrottleActuatorOptions t;
-  if (const InpLine* l = rd.next(second ? "the bandwidth, unit and damping (e.g. 3.5 Hz 0.7)" : "the bandwidth and unit (e.g. 8 rad/s)")) {
+  if (const InpLine* l = rd.next(second ? "the bandwidth, unit and damping (e.g. 3.5 Hz 0.7)"
+                                        : "the bandwidth and unit (e.g. 8 rad/s)")) {
     if (rd.requireColon(*l, "the bandwidth")) {
       double w = 0, hz = 0;
       const size_t want = second ? 3 : 2;
       if (l->values.size() != want)
         diag.error(rd.at(*l), "expected " + std::to_string(want) + " values (" +
-                                  (second ? "bandwidth, unit, damping" : "bandwidth, unit") + ") after ':', found " +
-                                  std::to_string(l->values.size()));
+                                  (second ? "bandwidth, unit, damping" : "bandwidth, unit") +
+                                  ") after ':', found " + std::to_string(l->values.size()));
       else if (parseBandwidth(*l, rd, 0, w, hz)) {
         g.bandwidthHz = hz;
         t.bandwidth = w;
         if (second && (!parseNumber(l->values[2], g.damping) || !(g.damping > 0.0)))
-          diag.error(rd.at(*l), "damping zeta must be a number > 0, found " + quotedName(l->values[2]));
+          diag.error(rd.at(*l),
+                     "damping zeta must be a number > 0, found " + quotedName(l->values[2]));
       }
     }
   }
   if (second) {
-    if (const InpLine* l = rd.next("the nozzle inertia about the gimbal (slug-ft^2; 0 = no load-torque input)")) {
+    if (const InpLine* l =
+            rd.next("the nozzle inertia about the gimbal (slug-ft^2; 0 = no load-torque input)")) {
       std::vector<double> n;
       if (rd.numbers(*l, 1, n, "nozzle inertia about the gimbal")) {
         g.nozzleInertia = n[0];
         g.loadTorqueInput = n[0] > 0.0;
-        if (n[0] < 0.0) diag.error(rd.at(*l), "nozzle inertia must be >= 0 slug-ft^2, found " + l->values[0]);
+        if (n[0] < 0.0)
+          diag.error(rd.at(*l), "nozzle inertia must be >= 0 slug-ft^2, found " + l->values[0]);
       }
     }
   }
   std::vector<int> engines;
-  if (const InpLine* l = rd.next("the engine numbers (e.g. 1-9 or 4 5 6)")) parseEngineList(*l, rd, 100, engines, "the engine numbers");
+  if (const InpLine* l = rd.next("the engine numbers (e.g. 1-9 or 4 5 6)"))
+    parseEngineList(*l, rd, 100, engines, "the engine numbers");
   extraLines(rd, ds);
   if (diag.errorCount() > before) return false;
   try {
-    out = throttle ? throttleActuatorBank(t, engines, ds.title) : gimbalActuatorBank(g, engines, ds.title);
+    out = throttle ? throttleActuatorBank(t, engines, ds.title)
+                   : gimbalActuatorBank(g, engines, ds.title);
   } catch (const MaxqError& e) {
     report(diag, e, ds.titleWhere);
     return false;
@@ -722,7 +808,8 @@ bool processActuatorModelDataset(const Dataset& ds, RunContext& ctx) {
   StateSpace s;
   if (!buildActuatorModel(ds, ctx.inp, s, *ctx.diag)) return false;
   ctx.logLine("Actuator Model: " + ds.title + " (" + std::to_string(s.nstates()) + " states, " +
-              std::to_string(s.ninputs()) + " inputs, " + std::to_string(s.noutputs()) + " outputs)");
+              std::to_string(s.ninputs()) + " inputs, " + std::to_string(s.noutputs()) +
+              " outputs)");
   return ctx.saveSystem(std::move(s), ds.titleWhere);
 }
 

@@ -18,7 +18,6 @@
 
 namespace maxq {
 
-
 // Parse a vehicle dataset (syntax and value checks, including validate()). Returns false when
 // any error was reported; `out` then holds what could be read. `selectedModalFile` is the
 // project's selected modal-data file (InpFile::selectedModalFile), read when the dataset's
@@ -27,18 +26,20 @@ bool parseVehicleDataset(const Dataset& dataset, VehicleData& out, Diagnostics& 
                          const std::string& selectedModalFile = {});
 
 struct MixingRequest {
-  std::string title;          // dataset title
-  std::string vehicleTitle;   // FLIGHT VEHICLE INPUT DATA title in the same input file
-  MixingOptions options;      // directions, matrix name, extra failed engines
+  std::string title;         // dataset title
+  std::string vehicleTitle;  // FLIGHT VEHICLE INPUT DATA title in the same input file
+  MixingOptions options;     // directions, matrix name, extra failed engines
   SourceLocation whereVehicle, whereDirections, whereFailed, whereName;
 };
 bool parseMixingDataset(const Dataset& dataset, MixingRequest& out, Diagnostics& diag);
 // Resolves the vehicle by title in `inp`, parses it and computes K. Errors go to `diag`.
-bool buildMixingLogic(const Dataset& dataset, const InpFile& inp, MixingLogic& out, Diagnostics& diag);
+bool buildMixingLogic(const Dataset& dataset, const InpFile& inp, MixingLogic& out,
+                      Diagnostics& diag);
 // The same from a request built by a front end (the GUI's mixing dialog) instead of a dataset:
 // the vehicle `request.vehicleTitle` of `inp`, the options of `request`. Errors at the request's
 // locations when known, else at the vehicle dataset.
-bool buildMixingLogic(const MixingRequest& request, const InpFile& inp, MixingLogic& out, Diagnostics& diag);
+bool buildMixingLogic(const MixingRequest& request, const InpFile& inp, MixingLogic& out,
+                      Diagnostics& diag);
 // What the mixing logic is, for a person deciding whether to keep it: K (rows = actuator
 // commands, columns = demanded directions) and its check (the full model's effectiveness times K,
 // ideally the identity) to 4 significant digits, max |check - I| and the condition number.
@@ -46,10 +47,12 @@ std::string mixingLogicSummary(const MixingLogic& mix);
 
 // Parse an ACTUATOR MODEL dataset and build its system (the combined kind resolves the vehicle
 // by title in `inp`).
-bool buildActuatorModel(const Dataset& dataset, const InpFile* inp, StateSpace& out, Diagnostics& diag);
+bool buildActuatorModel(const Dataset& dataset, const InpFile* inp, StateSpace& out,
+                        Diagnostics& diag);
 
 // A mode selection ("All", "List 1 3 5-7", "Band 1 8 Hz", "Largest 6") from text; errors at `where`.
-bool parseModeSelectionText(const std::string& text, const SourceLocation& where, ModeSelection& out, Diagnostics& diag);
+bool parseModeSelectionText(const std::string& text, const SourceLocation& where,
+                            ModeSelection& out, Diagnostics& diag);
 
 // The processors of the table in core/project/processors.cpp.
 bool processFlightVehicleDataset(const Dataset& dataset, RunContext& ctx);

@@ -50,7 +50,9 @@ struct Rhs {
   std::map<std::vector<int>, Coords> cache;  // per mode configuration of the current phase
   const Coords* co = nullptr;
 
-  Eigen::VectorXd toX(const Eigen::VectorXd& xi) const { return co->Q.size() ? Eigen::VectorXd(co->Q * xi) : xi; }
+  Eigen::VectorXd toX(const Eigen::VectorXd& xi) const {
+    return co->Q.size() ? Eigen::VectorXd(co->Q * xi) : xi;
+  }
   Eigen::VectorXd toXi(const Eigen::VectorXd& x) const {
     return co->Q.size() ? Eigen::VectorXd(co->Q.transpose() * x) : x;
   }
@@ -85,7 +87,8 @@ struct Rhs {
       if (schur) {
         Eigen::RealSchur<Eigen::MatrixXd> rs(Aeff, true);
         if (rs.info() != Eigen::Success)
-          throw MaxqError("simulation: the real Schur form of the closed-loop A (" + std::to_string(p.n) +
+          throw MaxqError("simulation: the real Schur form of the closed-loop A (" +
+                          std::to_string(p.n) +
                           " states) did not converge; use IntegratorOptions::LinearSolver::Dense");
         c.Q = rs.matrixU();
         c.Ai = rs.matrixT();
@@ -206,7 +209,8 @@ SUNLinearSolver makeSchurSolver(SUNContext ctx, Rhs* rhs, void* mem) {
 }
 
 void check(int flag, const char* call) {
-  if (flag < 0) throw MaxqError(std::string("CVODE ") + call + " failed with flag " + std::to_string(flag));
+  if (flag < 0)
+    throw MaxqError(std::string("CVODE ") + call + " failed with flag " + std::to_string(flag));
 }
 
 // CVODE's own error printing is off: every failing call is turned into a MaxqError by check(),
@@ -262,10 +266,14 @@ class Cvode {
   }
   void harvest(SimStats& s) {
     long v = 0;
-    CVodeGetNumSteps(m_mem, &v); s.steps += v;
-    CVodeGetNumRhsEvals(m_mem, &v); s.rhsEvals += v;
-    CVodeGetNumJacEvals(m_mem, &v); s.jacEvals += v;
-    CVodeGetNumGEvals(m_mem, &v); s.rootEvals += v;
+    CVodeGetNumSteps(m_mem, &v);
+    s.steps += v;
+    CVodeGetNumRhsEvals(m_mem, &v);
+    s.rhsEvals += v;
+    CVodeGetNumJacEvals(m_mem, &v);
+    s.jacEvals += v;
+    CVodeGetNumGEvals(m_mem, &v);
+    s.rootEvals += v;
   }
   void* mem() { return m_mem; }
   N_Vector y() { return m_y; }
@@ -306,8 +314,8 @@ class CvodeDriver final : public PhaseDriver {
       m_cv->x() = m_rhs.toXi(x);
       m_cv->reinit(t, m_c.res.stats);
     } else {
-      m_cv = std::make_unique<Cvode>(m_guard.ctx, m_c.pm->n, 2 * nl(*m_c.pm), &m_rhs, m_c.opt.integrator, t,
-                                     m_rhs.toXi(x));
+      m_cv = std::make_unique<Cvode>(m_guard.ctx, m_c.pm->n, 2 * nl(*m_c.pm), &m_rhs,
+                                     m_c.opt.integrator, t, m_rhs.toXi(x));
     }
     if (kind != Restart::First) m_rhs.segEnd = m_c.sc.tEnd;  // right-side values for the row below
     recordRow(t, m_cv->x(), row);
@@ -325,8 +333,9 @@ class CvodeDriver final : public PhaseDriver {
       sunrealtype tret = t;
       const int flag = CVode(m_cv->mem(), tout, m_cv->y(), &tret, CV_NORMAL);
       if (flag < 0)
-        throw MaxqError("simulation: CVODE failed at t = " + fmtNum(tret) + " s in phase '" + m_c.pm->name +
-                        "' (flag " + std::to_string(flag) + ", " + CVodeGetReturnFlagName(flag) +
+        throw MaxqError("simulation: CVODE failed at t = " + fmtNum(tret) + " s in phase '" +
+                        m_c.pm->name + "' (flag " + std::to_string(flag) + ", " +
+                        CVodeGetReturnFlagName(flag) +
                         "); try looser tolerances or a smaller maxStep");
       t = tret;
       if (flag == CV_ROOT_RETURN) {
@@ -424,11 +433,16 @@ class CvodeDriver final : public PhaseDriver {
     bool changed = false;
     for (int k = 0; k < nl(*pm); ++k) {
       int m = m_rhs.mode[static_cast<size_t>(k)], nm = m;
-      const int up = m_roots[static_cast<size_t>(2 * k)], lo = m_roots[static_cast<size_t>(2 * k + 1)];
-      if (up > 0 && m == 0) nm = 1;
-      else if (up < 0 && m > 0) nm = 0;
-      if (lo < 0 && m == 0) nm = -1;
-      else if (lo > 0 && m < 0) nm = 0;
+      const int up = m_roots[static_cast<size_t>(2 * k)],
+                lo = m_roots[static_cast<size_t>(2 * k + 1)];
+      if (up > 0 && m == 0)
+        nm = 1;
+      else if (up < 0 && m > 0)
+        nm = 0;
+      if (lo < 0 && m == 0)
+        nm = -1;
+      else if (lo > 0 && m < 0)
+        nm = 0;
       if (nm != m) {
         m_c.log.change(*pm, k, m, nm, t);
         m_rhs.mode[static_cast<size_t>(k)] = nm;
@@ -456,7 +470,8 @@ class CvodeDriver final : public PhaseDriver {
 
 }  // namespace
 
-void simulateCvode(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res) {
+void simulateCvode(const SimScenario& sc, const SimOptions& opt, const Prepared& p,
+                   SimResult& res) {
   LoopContext c(sc, opt, p, res);
   CvodeDriver driver(c);
   runPhaseLoop(c, driver);

@@ -178,7 +178,8 @@ StepMap computeStep(const Mode& md, const Exo& exo, double h) {
 }
 
 // xout = Phi xin + f, Phi block diagonal (xin and xout must not alias).
-void stepBlocks(const Mode& md, const StepMap& s, const double* xin, const double* f, double* xout) {
+void stepBlocks(const Mode& md, const StepMap& s, const double* xin, const double* f,
+                double* xout) {
   const double* P = s.phi.data();
   for (const auto& b : md.blocks) {
     const int st = b.start, sz = b.size;
@@ -226,7 +227,8 @@ Point advanceExact(const Mode& md, const Exo& exo, const Point& p0, double tau) 
 // where the mode says it should be.
 double crossedLimit(const PhaseModel& pm, int k, int m, double z) {
   const double hi = pm.upper(k), lo = pm.lower(k);
-  const double tol = 1e-12 * std::max({1.0, std::isfinite(hi) ? std::abs(hi) : 0.0, std::isfinite(lo) ? std::abs(lo) : 0.0});
+  const double tol = 1e-12 * std::max({1.0, std::isfinite(hi) ? std::abs(hi) : 0.0,
+                                       std::isfinite(lo) ? std::abs(lo) : 0.0});
   if (m == 0) {
     if (z > hi + tol) return hi;
     if (z < lo - tol) return lo;
@@ -241,11 +243,13 @@ double crossedLimit(const PhaseModel& pm, int k, int m, double z) {
 // The cubic Hermite interpolant p(s), s in [0, 1], of z_k over a step (values z0, z1, scaled
 // derivatives d0 = h dz/dt(0), d1 = h dz/dt(h)): the first interior extremum s where p is beyond
 // a limit for mode m, or 2 when there is none.
-double hermitePeakBeyond(const PhaseModel& pm, int k, int m, double z0, double z1, double d0, double d1) {
+double hermitePeakBeyond(const PhaseModel& pm, int k, int m, double z0, double z1, double d0,
+                         double d1) {
   // Cheap exclusion: on [0, 1] the Hermite basis bounds p within [min(z0, z1) - r, max(z0, z1) + r],
   // r = 4/27 (|d0| + |d1|).
   const double r = 0.1482 * (std::abs(d0) + std::abs(d1));
-  if (std::isnan(crossedLimit(pm, k, m, std::max(z0, z1) + r)) && std::isnan(crossedLimit(pm, k, m, std::min(z0, z1) - r)))
+  if (std::isnan(crossedLimit(pm, k, m, std::max(z0, z1) + r)) &&
+      std::isnan(crossedLimit(pm, k, m, std::min(z0, z1) - r)))
     return 2.0;
   const double a = 2 * z0 + d0 - 2 * z1 + d1, b = -3 * z0 - 2 * d0 + 3 * z1 - d1, c = d0;
   // p'(s) = 3a s^2 + 2b s + c
@@ -277,20 +281,23 @@ double hermitePeakBeyond(const PhaseModel& pm, int k, int m, double z0, double z
 
 // First time in [0, h] where z_k crosses L, from the Hermite cubic of z_k on the step and
 // safeguarded Newton iterations on the exact solution. f(0) is on the inside, f(h) beyond.
-double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& p1, double h, int k, double L,
-                  double tScale, long& evals) {
+double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& p1, double h, int k,
+                  double L, double tScale, long& evals) {
   const double f0 = p0.z(k) - L, f1 = p1.z(k) - L;
   if (f0 == 0.0 || (f0 > 0) == (f1 > 0)) return 0.0;  // already at (or within rounding beyond) L
   const double d0 = p0.zd(k) * h, d1 = p1.zd(k) * h;
   auto cubic = [&](double s) {
     const double s2 = s * s, s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * f0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * f1 + (s3 - s2) * d1;
+    return (2 * s3 - 3 * s2 + 1) * f0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * f1 +
+           (s3 - s2) * d1;
   };
   double a = 0.0, b = 1.0;
   for (int i = 0; i < 60; ++i) {  // bisection of the cubic (f0, f1 of opposite sign)
     const double m = 0.5 * (a + b);
-    if ((cubic(m) > 0) == (f1 > 0)) b = m;
-    else a = m;
+    if ((cubic(m) > 0) == (f1 > 0))
+      b = m;
+    else
+      a = m;
   }
   double lo = 0.0, hi = h, tau = 0.5 * (a + b) * h;
   const double tolTau = 4e-16 * (tScale + h);
@@ -299,8 +306,10 @@ double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& 
     ++evals;
     const double f = p.z(k) - L;
     if (f == 0.0) return tau;
-    if ((f > 0) == (f1 > 0)) hi = tau;
-    else lo = tau;
+    if ((f > 0) == (f1 > 0))
+      hi = tau;
+    else
+      lo = tau;
     double next = p.zd(k) != 0.0 ? tau - f / p.zd(k) : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::abs(next - tau) <= tolTau || hi - lo <= tolTau) return next;
@@ -314,8 +323,11 @@ double locateRoot(const Mode& md, const Exo& exo, const Point& p0, const Point& 
 class ExactDriver final : public PhaseDriver {
  public:
   explicit ExactDriver(LoopContext& c)
-      : m_c(c), m_nrec(static_cast<int>(c.p.record.size())), m_exo(std::make_unique<Exo>(*c.pm)),
-        m_mode(static_cast<size_t>(c.pm->nl()), 0), m_row(m_nrec) {
+      : m_c(c),
+        m_nrec(static_cast<int>(c.p.record.size())),
+        m_exo(std::make_unique<Exo>(*c.pm)),
+        m_mode(static_cast<size_t>(c.pm->nl()), 0),
+        m_row(m_nrec) {
     m_md = &modeFor();
   }
 
@@ -412,11 +424,13 @@ class ExactDriver final : public PhaseDriver {
       m_targets.push_back(tt);
       prev = tt;
     };
-    for (size_t g = m_gi; g < grid.size() && grid[g] < tStop - mt && m_targets.size() < kChunk; ++g) push(grid[g]);
+    for (size_t g = m_gi; g < grid.size() && grid[g] < tStop - mt && m_targets.size() < kChunk; ++g)
+      push(grid[g]);
     if (m_targets.size() < kChunk) push(tStop);
     const double h = m_targets[0] - t;
     int c = 1;
-    while (c < static_cast<int>(m_targets.size()) && std::abs((m_targets[c] - m_targets[c - 1]) - h) <= 1e-10 * h)
+    while (c < static_cast<int>(m_targets.size()) &&
+           std::abs((m_targets[c] - m_targets[c - 1]) - h) <= 1e-10 * h)
       ++c;
     return c;
   }
@@ -455,8 +469,8 @@ class ExactDriver final : public PhaseDriver {
       // is checked on the exact solution.
       double sPeak = 2.0;
       for (int k = 0; k < pm->nl(); ++k) {
-        const double s1 = hermitePeakBeyond(*pm, k, m_mode[static_cast<size_t>(k)], m_Zc(k, j), m_Zc(k, j + 1),
-                                            m_Zd(k, j) * h, m_Zd(k, j + 1) * h);
+        const double s1 = hermitePeakBeyond(*pm, k, m_mode[static_cast<size_t>(k)], m_Zc(k, j),
+                                            m_Zc(k, j + 1), m_Zd(k, j) * h, m_Zd(k, j + 1) * h);
         sPeak = std::min(sPeak, s1);
       }
       if (sPeak < 1.0) {
@@ -505,7 +519,8 @@ class ExactDriver final : public PhaseDriver {
       for (int k = 0; k < pm->nl(); ++k) {
         const double L = crossedLimit(*pm, k, m_mode[static_cast<size_t>(k)], pe.z(k));
         if (std::isnan(L)) continue;
-        const double r = locateRoot(*m_md, *m_exo, p0, pe, tau, k, L, std::abs(t), m_c.res.stats.rootEvals);
+        const double r =
+            locateRoot(*m_md, *m_exo, p0, pe, tau, k, L, std::abs(t), m_c.res.stats.rootEvals);
         if (kFirst < 0 || r < best) {
           best = r;
           kFirst = k;
@@ -532,7 +547,9 @@ class ExactDriver final : public PhaseDriver {
       const int m = m_mode[static_cast<size_t>(k)];
       int nm;
       if (k == located) {
-        nm = m != 0 ? 0 : std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1 : -1;
+        nm = m != 0                                                                 ? 0
+             : std::abs(pe.z(k) - pm->upper(k)) <= std::abs(pe.z(k) - pm->lower(k)) ? 1
+                                                                                    : -1;
       } else {
         nm = restartMode(pe.z(k), pe.zd(k), pm->lower(k), pm->upper(k), m, 1e-10);
       }
@@ -561,7 +578,8 @@ class ExactDriver final : public PhaseDriver {
 
 }  // namespace
 
-void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p, SimResult& res) {
+void simulateExact(const SimScenario& sc, const SimOptions& opt, const Prepared& p,
+                   SimResult& res) {
   LoopContext c(sc, opt, p, res);
   ExactDriver driver(c);
   runPhaseLoop(c, driver);

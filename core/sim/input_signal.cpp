@@ -50,18 +50,20 @@ InputSignal InputSignal::lag(double amplitude, double t0, double tau) {
 }
 
 InputSignal InputSignal::secondOrder(double amplitude, double t0, double wn, double zeta) {
-  require(std::isfinite(amplitude) && std::isfinite(t0), "filter amplitude and time must be finite");
+  require(std::isfinite(amplitude) && std::isfinite(t0),
+          "filter amplitude and time must be finite");
   require(wn > 0 && std::isfinite(wn), "second-order filter wn = " + num(wn) + " must be > 0");
-  require(zeta > 0 && std::isfinite(zeta), "second-order filter zeta = " + num(zeta) + " must be > 0");
+  require(zeta > 0 && std::isfinite(zeta),
+          "second-order filter zeta = " + num(zeta) + " must be > 0");
   InputSignal s;
   s.m_terms.push_back({Kind::SecondOrder, amplitude, t0, wn, zeta, {}, {}});
   return s;
 }
 
 InputSignal InputSignal::sine(double amplitude, double omega, double phase, double t0) {
-  require(std::isfinite(amplitude) && std::isfinite(omega) && std::isfinite(phase) &&
-              std::isfinite(t0),
-          "sine parameters must be finite");
+  require(
+      std::isfinite(amplitude) && std::isfinite(omega) && std::isfinite(phase) && std::isfinite(t0),
+      "sine parameters must be finite");
   InputSignal s;
   s.m_terms.push_back({Kind::Sine, amplitude, t0, omega, phase, {}, {}});
   return s;
@@ -70,7 +72,8 @@ InputSignal InputSignal::sine(double amplitude, double omega, double phase, doub
 InputSignal InputSignal::table(std::vector<double> times, std::vector<double> values) {
   require(!times.empty(), "table has no points");
   require(times.size() == values.size(), "table has " + std::to_string(times.size()) +
-                                             " times but " + std::to_string(values.size()) + " values");
+                                             " times but " + std::to_string(values.size()) +
+                                             " values");
   for (size_t i = 0; i < times.size(); ++i) {
     require(std::isfinite(times[i]) && std::isfinite(values[i]),
             "table point " + std::to_string(i + 1) + " is not finite");
@@ -96,10 +99,8 @@ InputSignal& InputSignal::operator+=(const InputSignal& other) {
 double InputSignal::termValue(const Term& k, double t, bool left) {
   const bool on = left ? t > k.t0 : t >= k.t0;
   switch (k.kind) {
-    case Kind::Constant:
-      return k.a;
-    case Kind::Step:
-      return on ? k.a : 0.0;
+    case Kind::Constant: return k.a;
+    case Kind::Step: return on ? k.a : 0.0;
     case Kind::Ramp:
       if (t <= k.t0) return 0.0;
       return k.a * (std::min(t, k.p1) - k.t0);
@@ -122,8 +123,7 @@ double InputSignal::termValue(const Term& k, double t, bool left) {
       }
       return k.a * r;
     }
-    case Kind::Sine:
-      return on ? k.a * std::sin(k.p1 * (t - k.t0) + k.p2) : 0.0;
+    case Kind::Sine: return on ? k.a * std::sin(k.p1 * (t - k.t0) + k.p2) : 0.0;
     case Kind::Table: {
       const auto& T = k.times;
       if (t <= T.front()) return k.values.front();
@@ -165,14 +165,20 @@ InputSignal::Generator InputSignal::generator() const {
       case Kind::Step: break;
       case Kind::Ramp:
       case Kind::Table: g.G(o, o + 1) = 1.0; break;
-      case Kind::Lag: g.c(o + 1) = 1.0; g.G(o + 1, o + 1) = -1.0 / k.p1; break;
+      case Kind::Lag:
+        g.c(o + 1) = 1.0;
+        g.G(o + 1, o + 1) = -1.0 / k.p1;
+        break;
       case Kind::SecondOrder:
         g.c(o + 1) = 1.0;
         g.G(o + 1, o + 2) = 1.0;
         g.G(o + 2, o + 1) = -k.p1 * k.p1;
         g.G(o + 2, o + 2) = -2.0 * k.p2 * k.p1;
         break;
-      case Kind::Sine: g.G(o, o + 1) = 1.0; g.G(o + 1, o) = -k.p1 * k.p1; break;
+      case Kind::Sine:
+        g.G(o, o + 1) = 1.0;
+        g.G(o + 1, o) = -k.p1 * k.p1;
+        break;
     }
     o += termGeneratorSize(k);
   }
@@ -245,17 +251,13 @@ std::vector<double> InputSignal::breakpoints() const {
   std::vector<double> b;
   for (const auto& k : m_terms) {
     switch (k.kind) {
-      case Kind::Constant:
-        break;
+      case Kind::Constant: break;
       case Kind::Ramp:
         b.push_back(k.t0);
         if (k.p1 < INFINITY_TIME) b.push_back(k.p1);
         break;
-      case Kind::Table:
-        b.insert(b.end(), k.times.begin(), k.times.end());
-        break;
-      default:
-        b.push_back(k.t0);
+      case Kind::Table: b.insert(b.end(), k.times.begin(), k.times.end()); break;
+      default: b.push_back(k.t0);
     }
   }
   std::sort(b.begin(), b.end());
@@ -272,16 +274,23 @@ std::string InputSignal::describe() const {
     switch (k.kind) {
       case Kind::Constant: os << "constant(" << k.a << ")"; break;
       case Kind::Step: os << "step(" << k.a << " at " << k.t0 << ")"; break;
-      case Kind::Ramp: os << "ramp(slope " << k.a << " from " << k.t0;
+      case Kind::Ramp:
+        os << "ramp(slope " << k.a << " from " << k.t0;
         if (k.p1 < INFINITY_TIME) os << " to " << k.p1;
-        os << ")"; break;
+        os << ")";
+        break;
       case Kind::Lag: os << "lag(" << k.a << " at " << k.t0 << ", tau " << k.p1 << ")"; break;
-      case Kind::SecondOrder: os << "filtered step(" << k.a << " at " << k.t0 << ", wn " << k.p1
-                                 << ", zeta " << k.p2 << ")"; break;
-      case Kind::Sine: os << "sine(" << k.a << ", " << k.p1 << " rad/s, phase " << k.p2 << " from "
-                          << k.t0 << ")"; break;
-      case Kind::Table: os << "table(" << k.times.size() << " points, " << k.times.front() << ".."
-                           << k.times.back() << ")"; break;
+      case Kind::SecondOrder:
+        os << "filtered step(" << k.a << " at " << k.t0 << ", wn " << k.p1 << ", zeta " << k.p2
+           << ")";
+        break;
+      case Kind::Sine:
+        os << "sine(" << k.a << ", " << k.p1 << " rad/s, phase " << k.p2 << " from " << k.t0 << ")";
+        break;
+      case Kind::Table:
+        os << "table(" << k.times.size() << " points, " << k.times.front() << ".." << k.times.back()
+           << ")";
+        break;
     }
   }
   return os.str();

@@ -26,7 +26,8 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
   std::string normalized = text;
   std::vector<std::string> lines;
   if (!normalizeTextEncoding(normalized, fileName, diag) ||
-      !splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength, diag, lines))
+      !splitLinesChecked(normalized, fileName, limits::kMaxFileLines, limits::kMaxDataLineLength,
+                         diag, lines))
     return table;
   normalized.clear();
   int lineNo = 0;
@@ -67,7 +68,8 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
     bool ok = true;
     for (size_t j = 0; j < ncols; ++j) {
       if (!toNumber(fields[j], row[j]) || !std::isfinite(row[j])) {
-        diag.error(at, "column " + std::to_string(j + 1) + " ('" + (j == 0 ? std::string("t") : table.names[j - 1]) +
+        diag.error(at, "column " + std::to_string(j + 1) + " ('" +
+                           (j == 0 ? std::string("t") : table.names[j - 1]) +
                            "'): " + quoteForMessage(fields[j]) + " is not a finite number");
         ok = false;
       }
@@ -93,7 +95,8 @@ InputTable parseInputTableCsv(const std::string& text, const std::string& fileNa
     rows.push_back(std::move(row));
   }
   if (!haveHeader) {
-    diag.error({fileName, 0}, "input table is empty (expected a header row t,u1,...,um and data rows)");
+    diag.error({fileName, 0},
+               "input table is empty (expected a header row t,u1,...,um and data rows)");
     return table;
   }
   if (times.empty() && !diag.hasErrors()) {
@@ -128,7 +131,8 @@ std::string formatCsv(const std::vector<std::string>& header, const Eigen::Vecto
   std::string out;
   for (size_t j = 0; j < header.size(); ++j) (out += j ? "," : "") += header[j];
   out += '\n';
-  out.reserve(out.size() + static_cast<size_t>(t.size()) * static_cast<size_t>(values.cols() + 1) * 24);
+  out.reserve(out.size() +
+              static_cast<size_t>(t.size()) * static_cast<size_t>(values.cols() + 1) * 24);
   char buf[40];
   auto put = [&](double v) {
     const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);

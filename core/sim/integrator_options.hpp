@@ -34,14 +34,14 @@ struct IntegratorOptions {
   Method method = Method::Exact;
   enum class LinearSolver { Schur, Dense };
   LinearSolver linearSolver = LinearSolver::Schur;
-  double relTol = 1e-8;       // > 0 and < 1
-  double absTol = 1e-10;      // > 0; in the units of the states
-  double maxStep = 0.0;       // 0 = no limit; else > 0 (seconds)
-  double initialStep = 0.0;   // 0 = CVODE's estimate; else > 0
-  int maxOrder = 0;           // 0 = method maximum (5 BDF, 12 Adams); else 1..max
-  long maxStepsPerOutput = 500000;  // CVODE mxstep between two output times; >= 1
+  double relTol = 1e-8;                 // > 0 and < 1
+  double absTol = 1e-10;                // > 0; in the units of the states
+  double maxStep = 0.0;                 // 0 = no limit; else > 0 (seconds)
+  double initialStep = 0.0;             // 0 = CVODE's estimate; else > 0
+  int maxOrder = 0;                     // 0 = method maximum (5 BDF, 12 Adams); else 1..max
+  long maxStepsPerOutput = 500000;      // CVODE mxstep between two output times; >= 1
   bool stabilityLimitDetection = true;  // BDF only: guard orders 3..5 near the imaginary axis
-  int maxEvents = 100000;     // saturation entries/exits per run before giving up (chatter); >= 1
+  int maxEvents = 100000;  // saturation entries/exits per run before giving up (chatter); >= 1
 
   // Throws MaxqError "IntegratorOptions.<field> = <value>: <rule>" on the first bad field
   // (common/option_check.hpp).

@@ -51,20 +51,22 @@ LinearSimResult simulateLinear(const StateSpace& sysIn, const Eigen::VectorXd& t
     }
   }
   // Both methods reject what CVODE, the margins and the plots reject.
-  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {{"A", &sys.A}, {"B", &sys.B}, {"C", &sys.C},
-                                                                     {"D", &sys.D}};
+  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
+      {"A", &sys.A}, {"B", &sys.B}, {"C", &sys.C}, {"D", &sys.D}};
   for (const auto& [name, M] : matrices) {
     if (M->allFinite()) continue;
     for (Eigen::Index i = 0; i < M->rows(); ++i)
       for (Eigen::Index j = 0; j < M->cols(); ++j)
         if (!std::isfinite((*M)(i, j))) {
           std::ostringstream os;
-          os << who << ": matrix " << name << " has a non-finite entry (" << (*M)(i, j) << ") at row " << i + 1
-             << ", column " << j + 1 << "; a system with NaN or Inf entries cannot be simulated";
+          os << who << ": matrix " << name << " has a non-finite entry (" << (*M)(i, j)
+             << ") at row " << i + 1 << ", column " << j + 1
+             << "; a system with NaN or Inf entries cannot be simulated";
           throw MaxqError(os.str());
         }
   }
-  if (!u.allFinite()) throw MaxqError(who + ": the input table contains a value that is not finite");
+  if (!u.allFinite())
+    throw MaxqError(who + ": the input table contains a value that is not finite");
   Eigen::VectorXd x0 = x0In.size() ? x0In : Eigen::VectorXd::Zero(n);
   if (x0.size() != n)
     throw MaxqError(who + ": initial state has " + std::to_string(x0.size()) + " values for " +
@@ -104,14 +106,18 @@ LinearSimResult simulateLinear(const StateSpace& sysIn, const Eigen::VectorXd& t
 
   // CVODE path: one phase, no limits, one table per input, outputs at the samples.
   // Signals by position: internal names, so duplicate names in the user's system do not matter.
-  for (Eigen::Index i = 0; i < n; ++i) sys.states[static_cast<size_t>(i)] = {"x" + std::to_string(i), ""};
-  for (Eigen::Index j = 0; j < m; ++j) sys.inputs[static_cast<size_t>(j)] = {"u" + std::to_string(j), ""};
-  for (Eigen::Index i = 0; i < p; ++i) sys.outputs[static_cast<size_t>(i)] = {"y" + std::to_string(i), ""};
+  for (Eigen::Index i = 0; i < n; ++i)
+    sys.states[static_cast<size_t>(i)] = {"x" + std::to_string(i), ""};
+  for (Eigen::Index j = 0; j < m; ++j)
+    sys.inputs[static_cast<size_t>(j)] = {"u" + std::to_string(j), ""};
+  for (Eigen::Index i = 0; i < p; ++i)
+    sys.outputs[static_cast<size_t>(i)] = {"y" + std::to_string(i), ""};
   SimScenario sc;
   SimPhase ph;
   ph.plant = sys;
   ph.startTime = t(0);
-  for (Eigen::Index i = 0; i < n; ++i) ph.initialStates[sys.states[static_cast<size_t>(i)].name] = x0(i);
+  for (Eigen::Index i = 0; i < n; ++i)
+    ph.initialStates[sys.states[static_cast<size_t>(i)].name] = x0(i);
   sc.phases.push_back(ph);
   std::vector<double> tt(t.data(), t.data() + N);
   for (Eigen::Index j = 0; j < m; ++j) {
@@ -144,7 +150,8 @@ LinearSimResult simulateLinear(const StateSpace& sysIn, const Eigen::VectorXd& t
     sc.phases[0].plant = aug;
   }
   const SimResult s = simulate(sc, so);
-  MAXQ_DEMAND(static_cast<size_t>(s.t.size()) == static_cast<size_t>(N));  // one output row per time point
+  MAXQ_DEMAND(static_cast<size_t>(s.t.size()) ==
+              static_cast<size_t>(N));  // one output row per time point
   r.y = s.y.leftCols(p);
   if (opt.keepStates) r.x = s.y.rightCols(n);
   return r;

@@ -9,7 +9,8 @@ void runPhaseLoop(LoopContext& c, PhaseDriver& d) {
   const SimScenario& sc = c.sc;
   const Prepared& p = c.p;
   double t = p.t0;
-  d.restart(t, initialState(sc, *c.pm), PhaseDriver::Restart::First, c.sink.isGrid(t) || c.opt.eventRows);
+  d.restart(t, initialState(sc, *c.pm), PhaseDriver::Restart::First,
+            c.sink.isGrid(t) || c.opt.eventRows);
   size_t bi = 0;
   while (t < sc.tEnd) {
     // One segment up to the next breakpoint (input breakpoint, phase switch or the run end).
@@ -23,9 +24,11 @@ void runPhaseLoop(LoopContext& c, PhaseDriver& d) {
     // Entering the next phase: the state mapped across the switch by name.
     Eigen::VectorXd x = d.state();
     auto kind = PhaseDriver::Restart::Breakpoint;
-    if (c.phaseIdx + 1 < sc.phases.size() && std::abs(sc.phases[c.phaseIdx + 1].startTime - t) <= p.tolT) {
+    if (c.phaseIdx + 1 < sc.phases.size() &&
+        std::abs(sc.phases[c.phaseIdx + 1].startTime - t) <= p.tolT) {
       const PhaseModel* newPm = &p.models[c.phaseIdx + 1];
-      Carried carried = carryAcross(sc.phases[c.phaseIdx], sc.phases[c.phaseIdx + 1], *c.pm, *newPm, x, d.modes(), t);
+      Carried carried = carryAcross(sc.phases[c.phaseIdx], sc.phases[c.phaseIdx + 1], *c.pm, *newPm,
+                                    x, d.modes(), t);
       c.log.endMissing(*c.pm, *newPm, t);
       ++c.phaseIdx;
       c.pm = newPm;

@@ -19,7 +19,8 @@ bool toFiniteNumber(const std::string& s, double& v) {
 }
 }  // namespace
 
-bool parseRunCsv(const std::string& text, const std::string& path, SimResult& run, Diagnostics& diag) {
+bool parseRunCsv(const std::string& text, const std::string& path, SimResult& run,
+                 Diagnostics& diag) {
   const auto lines = splitLines(text);
   const int before = diag.errorCount();
   auto tooMany = [&] { return diag.errorCount() - before >= 20; };
@@ -35,7 +36,9 @@ bool parseRunCsv(const std::string& text, const std::string& path, SimResult& ru
       headerLine = lineNo;
       double dummy;
       if (toFiniteNumber(fields[0], dummy)) {
-        diag.error({path, lineNo}, "expected the header row 't (s),name (unit),...' of maxq-cli simulate, found numbers");
+        diag.error(
+            {path, lineNo},
+            "expected the header row 't (s),name (unit),...' of maxq-cli simulate, found numbers");
         return false;
       }
       if (fields.size() < 2) {
@@ -44,7 +47,8 @@ bool parseRunCsv(const std::string& text, const std::string& path, SimResult& ru
       }
       for (size_t j = 1; j < fields.size(); ++j)
         if (fields[j].empty()) {
-          diag.error({path, lineNo}, "column " + std::to_string(j + 1) + " of the header has no name");
+          diag.error({path, lineNo},
+                     "column " + std::to_string(j + 1) + " of the header has no name");
           return false;
         }
       ncols = fields.size();
@@ -52,7 +56,8 @@ bool parseRunCsv(const std::string& text, const std::string& path, SimResult& ru
       continue;
     }
     if (fields.size() != ncols) {
-      diag.error({path, lineNo}, "expected " + std::to_string(ncols) + " comma-separated values (as in the header), found " +
+      diag.error({path, lineNo}, "expected " + std::to_string(ncols) +
+                                     " comma-separated values (as in the header), found " +
                                      std::to_string(fields.size()));
       continue;
     }
@@ -61,15 +66,16 @@ bool parseRunCsv(const std::string& text, const std::string& path, SimResult& ru
     for (size_t j = 0; j < ncols; ++j) {
       double v = 0;
       if (!toFiniteNumber(fields[j], v)) {
-        diag.error({path, lineNo}, "column " + std::to_string(j + 1) + " ('" + labels[j] + "'): '" + fields[j] +
-                                       "' is not a finite number");
+        diag.error({path, lineNo}, "column " + std::to_string(j + 1) + " ('" + labels[j] + "'): '" +
+                                       fields[j] + "' is not a finite number");
         ok = false;
       }
       values.push_back(v);
     }
     if (ok && rowStart > 0 && values[rowStart] < values[rowStart - ncols]) {
       std::ostringstream msg;
-      msg << std::setprecision(17) << "time decreases: t = " << values[rowStart] << " follows t = " << values[rowStart - ncols];
+      msg << std::setprecision(17) << "time decreases: t = " << values[rowStart]
+          << " follows t = " << values[rowStart - ncols];
       diag.error({path, lineNo}, msg.str());
       ok = false;
     }
@@ -77,7 +83,8 @@ bool parseRunCsv(const std::string& text, const std::string& path, SimResult& ru
   }
   if (tooMany()) diag.note({path, 0}, "too many errors; stopped reading");
   if (!headerLine) {
-    diag.error({path, 0}, "empty file (expected the header row 't (s),name (unit),...' and data rows)");
+    diag.error({path, 0},
+               "empty file (expected the header row 't (s),name (unit),...' and data rows)");
     return false;
   }
   if (diag.errorCount() > before) return false;
@@ -96,7 +103,8 @@ bool parseRunCsv(const std::string& text, const std::string& path, SimResult& ru
     }
     run.columns.push_back(s);
   }
-  const Eigen::Index n = static_cast<Eigen::Index>(values.size() / ncols), m = static_cast<Eigen::Index>(ncols);
+  const Eigen::Index n = static_cast<Eigen::Index>(values.size() / ncols),
+                     m = static_cast<Eigen::Index>(ncols);
   run.t.resize(n);
   run.y.resize(n, m - 1);
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -18,7 +18,8 @@
 namespace maxq {
 
 // Parses `text`; `path` names the file in messages. False (with diagnostics) on any error.
-bool parseRunCsv(const std::string& text, const std::string& path, SimResult& run, Diagnostics& diag);
+bool parseRunCsv(const std::string& text, const std::string& path, SimResult& run,
+                 Diagnostics& diag);
 // Reads the file at `path` and parses it; a file that cannot be opened is an error.
 bool readRunCsv(const std::string& path, SimResult& run, Diagnostics& diag);
 

@@ -20,8 +20,8 @@ namespace {
 
 // Resolves a phase against the scenario: which inputs are external, which are limited, what is
 // recorded. Throws MaxqError with names on any inconsistency.
-PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vector<std::string>& record,
-                      std::vector<Signal>* columnsOut) {
+PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc,
+                      const std::vector<std::string>& record, std::vector<Signal>* columnsOut) {
   PhaseModel pm;
   pm.src = &ph;
   StateSpace P = ph.plant;
@@ -34,8 +34,9 @@ PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vect
     std::set<std::string> seen;
     for (const auto& s : P.states)
       if (!seen.insert(s.name).second)
-        throw MaxqError(who + ": state name '" + s.name +
-                        "' appears twice; states are carried across phases by name, so names must be unique");
+        throw MaxqError(
+            who + ": state name '" + s.name +
+            "' appears twice; states are carried across phases by name, so names must be unique");
   }
   const int nlim = static_cast<int>(ph.limits.size());
   std::vector<int> zRow(nlim), vCol(nlim);
@@ -69,10 +70,11 @@ PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vect
   for (int k = 0; k < nlim; ++k)
     for (int j = 0; j < nlim; ++j)
       if (P.D(zRow[k], vCol[j]) != 0.0)
-        throw MaxqError(who + ": limited output '" + P.outputs[zRow[k]].name +
-                        "' feeds through directly (D = " + fmtNum(P.D(zRow[k], vCol[j])) +
-                        ") from limited input '" + P.inputs[vCol[j]].name +
-                        "'; D_zv must be 0 (an algebraic loop through a saturation is not supported)");
+        throw MaxqError(
+            who + ": limited output '" + P.outputs[zRow[k]].name +
+            "' feeds through directly (D = " + fmtNum(P.D(zRow[k], vCol[j])) +
+            ") from limited input '" + P.inputs[vCol[j]].name +
+            "'; D_zv must be 0 (an algebraic loop through a saturation is not supported)");
   std::vector<int> wCol;
   for (int j = 0; j < P.ninputs(); ++j)
     if (!inputIsV[j]) {
@@ -113,8 +115,9 @@ PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vect
     for (int k = 0; k < nlim; ++k)
       if (ph.limits[k].input == record[c]) v = k;
     if (v < 0)
-      throw MaxqError(who + ": recorded signal '" + record[c] + "' is neither an output of system '" +
-                      P.title + "' nor the input of one of its limit channels");
+      throw MaxqError(who + ": recorded signal '" + record[c] +
+                      "' is neither an output of system '" + P.title +
+                      "' nor the input of one of its limit channels");
     pm.recV[c] = v;
     cols[c] = P.inputs[vCol[v]];
   }
@@ -131,7 +134,6 @@ PhaseModel buildPhase(const SimPhase& ph, const SimScenario& sc, const std::vect
   return pm;
 }
 
-
 }  // namespace
 
 Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
@@ -139,19 +141,28 @@ Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
   if (sc.phases.empty()) throw MaxqError("simulation: no phases given");
   const double t0 = sc.phases[0].startTime;
   if (!std::isfinite(t0) || !std::isfinite(sc.tEnd) || !(sc.tEnd > t0))
-    throw MaxqError("simulation: end time " + fmtNum(sc.tEnd) + " must be after the start time " + fmtNum(t0));
+    throw MaxqError("simulation: end time " + fmtNum(sc.tEnd) + " must be after the start time " +
+                    fmtNum(t0));
   for (size_t i = 1; i < sc.phases.size(); ++i)
-    if (!(sc.phases[i].startTime > sc.phases[i - 1].startTime) || !(sc.phases[i].startTime < sc.tEnd))
+    if (!(sc.phases[i].startTime > sc.phases[i - 1].startTime) ||
+        !(sc.phases[i].startTime < sc.tEnd))
       throw MaxqError("simulation: phase " + std::to_string(i + 1) + " starts at " +
-                      fmtNum(sc.phases[i].startTime) + "; phase start times must increase and lie before the end time " +
+                      fmtNum(sc.phases[i].startTime) +
+                      "; phase start times must increase and lie before the end time " +
                       fmtNum(sc.tEnd));
 
   for (size_t i = 0; i < sc.phases.size(); ++i) {
     const StateSpace& g = sc.phases[i].plant;
-    const char* bad = !g.A.allFinite() ? "A" : !g.B.allFinite() ? "B" : !g.C.allFinite() ? "C" : !g.D.allFinite() ? "D" : nullptr;
+    const char* bad = !g.A.allFinite()   ? "A"
+                      : !g.B.allFinite() ? "B"
+                      : !g.C.allFinite() ? "C"
+                      : !g.D.allFinite() ? "D"
+                                         : nullptr;
     if (bad)
-      throw MaxqError("simulation: the system '" + g.title + "' of phase " + std::to_string(i + 1) + " has a non-finite entry "
-                      "(NaN or Inf) in matrix " + bad + "; it cannot be simulated");
+      throw MaxqError("simulation: the system '" + g.title + "' of phase " + std::to_string(i + 1) +
+                      " has a non-finite entry "
+                      "(NaN or Inf) in matrix " +
+                      bad + "; it cannot be simulated");
   }
 
   // What to record (default: the non-limited outputs of phase 0).
@@ -198,8 +209,10 @@ Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
   {
     std::vector<double> u;
     for (double b : brk)
-      if (u.empty() || b - u.back() > tolT) u.push_back(b);
-      else u.back() = std::max(u.back(), b);
+      if (u.empty() || b - u.back() > tolT)
+        u.push_back(b);
+      else
+        u.back() = std::max(u.back(), b);
     brk = std::move(u);
   }
   // Output grid.
@@ -209,10 +222,12 @@ Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
   if (grid.empty()) {
     const double dt = opt.outputInterval;
     const double rows = (sc.tEnd - t0) / dt * (1 + 1e-12);
-    if (!(dt > 0) || !std::isfinite(rows) || rows + 2 > static_cast<double>(limits::kMaxSimulationRows))
-      throw MaxqError("simulation: the run " + fmtNum(t0) + ".." + fmtNum(sc.tEnd) + " s with output interval " +
-                      fmtNum(dt) + " s gives " + fmtNum(rows + 1) + " output rows; the limit is " +
-                      std::to_string(limits::kMaxSimulationRows) + " rows (docs/limits.md)");
+    if (!(dt > 0) || !std::isfinite(rows) ||
+        rows + 2 > static_cast<double>(limits::kMaxSimulationRows))
+      throw MaxqError("simulation: the run " + fmtNum(t0) + ".." + fmtNum(sc.tEnd) +
+                      " s with output interval " + fmtNum(dt) + " s gives " + fmtNum(rows + 1) +
+                      " output rows; the limit is " + std::to_string(limits::kMaxSimulationRows) +
+                      " rows (docs/limits.md)");
     const long count = static_cast<long>(std::floor(rows));
     grid.reserve(static_cast<size_t>(count + 2));
     for (long k = 0; k <= count; ++k) grid.push_back(t0 + static_cast<double>(k) * dt);
@@ -220,8 +235,9 @@ Prepared prepare(const SimScenario& sc, const SimOptions& opt, SimResult& res) {
     mergeTol = 1e-9 * dt;
   } else {
     if (grid.front() < t0 - tolT || grid.back() > sc.tEnd + tolT)
-      throw MaxqError("simulation: output times " + fmtNum(grid.front()) + ".." + fmtNum(grid.back()) +
-                      " must lie within the run " + fmtNum(t0) + ".." + fmtNum(sc.tEnd));
+      throw MaxqError("simulation: output times " + fmtNum(grid.front()) + ".." +
+                      fmtNum(grid.back()) + " must lie within the run " + fmtNum(t0) + ".." +
+                      fmtNum(sc.tEnd));
   }
 
   p.t0 = t0;
@@ -235,8 +251,8 @@ Eigen::VectorXd initialState(const SimScenario& sc, const PhaseModel& pm) {
   for (const auto& [name, value] : sc.phases[0].initialStates) {
     const int i = findSignal(sc.phases[0].plant.states, name);
     if (i < 0)
-      throw MaxqError("phase '" + pm.name + "': initial state '" + name + "' is not a state of system '" +
-                      sc.phases[0].plant.title + "'");
+      throw MaxqError("phase '" + pm.name + "': initial state '" + name +
+                      "' is not a state of system '" + sc.phases[0].plant.title + "'");
     x(i) = value;
   }
   return x;
@@ -267,8 +283,9 @@ void RowSink::finish(SimResult& res) const {
   res.t = Eigen::Map<const Eigen::VectorXd>(m_t.data(), N);
   res.y.resize(N, m_n);
   if (m_n)
-    res.y = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-        m_data.data(), N, m_n);
+    res.y =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            m_data.data(), N, m_n);
 }
 
 void LimitLog::change(const PhaseModel& pm, int k, int oldMode, int newMode, double t) {
@@ -292,13 +309,15 @@ void LimitLog::change(const PhaseModel& pm, int k, int oldMode, int newMode, dou
     m_res.limitEvents.push_back(e);
   }
   if (++m_count > m_max)
-    throw MaxqError("simulation: more than " + std::to_string(m_max) + " limit entries/exits by t = " +
-                    fmtNum(t) + " s (channel '" + name + "' chatters?); raise maxEvents or check the loop");
+    throw MaxqError("simulation: more than " + std::to_string(m_max) +
+                    " limit entries/exits by t = " + fmtNum(t) + " s (channel '" + name +
+                    "' chatters?); raise maxEvents or check the loop");
 }
 
 void LimitLog::endMissing(const PhaseModel& oldPm, const PhaseModel& newPm, double t) {
   for (const auto& nm : oldPm.limitNames) {
-    if (std::find(newPm.limitNames.begin(), newPm.limitNames.end(), nm) != newPm.limitNames.end()) continue;
+    if (std::find(newPm.limitNames.begin(), newPm.limitNames.end(), nm) != newPm.limitNames.end())
+      continue;
     auto it = m_open.find(nm);
     if (it != m_open.end()) {
       m_res.limitEvents[static_cast<size_t>(it->second)].end = t;
@@ -316,7 +335,9 @@ void LimitLog::finish(double tEnd) {
 }
 
 namespace {
-double limitTol(double limit, double relTol) { return std::isfinite(limit) ? relTol * std::max(1.0, std::abs(limit)) : 0.0; }
+double limitTol(double limit, double relTol) {
+  return std::isfinite(limit) ? relTol * std::max(1.0, std::abs(limit)) : 0.0;
+}
 }  // namespace
 
 bool onLimit(double z, double lo, double hi, double relTol) {
@@ -336,8 +357,8 @@ int restartMode(double z, double zd, double lo, double hi, int m, double relTol)
 }
 
 Carried carryAcross(const SimPhase& oldPh, const SimPhase& newPh, const PhaseModel& oldPm,
-                    const PhaseModel& newPm, const Eigen::VectorXd& xs, const std::vector<int>& oldModes,
-                    double t) {
+                    const PhaseModel& newPm, const Eigen::VectorXd& xs,
+                    const std::vector<int>& oldModes, double t) {
   Carried out;
   PhaseSwitch& rep = out.report;
   rep.time = t;
@@ -346,16 +367,17 @@ Carried carryAcross(const SimPhase& oldPh, const SimPhase& newPh, const PhaseMod
   out.x = Eigen::VectorXd::Zero(newPm.n);
   for (const auto& [name, value] : newPh.initialStates)
     if (findSignal(newPh.plant.states, name) < 0)
-      throw MaxqError("phase '" + newPm.name + "': initial state '" + name + "' is not a state of system '" +
-                      newPh.plant.title + "'");
+      throw MaxqError("phase '" + newPm.name + "': initial state '" + name +
+                      "' is not a state of system '" + newPh.plant.title + "'");
   for (int i = 0; i < newPm.n; ++i) {
     const Signal& s = newPh.plant.states[static_cast<size_t>(i)];
     const int j = findSignal(oldPh.plant.states, s.name);
     if (j >= 0) {
       if (oldPh.plant.states[static_cast<size_t>(j)].unit != s.unit)
-        throw MaxqError("phase switch at t = " + fmtNum(t) + " s: state '" + s.name + "' has unit '" +
-                        oldPh.plant.states[static_cast<size_t>(j)].unit + "' in phase '" + oldPm.name +
-                        "' but '" + s.unit + "' in phase '" + newPm.name + "'");
+        throw MaxqError("phase switch at t = " + fmtNum(t) + " s: state '" + s.name +
+                        "' has unit '" + oldPh.plant.states[static_cast<size_t>(j)].unit +
+                        "' in phase '" + oldPm.name + "' but '" + s.unit + "' in phase '" +
+                        newPm.name + "'");
       out.x(i) = xs(j);
       rep.carried.push_back(s.name);
     } else if (auto it = newPh.initialStates.find(s.name); it != newPh.initialStates.end()) {

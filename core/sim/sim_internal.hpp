@@ -87,8 +87,8 @@ struct Carried {
   PhaseSwitch report;
 };
 Carried carryAcross(const SimPhase& oldPh, const SimPhase& newPh, const PhaseModel& oldPm,
-                    const PhaseModel& newPm, const Eigen::VectorXd& xOld, const std::vector<int>& oldModes,
-                    double t);
+                    const PhaseModel& newPm, const Eigen::VectorXd& xOld,
+                    const std::vector<int>& oldModes, double t);
 
 // Whether z is on a finite limit: within relTol * max(1, |limit|) of lower or upper.
 bool onLimit(double z, double lower, double upper, double relTol = 1e-12);
@@ -101,10 +101,15 @@ int restartMode(double z, double zdot, double lower, double upper, int m, double
 // What both drivers share while they run: the scenario, the output rows, the limit episodes and
 // the current phase (index into sc.phases and p.models).
 struct LoopContext {
-  LoopContext(const SimScenario& scenario, const SimOptions& options, const Prepared& prepared, SimResult& result)
-      : sc(scenario), opt(options), p(prepared), res(result),
+  LoopContext(const SimScenario& scenario, const SimOptions& options, const Prepared& prepared,
+              SimResult& result)
+      : sc(scenario),
+        opt(options),
+        p(prepared),
+        res(result),
         sink(static_cast<int>(prepared.record.size()), prepared.mergeTol, prepared.grid),
-        log(result, options.integrator.maxEvents), pm(&prepared.models[0]) {}
+        log(result, options.integrator.maxEvents),
+        pm(&prepared.models[0]) {}
   const SimScenario& sc;
   const SimOptions& opt;
   const Prepared& p;

@@ -17,8 +17,8 @@ namespace maxq {
 void SimOptions::validate() const {
   integrator.validate();
   if (outputTimes.empty()) {
-    MAXQ_CHECK_OPTION(outputInterval > 0 && std::isfinite(outputInterval), SimOptions, outputInterval,
-                      "must be > 0 (seconds)");
+    MAXQ_CHECK_OPTION(outputInterval > 0 && std::isfinite(outputInterval), SimOptions,
+                      outputInterval, "must be > 0 (seconds)");
   } else {
     for (size_t i = 0; i < outputTimes.size(); ++i) {
       if (!std::isfinite(outputTimes[i]) || (i && !(outputTimes[i] > outputTimes[i - 1]))) {

@@ -70,18 +70,18 @@ struct LimitChannel {
 };
 
 struct SimPhase {
-  std::string name;          // for reports; empty = the plant title
-  StateSpace plant;          // P of this phase
+  std::string name;  // for reports; empty = the plant title
+  StateSpace plant;  // P of this phase
   std::vector<LimitChannel> limits;
-  double startTime = 0.0;    // phase 0: the run's start time t0
+  double startTime = 0.0;                       // phase 0: the run's start time t0
   std::map<std::string, double> initialStates;  // by state name; others start at 0 (phase 0) or
                                                 // are carried (later phases)
 };
 
 struct SimScenario {
-  std::vector<SimPhase> phases;                  // startTime strictly increasing, at least 1
-  std::map<std::string, InputSignal> inputs;     // by external input name; absent inputs are 0
-  double tEnd = 0.0;                             // > phases[0].startTime
+  std::vector<SimPhase> phases;               // startTime strictly increasing, at least 1
+  std::map<std::string, InputSignal> inputs;  // by external input name; absent inputs are 0
+  double tEnd = 0.0;                          // > phases[0].startTime
   // Signals to record, in column order: output names of P (recorded or limited z) or limit-channel
   // input names (the saturated v). Empty = every output of phase 0 that is not a z.
   std::vector<std::string> record;
@@ -96,11 +96,11 @@ struct SimOptions {
 };
 
 struct LimitEvent {
-  std::string channel;   // LimitChannel name
-  bool upper = true;     // at the upper (true) or lower limit
-  double limit = 0.0;    // the limit value hit
-  double start = 0.0;    // entry time
-  double end = 0.0;      // exit time, or tEnd when still saturated at the end (endedByRunEnd)
+  std::string channel;  // LimitChannel name
+  bool upper = true;    // at the upper (true) or lower limit
+  double limit = 0.0;   // the limit value hit
+  double start = 0.0;   // entry time
+  double end = 0.0;     // exit time, or tEnd when still saturated at the end (endedByRunEnd)
   bool endedByRunEnd = false;
   double duration() const { return end - start; }
 };
@@ -117,13 +117,13 @@ struct SimStats {
 };
 
 struct SimResult {
-  std::vector<Signal> columns;  // one per recorded signal (name, unit)
-  Eigen::VectorXd t;            // N times
-  Eigen::MatrixXd y;            // N x columns
-  std::vector<LimitEvent> limitEvents;   // in order of entry
+  std::vector<Signal> columns;          // one per recorded signal (name, unit)
+  Eigen::VectorXd t;                    // N times
+  Eigen::MatrixXd y;                    // N x columns
+  std::vector<LimitEvent> limitEvents;  // in order of entry
   std::vector<PhaseSwitch> switches;
-  std::vector<std::string> notes;        // e.g. external inputs with no signal (held at 0)
-  Eigen::VectorXd finalState;            // of the last phase, its state order
+  std::vector<std::string> notes;  // e.g. external inputs with no signal (held at 0)
+  Eigen::VectorXd finalState;      // of the last phase, its state order
   std::vector<std::string> finalStateNames;
   SimStats stats;
   // Index of a column by name, or -1.

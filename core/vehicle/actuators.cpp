@@ -13,8 +13,8 @@ enum class Kind { Gimbal2, Gimbal1, Throttle1 };
 
 struct Channel {
   Kind kind;
-  std::string tag;     // "p_1", "y_1" (gimbal) or "4" (throttle)
-  double w = 0.0;      // rad/s
+  std::string tag;  // "p_1", "y_1" (gimbal) or "4" (throttle)
+  double w = 0.0;   // rad/s
   double zeta = 0.0;
   double inertia = 0.0;  // slug-ft^2; > 0 with loadTorque
   bool loadTorque = false;
@@ -61,7 +61,9 @@ StateSpace assemble(const std::vector<Channel>& ch, const std::string& title) {
       x += 1;
       continue;
     }
-    s.inputs[k] = {c.tag.empty() ? std::string("dc") : "d" + c.tag.substr(0, 1) + "c" + c.tag.substr(1), "rad"};
+    s.inputs[k] = {
+        c.tag.empty() ? std::string("dc") : "d" + c.tag.substr(0, 1) + "c" + c.tag.substr(1),
+        "rad"};
     s.outputs[gOut] = {"d" + c.tag, "rad"};
     if (c.kind == Kind::Gimbal1) {
       s.A(x, x) = -c.w;
@@ -104,7 +106,8 @@ std::string num(double v) {
   return os.str();
 }
 
-Channel gimbalChannel(const GimbalActuatorOptions& o, const std::string& tag, double inertia, bool loadTorque) {
+Channel gimbalChannel(const GimbalActuatorOptions& o, const std::string& tag, double inertia,
+                      bool loadTorque) {
   Channel c;
   c.kind = o.order == GimbalActuatorOptions::Order::Second ? Kind::Gimbal2 : Kind::Gimbal1;
   c.tag = tag;
@@ -119,23 +122,29 @@ Channel gimbalChannel(const GimbalActuatorOptions& o, const std::string& tag, do
 
 void GimbalActuatorOptions::validate() const {
   MAXQ_CHECK_OPTION(bandwidthHz > 0.0, GimbalActuatorOptions, bandwidthHz, "must be > 0 (Hz)");
-  MAXQ_CHECK_OPTION(order != Order::Second || damping > 0.0, GimbalActuatorOptions, damping, "must be > 0 (second order)");
-  MAXQ_CHECK_OPTION(nozzleInertia >= 0.0, GimbalActuatorOptions, nozzleInertia, "must be >= 0 (slug-ft^2)");
+  MAXQ_CHECK_OPTION(order != Order::Second || damping > 0.0, GimbalActuatorOptions, damping,
+                    "must be > 0 (second order)");
+  MAXQ_CHECK_OPTION(nozzleInertia >= 0.0, GimbalActuatorOptions, nozzleInertia,
+                    "must be >= 0 (slug-ft^2)");
 }
 
 void ThrottleActuatorOptions::validate() const {
   MAXQ_CHECK_OPTION(bandwidth > 0.0, ThrottleActuatorOptions, bandwidth, "must be > 0 (rad/s)");
 }
 
-StateSpace gimbalActuator(const GimbalActuatorOptions& o, const std::string& tag, const std::string& title) {
+StateSpace gimbalActuator(const GimbalActuatorOptions& o, const std::string& tag,
+                          const std::string& title) {
   o.validate();
-  if (o.order == GimbalActuatorOptions::Order::Second && o.loadTorqueInput && !(o.nozzleInertia > 0.0))
-    throw MaxqError("gimbal actuator '" + title + "': the load-torque input needs nozzleInertia > 0 (found " +
+  if (o.order == GimbalActuatorOptions::Order::Second && o.loadTorqueInput &&
+      !(o.nozzleInertia > 0.0))
+    throw MaxqError("gimbal actuator '" + title +
+                    "': the load-torque input needs nozzleInertia > 0 (found " +
                     num(o.nozzleInertia) + " slug-ft^2)");
   return assemble({gimbalChannel(o, tag, o.nozzleInertia, o.loadTorqueInput)}, title);
 }
 
-StateSpace throttleActuator(const ThrottleActuatorOptions& o, const std::string& tag, const std::string& title) {
+StateSpace throttleActuator(const ThrottleActuatorOptions& o, const std::string& tag,
+                            const std::string& title) {
   o.validate();
   Channel c{Kind::Throttle1, tag, o.bandwidth, 0.0, 0.0, false};
   StateSpace s = assemble({c}, title);
@@ -149,11 +158,14 @@ StateSpace throttleActuator(const ThrottleActuatorOptions& o, const std::string&
 StateSpace gimbalActuatorBank(const GimbalActuatorOptions& o, const std::vector<int>& engines,
                               const std::string& title) {
   o.validate();
-  if (o.order == GimbalActuatorOptions::Order::Second && o.loadTorqueInput && !(o.nozzleInertia > 0.0))
-    throw MaxqError("gimbal actuators '" + title + "': the load-torque input needs nozzleInertia > 0");
+  if (o.order == GimbalActuatorOptions::Order::Second && o.loadTorqueInput &&
+      !(o.nozzleInertia > 0.0))
+    throw MaxqError("gimbal actuators '" + title +
+                    "': the load-torque input needs nozzleInertia > 0");
   std::vector<Channel> ch;
   for (const char* axis : {"p_", "y_"})
-    for (int e : engines) ch.push_back(gimbalChannel(o, axis + std::to_string(e), o.nozzleInertia, o.loadTorqueInput));
+    for (int e : engines)
+      ch.push_back(gimbalChannel(o, axis + std::to_string(e), o.nozzleInertia, o.loadTorqueInput));
   return assemble(ch, title);
 }
 
@@ -161,7 +173,8 @@ StateSpace throttleActuatorBank(const ThrottleActuatorOptions& o, const std::vec
                                 const std::string& title) {
   o.validate();
   std::vector<Channel> ch;
-  for (int e : engines) ch.push_back({Kind::Throttle1, std::to_string(e), o.bandwidth, 0.0, 0.0, false});
+  for (int e : engines)
+    ch.push_back({Kind::Throttle1, std::to_string(e), o.bandwidth, 0.0, 0.0, false});
   return assemble(ch, title);
 }
 
@@ -176,10 +189,11 @@ StateSpace buildActuatorSystem(const VehicleData& v, const ActuatorSetOptions& o
     for (int i : gim) {
       const double inertia = v.engines[i].nozzleInertia;
       if (tl && !(inertia > 0.0))
-        throw MaxqError("actuators '" + o.title + "': engine " + std::to_string(i + 1) +
-                            " has nozzle inertia " + num(inertia) +
-                            " slug-ft^2; the load-torque input needs > 0 (or turn load-torque inputs off)",
-                        v.engines[i].whereNozzle);
+        throw MaxqError(
+            "actuators '" + o.title + "': engine " + std::to_string(i + 1) +
+                " has nozzle inertia " + num(inertia) +
+                " slug-ft^2; the load-torque input needs > 0 (or turn load-torque inputs off)",
+            v.engines[i].whereNozzle);
       ch.push_back(gimbalChannel(o.gimbal, axis + std::to_string(i + 1), inertia, tl));
     }
   for (int i : v.throttlingEngines())

@@ -37,16 +37,16 @@ namespace maxq {
 
 struct GimbalActuatorOptions {
   enum class Order { Second, First } order = Order::Second;
-  double bandwidthHz = 3.5;   // natural frequency (2nd order) or corner (1st order), Hz
-  double damping = 0.7;       // zeta, 2nd order only
-  double nozzleInertia = 0.0;  // I_e, slug-ft^2, for the load-torque input (2nd order)
+  double bandwidthHz = 3.5;     // natural frequency (2nd order) or corner (1st order), Hz
+  double damping = 0.7;         // zeta, 2nd order only
+  double nozzleInertia = 0.0;   // I_e, slug-ft^2, for the load-torque input (2nd order)
   bool loadTorqueInput = true;  // 2nd order: add the T_L input (needs nozzleInertia > 0)
   void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
 
 struct ThrottleActuatorOptions {
   double bandwidth = 8.0;  // rad/s
-  void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
+  void validate() const;   // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
 
 // One gimbal actuator; `tag` names its signals: inputs "<p>c<tag>" / "TL<tag>" ... e.g. tag "p_1"
@@ -73,7 +73,7 @@ StateSpace buildActuatorSystem(const VehicleData& vehicle, const ActuatorSetOpti
 // outputs dp_i..., dy_i..., [ddp_i..., ddy_i...]); throttles get thrc_k -> thr_k.
 StateSpace gimbalActuatorBank(const GimbalActuatorOptions& options, const std::vector<int>& engines,
                               const std::string& title);
-StateSpace throttleActuatorBank(const ThrottleActuatorOptions& options, const std::vector<int>& engines,
-                                const std::string& title);
+StateSpace throttleActuatorBank(const ThrottleActuatorOptions& options,
+                                const std::vector<int>& engines, const std::string& title);
 
 }  // namespace maxq

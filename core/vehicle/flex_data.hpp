@@ -22,8 +22,8 @@ struct FlexMode {
   double omega = 0.0;    // rad/s
   double damping = 0.0;  // zeta
   double genMass = 0.0;  // slug
-  std::vector<Eigen::Vector3d> phiGimbal, sigmaGimbal;  // one per engine (vehicle order)
-  std::vector<Eigen::Vector3d> phiTank;                 // one per slosh tank
+  std::vector<Eigen::Vector3d> phiGimbal, sigmaGimbal;      // one per engine (vehicle order)
+  std::vector<Eigen::Vector3d> phiTank;                     // one per slosh tank
   Eigen::Vector3d sigmaGyro = Eigen::Vector3d::Zero();      // at the rate-gyro node
   Eigen::Vector3d sigmaAttitude = Eigen::Vector3d::Zero();  // at the attitude-sensor node
   Eigen::Vector3d phiAccel = Eigen::Vector3d::Zero();       // at the accelerometer node
@@ -34,7 +34,7 @@ struct FlexMode {
 struct ModeSelection {
   enum class Kind { All, List, Band, Largest };
   Kind kind = Kind::All;
-  std::vector<int> list;                 // List: mode numbers
+  std::vector<int> list;                  // List: mode numbers
   double omegaMin = 0.0, omegaMax = 0.0;  // Band: rad/s, inclusive
   int count = 0;                          // Largest: how many
   SourceLocation where;
@@ -42,13 +42,13 @@ struct ModeSelection {
 
 struct FlexData {
   bool enabled = false;
-  std::string modalFile;               // as written in the dataset
-  std::string modalPath;               // resolved (relative to the input file's folder)
+  std::string modalFile;                    // as written in the dataset
+  std::string modalPath;                    // resolved (relative to the input file's folder)
   std::vector<int> gimbalNodes, tankNodes;  // node ids, one per engine / tank
   int gyroNode = 0, attitudeNode = 0, accelNode = 0;
   ModeSelection selection;
-  std::vector<FlexMode> candidates;    // every mode of the file, resolved at the nodes
-  std::vector<FlexMode> modes;         // the selected modes, in the file's order
+  std::vector<FlexMode> candidates;  // every mode of the file, resolved at the nodes
+  std::vector<FlexMode> modes;       // the selected modes, in the file's order
   SourceLocation whereFile, whereGimbals, whereTanks, whereSensors;
 };
 

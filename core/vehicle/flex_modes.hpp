@@ -27,7 +27,7 @@ struct ModeRank {
   double omega = 0.0, damping = 0.0, genMass = 0.0;
   double inputGain = 0.0;  // |b| / M, generalized acceleration per unit effector input
   double gyroGain = 0.0, accelGain = 0.0, score = 0.0;
-  int rank = 0;            // 1 = largest score
+  int rank = 0;  // 1 = largest score
   bool selected = false;
 };
 

@@ -42,13 +42,16 @@ std::optional<MixingDirection> parseDirection(const std::string& word) {
 }
 
 void MixingOptions::validate() const {
-  MAXQ_CHECK_OPTION(!directions.empty(), MixingOptions, directions, "must hold at least one direction");
+  MAXQ_CHECK_OPTION(!directions.empty(), MixingOptions, directions,
+                    "must hold at least one direction");
   for (size_t i = 0; i < directions.size(); ++i)
     for (size_t j = i + 1; j < directions.size(); ++j)
       if (directions[i] == directions[j])
         throwOptionError("MixingOptions", ("directions[" + std::to_string(j) + "]").c_str(),
-                         optionValueText(std::string(directionName(directions[j]))), "each direction at most once");
-  MAXQ_CHECK_OPTION(rankTolerance > 0.0 && rankTolerance < 1.0, MixingOptions, rankTolerance, "must be > 0 and < 1");
+                         optionValueText(std::string(directionName(directions[j]))),
+                         "each direction at most once");
+  MAXQ_CHECK_OPTION(rankTolerance > 0.0 && rankTolerance < 1.0, MixingOptions, rankTolerance,
+                    "must be > 0 and < 1");
   MAXQ_CHECK_OPTION(!matrixName.empty(), MixingOptions, matrixName, "must be a non-empty name");
 }
 
@@ -56,10 +59,12 @@ Eigen::VectorXd effectorAuthority(const VehicleData& v, const MixingOptions& opt
   for (int e : opt.failedEngines)
     if (e < 1 || e > static_cast<int>(v.engines.size()))
       throw MaxqError("mixing logic '" + opt.matrixName + "': failed engine " + std::to_string(e) +
-                      " is out of range: vehicle '" + v.title + "' has engines 1.." + std::to_string(v.engines.size()));
+                      " is out of range: vehicle '" + v.title + "' has engines 1.." +
+                      std::to_string(v.engines.size()));
   auto isDead = [&](int index) {
     if (opt.zeroFailedEngines && v.engines[index].failed()) return true;
-    return std::find(opt.failedEngines.begin(), opt.failedEngines.end(), index + 1) != opt.failedEngines.end();
+    return std::find(opt.failedEngines.begin(), opt.failedEngines.end(), index + 1) !=
+           opt.failedEngines.end();
   };
   const double d2r = M_PI / 180.0;
   const auto gim = v.gimbalingEngines(), thr = v.throttlingEngines();
@@ -76,7 +81,9 @@ Eigen::VectorXd effectorAuthority(const VehicleData& v, const MixingOptions& opt
     double u = 0.0;
     if (e.thrustNominal > 0.0) {
       const double up = e.thrustMax - e.thrustNominal;
-      u = (opt.throttleRange == ThrottleRange::MinOfUpAndDown ? std::min(up, e.thrustNominal) : up) / e.thrustNominal;
+      u = (opt.throttleRange == ThrottleRange::MinOfUpAndDown ? std::min(up, e.thrustNominal)
+                                                              : up) /
+          e.thrustNominal;
     }
     if (isDead(thr[k])) u = 0.0;
     uMax(2 * ng + static_cast<int>(k)) = std::max(0.0, u);
@@ -84,7 +91,8 @@ Eigen::VectorXd effectorAuthority(const VehicleData& v, const MixingOptions& opt
   return uMax;
 }
 
-Eigen::MatrixXd weightedPseudoInverse(const Eigen::MatrixXd& Bc, const Eigen::VectorXd& uMax, Eigen::VectorXd* singular) {
+Eigen::MatrixXd weightedPseudoInverse(const Eigen::MatrixXd& Bc, const Eigen::VectorXd& uMax,
+                                      Eigen::VectorXd* singular) {
   const Eigen::MatrixXd BS = Bc * uMax.asDiagonal();
   const Eigen::VectorXd rowNorm = BS.rowwise().norm();
   const Eigen::MatrixXd Nmat = rowNorm.cwiseInverse().asDiagonal() * BS;
@@ -92,7 +100,8 @@ Eigen::MatrixXd weightedPseudoInverse(const Eigen::MatrixXd& Bc, const Eigen::Ve
   const Eigen::VectorXd sv = svd.singularValues();
   if (singular) *singular = sv;
   // N^+ = V Sigma^-1 U^T;  K = S N^+ diag(1/rowNorm).
-  const Eigen::MatrixXd Npinv = svd.matrixV() * sv.cwiseInverse().asDiagonal() * svd.matrixU().transpose();
+  const Eigen::MatrixXd Npinv =
+      svd.matrixV() * sv.cwiseInverse().asDiagonal() * svd.matrixU().transpose();
   return uMax.asDiagonal() * Npinv * rowNorm.cwiseInverse().asDiagonal();
 }
 
@@ -102,7 +111,8 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
   for (int e : opt.failedEngines)
     if (e < 1 || e > static_cast<int>(v.engines.size()))
       throw MaxqError("mixing logic '" + opt.matrixName + "': failed engine " + std::to_string(e) +
-                      " is out of range: vehicle '" + v.title + "' has engines 1.." + std::to_string(v.engines.size()));
+                      " is out of range: vehicle '" + v.title + "' has engines 1.." +
+                      std::to_string(v.engines.size()));
   const VehicleDescriptor desc = buildVehicleDescriptor(v);  // throws on input errors
   const StateSpace model = descriptorToStateSpace(desc, v.title);
   const int nu = desc.numEffectors;
@@ -153,7 +163,8 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
       std::ostringstream os;
       os << "mixing logic '" << opt.matrixName << "' for vehicle '" << v.title << "': direction "
          << directionName(opt.directions[i]) << " cannot be reached by the effectors (no working "
-         << "engine produces " << (directionRow(opt.directions[i]) < 3 ? "an angular acceleration" : "a force")
+         << "engine produces "
+         << (directionRow(opt.directions[i]) < 3 ? "an angular acceleration" : "a force")
          << " in that direction)";
       throw MaxqError(os.str(), v.whereTitle);
     }
@@ -171,14 +182,16 @@ MixingLogic computeMixingLogic(const VehicleData& v, const MixingOptions& opt) {
     for (int i = 0; i < nd; ++i)
       if (std::abs(uvec(i)) > 0.1) involved.push_back(i);
     if (involved.size() == 1)
-      os << "direction " << directionName(opt.directions[involved[0]]) << " cannot be reached independently";
+      os << "direction " << directionName(opt.directions[involved[0]])
+         << " cannot be reached independently";
     else {
       os << "directions";
       for (int i : involved) os << ' ' << directionName(opt.directions[i]);
       os << " cannot be controlled independently (e.g. direction "
          << directionName(opt.directions[involved[0]]) << ")";
     }
-    os << " by the working effectors: sigma_min/sigma_max = " << smin / smax << " < " << opt.rankTolerance;
+    os << " by the working effectors: sigma_min/sigma_max = " << smin / smax << " < "
+       << opt.rankTolerance;
     throw MaxqError(os.str(), v.whereTitle);
   }
   out.conditionNumber = smax / smin;

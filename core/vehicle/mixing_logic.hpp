@@ -51,7 +51,7 @@ struct MixingOptions {
   bool zeroFailedEngines = true;  // weight 0 for every column of a failed engine
   // Engine numbers (1-based) treated as failed in addition to those with T_nom < 1e-3 T_max.
   std::vector<int> failedEngines;
-  double rankTolerance = 1e-8;    // sigma_min / sigma_max below this is a lost direction
+  double rankTolerance = 1e-8;  // sigma_min / sigma_max below this is a lost direction
   std::string matrixName = "Kmix";
   void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };

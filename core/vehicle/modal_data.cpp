@@ -19,19 +19,21 @@ constexpr int kMaxModes = 5000;
 constexpr int kMaxNodes = 20000;
 constexpr long kMaxShapes = 4000000;
 
-
 // One value as a number; NaN and infinities get their own message.
-bool toNumber(const std::string& tok, double& v, const SourceLocation& at, const std::string& what, Diagnostics& diag) {
+bool toNumber(const std::string& tok, double& v, const SourceLocation& at, const std::string& what,
+              Diagnostics& diag) {
   if (parseNumber(tok, v)) return true;
   const std::string l = lowerCopy(trimCopy(tok));
   if (l.find("nan") != std::string::npos || l.find("inf") != std::string::npos)
-    diag.error(at, what + ": " + quotedName(tok) + " is not a finite number (NaN and infinite values are not allowed)");
+    diag.error(at, what + ": " + quotedName(tok) +
+                       " is not a finite number (NaN and infinite values are not allowed)");
   else
     diag.error(at, what + ": expected a number, found " + quotedName(tok));
   return false;
 }
 
-bool toInteger(const std::string& tok, int& v, const SourceLocation& at, const std::string& what, Diagnostics& diag) {
+bool toInteger(const std::string& tok, int& v, const SourceLocation& at, const std::string& what,
+               Diagnostics& diag) {
   double d = 0;
   if (!toNumber(tok, d, at, what, diag)) return false;
   if (d != std::floor(d) || std::abs(d) > 1e9) {
@@ -62,11 +64,18 @@ struct Builder {
                          std::to_string(out.modes[modeAt[number]].where.line) + ")");
       return;
     }
-    if (!(omega > 0.0)) diag.error(at, "mode " + std::to_string(number) + ": frequency must be > 0, found " + std::to_string(omega)), ok = false;
+    if (!(omega > 0.0))
+      diag.error(at, "mode " + std::to_string(number) + ": frequency must be > 0, found " +
+                         std::to_string(omega)),
+          ok = false;
     if (!(zeta >= 0.0 && zeta < 1.0))
-      diag.error(at, "mode " + std::to_string(number) + ": damping zeta must be in [0, 1), found " + std::to_string(zeta)), ok = false;
+      diag.error(at, "mode " + std::to_string(number) + ": damping zeta must be in [0, 1), found " +
+                         std::to_string(zeta)),
+          ok = false;
     if (!(mass > 0.0))
-      diag.error(at, "mode " + std::to_string(number) + ": generalized mass must be > 0 slug, found " + std::to_string(mass)), ok = false;
+      diag.error(at, "mode " + std::to_string(number) +
+                         ": generalized mass must be > 0 slug, found " + std::to_string(mass)),
+          ok = false;
     if (static_cast<int>(out.modes.size()) >= kMaxModes) {
       diag.error(at, "more than " + std::to_string(kMaxModes) + " modes");
       return;
@@ -88,9 +97,11 @@ struct Builder {
     nodeAt[id] = static_cast<int>(out.nodes.size());
     out.nodes.push_back({id, name, loc, at});
   }
-  void shape(int mode, int node, const Eigen::Vector3d& phi, const Eigen::Vector3d& sigma, const SourceLocation& at) {
+  void shape(int mode, int node, const Eigen::Vector3d& phi, const Eigen::Vector3d& sigma,
+             const SourceLocation& at) {
     if (static_cast<long>(shapes.size()) >= kMaxShapes) {
-      if (static_cast<long>(shapes.size()) == kMaxShapes) diag.error(at, "more than " + std::to_string(kMaxShapes) + " shape records");
+      if (static_cast<long>(shapes.size()) == kMaxShapes)
+        diag.error(at, "more than " + std::to_string(kMaxShapes) + " shape records");
       shapes.push_back({});
       return;
     }
@@ -114,17 +125,20 @@ struct Builder {
       auto mi = modeAt.find(s.mode);
       auto ni = nodeAt.find(s.node);
       if (mi == modeAt.end()) {
-        diag.error(s.where, "shape of mode " + std::to_string(s.mode) + ", which is not defined (no mode line with that number)");
+        diag.error(s.where, "shape of mode " + std::to_string(s.mode) +
+                                ", which is not defined (no mode line with that number)");
         continue;
       }
       if (ni == nodeAt.end()) {
-        diag.error(s.where, "shape at node " + std::to_string(s.node) + ", which is not defined (no node line with that id)");
+        diag.error(s.where, "shape at node " + std::to_string(s.node) +
+                                ", which is not defined (no node line with that id)");
         continue;
       }
       int& l = lineOf[mi->second][ni->second];
       if (l) {
-        diag.error(s.where, "shape of mode " + std::to_string(s.mode) + " at node " + std::to_string(s.node) +
-                                " is given twice (first at line " + std::to_string(l) + ")");
+        diag.error(s.where, "shape of mode " + std::to_string(s.mode) + " at node " +
+                                std::to_string(s.node) + " is given twice (first at line " +
+                                std::to_string(l) + ")");
         continue;
       }
       l = s.where.line;
@@ -136,10 +150,14 @@ struct Builder {
       for (size_t i = 0; i < nm; ++i)
         for (size_t k = 0; k < nn; ++k)
           if (!lineOf[i][k] && missing++ < 5)
-            diag.error(out.modes[i].where, "mode " + std::to_string(out.modes[i].number) + " has no shape at node " +
-                                               std::to_string(out.nodes[k].id) + " (" + out.nodes[k].name + ")");
+            diag.error(out.modes[i].where,
+                       "mode " + std::to_string(out.modes[i].number) + " has no shape at node " +
+                           std::to_string(out.nodes[k].id) + " (" + out.nodes[k].name + ")");
       if (missing > 5)
-        diag.error(fileAt, std::to_string(missing) + " (mode, node) shapes are missing in all (every mode needs a shape at every node)");
+        diag.error(
+            fileAt,
+            std::to_string(missing) +
+                " (mode, node) shapes are missing in all (every mode needs a shape at every node)");
     }
     return diag.errorCount() == before;
   }
@@ -159,7 +177,8 @@ int ModalData::modeIndex(int number) const {
   return -1;
 }
 
-bool parseModalText(const std::string& text, const std::string& fileName, ModalData& out, Diagnostics& diag) {
+bool parseModalText(const std::string& text, const std::string& fileName, ModalData& out,
+                    Diagnostics& diag) {
   const int before = diag.errorCount();
   out = ModalData{};
   out.path = fileName;
@@ -169,13 +188,15 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
   for (const Dataset& d : f.datasets) {
     if (d.keyword == kModalDataKeyword) {
       if (ds) {
-        diag.error(d.where, "a modal-data file holds one MODAL DATA dataset (the first is at line " +
-                                std::to_string(ds->where.line) + ")");
+        diag.error(d.where,
+                   "a modal-data file holds one MODAL DATA dataset (the first is at line " +
+                       std::to_string(ds->where.line) + ")");
         return false;
       }
       ds = &d;
     } else {
-      diag.error(d.where, "unexpected dataset " + quotedName(d.keyword) + " in a modal-data file (expected MODAL DATA ......)");
+      diag.error(d.where, "unexpected dataset " + quotedName(d.keyword) +
+                              " in a modal-data file (expected MODAL DATA ......)");
     }
   }
   if (!ds) {
@@ -188,7 +209,8 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
   double toRad = 2.0 * M_PI;
   if (const InpLine* l = rd.next("the frequency unit (Hz or rad/s)")) {
     std::string u;
-    if (rd.word(*l, 0, {"Hz", "rad/s", "rad/sec"}, u, "the frequency unit")) toRad = equalsIgnoreCase(u, "Hz") ? 2.0 * M_PI : 1.0;
+    if (rd.word(*l, 0, {"Hz", "rad/s", "rad/sec"}, u, "the frequency unit"))
+      toRad = equalsIgnoreCase(u, "Hz") ? 2.0 * M_PI : 1.0;
   }
   int nModes = -1, nNodes = -1;
   SourceLocation whereModes, whereNodes;
@@ -206,8 +228,11 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
     const InpLine* l = rd.next("a Mode, Node or Shape line");
     const SourceLocation at = rd.at(*l);
     if (!l->hasColon) {
-      diag.error(at, "expected 'Mode ... : number frequency damping mass', 'Node ... : id name X Y Z' or "
-                     "'Shape ... : mode node phi_x phi_y phi_z sigma_x sigma_y sigma_z', found " + quotedName(trimCopy(l->text)));
+      diag.error(
+          at,
+          "expected 'Mode ... : number frequency damping mass', 'Node ... : id name X Y Z' or "
+          "'Shape ... : mode node phi_x phi_y phi_z sigma_x sigma_y sigma_z', found " +
+              quotedName(trimCopy(l->text)));
       continue;
     }
     std::istringstream ls(l->label);
@@ -217,7 +242,8 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
     const auto& v = l->values;
     auto need = [&](size_t n, const std::string& what) {
       if (v.size() == n) return true;
-      diag.error(at, "expected " + std::to_string(n) + " values (" + what + ") after ':', found " + std::to_string(v.size()));
+      diag.error(at, "expected " + std::to_string(n) + " values (" + what + ") after ':', found " +
+                         std::to_string(v.size()));
       return false;
     };
     if (kind == "mode") {
@@ -225,8 +251,10 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
       if (!need(4, "mode number, frequency, damping zeta, generalized mass")) continue;
       int num = 0;
       double w = 0, z = 0, m = 0;
-      if (!toInteger(v[0], num, at, "mode number", diag) || !toNumber(v[1], w, at, "mode frequency", diag) ||
-          !toNumber(v[2], z, at, "mode damping", diag) || !toNumber(v[3], m, at, "generalized mass", diag))
+      if (!toInteger(v[0], num, at, "mode number", diag) ||
+          !toNumber(v[1], w, at, "mode frequency", diag) ||
+          !toNumber(v[2], z, at, "mode damping", diag) ||
+          !toNumber(v[3], m, at, "generalized mass", diag))
         continue;
       b.mode(num, w * toRad, z, m, at);
     } else if (kind == "node") {
@@ -239,28 +267,33 @@ bool parseModalText(const std::string& text, const std::string& fileName, ModalD
         continue;
       b.node(id, v[1], {x, y, z}, at);
     } else if (kind == "shape") {
-      if (!need(8, "mode number, node id, phi_x phi_y phi_z (ft), sigma_x sigma_y sigma_z (rad)")) continue;
+      if (!need(8, "mode number, node id, phi_x phi_y phi_z (ft), sigma_x sigma_y sigma_z (rad)"))
+        continue;
       int mode = 0, node = 0;
       double s[6];
-      bool ok = toInteger(v[0], mode, at, "shape mode number", diag) && toInteger(v[1], node, at, "shape node id", diag);
-      for (int k = 0; k < 6 && ok; ++k) ok = toNumber(v[2 + k], s[k], at, "shape value " + std::to_string(k + 1), diag);
+      bool ok = toInteger(v[0], mode, at, "shape mode number", diag) &&
+                toInteger(v[1], node, at, "shape node id", diag);
+      for (int k = 0; k < 6 && ok; ++k)
+        ok = toNumber(v[2 + k], s[k], at, "shape value " + std::to_string(k + 1), diag);
       if (!ok) continue;
       b.shape(mode, node, {s[0], s[1], s[2]}, {s[3], s[4], s[5]}, at);
     } else {
-      diag.error(at, "unknown line " + quotedName(l->label) + " (a modal-data line starts with Mode, Node or Shape)");
+      diag.error(at, "unknown line " + quotedName(l->label) +
+                         " (a modal-data line starts with Mode, Node or Shape)");
     }
   }
   if (nModes >= 0 && modeLines != nModes)
-    diag.error(whereModes, "the number of modes is " + std::to_string(nModes) + ", but the file has " +
-                               std::to_string(modeLines) + " Mode line(s)");
+    diag.error(whereModes, "the number of modes is " + std::to_string(nModes) +
+                               ", but the file has " + std::to_string(modeLines) + " Mode line(s)");
   if (nNodes >= 0 && nodeLines != nNodes)
-    diag.error(whereNodes, "the number of nodes is " + std::to_string(nNodes) + ", but the file has " +
-                               std::to_string(nodeLines) + " Node line(s)");
+    diag.error(whereNodes, "the number of nodes is " + std::to_string(nNodes) +
+                               ", but the file has " + std::to_string(nodeLines) + " Node line(s)");
   if (diag.errorCount() > before) return false;
   return b.finish(ds->where);
 }
 
-bool parseModalCsv(const std::string& text, const std::string& fileName, ModalData& out, Diagnostics& diag) {
+bool parseModalCsv(const std::string& text, const std::string& fileName, ModalData& out,
+                   Diagnostics& diag) {
   const int before = diag.errorCount();
   out = ModalData{};
   out.path = fileName;
@@ -283,16 +316,18 @@ bool parseModalCsv(const std::string& text, const std::string& fileName, ModalDa
     const std::string kind = upperCopy(f[0]);
     auto need = [&](size_t n, const std::string& what) {
       if (f.size() == n + 1) return true;
-      diag.error(at, kind + " record: expected " + std::to_string(n) + " fields (" + what + ") after '" + f[0] +
-                         "', found " + std::to_string(f.size() - 1));
+      diag.error(at, kind + " record: expected " + std::to_string(n) + " fields (" + what +
+                         ") after '" + f[0] + "', found " + std::to_string(f.size() - 1));
       return false;
     };
     if (kind == "MODE") {
       if (!need(4, "number, frequency_hz, damping, generalized_mass")) continue;
       int num = 0;
       double w = 0, z = 0, m = 0;
-      if (!toInteger(f[1], num, at, "mode number", diag) || !toNumber(f[2], w, at, "mode frequency", diag) ||
-          !toNumber(f[3], z, at, "mode damping", diag) || !toNumber(f[4], m, at, "generalized mass", diag))
+      if (!toInteger(f[1], num, at, "mode number", diag) ||
+          !toNumber(f[2], w, at, "mode frequency", diag) ||
+          !toNumber(f[3], z, at, "mode damping", diag) ||
+          !toNumber(f[4], m, at, "generalized mass", diag))
         continue;
       b.mode(num, 2.0 * M_PI * w, z, m, at);
     } else if (kind == "NODE") {
@@ -308,27 +343,33 @@ bool parseModalCsv(const std::string& text, const std::string& fileName, ModalDa
       if (!need(8, "mode, node, phi_x, phi_y, phi_z, sigma_x, sigma_y, sigma_z")) continue;
       int mode = 0, node = 0;
       double s[6];
-      bool ok = toInteger(f[1], mode, at, "shape mode number", diag) && toInteger(f[2], node, at, "shape node id", diag);
-      for (int k = 0; k < 6 && ok; ++k) ok = toNumber(f[3 + k], s[k], at, "shape value " + std::to_string(k + 1), diag);
+      bool ok = toInteger(f[1], mode, at, "shape mode number", diag) &&
+                toInteger(f[2], node, at, "shape node id", diag);
+      for (int k = 0; k < 6 && ok; ++k)
+        ok = toNumber(f[3 + k], s[k], at, "shape value " + std::to_string(k + 1), diag);
       if (!ok) continue;
       b.shape(mode, node, {s[0], s[1], s[2]}, {s[3], s[4], s[5]}, at);
     } else {
-      diag.error(at, "unknown record " + quotedName(f[0]) + " (expected MODE, NODE or SHAPE, or a '#' comment)");
+      diag.error(at, "unknown record " + quotedName(f[0]) +
+                         " (expected MODE, NODE or SHAPE, or a '#' comment)");
     }
   }
   if (diag.errorCount() > before) return false;
   return b.finish({fileName, 1});
 }
 
-bool readModalFile(const std::string& path, const SourceLocation& requestedAt, ModalData& out, Diagnostics& diag) {
+bool readModalFile(const std::string& path, const SourceLocation& requestedAt, ModalData& out,
+                   Diagnostics& diag) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    diag.error(requestedAt, "modal-data file " + quotedName(path) + " does not exist (or is not a file)");
+    diag.error(requestedAt,
+               "modal-data file " + quotedName(path) + " does not exist (or is not a file)");
     return false;
   }
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size > 512u * 1024u * 1024u) {
-    diag.error(requestedAt, "modal-data file " + quotedName(path) + " cannot be read" + (ec ? "" : " (larger than 512 MB)"));
+    diag.error(requestedAt, "modal-data file " + quotedName(path) + " cannot be read" +
+                                (ec ? "" : " (larger than 512 MB)"));
     return false;
   }
   std::ifstream in(path, std::ios::binary);
@@ -340,7 +381,8 @@ bool readModalFile(const std::string& path, const SourceLocation& requestedAt, M
   ss << in.rdbuf();
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".csv" ? parseModalCsv(ss.str(), path, out, diag) : parseModalText(ss.str(), path, out, diag);
+  return ext == ".csv" ? parseModalCsv(ss.str(), path, out, diag)
+                       : parseModalText(ss.str(), path, out, diag);
 }
 
 std::string modalText(const ModalData& d) {
@@ -351,17 +393,18 @@ std::string modalText(const ModalData& d) {
   os << "Number of Modes                                     : " << d.modes.size() << "\n";
   os << "Number of Nodes                                     : " << d.nodes.size() << "\n";
   for (const auto& m : d.modes)
-    os << "Mode  Number, Frequency, Damping, Generalized Mass  : " << m.number << "  " << m.omega << "  " << m.damping
-       << "  " << m.genMass << "\n";
+    os << "Mode  Number, Frequency, Damping, Generalized Mass  : " << m.number << "  " << m.omega
+       << "  " << m.damping << "  " << m.genMass << "\n";
   for (const auto& n : d.nodes)
-    os << "Node  Id, Name, X Y Z (ft)                          : " << n.id << "  " << n.name << "  " << n.location.x()
-       << "  " << n.location.y() << "  " << n.location.z() << "\n";
+    os << "Node  Id, Name, X Y Z (ft)                          : " << n.id << "  " << n.name << "  "
+       << n.location.x() << "  " << n.location.y() << "  " << n.location.z() << "\n";
   for (size_t i = 0; i < d.modes.size(); ++i)
     for (size_t k = 0; k < d.nodes.size(); ++k) {
       const auto& p = d.phi[i][k];
       const auto& s = d.sigma[i][k];
-      os << "Shape Mode, Node, phi xyz, sigma xyz               : " << d.modes[i].number << "  " << d.nodes[k].id << "  "
-         << p.x() << " " << p.y() << " " << p.z() << "  " << s.x() << " " << s.y() << " " << s.z() << "\n";
+      os << "Shape Mode, Node, phi xyz, sigma xyz               : " << d.modes[i].number << "  "
+         << d.nodes[k].id << "  " << p.x() << " " << p.y() << " " << p.z() << "  " << s.x() << " "
+         << s.y() << " " << s.z() << "\n";
     }
   os << "--------------------------------------------------------------------------------\n";
   return os.str();

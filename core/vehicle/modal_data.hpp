@@ -29,10 +29,10 @@ namespace maxq {
 inline constexpr const char* kModalDataKeyword = "MODAL DATA";
 
 struct ModalMode {
-  int number = 0;          // mode number as written in the file (names eta_<number>)
-  double omega = 0.0;      // rad/s
-  double damping = 0.0;    // zeta
-  double genMass = 0.0;    // slug
+  int number = 0;        // mode number as written in the file (names eta_<number>)
+  double omega = 0.0;    // rad/s
+  double damping = 0.0;  // zeta
+  double genMass = 0.0;  // slug
   SourceLocation where;
 };
 
@@ -44,13 +44,13 @@ struct ModalNode {
 };
 
 struct ModalData {
-  std::string path;   // the file it was read from
+  std::string path;  // the file it was read from
   std::string title;
   std::vector<ModalMode> modes;
   std::vector<ModalNode> nodes;
   std::vector<std::vector<Eigen::Vector3d>> phi, sigma;  // [mode index][node index]
 
-  int nodeIndex(int id) const;    // -1 when absent
+  int nodeIndex(int id) const;      // -1 when absent
   int modeIndex(int number) const;  // -1 when absent
 };
 
@@ -58,12 +58,15 @@ struct ModalData {
 // line: a mode or node count that disagrees with the lines, non-positive frequency or generalized
 // mass, negative damping, a duplicate or missing shape, an unknown node or mode in a shape line,
 // non-numeric (NaN, inf) values. Returns false on errors.
-bool parseModalText(const std::string& text, const std::string& fileName, ModalData& out, Diagnostics& diag);
+bool parseModalText(const std::string& text, const std::string& fileName, ModalData& out,
+                    Diagnostics& diag);
 // The CSV layout (records MODE / NODE / SHAPE, frequency in Hz); same checks.
-bool parseModalCsv(const std::string& text, const std::string& fileName, ModalData& out, Diagnostics& diag);
+bool parseModalCsv(const std::string& text, const std::string& fileName, ModalData& out,
+                   Diagnostics& diag);
 // Reads either layout by extension (.csv: CSV, otherwise .Mod). A missing file is an error at
 // `requestedAt` (the line that named it).
-bool readModalFile(const std::string& path, const SourceLocation& requestedAt, ModalData& out, Diagnostics& diag);
+bool readModalFile(const std::string& path, const SourceLocation& requestedAt, ModalData& out,
+                   Diagnostics& diag);
 
 // Writes the .Mod layout (%.10g), for converting CSV data and for tests.
 std::string modalText(const ModalData& data);

@@ -26,9 +26,9 @@ Sp106Mode sp106FirstMode(double hOverR);
 
 // The spring-mass slosh parameters of a tank: R (ft), h (ft), liquid mass (slug), all > 0.
 struct Sp106Slosh {
-  double mass = 0.0;       // m_1, slug
-  double freq1g = 0.0;     // rad/s at 1 g
-  double depth = 0.0;      // ft below the free surface (aft, along -x, for thrust along +x)
+  double mass = 0.0;    // m_1, slug
+  double freq1g = 0.0;  // rad/s at 1 g
+  double depth = 0.0;   // ft below the free surface (aft, along -x, for thrust along +x)
 };
 Sp106Slosh sp106CylinderSlosh(double radius, double liquidDepth, double liquidMass);
 

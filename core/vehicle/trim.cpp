@@ -49,25 +49,31 @@ const char* effectorKindName(EffectorKind k) {
   return "?";
 }
 
-double TrimEffector::displayValue() const { return kind == EffectorKind::Throttle ? value : value * kPerDeg; }
-double TrimEffector::displayLimit() const { return kind == EffectorKind::Throttle ? limit : limit * kPerDeg; }
-
-void TrimOptions::validate() const {
-  MAXQ_CHECK_OPTION(dispersionAlphaDeg >= 0.0 && dispersionAlphaDeg < 90.0, TrimOptions, dispersionAlphaDeg,
-                    "must be >= 0 and < 90 (deg)");
-  MAXQ_CHECK_OPTION(dispersionBetaDeg >= 0.0 && dispersionBetaDeg < 90.0, TrimOptions, dispersionBetaDeg,
-                    "must be >= 0 and < 90 (deg)");
-  MAXQ_CHECK_OPTION(regularization > 0.0 && regularization < 1e-4, TrimOptions, regularization, "must be > 0 and < 1e-4");
-  MAXQ_CHECK_OPTION(feasibilityTolerance > 0.0 && feasibilityTolerance < 1e-2, TrimOptions, feasibilityTolerance,
-                    "must be > 0 and < 1e-2");
-  for (size_t k = 0; k < failedEngines.size(); ++k)
-    if (failedEngines[k] < 1)
-      throwOptionError("TrimOptions", ("failedEngines[" + std::to_string(k) + "]").c_str(), optionValueText(failedEngines[k]),
-                       "engine numbers are >= 1");
+double TrimEffector::displayValue() const {
+  return kind == EffectorKind::Throttle ? value : value * kPerDeg;
+}
+double TrimEffector::displayLimit() const {
+  return kind == EffectorKind::Throttle ? limit : limit * kPerDeg;
 }
 
-Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
-                                    const Eigen::VectorXd& hi, double mu, int* iterations) {
+void TrimOptions::validate() const {
+  MAXQ_CHECK_OPTION(dispersionAlphaDeg >= 0.0 && dispersionAlphaDeg < 90.0, TrimOptions,
+                    dispersionAlphaDeg, "must be >= 0 and < 90 (deg)");
+  MAXQ_CHECK_OPTION(dispersionBetaDeg >= 0.0 && dispersionBetaDeg < 90.0, TrimOptions,
+                    dispersionBetaDeg, "must be >= 0 and < 90 (deg)");
+  MAXQ_CHECK_OPTION(regularization > 0.0 && regularization < 1e-4, TrimOptions, regularization,
+                    "must be > 0 and < 1e-4");
+  MAXQ_CHECK_OPTION(feasibilityTolerance > 0.0 && feasibilityTolerance < 1e-2, TrimOptions,
+                    feasibilityTolerance, "must be > 0 and < 1e-2");
+  for (size_t k = 0; k < failedEngines.size(); ++k)
+    if (failedEngines[k] < 1)
+      throwOptionError("TrimOptions", ("failedEngines[" + std::to_string(k) + "]").c_str(),
+                       optionValueText(failedEngines[k]), "engine numbers are >= 1");
+}
+
+Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double mu,
+                                    int* iterations) {
   const int n = static_cast<int>(A.cols());
   // state: 0 free, +1 at hi, -1 at lo, 2 fixed (lo == hi)
   std::vector<int> state(n, 0);
@@ -121,8 +127,10 @@ Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::Vecto
         moved = true;
         for (int j : F) {
           const double tol = 1e-13 * (hi(j) - lo(j));
-          if (z(j) >= hi(j) - tol) z(j) = hi(j), state[j] = 1;
-          else if (z(j) <= lo(j) + tol) z(j) = lo(j), state[j] = -1;
+          if (z(j) >= hi(j) - tol)
+            z(j) = hi(j), state[j] = 1;
+          else if (z(j) <= lo(j) + tol)
+            z(j) = lo(j), state[j] = -1;
         }
       }
     }
@@ -162,7 +170,8 @@ TrimResult computeTrim(const VehicleData& v, const TrimOptions& opt) {
   for (int e : opt.failedEngines)
     if (e > static_cast<int>(v.engines.size()))
       throw MaxqError("trim of vehicle '" + v.title + "': failed engine " + std::to_string(e) +
-                          " is out of range: the vehicle has engines 1.." + std::to_string(v.engines.size()),
+                          " is out of range: the vehicle has engines 1.." +
+                          std::to_string(v.engines.size()),
                       v.whereEngineCount);
 
   TrimResult res;
@@ -234,8 +243,9 @@ TrimResult computeTrim(const VehicleData& v, const TrimOptions& opt) {
     if (r(k) > 1e-12 * rmax && r(k) > 0.0) {
       active.push_back(k);
     } else {
-      const std::string what = k < 3 ? std::string("no authority in ") + kAxisName[k]
-                                     : std::string("no authority in ") + (rows[k] == 4 ? "Ay" : "Az");
+      const std::string what = k < 3
+                                   ? std::string("no authority in ") + kAxisName[k]
+                                   : std::string("no authority in ") + (rows[k] == 4 ? "Ay" : "Az");
       res.notes.push_back(what + ": no working effector (with a limit > 0) acts on this axis");
       if (k < 3) res.authority[k].hasAuthority = false;
     }
@@ -290,8 +300,8 @@ TrimResult computeTrim(const VehicleData& v, const TrimOptions& opt) {
   }
   if (!res.feasible) {
     std::ostringstream os;
-    os << "trim infeasible: residual moment [" << num(res.residualMoment.x()) << ", " << num(res.residualMoment.y())
-       << ", " << num(res.residualMoment.z()) << "] ft-lb";
+    os << "trim infeasible: residual moment [" << num(res.residualMoment.x()) << ", "
+       << num(res.residualMoment.y()) << ", " << num(res.residualMoment.z()) << "] ft-lb";
     if (!res.binding.empty()) {
       os << " with";
       for (const auto& b : res.binding) os << ' ' << b;
@@ -341,10 +351,12 @@ TrimResult computeTrim(const VehicleData& v, const TrimOptions& opt) {
     const Eigen::Vector3d dFda(0.0, qS * kPerDeg * a.cyAlpha, qS * kPerDeg * a.czAlpha);
     const Eigen::Vector3d dFdb(0.0, qS * kPerDeg * a.cyBeta, qS * kPerDeg * a.czBeta);
     const Eigen::Vector3d dMda =
-        Eigen::Vector3d(qS * a.b * kPerDeg * a.clAlpha, qS * a.c * kPerDeg * a.cmAlpha, qS * a.b * kPerDeg * a.cnAlpha) +
+        Eigen::Vector3d(qS * a.b * kPerDeg * a.clAlpha, qS * a.c * kPerDeg * a.cmAlpha,
+                        qS * a.b * kPerDeg * a.cnAlpha) +
         skew(lmrc) * dFda;
     const Eigen::Vector3d dMdb =
-        Eigen::Vector3d(qS * a.b * kPerDeg * a.clBeta, qS * a.c * kPerDeg * a.cmBeta, qS * a.b * kPerDeg * a.cnBeta) +
+        Eigen::Vector3d(qS * a.b * kPerDeg * a.clBeta, qS * a.c * kPerDeg * a.cmBeta,
+                        qS * a.b * kPerDeg * a.cnBeta) +
         skew(lmrc) * dFdb;
     const Eigen::LDLT<Eigen::Matrix3d> Ild = I.ldlt();
     const double da = opt.dispersionAlphaDeg * kDeg, db = opt.dispersionBetaDeg * kDeg;

@@ -58,7 +58,7 @@ struct TrimOptions {
   std::vector<int> failedEngines;   // 1-based, treated as failed in addition to T_nom < 1e-3 T_max
   double dispersionAlphaDeg = 0.0;  // Delta alpha for the authority ratio, deg (>= 0)
   double dispersionBetaDeg = 0.0;   // Delta beta, deg (>= 0)
-  double regularization = 1e-10;    // Tikhonov weight on |z|^2 in the active-set search (> 0, < 1e-4)
+  double regularization = 1e-10;  // Tikhonov weight on |z|^2 in the active-set search (> 0, < 1e-4)
   double feasibilityTolerance = 1e-9;  // residual (units of full authority) counted as exact
   void validate() const;  // throws MaxqError "Type.field = value: rule" (common/option_check.hpp)
 };
@@ -71,10 +71,10 @@ struct TrimEffector {
   std::string engineName;  // e.g. "LRB-4L"
   int engine = 0;          // 1-based engine number
   EffectorKind kind = EffectorKind::PitchGimbal;
-  double value = 0.0;      // rad (gimbal) or dT/T_nom (throttle)
-  double limit = 0.0;      // u_max, same unit (0 for a failed engine)
-  double fraction = 0.0;   // value / limit (0 when limit = 0)
-  bool binding = false;    // at its limit
+  double value = 0.0;     // rad (gimbal) or dT/T_nom (throttle)
+  double limit = 0.0;     // u_max, same unit (0 for a failed engine)
+  double fraction = 0.0;  // value / limit (0 when limit = 0)
+  bool binding = false;   // at its limit
   // Display units: deg for gimbals, dT/T_nom for throttles.
   double displayValue() const;
   double displayLimit() const;
@@ -91,17 +91,17 @@ struct AxisAuthority {
 
 struct TrimResult {
   std::string vehicleTitle;
-  bool feasible = false;   // residual below tolerance on every trimmed row
+  bool feasible = false;  // residual below tolerance on every trimmed row
   bool forcesTrimmed = false;
-  std::vector<TrimEffector> effectors;  // model order
-  Eigen::Vector3d thrustMoment = Eigen::Vector3d::Zero();  // ft-lb about the CG, untrimmed
-  Eigen::Vector3d aeroMoment = Eigen::Vector3d::Zero();    // ft-lb about the CG at alpha0, beta0
+  std::vector<TrimEffector> effectors;                       // model order
+  Eigen::Vector3d thrustMoment = Eigen::Vector3d::Zero();    // ft-lb about the CG, untrimmed
+  Eigen::Vector3d aeroMoment = Eigen::Vector3d::Zero();      // ft-lb about the CG at alpha0, beta0
   Eigen::Vector3d residualMoment = Eigen::Vector3d::Zero();  // ft-lb, after trim [roll pitch yaw]
   Eigen::Vector2d residualForce = Eigen::Vector2d::Zero();   // lb [Fy Fz] - m [Ay Az] (force trim)
-  std::vector<std::string> binding;     // names of the effectors at their limits
+  std::vector<std::string> binding;        // names of the effectors at their limits
   std::array<AxisAuthority, 3> authority;  // roll, pitch, yaw
-  std::vector<std::string> notes;       // e.g. "no authority in yaw: ..."
-  int iterations = 0;                   // active-set iterations
+  std::vector<std::string> notes;          // e.g. "no authority in yaw: ..."
+  int iterations = 0;                      // active-set iterations
 };
 
 // Throws MaxqError only for invalid options or vehicle input errors (at their lines).
@@ -109,8 +109,8 @@ TrimResult computeTrim(const VehicleData& vehicle, const TrimOptions& options = 
 
 // The bounded least-squares core (exposed for tests): minimize |A z - b|^2 then |z|^2 with
 // lo <= z <= hi (lo_j <= 0 <= hi_j). Returns z; *iterations receives the active-set steps.
-Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lo,
-                                    const Eigen::VectorXd& hi, double regularization = 1e-10,
-                                    int* iterations = nullptr);
+Eigen::VectorXd boundedLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                                    double regularization = 1e-10, int* iterations = nullptr);
 
 }  // namespace maxq

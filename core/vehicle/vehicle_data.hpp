@@ -33,9 +33,10 @@ enum class AttitudeKind {
 struct VehicleOptions {
   AttitudeKind attitude = AttitudeKind::Euler;
   bool angularAccelerationOutputs = false;  // add outputs pdot qdot rdot (rad/s^2)
-  bool tailWagsDog = false;   // TWD: gimbal-acceleration inputs and load-torque outputs
-  bool nozzleMassMoment = false;  // displaced-nozzle-mass moment (docs/model.md#engines) m_e l_n A_x0 (...)
-  SourceLocation where;       // the option line
+  bool tailWagsDog = false;  // TWD: gimbal-acceleration inputs and load-torque outputs
+  bool nozzleMassMoment =
+      false;             // displaced-nozzle-mass moment (docs/model.md#engines) m_e l_n A_x0 (...)
+  SourceLocation where;  // the option line
 };
 
 // Mass properties. Ixy, Ixz, Iyz are the products of inertia integral(x y dm) etc.; the tensor is
@@ -45,7 +46,7 @@ struct MassProperties {
   double mass = 0.0;     // slug, total vehicle mass
   double gravity = kG0;  // ft/s^2, local gravity acceleration g
   double Ixx = 0.0, Iyy = 0.0, Izz = 0.0, Ixy = 0.0, Ixz = 0.0, Iyz = 0.0;  // slug-ft^2
-  Eigen::Vector3d cg = Eigen::Vector3d::Zero();  // ft, CG w.r.t. the VRP
+  Eigen::Vector3d cg = Eigen::Vector3d::Zero();                             // ft, CG w.r.t. the VRP
   SourceLocation whereMass, whereInertia, whereCg;
   Eigen::Matrix3d inertiaTensor() const;
 };
@@ -53,13 +54,13 @@ struct MassProperties {
 // The trim (nominal) flight condition.
 struct FlightCondition {
   double mach = 0.0;
-  double velocity = 0.0;         // V0, ft/s
-  double dynamicPressure = 0.0;  // qbar, lb/ft^2
-  double altitude = 0.0;         // ft (informative)
-  double Ax = 0.0, Ay = 0.0, Az = 0.0;  // sensed (specific-force) accelerations, ft/s^2; Ax = A_x0
-  double alphaDeg = 0.0, betaDeg = 0.0;                   // alpha0, beta0, deg
-  double phiDeg = 0.0, thetaDeg = 0.0, psiDeg = 0.0;      // Euler angles phi0 theta0 psi0, deg
-  double pDeg = 0.0, qDeg = 0.0, rDeg = 0.0;              // nominal body rates, deg/s
+  double velocity = 0.0;                 // V0, ft/s
+  double dynamicPressure = 0.0;          // qbar, lb/ft^2
+  double altitude = 0.0;                 // ft (informative)
+  double Ax = 0.0, Ay = 0.0, Az = 0.0;   // sensed (specific-force) accelerations, ft/s^2; Ax = A_x0
+  double alphaDeg = 0.0, betaDeg = 0.0;  // alpha0, beta0, deg
+  double phiDeg = 0.0, thetaDeg = 0.0, psiDeg = 0.0;  // Euler angles phi0 theta0 psi0, deg
+  double pDeg = 0.0, qDeg = 0.0, rDeg = 0.0;          // nominal body rates, deg/s
   // Gust direction n_g = [sin E, cos E sin A, cos E cos A] in body axes: A (azimuth) measured in
   // the body y-z plane from +z toward +y, E (elevation) out of that plane toward +x.
   double gustAzimuthDeg = 0.0, gustElevationDeg = 0.0;
@@ -71,9 +72,9 @@ struct FlightCondition {
 // per rad of the normalized rate (p b/2V, q c/2V, r b/2V, alphadot c/2V, betadot b/2V).
 // Cz is along +z (down), so a normal force that grows with alpha has Cz_alpha < 0.
 struct AeroData {
-  double S = 0.0;  // reference area, ft^2
-  double c = 0.0;  // reference chord (pitch), ft
-  double b = 0.0;  // reference span (roll, yaw), ft
+  double S = 0.0;                                 // reference area, ft^2
+  double c = 0.0;                                 // reference chord (pitch), ft
+  double b = 0.0;                                 // reference span (roll, yaw), ft
   Eigen::Vector3d mrc = Eigen::Vector3d::Zero();  // moment reference centre w.r.t. the VRP, ft
   double cyBeta = 0, cyAlpha = 0, cyP = 0, cyR = 0, cyBetaDot = 0;
   double czAlpha = 0, czBeta = 0, czQ = 0, czAlphaDot = 0;
@@ -89,15 +90,15 @@ struct AeroData {
 // (yaw): for d = x, +dp pushes the tail up (force -z), +dy pushes it right (force +y).
 struct Engine {
   std::string name;
-  bool gimbaling = true;    // has pitch and yaw deflection inputs
-  bool throttling = false;  // has a throttle input (dT / T_nom)
-  double thrustNominal = 0.0;  // T_nom, lb
-  double thrustMax = 0.0;      // T_max, lb (= T_nom for a fixed-thrust engine)
-  double elevationDeg = 0.0, azimuthDeg = 0.0;             // mounting angles, deg
-  Eigen::Vector3d gimbal = Eigen::Vector3d::Zero();        // gimbal point w.r.t. the VRP, ft
-  double nozzleMass = 0.0;      // m_e, slug (moving part)
-  double nozzleInertia = 0.0;   // I_e, slug-ft^2, about the gimbal axis
-  double cgToGimbal = 0.0;      // l_n, ft, nozzle CG aft of the gimbal along -d
+  bool gimbaling = true;                        // has pitch and yaw deflection inputs
+  bool throttling = false;                      // has a throttle input (dT / T_nom)
+  double thrustNominal = 0.0;                   // T_nom, lb
+  double thrustMax = 0.0;                       // T_max, lb (= T_nom for a fixed-thrust engine)
+  double elevationDeg = 0.0, azimuthDeg = 0.0;  // mounting angles, deg
+  Eigen::Vector3d gimbal = Eigen::Vector3d::Zero();  // gimbal point w.r.t. the VRP, ft
+  double nozzleMass = 0.0;                           // m_e, slug (moving part)
+  double nozzleInertia = 0.0;                        // I_e, slug-ft^2, about the gimbal axis
+  double cgToGimbal = 0.0;                    // l_n, ft, nozzle CG aft of the gimbal along -d
   double maxPitchDeg = 0.0, maxYawDeg = 0.0;  // deflection limits from trim, deg
   SourceLocation whereName, whereThrust, whereMounting, whereGimbal, whereNozzle, whereLimits;
 
@@ -108,8 +109,8 @@ struct Engine {
 // One spring-mass slosh model. Frequencies are given at 1 g and scaled by sqrt(A_x0 / kG0).
 struct SloshTank {
   std::string name;
-  double mass = 0.0;                 // m_s, slug
-  double freqY1g = 0.0, freqZ1g = 0.0;  // rad/s at 1 g, lateral (y) and normal (z) direction
+  double mass = 0.0;                      // m_s, slug
+  double freqY1g = 0.0, freqZ1g = 0.0;    // rad/s at 1 g, lateral (y) and normal (z) direction
   double dampingY = 0.0, dampingZ = 0.0;  // zeta (fraction of critical)
   Eigen::Vector3d location = Eigen::Vector3d::Zero();  // neutral slosh-mass position, ft, VRP
   SourceLocation whereName, whereData, whereLocation;

@@ -28,7 +28,9 @@ struct Layout {
   int xd(int i) const { return n + i; }
   int u(int k) const { return 2 * n + k; }
   int tank(int j, int k) const { return kRigidStates + 4 * j + k; }  // k: 0 y, 1 ydot, 2 z, 3 zdot
-  int mode(int i, int k) const { return kRigidStates + 4 * numTanks + 2 * i + k; }  // k: 0 eta, 1 etadot
+  int mode(int i, int k) const {
+    return kRigidStates + 4 * numTanks + 2 * i + k;
+  }  // k: 0 eta, 1 etadot
 };
 
 Layout makeLayout(const VehicleData& v) {
@@ -91,7 +93,8 @@ EngineFrame engineFrame(const Engine& e) {
 // `perForce` / `perGimbalMoment` (when given) receive each engine's force and its moment about
 // its own gimbal point (the nozzle reactions), the loads the modal equations project.
 void engineForms(const VehicleData& v, const Layout& L, Forms& F, Forms& M,
-                 std::vector<Forms>* perForce = nullptr, std::vector<Forms>* perGimbalMoment = nullptr) {
+                 std::vector<Forms>* perForce = nullptr,
+                 std::vector<Forms>* perGimbalMoment = nullptr) {
   F = Forms::Zero(3, L.N);
   M = Forms::Zero(3, L.N);
   if (perForce) perForce->assign(v.engines.size(), Forms::Zero(3, L.N));
@@ -165,7 +168,8 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
         if (d.severity == Severity::Error) {
           if (!first) first = &d;
         }
-      os << "vehicle '" << v.title << "' has " << diag.errorCount() << " input error(s): " << first->message;
+      os << "vehicle '" << v.title << "' has " << diag.errorCount()
+         << " input error(s): " << first->message;
       if (diag.errorCount() > 1) {
         os << " (also:";
         for (const auto& d : diag.all())
@@ -187,7 +191,8 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   const double alpha0 = v.flight.alphaDeg * kDeg, beta0 = v.flight.betaDeg * kDeg;
   const double phi0 = v.flight.phiDeg * kDeg, theta0 = v.flight.thetaDeg * kDeg;
   const Eigen::Vector3d w0(v.flight.pDeg * kDeg, v.flight.qDeg * kDeg, v.flight.rDeg * kDeg);
-  const double sf = std::sin(phi0), cf = std::cos(phi0), st = std::sin(theta0), ct = std::cos(theta0);
+  const double sf = std::sin(phi0), cf = std::cos(phi0), st = std::sin(theta0),
+               ct = std::cos(theta0);
 
   auto unit = [&](int col) {
     Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(N);
@@ -214,16 +219,19 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   const AeroData& a = v.aero;
   const double qS = qbar * a.S, hb = a.b / (2.0 * V), hc = a.c / (2.0 * V);
   Forms Faero = Forms::Zero(3, N), Mmrc = Forms::Zero(3, N);
-  Faero.row(1) = qS * (kPerDeg * a.cyBeta * betaA + kPerDeg * a.cyAlpha * alphaA + a.cyP * hb * X(P) +
-                       a.cyR * hb * X(R) + a.cyBetaDot * hb * XD(BETA));
-  Faero.row(2) = qS * (kPerDeg * a.czAlpha * alphaA + kPerDeg * a.czBeta * betaA + a.czQ * hc * X(Q) +
-                       a.czAlphaDot * hc * XD(ALPHA));
-  Mmrc.row(0) = qS * a.b * (kPerDeg * a.clBeta * betaA + kPerDeg * a.clAlpha * alphaA + a.clP * hb * X(P) +
-                            a.clR * hb * X(R) + a.clBetaDot * hb * XD(BETA));
-  Mmrc.row(1) = qS * a.c * (kPerDeg * a.cmAlpha * alphaA + kPerDeg * a.cmBeta * betaA + a.cmQ * hc * X(Q) +
-                            a.cmAlphaDot * hc * XD(ALPHA));
-  Mmrc.row(2) = qS * a.b * (kPerDeg * a.cnBeta * betaA + kPerDeg * a.cnAlpha * alphaA + a.cnP * hb * X(P) +
-                            a.cnR * hb * X(R) + a.cnBetaDot * hb * XD(BETA));
+  Faero.row(1) = qS * (kPerDeg * a.cyBeta * betaA + kPerDeg * a.cyAlpha * alphaA +
+                       a.cyP * hb * X(P) + a.cyR * hb * X(R) + a.cyBetaDot * hb * XD(BETA));
+  Faero.row(2) = qS * (kPerDeg * a.czAlpha * alphaA + kPerDeg * a.czBeta * betaA +
+                       a.czQ * hc * X(Q) + a.czAlphaDot * hc * XD(ALPHA));
+  Mmrc.row(0) = qS * a.b *
+                (kPerDeg * a.clBeta * betaA + kPerDeg * a.clAlpha * alphaA + a.clP * hb * X(P) +
+                 a.clR * hb * X(R) + a.clBetaDot * hb * XD(BETA));
+  Mmrc.row(1) = qS * a.c *
+                (kPerDeg * a.cmAlpha * alphaA + kPerDeg * a.cmBeta * betaA + a.cmQ * hc * X(Q) +
+                 a.cmAlphaDot * hc * XD(ALPHA));
+  Mmrc.row(2) = qS * a.b *
+                (kPerDeg * a.cnBeta * betaA + kPerDeg * a.cnAlpha * alphaA + a.cnP * hb * X(P) +
+                 a.cnR * hb * X(R) + a.cnBetaDot * hb * XD(BETA));
   const Forms Maero = Mmrc + skew(a.mrc - v.mass.cg) * Faero;
 
   // ---- engines (docs/model.md#engines) ----
@@ -238,7 +246,9 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     Forms f = Forms::Zero(3, N);
     for (int i = 0; i < L.numModes; ++i) {
       const Eigen::Vector3d s = shapeOf(modes[i]);
-      const int col = kind == 0 ? L.x(L.mode(i, 0)) : kind == 1 ? L.x(L.mode(i, 1)) : L.xd(L.mode(i, 1));
+      const int col = kind == 0   ? L.x(L.mode(i, 0))
+                      : kind == 1 ? L.x(L.mode(i, 1))
+                                  : L.xd(L.mode(i, 1));
       f.col(col) += s;
     }
     return f;
@@ -280,7 +290,8 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     sdd(1, L.xd(L.tank(j, 1))) = 1.0;
     sdd(2, L.xd(L.tank(j, 3))) = 1.0;
     sloshForce += t.mass * sdd;
-    sloshMoment += t.mass * (skew(t.location - v.mass.cg) * sdd + skew(Eigen::Vector3d(-Ax0, 0, 0)) * s);
+    sloshMoment +=
+        t.mass * (skew(t.location - v.mass.cg) * sdd + skew(Eigen::Vector3d(-Ax0, 0, 0)) * s);
     // s x (A xhat) = -(A xhat) x s = skew(-A xhat) s
   }
 
@@ -321,7 +332,8 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     const SloshTank& t = v.tanks[j];
     Forms drive = aO - dg - skew(t.location - v.mass.cg) * omegaDot;  // wdot x l = -l x wdot
     if (L.numModes > 0) drive += modalSum([j](const FlexMode& fm) { return fm.phiTank[j]; }, 2);
-    const double wy = scaledSloshFrequency(t.freqY1g, Ax0), wz = scaledSloshFrequency(t.freqZ1g, Ax0);
+    const double wy = scaledSloshFrequency(t.freqY1g, Ax0),
+                 wz = scaledSloshFrequency(t.freqZ1g, Ax0);
     const int y = L.tank(j, 0), yd = L.tank(j, 1), z = L.tank(j, 2), zd = L.tank(j, 3);
     setRow(y, XD(y) - X(yd));
     setRow(yd, XD(yd) + 2.0 * t.dampingY * wy * X(yd) + wy * wy * X(y) + drive.row(1));
@@ -335,24 +347,30 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     const FlexMode& fm = modes[i];
     Eigen::RowVectorXd Qi = Eigen::RowVectorXd::Zero(N);
     for (size_t k = 0; k < v.engines.size(); ++k)
-      Qi += fm.phiGimbal[k].transpose() * engForce[k] + fm.sigmaGimbal[k].transpose() * engGimbalMoment[k];
+      Qi += fm.phiGimbal[k].transpose() * engForce[k] +
+            fm.sigmaGimbal[k].transpose() * engGimbalMoment[k];
     for (int j = 0; j < L.numTanks; ++j) {
       Qi(L.xd(L.tank(j, 1))) -= v.tanks[j].mass * fm.phiTank[j].y();
       Qi(L.xd(L.tank(j, 3))) -= v.tanks[j].mass * fm.phiTank[j].z();
     }
     const int e = L.mode(i, 0), ed = L.mode(i, 1);
     setRow(e, XD(e) - X(ed));
-    setRow(ed, fm.genMass * (XD(ed) + 2.0 * fm.damping * fm.omega * X(ed) + fm.omega * fm.omega * X(e)) - Qi);
+    setRow(ed, fm.genMass *
+                       (XD(ed) + 2.0 * fm.damping * fm.omega * X(ed) + fm.omega * fm.omega * X(e)) -
+                   Qi);
   }
 
   // ---- outputs ----
-  const Forms AO = (Faero + Feng - sloshForce) / m;  // specific force at the CG, from forces (docs/model.md#outputs-and-load-torque)
+  const Forms AO =
+      (Faero + Feng - sloshForce) /
+      m;  // specific force at the CG, from forces (docs/model.md#outputs-and-load-torque)
   D.Sx = AO.leftCols(n);
   D.Sxd = AO.middleCols(n, n);
   D.Su = AO.rightCols(L.m);
 
   std::vector<Eigen::RowVectorXd> rows;
-  auto out = [&](const Eigen::RowVectorXd& form, std::string name, std::string unitText, std::string text) {
+  auto out = [&](const Eigen::RowVectorXd& form, std::string name, std::string unitText,
+                 std::string text) {
     rows.push_back(form);
     D.outputs.push_back({std::move(name), std::move(unitText)});
     D.outputText.push_back(std::move(text));
@@ -370,15 +388,19 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   out(X(P) + gyroFlex.row(0), "p", "rad/s", "Roll rate gyro p");
   out(X(Q) + gyroFlex.row(1), "q", "rad/s", "Pitch rate gyro q");
   out(X(R) + gyroFlex.row(2), "r", "rad/s", "Yaw rate gyro r");
-  out(X(PHI) + attFlex.row(0), "phi", "rad", euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
-  out(X(THETA) + attFlex.row(1), "theta", "rad", euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
-  out(X(PSI) + attFlex.row(2), "psi", "rad", euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
+  out(X(PHI) + attFlex.row(0), "phi", "rad",
+      euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
+  out(X(THETA) + attFlex.row(1), "theta", "rad",
+      euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
+  out(X(PSI) + attFlex.row(2), "psi", "rad",
+      euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
   out(alphaA, "alpha", "rad", "Angle of attack, incl. gust (alpha + alpha_gust)");
   out(betaA, "beta", "rad", "Sideslip angle, incl. gust (beta + beta_gust)");
   Forms Aa = AO - skew(v.sensors.accelerometer - v.mass.cg) * omegaDot;
   if (L.numModes > 0) {  // local modal acceleration, and the sensor axes tilted by the local slope
     const Forms tilt = modalSum([](const FlexMode& fm) { return fm.sigmaAccel; }, 0);
-    Aa += modalSum([](const FlexMode& fm) { return fm.phiAccel; }, 2) + skew(Eigen::Vector3d(Ax0, 0.0, 0.0)) * tilt;
+    Aa += modalSum([](const FlexMode& fm) { return fm.phiAccel; }, 2) +
+          skew(Eigen::Vector3d(Ax0, 0.0, 0.0)) * tilt;
     // -(sigma eta) x (A_x0 xhat) = (A_x0 xhat) x (sigma eta)
   }
   out(Aa.row(2), "Nz", "ft/s^2", "Normal accelerometer Nz (specific force along +z, down)");
@@ -405,10 +427,12 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
         const Eigen::Vector3d ekd = ek.cross(f.d);
         const int col = axis == 0 ? L.dp[i] : L.dy[i];
         Eigen::RowVectorXd tl = -e.nozzleInertia * (ek.transpose() * wdotG) -
-                                e.nozzleMass * e.cgToGimbal * (-(ekd.transpose() * AGv) + Ax0 * f.d.x() * unit(L.u(col)));
+                                e.nozzleMass * e.cgToGimbal *
+                                    (-(ekd.transpose() * AGv) + Ax0 * f.d.x() * unit(L.u(col)));
         const std::string num = std::to_string(i + 1);
         out(tl, (axis == 0 ? "TLp_" : "TLy_") + num, "ft-lb",
-            std::string(axis == 0 ? "Pitch" : "Yaw") + " gimbal load torque on the nozzle, " + engineLabel(v, static_cast<int>(i)));
+            std::string(axis == 0 ? "Pitch" : "Yaw") + " gimbal load torque on the nozzle, " +
+                engineLabel(v, static_cast<int>(i)));
       }
   }
   const int p = static_cast<int>(rows.size());
@@ -436,7 +460,8 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   addState("beta", "rad", "Sideslip angle beta (inertial, without gust)");
   for (int j = 0; j < L.numTanks; ++j) {
     const std::string s = "slosh" + std::to_string(j + 1);
-    const std::string who = "tank " + std::to_string(j + 1) + (v.tanks[j].name.empty() ? "" : " (" + v.tanks[j].name + ")");
+    const std::string who = "tank " + std::to_string(j + 1) +
+                            (v.tanks[j].name.empty() ? "" : " (" + v.tanks[j].name + ")");
     addState(s + "_y", "ft", "Slosh mass lateral displacement y, " + who);
     addState(s + "_ydot", "ft/s", "Slosh mass lateral velocity ydot, " + who);
     addState(s + "_z", "ft", "Slosh mass normal displacement z, " + who);

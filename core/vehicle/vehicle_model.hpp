@@ -40,7 +40,7 @@
 namespace maxq {
 
 struct VehicleDescriptor {
-  Eigen::MatrixXd E, F, G;     // n x n, n x n, n x m
+  Eigen::MatrixXd E, F, G;      // n x n, n x n, n x m
   Eigen::MatrixXd Hx, Hxd, Hu;  // p x n, p x n, p x m
   // Specific-force perturbation at the CG (body x y z, ft/s^2), from forces:
   //   A_O = (dF_aero + sum dF_eng - sum m_s sddot_s) / m = Sx x + Sxd xdot + Su u   (3 rows)

@@ -57,8 +57,9 @@ void TestAnalysisCli::freqWritesChannelResponse() {
   std::string dir;
   makeQdr(dir);
   if (QTest::currentTestFailed()) return;
-  CliRun r = runVerb({"freq", dir + "/sys.Qdr", "--system", "Modal 20", "--input", "3", "--output", "2", "--wmin",
-               "0.01", "--wmax", "100", "--points", "200", "--csv", dir + "/f.csv"});
+  CliRun r =
+      runVerb({"freq", dir + "/sys.Qdr", "--system", "Modal 20", "--input", "3", "--output", "2",
+               "--wmin", "0.01", "--wmax", "100", "--points", "200", "--csv", dir + "/f.csv"});
   MAXQ_VERIFY_EQ(r.code, 0, r.err);
   std::string header;
   auto rows = readCsv(dir + "/f.csv", &header);
@@ -76,7 +77,8 @@ void TestAnalysisCli::freqWritesChannelResponse() {
     MAXQ_VERIFY_EQ(rows[k][4], b.phaseDeg[k]);
   }
   // default grid
-  r = runVerb({"freq", dir + "/sys.Qdr", "--system", "Aero loop", "--input", "1", "--output", "1", "--csv", dir + "/g.csv"});
+  r = runVerb({"freq", dir + "/sys.Qdr", "--system", "Aero loop", "--input", "1", "--output", "1",
+               "--csv", dir + "/g.csv"});
   MAXQ_VERIFY_EQ(r.code, 0, r.err);
   MAXQ_VERIFY_EQ(readCsv(dir + "/g.csv", nullptr).size(), 25000u);
 }
@@ -90,19 +92,30 @@ void TestAnalysisCli::marginsJson() {
   StateSpace aero = tfToSs({2000, 4000}, conv(conv({1, 0, -4}, {1, 28, 400}), {0.01, 1}));
   MarginReport m = margins(aero);
   MAXQ_VERIFY_EQ(m.gainMargins.size(), 2u);
-  auto g17 = [](double v) { std::ostringstream os; os.precision(17); os << v; return os.str(); };
+  auto g17 = [](double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+  };
   const std::string expected =
-      "{\"system\":\"Aero loop\",\"input\":1,\"output\":1,\"gain_margins\":[{\"w\":0,\"db\":" + g17(m.gainMargins[0].db) +
-      "},{\"w\":" + g17(m.gainMargins[1].w) + ",\"db\":" + g17(m.gainMargins[1].db) + "}],\"phase_margins\":[{\"w\":" +
-      g17(m.phaseMargins[0].w) + ",\"deg\":" + g17(m.phaseMargins[0].deg) + "}],\"delay_margins\":[{\"w\":" +
-      g17(m.delayMargins[0].w) + ",\"s\":" + g17(m.delayMargins[0].s) + "}],\"gm_db\":" + g17(m.gm->db) +
-      ",\"gm_w\":0,\"pm_deg\":" + g17(m.pm->deg) + ",\"pm_w\":" + g17(m.pm->w) + ",\"stable\":true}\n";
+      "{\"system\":\"Aero loop\",\"input\":1,\"output\":1,\"gain_margins\":[{\"w\":0,\"db\":" +
+      g17(m.gainMargins[0].db) + "},{\"w\":" + g17(m.gainMargins[1].w) +
+      ",\"db\":" + g17(m.gainMargins[1].db) +
+      "}],\"phase_margins\":[{\"w\":" + g17(m.phaseMargins[0].w) +
+      ",\"deg\":" + g17(m.phaseMargins[0].deg) +
+      "}],\"delay_margins\":[{\"w\":" + g17(m.delayMargins[0].w) +
+      ",\"s\":" + g17(m.delayMargins[0].s) + "}],\"gm_db\":" + g17(m.gm->db) +
+      ",\"gm_w\":0,\"pm_deg\":" + g17(m.pm->deg) + ",\"pm_w\":" + g17(m.pm->w) +
+      ",\"stable\":true}\n";
   MAXQ_VERIFY_EQ(r.out, expected);
   MAXQ_VERIFY_NEAR(m.gainMargins[0].db, -7.9588, 1e-4);
   // a channel with no crossings: empty lists, null picks
   CliRun s = runVerb({"margins", dir + "/sys.Qdr", "--system", "Lag", "--json"});
   MAXQ_VERIFY_EQ(s.code, 0, s.err);
-  MAXQ_VERIFY_NE(s.out.find("\"gain_margins\":[],\"phase_margins\":[],\"delay_margins\":[],\"gm_db\":null"), std::string::npos, s.out);
+  MAXQ_VERIFY_NE(
+      s.out.find("\"gain_margins\":[],\"phase_margins\":[],\"delay_margins\":[],\"gm_db\":null"),
+      std::string::npos, s.out);
   MAXQ_VERIFY_NE(s.out.find("\"pm_deg\":null"), std::string::npos);
   // text form
   CliRun t = runVerb({"margins", dir + "/sys.Qdr", "--system", "Aero loop"});
@@ -114,8 +127,8 @@ void TestAnalysisCli::sigmaCsvAndErrors() {
   std::string dir;
   makeQdr(dir);
   if (QTest::currentTestFailed()) return;
-  CliRun r = runVerb({"sigma", dir + "/sys.Qdr", "--system", "Modal 20", "--inputs", "1,3", "--points", "50", "--csv",
-               dir + "/s.csv"});
+  CliRun r = runVerb({"sigma", dir + "/sys.Qdr", "--system", "Modal 20", "--inputs", "1,3",
+                      "--points", "50", "--csv", dir + "/s.csv"});
   MAXQ_VERIFY_EQ(r.code, 0, r.err);
   std::string header;
   auto rows = readCsv(dir + "/s.csv", &header);
@@ -137,7 +150,8 @@ void TestAnalysisCli::sigmaCsvAndErrors() {
   MAXQ_VERIFY_EQ(e1.code, 1);
   MAXQ_VERIFY_NE(e1.err.find("no system titled 'Nope'"), std::string::npos);
   MAXQ_VERIFY_NE(e1.err.find("Aero loop"), std::string::npos);
-  CliRun e2 = runVerb({"freq", dir + "/sys.Qdr", "--system", "Aero loop", "--input", "2", "--output", "1", "--csv", dir + "/x.csv"});
+  CliRun e2 = runVerb({"freq", dir + "/sys.Qdr", "--system", "Aero loop", "--input", "2",
+                       "--output", "1", "--csv", dir + "/x.csv"});
   MAXQ_VERIFY_EQ(e2.code, 1);
   MAXQ_VERIFY_NE(e2.err.find("--input 2 is out of range"), std::string::npos, e2.err);
   CliRun e3 = runVerb({"margins", dir + "/sys.Qdr", "--system", "Aero loop", "--bogus"});
@@ -145,7 +159,8 @@ void TestAnalysisCli::sigmaCsvAndErrors() {
   CliRun e4 = runVerb({"margins", dir + "/missing.Qdr", "--system", "Aero loop"});
   MAXQ_VERIFY_EQ(e4.code, 1);
   MAXQ_VERIFY_NE(e4.err.find("missing.Qdr"), std::string::npos);
-  CliRun e5 = runVerb({"sigma", dir + "/sys.Qdr", "--system", "Modal 20", "--outputs", "1,x", "--csv", dir + "/x.csv"});
+  CliRun e5 = runVerb({"sigma", dir + "/sys.Qdr", "--system", "Modal 20", "--outputs", "1,x",
+                       "--csv", dir + "/x.csv"});
   MAXQ_VERIFY_EQ(e5.code, 2);
 }
 

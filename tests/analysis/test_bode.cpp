@@ -64,7 +64,8 @@ void TestBode::bodeNegativeGainAndLightlyDampedModesOnCoarseGrids() {
   // every coarse point equals the exact continuous phase: -(atan2 terms) of each factor
   for (size_t i = 0; i < coarse.w.size(); ++i) {
     const double w = coarse.w[i];
-    const double exact = -(std::atan2(0.02 * w, 1 - w * w) + std::atan2(0.04 * w, 4 - w * w)) * 180 / kPi;
+    const double exact =
+        -(std::atan2(0.02 * w, 1 - w * w) + std::atan2(0.04 * w, 4 - w * w)) * 180 / kPi;
     MAXQ_VERIFY_NEAR(coarse.phaseDeg[i], exact, 1e-8, w);
   }
 }
@@ -78,9 +79,12 @@ void TestBode::bodeSigmaAndBodeMatchOctave() {
   writeAsciiMatrix(dir + "/D.txt", g.D);
   std::vector<double> w = logspace(-3, 2.5, 400);
   writeAsciiMatrix(dir + "/w.txt", Eigen::Map<Eigen::VectorXd>(w.data(), w.size()));
-  MAXQ_RUN_OCTAVE(octaveRun, "S = ss(load('A.txt'), load('B.txt'), load('C.txt'), load('D.txt')); w = load('w.txt');\n"
+  MAXQ_RUN_OCTAVE(
+      octaveRun,
+      "S = ss(load('A.txt'), load('B.txt'), load('C.txt'), load('D.txt')); w = load('w.txt');\n"
       "[sv, ww] = sigma(S, w); save('-ascii', '-double', 'sv.txt', 'sv');\n"
-      "[mag, pha, ww] = bode(S(2, 1), w); bo = [mag(:), pha(:)]; save('-ascii', '-double', 'bode.txt', 'bo');\n", dir);
+      "[mag, pha, ww] = bode(S(2, 1), w); bo = [mag(:), pha(:)]; save('-ascii', '-double', 'bode.txt', 'bo');\n",
+      dir);
   Eigen::MatrixXd sv = readAsciiMatrix(dir + "/sv.txt");
   Eigen::MatrixXd bo = readAsciiMatrix(dir + "/bode.txt");
   SigmaData s = sigma(g, w);
@@ -102,7 +106,8 @@ void TestBode::bodeSigmaAndBodeMatchOctave() {
   // turn the phase by up to 170 deg between neighbouring points of the coarse grid)
   std::vector<double> wd = logspace(-3, 2.5, 399 * 50 + 1);
   BodeData bd = bode(g, 1, 0, wd);
-  for (size_t k = 0; k < w.size(); ++k) MAXQ_VERIFY_NEAR(b.phaseDeg[k], bd.phaseDeg[50 * k], 1e-6, k);
+  for (size_t k = 0; k < w.size(); ++k)
+    MAXQ_VERIFY_NEAR(b.phaseDeg[k], bd.phaseDeg[50 * k], 1e-6, k);
   NicholsData n = nichols(b);
   MAXQ_VERIFY_EQ(n.phaseDeg, b.phaseDeg);
   MAXQ_VERIFY_EQ(n.magDb, b.magDb);

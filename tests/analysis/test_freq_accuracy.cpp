@@ -42,7 +42,8 @@ class TestFreqAccuracy : public QObject {
     QTest::addColumn<double>("decadeHi");
     QTest::newRow("s/(s^2+2s+2)^4") << tfToSs({1, 0}, power({1, 2, 2}, 4)) << -6.0 << 3.5;
     QTest::newRow("1/s^3") << tfToSs({1}, {1, 0, 0, 0}) << -4.0 << 3.0;
-    QTest::newRow("1e4(s+1)/(s^2(s+100)^2)") << tfToSs({1e4, 1e4}, conv({1, 0, 0}, power({1, 100}, 2))) << -4.0 << 4.0;
+    QTest::newRow("1e4(s+1)/(s^2(s+100)^2)")
+        << tfToSs({1e4, 1e4}, conv({1, 0, 0}, power({1, 100}, 2))) << -4.0 << 4.0;
   }
 
   void lowMagnitude() {
@@ -61,13 +62,18 @@ class TestFreqAccuracy : public QObject {
       const std::complex<double> g = r.value(k, 0, 0), g0 = r0.value(k, 0, 0);
       const double e = static_cast<double>(std::abs(cld(g.real(), g.imag()) - ref) / a);
       const double e0 = static_cast<double>(std::abs(cld(g0.real(), g0.imag()) - ref) / a);
-      if (e > worst) { worst = e; wWorst = w[k]; }
+      if (e > worst) {
+        worst = e;
+        wWorst = w[k];
+      }
       worstRaw = std::max(worstRaw, e0);
       minDb = std::min(minDb, 20.0 * std::log10(static_cast<double>(a)));
     }
-    qInfo("%s: min %.1f dB; worst relative error %.3g at w = %.4g (raw modal sum %.3g); %zu of %zu points refined",
-          QTest::currentDataTag(), minDb, worst, wWorst, worstRaw, r.refinedPoints, w.size());
-    QVERIFY2(worst <= 1e-9, qPrintable(QString("relative error %1 at w = %2").arg(worst).arg(wWorst)));
+    qInfo(
+        "%s: min %.1f dB; worst relative error %.3g at w = %.4g (raw modal sum %.3g); %zu of %zu points refined",
+        QTest::currentDataTag(), minDb, worst, wWorst, worstRaw, r.refinedPoints, w.size());
+    QVERIFY2(worst <= 1e-9,
+             qPrintable(QString("relative error %1 at w = %2").arg(worst).arg(wWorst)));
   }
 };
 

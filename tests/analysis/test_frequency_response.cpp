@@ -28,7 +28,8 @@ FreqOptions opts(FreqMethod m, int threads = 1) {
 }
 
 // max over frequencies of max|G - Gref| / max|Gref| at that frequency
-double normwiseError(const FrequencyResponse& r, const Eigen::MatrixXd& re, const Eigen::MatrixXd& im) {
+double normwiseError(const FrequencyResponse& r, const Eigen::MatrixXd& re,
+                     const Eigen::MatrixXd& im) {
   double err = 0.0;
   for (size_t k = 0; k < r.size(); ++k) {
     Eigen::MatrixXcd ref(r.noutputs, r.ninputs);
@@ -55,7 +56,8 @@ double normwiseErrorLongDouble(const StateSpace& g, const FrequencyResponse& r) 
     Eigen::MatrixXcd ref(g.noutputs(), g.ninputs());
     for (int o = 0; o < g.noutputs(); ++o)
       for (int c = 0; c < g.ninputs(); ++c)
-        ref(o, c) = cd(static_cast<double>(G(o, c).real()) + g.D(o, c), static_cast<double>(G(o, c).imag()));
+        ref(o, c) = cd(static_cast<double>(G(o, c).real()) + g.D(o, c),
+                       static_cast<double>(G(o, c).imag()));
     err = std::max(err, (r.at(k) - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff());
   }
   return err;
@@ -68,14 +70,26 @@ StateSpace rigidFlexSystem(unsigned seed, int m, int p) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int n = 8;
   Eigen::MatrixXd Ab = Eigen::MatrixXd::Zero(n, n);
-  Ab(0, 1) = 1.0;                                   // 1/s^2
-  Ab(2, 2) = -0.02; Ab(2, 3) = 12.0; Ab(3, 2) = -12.0; Ab(3, 3) = -0.02;  // zeta ~ 0.0017
-  Ab(4, 4) = -3.0; Ab(5, 5) = -40.0; Ab(6, 6) = -0.5; Ab(6, 7) = 2.0; Ab(7, 6) = -2.0; Ab(7, 7) = -0.5;
+  Ab(0, 1) = 1.0;  // 1/s^2
+  Ab(2, 2) = -0.02;
+  Ab(2, 3) = 12.0;
+  Ab(3, 2) = -12.0;
+  Ab(3, 3) = -0.02;  // zeta ~ 0.0017
+  Ab(4, 4) = -3.0;
+  Ab(5, 5) = -40.0;
+  Ab(6, 6) = -0.5;
+  Ab(6, 7) = 2.0;
+  Ab(7, 6) = -2.0;
+  Ab(7, 7) = -0.5;
   Eigen::MatrixXd T(n, n), B(n, m), C(p, n), D(p, m);
-  for (int i = 0; i < n; ++i) for (int j = 0; j < n; ++j) T(i, j) = (i == j) + 0.3 * u(gen);
-  for (int i = 0; i < n; ++i) for (int j = 0; j < m; ++j) B(i, j) = u(gen);
-  for (int i = 0; i < p; ++i) for (int j = 0; j < n; ++j) C(i, j) = u(gen);
-  for (int i = 0; i < p; ++i) for (int j = 0; j < m; ++j) D(i, j) = 0.1 * u(gen);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) T(i, j) = (i == j) + 0.3 * u(gen);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) B(i, j) = u(gen);
+  for (int i = 0; i < p; ++i)
+    for (int j = 0; j < n; ++j) C(i, j) = u(gen);
+  for (int i = 0; i < p; ++i)
+    for (int j = 0; j < m; ++j) D(i, j) = 0.1 * u(gen);
   Eigen::MatrixXd A = T * Ab * T.inverse();
   return makeStateSpace(A, B, C, D, "rigid+flex");
 }
@@ -127,10 +141,7 @@ void TestFrequencyResponse::firstAndSecondOrderAnalytic() {
 void TestFrequencyResponse::integratorsAndPolesOnTheAxis() {
   // double integrator 1/s^2 (defective double pole at 0) and an undamped mode 1/(s^2 + 4)
   Eigen::MatrixXd A(4, 4);
-  A << 0, 1, 0, 0,
-       0, 0, 0, 0,
-       0, 0, 0, 1,
-       0, 0, -4, 0;
+  A << 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, -4, 0;
   Eigen::MatrixXd B(4, 2), C(2, 4);
   B << 0, 0, 1, 0, 0, 0, 0, 1;
   C << 1, 0, 0, 0, 0, 0, 1, 0;
@@ -140,7 +151,8 @@ void TestFrequencyResponse::integratorsAndPolesOnTheAxis() {
     for (double w : {1e-4, 0.3, 1.0, 7.0}) {
       Eigen::MatrixXcd G = ev.atFrequency(w);
       MAXQ_VERIFY_LE(std::abs(G(0, 0) - cd(-1.0 / (w * w), 0.0)), 1e-12 / (w * w), w);
-      MAXQ_VERIFY_LE(std::abs(G(1, 1) - cd(1.0 / (4.0 - w * w), 0.0)), 1e-12 * std::abs(1.0 / (4.0 - w * w)), w);
+      MAXQ_VERIFY_LE(std::abs(G(1, 1) - cd(1.0 / (4.0 - w * w), 0.0)),
+                     1e-12 * std::abs(1.0 / (4.0 - w * w)), w);
       MAXQ_VERIFY_LE(std::abs(G(0, 1)) + std::abs(G(1, 0)), 1e-14 * (1 + 1 / (w * w)));
     }
     // exactly on a pole: no crash, non-finite entries
@@ -182,7 +194,8 @@ void TestFrequencyResponse::staticGainAndValidation() {
     o.validate();
     QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    MAXQ_VERIFY_NE(std::string(e.what()).find("FreqOptions.threads = -2"), std::string::npos, e.what());
+    MAXQ_VERIFY_NE(std::string(e.what()).find("FreqOptions.threads = -2"), std::string::npos,
+                   e.what());
   }
   o = {};
   o.blockCouplingBound = 0.5;
@@ -194,7 +207,8 @@ void TestFrequencyResponse::staticGainAndValidation() {
       o.validate();
       QFAIL("expected MaxqError");
     } catch (const MaxqError& e) {
-      MAXQ_VERIFY_NE(std::string(e.what()).find("FreqOptions.cancellationRatio"), std::string::npos, e.what());
+      MAXQ_VERIFY_NE(std::string(e.what()).find("FreqOptions.cancellationRatio"), std::string::npos,
+                     e.what());
       MAXQ_VERIFY_NE(std::string(e.what()).find("must be in (0, 1]"), std::string::npos, e.what());
     }
   }
@@ -210,8 +224,9 @@ void TestFrequencyResponse::matchesOctaveFreqrespOnSeededSystems() {
   // ill-conditioned (relative error ~ eps ||A|| / w^2 for any method working on A) that Octave
   // itself is off by 2.7e-8 from a long-double solve at 1e-4 rad/s. They are compared with Octave
   // at 1e-9 from 1e-2 rad/s up, and with a long-double dense solve over the whole grid.
-  std::vector<StateSpace> systems = {oracleModalSystem(100, 3, 3, 42), oracleModalSystem(30, 2, 4, 11),
-                                     rigidFlexSystem(5, 3, 2), rigidFlexSystem(9, 1, 1)};
+  std::vector<StateSpace> systems = {oracleModalSystem(100, 3, 3, 42),
+                                     oracleModalSystem(30, 2, 4, 11), rigidFlexSystem(5, 3, 2),
+                                     rigidFlexSystem(9, 1, 1)};
   const double wLowDefective = 1e-2;
   std::vector<double> w = logspace(-4, 2.5, 25000);
   std::vector<double> ws;  // every 50th point plus points next to the flex mode at 12 rad/s
@@ -226,10 +241,12 @@ void TestFrequencyResponse::matchesOctaveFreqrespOnSeededSystems() {
     test::writeAsciiMatrix(dir + "/B" + s + ".txt", systems[i].B);
     test::writeAsciiMatrix(dir + "/C" + s + ".txt", systems[i].C);
     test::writeAsciiMatrix(dir + "/D" + s + ".txt", systems[i].D);
-    script += "sys = ss(load('A" + s + ".txt'), load('B" + s + ".txt'), load('C" + s + ".txt'), load('D" + s +
+    script += "sys = ss(load('A" + s + ".txt'), load('B" + s + ".txt'), load('C" + s +
+              ".txt'), load('D" + s +
               ".txt')); H = freqresp(sys, w); [p, m, N] = size(H);\n"
               "Hr = reshape(real(H), p*m, N).'; Hi = reshape(imag(H), p*m, N).';\n"
-              "save('-ascii', '-double', 'Hr" + s + ".txt', 'Hr'); save('-ascii', '-double', 'Hi" + s + ".txt', 'Hi');\n";
+              "save('-ascii', '-double', 'Hr" +
+              s + ".txt', 'Hr'); save('-ascii', '-double', 'Hi" + s + ".txt', 'Hi');\n";
   }
   MAXQ_RUN_OCTAVE(octaveRun, "w = load('w.txt');\n" + script, dir);
   for (size_t i = 0; i < systems.size(); ++i) {
@@ -243,7 +260,8 @@ void TestFrequencyResponse::matchesOctaveFreqrespOnSeededSystems() {
         o.balance = bal;
         auto r = freqResponse(systems[i], ws, o);
         if (i >= 2) {
-          MAXQ_VERIFY_LE(normwiseErrorLongDouble(systems[i], r), 1e-6, "case " << i << " method " << int(m));
+          MAXQ_VERIFY_LE(normwiseErrorLongDouble(systems[i], r), 1e-6,
+                         "case " << i << " method " << int(m));
           size_t k0 = 0;
           while (ws[k0] < wLowDefective) ++k0;
           r.w.erase(r.w.begin(), r.w.begin() + k0);
@@ -288,13 +306,15 @@ void TestFrequencyResponse::normwiseCancellationForSingularValues() {
   normwise.normwiseCancellation = true;
   hess.method = FreqMethod::Hessenberg;
   const FrequencyResponse re = freqResponse(g, w, entrywise), rn = freqResponse(g, w, normwise);
-  qInfo("points re-solved: entrywise %zu, normwise %zu of %zu", re.refinedPoints, rn.refinedPoints, w.size());
+  qInfo("points re-solved: entrywise %zu, normwise %zu of %zu", re.refinedPoints, rn.refinedPoints,
+        w.size());
   MAXQ_VERIFY_GT(re.refinedPoints, w.size() / 4);
   MAXQ_VERIFY_EQ(rn.refinedPoints, 0u);
   const SigmaData sv = sigma(g, w), sh = sigma(freqResponse(g, w, hess));
   for (size_t k = 0; k < w.size(); ++k)
-    MAXQ_VERIFY_LE(std::abs(sv.sv(0, static_cast<Eigen::Index>(k)) - sh.sv(0, static_cast<Eigen::Index>(k))),
-                   1e-12 * sh.sv(0, static_cast<Eigen::Index>(k)), "w = " << w[k]);
+    MAXQ_VERIFY_LE(
+        std::abs(sv.sv(0, static_cast<Eigen::Index>(k)) - sh.sv(0, static_cast<Eigen::Index>(k))),
+        1e-12 * sh.sv(0, static_cast<Eigen::Index>(k)), "w = " << w[k]);
 }
 
 // poleTable on s^2 + 2 zeta wn s + wn^2 (wn = 3, zeta = 0.2) in companion form, beside a stable
@@ -307,7 +327,8 @@ void TestFrequencyResponse::poleTableFrequencyAndDamping() {
   A(2, 2) = 7;
   A(3, 3) = -0.5;
   A(4, 4) = 0;
-  StateSpace s = makeStateSpace(A, Eigen::MatrixXd::Ones(5, 1), Eigen::MatrixXd::Ones(1, 5), Eigen::MatrixXd::Zero(1, 1), "poles");
+  StateSpace s = makeStateSpace(A, Eigen::MatrixXd::Ones(5, 1), Eigen::MatrixXd::Ones(1, 5),
+                                Eigen::MatrixXd::Zero(1, 1), "poles");
   const std::vector<PoleRow> t = poleTable(FrequencyEvaluator(s).poles());
   QCOMPARE(t.size(), size_t(5));
   QCOMPARE(t[0].wn, 0.0);

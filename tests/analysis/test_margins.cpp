@@ -40,7 +40,9 @@ OctaveResults& octave() {
   writeAsciiMatrix(dir + "/B.txt", r.L3.B);
   writeAsciiMatrix(dir + "/C.txt", r.L3.C);
   writeAsciiMatrix(dir + "/D.txt", r.L3.D);
-  r.loopW = Eigen::VectorXd::LinSpaced(40, -2.0, 2.0).unaryExpr([](double x) { return std::pow(10.0, x); });
+  r.loopW = Eigen::VectorXd::LinSpaced(40, -2.0, 2.0).unaryExpr([](double x) {
+    return std::pow(10.0, x);
+  });
   writeAsciiMatrix(dir + "/w.txt", r.loopW);
   const OctaveRun run = runOctave(
       "[gm, pm, wcg, wcp] = margin(tf(25, [1 10 10 10])); m1 = [gm pm wcg wcp];\n"
@@ -86,7 +88,9 @@ void TestMargins::marginsMathWorksAllmarginExample() {
   MAXQ_VERIFY_NEAR(r.phaseMargins[0].deg, 29.1104, 5e-5);
   MAXQ_VERIFY_NEAR(r.delayMargins[0].s, 0.2847, 5e-5);
   // the refined gain crossing is exact on the polynomial response
-  MAXQ_VERIFY_NEAR(std::abs(polyval(num, {0, r.phaseMargins[0].w}) / polyval(den, {0, r.phaseMargins[0].w})), 1.0, 1e-12);
+  MAXQ_VERIFY_NEAR(
+      std::abs(polyval(num, {0, r.phaseMargins[0].w}) / polyval(den, {0, r.phaseMargins[0].w})),
+      1.0, 1e-12);
   QVERIFY(r.gm && r.pm);
   MAXQ_VERIFY_NEAR(r.gm->db, db(3.6), 1e-9);
   QVERIFY(r.stable);
@@ -186,7 +190,8 @@ void TestMargins::marginsRefinementAgreesWithDenseGridOnHighOrderLoop() {
       wp.push_back(dense[k] + (dense[k + 1] - dense[k]) * ia / (ia - ib));
   }
   MAXQ_VERIFY_EQ(wg.size(), r.phaseMargins.size());
-  for (size_t k = 0; k < wg.size(); ++k) MAXQ_VERIFY_NEAR(r.phaseMargins[k].w / wg[k], 1.0, 1e-7, k);
+  for (size_t k = 0; k < wg.size(); ++k)
+    MAXQ_VERIFY_NEAR(r.phaseMargins[k].w / wg[k], 1.0, 1e-7, k);
   MAXQ_VERIFY_EQ(wp.size(), r.gainMargins.size());
   for (size_t k = 0; k < wp.size(); ++k) {
     MAXQ_VERIFY_NEAR(r.gainMargins[k].w / wp[k], 1.0, 1e-7, k);
@@ -225,7 +230,8 @@ void TestMargins::marginsFromGivenGridValuesAreTheSame() {
     (void)margins(L, ev, given);
     QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    MAXQ_VERIFY_NE(std::string(e.what()).find("MarginOptions.gridValues = 24999 values"), std::string::npos, e.what());
+    MAXQ_VERIFY_NE(std::string(e.what()).find("MarginOptions.gridValues = 24999 values"),
+                   std::string::npos, e.what());
   }
 }
 
@@ -244,7 +250,8 @@ void TestMargins::loopsLoopAtATimeMatchesOctaveFeedback() {
       MAXQ_VERIFY_LE(std::abs(h[k] - ref), 1e-9 * std::abs(ref), "loop " << i << " w " << w[k]);
     }
   }
-  MAXQ_VERIFY_EQ(loopAtATime(o.L3, 0).description, "loop 1 (u1 -> y1) opened; loops 2, 3 closed (negative feedback)");
+  MAXQ_VERIFY_EQ(loopAtATime(o.L3, 0).description,
+                 "loop 1 (u1 -> y1) opened; loops 2, 3 closed (negative feedback)");
 }
 
 void TestMargins::loopsOpenLoopSystemSignAndErrors() {

@@ -61,9 +61,12 @@ void splitJw(const Poly& p, PolyX& R, PolyX& I) {
   for (int k = 0; k <= deg; ++k) {
     const ld c = p[static_cast<size_t>(deg - k)];
     const int q = k / 2;
-    const ld sign = (q % 2 == 0) ? 1.0L : -1.0L;  // j^k = (-1)^(k/2) (k even), j (-1)^((k-1)/2) (odd)
-    if (k % 2 == 0) R[static_cast<size_t>(q)] += sign * c;
-    else I[static_cast<size_t>(q)] += sign * c;
+    const ld sign =
+        (q % 2 == 0) ? 1.0L : -1.0L;  // j^k = (-1)^(k/2) (k even), j (-1)^((k-1)/2) (odd)
+    if (k % 2 == 0)
+      R[static_cast<size_t>(q)] += sign * c;
+    else
+      I[static_cast<size_t>(q)] += sign * c;
   }
 }
 ld evalX(const PolyX& p, ld x) {
@@ -81,19 +84,24 @@ std::vector<ld> positiveRoots(PolyX p) {
   const int deg = static_cast<int>(p.size()) - 1;
   if (deg < 1) return roots;
   Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(deg, deg);
-  for (int j = 0; j < deg; ++j) comp(0, j) = -static_cast<double>(p[static_cast<size_t>(deg - 1 - j)] / p.back());
+  for (int j = 0; j < deg; ++j)
+    comp(0, j) = -static_cast<double>(p[static_cast<size_t>(deg - 1 - j)] / p.back());
   for (int i = 1; i < deg; ++i) comp(i, i - 1) = 1.0;
   const Eigen::VectorXcd ev = comp.eigenvalues();
   PolyX dp(p.size() - 1);
   for (size_t i = 1; i < p.size(); ++i) dp[i - 1] = static_cast<ld>(i) * p[i];
   for (Eigen::Index k = 0; k < ev.size(); ++k) {
-    if (std::abs(ev(k).imag()) > 1e-6 * std::max(1.0, std::abs(ev(k))) || !(ev(k).real() > 0.0)) continue;
+    if (std::abs(ev(k).imag()) > 1e-6 * std::max(1.0, std::abs(ev(k))) || !(ev(k).real() > 0.0))
+      continue;
     ld x = ev(k).real();
     for (int it = 0; it < 50; ++it) {
       const ld f = evalX(p, x), d = evalX(dp, x);
       if (d == 0.0L) break;
       const ld nx = x - f / d;
-      if (std::abs(nx - x) <= 1e-19L * std::abs(x)) { x = nx; break; }
+      if (std::abs(nx - x) <= 1e-19L * std::abs(x)) {
+        x = nx;
+        break;
+      }
       x = nx;
     }
     bool dup = false;
@@ -122,12 +130,16 @@ Expected derivedMargins(const Poly& num, const Poly& den) {
   auto L = [&](ld w) { return polyAtJw(num, w) / polyAtJw(den, w); };
   // w = 0: L(0) = n0/d0 when d0 != 0, real negative => DC phase crossing
   const ld n0 = num.back(), d0 = den.back();
-  if (d0 != 0.0L && n0 / d0 < 0.0L) e.gm.push_back({0.0, static_cast<double>(-20.0L * std::log10(std::abs(n0 / d0)))});
+  if (d0 != 0.0L && n0 / d0 < 0.0L)
+    e.gm.push_back({0.0, static_cast<double>(-20.0L * std::log10(std::abs(n0 / d0)))});
   for (ld x : positiveRoots(phasePoly)) {
     const ld w = std::sqrt(x);
-    if (std::abs(polyAtJw(den, w)) <= 1e-12L * (1.0L + std::abs(polyAtJw(num, w)))) continue;  // a pole on the axis
+    if (std::abs(polyAtJw(den, w)) <= 1e-12L * (1.0L + std::abs(polyAtJw(num, w))))
+      continue;  // a pole on the axis
     const cld l = L(w);
-    if (l.real() < 0.0L) e.gm.push_back({static_cast<double>(w), static_cast<double>(-20.0L * std::log10(std::abs(l)))});
+    if (l.real() < 0.0L)
+      e.gm.push_back(
+          {static_cast<double>(w), static_cast<double>(-20.0L * std::log10(std::abs(l)))});
   }
   for (ld x : positiveRoots(gainPoly)) {
     const ld w = std::sqrt(x);
@@ -145,20 +157,34 @@ double db(double x) { return 20.0 * std::log10(x); }
 QString compare(const MarginReport& r, const Expected& e) {
   QString out;
   if (r.gainMargins.size() != e.gm.size())
-    out += QString("gain margins: %1 reported, %2 expected; ").arg(r.gainMargins.size()).arg(e.gm.size());
+    out += QString("gain margins: %1 reported, %2 expected; ")
+               .arg(r.gainMargins.size())
+               .arg(e.gm.size());
   if (r.phaseMargins.size() != e.pm.size())
-    out += QString("phase margins: %1 reported, %2 expected; ").arg(r.phaseMargins.size()).arg(e.pm.size());
+    out += QString("phase margins: %1 reported, %2 expected; ")
+               .arg(r.phaseMargins.size())
+               .arg(e.pm.size());
   for (size_t k = 0; k < std::min(r.gainMargins.size(), e.gm.size()); ++k) {
     const auto& g = r.gainMargins[k];
-    if (std::abs(g.w - e.gm[k].first) > 1e-6 * std::max(1.0, e.gm[k].first) || std::abs(g.db - e.gm[k].second) > 1e-6)
-      out += QString("GM %1: %2 dB @ %3, expected %4 dB @ %5; ").arg(k).arg(g.db, 0, 'g', 12).arg(g.w, 0, 'g', 12)
-                 .arg(e.gm[k].second, 0, 'g', 12).arg(e.gm[k].first, 0, 'g', 12);
+    if (std::abs(g.w - e.gm[k].first) > 1e-6 * std::max(1.0, e.gm[k].first) ||
+        std::abs(g.db - e.gm[k].second) > 1e-6)
+      out += QString("GM %1: %2 dB @ %3, expected %4 dB @ %5; ")
+                 .arg(k)
+                 .arg(g.db, 0, 'g', 12)
+                 .arg(g.w, 0, 'g', 12)
+                 .arg(e.gm[k].second, 0, 'g', 12)
+                 .arg(e.gm[k].first, 0, 'g', 12);
   }
   for (size_t k = 0; k < std::min(r.phaseMargins.size(), e.pm.size()); ++k) {
     const auto& p = r.phaseMargins[k];
-    if (std::abs(p.w - e.pm[k].first) > 1e-6 * std::max(1.0, e.pm[k].first) || std::abs(p.deg - e.pm[k].second) > 1e-6)
-      out += QString("PM %1: %2 deg @ %3, expected %4 deg @ %5; ").arg(k).arg(p.deg, 0, 'g', 12).arg(p.w, 0, 'g', 12)
-                 .arg(e.pm[k].second, 0, 'g', 12).arg(e.pm[k].first, 0, 'g', 12);
+    if (std::abs(p.w - e.pm[k].first) > 1e-6 * std::max(1.0, e.pm[k].first) ||
+        std::abs(p.deg - e.pm[k].second) > 1e-6)
+      out += QString("PM %1: %2 deg @ %3, expected %4 deg @ %5; ")
+                 .arg(k)
+                 .arg(p.deg, 0, 'g', 12)
+                 .arg(p.w, 0, 'g', 12)
+                 .arg(e.pm[k].second, 0, 'g', 12)
+                 .arg(e.pm[k].first, 0, 'g', 12);
   }
   return out;
 }
@@ -191,28 +217,33 @@ class TestMarginsExact : public QObject {
     QTest::addColumn<bool>("dcInfinite");
     // type 0
     QTest::newRow("type0 25/(s^3+10s^2+10s+10)") << Poly{25} << Poly{1, 10, 10, 10} << false;
-    QTest::newRow("type0 100/(s+1)(s+2)(s+3) unstable cl") << Poly{100} << Poly{1, 6, 11, 6} << false;
+    QTest::newRow("type0 100/(s+1)(s+2)(s+3) unstable cl")
+        << Poly{100} << Poly{1, 6, 11, 6} << false;
     // type 1 (python-control / Octave cases)
     QTest::newRow("type1 1000/(s^3+25s^2+100s)") << Poly{1000} << Poly{1, 25, 100, 0} << true;
     QTest::newRow("type1 200/(s^3+21s^2+20s)") << Poly{200} << Poly{1, 21, 20, 0} << true;
-    QTest::newRow("type1 10/(s^3+2s^2+10s) (Octave notes)") << Poly{10} << Poly{1, 2, 10, 0} << true;
+    QTest::newRow("type1 10/(s^3+2s^2+10s) (Octave notes)")
+        << Poly{10} << Poly{1, 2, 10, 0} << true;
     // type 2: 10(s+1)/(s^2 (s+10)): phase above -180, one gain crossing
     QTest::newRow("type2 10(s+1)/(s^2(s+10))") << Poly{10, 10} << conv({1, 0, 0}, {1, 10}) << true;
-    QTest::newRow("type2 lead 100(s+1)(s+0.5)/(s^2(s+10)(s+20))") << conv({100, 100}, {1, 0.5})
-                                       << conv(conv({1, 0, 0}, {1, 10}), {1, 20}) << true;
+    QTest::newRow("type2 lead 100(s+1)(s+0.5)/(s^2(s+10)(s+20))")
+        << conv({100, 100}, {1, 0.5}) << conv(conv({1, 0, 0}, {1, 10}), {1, 20}) << true;
     // type 3: (s+0.1)^2/(s^3 (s+1))
-    QTest::newRow("type3 (s+0.1)^2/(s^3(s+1))") << conv({1, 0.1}, {1, 0.1}) << conv({1, 0, 0, 0}, {1, 1}) << true;
+    QTest::newRow("type3 (s+0.1)^2/(s^3(s+1))")
+        << conv({1, 0.1}, {1, 0.1}) << conv({1, 0, 0, 0}, {1, 1}) << true;
     // |L(0)| = 1
     QTest::newRow("|L0|=1 1/(s+1)") << Poly{1} << Poly{1, 1} << false;
     QTest::newRow("|L0|=1 1/(s+1)^3") << Poly{1} << conv(conv({1, 1}, {1, 1}), {1, 1}) << false;
     // open-loop unstable
     QTest::newRow("unstable 2/(s-1)") << Poly{2} << Poly{1, -1} << false;
-    QTest::newRow("unstable aero rigid body") << Poly{2000, 4000} << conv(conv({1, 0, -4}, {1, 28, 400}), {0.01, 1})
-                                              << false;
+    QTest::newRow("unstable aero rigid body")
+        << Poly{2000, 4000} << conv(conv({1, 0, -4}, {1, 28, 400}), {0.01, 1}) << false;
     // several crossings, lightly damped: 0.2 / (s (s^2 + 0.02 s + 1)): 3 gain crossings
-    QTest::newRow("lightly damped 0.2/(s(s^2+0.02s+1))") << Poly{0.2} << Poly{1, 0.02, 1, 0} << true;
+    QTest::newRow("lightly damped 0.2/(s(s^2+0.02s+1))")
+        << Poly{0.2} << Poly{1, 0.02, 1, 0} << true;
     // lightly damped, type 0: 2 (s^2+0.1s+4)/((s+1)(s^2+0.04s+1)(s+3))
-    QTest::newRow("lightly damped type0") << Poly{6, 0.6, 24} << conv(conv({1, 1}, {1, 0.04, 1}), {1, 3}) << false;
+    QTest::newRow("lightly damped type0")
+        << Poly{6, 0.6, 24} << conv(conv({1, 1}, {1, 0.04, 1}), {1, 3}) << false;
   }
 
   void exactMargins() {
@@ -231,12 +262,15 @@ class TestMarginsExact : public QObject {
     for (int variant = 0; variant < 2; ++variant) {
       const StateSpace L = variant == 0 ? tfToSs(num, den) : mixed(tfToSs(num, den), 7u);
       const MarginReport r = margins(L);
-      const QString what = variant == 0 ? "companion realization: " : "orthogonally mixed realization: ";
-      QVERIFY2(r.dc.infinite == dcInfinite, qPrintable(what + "dc rule: " + QString::fromStdString(r.dc.rule)));
+      const QString what =
+          variant == 0 ? "companion realization: " : "orthogonally mixed realization: ";
+      QVERIFY2(r.dc.infinite == dcInfinite,
+               qPrintable(what + "dc rule: " + QString::fromStdString(r.dc.rule)));
       const QString diff = compare(r, e);
       QVERIFY2(diff.isEmpty(), qPrintable(what + diff));
       QCOMPARE(r.stable, stable);
-      for (const GainMargin& g : r.gainMargins) QVERIFY2(!(dcInfinite && g.w == 0.0), "a w = 0 entry on a free integrator");
+      for (const GainMargin& g : r.gainMargins)
+        QVERIFY2(!(dcInfinite && g.w == 0.0), "a w = 0 entry on a free integrator");
     }
   }
 
@@ -293,13 +327,15 @@ class TestMarginsExact : public QObject {
     const ZeroFrequencyValue a = zeroFrequencyValue(tfToSs({25}, {1, 10, 10, 10}));
     QVERIFY(!a.infinite);
     MAXQ_VERIFY_NEAR(a.value.real(), 2.5, 1e-14);
-    const ZeroFrequencyValue b = zeroFrequencyValue(tfToSs(conv({1, 0.1}, {1, 0.1}), conv({1, 0, 0, 0}, {1, 1})));
+    const ZeroFrequencyValue b =
+        zeroFrequencyValue(tfToSs(conv({1, 0.1}, {1, 0.1}), conv({1, 0, 0, 0}, {1, 1})));
     QVERIFY2(b.infinite, b.rule.c_str());
     QCOMPARE(b.nullity, 1);
     // An integrator L does not see (uncontrollable) next to a finite loop: L(0) stays finite.
-    StateSpace c = makeStateSpace((Eigen::MatrixXd(2, 2) << -2, 0, 0, 0).finished(),
-                                  (Eigen::MatrixXd(2, 1) << 1, 0).finished(),
-                                  (Eigen::MatrixXd(1, 2) << 3, 1).finished(), Eigen::MatrixXd::Zero(1, 1));
+    StateSpace c =
+        makeStateSpace((Eigen::MatrixXd(2, 2) << -2, 0, 0, 0).finished(),
+                       (Eigen::MatrixXd(2, 1) << 1, 0).finished(),
+                       (Eigen::MatrixXd(1, 2) << 3, 1).finished(), Eigen::MatrixXd::Zero(1, 1));
     const ZeroFrequencyValue z = zeroFrequencyValue(c);
     QVERIFY2(!z.infinite, z.rule.c_str());
     MAXQ_VERIFY_NEAR(z.value.real(), 1.5, 1e-6);
@@ -321,7 +357,8 @@ class TestMarginsExact : public QObject {
     const QString diff = compare(r, e);
     QVERIFY2(diff.isEmpty(), qPrintable(diff));
     bool noted = false;
-    for (const auto& n : r.notes) noted = noted || n.find("imaginary axis at w = 2") != std::string::npos;
+    for (const auto& n : r.notes)
+      noted = noted || n.find("imaginary axis at w = 2") != std::string::npos;
     QVERIFY(noted);
   }
 

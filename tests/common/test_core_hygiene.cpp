@@ -24,13 +24,16 @@ std::vector<fs::path> sourcesUnder(const char* folder) {
   std::vector<fs::path> files;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(MAXQ_SOURCE_DIR) / folder)) {
     const auto ext = e.path().extension();
-    if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".in")) files.push_back(e.path());
+    if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp" || ext == ".in"))
+      files.push_back(e.path());
   }
   return files;
 }
 std::vector<fs::path> coreSources() { return sourcesUnder("core"); }
 
-std::string hint(const std::string& option) { return option == "overwrite" ? "say yes to replace it" : ""; }
+std::string hint(const std::string& option) {
+  return option == "overwrite" ? "say yes to replace it" : "";
+}
 }  // namespace
 
 class TestCoreHygiene : public QObject {
@@ -50,7 +53,8 @@ class TestCoreHygiene : public QObject {
       std::ifstream in(f);
       std::string line;
       for (int n = 1; std::getline(in, line); ++n)
-        if (std::regex_search(line, qtInclude)) found += f.string() + ":" + std::to_string(n) + ": " + line + "\n";
+        if (std::regex_search(line, qtInclude))
+          found += f.string() + ":" + std::to_string(n) + ": " + line + "\n";
     }
     QVERIFY2(found.empty(), found.c_str());
   }
@@ -68,7 +72,8 @@ class TestCoreHygiene : public QObject {
         if (first == std::string::npos || line.compare(first, 2, "//") == 0) continue;
         const std::string code = line.substr(0, line.find("  //"));
         for (std::sregex_iterator it(code.begin(), code.end(), literal), end; it != end; ++it)
-          if (std::regex_search(it->str(), flag)) found += f.string() + ":" + std::to_string(n) + ": " + it->str() + "\n";
+          if (std::regex_search(it->str(), flag))
+            found += f.string() + ":" + std::to_string(n) + ": " + it->str() + "\n";
       }
     }
     QVERIFY2(found.empty(), found.c_str());
@@ -78,7 +83,8 @@ class TestCoreHygiene : public QObject {
   // "Type.field = value: rule"; no core struct returns its message (std::optional / std::string)
   // or words it another way ("Violated constraint", "Type::field").
   void oneValidateConvention() {
-    const std::regex returning("(std::optional<std::string>|std::string)\\s+(\\w+::)?validate\\(\\)\\s*const");
+    const std::regex returning(
+        "(std::optional<std::string>|std::string)\\s+(\\w+::)?validate\\(\\)\\s*const");
     const std::regex otherWording("Violated constraint|\"[A-Z]\\w*(Options|Spec)::\\w+ = ");
     std::string found;
     int validators = 0;
@@ -100,12 +106,16 @@ class TestCoreHygiene : public QObject {
     d.error({"P.Inp", 4}, "system 'S' already exists in P.Qdr", "overwrite");
     d.error({"P.Inp", 5}, "no hint for this one", "somethingElse");
     QCOMPARE(d.all()[0].option, std::string("overwrite"));
-    QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
+    QCOMPARE(d.all()[0].format(),
+             std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
     setOptionHints(&hint);
-    QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr; say yes to replace it"));
+    QCOMPARE(
+        d.all()[0].format(),
+        std::string("P.Inp:4: error: system 'S' already exists in P.Qdr; say yes to replace it"));
     QCOMPARE(d.all()[1].format(), std::string("P.Inp:5: error: no hint for this one"));
     setOptionHints(nullptr);
-    QCOMPARE(d.all()[0].format(), std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
+    QCOMPARE(d.all()[0].format(),
+             std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
   }
 
   // The test program runs itself with --demand-child, which breaks an invariant (main below).
@@ -115,9 +125,10 @@ class TestCoreHygiene : public QObject {
     QVERIFY2(child.waitForFinished(30000), "the child did not finish");
     const QString err = QString::fromUtf8(child.readAllStandardError());
     QCOMPARE(child.exitStatus(), QProcess::CrashExit);  // abort(), not an exit code
-    QVERIFY2(err.contains(QRegularExpression(
-                 "maxq: internal error: tests/common/test_core_hygiene\\.cpp:[0-9]+: MAXQ_DEMAND\\(lanes == 3\\) failed")),
-             qPrintable(err));
+    QVERIFY2(
+        err.contains(QRegularExpression(
+            "maxq: internal error: tests/common/test_core_hygiene\\.cpp:[0-9]+: MAXQ_DEMAND\\(lanes == 3\\) failed")),
+        qPrintable(err));
   }
 };
 

@@ -30,14 +30,20 @@ class TestInputPolicy : public QObject {
     QTest::addColumn<QString>("why");
     QTest::newRow("plain") << "42" << true << 42LL << "";
     QTest::newRow("blanks and sign") << " +7 " << true << 7LL << "";
-    QTest::newRow("2^32+1 does not wrap") << "4294967297" << false << 0LL
-                                          << "'4294967297' is out of range: expected an integer from 1 to 1000";
-    QTest::newRow("beyond long long") << "99999999999999999999" << false << 0LL
-                                      << "'99999999999999999999' is out of range: expected an integer from 1 to 1000";
-    QTest::newRow("1.9 is not 1") << "1.9" << false << 0LL << "'1.9' is not an integer: expected an integer from 1 to 1000";
-    QTest::newRow("below") << "0" << false << 0LL << "'0' is out of range: expected an integer from 1 to 1000";
-    QTest::newRow("empty") << "" << false << 0LL << "nothing is not an integer: expected an integer from 1 to 1000";
-    QTest::newRow("hex") << "0x10" << false << 0LL << "'0x10' is not an integer: expected an integer from 1 to 1000";
+    QTest::newRow("2^32+1 does not wrap")
+        << "4294967297" << false << 0LL
+        << "'4294967297' is out of range: expected an integer from 1 to 1000";
+    QTest::newRow("beyond long long")
+        << "99999999999999999999" << false << 0LL
+        << "'99999999999999999999' is out of range: expected an integer from 1 to 1000";
+    QTest::newRow("1.9 is not 1") << "1.9" << false << 0LL
+                                  << "'1.9' is not an integer: expected an integer from 1 to 1000";
+    QTest::newRow("below") << "0" << false << 0LL
+                           << "'0' is out of range: expected an integer from 1 to 1000";
+    QTest::newRow("empty") << "" << false << 0LL
+                           << "nothing is not an integer: expected an integer from 1 to 1000";
+    QTest::newRow("hex") << "0x10" << false << 0LL
+                         << "'0x10' is not an integer: expected an integer from 1 to 1000";
   }
   void integers() {
     QFETCH(QString, text);
@@ -47,8 +53,10 @@ class TestInputPolicy : public QObject {
     long long v = 0;
     std::string w;
     QCOMPARE(parseInteger(text.toStdString(), 1LL, 1000LL, v, &w), ok);
-    if (ok) QCOMPARE(static_cast<qlonglong>(v), value);
-    else QCOMPARE(QString::fromStdString(w), why);
+    if (ok)
+      QCOMPARE(static_cast<qlonglong>(v), value);
+    else
+      QCOMPARE(QString::fromStdString(w), why);
   }
 
   void reals_data() {
@@ -72,7 +80,10 @@ class TestInputPolicy : public QObject {
     QCOMPARE(parseReal(text.toStdString(), v, &why), ok);
     if (ok) QCOMPARE(v, value);
     if (text == "1e400")
-      QCOMPARE(why, std::string("'1e400' is out of range: numbers must be finite, at most 1.7976931348623157e+308 in magnitude"));
+      QCOMPARE(
+          why,
+          std::string(
+              "'1e400' is out of range: numbers must be finite, at most 1.7976931348623157e+308 in magnitude"));
   }
 
   void wholeNumbers() {
@@ -93,10 +104,13 @@ class TestInputPolicy : public QObject {
     QCOMPARE(splitLines(""), std::vector<std::string>{});
     Diagnostics d;
     std::vector<std::string> lines;
-    QVERIFY(!splitLinesChecked("ok\n" + std::string(50, 'x') + "\nok\n", "f.txt", 10, 20, d, lines));
+    QVERIFY(
+        !splitLinesChecked("ok\n" + std::string(50, 'x') + "\nok\n", "f.txt", 10, 20, d, lines));
     QCOMPARE(lines, (std::vector<std::string>{"ok", "", "ok"}));
-    QCOMPARE(d.all().at(0).format(), std::string("f.txt:2: error: line is 50 characters long; the limit is 20 characters per "
-                                                 "line (docs/limits.md)"));
+    QCOMPARE(
+        d.all().at(0).format(),
+        std::string("f.txt:2: error: line is 50 characters long; the limit is 20 characters per "
+                    "line (docs/limits.md)"));
     d.clear();
     QVERIFY(!splitLinesChecked(std::string(100, '\n'), "f.txt", 10, 20, d, lines));
     QCOMPARE(lines.size(), size_t(10));
@@ -122,7 +136,10 @@ class TestInputPolicy : public QObject {
     QVERIFY(!isValidUtf8("bad \xFF"));
     QVERIFY(!isValidUtf8("\xED\xA0\x80"));  // a UTF-16 surrogate
     QVERIFY(!isValidUtf8("\xC0\xAF"));      // overlong
-    QCOMPARE(toValidUtf8("a\xFF" "b"), std::string("a\xEF\xBF\xBD" "b"));
+    QCOMPARE(toValidUtf8("a\xFF"
+                         "b"),
+             std::string("a\xEF\xBF\xBD"
+                         "b"));
     QCOMPARE(quoteForMessage("ab\x01"), std::string("'ab\\x01'"));
     QCOMPARE(quoteForMessage(std::string(100, 'z'), 5), std::string("'zzzzz...' (100 characters)"));
   }
@@ -138,7 +155,8 @@ class TestInputPolicy : public QObject {
     std::string text;
     Diagnostics d;
     QVERIFY(!readTextFile(over, text, d, {}, "systems file"));
-    MAXQ_VERIFY_NE(d.toString().find("the limit is 1073741824 bytes (1 GiB"), std::string::npos, d.toString());
+    MAXQ_VERIFY_NE(d.toString().find("the limit is 1073741824 bytes (1 GiB"), std::string::npos,
+                   d.toString());
     QVERIFY(text.empty());
     {
       std::ofstream out(big);
@@ -156,7 +174,8 @@ class TestInputPolicy : public QObject {
     QCOMPARE(d.errorCount(), 500000);
     QCOMPARE(static_cast<int>(d.all().size()), limits::kMaxErrorsShown);
     const std::string text = d.toString();
-    QVERIFY(text.find("\nand 499900 more errors (only the first 100 are listed") != std::string::npos);
+    QVERIFY(text.find("\nand 499900 more errors (only the first 100 are listed") !=
+            std::string::npos);
     Diagnostics outer;
     outer.append(d);
     QCOMPARE(outer.errorCount(), 500000);
@@ -166,7 +185,8 @@ class TestInputPolicy : public QObject {
   void scanner() {
     Scanner sc("  Input 12  Name ");
     std::string_view k;
-    QVERIFY(sc.word("input") && sc.blanks() && sc.digits(k) && sc.blanks() && sc.word("NAME") && sc.end());
+    QVERIFY(sc.word("input") && sc.blanks() && sc.digits(k) && sc.blanks() && sc.word("NAME") &&
+            sc.end());
     QCOMPARE(std::string(k), std::string("12"));
     Scanner no("Inputs 1");
     QVERIFY(!no.word("input"));
@@ -200,12 +220,16 @@ class TestInputPolicy : public QObject {
     QVERIFY(!resolveProjectPath(p, "up/x.m", PathUse::Output, {"P.Inp", 10}, d, out));
     QCOMPARE(d.errorCount(), 8);
     const auto& all = d.all();
-    QCOMPARE(all[0].format(), std::string("P.Inp:3: error: the file '../x.m' leaves the project folder through '..'; files named "
-                                          "in datasets must be inside the project folder (the folder of the input file)"));
+    QCOMPARE(
+        all[0].format(),
+        std::string(
+            "P.Inp:3: error: the file '../x.m' leaves the project folder through '..'; files named "
+            "in datasets must be inside the project folder (the folder of the input file)"));
     // The core names the option; the command line words it (tests/project/test_hostile_inputs).
     QCOMPARE(all[0].option, std::string("allowOutsideProject"));
     QVERIFY(all[3].message.find("is the systems file in use") != std::string::npos);
-    QVERIFY(all[4].message.find("must not be input files (.Inp) or systems files (.Qdr)") != std::string::npos);
+    QVERIFY(all[4].message.find("must not be input files (.Inp) or systems files (.Qdr)") !=
+            std::string::npos);
     QVERIFY(all[5].message.find("no such file") != std::string::npos);
     QVERIFY(all[6].message.find("it is a folder") != std::string::npos);
     QVERIFY(all[7].message.find("through a symbolic link") != std::string::npos);
@@ -213,7 +237,8 @@ class TestInputPolicy : public QObject {
     p.allowOutsideProject = true;
     Diagnostics ok;
     QVERIFY(resolveProjectPath(p, "../x.m", PathUse::Output, {"P.Inp", 3}, ok, out));
-    QVERIFY(!resolveProjectPath(p, "../proj/P.Qdr", PathUse::Output, {"P.Inp", 3}, ok, out));  // still protected
+    QVERIFY(!resolveProjectPath(p, "../proj/P.Qdr", PathUse::Output, {"P.Inp", 3}, ok,
+                                out));  // still protected
   }
 };
 

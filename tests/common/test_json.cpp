@@ -18,15 +18,22 @@ void TestJson::jsonWriterCompactNestedDocument() {
   JsonWriter j(false);
   j.beginObject();
   j.key("gain_margins").beginArray();
-  j.beginObject().key("w").value(3.1622776601683795).key("db").value(11.126050015345745).endObject();
+  j.beginObject()
+      .key("w")
+      .value(3.1622776601683795)
+      .key("db")
+      .value(11.126050015345745)
+      .endObject();
   j.endArray();
   j.key("gm_db").null();
   j.key("stable").value(true);
   j.key("title").value("a \"quoted\"\ttab");
   j.key("empty").beginArray().endArray();
   j.endObject();
-  MAXQ_VERIFY_EQ(j.str(), "{\"gain_margins\":[{\"w\":3.1622776601683795,\"db\":11.126050015345745}],\"gm_db\":null,"
-            "\"stable\":true,\"title\":\"a \\\"quoted\\\"\\ttab\",\"empty\":[]}");
+  MAXQ_VERIFY_EQ(
+      j.str(),
+      "{\"gain_margins\":[{\"w\":3.1622776601683795,\"db\":11.126050015345745}],\"gm_db\":null,"
+      "\"stable\":true,\"title\":\"a \\\"quoted\\\"\\ttab\",\"empty\":[]}");
 }
 
 void TestJson::jsonWriterNonFiniteNumbersAreNull() {

@@ -54,7 +54,8 @@ const Project& project() {
     r.nominal = QdrFile::load(r.dir + "/Multi-Eng-RLB.Qdr", d);
     r.engineOut = QdrFile::load(r.dir + "/Eng-Out-RLB.Qdr", d);
     if (d.hasErrors()) r.loadErrors = d.toString();
-    for (auto [file, qdr] : {std::pair{"Multi-Eng-RLB.Inp", &r.nominal}, std::pair{"Eng-Out-RLB.Inp", &r.engineOut}}) {
+    for (auto [file, qdr] :
+         {std::pair{"Multi-Eng-RLB.Inp", &r.nominal}, std::pair{"Eng-Out-RLB.Inp", &r.engineOut}}) {
       InpFile inp = readInpFile(r.dir + "/" + file, d);
       for (const Dataset* ds : inp.ofKeyword(kFrequencyAnalysisKeyword)) {
         LoopAnalysisSpec spec;
@@ -97,13 +98,16 @@ void TestExample::initTestCase() {
 
 void TestExample::batchWritesTheExampleFiles() {
   const Project& p = project();
-  for (const char* f : {"Multi-Eng-RLB.Qdr", "Eng-Out-RLB.Qdr", "vehicle.m", "vehicle_eo.m", "ThVC.mat", "ThVC_eo.mat",
-                        "fcs.m", "comb_actuator.m", "openloop.m", "openloop_eo.m", "closedloop.m", "closedloop_eo.m"})
+  for (const char* f : {"Multi-Eng-RLB.Qdr", "Eng-Out-RLB.Qdr", "vehicle.m", "vehicle_eo.m",
+                        "ThVC.mat", "ThVC_eo.mat", "fcs.m", "comb_actuator.m", "openloop.m",
+                        "openloop_eo.m", "closedloop.m", "closedloop_eo.m"})
     QVERIFY2(fs::exists(fs::path(p.dir) / f), MAXQ_MSG(f));
-  const StateSpace* v = p.nominal.findSystem("Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec");
+  const StateSpace* v =
+      p.nominal.findSystem("Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec");
   MAXQ_VERIFY_NE(v, nullptr);
-  MAXQ_VERIFY_EQ(v->nstates(), 8 + 6 * 4);               // rigid body + 6 tanks x 2 directions
-  MAXQ_VERIFY_EQ(v->ninputs(), 9 + 9 + 6 + 9 + 9 + 1);   // deflections, throttles, TWD accelerations, gust
+  MAXQ_VERIFY_EQ(v->nstates(), 8 + 6 * 4);  // rigid body + 6 tanks x 2 directions
+  MAXQ_VERIFY_EQ(v->ninputs(),
+                 9 + 9 + 6 + 9 + 9 + 1);  // deflections, throttles, TWD accelerations, gust
   const NamedMatrix* k = p.nominal.findMatrix("ThVC");
   MAXQ_VERIFY_NE(k, nullptr);
   MAXQ_VERIFY_EQ(k->value.rows(), 24);
@@ -122,8 +126,10 @@ void TestExample::bothConfigurationsStableWithMarginsKeptAfterEngine9Fails() {
       QVERIFY2(a.margins.stable, MAXQ_MSG());
       QVERIFY2(!a.margins.gainMargins.empty(), MAXQ_MSG());
       QVERIFY2(!a.margins.phaseMargins.empty(), MAXQ_MSG());
-      for (const auto& g : a.margins.gainMargins) MAXQ_VERIFY_GE(std::abs(g.db), 6.0, "GM at w = " << g.w);
-      for (const auto& ph : a.margins.phaseMargins) MAXQ_VERIFY_GE(ph.deg, 30.0, "PM at w = " << ph.w);
+      for (const auto& g : a.margins.gainMargins)
+        MAXQ_VERIFY_GE(std::abs(g.db), 6.0, "GM at w = " << g.w);
+      for (const auto& ph : a.margins.phaseMargins)
+        MAXQ_VERIFY_GE(ph.deg, 30.0, "PM at w = " << ph.w);
       // Aerodynamically unstable in pitch and yaw (and slosh-coupled in roll): the loop has a
       // gain-reduction margin as well as an upper one.
       QVERIFY2(a.margins.lowerGm().has_value(), MAXQ_MSG());
@@ -147,7 +153,8 @@ void TestExample::engineOutMixingLogicIdlesEngine9() {
   MAXQ_VERIFY_NE(k, nullptr);
   const double kmax = k->value.cwiseAbs().maxCoeff();
   // rows: dpc_1..9, dyc_1..9, thrc_4..9: engine 9 is rows 9, 18 and 24 (1-based).
-  for (int row : {8, 17, 23}) MAXQ_VERIFY_LT(k->value.row(row).cwiseAbs().maxCoeff(), 1e-4 * kmax, "row " << row + 1);
+  for (int row : {8, 17, 23})
+    MAXQ_VERIFY_LT(k->value.row(row).cwiseAbs().maxCoeff(), 1e-4 * kmax, "row " << row + 1);
   // The healthy engines work harder: the largest engine-out gains exceed the nominal ones.
   const NamedMatrix* kn = p.nominal.findMatrix("ThVC");
   MAXQ_VERIFY_NE(kn, nullptr);
@@ -162,7 +169,8 @@ void TestExample::engineOutMixingLogicIdlesEngine9() {
 void TestExample::loopResponsesAgreeWithALongDoubleSolve() {
   const Project& p = project();
   for (const auto& r : p.results) {
-    const QdrFile& qdr = r.spec.configuration == p.results.front().spec.configuration ? p.nominal : p.engineOut;
+    const QdrFile& qdr =
+        r.spec.configuration == p.results.front().spec.configuration ? p.nominal : p.engineOut;
     const StateSpace* g = qdr.findSystem(r.spec.openLoopTitle);
     MAXQ_VERIFY_NE(g, nullptr);
     const int M = static_cast<int>(r.spec.loopNames.size());
@@ -181,13 +189,16 @@ void TestExample::loopResponsesAgreeWithALongDoubleSolve() {
       for (size_t k = 0; k < w.size(); ++k) {
         const std::complex<long double> ref = test::longDoubleResponse(li, w[k]);
         const auto err = [&](std::complex<double> v) {
-          return static_cast<double>(std::abs(std::complex<long double>(v.real(), v.imag()) - ref) / std::abs(ref));
+          return static_cast<double>(std::abs(std::complex<long double>(v.real(), v.imag()) - ref) /
+                                     std::abs(ref));
         };
         worstSchur = std::max(worstSchur, err(schur.value(k, 0, 0)));
         worstHess = std::max(worstHess, err(hessenberg.value(k, 0, 0)));
       }
-      qInfo("%s, %s: worst relative error Schur %.3g (%zu of %zu points re-solved), Hessenberg %.3g",
-            r.spec.configuration.c_str(), r.spec.loopNames[i].c_str(), worstSchur, schur.refinedPoints, w.size(), worstHess);
+      qInfo(
+          "%s, %s: worst relative error Schur %.3g (%zu of %zu points re-solved), Hessenberg %.3g",
+          r.spec.configuration.c_str(), r.spec.loopNames[i].c_str(), worstSchur,
+          schur.refinedPoints, w.size(), worstHess);
       MAXQ_VERIFY_LE(worstSchur, 1e-7);
       MAXQ_VERIFY_LE(worstHess, 1e-7);
     }
@@ -214,13 +225,16 @@ void TestExample::bothConfigurationsTogetherGiveTheSameResults() {
       const auto& mb = b.axes[i].margins;
       MAXQ_VERIFY_EQ(mb.gainMargins.size(), ma.gainMargins.size(), i);
       MAXQ_VERIFY_EQ(mb.phaseMargins.size(), ma.phaseMargins.size(), i);
-      for (size_t k = 0; k < ma.gainMargins.size(); ++k) MAXQ_VERIFY_EQ(mb.gainMargins[k].db, ma.gainMargins[k].db, i << "," << k);
-      for (size_t k = 0; k < ma.phaseMargins.size(); ++k) MAXQ_VERIFY_EQ(mb.phaseMargins[k].deg, ma.phaseMargins[k].deg, i << "," << k);
+      for (size_t k = 0; k < ma.gainMargins.size(); ++k)
+        MAXQ_VERIFY_EQ(mb.gainMargins[k].db, ma.gainMargins[k].db, i << "," << k);
+      for (size_t k = 0; k < ma.phaseMargins.size(); ++k)
+        MAXQ_VERIFY_EQ(mb.phaseMargins[k].deg, ma.phaseMargins[k].deg, i << "," << k);
       MAXQ_VERIFY_EQ(b.axes[i].bode.response.size(), a.axes[i].bode.response.size(), i);
       QVERIFY2(b.axes[i].bode.response == a.axes[i].bode.response, MAXQ_MSG("axis " << i));
     }
     MAXQ_VERIFY_EQ(b.sigmas.size(), a.sigmas.size());
-    for (size_t k = 0; k < a.sigmas.size(); ++k) QVERIFY2(b.sigmas[k].sigma.sv == a.sigmas[k].sigma.sv, MAXQ_MSG("sigma set " << k));
+    for (size_t k = 0; k < a.sigmas.size(); ++k)
+      QVERIFY2(b.sigmas[k].sigma.sv == a.sigmas[k].sigma.sv, MAXQ_MSG("sigma set " << k));
   }
 }
 
@@ -326,19 +340,22 @@ void TestExample::engineFailsAtEightSecondsAndTheVehicleStaysStable() {
     MAXQ_VERIFY_LT(c->last("phi"), -1.0 * d2r);
     MAXQ_VERIFY_LT(c->maxAbs("phi", 30, 40), 2.5 * d2r);
     // Throttles stay well inside +-0.45.
-    for (int k = 4; k <= 9; ++k) MAXQ_VERIFY_LT(c->maxAbs("thr_" + std::to_string(k), 0, 40), 0.45, k);
+    for (int k = 4; k <= 9; ++k)
+      MAXQ_VERIFY_LT(c->maxAbs("thr_" + std::to_string(k), 0, 40), 0.45, k);
   }
   // Before the failure both runs are the same simulation.
   MAXQ_VERIFY_NEAR(nom.maxAbs("dp_4", 0, 7.99), eo.maxAbs("dp_4", 0, 7.99), 1e-9);
   // After it, engine 9 idles and the remaining engines work harder (the Flixan example's figure 13.3).
   MAXQ_VERIFY_LT(eo.maxAbs("thr_9", 30, 40), 1e-3 * eo.maxAbs("thr_4", 30, 40) + 1e-9);
-  MAXQ_VERIFY_GT(eo.maxAbs("dp_8", 8, 40), 1.3 * nom.maxAbs("dp_8", 8, 40));  // engine 9's right-side neighbour
+  MAXQ_VERIFY_GT(eo.maxAbs("dp_8", 8, 40),
+                 1.3 * nom.maxAbs("dp_8", 8, 40));  // engine 9's right-side neighbour
   MAXQ_VERIFY_GT(eo.maxAbs("thr_4", 8, 40), 1.3 * nom.maxAbs("thr_4", 8, 40));
   // Continuity at the switch: carrying every state by name keeps the attitude continuous.
   const int c = eo.col("theta");
   double jump = 0;
   for (size_t i = 1; i < eo.rows.size(); ++i)
-    if (eo.rows[i - 1][0] >= 7.9 && eo.rows[i][0] <= 8.1) jump = std::max(jump, std::abs(eo.rows[i][c] - eo.rows[i - 1][c]));
+    if (eo.rows[i - 1][0] >= 7.9 && eo.rows[i][0] <= 8.1)
+      jump = std::max(jump, std::abs(eo.rows[i][c] - eo.rows[i - 1][c]));
   MAXQ_VERIFY_LT(jump, 1e-4);
 }
 
@@ -351,8 +368,9 @@ void TestExample::simulationsAgreeWithTightCvodeAndOctaveLsim() {
   const Project& p = project();
   Diagnostics d;
   InpFile eoInp = readInpFile(p.dir + "/Eng-Out-RLB.Inp", d);
-  const Dataset* ds = eoInp.find(kSimulationKeyword,
-                                 "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
+  const Dataset* ds =
+      eoInp.find(kSimulationKeyword,
+                 "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
   MAXQ_VERIFY_NE(ds, nullptr);
   SimulationSpec spec;
   QVERIFY2(parseSimulationDataset(*ds, p.engineOut, p.dir, d, spec), MAXQ_MSG(d.toString()));
@@ -369,7 +387,8 @@ void TestExample::simulationsAgreeWithTightCvodeAndOctaveLsim() {
     const double s = cv.y.col(j).cwiseAbs().maxCoeff();
     if (s > 0) worst = std::max(worst, (ex.y.col(j) - cv.y.col(j)).cwiseAbs().maxCoeff() / s);
   }
-  std::printf("engine-9 failure run: exact vs CVODE (1e-11) max column-relative difference %.2e\n", worst);
+  std::printf("engine-9 failure run: exact vs CVODE (1e-11) max column-relative difference %.2e\n",
+              worst);
   MAXQ_VERIFY_LT(worst, 1e-7);
   MAXQ_VERIFY_EQ(ex.switches.size(), 1u);
   MAXQ_VERIFY_EQ(ex.switches[0].carried.size(), cv.switches[0].carried.size());
@@ -379,8 +398,8 @@ void TestExample::simulationsAgreeWithTightCvodeAndOctaveLsim() {
   const StateSpace* cl = p.nominal.findSystem("Closed-Loop Simulation");
   MAXQ_VERIFY_NE(cl, nullptr);
   InpFile nomInp = readInpFile(p.dir + "/Multi-Eng-RLB.Inp", d);
-  const Dataset* dn =
-      nomInp.find(kSimulationKeyword, "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
+  const Dataset* dn = nomInp.find(
+      kSimulationKeyword, "Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg");
   MAXQ_VERIFY_NE(dn, nullptr);
   SimulationSpec ns;
   QVERIFY2(parseSimulationDataset(*dn, p.nominal, p.dir, d, ns), MAXQ_MSG(d.toString()));
@@ -400,7 +419,8 @@ void TestExample::simulationsAgreeWithTightCvodeAndOctaveLsim() {
 y = lsim(ss(A,B,C,D), load('lsim_U.txt'), load('lsim_T.txt'));
 save('-ascii', '-double', 'lsim_Y.txt', 'y');
 disp('done');
-)", p.dir);
+)",
+                  p.dir);
   const std::string out = octaveRun.out;
   MAXQ_VERIFY_NE(out.find("done"), std::string::npos, out);
   const Eigen::MatrixXd yo = test::readAsciiMatrix(p.dir + "/lsim_Y.txt");
@@ -411,10 +431,13 @@ disp('done');
     const int c = nom.col(cl->outputs[static_cast<size_t>(j)].name);
     const double s = yo.col(j).cwiseAbs().maxCoeff();
     double e = 0;
-    for (Eigen::Index k = 0; k < N; ++k) e = std::max(e, std::abs(nom.rows[static_cast<size_t>(k)][static_cast<size_t>(c)] - yo(k, j)));
+    for (Eigen::Index k = 0; k < N; ++k)
+      e = std::max(e,
+                   std::abs(nom.rows[static_cast<size_t>(k)][static_cast<size_t>(c)] - yo(k, j)));
     if (s > 0) worstO = std::max(worstO, e / s);
   }
-  std::printf("nominal run vs Octave lsim of closedloop.m: max column-relative difference %.2e\n", worstO);
+  std::printf("nominal run vs Octave lsim of closedloop.m: max column-relative difference %.2e\n",
+              worstO);
   MAXQ_VERIFY_LT(worstO, 2e-6);
 }
 
@@ -436,10 +459,25 @@ void TestExample::plotVerbRendersNominalOverEngineOut() {
   const Project& p = project();
   std::ostringstream out, err;
   const std::string csv = p.dir + "/pitch_open.csv";
-  const cli::Args args = {"plot", p.dir + "/Multi-Eng-RLB.Qdr", "--system", "Open-Loop System", "--kind", "nichols",
-                          "--input", "2", "--output", "2", "--negate", "--points", "500",
-                          "--overlay", p.dir + "/Eng-Out-RLB.Qdr", "--overlay-system", "Open-Loop System, Engine-9 Out",
-                          "--out", csv};
+  const cli::Args args = {"plot",
+                          p.dir + "/Multi-Eng-RLB.Qdr",
+                          "--system",
+                          "Open-Loop System",
+                          "--kind",
+                          "nichols",
+                          "--input",
+                          "2",
+                          "--output",
+                          "2",
+                          "--negate",
+                          "--points",
+                          "500",
+                          "--overlay",
+                          p.dir + "/Eng-Out-RLB.Qdr",
+                          "--overlay-system",
+                          "Open-Loop System, Engine-9 Out",
+                          "--out",
+                          csv};
   int rc = cli::runCli(args, out, err);
 #ifdef MAXQ_HAVE_RENDER
   MAXQ_VERIFY_EQ(rc, 0, err.str());
@@ -528,10 +566,12 @@ std::string inParens(const std::string& text) {
 void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
   const Project& p = project();
   const std::string eoPath = p.dir + "/sim_engine_out.csv", nomPath = p.dir + "/sim_nominal.csv";
-  const cli::Args base = {"plot", "--kind", "time", "--csv", eoPath, "--legend", "engine 9 out",
-                          "--overlay-csv", nomPath, "--overlay-legend", "nominal"};
+  const cli::Args base = {"plot",  "--kind",           "time",         "--csv",
+                          eoPath,  "--legend",         "engine 9 out", "--overlay-csv",
+                          nomPath, "--overlay-legend", "nominal"};
   cli::Args explicitPanels = base;
-  for (const char* a : {"--panel", "Pitch|(deg)|theta,dp_9|deg", "--panel", "Throttle x 2.5||thr_4|2.5"})
+  for (const char* a :
+       {"--panel", "Pitch|(deg)|theta,dp_9|deg", "--panel", "Throttle x 2.5||thr_4|2.5"})
     explicitPanels.push_back(a);
   explicitPanels.insert(explicitPanels.end(), {"--out", p.dir + "/time_explicit.csv"});
   std::ostringstream out, err;
@@ -544,8 +584,13 @@ void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
   if (QTest::currentTestFailed()) return;
   MAXQ_VERIFY_EQ(curves.size(), 6u);
   const double deg = 180.0 / M_PI;
-  struct Expect { const char* column; const char* panel; double scale; };
-  for (const Expect& e : {Expect{"theta", "Pitch", deg}, Expect{"dp_9", "Pitch", deg}, Expect{"thr_4", "Throttle x 2.5", 2.5}})
+  struct Expect {
+    const char* column;
+    const char* panel;
+    double scale;
+  };
+  for (const Expect& e : {Expect{"theta", "Pitch", deg}, Expect{"dp_9", "Pitch", deg},
+                          Expect{"thr_4", "Throttle x 2.5", 2.5}})
     for (auto [legend, run] : {std::pair{"engine 9 out", &eo}, std::pair{"nominal", &nom}}) {
       const std::string name = std::string(e.column) + " (" + legend + ")";
       MAXQ_SCOPED_TRACE(name);
@@ -557,8 +602,9 @@ void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
       double worst = 0;
       for (size_t i = 0; i < c.x.size(); ++i) {
         MAXQ_VERIFY_EQ(c.x[i], run->rows[i][0]);
-        worst = std::max(worst, std::abs(c.y[i] - e.scale * run->rows[i][static_cast<size_t>(j)]) /
-                                    std::max(1e-300, std::abs(e.scale * run->rows[i][static_cast<size_t>(j)])));
+        worst = std::max(
+            worst, std::abs(c.y[i] - e.scale * run->rows[i][static_cast<size_t>(j)]) /
+                       std::max(1e-300, std::abs(e.scale * run->rows[i][static_cast<size_t>(j)])));
       }
       MAXQ_VERIFY_LT(worst, 1e-14);
     }
@@ -585,14 +631,16 @@ void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
   std::map<std::string, PlottedCurve> all;
   readPlotCsv(p.dir + "/time_default.csv", all);
   if (QTest::currentTestFailed()) return;
-  const std::vector<std::string> columns = {"phi", "theta", "psi", "p", "q", "r", "alpha", "beta", "Nz", "Ny",
-                                            "dp_9", "dy_9", "dp_4", "dy_4", "thr_4", "thr_9"};
+  const std::vector<std::string> columns = {"phi",   "theta", "psi",   "p",    "q",    "r",
+                                            "alpha", "beta",  "Nz",    "Ny",   "dp_9", "dy_9",
+                                            "dp_4",  "dy_4",  "thr_4", "thr_9"};
   MAXQ_VERIFY_EQ(all.size(), 2 * columns.size());
   for (const auto& c : columns)
     for (const char* legend : {"engine 9 out", "nominal"}) {
       const std::string name = c + " (" + legend + ")";
       MAXQ_VERIFY_EQ(all.count(name), 1u, name);
-      MAXQ_VERIFY_EQ(all.at(name).x.size(), (std::string(legend) == "nominal" ? nom : eo).rows.size(), name);
+      MAXQ_VERIFY_EQ(all.at(name).x.size(),
+                     (std::string(legend) == "nominal" ? nom : eo).rows.size(), name);
     }
   std::string rateUnit = unitOf(eo, "q");
   rateUnit.replace(rateUnit.find("rad"), 3, "deg");
@@ -624,7 +672,8 @@ void TestExample::plotVerbDrawsTheSimulationTimeHistories() {
     const double total = 900.0 * 1000.0;
     MAXQ_VERIFY_GT(nonWhite / total, 0.01);
     MAXQ_VERIFY_LT(nonWhite / total, 0.6);
-    MAXQ_VERIFY_GT(coloured, 5000);  // the curves (about 14,000 px at 900 x 1000), not only axes and grid
+    MAXQ_VERIFY_GT(coloured,
+                   5000);  // the curves (about 14,000 px at 900 x 1000), not only axes and grid
   }
 #else
   MAXQ_VERIFY_EQ(rc, 2);
@@ -643,21 +692,29 @@ void TestExample::plotVerbTimeHistoryBadInput() {
   };
   std::string e;
   // A --panel syntax error is a usage error.
-  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--panel", "Pitch|theta", "--out", p.dir + "/x.png"}, e), 2);
+  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--panel", "Pitch|theta", "--out",
+                      p.dir + "/x.png"},
+                     e),
+                 2);
   MAXQ_VERIFY_NE(e.find("--panel 'Pitch|theta'"), std::string::npos, e);
 #ifdef MAXQ_HAVE_RENDER
   // A column that no run has: exit 1, the message names it, nothing is written.
   const std::string missingOut = p.dir + "/missing.png";
-  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--overlay-csv", nomPath, "--panel",
-                 "Pitch|(deg)|theta,theta_dot|deg", "--out", missingOut}, e), 1);
+  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", eoPath, "--overlay-csv", nomPath,
+                      "--panel", "Pitch|(deg)|theta,theta_dot|deg", "--out", missingOut},
+                     e),
+                 1);
   MAXQ_VERIFY_NE(e.find(eoPath + ":1: error: no column 'theta_dot'"), std::string::npos, e);
   QVERIFY2(!fs::exists(missingOut), MAXQ_MSG());
   // A malformed row: file:line error, exit 1.
   std::istringstream in(test::readFile(nomPath));
   std::string text, line;
-  for (int k = 1; std::getline(in, line) && k <= 10; ++k) text += (k == 5 ? line.substr(0, line.rfind(',')) + ",abc" : line) + "\n";
+  for (int k = 1; std::getline(in, line) && k <= 10; ++k)
+    text += (k == 5 ? line.substr(0, line.rfind(',')) + ",abc" : line) + "\n";
   test::writeFile(p.dir + "/bad.csv", text);
-  MAXQ_VERIFY_EQ(run({"plot", "--kind", "time", "--csv", p.dir + "/bad.csv", "--out", p.dir + "/bad.png"}, e), 1);
+  MAXQ_VERIFY_EQ(
+      run({"plot", "--kind", "time", "--csv", p.dir + "/bad.csv", "--out", p.dir + "/bad.png"}, e),
+      1);
   MAXQ_VERIFY_NE(e.find(p.dir + "/bad.csv:5: error: column"), std::string::npos, e);
   MAXQ_VERIFY_NE(e.find("'abc' is not a finite number"), std::string::npos, e);
   QVERIFY2(!fs::exists(p.dir + "/bad.png"), MAXQ_MSG());

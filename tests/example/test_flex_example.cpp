@@ -74,8 +74,9 @@ void TestFlexExample::initTestCase() {
 }
 
 void TestFlexExample::loopsStableAndModesGainStabilized() {
-  const std::vector<std::pair<std::string, std::string>> runs = {{"Multi-Eng-RLB-Flex", "Stability Analysis"},
-                                                                 {"Eng-Out-RLB-Flex", "Stability Analysis, Engine-9 Out"}};
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"Multi-Eng-RLB-Flex", "Stability Analysis"},
+      {"Eng-Out-RLB-Flex", "Stability Analysis, Engine-9 Out"}};
   for (const auto& [base, title] : runs) {
     Diagnostics d;
     const InpFile inp = readInpFile(m_dir + "/" + base + ".Inp", d);
@@ -92,7 +93,8 @@ void TestFlexExample::loopsStableAndModesGainStabilized() {
       QVERIFY2(a.margins.stable, a.name.c_str());
       QCOMPARE(a.flexPeaks.size(), size_t(8));
       for (const auto& p : a.flexPeaks) {
-        const std::string what = base + " " + a.name + " " + p.mode + ": " + std::to_string(p.magDb) + " dB";
+        const std::string what =
+            base + " " + a.name + " " + p.mode + ": " + std::to_string(p.magDb) + " dB";
         // every peak gain-stabilized, and 6 dB beyond the -6 dB requirement (the highest, pitch 1st
         // bending, is -15.7 dB nominal and -13.8 dB engine-out: docs/example-multi-engine-flex.md)
         QVERIFY2(p.gainStabilized && p.magDb < -12.0, what.c_str());
@@ -105,7 +107,8 @@ void TestFlexExample::rankingOrder() {
   Diagnostics d;
   const InpFile inp = readInpFile(m_dir + "/Multi-Eng-RLB-Flex.Inp", d);
   FlexRanking r;
-  QVERIFY(rankModes(inp, "Flexible Multi-Engine Launch Vehicle at Max-Q, T=72 sec", "Largest 4", r, d));
+  QVERIFY(
+      rankModes(inp, "Flexible Multi-Engine Launch Vehicle at Max-Q, T=72 sec", "Largest 4", r, d));
   QCOMPARE(r.ranks.size(), size_t(8));
   QCOMPARE(r.ranks[0].rank, 1);  // 1st pitch bending
   QCOMPARE(r.ranks[1].rank, 2);  // 1st yaw bending
@@ -127,7 +130,8 @@ void TestFlexExample::engineOutSimulationBounded() {
     return m;
   };
   const double early = hf(8.0, 10.0), late = hf(35.0, 40.0);
-  QVERIFY2(early > 0.0 && late < 0.05 * early, (std::to_string(early) + " vs " + std::to_string(late)).c_str());
+  QVERIFY2(early > 0.0 && late < 0.05 * early,
+           (std::to_string(early) + " vs " + std::to_string(late)).c_str());
   double maxNz = 0.0, maxThr = 0.0;
   for (const auto& r : c.rows) {
     QVERIFY(std::isfinite(r[nz]) && std::isfinite(r[q]));
@@ -144,10 +148,15 @@ void TestFlexExample::engineOutSimulationBounded() {
 // with their own reduction, sigma per set, eig of the closed loop) must give the same numbers to
 // 1e-10 relative: every Bode point, every margin, every flex peak, every singular value.
 void TestFlexExample::sharedReductionsMatchPerLoopPath() {
-  auto rel = [](std::complex<double> a, std::complex<double> b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); };
-  auto relD = [](double a, double b) { return a == b ? 0.0 : std::abs(a - b) / std::max(std::abs(b), 1e-300); };
+  auto rel = [](std::complex<double> a, std::complex<double> b) {
+    return std::abs(a - b) / std::max(std::abs(b), 1e-300);
+  };
+  auto relD = [](double a, double b) {
+    return a == b ? 0.0 : std::abs(a - b) / std::max(std::abs(b), 1e-300);
+  };
   for (const auto& [base, title] : std::vector<std::pair<std::string, std::string>>{
-           {"Multi-Eng-RLB-Flex", "Stability Analysis"}, {"Eng-Out-RLB-Flex", "Stability Analysis, Engine-9 Out"}}) {
+           {"Multi-Eng-RLB-Flex", "Stability Analysis"},
+           {"Eng-Out-RLB-Flex", "Stability Analysis, Engine-9 Out"}}) {
     Diagnostics d;
     const InpFile inp = readInpFile(m_dir + "/" + base + ".Inp", d);
     const QdrFile qdr = QdrFile::load(m_dir + "/" + base + ".Qdr", d);
@@ -162,7 +171,8 @@ void TestFlexExample::sharedReductionsMatchPerLoopPath() {
 
     const StateSpace* G = qdr.findSystem(spec.openLoopTitle);
     QVERIFY(G);
-    const StateSpace L = loopFromOpenLoopSystem(selectOutputs(selectInputs(*G, {0, 1, 2}), {0, 1, 2})).L;
+    const StateSpace L =
+        loopFromOpenLoopSystem(selectOutputs(selectInputs(*G, {0, 1, 2}), {0, 1, 2})).L;
     MarginOptions mo;
     mo.grid = r.w;
     const std::vector<FlexModePole> modes = flexModePoles(*G);
@@ -195,12 +205,14 @@ void TestFlexExample::sharedReductionsMatchPerLoopPath() {
       // the closed-loop poles (shared: the all-loops-closed matrix) against the loop's own, to rounding
       QCOMPARE(a.margins.closedLoopPoles.size(), m.closedLoopPoles.size());
       const double maxReal = m.closedLoopPoles.real().maxCoeff();
-      QVERIFY(std::abs(a.margins.closedLoopPoles.real().maxCoeff() - maxReal) <= 1e-9 * std::max(1.0, std::abs(maxReal)));
+      QVERIFY(std::abs(a.margins.closedLoopPoles.real().maxCoeff() - maxReal) <=
+              1e-9 * std::max(1.0, std::abs(maxReal)));
       const std::vector<FlexPeak> peaks = findFlexPeaks(modes, b);
       QCOMPARE(a.flexPeaks.size(), peaks.size());
       for (size_t k = 0; k < peaks.size(); ++k) {
         QCOMPARE(a.flexPeaks[k].mode, peaks[k].mode);
-        QVERIFY(relD(a.flexPeaks[k].w, peaks[k].w) <= 1e-10 && relD(a.flexPeaks[k].magDb, peaks[k].magDb) <= 1e-10);
+        QVERIFY(relD(a.flexPeaks[k].w, peaks[k].w) <= 1e-10 &&
+                relD(a.flexPeaks[k].magDb, peaks[k].magDb) <= 1e-10);
       }
     }
     const StateSpace* T = qdr.findSystem(spec.closedLoopTitle);
@@ -218,9 +230,11 @@ void TestFlexExample::sharedReductionsMatchPerLoopPath() {
       double worst = 0.0;
       for (Eigen::Index c = 0; c < ref.sv.cols(); ++c)
         for (Eigen::Index j = 0; j < ref.sv.rows(); ++j)
-          worst = std::max(worst, std::abs(r.sigmas[k].sigma.sv(j, c) - ref.sv(j, c)) / ref.sv(0, c));
+          worst =
+              std::max(worst, std::abs(r.sigmas[k].sigma.sv(j, c) - ref.sv(j, c)) / ref.sv(0, c));
       char msg[200];
-      std::snprintf(msg, sizeof msg, "%s sigma %s: %.3e", base.c_str(), spec.sigmas[k].name.c_str(), worst);
+      std::snprintf(msg, sizeof msg, "%s sigma %s: %.3e", base.c_str(), spec.sigmas[k].name.c_str(),
+                    worst);
       QVERIFY2(worst <= 1e-10, msg);
       QCOMPARE(r1.sigmas[k].sigma.sv, r.sigmas[k].sigma.sv);
     }

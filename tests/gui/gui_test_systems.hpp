@@ -25,8 +25,10 @@ inline StateSpace thirdOrderLoop(double k, const std::string& name) {
   return s;
 }
 
-inline StateSpace threeAxisOpenLoop(double kRoll, double kPitch, double kYaw, const std::string& title) {
-  StateSpace g = append({thirdOrderLoop(kRoll, "roll"), thirdOrderLoop(kPitch, "pitch"), thirdOrderLoop(kYaw, "yaw")});
+inline StateSpace threeAxisOpenLoop(double kRoll, double kPitch, double kYaw,
+                                    const std::string& title) {
+  StateSpace g = append({thirdOrderLoop(kRoll, "roll"), thirdOrderLoop(kPitch, "pitch"),
+                         thirdOrderLoop(kYaw, "yaw")});
   g.title = title;
   return g;
 }

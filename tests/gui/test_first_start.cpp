@@ -69,7 +69,8 @@ class TestFirstStart : public QObject {
   void initTestCase() {
     QCoreApplication::setOrganizationName("MaxQTest");
     QCoreApplication::setApplicationName("MaxQFirstStart");
-    QVERIFY2(QFileInfo(bundledExampleDir() + "/Multi-Eng-RLB.Inp").isFile(), qPrintable(bundledExampleDir()));
+    QVERIFY2(QFileInfo(bundledExampleDir() + "/Multi-Eng-RLB.Inp").isFile(),
+             qPrintable(bundledExampleDir()));
   }
 
   void firstStartCopiesTheExampleAndOpensTheCopy() {
@@ -92,9 +93,11 @@ class TestFirstStart : public QObject {
     QCOMPARE(snapshot(bundled), before);
     QCOMPARE(canonical(QSettings().value("project/last").toString()), canonical(expected));
     // no scratch folder of the copy is left beside it
-    QCOMPARE(QDir(m_home + "/Documents/MaxQ").entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+    QCOMPARE(QDir(m_home + "/Documents/MaxQ")
+                 .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
              QStringList{"multi-engine-rlb"});
-    QVERIFY2(prompter.failures().isEmpty() && prompter.errors().isEmpty(), qPrintable(prompter.errors().join(QChar(10))));
+    QVERIFY2(prompter.failures().isEmpty() && prompter.errors().isEmpty(),
+             qPrintable(prompter.errors().join(QChar(10))));
   }
 
   void laterStartsKeepTheUsersCopy() {
@@ -158,8 +161,9 @@ class TestFirstStart : public QObject {
     const QString ro = m_root + "/ro-project";
     QVERIFY(QDir().mkpath(ro));
     QVERIFY(QFile::copy(bundledExampleDir() + "/Multi-Eng-RLB.Inp", ro + "/Multi-Eng-RLB.Inp"));
-    QFile(ro).setPermissions(QFileDevice::ReadOwner | QFileDevice::ExeOwner | QFileDevice::ReadGroup |
-                             QFileDevice::ExeGroup | QFileDevice::ReadOther | QFileDevice::ExeOther);
+    QFile(ro).setPermissions(QFileDevice::ReadOwner | QFileDevice::ExeOwner |
+                             QFileDevice::ReadGroup | QFileDevice::ExeGroup |
+                             QFileDevice::ReadOther | QFileDevice::ExeOther);
     const auto before = snapshot(ro);
     ScriptedPrompter prompter;
     MainWindow w(nullptr, &prompter, false);
@@ -199,7 +203,8 @@ class TestFirstStart : public QObject {
     MainWindow w(nullptr, &prompter, true);
     QVERIFY(w.session()->projectDir().isEmpty());  // the bundled folder is not opened instead
     const QString msg = w.statusBar()->currentMessage();
-    QVERIFY2(msg.contains("Could not copy the bundled example") && msg.contains(m_home + "/Documents/MaxQ"),
+    QVERIFY2(msg.contains("Could not copy the bundled example") &&
+                 msg.contains(m_home + "/Documents/MaxQ"),
              qPrintable(msg));
     QVERIFY(!QSettings().contains("project/last"));
     QVERIFY(QFileInfo(blocker.fileName()).isFile());

@@ -100,8 +100,9 @@ class TestGui : public QObject {
     m_project = m_tmp.filePath("project");
     QDir().mkpath(m_project);
     QdrFile q;
-    StateSpace plant = makeStateSpace(Eigen::MatrixXd::Constant(1, 1, -1.0), Eigen::MatrixXd::Ones(1, 1),
-                                      Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1), "First Order Lag");
+    StateSpace plant =
+        makeStateSpace(Eigen::MatrixXd::Constant(1, 1, -1.0), Eigen::MatrixXd::Ones(1, 1),
+                       Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1), "First Order Lag");
     plant.inputs = {{"command", "rad"}};
     plant.outputs = {{"attitude", "rad"}};
     q.putSystem(plant, false);
@@ -111,7 +112,8 @@ class TestGui : public QObject {
     Diagnostics d;
     QVERIFY(q.save(QDir(m_project).filePath("Test.Qdr").toStdString(), d));
     QdrFile eo;
-    eo.putSystem(fixtures::threeAxisOpenLoop(2.5, 1.5, 3.5, "Open-Loop System, Engine-9 Out"), false);
+    eo.putSystem(fixtures::threeAxisOpenLoop(2.5, 1.5, 3.5, "Open-Loop System, Engine-9 Out"),
+                 false);
     QVERIFY(eo.save(QDir(m_project).filePath("Eng-Out.Qdr").toStdString(), d));
     writeText(QDir(m_project).filePath("Test.Inp"),
               "BATCH MODE INSTRUCTIONS ......\n"
@@ -206,7 +208,8 @@ class TestGui : public QObject {
   void renderOffscreenAllFormats() {
     NicholsGridOptions g;
     const StateSpace L = thirdOrderLoop(-2.0, "pitch");  // C = +2: L = 2/(s(s+1)(s+2))
-    plot::PlotSpec spec = plot::nicholsSpec("Pitch", {{"nominal", nichols(L, 0, 0, logspace(-2, 2, 400))}}, g);
+    plot::PlotSpec spec =
+        plot::nicholsSpec("Pitch", {{"nominal", nichols(L, 0, 0, logspace(-2, 2, 400))}}, g);
     for (const char* ext : {"png", "pdf", "svg", "csv"}) {
       const QString path = m_tmp.filePath(QString("nichols.%1").arg(ext));
       std::string err;
@@ -218,7 +221,8 @@ class TestGui : public QObject {
     std::string err;
     QVERIFY(!plot::renderPlot(spec, m_tmp.filePath("x.bmp").toStdString(), 800, 600, &err));
     QVERIFY2(err.find("unknown extension '.bmp'") != std::string::npos, err.c_str());
-    QVERIFY(!plot::renderPlot(plot::PlotSpec{}, m_tmp.filePath("y.png").toStdString(), 800, 600, &err));
+    QVERIFY(
+        !plot::renderPlot(plot::PlotSpec{}, m_tmp.filePath("y.png").toStdString(), 800, 600, &err));
     QVERIFY(err.find("no panels") != std::string::npos);
   }
 
@@ -256,7 +260,8 @@ class TestGui : public QObject {
     QCOMPARE(QFileInfo(s.inpPath()).fileName(), QString("Test.Inp"));
     QCOMPARE(QFileInfo(s.qdrPath()).fileName(), QString("Test.Qdr"));
     QCOMPARE(s.qdrFiles(), (QStringList{"Eng-Out.Qdr", "Test.Qdr"}));
-    QCOMPARE(s.datasetTitles("CONVERT TO MATLAB FORMAT"), (QStringList{"Matlab files", "Broken export"}));
+    QCOMPARE(s.datasetTitles("CONVERT TO MATLAB FORMAT"),
+             (QStringList{"Matlab files", "Broken export"}));
     QSignalSpy finished(&s, &Session::runFinished);
     QVERIFY(s.runDataset("CONVERT TO MATLAB FORMAT", "Matlab files"));
     QVERIFY(s.isBusy());
@@ -284,8 +289,9 @@ class TestGui : public QObject {
     int row = -1;
     for (int i = 0; i < diag->count(); ++i)
       if (diag->item(i)->text().contains("Test.Inp:15:")) row = i;
-    QVERIFY2(row >= 0, qPrintable(QString("no Test.Inp:15 diagnostic; got:\n%1")
-                                      .arg(QString::fromStdString(w.session()->diagnostics().toString()))));
+    QVERIFY2(row >= 0,
+             qPrintable(QString("no Test.Inp:15 diagnostic; got:\n%1")
+                            .arg(QString::fromStdString(w.session()->diagnostics().toString()))));
     QVERIFY(diag->item(row)->text().contains("No Such System"));
     w.openDiagnostic(row);
     auto* editor = qobject_cast<InpEditor*>(w.tabs()->currentWidget());
@@ -301,26 +307,28 @@ class TestGui : public QObject {
     MainWindow w(nullptr, &p, false);
     QVERIFY(w.openProject(m_project));
     DialogScript script;
-    script.steps = {{"exportMatlabDialog", [](QDialog* d) {
-                       auto* e = static_cast<ExportMatlabDialog*>(d);
-                       ExportMatlabOptions o;
-                       o.item = ExportMatlabOptions::Item::System;
-                       o.format = ExportMatlabOptions::Format::FunctionMFile;
-                       o.name = "Open-Loop System";
-                       o.fileName = "openloop";
-                       e->setOptions(o);
-                       return int(e->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
-                     }},
-                    {"exportMatlabDialog", [](QDialog* d) {
-                       auto* e = static_cast<ExportMatlabDialog*>(d);
-                       ExportMatlabOptions o;
-                       o.item = ExportMatlabOptions::Item::Matrix;
-                       o.format = ExportMatlabOptions::Format::MatrixFiles;
-                       o.name = "Kmix";
-                       o.fileName = "ThVC";
-                       e->setOptions(o);
-                       return int(e->itemList()->count() == 1 ? QDialog::Accepted : QDialog::Rejected);
-                     }}};
+    script.steps = {
+        {"exportMatlabDialog",
+         [](QDialog* d) {
+           auto* e = static_cast<ExportMatlabDialog*>(d);
+           ExportMatlabOptions o;
+           o.item = ExportMatlabOptions::Item::System;
+           o.format = ExportMatlabOptions::Format::FunctionMFile;
+           o.name = "Open-Loop System";
+           o.fileName = "openloop";
+           e->setOptions(o);
+           return int(e->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
+         }},
+        {"exportMatlabDialog", [](QDialog* d) {
+           auto* e = static_cast<ExportMatlabDialog*>(d);
+           ExportMatlabOptions o;
+           o.item = ExportMatlabOptions::Item::Matrix;
+           o.format = ExportMatlabOptions::Format::MatrixFiles;
+           o.name = "Kmix";
+           o.fileName = "ThVC";
+           e->setOptions(o);
+           return int(e->itemList()->count() == 1 ? QDialog::Accepted : QDialog::Rejected);
+         }}};
     w.setDialogHook(std::ref(script));
     QVERIFY(w.exportMatlabFlow());
     QVERIFY(w.session()->waitForIdle());
@@ -370,10 +378,12 @@ class TestGui : public QObject {
       QTableWidget* t = pane->marginTable(a);
       bool found = false;
       for (int r = 0; r < t->rowCount(); ++r)
-        if (t->item(r, 0)->text() == "Open-Loop System" && t->item(r, 1)->text().startsWith("gain margin")) {
+        if (t->item(r, 0)->text() == "Open-Loop System" &&
+            t->item(r, 1)->text().startsWith("gain margin")) {
           const double gm = t->item(r, 2)->text().split(' ').front().toDouble();
           const double wpc = t->item(r, 3)->text().toDouble();
-          QVERIFY2(std::abs(gm - 20 * std::log10(6.0 / k[a])) < 0.01, qPrintable(t->item(r, 2)->text()));
+          QVERIFY2(std::abs(gm - 20 * std::log10(6.0 / k[a])) < 0.01,
+                   qPrintable(t->item(r, 2)->text()));
           QVERIFY(std::abs(wpc - std::sqrt(2.0)) < 1e-3);
           found = true;
         }
@@ -382,7 +392,8 @@ class TestGui : public QObject {
     QCOMPARE(pane->tabs()->tabText(1), QString("Pitch"));
     QString err;
     QVERIFY(pane->nicholsPane(1)->exportTo(m_tmp.filePath("pitch_nichols.csv"), 800, 600, &err));
-    QVERIFY(readText(m_tmp.filePath("pitch_nichols.csv")).contains("Open-Loop System, Engine-9 Out"));
+    QVERIFY(
+        readText(m_tmp.filePath("pitch_nichols.csv")).contains("Open-Loop System, Engine-9 Out"));
   }
 
   // Saving a result whose title exists: replace, or save under another name.
@@ -435,10 +446,12 @@ class TestGui : public QObject {
     dlg.addConnection(TfInterconnectionDialog::TfToTf, "TF 1", "TF 2", 0.0);
     const std::string text = dlg.datasetText();
     // Added and modified rows carry the names (TF titles, Output j Name definitions).
-    QVERIFY(text.find("TF 2 {Accel} -> Output 2 {Gimbal Acceleration}, Gain : 0.5") != std::string::npos);
+    QVERIFY(text.find("TF 2 {Accel} -> Output 2 {Gimbal Acceleration}, Gain : 0.5") !=
+            std::string::npos);
     QVERIFY(text.find("TF 1 {Position} -> TF 2 {Accel}, Gain : 0") != std::string::npos);
     QVERIFY(text.find("Input 1 -> Output 3") == std::string::npos);
-    QVERIFY(text.find("Input 1 -> TF 1 {Position}, Gain : 1.0") != std::string::npos);  // kept verbatim
+    QVERIFY(text.find("Input 1 -> TF 1 {Position}, Gain : 1.0") !=
+            std::string::npos);  // kept verbatim
     QVERIFY2(dlg.run(), s.diagnostics().toString().c_str());
     QCOMPARE(dlg.result()->D(2, 0), 0.0);  // the echo is gone
     // The acceleration output at high frequency -> 483.6 * 0.5 (D of TF 2 scaled by 0.5).
@@ -457,7 +470,8 @@ class TestGui : public QObject {
   // State-Space (select files, select the dataset, run), then Create Mixing Logic/TVC with the
   // Acceleration Control dialog and "save in systems file?", then the systems-file viewer.
   void vehicleModelingAndMixingLogicFlow() {
-    const QString doc = readText(QString(MAXQ_EXAMPLES_DIR) + "/../../docs/file-formats/vehicle.md");
+    const QString doc =
+        readText(QString(MAXQ_EXAMPLES_DIR) + "/../../docs/file-formats/vehicle.md");
     QVERIFY2(!doc.isEmpty(), "docs/file-formats/vehicle.md not found");
     const int a = doc.indexOf("```inp\n") + 7;
     const QString vehicleBlock = doc.mid(a, doc.indexOf("```", a) - a);
@@ -475,9 +489,11 @@ class TestGui : public QObject {
                     {"datasetSelectDialog", pickDataset(title)},
                     {"mixingLogicDialog", [](QDialog* d) {
                        auto* m = static_cast<MixingLogicDialog*>(d);
-                       const MixingDialogOptions o = m->options();  // defaults: ThVC, roll pitch yaw
+                       const MixingDialogOptions o =
+                           m->options();  // defaults: ThVC, roll pitch yaw
                        return int(o.matrixName == "ThVC" && o.pdot && o.qdot && o.rdot && !o.ax
-                                      ? QDialog::Accepted : QDialog::Rejected);
+                                      ? QDialog::Accepted
+                                      : QDialog::Rejected);
                      }}};
     w.setDialogHook(std::ref(script));
     QVERIFY(w.runProgramFlow("FLIGHT VEHICLE INPUT DATA", "FLIGHT VEHICLE"));
@@ -505,8 +521,9 @@ class TestGui : public QObject {
     // the GUI flow, gives the saved matrix bit for bit).
     QVERIFY(!p.questions().isEmpty());
     const QString asked = p.questions().back();
-    QVERIFY2(asked.contains("K (rows: actuator commands; columns: demands)") && asked.contains("Check = effectiveness x K") &&
-                 asked.contains("max |check - I|") && asked.contains("dpc_1"),
+    QVERIFY2(asked.contains("K (rows: actuator commands; columns: demands)") &&
+                 asked.contains("Check = effectiveness x K") && asked.contains("max |check - I|") &&
+                 asked.contains("dpc_1"),
              qPrintable(asked));
     {
       Diagnostics d;
@@ -514,7 +531,8 @@ class TestGui : public QObject {
       MixingRequest req;
       req.vehicleTitle = title.toStdString();
       req.options.matrixName = "ThVC";
-      req.options.directions = {MixingDirection::Roll, MixingDirection::Pitch, MixingDirection::Yaw};
+      req.options.directions = {MixingDirection::Roll, MixingDirection::Pitch,
+                                MixingDirection::Yaw};
       MixingLogic mix;
       QVERIFY2(buildMixingLogic(req, inp, mix, d), d.toString().c_str());
       QVERIFY(mix.K == k->value);
@@ -563,7 +581,8 @@ class TestGui : public QObject {
     const plot::PlotCurve& c = spec.panels[0].curves.at(0);
     QCOMPARE(c.name, std::string("attitude"));
     QVERIFY(std::abs(c.x.back() - 5.0) < 1e-9);
-    QVERIFY2(std::abs(c.y.back() - 2.0 * (1.0 - std::exp(-5.0))) < 1e-4, qPrintable(QString::number(c.y.back())));
+    QVERIFY2(std::abs(c.y.back() - 2.0 * (1.0 - std::exp(-5.0))) < 1e-4,
+             qPrintable(QString::number(c.y.back())));
   }
 
   // Closed-loop singular values: diag(1/(s+1), 2/(s+2)) has sigma_max -> 1 at w -> 0 (both
@@ -573,7 +592,8 @@ class TestGui : public QObject {
     MainWindow w(nullptr, &p, false);
     QVERIFY(w.openProject(m_project));
     QVERIFY(w.session()->reloadQdr());
-    Eigen::MatrixXd A(2, 2), B = Eigen::MatrixXd::Identity(2, 2), C(2, 2), D = Eigen::MatrixXd::Zero(2, 2);
+    Eigen::MatrixXd A(2, 2), B = Eigen::MatrixXd::Identity(2, 2), C(2, 2),
+                             D = Eigen::MatrixXd::Zero(2, 2);
     A << -1, 0, 0, -2;
     C << 1, 0, 0, 2;
     StateSpace t = makeStateSpace(A, B, C, D, "Two Lags");
@@ -605,7 +625,8 @@ class TestGui : public QObject {
     QCOMPARE(top.x.size(), size_t(25000));
     // dB on the plot: 0 dB at w = 1e-4, 20 log10(2/316.2) at the top of the grid.
     QVERIFY2(std::abs(top.y.front()) < 1e-6, qPrintable(QString::number(top.y.front())));
-    QVERIFY2(std::abs(top.y.back() - 20 * std::log10(2.0 / std::abs(std::complex<double>(2.0, std::pow(10.0, 2.5))))) < 1e-6,
+    QVERIFY2(std::abs(top.y.back() - 20 * std::log10(2.0 / std::abs(std::complex<double>(
+                                                               2.0, std::pow(10.0, 2.5))))) < 1e-6,
              qPrintable(QString::number(top.y.back())));
     // Signals are picked from lists, so a typo cannot name a missing one; a channel choice the
     // dialog does not offer leaves nothing selected there: OK stays disabled and nothing runs.
@@ -638,30 +659,38 @@ class TestGui : public QObject {
       if (QString(child->metaObject()->className()) == "QCustomPlot") plotWidget = child;
     QVERIFY(plotWidget);
     const QPointF centre(plotWidget->width() / 2.0, plotWidget->height() / 2.0);
-    QWheelEvent wheel(centre, plotWidget->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
-                      Qt::NoScrollPhase, false);
+    QWheelEvent wheel(centre, plotWidget->mapToGlobal(centre), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(plotWidget, &wheel);
     const plot::DrawnPanel zoomed = pane.drawn().at(0);
     QVERIFY2(zoomed.xHi - zoomed.xLo < full.xHi - full.xLo, qPrintable(QString("%1..%2 vs %3..%4")
-             .arg(zoomed.xLo).arg(zoomed.xHi).arg(full.xLo).arg(full.xHi)));
+                                                                           .arg(zoomed.xLo)
+                                                                           .arg(zoomed.xHi)
+                                                                           .arg(full.xLo)
+                                                                           .arg(full.xHi)));
     // A drag to the right by a quarter of the width moves the visible x range left (towards
     // smaller x) by about a quarter of its span, keeping the span.
     {
       const QPointF from = centre, to = centre + QPointF(plotWidget->width() / 4.0, 0.0);
-      QMouseEvent press(QEvent::MouseButtonPress, from, plotWidget->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton,
-                        Qt::NoModifier);
+      QMouseEvent press(QEvent::MouseButtonPress, from, plotWidget->mapToGlobal(from),
+                        Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
       QApplication::sendEvent(plotWidget, &press);
-      QMouseEvent move(QEvent::MouseMove, to, plotWidget->mapToGlobal(to), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QMouseEvent move(QEvent::MouseMove, to, plotWidget->mapToGlobal(to), Qt::NoButton,
+                       Qt::LeftButton, Qt::NoModifier);
       QApplication::sendEvent(plotWidget, &move);
-      QMouseEvent release(QEvent::MouseButtonRelease, to, plotWidget->mapToGlobal(to), Qt::LeftButton, Qt::NoButton,
-                          Qt::NoModifier);
+      QMouseEvent release(QEvent::MouseButtonRelease, to, plotWidget->mapToGlobal(to),
+                          Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
       QApplication::sendEvent(plotWidget, &release);
       const plot::DrawnPanel dragged = pane.drawn().at(0);
       const double span = zoomed.xHi - zoomed.xLo;
       QVERIFY2(std::abs((dragged.xHi - dragged.xLo) - span) < 1e-9 * span,
                qPrintable(QString("span %1 vs %2").arg(dragged.xHi - dragged.xLo).arg(span)));
-      QVERIFY2(dragged.xLo < zoomed.xLo - 0.1 * span, qPrintable(QString("%1..%2 after dragging %3..%4")
-               .arg(dragged.xLo).arg(dragged.xHi).arg(zoomed.xLo).arg(zoomed.xHi)));
+      QVERIFY2(dragged.xLo < zoomed.xLo - 0.1 * span,
+               qPrintable(QString("%1..%2 after dragging %3..%4")
+                              .arg(dragged.xLo)
+                              .arg(dragged.xHi)
+                              .arg(zoomed.xLo)
+                              .arg(zoomed.xHi)));
     }
     pane.resetView();
     const plot::DrawnPanel reset = pane.drawn().at(0);
@@ -681,14 +710,20 @@ class TestGui : public QObject {
     const auto before = w.session()->qdr().systemTitles();
     auto steps = std::make_shared<std::atomic<int>>(0);
     bool finished = false, finishedOk = true;
-    QVERIFY(w.session()->runJob("spin", [steps](RunContext& ctx) {
+    QVERIFY(w.session()->runJob(
+        "spin",
+        [steps](RunContext& ctx) {
           for (int i = 0; i < 20000; ++i) {
             ++*steps;
             if (ctx.progress && !ctx.progress(i / 20000.0, "spinning")) return false;
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
           }
           return true;
-        }, [&](bool ok) { finished = true; finishedOk = ok; }));
+        },
+        [&](bool ok) {
+          finished = true;
+          finishedOk = ok;
+        }));
     QTest::qWait(100);
     QVERIFY(w.session()->isBusy());
     w.session()->cancel();
@@ -720,7 +755,8 @@ class TestGui : public QObject {
     ScriptedPrompter p;
     MainWindow w2(nullptr, &p, true);
     QCOMPARE(w2.session()->projectDir(), QFileInfo(m_project).absoluteFilePath());
-    QVERIFY(w2.recentFiles().contains(QFileInfo(QDir(m_project).filePath("Test.Inp")).absoluteFilePath()));
+    QVERIFY(w2.recentFiles().contains(
+        QFileInfo(QDir(m_project).filePath("Test.Inp")).absoluteFilePath()));
     QVERIFY(w2.action("actVehicle"));
     QCOMPARE(w2.action("actVehicle")->text(), QString("Flight Vehicle State-Space"));
     QVERIFY(!w2.action("actMixing")->shortcut().isEmpty());

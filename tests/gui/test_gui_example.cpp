@@ -116,7 +116,8 @@ class TestGuiExample : public QObject {
     m_project = m_tmp.filePath("multi-engine-rlb");
     QVERIFY(QDir().mkpath(m_project));
     const QDir src(QString(MAXQ_EXAMPLES_DIR) + "/multi-engine-rlb");
-    for (const QString& f : {kNominalInp, kEngineOutInp}) QVERIFY2(QFile::copy(src.filePath(f), file(f)), qPrintable(f));
+    for (const QString& f : {kNominalInp, kEngineOutInp})
+      QVERIFY2(QFile::copy(src.filePath(f), file(f)), qPrintable(f));
   }
 
   void flixanFlowOnTheExampleProject() {
@@ -136,24 +137,25 @@ class TestGuiExample : public QObject {
     {
       const StateSpace* v = w.session()->qdr().findSystem(kVehicle.toStdString());
       QVERIFY2(v, w.session()->diagnostics().toString().c_str());
-      QCOMPARE(v->nstates(), 32);   // 8 rigid body + 6 tanks x 2 slosh directions x 2
-      QCOMPARE(v->ninputs(), 43);   // 9 + 9 deflections, 6 throttles, 9 + 9 TWD, gust
+      QCOMPARE(v->nstates(), 32);  // 8 rigid body + 6 tanks x 2 slosh directions x 2
+      QCOMPARE(v->ninputs(), 43);  // 9 + 9 deflections, 6 throttles, 9 + 9 TWD, gust
       QCOMPARE(v->noutputs(), 28);
     }
     QVERIFY(QFileInfo(file(kNominalQdr)).size() > 0);
 
     // ---- Create Mixing Logic/TVC: Acceleration Control P-dot, Q-dot, R-dot -> ThVC ----
-    script.steps = {{"fileSelectDialog", pickFiles(kNominalInp, kNominalQdr)},
-                    {"datasetSelectDialog", pickDataset(kVehicle)},
-                    {"mixingLogicDialog", [](QDialog* d) {
-                       auto* m = static_cast<MixingLogicDialog*>(d);
-                       MixingDialogOptions o;
-                       o.matrixName = "ThVC";
-                       o.pdot = o.qdot = o.rdot = true;
-                       o.ax = o.ay = o.az = false;
-                       m->setOptions(o);
-                       return int(m->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
-                     }}};
+    script.steps = {
+        {"fileSelectDialog", pickFiles(kNominalInp, kNominalQdr)},
+        {"datasetSelectDialog", pickDataset(kVehicle)},
+        {"mixingLogicDialog", [](QDialog* d) {
+           auto* m = static_cast<MixingLogicDialog*>(d);
+           MixingDialogOptions o;
+           o.matrixName = "ThVC";
+           o.pdot = o.qdot = o.rdot = true;
+           o.ax = o.ay = o.az = false;
+           m->setOptions(o);
+           return int(m->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
+         }}};
     p.expectYesNo(true, "Save it in systems file");
     QVERIFY(w.mixingLogicFlow());
     QVERIFY(w.session()->waitForIdle(kLongRunMs));
@@ -190,12 +192,14 @@ class TestGuiExample : public QObject {
     // ---- Edit / Process Batch Data Sets: the whole nominal batch, replacing ----
     QVERIFY2(runBatchFromMenu(w, p), w.session()->diagnostics().toString().c_str());
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
-    for (const char* f : {"vehicle.m", "ThVC.mat", "fcs.m", "openloop.m", "closedloop.m", "closedloop_sim.m", "sim_nominal.csv"})
+    for (const char* f : {"vehicle.m", "ThVC.mat", "fcs.m", "openloop.m", "closedloop.m",
+                          "closedloop_sim.m", "sim_nominal.csv"})
       QVERIFY2(QFileInfo(file(f)).size() > 0, f);
     QVERIFY(w.session()->qdr().findSystem("Open-Loop System"));
     QVERIFY(w.session()->qdr().findSystem("Closed-Loop Simulation"));
     {
-      const StateSpace* v = w.session()->qdr().findSystem(kVehicle.toStdString());  // replaced, same sizes
+      const StateSpace* v =
+          w.session()->qdr().findSystem(kVehicle.toStdString());  // replaced, same sizes
       QVERIFY(v);
       QCOMPARE(v->nstates(), 32);
       const NamedMatrix* k = w.session()->qdr().findMatrix("ThVC");
@@ -213,7 +217,8 @@ class TestGuiExample : public QObject {
                        o.name = kPitchFcs.toStdString();
                        o.fileName = "pitch_fcs";
                        e->setOptions(o);
-                       return int(e->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
+                       return int(e->options().validate().empty() ? QDialog::Accepted
+                                                                  : QDialog::Rejected);
                      }}};
     QVERIFY(w.exportMatlabFlow());
     QVERIFY(w.session()->waitForIdle(kLongRunMs));
@@ -235,7 +240,8 @@ class TestGuiExample : public QObject {
     QTableWidget* eig = viewer->table("Eigenvalues");
     QVERIFY(eig->rowCount() > 32);
     double maxRe = -1e300;
-    for (int r = 0; r < eig->rowCount(); ++r) maxRe = std::max(maxRe, eig->item(r, 0)->text().toDouble());
+    for (int r = 0; r < eig->rowCount(); ++r)
+      maxRe = std::max(maxRe, eig->item(r, 0)->text().toDouble());
     qInfo("engine-out closed loop: %d poles, max Re = %.4g", eig->rowCount(), maxRe);
     QVERIFY2(maxRe < 0, qPrintable(QString::number(maxRe)));
 
@@ -244,8 +250,10 @@ class TestGuiExample : public QObject {
     QVERIFY(w.selectFilesFlow());
     // The FREQUENCY CONTROL ANALYSIS datasets of the two input files are offered, preselected in
     // order (nominal, then the engine-out overlay); legends are their configuration names.
-    const QString nominalCase = "Nominal (9 engines): dataset 'Stability Analysis' of Multi-Eng-RLB.Inp";
-    const QString engineOutCase = "Engine 9 out (8 engines): dataset 'Stability Analysis, Engine-9 Out' of Eng-Out-RLB.Inp";
+    const QString nominalCase =
+        "Nominal (9 engines): dataset 'Stability Analysis' of Multi-Eng-RLB.Inp";
+    const QString engineOutCase =
+        "Engine 9 out (8 engines): dataset 'Stability Analysis, Engine-9 Out' of Eng-Out-RLB.Inp";
     p.expectChoice(nominalCase, "Configuration to analyse");
     p.expectYesNo(true, "Overlay");
     p.expectChoice(engineOutCase, "Configuration to overlay");
@@ -277,11 +285,18 @@ class TestGuiExample : public QObject {
       for (const plot::PlotCurve& c : panel.curves)
         if (c.role == plot::CurveRole::Data)
           for (size_t k = 0; k < c.x.size(); ++k)
-            if (c.y[k] >= panel.y.lo && c.y[k] <= panel.y.hi && (c.x[k] < panel.x.lo || c.x[k] > panel.x.hi)) ++outside;
-      QVERIFY2(outside == 0, qPrintable(QString("%1: %2 locus points outside the phase window [%3, %4]")
-                                            .arg(axes[a]).arg(outside).arg(panel.x.lo).arg(panel.x.hi)));
+            if (c.y[k] >= panel.y.lo && c.y[k] <= panel.y.hi &&
+                (c.x[k] < panel.x.lo || c.x[k] > panel.x.hi))
+              ++outside;
+      QVERIFY2(outside == 0,
+               qPrintable(QString("%1: %2 locus points outside the phase window [%3, %4]")
+                              .arg(axes[a])
+                              .arg(outside)
+                              .arg(panel.x.lo)
+                              .arg(panel.x.hi)));
       QTableWidget* t = pane->marginTable(a);
-      for (const QString& cs : {QString("Nominal (9 engines)"), QString("Engine 9 out (8 engines)")}) {
+      for (const QString& cs :
+           {QString("Nominal (9 engines)"), QString("Engine 9 out (8 engines)")}) {
         int gms = 0, pms = 0;
         bool stable = false;
         double minAbsGm = 1e300, minPm = 1e300;
@@ -301,22 +316,26 @@ class TestGuiExample : public QObject {
             minPm = std::min(minPm, leadingNumber(value));
           }
         }
-        qInfo("%s %s: %d gain margins (min |GM| %.2f dB), %d phase margins (min %.2f deg), %s", qPrintable(axes[a]),
-              qPrintable(cs), gms, minAbsGm, pms, minPm, stable ? "stable" : "UNSTABLE");
+        qInfo("%s %s: %d gain margins (min |GM| %.2f dB), %d phase margins (min %.2f deg), %s",
+              qPrintable(axes[a]), qPrintable(cs), gms, minAbsGm, pms, minPm,
+              stable ? "stable" : "UNSTABLE");
         QVERIFY2(stable, qPrintable(axes[a] + " " + cs + " closed loop not stable"));
-        QVERIFY2(gms >= 2, qPrintable(axes[a] + " " + cs + ": lower and upper gain margins expected"));
+        QVERIFY2(gms >= 2,
+                 qPrintable(axes[a] + " " + cs + ": lower and upper gain margins expected"));
         QVERIFY2(pms >= 1, qPrintable(axes[a] + " " + cs + ": no phase margin"));
       }
     }
 
     // ---- Time Simulation of the engine-9 failure SIMULATION dataset: the Flixan example's figures ----
-    const QString failure = "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
+    const QString failure =
+        "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg";
     QFile::remove(file("sim_engine_out.csv"));
     script.steps = {{"fileSelectDialog", pickFiles(kEngineOutInp, kEngineOutQdr)},
                     {"datasetSelectDialog", pickDataset(failure)}};
     p.expectYesNo(true, "Overlay a run");
     p.expectFile(file(kNominalInp));
-    p.expectChoice("Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg", "Overlay run");
+    p.expectChoice("Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg",
+                   "Overlay run");
     p.expectText("nominal", "Legend");
     const int before = w.tabs()->count();
     QVERIFY(w.timeSimulationFlow());
@@ -335,12 +354,15 @@ class TestGuiExample : public QObject {
     QCOMPARE(thetaNominal.name, std::string("theta (nominal)"));
     QVERIFY(thetaNominal.line == plot::LineStyle::Dashed && theta.color == thetaNominal.color);
     QCOMPARE(theta.x.size(), size_t(8001));
-    QVERIFY2(std::abs(theta.y.back() - 2.0) < 0.3, qPrintable(QString::number(theta.y.back())));  // +2 deg command
+    QVERIFY2(std::abs(theta.y.back() - 2.0) < 0.3,
+             qPrintable(QString::number(theta.y.back())));  // +2 deg command
     double sameBefore8 = 0, differAfter8 = 0;  // one simulation until the failure at 8 s
     for (size_t k = 0; k < theta.x.size(); ++k) {
       const double e = std::abs(theta.y[k] - thetaNominal.y[k]);
-      if (theta.x[k] < 7.999) sameBefore8 = std::max(sameBefore8, e);
-      else differAfter8 = std::max(differAfter8, e);
+      if (theta.x[k] < 7.999)
+        sameBefore8 = std::max(sameBefore8, e);
+      else
+        differAfter8 = std::max(differAfter8, e);
     }
     QVERIFY2(sameBefore8 < 1e-9, qPrintable(QString::number(sameBefore8)));
     QVERIFY2(differAfter8 > 1e-4, qPrintable(QString::number(differAfter8)));
@@ -348,11 +370,14 @@ class TestGuiExample : public QObject {
     QCOMPARE(cs.panels.size(), size_t(3));  // engine 9 gimbals, engine 4 gimbals, throttles
     const plot::PlotCurve& thr9 = cs.panels[2].curves.at(1);
     QCOMPARE(thr9.name, std::string("thr_9 (Eng-Out-RLB)"));
-    QVERIFY2(std::abs(thr9.y.back()) < 1e-4, qPrintable(QString::number(thr9.y.back())));  // engine 9 idles
+    QVERIFY2(std::abs(thr9.y.back()) < 1e-4,
+             qPrintable(QString::number(thr9.y.back())));  // engine 9 idles
     double before8 = 0;
-    for (size_t k = 0; k < thr9.x.size() && thr9.x[k] < 8.0; ++k) before8 = std::max(before8, std::abs(thr9.y[k]));
+    for (size_t k = 0; k < thr9.x.size() && thr9.x[k] < 8.0; ++k)
+      before8 = std::max(before8, std::abs(thr9.y[k]));
     QVERIFY(before8 > 1e-3);  // it throttled before the failure
-    QVERIFY(QFileInfo(file("sim_engine_out.csv")).size() > 0);  // the dataset's Output File, as in batch
+    QVERIFY(QFileInfo(file("sim_engine_out.csv")).size() >
+            0);  // the dataset's Output File, as in batch
     QVERIFY2(script.failures.isEmpty(), qPrintable(script.failures.join("\n")));
     QVERIFY2(p.errors().isEmpty(), qPrintable(p.errors().join("\n")));
   }

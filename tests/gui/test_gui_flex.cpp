@@ -28,7 +28,8 @@ class TestGuiFlex : public QObject {
 
 void TestGuiFlex::flexModeSelectionSavesTheSelection() {
   const QString dir = QString::fromStdString(test::freshTempDir("gui_flex"));
-  const QString src = QString::fromStdString(test::sourceDir()) + "/data/examples/multi-engine-rlb-flex/";
+  const QString src =
+      QString::fromStdString(test::sourceDir()) + "/data/examples/multi-engine-rlb-flex/";
   for (const char* f : {"Multi-Eng-RLB-Flex.Inp", "Multi-Eng-RLB-Flex.Mod"})
     QVERIFY(QFile::copy(src + f, QDir(dir).filePath(f)));
   const QString vehicle = "Flexible Multi-Engine Launch Vehicle at Max-Q, T=72 sec";
@@ -40,12 +41,14 @@ void TestGuiFlex::flexModeSelectionSavesTheSelection() {
   std::vector<std::function<int(QDialog*)>> steps = {
       [](QDialog* d) {
         auto* f = static_cast<FileSelectDialog*>(d);
-        return f->selectInp("Multi-Eng-RLB-Flex.Inp") && f->selectQdr("Multi-Eng-RLB-Flex.Qdr") ? int(QDialog::Accepted)
-                                                                                               : int(QDialog::Rejected);
+        return f->selectInp("Multi-Eng-RLB-Flex.Inp") && f->selectQdr("Multi-Eng-RLB-Flex.Qdr")
+                   ? int(QDialog::Accepted)
+                   : int(QDialog::Rejected);
       },
       [vehicle](QDialog* d) {
         auto* f = static_cast<DatasetSelectDialog*>(d);
-        return f->selectTitle(vehicle) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+        return f->selectTitle(vehicle) ? int(DatasetSelectDialog::Run)
+                                       : int(DatasetSelectDialog::Exit);
       }};
   w.setDialogHook([&steps](QDialog* d) {
     if (steps.empty()) return int(QDialog::Rejected);
@@ -74,11 +77,13 @@ void TestGuiFlex::flexModeSelectionSavesTheSelection() {
   steps = {[](QDialog* d) {
              auto* f = static_cast<FileSelectDialog*>(d);
              return f->selectInp("Multi-Eng-RLB-Flex.Inp") && f->selectQdr("Multi-Eng-RLB-Flex.Qdr")
-                        ? int(QDialog::Accepted) : int(QDialog::Rejected);
+                        ? int(QDialog::Accepted)
+                        : int(QDialog::Rejected);
            },
            [vehicle](QDialog* d) {
              auto* f = static_cast<DatasetSelectDialog*>(d);
-             return f->selectTitle(vehicle) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+             return f->selectTitle(vehicle) ? int(DatasetSelectDialog::Run)
+                                            : int(DatasetSelectDialog::Exit);
            }};
   QVERIFY(w.action("actModalViewer"));
   QVERIFY(w.modalDataViewerFlow());
@@ -95,9 +100,11 @@ void TestGuiFlex::flexModeSelectionSavesTheSelection() {
 // the project is opened again), and read by a vehicle dataset whose Modal Data File is '*'.
 void TestGuiFlex::modalFileSelectedRememberedAndUsed() {
   const QString dir = QString::fromStdString(test::freshTempDir("gui_flex_modal"));
-  const QString src = QString::fromStdString(test::sourceDir()) + "/data/examples/multi-engine-rlb-flex/";
+  const QString src =
+      QString::fromStdString(test::sourceDir()) + "/data/examples/multi-engine-rlb-flex/";
   QVERIFY(QFile::copy(src + "Multi-Eng-RLB-Flex.Mod", QDir(dir).filePath("Beam-Modes.Mod")));
-  QString text = QString::fromStdString(test::readFile((src + "Multi-Eng-RLB-Flex.Inp").toStdString()));
+  QString text =
+      QString::fromStdString(test::readFile((src + "Multi-Eng-RLB-Flex.Inp").toStdString()));
   QVERIFY(text.contains(": Multi-Eng-RLB-Flex.Mod\n"));
   text.replace(": Multi-Eng-RLB-Flex.Mod\n", ": *\n");
   test::writeFile(QDir(dir).filePath("Multi-Eng-RLB-Flex.Inp").toStdString(), text.toStdString());
@@ -114,7 +121,8 @@ void TestGuiFlex::modalFileSelectedRememberedAndUsed() {
       auto* f = qobject_cast<FileSelectDialog*>(d);
       if (!f) return int(QDialog::Rejected);
       shown = f->modalName();
-      if (!f->selectInp("Multi-Eng-RLB-Flex.Inp") || !f->selectQdr("Multi-Eng-RLB-Flex.Qdr") || !f->browseModalFile())
+      if (!f->selectInp("Multi-Eng-RLB-Flex.Inp") || !f->selectQdr("Multi-Eng-RLB-Flex.Qdr") ||
+          !f->browseModalFile())
         return int(QDialog::Rejected);
       picked = f->modalEdit()->text();
       return int(QDialog::Accepted);
@@ -124,14 +132,18 @@ void TestGuiFlex::modalFileSelectedRememberedAndUsed() {
     QCOMPARE(shown, QString());
     QCOMPARE(picked, QString("Beam-Modes.Mod"));  // inside the project: kept relative
     QCOMPARE(w.session()->modalFile(), QString("Beam-Modes.Mod"));
-    QCOMPARE(QFileInfo(w.session()->modalPath()).canonicalFilePath(), QFileInfo(modalAbs).canonicalFilePath());
-    QCOMPARE(QString::fromStdString(w.session()->inp().selectedModalFile), w.session()->modalPath());
+    QCOMPARE(QFileInfo(w.session()->modalPath()).canonicalFilePath(),
+             QFileInfo(modalAbs).canonicalFilePath());
+    QCOMPARE(QString::fromStdString(w.session()->inp().selectedModalFile),
+             w.session()->modalPath());
     QVERIFY(QFile::exists(Session::projectStateFile(dir)));
 
     // The vehicle dataset reads the selected file: 32 rigid + slosh states and 8 modes x 2.
-    QVERIFY(w.session()->runDataset("FLIGHT VEHICLE INPUT DATA", QString::fromStdString(vehicle), true));
+    QVERIFY(w.session()->runDataset("FLIGHT VEHICLE INPUT DATA", QString::fromStdString(vehicle),
+                                    true));
     QVERIFY(w.session()->waitForIdle(120000));
-    QVERIFY2(!w.session()->diagnostics().hasErrors(), w.session()->diagnostics().toString().c_str());
+    QVERIFY2(!w.session()->diagnostics().hasErrors(),
+             w.session()->diagnostics().toString().c_str());
     const StateSpace* g = w.session()->qdr().findSystem(vehicle);
     QVERIFY(g);
     QCOMPARE(g->nstates(), 48);
@@ -143,14 +155,16 @@ void TestGuiFlex::modalFileSelectedRememberedAndUsed() {
     MainWindow w(nullptr, &p, false);
     QVERIFY(w.openProject(dir));
     QCOMPARE(w.session()->modalFile(), QString("Beam-Modes.Mod"));
-    QCOMPARE(QString::fromStdString(w.session()->inp().selectedModalFile), w.session()->modalPath());
+    QCOMPARE(QString::fromStdString(w.session()->inp().selectedModalFile),
+             w.session()->modalPath());
     QString shown;
     w.setDialogHook([&](QDialog* d) {
       auto* f = qobject_cast<FileSelectDialog*>(d);
       if (!f) return int(QDialog::Rejected);
       shown = f->modalName();
       f->setModalName("");  // cleared: '*' has no file any more
-      return f->selectInp("Multi-Eng-RLB-Flex.Inp") ? int(QDialog::Accepted) : int(QDialog::Rejected);
+      return f->selectInp("Multi-Eng-RLB-Flex.Inp") ? int(QDialog::Accepted)
+                                                    : int(QDialog::Rejected);
     });
     QVERIFY(w.selectFilesFlow());
     QCOMPARE(shown, QString("Beam-Modes.Mod"));
@@ -159,7 +173,8 @@ void TestGuiFlex::modalFileSelectedRememberedAndUsed() {
     w.session()->runDataset("FLIGHT VEHICLE INPUT DATA", QString::fromStdString(vehicle), true);
     QVERIFY(w.session()->waitForIdle(120000));
     const std::string diag = w.session()->diagnostics().toString();
-    QVERIFY2(diag.find("Multi-Eng-RLB-Flex.Inp:") != std::string::npos && diag.find("none is selected") != std::string::npos,
+    QVERIFY2(diag.find("Multi-Eng-RLB-Flex.Inp:") != std::string::npos &&
+                 diag.find("none is selected") != std::string::npos,
              diag.c_str());
   }
 }

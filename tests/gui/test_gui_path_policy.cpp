@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kExpected = "Proj.Inp:4: error: the output file '../x.csv' leaves the project folder through '..'";
+const char* kExpected =
+    "Proj.Inp:4: error: the output file '../x.csv' leaves the project folder through '..'";
 
 // <scratch>/proj/ with Proj.Qdr (matrix K = 2) and Proj.Inp exporting K as ASCII to ../x.csv.
 struct Project {
@@ -37,9 +38,10 @@ struct Project {
     q.putMatrix({"K", "a gain", Eigen::MatrixXd::Constant(1, 1, 2.0), {}, {}}, false);
     Diagnostics d;
     q.save(dir + "/Proj.Qdr", d);
-    maxq::test::writeFile(dir + "/Proj.Inp",
-                          "CONVERT TO MATLAB FORMAT ......\nExport\nMatrix Name : K\nFile Name : ../x.csv\nFormat : ascii\n"
-                          "----------------------------------------------------------------------\n");
+    maxq::test::writeFile(
+        dir + "/Proj.Inp",
+        "CONVERT TO MATLAB FORMAT ......\nExport\nMatrix Name : K\nFile Name : ../x.csv\nFormat : ascii\n"
+        "----------------------------------------------------------------------\n");
   }
   std::string outside() const { return outer + "/x.csv"; }
 };
@@ -52,7 +54,8 @@ QStringList runExport(MainWindow& w) {
   if (!s->runDataset("CONVERT TO MATLAB FORMAT", "Export")) return {"runDataset did not start"};
   if (!s->waitForIdle()) return {"the run did not finish"};
   QStringList lines;
-  for (int i = 0; i < w.diagnosticsList()->count(); ++i) lines << w.diagnosticsList()->item(i)->text();
+  for (int i = 0; i < w.diagnosticsList()->count(); ++i)
+    lines << w.diagnosticsList()->item(i)->text();
   return lines;
 }
 

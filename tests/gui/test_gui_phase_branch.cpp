@@ -31,7 +31,8 @@ using namespace maxq::gui;
 namespace {
 
 // The plotted (x, y) of the QCPCurve / QCPGraph named `name` in axis rect `panel`.
-bool plotted(QCustomPlot* plot, int panel, const QString& name, std::vector<double>& x, std::vector<double>& y) {
+bool plotted(QCustomPlot* plot, int panel, const QString& name, std::vector<double>& x,
+             std::vector<double>& y) {
   const auto rects = plot->axisRects();
   if (panel >= rects.size()) return false;
   for (QCPAbstractPlottable* p : rects[panel]->plottables()) {
@@ -89,11 +90,13 @@ class TestGuiPhaseBranch : public QObject {
 
   void guiOverlayOnOneBranch() {
     Diagnostics d;
-    const QdrFile nominal = QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
+    const QdrFile nominal =
+        QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
     QVERIFY2(!d.hasErrors(), d.toString().c_str());
     const std::vector<LoopAnalysisCase> cases{
         {openLoopSpec("Open-Loop System", "nominal"), ""},
-        {openLoopSpec("Open-Loop System, Engine-9 Out", "engine 9 out"), QDir(m_dir).filePath("Eng-Out-RLB.Qdr").toStdString()}};
+        {openLoopSpec("Open-Loop System, Engine-9 Out", "engine 9 out"),
+         QDir(m_dir).filePath("Eng-Out-RLB.Qdr").toStdString()}};
     const std::vector<LoopAnalysisResult> configs = analyzeConfigurations(cases, nominal);
     FrequencyAnalysisPane pane(nullptr, configs);
     pane.resize(1200, 800);
@@ -120,10 +123,11 @@ class TestGuiPhaseBranch : public QObject {
       for (const PhaseMargin& c : eo.phaseMargins) {
         const double dNichols = std::abs(atFrequency(w, nx, c.w) - atFrequency(w, ex, c.w));
         const double dBode = std::abs(atFrequency(bwN, bpN, c.w) - atFrequency(bwE, bpE, c.w));
-        qInfo("%s: engine-out gain crossover %.4g rad/s: phase nominal %.1f, engine out %.1f deg (Nichols), "
-              "difference %.2f deg (Nichols), %.2f deg (Bode)",
-              axisName.c_str(), c.w, atFrequency(w, nx, c.w), atFrequency(w, ex, c.w),
-              dNichols, dBode);
+        qInfo(
+            "%s: engine-out gain crossover %.4g rad/s: phase nominal %.1f, engine out %.1f deg (Nichols), "
+            "difference %.2f deg (Nichols), %.2f deg (Bode)",
+            axisName.c_str(), c.w, atFrequency(w, nx, c.w), atFrequency(w, ex, c.w), dNichols,
+            dBode);
         // Yaw, the comparison the example exists for: within 30 deg. Every axis: on one branch
         // (less than half a turn apart; the loops themselves differ, e.g. roll at its second
         // crossover).
@@ -131,9 +135,13 @@ class TestGuiPhaseBranch : public QObject {
         // its crossovers across the modes near 2.4 rad/s differ physically.
         const double limit = axisName == "Yaw" && &c == &eo.phaseMargins.front() ? 30.0 : 180.0;
         QVERIFY2(dNichols < limit, qPrintable(QString("%1 at %2 rad/s: Nichols loci %3 deg apart")
-                                                  .arg(axisName.c_str()).arg(c.w).arg(dNichols)));
+                                                  .arg(axisName.c_str())
+                                                  .arg(c.w)
+                                                  .arg(dNichols)));
         QVERIFY2(dBode < limit, qPrintable(QString("%1 at %2 rad/s: Bode phases %3 deg apart")
-                                               .arg(axisName.c_str()).arg(c.w).arg(dBode)));
+                                               .arg(axisName.c_str())
+                                               .arg(c.w)
+                                               .arg(dBode)));
         if (limit == 30.0) ++checked;
       }
     }
@@ -153,14 +161,17 @@ class TestGuiPhaseBranch : public QObject {
     bool critical = false;
     for (const plot::PlotLabel& l : ns.panels[0].labels) {
       int deg = 0;
-      if (std::sscanf(l.text.c_str(), "(%d deg, 0 dB)", &deg) == 1 && ((deg % 360) + 360) % 360 == 180)
+      if (std::sscanf(l.text.c_str(), "(%d deg, 0 dB)", &deg) == 1 &&
+          ((deg % 360) + 360) % 360 == 180)
         critical = true;
     }
     QVERIFY2(critical, "no critical-point label '(k*360-180 deg, 0 dB)' on the yaw Nichols chart");
     const plot::PlotSpec& bs = pane.bodePane(2)->spec();
     char gmText[64], pmText[64];
-    std::snprintf(gmText, sizeof gmText, "GM %.1f dB", configs[0].axes[2].margins.gainMargins.back().db);
-    std::snprintf(pmText, sizeof pmText, "PM %.1f deg", configs[0].axes[2].margins.phaseMargins.front().deg);
+    std::snprintf(gmText, sizeof gmText, "GM %.1f dB",
+                  configs[0].axes[2].margins.gainMargins.back().db);
+    std::snprintf(pmText, sizeof pmText, "PM %.1f deg",
+                  configs[0].axes[2].margins.phaseMargins.front().deg);
     QVERIFY2(hasLabel(bs.panels[0], gmText), gmText);
     QVERIFY2(hasLabel(bs.panels[1], pmText), pmText);
     QCOMPARE(pane.tabs()->tabText(2), QString("Yaw"));
@@ -184,7 +195,8 @@ class TestGuiPhaseBranch : public QObject {
       for (size_t a = 0; a < results[0].axes.size(); ++a) {
         BodeData n = results[0].axes[a].bode, e = results[1].axes[a].bode;
         const std::vector<double> shifts = alignPhaseBranches({&n, &e});
-        qInfo("%s: engine-out branch shifted by %.0f deg", results[0].axes[a].name.c_str(), shifts[1]);
+        qInfo("%s: engine-out branch shifted by %.0f deg", results[0].axes[a].name.c_str(),
+              shifts[1]);
       }
     }
     alignConfigurations(results);
@@ -192,31 +204,42 @@ class TestGuiPhaseBranch : public QObject {
       const BodeData& n = results[0].axes[a].bode;
       const BodeData& e = results[1].axes[a].bode;
       for (const PhaseMargin& c : results[1].axes[a].margins.phaseMargins) {
-        const double diff = std::abs(atFrequency(n.w, n.phaseDeg, c.w) - atFrequency(e.w, e.phaseDeg, c.w));
+        const double diff =
+            std::abs(atFrequency(n.w, n.phaseDeg, c.w) - atFrequency(e.w, e.phaseDeg, c.w));
         const bool first = &c == &results[1].axes[a].margins.phaseMargins.front();
-        QVERIFY2(diff < (results[0].axes[a].name == "Yaw" && first ? 30.0 : 180.0), qPrintable(QString("%1 at %2 rad/s: %3 deg apart")
-                                             .arg(results[0].axes[a].name.c_str()).arg(c.w).arg(diff)));
+        QVERIFY2(diff < (results[0].axes[a].name == "Yaw" && first ? 30.0 : 180.0),
+                 qPrintable(QString("%1 at %2 rad/s: %3 deg apart")
+                                .arg(results[0].axes[a].name.c_str())
+                                .arg(c.w)
+                                .arg(diff)));
       }
       for (const auto& r : results) {
         const MarginReport& m = r.axes[a].margins;
         for (const GainMargin& g : m.gainMargins) {
-          QVERIFY2(!(m.dc.infinite && g.w == 0.0),
-                   qPrintable(QString("%1 %2: w = 0 gain margin %3 dB on a loop with a free integrator")
-                                  .arg(r.spec.configuration.c_str(), r.axes[a].name.c_str()).arg(g.db)));
-          QVERIFY2(std::abs(g.db) < 100.0, qPrintable(QString("%1 %2: gain margin %3 dB at %4 rad/s")
-                                                          .arg(r.spec.configuration.c_str(), r.axes[a].name.c_str())
-                                                          .arg(g.db).arg(g.w)));
+          QVERIFY2(
+              !(m.dc.infinite && g.w == 0.0),
+              qPrintable(QString("%1 %2: w = 0 gain margin %3 dB on a loop with a free integrator")
+                             .arg(r.spec.configuration.c_str(), r.axes[a].name.c_str())
+                             .arg(g.db)));
+          QVERIFY2(std::abs(g.db) < 100.0,
+                   qPrintable(QString("%1 %2: gain margin %3 dB at %4 rad/s")
+                                  .arg(r.spec.configuration.c_str(), r.axes[a].name.c_str())
+                                  .arg(g.db)
+                                  .arg(g.w)));
         }
       }
     }
     const std::string md = loopAnalysisMarkdown(results);
     QVERIFY2(md.find("-286") == std::string::npos, md.c_str());
-    QVERIFY2(md.find("dB @ 0.0000 rad/s") == std::string::npos || !results[0].axes[1].margins.dc.infinite, md.c_str());
+    QVERIFY2(md.find("dB @ 0.0000 rad/s") == std::string::npos ||
+                 !results[0].axes[1].margins.dc.infinite,
+             md.c_str());
   }
 
   void nicholsHoverNamesTheNearestPoint() {
     Diagnostics d;
-    const QdrFile nominal = QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
+    const QdrFile nominal =
+        QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
     LoopAnalysisSpec spec = openLoopSpec("Open-Loop System", "nominal");
     spec.points = 2000;
     const std::vector<LoopAnalysisResult> configs = analyzeConfigurations({{spec, ""}}, nominal);
@@ -231,8 +254,10 @@ class TestGuiPhaseBranch : public QObject {
     // a locus point inside the window, then the pixel 2 px beside it
     size_t k = n.w.size();
     for (size_t i = n.w.size() / 3; i < n.w.size(); ++i)
-      if (n.magDb[i] > rect->axis(QCPAxis::atLeft)->range().lower + 5 && n.magDb[i] < rect->axis(QCPAxis::atLeft)->range().upper - 5 &&
-          n.phaseDeg[i] > rect->axis(QCPAxis::atBottom)->range().lower + 5 && n.phaseDeg[i] < rect->axis(QCPAxis::atBottom)->range().upper - 5) {
+      if (n.magDb[i] > rect->axis(QCPAxis::atLeft)->range().lower + 5 &&
+          n.magDb[i] < rect->axis(QCPAxis::atLeft)->range().upper - 5 &&
+          n.phaseDeg[i] > rect->axis(QCPAxis::atBottom)->range().lower + 5 &&
+          n.phaseDeg[i] < rect->axis(QCPAxis::atBottom)->range().upper - 5) {
         k = i;
         break;
       }
@@ -246,7 +271,9 @@ class TestGuiPhaseBranch : public QObject {
     QVERIFY2(std::abs(std::log(np.w / n.w[k])) < 0.05,
              qPrintable(QString("nearest w %1, expected about %2").arg(np.w).arg(n.w[k])));
     const QString text = p->readoutAt(px, py);
-    QVERIFY2(text.contains("rad/s") && text.contains("Hz") && text.contains("dB") && text.contains("deg"), qPrintable(text));
+    QVERIFY2(text.contains("rad/s") && text.contains("Hz") && text.contains("dB") &&
+                 text.contains("deg"),
+             qPrintable(text));
     QVERIFY2(text.contains(QString::number(np.w, 'g', 4)), qPrintable(text));
   }
 };

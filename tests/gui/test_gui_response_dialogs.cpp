@@ -91,9 +91,12 @@ class TestGuiResponseDialogs : public QObject {
     QCOMPARE(dlg.errorText(), QString("wmin = '1e-3x' violates: a number"));
     setField(dlg.wminEdit(), "500");
     QVERIFY(!dlg.okButton()->isEnabled());
-    QVERIFY2(dlg.errorText().startsWith("wmax = 316.2277660168") && dlg.errorText().contains("violates: wmax > wmin = 500 (rad/s)"), qPrintable(dlg.errorText()));
+    QVERIFY2(dlg.errorText().startsWith("wmax = 316.2277660168") &&
+                 dlg.errorText().contains("violates: wmax > wmin = 500 (rad/s)"),
+             qPrintable(dlg.errorText()));
     setField(dlg.wminEdit(), "-1");
-    QVERIFY2(dlg.errorText().startsWith("wmin = -1 violates: 0 < wmin"), qPrintable(dlg.errorText()));
+    QVERIFY2(dlg.errorText().startsWith("wmin = -1 violates: 0 < wmin"),
+             qPrintable(dlg.errorText()));
     setField(dlg.wminEdit(), "0.01");
     QVERIFY(dlg.okButton()->isEnabled());
     setField(dlg.pointsEdit(), "1");
@@ -145,8 +148,8 @@ class TestGuiResponseDialogs : public QObject {
     QVERIFY(w.session()->waitForIdle());
     auto* pane = qobject_cast<PlotPane*>(w.tabs()->currentWidget());
     QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
-    const SigmaData truth =
-        sigma(selectOutputs(selectInputs(coupled(), {0, 2}), {0, 1}), logspace(std::log10(0.01), std::log10(100.0), 301));
+    const SigmaData truth = sigma(selectOutputs(selectInputs(coupled(), {0, 2}), {0, 1}),
+                                  logspace(std::log10(0.01), std::log10(100.0), 301));
     const plot::PlotSpec& spec = pane->spec();
     QCOMPARE(spec.kind, plot::PlotKind::Sigma);
     QCOMPARE(spec.panels.size(), size_t(1));
@@ -157,7 +160,8 @@ class TestGuiResponseDialogs : public QObject {
       QCOMPARE(c.x.size(), size_t(301));
       QVERIFY(c.x == truth.w);
       for (size_t i = 0; i < c.x.size(); ++i)
-        QVERIFY2(c.y[i] == 20.0 * std::log10(truth.sv(k, static_cast<int>(i))), qPrintable(QString("sv %1 at %2").arg(k).arg(i)));
+        QVERIFY2(c.y[i] == 20.0 * std::log10(truth.sv(k, static_cast<int>(i))),
+                 qPrintable(QString("sv %1 at %2").arg(k).arg(i)));
     }
     QCOMPARE(truth.w.front(), 0.01);
     QVERIFY(std::abs(truth.w.back() - 100.0) < 1e-12);
@@ -186,7 +190,8 @@ class TestGuiResponseDialogs : public QObject {
       QVERIFY(dlg.okButton()->isEnabled());
       setField(dlg.tEndEdit(), "0");
       QVERIFY(!dlg.okButton()->isEnabled());
-      QVERIFY2(dlg.errorText().startsWith("tEnd = 0 violates: 0 < tEnd"), qPrintable(dlg.errorText()));
+      QVERIFY2(dlg.errorText().startsWith("tEnd = 0 violates: 0 < tEnd"),
+               qPrintable(dlg.errorText()));
       setField(dlg.tEndEdit(), "2");
       setField(dlg.dtEdit(), "3");
       QVERIFY(!dlg.okButton()->isEnabled());
@@ -204,7 +209,7 @@ class TestGuiResponseDialogs : public QObject {
     w.setDialogHook([](QDialog* d) {
       auto* s = qobject_cast<StepResponseDialog*>(d);
       if (!s) return int(QDialog::Rejected);
-      s->inputList()->item(2)->setSelected(true);   // u1 and u3
+      s->inputList()->item(2)->setSelected(true);    // u1 and u3
       s->outputList()->item(0)->setSelected(false);  // y2 only
       setField(s->amplitudeEdit(), "0.5");
       setField(s->tEndEdit(), "3");
@@ -217,7 +222,7 @@ class TestGuiResponseDialogs : public QObject {
     QVERIFY2(pane, w.session()->diagnostics().toString().c_str());
     const plot::PlotSpec& spec = pane->spec();
     QCOMPARE(spec.kind, plot::PlotKind::TimeHistory);
-    QCOMPARE(spec.panels.size(), size_t(1));  // y2
+    QCOMPARE(spec.panels.size(), size_t(1));       // y2
     QCOMPARE(spec.panels[0].dataCurveCount(), 2);  // one run per stepped input
     const char* stepped[2] = {"u1", "u3"};
     for (int k = 0; k < 2; ++k) {
@@ -237,7 +242,8 @@ class TestGuiResponseDialogs : public QObject {
       QCOMPARE(c.x.size(), size_t(601));
       for (size_t i = 0; i < c.x.size(); ++i) {
         QVERIFY(c.x[i] == truth.t(static_cast<int>(i)));
-        QVERIFY2(c.y[i] == truth.y(static_cast<int>(i), 0), qPrintable(QString("run %1 row %2").arg(k).arg(i)));
+        QVERIFY2(c.y[i] == truth.y(static_cast<int>(i), 0),
+                 qPrintable(QString("run %1 row %2").arg(k).arg(i)));
       }
     }
     // Not trivially equal: the two runs differ, and y2 moves.

@@ -38,8 +38,8 @@ StateSpace twoEngineLoop() {
   s.D = Eigen::MatrixXd::Zero(7, 1);
   s.states = {{"x", "rad"}};
   s.inputs = {{"theta_cmd", "rad"}};
-  s.outputs = {{"theta", "rad"}, {"q", "rad/s"}, {"dp_2", "rad"}, {"dy_2", "rad"},
-               {"dp_7", "rad"},  {"dy_7", "rad"},  {"thr_7", "dT/T"}};
+  s.outputs = {{"theta", "rad"}, {"q", "rad/s"},  {"dp_2", "rad"},  {"dy_2", "rad"},
+               {"dp_7", "rad"},  {"dy_7", "rad"}, {"thr_7", "dT/T"}};
   s.validate();
   return s;
 }
@@ -52,16 +52,17 @@ std::string makeProject() {
       "Input Step (input, amplitude, time) : theta_cmd , 0.1 , 0\n"
       "Duration (sec) : 2\n"
       "Output Interval (sec) : 0.01\n";
-  test::writeFile(dir + "/two.Inp", std::string("SIMULATION ......\n") + kWithFigures + "\n" + common +
-                                        "Output File : two_engine.csv\n"
-                                        "Figure : Vehicle response\n"
-                                        "Plot Panel : Pitch | | theta, q | deg\n"
-                                        "Figure : Controls\n"
-                                        "Plot Panel : Engine 2 gimbals (pitch, yaw) | | dp_2, dy_2 | deg\n"
-                                        "Plot Panel : Engine 7 throttle | | thr_7\n"
-                                        "-----\n"
-                                        "SIMULATION ......\n" +
-                                        kWithout + "\n" + common + "Output File : two_default.csv\n-----\n");
+  test::writeFile(dir + "/two.Inp",
+                  std::string("SIMULATION ......\n") + kWithFigures + "\n" + common +
+                      "Output File : two_engine.csv\n"
+                      "Figure : Vehicle response\n"
+                      "Plot Panel : Pitch | | theta, q | deg\n"
+                      "Figure : Controls\n"
+                      "Plot Panel : Engine 2 gimbals (pitch, yaw) | | dp_2, dy_2 | deg\n"
+                      "Plot Panel : Engine 7 throttle | | thr_7\n"
+                      "-----\n"
+                      "SIMULATION ......\n" +
+                      kWithout + "\n" + common + "Output File : two_default.csv\n-----\n");
   QdrFile qdr;
   qdr.putSystem(twoEngineLoop(), false);
   Diagnostics d;
@@ -88,9 +89,12 @@ std::map<std::string, Plotted> readPlotCsv(const std::string& path) {
       std::string field;
       bool quoted = false;
       for (char c : line) {
-        if (c == '"') quoted = !quoted;
-        else if (c == ',' && !quoted) f.push_back(std::exchange(field, {}));
-        else field += c;
+        if (c == '"')
+          quoted = !quoted;
+        else if (c == ',' && !quoted)
+          f.push_back(std::exchange(field, {}));
+        else
+          field += c;
       }
       f.push_back(field);
       if (f.size() < 2) continue;
@@ -103,7 +107,8 @@ std::map<std::string, Plotted> readPlotCsv(const std::string& path) {
   return out;
 }
 
-std::vector<std::string> columnOf(const std::string& csv, const std::string& name, std::vector<double>& values) {
+std::vector<std::string> columnOf(const std::string& csv, const std::string& name,
+                                  std::vector<double>& values) {
   std::istringstream in(test::readFile(csv));
   std::string header, line;
   std::getline(in, header);
@@ -132,9 +137,12 @@ class TestGuiSimFigures : public QObject {
 
 void TestGuiSimFigures::cliPlotDrawsTheDatasetsFigures() {
   const std::string dir = makeProject();
-  for (auto [title, csv] : {std::pair{kWithFigures, "/two_engine.csv"}, std::pair{kWithout, "/two_default.csv"}}) {
+  for (auto [title, csv] :
+       {std::pair{kWithFigures, "/two_engine.csv"}, std::pair{kWithout, "/two_default.csv"}}) {
     std::ostringstream o, e;
-    MAXQ_VERIFY_EQ(cli::runCli({"simulate", dir + "/two.Inp", "--dataset", title, "--csv", dir + csv}, o, e), 0, e.str());
+    MAXQ_VERIFY_EQ(
+        cli::runCli({"simulate", dir + "/two.Inp", "--dataset", title, "--csv", dir + csv}, o, e),
+        0, e.str());
   }
   auto plot = [&](cli::Args extra, const std::string& out, std::string* err = nullptr) {
     cli::Args a{"plot", "--kind", "time", "--out", out};
@@ -146,7 +154,9 @@ void TestGuiSimFigures::cliPlotDrawsTheDatasetsFigures() {
   };
   // The dataset is found by its Output File (the CSV): its "Controls" figure, engines 2 and 7.
   std::string err;
-  MAXQ_VERIFY_EQ(plot({"--csv", dir + "/two_engine.csv", "--preset", "controls"}, dir + "/controls.csv", &err), 0, err);
+  MAXQ_VERIFY_EQ(
+      plot({"--csv", dir + "/two_engine.csv", "--preset", "controls"}, dir + "/controls.csv", &err),
+      0, err);
   auto curves = readPlotCsv(dir + "/controls.csv");
   MAXQ_VERIFY_EQ(curves.size(), 3u);
   MAXQ_VERIFY_EQ(curves["dp_2"].panel, "Engine 2 gimbals (pitch, yaw)");
@@ -159,8 +169,8 @@ void TestGuiSimFigures::cliPlotDrawsTheDatasetsFigures() {
   MAXQ_VERIFY_NEAR(curves["dp_2"].y.back(), kDeg * dp2.back(), 1e-12 * kDeg);  // shown in degrees
   QVERIFY(std::abs(dp2.back()) > 1e-3);
   // --inp/--dataset name the dataset; "vehicle" is the start of "Vehicle response".
-  MAXQ_VERIFY_EQ(plot({"--csv", dir + "/two_engine.csv", "--inp", dir + "/two.Inp", "--dataset", kWithFigures,
-                       "--preset", "vehicle"},
+  MAXQ_VERIFY_EQ(plot({"--csv", dir + "/two_engine.csv", "--inp", dir + "/two.Inp", "--dataset",
+                       kWithFigures, "--preset", "vehicle"},
                       dir + "/vehicle.csv", &err),
                  0, err);
   curves = readPlotCsv(dir + "/vehicle.csv");
@@ -168,10 +178,14 @@ void TestGuiSimFigures::cliPlotDrawsTheDatasetsFigures() {
   MAXQ_VERIFY_EQ(curves["theta"].panel, "Pitch");
   MAXQ_VERIFY_EQ(curves["q"].panel, "Pitch");
   // A name the dataset does not have: a usage error listing the figures.
-  MAXQ_VERIFY_EQ(plot({"--csv", dir + "/two_engine.csv", "--preset", "gimbals"}, dir + "/x.csv", &err), 2);
-  MAXQ_VERIFY_NE(err.find("no figure 'gimbals'; the figures are: 'Vehicle response', 'Controls'"), std::string::npos, err);
+  MAXQ_VERIFY_EQ(
+      plot({"--csv", dir + "/two_engine.csv", "--preset", "gimbals"}, dir + "/x.csv", &err), 2);
+  MAXQ_VERIFY_NE(err.find("no figure 'gimbals'; the figures are: 'Vehicle response', 'Controls'"),
+                 std::string::npos, err);
   // No Figure lines: the default figures, every gimbal and throttle column of the run.
-  MAXQ_VERIFY_EQ(plot({"--csv", dir + "/two_default.csv", "--preset", "controls"}, dir + "/default.csv", &err), 0, err);
+  MAXQ_VERIFY_EQ(
+      plot({"--csv", dir + "/two_default.csv", "--preset", "controls"}, dir + "/default.csv", &err),
+      0, err);
   curves = readPlotCsv(dir + "/default.csv");
   MAXQ_VERIFY_EQ(curves.size(), 5u);
   for (const char* c : {"dp_2", "dp_7", "dy_2", "dy_7"})
@@ -186,7 +200,8 @@ void TestGuiSimFigures::timeSimulationFlowOpensTheDatasetsFigures() {
   const std::string dir = makeProject();
   struct Case {
     const char* dataset;
-    std::vector<std::pair<QString, std::vector<std::string>>> tabs;  // tab title start, panel titles
+    std::vector<std::pair<QString, std::vector<std::string>>>
+        tabs;  // tab title start, panel titles
   };
   const std::vector<Case> cases{
       {kWithFigures,
@@ -205,9 +220,11 @@ void TestGuiSimFigures::timeSimulationFlowOpensTheDatasetsFigures() {
     w.setDialogHook([&seen, title](QDialog* d) {
       seen << d->objectName();
       if (auto* f = qobject_cast<FileSelectDialog*>(d))
-        return f->selectInp("two.Inp") && f->selectQdr("two.Qdr") ? int(QDialog::Accepted) : int(QDialog::Rejected);
+        return f->selectInp("two.Inp") && f->selectQdr("two.Qdr") ? int(QDialog::Accepted)
+                                                                  : int(QDialog::Rejected);
       if (auto* ds = qobject_cast<DatasetSelectDialog*>(d))
-        return ds->selectTitle(title) ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+        return ds->selectTitle(title) ? int(DatasetSelectDialog::Run)
+                                      : int(DatasetSelectDialog::Exit);
       return int(QDialog::Rejected);
     });
     p.expectYesNo(false, "Overlay a run");
@@ -215,7 +232,8 @@ void TestGuiSimFigures::timeSimulationFlowOpensTheDatasetsFigures() {
     QVERIFY(w.timeSimulationFlow());
     QVERIFY(w.session()->waitForIdle(60000));
     QCOMPARE(seen, (QStringList{"fileSelectDialog", "datasetSelectDialog"}));
-    QVERIFY2(w.tabs()->count() == before + static_cast<int>(c.tabs.size()), w.session()->diagnostics().toString().c_str());
+    QVERIFY2(w.tabs()->count() == before + static_cast<int>(c.tabs.size()),
+             w.session()->diagnostics().toString().c_str());
     for (size_t t = 0; t < c.tabs.size(); ++t) {
       const int i = before + static_cast<int>(t);
       QVERIFY2(w.tabs()->tabText(i).startsWith(c.tabs[t].first), qPrintable(w.tabs()->tabText(i)));
@@ -227,7 +245,8 @@ void TestGuiSimFigures::timeSimulationFlowOpensTheDatasetsFigures() {
       MAXQ_VERIFY_EQ(titles, c.tabs[t].second);
       for (const auto& panel : spec.panels)
         for (const auto& curve : panel.curves) {
-          MAXQ_VERIFY_EQ(curve.name.find("_9"), std::string::npos, curve.name);  // nothing of the Flixan example
+          MAXQ_VERIFY_EQ(curve.name.find("_9"), std::string::npos,
+                         curve.name);  // nothing of the Flixan example
           MAXQ_VERIFY_EQ(curve.x.size(), 201u, curve.name);
         }
     }

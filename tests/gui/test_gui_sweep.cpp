@@ -66,11 +66,13 @@ class TestGuiSweep : public QObject {
     const long first = pane->rowAt(0);
     QVERIFY(first >= 0);
     // (Mirror-image engines tie to about 1e-11; the table orders by the shown values.)
-    QVERIFY2(std::abs(rowWorstMeasure(s.meta, s.rows[static_cast<size_t>(first)]) - minMeasure) < 1e-6,
-             "the first table row is not the worst row");
+    QVERIFY2(
+        std::abs(rowWorstMeasure(s.meta, s.rows[static_cast<size_t>(first)]) - minMeasure) < 1e-6,
+        "the first table row is not the worst row");
     // The table's pitch GM column (Worst, Row, Failed engine, Roll GM, Roll PM, Pitch GM, ...) shows the row's number.
     QCOMPARE(t->horizontalHeaderItem(5)->text(), QString("Pitch GM (dB)"));
-    QVERIFY(std::abs(t->item(0, 5)->data(Qt::DisplayRole).toDouble() - s.rows[static_cast<size_t>(first)].axes[1].gmDb) < 0.006);
+    QVERIFY(std::abs(t->item(0, 5)->data(Qt::DisplayRole).toDouble() -
+                     s.rows[static_cast<size_t>(first)].axes[1].gmDb) < 0.006);
     // Sortable: by failed engine, descending.
     t->sortItems(2, Qt::DescendingOrder);
     QCOMPARE(t->item(0, 2)->data(Qt::DisplayRole).toInt(), 9);
@@ -106,7 +108,8 @@ class TestGuiSweep : public QObject {
     // The new columns: trim and simulation per row.
     QStringList headers;
     for (int c = 0; c < t->columnCount(); ++c) headers << t->horizontalHeaderItem(c)->text();
-    QVERIFY2(headers.contains("Trim") && headers.contains("Min authority") && headers.contains("Limit episodes"),
+    QVERIFY2(headers.contains("Trim") && headers.contains("Min authority") &&
+                 headers.contains("Limit episodes"),
              qPrintable(headers.join(" | ")));
     QVERIFY(s.meta.trim && s.meta.simulation);
     for (const auto& r : s.rows) QVERIFY(r.trim.computed && r.sim.computed);
@@ -116,8 +119,8 @@ class TestGuiSweep : public QObject {
   // shows every row once, and the rows equal a run from scratch (the core, one thread).
   void resumeACancelledRun() {
     const QString title = "Every Engine Out, Max-Q";
-    const QString outDir = QString::fromStdString(defaultSweepOutputDir(QDir(m_project).filePath("Sweeps-RLB.Inp").toStdString(),
-                                                                         title.toStdString()));
+    const QString outDir = QString::fromStdString(defaultSweepOutputDir(
+        QDir(m_project).filePath("Sweeps-RLB.Inp").toStdString(), title.toStdString()));
     QDir(outDir).removeRecursively();
     ScriptedPrompter p;
     MainWindow w(nullptr, &p, false);
@@ -125,12 +128,13 @@ class TestGuiSweep : public QObject {
     p.expectFile(QDir(m_project).filePath("Sweeps-RLB.Inp"), "Sweep");
     p.expectChoice(title, "Sweep dataset");
     bool cancelled = false;
-    auto conn = connect(w.session(), &Session::progress, this, [&](double fraction, const QString&) {
-      if (!cancelled && fraction > 0) {
-        cancelled = true;
-        w.session()->cancel();
-      }
-    });
+    auto conn =
+        connect(w.session(), &Session::progress, this, [&](double fraction, const QString&) {
+          if (!cancelled && fraction > 0) {
+            cancelled = true;
+            w.session()->cancel();
+          }
+        });
     const int before = w.tabs()->count();
     w.action("actSweep")->trigger();
     QVERIFY(w.session()->waitForIdle(120000));
@@ -171,7 +175,8 @@ class TestGuiSweep : public QObject {
     SweepTable fresh;
     fresh.meta = sm.meta;
     fresh.rows = runSweep(sm, SweepRunOptions{});
-    QCOMPARE(QString::fromStdString(caseFileText(pane->sweep())), QString::fromStdString(caseFileText(fresh)));
+    QCOMPARE(QString::fromStdString(caseFileText(pane->sweep())),
+             QString::fromStdString(caseFileText(fresh)));
     // A third run offers the choice again; "Start over" clears the folder and recomputes.
     p.expectFile(QDir(m_project).filePath("Sweeps-RLB.Inp"), "Sweep");
     p.expectChoice(title, "Sweep dataset");

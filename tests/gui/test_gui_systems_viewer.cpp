@@ -22,7 +22,8 @@ namespace {
 // s^2 + 2 zeta wn s + wn^2 (wn = 3, zeta = 0.2) beside a real pole at -0.5: poles sorted by wn are
 // -0.5, then -0.6 +- 2.939j. A(1, 1) = -1.2 and B hold values that 6 digits cannot show exactly.
 StateSpace viewed() {
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, 3), B(3, 1), C = Eigen::MatrixXd::Zero(1, 3), D = Eigen::MatrixXd::Zero(1, 1);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, 3), B(3, 1), C = Eigen::MatrixXd::Zero(1, 3),
+                  D = Eigen::MatrixXd::Zero(1, 1);
   A(0, 0) = 0;  // companion block in states 1, 2 (the real pole first in state order)
   A(0, 1) = 1;
   A(1, 0) = -9;
@@ -84,11 +85,14 @@ class TestGuiSystemsViewer : public QObject {
       QTableWidget* t = v->table(which);
       for (int j = 0; j < t->columnCount(); ++j)
         QVERIFY2(t->columnWidth(j) >= t->horizontalHeader()->sectionSizeHint(j),
-                 qPrintable(QString("%1 column %2: %3 < %4").arg(which).arg(j).arg(t->columnWidth(j))
+                 qPrintable(QString("%1 column %2: %3 < %4")
+                                .arg(which)
+                                .arg(j)
+                                .arg(t->columnWidth(j))
                                 .arg(t->horizontalHeader()->sectionSizeHint(j))));
     }
-    QVERIFY(v->table("B")->columnWidth(0) >
-            v->table("B")->fontMetrics().horizontalAdvance("a_rather_long_input_name_for_the_header"));
+    QVERIFY(v->table("B")->columnWidth(0) > v->table("B")->fontMetrics().horizontalAdvance(
+                                                "a_rather_long_input_name_for_the_header"));
     // Full precision on demand: the cells read back as the stored doubles, bit for bit.
     v->fullPrecisionBox()->setChecked(true);
     QVERIFY(v->fullPrecision());

@@ -47,7 +47,8 @@ double dot(const QString& s) { return s.trimmed().toDouble(); }
 // Numbers of "label : a b c".
 std::vector<double> valuesOf(const QString& line) {
   std::vector<double> v;
-  for (const QString& t : line.mid(line.lastIndexOf(':') + 1).split(' ', Qt::SkipEmptyParts)) v.push_back(dot(t));
+  for (const QString& t : line.mid(line.lastIndexOf(':') + 1).split(' ', Qt::SkipEmptyParts))
+    v.push_back(dot(t));
   return v;
 }
 
@@ -109,19 +110,24 @@ class TestGuiTfDialog : public QObject {
     // The expected cells, from the file's text.
     const QStringList lines = pitchFcsLines(readText(QDir(dir).filePath(kInp)));
     QVERIFY(lines.size() > 20);
-    std::map<QString, QString> names;  // "Input 2" -> "q", "TF 1" -> "MQHP", "Output 1" -> "qdot_cmd"
-    static const QRegularExpression def(R"(^\s*(Input|Output)\s+(\d+)\s+Name\s*:\s*(.*?)\s*(\([^()]*\))?\s*$)");
+    std::map<QString, QString>
+        names;  // "Input 2" -> "q", "TF 1" -> "MQHP", "Output 1" -> "qdot_cmd"
+    static const QRegularExpression def(
+        R"(^\s*(Input|Output)\s+(\d+)\s+Name\s*:\s*(.*?)\s*(\([^()]*\))?\s*$)");
     static const QRegularExpression tf(R"(^\s*TF\s+(\d+)\s*:\s*(\S+)\s*$)");
     for (const QString& l : lines) {
-      if (auto m = def.match(l); m.hasMatch()) names[m.captured(1) + " " + m.captured(2)] = m.captured(3);
+      if (auto m = def.match(l); m.hasMatch())
+        names[m.captured(1) + " " + m.captured(2)] = m.captured(3);
       if (auto m = tf.match(l); m.hasMatch()) names["TF " + m.captured(1)] = m.captured(2);
     }
     QCOMPARE(names.size(), size_t(8));  // 3 inputs, 4 TFs, 1 output
-    static const QRegularExpression conn(R"(^\s*(Input|TF)\s+(\d+)\s*(\{[^}]*\})?\s*->\s*(TF|Output)\s+(\d+)\s*(\{[^}]*\})?\s*,)");
+    static const QRegularExpression conn(
+        R"(^\s*(Input|TF)\s+(\d+)\s*(\{[^}]*\})?\s*->\s*(TF|Output)\s+(\d+)\s*(\{[^}]*\})?\s*,)");
     QStringList expected, shown;
     for (const QString& l : lines)
       if (auto m = conn.match(l); m.hasMatch()) {
-        const QString from = m.captured(1) + " " + m.captured(2), to = m.captured(4) + " " + m.captured(5);
+        const QString from = m.captured(1) + " " + m.captured(2),
+                      to = m.captured(4) + " " + m.captured(5);
         expected << from + " {" + names[from] + "} -> " + to + " {" + names[to] + "}";
       }
     QCOMPARE(expected.size(), 9);
@@ -188,13 +194,17 @@ class TestGuiTfDialog : public QObject {
       if (l.trimmed().startsWith("Numerator")) nums.push_back(valuesOf(l));
       if (l.trimmed().startsWith("Denominator")) dens.push_back(valuesOf(l));
     }
-    QCOMPARE(titles, (QStringList{"TF 1 : MQHP", "TF 2 : MNZ_LAG", "TF 3 : MRO", "TF 4 : Integrator"}));
+    QCOMPARE(titles,
+             (QStringList{"TF 1 : MQHP", "TF 2 : MNZ_LAG", "TF 3 : MRO", "TF 4 : Integrator"}));
     QCOMPARE(c->rowCount(), 4);
     QCOMPARE(column(c, D::TfColumn), titles);
     for (int r = 0; r < 4; ++r) {
       std::vector<double> n, d;
-      for (const QString& t : c->item(r, D::NumeratorColumn)->text().split(' ', Qt::SkipEmptyParts)) n.push_back(dot(t));
-      for (const QString& t : c->item(r, D::DenominatorColumn)->text().split(' ', Qt::SkipEmptyParts)) d.push_back(dot(t));
+      for (const QString& t : c->item(r, D::NumeratorColumn)->text().split(' ', Qt::SkipEmptyParts))
+        n.push_back(dot(t));
+      for (const QString& t :
+           c->item(r, D::DenominatorColumn)->text().split(' ', Qt::SkipEmptyParts))
+        d.push_back(dot(t));
       QCOMPARE(n, nums[size_t(r)]);
       QCOMPARE(d, dens[size_t(r)]);
       QVERIFY(c->item(r, D::NumeratorColumn)->flags() & Qt::ItemIsEditable);
@@ -227,8 +237,11 @@ class TestGuiTfDialog : public QObject {
     const cd after = evaluate(*dlg.result(), w)(0, 2);
     const cd expected = nzChannel({2.5}, {0.25, 1.0}, w);
     QVERIFY2(std::abs(after - expected) < 1e-12 * std::abs(expected),
-             qPrintable(QString("G(0.7j) = %1%2j, expected %3%4j").arg(after.real()).arg(after.imag(), 0, 'g', 6, '+')
-                            .arg(expected.real()).arg(expected.imag(), 0, 'g', 6, '+')));
+             qPrintable(QString("G(0.7j) = %1%2j, expected %3%4j")
+                            .arg(after.real())
+                            .arg(after.imag(), 0, 'g', 6, '+')
+                            .arg(expected.real())
+                            .arg(expected.imag(), 0, 'g', 6, '+')));
     QVERIFY(std::abs(after - before) > 1e-4);
     // DC gain of the Nz channel: -1.8 * MRO(0) * -0.001 * 2.5 = 0.0045 (MRO(0) = 196/196), read
     // near s = 0 (the integrator of the theta_err path makes A singular at s = 0 itself).
@@ -253,7 +266,8 @@ class TestGuiTfDialog : public QObject {
       QString num, den, why;
     };
     const Case cases[] = {
-        {"0.3", "1.0 abc", "expected a number for value 2 of Denominator coefficients of TF 'MQHP'"},
+        {"0.3", "1.0 abc",
+         "expected a number for value 2 of Denominator coefficients of TF 'MQHP'"},
         {"0.3", "nan 1", "found 'nan'"},
         {"", "1 0.3", "expected at least 1 values"},
         {"0.3", "0 1 0.3", "leading (highest power of s) denominator coefficient must be non-zero"},

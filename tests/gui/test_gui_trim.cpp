@@ -33,7 +33,8 @@ class TestGuiTrim : public QObject {
     QVERIFY(m_tmp.isValid());
     const QString project = m_tmp.filePath("rlb");
     QVERIFY(QDir().mkpath(project));
-    const QString src = QString(MAXQ_SOURCE_DIR) + "/data/examples/multi-engine-rlb/Multi-Eng-RLB.Inp";
+    const QString src =
+        QString(MAXQ_SOURCE_DIR) + "/data/examples/multi-engine-rlb/Multi-Eng-RLB.Inp";
     QVERIFY(QFile::copy(src, project + "/Multi-Eng-RLB.Inp"));
     ScriptedPrompter p;
     MainWindow w(nullptr, &p, false);
@@ -43,12 +44,14 @@ class TestGuiTrim : public QObject {
       seen << d->objectName();
       if (d->objectName() == "fileSelectDialog") {
         auto* f = static_cast<FileSelectDialog*>(d);
-        return f->selectInp("Multi-Eng-RLB.Inp") && f->selectQdr("Multi-Eng-RLB.Qdr") ? int(QDialog::Accepted)
-                                                                                      : int(QDialog::Rejected);
+        return f->selectInp("Multi-Eng-RLB.Inp") && f->selectQdr("Multi-Eng-RLB.Qdr")
+                   ? int(QDialog::Accepted)
+                   : int(QDialog::Rejected);
       }
       if (d->objectName() == "datasetSelectDialog") {
         auto* f = static_cast<DatasetSelectDialog*>(d);
-        return f->selectTitle("Trim at Max-Q, 9 Engines") ? int(DatasetSelectDialog::Run) : int(DatasetSelectDialog::Exit);
+        return f->selectTitle("Trim at Max-Q, 9 Engines") ? int(DatasetSelectDialog::Run)
+                                                          : int(DatasetSelectDialog::Exit);
       }
       return int(QDialog::Rejected);
     });
@@ -72,7 +75,8 @@ class TestGuiTrim : public QObject {
     QCOMPARE(t->item(23, 0)->text(), QString("thr_9"));
     for (int i = 0; i < 24; ++i) {
       const TrimEffector& e = ref.point.effectors[static_cast<size_t>(i)];
-      QVERIFY(std::abs(t->item(i, 3)->text().split(' ').front().toDouble() - e.displayValue()) < 1e-4);
+      QVERIFY(std::abs(t->item(i, 3)->text().split(' ').front().toDouble() - e.displayValue()) <
+              1e-4);
       QVERIFY(std::abs(t->item(i, 5)->text().toDouble() - e.fraction) < 1e-4);
     }
     QVERIFY(pane->summary()->text().contains("feasible"));
@@ -91,7 +95,8 @@ class TestGuiTrim : public QObject {
     QCOMPARE(spec.panels[0].curves.size(), size_t(9));
     QCOMPARE(spec.panels[2].curves.size(), size_t(3));
     QCOMPARE(spec.panels[0].curves[0].x.size(), size_t(7));
-    QVERIFY(std::abs(spec.panels[0].curves[0].y[3] - ref.trajectory[3].result.effectors[0].displayValue()) < 1e-12);
+    QVERIFY(std::abs(spec.panels[0].curves[0].y[3] -
+                     ref.trajectory[3].result.effectors[0].displayValue()) < 1e-12);
     QVERIFY(spec.panels[2].curves[1].y[3] > 1.0);
   }
 };

@@ -85,8 +85,9 @@ void writeText(const QString& path, const QString& text) {
 }
 
 QString fcaDataset(const QString& title, const QString& configuration, const QString& system) {
-  return "FREQUENCY CONTROL ANALYSIS ......\n" + title + "\nConfiguration Name                        : " +
-         configuration + "\nOpen-Loop System                          : " + system +
+  return "FREQUENCY CONTROL ANALYSIS ......\n" + title +
+         "\nConfiguration Name                        : " + configuration +
+         "\nOpen-Loop System                          : " + system +
          "\nLoop Closure (Positive: u=+y, Negative)   : Positive\n"
          "Loop Names                                : Roll Pitch Yaw\n"
          "Frequency Range Wmin Wmax (rad/s), Points : 1.0E-3  100  2000\n"
@@ -149,7 +150,8 @@ class TestGuiWorkbench : public QObject {
                   "Output 1 Name : y (rad)\n"
                   "-----------------------------------------\n");
     writeText(QDir(m_project).filePath("Other.Inp"),
-              fcaDataset("Stability Analysis, Engine Out", "Test engine out", "Open-Loop System, Engine Out"));
+              fcaDataset("Stability Analysis, Engine Out", "Test engine out",
+                         "Open-Loop System, Engine Out"));
   }
 
   // #16: the GUI's Frequency Control Analysis and `maxq-cli analyze` show the same margins on the
@@ -161,19 +163,23 @@ class TestGuiWorkbench : public QObject {
     for (const QString f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"})
       QVERIFY2(QFile::copy(src.filePath(f), QDir(dir).filePath(f)), qPrintable(f));
     const QString out = m_tmp.filePath("example-report");
-    const test::CliRun cli = test::runCli({"analyze", dir.toStdString(), "--out", out.toStdString(), "--no-plots"});
+    const test::CliRun cli =
+        test::runCli({"analyze", dir.toStdString(), "--out", out.toStdString(), "--no-plots"});
     QVERIFY2(cli.code == 0, (cli.out + cli.err).c_str());
     QFile json(QDir(out).filePath("report.json"));
     QVERIFY(json.open(QIODevice::ReadOnly));
-    const QJsonArray configs = QJsonDocument::fromJson(json.readAll()).object().value("configurations").toArray();
+    const QJsonArray configs =
+        QJsonDocument::fromJson(json.readAll()).object().value("configurations").toArray();
     QCOMPARE(configs.size(), 2);
 
     ScriptedPrompter p;
     MainWindow w(nullptr, &p, false);
     QVERIFY(w.openProject(dir));
     QCOMPARE(QFileInfo(w.session()->inpPath()).fileName(), QString("Eng-Out-RLB.Inp"));
-    const QString engineOut = "Engine 9 out (8 engines): dataset 'Stability Analysis, Engine-9 Out' of Eng-Out-RLB.Inp";
-    const QString nominal = "Nominal (9 engines): dataset 'Stability Analysis' of Multi-Eng-RLB.Inp";
+    const QString engineOut =
+        "Engine 9 out (8 engines): dataset 'Stability Analysis, Engine-9 Out' of Eng-Out-RLB.Inp";
+    const QString nominal =
+        "Nominal (9 engines): dataset 'Stability Analysis' of Multi-Eng-RLB.Inp";
     p.expectChoice(nominal, "Configuration to analyse");
     p.expectYesNo(true, "Overlay");
     p.expectChoice(engineOut, "Configuration to overlay");
@@ -197,19 +203,24 @@ class TestGuiWorkbench : public QObject {
         const QJsonObject ax = axes[a].toObject();
         QCOMPARE(pane->tabs()->tabText(a), ax.value("name").toString());
         const MarginReport& m = gui->axes[static_cast<size_t>(a)].margins;
-        const QJsonArray gms = ax.value("gain_margins").toArray(), pms = ax.value("phase_margins").toArray();
+        const QJsonArray gms = ax.value("gain_margins").toArray(),
+                         pms = ax.value("phase_margins").toArray();
         QCOMPARE(static_cast<int>(m.gainMargins.size()), gms.size());
         QCOMPARE(static_cast<int>(m.phaseMargins.size()), pms.size());
         QStringList cliGm, cliPm;
         for (int k = 0; k < gms.size(); ++k) {
-          const double db = gms[k].toObject().value("db").toDouble(), wk = gms[k].toObject().value("w").toDouble();
-          QVERIFY(std::abs(m.gainMargins[static_cast<size_t>(k)].db - db) <= 1e-9 * (1 + std::abs(db)));
+          const double db = gms[k].toObject().value("db").toDouble(),
+                       wk = gms[k].toObject().value("w").toDouble();
+          QVERIFY(std::abs(m.gainMargins[static_cast<size_t>(k)].db - db) <=
+                  1e-9 * (1 + std::abs(db)));
           QVERIFY(std::abs(m.gainMargins[static_cast<size_t>(k)].w - wk) <= 1e-9 * (1 + wk));
           cliGm << QString("%1 dB @ %2").arg(db, 0, 'f', 2).arg(QString::number(wk, 'g', 5));
         }
         for (int k = 0; k < pms.size(); ++k) {
-          const double deg = pms[k].toObject().value("deg").toDouble(), wk = pms[k].toObject().value("w").toDouble();
-          QVERIFY(std::abs(m.phaseMargins[static_cast<size_t>(k)].deg - deg) <= 1e-9 * (1 + std::abs(deg)));
+          const double deg = pms[k].toObject().value("deg").toDouble(),
+                       wk = pms[k].toObject().value("w").toDouble();
+          QVERIFY(std::abs(m.phaseMargins[static_cast<size_t>(k)].deg - deg) <=
+                  1e-9 * (1 + std::abs(deg)));
           cliPm << QString("%1 deg @ %2").arg(deg, 0, 'f', 2).arg(QString::number(wk, 'g', 5));
         }
         // What the table shows is what the report holds.
@@ -244,20 +255,23 @@ class TestGuiWorkbench : public QObject {
     QVERIFY(dock->isVisible());
     QListWidget* list = w.diagnosticsList();
     QVERIFY(list->count() >= 2);
-    QVERIFY2(list->item(0)->text().startsWith("Broken export, ") && list->item(0)->text().contains("1 error(s)"),
+    QVERIFY2(list->item(0)->text().startsWith("Broken export, ") &&
+                 list->item(0)->text().contains("1 error(s)"),
              qPrintable(list->item(0)->text()));
     QVERIFY(list->item(0)->font().bold());
     QVERIFY(list->item(1)->text().contains("No Such System"));
     const QString reason = w.session()->lastFailure();
     QVERIFY2(reason.contains("No Such System"), qPrintable(reason));
-    QVERIFY2(w.statusBar()->currentMessage().contains("failed: ") && w.statusBar()->currentMessage().contains("No Such System"),
+    QVERIFY2(w.statusBar()->currentMessage().contains("failed: ") &&
+                 w.statusBar()->currentMessage().contains("No Such System"),
              qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(w.session()->logTextSoFar().contains("Broken export: failed: " + reason));
     QVERIFY(!w.statusBar()->currentMessage().contains("see Diagnostics"));
     // A good run next: the previous run's error is gone, and the dock with it.
     QVERIFY(w.session()->runDataset("CONVERT TO MATLAB FORMAT", "Good export"));
     QVERIFY(w.session()->waitForIdle());
-    QVERIFY2(w.session()->diagnostics().all().empty(), w.session()->diagnostics().toString().c_str());
+    QVERIFY2(w.session()->diagnostics().all().empty(),
+             w.session()->diagnostics().toString().c_str());
     QCOMPARE(list->count(), 0);
     QVERIFY(!dock->isVisible());
     QVERIFY(w.session()->lastFailure().isEmpty());
@@ -312,7 +326,11 @@ class TestGuiWorkbench : public QObject {
       for (int c = 0; c <= FrequencyAnalysisPane::FrequencyColumn; ++c) {
         const int right = t->horizontalHeader()->sectionViewportPosition(c) + t->columnWidth(c);
         QVERIFY2(right <= t->viewport()->width(),
-                 qPrintable(QString("axis %1 column %2 ends at %3 px, viewport %4 px").arg(a).arg(c).arg(right).arg(t->viewport()->width())));
+                 qPrintable(QString("axis %1 column %2 ends at %3 px, viewport %4 px")
+                                .arg(a)
+                                .arg(c)
+                                .arg(right)
+                                .arg(t->viewport()->width())));
         // every cell's text fits its column
         for (int r = 0; r < t->rowCount(); ++r)
           QVERIFY(t->fontMetrics().horizontalAdvance(t->item(r, c)->text()) <= t->columnWidth(c));
@@ -341,14 +359,17 @@ class TestGuiWorkbench : public QObject {
         QVERIFY(m.gm && m.pm);
         QStringList governing;
         for (int row = 0; row < t->rowCount(); ++row)
-          if (t->item(row, FrequencyAnalysisPane::CaseColumn)->text() == QString::fromStdString(r.spec.configuration) &&
+          if (t->item(row, FrequencyAnalysisPane::CaseColumn)->text() ==
+                  QString::fromStdString(r.spec.configuration) &&
               t->item(row, FrequencyAnalysisPane::GoverningColumn)->text() == "governing") {
             QVERIFY(t->item(row, FrequencyAnalysisPane::ValueColumn)->font().bold());
             governing << t->item(row, FrequencyAnalysisPane::ValueColumn)->text();
           }
-        QCOMPARE(governing, (QStringList{QString("%1 dB").arg(m.gm->db, 0, 'f', 2), QString("%1 deg").arg(m.pm->deg, 0, 'f', 2)}));
+        QCOMPARE(governing, (QStringList{QString("%1 dB").arg(m.gm->db, 0, 'f', 2),
+                                         QString("%1 deg").arg(m.pm->deg, 0, 'f', 2)}));
         // the analytic value: GM = 20 log10(6/k) of k/(s(s+1)(s+2))
-        const double k = (c == 0 ? std::array{2.0, 1.0, 3.0} : std::array{2.5, 1.5, 3.5})[static_cast<size_t>(a)];
+        const double k = (c == 0 ? std::array{2.0, 1.0, 3.0}
+                                 : std::array{2.5, 1.5, 3.5})[static_cast<size_t>(a)];
         QVERIFY(std::abs(m.gm->db - 20 * std::log10(6.0 / k)) < 0.01);
       }
     }
@@ -368,7 +389,8 @@ class TestGuiWorkbench : public QObject {
     QVERIFY(!w.frequencyAnalysisFlow());
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
     QCOMPARE(p.choiceDefaults().value(1), QString("Open-Loop System"));
-    QVERIFY2(p.questions().last().contains("'theta_err (rad)'") || p.questions().last().contains("'phi_err (rad)'"),
+    QVERIFY2(p.questions().last().contains("'theta_err (rad)'") ||
+                 p.questions().last().contains("'phi_err (rad)'"),
              qPrintable(p.questions().last()));
     QCOMPARE(p.pending(), 0);
     // The preselected system: analysed, labelled with its title, no warning.
@@ -420,8 +442,10 @@ class TestGuiWorkbench : public QObject {
     QVERIFY(QFontInfo(font).fixedPitch());
     const QFontMetrics fm(font);
     QVERIFY2(fm.boundingRect(QLatin1Char('_')).bottom() < fm.descent(),
-             qPrintable(QString("%1: underscore bottom %2, descent %3").arg(QFontInfo(font).family())
-                            .arg(fm.boundingRect(QLatin1Char('_')).bottom()).arg(fm.descent())));
+             qPrintable(QString("%1: underscore bottom %2, descent %3")
+                            .arg(QFontInfo(font).family())
+                            .arg(fm.boundingRect(QLatin1Char('_')).bottom())
+                            .arg(fm.descent())));
 
     e->editor()->appendPlainText("! theta_err edited");
     QVERIFY(e->isModified());
@@ -462,7 +486,8 @@ class TestGuiWorkbench : public QObject {
     p.expectYesNo(true, "Save the changes to Test.Inp and run");
     QVERIFY(e2->processDatasetAtCursor());
     QVERIFY(w2.session()->waitForIdle());
-    QVERIFY(onDisk().endsWith("! saved before the run\n") || onDisk().endsWith("! saved before the run"));
+    QVERIFY(onDisk().endsWith("! saved before the run\n") ||
+            onDisk().endsWith("! saved before the run"));
     QCOMPARE(w2.tabs()->tabText(w2.tabs()->indexOf(e2)), QString("Test.Inp"));
     e2->editor()->appendPlainText("! saved on exit");
     p.expectChoice("Save", "unsaved changes");
@@ -494,13 +519,16 @@ class TestGuiWorkbench : public QObject {
     };
     const QStringList order = items(d.qdrList());
     QCOMPARE(order, (QStringList{"Other.Qdr", "Test.Qdr", "Vehicle.Qdr"}));
-    for (const QString& current : {QString("Vehicle.Qdr"), QString("New.Qdr"), QString("Other.Qdr")}) {
+    for (const QString& current :
+         {QString("Vehicle.Qdr"), QString("New.Qdr"), QString("Other.Qdr")}) {
       FileSelectDialog again(m_project, nullptr);
       again.setFiles(inps, qdrs, "Vehicle.Inp", current);
       QStringList expected = order;
       if (!expected.contains(current)) {
         expected << current;
-        std::sort(expected.begin(), expected.end(), [](const QString& a, const QString& b) { return a.compare(b, Qt::CaseInsensitive) < 0; });
+        std::sort(expected.begin(), expected.end(), [](const QString& a, const QString& b) {
+          return a.compare(b, Qt::CaseInsensitive) < 0;
+        });
       }
       QCOMPARE(items(again.qdrList()), expected);
       QCOMPARE(again.qdrName(), current);
@@ -509,8 +537,10 @@ class TestGuiWorkbench : public QObject {
     // Default export names: the nominal and engine-out vehicle titles share their first 40
     // characters, their default names do not.
     const QString nominal = "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec";
-    const QString engineOut = "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec, Engine-9 Out";
-    const QString a = ExportMatlabDialog::defaultFileName(nominal), b = ExportMatlabDialog::defaultFileName(engineOut);
+    const QString engineOut =
+        "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec, Engine-9 Out";
+    const QString a = ExportMatlabDialog::defaultFileName(nominal),
+                  b = ExportMatlabDialog::defaultFileName(engineOut);
     QCOMPARE(a, QString("Throttable_Multi_Engine_Launch_Vehicle_at_Max_Q_T_72_sec"));
     QVERIFY2(a != b && b.size() <= 63 && b.endsWith("Engine_9_Out"), qPrintable(b));
     ExportMatlabOptions ok;
@@ -569,8 +599,9 @@ class TestGuiWorkbench : public QObject {
       for (QAction* a : w.findChildren<QAction*>())
         for (const QKeySequence& k : a->shortcuts()) {
           const QString key = k.toString(QKeySequence::PortableText);
-          QVERIFY2(!owner.contains(key), qPrintable(QString("%1 is bound to both %2 and %3")
-                                                        .arg(key, owner.value(key), a->objectName())));
+          QVERIFY2(!owner.contains(key),
+                   qPrintable(QString("%1 is bound to both %2 and %3")
+                                  .arg(key, owner.value(key), a->objectName())));
           owner[key] = a->objectName();
           ++bound;
         }
@@ -615,17 +646,19 @@ class TestGuiWorkbench : public QObject {
       fractions << f;
     });
     auto script = [&p] {
-      p.expectChoice("Test nominal: dataset 'Stability Analysis' of Test.Inp", "Configuration to analyse");
+      p.expectChoice("Test nominal: dataset 'Stability Analysis' of Test.Inp",
+                     "Configuration to analyse");
       p.expectYesNo(true, "Overlay");
-      p.expectChoice("Test engine out: dataset 'Stability Analysis, Engine Out' of Other.Inp", "Configuration to overlay");
+      p.expectChoice("Test engine out: dataset 'Stability Analysis, Engine Out' of Other.Inp",
+                     "Configuration to overlay");
     };
     script();
     QVERIFY(w.frequencyAnalysisFlow());
     QVERIFY(w.session()->waitForIdle());
     QApplication::processEvents();
-    QCOMPARE(labels, (QStringList{"Roll loop of Test nominal", "Pitch loop of Test nominal", "Yaw loop of Test nominal",
-                                  "Roll loop of Test engine out", "Pitch loop of Test engine out",
-                                  "Yaw loop of Test engine out"}));
+    QCOMPARE(labels, (QStringList{"Roll loop of Test nominal", "Pitch loop of Test nominal",
+                                  "Yaw loop of Test nominal", "Roll loop of Test engine out",
+                                  "Pitch loop of Test engine out", "Yaw loop of Test engine out"}));
     for (int k = 0; k < fractions.size(); ++k) QVERIFY(std::abs(fractions[k] - k / 6.0) < 1e-12);
     FrequencyAnalysisPane* done = w.lastAnalysis();
     QVERIFY(done);
@@ -639,7 +672,8 @@ class TestGuiWorkbench : public QObject {
     QApplication::processEvents();
     QVERIFY2(p.failures().isEmpty(), qPrintable(p.failures().join("\n")));
     QVERIFY2(labels.size() < 6, qPrintable(labels.join(" | ")));
-    QVERIFY2(w.session()->lastFailure().contains("cancelled before the"), qPrintable(w.session()->lastFailure()));
+    QVERIFY2(w.session()->lastFailure().contains("cancelled before the"),
+             qPrintable(w.session()->lastFailure()));
     QCOMPARE(w.lastAnalysis(), done);
     QCOMPARE(w.tabs()->count(), tabs);
   }
@@ -706,7 +740,9 @@ class TestGuiWorkbench : public QObject {
     // The Start page.
     auto* start = w.findChild<QLabel*>("startPage");
     QVERIFY(start);
-    QVERIFY2(start->text().contains(QDir::toNativeSeparators(QFileInfo(m_project).absoluteFilePath())), qPrintable(start->text()));
+    QVERIFY2(
+        start->text().contains(QDir::toNativeSeparators(QFileInfo(m_project).absoluteFilePath())),
+        qPrintable(start->text()));
     QVERIFY(start->text().contains("Test.Inp") && start->text().contains("Test.Qdr"));
     // A processor run that would replace a system, and saving a system under an existing title:
     // the same question, the same options (without renaming for the run).
@@ -744,8 +780,10 @@ class TestGuiWorkbench : public QObject {
     w.action("actAbout")->trigger();
     QVERIFY(!p.messages().empty());
     const QString about = p.messages().back().text;
-    for (const QString& part : {QString("Version ") + kVersion, QString("Qt ") + QT_VERSION_STR, QString("Eigen 3."),
-                                QString("QCustomPlot 2."), QString("SUNDIALS "), QString("GNU General Public License, version 3")})
+    for (const QString& part :
+         {QString("Version ") + kVersion, QString("Qt ") + QT_VERSION_STR, QString("Eigen 3."),
+          QString("QCustomPlot 2."), QString("SUNDIALS "),
+          QString("GNU General Public License, version 3")})
       QVERIFY2(about.contains(part), qPrintable(part + " not in: " + about));
     QCOMPARE(QString::fromStdString(countOf(1, "output")), QString("1 output"));
     QCOMPARE(QString::fromStdString(countOf(3, "output")), QString("3 outputs"));
@@ -777,7 +815,8 @@ class TestGuiWorkbench : public QObject {
     const std::vector<plot::PanelGroup> groups{{"Attitude", "", {"theta"}, 1.0, false},
                                                {"Rate", "", {"q"}, 1.0, false},
                                                {"Gimbal", "", {"dp_9"}, 1.0, false}};
-    const plot::PlotSpec spec = plot::timeHistorySpec("run", {{"engine out", &run}, {"nominal", &run}}, groups);
+    const plot::PlotSpec spec =
+        plot::timeHistorySpec("run", {{"engine out", &run}, {"nominal", &run}}, groups);
     QCOMPARE(spec.marks.size(), size_t(2));
     QCOMPARE(spec.marks[0].x0, 8.0);
     QCOMPARE(QString::fromStdString(spec.marks[0].text), QString("switch to engine 9 out"));
@@ -799,12 +838,15 @@ class TestGuiWorkbench : public QObject {
         for (QCPAxisRect* r : rects)
           QVERIFY2(!legend->outerRect().intersects(r->rect()),
                    qPrintable(QString("legend at x %1..%2 overlaps a plot area at x %3..%4")
-                                  .arg(legend->outerRect().left()).arg(legend->outerRect().right())
-                                  .arg(r->rect().left()).arg(r->rect().right())));
+                                  .arg(legend->outerRect().left())
+                                  .arg(legend->outerRect().right())
+                                  .arg(r->rect().left())
+                                  .arg(r->rect().right())));
         QVERIFY(legend->outerRect().height() <= plot->height());
       }
     QCOMPARE(legends, 3);
-    for (QCPAxisRect* r : rects) QVERIFY2(r->rect().width() > 450, "the legends took the plot's width");
+    for (QCPAxisRect* r : rects)
+      QVERIFY2(r->rect().width() > 450, "the legends took the plot's width");
     // Marks on every panel: a line at 8 s and a band 8.2..9.5 s.
     for (QCPAxisRect* r : rects) {
       int lines = 0, bands = 0;

@@ -9,21 +9,21 @@ using namespace maxq;
 namespace {
 
 const char* kTwoDatasets =
-    "Some text before the first dataset\n"      // 1
-    "FLIGHT VEHICLE INPUT DATA ......\n"        // 2
-    "Shuttle with RLB, Max-Q\n"                 // 3
-    "! a comment\n"                             // 4
-    "Body Axes Output, Attitude=Euler Angles\n" // 5
+    "Some text before the first dataset\n"                    // 1
+    "FLIGHT VEHICLE INPUT DATA ......\n"                      // 2
+    "Shuttle with RLB, Max-Q\n"                               // 3
+    "! a comment\n"                                           // 4
+    "Body Axes Output, Attitude=Euler Angles\n"               // 5
     "Vehicle Mass (slug), g (ft/sec^2) :  102567.  32.174\n"  // 6
-    "\n"                                        // 7
-    "Time: t (sec) : 1.0d3, 2.5D-01\n"          // 8
-    "--------------------------------------\n"  // 9
-    "between datasets\n"                        // 10
-    "MYSTERY DATASET ......\n"                  // 11
-    "Kept as is\n"                              // 12
-    "  anything : 1 2 3\n"                      // 13
-    "------\n"                                  // 14
-    "trailer line\n";                           // 15
+    "\n"                                                      // 7
+    "Time: t (sec) : 1.0d3, 2.5D-01\n"                        // 8
+    "--------------------------------------\n"                // 9
+    "between datasets\n"                                      // 10
+    "MYSTERY DATASET ......\n"                                // 11
+    "Kept as is\n"                                            // 12
+    "  anything : 1 2 3\n"                                    // 13
+    "------\n"                                                // 14
+    "trailer line\n";                                         // 15
 
 }  // namespace
 
@@ -68,7 +68,8 @@ void TestInpFile::inpNumbersFortranExponentsAndStrictness() {
   MAXQ_VERIFY_EQ(v, 0.5);
   QVERIFY(parseNumber("  3  ", v));
   MAXQ_VERIFY_EQ(v, 3.0);
-  for (const char* bad : {"", "abc", "1.2.3", "1e", "nan", "inf", "0x10", "1,5", "--1", "+-1", "12a", "1 2"})
+  for (const char* bad :
+       {"", "abc", "1.2.3", "1e", "nan", "inf", "0x10", "1,5", "--1", "+-1", "12a", "1 2"})
     QVERIFY2(!parseNumber(bad, v), MAXQ_MSG(bad));
 }
 
@@ -103,7 +104,8 @@ void TestInpFile::inpReaderSplitsDatasetsWithLineNumbers() {
 
   MAXQ_VERIFY_EQ(f.datasets[1].keyword, "MYSTERY DATASET");
   MAXQ_VERIFY_EQ(f.datasets[1].preamble, (std::vector<std::string>{"between datasets"}));
-  MAXQ_VERIFY_EQ(f.datasets[0].preamble, (std::vector<std::string>{"Some text before the first dataset"}));
+  MAXQ_VERIFY_EQ(f.datasets[0].preamble,
+                 (std::vector<std::string>{"Some text before the first dataset"}));
   MAXQ_VERIFY_EQ(f.trailer, (std::vector<std::string>{"trailer line"}));
   MAXQ_VERIFY_EQ(f.find("MYSTERY DATASET", "Kept as is"), &f.datasets[1]);
   MAXQ_VERIFY_EQ(f.findByTitle("Shuttle with RLB, Max-Q"), &f.datasets[0]);
@@ -140,30 +142,38 @@ void TestInpFile::inpReaderRewriteIsVerbatimIncludingUnknownDatasets() {
 
 void TestInpFile::inpReaderCollectsAllStructuralErrors() {
   const char* text =
-      "MIXING LOGIC MATRIX ......\n"  // 1
-      "\n"                            // 2: missing title
-      "a : 1\n"                       // 3
-      "----\n"                        // 4
-      "MIXING LOGIC MATRIX ......\n"  // 5
-      "K\n"                           // 6
-      "----\n"                        // 7
-      "MIXING LOGIC MATRIX ......\n"  // 8
-      "K\n"                           // 9: duplicate
-      "b : 2\n"                       // 10
+      "MIXING LOGIC MATRIX ......\n"    // 1
+      "\n"                              // 2: missing title
+      "a : 1\n"                         // 3
+      "----\n"                          // 4
+      "MIXING LOGIC MATRIX ......\n"    // 5
+      "K\n"                             // 6
+      "----\n"                          // 7
+      "MIXING LOGIC MATRIX ......\n"    // 8
+      "K\n"                             // 9: duplicate
+      "b : 2\n"                         // 10
       "CONVERT TO MATLAB FORMAT ...\n"  // 11: previous not terminated
-      "C\n"                           // 12
-      "x : y\n";                      // 13: unterminated at EOF
+      "C\n"                             // 12
+      "x : y\n";                        // 13: unterminated at EOF
   Diagnostics diag;
   InpFile f = parseInpText(text, "m.Inp", diag);
   MAXQ_VERIFY_EQ(diag.errorCount(), 4, diag.toString());
-  MAXQ_VERIFY_EQ(diag.all()[0].format(), "m.Inp:2: error: missing title: expected the title of the 'MIXING LOGIC MATRIX' dataset on the line "
-            "after its header (found a blank line)");
-  MAXQ_VERIFY_EQ(diag.all()[1].format(), "m.Inp:9: error: duplicate title 'K': a 'MIXING LOGIC MATRIX' dataset with this title is already "
-            "defined at line 6");
-  MAXQ_VERIFY_EQ(diag.all()[2].format(), "m.Inp:11: error: dataset 'K' (header at line 8) is not terminated: expected a line of dashes "
-            "'-----' before the next header");
-  MAXQ_VERIFY_EQ(diag.all()[3].format(), "m.Inp:11: error: dataset 'C' is not terminated: expected a line of dashes '-----' before the end of "
-            "the file");
+  MAXQ_VERIFY_EQ(
+      diag.all()[0].format(),
+      "m.Inp:2: error: missing title: expected the title of the 'MIXING LOGIC MATRIX' dataset on the line "
+      "after its header (found a blank line)");
+  MAXQ_VERIFY_EQ(
+      diag.all()[1].format(),
+      "m.Inp:9: error: duplicate title 'K': a 'MIXING LOGIC MATRIX' dataset with this title is already "
+      "defined at line 6");
+  MAXQ_VERIFY_EQ(
+      diag.all()[2].format(),
+      "m.Inp:11: error: dataset 'K' (header at line 8) is not terminated: expected a line of dashes "
+      "'-----' before the next header");
+  MAXQ_VERIFY_EQ(
+      diag.all()[3].format(),
+      "m.Inp:11: error: dataset 'C' is not terminated: expected a line of dashes '-----' before the end of "
+      "the file");
   MAXQ_VERIFY_EQ(f.datasets.size(), 4u);
 }
 
@@ -171,23 +181,24 @@ void TestInpFile::inpReaderMissingFileIsAnError() {
   Diagnostics diag;
   readInpFile("/nonexistent/folder/x.Inp", diag);
   QVERIFY(diag.hasErrors());
-  MAXQ_VERIFY_EQ(diag.all()[0].format(), "/nonexistent/folder/x.Inp: error: cannot open the input file for reading");
+  MAXQ_VERIFY_EQ(diag.all()[0].format(),
+                 "/nonexistent/folder/x.Inp: error: cannot open the input file for reading");
 }
 
 void TestInpFile::datasetReaderTestHelpersReportWhatWasExpected() {
   const char* text =
-      "TEST DATA ......\n"                        // 1
-      "T\n"                                       // 2
-      "Inertia Ixx Iyy Izz : 1 2 3\n"             // 3
-      "Inertia Ixx Iyy Izz : 1 2\n"               // 4
-      "Inertia Ixx Iyy Izz : 1 x 3\n"             // 5
-      "Number of Engines : 9\n"                   // 6
-      "Number of Engines : 2.5\n"                 // 7
-      "Engine Type : SSME Gimbaling\n"            // 8
-      "Engine Type : SSME Rocking\n"              // 9
-      "no colon here\n"                           // 10
-      "Name : \n"                                 // 11
-      "Coefficients : 1 2 3 4\n"                  // 12
+      "TEST DATA ......\n"              // 1
+      "T\n"                             // 2
+      "Inertia Ixx Iyy Izz : 1 2 3\n"   // 3
+      "Inertia Ixx Iyy Izz : 1 2\n"     // 4
+      "Inertia Ixx Iyy Izz : 1 x 3\n"   // 5
+      "Number of Engines : 9\n"         // 6
+      "Number of Engines : 2.5\n"       // 7
+      "Engine Type : SSME Gimbaling\n"  // 8
+      "Engine Type : SSME Rocking\n"    // 9
+      "no colon here\n"                 // 10
+      "Name : \n"                       // 11
+      "Coefficients : 1 2 3 4\n"        // 12
       "-----\n";
   Diagnostics diag;
   InpFile f = parseInpText(text, "t.Inp", diag);

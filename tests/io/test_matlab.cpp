@@ -27,8 +27,8 @@ Eigen::MatrixXd randomMatrix(int r, int c, unsigned seed, double scale = 1.0) {
 }
 
 StateSpace system(const std::string& title, int n, int m, int p, unsigned seed) {
-  StateSpace s = makeStateSpace(randomMatrix(n, n, seed), randomMatrix(n, m, seed + 1), randomMatrix(p, n, seed + 2),
-                                randomMatrix(p, m, seed + 3), title);
+  StateSpace s = makeStateSpace(randomMatrix(n, n, seed), randomMatrix(n, m, seed + 1),
+                                randomMatrix(p, n, seed + 2), randomMatrix(p, m, seed + 3), title);
   if (n > 0) s.states[0] = {"Pitch Rate q", "rad/sec"};
   if (m > 0) s.inputs[0] = {"Gimbal (engine 1)", ""};
   return s;
@@ -36,7 +36,8 @@ StateSpace system(const std::string& title, int n, int m, int p, unsigned seed) 
 
 bool bitEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
 }
 
 }  // namespace
@@ -74,7 +75,10 @@ void TestMatlab::exportToMatlabIsOnePathForEveryItemAndFormat() {
   };
   const std::vector<Case> cases = {
       {Spec::Item::System, Spec::Format::MFile, "plant.m", {"plant.m"}},
-      {Spec::Item::System, Spec::Format::Ascii, "abcd.txt", {"abcd_A.txt", "abcd_B.txt", "abcd_C.txt", "abcd_D.txt"}},
+      {Spec::Item::System,
+       Spec::Format::Ascii,
+       "abcd.txt",
+       {"abcd_A.txt", "abcd_B.txt", "abcd_C.txt", "abcd_D.txt"}},
       {Spec::Item::System, Spec::Format::Mat5, "plant5.mat", {"plant5.mat"}},
       {Spec::Item::Matrix, Spec::Format::MFile, "kmix.m", {"kmix.m"}},
       {Spec::Item::Matrix, Spec::Format::Ascii, "ThVC.mat", {"ThVC.mat"}},
@@ -97,9 +101,12 @@ void TestMatlab::exportToMatlabIsOnePathForEveryItemAndFormat() {
   // Same bytes as the writers each front end used to call.
   MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/plant.m"), systemMFileText(s, "plant", "P.Qdr"));
   MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/abcd_C.txt"), asciiMatrixText(s.C));
-  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/plant5.mat"), mat5Bytes({{"A", s.A}, {"B", s.B}, {"C", s.C}, {"D", s.D}}));
-  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/kmix.m"), matrixMFileText(*q.findMatrix("Kmix"), "kmix", "P.Qdr"));
-  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/K5.mat"), mat5Bytes({{"K5", q.findMatrix("Kmix")->value}}));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/plant5.mat"),
+                 mat5Bytes({{"A", s.A}, {"B", s.B}, {"C", s.C}, {"D", s.D}}));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/kmix.m"),
+                 matrixMFileText(*q.findMatrix("Kmix"), "kmix", "P.Qdr"));
+  MAXQ_VERIFY_EQ(maxq::test::readFile(dir + "/K5.mat"),
+                 mat5Bytes({{"K5", q.findMatrix("Kmix")->value}}));
   QCOMPARE(formatFromExtension("x.m"), Spec::Format::MFile);
   QCOMPARE(formatFromExtension("x.mat"), Spec::Format::Ascii);
 
@@ -110,8 +117,9 @@ void TestMatlab::exportToMatlabIsOnePathForEveryItemAndFormat() {
   missing.nameWhere = {"P.Inp", 12};
   Diagnostics d;
   QVERIFY(!exportToMatlab(q, missing, d));
-  MAXQ_VERIFY_EQ(d.all().at(0).format(),
-                 "P.Inp:12: error: cannot export system 'Nope': no system with this title in P.Qdr (it has: 'Plant')");
+  MAXQ_VERIFY_EQ(
+      d.all().at(0).format(),
+      "P.Inp:12: error: cannot export system 'Nope': no system with this title in P.Qdr (it has: 'Plant')");
   Spec badName;
   badName.name = "Plant";
   badName.path = dir + "/bad-name.m";
@@ -142,9 +150,12 @@ void TestMatlab::matlabNamesIdentifierRules() {
   QVERIFY(mFileFunctionName("out/vehicle.m", fn, diag, {}));
   MAXQ_VERIFY_EQ(fn, "vehicle");
   MAXQ_VERIFY_EQ(diag.errorCount(), 2);
-  MAXQ_VERIFY_EQ(diag.all()[0].format(), "out/vehicle-eo.m: error: bad m-file name 'vehicle-eo.m': the function name 'vehicle-eo' is not a Matlab "
-            "identifier (it contains '-'; only letters, digits and '_' are allowed)");
-  MAXQ_VERIFY_EQ(diag.all()[1].format(), "out/vehicle.txt: error: m-file name 'vehicle.txt' must end in '.m'");
+  MAXQ_VERIFY_EQ(
+      diag.all()[0].format(),
+      "out/vehicle-eo.m: error: bad m-file name 'vehicle-eo.m': the function name 'vehicle-eo' is not a Matlab "
+      "identifier (it contains '-'; only letters, digits and '_' are allowed)");
+  MAXQ_VERIFY_EQ(diag.all()[1].format(),
+                 "out/vehicle.txt: error: m-file name 'vehicle.txt' must end in '.m'");
 }
 
 void TestMatlab::matlabExportMFileLayout() {
@@ -152,10 +163,13 @@ void TestMatlab::matlabExportMFileLayout() {
                                 Eigen::MatrixXd(0, 2), Eigen::MatrixXd(0, 1), "Tiny");
   s.states = {{"p", "rad/s"}, {"q", ""}};
   const std::string t = systemMFileText(s, "tiny", "x.Qdr");
-  MAXQ_VERIFY_EQ(t.rfind("function [A,B,C,D] = tiny\n% System: Tiny\n% Exported by MaxQ from x.Qdr\n", 0), 0u, t);
+  MAXQ_VERIFY_EQ(
+      t.rfind("function [A,B,C,D] = tiny\n% System: Tiny\n% Exported by MaxQ from x.Qdr\n", 0), 0u,
+      t);
   MAXQ_VERIFY_NE(t.find("% States (2):\n%     1  p (rad/s)\n%     2  q\n"), std::string::npos, t);
   MAXQ_VERIFY_NE(t.find("% Outputs (0):\n"), std::string::npos);
-  MAXQ_VERIFY_NE(t.find("A = [\n  0.10000000000000001 0\n  0 0.10000000000000001\n];\n"), std::string::npos, t);
+  MAXQ_VERIFY_NE(t.find("A = [\n  0.10000000000000001 0\n  0 0.10000000000000001\n];\n"),
+                 std::string::npos, t);
   MAXQ_VERIFY_NE(t.find("C = zeros(0,2);\nD = zeros(0,1);\n"), std::string::npos, t);
 }
 
@@ -171,16 +185,19 @@ void TestMatlab::matlabExportOctaveReadsEveryExportedFile() {
   const std::vector<std::string> names = {"vehicle", "kgain", "free_sys", "wide", "scalar"};
   Diagnostics diag;
   std::ostringstream script;
-  script << "function check(name, a, r)\n"
-            "  if isempty(r); e = 0; else; e = max(abs(a(:) - r(:))) / max(1, max(abs(r(:)))); end\n"
-            "  printf('%s %d %d %.6e\\n', name, rows(a), columns(a), e);\n"
-            "end\n";
+  script
+      << "function check(name, a, r)\n"
+         "  if isempty(r); e = 0; else; e = max(abs(a(:) - r(:))) / max(1, max(abs(r(:)))); end\n"
+         "  printf('%s %d %d %.6e\\n', name, rows(a), columns(a), e);\n"
+         "end\n";
   std::map<std::string, Eigen::MatrixXd> expected;
   for (size_t k = 0; k < systems.size(); ++k) {
     const auto& s = systems[k];
-    QVERIFY2(exportSystemMFile(s, dir + "/" + names[k] + ".m", diag, {}, "test.Qdr"), MAXQ_MSG(diag.toString()));
+    QVERIFY2(exportSystemMFile(s, dir + "/" + names[k] + ".m", diag, {}, "test.Qdr"),
+             MAXQ_MSG(diag.toString()));
     script << "[A,B,C,D] = " << names[k] << ";\n";
-    const std::pair<const char*, const Eigen::MatrixXd*> parts[] = {{"A", &s.A}, {"B", &s.B}, {"C", &s.C}, {"D", &s.D}};
+    const std::pair<const char*, const Eigen::MatrixXd*> parts[] = {
+        {"A", &s.A}, {"B", &s.B}, {"C", &s.C}, {"D", &s.D}};
     for (const auto& [p, m] : parts) {
       const std::string key = names[k] + "_" + p;
       expected[key] = *m;
@@ -204,26 +221,28 @@ void TestMatlab::matlabExportOctaveReadsEveryExportedFile() {
   QVERIFY(exportMatrixMFile(thvc, dir + "/thvc_fn.m", diag));
   fs::create_directories(dir + "/bin");
   QVERIFY(exportMat5({{"ThVC", thvc.value}}, dir + "/bin/ThVC.mat", diag));
-  QVERIFY(exportMat5({{"A", systems[0].A}, {"B", systems[0].B}, {"C", systems[0].C}, {"D", systems[0].D}},
-                         dir + "/bin/sys.mat", diag));
+  QVERIFY(exportMat5(
+      {{"A", systems[0].A}, {"B", systems[0].B}, {"C", systems[0].C}, {"D", systems[0].D}},
+      dir + "/bin/sys.mat", diag));
   maxq::test::writeAsciiMatrix(dir + "/ref_ThVC.txt", thvc.value);
   maxq::test::writeAsciiMatrix(dir + "/ref_sysA.txt", systems[0].A);
   maxq::test::writeAsciiMatrix(dir + "/ref_sysD.txt", systems[0].D);
   maxq::test::writeAsciiMatrix(dir + "/ref_sysC.txt", systems[0].C);
-  script << "ref = load('-ascii', 'ref_ThVC.txt');\n"
-            "load ThVC.mat -ascii\n"
-            "check('ThVC_ascii', ThVC, ref);\n"
-            "check('ThVC_mfile', thvc_fn, ref);\n"
-            "clear ThVC; S = load('bin/ThVC.mat'); check('ThVC_mat5', S.ThVC, ref);\n"
-            "T = load('bin/sys.mat');\n"
-            "check('sys_mat5_A', T.A, load('-ascii','ref_sysA.txt'));\n"
-            "check('sys_mat5_D', T.D, load('-ascii','ref_sysD.txt'));\n"
-            "check('sys_mat5_C', T.C, load('-ascii','ref_sysC.txt'));\n"
-            "printf('mat5_B_size %d %d\\n', rows(T.B), columns(T.B));\n"
-            // Octave's own ASCII layout, for the import test below.
-            "[A,B,C,D] = vehicle; A = A * 3; D = D - 1;\n"
-            "save('-ascii', '-double', 'octA.txt', 'A'); save('-ascii', '-double', 'octB.txt', 'B');\n"
-            "save('-ascii', '-double', 'octC.txt', 'C'); save('-ascii', '-double', 'octD.txt', 'D');\n";
+  script
+      << "ref = load('-ascii', 'ref_ThVC.txt');\n"
+         "load ThVC.mat -ascii\n"
+         "check('ThVC_ascii', ThVC, ref);\n"
+         "check('ThVC_mfile', thvc_fn, ref);\n"
+         "clear ThVC; S = load('bin/ThVC.mat'); check('ThVC_mat5', S.ThVC, ref);\n"
+         "T = load('bin/sys.mat');\n"
+         "check('sys_mat5_A', T.A, load('-ascii','ref_sysA.txt'));\n"
+         "check('sys_mat5_D', T.D, load('-ascii','ref_sysD.txt'));\n"
+         "check('sys_mat5_C', T.C, load('-ascii','ref_sysC.txt'));\n"
+         "printf('mat5_B_size %d %d\\n', rows(T.B), columns(T.B));\n"
+         // Octave's own ASCII layout, for the import test below.
+         "[A,B,C,D] = vehicle; A = A * 3; D = D - 1;\n"
+         "save('-ascii', '-double', 'octA.txt', 'A'); save('-ascii', '-double', 'octB.txt', 'B');\n"
+         "save('-ascii', '-double', 'octC.txt', 'C'); save('-ascii', '-double', 'octD.txt', 'D');\n";
   MAXQ_RUN_OCTAVE(octaveRun, script.str(), dir);
   const std::string out = octaveRun.out;
   std::map<std::string, std::string> lines;
@@ -250,8 +269,8 @@ void TestMatlab::matlabExportOctaveReadsEveryExportedFile() {
 
   // Import Octave's save -ascii files: exact (17 significant digits).
   Diagnostics d2;
-  auto imported = importSystemAscii(dir + "/octA.txt", dir + "/octB.txt", dir + "/octC.txt", dir + "/octD.txt",
-                                    "From Octave", d2);
+  auto imported = importSystemAscii(dir + "/octA.txt", dir + "/octB.txt", dir + "/octC.txt",
+                                    dir + "/octD.txt", "From Octave", d2);
   QVERIFY2(imported, MAXQ_MSG(d2.toString()));
   MAXQ_VERIFY_MATRIX_NEAR(imported->A, systems[0].A * 3, 1e-15);
   MAXQ_VERIFY_MATRIX_NEAR(imported->B, systems[0].B, 1e-15);
@@ -262,8 +281,8 @@ void TestMatlab::matlabExportOctaveReadsEveryExportedFile() {
 
 void TestMatlab::matlabImportOwnMFileRoundTripIsBitExact() {
   const std::string dir = maxq::test::freshTempDir("matlab_import");
-  for (const auto& s : {system("Round trip, with (parens)", 9, 4, 3, 11), system("Gain only", 0, 2, 2, 12),
-                        system("Autonomous", 3, 0, 0, 13)}) {
+  for (const auto& s : {system("Round trip, with (parens)", 9, 4, 3, 11),
+                        system("Gain only", 0, 2, 2, 12), system("Autonomous", 3, 0, 0, 13)}) {
     Diagnostics diag;
     QVERIFY(exportSystemMFile(s, dir + "/rt.m", diag));
     auto r = importSystemMFile(dir + "/rt.m", "", diag);
@@ -299,7 +318,8 @@ void TestMatlab::matlabImportSimpleAssignmentForms() {
   MAXQ_VERIFY_EQ(s->D(0, 0), 0.0);
   MAXQ_VERIFY_EQ(s->states[1].name, "x2");
   // Empty pieces take their size from the others.
-  auto g = parseSystemMFile("A = []; B = zeros(0,3); C = zeros(2,0); D = eye(2,3);", "g.m", "G", diag);
+  auto g =
+      parseSystemMFile("A = []; B = zeros(0,3); C = zeros(2,0); D = eye(2,3);", "g.m", "G", diag);
   QVERIFY2(g, MAXQ_MSG(diag.toString()));
   MAXQ_VERIFY_EQ(g->D.rows(), 2);
   MAXQ_VERIFY_EQ(g->B.cols(), 3);
@@ -313,17 +333,24 @@ void TestMatlab::matlabImportErrorsNameTheFileAndLine() {
   };
   const Case cases[] = {
       {"A = [1 2; 3];\nB=1;C=1;D=1;", "bad.m:1: error: matrix row 2 has 1 values, expected 2"},
-      {"A = 1;\nB = [1 x];\nC=1;D=1;", "bad.m:2: error: expected a number in the matrix, found 'x'"},
-      {"A = 1;\nB = 1;\nC = 1;\n", "bad.m: error: matrix 'D' is not assigned in the m-file (expected A, B, C and D)"},
-      {"A = [1 2\n3 4\n", "bad.m:1: error: unterminated matrix: expected ']' before the end of the file"},
+      {"A = 1;\nB = [1 x];\nC=1;D=1;",
+       "bad.m:2: error: expected a number in the matrix, found 'x'"},
+      {"A = 1;\nB = 1;\nC = 1;\n",
+       "bad.m: error: matrix 'D' is not assigned in the m-file (expected A, B, C and D)"},
+      {"A = [1 2\n3 4\n",
+       "bad.m:1: error: unterminated matrix: expected ']' before the end of the file"},
       {"A = [1 2; 3 4];\nB = [1; 1; 1];\nC = [1 0];\nD = 0;",
        "bad.m:2: error: matrix B is 3x1, expected 2x1 (states 2, inputs 1, outputs 1)"},
-      {"A = zeros(1000000,1000000);\nB=1;C=1;D=1;", "bad.m:1: error: size in zeros(...): '1000000' is out of range: expected an integer from 0 to 10000"},
+      {"A = zeros(1000000,1000000);\nB=1;C=1;D=1;",
+       "bad.m:1: error: size in zeros(...): '1000000' is out of range: expected an integer from 0 to 10000"},
       // Sizes that were cast from double to long (undefined for 1e300 and inf: UBSan's
       // float-cast-overflow) before the one number parser.
-      {"A = zeros(1e300);\nB=1;C=1;D=1;", "bad.m:1: error: size in zeros(...): '1e300' is out of range: expected an integer from 0 to 10000"},
-      {"A = eye(2, -1e300);\nB=1;C=1;D=1;", "bad.m:1: error: size in eye(...): '-1e300' is out of range: expected an integer from 0 to 10000"},
-      {"A = eye(Inf);\nB=1;C=1;D=1;", "bad.m:1: error: size in eye(...): 'Inf' is not an integer: expected an integer from 0 to 10000"},
+      {"A = zeros(1e300);\nB=1;C=1;D=1;",
+       "bad.m:1: error: size in zeros(...): '1e300' is out of range: expected an integer from 0 to 10000"},
+      {"A = eye(2, -1e300);\nB=1;C=1;D=1;",
+       "bad.m:1: error: size in eye(...): '-1e300' is out of range: expected an integer from 0 to 10000"},
+      {"A = eye(Inf);\nB=1;C=1;D=1;",
+       "bad.m:1: error: size in eye(...): 'Inf' is not an integer: expected an integer from 0 to 10000"},
       {"A = rand(3);\nB=1;C=1;D=1;",
        "bad.m:1: error: unsupported expression 'rand(3)': expected [ ... ], zeros(r,c), eye(n) or a number"},
   };
@@ -335,7 +362,8 @@ void TestMatlab::matlabImportErrorsNameTheFileAndLine() {
   }
   Diagnostics diag;
   QVERIFY(!parseAsciiMatrix("1 2\n3\n", "m.txt", diag));
-  MAXQ_VERIFY_EQ(diag.all()[0].format(), "m.txt:2: error: row 2 has 1 values, expected 2 (as in row 1 at line 1)");
+  MAXQ_VERIFY_EQ(diag.all()[0].format(),
+                 "m.txt:2: error: row 2 has 1 values, expected 2 (as in row 1 at line 1)");
 }
 
 QTEST_GUILESS_MAIN(TestMatlab)

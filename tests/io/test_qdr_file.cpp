@@ -37,7 +37,8 @@ Eigen::MatrixXd awkwardMatrix(int rows, int cols, unsigned seed) {
 
 bool bitEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
 }
 
 StateSpace sampleSystem(const std::string& title, int n, int m, int p, unsigned seed) {
@@ -47,9 +48,12 @@ StateSpace sampleSystem(const std::string& title, int n, int m, int p, unsigned 
   s.B = awkwardMatrix(n, m, seed + 1);
   s.C = awkwardMatrix(p, n, seed + 2);
   s.D = awkwardMatrix(p, m, seed + 3);
-  for (int k = 0; k < n; ++k) s.states.push_back({"state " + std::to_string(k + 1), k % 2 ? "rad/sec" : ""});
-  for (int k = 0; k < m; ++k) s.inputs.push_back({"Pitch Gimbal Deflection, Engine " + std::to_string(k + 1), "rad"});
-  for (int k = 0; k < p; ++k) s.outputs.push_back({"Output (" + std::to_string(k) + ")", k == 0 ? "ft/s^2 (sensed)" : ""});
+  for (int k = 0; k < n; ++k)
+    s.states.push_back({"state " + std::to_string(k + 1), k % 2 ? "rad/sec" : ""});
+  for (int k = 0; k < m; ++k)
+    s.inputs.push_back({"Pitch Gimbal Deflection, Engine " + std::to_string(k + 1), "rad"});
+  for (int k = 0; k < p; ++k)
+    s.outputs.push_back({"Output (" + std::to_string(k) + ")", k == 0 ? "ft/s^2 (sensed)" : ""});
   return s;
 }
 
@@ -146,7 +150,8 @@ void TestQdrFile::qdrFileOverwriteRules() {
   q.putSystem(sampleSystem("Other", 1, 1, 1, 3), false);
   MAXQ_VERIFY_EQ(q.putSystem(b, true), QdrFile::PutResult::Replaced);
   MAXQ_VERIFY_EQ(q.findSystem("Sys")->nstates(), 3);
-  MAXQ_VERIFY_EQ(q.systemTitles(), (std::vector<std::string>{"Sys", "Other"}));  // replaced in place
+  MAXQ_VERIFY_EQ(q.systemTitles(),
+                 (std::vector<std::string>{"Sys", "Other"}));  // replaced in place
   NamedMatrix m{"K", "", Eigen::MatrixXd::Ones(2, 2), {}, {}};
   MAXQ_VERIFY_EQ(q.putMatrix(m, false), QdrFile::PutResult::Added);
   m.value *= 2;
@@ -177,7 +182,8 @@ void TestQdrFile::qdrFileMalformedFilesReportFileAndLine() {
   };
   const std::string sep = "-----\n";
   const std::vector<Case> cases = {
-      {"STATE-SPACE SYSTEM ......\n\n", "b.Qdr:2: error: missing system title on the line after the header"},
+      {"STATE-SPACE SYSTEM ......\n\n",
+       "b.Qdr:2: error: missing system title on the line after the header"},
       {"STATE-SPACE SYSTEM ......\nT\nNumber of Inputs, Outputs = 1 1\n",
        "b.Qdr:3: error: expected 'Number of Inputs, Outputs, States = ...', found 'Number of Inputs, Outputs = 1 1'"},
       {"STATE-SPACE SYSTEM ......\nT\nNumber of Inputs, Outputs, States = 1 1\n",
@@ -194,10 +200,12 @@ void TestQdrFile::qdrFileMalformedFilesReportFileAndLine() {
        "Matrix B   Size = 1 X 0\nMatrix C   Size = 0 X 1\nMatrix D   Size = 0 X 0\nDefinitions of States = 1\n"
        "    2  x\n",
        "b.Qdr:10: error: expected definition of States 1 ('1  name (unit)'), found '2  x'"},
-      {"MATRIX ......\nK\nSize = 1 X 1\n5\nbogus\n", "b.Qdr:5: error: expected a line of dashes ending the matrix 'K', found 'bogus'"},
+      {"MATRIX ......\nK\nSize = 1 X 1\n5\nbogus\n",
+       "b.Qdr:5: error: expected a line of dashes ending the matrix 'K', found 'bogus'"},
       {"MATRIX ......\nHuge\nSize = 4000000000 X 4000000000\n1\n",
        "b.Qdr:3: error: matrix 'Huge': size 4000000000 X 4000000000 is larger than the file could hold"},
-      {"GARBAGE HERE\n", "b.Qdr:1: error: expected an entry header 'STATE-SPACE SYSTEM ......' or 'MATRIX ......', found 'GARBAGE HERE'"},
+      {"GARBAGE HERE\n",
+       "b.Qdr:1: error: expected an entry header 'STATE-SPACE SYSTEM ......' or 'MATRIX ......', found 'GARBAGE HERE'"},
       {"MATRIX ......\nK\nSize = 1 X 1\n5\n" + sep + "MATRIX ......\nK\nSize = 1 X 1\n6\n" + sep,
        "b.Qdr:7: error: duplicate matrix name 'K': already defined at line 2; this entry is ignored"},
   };
@@ -209,7 +217,8 @@ void TestQdrFile::qdrFileMalformedFilesReportFileAndLine() {
   }
   // Recovery: a bad entry does not hide the good ones after it.
   Diagnostics diag;
-  QdrFile q = QdrFile::parseText("MATRIX ......\nBad\nSize = 1 X 1\nx\n" + sep + "MATRIX ......\nGood\nSize = 1 X 1\n7\n" + sep,
+  QdrFile q = QdrFile::parseText("MATRIX ......\nBad\nSize = 1 X 1\nx\n" + sep +
+                                     "MATRIX ......\nGood\nSize = 1 X 1\n7\n" + sep,
                                  "b.Qdr", diag);
   MAXQ_VERIFY_EQ(diag.errorCount(), 1);
   MAXQ_VERIFY_NE(q.findMatrix("Good"), nullptr);
@@ -231,7 +240,8 @@ void TestQdrFile::atomicWriteInjectedFailuresLeaveTheOldFileByteIdentical() {
     QVERIFY2(!bigger.save(path, d), MAXQ_MSG(step));
     setWriteFaultHookForTesting(nullptr);
     QVERIFY2(d.hasErrors(), MAXQ_MSG(step));
-    MAXQ_VERIFY_NE(d.all()[0].format().find("any existing file was left unchanged"), std::string::npos);
+    MAXQ_VERIFY_NE(d.all()[0].format().find("any existing file was left unchanged"),
+                   std::string::npos);
     MAXQ_VERIFY_EQ(maxq::test::readFile(path), before, step);
     // No temporary file is left behind.
     int files = 0;
@@ -276,7 +286,8 @@ void TestQdrFile::regenerableWritesSkipTheFlushOnly() {
   setWriteFaultHookForTesting([](const std::string& s) { return s == "fsync"; });
   Diagnostics durable, regenerable;
   const bool durableOk = writeFileAtomically(path, "durable\n", durable);
-  const bool regenerableOk = writeFileAtomically(path, "new\n", regenerable, FileDurability::Regenerable);
+  const bool regenerableOk =
+      writeFileAtomically(path, "new\n", regenerable, FileDurability::Regenerable);
   setWriteFaultHookForTesting(nullptr);
   QVERIFY(!durableOk);
   QVERIFY2(regenerableOk, regenerable.toString().c_str());

@@ -104,9 +104,9 @@ class TestStaleTempFiles : public QObject {
     file(".P.Qdr.tmp-" + self + "-OLDone", 3600);  // a live pid, but an hour old
     file(".P.Qdr.tmp-Zz09aB", 3600);               // the pattern without a pid, an hour old
     // Kept.
-    file(".P.Qdr.tmp-" + self + "-FRESH1");         // a live writer (this process), fresh
-    file(".P.Qdr.tmp-q1w2e3");                      // no pid, fresh
-    file(".P.Qdr.tmp-" + gone + "-abc", 3600);      // 3 characters, not mkstemp's 6
+    file(".P.Qdr.tmp-" + self + "-FRESH1");     // a live writer (this process), fresh
+    file(".P.Qdr.tmp-q1w2e3");                  // no pid, fresh
+    file(".P.Qdr.tmp-" + gone + "-abc", 3600);  // 3 characters, not mkstemp's 6
     file(".P.Qdr.tmp-" + gone + "-abcdef.bak", 3600);
     file(".P.Qdr.tmp-x" + gone + "-abcdef", 3600);  // not a pid
     file(".P.Qdr.tmp-" + gone + "-abc_ef", 3600);   // '_' is not a mkstemp character
@@ -120,11 +120,19 @@ class TestStaleTempFiles : public QObject {
     fs::create_directory(dir + "/.P.Qdr.tmp-" + gone + "-Folder");
 
     QCOMPARE(removeStaleTemporaryFiles(path), 3);
-    const std::set<std::string> expected = {
-        ".P.Qdr.tmp-" + self + "-FRESH1", ".P.Qdr.tmp-q1w2e3", ".P.Qdr.tmp-" + gone + "-abc",
-        ".P.Qdr.tmp-" + gone + "-abcdef.bak", ".P.Qdr.tmp-x" + gone + "-abcdef", ".P.Qdr.tmp-" + gone + "-abc_ef",
-        ".Q.Qdr.tmp-" + gone + "-abcdef", "P.Qdr.tmp-" + gone + "-abcdef", ".P.Inp.tmp-" + gone + "-abcdef",
-        "keep.txt", "victim.txt", ".P.Qdr.tmp-" + gone + "-Symlk1", ".P.Qdr.tmp-" + gone + "-Folder"};
+    const std::set<std::string> expected = {".P.Qdr.tmp-" + self + "-FRESH1",
+                                            ".P.Qdr.tmp-q1w2e3",
+                                            ".P.Qdr.tmp-" + gone + "-abc",
+                                            ".P.Qdr.tmp-" + gone + "-abcdef.bak",
+                                            ".P.Qdr.tmp-x" + gone + "-abcdef",
+                                            ".P.Qdr.tmp-" + gone + "-abc_ef",
+                                            ".Q.Qdr.tmp-" + gone + "-abcdef",
+                                            "P.Qdr.tmp-" + gone + "-abcdef",
+                                            ".P.Inp.tmp-" + gone + "-abcdef",
+                                            "keep.txt",
+                                            "victim.txt",
+                                            ".P.Qdr.tmp-" + gone + "-Symlk1",
+                                            ".P.Qdr.tmp-" + gone + "-Folder"};
     QCOMPARE(names(dir), expected);
     QCOMPARE(test::readFile(dir + "/victim.txt"), std::string("partial"));
     QCOMPARE(removeStaleTemporaryFiles(path), 0);  // nothing more to do

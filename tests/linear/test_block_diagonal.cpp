@@ -100,14 +100,17 @@ void TestBlockDiagonal::badlyScaledMatrixAndExactTransition() {
   const double h = 0.05;
   MatrixXd Eb = MatrixXd::Zero(30, 30);
   for (const auto& b : f.blocks)
-    Eb.block(b.start, b.start, b.size, b.size) = (f.T.block(b.start, b.start, b.size, b.size) * h).exp();
+    Eb.block(b.start, b.start, b.size, b.size) =
+        (f.T.block(b.start, b.start, b.size, b.size) * h).exp();
   const MatrixXd E1 = f.V * Eb * f.Vinv;
   MatrixXd Ab = A;
   const Eigen::VectorXd s = balanceDiagonal(Ab);
   const MatrixXd E2 = s.asDiagonal() * MatrixXd((Ab * h).exp()) * s.cwiseInverse().asDiagonal();
   // Compare in the balanced scaling (entries of E span the same decades as A).
   const MatrixXd diff = s.cwiseInverse().asDiagonal() * (E1 - E2) * s.asDiagonal();
-  MAXQ_VERIFY_LT(diff.norm() / std::max(1.0, (s.cwiseInverse().asDiagonal() * E2 * s.asDiagonal()).norm()), 1e-11);
+  MAXQ_VERIFY_LT(
+      diff.norm() / std::max(1.0, (s.cwiseInverse().asDiagonal() * E2 * s.asDiagonal()).norm()),
+      1e-11);
 }
 
 void TestBlockDiagonal::rejectsNonSquareAndNonFinite() {

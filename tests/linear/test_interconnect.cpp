@@ -89,28 +89,46 @@ void TestInterconnect::singularLoopListsTheBlocks() {
   ic.connect(a, 0, b, 0);
   ic.connect(b, 0, a, 0);  // loop gain 2*0.5 = 1: I - D G singular
   ic.addOutput({"y", ""}, a, 0);
-  MAXQ_VERIFY_EQ(errorText([&] { ic.build("bad loop", nullptr, {"f.Inp", 9}); }), "f.Inp:9: error: interconnection 'bad loop': algebraic loop is singular (I - D*G is not "
-            "invertible, rcond=0); the loop passes through block 'Amp' (outputs 1), block 'Att' "
-            "(outputs 1)");
+  MAXQ_VERIFY_EQ(
+      errorText([&] {
+        ic.build("bad loop", nullptr, {"f.Inp", 9});
+      }),
+      "f.Inp:9: error: interconnection 'bad loop': algebraic loop is singular (I - D*G is not "
+      "invertible, rcond=0); the loop passes through block 'Amp' (outputs 1), block 'Att' "
+      "(outputs 1)");
 }
 
 void TestInterconnect::connectErrorsNameBothEndsAndSizes() {
   std::mt19937 rng(3);
   Interconnection ic;
-  const int fcs = ic.addBlock(test::randomSystem(rng, 2, 3, 3, "fcs"), "FCS", {"Multi-Eng-RLB.Inp", 200});
+  const int fcs =
+      ic.addBlock(test::randomSystem(rng, 2, 3, 3, "fcs"), "FCS", {"Multi-Eng-RLB.Inp", 200});
   const int mix = ic.addBlock(staticGain(MatrixXd::Ones(24, 3), "ThVC"), "Mix");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect(fcs, 3, mix, 0, 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: connect: 'FCS' output 4 does not exist: 'FCS' has 3 "
-            "outputs (connecting 'FCS' output 4 of 3 to 'Mix' input 1 of 3)");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect(mix, 0, fcs, 5, 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: connect: 'FCS' input 6 does not exist: 'FCS' has 3 "
-            "inputs (connecting 'Mix' output 1 of 24 to 'FCS' input 6 of 3)");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connectMatrix(fcs, {0, 1}, mix, {0, 1, 2}, MatrixXd::Ones(3, 3), kAt); }), "Multi-Eng-RLB.Inp:212: error: connectMatrix: the matrix is 3x3 but the link goes from "
-            "2 signals of 'FCS' to 3 signals of 'Mix' (it needs 3x2)");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.feedInput(0, fcs, 0, 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: feedInput: system input 1 does not exist: the system has "
-            "0 inputs (feeding system input 1 of 0 to 'FCS' input 1 of 3)");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.addBlock(staticGain(m1(1), "k"), "Mix", kAt); }), "Multi-Eng-RLB.Inp:212: error: addBlock: block name 'Mix' is already used by block 2 "
-            "(system 'ThVC')");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.addBlock(staticGain(m1(1), "k"), "a.b", kAt); }), "Multi-Eng-RLB.Inp:212: error: addBlock: block name 'a.b' must not contain '.' (it "
-            "separates block and signal in 'block.signal')");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.connect(fcs, 3, mix, 0, 1.0, kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: connect: 'FCS' output 4 does not exist: 'FCS' has 3 "
+      "outputs (connecting 'FCS' output 4 of 3 to 'Mix' input 1 of 3)");
+  MAXQ_VERIFY_EQ(errorText([&] { ic.connect(mix, 0, fcs, 5, 1.0, kAt); }),
+                 "Multi-Eng-RLB.Inp:212: error: connect: 'FCS' input 6 does not exist: 'FCS' has 3 "
+                 "inputs (connecting 'Mix' output 1 of 24 to 'FCS' input 6 of 3)");
+  MAXQ_VERIFY_EQ(
+      errorText([&] {
+        ic.connectMatrix(fcs, {0, 1}, mix, {0, 1, 2}, MatrixXd::Ones(3, 3), kAt);
+      }),
+      "Multi-Eng-RLB.Inp:212: error: connectMatrix: the matrix is 3x3 but the link goes from "
+      "2 signals of 'FCS' to 3 signals of 'Mix' (it needs 3x2)");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.feedInput(0, fcs, 0, 1.0, kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: feedInput: system input 1 does not exist: the system has "
+      "0 inputs (feeding system input 1 of 0 to 'FCS' input 1 of 3)");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.addBlock(staticGain(m1(1), "k"), "Mix", kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: addBlock: block name 'Mix' is already used by block 2 "
+      "(system 'ThVC')");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.addBlock(staticGain(m1(1), "k"), "a.b", kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: addBlock: block name 'a.b' must not contain '.' (it "
+      "separates block and signal in 'block.signal')");
 }
 
 void TestInterconnect::connectByNameAndIndex() {
@@ -129,21 +147,29 @@ void TestInterconnect::connectByNameAndIndex() {
   MAXQ_VERIFY_EQ(port.index, 2);
   MAXQ_VERIFY_EQ(ic.findInput(" FCS . fcs.u2 ").index, 1);
   MAXQ_VERIFY_EQ(f, 1);
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicle.Q", "FCS.1", 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: 'Vehicle' has no output named 'Q'; did you mean 'q', "
-            "'Pitch Rate q'?");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicle.zeta", "FCS.1", 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: 'Vehicle' has no output named 'zeta'; the names are: "
-            "'p', 'q', 'Pitch Rate q'");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicel.q", "FCS.1", 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: unknown block 'Vehicel' in 'Vehicel.q'; the blocks are: "
-            "'Vehicle', 'FCS'");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicle.4", "FCS.1", 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: 'Vehicle' output 4 does not exist: 'Vehicle' has 3 "
-            "outputs (in 'Vehicle.4')");
-  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicle", "FCS.1", 1.0, kAt); }), "Multi-Eng-RLB.Inp:212: error: signal reference 'Vehicle' must be 'block.name' or "
-            "'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.connect("Vehicle.Q", "FCS.1", 1.0, kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: 'Vehicle' has no output named 'Q'; did you mean 'q', "
+      "'Pitch Rate q'?");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.connect("Vehicle.zeta", "FCS.1", 1.0, kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: 'Vehicle' has no output named 'zeta'; the names are: "
+      "'p', 'q', 'Pitch Rate q'");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { ic.connect("Vehicel.q", "FCS.1", 1.0, kAt); }),
+      "Multi-Eng-RLB.Inp:212: error: unknown block 'Vehicel' in 'Vehicel.q'; the blocks are: "
+      "'Vehicle', 'FCS'");
+  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicle.4", "FCS.1", 1.0, kAt); }),
+                 "Multi-Eng-RLB.Inp:212: error: 'Vehicle' output 4 does not exist: 'Vehicle' has 3 "
+                 "outputs (in 'Vehicle.4')");
+  MAXQ_VERIFY_EQ(errorText([&] { ic.connect("Vehicle", "FCS.1", 1.0, kAt); }),
+                 "Multi-Eng-RLB.Inp:212: error: signal reference 'Vehicle' must be 'block.name' or "
+                 "'block.number' (e.g. 'Vehicle.q' or 'Vehicle.3')");
 }
 
 void TestInterconnect::stateNamesPrefixedOnlyOnCollisionAndNotes() {
-  StateSpace a = realize({{1.0}, {1.0, 1.0}}, "");  // state "x1"
-  StateSpace b = realize({{1.0}, {1.0, 2.0}}, "");  // state "x1" too
+  StateSpace a = realize({{1.0}, {1.0, 1.0}}, "");   // state "x1"
+  StateSpace b = realize({{1.0}, {1.0, 2.0}}, "");   // state "x1" too
   StateSpace c = realize({{1.0}, {1.0, 3.0}}, "C");  // state "C.x1"
   StateSpace two = makeStateSpace(MatrixXd::Identity(1, 1) * -1, MatrixXd::Ones(1, 2),
                                   MatrixXd::Ones(1, 1), MatrixXd::Zero(1, 2), "two");
@@ -166,9 +192,10 @@ void TestInterconnect::stateNamesPrefixedOnlyOnCollisionAndNotes() {
   MAXQ_VERIFY_EQ(t.states[2].name, "C.x1");
   MAXQ_VERIFY_EQ(t.states[3].name, "q");
   QVERIFY(!notes.hasErrors());
-  MAXQ_VERIFY_EQ(notes.toString(), "x.Inp:5: note: block 'Cb': input 1 of 1 is not connected and stays zero\n"
-            "x.Inp:6: note: block 'Two': inputs 1-2 of 2 are not connected and stay zero\n"
-            "x.Inp:2: note: interconnection 'names': system input 2 drives nothing\n");
+  MAXQ_VERIFY_EQ(notes.toString(),
+                 "x.Inp:5: note: block 'Cb': input 1 of 1 is not connected and stays zero\n"
+                 "x.Inp:6: note: block 'Two': inputs 1-2 of 2 are not connected and stay zero\n"
+                 "x.Inp:2: note: interconnection 'names': system input 2 drives nothing\n");
 }
 
 void TestInterconnect::matrixLinksEqualSeriesWithStaticGain() {
@@ -185,7 +212,8 @@ void TestInterconnect::matrixLinksEqualSeriesWithStaticGain() {
   StateSpace t = ic.build("chain");
   StateSpace ref = series(series(fcs, staticGain(K, "K")), act);
   for (cd s : {cd(0, 0.1), cd(0, 1), cd(0, 10)})
-    MAXQ_VERIFY_MATRIX_NEAR((evaluate(t, s) - evaluate(ref, s)).cwiseAbs(), MatrixXd::Zero(6, 2), 1e-12);
+    MAXQ_VERIFY_MATRIX_NEAR((evaluate(t, s) - evaluate(ref, s)).cwiseAbs(), MatrixXd::Zero(6, 2),
+                            1e-12);
 }
 
 // The example's size: vehicle ~60 states / 90 inputs / 70 outputs, 24 actuators, FCS.
@@ -199,17 +227,27 @@ void TestInterconnect::exampleSizedClosedLoopIsFast() {
   StateSpace cl;
   for (int rep = 0; rep < 10; ++rep) {
     Interconnection ic;
-    const int v = ic.addBlock(veh, "Vehicle"), a = ic.addBlock(act, "Act"), f = ic.addBlock(fcs, "FCS");
+    const int v = ic.addBlock(veh, "Vehicle"), a = ic.addBlock(act, "Act"),
+              f = ic.addBlock(fcs, "FCS");
     for (int k = 0; k < 42; ++k) ic.connect(a, k, v, k);
     for (int k = 0; k < 18; ++k) ic.connect(v, 13 + k, a, k, 0.1);  // load torques
-    ic.connectMatrix(f, {0, 1, 2}, a, [] { std::vector<int> v(24); for (int i = 0; i < 24; ++i) v[i] = i; return v; }(), K);
+    ic.connectMatrix(
+        f, {0, 1, 2}, a,
+        [] {
+          std::vector<int> v(24);
+          for (int i = 0; i < 24; ++i) v[i] = i;
+          return v;
+        }(),
+        K);
     for (int k = 0; k < 9; ++k) ic.connect(v, k, f, k, -1.0);
     ic.feedInput(ic.addInput({"gust", "ft/s"}), v, 42);
     for (int k = 0; k < 31; ++k) ic.addOutput({}, v, k);
     cl = ic.build("closed loop");
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10;
-  std::cout << "closed-loop build (98 states, 76 block inputs, 76 block outputs): " << ms << " ms\n";
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10;
+  std::cout << "closed-loop build (98 states, 76 block inputs, 76 block outputs): " << ms
+            << " ms\n";
   MAXQ_VERIFY_EQ(cl.nstates(), 98);
   MAXQ_VERIFY_EQ(cl.ninputs(), 1);
   MAXQ_VERIFY_EQ(cl.noutputs(), 31);

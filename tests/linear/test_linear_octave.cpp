@@ -64,26 +64,40 @@ end
     output() = run.ok ? run.out : run.message;
   }
 
-  static std::string& dir() { static std::string d; return d; }
-  static std::string& output() { static std::string o; return o; }
-  static std::map<std::string, Case>& cases() { static std::map<std::string, Case> c; return c; }
+  static std::string& dir() {
+    static std::string d;
+    return d;
+  }
+  static std::string& output() {
+    static std::string o;
+    return o;
+  }
+  static std::map<std::string, Case>& cases() {
+    static std::map<std::string, Case> c;
+    return c;
+  }
 
   static void writeSystem(const std::string& name, const StateSpace& g) {
     const std::string p = dir() + "/" + name;
-    test::writeAsciiMatrix(p + "_dims.txt", Eigen::RowVector3d(g.nstates(), g.ninputs(), g.noutputs()));
+    test::writeAsciiMatrix(p + "_dims.txt",
+                           Eigen::RowVector3d(g.nstates(), g.ninputs(), g.noutputs()));
     // Column vectors so every size (also 1 x n) reshapes the same way in Octave.
-    auto col = [](const MatrixXd& m) { return Eigen::Map<const Eigen::VectorXd>(m.data(), m.size()).eval(); };
+    auto col = [](const MatrixXd& m) {
+      return Eigen::Map<const Eigen::VectorXd>(m.data(), m.size()).eval();
+    };
     test::writeAsciiMatrix(p + "_A.txt", col(g.A));
     test::writeAsciiMatrix(p + "_B.txt", col(g.B));
     test::writeAsciiMatrix(p + "_C.txt", col(g.C));
     test::writeAsciiMatrix(p + "_D.txt", col(g.D));
   }
   static void writeMatrix(const std::string& name, const MatrixXd& m) {
-    test::writeAsciiMatrix(dir() + "/" + name + ".txt", Eigen::Map<const Eigen::VectorXd>(m.data(), m.size()).eval());
+    test::writeAsciiMatrix(dir() + "/" + name + ".txt",
+                           Eigen::Map<const Eigen::VectorXd>(m.data(), m.size()).eval());
   }
   static std::string ldm(const std::string& name, const MatrixXd& m) {
     writeMatrix(name, m);
-    return "ldm('" + name + "', " + std::to_string(m.rows()) + ", " + std::to_string(m.cols()) + ")";
+    return "ldm('" + name + "', " + std::to_string(m.rows()) + ", " + std::to_string(m.cols()) +
+           ")";
   }
   static std::string ld(const std::string& name, const StateSpace& g) {
     writeSystem(name, g);
@@ -95,11 +109,14 @@ end
   // Compares one case with the Octave reference.
   // `nonMinimalReference`: Octave's realisation has extra (repeated) states, e.g. a MIMO tf -> ss;
   // then every pole of ours must be among Octave's, instead of the sets being equal.
-  static void compare(const std::string& name, double tol = 1e-9, bool nonMinimalReference = false) {
-    MAXQ_VERIFY_NE(output().find("oracle done"), std::string::npos, "Octave did not finish: " << output());
+  static void compare(const std::string& name, double tol = 1e-9,
+                      bool nonMinimalReference = false) {
+    MAXQ_VERIFY_NE(output().find("oracle done"), std::string::npos,
+                   "Octave did not finish: " << output());
     const Case& c = cases().at(name);
     const std::string p = dir() + "/" + name;
-    const MatrixXd re = test::readAsciiMatrix(p + "_Hre.txt"), im = test::readAsciiMatrix(p + "_Him.txt");
+    const MatrixXd re = test::readAsciiMatrix(p + "_Hre.txt"),
+                   im = test::readAsciiMatrix(p + "_Him.txt");
     const int ny = c.mine.noutputs(), nu = c.mine.ninputs();
     MAXQ_VERIFY_EQ(re.rows(), ny, name);
     MAXQ_VERIFY_EQ(re.cols(), nu * static_cast<int>(kW.size()), name);
@@ -140,24 +157,32 @@ void OctaveOracle::buildCases() {
   auto& cs = cases();
   // Block-diagram operations on random systems with feedthrough.
   {
-    StateSpace g1 = test::randomSystem(rng, 4, 2, 3, "g1"), g2 = test::randomSystem(rng, 3, 3, 2, "g2");
-    cs["series"] = {series(g1, g2), "S = series(" + ld("series_g1", g1) + ", " + ld("series_g2", g2) + ");"};
+    StateSpace g1 = test::randomSystem(rng, 4, 2, 3, "g1"),
+               g2 = test::randomSystem(rng, 3, 3, 2, "g2");
+    cs["series"] = {series(g1, g2),
+                    "S = series(" + ld("series_g1", g1) + ", " + ld("series_g2", g2) + ");"};
   }
   {
-    StateSpace g1 = test::randomSystem(rng, 3, 2, 2, "g1"), g2 = test::randomSystem(rng, 5, 2, 2, "g2");
-    cs["parallel"] = {parallel(g1, g2), "S = parallel(" + ld("par_g1", g1) + ", " + ld("par_g2", g2) + ");"};
+    StateSpace g1 = test::randomSystem(rng, 3, 2, 2, "g1"),
+               g2 = test::randomSystem(rng, 5, 2, 2, "g2");
+    cs["parallel"] = {parallel(g1, g2),
+                      "S = parallel(" + ld("par_g1", g1) + ", " + ld("par_g2", g2) + ");"};
   }
   {
     StateSpace g = test::randomSystem(rng, 5, 3, 2, "g"), h = test::randomSystem(rng, 3, 2, 3, "h");
-    cs["feedback_neg"] = {feedback(g, h), "S = feedback(" + ld("fbn_g", g) + ", " + ld("fbn_h", h) + ");"};
-    cs["feedback_pos"] = {feedback(g, h, +1.0), "S = feedback(" + ld("fbp_g", g) + ", " + ld("fbp_h", h) + ", +1);"};
+    cs["feedback_neg"] = {feedback(g, h),
+                          "S = feedback(" + ld("fbn_g", g) + ", " + ld("fbn_h", h) + ");"};
+    cs["feedback_pos"] = {feedback(g, h, +1.0),
+                          "S = feedback(" + ld("fbp_g", g) + ", " + ld("fbp_h", h) + ", +1);"};
     MatrixXd K = test::randomMatrix(rng, 3, 2, 0.5);
-    cs["feedback_K"] = {feedback(g, K, -1.0), "S = feedback(" + ld("fbk_g", g) + ", " + ldm("fbk_K", K) + ");"};
+    cs["feedback_K"] = {feedback(g, K, -1.0),
+                        "S = feedback(" + ld("fbk_g", g) + ", " + ldm("fbk_K", K) + ");"};
   }
   {
     StateSpace a = test::randomSystem(rng, 2, 1, 2, "a"), b = test::randomSystem(rng, 3, 2, 1, "b"),
                c = staticGain(test::randomMatrix(rng, 2, 2), "c");
-    cs["append"] = {append({a, b, c}), "S = append(" + ld("app_a", a) + ", " + ld("app_b", b) + ", " + ld("app_c", c) + ");"};
+    cs["append"] = {append({a, b, c}), "S = append(" + ld("app_a", a) + ", " + ld("app_b", b) +
+                                           ", " + ld("app_c", c) + ");"};
     cs["select"] = {selectOutputs(selectInputs(append({a, b, c}), {4, 0, 2}), {1, 4}),
                     "S = append(ld('app_a'), ld('app_b'), ld('app_c')); S = S([2 5], [5 1 3]);"};
   }
@@ -165,14 +190,16 @@ void OctaveOracle::buildCases() {
   // link, direct input -> output paths; reference u_b = G y_b + H r, y = Hy y_b + Hr r built
   // as feedback(append(...), G, +1) in Octave.
   {
-    StateSpace b1 = test::randomSystem(rng, 4, 3, 2, "b1"), b2 = test::randomSystem(rng, 3, 2, 3, "b2"),
+    StateSpace b1 = test::randomSystem(rng, 4, 3, 2, "b1"),
+               b2 = test::randomSystem(rng, 3, 2, 3, "b2"),
                b3 = staticGain(test::randomMatrix(rng, 2, 2, 0.6), "b3");
     Interconnection ic;
     ic.addBlock(b1, "B1");
     ic.addBlock(b2, "B2");
     ic.addBlock(b3, "B3");
     const int mb = 7, pb = 7, m = 2, p = 3;
-    MatrixXd G = MatrixXd::Zero(mb, pb), H = MatrixXd::Zero(mb, m), Hy = MatrixXd::Zero(p, pb), Hr = MatrixXd::Zero(p, m);
+    MatrixXd G = MatrixXd::Zero(mb, pb), H = MatrixXd::Zero(mb, m), Hy = MatrixXd::Zero(p, pb),
+             Hr = MatrixXd::Zero(p, m);
     std::uniform_real_distribution<double> u(-0.8, 0.8);
     const int inOff[3] = {0, 3, 5}, outOff[3] = {0, 2, 5};
     auto link = [&](int fb, int fo, int tb, int ti) {
@@ -197,7 +224,10 @@ void OctaveOracle::buildCases() {
     ic.feedInput(1, 2, 0, -0.7);
     H(5, 1) += -0.7;
     ic.feedInputMatrix({0, 1}, 1, {1, 0}, MatrixXd{{0.3, 0.2}, {-0.1, 0.5}});
-    H(4, 0) += 0.3; H(4, 1) += 0.2; H(3, 0) += -0.1; H(3, 1) += 0.5;
+    H(4, 0) += 0.3;
+    H(4, 1) += 0.2;
+    H(3, 0) += -0.1;
+    H(3, 1) += 0.5;
     ic.addOutput({}, 0, 1, 2.0);
     Hy(0, 1) += 2.0;
     ic.addOutput({}, 2, 1);
@@ -209,9 +239,10 @@ void OctaveOracle::buildCases() {
     ic.feedOutputFromInput(0, 0, 0.1);
     Hr(0, 0) += 0.1;
     cs["interconnect"] = {ic.build("random diagram"),
-                          "Sb = append(" + ld("ic_b1", b1) + ", " + ld("ic_b2", b2) + ", " + ld("ic_b3", b3) + ");\n" +
-                          "CL = feedback(Sb, " + ldm("ic_G", G) + ", +1);\n" +
-                          "S = ss(" + ldm("ic_Hy", Hy) + ") * CL * ss(" + ldm("ic_H", H) + ") + ss(" + ldm("ic_Hr", Hr) + ");"};
+                          "Sb = append(" + ld("ic_b1", b1) + ", " + ld("ic_b2", b2) + ", " +
+                              ld("ic_b3", b3) + ");\n" + "CL = feedback(Sb, " + ldm("ic_G", G) +
+                              ", +1);\n" + "S = ss(" + ldm("ic_Hy", Hy) + ") * CL * ss(" +
+                              ldm("ic_H", H) + ") + ss(" + ldm("ic_Hr", Hr) + ");"};
   }
   // TF realisation against Octave's tf -> ss.
   {
@@ -223,18 +254,23 @@ void OctaveOracle::buildCases() {
   // The documented TF dataset.
   {
     Diagnostics diag;
-    InpFile f = parseInpText(test::inpBlocks(test::sourceDir() + "/docs/file-formats/transfer-functions.md")[0], "doc.Inp", diag);
+    InpFile f = parseInpText(
+        test::inpBlocks(test::sourceDir() + "/docs/file-formats/transfer-functions.md")[0],
+        "doc.Inp", diag);
     StateSpace s;
     if (!f.datasets.empty()) buildTransferFunctionSystem(f.datasets[0], s, diag);
-    cs["tf_dataset"] = {s,
-                        "MQHP = tf([1 0], [1 0.2]); MNZ = tf(1, [0.5 1]); MRO = tf(400, [1 28 400]); I = tf(1, [1 0]);\n"
-                        "S = ss(MRO * [0.24 + 0.00696 * I, 1 - 0.5 * MQHP, 0.002 * MNZ]);"};
+    cs["tf_dataset"] = {
+        s,
+        "MQHP = tf([1 0], [1 0.2]); MNZ = tf(1, [0.5 1]); MRO = tf(400, [1 28 400]); I = tf(1, [1 0]);\n"
+        "S = ss(MRO * [0.24 + 0.00696 * I, 1 - 0.5 * MQHP, 0.002 * MNZ]);"};
   }
   // The documented closed-loop interconnection, referenced with explicit G, H, Hy matrices.
   {
     const QdrFile qdr = test::exampleSystems();
     Diagnostics diag;
-    InpFile f = parseInpText(test::inpBlocks(test::sourceDir() + "/docs/file-formats/interconnection.md")[0], "doc.Inp", diag);
+    InpFile f = parseInpText(
+        test::inpBlocks(test::sourceDir() + "/docs/file-formats/interconnection.md")[0], "doc.Inp",
+        diag);
     StateSpace s;
     if (!f.datasets.empty()) buildInterconnectedSystem(f.datasets[0], qdr, s, diag);
     const StateSpace& veh = *qdr.findSystem(test::kVehicleTitle);
@@ -243,17 +279,18 @@ void OctaveOracle::buildCases() {
     const MatrixXd& K = qdr.findMatrix("ThVC")->value;
     // Octave indices are 1-based; veh in 1-43, act in 44-85, fcs in 86-93; veh out 1-28,
     // act out 29-70, fcs out 71-73.
-    std::string o = "Sb = append(" + ld("cl_veh", veh) + ", " + ld("cl_act", act) + ", " + ld("cl_fcs", fcs) + ");\n" +
-                    "K = " + ldm("cl_K", K) + ";\n" +
-                    "G = zeros(93, 73); H = zeros(93, 4); Hy = zeros(16, 73);\n"
-                    "G(44:67, 71:73) = K;\n"
-                    "G(1:18, 29:46) = eye(18); G(19:24, 65:70) = eye(6); G(25:42, 47:64) = eye(18);\n"
-                    "G(68:85, 11:28) = eye(18);\n"
-                    "G(86:88, 4:6) = -eye(3); G(89:91, 1:3) = eye(3); G(92:93, 9:10) = eye(2);\n"
-                    "H(86:88, 1:3) = eye(3); H(43, 4) = 1;\n"
-                    "Hy(1:3, 4:6) = eye(3); Hy(4:6, 1:3) = eye(3); Hy(7:10, 7:10) = eye(4);\n"
-                    "Hy(11, 29) = 1; Hy(12, 37) = 1; Hy(13, 38) = 1; Hy(14, 46) = 1; Hy(15, 65) = 1; Hy(16, 70) = 1;\n"
-                    "S = ss(Hy) * feedback(Sb, G, +1) * ss(H);";
+    std::string o =
+        "Sb = append(" + ld("cl_veh", veh) + ", " + ld("cl_act", act) + ", " + ld("cl_fcs", fcs) +
+        ");\n" + "K = " + ldm("cl_K", K) + ";\n" +
+        "G = zeros(93, 73); H = zeros(93, 4); Hy = zeros(16, 73);\n"
+        "G(44:67, 71:73) = K;\n"
+        "G(1:18, 29:46) = eye(18); G(19:24, 65:70) = eye(6); G(25:42, 47:64) = eye(18);\n"
+        "G(68:85, 11:28) = eye(18);\n"
+        "G(86:88, 4:6) = -eye(3); G(89:91, 1:3) = eye(3); G(92:93, 9:10) = eye(2);\n"
+        "H(86:88, 1:3) = eye(3); H(43, 4) = 1;\n"
+        "Hy(1:3, 4:6) = eye(3); Hy(4:6, 1:3) = eye(3); Hy(7:10, 7:10) = eye(4);\n"
+        "Hy(11, 29) = 1; Hy(12, 37) = 1; Hy(13, 38) = 1; Hy(14, 46) = 1; Hy(15, 65) = 1; Hy(16, 70) = 1;\n"
+        "S = ss(Hy) * feedback(Sb, G, +1) * ss(H);";
     cs["closed_loop_dataset"] = {s, o};
   }
 }

@@ -56,7 +56,8 @@ void TestStateSpace::stateSpaceBadSizeNamesMatrixAndSizes() {
                    Eigen::MatrixXd::Ones(1, 2), Eigen::MatrixXd::Zero(1, 1), "plant");
     QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    MAXQ_VERIFY_NE(std::string(e.what()).find("matrix B is 3x1, expected 2x1"), std::string::npos, e.what());
+    MAXQ_VERIFY_NE(std::string(e.what()).find("matrix B is 3x1, expected 2x1"), std::string::npos,
+                   e.what());
     MAXQ_VERIFY_NE(std::string(e.what()).find("'plant'"), std::string::npos);
   }
 }
@@ -96,7 +97,8 @@ void TestStateSpace::stateSpaceOpsSeriesSizeMismatchNamesBoth() {
   std::mt19937 rng(7);
   StateSpace act = test::randomSystem(rng, 2, 3, 42, "Actuators");
   StateSpace veh = test::randomSystem(rng, 2, 43, 5, "Vehicle");
-  MAXQ_VERIFY_EQ(errorText([&] { series(act, veh); }), "error: series: 'Actuators' has 42 outputs but 'Vehicle' has 43 inputs");
+  MAXQ_VERIFY_EQ(errorText([&] { series(act, veh); }),
+                 "error: series: 'Actuators' has 42 outputs but 'Vehicle' has 43 inputs");
 }
 
 void TestStateSpace::stateSpaceOpsParallelHandCase() {
@@ -108,7 +110,9 @@ void TestStateSpace::stateSpaceOpsParallelHandCase() {
   MAXQ_VERIFY_MATRIX_NEAR(p.A, A, 0);
   MAXQ_VERIFY_MATRIX_NEAR(p.B, B, 0);
   MAXQ_VERIFY_MATRIX_NEAR(p.C, C, 0);
-  MAXQ_VERIFY_EQ(errorText([&] { parallel(firstOrder(1, 1, "a"), staticGain(MatrixXd::Ones(2, 1), "k")); }), "error: parallel: 'a' has 1 input and 1 output but 'k' has 1 input and 2 outputs");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { parallel(firstOrder(1, 1, "a"), staticGain(MatrixXd::Ones(2, 1), "k")); }),
+      "error: parallel: 'a' has 1 input and 1 output but 'k' has 1 input and 2 outputs");
 }
 
 void TestStateSpace::stateSpaceOpsFeedbackHandCases() {
@@ -122,7 +126,8 @@ void TestStateSpace::stateSpaceOpsFeedbackHandCases() {
   // Dynamic feedback path: G = 1/(s+1), H = 1/(s+3), T = G/(1+GH) = (s+3)/((s+1)(s+3)+1)
   StateSpace t = feedback(firstOrder(1, 1, "G"), firstOrder(3, 1, "H"));
   for (std::complex<double> z : {std::complex<double>(0, 0), std::complex<double>(0.2, 1.5)})
-    MAXQ_VERIFY_NEAR(std::abs(evaluate(t, z)(0, 0) - (z + 3.0) / ((z + 1.0) * (z + 3.0) + 1.0)), 0, 1e-14);
+    MAXQ_VERIFY_NEAR(std::abs(evaluate(t, z)(0, 0) - (z + 3.0) / ((z + 1.0) * (z + 3.0) + 1.0)), 0,
+                     1e-14);
   MAXQ_VERIFY_EQ(t.nstates(), 2);
 }
 
@@ -138,14 +143,18 @@ void TestStateSpace::stateSpaceOpsFeedbackAlgebraicLoop() {
 
 void TestStateSpace::stateSpaceOpsFeedbackSingularLoopMessage() {
   StateSpace g = staticGain(m1(1.0), "g"), h = staticGain(m1(1.0), "h");
-  MAXQ_VERIFY_EQ(errorText([&] { feedback(g, h, +1.0); }), "error: feedback: algebraic loop is singular (I - sign*D_g*D_h is not invertible, "
-            "rcond=0) for 'g' with 'h', sign 1");
+  MAXQ_VERIFY_EQ(errorText([&] { feedback(g, h, +1.0); }),
+                 "error: feedback: algebraic loop is singular (I - sign*D_g*D_h is not invertible, "
+                 "rcond=0) for 'g' with 'h', sign 1");
 }
 
 void TestStateSpace::stateSpaceOpsFeedbackSizeMismatch() {
-  StateSpace g = staticGain(MatrixXd::Ones(2, 3), "plant"), h = staticGain(MatrixXd::Ones(2, 2), "ctrl");
-  MAXQ_VERIFY_EQ(errorText([&] { feedback(g, h); }), "error: feedback: 'plant' has 3 inputs and 2 outputs but the feedback path 'ctrl' has "
-            "2 inputs and 2 outputs (it needs 2 inputs and 3 outputs)");
+  StateSpace g = staticGain(MatrixXd::Ones(2, 3), "plant"),
+             h = staticGain(MatrixXd::Ones(2, 2), "ctrl");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { feedback(g, h); }),
+      "error: feedback: 'plant' has 3 inputs and 2 outputs but the feedback path 'ctrl' has "
+      "2 inputs and 2 outputs (it needs 2 inputs and 3 outputs)");
 }
 
 void TestStateSpace::stateSpaceOpsAppendSelectScale() {
@@ -167,7 +176,9 @@ void TestStateSpace::stateSpaceOpsAppendSelectScale() {
   MAXQ_VERIFY_EQ(sel.outputs[0].name, "b.y1");
   MAXQ_VERIFY_MATRIX_NEAR(sel.B.col(0), ab.B.col(2), 0);
   MAXQ_VERIFY_MATRIX_NEAR(sel.D, (MatrixXd{{ab.D(2, 2), ab.D(2, 0)}}), 0);
-  MAXQ_VERIFY_EQ(errorText([&] { selectInputs(ab, {3}); }), "error: selectInputs: 'a, b' has 3 inputs, input 4 does not exist (0-based index 3)");
+  MAXQ_VERIFY_EQ(
+      errorText([&] { selectInputs(ab, {3}); }),
+      "error: selectInputs: 'a, b' has 3 inputs, input 4 does not exist (0-based index 3)");
 
   Eigen::Vector3d s(2, 3, 4);
   StateSpace si = scaleInputs(ab, s), so = scaleOutputs(ab, s);
@@ -175,7 +186,8 @@ void TestStateSpace::stateSpaceOpsAppendSelectScale() {
   MAXQ_VERIFY_MATRIX_NEAR(si.D, ab.D * s.asDiagonal(), 0);
   MAXQ_VERIFY_MATRIX_NEAR(so.C, s.asDiagonal() * ab.C, 0);
   MAXQ_VERIFY_MATRIX_NEAR(so.D, s.asDiagonal() * ab.D, 0);
-  MAXQ_VERIFY_EQ(errorText([&] { scaleOutputs(ab, Eigen::Vector2d(1, 1)); }), "error: scaleOutputs: 'a, b' has 3 outputs but 2 scale factors were given");
+  MAXQ_VERIFY_EQ(errorText([&] { scaleOutputs(ab, Eigen::Vector2d(1, 1)); }),
+                 "error: scaleOutputs: 'a, b' has 3 outputs but 2 scale factors were given");
 }
 
 QTEST_GUILESS_MAIN(TestStateSpace)

@@ -63,7 +63,8 @@ void TestTransferFunction::biproperAndNormalised() {
   expectRealisationMatches(tf, 2);
   MAXQ_VERIFY_DOUBLE_EQ(realize(tf).D(0, 0), 1.5);
   // Fifth order with widely spread coefficients.
-  expectRealisationMatches({{0.5, -1.0, 2.0, 0.0, 4.0, 1.0}, {1.0, 6.0, 15.0, 20.0, 15.0, 6.0}}, 5, 1e-12);
+  expectRealisationMatches({{0.5, -1.0, 2.0, 0.0, 4.0, 1.0}, {1.0, 6.0, 15.0, 20.0, 15.0, 6.0}}, 5,
+                           1e-12);
 }
 
 void TestTransferFunction::leadingZerosAndPureGain() {
@@ -88,16 +89,21 @@ void TestTransferFunction::integratorAndDegrees() {
 }
 
 void TestTransferFunction::errorsNameTheFunctionAndDegrees() {
-  MAXQ_VERIFY_EQ(errorText({{1.0, 0.0, 0.0}, {1.0, 1.0}}, "MRO"), "error: transfer function 'MRO' is improper: numerator degree 2 > denominator degree 1 "
-            "(numerator [1 0 0], denominator [1 1])");
-  MAXQ_VERIFY_EQ(errorText({{1.0}, {0.0, 0.0}}, "bad"), "error: transfer function 'bad': the denominator [0 0] is zero");
+  MAXQ_VERIFY_EQ(
+      errorText({{1.0, 0.0, 0.0}, {1.0, 1.0}}, "MRO"),
+      "error: transfer function 'MRO' is improper: numerator degree 2 > denominator degree 1 "
+      "(numerator [1 0 0], denominator [1 1])");
+  MAXQ_VERIFY_EQ(errorText({{1.0}, {0.0, 0.0}}, "bad"),
+                 "error: transfer function 'bad': the denominator [0 0] is zero");
   QVERIFY(!((TransferFunction{{1.0, 0.0}, {0.0, 2.0}}).proper()));
   // realizationProblem: the same messages without throwing, "" when realisable.
   MAXQ_VERIFY_EQ(realizationProblem({{1.0, 0.0, 0.0}, {1.0, 1.0}}, "MRO"),
                  "transfer function 'MRO' is improper: numerator degree 2 > denominator degree 1 "
                  "(numerator [1 0 0], denominator [1 1])");
-  MAXQ_VERIFY_EQ(realizationProblem({{1.0}, {0.0, 0.0}}, "bad"), "transfer function 'bad': the denominator [0 0] is zero");
-  MAXQ_VERIFY_EQ(realizationProblem({{1.0, 0.0}, {0.0, 1.0, 2.0}}, "ok"), "");  // leading zeros ignored
+  MAXQ_VERIFY_EQ(realizationProblem({{1.0}, {0.0, 0.0}}, "bad"),
+                 "transfer function 'bad': the denominator [0 0] is zero");
+  MAXQ_VERIFY_EQ(realizationProblem({{1.0, 0.0}, {0.0, 1.0, 2.0}}, "ok"),
+                 "");  // leading zeros ignored
   MAXQ_VERIFY_EQ(realizationProblem({{}, {1.0}}), "");
 }
 

@@ -87,7 +87,8 @@ void TestLoopAnalysis::decoupledAxesGiveTheDocumentedSisoMargins() {
   MAXQ_VERIFY_NEAR(r.axes[1].margins.upperGm()->db, 20 * std::log10(1.8), 1e-6);
   // 10/(...) : GM 9 = 19.08 dB.
   MAXQ_VERIFY_NEAR(r.axes[2].margins.upperGm()->db, 20 * std::log10(9.0), 1e-6);
-  MAXQ_VERIFY_NE(r.axes[0].description.find("Pitch and Yaw closed"), std::string::npos, r.axes[0].description);
+  MAXQ_VERIFY_NE(r.axes[0].description.find("Pitch and Yaw closed"), std::string::npos,
+                 r.axes[0].description);
 
   MAXQ_VERIFY_EQ(r.sigmas.size(), 1u);
   MAXQ_VERIFY_NEAR(r.sigmas[0].sigma.peak, 1.0, 1e-5);  // both channels have DC gain 1
@@ -107,11 +108,18 @@ void TestLoopAnalysis::coupledLoopsUseTheOtherLoopsClosed() {
   // loop 1 closed also sees a. Lower-triangular coupling c in position (2,1) plus b in (1,2)
   // gives L_1 = a - b c / (1 + a): check it at one frequency against the formula.
   // L = [a b; c a] built by hand, one state per entry.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4), B = Eigen::MatrixXd::Zero(4, 2), C = Eigen::MatrixXd::Zero(2, 4);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4), B = Eigen::MatrixXd::Zero(4, 2),
+                  C = Eigen::MatrixXd::Zero(2, 4);
   // states: a(u1->y1), c(u1->y2), b(u2->y1), a(u2->y2)
   A.diagonal() << -1, -3, -1, -1;
-  B(0, 0) = 1; B(1, 0) = 1; B(2, 1) = 1; B(3, 1) = 1;
-  C(0, 0) = 2; C(1, 1) = 3; C(0, 2) = 1; C(1, 3) = 2;
+  B(0, 0) = 1;
+  B(1, 0) = 1;
+  B(2, 1) = 1;
+  B(3, 1) = 1;
+  C(0, 0) = 2;
+  C(1, 1) = 3;
+  C(0, 2) = 1;
+  C(1, 3) = 2;
   StateSpace L = makeStateSpace(A, B, C, Eigen::MatrixXd::Zero(2, 2), "Open-Loop System");
   QdrFile q;
   q.putSystem(L, false);
@@ -142,8 +150,10 @@ void TestLoopAnalysis::unknownTitleAndBadLinesPointAtTheirLines() {
   LoopAnalysisSpec spec;
   QVERIFY(!(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag)));
   const std::string text = diag.toString();
-  MAXQ_VERIFY_NE(text.find("b.Inp:4: error: the frequency range needs 0 < Wmin < Wmax"), std::string::npos, text);
-  MAXQ_VERIFY_NE(text.find("b.Inp:5: error: unknown line 'Something Else'"), std::string::npos, text);
+  MAXQ_VERIFY_NE(text.find("b.Inp:4: error: the frequency range needs 0 < Wmin < Wmax"),
+                 std::string::npos, text);
+  MAXQ_VERIFY_NE(text.find("b.Inp:5: error: unknown line 'Something Else'"), std::string::npos,
+                 text);
 
   spec = LoopAnalysisSpec{};
   spec.openLoopTitle = "Nowhere";
@@ -153,7 +163,9 @@ void TestLoopAnalysis::unknownTitleAndBadLinesPointAtTheirLines() {
     analyzeLoops(q, spec);
     QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    MAXQ_VERIFY_EQ(std::string(e.what()), std::string("b.Inp:3: error: open-loop system 'Nowhere' is not in the systems file"));
+    MAXQ_VERIFY_EQ(
+        std::string(e.what()),
+        std::string("b.Inp:3: error: open-loop system 'Nowhere' is not in the systems file"));
   }
 }
 
@@ -179,7 +191,8 @@ void TestLoopAnalysis::configurationsOverlayASecondSystemsFile() {
   a.points = 3000;
   LoopAnalysisSpec b = openLoopSpec("Open-Loop System, Doubled", "doubled");
   b.points = 3000;
-  const std::vector<LoopAnalysisResult> r = analyzeConfigurations({{a, ""}, {b, otherPath}}, nominal);
+  const std::vector<LoopAnalysisResult> r =
+      analyzeConfigurations({{a, ""}, {b, otherPath}}, nominal);
   MAXQ_VERIFY_EQ(r.size(), 2u);
   MAXQ_VERIFY_EQ(r[1].spec.configuration, "doubled");
   // 25/(...) GM 3.6; 50/(...) GM 1.8 (allmargin's example scaled).
@@ -188,9 +201,11 @@ void TestLoopAnalysis::configurationsOverlayASecondSystemsFile() {
   // Each case equals analyzeLoops on its own systems file.
   const LoopAnalysisResult alone = analyzeLoops(QdrFile::load(otherPath, d), b);
   for (size_t i = 0; i < 3; ++i) {
-    MAXQ_VERIFY_EQ(alone.axes[i].margins.gainMargins.size(), r[1].axes[i].margins.gainMargins.size());
+    MAXQ_VERIFY_EQ(alone.axes[i].margins.gainMargins.size(),
+                   r[1].axes[i].margins.gainMargins.size());
     for (size_t k = 0; k < alone.axes[i].margins.gainMargins.size(); ++k)
-      MAXQ_VERIFY_EQ(alone.axes[i].margins.gainMargins[k].db, r[1].axes[i].margins.gainMargins[k].db);
+      MAXQ_VERIFY_EQ(alone.axes[i].margins.gainMargins[k].db,
+                     r[1].axes[i].margins.gainMargins[k].db);
     // On one branch: at each frequency the two phases differ by less than half a turn.
     for (size_t k = 0; k < r[0].w.size(); k += 100)
       QVERIFY(std::abs(r[0].axes[i].bode.phaseDeg[k] - r[1].axes[i].bode.phaseDeg[k]) < 180.0);
@@ -230,8 +245,9 @@ void TestLoopAnalysis::progressPerLoopAndCancelBetweenLoops() {
     analyzeConfigurations({{a, ""}, {b, ""}}, q, o);
     QFAIL("expected the cancelled run to throw");
   } catch (const MaxqError& e) {
-    MAXQ_VERIFY_NE(std::string(e.what()).find("cancelled before the Pitch loop (1 of 3 loops done)"), std::string::npos,
-                   e.what());
+    MAXQ_VERIFY_NE(
+        std::string(e.what()).find("cancelled before the Pitch loop (1 of 3 loops done)"),
+        std::string::npos, e.what());
   }
   MAXQ_VERIFY_EQ(calls, 5);
 }
@@ -246,7 +262,8 @@ void TestLoopAnalysis::openLoopPairing() {
   MAXQ_VERIFY_EQ(openLoopPairingProblem(g, 2), "");
   g.inputs[1] = {"theta_err", "rad"};
   const std::string p = openLoopPairingProblem(g, 2);
-  MAXQ_VERIFY_NE(p.find("input 2 'theta_err (rad)' and output 2 'pitch_fcs (rad/s^2)'"), std::string::npos, p);
+  MAXQ_VERIFY_NE(p.find("input 2 'theta_err (rad)' and output 2 'pitch_fcs (rad/s^2)'"),
+                 std::string::npos, p);
   MAXQ_VERIFY_EQ(openLoopPairingProblem(g, 1), "");  // only the first pair takes part
   MAXQ_VERIFY_NE(openLoopPairingProblem(g, 3).find("needs at least 3"), std::string::npos);
   g.inputs[1].unit.clear();  // no units: nothing to contradict

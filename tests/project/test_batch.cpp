@@ -129,8 +129,9 @@ void TestBatch::runsTheBatchDatasetAndSavesTheSystemsFile() {
   MAXQ_VERIFY_EQ(q.findSystem("Plant two")->states[1], (Signal{"q", "rad/s"}));
   QVERIFY(fs::exists(p.dir + "/plant_one.m"));
   QVERIFY(fs::exists(p.dir + "/plant_two.mat"));
-  MAXQ_VERIFY_EQ(maxq::test::readFile(p.dir + "/ThVC.mat"), " 1.0000000000000000e+00 2.0000000000000000e+00 3.0000000000000000e+00\n"
-            " 4.0000000000000000e+00 5.0000000000000000e+00 6.0000000000000000e+00\n");
+  MAXQ_VERIFY_EQ(maxq::test::readFile(p.dir + "/ThVC.mat"),
+                 " 1.0000000000000000e+00 2.0000000000000000e+00 3.0000000000000000e+00\n"
+                 " 4.0000000000000000e+00 5.0000000000000000e+00 6.0000000000000000e+00\n");
   const std::string l = log.str();
   MAXQ_VERIFY_NE(l.find("Batch: Build all"), std::string::npos, l);
   MAXQ_VERIFY_NE(l.find("Import from Matlab : Plant one"), std::string::npos, l);
@@ -148,9 +149,13 @@ void TestBatch::rerunNeedsOverwriteFlagBatchLineOrConsent() {
   QVERIFY(!r.ok);
   QVERIFY(!r.saved);
   QVERIFY(r.diagnostics.hasErrors());
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr);
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(),
+                 p.inp + ":10: error: system 'Plant one, nominal' already exists in " + p.qdr);
   MAXQ_VERIFY_EQ(r.diagnostics.all()[0].option, "overwrite");
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.inp + ":3: error: batch 'Build all' stopped at 'Import from Matlab : Plant one'; 3 later line(s) not run");
+  MAXQ_VERIFY_EQ(
+      r.diagnostics.all()[1].format(),
+      p.inp +
+          ":3: error: batch 'Build all' stopped at 'Import from Matlab : Plant one'; 3 later line(s) not run");
   MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 
   BatchOptions opt;
@@ -166,7 +171,8 @@ void TestBatch::rerunNeedsOverwriteFlagBatchLineOrConsent() {
   };
   r = runBatch(p.inp, opt);
   QVERIFY2(r.ok, MAXQ_MSG(r.diagnostics.toString()));
-  MAXQ_VERIFY_EQ(asked, (std::vector<std::string>{"system:Plant one, nominal", "system:Plant two", "matrix:Kmix"}));
+  MAXQ_VERIFY_EQ(asked, (std::vector<std::string>{"system:Plant one, nominal", "system:Plant two",
+                                                  "matrix:Kmix"}));
 
   Project q("batch_overwrite_flag", "Overwrite Existing Systems : Yes\n");
   if (QTest::currentTestFailed()) return;  // the project could not be written
@@ -194,9 +200,13 @@ void TestBatch::failureKeepsTheOldSystemsFileByDefault() {
   QVERIFY(r.steps[0].ok);
   QVERIFY(!(r.steps[1].ok));
   MAXQ_VERIFY_GE(r.diagnostics.all().size(), 2u);
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(),
-                 p.inp + ":16: error: cannot open the m-file 'missing.m' for reading: no such file");
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.inp + ":4: error: batch 'Build all' stopped at 'Import from Matlab : Plant two'; 2 later line(s) not run");
+  MAXQ_VERIFY_EQ(
+      r.diagnostics.all()[0].format(),
+      p.inp + ":16: error: cannot open the m-file 'missing.m' for reading: no such file");
+  MAXQ_VERIFY_EQ(
+      r.diagnostics.all()[1].format(),
+      p.inp +
+          ":4: error: batch 'Build all' stopped at 'Import from Matlab : Plant two'; 2 later line(s) not run");
   MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 
   BatchOptions keep;
@@ -205,7 +215,8 @@ void TestBatch::failureKeepsTheOldSystemsFileByDefault() {
   QVERIFY(!r.ok);
   QVERIFY(r.saved);
   QdrFile now = QdrFile::load(p.qdr, d);
-  MAXQ_VERIFY_EQ(now.systemTitles(), (std::vector<std::string>{"Old system", "Plant one, nominal"}));
+  MAXQ_VERIFY_EQ(now.systemTitles(),
+                 (std::vector<std::string>{"Old system", "Plant one, nominal"}));
 }
 
 void TestBatch::namedDatasetsRunInTheGivenOrder() {
@@ -227,7 +238,8 @@ void TestBatch::namedDatasetsRunInTheGivenOrder() {
   opt.datasets = {"No such dataset"};
   r = runBatch(p.inp, opt);
   QVERIFY(!r.ok);
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ": error: no dataset titled 'No such dataset' in the input file");
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(),
+                 p.inp + ": error: no dataset titled 'No such dataset' in the input file");
   // Running the batch dataset by name records its steps.
   opt.datasets = {"Build all"};
   opt.overwrite = true;
@@ -247,7 +259,8 @@ void TestBatch::cancelStopsBeforeTheNextStepAndSavesNothing() {
   QVERIFY(r.cancelled);
   QVERIFY(!r.saved);
   QVERIFY(!fs::exists(p.qdr));
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.inp + ":5: error: run cancelled before 'Import from Matlab : Mixing matrix'");
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(),
+                 p.inp + ":5: error: run cancelled before 'Import from Matlab : Mixing matrix'");
 }
 
 void TestBatch::malformedSystemsFileIsNeverOverwritten() {
@@ -258,8 +271,11 @@ void TestBatch::malformedSystemsFileIsNeverOverwritten() {
   BatchResult r = runBatch(p.inp, {});
   QVERIFY(!r.ok);
   QVERIFY(r.steps.empty());
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(), p.qdr + ":4: error: matrix 'K': expected 1 values, found 0 before 'not-a-number'");
-  MAXQ_VERIFY_EQ(r.diagnostics.all()[1].format(), p.qdr + ": error: the systems file has errors and is left as it is; nothing was run");
+  MAXQ_VERIFY_EQ(r.diagnostics.all()[0].format(),
+                 p.qdr + ":4: error: matrix 'K': expected 1 values, found 0 before 'not-a-number'");
+  MAXQ_VERIFY_EQ(
+      r.diagnostics.all()[1].format(),
+      p.qdr + ": error: the systems file has errors and is left as it is; nothing was run");
   MAXQ_VERIFY_EQ(maxq::test::readFile(p.qdr), before);
 }
 
@@ -270,8 +286,11 @@ void TestBatch::optionsValidateQuotesFieldValueAndRule() {
   Diagnostics d;
   QVERIFY(!opt.validate(d));
   MAXQ_VERIFY_EQ(d.errorCount(), 2);
-  MAXQ_VERIFY_EQ(d.all()[0].format(), "error: BatchOptions.datasets[1] = '  ': a dataset title must not be empty");
-  MAXQ_VERIFY_EQ(d.all()[1].format(), "error: BatchOptions.batchTitle = 'B': give either a batch title or a list of datasets, not both");
+  MAXQ_VERIFY_EQ(d.all()[0].format(),
+                 "error: BatchOptions.datasets[1] = '  ': a dataset title must not be empty");
+  MAXQ_VERIFY_EQ(
+      d.all()[1].format(),
+      "error: BatchOptions.batchTitle = 'B': give either a batch title or a list of datasets, not both");
   QVERIFY(BatchOptions{}.validate(d));
   MAXQ_VERIFY_EQ(defaultQdrPath("/a/b/Multi-Eng-RLB.Inp"), "/a/b/Multi-Eng-RLB.Qdr");
 }
@@ -280,13 +299,15 @@ void TestBatch::optionsValidateQuotesFieldValueAndRule() {
 // the first in byte order of several; else <stem>.Qdr; the folder part as given.
 void TestBatch::systemsFileOfAnInputFileIsFoundInAnyCase() {
   const std::string dir = maxq::test::freshTempDir("qdr_pairing");
-  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/Vehicle.Qdr");  // none yet: what a batch creates
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"),
+                 dir + "/Vehicle.Qdr");  // none yet: what a batch creates
   maxq::test::writeFile(dir + "/vehicle.qdr", "");
   MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/vehicle.qdr");
   maxq::test::writeFile(dir + "/VEHICLE.QDR", "");
   MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/VEHICLE.QDR");  // 'V' < 'v'
   maxq::test::writeFile(dir + "/Vehicle.Qdr", "");
-  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"), dir + "/Vehicle.Qdr");  // the exact name wins
+  MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Vehicle.Inp"),
+                 dir + "/Vehicle.Qdr");      // the exact name wins
   fs::create_directory(dir + "/Other.qdr");  // a folder is not a systems file
   MAXQ_VERIFY_EQ(defaultQdrPath(dir + "/Other.Inp"), dir + "/Other.Qdr");
   MAXQ_VERIFY_EQ(defaultQdrPath("Rel.Inp"), "Rel.Qdr");

@@ -51,8 +51,10 @@ void TestDocsExamples::fileFormatsExamplesParseAndRun() {
   QdrFile q = QdrFile::parseText(qdr[0], "doc.Qdr", diag);
   QVERIFY2(diag.empty(), MAXQ_MSG(diag.toString()));
   MAXQ_VERIFY_NE(q.findSystem("Pitch plant"), nullptr);
-  MAXQ_VERIFY_EQ(q.findSystem("Pitch plant")->inputs[0], (Signal{"Pitch Gimbal Deflection, Engine 1", "rad"}));
-  MAXQ_VERIFY_EQ(q.findMatrix("Kmix")->colNames, (std::vector<std::string>{"roll", "pitch", "yaw"}));
+  MAXQ_VERIFY_EQ(q.findSystem("Pitch plant")->inputs[0],
+                 (Signal{"Pitch Gimbal Deflection, Engine 1", "rad"}));
+  MAXQ_VERIFY_EQ(q.findMatrix("Kmix")->colNames,
+                 (std::vector<std::string>{"roll", "pitch", "yaw"}));
 
   std::string all;
   for (const auto& b : inp) {

@@ -16,10 +16,10 @@ namespace fs = std::filesystem;
 namespace {
 
 struct MalformedCase {
-  const char* file;         // in tests/io/malformed/
-  const char* dataset;      // run this dataset ("" = the batch dataset)
-  int line;                 // expected line of the first error (0 = no line)
-  const char* message;      // exact text after "error: " ("..." at the end = prefix match)
+  const char* file;     // in tests/io/malformed/
+  const char* dataset;  // run this dataset ("" = the batch dataset)
+  int line;             // expected line of the first error (0 = no line)
+  const char* message;  // exact text after "error: " ("..." at the end = prefix match)
 };
 
 const MalformedCase kCases[] = {
@@ -33,7 +33,8 @@ const MalformedCase kCases[] = {
     {"duplicate_title", "", 7,
      "duplicate title 'Export vehicle': a 'CONVERT TO MATLAB FORMAT' dataset with this title is already defined at "
      "line 2"},
-    {"batch_unknown_program", "", 3, "unknown program 'Flight Vehcle' in batch line: expected one of Convert to Matlab, ..."},
+    {"batch_unknown_program", "", 3,
+     "unknown program 'Flight Vehcle' in batch line: expected one of Convert to Matlab, ..."},
     {"batch_missing_colon", "", 3,
      "missing ':' in batch line 'Convert to Matlab  Export vehicle': expected 'Program : dataset title' (e.g. 'Flight "
      "Vehicle : <title>')"},
@@ -57,9 +58,12 @@ const MalformedCase kCases[] = {
     {"convert_bad_mfile_name", "Export engine-out vehicle", 4,
      "bad m-file name 'vehicle-eo.m': the function name 'vehicle-eo' is not a Matlab identifier (it contains '-'; "
      "only letters, digits and '_' are allowed)"},
-    {"convert_file_before_system", "Export vehicle", 3, "'File Name' before any 'System Title' or 'Matrix Name' line"},
-    {"convert_missing_file", "Export vehicle", 3, "expected a 'File Name : <path>' line after 'System : Vehicle'"},
-    {"convert_bad_format", "Export vehicle", 5, "expected the Matlab file format (m-file / ascii / mat5), found 'excel'"},
+    {"convert_file_before_system", "Export vehicle", 3,
+     "'File Name' before any 'System Title' or 'Matrix Name' line"},
+    {"convert_missing_file", "Export vehicle", 3,
+     "expected a 'File Name : <path>' line after 'System : Vehicle'"},
+    {"convert_bad_format", "Export vehicle", 5,
+     "expected the Matlab file format (m-file / ascii / mat5), found 'excel'"},
     {"convert_unexpected_line", "Export vehicle", 4,
      "unexpected line 'Colour : ...': expected 'System Title : <title>', 'Matrix Name : <name>', 'File Name : <path>' "
      "or 'Format : m-file / ascii / mat5'"},
@@ -68,12 +72,14 @@ const MalformedCase kCases[] = {
      ": <path>' or 'Format : m-file / ascii / mat5'"},
     {"convert_empty", "Export nothing", 1,
      "dataset 'Export nothing' ends early: expected 'System Title : <title>' or 'Matrix Name : <name>'"},
-    {"convert_second_file", "Export vehicle", 5, "a second 'File Name' for system 'Vehicle' (first at line 4)"},
+    {"convert_second_file", "Export vehicle", 5,
+     "a second 'File Name' for system 'Vehicle' (first at line 4)"},
     {"values_non_number", "", 3, "expected a number for value 3 of Ixx Iyy Izz, found '2.7E8x'"},
     {"values_wrong_count", "", 3, "expected 3 values (Ixx Iyy Izz) after ':', found 2"},
     {"values_missing_colon", "", 3,
      "missing ':' in 'Inertia Ixx Iyy Izz (slug-ft^2)   3.0E7 2.6E8 2.7E8': expected 'Ixx Iyy Izz : value(s)'"},
-    {"values_integer_range", "", 4, "expected an integer between 0 and 20 for the number of engines, found '99'"},
+    {"values_integer_range", "", 4,
+     "expected an integer between 0 and 20 for the number of engines, found '99'"},
     {"values_ends_early", "", 1, "dataset 'Numbers' ends early: expected the number of engines"},
 };
 
@@ -86,13 +92,15 @@ Diagnostics readTestValues(const std::string& path) {
     std::vector<double> v;
     int n = 0;
     if (const InpLine* l = rd.next("the inertias")) rd.numbers(*l, 3, v, "Ixx Iyy Izz");
-    if (const InpLine* l = rd.next("the number of engines")) rd.integer(*l, n, "the number of engines", 0, 20);
+    if (const InpLine* l = rd.next("the number of engines"))
+      rd.integer(*l, n, "the number of engines", 0, 20);
   }
   return diag;
 }
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
-  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
+    s.replace(p, from.size(), to);
   return s;
 }
 
@@ -118,7 +126,8 @@ void TestMalformed::catalogHasARowForEveryFile() {
   int files = 0;
   for (const auto& e : fs::directory_iterator(catalogDir()))
     if (e.path().extension() == ".Inp") ++files;
-  MAXQ_VERIFY_EQ(files, static_cast<int>(std::size(kCases)), "every file in the catalog has a row, and vice versa");
+  MAXQ_VERIFY_EQ(files, static_cast<int>(std::size(kCases)),
+                 "every file in the catalog has a row, and vice versa");
   MAXQ_VERIFY_GE(files, 20);
 }
 
@@ -139,12 +148,14 @@ void TestMalformed::everyFileGivesItsExactMessageAndLine() {
   QFETCH(QString, file);
   const std::string name = file.toStdString();
   const MalformedCase* cp = findCase(name);
-  QVERIFY2(cp != nullptr, MAXQ_MSG(name << ".Inp has no row (expected message and line) in kCases"));
+  QVERIFY2(cp != nullptr,
+           MAXQ_MSG(name << ".Inp has no row (expected message and line) in kCases"));
   const MalformedCase& c = *cp;
   const std::string src = catalogDir();
   const std::string dir = maxq::test::freshTempDir(std::string("malformed_") + c.file);
   const std::string path = dir + "/" + c.file + ".Inp";
-  QVERIFY2(fs::exists(src + "/" + c.file + ".Inp"), MAXQ_MSG(src << "/" << c.file << ".Inp is missing"));
+  QVERIFY2(fs::exists(src + "/" + c.file + ".Inp"),
+           MAXQ_MSG(src << "/" << c.file << ".Inp is missing"));
   fs::copy_file(src + "/" + c.file + ".Inp", path);
   // A systems file with one system called "Vehicle", for the conversions.
   QdrFile q;
@@ -172,15 +183,16 @@ void TestMalformed::everyFileGivesItsExactMessageAndLine() {
   MAXQ_VERIFY_EQ(first.where.file, path);
   MAXQ_VERIFY_EQ(first.where.line, c.line);
   std::string expected = replaceAll(replaceAll(replaceAll(c.message, "{file}", path), "{qdrName}",
-                                                         std::filesystem::path(qdr).filename().string()),
-                                              "{qdr}", qdr);
+                                               std::filesystem::path(qdr).filename().string()),
+                                    "{qdr}", qdr);
   if (expected.size() > 3 && expected.compare(expected.size() - 3, 3, "...") == 0) {
     expected.resize(expected.size() - 3);
     MAXQ_VERIFY_EQ(first.message.substr(0, expected.size()), expected);
   } else {
     MAXQ_VERIFY_EQ(first.message, expected);
   }
-  MAXQ_VERIFY_EQ(first.format(), first.where.line ? path + ":" + std::to_string(c.line) + ": error: " + first.message
+  MAXQ_VERIFY_EQ(first.format(), first.where.line ? path + ":" + std::to_string(c.line) +
+                                                        ": error: " + first.message
                                                   : path + ": error: " + first.message);
   // Never a partial or changed systems file, never an export from a failed conversion.
   MAXQ_VERIFY_EQ(maxq::test::readFile(qdr), before);

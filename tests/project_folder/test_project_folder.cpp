@@ -24,7 +24,8 @@ namespace {
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    out[fs::relative(e.path(), dir).string()] = e.is_directory() ? "<dir>" : test::readFile(e.path().string());
+    out[fs::relative(e.path(), dir).string()] =
+        e.is_directory() ? "<dir>" : test::readFile(e.path().string());
   return out;
 }
 
@@ -42,19 +43,23 @@ class TestProjectFolder : public QObject {
   fs::path m_tmp;
 
  private slots:
-  void init() { m_tmp = test::freshTempDir(std::string("project_folder/") + QTest::currentTestFunction()); }
+  void init() {
+    m_tmp = test::freshTempDir(std::string("project_folder/") + QTest::currentTestFunction());
+  }
 
   void copyIsCompleteAndWritable() {
     const fs::path src = m_tmp / "src";
     fs::create_directories(src / "sub");
     test::writeFile((src / "a.Inp").string(), "A\n");
     test::writeFile((src / "sub" / "b.txt").string(), "B\n");
-    fs::permissions(src / "a.Inp", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    fs::permissions(src / "a.Inp",
+                    fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
     Diagnostics diag;
     QVERIFY2(copyProjectFolder(src, m_tmp / "dst" / "project", diag), diag.toString().c_str());
     QVERIFY(diag.empty());
     QCOMPARE(snapshot(m_tmp / "dst" / "project"), snapshot(src));
-    QVERIFY((fs::status(m_tmp / "dst" / "project" / "a.Inp").permissions() & fs::perms::owner_write) != fs::perms::none);
+    QVERIFY((fs::status(m_tmp / "dst" / "project" / "a.Inp").permissions() &
+             fs::perms::owner_write) != fs::perms::none);
     // the scratch folder is gone: only the copy is left beside it
     QCOMPARE(std::distance(fs::directory_iterator(m_tmp / "dst"), fs::directory_iterator()), 1L);
   }
@@ -83,14 +88,16 @@ class TestProjectFolder : public QObject {
     test::writeFile((dst / "a.Inp").string(), "the user's\n");
     Diagnostics diag;
     QVERIFY(!copyProjectFolder(src, dst, diag));
-    QCOMPARE(QString::fromStdString(diag.toString()).trimmed(), QString::fromStdString(dst.string() + ": error: already exists; nothing copied"));
+    QCOMPARE(QString::fromStdString(diag.toString()).trimmed(),
+             QString::fromStdString(dst.string() + ": error: already exists; nothing copied"));
     QCOMPARE(test::readFile((dst / "a.Inp").string()), std::string("the user's\n"));
   }
 
   void failedCopiesLeaveNothing() {
     Diagnostics diag;
     QVERIFY(!copyProjectFolder(m_tmp / "missing", m_tmp / "dst", diag));
-    QVERIFY2(diag.toString().find((m_tmp / "missing").string() + ": error: no such project folder") != std::string::npos,
+    QVERIFY2(diag.toString().find((m_tmp / "missing").string() +
+                                  ": error: no such project folder") != std::string::npos,
              diag.toString().c_str());
     QVERIFY(!fs::exists(m_tmp / "dst"));
     // the target's parent cannot be made (a file is in the way)
@@ -99,25 +106,33 @@ class TestProjectFolder : public QObject {
     test::writeFile((m_tmp / "blocker").string(), "");
     Diagnostics d2;
     QVERIFY(!copyProjectFolder(m_tmp / "src", m_tmp / "blocker" / "project", d2));
-    QVERIFY2(d2.toString().find((m_tmp / "blocker").string() + ": error: cannot create the folder") != std::string::npos,
+    QVERIFY2(d2.toString().find((m_tmp / "blocker").string() +
+                                ": error: cannot create the folder") != std::string::npos,
              d2.toString().c_str());
     QVERIFY(fs::is_regular_file(m_tmp / "blocker"));
   }
 
   void installedExampleFolderIsRefused() {
     // an installation tree: PREFIX/bin and PREFIX/share/maxq/examples/multi-engine-rlb
-    const fs::path prefix = m_tmp / "prefix", ex = prefix / "share/maxq/examples" / kBundledExampleName;
+    const fs::path prefix = m_tmp / "prefix",
+                   ex = prefix / "share/maxq/examples" / kBundledExampleName;
     fs::create_directories(prefix / "bin");
     fs::create_directories(ex / "analysis");
     fs::create_directories(prefix / "share/maxq/examples2");
-    QCOMPARE(installedExamplesDir(prefix / "bin"), fs::weakly_canonical(prefix / "share/maxq/examples"));
-    QCOMPARE(bundledExamplesDir(prefix / "bin", "/source/data/examples"), fs::weakly_canonical(prefix / "share/maxq/examples"));
-    QCOMPARE(bundledExamplesDir(m_tmp / "elsewhere", "/source/data/examples"), fs::path("/source/data/examples"));
-    for (const fs::path& d : {ex, ex / "analysis", prefix / "bin/../share/maxq/examples" / kBundledExampleName,
-                              prefix / "share/maxq/examples"}) {
+    QCOMPARE(installedExamplesDir(prefix / "bin"),
+             fs::weakly_canonical(prefix / "share/maxq/examples"));
+    QCOMPARE(bundledExamplesDir(prefix / "bin", "/source/data/examples"),
+             fs::weakly_canonical(prefix / "share/maxq/examples"));
+    QCOMPARE(bundledExamplesDir(m_tmp / "elsewhere", "/source/data/examples"),
+             fs::path("/source/data/examples"));
+    for (const fs::path& d :
+         {ex, ex / "analysis", prefix / "bin/../share/maxq/examples" / kBundledExampleName,
+          prefix / "share/maxq/examples"}) {
       const std::string why = projectWriteRefusal(d, prefix / "bin");
-      QVERIFY2(why.find("installed example folder, which is read-only; nothing was written") != std::string::npos &&
-                   why.find("maxq-cli example DIR") != std::string::npos && why.rfind(d.string(), 0) == 0,
+      QVERIFY2(why.find("installed example folder, which is read-only; nothing was written") !=
+                       std::string::npos &&
+                   why.find("maxq-cli example DIR") != std::string::npos &&
+                   why.rfind(d.string(), 0) == 0,
                (d.string() + " -> " + why).c_str());
     }
     // neighbours and other executables' folders are not refused
@@ -130,20 +145,26 @@ class TestProjectFolder : public QObject {
     fs::create_directories(ro);
     test::writeFile((ro / "p.Inp").string(), "x\n");
     QCOMPARE(projectWriteRefusal(ro, {}), std::string());
-    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
-                            fs::perms::others_read | fs::perms::others_exec);
+    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                            fs::perms::group_exec | fs::perms::others_read |
+                            fs::perms::others_exec);
     const std::string why = projectWriteRefusal(ro, {});
     fs::permissions(ro, fs::perms::owner_write, fs::perm_options::add);
-    QCOMPARE(why, ro.string() + ": error: the folder is read-only; nothing was written. Copy the project to a folder "
-                                "of yours first (the bundled example: 'maxq-cli example DIR')");
+    QCOMPARE(
+        why,
+        ro.string() +
+            ": error: the folder is read-only; nothing was written. Copy the project to a folder "
+            "of yours first (the bundled example: 'maxq-cli example DIR')");
     QCOMPARE(projectWriteRefusal(m_tmp / "does-not-exist", {}), std::string());
   }
 
   void cliWritesNothingIntoAReadOnlyFolder() {
     const fs::path ro = m_tmp / "ro";
     fs::create_directories(ro);
-    fs::copy_file(test::sourceDir() + "/data/examples/multi-engine-rlb/Multi-Eng-RLB.Inp", ro / "Multi-Eng-RLB.Inp");
-    fs::permissions(ro, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write, fs::perm_options::remove);
+    fs::copy_file(test::sourceDir() + "/data/examples/multi-engine-rlb/Multi-Eng-RLB.Inp",
+                  ro / "Multi-Eng-RLB.Inp");
+    fs::permissions(ro, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                    fs::perm_options::remove);
     const auto before = snapshot(ro);
     const std::string inp = (ro / "Multi-Eng-RLB.Inp").string();
     const std::vector<std::vector<std::string>> runs = {
@@ -151,13 +172,15 @@ class TestProjectFolder : public QObject {
         {"simulate", inp, "--dataset", "X", "--csv", (ro / "x.csv").string()},
         {"analyze", ro.string(), "--out", (ro / "analysis").string()},
         {"import", (ro / "x.Qdr").string(), "--matrix", "K", "--ascii", inp},
-        {"freq", (ro / "x.Qdr").string(), "--system", "S", "--input", "1", "--output", "1", "--csv", (ro / "f.csv").string()},
+        {"freq", (ro / "x.Qdr").string(), "--system", "S", "--input", "1", "--output", "1", "--csv",
+         (ro / "f.csv").string()},
         {"example", ro.string()}};
     for (const auto& args : runs) {
       std::string err;
       const int rc = runMaxqCli(args, &err);
-      QVERIFY2(rc == 1 && err.find("the folder is read-only; nothing was written") != std::string::npos,
-               (args[0] + ": exit " + std::to_string(rc) + ": " + err).c_str());
+      QVERIFY2(
+          rc == 1 && err.find("the folder is read-only; nothing was written") != std::string::npos,
+          (args[0] + ": exit " + std::to_string(rc) + ": " + err).c_str());
     }
     fs::permissions(ro, fs::perms::owner_write, fs::perm_options::add);
     QCOMPARE(snapshot(ro), before);

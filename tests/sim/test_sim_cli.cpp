@@ -45,8 +45,8 @@ void TestSimCli::writesOutputsAtInputTimes() {
   QVERIFY2(q.save(dir + "/sys.Qdr", d), MAXQ_MSG(d.toString()));
   test::writeFile(dir + "/u.csv", "t,delta\n0,0\n0.5,1\n1.25,1\n2,-0.5\n3,0\n");
   for (const char* method : {"foh", "cvode"}) {
-    const auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv",
-                        dir + "/y.csv", "--method", method});
+    const auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u",
+                           dir + "/u.csv", "--csv", dir + "/y.csv", "--method", method});
     MAXQ_VERIFY_EQ(r.code, 0, r.err);
     const std::string text = test::readFile(dir + "/y.csv");
     MAXQ_VERIFY_EQ(text.substr(0, text.find('\n')), "t,theta (rad),q (rad/s)");
@@ -76,26 +76,29 @@ void TestSimCli::badInputIsAClearErrorWithExitOne() {
       {"t,delta\n0,0\n1,1\n1,2\n", "u.csv:4: error: time must increase strictly"},
       {"t,delta\n0,0\n1,NaN\n", "u.csv:3: error: column 2 ('delta'): 'NaN' is not a finite number"},
       {"t,delta\n0,0,1\n", "u.csv:2: error: expected 2 comma-separated values"},
-      {"t,a,b\n0,0,1\n", "u.csv:1: error: the table has 2 input columns but system 'Second Order Lag' has 1 input"},
+      {"t,a,b\n0,0,1\n",
+       "u.csv:1: error: the table has 2 input columns but system 'Second Order Lag' has 1 input"},
   };
   for (const auto& c : cases) {
     test::writeFile(dir + "/u.csv", c.csv);
-    const auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv",
-                        dir + "/y.csv"});
+    const auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u",
+                           dir + "/u.csv", "--csv", dir + "/y.csv"});
     MAXQ_VERIFY_EQ(r.code, 1, c.csv);
     MAXQ_VERIFY_NE(r.err.find(c.message), std::string::npos, r.err);
   }
   test::writeFile(dir + "/u.csv", "t,delta\n0,0\n1,1\n");
-  auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Nope", "--u", dir + "/u.csv", "--csv", dir + "/y.csv"});
+  auto r = runSim({"sim", dir + "/sys.Qdr", "--system", "Nope", "--u", dir + "/u.csv", "--csv",
+                   dir + "/y.csv"});
   MAXQ_VERIFY_EQ(r.code, 1);
-  MAXQ_VERIFY_NE(r.err.find("no system titled 'Nope'; the file has:\n  Second Order Lag"), std::string::npos, r.err);
+  MAXQ_VERIFY_NE(r.err.find("no system titled 'Nope'; the file has:\n  Second Order Lag"),
+                 std::string::npos, r.err);
   r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--csv", dir + "/y.csv"});
   MAXQ_VERIFY_EQ(r.code, 2);
-  r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv", dir + "/y.csv",
-           "--method", "rk4"});
+  r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv",
+              "--csv", dir + "/y.csv", "--method", "rk4"});
   MAXQ_VERIFY_EQ(r.code, 2);
-  r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv", "--csv", dir + "/y.csv",
-           "--method", "cvode", "--rtol", "0"});
+  r = runSim({"sim", dir + "/sys.Qdr", "--system", "Second Order Lag", "--u", dir + "/u.csv",
+              "--csv", dir + "/y.csv", "--method", "cvode", "--rtol", "0"});
   MAXQ_VERIFY_EQ(r.code, 2);  // a usage error naming the flag (issue 17)
   MAXQ_VERIFY_NE(r.err.find("--rtol 0 must be > 0 and < 1"), std::string::npos, r.err);
 }

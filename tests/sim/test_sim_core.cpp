@@ -22,7 +22,8 @@ namespace {
 
 MatrixXd m1(double v) { return MatrixXd::Constant(1, 1, v); }
 
-StateSpace named(StateSpace s, std::vector<Signal> x, std::vector<Signal> u, std::vector<Signal> y) {
+StateSpace named(StateSpace s, std::vector<Signal> x, std::vector<Signal> u,
+                 std::vector<Signal> y) {
   s.states = std::move(x);
   s.inputs = std::move(u);
   s.outputs = std::move(y);
@@ -119,7 +120,8 @@ void TestSimCore::inputSignalSecondOrderMatchesSimulatedFilter() {
     const auto r = simulate(sc, o);
     const auto ref = InputSignal::secondOrder(amp, t0, wn, zeta);
     double err = 0;
-    for (Eigen::Index i = 0; i < r.t.size(); ++i) err = std::max(err, std::abs(r.y(i, 0) - ref.value(r.t(i))));
+    for (Eigen::Index i = 0; i < r.t.size(); ++i)
+      err = std::max(err, std::abs(r.y(i, 0) - ref.value(r.t(i))));
     MAXQ_VERIFY_LT(err, 1e-8, "zeta " << zeta);
   }
 }
@@ -176,7 +178,8 @@ void sineThroughLimit(IntegratorOptions::Method method, double tolT) {
   for (Eigen::Index i = 0; i < r.t.size(); ++i)
     if (std::abs(r.t(i) - pi / 6) < 1e-6) ++hits;
   MAXQ_VERIFY_EQ(hits, 1);
-  MAXQ_VERIFY_NE(r.limitReport().find("'throttle' at upper limit 1"), std::string::npos, r.limitReport());
+  MAXQ_VERIFY_NE(r.limitReport().find("'throttle' at upper limit 1"), std::string::npos,
+                 r.limitReport());
 }
 
 void TestSimCore::simulatorSineThroughLimitHitTimes() {
@@ -187,7 +190,8 @@ void TestSimCore::simulatorSineThroughLimitHitTimes() {
 
 // Lag driven into saturation from t = 0: x = L (1 - e^{-t/tau}) until k (R - x) = L, then the
 // linear closed loop x -> kR/(1+k) exponentially with rate (1+k)/tau.
-void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, int col, double tol = 1e-7) {
+void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, int col,
+                  double tol = 1e-7) {
   const double xs = R - L / k;
   const double tExit = -tau * std::log(1 - xs / L);
   const double xinf = k * R / (1 + k);
@@ -206,10 +210,11 @@ void checkLagLoop(const SimResult& r, double tau, double k, double R, double L, 
 
 void TestSimCore::simulatorLagIntoSaturationExactExponentials() {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
-  for (auto [method, solver] : {std::pair{IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Schur},
-                                {IntegratorOptions::Method::Adams, IntegratorOptions::LinearSolver::Schur},
-                                {IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Dense},
-                                {IntegratorOptions::Method::Exact, IntegratorOptions::LinearSolver::Schur}}) {
+  for (auto [method, solver] :
+       {std::pair{IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Schur},
+        {IntegratorOptions::Method::Adams, IntegratorOptions::LinearSolver::Schur},
+        {IntegratorOptions::Method::Bdf, IntegratorOptions::LinearSolver::Dense},
+        {IntegratorOptions::Method::Exact, IntegratorOptions::LinearSolver::Schur}}) {
     SimScenario sc;
     SimPhase ph;
     ph.plant = lagLoop(tau, k);
@@ -233,8 +238,8 @@ void TestSimCore::simulatorLagIntoSaturationExactExponentials() {
 // with the limited wire opened into a z output and a v input, as the SIMULATION dataset does.
 void TestSimCore::loopBuilderSaturatedLoopFromBlocks() {
   const double tau = 0.5, k = 4.0, R = 1.0, L = 1.0;
-  StateSpace plant = named(makeStateSpace(m1(-1 / tau), m1(1 / tau), m1(1), m1(0), "lag"), {{"x", "ft"}},
-                           {{"cmd", "ft"}}, {{"pos", "ft"}});
+  StateSpace plant = named(makeStateSpace(m1(-1 / tau), m1(1 / tau), m1(1), m1(0), "lag"),
+                           {{"x", "ft"}}, {{"cmd", "ft"}}, {{"pos", "ft"}});
   StateSpace ctrl = named(staticGain(m1(k), "P"), {}, {{"err", "ft"}}, {{"cmd", "ft"}});
   auto diagram = [&](bool limited) {
     Interconnection ic;
@@ -276,19 +281,22 @@ void TestSimCore::loopBuilderSaturatedLoopFromBlocks() {
 void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   // fcs: integrator on the error; K: 2x1; actuators: two lags; vehicle: one state driven by both.
   // The launch-vehicle loop FCS -> K -> [limits] -> actuators -> vehicle -> FCS as a block diagram.
-  StateSpace fcs = named(makeStateSpace(m1(0), m1(1), m1(2), m1(1), "fcs"), {{"xi", ""}}, {{"err", "rad"}}, {{"acc", ""}});
+  StateSpace fcs = named(makeStateSpace(m1(0), m1(1), m1(2), m1(1), "fcs"), {{"xi", ""}},
+                         {{"err", "rad"}}, {{"acc", ""}});
   MatrixXd K(2, 1);
   K << 0.5, 0.25;
   StateSpace mix = staticGain(K, "ThVC");
-  MatrixXd Aa = -10 * MatrixXd::Identity(2, 2), Ba = 10 * MatrixXd::Identity(2, 2), Ca = MatrixXd::Identity(2, 2);
+  MatrixXd Aa = -10 * MatrixXd::Identity(2, 2), Ba = 10 * MatrixXd::Identity(2, 2),
+           Ca = MatrixXd::Identity(2, 2);
   StateSpace act = makeStateSpace(Aa, Ba, Ca, MatrixXd::Zero(2, 2), "act");
   MatrixXd Bv(1, 3);
   Bv << 1, 2, 0.1;
-  StateSpace veh = named(makeStateSpace(m1(-0.1), Bv, m1(1), MatrixXd::Zero(1, 3), "veh"), {{"theta", "rad"}},
-                         {{"d1", "rad"}, {"d2", "rad"}, {"wind", "ft/s"}}, {{"theta", "rad"}});
+  StateSpace veh =
+      named(makeStateSpace(m1(-0.1), Bv, m1(1), MatrixXd::Zero(1, 3), "veh"), {{"theta", "rad"}},
+            {{"d1", "rad"}, {"d2", "rad"}, {"wind", "ft/s"}}, {{"theta", "rad"}});
   Interconnection ic;
-  const int bf = ic.addBlock(fcs, "fcs"), bk = ic.addBlock(mix, "mixing"), ba = ic.addBlock(act, "actuators"),
-            bv = ic.addBlock(veh, "vehicle");
+  const int bf = ic.addBlock(fcs, "fcs"), bk = ic.addBlock(mix, "mixing"),
+            ba = ic.addBlock(act, "actuators"), bv = ic.addBlock(veh, "vehicle");
   ic.connect("vehicle.theta", "fcs.err", -1.0);
   ic.feedInput(ic.addInput({"theta_cmd", "rad"}), bf, 0);
   ic.connect(bf, 0, bk, 0);
@@ -299,14 +307,13 @@ void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   }
   ic.feedInput(ic.addInput({"wind", "ft/s"}), bv, 2);
   const StateSpace P = ic.build("closed loop");
-  const std::vector<LimitChannel> limits{{"g1", "g1", "sat:g1", -0.1, 0.1}, {"g2", "g2", "sat:g2", -0.2, 0.2}};
+  const std::vector<LimitChannel> limits{{"g1", "g1", "sat:g1", -0.1, 0.1},
+                                         {"g2", "g2", "sat:g2", -0.2, 0.2}};
   MAXQ_VERIFY_EQ(P.nstates(), 4);
   // Linear closed loop by hand: x = [xi, a1, a2, theta]; e = cmd - theta; acc = 2 xi + e.
   MatrixXd Aref(4, 4);
-  Aref << 0, 0, 0, -1,
-          10 * 0.5 * 2, -10, 0, -10 * 0.5,
-          10 * 0.25 * 2, 0, -10, -10 * 0.25,
-          0, 1, 2, -0.1;
+  Aref << 0, 0, 0, -1, 10 * 0.5 * 2, -10, 0, -10 * 0.5, 10 * 0.25 * 2, 0, -10, -10 * 0.25, 0, 1, 2,
+      -0.1;
   // With the limits in place, P's A excludes the limited path; close it (v = z) to compare.
   MatrixXd Acl = P.A;
   for (const auto& ch : limits) {
@@ -326,10 +333,23 @@ void TestSimCore::loopBuilderFcsLoopAndBadWires() {
   o.outputInterval = 0.05;
   MAXQ_VERIFY_EQ(simulate(sc, o).limitEvents.size(), 0u);
   // Bad wires name both ends (Interconnection's messages).
-  expectThrowsWith([&] { Interconnection b; b.addBlock(fcs, "a"); b.connect("a.nope", "a.err"); }, "has no output named 'nope'");
-  expectThrowsWith([&] { Interconnection b; b.addBlock(veh, "a"); b.connect("a.theta", "a.5"); }, "input 5 does not exist: 'a' has 3 inputs");
+  expectThrowsWith(
+      [&] {
+        Interconnection b;
+        b.addBlock(fcs, "a");
+        b.connect("a.nope", "a.err");
+      },
+      "has no output named 'nope'");
+  expectThrowsWith(
+      [&] {
+        Interconnection b;
+        b.addBlock(veh, "a");
+        b.connect("a.theta", "a.5");
+      },
+      "input 5 does not exist: 'a' has 3 inputs");
   // A limit whose source feeds through directly from its own limited value (D_zv != 0).
-  StateSpace gain = named(makeStateSpace(m1(-1), m1(0), m1(0), m1(1), "g"), {{"x", ""}}, {{"v", ""}}, {{"z", ""}});
+  StateSpace gain = named(makeStateSpace(m1(-1), m1(0), m1(0), m1(1), "g"), {{"x", ""}},
+                          {{"v", ""}}, {{"z", ""}});
   SimScenario bad;
   SimPhase bp;
   bp.plant = gain;
@@ -342,13 +362,14 @@ void TestSimCore::loopBuilderFcsLoopAndBadWires() {
 // Phase 1: x' = -x + u from rest; switch at t = 1 to x' = -2x + u, q' = x (q new, x carried).
 namespace {
 SimScenario switchScenario(const std::string& unitOfX2, bool giveQ) {
-  StateSpace p1 = named(makeStateSpace(m1(-1), m1(1), m1(1), m1(0), "one"), {{"x", "ft"}}, {{"u", ""}}, {{"y", "ft"}});
+  StateSpace p1 = named(makeStateSpace(m1(-1), m1(1), m1(1), m1(0), "one"), {{"x", "ft"}},
+                        {{"u", ""}}, {{"y", "ft"}});
   MatrixXd A(2, 2), B(2, 1), C(1, 2);
   A << 0, 1, 0, -2;  // states ordered [q, x] on purpose: carried by name, not position
   B << 0, 1;
   C << 0, 1;
-  StateSpace p2 = named(makeStateSpace(A, B, C, m1(0), "two"), {{"q", "ft s"}, {"x", unitOfX2}}, {{"u", ""}},
-                        {{"y", "ft"}});
+  StateSpace p2 = named(makeStateSpace(A, B, C, m1(0), "two"), {{"q", "ft s"}, {"x", unitOfX2}},
+                        {{"u", ""}}, {{"y", "ft"}});
   SimScenario sc;
   sc.phases.push_back({"nominal", p1, {}, 0.0, {}});
   SimPhase ph2{"engine out", p2, {}, 1.0, {}};
@@ -366,7 +387,8 @@ void TestSimCore::simulatorPhaseSwitchCarriesStatesByName() {
   {
     SimOptions d = o;
     d.integrator.linearSolver = IntegratorOptions::LinearSolver::Dense;
-    const auto a = simulate(switchScenario("ft", false), o), b = simulate(switchScenario("ft", false), d);
+    const auto a = simulate(switchScenario("ft", false), o),
+               b = simulate(switchScenario("ft", false), d);
     MAXQ_VERIFY_MATRIX_NEAR(a.y, b.y, 1e-7);
     // The exact stepper against the closed form below, to rounding.
     SimOptions e = o;
@@ -464,7 +486,8 @@ void TestSimCore::inputTableParsesAndRejectsBadRows() {
   } cases[] = {
       {"t,u\n0,1\n0,2\n", "in.csv:3: error: time must increase strictly: t = 0 follows t = 0"},
       {"t,u\n0,1\n1,nan\n", "in.csv:3: error: column 2 ('u'): 'nan' is not a finite number"},
-      {"t,u\n0,1\n1,2,3\n", "in.csv:3: error: expected 2 comma-separated values (t and 1 inputs, as in the header), found 3"},
+      {"t,u\n0,1\n1,2,3\n",
+       "in.csv:3: error: expected 2 comma-separated values (t and 1 inputs, as in the header), found 3"},
       {"0,1\n1,2\n", "in.csv:1: error: expected a header row"},
       {"t,u\n", "in.csv:1: error: input table has a header but no data rows"},
       {"t,u\n0,abc\n", "in.csv:2: error: column 2 ('u'): 'abc' is not a finite number"},
@@ -505,7 +528,8 @@ void TestSimCore::linearSimFohAndCvodeAgreeOnNonUniformGrid() {
   const auto c = simulateLinear(sys, t, uc, foh);
   const Eigen::PartialPivLU<MatrixXd> lu(A);
   for (Eigen::Index k = 0; k < t.size(); ++k) {
-    const VectorXd x = lu.solve(((A * t(k)).exp() - MatrixXd::Identity(3, 3)) * B * VectorXd::Ones(2));
+    const VectorXd x =
+        lu.solve(((A * t(k)).exp() - MatrixXd::Identity(3, 3)) * B * VectorXd::Ones(2));
     MAXQ_VERIFY_LT((C * x + D * VectorXd::Ones(2) - c.y.row(k).transpose()).norm(), 1e-12);
   }
   expectThrowsWith([&] { simulateLinear(sys, t, MatrixXd::Zero(t.size(), 3)); }, "expected 8x2");
@@ -565,7 +589,9 @@ void TestSimCore::simulatorExactAgreesWithTightCvodeOnManyLimitEvents() {
   cv.integrator.absTol = 1e-14;
   const SimResult a = simulate(sc, ex), b = simulate(sc, cv);
   MAXQ_VERIFY_GE(a.limitEvents.size(), 6u, a.limitReport());
-  MAXQ_VERIFY_EQ(a.limitEvents.size(), b.limitEvents.size(), a.limitReport() << "vs\n" << b.limitReport());
+  MAXQ_VERIFY_EQ(a.limitEvents.size(), b.limitEvents.size(),
+                 a.limitReport() << "vs\n"
+                                 << b.limitReport());
   for (size_t i = 0; i < a.limitEvents.size(); ++i) {
     MAXQ_VERIFY_EQ(a.limitEvents[i].channel, b.limitEvents[i].channel);
     MAXQ_VERIFY_EQ(a.limitEvents[i].upper, b.limitEvents[i].upper);
@@ -589,24 +615,26 @@ void TestSimCore::simulatorExactAgreesWithTightCvodeOnManyLimitEvents() {
 // The exact generators of every input kind: c g(t) = u(t), and expm(G h) g(t) = g(t + h) while no
 // breakpoint lies in between (what the exact stepper relies on).
 void TestSimCore::inputSignalGeneratorsReproduceTheSignalsExactly() {
-  const std::vector<InputSignal> kinds = {
-      InputSignal::constant(0.7),
-      InputSignal::step(-2.0, 0.5),
-      InputSignal::ramp(1.5, 0.2, 3.0),
-      InputSignal::lag(30.0, 1.0, 1.5),
-      InputSignal::secondOrder(2.0, 0.3, 4.0, 0.4),
-      InputSignal::secondOrder(1.0, 0.0, 3.0, 1.0),
-      InputSignal::secondOrder(1.0, 0.0, 3.0, 2.5),
-      InputSignal::sine(0.5, 2.0, 0.3, 0.1),
-      InputSignal::table({0.0, 1.0, 2.5}, {1.0, -1.0, 2.0}),
-      InputSignal::step(1.0, 0.0) + InputSignal::lag(-0.8, 1.0, 0.3) + InputSignal::sine(0.5, 3.0, 0.0, 0.4)};
+  const std::vector<InputSignal> kinds = {InputSignal::constant(0.7),
+                                          InputSignal::step(-2.0, 0.5),
+                                          InputSignal::ramp(1.5, 0.2, 3.0),
+                                          InputSignal::lag(30.0, 1.0, 1.5),
+                                          InputSignal::secondOrder(2.0, 0.3, 4.0, 0.4),
+                                          InputSignal::secondOrder(1.0, 0.0, 3.0, 1.0),
+                                          InputSignal::secondOrder(1.0, 0.0, 3.0, 2.5),
+                                          InputSignal::sine(0.5, 2.0, 0.3, 0.1),
+                                          InputSignal::table({0.0, 1.0, 2.5}, {1.0, -1.0, 2.0}),
+                                          InputSignal::step(1.0, 0.0) +
+                                              InputSignal::lag(-0.8, 1.0, 0.3) +
+                                              InputSignal::sine(0.5, 3.0, 0.0, 0.4)};
   for (const auto& sig : kinds) {
     const InputSignal::Generator gen = sig.generator();
     const std::vector<double> brk = sig.breakpoints();
     for (double t : {0.0, 0.35, 0.9, 1.2, 2.0, 2.7, 4.0}) {
       const VectorXd g = sig.generatorState(t);
       MAXQ_VERIFY_EQ(g.size(), gen.G.rows(), sig.describe());
-      MAXQ_VERIFY_NEAR(gen.c.dot(g), sig.value(t), 1e-13 * (1 + std::abs(sig.value(t))), sig.describe() << " t " << t);
+      MAXQ_VERIFY_NEAR(gen.c.dot(g), sig.value(t), 1e-13 * (1 + std::abs(sig.value(t))),
+                       sig.describe() << " t " << t);
       // Propagate to the next breakpoint (or 1 s ahead) and compare.
       double tn = t + 1.0;
       for (double b : brk)
@@ -616,7 +644,8 @@ void TestSimCore::inputSignalGeneratorsReproduceTheSignalsExactly() {
         }
       const double h = 0.999 * (tn - t);
       const VectorXd gp = MatrixXd(gen.G * h).exp() * g, ge = sig.generatorState(t + h);
-      MAXQ_VERIFY_LT((gp - ge).cwiseAbs().maxCoeff(), 1e-12 * (1 + ge.cwiseAbs().maxCoeff()), sig.describe() << " from t " << t << " by " << h);
+      MAXQ_VERIFY_LT((gp - ge).cwiseAbs().maxCoeff(), 1e-12 * (1 + ge.cwiseAbs().maxCoeff()),
+                     sig.describe() << " from t " << t << " by " << h);
     }
   }
 }
@@ -683,7 +712,8 @@ void TestSimCore::simulatorOneSidedLimit() {
     QVERIFY(!(r.limitEvents[0].upper));
     MAXQ_VERIFY_NEAR(r.limitEvents[0].start, 7 * pi / 6 - ph0, 1e-6);
     MAXQ_VERIFY_NEAR(r.limitEvents[0].end, 11 * pi / 6 - ph0, 1e-6);
-    MAXQ_VERIFY_LT((r.y.col(0).array() - (2 * (r.t.array() + ph0).sin()).max(-1.0)).abs().maxCoeff(), 1e-12);
+    MAXQ_VERIFY_LT(
+        (r.y.col(0).array() - (2 * (r.t.array() + ph0).sin()).max(-1.0)).abs().maxCoeff(), 1e-12);
   }
 }
 
@@ -737,7 +767,8 @@ void TestSimCore::simulatorEventRowsOffKeepsTheGridOnly() {
     off.eventRows = false;
     const auto a = simulate(sc, on), b = simulate(sc, off);
     MAXQ_VERIFY_EQ(b.t.size(), Eigen::Index(151));
-    for (Eigen::Index i = 0; i < b.t.size(); ++i) MAXQ_VERIFY_NEAR(b.t(i), dt * static_cast<double>(i), 1e-12, i);
+    for (Eigen::Index i = 0; i < b.t.size(); ++i)
+      MAXQ_VERIFY_NEAR(b.t(i), dt * static_cast<double>(i), 1e-12, i);
     MAXQ_VERIFY_EQ(a.t.size(), b.t.size() + 1);  // the exit from the limit, between grid times
     const double tol = method == IntegratorOptions::Method::Exact ? 1e-13 : 1e-7;
     checkLagLoop(b, tau, k, R, L, 0, tol);

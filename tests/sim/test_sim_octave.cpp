@@ -106,8 +106,14 @@ void TestSimOctave::lsimSwitchAndDcGain() {
     if (i < 6) map.row(i) << i + 1, std::stoi(names2[i].substr(1));
   }
   const MatrixXd Usw = pwlInput(t, 2, 31);
-  for (auto [nm, M] : {std::pair{"SA1", &s1.A}, {"SB1", &s1.B}, {"SC1", &s1.C}, {"SD1", &s1.D},
-                       {"SA2", &s2.A}, {"SB2", &s2.B}, {"SC2", &s2.C}, {"SD2", &s2.D}})
+  for (auto [nm, M] : {std::pair{"SA1", &s1.A},
+                       {"SB1", &s1.B},
+                       {"SC1", &s1.C},
+                       {"SD1", &s1.D},
+                       {"SA2", &s2.A},
+                       {"SB2", &s2.B},
+                       {"SC2", &s2.C},
+                       {"SD2", &s2.D}})
     save(dir, nm, *M);
   save(dir, "USW", Usw);
   save(dir, "MAP", map);
@@ -143,7 +149,8 @@ disp('done');
     const auto a = simulateLinear(systems[i], t, inputs[i], foh);
     const auto b = simulateLinear(systems[i], t, inputs[i], cvode);
     const double ea = test::relativeError(a.y, ref), eb = test::relativeError(b.y, ref);
-    std::printf("case %zu (n=%d): FOH vs lsim %.2e, CVODE vs lsim %.2e\n", i + 1, cases[i].n, ea, eb);
+    std::printf("case %zu (n=%d): FOH vs lsim %.2e, CVODE vs lsim %.2e\n", i + 1, cases[i].n, ea,
+                eb);
     MAXQ_VERIFY_LE(ea, 1e-9, "exact FOH, case " << i + 1);
     MAXQ_VERIFY_LE(eb, 1e-6, "CVODE, case " << i + 1);
   }
@@ -161,25 +168,28 @@ disp('done');
       sc.inputs["u" + std::to_string(j + 1)] = InputSignal::table(tv, col);
     }
     sc.tEnd = 10.0;
-    for (auto [method, tol] : {std::pair{IntegratorOptions::Method::Bdf, 1e-6}, {IntegratorOptions::Method::Exact, 1e-9}}) {
-    SimOptions o;
-    o.outputInterval = 0.01;
-    o.integrator.method = method;
-    const auto r = simulate(sc, o);
-    MAXQ_VERIFY_EQ(r.t.size(), 1001);
-    const MatrixXd y1 = test::readAsciiMatrix(dir + "/YSW1.txt"), y2 = test::readAsciiMatrix(dir + "/YSW2.txt");
-    MAXQ_VERIFY_EQ(y1.rows(), 401);
-    MAXQ_VERIFY_EQ(y2.rows(), 601);
-    const double e1 = test::relativeError(r.y.topRows(400), y1.topRows(400));
-    const double e2 = test::relativeError(r.y.bottomRows(601), y2);
-    std::printf("switch (%s): segment 1 %.2e, segment 2 %.2e\n", methodName(method).c_str(), e1, e2);
-    MAXQ_VERIFY_LE(e1, tol);
-    MAXQ_VERIFY_LE(e2, tol);
-    MAXQ_VERIFY_EQ(r.switches.size(), 1u);
-    MAXQ_VERIFY_EQ(r.switches[0].carried.size(), 6u);
-    MAXQ_VERIFY_EQ(r.switches[0].givenInitial, std::vector<std::string>{"n1"});
-    MAXQ_VERIFY_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"n2"});
-    MAXQ_VERIFY_EQ(r.switches[0].dropped, (std::vector<std::string>{"s1", "s2"}));
+    for (auto [method, tol] : {std::pair{IntegratorOptions::Method::Bdf, 1e-6},
+                               {IntegratorOptions::Method::Exact, 1e-9}}) {
+      SimOptions o;
+      o.outputInterval = 0.01;
+      o.integrator.method = method;
+      const auto r = simulate(sc, o);
+      MAXQ_VERIFY_EQ(r.t.size(), 1001);
+      const MatrixXd y1 = test::readAsciiMatrix(dir + "/YSW1.txt"),
+                     y2 = test::readAsciiMatrix(dir + "/YSW2.txt");
+      MAXQ_VERIFY_EQ(y1.rows(), 401);
+      MAXQ_VERIFY_EQ(y2.rows(), 601);
+      const double e1 = test::relativeError(r.y.topRows(400), y1.topRows(400));
+      const double e2 = test::relativeError(r.y.bottomRows(601), y2);
+      std::printf("switch (%s): segment 1 %.2e, segment 2 %.2e\n", methodName(method).c_str(), e1,
+                  e2);
+      MAXQ_VERIFY_LE(e1, tol);
+      MAXQ_VERIFY_LE(e2, tol);
+      MAXQ_VERIFY_EQ(r.switches.size(), 1u);
+      MAXQ_VERIFY_EQ(r.switches[0].carried.size(), 6u);
+      MAXQ_VERIFY_EQ(r.switches[0].givenInitial, std::vector<std::string>{"n1"});
+      MAXQ_VERIFY_EQ(r.switches[0].startedAtZero, std::vector<std::string>{"n2"});
+      MAXQ_VERIFY_EQ(r.switches[0].dropped, (std::vector<std::string>{"s1", "s2"}));
     }
   }
 
@@ -187,7 +197,8 @@ disp('done');
   for (size_t i = 0; i < cases.size(); ++i) {
     const MatrixXd G = test::readAsciiMatrix(dir + "/G" + std::to_string(i + 1) + ".txt");
     const auto& sys = systems[i];
-    const double slow = Eigen::EigenSolver<MatrixXd>(sys.A).eigenvalues().real().cwiseAbs().minCoeff();
+    const double slow =
+        Eigen::EigenSolver<MatrixXd>(sys.A).eigenvalues().real().cwiseAbs().minCoeff();
     SimScenario sc;
     sc.phases.push_back({"", sys, {}, 0.0, {}});
     VectorXd a(sys.ninputs());
@@ -202,7 +213,10 @@ disp('done');
       o.integrator.method = method;
       const auto r = simulate(sc, o);
       const VectorXd yEnd = r.y.bottomRows(1).transpose();
-      MAXQ_VERIFY_MATRIX_NEAR(yEnd, G * a, 1e-6, "case " << i + 1 << " " << methodName(method) << "\n" << yEnd.transpose() << "\nvs\n" << (G * a).transpose());
+      MAXQ_VERIFY_MATRIX_NEAR(yEnd, G * a, 1e-6,
+                              "case " << i + 1 << " " << methodName(method) << "\n"
+                                      << yEnd.transpose() << "\nvs\n"
+                                      << (G * a).transpose());
     }
   }
 }

@@ -51,7 +51,8 @@ double analytic(double t) {
   const double tau1 = 0.5, tau2 = 1.0, k = 4, R = 1, L = 1;
   const double xs = R - L / k, tExit = -tau1 * std::log(1 - xs / L), xinf = k * R / (1 + k);
   auto phase1 = [&](double s) {
-    return s <= tExit ? L * (1 - std::exp(-s / tau1)) : xinf + (xs - xinf) * std::exp(-(1 + k) * (s - tExit) / tau1);
+    return s <= tExit ? L * (1 - std::exp(-s / tau1))
+                      : xinf + (xs - xinf) * std::exp(-(1 + k) * (s - tExit) / tau1);
   };
   if (t <= 2.0) return phase1(t);
   return xinf + (phase1(2.0) - xinf) * std::exp(-(1 + k) * (t - 2.0) / tau2);
@@ -93,7 +94,8 @@ void TestSimProcessor::docExampleThroughProcessorAndCli() {
   ctx.diag = &d;
   ctx.log = &log;
   QVERIFY2(runDataset(inp.datasets[0], ctx), MAXQ_MSG(d.toString()));
-  MAXQ_VERIFY_NE(log.str().find("'command' at upper limit 1 for 0.693147 s"), std::string::npos, log.str());
+  MAXQ_VERIFY_NE(log.str().find("'command' at upper limit 1 for 0.693147 s"), std::string::npos,
+                 log.str());
   MAXQ_VERIFY_NE(log.str().find("1 states carried"), std::string::npos, log.str());
   Diagnostics e;
   const InputTable out = readInputTableCsv(dir + "/lag_loop.csv", e);  // same CSV layout
@@ -111,15 +113,19 @@ void TestSimProcessor::docExampleThroughProcessorAndCli() {
 
   // Through the CLI, with --csv.
   std::ostringstream o, x;
-  const int rc = cli::runCli({"simulate", dir + "/lag.Inp", "--dataset", "Lag loop with a limited command", "--csv",
-                              dir + "/cli.csv"},
+  const int rc = cli::runCli({"simulate", dir + "/lag.Inp", "--dataset",
+                              "Lag loop with a limited command", "--csv", dir + "/cli.csv"},
                              o, x);
   MAXQ_VERIFY_EQ(rc, 0, x.str());
   MAXQ_VERIFY_EQ(test::readFile(dir + "/cli.csv"), test::readFile(dir + "/lag_loop.csv"));
   MAXQ_VERIFY_NE(o.str().find("Simulation: Lag loop with a limited command"), std::string::npos);
   std::ostringstream o2, x2;
-  MAXQ_VERIFY_EQ(cli::runCli({"simulate", dir + "/lag.Inp", "--dataset", "Nope", "--csv", dir + "/c.csv"}, o2, x2), 1);
-  MAXQ_VERIFY_NE(x2.str().find("no SIMULATION dataset titled 'Nope'; the file has:\n  Lag loop"), std::string::npos, x2.str());
+  MAXQ_VERIFY_EQ(
+      cli::runCli({"simulate", dir + "/lag.Inp", "--dataset", "Nope", "--csv", dir + "/c.csv"}, o2,
+                  x2),
+      1);
+  MAXQ_VERIFY_NE(x2.str().find("no SIMULATION dataset titled 'Nope'; the file has:\n  Lag loop"),
+                 std::string::npos, x2.str());
 }
 
 void TestSimProcessor::malformedLinesNameTheirLine() {
@@ -155,18 +161,18 @@ void TestSimProcessor::malformedLinesNameTheirLine() {
 // lines; each bad line is an error at its line; parseSimulationDataset takes them as known lines.
 void TestSimProcessor::figureLinesParseAndReportTheirLine() {
   const std::string good =
-      "SIMULATION ......\n"                                                   // 1
-      "Good\n"                                                                // 2
-      "Phase (start time, system title) : 0.0 , Lag Loop Nominal\n"           // 3
-      "Duration (sec) : 1\n"                                                  // 4
-      "Output Interval (sec) : 0.1\n"                                         // 5
-      "Figure : Engine 2: response\n"                                         // 6
-      "Plot Panel : Gimbals, engine 2 (pitch, yaw) | | dp_2, dy_2 | deg\n"    // 7
-      "! a comment between panels\n"                                          // 8
-      "Plot Panel : Throttle | (dT/T) | thr_2 | 2.5\n"                        // 9
-      "plot panel : Output | | y | -\n"                                       // 10
-      "Figure : Controls\n"                                                   // 11
-      "Plot Panel : Command | | z\n"                                          // 12
+      "SIMULATION ......\n"                                                 // 1
+      "Good\n"                                                              // 2
+      "Phase (start time, system title) : 0.0 , Lag Loop Nominal\n"         // 3
+      "Duration (sec) : 1\n"                                                // 4
+      "Output Interval (sec) : 0.1\n"                                       // 5
+      "Figure : Engine 2: response\n"                                       // 6
+      "Plot Panel : Gimbals, engine 2 (pitch, yaw) | | dp_2, dy_2 | deg\n"  // 7
+      "! a comment between panels\n"                                        // 8
+      "Plot Panel : Throttle | (dT/T) | thr_2 | 2.5\n"                      // 9
+      "plot panel : Output | | y | -\n"                                     // 10
+      "Figure : Controls\n"                                                 // 11
+      "Plot Panel : Command | | z\n"                                        // 12
       "-----\n";
   QdrFile qdr;
   qdr.putSystem(lagLoop(0.5, 4, "Lag Loop Nominal"), false);
@@ -211,22 +217,23 @@ void TestSimProcessor::figureLinesParseAndReportTheirLine() {
   std::string many = "Plot Panel : Many | | c0";
   for (int k = 1; k <= 64; ++k) many += ", c" + std::to_string(k);
   std::string bad =
-      "SIMULATION ......\n"                                   // 1
-      "Bad\n"                                                 // 2
-      "Plot Panel : Early | | y\n"                            // 3
-      "Plot Panel : Early too | | y\n"                        // 4 (one error for the run of panels)
-      "Figure :\n"                                            // 5
-      "Figure : A\n"                                          // 6
-      "Plot Panel : Two fields | y\n"                         // 7
-      "Plot Panel : Scale | | y | fast\n"                     // 8
-      "Plot Panel : Zero | | y | 0\n"                         // 9
-      "Plot Panel : Empty column | | y, , z\n"                 // 10
-      "Plot Panel :  | | y\n"                                 // 11
-      + many + "\n"                                           // 12
-      "Figure : a\n"                                          // 13
-      "Plot Panel : Skipped with its figure | | y\n"          // 14
-      "Figure : Empty\n"                                      // 15
-      "Figure : Full\n";                                      // 16
+      "SIMULATION ......\n"                     // 1
+      "Bad\n"                                   // 2
+      "Plot Panel : Early | | y\n"              // 3
+      "Plot Panel : Early too | | y\n"          // 4 (one error for the run of panels)
+      "Figure :\n"                              // 5
+      "Figure : A\n"                            // 6
+      "Plot Panel : Two fields | y\n"           // 7
+      "Plot Panel : Scale | | y | fast\n"       // 8
+      "Plot Panel : Zero | | y | 0\n"           // 9
+      "Plot Panel : Empty column | | y, , z\n"  // 10
+      "Plot Panel :  | | y\n"                   // 11
+      + many +
+      "\n"                                                                                // 12
+      "Figure : a\n"                                                                      // 13
+      "Plot Panel : Skipped with its figure | | y\n"                                      // 14
+      "Figure : Empty\n"                                                                  // 15
+      "Figure : Full\n";                                                                  // 16
   for (int k = 0; k < 17; ++k) bad += "Plot Panel : P" + std::to_string(k) + " | | y\n";  // 17..33
   bad += "-----\n";
   Diagnostics e;
@@ -234,24 +241,28 @@ void TestSimProcessor::figureLinesParseAndReportTheirLine() {
   MAXQ_VERIFY_EQ(badInp.datasets.size(), 1u, e.toString());
   QVERIFY(!parseSimulationFigures(badInp.datasets[0], e, figs));
   const std::string s = e.toString();
-  for (const char* m : {"bad.Inp:3: error: a Plot Panel line before any 'Figure : NAME' line",
-                        "bad.Inp:5: error: a Figure line needs a name after ':'",
-                        "bad.Inp:7: error: Plot Panel: expected 3 or 4 '|'-separated fields",
-                        "bad.Inp:8: error: Plot Panel: scale 'fast' is not a non-zero number, 'deg' or '-'",
-                        "bad.Inp:9: error: Plot Panel: scale '0' is not a non-zero number",
-                        "bad.Inp:10: error: Plot Panel: empty column name in 'y, , z'",
-                        "bad.Inp:11: error: Plot Panel: the panel title (field 1) is empty",
-                        "bad.Inp:12: error: Plot Panel: 65 columns; the limit is 64 per panel (docs/limits.md)",
-                        "bad.Inp:13: error: figure 'a' is already named at line 6",
-                        "bad.Inp:33: error: figure 'Full' has more than 16 panels (docs/limits.md)"})
+  for (const char* m :
+       {"bad.Inp:3: error: a Plot Panel line before any 'Figure : NAME' line",
+        "bad.Inp:5: error: a Figure line needs a name after ':'",
+        "bad.Inp:7: error: Plot Panel: expected 3 or 4 '|'-separated fields",
+        "bad.Inp:8: error: Plot Panel: scale 'fast' is not a non-zero number, 'deg' or '-'",
+        "bad.Inp:9: error: Plot Panel: scale '0' is not a non-zero number",
+        "bad.Inp:10: error: Plot Panel: empty column name in 'y, , z'",
+        "bad.Inp:11: error: Plot Panel: the panel title (field 1) is empty",
+        "bad.Inp:12: error: Plot Panel: 65 columns; the limit is 64 per panel (docs/limits.md)",
+        "bad.Inp:13: error: figure 'a' is already named at line 6",
+        "bad.Inp:33: error: figure 'Full' has more than 16 panels (docs/limits.md)"})
     MAXQ_VERIFY_NE(s.find(m), std::string::npos, m << "\n" << s);
-  for (const char* m : {"bad.Inp:4:", "bad.Inp:14:", "bad.Inp:32:"}) MAXQ_VERIFY_EQ(s.find(m), std::string::npos, m << "\n" << s);
-  MAXQ_VERIFY_EQ(e.errorCount(), 10, s);  // "Empty" has no panel: reported only when the rest is clean
+  for (const char* m : {"bad.Inp:4:", "bad.Inp:14:", "bad.Inp:32:"})
+    MAXQ_VERIFY_EQ(s.find(m), std::string::npos, m << "\n" << s);
+  MAXQ_VERIFY_EQ(e.errorCount(), 10,
+                 s);  // "Empty" has no panel: reported only when the rest is clean
   Diagnostics f;
-  const InpFile noPanel = parseInpText("SIMULATION ......\nX\nFigure : Empty\n-----\n", "np.Inp", f);
+  const InpFile noPanel =
+      parseInpText("SIMULATION ......\nX\nFigure : Empty\n-----\n", "np.Inp", f);
   QVERIFY(!parseSimulationFigures(noPanel.datasets.at(0), f, figs));
-  MAXQ_VERIFY_NE(f.toString().find("np.Inp:3: error: figure 'Empty' has no 'Plot Panel' line"), std::string::npos,
-                 f.toString());
+  MAXQ_VERIFY_NE(f.toString().find("np.Inp:3: error: figure 'Empty' has no 'Plot Panel' line"),
+                 std::string::npos, f.toString());
 }
 
 // A figure column that the run does not output is an error of runSimulation at its Plot Panel
@@ -274,14 +285,17 @@ void TestSimProcessor::figureColumnsAreCheckedAtRunTime() {
   Diagnostics d;
   const InpFile inp = parseInpText(text, dir + "/run.Inp", d);
   QVERIFY(!runSimulation(inp.datasets.at(0), qdr, dir, "", d, nullptr));
-  MAXQ_VERIFY_NE(d.toString().find(dir + "/run.Inp:9: error: column 'dp_3' of panel 'Gimbal' (figure 'Response') is "
-                                         "not an output of this simulation; the outputs are: y, z"),
-                 std::string::npos, d.toString());
+  MAXQ_VERIFY_NE(
+      d.toString().find(dir +
+                        "/run.Inp:9: error: column 'dp_3' of panel 'Gimbal' (figure 'Response') is "
+                        "not an output of this simulation; the outputs are: y, z"),
+      std::string::npos, d.toString());
   MAXQ_VERIFY_EQ(d.errorCount(), 1, d.toString());
   QVERIFY(!std::filesystem::exists(dir + "/run.csv"));
 
-  const std::vector<Signal> cols{{"phi", "rad"}, {"theta", "rad"}, {"q", "rad/s"}, {"Nz", "g"},
-                                 {"dp_2", "rad"}, {"dp_11", "rad"}, {"dy_2", "rad"}, {"thr_11", ""}, {"dp_", "rad"}};
+  const std::vector<Signal> cols{{"phi", "rad"},  {"theta", "rad"}, {"q", "rad/s"},
+                                 {"Nz", "g"},     {"dp_2", "rad"},  {"dp_11", "rad"},
+                                 {"dy_2", "rad"}, {"thr_11", ""},   {"dp_", "rad"}};
   const auto def = defaultSimulationFigures(cols);
   MAXQ_VERIFY_EQ(def.size(), 2u);
   MAXQ_VERIFY_EQ(def[0].name, "Vehicle response");

@@ -102,8 +102,9 @@ inline VehicleData exampleVehicle(bool engineOut = false, int numTanks = 6) {
   v.aero.cmQ = -2.0;
   v.aero.cnBeta = -0.008;
   v.aero.cnR = -1.5;
-  auto add = [&](const std::string& name, bool throttling, double tnom, double tmax, Eigen::Vector3d loc,
-                 double elev, double azim, double pitchLim, double yawLim, double me, double ie, double ln) {
+  auto add = [&](const std::string& name, bool throttling, double tnom, double tmax,
+                 Eigen::Vector3d loc, double elev, double azim, double pitchLim, double yawLim,
+                 double me, double ie, double ln) {
     Engine e;
     e.name = name;
     e.gimbaling = true;
@@ -133,7 +134,8 @@ inline VehicleData exampleVehicle(bool engineOut = false, int numTanks = 6) {
   add("F1-6L", true, tl, 1.4e6, {-185.0, -10.0, 25.0}, 4.0, -2.0, 5, 1, 300, 9500, 5.5);
   add("F1-7R", true, tr, 1.4e6, {-185.0, 10.0, 25.0}, 4.0, 2.0, 5, 1, 300, 9500, 5.5);
   add("F1-8R", true, tr, 1.4e6, {-185.0, 20.0, 30.0}, 4.0, 2.0, 5, 1, 300, 9500, 5.5);
-  add("F1-9R", true, engineOut ? 1.0 : tb, 1.4e6, {-185.0, 30.0, 25.0}, 4.0, 2.0, 5, 1, 300, 9500, 5.5);
+  add("F1-9R", true, engineOut ? 1.0 : tb, 1.4e6, {-185.0, 30.0, 25.0}, 4.0, 2.0, 5, 1, 300, 9500,
+      5.5);
   for (int j = 0; j < numTanks; ++j) {
     SloshTank t;
     t.name = "Tank-" + std::to_string(j + 1);
@@ -142,7 +144,8 @@ inline VehicleData exampleVehicle(bool engineOut = false, int numTanks = 6) {
     t.freqZ1g = t.freqY1g * 1.01;
     t.dampingY = 0.005;
     t.dampingZ = 0.006;
-    t.location = {-60.0 - 110.0 * j / std::max(1, numTanks - 1), (j % 3 - 1) * 12.0, -10.0 + 8.0 * (j % 4)};
+    t.location = {-60.0 - 110.0 * j / std::max(1, numTanks - 1), (j % 3 - 1) * 12.0,
+                  -10.0 + 8.0 * (j % 4)};
     v.tanks.push_back(t);
   }
   v.sensors.accelerometer = {-100.0, 0.0, 0.0};

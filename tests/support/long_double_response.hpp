@@ -14,7 +14,9 @@ namespace maxq::test {
 inline std::complex<long double> longDoubleResponse(const StateSpace& s, double w) {
   using cld = std::complex<long double>;
   const int n = s.nstates();
-  const auto at = [n](int i, int j) { return static_cast<size_t>(i) * static_cast<size_t>(n) + static_cast<size_t>(j); };
+  const auto at = [n](int i, int j) {
+    return static_cast<size_t>(i) * static_cast<size_t>(n) + static_cast<size_t>(j);
+  };
   std::vector<cld> M(static_cast<size_t>(n) * n), x(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) M[at(i, j)] = -static_cast<long double>(s.A(i, j));

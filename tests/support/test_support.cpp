@@ -51,8 +51,8 @@ static std::string num(double v) {
 std::optional<std::string> matrixMismatch(const Eigen::MatrixXd& a, const Eigen::MatrixXd& ref,
                                           double relTol) {
   if (a.rows() != ref.rows() || a.cols() != ref.cols())
-    return "size " + std::to_string(a.rows()) + "x" + std::to_string(a.cols()) +
-           ", expected " + std::to_string(ref.rows()) + "x" + std::to_string(ref.cols());
+    return "size " + std::to_string(a.rows()) + "x" + std::to_string(a.cols()) + ", expected " +
+           std::to_string(ref.rows()) + "x" + std::to_string(ref.cols());
   if (a.size() == 0) return std::nullopt;
   const double scale = std::max(1.0, ref.cwiseAbs().maxCoeff());
   Eigen::Index wi = 0, wj = 0;
@@ -61,12 +61,16 @@ std::optional<std::string> matrixMismatch(const Eigen::MatrixXd& a, const Eigen:
     for (Eigen::Index i = 0; i < a.rows(); ++i) {
       double d = std::abs(a(i, j) - ref(i, j));
       if (std::isnan(d)) d = INFINITY;
-      if (d > worst) { worst = d; wi = i; wj = j; }
+      if (d > worst) {
+        worst = d;
+        wi = i;
+        wj = j;
+      }
     }
   if (worst / scale <= relTol) return std::nullopt;
   return "worst (" + std::to_string(wi) + "," + std::to_string(wj) + "): " + num(a(wi, wj)) +
-         " vs " + num(ref(wi, wj)) + ", |d|/scale = " + num(worst / scale) + " > " +
-         num(relTol) + " (scale " + num(scale) + ")";
+         " vs " + num(ref(wi, wj)) + ", |d|/scale = " + num(worst / scale) + " > " + num(relTol) +
+         " (scale " + num(scale) + ")";
 }
 
 std::optional<std::string> scalarMismatch(double a, double expected, double tol) {
@@ -109,7 +113,6 @@ OctaveRun runOctave(const std::string& script, const std::string& workDir) {
                 readFile(workDir + "/octave_stderr.txt");
   return r;
 }
-
 
 }  // namespace maxq::test
 

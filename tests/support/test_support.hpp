@@ -128,13 +128,14 @@ class Message {
 template <class T, class = void>
 struct IsStreamable : std::false_type {};
 template <class T>
-struct IsStreamable<T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
+struct IsStreamable<
+    T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
     : std::true_type {};
 template <class T, class = void>
 struct IsRange : std::false_type {};
 template <class T>
-struct IsRange<T, std::void_t<decltype(std::declval<const T&>().begin()), decltype(std::declval<const T&>().end())>>
-    : std::true_type {};
+struct IsRange<T, std::void_t<decltype(std::declval<const T&>().begin()),
+                              decltype(std::declval<const T&>().end())>> : std::true_type {};
 
 // A value as text for a failure message: strings quoted, numbers with 17 digits, enums as their
 // number, containers as [a, b, ...], optionals, pointers.
@@ -171,10 +172,16 @@ std::string show(const T& v) {
       first = false;
     }
     os << ']';
-  } else if constexpr (requires { v.has_value(); *v; }) {
+  } else if constexpr (requires {
+                         v.has_value();
+                         *v;
+                       }) {
     if (!v.has_value()) return "nullopt";
     return show(*v);
-  } else if constexpr (requires { v.first; v.second; }) {
+  } else if constexpr (requires {
+                         v.first;
+                         v.second;
+                       }) {
     os << '(' << show(v.first) << ", " << show(v.second) << ')';
   } else {
     os << "<" << sizeof(U) << "-byte value>";
@@ -234,29 +241,29 @@ std::string comparisonFailure(const char* lhsExpr, const char* op, const char* r
 
 // Fails (and returns) when `check`, a std::optional<std::string> mismatch message such as a
 // test's own comparison helper returns, holds one.
-#define MAXQ_VERIFY_NO_MISMATCH(check, ...)                                           \
+#define MAXQ_VERIFY_NO_MISMATCH(check, ...) \
   MAXQ_TEST_FAIL_IF_(#check, (check)__VA_OPT__(, __VA_ARGS__))
 
-#define MAXQ_VERIFY_NEAR(actual, expected, tol, ...)                                  \
-  MAXQ_TEST_FAIL_IF_(#actual " near " #expected " within " #tol,                      \
-                     ::maxq::test::scalarMismatch((actual), (expected), (tol))         \
+#define MAXQ_VERIFY_NEAR(actual, expected, tol, ...)                           \
+  MAXQ_TEST_FAIL_IF_(#actual " near " #expected " within " #tol,               \
+                     ::maxq::test::scalarMismatch((actual), (expected), (tol)) \
                          __VA_OPT__(, __VA_ARGS__))
 
-#define MAXQ_VERIFY_REL_NEAR(actual, expected, rtol, ...)                             \
-  do {                                                                                \
-    const double maxqE_ = (expected);                                                 \
-    MAXQ_TEST_FAIL_IF_(#actual " near " #expected " within relative " #rtol,          \
-                       ::maxq::test::scalarMismatch(                                   \
-                           (actual), maxqE_, (rtol) * std::max(1.0, std::abs(maxqE_))) \
-                           __VA_OPT__(, __VA_ARGS__));                                 \
+#define MAXQ_VERIFY_REL_NEAR(actual, expected, rtol, ...)                                      \
+  do {                                                                                         \
+    const double maxqE_ = (expected);                                                          \
+    MAXQ_TEST_FAIL_IF_(                                                                        \
+        #actual " near " #expected " within relative " #rtol,                                  \
+        ::maxq::test::scalarMismatch((actual), maxqE_, (rtol)*std::max(1.0, std::abs(maxqE_))) \
+            __VA_OPT__(, __VA_ARGS__));                                                        \
   } while (false)
 
-#define MAXQ_VERIFY_DOUBLE_EQ(actual, expected, ...)                                  \
-  MAXQ_TEST_FAIL_IF_(#actual " == " #expected " (4 ulps)",                            \
+#define MAXQ_VERIFY_DOUBLE_EQ(actual, expected, ...)       \
+  MAXQ_TEST_FAIL_IF_(#actual " == " #expected " (4 ulps)", \
                      ::maxq::test::ulpMismatch((actual), (expected)) __VA_OPT__(, __VA_ARGS__))
 
-#define MAXQ_VERIFY_MATRIX_NEAR(a, ref, relTol, ...)                                  \
-  MAXQ_TEST_FAIL_IF_(#a " near " #ref,                                                \
+#define MAXQ_VERIFY_MATRIX_NEAR(a, ref, relTol, ...) \
+  MAXQ_TEST_FAIL_IF_(#a " near " #ref,               \
                      ::maxq::test::matrixMismatch((a), (ref), (relTol)) __VA_OPT__(, __VA_ARGS__))
 
 #define MAXQ_VERIFY_CMP_(a, op, opText, b, ...)                                       \
@@ -285,17 +292,17 @@ std::string comparisonFailure(const char* lhsExpr, const char* op, const char* r
 
 #define MAXQ_TRACE_CAT2_(a, b) a##b
 #define MAXQ_TRACE_CAT_(a, b) MAXQ_TRACE_CAT2_(a, b)
-#define MAXQ_SCOPED_TRACE(...)                                                   \
-  ::maxq::test::ScopedTrace MAXQ_TRACE_CAT_(maxqTrace_, __LINE__)(               \
+#define MAXQ_SCOPED_TRACE(...)                                     \
+  ::maxq::test::ScopedTrace MAXQ_TRACE_CAT_(maxqTrace_, __LINE__)( \
       (::maxq::test::Message() << __VA_ARGS__).str(), __FILE__, __LINE__)
 
 // Runs Octave and fails the test (with Octave's message) unless it exits 0; `run` receives the
 // OctaveRun.
-#define MAXQ_RUN_OCTAVE(run, script, workDir)                                         \
-  ::maxq::test::OctaveRun run = ::maxq::test::runOctave((script), (workDir));         \
-  do {                                                                                \
-    if (!run.ok) {                                                                    \
-      QTest::qFail(run.message.c_str(), __FILE__, __LINE__);                          \
-      return;                                                                         \
-    }                                                                                 \
+#define MAXQ_RUN_OCTAVE(run, script, workDir)                                 \
+  ::maxq::test::OctaveRun run = ::maxq::test::runOctave((script), (workDir)); \
+  do {                                                                        \
+    if (!run.ok) {                                                            \
+      QTest::qFail(run.message.c_str(), __FILE__, __LINE__);                  \
+      return;                                                                 \
+    }                                                                         \
   } while (false)

@@ -31,7 +31,8 @@ StateSpace oracleModalSystem(int n, int m, int p, unsigned seed) {
   }
   Eigen::MatrixXd T(n, n);
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) T(i, j) = (i == j ? 1.0 : 0.0) + (2.0 * u() - 1.0) / std::sqrt(double(n));
+    for (int i = 0; i < n; ++i)
+      T(i, j) = (i == j ? 1.0 : 0.0) + (2.0 * u() - 1.0) / std::sqrt(double(n));
   Eigen::MatrixXd B(n, m), C(p, n);
   for (int j = 0; j < m; ++j)
     for (int i = 0; i < n; ++i) B(i, j) = 2.0 * u() - 1.0;

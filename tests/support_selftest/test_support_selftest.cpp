@@ -34,8 +34,8 @@ void TestSupportSelftest::matrixMismatchNamesTheWorstEntry() {
 }
 
 void TestSupportSelftest::matrixMismatchNamesSizes() {
-  auto msg = maxq::test::matrixMismatch(Eigen::MatrixXd::Zero(2, 3), Eigen::MatrixXd::Zero(3, 2),
-                                        1.0);
+  auto msg =
+      maxq::test::matrixMismatch(Eigen::MatrixXd::Zero(2, 3), Eigen::MatrixXd::Zero(3, 2), 1.0);
   QVERIFY(msg.has_value());
   QCOMPARE(QString::fromStdString(*msg), QString("size 2x3, expected 3x2"));
 }
@@ -65,7 +65,8 @@ void TestSupportSelftest::showFormatsValuesForMessages() {
   QCOMPARE(QString::fromStdString(show(true)), QString("true"));
   const std::string msg = maxq::test::comparisonFailure("a", "==", "b", "1", "2");
   QVERIFY2(msg.find("'a == b' failed") != std::string::npos, msg.c_str());
-  QVERIFY2(msg.find("left:  1") != std::string::npos && msg.find("right: 2") != std::string::npos, msg.c_str());
+  QVERIFY2(msg.find("left:  1") != std::string::npos && msg.find("right: 2") != std::string::npos,
+           msg.c_str());
 }
 
 void TestSupportSelftest::comparisonsAreExactAndMixIntegerSignedness() {

@@ -36,7 +36,8 @@ std::string exampleDir() { return test::sourceDir() + "/data/examples/multi-engi
 // appends a coarse FREQUENCY CONTROL ANALYSIS (2000 points) to the model for the quick tests.
 std::string makeProject(const std::string& name, const std::string& sweeps, bool coarse = false) {
   const std::string dir = test::freshTempDir(name);
-  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"}) fs::copy_file(exampleDir() + "/" + f, dir + "/" + f);
+  for (const char* f : {"Multi-Eng-RLB.Inp", "Eng-Out-RLB.Inp"})
+    fs::copy_file(exampleDir() + "/" + f, dir + "/" + f);
   if (coarse) {
     std::string text = test::readFile(dir + "/Multi-Eng-RLB.Inp");
     text +=
@@ -55,16 +56,20 @@ std::string makeProject(const std::string& name, const std::string& sweeps, bool
   return dir;
 }
 
-std::string header(const char* keyword, const std::string& title, const std::string& analysis = "Stability Analysis") {
+std::string header(const char* keyword, const std::string& title,
+                   const std::string& analysis = "Stability Analysis") {
   return std::string(keyword) + " ......\n" + title +
          "\nModel Input File   : Multi-Eng-RLB.Inp\n"
-         "Frequency Analysis : " + analysis + "\n"
+         "Frequency Analysis : " +
+         analysis +
+         "\n"
          "Interconnection    : Combined Flight Control System (Roll, Pitch, Yaw)\n"
          "Interconnection    : Open-Loop System\n"
          "Interconnection    : Closed-Loop Simulation\n";
 }
 
-const char* kEnd = "--------------------------------------------------------------------------------\n";
+const char* kEnd =
+    "--------------------------------------------------------------------------------\n";
 
 bool prepare(const std::string& dir, const std::string& title, SweepModel& sm, Diagnostics& diag) {
   InpFile inp = readInpFile(dir + "/Sweeps.Inp", diag);
@@ -76,28 +81,33 @@ bool prepare(const std::string& dir, const std::string& title, SweepModel& sm, D
 }
 
 // Every crossing of two margin reports agrees to `tol` (dB, deg, and rad/s relative).
-std::optional<std::string> sameMargins(const MarginReport& a, const MarginReport& b, double tol, double dbShift = 0.0) {
+std::optional<std::string> sameMargins(const MarginReport& a, const MarginReport& b, double tol,
+                                       double dbShift = 0.0) {
   std::ostringstream os;
   os.precision(17);
   // With a gain shift only the phase crossings (gain margins) must match.
-  if (a.gainMargins.size() != b.gainMargins.size() || (dbShift == 0.0 && a.phaseMargins.size() != b.phaseMargins.size())) {
-    os << "crossing counts differ: GM " << a.gainMargins.size() << " vs " << b.gainMargins.size() << ", PM "
-       << a.phaseMargins.size() << " vs " << b.phaseMargins.size();
+  if (a.gainMargins.size() != b.gainMargins.size() ||
+      (dbShift == 0.0 && a.phaseMargins.size() != b.phaseMargins.size())) {
+    os << "crossing counts differ: GM " << a.gainMargins.size() << " vs " << b.gainMargins.size()
+       << ", PM " << a.phaseMargins.size() << " vs " << b.phaseMargins.size();
     return os.str();
   }
   for (size_t i = 0; i < a.gainMargins.size(); ++i) {
     if (std::abs(a.gainMargins[i].db - (b.gainMargins[i].db + dbShift)) > tol ||
-        std::abs(a.gainMargins[i].w - b.gainMargins[i].w) > tol * std::max(1.0, b.gainMargins[i].w)) {
-      os << "gain margin " << i << ": " << a.gainMargins[i].db << " dB @ " << a.gainMargins[i].w << " vs "
-         << b.gainMargins[i].db + dbShift << " dB @ " << b.gainMargins[i].w;
+        std::abs(a.gainMargins[i].w - b.gainMargins[i].w) >
+            tol * std::max(1.0, b.gainMargins[i].w)) {
+      os << "gain margin " << i << ": " << a.gainMargins[i].db << " dB @ " << a.gainMargins[i].w
+         << " vs " << b.gainMargins[i].db + dbShift << " dB @ " << b.gainMargins[i].w;
       return os.str();
     }
   }
   if (dbShift == 0.0)
     for (size_t i = 0; i < a.phaseMargins.size(); ++i)
       if (std::abs(a.phaseMargins[i].deg - b.phaseMargins[i].deg) > tol ||
-          std::abs(a.phaseMargins[i].w - b.phaseMargins[i].w) > tol * std::max(1.0, b.phaseMargins[i].w)) {
-        os << "phase margin " << i << ": " << a.phaseMargins[i].deg << " deg vs " << b.phaseMargins[i].deg;
+          std::abs(a.phaseMargins[i].w - b.phaseMargins[i].w) >
+              tol * std::max(1.0, b.phaseMargins[i].w)) {
+        os << "phase margin " << i << ": " << a.phaseMargins[i].deg << " deg vs "
+           << b.phaseMargins[i].deg;
         return os.str();
       }
   return std::nullopt;
@@ -105,7 +115,8 @@ std::optional<std::string> sameMargins(const MarginReport& a, const MarginReport
 
 std::string sweepText(const SweepTable& t) { return caseFileText(t); }
 
-int runVerb(const std::vector<std::string>& args, std::string* outText = nullptr, std::string* errText = nullptr) {
+int runVerb(const std::vector<std::string>& args, std::string* outText = nullptr,
+            std::string* errText = nullptr) {
   std::ostringstream out, err;
   const int rc = cli::runCli(args, out, err);
   if (outText) *outText = out.str();
@@ -130,17 +141,31 @@ class TestSweep : public QObject {
         header("ENGINE FAILURE SWEEP", "Engine 9 as Eng-Out-RLB") +
         "Interconnection : Closed-Loop Simulation Model\n"
         "Engines : 9\nRebalance : None\n"
-        "Set After Failure : " + std::string(kVehicle) + " | Nominal Thrust #4 [1] | 8.00000E+05\n"
-        "Set After Failure : " + kVehicle + " | Nominal Thrust #5 [1] | 8.00000E+05\n"
-        "Set After Failure : " + kVehicle + " | Nominal Thrust #6 [1] | 8.00000E+05\n"
-        "Set After Failure : " + kVehicle + " | Nominal Thrust #7 [1] | 1.20000E+06\n"
-        "Set After Failure : " + kVehicle + " | Nominal Thrust #8 [1] | 1.20000E+06\n"
-        "Set After Failure : " + kVehicle + " | Sensed Body Axes Accelerations [1] | 36.8\n"
-        "Set After Failure : " + kVehicle + " | Sensed Body Axes Accelerations [3] | -8.2\n"
+        "Set After Failure : " +
+        std::string(kVehicle) +
+        " | Nominal Thrust #4 [1] | 8.00000E+05\n"
+        "Set After Failure : " +
+        kVehicle +
+        " | Nominal Thrust #5 [1] | 8.00000E+05\n"
+        "Set After Failure : " +
+        kVehicle +
+        " | Nominal Thrust #6 [1] | 8.00000E+05\n"
+        "Set After Failure : " +
+        kVehicle +
+        " | Nominal Thrust #7 [1] | 1.20000E+06\n"
+        "Set After Failure : " +
+        kVehicle +
+        " | Nominal Thrust #8 [1] | 1.20000E+06\n"
+        "Set After Failure : " +
+        kVehicle +
+        " | Sensed Body Axes Accelerations [1] | 36.8\n"
+        "Set After Failure : " +
+        kVehicle +
+        " | Sensed Body Axes Accelerations [3] | -8.2\n"
         "Trim Analysis : Trim at Max-Q, 9 Engines\n"
         "Simulation : Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg\n"
-        "Failure Time (sec) : 8.0\n" + kEnd +
-        header("ENGINE FAILURE SWEEP", "Engine 9 by rule Side") +
+        "Failure Time (sec) : 8.0\n" +
+        kEnd + header("ENGINE FAILURE SWEEP", "Engine 9 by rule Side") +
         "Engines : 9\nRebalance : Side\nRecompute Ax : Yes\n" + kEnd;
     const std::string dir = makeProject("sweep_engine9", sweeps);
     // The hand-written engine-out project: nominal batch (exports fcs.m), then Eng-Out-RLB.
@@ -154,7 +179,8 @@ class TestSweep : public QObject {
     InpFile eo = readInpFile(dir + "/Eng-Out-RLB.Inp", diag);
     QdrFile eoQdr = QdrFile::load(dir + "/Eng-Out-RLB.Qdr", diag);
     LoopAnalysisSpec eoSpec;
-    QVERIFY(parseLoopAnalysisSpec(*eo.find(kFrequencyAnalysisKeyword, "Stability Analysis, Engine-9 Out"), eoSpec, diag));
+    QVERIFY(parseLoopAnalysisSpec(
+        *eo.find(kFrequencyAnalysisKeyword, "Stability Analysis, Engine-9 Out"), eoSpec, diag));
     const LoopAnalysisResult ref = analyzeLoops(eoQdr, eoSpec);
 
     SweepModel sm;
@@ -165,11 +191,13 @@ class TestSweep : public QObject {
     QVERIFY2(!row.error, row.note.c_str());
     QCOMPARE(row.failedEngine, 9);
     QCOMPARE(got.axes.size(), ref.axes.size());
-    for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_VERIFY_NO_MISMATCH(sameMargins(got.axes[a].margins, ref.axes[a].margins, 1e-9));
+    for (size_t a = 0; a < ref.axes.size(); ++a)
+      MAXQ_VERIFY_NO_MISMATCH(sameMargins(got.axes[a].margins, ref.axes[a].margins, 1e-9));
     MAXQ_VERIFY_NEAR(row.maxRealPole, ref.closedLoopMaxRealPole, 1e-9);
     QCOMPARE(row.stable, ref.closedLoopStable);
     // The row's summary numbers are those of the analysis.
-    for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_VERIFY_NEAR(row.axes[a].pmDeg, ref.axes[a].margins.pm->deg, 1e-9);
+    for (size_t a = 0; a < ref.axes.size(); ++a)
+      MAXQ_VERIFY_NEAR(row.axes[a].pmDeg, ref.axes[a].margins.pm->deg, 1e-9);
 
     // Rule Side: thrusts T_rem/2 per side, equal per engine, Ax lowered by the lost thrust.
     SweepModel side;
@@ -181,7 +209,8 @@ class TestSweep : public QObject {
     VehicleData v;
     QVERIFY(parseVehicleDataset(*sideModel.find(kFlightVehicleKeyword, kVehicle), v, diag));
     const double tRem = 5 * 9.60970e5;
-    for (int e : {4, 5, 6}) MAXQ_VERIFY_REL_NEAR(v.engines[e - 1].thrustNominal, tRem / 2 / 3, 1e-15);
+    for (int e : {4, 5, 6})
+      MAXQ_VERIFY_REL_NEAR(v.engines[e - 1].thrustNominal, tRem / 2 / 3, 1e-15);
     for (int e : {7, 8}) MAXQ_VERIFY_REL_NEAR(v.engines[e - 1].thrustNominal, tRem / 2 / 2, 1e-15);
     QCOMPARE(v.engines[8].thrustNominal, 1.0);
     // Recompute Ax: the axial force balance of the nominal vehicle gives the drag, the
@@ -193,7 +222,8 @@ class TestSweep : public QObject {
       const double deg = M_PI / 180.0;
       auto axialThrust = [&](const VehicleData& x) {
         double f = 0;
-        for (const auto& e : x.engines) f += e.thrustNominal * std::cos(e.elevationDeg * deg) * std::cos(e.azimuthDeg * deg);
+        for (const auto& e : x.engines)
+          f += e.thrustNominal * std::cos(e.elevationDeg * deg) * std::cos(e.azimuthDeg * deg);
         return f;
       };
       QCOMPARE(v0.flight.Ax, 43.6);
@@ -218,8 +248,10 @@ class TestSweep : public QObject {
     }
     // The row exported as a standalone input file builds the same loops through its own batch.
     std::string out, err;
-    QCOMPARE(runVerb({"sweep", dir + "/Sweeps.Inp", "--dataset", "Engine 9 as Eng-Out-RLB", "--export-row", "0", "--out",
-                      dir + "/export"}, &out, &err), 0);
+    QCOMPARE(runVerb({"sweep", dir + "/Sweeps.Inp", "--dataset", "Engine 9 as Eng-Out-RLB",
+                      "--export-row", "0", "--out", dir + "/export"},
+                     &out, &err),
+             0);
     {
       BatchOptions bo;
       bo.overwrite = true;
@@ -227,15 +259,20 @@ class TestSweep : public QObject {
       QVERIFY2(br.ok, br.diagnostics.toString().c_str());
       QdrFile rq = QdrFile::load(dir + "/export/row_0.Qdr", diag);
       const LoopAnalysisResult exported = analyzeLoops(rq, sm.analysis);
-      for (size_t a = 0; a < ref.axes.size(); ++a) MAXQ_VERIFY_NO_MISMATCH(sameMargins(exported.axes[a].margins, ref.axes[a].margins, 1e-9));
+      for (size_t a = 0; a < ref.axes.size(); ++a)
+        MAXQ_VERIFY_NO_MISMATCH(sameMargins(exported.axes[a].margins, ref.axes[a].margins, 1e-9));
       const std::string text = test::readFile(dir + "/export/row_0.Inp");
       QVERIFY(text.find("! Row 0 of the sweep 'Engine 9 as Eng-Out-RLB'") == 0);
-      QVERIFY2(text.find("Failed Engines (none = 0)                       : 9\n") != std::string::npos, text.c_str());
+      QVERIFY2(
+          text.find("Failed Engines (none = 0)                       : 9\n") != std::string::npos,
+          text.c_str());
     }
     // Trim: the row's trim is Eng-Out-RLB.Inp's TRIM dataset (runTrimDataset, as maxq-cli trim).
     {
       TrimRun eoTrim;
-      QVERIFY2(runTrimDataset(*eo.find(kTrimKeyword, "Trim at Max-Q, Engine-9 Out"), eo, eoTrim, diag), diag.toString().c_str());
+      QVERIFY2(
+          runTrimDataset(*eo.find(kTrimKeyword, "Trim at Max-Q, Engine-9 Out"), eo, eoTrim, diag),
+          diag.toString().c_str());
       const TrimResult& t = eoTrim.point;
       QVERIFY(row.trim.computed);
       QCOMPARE(row.trim.feasible, t.feasible);
@@ -244,19 +281,22 @@ class TestSweep : public QObject {
       double maxFraction = 0;
       for (size_t e = 0; e < t.effectors.size(); ++e) {
         QCOMPARE(sm.meta.trimEffectors[e], t.effectors[e].name);
-        MAXQ_VERIFY_NEAR(row.trim.values[e], t.effectors[e].displayValue(), 1e-9, t.effectors[e].name.c_str());
+        MAXQ_VERIFY_NEAR(row.trim.values[e], t.effectors[e].displayValue(), 1e-9,
+                         t.effectors[e].name.c_str());
         maxFraction = std::max(maxFraction, std::abs(t.effectors[e].fraction));
       }
       MAXQ_VERIFY_NEAR(row.trim.maxFraction, maxFraction, 1e-9);
       QVERIFY(maxFraction > 0.01);  // (the trim is not trivially zero)
       for (int k = 0; k < 3; ++k) {
-        MAXQ_VERIFY_NEAR(row.trim.residualMoment[static_cast<size_t>(k)], t.residualMoment(k), 1e-9);
-        MAXQ_VERIFY_REL_NEAR(row.trim.authorityRatio[static_cast<size_t>(k)], t.authority[static_cast<size_t>(k)].ratio, 1e-9);
+        MAXQ_VERIFY_NEAR(row.trim.residualMoment[static_cast<size_t>(k)], t.residualMoment(k),
+                         1e-9);
+        MAXQ_VERIFY_REL_NEAR(row.trim.authorityRatio[static_cast<size_t>(k)],
+                             t.authority[static_cast<size_t>(k)].ratio, 1e-9);
       }
       QCOMPARE(row.trim.binding, t.binding);
-      qInfo("engine 9 out trim: feasible %d, %.4f of a limit (%s), authority %.4f %.4f %.4f", row.trim.feasible,
-            row.trim.maxFraction, row.trim.maxFractionEffector.c_str(), row.trim.authorityRatio[0], row.trim.authorityRatio[1],
-            row.trim.authorityRatio[2]);
+      qInfo("engine 9 out trim: feasible %d, %.4f of a limit (%s), authority %.4f %.4f %.4f",
+            row.trim.feasible, row.trim.maxFraction, row.trim.maxFractionEffector.c_str(),
+            row.trim.authorityRatio[0], row.trim.authorityRatio[1], row.trim.authorityRatio[2]);
     }
     // Simulation: the peaks of the example's own engine-9 run (sim_engine_out.csv written by the
     // batch of Eng-Out-RLB.Inp; its limit episodes from the same dataset run again).
@@ -265,7 +305,8 @@ class TestSweep : public QObject {
       const test::Csv csv = test::readCsv(dir + "/sim_engine_out.csv");
       QVERIFY2(csv.error.empty(), csv.error.c_str());
       const double deg = 180.0 / M_PI;
-      const double cmd[3] = {-0.03490658504, 0.03490658504, 0.03490658504};  // the dataset's steps at t = 0
+      const double cmd[3] = {-0.03490658504, 0.03490658504,
+                             0.03490658504};  // the dataset's steps at t = 0
       const char* att[3] = {"phi", "theta", "psi"};
       QCOMPARE(sm.meta.attitudeNames, (std::vector<std::string>{"phi", "theta", "psi"}));
       const int tc = 0;
@@ -279,7 +320,8 @@ class TestSweep : public QObject {
           if (r[tc] >= 8.0) after = std::max(after, e);
         }
         MAXQ_VERIFY_NEAR(row.sim.peakAttitudeErrorDeg[static_cast<size_t>(a)], peak, 1e-9, att[a]);
-        MAXQ_VERIFY_NEAR(row.sim.peakAttitudeErrorAfterFailureDeg[static_cast<size_t>(a)], after, 1e-9, att[a]);
+        MAXQ_VERIFY_NEAR(row.sim.peakAttitudeErrorAfterFailureDeg[static_cast<size_t>(a)], after,
+                         1e-9, att[a]);
       }
       double pg = 0, yg = 0, th = 0;
       for (size_t c = 1; c < csv.header.size(); ++c) {
@@ -295,19 +337,26 @@ class TestSweep : public QObject {
       MAXQ_VERIFY_NEAR(row.sim.peakThrottle, th, 1e-9);
       QVERIFY(pg > 0.05 && th > 1e-4);
       SimResult eoSim;
-      QVERIFY2(runSimulation(*eo.find(kSimulationKeyword, "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"),
-                             eoQdr, dir, dir + "/sim_check.csv", diag, nullptr, &eoSim),
-               diag.toString().c_str());
+      QVERIFY2(
+          runSimulation(
+              *eo.find(
+                  kSimulationKeyword,
+                  "Engine 9 Failure at 8 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"),
+              eoQdr, dir, dir + "/sim_check.csv", diag, nullptr, &eoSim),
+          diag.toString().c_str());
       double total = 0, longest = 0;
-      for (const auto& e : eoSim.limitEvents) total += e.duration(), longest = std::max(longest, e.duration());
+      for (const auto& e : eoSim.limitEvents)
+        total += e.duration(), longest = std::max(longest, e.duration());
       QCOMPARE(row.sim.limitEpisodes, static_cast<int>(eoSim.limitEvents.size()));
       MAXQ_VERIFY_NEAR(row.sim.limitDuration, total, 1e-9);
       MAXQ_VERIFY_NEAR(row.sim.longestEpisode, longest, 1e-9);
-      qInfo("engine 9 out at 8 s: peak errors after the failure %.4f %.4f %.4f deg, gimbal %.4f / %.4f deg, throttle %.4f, "
-            "%d limit episodes (%.3f s)",
-            row.sim.peakAttitudeErrorAfterFailureDeg[0], row.sim.peakAttitudeErrorAfterFailureDeg[1],
-            row.sim.peakAttitudeErrorAfterFailureDeg[2], row.sim.peakPitchGimbalDeg, row.sim.peakYawGimbalDeg,
-            row.sim.peakThrottle, row.sim.limitEpisodes, row.sim.limitDuration);
+      qInfo(
+          "engine 9 out at 8 s: peak errors after the failure %.4f %.4f %.4f deg, gimbal %.4f / %.4f deg, throttle %.4f, "
+          "%d limit episodes (%.3f s)",
+          row.sim.peakAttitudeErrorAfterFailureDeg[0], row.sim.peakAttitudeErrorAfterFailureDeg[1],
+          row.sim.peakAttitudeErrorAfterFailureDeg[2], row.sim.peakPitchGimbalDeg,
+          row.sim.peakYawGimbalDeg, row.sim.peakThrottle, row.sim.limitEpisodes,
+          row.sim.limitDuration);
     }
     // The case-file line of the row reads back to the same line (trim and simulation included).
     {
@@ -322,20 +371,24 @@ class TestSweep : public QObject {
       QCOMPARE(caseFileText(back), caseFileText(t1));
       QCOMPARE(sweepJson(back), sweepJson(t1));
       const std::string json = sweepJson(t1);
-      for (const char* key : {"\"trim\": {", "\"max_fraction_of_limit\"", "\"authority_ratio\"", "\"residual_moment_ftlb\"",
-                              "\"binding\"", "\"min_authority_ratio\"", "\"worst_trim\"", "\"simulation\": {",
-                              "\"peak_attitude_error_after_failure_deg\"", "\"limit_episodes\"", "\"worst_simulation\""})
+      for (const char* key :
+           {"\"trim\": {", "\"max_fraction_of_limit\"", "\"authority_ratio\"",
+            "\"residual_moment_ftlb\"", "\"binding\"", "\"min_authority_ratio\"", "\"worst_trim\"",
+            "\"simulation\": {", "\"peak_attitude_error_after_failure_deg\"", "\"limit_episodes\"",
+            "\"worst_simulation\""})
         QVERIFY2(json.find(key) != std::string::npos, key);
       const std::string csvText = sweepCsv(t1);
-      for (const char* key : {",trim_feasible,", ",authority_min,", ",trim_dp_9,", ",sim_peak_theta_err_after_failure_deg,",
-                              ",sim_limit_episodes,"})
+      for (const char* key : {",trim_feasible,", ",authority_min,", ",trim_dp_9,",
+                              ",sim_peak_theta_err_after_failure_deg,", ",sim_limit_episodes,"})
         QVERIFY2(csvText.find(key) != std::string::npos, key);
     }
     // The documented comparison: within 0.05 dB and 0.5 deg of the hand-written file.
     for (size_t a = 0; a < ref.axes.size(); ++a)
-      qInfo("%s: rule Side %.4f dB / %.4f deg, as Eng-Out-RLB.Inp %.4f dB / %.4f deg", ref.axes[a].name.c_str(),
-            srow.axes[a].gmDb, srow.axes[a].pmDeg, row.axes[a].gmDb, row.axes[a].pmDeg);
-    qInfo("max Re(pole): rule Side %.6f, as Eng-Out-RLB.Inp %.6f", srow.maxRealPole, row.maxRealPole);
+      qInfo("%s: rule Side %.4f dB / %.4f deg, as Eng-Out-RLB.Inp %.4f dB / %.4f deg",
+            ref.axes[a].name.c_str(), srow.axes[a].gmDb, srow.axes[a].pmDeg, row.axes[a].gmDb,
+            row.axes[a].pmDeg);
+    qInfo("max Re(pole): rule Side %.6f, as Eng-Out-RLB.Inp %.6f", srow.maxRealPole,
+          row.maxRealPole);
     for (size_t a = 0; a < ref.axes.size(); ++a) {
       MAXQ_VERIFY_NEAR(srow.axes[a].gmDb, row.axes[a].gmDb, 0.05);
       MAXQ_VERIFY_NEAR(srow.axes[a].pmDeg, row.axes[a].pmDeg, 0.5);
@@ -345,9 +398,11 @@ class TestSweep : public QObject {
   // The example is mirror-symmetric about its x-z plane (engines 2/3, 4/8, 5/9, 6/7, tanks and
   // sensors in pairs or on y = 0, Ixy = Iyz = 0, CG on y = 0): mirror failures give the same margins.
   void mirrorImageEnginesGiveIdenticalMargins() {
-    const std::string dir = makeProject("sweep_mirror", header("ENGINE FAILURE SWEEP", "All") +
-                                                            "Engines : 1-9\nRebalance : Side\nRecompute Ax : Yes\n"
-                                                            "Trim Analysis : Trim at Max-Q, 9 Engines\n" + kEnd);
+    const std::string dir =
+        makeProject("sweep_mirror", header("ENGINE FAILURE SWEEP", "All") +
+                                        "Engines : 1-9\nRebalance : Side\nRecompute Ax : Yes\n"
+                                        "Trim Analysis : Trim at Max-Q, 9 Engines\n" +
+                                        kEnd);
     Diagnostics diag;
     SweepModel sm;
     QVERIFY2(prepare(dir, "All", sm, diag), diag.toString().c_str());
@@ -393,11 +448,13 @@ class TestSweep : public QObject {
       MAXQ_VERIFY_NEAR(ra.trim.residualMoment[1], rb.trim.residualMoment[1], 1e-6);
       MAXQ_VERIFY_NEAR(ra.trim.residualMoment[2], -rb.trim.residualMoment[2], 1e-6);
       for (int k = 0; k < 3; ++k)
-        MAXQ_VERIFY_REL_NEAR(ra.trim.authorityRatio[static_cast<size_t>(k)], rb.trim.authorityRatio[static_cast<size_t>(k)], 1e-9);
+        MAXQ_VERIFY_REL_NEAR(ra.trim.authorityRatio[static_cast<size_t>(k)],
+                             rb.trim.authorityRatio[static_cast<size_t>(k)], 1e-9);
     }
     // ... a booster failure needs yaw trim on the mirror side (the check is not trivially 0 = 0).
-    QVERIFY(std::abs(rows[3].trim.values[static_cast<size_t>(std::find(sm.meta.trimEffectors.begin(), sm.meta.trimEffectors.end(), "dy_4") -
-                                                            sm.meta.trimEffectors.begin())]) > 1e-6 ||
+    QVERIFY(std::abs(rows[3].trim.values[static_cast<size_t>(
+                std::find(sm.meta.trimEffectors.begin(), sm.meta.trimEffectors.end(), "dy_4") -
+                sm.meta.trimEffectors.begin())]) > 1e-6 ||
             rows[3].trim.maxFraction > 1e-3);
     // ... and a non-mirror pair differs (the check can fail).
     QVERIFY(std::abs(rows[0].axes[2].pmDeg - rows[3].axes[2].pmDeg) > 1e-3);
@@ -408,8 +465,10 @@ class TestSweep : public QObject {
     bo.log = &log;
     BatchResult br = runBatch(dir + "/Sweeps.Inp", bo);
     QVERIFY2(br.ok, br.diagnostics.toString().c_str());
-    QVERIFY2(log.str().find("Engine Failure Sweep: All (9 rows, worst first)") != std::string::npos, log.str().c_str());
-    QVERIFY2(log.str().find("| 6 | 7 | ") != std::string::npos, log.str().c_str());  // engine 7 out is the worst
+    QVERIFY2(log.str().find("Engine Failure Sweep: All (9 rows, worst first)") != std::string::npos,
+             log.str().c_str());
+    QVERIFY2(log.str().find("| 6 | 7 | ") != std::string::npos,
+             log.str().c_str());  // engine 7 out is the worst
   }
 
   // Rule Moments: after the failure of inner booster 6 the running throttling engines restore
@@ -418,10 +477,13 @@ class TestSweep : public QObject {
   // within T_max, after SSME 1 (not throttling) pitch and axial thrust conflict: both noted. Recomputed here from the dataset's mounting
   // angles and gimbal points, not through the model's thrust directions.
   void momentsRuleRestoresThrustMoments() {
-    const std::string dir = makeProject("sweep_moments", header("ENGINE FAILURE SWEEP", "Moments", "Coarse Stability Analysis") +
-                                                             "Engines : 1 4 6\nRebalance : Moments\nKeep Total Thrust : Yes\n"
-                                                             "Recompute Ax : Yes\n" + kEnd,
-                                        true);
+    const std::string dir =
+        makeProject("sweep_moments",
+                    header("ENGINE FAILURE SWEEP", "Moments", "Coarse Stability Analysis") +
+                        "Engines : 1 4 6\nRebalance : Moments\nKeep Total Thrust : Yes\n"
+                        "Recompute Ax : Yes\n" +
+                        kEnd,
+                    true);
     Diagnostics diag;
     SweepModel sm;
     QVERIFY2(prepare(dir, "Moments", sm, diag), diag.toString().c_str());
@@ -436,7 +498,8 @@ class TestSweep : public QObject {
         const double E = e.elevationDeg * deg, A = e.azimuthDeg * deg;
         const Eigen::Vector3d d(std::cos(E) * std::cos(A), std::cos(E) * std::sin(A), -std::sin(E));
         const Eigen::Vector3d r = e.gimbal - x.mass.cg;
-        const Eigen::Vector3d f(d.x(), r.z() * d.x() - r.x() * d.z(), r.x() * d.y() - r.y() * d.x());
+        const Eigen::Vector3d f(d.x(), r.z() * d.x() - r.x() * d.z(),
+                                r.x() * d.y() - r.y() * d.x());
         sum += e.thrustNominal * f;
         scale += e.thrustNominal * f.cwiseAbs();
       }
@@ -456,20 +519,25 @@ class TestSweep : public QObject {
       QVERIFY(parseVehicleDataset(*caseModel.find(kFlightVehicleKeyword, kVehicle), v, diag));
       Eigen::Vector3d scale;
       const Eigen::Vector3d after = effects(v, scale);
-      qInfo("engine %d out: axial %.6e -> %.6e lb, pitch %.6e -> %.6e, yaw %.6e -> %.6e lb-ft; note '%s'", engines[r],
-            nominal(0), after(0), nominal(1), after(1), nominal(2), after(2), row.note.c_str());
+      qInfo(
+          "engine %d out: axial %.6e -> %.6e lb, pitch %.6e -> %.6e, yaw %.6e -> %.6e lb-ft; note '%s'",
+          engines[r], nominal(0), after(0), nominal(1), after(1), nominal(2), after(2),
+          row.note.c_str());
       if (engines[r] == 1) {
         // The boosters' thrust lines pass within 0.02 ft of the CG in pitch (canted 21.5 deg), so
         // their axial and pitch effects are parallel: after an SSME failure the two cannot both
         // be restored (least-squares compromise, noted); the yaw moment is.
         MAXQ_VERIFY_NEAR(after(2), nominal(2), 1e-9 * scale0(2));
-        QVERIFY2(row.note.find("rebalance Moments: axial thrust not restored") != std::string::npos, row.note.c_str());
-        QVERIFY2(row.note.find("rebalance Moments: pitch moment not restored") != std::string::npos, row.note.c_str());
+        QVERIFY2(row.note.find("rebalance Moments: axial thrust not restored") != std::string::npos,
+                 row.note.c_str());
+        QVERIFY2(row.note.find("rebalance Moments: pitch moment not restored") != std::string::npos,
+                 row.note.c_str());
       } else if (engines[r] == 4) {
         // The outer left booster: the yaw moment cannot be balanced within T_max (engines 5
         // and 6, the left side's only levers, at 1.4e6 lb cannot match the right side's
         // 2.97e6 lb at 8-24 ft), so the row says so and the bounds hold.
-        QVERIFY2(row.note.find("rebalance Moments: yaw moment not restored") != std::string::npos, row.note.c_str());
+        QVERIFY2(row.note.find("rebalance Moments: yaw moment not restored") != std::string::npos,
+                 row.note.c_str());
         QVERIFY2(row.note.find("engine 5 at T_max") != std::string::npos, row.note.c_str());
       } else {
         for (int k = 0; k < 3; ++k) MAXQ_VERIFY_NEAR(after(k), nominal(k), 1e-9 * scale0(k), k);
@@ -479,7 +547,8 @@ class TestSweep : public QObject {
       int changed = 0;
       for (size_t i = 0; i < v.engines.size(); ++i) {
         if (static_cast<int>(i) == engines[r] - 1) continue;
-        if (!v0.engines[i].throttling) MAXQ_VERIFY_EQ(v.engines[i].thrustNominal, v0.engines[i].thrustNominal, i + 1);
+        if (!v0.engines[i].throttling)
+          MAXQ_VERIFY_EQ(v.engines[i].thrustNominal, v0.engines[i].thrustNominal, i + 1);
         MAXQ_VERIFY_LE(v.engines[i].thrustNominal, v.engines[i].thrustMax, i + 1);
         MAXQ_VERIFY_GE(v.engines[i].thrustNominal, 0.0, i + 1);
         if (v.engines[i].thrustNominal != v0.engines[i].thrustNominal) ++changed;
@@ -491,12 +560,20 @@ class TestSweep : public QObject {
 
   // Zero-width dispersions: N cases equal to each other and to the nominal analysis.
   void zeroWidthDispersionsGiveTheNominal() {
-    const std::string sweeps = header("DISPERSION ANALYSIS", "Zero width") +
-                               "Number of Cases : 4\nSeed : 7\n"
-                               "Parameter : " + std::string(kVehicle) + " | Normal Force [1] | Scale Uniform 1 1\n"
-                               "Parameter : " + kVehicle + " | CG Location [1] | Offset Normal 0 0 3\n"
-                               "Parameter : " + kVehicle + " | Nominal Thrust #4 [1] | Value List 9.60970E+05\n"
-                               "Parameter : Ascent Pitch FCS, High Q_bar | TF 3 {MRO} -> Output 1 | Offset Uniform 0 0\n" + kEnd;
+    const std::string sweeps =
+        header("DISPERSION ANALYSIS", "Zero width") +
+        "Number of Cases : 4\nSeed : 7\n"
+        "Parameter : " +
+        std::string(kVehicle) +
+        " | Normal Force [1] | Scale Uniform 1 1\n"
+        "Parameter : " +
+        kVehicle +
+        " | CG Location [1] | Offset Normal 0 0 3\n"
+        "Parameter : " +
+        kVehicle +
+        " | Nominal Thrust #4 [1] | Value List 9.60970E+05\n"
+        "Parameter : Ascent Pitch FCS, High Q_bar | TF 3 {MRO} -> Output 1 | Offset Uniform 0 0\n" +
+        kEnd;
     const std::string dir = makeProject("sweep_zero", sweeps);
     Diagnostics diag;
     SweepModel sm;
@@ -542,9 +619,10 @@ class TestSweep : public QObject {
     std::ostringstream scale;
     scale.precision(17);
     scale << 1.0 + eps;
-    const std::string sweeps = header("DISPERSION ANALYSIS", "Gain") + "Number of Cases : 1\nSeed : 1\n" +
-                               "Parameter : Ascent Pitch FCS, High Q_bar | TF 3 {MRO} -> Output 1 | Scale List " + scale.str() +
-                               "\n" + kEnd;
+    const std::string sweeps =
+        header("DISPERSION ANALYSIS", "Gain") + "Number of Cases : 1\nSeed : 1\n" +
+        "Parameter : Ascent Pitch FCS, High Q_bar | TF 3 {MRO} -> Output 1 | Scale List " +
+        scale.str() + "\n" + kEnd;
     const std::string dir = makeProject("sweep_gain", sweeps);
     Diagnostics diag;
     SweepModel sm;
@@ -555,17 +633,23 @@ class TestSweep : public QObject {
     QVERIFY(!row.error);
     MAXQ_VERIFY_REL_NEAR(row.parameters[0], -1.8 * (1.0 + eps), 1e-15);
     QVERIFY(!nominal.axes[1].margins.gainMargins.empty());
-    MAXQ_VERIFY_NO_MISMATCH(sameMargins(scaled.axes[1].margins, nominal.axes[1].margins, 1e-9, -20.0 * std::log10(1.0 + eps)));
+    MAXQ_VERIFY_NO_MISMATCH(sameMargins(scaled.axes[1].margins, nominal.axes[1].margins, 1e-9,
+                                        -20.0 * std::log10(1.0 + eps)));
   }
 
   // Same seed, same cases: 1 thread vs 2 threads, and 1 run vs 4 shards merged, bit for bit.
   void reproducibleOverThreadsAndShards() {
-    const std::string sweeps = header("DISPERSION ANALYSIS", "Repro", "Coarse Stability Analysis") +
-                               "Configurations : 0 9\nRebalance : Side\nRecompute Ax : Yes\nNumber of Cases : 5\nSeed : 42\n"
-                               "Parameter : " + std::string(kVehicle) + " | Normal Force [1] | Scale Uniform 0.8 1.2\n"
-                               "Parameter : " + kVehicle + " | Moments and Products of Inertia [2] | Scale Normal 1 0.05 3\n"
-                               "Parameter : Combined Actuator TVC and Throttle Control Actuators | Gimbal Actuators [2] | Value List 3.2 3.5 3.8\n" +
-                               kEnd;
+    const std::string sweeps =
+        header("DISPERSION ANALYSIS", "Repro", "Coarse Stability Analysis") +
+        "Configurations : 0 9\nRebalance : Side\nRecompute Ax : Yes\nNumber of Cases : 5\nSeed : 42\n"
+        "Parameter : " +
+        std::string(kVehicle) +
+        " | Normal Force [1] | Scale Uniform 0.8 1.2\n"
+        "Parameter : " +
+        kVehicle +
+        " | Moments and Products of Inertia [2] | Scale Normal 1 0.05 3\n"
+        "Parameter : Combined Actuator TVC and Throttle Control Actuators | Gimbal Actuators [2] | Value List 3.2 3.5 3.8\n" +
+        kEnd;
     const std::string dir = makeProject("sweep_repro", sweeps, true);
     Diagnostics diag;
     SweepModel sm;
@@ -630,10 +714,13 @@ class TestSweep : public QObject {
   void killAndResumeGivesTheCompleteReport() {
     const std::string sweeps = header("DISPERSION ANALYSIS", "Kill", "Coarse Stability Analysis") +
                                "Number of Cases : 40\nSeed : 9\n"
-                               "Parameter : " + std::string(kVehicle) + " | Pitch Moment [1] | Scale Uniform 0.8 1.2\n" + kEnd;
+                               "Parameter : " +
+                               std::string(kVehicle) +
+                               " | Pitch Moment [1] | Scale Uniform 0.8 1.2\n" + kEnd;
     const std::string dir = makeProject("sweep_kill", sweeps, true);
-    const QStringList args = {"sweep", QString::fromStdString(dir + "/Sweeps.Inp"), "--dataset", "Kill", "--out",
-                              QString::fromStdString(dir + "/run"), "--threads", "1"};
+    const QStringList args = {
+        "sweep", QString::fromStdString(dir + "/Sweeps.Inp"), "--dataset", "Kill",
+        "--out", QString::fromStdString(dir + "/run"),        "--threads", "1"};
     QProcess p;
     p.start(MAXQ_CLI_PATH, args);
     QVERIFY(p.waitForStarted());
@@ -646,7 +733,8 @@ class TestSweep : public QObject {
     };
     QElapsedTimer t;
     t.start();
-    while (rowsOnDisk() < 3 && p.state() != QProcess::NotRunning && t.elapsed() < 120000) QTest::qWait(5);
+    while (rowsOnDisk() < 3 && p.state() != QProcess::NotRunning && t.elapsed() < 120000)
+      QTest::qWait(5);
     QVERIFY2(p.state() != QProcess::NotRunning, "the run ended before it could be killed");
     p.kill();  // SIGKILL
     QVERIFY(p.waitForFinished());
@@ -661,7 +749,8 @@ class TestSweep : public QObject {
     std::vector<std::string> cmd;
     for (const auto& a : args) cmd.push_back(a.toStdString());
     QCOMPARE(runVerb(cmd, &out, &err), 0);
-    QVERIFY2(out.find("resumed, " + std::to_string(atKill) + " row(s)") != std::string::npos, out.c_str());
+    QVERIFY2(out.find("resumed, " + std::to_string(atKill) + " row(s)") != std::string::npos,
+             out.c_str());
     QVERIFY2(out.find("dropped 1 cut line") != std::string::npos, out.c_str());
     Diagnostics diag;
     SweepTable t2;
@@ -681,61 +770,84 @@ class TestSweep : public QObject {
   void badInputIsReportedAtItsLine_data() {
     QTest::addColumn<QString>("line");
     QTest::addColumn<QString>("expected");
-    QTest::newRow("unknown field") << QString("Parameter : %1 | Normal Farce [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
-                                   << "Sweeps.Inp:10: error: field 'Normal Farce [1]'";
-    QTest::newRow("valid names listed") << QString("Parameter : %1 | Normal Farce [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
-                                        << "valid names: Vehicle Mass (slug), Gravity Acceleration g (ft/sec^2) [1,2]";
-    QTest::newRow("unknown dataset") << "Parameter : No Such Vehicle | Normal Force [1] | Scale Uniform 0.9 1.1"
-                                     << "Sweeps.Inp:10: error: no vehicle, actuator";
-    QTest::newRow("negative width") << QString("Parameter : %1 | Normal Force [1] | Scale Uniform 1.1 0.9").arg(kVehicle)
-                                    << "Sweeps.Inp:10: error: Uniform 1.1 0.9 has a negative width";
-    QTest::newRow("negative sigma") << QString("Parameter : %1 | Normal Force [1] | Scale Normal 1 -0.1 3").arg(kVehicle)
-                                    << "Sweeps.Inp:10: error: Normal sigma = -0.1 is a negative width";
-    QTest::newRow("repeated label") << QString("Parameter : %1 | Nominal Thrust [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
-                                    << "the label occurs 9 times; add #1 .. #9";
-    QTest::newRow("zero cases") << "Number of Cases : 0" << "Sweeps.Inp:10: error: the number of cases must be an integer between 1 and 1e7";
-    QTest::newRow("unknown trim") << "Trim Analysis : No Such Trim"
-                                  << "Sweeps.Inp:10: error: no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled 'No Such Trim'";
-    QTest::newRow("unknown simulation") << "Simulation : No Such Run"
-                                        << "Sweeps.Inp:10: error: no SIMULATION dataset titled 'No Such Run'";
+    QTest::newRow("unknown field")
+        << QString("Parameter : %1 | Normal Farce [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
+        << "Sweeps.Inp:10: error: field 'Normal Farce [1]'";
+    QTest::newRow("valid names listed")
+        << QString("Parameter : %1 | Normal Farce [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
+        << "valid names: Vehicle Mass (slug), Gravity Acceleration g (ft/sec^2) [1,2]";
+    QTest::newRow("unknown dataset")
+        << "Parameter : No Such Vehicle | Normal Force [1] | Scale Uniform 0.9 1.1"
+        << "Sweeps.Inp:10: error: no vehicle, actuator";
+    QTest::newRow("negative width")
+        << QString("Parameter : %1 | Normal Force [1] | Scale Uniform 1.1 0.9").arg(kVehicle)
+        << "Sweeps.Inp:10: error: Uniform 1.1 0.9 has a negative width";
+    QTest::newRow("negative sigma")
+        << QString("Parameter : %1 | Normal Force [1] | Scale Normal 1 -0.1 3").arg(kVehicle)
+        << "Sweeps.Inp:10: error: Normal sigma = -0.1 is a negative width";
+    QTest::newRow("repeated label")
+        << QString("Parameter : %1 | Nominal Thrust [1] | Scale Uniform 0.9 1.1").arg(kVehicle)
+        << "the label occurs 9 times; add #1 .. #9";
+    QTest::newRow("zero cases")
+        << "Number of Cases : 0"
+        << "Sweeps.Inp:10: error: the number of cases must be an integer between 1 and 1e7";
+    QTest::newRow("unknown trim")
+        << "Trim Analysis : No Such Trim"
+        << "Sweeps.Inp:10: error: no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled 'No Such Trim'";
+    QTest::newRow("unknown simulation")
+        << "Simulation : No Such Run"
+        << "Sweeps.Inp:10: error: no SIMULATION dataset titled 'No Such Run'";
     QTest::newRow("simulation system not rebuilt")
         << "Simulation : Nominal 40 sec, 30 ft/s Wind Shear, Attitude Command (-2, 2, 2) deg"
         << "Sweeps.Inp:10: error: the simulation's system 'Closed-Loop Simulation Model' is not rebuilt per row";
-    QTest::newRow("unknown rebalance rule") << "Rebalance : Moment" << "Sweeps.Inp:10: error: ";
-    QTest::newRow("negative failure time") << "Failure Time (sec) : -1" << "Sweeps.Inp:10: error: the failure time must be >= 0 s";
+    QTest::newRow("unknown rebalance rule") << "Rebalance : Moment"
+                                            << "Sweeps.Inp:10: error: ";
+    QTest::newRow("negative failure time")
+        << "Failure Time (sec) : -1"
+        << "Sweeps.Inp:10: error: the failure time must be >= 0 s";
   }
   void badInputIsReportedAtItsLine() {
     QFETCH(QString, line);
     QFETCH(QString, expected);
     // Line 10 of Sweeps.Inp is the line under test.
-    const std::string sweeps = header("DISPERSION ANALYSIS", "Bad") + "Seed : 1\nNumber of Cases : 3\n" +
-                               line.toStdString() + "\n" +
-                               (!line.startsWith("Parameter") ? "Parameter : " + std::string(kVehicle) + " | Normal Force [1] | Scale Uniform 0.9 1.1\n" : "") +
-                               kEnd;
+    const std::string sweeps =
+        header("DISPERSION ANALYSIS", "Bad") + "Seed : 1\nNumber of Cases : 3\n" +
+        line.toStdString() + "\n" +
+        (!line.startsWith("Parameter") ? "Parameter : " + std::string(kVehicle) +
+                                             " | Normal Force [1] | Scale Uniform 0.9 1.1\n"
+                                       : "") +
+        kEnd;
     const std::string dir = makeProject("sweep_bad", sweeps);
     std::string out, err;
-    const int rc = runVerb({"sweep", dir + "/Sweeps.Inp", "--dataset", "Bad", "--out", dir + "/out"}, &out, &err);
+    const int rc = runVerb(
+        {"sweep", dir + "/Sweeps.Inp", "--dataset", "Bad", "--out", dir + "/out"}, &out, &err);
     QCOMPARE(rc, 1);
     QVERIFY2(err.find(expected.toStdString()) != std::string::npos, err.c_str());
     QVERIFY(!fs::exists(dir + "/out/sweep.json"));
   }
 
   void badCommandLinesAndCampaigns() {
-    const std::string sweeps = header("DISPERSION ANALYSIS", "A", "Coarse Stability Analysis") + "Number of Cases : 2\nSeed : 1\n" +
-                               "Parameter : " + std::string(kVehicle) + " | Pitch Moment [1] | Scale Uniform 0.8 1.2\n" + kEnd +
-                               header("DISPERSION ANALYSIS", "B", "Coarse Stability Analysis") + "Number of Cases : 2\nSeed : 2\n" +
-                               "Parameter : " + std::string(kVehicle) + " | Pitch Moment [1] | Scale Uniform 0.8 1.2\n" + kEnd;
+    const std::string sweeps =
+        header("DISPERSION ANALYSIS", "A", "Coarse Stability Analysis") +
+        "Number of Cases : 2\nSeed : 1\n" + "Parameter : " + std::string(kVehicle) +
+        " | Pitch Moment [1] | Scale Uniform 0.8 1.2\n" + kEnd +
+        header("DISPERSION ANALYSIS", "B", "Coarse Stability Analysis") +
+        "Number of Cases : 2\nSeed : 2\n" + "Parameter : " + std::string(kVehicle) +
+        " | Pitch Moment [1] | Scale Uniform 0.8 1.2\n" + kEnd;
     const std::string dir = makeProject("sweep_badcli", sweeps, true);
     const std::string inp = dir + "/Sweeps.Inp";
     std::string out, err;
     for (const char* shard : {"0/4", "5/4", "2/0", "x/4", "3"}) {
-      QCOMPARE(runVerb({"sweep", inp, "--dataset", "A", "--shard", shard, "--out", dir + "/a"}, &out, &err), 2);
+      QCOMPARE(runVerb({"sweep", inp, "--dataset", "A", "--shard", shard, "--out", dir + "/a"},
+                       &out, &err),
+               2);
       QVERIFY2(err.find("--shard") != std::string::npos, err.c_str());
     }
     QCOMPARE(runVerb({"sweep", inp, "--dataset", "A", "--threads", "0"}, &out, &err), 2);
     QCOMPARE(runVerb({"sweep", inp, "--dataset", "Nope"}, &out, &err), 1);
     QVERIFY2(err.find("(it has: 'A', 'B')") != std::string::npos, err.c_str());
-    QVERIFY2(runVerb({"sweep", inp, "--dataset", "A", "--out", dir + "/a"}, &out, &err) == 0, err.c_str());
+    QVERIFY2(runVerb({"sweep", inp, "--dataset", "A", "--out", dir + "/a"}, &out, &err) == 0,
+             err.c_str());
     // Reports and (offscreen) plots of a dispersion.
     QVERIFY2(out.find("2 row(s) computed; 2 of 2 rows") != std::string::npos, out.c_str());
     {
@@ -744,8 +856,8 @@ class TestSweep : public QObject {
       QVERIFY(csv.rfind("row,case,failed_engine,", 0) == 0);
     }
 #ifdef MAXQ_HAVE_RENDER
-    for (const char* png : {"margins.png", "histograms.png", "scatter_1.png", "nichols_roll.png", "nichols_pitch.png",
-                            "nichols_yaw.png"}) {
+    for (const char* png : {"margins.png", "histograms.png", "scatter_1.png", "nichols_roll.png",
+                            "nichols_pitch.png", "nichols_yaw.png"}) {
       const std::string f = dir + "/a/" + png;
       QVERIFY2(fs::exists(f) && fs::file_size(f) > 10000, f.c_str());
       QCOMPARE(test::readFile(f).substr(1, 3), std::string("PNG"));

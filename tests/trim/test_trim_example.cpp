@@ -27,19 +27,23 @@ namespace {
 constexpr double kD2r = M_PI / 180.0;
 const std::string kNominal = "Trim at Max-Q, 9 Engines", kEngineOut = "Trim at Max-Q, Engine-9 Out";
 
-std::string exampleFile(const char* name) { return test::sourceDir() + "/data/examples/multi-engine-rlb/" + name; }
+std::string exampleFile(const char* name) {
+  return test::sourceDir() + "/data/examples/multi-engine-rlb/" + name;
+}
 
 TrimRun runExample(const char* file, const std::string& title) {
   Diagnostics d;
   InpFile inp = readInpFile(exampleFile(file), d);
   const Dataset* ds = inp.find(kTrimKeyword, title);
   TrimRun run;
-  if (!ds || !runTrimDataset(*ds, inp, run, d)) qFatal("example trim failed: %s", d.toString().c_str());
+  if (!ds || !runTrimDataset(*ds, inp, run, d))
+    qFatal("example trim failed: %s", d.toString().c_str());
   return run;
 }
 
 // Replaces the value text of the first line starting with `label` after line `after`.
-std::string withLine(std::string text, const std::string& label, const std::string& values, size_t after = 0) {
+std::string withLine(std::string text, const std::string& label, const std::string& values,
+                     size_t after = 0) {
   const size_t at = text.find(label, after);
   if (at == std::string::npos) qFatal("no line %s", label.c_str());
   const size_t colon = text.find(':', at), eol = text.find('\n', at);
@@ -81,21 +85,23 @@ class TestTrimExample : public QObject {
     }
     const double qS = 684.0 * 2690.0, alpha = -1.0;
     const double Fx = v.mass.mass * v.flight.Ax - Tx, Fz = qS * (-0.045) * alpha;  // per deg x deg
-    const Eigen::Vector3d lm = v.aero.mrc - v.mass.cg;                            // (5, 0, -2)
+    const Eigen::Vector3d lm = v.aero.mrc - v.mass.cg;                             // (5, 0, -2)
     const double Maero = qS * 27.6 * 0.0035 * alpha + (lm.z() * Fx - lm.x() * Fz);
     MAXQ_VERIFY_REL_NEAR(r.aeroMoment.y(), Maero, 1e-12);
     MAXQ_VERIFY_REL_NEAR(r.thrustMoment.y() + r.aeroMoment.y(), My + Maero, 1e-12);
     // The symmetric vehicle has no roll or yaw moment; the trim is a collective pitch gimbal.
     MAXQ_VERIFY_NEAR(r.thrustMoment.z(), 0.0, 1e-6);
     MAXQ_VERIFY_NEAR(r.residualMoment.norm(), 0.0, 1e-3);
-    for (int k = 0; k < 3; ++k) QVERIFY2(r.authority[k].ratio > 10.0, "authority ratio > 10 on every axis");
+    for (int k = 0; k < 3; ++k)
+      QVERIFY2(r.authority[k].ratio > 10.0, "authority ratio > 10 on every axis");
     // The trajectory table: 7 rows, all feasible, the Max-Q row (t = 72) equal to the point trim.
     QCOMPARE(run.trajectory.size(), size_t(7));
     for (const auto& p : run.trajectory) QVERIFY(p.result.feasible);
     const TrimResult& r72 = run.trajectory[3].result;
     QCOMPARE(run.trajectory[3].time, 72.0);
     for (size_t j = 0; j < r.effectors.size(); ++j)
-      MAXQ_VERIFY_NEAR(r72.effectors[j].value, r.effectors[j].value, 1e-4 * kD2r);  // Ax rounded in the file
+      MAXQ_VERIFY_NEAR(r72.effectors[j].value, r.effectors[j].value,
+                       1e-4 * kD2r);  // Ax rounded in the file
   }
 
   // Engine 9 (right, middle position y = 16 ft) out, the write-up's thrusts: 0.8e6 lb on engines
@@ -123,7 +129,8 @@ class TestTrimExample : public QObject {
     MAXQ_VERIFY_NEAR(r0.thrustMoment.z(), 0.0, 1e-6);
     MAXQ_VERIFY_NEAR(r0.thrustMoment.x(), 0.0, 1e-6);
     double side = 0.0;
-    for (int i = 3; i < 6; ++i) side += v.engines[i].thrustNominal * (v.engines[i].gimbal.y() - v.mass.cg.y());
+    for (int i = 3; i < 6; ++i)
+      side += v.engines[i].thrustNominal * (v.engines[i].gimbal.y() - v.mass.cg.y());
     MAXQ_VERIFY_REL_NEAR(side, -38.4e6, 1e-12);
     // The yaw trim therefore needs (almost) no yaw gimbal and no differential throttle.
     for (const auto& e : r.effectors)
@@ -133,7 +140,9 @@ class TestTrimExample : public QObject {
 
   void cliJson() {
     std::string out, err;
-    QCOMPARE(runCliText({"trim", exampleFile("Eng-Out-RLB.Inp"), "--dataset", kEngineOut, "--json"}, out, err), 0);
+    QCOMPARE(runCliText({"trim", exampleFile("Eng-Out-RLB.Inp"), "--dataset", kEngineOut, "--json"},
+                        out, err),
+             0);
     const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(out));
     QVERIFY2(doc.isObject(), out.c_str());
     const QJsonObject o = doc.object();
@@ -141,7 +150,8 @@ class TestTrimExample : public QObject {
     const QJsonArray eff = o["effectors"].toArray();
     QCOMPARE(eff.size(), 24);
     const QJsonObject e0 = eff[0].toObject();
-    for (const char* k : {"name", "kind", "value", "limit", "fraction"}) QVERIFY2(e0.contains(k), k);
+    for (const char* k : {"name", "kind", "value", "limit", "fraction"})
+      QVERIFY2(e0.contains(k), k);
     QCOMPARE(e0["name"].toString(), QString("dp_1"));
     QCOMPARE(e0["kind"].toString(), QString("pitch gimbal"));
     QCOMPARE(e0["limit"].toDouble(), 10.0);  // deg
@@ -160,19 +170,31 @@ class TestTrimExample : public QObject {
     QTest::addColumn<QString>("values");
     QTest::addColumn<QString>("message");
     QTest::addColumn<int>("lineOffset");  // the error's line relative to the edited one
-    QTest::newRow("unknown vehicle") << "Vehicle Title" << "No Such Vehicle"
-                                     << "error: no FLIGHT VEHICLE INPUT DATA dataset titled 'No Such Vehicle'" << 0;
-    QTest::newRow("unknown failed engine") << "Failed Engines" << "12" << "error: failed engine 12 is out of range" << 0;
-    QTest::newRow("unknown engine column") << "Trajectory Columns" << "time  mass  V  qbar  T12"
+    QTest::newRow("unknown vehicle")
+        << "Vehicle Title"
+        << "No Such Vehicle"
+        << "error: no FLIGHT VEHICLE INPUT DATA dataset titled 'No Such Vehicle'" << 0;
+    QTest::newRow("unknown failed engine") << "Failed Engines"
+                                           << "12"
+                                           << "error: failed engine 12 is out of range" << 0;
+    QTest::newRow("unknown engine column") << "Trajectory Columns"
+                                           << "time  mass  V  qbar  T12"
                                            << "error: trajectory column 'T12' names engine 12" << 0;
-    QTest::newRow("unknown column") << "Trajectory Columns" << "time  mass  V  qbar  mach"
+    QTest::newRow("unknown column") << "Trajectory Columns"
+                                    << "time  mass  V  qbar  mach"
                                     << "error: unknown trajectory column 'mach'" << 0;
-    QTest::newRow("wrong column count") << "Trajectory Row" << "60.0  142578  1100"
-                                        << "error: expected 5 values (one per trajectory column), found 3" << 0;
-    QTest::newRow("time not increasing") << "Trajectory Row" << "99.0  142578  1100  600  -1.0"
-                                         << "error: trajectory time must increase: t = 64 follows t = 99" << 1;
-    QTest::newRow("output outside the project") << "Output File" << "../trim.csv"
-                                                << "error: output file '../trim.csv' must be a relative path" << 0;
+    QTest::newRow("wrong column count")
+        << "Trajectory Row"
+        << "60.0  142578  1100"
+        << "error: expected 5 values (one per trajectory column), found 3" << 0;
+    QTest::newRow("time not increasing")
+        << "Trajectory Row"
+        << "99.0  142578  1100  600  -1.0"
+        << "error: trajectory time must increase: t = 64 follows t = 99" << 1;
+    QTest::newRow("output outside the project")
+        << "Output File"
+        << "../trim.csv"
+        << "error: output file '../trim.csv' must be a relative path" << 0;
   }
   void badInput() {
     QFETCH(QString, label);
@@ -190,7 +212,8 @@ class TestTrimExample : public QObject {
     // The line number of the edited line, counted in the text.
     const size_t at = text.find(label.toStdString(), trimAt);
     const int line =
-        1 + lineOffset + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+        1 + lineOffset +
+        static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     std::string out, err;
     const std::string csv = dir + "/t.csv";
     QCOMPARE(runCliText({"trim", inp, "--dataset", kNominal, "--csv", csv}, out, err), 1);
@@ -202,7 +225,8 @@ class TestTrimExample : public QObject {
     bo.datasets = {kNominal};
     const BatchResult br = runBatch(inp, bo);
     QVERIFY(!br.ok);
-    QVERIFY2(br.diagnostics.toString().find(want) != std::string::npos, br.diagnostics.toString().c_str());
+    QVERIFY2(br.diagnostics.toString().find(want) != std::string::npos,
+             br.diagnostics.toString().c_str());
     QVERIFY(!fs::exists(dir + "/trim_nominal.csv"));
     QVERIFY(!br.saved);
   }
@@ -223,8 +247,10 @@ class TestTrimExample : public QObject {
     for (pos = text.find("Mounting Angles Elevation Azimuth"); pos != std::string::npos;
          pos = text.find("Mounting Angles Elevation Azimuth", pos + 1))
       text = withLine(text, "Mounting Angles Elevation Azimuth", "0.0  0.0", pos);
-    text = withLine(text, "Moments and Products of Inertia", "6.5E7  3.3E8  3.5E8  0.0  0.0  0.0");  // no Ixz coupling
-    for (pos = text.find("Gimbaling Throttling"); pos != std::string::npos; pos = text.find("Gimbaling Throttling"))
+    text = withLine(text, "Moments and Products of Inertia",
+                    "6.5E7  3.3E8  3.5E8  0.0  0.0  0.0");  // no Ixz coupling
+    for (pos = text.find("Gimbaling Throttling"); pos != std::string::npos;
+         pos = text.find("Gimbaling Throttling"))
       text.replace(pos, std::string("Gimbaling Throttling").size(), "Gimbaling");
     const std::string dir = test::freshTempDir("trim_no_yaw");
     test::writeFile(dir + "/v.Inp", text);
@@ -234,7 +260,8 @@ class TestTrimExample : public QObject {
     QCOMPARE(o["authority"].toObject()["yaw"].toObject()["has_authority"].toBool(), false);
     QCOMPARE(o["authority_ratio"].toObject()["yaw"].toDouble(), 0.0);
     bool noted = false;
-    for (const auto& n : o["notes"].toArray()) noted |= n.toString().startsWith("no authority in yaw");
+    for (const auto& n : o["notes"].toArray())
+      noted |= n.toString().startsWith("no authority in yaw");
     QVERIFY2(noted, out.c_str());
   }
 
@@ -250,9 +277,10 @@ class TestTrimExample : public QObject {
     test::writeFile(dir + "/Multi-Eng-RLB.Inp", text);
     std::string out, err;
     // Ax = 0 with tanks is an error for the model: the batch fails at the vehicle's first use.
-    runCliText({"batch", dir + "/Multi-Eng-RLB.Inp", "--dataset", "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec",
-         "--dataset", "ThVC Mixing Logic, Max-Q", "--dataset", kNominal},
-        out, err);
+    runCliText({"batch", dir + "/Multi-Eng-RLB.Inp", "--dataset",
+                "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec", "--dataset",
+                "ThVC Mixing Logic, Max-Q", "--dataset", kNominal},
+               out, err);
     auto count = [&](const std::string& s) {
       size_t n = 0;
       for (size_t p = err.find(s); p != std::string::npos; p = err.find(s, p + 1)) ++n;

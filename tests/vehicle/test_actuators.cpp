@@ -42,9 +42,10 @@ void TestActuators::secondOrderGimbal() {
   const double wn = 2 * M_PI * 3.5;
   for (double w : {0.3, 5.0, 22.0, 80.0}) {
     const cd s(0, w), den = s * s + 2.0 * 0.6 * wn * s + wn * wn;
-    MAXQ_VERIFY_LT(std::abs(freq(a, 0, 0, s) - wn * wn / den), 1e-12);              // delta / delta_c
-    MAXQ_VERIFY_LT(std::abs(freq(a, 1, 0, s) - s * s * wn * wn / den), 1e-9 * std::abs(s * s));  // ddelta / delta_c
-    MAXQ_VERIFY_LT(std::abs(freq(a, 0, 1, s) - (1.0 / 7600.0) / den), 1e-15);       // delta / T_L
+    MAXQ_VERIFY_LT(std::abs(freq(a, 0, 0, s) - wn * wn / den), 1e-12);  // delta / delta_c
+    MAXQ_VERIFY_LT(std::abs(freq(a, 1, 0, s) - s * s * wn * wn / den),
+                   1e-9 * std::abs(s * s));                                    // ddelta / delta_c
+    MAXQ_VERIFY_LT(std::abs(freq(a, 0, 1, s) - (1.0 / 7600.0) / den), 1e-15);  // delta / T_L
   }
   // Static: a load torque T_L deflects the nozzle by T_L / (I_e wn^2) (finite stiffness).
   MAXQ_VERIFY_NEAR(freq(a, 0, 1, 0.0).real(), 1.0 / (7600.0 * wn * wn), 1e-15);
@@ -66,14 +67,16 @@ void TestActuators::firstOrderAndThrottle() {
   StateSpace t = throttleActuator({}, "4");
   MAXQ_VERIFY_EQ(t.inputs[0].name, "thrc_4");
   MAXQ_VERIFY_EQ(t.outputs[0].name, "thr_4");
-  MAXQ_VERIFY_LT(std::abs(freq(t, 0, 0, {0, 8.0}) - 8.0 / cd(8.0, 8.0)), 1e-14);  // -3 dB at 8 rad/s
+  MAXQ_VERIFY_LT(std::abs(freq(t, 0, 0, {0, 8.0}) - 8.0 / cd(8.0, 8.0)),
+                 1e-14);  // -3 dB at 8 rad/s
   ThrottleActuatorOptions bad;
   bad.bandwidth = -1;
   try {
     bad.validate();
     QFAIL("expected MaxqError");
   } catch (const MaxqError& e) {
-    MAXQ_VERIFY_EQ(e.message(), std::string("ThrottleActuatorOptions.bandwidth = -1: must be > 0 (rad/s)"));
+    MAXQ_VERIFY_EQ(e.message(),
+                   std::string("ThrottleActuatorOptions.bandwidth = -1: must be > 0 (rad/s)"));
   }
 }
 

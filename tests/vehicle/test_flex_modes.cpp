@@ -46,7 +46,8 @@ V3 shape(int& k, double a) {
   return a * V3(x, y, z);
 }
 
-FlexMode coupledMode(const VehicleData& v, int number, double hz, double zeta, double mass, int seed, double scale = 1.0) {
+FlexMode coupledMode(const VehicleData& v, int number, double hz, double zeta, double mass,
+                     int seed, double scale = 1.0) {
   FlexMode m = zeroMode(v, number, hz, zeta, mass);
   int k = seed;
   for (auto& p : m.phiGimbal) p = shape(k, 0.8 * scale);
@@ -70,8 +71,10 @@ std::complex<double> closestEig(const Eigen::VectorXcd& ev, std::complex<double>
 
 Eigen::MatrixXcd freq(const StateSpace& s, double w) {
   const int n = s.nstates();
-  Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(n, n) - s.A.cast<std::complex<double>>();
-  return s.C.cast<std::complex<double>>() * M.partialPivLu().solve(s.B.cast<std::complex<double>>()) +
+  Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(n, n) -
+                       s.A.cast<std::complex<double>>();
+  return s.C.cast<std::complex<double>>() *
+             M.partialPivLu().solve(s.B.cast<std::complex<double>>()) +
          s.D.cast<std::complex<double>>();
 }
 
@@ -162,7 +165,7 @@ void TestFlexModes::sensorKinematics() {
     const double eta = ex * (std::cos(wd * tk) + z * w / wd * std::sin(wd * tk));
     const double etadot = -ex * (w * w / wd) * std::sin(wd * tk);
     for (int a = 0; a < 3; ++a) {
-      worst = std::max(worst, std::abs(r.y(k, a) - m.sigmaGyro(a) * etadot));      // p q r
+      worst = std::max(worst, std::abs(r.y(k, a) - m.sigmaGyro(a) * etadot));       // p q r
       worst = std::max(worst, std::abs(r.y(k, 3 + a) - m.sigmaAttitude(a) * eta));  // phi theta psi
     }
   }
@@ -183,8 +186,8 @@ void TestFlexModes::eulerAttitudeMapping() {
   const StateSpace s = buildVehicleModel(v);
   const double th = 35.0 * M_PI / 180, ph = 10.0 * M_PI / 180;
   Eigen::Matrix3d Te;
-  Te << 1, std::sin(ph) * std::tan(th), std::cos(ph) * std::tan(th), 0, std::cos(ph), -std::sin(ph), 0,
-      std::sin(ph) / std::cos(th), std::cos(ph) / std::cos(th);
+  Te << 1, std::sin(ph) * std::tan(th), std::cos(ph) * std::tan(th), 0, std::cos(ph), -std::sin(ph),
+      0, std::sin(ph) / std::cos(th), std::cos(ph) / std::cos(th);
   const V3 expected = Te * m.sigmaAttitude;
   const int e = stateIndex(s, "eta_1");
   for (int a = 0; a < 3; ++a) MAXQ_VERIFY_NEAR(s.C(3 + a, e), expected(a), 1e-16);
@@ -230,7 +233,8 @@ void TestFlexModes::followerStiffness() {
   const Eigen::Matrix2d blk = s.A.block(e, e, 2, 2);
   MAXQ_VERIFY_REL_NEAR(-blk(1, 0), w2, 1e-12);
   const Eigen::VectorXcd ev = s.A.eigenvalues();
-  const std::complex<double> target(-m.damping * m.omega, std::sqrt(w2 - std::pow(m.damping * m.omega, 2)));
+  const std::complex<double> target(-m.damping * m.omega,
+                                    std::sqrt(w2 - std::pow(m.damping * m.omega, 2)));
   const std::complex<double> got = closestEig(ev, target);
   MAXQ_VERIFY_REL_NEAR(std::norm(got), w2, 1e-12);
   MAXQ_VERIFY_REL_NEAR(-2.0 * got.real(), 2.0 * m.damping * m.omega, 1e-12);
@@ -279,7 +283,8 @@ void TestFlexModes::gimbalInputProjection() {
 void TestFlexModes::reciprocityOfLoadTorques() {
   VehicleData v = test::exampleVehicle();
   VehicleData rigidV = v;
-  for (int i = 0; i < 3; ++i) v.flex.modes.push_back(coupledMode(v, i + 1, 2.0 + 2.5 * i, 0.01, 2000.0, 31 * i + 3));
+  for (int i = 0; i < 3; ++i)
+    v.flex.modes.push_back(coupledMode(v, i + 1, 2.0 + 2.5 * i, 0.01, 2000.0, 31 * i + 3));
   const StateSpace s = buildVehicleModel(v), r = buildVehicleModel(rigidV);
   const int tl0 = findSignal(s.outputs, "TLp_1"), dd0 = findSignal(s.inputs, "ddp_1");
   const Eigen::MatrixXd Df = s.D.block(tl0, dd0, 18, 18), Dr = r.D.block(tl0, dd0, 18, 18);
@@ -293,7 +298,8 @@ void TestFlexModes::rigidLimit() {
   VehicleData v = test::exampleVehicle();
   const StateSpace r = buildVehicleModel(v);
   const double eps = 1e-6;
-  for (int i = 0; i < 3; ++i) v.flex.modes.push_back(coupledMode(v, i + 1, 2.2 + 3.1 * i, 0.008, 2500.0, 7 * i + 1, eps));
+  for (int i = 0; i < 3; ++i)
+    v.flex.modes.push_back(coupledMode(v, i + 1, 2.2 + 3.1 * i, 0.008, 2500.0, 7 * i + 1, eps));
   const StateSpace s = buildVehicleModel(v);
   const int n = r.nstates();
   MAXQ_VERIFY_MATRIX_NEAR(s.A.topLeftCorner(n, n), r.A, 1e-9);
@@ -309,9 +315,11 @@ void TestFlexModes::rigidLimit() {
   // Eigenvalues: every rigid one, and the modal ones, each found to 1e-9 relative.
   const Eigen::VectorXcd ef = s.A.eigenvalues(), er = r.A.eigenvalues();
   for (int k = 0; k < er.size(); ++k)
-    MAXQ_VERIFY_NEAR(std::abs(closestEig(ef, er(k)) - er(k)) / std::max(1.0, std::abs(er(k))), 0.0, 1e-9);
+    MAXQ_VERIFY_NEAR(std::abs(closestEig(ef, er(k)) - er(k)) / std::max(1.0, std::abs(er(k))), 0.0,
+                     1e-9);
   for (const FlexMode& m : v.flex.modes) {
-    const std::complex<double> p(-m.damping * m.omega, m.omega * std::sqrt(1 - m.damping * m.damping));
+    const std::complex<double> p(-m.damping * m.omega,
+                                 m.omega * std::sqrt(1 - m.damping * m.damping));
     MAXQ_VERIFY_NEAR(std::abs(closestEig(ef, p) - p) / m.omega, 0.0, 1e-9);
   }
   // Rigid input/output responses.
@@ -351,15 +359,15 @@ void TestFlexModes::octavePitchAssembly() {
   const StateSpace s = buildVehicleModel(v);
   // Pitch subsystem: q theta alpha slosh1_z slosh1_zdot (eta, etadot) x 3; inputs dp_1 ddp_1;
   // outputs q theta Nz TLp_1.
-  std::vector<int> xs = {stateIndex(s, "q"), stateIndex(s, "theta"), stateIndex(s, "alpha"), stateIndex(s, "slosh1_z"),
-                         stateIndex(s, "slosh1_zdot")};
+  std::vector<int> xs = {stateIndex(s, "q"), stateIndex(s, "theta"), stateIndex(s, "alpha"),
+                         stateIndex(s, "slosh1_z"), stateIndex(s, "slosh1_zdot")};
   for (int i = 1; i <= 3; ++i) {
     xs.push_back(stateIndex(s, "eta_" + std::to_string(i)));
     xs.push_back(stateIndex(s, "etadot_" + std::to_string(i)));
   }
   const std::vector<int> us = {findSignal(s.inputs, "dp_1"), findSignal(s.inputs, "ddp_1")};
-  const std::vector<int> ys = {findSignal(s.outputs, "q"), findSignal(s.outputs, "theta"), findSignal(s.outputs, "Nz"),
-                               findSignal(s.outputs, "TLp_1")};
+  const std::vector<int> ys = {findSignal(s.outputs, "q"), findSignal(s.outputs, "theta"),
+                               findSignal(s.outputs, "Nz"), findSignal(s.outputs, "TLp_1")};
   const int n = static_cast<int>(xs.size());
   Eigen::MatrixXd A(n, n), B(n, 2), C(4, n), D(4, 2);
   for (int i = 0; i < n; ++i) {
@@ -374,7 +382,8 @@ void TestFlexModes::octavePitchAssembly() {
   double leak = 0.0;
   for (int i = 0; i < s.nstates(); ++i)
     for (int j : xs)
-      if (std::find(xs.begin(), xs.end(), i) == xs.end()) leak = std::max({leak, std::abs(s.A(i, j)), std::abs(s.A(j, i))});
+      if (std::find(xs.begin(), xs.end(), i) == xs.end())
+        leak = std::max({leak, std::abs(s.A(i, j)), std::abs(s.A(j, i))});
   QCOMPARE(leak, 0.0);
 
   const std::string dir = test::freshTempDir("flex_octave");
@@ -385,19 +394,23 @@ void TestFlexModes::octavePitchAssembly() {
   const Engine& e = v.engines[0];
   const SloshTank& t = v.tanks[0];
   std::ostringstream os;
-  os << "m = " << g17(v.mass.mass) << "; Iyy = " << g17(v.mass.Iyy) << "; V = " << g17(v.flight.velocity)
-     << "; qbar = " << g17(v.flight.dynamicPressure) << "; S = " << g17(v.aero.S) << "; c = " << g17(v.aero.c) << ";\n"
-     << "Cza = " << g17(v.aero.czAlpha * 180 / M_PI) << "; Cma = " << g17(v.aero.cmAlpha * 180 / M_PI)
-     << "; Cmq = " << g17(v.aero.cmQ) << "; g = " << g17(v.mass.gravity) << "; th0 = " << g17(v.flight.thetaDeg * M_PI / 180)
+  os << "m = " << g17(v.mass.mass) << "; Iyy = " << g17(v.mass.Iyy)
+     << "; V = " << g17(v.flight.velocity) << "; qbar = " << g17(v.flight.dynamicPressure)
+     << "; S = " << g17(v.aero.S) << "; c = " << g17(v.aero.c) << ";\n"
+     << "Cza = " << g17(v.aero.czAlpha * 180 / M_PI)
+     << "; Cma = " << g17(v.aero.cmAlpha * 180 / M_PI) << "; Cmq = " << g17(v.aero.cmQ)
+     << "; g = " << g17(v.mass.gravity) << "; th0 = " << g17(v.flight.thetaDeg * M_PI / 180)
      << "; Ax = " << g17(v.flight.Ax) << ";\n"
-     << "T = " << g17(e.thrustNominal) << "; lgx = " << g17(e.gimbal.x()) << "; mel = " << g17(e.nozzleMass * e.cgToGimbal)
-     << "; Ie = " << g17(e.nozzleInertia) << ";\n"
-     << "ms = " << g17(t.mass) << "; lsx = " << g17(t.location.x()) << "; ws = " << g17(t.freqZ1g * std::sqrt(v.flight.Ax / kG0))
-     << "; zs = " << g17(t.dampingZ) << "; lax = " << g17(v.sensors.accelerometer.x()) << ";\n";
+     << "T = " << g17(e.thrustNominal) << "; lgx = " << g17(e.gimbal.x())
+     << "; mel = " << g17(e.nozzleMass * e.cgToGimbal) << "; Ie = " << g17(e.nozzleInertia) << ";\n"
+     << "ms = " << g17(t.mass) << "; lsx = " << g17(t.location.x())
+     << "; ws = " << g17(t.freqZ1g * std::sqrt(v.flight.Ax / kG0)) << "; zs = " << g17(t.dampingZ)
+     << "; lax = " << g17(v.sensors.accelerometer.x()) << ";\n";
   os << "md = [";
   for (const P& p : modes)
-    os << g17(2 * M_PI * p.hz) << " " << p.zeta << " " << p.M << " " << p.phiG << " " << p.sigG << " " << p.phiS << " "
-       << p.sigR << " " << p.sigI << " " << p.phiA << " " << p.sigA << ";\n";
+    os << g17(2 * M_PI * p.hz) << " " << p.zeta << " " << p.M << " " << p.phiG << " " << p.sigG
+       << " " << p.phiS << " " << p.sigR << " " << p.sigI << " " << p.phiA << " " << p.sigA
+       << ";\n";
   os << "];\n";
   const std::string script = os.str() + R"(
 % Pitch-plane flexible vehicle, assembled from docs/model.md#flexible-vehicle independently of
@@ -461,7 +474,9 @@ printf('gyroPeak %.17e\n', abs(Hg));
   };
   for (const char* k : {"errA", "errB", "errC", "errD", "errPoles", "errDC", "errH"}) {
     const double err = value(k);
-    if (!(err < 1e-10)) QFAIL(qPrintable(QString("%1 = %2 (Octave output: %3)").arg(k).arg(err).arg(run.out.c_str())));
+    if (!(err < 1e-10))
+      QFAIL(
+          qPrintable(QString("%1 = %2 (Octave output: %3)").arg(k).arg(err).arg(run.out.c_str())));
   }
   MAXQ_VERIFY_NEAR(value("errUncoupled"), 0.0, 1e-12);
   // The gimbal-to-gyro response near the first mode is dominated by it (a resonance peak).
@@ -526,7 +541,8 @@ void TestFlexModes::rankingExactOnConstructedSet() {
 
 void TestFlexModes::selectionKinds() {
   VehicleData v = test::exampleVehicle();
-  for (int k = 0; k < 5; ++k) v.flex.candidates.push_back(coupledMode(v, 10 + k, 2.0 + 2.0 * k, 0.01, 1000.0, k));
+  for (int k = 0; k < 5; ++k)
+    v.flex.candidates.push_back(coupledMode(v, 10 + k, 2.0 + 2.0 * k, 0.01, 1000.0, k));
   Diagnostics d;
   v.flex.selection.kind = ModeSelection::Kind::Band;
   v.flex.selection.omegaMin = 2 * M_PI * 3.5;
@@ -550,7 +566,9 @@ std::string modFile(int declaredModes = 2) {
          "Two-mode test structure\n"
          "! frequencies in Hz\n"
          "Frequency Unit (Hz or rad/s)       : Hz\n"
-         "Number of Modes                    : " + std::to_string(declaredModes) + "\n"
+         "Number of Modes                    : " +
+         std::to_string(declaredModes) +
+         "\n"
          "Number of Nodes                    : 3\n"
          "Mode  Number, Freq, Zeta, Gen.Mass : 1  2.5  0.008  3000.\n"
          "Mode  Number, Freq, Zeta, Gen.Mass : 2  6.0  0.006  2000.\n"
@@ -567,7 +585,8 @@ std::string modFile(int declaredModes = 2) {
 }
 
 // The reference pitch case as a vehicle dataset with the flex lines.
-std::string flexVehicleInp(const std::string& modal, const std::string& nodes = "10", const std::string& select = "All") {
+std::string flexVehicleInp(const std::string& modal, const std::string& nodes = "10",
+                           const std::string& select = "All") {
   return "FLIGHT VEHICLE INPUT DATA ......\n"
          "Flexible pitch case\n"
          "Options : Attitude=Euler TWD=On\n"
@@ -599,11 +618,17 @@ std::string flexVehicleInp(const std::string& modal, const std::string& nodes = 
          "Location : 40 0 0\n"
          "Accelerometer : 0 0 0\n"
          "Gyro : 0 0 0\n"
-         "Modal Data File : " + modal + "\n"
-         "Flex Nodes of the Engine Gimbals : " + nodes + "\n"
+         "Modal Data File : " +
+         modal +
+         "\n"
+         "Flex Nodes of the Engine Gimbals : " +
+         nodes +
+         "\n"
          "Flex Nodes of the Slosh Tanks : 20\n"
          "Flex Nodes of Gyro, Attitude Sensor, Accelerometer : 30 30 30\n"
-         "Mode Selection : " + select + "\n"
+         "Mode Selection : " +
+         select +
+         "\n"
          "--------------------------------------------------------------\n";
 }
 }  // namespace
@@ -653,30 +678,56 @@ void TestFlexModes::modalFileRoundTripAndCsv() {
 }
 
 void TestFlexModes::badInput_data() {
-  QTest::addColumn<QString>("modal");     // modal file text ("" = do not write it)
-  QTest::addColumn<QString>("nodes");     // gimbal node list in the vehicle dataset
+  QTest::addColumn<QString>("modal");  // modal file text ("" = do not write it)
+  QTest::addColumn<QString>("nodes");  // gimbal node list in the vehicle dataset
   QTest::addColumn<QString>("select");
-  QTest::addColumn<QString>("where");     // expected "file:line" prefix of the error
-  QTest::addColumn<QString>("message");   // expected part of the message
+  QTest::addColumn<QString>("where");    // expected "file:line" prefix of the error
+  QTest::addColumn<QString>("message");  // expected part of the message
   const QString good = QString::fromStdString(modFile());
-  QTest::newRow("unknown node id") << good << "11" << "All" << "v.Inp:33:" << "node 11 does not exist";
-  QTest::newRow("mode count mismatch") << QString::fromStdString(modFile(3)) << "10" << "All" << "test.Mod:5:"
+  QTest::newRow("unknown node id") << good << "11"
+                                   << "All"
+                                   << "v.Inp:33:"
+                                   << "node 11 does not exist";
+  QTest::newRow("mode count mismatch") << QString::fromStdString(modFile(3)) << "10"
+                                       << "All"
+                                       << "test.Mod:5:"
                                        << "the number of modes is 3, but the file has 2";
   QString zeroMass = good;
   zeroMass.replace("2  6.0  0.006  2000.", "2  6.0  0.006  0.0");
-  QTest::newRow("zero generalized mass") << zeroMass << "10" << "All" << "test.Mod:8:" << "generalized mass must be > 0";
+  QTest::newRow("zero generalized mass") << zeroMass << "10"
+                                         << "All"
+                                         << "test.Mod:8:"
+                                         << "generalized mass must be > 0";
   QString negFreq = good;
   negFreq.replace("1  2.5  0.008", "1  -2.5  0.008");
-  QTest::newRow("negative frequency") << negFreq << "10" << "All" << "test.Mod:7:" << "frequency must be > 0";
+  QTest::newRow("negative frequency") << negFreq << "10"
+                                      << "All"
+                                      << "test.Mod:7:"
+                                      << "frequency must be > 0";
   QString nanShape = good;
   nanShape.replace("2 20  0 0 0.5", "2 20  0 0 NaN");
-  QTest::newRow("NaN shape") << nanShape << "10" << "All" << "test.Mod:16:" << "not a finite number";
-  QTest::newRow("missing modal file") << QString() << "10" << "All" << "v.Inp:32:" << "does not exist";
-  QTest::newRow("selection picks no mode") << good << "10" << "Band 20 30 Hz" << "v.Inp:36:" << "picks no mode";
-  QTest::newRow("selection lists a missing mode") << good << "10" << "List 1 5" << "v.Inp:36:" << "no mode 5";
+  QTest::newRow("NaN shape") << nanShape << "10"
+                             << "All"
+                             << "test.Mod:16:"
+                             << "not a finite number";
+  QTest::newRow("missing modal file") << QString() << "10"
+                                      << "All"
+                                      << "v.Inp:32:"
+                                      << "does not exist";
+  QTest::newRow("selection picks no mode") << good << "10"
+                                           << "Band 20 30 Hz"
+                                           << "v.Inp:36:"
+                                           << "picks no mode";
+  QTest::newRow("selection lists a missing mode") << good << "10"
+                                                  << "List 1 5"
+                                                  << "v.Inp:36:"
+                                                  << "no mode 5";
   QString unknownShapeNode = good;
   unknownShapeNode.replace("2 30  0 0 -0.3", "2 31  0 0 -0.3");
-  QTest::newRow("shape at an unknown node") << unknownShapeNode << "10" << "All" << "test.Mod:17:" << "node 31";
+  QTest::newRow("shape at an unknown node") << unknownShapeNode << "10"
+                                            << "All"
+                                            << "test.Mod:17:"
+                                            << "node 31";
 }
 
 // Each bad input: an error at its file and line, and no systems file written.
@@ -688,7 +739,8 @@ void TestFlexModes::badInput() {
   QFETCH(QString, message);
   const std::string dir = test::freshTempDir("flex_bad");
   if (!modal.isEmpty()) test::writeFile(dir + "/test.Mod", modal.toStdString());
-  test::writeFile(dir + "/v.Inp", flexVehicleInp("test.Mod", nodes.toStdString(), select.toStdString()));
+  test::writeFile(dir + "/v.Inp",
+                  flexVehicleInp("test.Mod", nodes.toStdString(), select.toStdString()));
   BatchOptions o;
   o.datasets = {"Flexible pitch case"};
   const BatchResult r = runBatch(dir + "/v.Inp", o);
@@ -711,8 +763,9 @@ void TestFlexModes::badInput() {
 void TestFlexModes::selectionSavedBack() {
   const std::string dir = test::freshTempDir("flex_save");
   test::writeFile(dir + "/test.Mod", modFile());
-  const std::string sel = "FLEX MODE SELECTION ......\nRank the pitch case\nVehicle Title : Flexible pitch case\n"
-                          "Selection : Largest 1\n--------------------------------------------------------------\n";
+  const std::string sel =
+      "FLEX MODE SELECTION ......\nRank the pitch case\nVehicle Title : Flexible pitch case\n"
+      "Selection : Largest 1\n--------------------------------------------------------------\n";
   test::writeFile(dir + "/v.Inp", flexVehicleInp("test.Mod") + sel);
   Diagnostics d;
   InpFile inp = readInpFile(dir + "/v.Inp", d);

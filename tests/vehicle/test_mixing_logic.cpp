@@ -57,7 +57,8 @@ void TestMixingLogic::u10_IdentityNominal() {
     const double E = e.elevationDeg * M_PI / 180, Az = e.azimuthDeg * M_PI / 180;
     Eigen::Vector3d d(std::cos(E) * std::cos(Az), std::cos(E) * std::sin(Az), -std::sin(E));
     perPound.col(k) = I.inverse() * (e.gimbal - v.mass.cg).cross(d);
-    MAXQ_VERIFY_NEAR((g.B.col(18 + k).head(3) - e.thrustNominal * perPound.col(k)).norm(), 0.0, 1e-12 * g.B.col(18 + k).head(3).norm());
+    MAXQ_VERIFY_NEAR((g.B.col(18 + k).head(3) - e.thrustNominal * perPound.col(k)).norm(), 0.0,
+                     1e-12 * g.B.col(18 + k).head(3).norm());
   }
   const Eigen::MatrixXd thrPart = g.B.topRows(3).middleCols(18, 6) * mix.K.middleRows(18, 6);
   Eigen::MatrixXd viaPound = perPound * (0.96097e6 * mix.K.middleRows(18, 6));
@@ -65,7 +66,8 @@ void TestMixingLogic::u10_IdentityNominal() {
   // Throttle demand per unit yaw acceleration stays within the +-0.45 range for ~0.5 rad/s^2.
   MAXQ_VERIFY_LT(mix.K.middleRows(18, 6).col(2).cwiseAbs().maxCoeff() * 0.05, 0.45);
   // Weighted minimum norm: every effector column j is used in proportion to u_max,j^2.
-  Eigen::MatrixXd Kw = mix.uMax.cwiseInverse().asDiagonal() * mix.K;  // = (B_c S)^+ : rows in range of (B_c S)^T
+  Eigen::MatrixXd Kw =
+      mix.uMax.cwiseInverse().asDiagonal() * mix.K;  // = (B_c S)^+ : rows in range of (B_c S)^T
   Eigen::MatrixXd BS = mix.effectiveness * mix.uMax.asDiagonal();
   Eigen::MatrixXd proj = BS.transpose() * (BS * BS.transpose()).inverse() * BS;
   MAXQ_VERIFY_MATRIX_NEAR(proj * Kw, Kw, 1e-10);
@@ -102,7 +104,8 @@ void TestMixingLogic::u10_EngineOutRowsVanish() {
   literal.zeroFailedEngines = false;
   MixingLogic bad = computeMixingLogic(v, literal);
   MAXQ_VERIFY_MATRIX_NEAR(g.B.topRows(3).leftCols(24) * bad.K, Eigen::Matrix3d::Identity(), 1e-8);
-  MAXQ_VERIFY_GT(bad.K.row(23).cwiseAbs().maxCoeff(), 0.5 * bad.K.cwiseAbs().maxCoeff());  // dead throttle dominates
+  MAXQ_VERIFY_GT(bad.K.row(23).cwiseAbs().maxCoeff(),
+                 0.5 * bad.K.cwiseAbs().maxCoeff());  // dead throttle dominates
   // ~7e6 (dT/T_nom per rad/s^2): far outside any throttle's range [-1, +0.45]; useless.
   MAXQ_VERIFY_GT(bad.K.row(23).cwiseAbs().maxCoeff(), 1e4);
 }
@@ -138,7 +141,7 @@ void TestMixingLogic::sixDirections() {
   VehicleData v = rigidOnly(false);
   MixingOptions opt;
   opt.directions = {MixingDirection::Roll, MixingDirection::Pitch, MixingDirection::Yaw,
-                    MixingDirection::Ax, MixingDirection::Ay, MixingDirection::Az};
+                    MixingDirection::Ax,   MixingDirection::Ay,    MixingDirection::Az};
   MixingLogic mix = computeMixingLogic(v, opt);
   MAXQ_VERIFY_EQ(mix.K.cols(), 6);
   MAXQ_VERIFY_MATRIX_NEAR(mix.check, Eigen::MatrixXd::Identity(6, 6), 1e-9);

@@ -21,8 +21,8 @@ constexpr double kD2r = M_PI / 180.0;
 
 // Two identical engines (T, gimbal limits +-lim deg in pitch and yaw, no throttle) at
 // l = (-L, +-w, h) from the CG, thrust along x, aero pitch moment Cm_alpha alpha0 about the CG.
-VehicleData twoEngineVehicle(double T, double L, double w, double h, double limDeg, double cmAlpha = 0.0,
-                             double alphaDeg = 0.0) {
+VehicleData twoEngineVehicle(double T, double L, double w, double h, double limDeg,
+                             double cmAlpha = 0.0, double alphaDeg = 0.0) {
   VehicleData v;
   v.title = "Two-engine test vehicle";
   v.mass.mass = 50000.0;
@@ -217,7 +217,8 @@ class TestTrim : public QObject {
     const Eigen::MatrixXd N = rn.cwiseInverse().asDiagonal() * BS;
     const Eigen::Vector3d a0 = v.mass.inertiaTensor().ldlt().solve(r.thrustMoment + r.aeroMoment);
     const Eigen::VectorXd b = -(a0.array() / rn.array()).matrix();
-    const std::string dir = test::freshTempDir(std::string("trim_octave_") + (feasible ? "a" : "b"));
+    const std::string dir =
+        test::freshTempDir(std::string("trim_octave_") + (feasible ? "a" : "b"));
     test::writeAsciiMatrix(dir + "/N.txt", N);
     test::writeAsciiMatrix(dir + "/b.txt", b);
     std::ostringstream script;

@@ -24,15 +24,19 @@ constexpr double kD2r = M_PI / 180.0;
 
 VehicleData exampleFromFile() {
   Diagnostics d;
-  InpFile f = readInpFile(test::sourceDir() + "/data/examples/multi-engine-rlb/Multi-Eng-RLB.Inp", d);
+  InpFile f =
+      readInpFile(test::sourceDir() + "/data/examples/multi-engine-rlb/Multi-Eng-RLB.Inp", d);
   VehicleData v;
-  const Dataset* ds = f.find(kFlightVehicleKeyword, "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec");
-  if (!ds || !parseVehicleDataset(*ds, v, d)) qFatal("example vehicle does not parse: %s", d.toString().c_str());
+  const Dataset* ds =
+      f.find(kFlightVehicleKeyword, "Throttable Multi-Engine Launch Vehicle at Max-Q, T=72 sec");
+  if (!ds || !parseVehicleDataset(*ds, v, d))
+    qFatal("example vehicle does not parse: %s", d.toString().c_str());
   return v;
 }
 
 Eigen::Matrix3d eulerRateMap(double phi0, double theta0) {
-  const double sf = std::sin(phi0), cf = std::cos(phi0), tt = std::tan(theta0), ct = std::cos(theta0);
+  const double sf = std::sin(phi0), cf = std::cos(phi0), tt = std::tan(theta0),
+               ct = std::cos(theta0);
   Eigen::Matrix3d T;
   T << 1, tt * sf, tt * cf,  //
       0, cf, -sf,            //
@@ -108,7 +112,7 @@ class TestVehicleBodyAttitude : public QObject {
     const double g = v.mass.gravity, V = v.flight.velocity, th = v.flight.thetaDeg * kD2r;
     MAXQ_VERIFY_REL_NEAR(b.A(7, 5), g * std::sin(th) / V, 1e-12);
     MAXQ_VERIFY_NEAR(b.A(7, 5), 0.0207, 5e-5);
-    MAXQ_VERIFY_REL_NEAR(b.A(7, 3), g * std::cos(th) / V, 1e-12);  // phi: as for Euler at phi0 = 0
+    MAXQ_VERIFY_REL_NEAR(b.A(7, 3), g * std::cos(th) / V, 1e-12);   // phi: as for Euler at phi0 = 0
     MAXQ_VERIFY_REL_NEAR(b.A(6, 4), -g * std::sin(th) / V, 1e-12);  // alpha <- theta
     // The Euler model has no psi column at all (heading does not change gravity's body components).
     v.options.attitude = AttitudeKind::Euler;

@@ -32,7 +32,9 @@ int st(const StateSpace& s, const std::string& name) {
   return i;
 }
 
-Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& A) { return Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues(); }
+Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& A) {
+  return Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+}
 
 // Eigenvalue closest to `target`.
 std::complex<double> nearest(const Eigen::VectorXcd& ev, std::complex<double> target) {
@@ -88,8 +90,8 @@ void TestVehicleModel::signalListsAndSizes() {
   v.options.angularAccelerationOutputs = true;
   StateSpace g = buildVehicleModel(v);
   MAXQ_VERIFY_EQ(g.title, v.title);
-  MAXQ_VERIFY_EQ(g.nstates(), 8 + 4 * 6);       // E6a: 32 states with 6 tanks
-  MAXQ_VERIFY_EQ(g.ninputs(), 24 + 18 + 1);     // 9 dp, 9 dy, 6 thr, 18 gimbal accelerations, gust
+  MAXQ_VERIFY_EQ(g.nstates(), 8 + 4 * 6);    // E6a: 32 states with 6 tanks
+  MAXQ_VERIFY_EQ(g.ninputs(), 24 + 18 + 1);  // 9 dp, 9 dy, 6 thr, 18 gimbal accelerations, gust
   MAXQ_VERIFY_EQ(g.noutputs(), 10 + 3 + 18);
   MAXQ_VERIFY_EQ(g.inputs[0].name, "dp_1");
   MAXQ_VERIFY_EQ(g.inputs[9].name, "dy_1");
@@ -98,7 +100,8 @@ void TestVehicleModel::signalListsAndSizes() {
   MAXQ_VERIFY_EQ(g.inputs[24].name, "ddp_1");
   MAXQ_VERIFY_EQ(g.inputs[33].name, "ddy_1");
   MAXQ_VERIFY_EQ(g.inputs[42].name, "gust");
-  const char* outs[] = {"p", "q", "r", "phi", "theta", "psi", "alpha", "beta", "Nz", "Ny", "pdot", "qdot", "rdot", "TLp_1"};
+  const char* outs[] = {"p",    "q",  "r",  "phi",  "theta", "psi",  "alpha",
+                        "beta", "Nz", "Ny", "pdot", "qdot",  "rdot", "TLp_1"};
   for (int k = 0; k < 14; ++k) MAXQ_VERIFY_EQ(g.outputs[k].name, outs[k]);
   MAXQ_VERIFY_EQ(g.outputs[30].name, "TLy_9");
   MAXQ_VERIFY_EQ(g.states[8].name, "slosh1_y");
@@ -149,7 +152,8 @@ void TestVehicleModel::u1_TailWagsDogZero() {
 void TestVehicleModel::u2_HeavyVehicleSloshPair() {
   const double w = 2.07 * std::sqrt(42.2 / 32.174), z = 0.01;
   const std::complex<double> exact(-z * w, w * std::sqrt(1 - z * z));
-  MAXQ_VERIFY_LT(std::abs(exact - std::complex<double>(-0.0237069, 2.3705676)), 2e-7);  // reference digits (heavy model, 7 digits)
+  MAXQ_VERIFY_LT(std::abs(exact - std::complex<double>(-0.0237069, 2.3705676)),
+                 2e-7);  // reference digits (heavy model, 7 digits)
   auto pairError = [&](double scale) {
     VehicleData v = pitchCase(true, false);
     v.mass.mass *= scale;
@@ -173,7 +177,9 @@ void TestVehicleModel::u3_UndampedSloshWithoutAero() {
   auto ev = eigenvalues(buildVehicleModel(v).A);
   double maxAbs = ev.cwiseAbs().maxCoeff();
   for (int i = 0; i < ev.size(); ++i)
-    if (std::abs(ev(i).imag()) > 0.1) { MAXQ_VERIFY_LT(std::abs(ev(i).real()), 1e-12 * maxAbs, ev(i)); }
+    if (std::abs(ev(i).imag()) > 0.1) {
+      MAXQ_VERIFY_LT(std::abs(ev(i).real()), 1e-12 * maxAbs, ev(i));
+    }
   MAXQ_VERIFY_NEAR(nearest(ev, {0, 2.478}).imag(), 2.4780894222, 1e-9);
   MAXQ_VERIFY_NEAR(nearest(ev, {0, 2.476}).imag(), 2.4762934593, 1e-9);
 }
@@ -211,7 +217,8 @@ void TestVehicleModel::u4_AeroDivergence() {
   v.aero.mrc = {10.0, 0.0, 0.0};
   StateSpace g = buildVehicleModel(v);
   const double k = 180.0 / M_PI, qS = 700.0 * 2690.0;
-  MAXQ_VERIFY_NEAR(g.A(st(g, "q"), st(g, "alpha")), qS * (39.6 * 0.012 - 10.0 * -0.040) * k / 2.6e8, 1e-12);
+  MAXQ_VERIFY_NEAR(g.A(st(g, "q"), st(g, "alpha")), qS * (39.6 * 0.012 - 10.0 * -0.040) * k / 2.6e8,
+                   1e-12);
 }
 
 // U5: accelerometer D-terms (TWD off). At the CG without slosh Nz/dp = -T/m = -3.4124036 and
@@ -222,7 +229,8 @@ void TestVehicleModel::u5_AccelerometerFeedthrough() {
   const double Tm = 350000.0 / 102567.0;
   MAXQ_VERIFY_NEAR(g.D(out(g, "Nz"), in(g, "dp_1")), -Tm, 1e-12);
   MAXQ_VERIFY_NEAR(g.D(out(g, "Nz"), in(g, "dp_1")), -3.4124036, 1e-7);
-  MAXQ_VERIFY_NEAR(g.D(out(g, "Ny"), in(g, "dy_1")), 3.4124036, 1e-7);  // static lateral accel per rad = T/m
+  MAXQ_VERIFY_NEAR(g.D(out(g, "Ny"), in(g, "dy_1")), 3.4124036,
+                   1e-7);  // static lateral accel per rad = T/m
   v.sensors.accelerometer = {30.0, 0.0, 0.0};
   g = buildVehicleModel(v);
   MAXQ_VERIFY_NEAR(g.D(out(g, "Nz"), in(g, "dp_1")), -0.18163437, 1e-8);
@@ -236,7 +244,7 @@ void TestVehicleModel::u5_AccelerometerFeedthrough() {
   const double m = 102567, Iyy = 2.6e8, ms = 5000, ls = 40, T = 350000, lc = 80;
   Eigen::Matrix3d M;
   M << Iyy, 0, -ms * ls,  //
-      0, m, ms,            //
+      0, m, ms,           //
       -ls, 1, 1;
   Eigen::Vector3d rhs(-T * lc, -T, 0);
   Eigen::Vector3d sol = M.partialPivLu().solve(rhs);
@@ -255,7 +263,8 @@ void TestVehicleModel::u6_LoadTorqueFeedthrough() {
   MAXQ_VERIFY_NEAR(g.D(out(g, "TLp_1"), in(g, "ddp_1")), 45.752081, 1e-6);
   MAXQ_VERIFY_NEAR(g.D(out(g, "TLp_1"), in(g, "dp_1")), -31918.388, 1e-3);
   MAXQ_VERIFY_NEAR(g.D(out(g, "TLy_1"), in(g, "ddy_1")), J * J / 2.7e8 + mel * mel / m, 1e-9);
-  MAXQ_VERIFY_NEAR(g.D(out(g, "TLy_1"), in(g, "dy_1")), T * J * lc / 2.7e8 + mel * (T / m - 42.2), 1e-6);
+  MAXQ_VERIFY_NEAR(g.D(out(g, "TLy_1"), in(g, "dy_1")), T * J * lc / 2.7e8 + mel * (T / m - 42.2),
+                   1e-6);
   MAXQ_VERIFY_NEAR(g.D(out(g, "TLp_1"), in(g, "dy_1")), 0.0, 1e-9);
 }
 
@@ -292,12 +301,15 @@ void TestVehicleModel::u7_MirrorSymmetry() {
       for (size_t j = 0; j < names.size(); ++j) B(i, j) = g.A(st(g, names[i]), st(g, names[j]));
     Eigen::VectorXcd ev = eigenvalues(B);
     std::vector<std::complex<double>> s(ev.data(), ev.data() + ev.size());
-    std::sort(s.begin(), s.end(), [](auto a, auto b) { return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag(); });
+    std::sort(s.begin(), s.end(), [](auto a, auto b) {
+      return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+    });
     return s;
   };
   auto ep = block({"q", "theta", "alpha", "slosh1_z", "slosh1_zdot"});
   auto ey = block({"r", "psi", "beta", "slosh1_y", "slosh1_ydot"});
-  for (size_t i = 0; i < ep.size(); ++i) MAXQ_VERIFY_LT(std::abs(ep[i] - ey[i]), 1e-10, ep[i] << " " << ey[i]);
+  for (size_t i = 0; i < ep.size(); ++i)
+    MAXQ_VERIFY_LT(std::abs(ep[i] - ey[i]), 1e-10, ep[i] << " " << ey[i]);
 }
 
 // U8: gravity and kinematics at phi0 = 20, theta0 = 60 deg (no slosh, aero off).
@@ -363,11 +375,13 @@ void TestVehicleModel::throttleColumnsAreNormalized() {
   const Engine& e = v.engines[6];
   const double E = e.elevationDeg * M_PI / 180, Az = e.azimuthDeg * M_PI / 180;
   Eigen::Vector3d d(std::cos(E) * std::cos(Az), std::cos(E) * std::sin(Az), -std::sin(E));
-  Eigen::Vector3d expect = e.thrustNominal * v.mass.inertiaTensor().inverse() * (e.gimbal - v.mass.cg).cross(d);
+  Eigen::Vector3d expect =
+      e.thrustNominal * v.mass.inertiaTensor().inverse() * (e.gimbal - v.mass.cg).cross(d);
   const int c = in(g, "thr_7");
   for (int k = 0; k < 3; ++k) MAXQ_VERIFY_NEAR(g.B(k, c), expect(k), 1e-12 * expect.norm());
   const Eigen::MatrixXd eff = modelEffectiveness(buildVehicleDescriptor(v), g);
-  for (int k = 0; k < 3; ++k) MAXQ_VERIFY_NEAR(eff(3 + k, c), e.thrustNominal * d(k) / v.mass.mass, 1e-12);
+  for (int k = 0; k < 3; ++k)
+    MAXQ_VERIFY_NEAR(eff(3 + k, c), e.thrustNominal * d(k) / v.mass.mass, 1e-12);
 }
 
 void TestVehicleModel::invalidDataThrowsAtLine() {

@@ -35,7 +35,9 @@ void TestVehicleOctave::eigDcGainFrequencyPointAndTwdZero() {
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(both.ninputs(), both.noutputs());
   for (int i = 0; i < both.ninputs(); ++i)
     for (int o = 0; o < both.noutputs(); ++o)
-      if (both.inputs[i].name == both.outputs[o].name && (i < act.ninputs()) != (o < act.noutputs())) K(i, o) = 1.0;
+      if (both.inputs[i].name == both.outputs[o].name &&
+          (i < act.ninputs()) != (o < act.noutputs()))
+        K(i, o) = 1.0;
   StateSpace loop = feedback(both, K, +1.0);
   const int iq = findSignal(loop.outputs, "q"), ic = findSignal(loop.inputs, "dpc_1");
   MAXQ_VERIFY_GE(iq, 0);
@@ -82,12 +84,14 @@ save('-ascii', '-double', 'dc.txt', 'G0');
   // Frequency point 0.7 rad/s, all 31 x 43 entries.
   Eigen::MatrixXd ho = maxq::test::readAsciiMatrix(dir + "/h07.txt");
   MAXQ_VERIFY_EQ(ho.rows(), g.noutputs() * g.ninputs());
-  Eigen::MatrixXcd M = cd(0, 0.7) * Eigen::MatrixXcd::Identity(g.nstates(), g.nstates()) - g.A.cast<cd>();
+  Eigen::MatrixXcd M =
+      cd(0, 0.7) * Eigen::MatrixXcd::Identity(g.nstates(), g.nstates()) - g.A.cast<cd>();
   Eigen::MatrixXcd H = g.C.cast<cd>() * M.partialPivLu().solve(g.B.cast<cd>()) + g.D.cast<cd>();
   double maxH = H.cwiseAbs().maxCoeff(), worst = 0.0;
   for (int j = 0; j < g.ninputs(); ++j)
     for (int i = 0; i < g.noutputs(); ++i)
-      worst = std::max(worst, std::abs(H(i, j) - cd(ho(j * g.noutputs() + i, 0), ho(j * g.noutputs() + i, 1))));
+      worst = std::max(
+          worst, std::abs(H(i, j) - cd(ho(j * g.noutputs() + i, 0), ho(j * g.noutputs() + i, 1))));
   MAXQ_VERIFY_LT(worst, 1e-10 * maxH);
   // Transmission zeros of q/dpc_1: +-j17.2223741 (U1).
   Eigen::MatrixXd zo = maxq::test::readAsciiMatrix(dir + "/zeros.txt");

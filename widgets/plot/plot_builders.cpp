@@ -18,7 +18,8 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
   double pLo = std::numeric_limits<double>::infinity(), pHi = -pLo;
   for (const NamedNichols& l : loci)
     for (size_t k = 0; k < l.data.phaseDeg.size() && k < l.data.magDb.size(); ++k)
-      if (l.data.magDb[k] >= grid.dbMin && l.data.magDb[k] <= grid.dbMax && std::isfinite(l.data.phaseDeg[k])) {
+      if (l.data.magDb[k] >= grid.dbMin && l.data.magDb[k] <= grid.dbMax &&
+          std::isfinite(l.data.phaseDeg[k])) {
         pLo = std::min(pLo, l.data.phaseDeg[k]);
         pHi = std::max(pHi, l.data.phaseDeg[k]);
       }
@@ -39,7 +40,8 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
     PlotCurve c;
     char label[48];
     std::snprintf(label, sizeof label,
-                  g.kind == NicholsGridLine::Kind::ClosedLoopMagnitude ? "%g dB" : "%g deg", g.value);
+                  g.kind == NicholsGridLine::Kind::ClosedLoopMagnitude ? "%g dB" : "%g deg",
+                  g.value);
     c.name = label;
     c.role = CurveRole::Grid;
     c.parametric = true;
@@ -52,7 +54,8 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
   }
   // M-contours labelled in dB (as Matlab's ngrid): at the top of each closed-loop magnitude line.
   for (const PlotCurve& g : p.curves) {
-    if (g.name.size() < 3 || g.name.compare(g.name.size() - 3, 3, " dB") != 0 || g.y.empty()) continue;
+    if (g.name.size() < 3 || g.name.compare(g.name.size() - 3, 3, " dB") != 0 || g.y.empty())
+      continue;
     const size_t top = static_cast<size_t>(std::max_element(g.y.begin(), g.y.end()) - g.y.begin());
     if (g.y[top] < grid.dbMax - 1.0) p.labels.push_back({g.x[top], g.y[top], g.name});
   }
@@ -88,10 +91,12 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
       const double da = std::log10(d.w[k]), db = std::log10(d.w[k + 1]);
       if (std::floor(db) > std::floor(da) || da == std::floor(da)) {
         const size_t at = da == std::floor(da) ? k : k + 1;
-        std::snprintf(text, sizeof text, "%g rad/s", std::pow(10.0, std::round(std::log10(d.w[at]))));
+        std::snprintf(text, sizeof text, "%g rad/s",
+                      std::pow(10.0, std::round(std::log10(d.w[at]))));
         mark(at, text);
       }
-      if (std::isfinite(d.magDb[k]) && std::isfinite(d.magDb[k + 1]) && (d.magDb[k] >= 0.0) != (d.magDb[k + 1] >= 0.0)) {
+      if (std::isfinite(d.magDb[k]) && std::isfinite(d.magDb[k + 1]) &&
+          (d.magDb[k] >= 0.0) != (d.magDb[k + 1] >= 0.0)) {
         std::snprintf(text, sizeof text, "%.3g rad/s", d.w[k]);
         mark(k, text);
       }
@@ -148,7 +153,8 @@ PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves
     auto nearest = [&](double wq) {
       const auto it = std::lower_bound(b.data.w.begin(), b.data.w.end(), wq);
       size_t k = std::min(static_cast<size_t>(it - b.data.w.begin()), b.data.w.size() - 1);
-      if (k > 0 && std::abs(std::log(b.data.w[k - 1] / wq)) < std::abs(std::log(b.data.w[k] / wq))) --k;
+      if (k > 0 && std::abs(std::log(b.data.w[k - 1] / wq)) < std::abs(std::log(b.data.w[k] / wq)))
+        --k;
       return k;
     };
     PlotCurve gm, pm;
@@ -162,7 +168,8 @@ PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves
     pm.name = b.name + " phase margins";
     char text[64];
     for (const GainMargin& g : b.margins->gainMargins) {
-      if (!(g.w >= b.data.w.front() && g.w <= b.data.w.back())) continue;  // w = 0 is off the log axis
+      if (!(g.w >= b.data.w.front() && g.w <= b.data.w.back()))
+        continue;  // w = 0 is off the log axis
       gm.x.push_back(g.w);
       gm.y.push_back(-g.db);
       std::snprintf(text, sizeof text, "GM %.1f dB", g.db);
@@ -196,7 +203,8 @@ PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv, const std::str
     c.name = sv.sv.rows() == 1 ? name : name + " " + std::to_string(k + 1);
     c.x = sv.w;
     c.y.resize(sv.w.size());
-    for (size_t i = 0; i < sv.w.size(); ++i) c.y[i] = 20.0 * std::log10(sv.sv(k, static_cast<int>(i)));
+    for (size_t i = 0; i < sv.w.size(); ++i)
+      c.y[i] = 20.0 * std::log10(sv.sv(k, static_cast<int>(i)));
     p.curves.push_back(std::move(c));
   }
   return spec;
@@ -212,7 +220,8 @@ std::string derivedLabel(const PanelGroup& g, const std::vector<NamedRun>& runs)
       if (j < 0) continue;
       std::string unit = r.result->columns[static_cast<size_t>(j)].unit;
       if (g.degrees) {
-        for (size_t k = unit.find("rad"); k != std::string::npos; k = unit.find("rad", k + 3)) unit.replace(k, 3, "deg");
+        for (size_t k = unit.find("rad"); k != std::string::npos; k = unit.find("rad", k + 3))
+          unit.replace(k, 3, "deg");
         return "(" + (unit.empty() ? std::string("deg") : unit) + ")";
       }
       if (g.scale == 1.0) return unit.empty() ? std::string() : "(" + unit + ")";
@@ -245,7 +254,8 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
         c.color = kPalette[k % 10];
         c.x.assign(r.result->t.data(), r.result->t.data() + r.result->t.size());
         c.y.resize(c.x.size());
-        for (size_t i = 0; i < c.x.size(); ++i) c.y[i] = g.scale * r.result->y(static_cast<int>(i), j);
+        for (size_t i = 0; i < c.x.size(); ++i)
+          c.y[i] = g.scale * r.result->y(static_cast<int>(i), j);
         if (&r != &runs.front()) c.line = LineStyle::Dashed;
         p.curves.push_back(std::move(c));
       }
@@ -257,14 +267,16 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
     for (const PhaseSwitch& sw : r.switches)
       spec.marks.push_back({sw.time, sw.time, "switch to " + sw.to});
     for (const LimitEvent& e : r.limitEvents)
-      spec.marks.push_back({e.start, e.end, e.channel + (e.upper ? " at upper limit" : " at lower limit")});
+      spec.marks.push_back(
+          {e.start, e.end, e.channel + (e.upper ? " at upper limit" : " at lower limit")});
   }
   spec.linkX = true;
   spec.legendsBeside = true;
   return spec;
 }
 
-std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels, const std::vector<NamedRun>& runs,
+std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels,
+                                      const std::vector<NamedRun>& runs,
                                       std::vector<std::string>* missing) {
   std::vector<PanelGroup> out;
   for (const PanelGroup& g : panels) {
@@ -272,7 +284,8 @@ std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels, con
     kept.columns.clear();
     for (const std::string& c : g.columns) {
       bool any = false;
-      for (const NamedRun& r : runs) any = any || (r.result && findSignal(r.result->columns, c) >= 0);
+      for (const NamedRun& r : runs)
+        any = any || (r.result && findSignal(r.result->columns, c) >= 0);
       if (any) kept.columns.push_back(c);
     }
     if (kept.columns.empty()) {

@@ -22,7 +22,8 @@ struct NamedNichols {
 struct NamedBode {
   std::string name;
   BodeData data;
-  const MarginReport* margins = nullptr;  // optional: marks GM at phase crossings, PM at gain crossings
+  const MarginReport* margins =
+      nullptr;  // optional: marks GM at phase crossings, PM at gain crossings
 };
 
 // Nichols chart: each locus (open-loop phase deg, magnitude dB; parametric) over the closed-loop
@@ -36,7 +37,8 @@ PlotSpec nicholsSpec(const std::string& title, const std::vector<NamedNichols>& 
 // phase margin on the phase panel at its gain crossing, labelled "GM x dB" / "PM x deg".
 PlotSpec bodeSpec(const std::string& title, const std::vector<NamedBode>& curves);
 // Singular values in dB versus log frequency, one curve per singular value.
-PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv, const std::string& name = "sigma");
+PlotSpec sigmaSpec(const std::string& title, const SigmaData& sv,
+                   const std::string& name = "sigma");
 
 // Time histories: one panel per group of column names; each panel overlays the named columns
 // of every run (e.g. nominal and engine-out). Columns missing in a run are skipped. A column keeps
@@ -55,7 +57,8 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
 
 // The groups of `panels` with at least one column present in some run, each keeping only those
 // columns. `missing` (optional) receives the titles of the groups left out.
-std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels, const std::vector<NamedRun>& runs,
+std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels,
+                                      const std::vector<NamedRun>& runs,
                                       std::vector<std::string>* missing = nullptr);
 
 }  // namespace maxq::plot

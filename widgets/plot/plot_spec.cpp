@@ -8,8 +8,8 @@
 namespace maxq::plot {
 
 int PlotPanel::dataCurveCount() const {
-  return static_cast<int>(std::count_if(curves.begin(), curves.end(),
-                                        [](const PlotCurve& c) { return c.role == CurveRole::Data; }));
+  return static_cast<int>(std::count_if(
+      curves.begin(), curves.end(), [](const PlotCurve& c) { return c.role == CurveRole::Data; }));
 }
 
 PlotPanel& PlotSpec::addPanel(std::string panelTitle) {
@@ -76,7 +76,8 @@ std::string toCsv(const PlotSpec& spec) {
       if (c.role == CurveRole::Grid) continue;
       out += "# panel,curve,x,y\n";
       out += csvField(panel.title.empty() ? "panel " + std::to_string(p + 1) : panel.title) + "," +
-             csvField(c.name) + "," + csvField(panel.x.label) + "," + csvField(panel.y.label) + "\n";
+             csvField(c.name) + "," + csvField(panel.x.label) + "," + csvField(panel.y.label) +
+             "\n";
       for (size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
         appendNumber(out, c.x[i]);
         out += ',';

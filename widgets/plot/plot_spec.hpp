@@ -37,15 +37,15 @@ struct PlotCurve {
   std::string name;
   std::vector<double> x, y;  // equal lengths
   CurveRole role = CurveRole::Data;
-  bool parametric = false;   // true when x is not sorted (drawn in point order)
+  bool parametric = false;  // true when x is not sorted (drawn in point order)
   LineStyle line = LineStyle::Solid;
-  bool markers = false;      // draw a marker at every point (used for single points)
-  std::string color;         // "#rrggbb"; empty = the next colour of the palette
+  bool markers = false;  // draw a marker at every point (used for single points)
+  std::string color;     // "#rrggbb"; empty = the next colour of the palette
   double width = 1.5;
   // The parameter of each point when the curve is parametric (a Nichols locus: frequency in
   // rad/s); empty when none. Shown by the hover read-out of the nearest point.
   std::vector<double> t;
-  std::string tLabel;        // e.g. "w"
+  std::string tLabel;  // e.g. "w"
 
   // A Data curve y(x) with x sorted ascending.
   static PlotCurve of(std::string name, std::vector<double> x, std::vector<double> y) {

@@ -6,7 +6,9 @@
 namespace maxq::plot {
 
 namespace {
-std::string configName(int failed) { return failed ? "engine " + std::to_string(failed) + " out" : "all engines"; }
+std::string configName(int failed) {
+  return failed ? "engine " + std::to_string(failed) + " out" : "all engines";
+}
 
 PlotCurve reference(const std::string& name, double lo, double hi, double y) {
   PlotCurve c = PlotCurve::of(name, {lo, hi}, {y, y});
@@ -22,10 +24,12 @@ double axisValue(const SweepAxisResult& a, bool gm) { return gm ? a.gmDb : a.pmD
 PlotSpec sweepMarginsSpec(const SweepTable& t) {
   PlotSpec s;
   const bool failure = t.meta.cases == 1 && t.meta.parameterNames.empty();
-  s.title = t.meta.title + (failure ? ": margins against the failed engine" : ": margins of every case");
+  s.title =
+      t.meta.title + (failure ? ": margins against the failed engine" : ": margins of every case");
   for (int panel = 0; panel < 2; ++panel) {
     const bool gm = panel == 0;
-    PlotPanel& p = s.addPanel(gm ? "Smallest |gain margin| per axis" : "Smallest phase margin per axis");
+    PlotPanel& p =
+        s.addPanel(gm ? "Smallest |gain margin| per axis" : "Smallest phase margin per axis");
     p.x.label = failure ? "Failed engine" : "Row";
     p.y.label = gm ? "GM (dB)" : "PM (deg)";
     double lo = INFINITY, hi = -INFINITY;
@@ -33,7 +37,8 @@ PlotSpec sweepMarginsSpec(const SweepTable& t) {
     for (size_t a = 0; a < t.meta.axisNames.size(); ++a)
       for (int conf : confs) {
         PlotCurve c;
-        c.name = t.meta.axisNames[a] + (failure || confs.size() == 1 ? "" : ", " + configName(conf));
+        c.name =
+            t.meta.axisNames[a] + (failure || confs.size() == 1 ? "" : ", " + configName(conf));
         for (const auto& r : t.rows) {
           if (r.error || (conf >= 0 && r.failedEngine != conf) || a >= r.axes.size()) continue;
           const double v = axisValue(r.axes[a], gm);
@@ -69,17 +74,21 @@ PlotSpec sweepHistogramSpec(const SweepTable& t, int bins) {
       for (int conf : t.meta.configurations) {
         std::vector<double> v;
         for (const auto& r : t.rows)
-          if (!r.error && r.failedEngine == conf && a < r.axes.size() && std::isfinite(axisValue(r.axes[a], gm)))
+          if (!r.error && r.failedEngine == conf && a < r.axes.size() &&
+              std::isfinite(axisValue(r.axes[a], gm)))
             v.push_back(axisValue(r.axes[a], gm));
         if (v.empty()) continue;
         const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
         double lo = *mn, hi = *mx;
-        if (hi <= lo) hi = lo + 1e-9 * std::max(1.0, std::abs(lo)), lo -= 1e-9 * std::max(1.0, std::abs(lo));
+        if (hi <= lo)
+          hi = lo + 1e-9 * std::max(1.0, std::abs(lo)), lo -= 1e-9 * std::max(1.0, std::abs(lo));
         const double width = (hi - lo) / bins;
         std::vector<double> count(static_cast<size_t>(bins), 0.0);
-        for (double x : v) count[std::min(static_cast<size_t>((x - lo) / width), count.size() - 1)] += 1;
+        for (double x : v)
+          count[std::min(static_cast<size_t>((x - lo) / width), count.size() - 1)] += 1;
         PlotCurve c;
-        c.name = t.meta.axisNames[a] + (t.meta.configurations.size() > 1 ? ", " + configName(conf) : "");
+        c.name =
+            t.meta.axisNames[a] + (t.meta.configurations.size() > 1 ? ", " + configName(conf) : "");
         c.parametric = true;
         c.x.push_back(lo);
         c.y.push_back(0);
@@ -99,7 +108,8 @@ PlotSpec sweepHistogramSpec(const SweepTable& t, int bins) {
 
 PlotSpec sweepScatterSpec(const SweepTable& t, size_t parameter) {
   PlotSpec s;
-  const std::string name = parameter < t.meta.parameterNames.size() ? t.meta.parameterNames[parameter] : "?";
+  const std::string name =
+      parameter < t.meta.parameterNames.size() ? t.meta.parameterNames[parameter] : "?";
   s.title = t.meta.title + ": margins against " + name;
   for (int panel = 0; panel < 2; ++panel) {
     const bool gm = panel == 0;
@@ -109,12 +119,15 @@ PlotSpec sweepScatterSpec(const SweepTable& t, size_t parameter) {
     for (size_t a = 0; a < t.meta.axisNames.size(); ++a)
       for (int conf : t.meta.configurations) {
         PlotCurve c;
-        c.name = t.meta.axisNames[a] + (t.meta.configurations.size() > 1 ? ", " + configName(conf) : "");
+        c.name =
+            t.meta.axisNames[a] + (t.meta.configurations.size() > 1 ? ", " + configName(conf) : "");
         c.parametric = true;
         c.markers = true;
         c.line = LineStyle::None;
         for (const auto& r : t.rows) {
-          if (r.error || r.failedEngine != conf || a >= r.axes.size() || parameter >= r.parameters.size()) continue;
+          if (r.error || r.failedEngine != conf || a >= r.axes.size() ||
+              parameter >= r.parameters.size())
+            continue;
           const double v = axisValue(r.axes[a], gm);
           if (!std::isfinite(v)) continue;
           c.x.push_back(r.parameters[parameter]);
