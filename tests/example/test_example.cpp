@@ -10,6 +10,7 @@
 //    comb_actuator.m, fcs.m and ThVC.mat (an independent interconnection) with the same poles.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -19,6 +20,7 @@
 #include "io/qdr_file.hpp"
 #include "project/batch.hpp"
 #include "project/loop_analysis.hpp"
+#include "project/project_analysis.hpp"
 #include "project/sim_processor.hpp"
 #include "analysis/frequency_response.hpp"
 #include "analysis/loops.hpp"
@@ -83,6 +85,7 @@ class TestExample : public QObject {
   void engineFailsAtEightSecondsAndTheVehicleStaysStable();
   void simulationsAgreeWithTightCvodeAndOctaveLsim();
   void analyzeVerbWritesTheReport();
+  void analyzeVerbIsOneCoreCall();
   void plotVerbRendersNominalOverEngineOut();
   void plotVerbDrawsTheSimulationTimeHistories();
   void plotVerbTimeHistoryBadInput();
@@ -453,6 +456,65 @@ void TestExample::analyzeVerbWritesTheReport() {
   MAXQ_VERIFY_EQ(json.find("\"closed_loop_stable\": false"), std::string::npos);
   QVERIFY2(fs::exists(outDir + "/report.md"), MAXQ_MSG());
   QVERIFY2(fs::exists(outDir + "/nominal_9_engines_pitch_loop.csv"), MAXQ_MSG());
+}
+
+// `analyze` only arranges: analyzeProject + writeProjectReport give the verb's report byte for
+// byte, with the margins of analyzeLoops on each configuration; the batch runs only when a
+// systems file is older than its input file (or with rerun). Bad options and a folder without
+// analyses are errors naming the option or the folder.
+void TestExample::analyzeVerbIsOneCoreCall() {
+  const Project& p = project();
+  ProjectAnalysisOptions options;
+  options.projectDir = p.dir;
+  ProjectAnalysis a;
+  Diagnostics diag;
+  QVERIFY2(analyzeProject(options, a, diag), qPrintable(QString::fromStdString(diag.toString())));
+  MAXQ_VERIFY_EQ(a.inputFiles.size(), 2u);
+  QVERIFY2(a.batchesRun.empty(), "the systems files are newer than the input files");
+  MAXQ_VERIFY_EQ(a.results.size(), p.results.size());
+  for (size_t c = 0; c < a.results.size(); ++c)
+    for (size_t i = 0; i < a.results[c].axes.size(); ++i) {
+      const auto& got = a.results[c].axes[i].margins;
+      const auto& want = p.results[c].axes[i].margins;
+      QVERIFY(got.pm && want.pm);
+      MAXQ_VERIFY_LT(std::abs(got.pm->deg - want.pm->deg), 1e-9);
+      MAXQ_VERIFY_LT(std::abs(got.lowerGm()->db - want.lowerGm()->db), 1e-9);
+    }
+  const std::string outDir = test::freshTempDir("project_report");
+  const auto files = writeProjectReport(a, outDir, diag);
+  QVERIFY2(!diag.hasErrors(), qPrintable(QString::fromStdString(diag.toString())));
+  MAXQ_VERIFY_GT(files.size(), 2u);
+  MAXQ_VERIFY_EQ(test::readFile(outDir + "/report.json"),
+                 test::readFile(p.dir + "/analysis/report.json"));
+  MAXQ_VERIFY_EQ(test::readFile(outDir + "/report.md"),
+                 test::readFile(p.dir + "/analysis/report.md"));
+  const std::string summary = projectAnalysisSummary(a);
+  MAXQ_VERIFY_NE(summary.find("Nominal (9 engines): closed loop stable"), std::string::npos,
+                 summary);
+
+  // An input file newer than its systems file: its batch runs (and only its).
+  const fs::path inp = fs::path(p.dir) / "Eng-Out-RLB.Inp";
+  fs::last_write_time(
+      inp, fs::last_write_time(fs::path(p.dir) / "Eng-Out-RLB.Qdr") + std::chrono::seconds(2));
+  std::ostringstream log;
+  options.log = &log;
+  QVERIFY2(analyzeProject(options, a, diag), qPrintable(QString::fromStdString(diag.toString())));
+  MAXQ_VERIFY_EQ(a.batchesRun.size(), 1u);
+  MAXQ_VERIFY_EQ(fs::path(a.batchesRun[0]).filename().string(), std::string("Eng-Out-RLB.Inp"));
+  MAXQ_VERIFY_NE(log.str().find("running the batch of Eng-Out-RLB.Inp"), std::string::npos);
+
+  Diagnostics bad;
+  QVERIFY(!analyzeProject(ProjectAnalysisOptions{}, a, bad));
+  MAXQ_VERIFY_NE(bad.toString().find("ProjectAnalysisOptions.projectDir = '': must name the "
+                                     "project folder"),
+                 std::string::npos, bad.toString());
+  const std::string empty = test::freshTempDir("project_without_analyses");
+  test::writeFile(empty + "/Only.Inp", "");
+  options.projectDir = empty;
+  Diagnostics none;
+  QVERIFY(!analyzeProject(options, a, none));
+  MAXQ_VERIFY_NE(none.toString().find(empty + ": error: no FREQUENCY CONTROL ANALYSIS dataset"),
+                 std::string::npos, none.toString());
 }
 
 void TestExample::plotVerbRendersNominalOverEngineOut() {

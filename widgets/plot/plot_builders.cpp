@@ -297,4 +297,32 @@ std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels,
   return out;
 }
 
+std::vector<FigureFile> loopAnalysisFigures(const std::vector<LoopAnalysisResult>& results) {
+  std::vector<FigureFile> figures;
+  if (results.empty()) return figures;
+  for (size_t i = 0; i < results.front().axes.size(); ++i) {
+    std::vector<NamedNichols> loci;
+    std::vector<NamedBode> curves;
+    for (const auto& r : results) {
+      if (i >= r.axes.size()) continue;
+      loci.push_back({r.spec.configuration, nichols(r.axes[i].bode)});
+      curves.push_back({r.spec.configuration, r.axes[i].bode, &r.axes[i].margins});
+    }
+    const std::string axis = results.front().axes[i].name;
+    const std::string slug = slugify(axis);
+    figures.push_back(
+        {"nichols_" + slug + ".png",
+         nicholsSpec(axis + " Axis Open-Loop Stability (" + axis + " loop opened, others closed)",
+                     loci),
+         1000, 700});
+    figures.push_back(
+        {"bode_" + slug + ".png", bodeSpec(axis + " Axis Loop Transfer", curves), 1000, 800});
+  }
+  for (const auto& r : results)
+    for (const auto& s : r.sigmas)
+      figures.push_back({"sigma_" + slugify(r.spec.configuration) + "_" + slugify(s.name) + ".png",
+                         sigmaSpec(s.name + ", " + r.spec.configuration, s.sigma), 1000, 600});
+  return figures;
+}
+
 }  // namespace maxq::plot

@@ -10,6 +10,7 @@
 #include "analysis/bode.hpp"
 #include "analysis/margins.hpp"
 #include "plot_spec.hpp"
+#include "project/loop_analysis.hpp"
 #include "project/sim_figures.hpp"
 #include "sim/simulator.hpp"
 
@@ -60,5 +61,17 @@ PlotSpec timeHistorySpec(const std::string& title, const std::vector<NamedRun>& 
 std::vector<PanelGroup> presentPanels(const std::vector<PanelGroup>& panels,
                                       const std::vector<NamedRun>& runs,
                                       std::vector<std::string>* missing = nullptr);
+
+// The figures of a loop analysis over configurations (`maxq-cli analyze`), in this order: per
+// axis a Nichols chart of every configuration overlaid ("nichols_<axis>.png", 1000 x 700) and a
+// Bode plot with the margins marked ("bode_<axis>.png", 1000 x 800); then per configuration and
+// singular-value set a sigma plot ("sigma_<configuration>_<set>.png", 1000 x 600); names
+// slugified. The axes are those of the first configuration; call alignConfigurations first.
+struct FigureFile {
+  std::string fileName;
+  PlotSpec spec;
+  int width = 0, height = 0;
+};
+std::vector<FigureFile> loopAnalysisFigures(const std::vector<LoopAnalysisResult>& results);
 
 }  // namespace maxq::plot
