@@ -17,6 +17,7 @@
 #include <QRegularExpression>
 #include <QVBoxLayout>
 
+#include "common/option_check.hpp"
 #include "project/batch.hpp"
 #include "prompter.hpp"
 #include "session.hpp"
@@ -217,13 +218,13 @@ std::vector<std::string> MixingDialogOptions::directions() const {
   return d;
 }
 
-std::string MixingDialogOptions::validate() const {
-  if (!validName(matrixName))
-    return "matrixName = '" + matrixName +
-           "' violates: a name of letters, digits and '_', starting with a letter, at most 63 characters";
+void MixingDialogOptions::validate() const {
+  MAXQ_CHECK_OPTION(validName(matrixName), MixingDialogOptions, matrixName,
+                    "must be a name of letters, digits and '_', starting with a letter, at most 63 "
+                    "characters");
   if (directions().empty())
-    return "directions = none violates: select at least one acceleration direction";
-  return {};
+    throwOptionError("MixingDialogOptions", "directions", "none",
+                     "select at least one acceleration direction");
 }
 
 MixingLogicDialog::MixingLogicDialog(QWidget* parent)
@@ -286,19 +287,19 @@ MixingDialogOptions MixingLogicDialog::options() const {
 }
 
 void MixingLogicDialog::updateOk() {
-  const std::string err = options().validate();
+  const std::string err = validationProblem(options());
   m_error->setText(QString::fromStdString(err));
   m_ok->setEnabled(err.empty());
 }
 
 // ---- Export Systems to Matlab ----
 
-std::string ExportMatlabOptions::validate() const {
-  if (name.empty()) return "name = '' violates: choose a matrix or a system of the systems file";
-  if (!validName(fileName))
-    return "fileName = '" + fileName +
-           "' violates: a Matlab name (letters, digits, '_', starting with a letter, at most 63 characters)";
-  return {};
+void ExportMatlabOptions::validate() const {
+  MAXQ_CHECK_OPTION(!name.empty(), ExportMatlabOptions, name,
+                    "must name a matrix or a system of the systems file");
+  MAXQ_CHECK_OPTION(validName(fileName), ExportMatlabOptions, fileName,
+                    "must be a Matlab name (letters, digits, '_', starting with a letter, at most "
+                    "63 characters)");
 }
 
 ExportMatlabDialog::ExportMatlabDialog(const QString& qdrName, const QStringList& systems,
@@ -345,7 +346,7 @@ ExportMatlabDialog::ExportMatlabDialog(const QString& qdrName, const QStringList
   bb->button(QDialogButtonBox::Cancel)->setText(tr("Exit"));
   v->addWidget(bb);
   connect(bb, &QDialogButtonBox::accepted, this, [this] {
-    const std::string err = options().validate();
+    const std::string err = validationProblem(options());
     m_error->setText(QString::fromStdString(err));
     if (err.empty()) accept();
   });

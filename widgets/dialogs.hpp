@@ -79,8 +79,9 @@ struct MixingDialogOptions {
   bool ax = false, ay = false, az = false;     // translations along x, y, z
   // Names of the chosen directions in order, e.g. {"Roll", "Pitch", "Yaw"}.
   std::vector<std::string> directions() const;
-  // Empty when valid, else e.g. "matrixName = '' violates: a name of letters, digits, '_' ...".
-  std::string validate() const;
+  // Throws MaxqError, e.g. "MixingDialogOptions.matrixName = '': must be a name of letters, ...";
+  // the dialog shows validationProblem(options) (common/option_check.hpp).
+  void validate() const;
 };
 
 class MixingLogicDialog : public QDialog {
@@ -104,7 +105,8 @@ struct ExportMatlabOptions {
   enum class Format { MatrixFiles, FunctionMFile } format = Format::FunctionMFile;
   std::string name;      // matrix name or system title in the systems file
   std::string fileName;  // m-file function name or matrix file stem (no extension)
-  std::string validate() const;
+  // Throws MaxqError, e.g. "ExportMatlabOptions.fileName = '1abc': must be a Matlab name ...".
+  void validate() const;
 };
 
 class ExportMatlabDialog : public QDialog {

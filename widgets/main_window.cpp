@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "analysis_panes.hpp"
+#include "common/option_check.hpp"
 #include "common/version.hpp"
 #include "sim/integrator_options.hpp"
 #include "dialogs.hpp"
@@ -533,7 +534,7 @@ bool MainWindow::mixingLogicFlow() {
   MixingLogicDialog dlg(this);
   if (execDialog(&dlg) != QDialog::Accepted) return false;
   const MixingDialogOptions opt = dlg.options();
-  if (const std::string err = opt.validate(); !err.empty()) {
+  if (const std::string err = validationProblem(opt); !err.empty()) {
     m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
     return false;
   }
@@ -580,7 +581,7 @@ bool MainWindow::exportMatlabFlow() {
   ExportMatlabDialog dlg(QFileInfo(m_session->qdrPath()).fileName(), systems, matrices, this);
   if (execDialog(&dlg) != QDialog::Accepted) return false;
   const ExportMatlabOptions o = dlg.options();
-  if (const std::string err = o.validate(); !err.empty()) {
+  if (const std::string err = validationProblem(o); !err.empty()) {
     m_prompter->showMessage(MessageKind::Error, dlg.windowTitle(), QString::fromStdString(err));
     return false;
   }
@@ -955,9 +956,8 @@ bool MainWindow::sigmaFlow() {
         const StateSpace* s = ctx.qdr->findSystem(o.system);
         if (!s) return false;
         if (ctx.progress)
-          ctx.progress(0.1, "singular values on " + std::to_string(o.points) + " frequencies");
-        *result = sigma(selectOutputs(selectInputs(*s, in), out),
-                        logspace(std::log10(o.wmin), std::log10(o.wmax), o.points));
+          ctx.progress(0.1, "singular values on " + std::to_string(o.grid.points) + " frequencies");
+        *result = sigma(selectOutputs(selectInputs(*s, in), out), o.grid.frequencies());
         ctx.logLine("singular values of '" + o.system + "' (" + label + "): peak " +
                     std::to_string(result->peak) + " at " + std::to_string(result->wPeak) +
                     " rad/s");

@@ -345,7 +345,7 @@ bool renderPlot(const PlotSpec& spec, const std::string& path, int width, int he
     return false;
   };
   if (spec.panels.empty()) return fail("cannot write '" + path + "': the plot has no panels");
-  if (const std::string bad = spec.validate(); !bad.empty())
+  if (const std::string bad = spec.inconsistency(); !bad.empty())
     return fail("cannot write '" + path + "': " + bad);
   if (width < 16 || height < 16 || width > 20000 || height > 20000)
     return fail("cannot write '" + path + "': size " + std::to_string(width) + "x" +

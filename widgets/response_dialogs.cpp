@@ -12,48 +12,40 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <charconv>
+
+#include "common/option_check.hpp"
 
 namespace maxq::gui {
 
 namespace {
-// The shortest text that reads back as v.
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 QString shortest(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
 constexpr int kNameRole = Qt::UserRole + 1;
 }  // namespace
 
-std::string SigmaOptions::validate() const {
-  if (system.empty()) return "system = '' violates: choose a system of the systems file";
-  if (inputs.empty()) return "inputs = none violates: choose at least one input";
-  if (outputs.empty()) return "outputs = none violates: choose at least one output";
-  if (!(std::isfinite(wmin) && wmin > 0))
-    return "wmin = " + num(wmin) + " violates: 0 < wmin (rad/s), finite";
-  if (!(std::isfinite(wmax) && wmax > wmin))
-    return "wmax = " + num(wmax) + " violates: wmax > wmin = " + num(wmin) + " (rad/s), finite";
-  if (points < 2 || points > 1000000)
-    return "points = " + std::to_string(points) + " violates: 2 <= points <= 1000000";
-  return {};
+void SigmaOptions::validate() const {
+  MAXQ_CHECK_OPTION(!system.empty(), SigmaOptions, system,
+                    "must name a system of the systems file");
+  MAXQ_CHECK_OPTION(!inputs.empty(), SigmaOptions, inputs, "must hold at least one input");
+  MAXQ_CHECK_OPTION(!outputs.empty(), SigmaOptions, outputs, "must hold at least one output");
+  grid.validate();
 }
 
-std::string StepResponseOptions::validate() const {
-  if (system.empty()) return "system = '' violates: choose a system of the systems file";
-  if (inputs.empty()) return "inputs = none violates: choose at least one input to step";
-  if (outputs.empty()) return "outputs = none violates: choose at least one output";
-  if (!(std::isfinite(amplitude) && amplitude != 0))
-    return "amplitude = " + num(amplitude) + " violates: a finite, nonzero number (input units)";
-  if (!(std::isfinite(tEnd) && tEnd > 0))
-    return "tEnd = " + num(tEnd) + " violates: 0 < tEnd (s), finite";
-  if (!(std::isfinite(dt) && dt > 0 && dt <= tEnd))
-    return "dt = " + num(dt) + " violates: 0 < dt <= tEnd = " + num(tEnd) + " (s)";
-  if (tEnd / dt > 1e6)
-    return "dt = " + num(dt) + " violates: tEnd / dt <= 1000000 output rows (tEnd = " + num(tEnd) +
-           ")";
-  return {};
+void StepResponseOptions::validate() const {
+  MAXQ_CHECK_OPTION(!system.empty(), StepResponseOptions, system,
+                    "must name a system of the systems file");
+  MAXQ_CHECK_OPTION(!inputs.empty(), StepResponseOptions, inputs,
+                    "must hold at least one input to step");
+  MAXQ_CHECK_OPTION(!outputs.empty(), StepResponseOptions, outputs,
+                    "must hold at least one output");
+  MAXQ_CHECK_OPTION(std::isfinite(amplitude) && amplitude != 0, StepResponseOptions, amplitude,
+                    "must be a finite, nonzero number (input units)");
+  MAXQ_CHECK_OPTION(std::isfinite(tEnd) && tEnd > 0, StepResponseOptions, tEnd,
+                    "must be > 0 s and finite");
+  MAXQ_CHECK_OPTION(std::isfinite(dt) && dt > 0 && dt <= tEnd, StepResponseOptions, dt,
+                    "must be > 0 and <= tEnd = " + optionValueText(tEnd) + " s");
+  MAXQ_CHECK_OPTION(
+      tEnd / dt <= 1e6, StepResponseOptions, dt,
+      "must give at most 1000000 output rows (tEnd / dt, tEnd = " + optionValueText(tEnd) + " s)");
 }
 
 // ---- shared part ----
@@ -177,7 +169,7 @@ bool ResponseDialogBase::number(QLineEdit* e, const char* field, double& v, std:
   const QString t = e->text().trimmed();
   v = t.toDouble(&ok);
   if (!ok && err.empty())
-    err = std::string(field) + " = '" + t.toStdString() + "' violates: a number";
+    err = std::string(field) + " = '" + t.toStdString() + "': must be a number";
   return ok;
 }
 
@@ -202,9 +194,9 @@ SigmaDialog::SigmaDialog(std::vector<SystemSignals> systems, QWidget* parent)
 
 void SigmaDialog::setOptions(const SigmaOptions& o) {
   selectChannels(o.system, o.inputs, o.outputs, false);
-  m_wmin->setText(shortest(o.wmin));
-  m_wmax->setText(shortest(o.wmax));
-  m_points->setText(QString::number(o.points));
+  m_wmin->setText(shortest(o.grid.wmin));
+  m_wmax->setText(shortest(o.grid.wmax));
+  m_points->setText(QString::number(o.grid.points));
   updateOk();
 }
 
@@ -214,13 +206,13 @@ SigmaOptions SigmaDialog::options(std::string* errOut) const {
   o.system = systemTitle();
   o.inputs = chosen(inputList());
   o.outputs = chosen(outputList());
-  number(m_wmin, "wmin", o.wmin, err);
-  number(m_wmax, "wmax", o.wmax, err);
+  number(m_wmin, "wmin", o.grid.wmin, err);
+  number(m_wmax, "wmax", o.grid.wmax, err);
   bool ok = false;
   const QString p = m_points->text().trimmed();
-  o.points = p.toInt(&ok);
-  if (!ok && err.empty()) err = "points = '" + p.toStdString() + "' violates: a whole number";
-  if (err.empty()) err = o.validate();
+  o.grid.points = p.toInt(&ok);
+  if (!ok && err.empty()) err = "points = '" + p.toStdString() + "': must be a whole number";
+  if (err.empty()) err = validationProblem(o);
   if (errOut) *errOut = err;
   return o;
 }
@@ -260,7 +252,7 @@ StepResponseOptions StepResponseDialog::options(std::string* errOut) const {
   number(m_amp, "amplitude", o.amplitude, err);
   number(m_tEnd, "tEnd", o.tEnd, err);
   number(m_dt, "dt", o.dt, err);
-  if (err.empty()) err = o.validate();
+  if (err.empty()) err = validationProblem(o);
   if (errOut) *errOut = err;
   return o;
 }

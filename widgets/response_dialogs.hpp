@@ -10,7 +10,9 @@
 // Each dialog edits a copy of its options struct (setOptions / options) and never calls the core:
 // the MainWindow hands the options to the Session, whose job calls the core (sigma(), simulate()).
 // While the input is invalid the OK button is disabled and a message quotes the field, the value
-// and the rule (validate(), or the text of a field that is not a number).
+// and the rule: validationProblem(options) (common/option_check.hpp: validate() throws
+// "<Type>.<field> = <value>: <rule>", shown without the type), or the text of a field that is not
+// a number ("wmin = '1e-3x': must be a number").
 #pragma once
 
 #include <QDialog>
@@ -18,6 +20,8 @@
 #include <QStringList>
 #include <string>
 #include <vector>
+
+#include "analysis/frequency_grid.hpp"
 
 class QComboBox;
 class QFormLayout;
@@ -38,11 +42,9 @@ struct SystemSignals {
 struct SigmaOptions {
   std::string system;                        // title in the systems file
   std::vector<std::string> inputs, outputs;  // signal names, at least one each
-  double wmin = 1e-4;                        // rad/s, > 0
-  double wmax = 316.22776601683796;          // rad/s, > wmin (10^2.5: the Flixan example's grid)
-  int points = 25000;                        // 2 .. 1,000,000, logarithmically spaced
-  // Empty when valid, else e.g. "wmax = 0.001 violates: wmax > wmin = 0.01".
-  std::string validate() const;
+  FrequencyGrid grid;  // default: the Flixan example's logspace(-4, 2.5, 25000)
+  // Throws MaxqError, e.g. "FrequencyGrid.wmax = 0.001: must be > wmin = 0.01 rad/s and finite".
+  void validate() const;
 };
 
 struct StepResponseOptions {
@@ -52,7 +54,8 @@ struct StepResponseOptions {
   double amplitude = 1.0;            // input units, finite and nonzero
   double tEnd = 20.0;                // s, > 0: the run spans [0, tEnd]
   double dt = 0.01;                  // output step (s), 0 < dt <= tEnd, tEnd / dt <= 1,000,000
-  std::string validate() const;
+  // Throws MaxqError, e.g. "StepResponseOptions.tEnd = 0: must be > 0 s and finite".
+  void validate() const;
 };
 
 // The shared part: the system (combo box) and the input and output lists (multi-selection).
@@ -78,7 +81,7 @@ class ResponseDialogBase : public QDialog {
                       const std::vector<std::string>& outputs, bool firstInputOnly);
   std::string systemTitle() const;
   std::vector<std::string> chosen(QListWidget* list) const;
-  // Parses a number field; false with the message "<field> = '<text>' violates: a number".
+  // Parses a number field; false with the message "<field> = '<text>': must be a number".
   static bool number(QLineEdit* e, const char* field, double& v, std::string& err);
   void setError(const std::string& err);
   virtual void updateOk() = 0;

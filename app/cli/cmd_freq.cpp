@@ -17,11 +17,13 @@
 
 #include "cli_project_folder.hpp"
 #include "analysis/bode.hpp"
+#include "analysis/frequency_grid.hpp"
 #include "analysis_verbs.hpp"
 #include "commands.hpp"
 #include "cli_files_util.hpp"
 #include "common/diagnostics.hpp"
 #include "common/limits.hpp"
+#include "common/option_check.hpp"
 #include "common/parse_number.hpp"
 #include "io/qdr_file.hpp"
 
@@ -87,19 +89,20 @@ int parseIndex(ArgParser& ap, const std::string& verb, const std::string& name, 
   return 0;
 }
 
-// --wmin --wmax --points -> grid. Default logspace(-4, 2.5, 25000). Returns 0 or 2 (usage).
+// --wmin --wmax --points -> grid (FrequencyGrid: its default, logspace(-4, 2.5, 25000), and its
+// rules). Returns 0 or 2 (usage).
 int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, std::ostream& err,
               bool* given) {
   const std::string smin = ap.value("wmin"), smax = ap.value("wmax"), sn = ap.value("points");
   if (given) *given = !smin.empty() || !smax.empty() || !sn.empty();
-  double wmin = 1e-4, wmax = std::pow(10.0, 2.5);
-  long long n = 25000;
+  FrequencyGrid grid;
+  long long n = grid.points;
   std::string why;
-  if (!smin.empty() && !parseDouble(smin, wmin, &why)) {
+  if (!smin.empty() && !parseDouble(smin, grid.wmin, &why)) {
     err << "maxq-cli " << verb << ": --wmin: " << why << "\n";
     return 2;
   }
-  if (!smax.empty() && !parseDouble(smax, wmax, &why)) {
+  if (!smax.empty() && !parseDouble(smax, grid.wmax, &why)) {
     err << "maxq-cli " << verb << ": --wmax: " << why << "\n";
     return 2;
   }
@@ -109,12 +112,13 @@ int parseGrid(ArgParser& ap, const std::string& verb, std::vector<double>& w, st
     err << "maxq-cli " << verb << ": --points: " << why << "\n";
     return 2;
   }
-  if (!(wmin > 0.0) || !(wmax > wmin) || n < 2) {
-    err << "maxq-cli " << verb << ": need 0 < --wmin < --wmax and --points >= 2 (got " << wmin
-        << ", " << wmax << ", " << n << ")\n";
+  grid.points = static_cast<int>(n);
+  if (!validationProblem(grid).empty()) {
+    err << "maxq-cli " << verb << ": need 0 < --wmin < --wmax and --points >= 2 (got " << grid.wmin
+        << ", " << grid.wmax << ", " << n << ")\n";
     return 2;
   }
-  w = logspace(std::log10(wmin), std::log10(wmax), static_cast<int>(n));
+  w = grid.frequencies();
   return 0;
 }
 

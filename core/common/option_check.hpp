@@ -6,6 +6,7 @@
 // check; MAXQ_CHECK_OPTION_AT also gives the source location (an input-file line) the struct came
 // from. Values are written in the C locale, doubles in their shortest round-trip form, strings
 // quoted, vectors as their size ("[3 values]"), enums as their number.
+// A dialog that shows the problem in place calls validationProblem(options) below.
 // (Input errors found while parsing a dataset are diagnostics at their line instead; a broken
 // internal invariant is MAXQ_DEMAND, common/demand.hpp.)
 #pragma once
@@ -44,6 +45,20 @@ std::string optionValueText(const std::vector<T>& v) {
                                           const std::string& value, const std::string& rule,
                                           const SourceLocation& where = {}) {
   throw MaxqError(std::string(type) + "." + field + " = " + value + ": " + rule, where);
+}
+
+// For a front end that shows a problem in place (a dialog's error line) rather than stopping:
+// "" when options.validate() passes, else its message without the "<Type>." prefix, e.g.
+// "wmin = -1: must be > 0 rad/s and finite". The one convention stays validate() throwing.
+std::string withoutTypePrefix(const std::string& message);
+template <class T>
+std::string validationProblem(const T& options) {
+  try {
+    options.validate();
+  } catch (const MaxqError& e) {
+    return withoutTypePrefix(e.message());
+  }
+  return {};
 }
 
 }  // namespace maxq

@@ -155,10 +155,11 @@ std::vector<FlexPeak> findFlexPeaks(const std::vector<FlexModePole>& modes, cons
 void LoopAnalysisSpec::validate() const {
   MAXQ_CHECK_OPTION_AT(!openLoopTitle.empty(), LoopAnalysisSpec, openLoopTitle,
                        "must name an open-loop system", where);
-  MAXQ_CHECK_OPTION_AT(wmin > 0, LoopAnalysisSpec, wmin, "must be > 0", where);
-  MAXQ_CHECK_OPTION_AT(wmax > wmin, LoopAnalysisSpec, wmax,
-                       "must be > wmin = " + optionValueText(wmin), where);
-  MAXQ_CHECK_OPTION_AT(points >= 2, LoopAnalysisSpec, points, "must be >= 2", where);
+  try {
+    grid.validate();
+  } catch (const MaxqError& e) {
+    throw MaxqError(e.message(), whereGrid.known() ? whereGrid : where);
+  }
   MAXQ_CHECK_OPTION_AT(!loopNames.empty(), LoopAnalysisSpec, loopNames,
                        "must name at least one loop", where);
   MAXQ_CHECK_OPTION_AT(sigmas.empty() || !closedLoopTitle.empty(), LoopAnalysisSpec,
@@ -224,8 +225,8 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
       std::vector<double> v;
       spec.whereGrid = at;
       if (rd.numbers(*l, 3, v, "Wmin Wmax (rad/s) and the number of points")) {
-        spec.wmin = v[0];
-        spec.wmax = v[1];
+        spec.grid.wmin = v[0];
+        spec.grid.wmax = v[1];
         long long points = 0;
         if (!(v[0] > 0) || !(v[1] > v[0]))
           diag.error(at, "the frequency range needs 0 < Wmin < Wmax");
@@ -235,7 +236,7 @@ bool parseLoopAnalysisSpec(const Dataset& ds, LoopAnalysisSpec& spec, Diagnostic
               "the number of points must be an integer between 2 and 1e7 (docs/limits.md), found " +
                   quoteForMessage(l->values[2]));
         else
-          spec.points = static_cast<int>(points);
+          spec.grid.points = static_cast<int>(points);
       }
     } else {
       diag.error(
@@ -349,7 +350,7 @@ LoopAnalysisResult analyzeLoops(const QdrFile& qdr, const LoopAnalysisSpec& spec
   std::vector<int> first(M);
   for (int k = 0; k < M; ++k) first[k] = k;
   const StateSpace Gloop = selectOutputs(selectInputs(*G, first), first);
-  r.w = logspace(std::log10(spec.wmin), std::log10(spec.wmax), spec.points);
+  r.w = spec.grid.frequencies();
 
   StateSpace L = Gloop;
   std::string base;
@@ -704,11 +705,11 @@ std::string loopAnalysisJson(const std::vector<LoopAnalysisResult>& results) {
     j.key("grid")
         .beginObject()
         .key("wmin")
-        .value(r.spec.wmin)
+        .value(r.spec.grid.wmin)
         .key("wmax")
-        .value(r.spec.wmax)
+        .value(r.spec.grid.wmax)
         .key("points")
-        .value(r.spec.points)
+        .value(r.spec.grid.points)
         .endObject();
     j.key("axes").beginArray();
     for (const auto& a : r.axes) {

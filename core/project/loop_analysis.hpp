@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "analysis/bode.hpp"
+#include "analysis/frequency_grid.hpp"
 #include "analysis/loops.hpp"
 #include "analysis/margins.hpp"
 #include "common/diagnostics.hpp"
@@ -55,9 +56,7 @@ struct LoopAnalysisSpec {
   std::vector<std::string> loopNames = {"Roll", "Pitch", "Yaw"};
   std::string closedLoopTitle;  // optional
   std::vector<SigmaSpec> sigmas;
-  double wmin = 1e-4,
-         wmax = 316.22776601683796;  // rad/s (the Flixan example's logspace(-4, 2.5, 25000))
-  int points = 25000;
+  FrequencyGrid grid;  // "Frequency Range": the Flixan example's logspace(-4, 2.5, 25000)
   SourceLocation where, whereOpenLoop, whereClosedLoop, whereGrid;
 
   // Throws MaxqError quoting the field, its value and the rule.

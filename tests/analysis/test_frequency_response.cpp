@@ -6,11 +6,13 @@
 #include <random>
 
 #include "analysis/bode.hpp"
+#include "analysis/frequency_grid.hpp"
 #include "analysis/frequency_response.hpp"
 #include "analysis/pole_table.hpp"
 #include "tf_helpers.hpp"
 #include "test_systems.hpp"
 #include "common/diagnostics.hpp"
+#include "common/option_check.hpp"
 #include "test_support.hpp"
 
 using namespace maxq;
@@ -106,6 +108,7 @@ class TestFrequencyResponse : public QObject {
   void matchesOctaveFreqrespOnSeededSystems();
   void normwiseCancellationForSingularValues();
   void poleTableFrequencyAndDamping();
+  void frequencyGridIsLogspaceWithOneRuleSet();
 };
 
 void TestFrequencyResponse::firstAndSecondOrderAnalytic() {
@@ -347,4 +350,38 @@ void TestFrequencyResponse::poleTableFrequencyAndDamping() {
 }
 
 QTEST_GUILESS_MAIN(TestFrequencyResponse)
+// The one frequency grid: the Flixan example's logspace(-4, 2.5, 25000) by default, its
+// frequencies exactly logspace's, and each rule quoted with its field and value.
+void TestFrequencyResponse::frequencyGridIsLogspaceWithOneRuleSet() {
+  const FrequencyGrid defaults;
+  QVERIFY(defaults.frequencies() == logspace(-4.0, 2.5, 25000));
+  QCOMPARE(defaults.wmax, std::pow(10.0, 2.5));
+  defaults.validate();
+  const FrequencyGrid g{0.1, 10.0, 3};
+  const auto w = g.frequencies();
+  MAXQ_VERIFY_EQ(w.size(), 3u);
+  MAXQ_VERIFY_LT(std::abs(w[1] - 1.0), 1e-15);
+  QCOMPARE(w.front(), 0.1);
+  const auto problem = [](double wmin, double wmax, int points) {
+    return validationProblem(FrequencyGrid{wmin, wmax, points});
+  };
+  QCOMPARE(problem(0, 1, 10), std::string("wmin = 0: must be > 0 rad/s and finite"));
+  QCOMPARE(problem(std::nan(""), 1, 10), std::string("wmin = nan: must be > 0 rad/s and finite"));
+  QCOMPARE(problem(1, 1, 10), std::string("wmax = 1: must be > wmin = 1 rad/s and finite"));
+  QCOMPARE(problem(1, INFINITY, 10),
+           std::string("wmax = inf: must be > wmin = 1 rad/s and finite"));
+  QCOMPARE(problem(1, 2, 1),
+           std::string("points = 1: must be between 2 and 10000000 (docs/limits.md)"));
+  QCOMPARE(problem(1, 2, 10000001),
+           std::string("points = 10000001: must be between 2 and 10000000 (docs/limits.md)"));
+  try {
+    FrequencyGrid{1, 2, 1}.validate();
+    QFAIL("an invalid grid was accepted");
+  } catch (const MaxqError& e) {
+    QCOMPARE(
+        e.message(),
+        std::string("FrequencyGrid.points = 1: must be between 2 and 10000000 (docs/limits.md)"));
+  }
+}
+
 #include "test_frequency_response.moc"

@@ -80,15 +80,21 @@ class TestCoreHygiene : public QObject {
   }
 
   // One validate() convention (common/option_check.hpp): `void validate() const` that throws
-  // "Type.field = value: rule"; no core struct returns its message (std::optional / std::string)
-  // or words it another way ("Violated constraint", "Type::field").
+  // "Type.field = value: rule"; no struct of the core, the widgets or the front ends returns its
+  // message (std::optional / std::string) or words it another way ("Violated constraint",
+  // "Type::field"). A dialog shows validationProblem(options).
   void oneValidateConvention() {
     const std::regex returning(
         "(std::optional<std::string>|std::string)\\s+(\\w+::)?validate\\(\\)\\s*const");
     const std::regex otherWording("Violated constraint|\"[A-Z]\\w*(Options|Spec)::\\w+ = ");
     std::string found;
     int validators = 0;
-    for (const auto& f : coreSources()) {
+    auto files = coreSources();
+    for (const char* dir : {"widgets", "app"}) {
+      const auto more = sourcesUnder(dir);
+      files.insert(files.end(), more.begin(), more.end());
+    }
+    for (const auto& f : files) {
       std::ifstream in(f);
       std::string line;
       for (int n = 1; std::getline(in, line); ++n) {

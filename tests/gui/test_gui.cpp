@@ -18,6 +18,7 @@
 #include <cmath>
 #include <thread>
 
+#include "common/option_check.hpp"
 #include "analysis_panes.hpp"
 #include "io/inp_file.hpp"
 #include "project/vehicle_processors.hpp"
@@ -192,13 +193,13 @@ class TestGui : public QObject {
     auto& p = s.addPanel("panel");
     p.x.label = "t (s)";
     p.curves.push_back(plot::PlotCurve::of("a", {0, 1, 2}, {1, 2}));
-    QVERIFY(s.validate().find("x has 3 points, y has 2") != std::string::npos);
+    QVERIFY(s.inconsistency().find("x has 3 points, y has 2") != std::string::npos);
     p.curves[0].y.push_back(3);
-    QVERIFY(s.validate().empty());
+    QVERIFY(s.inconsistency().empty());
     p.curves.push_back(plot::PlotCurve::of("unsorted", {2, 1}, {0, 0}));
-    QVERIFY(s.validate().find("not sorted") != std::string::npos);
+    QVERIFY(s.inconsistency().find("not sorted") != std::string::npos);
     p.curves.back().parametric = true;
-    QVERIFY(s.validate().empty());
+    QVERIFY(s.inconsistency().empty());
     const std::string csv = plot::toCsv(s);
     QVERIFY(csv.find("panel,a,t (s),") != std::string::npos);
     QVERIFY(csv.find("2,3\n") != std::string::npos);
@@ -317,7 +318,8 @@ class TestGui : public QObject {
            o.name = "Open-Loop System";
            o.fileName = "openloop";
            e->setOptions(o);
-           return int(e->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
+           return int(validationProblem(e->options()).empty() ? QDialog::Accepted
+                                                              : QDialog::Rejected);
          }},
         {"exportMatlabDialog", [](QDialog* d) {
            auto* e = static_cast<ExportMatlabDialog*>(d);
@@ -341,7 +343,8 @@ class TestGui : public QObject {
     ExportMatlabOptions bad;
     bad.name = "x";
     bad.fileName = "1abc";
-    QVERIFY(bad.validate().find("fileName = '1abc'") != std::string::npos);
+    QVERIFY(validationProblem(bad).starts_with("fileName = '1abc': must be a Matlab name"));
+    QVERIFY_THROWS_EXCEPTION(MaxqError, bad.validate());
     QVERIFY(p.failures().isEmpty());
   }
 

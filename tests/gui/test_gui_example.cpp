@@ -21,6 +21,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "common/option_check.hpp"
 #include "analysis_panes.hpp"
 #include "dialogs.hpp"
 #include "editors.hpp"
@@ -144,18 +145,18 @@ class TestGuiExample : public QObject {
     QVERIFY(QFileInfo(file(kNominalQdr)).size() > 0);
 
     // ---- Create Mixing Logic/TVC: Acceleration Control P-dot, Q-dot, R-dot -> ThVC ----
-    script.steps = {
-        {"fileSelectDialog", pickFiles(kNominalInp, kNominalQdr)},
-        {"datasetSelectDialog", pickDataset(kVehicle)},
-        {"mixingLogicDialog", [](QDialog* d) {
-           auto* m = static_cast<MixingLogicDialog*>(d);
-           MixingDialogOptions o;
-           o.matrixName = "ThVC";
-           o.pdot = o.qdot = o.rdot = true;
-           o.ax = o.ay = o.az = false;
-           m->setOptions(o);
-           return int(m->options().validate().empty() ? QDialog::Accepted : QDialog::Rejected);
-         }}};
+    script.steps = {{"fileSelectDialog", pickFiles(kNominalInp, kNominalQdr)},
+                    {"datasetSelectDialog", pickDataset(kVehicle)},
+                    {"mixingLogicDialog", [](QDialog* d) {
+                       auto* m = static_cast<MixingLogicDialog*>(d);
+                       MixingDialogOptions o;
+                       o.matrixName = "ThVC";
+                       o.pdot = o.qdot = o.rdot = true;
+                       o.ax = o.ay = o.az = false;
+                       m->setOptions(o);
+                       return int(validationProblem(m->options()).empty() ? QDialog::Accepted
+                                                                          : QDialog::Rejected);
+                     }}};
     p.expectYesNo(true, "Save it in systems file");
     QVERIFY(w.mixingLogicFlow());
     QVERIFY(w.session()->waitForIdle(kLongRunMs));
@@ -217,8 +218,8 @@ class TestGuiExample : public QObject {
                        o.name = kPitchFcs.toStdString();
                        o.fileName = "pitch_fcs";
                        e->setOptions(o);
-                       return int(e->options().validate().empty() ? QDialog::Accepted
-                                                                  : QDialog::Rejected);
+                       return int(validationProblem(e->options()).empty() ? QDialog::Accepted
+                                                                          : QDialog::Rejected);
                      }}};
     QVERIFY(w.exportMatlabFlow());
     QVERIFY(w.session()->waitForIdle(kLongRunMs));
@@ -276,7 +277,7 @@ class TestGuiExample : public QObject {
       const auto drawn = pane->nicholsPane(a)->drawn();
       QCOMPARE(drawn.size(), size_t(1));
       int loci = 0;
-      for (int n : drawn[0].pointCounts) loci += n == defaults.points;
+      for (int n : drawn[0].pointCounts) loci += n == defaults.grid.points;
       QCOMPARE(loci, 2);
       // The chart's phase window holds every locus point inside its magnitude window (the loci
       // of this open-loop unstable vehicle live on the 0..360 deg branch in roll and pitch).

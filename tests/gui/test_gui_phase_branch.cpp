@@ -241,7 +241,7 @@ class TestGuiPhaseBranch : public QObject {
     const QdrFile nominal =
         QdrFile::load(QDir(m_dir).filePath("Multi-Eng-RLB.Qdr").toStdString(), d);
     LoopAnalysisSpec spec = openLoopSpec("Open-Loop System", "nominal");
-    spec.points = 2000;
+    spec.grid.points = 2000;
     const std::vector<LoopAnalysisResult> configs = analyzeConfigurations({{spec, ""}}, nominal);
     FrequencyAnalysisPane pane(nullptr, configs);
     pane.resize(1200, 800);

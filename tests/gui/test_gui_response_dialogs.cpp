@@ -88,27 +88,28 @@ class TestGuiResponseDialogs : public QObject {
     QVERIFY(dlg.errorText().isEmpty());
     setField(dlg.wminEdit(), "1e-3x");
     QVERIFY(!dlg.okButton()->isEnabled());
-    QCOMPARE(dlg.errorText(), QString("wmin = '1e-3x' violates: a number"));
+    QCOMPARE(dlg.errorText(), QString("wmin = '1e-3x': must be a number"));
     setField(dlg.wminEdit(), "500");
     QVERIFY(!dlg.okButton()->isEnabled());
     QVERIFY2(dlg.errorText().startsWith("wmax = 316.2277660168") &&
-                 dlg.errorText().contains("violates: wmax > wmin = 500 (rad/s)"),
+                 dlg.errorText().contains(": must be > wmin = 500 rad/s and finite"),
              qPrintable(dlg.errorText()));
     setField(dlg.wminEdit(), "-1");
-    QVERIFY2(dlg.errorText().startsWith("wmin = -1 violates: 0 < wmin"),
+    QVERIFY2(dlg.errorText().startsWith("wmin = -1: must be > 0 rad/s"),
              qPrintable(dlg.errorText()));
     setField(dlg.wminEdit(), "0.01");
     QVERIFY(dlg.okButton()->isEnabled());
     setField(dlg.pointsEdit(), "1");
     QVERIFY(!dlg.okButton()->isEnabled());
-    QCOMPARE(dlg.errorText(), QString("points = 1 violates: 2 <= points <= 1000000"));
+    QCOMPARE(dlg.errorText(),
+             QString("points = 1: must be between 2 and 10000000 (docs/limits.md)"));
     setField(dlg.pointsEdit(), "2.5");
-    QCOMPARE(dlg.errorText(), QString("points = '2.5' violates: a whole number"));
+    QCOMPARE(dlg.errorText(), QString("points = '2.5': must be a whole number"));
     setField(dlg.pointsEdit(), "200");
     QVERIFY(dlg.okButton()->isEnabled());
     dlg.outputList()->clearSelection();
     QVERIFY(!dlg.okButton()->isEnabled());
-    QCOMPARE(dlg.errorText(), QString("outputs = none violates: choose at least one output"));
+    QCOMPARE(dlg.errorText(), QString("outputs = [0 values]: must hold at least one output"));
     dlg.outputList()->item(1)->setSelected(true);
     QVERIFY(dlg.okButton()->isEnabled());
     QVERIFY(dlg.errorText().isEmpty());
@@ -120,7 +121,8 @@ class TestGuiResponseDialogs : public QObject {
       auto* s = qobject_cast<SigmaDialog*>(d);
       if (!s) return int(QDialog::Rejected);
       setField(s->wmaxEdit(), "0");
-      sawDisabled = !s->okButton()->isEnabled() && s->errorText().startsWith("wmax = 0 violates");
+      sawDisabled =
+          !s->okButton()->isEnabled() && s->errorText().startsWith("wmax = 0: must be > wmin");
       return int(s->okButton()->isEnabled() ? QDialog::Accepted : QDialog::Rejected);
     });
     QVERIFY(!w.sigmaFlow());
@@ -172,8 +174,8 @@ class TestGuiResponseDialogs : public QObject {
       return int(QDialog::Rejected);
     });
     QVERIFY(!w.sigmaFlow());
-    QCOMPARE(seen.points, 301);
-    QCOMPARE(seen.wmin, 0.01);
+    QCOMPARE(seen.grid.points, 301);
+    QCOMPARE(seen.grid.wmin, 0.01);
     QCOMPARE(seen.inputs, (std::vector<std::string>{"u1", "u3"}));
     QVERIFY2(p.failures().isEmpty() && p.messages().empty(), qPrintable(p.failures().join("\n")));
   }
@@ -190,19 +192,19 @@ class TestGuiResponseDialogs : public QObject {
       QVERIFY(dlg.okButton()->isEnabled());
       setField(dlg.tEndEdit(), "0");
       QVERIFY(!dlg.okButton()->isEnabled());
-      QVERIFY2(dlg.errorText().startsWith("tEnd = 0 violates: 0 < tEnd"),
-               qPrintable(dlg.errorText()));
+      QVERIFY2(dlg.errorText().startsWith("tEnd = 0: must be > 0 s"), qPrintable(dlg.errorText()));
       setField(dlg.tEndEdit(), "2");
       setField(dlg.dtEdit(), "3");
       QVERIFY(!dlg.okButton()->isEnabled());
-      QCOMPARE(dlg.errorText(), QString("dt = 3 violates: 0 < dt <= tEnd = 2 (s)"));
+      QCOMPARE(dlg.errorText(), QString("dt = 3: must be > 0 and <= tEnd = 2 s"));
       setField(dlg.dtEdit(), "1e-7");
-      QVERIFY2(dlg.errorText().startsWith("dt = 1e-07 violates: tEnd / dt <= 1000000"),
+      QVERIFY2(dlg.errorText().startsWith("dt = 1e-07: must give at most 1000000 output rows"),
                qPrintable(dlg.errorText()));
       setField(dlg.dtEdit(), "0.01");
       setField(dlg.amplitudeEdit(), "0");
       QVERIFY(!dlg.okButton()->isEnabled());
-      QVERIFY2(dlg.errorText().startsWith("amplitude = 0 violates"), qPrintable(dlg.errorText()));
+      QVERIFY2(dlg.errorText().startsWith("amplitude = 0: must be a finite, nonzero number"),
+               qPrintable(dlg.errorText()));
       setField(dlg.amplitudeEdit(), "0.5");
       QVERIFY(dlg.okButton()->isEnabled());
     }

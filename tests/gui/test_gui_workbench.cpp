@@ -45,6 +45,7 @@
 #include <array>
 #include <cmath>
 
+#include "common/option_check.hpp"
 #include "analysis_panes.hpp"
 #include "common/text.hpp"
 #include "common/version.hpp"
@@ -546,7 +547,7 @@ class TestGuiWorkbench : public QObject {
     ExportMatlabOptions ok;
     ok.name = "x";
     ok.fileName = b.toStdString();
-    QVERIFY(ok.validate().empty());
+    QVERIFY(validationProblem(ok).empty());
     QCOMPARE(ExportMatlabDialog::defaultFileName("A-B", {"A_B"}), QString("A_B_2"));
     {
       ExportMatlabDialog dlg("Test.Qdr", {"A-B", "A B"}, {});

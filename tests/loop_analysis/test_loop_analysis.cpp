@@ -68,7 +68,7 @@ void TestLoopAnalysis::decoupledAxesGiveTheDocumentedSisoMargins() {
   QVERIFY2(!diag.hasErrors(), MAXQ_MSG(diag.toString()));
   LoopAnalysisSpec spec;
   QVERIFY2(parseLoopAnalysisSpec(inp.datasets.at(0), spec, diag), MAXQ_MSG(diag.toString()));
-  MAXQ_VERIFY_EQ(spec.points, 5000);
+  MAXQ_VERIFY_EQ(spec.grid.points, 5000);
   MAXQ_VERIFY_EQ(spec.sigmas.size(), 1u);
   MAXQ_VERIFY_EQ(spec.sigmas[0].name, "Command Following");
 
@@ -127,9 +127,9 @@ void TestLoopAnalysis::coupledLoopsUseTheOtherLoopsClosed() {
   spec.openLoopTitle = "Open-Loop System";
   spec.positiveClosure = false;
   spec.loopNames = {"One", "Two"};
-  spec.wmin = 0.1;
-  spec.wmax = 10;
-  spec.points = 3;  // 0.1, 1, 10
+  spec.grid.wmin = 0.1;
+  spec.grid.wmax = 10;
+  spec.grid.points = 3;  // 0.1, 1, 10
   LoopAnalysisResult r = analyzeLoops(q, spec);
   const std::complex<double> s(0.0, 1.0);
   const auto av = 2.0 / (s + 1.0), bv = 1.0 / (s + 1.0), cv = 3.0 / (s + 3.0);
@@ -188,9 +188,9 @@ void TestLoopAnalysis::configurationsOverlayASecondSystemsFile() {
   Diagnostics d;
   QVERIFY(other.save(otherPath, d));
   LoopAnalysisSpec a = openLoopSpec("Open-Loop System", "nominal");
-  a.points = 3000;
+  a.grid.points = 3000;
   LoopAnalysisSpec b = openLoopSpec("Open-Loop System, Doubled", "doubled");
-  b.points = 3000;
+  b.grid.points = 3000;
   const std::vector<LoopAnalysisResult> r =
       analyzeConfigurations({{a, ""}, {b, otherPath}}, nominal);
   MAXQ_VERIFY_EQ(r.size(), 2u);
@@ -224,9 +224,9 @@ void TestLoopAnalysis::configurationsOverlayASecondSystemsFile() {
 void TestLoopAnalysis::progressPerLoopAndCancelBetweenLoops() {
   QdrFile q = decoupledProject();
   LoopAnalysisSpec a = openLoopSpec("Open-Loop System", "first");
-  a.points = 500;
+  a.grid.points = 500;
   LoopAnalysisSpec b = openLoopSpec("Open-Loop System", "second");
-  b.points = 500;
+  b.grid.points = 500;
   std::vector<double> fractions;
   std::vector<std::string> labels;
   LoopAnalysisOptions o;

@@ -18,7 +18,7 @@ PlotPanel& PlotSpec::addPanel(std::string panelTitle) {
   return panels.back();
 }
 
-std::string PlotSpec::validate() const {
+std::string PlotSpec::inconsistency() const {
   std::ostringstream os;
   for (size_t p = 0; p < panels.size(); ++p) {
     const PlotPanel& panel = panels[p];

@@ -99,9 +99,10 @@ struct PlotSpec {
   bool legendsBeside = false;     // each panel's legend right of its plot area, not inside it
 
   PlotPanel& addPanel(std::string title = {});
-  // Empty when consistent, else e.g. "panel 1 curve 'nominal': x has 10 points, y has 9".
-  // Also reports non-positive values on a log axis.
-  std::string validate() const;
+  // Empty when the data are consistent, else e.g. "panel 1 curve 'nominal': x has 10 points, y
+  // has 9". Also reports non-positive values on a log axis. (A check of data a builder made, not
+  // of user options: those have validate(), common/option_check.hpp.)
+  std::string inconsistency() const;
 };
 
 // Data curves as CSV: one block per curve, "panel,curve,x_label,y_label" header then x,y rows
