@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
   // The same FOH algorithm in MaxQ (linear, no limits), for the accuracy comparison.
   LinearSimResult foh;
   const double fohSec = bestOf(3, [&] { foh = simulateLinear(*cl, nominalExact.t, u); });
-  const std::string out = bench::runOctave(fs::path(__FILE__).parent_path() / "octave",
+  const std::string out = bench::runOctave(fs::path(MAXQ_SOURCE_DIR_FOR_BENCH) / "bench" / "octave",
                                            "example_lsim('" + tmp.string() + "')", tmp);
   const double oct = bench::valueAfter(out, "octave_lsim_seconds");
   if (std::isnan(oct)) {

@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
   writeAscii(dir / "D.txt", sys.D);
   writeAscii(dir / "T.txt", t);
   writeAscii(dir / "U.txt", u);
-  const std::string out = bench::runOctave(fs::path(__FILE__).parent_path() / "octave",
+  const std::string out = bench::runOctave(fs::path(MAXQ_SOURCE_DIR_FOR_BENCH) / "bench" / "octave",
                                            "sim_lsim('" + dir.string() + "')", dir);
   const double oct = bench::valueAfter(out, "octave_lsim_seconds");
   if (std::isnan(oct)) {

@@ -931,22 +931,31 @@ bool MainWindow::resolveChannels(const QString& what, std::string err, const std
   return false;
 }
 
-bool MainWindow::sigmaFlow() {
-  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
-  const QString what = tr("Closed-Loop Singular Values");
+template <class Dialog, class Options>
+std::optional<Options> MainWindow::responseDialogFlow(const QString& what, const Options& last,
+                                                      std::vector<int>& in, std::vector<int>& out) {
+  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return std::nullopt;
   auto systems = systemSignals();
   if (systems.empty()) {
     m_prompter->showMessage(MessageKind::Warning, what,
                             tr("The systems file holds no state-space system."));
-    return false;
+    return std::nullopt;
   }
-  SigmaDialog dlg(std::move(systems), this);
-  dlg.setOptions(m_sigmaOptions);
-  if (execDialog(&dlg) != QDialog::Accepted) return false;
+  Dialog dlg(std::move(systems), this);
+  dlg.setOptions(last);
+  if (execDialog(&dlg) != QDialog::Accepted) return std::nullopt;
   std::string err;
-  const SigmaOptions o = dlg.options(&err);
+  Options o = dlg.options(&err);
+  if (!resolveChannels(what, err, o.system, o.inputs, o.outputs, in, out)) return std::nullopt;
+  return o;
+}
+
+bool MainWindow::sigmaFlow() {
   std::vector<int> in, out;
-  if (!resolveChannels(what, err, o.system, o.inputs, o.outputs, in, out)) return false;
+  const auto chosen =
+      responseDialogFlow<SigmaDialog>(tr("Closed-Loop Singular Values"), m_sigmaOptions, in, out);
+  if (!chosen) return false;
+  const SigmaOptions o = *chosen;
   m_sigmaOptions = o;
   const std::string label = joined(o.inputs) + " -> " + joined(o.outputs);
   auto result = std::make_shared<SigmaData>();
@@ -1139,21 +1148,11 @@ bool MainWindow::trimFlow() {
 }
 
 bool MainWindow::simulationFlow() {
-  if (m_session->qdrPath().isEmpty() && !selectFilesFlow()) return false;
-  const QString what = tr("Closed-Loop Time Response");
-  auto systems = systemSignals();
-  if (systems.empty()) {
-    m_prompter->showMessage(MessageKind::Warning, what,
-                            tr("The systems file holds no state-space system."));
-    return false;
-  }
-  StepResponseDialog dlg(std::move(systems), this);
-  dlg.setOptions(m_stepOptions);
-  if (execDialog(&dlg) != QDialog::Accepted) return false;
-  std::string err;
-  const StepResponseOptions o = dlg.options(&err);
   std::vector<int> in, out;
-  if (!resolveChannels(what, err, o.system, o.inputs, o.outputs, in, out)) return false;
+  const auto chosen = responseDialogFlow<StepResponseDialog>(tr("Closed-Loop Time Response"),
+                                                             m_stepOptions, in, out);
+  if (!chosen) return false;
+  const StepResponseOptions o = *chosen;
   m_stepOptions = o;
   auto results = std::make_shared<std::vector<SimResult>>(o.inputs.size());
   return m_session->runJob(

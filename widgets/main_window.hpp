@@ -94,6 +94,13 @@ class MainWindow : public QMainWindow {
                        const std::vector<std::string>& inputs,
                        const std::vector<std::string>& outputs, std::vector<int>& in,
                        std::vector<int>& out);
+  // The shared start of the two response flows: a systems file (asked for when none is open), a
+  // system with signals, the dialog (`Dialog`, started from `last`), the chosen channels
+  // resolved into `in` / `out`. The accepted options, or nothing when the user cancelled or a
+  // message (titled `what`) said what is missing.
+  template <class Dialog, class Options>
+  std::optional<Options> responseDialogFlow(const QString& what, const Options& last,
+                                            std::vector<int>& in, std::vector<int>& out);
   // Program Functions > Flight Vehicle/Spacecraft Modeling Tools > Trim/ Static Performance
   // Analysis: picks a TRIM dataset of the current input file, trims on the worker and opens the
   // results pane (TrimPane), plus the trim histories when the dataset has a trajectory table.

@@ -124,6 +124,16 @@ const Dataset* InpFile::find(const std::string& keyword, const std::string& titl
   return nullptr;
 }
 
+const Dataset* InpFile::require(const std::string& keyword, const std::string& title,
+                                const SourceLocation& where, Diagnostics& diag) const {
+  if (const Dataset* d = find(keyword, title)) return d;
+  std::vector<std::string> titles;
+  for (const Dataset* d : ofKeyword(keyword)) titles.push_back(d->title);
+  diag.error(where, "no " + keyword + " dataset titled " + quotedName(trimCopy(title)) + " in " +
+                        path + " (" + namesOnOffer(titles) + ")");
+  return nullptr;
+}
+
 const Dataset* InpFile::findByTitle(const std::string& title) const {
   std::string t = trimCopy(title);
   for (const auto& d : datasets)

@@ -56,6 +56,10 @@ struct InpFile {
   std::string selectedModalFile;
 
   const Dataset* find(const std::string& keyword, const std::string& title) const;
+  // find(), or nullptr after the error "no <keyword> dataset titled '<title>' in <path> (it has:
+  // 'a', 'b')" (or "(it has none)") at `where`: the one message for a dataset named by another.
+  const Dataset* require(const std::string& keyword, const std::string& title,
+                         const SourceLocation& where, Diagnostics& diag) const;
   const Dataset* findByTitle(const std::string& title) const;  // first match of any keyword
   std::vector<const Dataset*> allByTitle(const std::string& title) const;  // every keyword
   std::vector<const Dataset*> ofKeyword(const std::string& keyword) const;

@@ -810,18 +810,9 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   if (diag.errorCount() > before) return false;
 
   // The analysis.
-  const Dataset* fa = nullptr;
-  for (const Dataset* d : model.ofKeyword(kFrequencyAnalysisKeyword))
-    if (trimCopy(d->title) == trimCopy(spec.analysisTitle)) fa = d;
-  if (!fa) {
-    std::string known;
-    for (const Dataset* d : model.ofKeyword(kFrequencyAnalysisKeyword))
-      known += (known.empty() ? "'" : ", '") + d->title + "'";
-    diag.error(spec.whereAnalysis,
-               "no FREQUENCY CONTROL ANALYSIS dataset titled '" + spec.analysisTitle + "' in " +
-                   model.path + (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
-    return false;
-  }
+  const Dataset* fa =
+      model.require(kFrequencyAnalysisKeyword, spec.analysisTitle, spec.whereAnalysis, diag);
+  if (!fa) return false;
   if (!parseLoopAnalysisSpec(*fa, sm.analysis, diag)) return false;
   sm.analysis.sigmas.clear();
 
@@ -912,19 +903,8 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
 
   // The trim of every row.
   if (!spec.trimTitle.empty()) {
-    const Dataset* td = nullptr;
-    std::string known;
-    for (const Dataset* d : model.ofKeyword(kTrimKeyword)) {
-      known += (known.empty() ? "'" : ", '") + d->title + "'";
-      if (trimCopy(d->title) == trimCopy(spec.trimTitle)) td = d;
-    }
-    if (!td) {
-      diag.error(spec.whereTrim,
-                 "no TRIM / STATIC PERFORMANCE ANALYSIS dataset titled '" + spec.trimTitle +
-                     "' in " + model.path +
-                     (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
-      return false;
-    }
+    const Dataset* td = model.require(kTrimKeyword, spec.trimTitle, spec.whereTrim, diag);
+    if (!td) return false;
     TrimRequest req;
     if (!parseTrimDataset(*td, req, diag)) return false;
     const Dataset* tv = model.find(kFlightVehicleKeyword, req.vehicleTitle);
@@ -948,18 +928,9 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
 
   // The simulation of every row.
   if (!spec.simulationTitle.empty()) {
-    const Dataset* sd = nullptr;
-    std::string known;
-    for (const Dataset* d : model.ofKeyword(kSimulationKeyword)) {
-      known += (known.empty() ? "'" : ", '") + d->title + "'";
-      if (trimCopy(d->title) == trimCopy(spec.simulationTitle)) sd = d;
-    }
-    if (!sd) {
-      diag.error(spec.whereSimulation,
-                 "no SIMULATION dataset titled '" + spec.simulationTitle + "' in " + model.path +
-                     (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
-      return false;
-    }
+    const Dataset* sd =
+        model.require(kSimulationKeyword, spec.simulationTitle, spec.whereSimulation, diag);
+    if (!sd) return false;
     PathPolicy policy;
     policy.projectDir = sm.projectDir;
     if (!parseSimulationDataset(*sd, sm.base, policy, diag, sm.simulation)) return false;

@@ -211,17 +211,8 @@ bool runTrimDataset(const Dataset& ds, const InpFile& inp, TrimRun& out, Diagnos
   out = TrimRun{};
   if (!parseTrimDataset(ds, out.request, diag)) return false;
   const TrimRequest& r = out.request;
-  const Dataset* vds = inp.find(kFlightVehicleKeyword, r.vehicleTitle);
-  if (!vds) {
-    std::string known;
-    for (const Dataset* d : inp.ofKeyword(kFlightVehicleKeyword))
-      known += (known.empty() ? "" : ", ") + quotedName(d->title);
-    diag.error(r.whereVehicle,
-               "no FLIGHT VEHICLE INPUT DATA dataset titled " + quotedName(r.vehicleTitle) +
-                   " in " + inp.path +
-                   (known.empty() ? " (the file has none)" : " (it has: " + known + ")"));
-    return false;
-  }
+  const Dataset* vds = inp.require(kFlightVehicleKeyword, r.vehicleTitle, r.whereVehicle, diag);
+  if (!vds) return false;
   if (!parseVehicleDataset(*vds, out.vehicle, diag, inp.selectedModalFile)) return false;
   const int nEng = static_cast<int>(out.vehicle.engines.size());
   bool ok = true;
