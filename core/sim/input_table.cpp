@@ -126,8 +126,9 @@ InputTable readInputTableCsv(const std::string& path, Diagnostics& diag) {
 
 std::string formatCsv(const std::vector<std::string>& header, const Eigen::VectorXd& t,
                       const Eigen::MatrixXd& values) {
-  // std::to_chars with precision 17 prints exactly what printf("%.17g") and an ostream with
-  // setprecision(17) print, in the C locale, about 10x faster than the stream.
+  // Each value in the shortest form that reads back to the same double (std::to_chars without a
+  // precision: exact, C locale, about 30 % faster than 17 significant digits and 10x faster than
+  // an ostream).
   std::string out;
   for (size_t j = 0; j < header.size(); ++j) (out += j ? "," : "") += header[j];
   out += '\n';
@@ -135,7 +136,7 @@ std::string formatCsv(const std::vector<std::string>& header, const Eigen::Vecto
               static_cast<size_t>(t.size()) * static_cast<size_t>(values.cols() + 1) * 24);
   char buf[40];
   auto put = [&](double v) {
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
     out.append(buf, r.ptr);
   };
   for (Eigen::Index i = 0; i < t.size(); ++i) {

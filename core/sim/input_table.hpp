@@ -31,7 +31,8 @@ InputTable readInputTableCsv(const std::string& path, Diagnostics& diag);
 InputTable parseInputTableCsv(const std::string& text, const std::string& fileName,
                               Diagnostics& diag);
 
-// Writes `t` and the columns of `values` (N x k) as CSV with a header row; 17 significant digits.
+// Writes `t` and the columns of `values` (N x k) as CSV with a header row; each value in its shortest exact form
+// (std::to_chars round-trip: reads back to the same double).
 std::string formatCsv(const std::vector<std::string>& header, const Eigen::VectorXd& t,
                       const Eigen::MatrixXd& values);
 
