@@ -158,67 +158,127 @@ double scaledSloshFrequency(double omega1g, double Ax) {
   return omega1g * std::sqrt(std::max(0.0, Ax) / kG0);
 }
 
-VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
-  {
-    Diagnostics diag = validate(v);
-    if (diag.hasErrors()) {
-      const Diagnostic* first = nullptr;
-      std::ostringstream os;
-      for (const auto& d : diag.all())
-        if (d.severity == Severity::Error) {
-          if (!first) first = &d;
-        }
-      os << "vehicle '" << v.title << "' has " << diag.errorCount()
-         << " input error(s): " << first->message;
-      if (diag.errorCount() > 1) {
-        os << " (also:";
-        for (const auto& d : diag.all())
-          if (d.severity == Severity::Error && &d != first) os << " [" << d.format() << "]";
-        os << ")";
-      }
-      throw MaxqError(os.str(), first->where);
+namespace {
+
+// Throws MaxqError at the first error's input line, listing all errors, when validate(v)
+// reports errors.
+void throwOnInputErrors(const VehicleData& v) {
+  Diagnostics diag = validate(v);
+  if (!diag.hasErrors()) return;
+  const Diagnostic* first = nullptr;
+  std::ostringstream os;
+  for (const auto& d : diag.all())
+    if (d.severity == Severity::Error) {
+      if (!first) first = &d;
     }
+  os << "vehicle '" << v.title << "' has " << diag.errorCount()
+     << " input error(s): " << first->message;
+  if (diag.errorCount() > 1) {
+    os << " (also:";
+    for (const auto& d : diag.all())
+      if (d.severity == Severity::Error && &d != first) os << " [" << d.format() << "]";
+    os << ")";
   }
+  throw MaxqError(os.str(), first->where);
+}
 
-  const Layout L = makeLayout(v);
-  const int n = L.n, N = L.N;
+// What every part of the assembly reads: the vehicle, its layout, the trim condition in rad,
+// and the unit forms unit(col), X(i) = x_i, XD(i) = xdot_i (1 x N rows over w = [x; xdot; u]).
+struct Assembly {
+  const VehicleData& v;
+  const Layout& L;
+  int n = 0, N = 0;
+  double m = 0.0, g = 0.0;                      // mass (slug), gravity (ft/s^2)
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();  // inertia tensor about the CG
+  double V = 0.0, qbar = 0.0, Ax0 = 0.0;
+  double alpha0 = 0.0, beta0 = 0.0, phi0 = 0.0, theta0 = 0.0;
+  Eigen::Vector3d w0 = Eigen::Vector3d::Zero();   // nominal body rates (rad/s)
+  double sf = 0.0, cf = 0.0, st = 0.0, ct = 0.0;  // sin/cos of phi0 and theta0
 
-  // ---- trim condition, in rad ----
-  const double m = v.mass.mass, g = v.mass.gravity;
-  const Eigen::Matrix3d I = v.mass.inertiaTensor();
-  const double V = v.flight.velocity, qbar = v.flight.dynamicPressure;
-  const double Ax0 = v.flight.Ax;
-  const double alpha0 = v.flight.alphaDeg * kDeg, beta0 = v.flight.betaDeg * kDeg;
-  const double phi0 = v.flight.phiDeg * kDeg, theta0 = v.flight.thetaDeg * kDeg;
-  const Eigen::Vector3d w0(v.flight.pDeg * kDeg, v.flight.qDeg * kDeg, v.flight.rDeg * kDeg);
-  const double sf = std::sin(phi0), cf = std::cos(phi0), st = std::sin(theta0),
-               ct = std::cos(theta0);
-
-  auto unit = [&](int col) {
+  Eigen::RowVectorXd unit(int col) const {
     Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(N);
     r(col) = 1.0;
     return r;
-  };
-  auto X = [&](int i) { return unit(L.x(i)); };
-  auto XD = [&](int i) { return unit(L.xd(i)); };
-
-  Forms omega = Forms::Zero(3, N), omegaDot = Forms::Zero(3, N);
-  for (int k = 0; k < 3; ++k) {
-    omega(k, L.x(P + k)) = 1.0;
-    omegaDot(k, L.xd(P + k)) = 1.0;
   }
+  Eigen::RowVectorXd X(int i) const { return unit(L.x(i)); }
+  Eigen::RowVectorXd XD(int i) const { return unit(L.xd(i)); }
 
-  // ---- gust and aero incidences (docs/model.md#aerodynamics) ----
+  // Local structural motion (docs/model.md#flexible-vehicle), 3 x N, zero when rigid:
+  // sum_i shapeOf(mode i) q_i with q = eta (kind 0), etadot (kind 1) or etaddot (kind 2).
+  template <class ShapeOf>
+  Forms modalSum(ShapeOf shapeOf, int kind) const {
+    const auto& modes = v.flex.modes;
+    Forms f = Forms::Zero(3, N);
+    for (int i = 0; i < L.numModes; ++i) {
+      const Eigen::Vector3d s = shapeOf(modes[i]);
+      const int col = kind == 0   ? L.x(L.mode(i, 0))
+                      : kind == 1 ? L.x(L.mode(i, 1))
+                                  : L.xd(L.mode(i, 1));
+      f.col(col) += s;
+    }
+    return f;
+  }
+};
+
+// The trim condition of `v` in rad (and the sizes of L), for the assembly.
+Assembly makeAssembly(const VehicleData& v, const Layout& L) {
+  Assembly c{v, L};
+  c.n = L.n;
+  c.N = L.N;
+  c.m = v.mass.mass;
+  c.g = v.mass.gravity;
+  c.I = v.mass.inertiaTensor();
+  c.V = v.flight.velocity;
+  c.qbar = v.flight.dynamicPressure;
+  c.Ax0 = v.flight.Ax;
+  c.alpha0 = v.flight.alphaDeg * kDeg;
+  c.beta0 = v.flight.betaDeg * kDeg;
+  c.phi0 = v.flight.phiDeg * kDeg;
+  c.theta0 = v.flight.thetaDeg * kDeg;
+  c.w0 = Eigen::Vector3d(v.flight.pDeg * kDeg, v.flight.qDeg * kDeg, v.flight.rDeg * kDeg);
+  c.sf = std::sin(c.phi0);
+  c.cf = std::cos(c.phi0);
+  c.st = std::sin(c.theta0);
+  c.ct = std::cos(c.theta0);
+  return c;
+}
+
+// The 3 x N forms of the physical quantities the equations and outputs combine (docs/model.md);
+// alphaA, betaA are 1 x N.
+struct BodyForms {
+  Forms omega, omegaDot;                         // body rate w and its derivative wdot
+  Eigen::RowVectorXd alphaA, betaA;              // aero incidences, incl. gust
+  Forms Faero, Maero;                            // aero force, and its moment about the CG
+  Forms Feng, Meng;                              // engine force, and its moment about the CG
+  std::vector<Forms> engForce, engGimbalMoment;  // per engine: force, moment about its gimbal
+  Forms dg;                                      // gravity perturbation per unit mass
+  Forms aO;                                      // kinematic acceleration of the CG
+  Forms sloshForce;                              // sum m_s sddot_j
+  Forms sloshMoment;                             // sum m_s (l_j x sddot_j + s_j x A_x0 xhat)
+};
+
+// Aero incidences incl. gust (docs/model.md#aerodynamics), 1 x N each:
+// alpha_A = alpha - n_g,z u_gust / V, beta_A = beta - n_g,y u_gust / V.
+void aeroIncidences(const Assembly& c, Eigen::RowVectorXd& alphaA, Eigen::RowVectorXd& betaA) {
+  const VehicleData& v = c.v;
   const double gE = v.flight.gustElevationDeg * kDeg, gA = v.flight.gustAzimuthDeg * kDeg;
   const Eigen::Vector3d ng(std::sin(gE), std::cos(gE) * std::sin(gA), std::cos(gE) * std::cos(gA));
-  Eigen::RowVectorXd alphaA = X(ALPHA), betaA = X(BETA);
-  alphaA(L.u(L.gust)) = -ng.z() / V;
-  betaA(L.u(L.gust)) = -ng.y() / V;
+  alphaA = c.X(ALPHA);
+  betaA = c.X(BETA);
+  alphaA(c.L.u(c.L.gust)) = -ng.z() / c.V;
+  betaA(c.L.u(c.L.gust)) = -ng.y() / c.V;
+}
 
-  // ---- aerodynamic forces and moments (docs/model.md#aerodynamics) ----
-  const AeroData& a = v.aero;
-  const double qS = qbar * a.S, hb = a.b / (2.0 * V), hc = a.c / (2.0 * V);
-  Forms Faero = Forms::Zero(3, N), Mmrc = Forms::Zero(3, N);
+// Aerodynamic force and moment about the CG (docs/model.md#aerodynamics), 3 x N each; the
+// moment about the moment reference center is shifted to the CG: M = M_mrc + (mrc - cg) x F.
+void aeroForms(const Assembly& c, const Eigen::RowVectorXd& alphaA, const Eigen::RowVectorXd& betaA,
+               Forms& Faero, Forms& Maero) {
+  auto X = [&](int i) { return c.X(i); };
+  auto XD = [&](int i) { return c.XD(i); };
+  const AeroData& a = c.v.aero;
+  const double qS = c.qbar * a.S, hb = a.b / (2.0 * c.V), hc = a.c / (2.0 * c.V);
+  Faero = Forms::Zero(3, c.N);
+  Forms Mmrc = Forms::Zero(3, c.N);
   Faero.row(1) = qS * (kPerDeg * a.cyBeta * betaA + kPerDeg * a.cyAlpha * alphaA +
                        a.cyP * hb * X(P) + a.cyR * hb * X(R) + a.cyBetaDot * hb * XD(BETA));
   Faero.row(2) = qS * (kPerDeg * a.czAlpha * alphaA + kPerDeg * a.czBeta * betaA +
@@ -232,209 +292,273 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   Mmrc.row(2) = qS * a.b *
                 (kPerDeg * a.cnBeta * betaA + kPerDeg * a.cnAlpha * alphaA + a.cnP * hb * X(P) +
                  a.cnR * hb * X(R) + a.cnBetaDot * hb * XD(BETA));
-  const Forms Maero = Mmrc + skew(a.mrc - v.mass.cg) * Faero;
+  Maero = Mmrc + skew(a.mrc - c.v.mass.cg) * Faero;
+}
 
-  // ---- engines (docs/model.md#engines) ----
-  Forms Feng, Meng;
-  std::vector<Forms> engForce, engGimbalMoment;
-  engineForms(v, L, Feng, Meng, &engForce, &engGimbalMoment);
-
-  // ---- local structural motion (docs/model.md#flexible-vehicle), 3 x N forms, zero when rigid ----
-  // etaAt(phi): sum_i phi_i eta_i; rate: sum_i phi_i etadot_i; accel: sum_i phi_i etaddot_i.
-  const auto& modes = v.flex.modes;
-  auto modalSum = [&](auto shapeOf, int kind) {  // kind 0: eta, 1: etadot, 2: etaddot
-    Forms f = Forms::Zero(3, N);
-    for (int i = 0; i < L.numModes; ++i) {
-      const Eigen::Vector3d s = shapeOf(modes[i]);
-      const int col = kind == 0   ? L.x(L.mode(i, 0))
-                      : kind == 1 ? L.x(L.mode(i, 1))
-                                  : L.xd(L.mode(i, 1));
-      f.col(col) += s;
-    }
-    return f;
-  };
-
-  // ---- gravity perturbation per unit mass, g_B = g[-sin th, sin ph cos th, cos ph cos th] ----
-  // Euler attitude: the partials of g_B with respect to phi and theta (psi does not enter).
-  // Body attitude: [phi theta psi] is a small rotation eps of the body frame from the nominal
-  // one, so a vector fixed in the local frame reads g_B0 + g_B0 x eps in the new body axes:
-  // dg = g_B0 x eps (docs/model.md, "Gravity perturbation"). Both are the same physics in two
-  // coordinates (eps = T^-1 dEuler with T the Euler-rate map), so the two models are similar.
-  Forms dg = Forms::Zero(3, N);
-  if (v.options.attitude == AttitudeKind::Euler) {
+// Gravity perturbation per unit mass, 3 x N, g_B = g[-sin th, sin ph cos th, cos ph cos th].
+// Euler attitude: the partials of g_B with respect to phi and theta (psi does not enter).
+// Body attitude: [phi theta psi] is a small rotation eps of the body frame from the nominal
+// one, so a vector fixed in the local frame reads g_B0 + g_B0 x eps in the new body axes:
+// dg = g_B0 x eps (docs/model.md, "Gravity perturbation"). Both are the same physics in two
+// coordinates (eps = T^-1 dEuler with T the Euler-rate map), so the two models are similar.
+Forms gravityPerturbation(const Assembly& c) {
+  auto X = [&](int i) { return c.X(i); };
+  const double g = c.g, sf = c.sf, cf = c.cf, st = c.st, ct = c.ct;
+  Forms dg = Forms::Zero(3, c.N);
+  if (c.v.options.attitude == AttitudeKind::Euler) {
     dg.row(0) = -g * ct * X(THETA);
     dg.row(1) = g * (cf * ct * X(PHI) - sf * st * X(THETA));
     dg.row(2) = g * (-sf * ct * X(PHI) - cf * st * X(THETA));
   } else {
     const Eigen::Vector3d gB0(-g * st, g * sf * ct, g * cf * ct);
-    Forms eps = Forms::Zero(3, N);
-    eps(0, L.x(PHI)) = 1.0;
-    eps(1, L.x(THETA)) = 1.0;
-    eps(2, L.x(PSI)) = 1.0;
+    Forms eps = Forms::Zero(3, c.N);
+    eps(0, c.L.x(PHI)) = 1.0;
+    eps(1, c.L.x(THETA)) = 1.0;
+    eps(2, c.L.x(PSI)) = 1.0;
     dg = skew(gB0) * eps;  // skew(a) b = a x b
   }
+  return dg;
+}
 
-  // ---- kinematic acceleration of the CG (docs/model.md#kinematic-acceleration), V constant, with nominal rates ----
-  Forms aO = Forms::Zero(3, N);
-  aO.row(1) = V * (XD(BETA) + X(R) - alpha0 * X(P)) - w0.x() * V * X(ALPHA);
-  aO.row(2) = V * (XD(ALPHA) - X(Q) + beta0 * X(P)) + w0.x() * V * X(BETA);
+// Kinematic acceleration of the CG a_O (docs/model.md#kinematic-acceleration), 3 x N, V
+// constant, with nominal rates.
+Forms cgAcceleration(const Assembly& c) {
+  auto X = [&](int i) { return c.X(i); };
+  auto XD = [&](int i) { return c.XD(i); };
+  const double V = c.V;
+  Forms aO = Forms::Zero(3, c.N);
+  aO.row(1) = V * (XD(BETA) + X(R) - c.alpha0 * X(P)) - c.w0.x() * V * X(ALPHA);
+  aO.row(2) = V * (XD(ALPHA) - X(Q) + c.beta0 * X(P)) + c.w0.x() * V * X(BETA);
+  return aO;
+}
 
-  // ---- slosh (docs/model.md#equations-of-motion) ----
-  Forms sloshForce = Forms::Zero(3, N);   // sum m_s sddot_j
-  Forms sloshMoment = Forms::Zero(3, N);  // sum m_s (l_j x sddot_j + s_j x A_x0 xhat)
+// Slosh reactions on the vehicle (docs/model.md#equations-of-motion), 3 x N each:
+// force sum m_s sddot_j, moment sum m_s (l_j x sddot_j + s_j x A_x0 xhat).
+void sloshForms(const Assembly& c, Forms& sloshForce, Forms& sloshMoment) {
+  const VehicleData& v = c.v;
+  const Layout& L = c.L;
+  sloshForce = Forms::Zero(3, c.N);
+  sloshMoment = Forms::Zero(3, c.N);
   for (int j = 0; j < L.numTanks; ++j) {
     const SloshTank& t = v.tanks[j];
-    Forms s = Forms::Zero(3, N), sdd = Forms::Zero(3, N);
+    Forms s = Forms::Zero(3, c.N), sdd = Forms::Zero(3, c.N);
     s(1, L.x(L.tank(j, 0))) = 1.0;
     s(2, L.x(L.tank(j, 2))) = 1.0;
     sdd(1, L.xd(L.tank(j, 1))) = 1.0;
     sdd(2, L.xd(L.tank(j, 3))) = 1.0;
     sloshForce += t.mass * sdd;
     sloshMoment +=
-        t.mass * (skew(t.location - v.mass.cg) * sdd + skew(Eigen::Vector3d(-Ax0, 0, 0)) * s);
+        t.mass * (skew(t.location - v.mass.cg) * sdd + skew(Eigen::Vector3d(-c.Ax0, 0, 0)) * s);
     // s x (A xhat) = -(A xhat) x s = skew(-A xhat) s
   }
+}
 
-  // ---- equations ----
-  VehicleDescriptor D;
-  D.E = Eigen::MatrixXd::Zero(n, n);
-  D.F = Eigen::MatrixXd::Zero(n, n);
-  D.G = Eigen::MatrixXd::Zero(n, L.m);
-  auto setRow = [&](int row, const Eigen::RowVectorXd& lhs) {
-    D.E.row(row) = lhs.segment(n, n);
-    D.F.row(row) = -lhs.segment(0, n);
-    D.G.row(row) = -lhs.segment(2 * n, L.m);
-  };
+// All the body forms at the trim condition: rates, aero, engines, gravity, CG acceleration, slosh.
+BodyForms bodyForms(const Assembly& c) {
+  BodyForms b;
+  b.omega = Forms::Zero(3, c.N);
+  b.omegaDot = Forms::Zero(3, c.N);
+  for (int k = 0; k < 3; ++k) {
+    b.omega(k, c.L.x(P + k)) = 1.0;
+    b.omegaDot(k, c.L.xd(P + k)) = 1.0;
+  }
+  aeroIncidences(c, b.alphaA, b.betaA);
+  aeroForms(c, b.alphaA, b.betaA, b.Faero, b.Maero);
+  engineForms(c.v, c.L, b.Feng, b.Meng, &b.engForce, &b.engGimbalMoment);  // docs/model.md#engines
+  b.dg = gravityPerturbation(c);
+  b.aO = cgAcceleration(c);
+  sloshForms(c, b.sloshForce, b.sloshMoment);
+  return b;
+}
+
+// Sets descriptor row `row` from the equation "lhs w = 0" (lhs 1 x N):
+// E = lhs(xdot part), F = -lhs(x part), G = -lhs(u part).
+void setRow(VehicleDescriptor& D, const Layout& L, int row, const Eigen::RowVectorXd& lhs) {
+  const int n = L.n;
+  D.E.row(row) = lhs.segment(n, n);
+  D.F.row(row) = -lhs.segment(0, n);
+  D.G.row(row) = -lhs.segment(2 * n, L.m);
+}
+
+// The rigid-body rows of E, F, G: rotation (p q r), kinematics (phi theta psi), translation
+// (alpha beta).
+void rigidBodyEquations(const Assembly& c, const BodyForms& b, VehicleDescriptor& D) {
+  auto X = [&](int i) { return c.X(i); };
+  auto XD = [&](int i) { return c.XD(i); };
+  auto set = [&](int row, const Eigen::RowVectorXd& lhs) { setRow(D, c.L, row, lhs); };
+  const double sf = c.sf, cf = c.cf, ct = c.ct;
 
   // Rotation about the CG: I wdot + slosh terms = dM - (w0 x I w + w x I w0).
-  const Forms gyro = skew(w0) * I * omega - skew(I * w0) * omega;
-  const Forms rot = I * omegaDot + sloshMoment - (Maero + Meng) + gyro;
-  for (int k = 0; k < 3; ++k) setRow(P + k, rot.row(k));
+  const Forms gyro = skew(c.w0) * c.I * b.omega - skew(c.I * c.w0) * b.omega;
+  const Forms rot = c.I * b.omegaDot + b.sloshMoment - (b.Maero + b.Meng) + gyro;
+  for (int k = 0; k < 3; ++k) set(P + k, rot.row(k));
 
   // Kinematics (docs/model.md#equations-of-motion).
-  if (v.options.attitude == AttitudeKind::Euler) {
-    setRow(PHI, XD(PHI) - (X(P) + std::tan(theta0) * (sf * X(Q) + cf * X(R))));
-    setRow(THETA, XD(THETA) - (cf * X(Q) - sf * X(R)));
-    setRow(PSI, XD(PSI) - (sf * X(Q) + cf * X(R)) / ct);
+  if (c.v.options.attitude == AttitudeKind::Euler) {
+    set(PHI, XD(PHI) - (X(P) + std::tan(c.theta0) * (sf * X(Q) + cf * X(R))));
+    set(THETA, XD(THETA) - (cf * X(Q) - sf * X(R)));
+    set(PSI, XD(PSI) - (sf * X(Q) + cf * X(R)) / ct);
   } else {
-    setRow(PHI, XD(PHI) - X(P));
-    setRow(THETA, XD(THETA) - X(Q));
-    setRow(PSI, XD(PSI) - X(R));
+    set(PHI, XD(PHI) - X(P));
+    set(THETA, XD(THETA) - X(Q));
+    set(PSI, XD(PSI) - X(R));
   }
 
   // Translation: m a_O + sum m_s sddot = dF_aero + dF_eng + m dg (rows alpha <- z, beta <- y).
-  const Forms trans = m * aO + sloshForce - (Faero + Feng + m * dg);
-  setRow(ALPHA, trans.row(2));
-  setRow(BETA, trans.row(1));
+  const Forms trans = c.m * b.aO + b.sloshForce - (b.Faero + b.Feng + c.m * b.dg);
+  set(ALPHA, trans.row(2));
+  set(BETA, trans.row(1));
+}
 
-  // Slosh: sddot + 2 zeta w sdot + w^2 s = -[A_O + wdot x l_s], A_O = a_O - dg.
+// The slosh rows of E, F, G, four per tank:
+// sddot + 2 zeta w sdot + w^2 s = -[A_O + wdot x l_s], A_O = a_O - dg.
+void sloshEquations(const Assembly& c, const BodyForms& b, VehicleDescriptor& D) {
+  auto X = [&](int i) { return c.X(i); };
+  auto XD = [&](int i) { return c.XD(i); };
+  auto set = [&](int row, const Eigen::RowVectorXd& lhs) { setRow(D, c.L, row, lhs); };
+  const VehicleData& v = c.v;
+  const Layout& L = c.L;
   for (int j = 0; j < L.numTanks; ++j) {
     const SloshTank& t = v.tanks[j];
-    Forms drive = aO - dg - skew(t.location - v.mass.cg) * omegaDot;  // wdot x l = -l x wdot
-    if (L.numModes > 0) drive += modalSum([j](const FlexMode& fm) { return fm.phiTank[j]; }, 2);
-    const double wy = scaledSloshFrequency(t.freqY1g, Ax0),
-                 wz = scaledSloshFrequency(t.freqZ1g, Ax0);
+    Forms drive = b.aO - b.dg - skew(t.location - v.mass.cg) * b.omegaDot;  // wdot x l = -l x wdot
+    if (L.numModes > 0) drive += c.modalSum([j](const FlexMode& fm) { return fm.phiTank[j]; }, 2);
+    const double wy = scaledSloshFrequency(t.freqY1g, c.Ax0),
+                 wz = scaledSloshFrequency(t.freqZ1g, c.Ax0);
     const int y = L.tank(j, 0), yd = L.tank(j, 1), z = L.tank(j, 2), zd = L.tank(j, 3);
-    setRow(y, XD(y) - X(yd));
-    setRow(yd, XD(yd) + 2.0 * t.dampingY * wy * X(yd) + wy * wy * X(y) + drive.row(1));
-    setRow(z, XD(z) - X(zd));
-    setRow(zd, XD(zd) + 2.0 * t.dampingZ * wz * X(zd) + wz * wz * X(z) + drive.row(2));
+    set(y, XD(y) - X(yd));
+    set(yd, XD(yd) + 2.0 * t.dampingY * wy * X(yd) + wy * wy * X(y) + drive.row(1));
+    set(z, XD(z) - X(zd));
+    set(zd, XD(zd) + 2.0 * t.dampingZ * wz * X(zd) + wz * wz * X(z) + drive.row(2));
   }
+}
 
-  // Bending modes: M (etaddot + 2 zeta w etadot + w^2 eta) = sum_k [phi(G_k).F_k + sigma(G_k).T_k]
-  //                                                       - sum_s phi(S_s).m_s sddot_s
+// The bending-mode rows of E, F, G, two per selected mode:
+// M (etaddot + 2 zeta w etadot + w^2 eta) = sum_k [phi(G_k).F_k + sigma(G_k).T_k]
+//                                          - sum_s phi(S_s).m_s sddot_s
+void bendingEquations(const Assembly& c, const BodyForms& b, VehicleDescriptor& D) {
+  auto X = [&](int i) { return c.X(i); };
+  auto XD = [&](int i) { return c.XD(i); };
+  auto set = [&](int row, const Eigen::RowVectorXd& lhs) { setRow(D, c.L, row, lhs); };
+  const VehicleData& v = c.v;
+  const Layout& L = c.L;
   for (int i = 0; i < L.numModes; ++i) {
-    const FlexMode& fm = modes[i];
-    Eigen::RowVectorXd Qi = Eigen::RowVectorXd::Zero(N);
+    const FlexMode& fm = v.flex.modes[i];
+    Eigen::RowVectorXd Qi = Eigen::RowVectorXd::Zero(c.N);
     for (size_t k = 0; k < v.engines.size(); ++k)
-      Qi += fm.phiGimbal[k].transpose() * engForce[k] +
-            fm.sigmaGimbal[k].transpose() * engGimbalMoment[k];
+      Qi += fm.phiGimbal[k].transpose() * b.engForce[k] +
+            fm.sigmaGimbal[k].transpose() * b.engGimbalMoment[k];
     for (int j = 0; j < L.numTanks; ++j) {
       Qi(L.xd(L.tank(j, 1))) -= v.tanks[j].mass * fm.phiTank[j].y();
       Qi(L.xd(L.tank(j, 3))) -= v.tanks[j].mass * fm.phiTank[j].z();
     }
     const int e = L.mode(i, 0), ed = L.mode(i, 1);
-    setRow(e, XD(e) - X(ed));
-    setRow(ed, fm.genMass *
-                       (XD(ed) + 2.0 * fm.damping * fm.omega * X(ed) + fm.omega * fm.omega * X(e)) -
-                   Qi);
+    set(e, XD(e) - X(ed));
+    set(ed,
+        fm.genMass * (XD(ed) + 2.0 * fm.damping * fm.omega * X(ed) + fm.omega * fm.omega * X(e)) -
+            Qi);
   }
+}
 
-  // ---- outputs ----
-  const Forms AO =
-      (Faero + Feng - sloshForce) /
-      m;  // specific force at the CG, from forces (docs/model.md#outputs-and-load-torque)
-  D.Sx = AO.leftCols(n);
-  D.Sxd = AO.middleCols(n, n);
-  D.Su = AO.rightCols(L.m);
-
+// The outputs as they are added: their forms (1 x N each) in `rows`, their signals and
+// descriptions in D.
+struct OutputList {
+  VehicleDescriptor& D;
   std::vector<Eigen::RowVectorXd> rows;
-  auto out = [&](const Eigen::RowVectorXd& form, std::string name, std::string unitText,
-                 std::string text) {
+  void add(const Eigen::RowVectorXd& form, std::string name, std::string unitText,
+           std::string text) {
     rows.push_back(form);
     D.outputs.push_back({std::move(name), std::move(unitText)});
     D.outputText.push_back(std::move(text));
-  };
-  // Flexible vehicle: the gyro sees the local rotation rate, the attitude sensor the local rotation
-  // (through the linearized Euler-rate matrix with Euler attitude).
+  }
+};
+
+// The sensor outputs: gyros p q r, attitude phi theta psi, alpha and beta incl. gust,
+// accelerometers Nz Ny at their location, and [pdot qdot rdot]. AO is the CG specific force.
+// Flexible vehicle: the gyro sees the local rotation rate, the attitude sensor the local rotation
+// (through the linearized Euler-rate matrix with Euler attitude).
+void sensorOutputs(const Assembly& c, const BodyForms& b, const Forms& AO, OutputList& out) {
+  auto X = [&](int i) { return c.X(i); };
+  auto XD = [&](int i) { return c.XD(i); };
+  const VehicleData& v = c.v;
+  const double sf = c.sf, cf = c.cf, st = c.st, ct = c.ct;
   const bool euler = v.options.attitude == AttitudeKind::Euler;
-  const Forms gyroFlex = modalSum([](const FlexMode& fm) { return fm.sigmaGyro; }, 1);
-  Forms attFlex = modalSum([](const FlexMode& fm) { return fm.sigmaAttitude; }, 0);
+  const Forms gyroFlex = c.modalSum([](const FlexMode& fm) { return fm.sigmaGyro; }, 1);
+  Forms attFlex = c.modalSum([](const FlexMode& fm) { return fm.sigmaAttitude; }, 0);
   if (euler) {
     Eigen::Matrix3d Te;
     Te << 1.0, sf * st / ct, cf * st / ct, 0.0, cf, -sf, 0.0, sf / ct, cf / ct;
     attFlex = Te * attFlex;
   }
-  out(X(P) + gyroFlex.row(0), "p", "rad/s", "Roll rate gyro p");
-  out(X(Q) + gyroFlex.row(1), "q", "rad/s", "Pitch rate gyro q");
-  out(X(R) + gyroFlex.row(2), "r", "rad/s", "Yaw rate gyro r");
-  out(X(PHI) + attFlex.row(0), "phi", "rad",
-      euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
-  out(X(THETA) + attFlex.row(1), "theta", "rad",
-      euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
-  out(X(PSI) + attFlex.row(2), "psi", "rad",
-      euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
-  out(alphaA, "alpha", "rad", "Angle of attack, incl. gust (alpha + alpha_gust)");
-  out(betaA, "beta", "rad", "Sideslip angle, incl. gust (beta + beta_gust)");
-  Forms Aa = AO - skew(v.sensors.accelerometer - v.mass.cg) * omegaDot;
-  if (L.numModes > 0) {  // local modal acceleration, and the sensor axes tilted by the local slope
-    const Forms tilt = modalSum([](const FlexMode& fm) { return fm.sigmaAccel; }, 0);
-    Aa += modalSum([](const FlexMode& fm) { return fm.phiAccel; }, 2) +
-          skew(Eigen::Vector3d(Ax0, 0.0, 0.0)) * tilt;
+  out.add(X(P) + gyroFlex.row(0), "p", "rad/s", "Roll rate gyro p");
+  out.add(X(Q) + gyroFlex.row(1), "q", "rad/s", "Pitch rate gyro q");
+  out.add(X(R) + gyroFlex.row(2), "r", "rad/s", "Yaw rate gyro r");
+  out.add(X(PHI) + attFlex.row(0), "phi", "rad",
+          euler ? "Roll Euler angle phi" : "Roll attitude w.r.t. nominal body frame");
+  out.add(X(THETA) + attFlex.row(1), "theta", "rad",
+          euler ? "Pitch Euler angle theta" : "Pitch attitude w.r.t. nominal body frame");
+  out.add(X(PSI) + attFlex.row(2), "psi", "rad",
+          euler ? "Yaw Euler angle psi" : "Yaw attitude w.r.t. nominal body frame");
+  out.add(b.alphaA, "alpha", "rad", "Angle of attack, incl. gust (alpha + alpha_gust)");
+  out.add(b.betaA, "beta", "rad", "Sideslip angle, incl. gust (beta + beta_gust)");
+  Forms Aa = AO - skew(v.sensors.accelerometer - v.mass.cg) * b.omegaDot;
+  if (c.L.numModes >
+      0) {  // local modal acceleration, and the sensor axes tilted by the local slope
+    const Forms tilt = c.modalSum([](const FlexMode& fm) { return fm.sigmaAccel; }, 0);
+    Aa += c.modalSum([](const FlexMode& fm) { return fm.phiAccel; }, 2) +
+          skew(Eigen::Vector3d(c.Ax0, 0.0, 0.0)) * tilt;
     // -(sigma eta) x (A_x0 xhat) = (A_x0 xhat) x (sigma eta)
   }
-  out(Aa.row(2), "Nz", "ft/s^2", "Normal accelerometer Nz (specific force along +z, down)");
-  out(Aa.row(1), "Ny", "ft/s^2", "Lateral accelerometer Ny (specific force along +y, right)");
+  out.add(Aa.row(2), "Nz", "ft/s^2", "Normal accelerometer Nz (specific force along +z, down)");
+  out.add(Aa.row(1), "Ny", "ft/s^2", "Lateral accelerometer Ny (specific force along +y, right)");
   if (v.options.angularAccelerationOutputs) {
-    out(XD(P), "pdot", "rad/s^2", "Roll acceleration pdot");
-    out(XD(Q), "qdot", "rad/s^2", "Pitch acceleration qdot");
-    out(XD(R), "rdot", "rad/s^2", "Yaw acceleration rdot");
+    out.add(XD(P), "pdot", "rad/s^2", "Roll acceleration pdot");
+    out.add(XD(Q), "qdot", "rad/s^2", "Pitch acceleration qdot");
+    out.add(XD(R), "rdot", "rad/s^2", "Yaw acceleration rdot");
   }
-  if (v.options.tailWagsDog) {
-    for (int axis = 0; axis < 2; ++axis)
-      for (size_t i = 0; i < v.engines.size(); ++i) {
-        const Engine& e = v.engines[i];
-        if (!e.gimbaling) continue;
-        const EngineFrame f = engineFrame(e);
-        const Eigen::Vector3d ek = axis == 0 ? f.ep : f.ey;
-        // TL = -I_e e.wdot - m_e l_n [ -(e x d).A_G + A_x0 d_x delta ],  A_G = A_O + wdot x l_g (docs/model.md#outputs-and-load-torque)
-        Forms AGv = AO - skew(e.gimbal - v.mass.cg) * omegaDot;  // 3 x N
-        Forms wdotG = omegaDot;  // flexible: + sum phi(G) etaddot, + sum sigma(G) etaddot
-        if (L.numModes > 0) {
-          AGv += modalSum([i](const FlexMode& fm) { return fm.phiGimbal[i]; }, 2);
-          wdotG += modalSum([i](const FlexMode& fm) { return fm.sigmaGimbal[i]; }, 2);
-        }
-        const Eigen::Vector3d ekd = ek.cross(f.d);
-        const int col = axis == 0 ? L.dp[i] : L.dy[i];
-        Eigen::RowVectorXd tl = -e.nozzleInertia * (ek.transpose() * wdotG) -
-                                e.nozzleMass * e.cgToGimbal *
-                                    (-(ekd.transpose() * AGv) + Ax0 * f.d.x() * unit(L.u(col)));
-        const std::string num = std::to_string(i + 1);
-        out(tl, (axis == 0 ? "TLp_" : "TLy_") + num, "ft-lb",
-            std::string(axis == 0 ? "Pitch" : "Yaw") + " gimbal load torque on the nozzle, " +
-                engineLabel(v, static_cast<int>(i)));
-      }
+}
+
+// The gimbal load torque on the nozzle of gimbaling engine i about its pitch (axis 0) or yaw
+// (axis 1) gimbal axis e_k, 1 x N (docs/model.md#outputs-and-load-torque):
+// TL = -I_e e.wdot - m_e l_n [ -(e x d).A_G + A_x0 d_x delta ],  A_G = A_O + wdot x l_g.
+Eigen::RowVectorXd loadTorqueForm(const Assembly& c, const BodyForms& b, const Forms& AO, size_t i,
+                                  int axis) {
+  const VehicleData& v = c.v;
+  const Layout& L = c.L;
+  const Engine& e = v.engines[i];
+  const EngineFrame f = engineFrame(e);
+  const Eigen::Vector3d ek = axis == 0 ? f.ep : f.ey;
+  Forms AGv = AO - skew(e.gimbal - v.mass.cg) * b.omegaDot;  // 3 x N
+  Forms wdotG = b.omegaDot;  // flexible: + sum phi(G) etaddot, + sum sigma(G) etaddot
+  if (L.numModes > 0) {
+    AGv += c.modalSum([i](const FlexMode& fm) { return fm.phiGimbal[i]; }, 2);
+    wdotG += c.modalSum([i](const FlexMode& fm) { return fm.sigmaGimbal[i]; }, 2);
   }
+  const Eigen::Vector3d ekd = ek.cross(f.d);
+  const int col = axis == 0 ? L.dp[i] : L.dy[i];
+  Eigen::RowVectorXd tl =
+      -e.nozzleInertia * (ek.transpose() * wdotG) -
+      e.nozzleMass * e.cgToGimbal * (-(ekd.transpose() * AGv) + c.Ax0 * f.d.x() * c.unit(L.u(col)));
+  return tl;
+}
+
+// TWD outputs: TLp_<i> for each gimbaling engine, then TLy_<i> (ft-lb).
+void loadTorqueOutputs(const Assembly& c, const BodyForms& b, const Forms& AO, OutputList& out) {
+  const VehicleData& v = c.v;
+  for (int axis = 0; axis < 2; ++axis)
+    for (size_t i = 0; i < v.engines.size(); ++i) {
+      if (!v.engines[i].gimbaling) continue;
+      const Eigen::RowVectorXd tl = loadTorqueForm(c, b, AO, i, axis);
+      const std::string num = std::to_string(i + 1);
+      out.add(tl, (axis == 0 ? "TLp_" : "TLy_") + num, "ft-lb",
+              std::string(axis == 0 ? "Pitch" : "Yaw") + " gimbal load torque on the nozzle, " +
+                  engineLabel(v, static_cast<int>(i)));
+    }
+}
+
+// Hx, Hxd, Hu (p x n, p x n, p x m) from the output forms (p rows over [x; xdot; u]).
+void setOutputMatrices(const Layout& L, const std::vector<Eigen::RowVectorXd>& rows,
+                       VehicleDescriptor& D) {
+  const int n = L.n;
   const int p = static_cast<int>(rows.size());
   D.Hx.resize(p, n);
   D.Hxd.resize(p, n);
@@ -444,8 +568,14 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     D.Hxd.row(k) = rows[k].segment(n, n);
     D.Hu.row(k) = rows[k].segment(2 * n, L.m);
   }
+}
 
-  // ---- signal names ----
+// The state signals and descriptions: rigid body, slosh (per tank), bending modes (per mode).
+void stateSignals(const Assembly& c, VehicleDescriptor& D) {
+  const VehicleData& v = c.v;
+  const Layout& L = c.L;
+  const auto& modes = v.flex.modes;
+  const bool euler = v.options.attitude == AttitudeKind::Euler;
   auto addState = [&](std::string name, std::string unitText, std::string text) {
     D.states.push_back({std::move(name), std::move(unitText)});
     D.stateText.push_back(std::move(text));
@@ -475,6 +605,10 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
     addState("eta_" + k, "", "Bending mode " + k + " (" + f.str() + ") modal coordinate eta");
     addState("etadot_" + k, "1/s", "Bending mode " + k + " (" + f.str() + ") modal rate etadot");
   }
+}
+
+// The input signals and descriptions (m): dp, dy, thr [, ddp, ddy] per engine, and the gust.
+void inputSignals(const VehicleData& v, const Layout& L, VehicleDescriptor& D) {
   D.inputs.resize(L.m);
   D.inputText.resize(L.m);
   for (size_t i = 0; i < v.engines.size(); ++i) {
@@ -498,6 +632,42 @@ VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
   }
   D.inputs[L.gust] = {"gust", "ft/s"};
   D.inputText[L.gust] = "Wind-gust velocity along the gust direction (air moving along n_g)";
+}
+
+}  // namespace
+
+VehicleDescriptor buildVehicleDescriptor(const VehicleData& v) {
+  throwOnInputErrors(v);
+  const Layout L = makeLayout(v);
+  const int n = L.n;
+
+  // ---- trim condition, in rad, and the body forms (rates, aero, engines, gravity, slosh) ----
+  const Assembly c = makeAssembly(v, L);
+  const BodyForms b = bodyForms(c);
+
+  // ---- equations ----
+  VehicleDescriptor D;
+  D.E = Eigen::MatrixXd::Zero(n, n);
+  D.F = Eigen::MatrixXd::Zero(n, n);
+  D.G = Eigen::MatrixXd::Zero(n, L.m);
+  rigidBodyEquations(c, b, D);
+  sloshEquations(c, b, D);
+  bendingEquations(c, b, D);
+
+  // ---- outputs ----
+  // Specific force at the CG, from forces (docs/model.md#outputs-and-load-torque).
+  const Forms AO = (b.Faero + b.Feng - b.sloshForce) / c.m;
+  D.Sx = AO.leftCols(n);
+  D.Sxd = AO.middleCols(n, n);
+  D.Su = AO.rightCols(L.m);
+  OutputList out{D, {}};
+  sensorOutputs(c, b, AO, out);
+  if (v.options.tailWagsDog) loadTorqueOutputs(c, b, AO, out);
+  setOutputMatrices(L, out.rows, D);
+
+  // ---- signal names ----
+  stateSignals(c, D);
+  inputSignals(v, L, D);
   D.numEffectors = L.numEffectors;
   return D;
 }
