@@ -320,6 +320,187 @@ void extraLines(DatasetReader& rd, const Dataset& ds) {
                                           quotedName(trimCopy(l->text)));
 }
 
+// The lines of a vehicle dataset, read in order. A dataset that ends early is reported once, at
+// the first missing line: after that, line() gives nullptr and numbers() zeros; a bad engine or
+// tank count sets `ended` too (the following lines could not be assigned).
+struct VehicleLines {
+  DatasetReader& rd;
+  std::vector<double> n;  // the numbers of the last numbers() line
+  bool ended = false;
+
+  // The next line (nullptr, reported, at the end of the dataset).
+  const InpLine* line(const std::string& what) {
+    if (ended) return nullptr;
+    const InpLine* l = rd.next(what);
+    if (!l) ended = true;
+    return l;
+  }
+  // The next line's `count` numbers into n (zeros on failure); `where` receives its location.
+  void numbers(int count, const std::string& what, SourceLocation* where) {
+    readNumbers(rd, count, n, what, where, &ended);
+  }
+};
+
+// The options line, the mass properties and the trim flight condition (the first lines).
+void parseMassAndFlight(VehicleLines& in, VehicleData& v) {
+  const std::vector<double>& n = in.n;
+  if (const InpLine* l = in.line("the options line (Options : Attitude=Euler TWD=On ...)"))
+    parseOptions(*l, in.rd, v.options);
+  in.numbers(2, "mass (slug) and gravity g (ft/sec^2)", &v.mass.whereMass);
+  v.mass.mass = n[0];
+  v.mass.gravity = n[1];
+  in.numbers(6, "Ixx Iyy Izz Ixy Ixz Iyz", &v.mass.whereInertia);
+  v.mass.Ixx = n[0], v.mass.Iyy = n[1], v.mass.Izz = n[2], v.mass.Ixy = n[3], v.mass.Ixz = n[4],
+  v.mass.Iyz = n[5];
+  in.numbers(3, "CG location Xcg Ycg Zcg", &v.mass.whereCg);
+  v.mass.cg = vec3(n);
+  in.numbers(4, "Mach, V0, dynamic pressure, altitude", &v.flight.whereSpeed);
+  v.flight.mach = n[0], v.flight.velocity = n[1], v.flight.dynamicPressure = n[2],
+  v.flight.altitude = n[3];
+  in.numbers(3, "sensed accelerations Ax Ay Az", &v.flight.whereAccel);
+  v.flight.Ax = n[0], v.flight.Ay = n[1], v.flight.Az = n[2];
+  in.numbers(2, "alpha beta", &v.flight.whereIncidence);
+  v.flight.alphaDeg = n[0], v.flight.betaDeg = n[1];
+  in.numbers(6, "Euler angles Phi Theta Psi and body rates Po Qo Ro", &v.flight.whereAttitude);
+  v.flight.phiDeg = n[0], v.flight.thetaDeg = n[1], v.flight.psiDeg = n[2];
+  v.flight.pDeg = n[3], v.flight.qDeg = n[4], v.flight.rDeg = n[5];
+  in.numbers(2, "gust direction azimuth elevation", &v.flight.whereGust);
+  v.flight.gustAzimuthDeg = n[0], v.flight.gustElevationDeg = n[1];
+}
+
+// The aerodynamic data: reference area, chord, span, moment reference center, and the side,
+// normal, roll, pitch and yaw derivatives.
+void parseAeroData(VehicleLines& in, AeroData& a) {
+  const std::vector<double>& n = in.n;
+  in.numbers(3, "reference area, chord, span", &a.whereReference);
+  a.S = n[0], a.c = n[1], a.b = n[2];
+  in.numbers(3, "moment reference center Xmrc Ymrc Zmrc", &a.whereMrc);
+  a.mrc = vec3(n);
+  in.numbers(5, "Cy_beta Cy_alfa Cy_p Cy_r Cy_betdot", &a.whereSide);
+  a.cyBeta = n[0], a.cyAlpha = n[1], a.cyP = n[2], a.cyR = n[3], a.cyBetaDot = n[4];
+  in.numbers(4, "Cz_alfa Cz_beta Cz_q Cz_alfdot", &a.whereNormal);
+  a.czAlpha = n[0], a.czBeta = n[1], a.czQ = n[2], a.czAlphaDot = n[3];
+  in.numbers(5, "Cl_beta Cl_alfa Cl_p Cl_r Cl_betdot", &a.whereRoll);
+  a.clBeta = n[0], a.clAlpha = n[1], a.clP = n[2], a.clR = n[3], a.clBetaDot = n[4];
+  in.numbers(4, "Cm_alfa Cm_beta Cm_q Cm_alfdot", &a.wherePitch);
+  a.cmAlpha = n[0], a.cmBeta = n[1], a.cmQ = n[2], a.cmAlphaDot = n[3];
+  in.numbers(5, "Cn_beta Cn_alfa Cn_p Cn_r Cn_betdot", &a.whereYaw);
+  a.cnBeta = n[0], a.cnAlpha = n[1], a.cnP = n[2], a.cnR = n[3], a.cnBetaDot = n[4];
+}
+
+// An engine's "name and type" line: its name, then Gimbaling and/or Throttling.
+void parseEngineNameAndType(VehicleLines& in, const std::string& who, Engine& e,
+                            Diagnostics& diag) {
+  DatasetReader& rd = in.rd;
+  const InpLine* l = in.line(who + " name and type");
+  if (!l) return;
+  e.whereName = rd.at(*l);
+  if (!rd.requireColon(*l, who + " name and type")) return;
+  if (l->values.size() < 2) {
+    diag.error(rd.at(*l), "expected " + who +
+                              " name and type (Gimbaling and/or Throttling) after ':', found " +
+                              std::to_string(l->values.size()) + " value(s)");
+    return;
+  }
+  e.name = l->values[0];
+  e.gimbaling = false;
+  for (size_t k = 1; k < l->values.size(); ++k) {
+    std::string t;
+    if (!rd.word(*l, k, {"Gimbaling", "Throttling"}, t, who + " type")) continue;
+    (t == "Gimbaling" ? e.gimbaling : e.throttling) = true;
+  }
+}
+
+// The number of engines, then each engine: name and type, thrust, mounting, gimbal, nozzle,
+// deflection limits.
+void parseEngines(VehicleLines& in, VehicleData& v, Diagnostics& diag) {
+  const std::vector<double>& n = in.n;
+  int numEngines = 0;
+  if (const InpLine* l = in.line("the number of engines")) {
+    v.whereEngineCount = in.rd.at(*l);
+    if (!in.rd.integer(*l, numEngines, "the number of engines", 0, 100))
+      numEngines = 0, in.ended = true;
+  }
+  for (int i = 0; i < numEngines; ++i) {
+    Engine e;
+    const std::string who = "engine " + std::to_string(i + 1);
+    parseEngineNameAndType(in, who, e, diag);
+    in.numbers(2, who + " nominal and max thrust", &e.whereThrust);
+    e.thrustNominal = n[0], e.thrustMax = n[1];
+    in.numbers(2, who + " mounting angles elevation azimuth", &e.whereMounting);
+    e.elevationDeg = n[0], e.azimuthDeg = n[1];
+    in.numbers(3, who + " gimbal location Xg Yg Zg", &e.whereGimbal);
+    e.gimbal = vec3(n);
+    in.numbers(3, who + " nozzle mass, inertia about gimbal, CG to gimbal", &e.whereNozzle);
+    e.nozzleMass = n[0], e.nozzleInertia = n[1], e.cgToGimbal = n[2];
+    in.numbers(2, who + " max deflections pitch yaw", &e.whereLimits);
+    e.maxPitchDeg = n[0], e.maxYawDeg = n[1];
+    v.engines.push_back(e);
+  }
+}
+
+// A tank given by the geometry of an upright cylindrical tank (its data line's label names
+// SP-106): slosh mass and 1-g frequency from NASA SP-106 (vehicle/slosh_sp106.hpp), the mass
+// located below the free surface; a note states them.
+void parseSp106Tank(VehicleLines& in, const std::string& who, SloshTank& t, Diagnostics& diag) {
+  const std::vector<double>& n = in.n;
+  in.numbers(5, who + " SP-106 tank radius, liquid depth, liquid mass, dampings y z", &t.whereData);
+  const double radius = n[0], depth = n[1], liquid = n[2];
+  t.dampingY = n[3], t.dampingZ = n[4];
+  in.numbers(3, who + " free-surface centre X Y Z", &t.whereLocation);
+  t.location = vec3(n);
+  if (!(radius > 0.0) || !(depth > 0.0) || !(liquid > 0.0)) {
+    if (t.whereData.line > 0)
+      diag.error(t.whereData,
+                 who + ": SP-106 tank radius, liquid depth and liquid mass must be > 0, found " +
+                     num(radius) + " " + num(depth) + " " + num(liquid));
+    t.mass = t.freqY1g = t.freqZ1g =
+        1.0;  // the dataset has failed; no second error for the same line
+    return;
+  }
+  const Sp106Slosh sl = sp106CylinderSlosh(radius, depth, liquid);
+  t.mass = sl.mass;
+  t.freqY1g = t.freqZ1g = sl.freq1g;
+  t.location.x() -= sl.depth;  // the liquid settles aft (thrust along +x)
+  diag.note(t.whereData, who + " (SP-106, h/R = " + num(depth / radius) + "): slosh mass " +
+                             num(sl.mass) + " slug of " + num(liquid) + ", 1-g frequency " +
+                             num(sl.freq1g) + " rad/s, " + num(sl.depth) +
+                             " ft below the free surface (X = " + num(t.location.x()) + " ft)");
+}
+
+// The number of slosh tanks, then each tank: name, then the slosh parameters and location or
+// the SP-106 geometry.
+void parseTanks(VehicleLines& in, VehicleData& v, Diagnostics& diag) {
+  const std::vector<double>& n = in.n;
+  int numTanks = 0;
+  if (const InpLine* l = in.line("the number of slosh tanks")) {
+    v.whereTankCount = in.rd.at(*l);
+    if (!in.rd.integer(*l, numTanks, "the number of slosh tanks", 0, 500))
+      numTanks = 0, in.ended = true;
+  }
+  for (int j = 0; j < numTanks; ++j) {
+    SloshTank t;
+    const std::string who = "slosh tank " + std::to_string(j + 1);
+    if (const InpLine* l = in.line(who + " name")) {
+      t.whereName = in.rd.at(*l);
+      in.rd.text(*l, t.name, who + " name");
+    }
+    // Either the slosh parameters, or (a line whose label names SP-106) the geometry of an upright
+    // cylindrical tank, from which NASA SP-106 gives them (vehicle/slosh_sp106.hpp).
+    const InpLine* dataLine = in.ended ? nullptr : in.rd.peek();
+    const bool sp106 = dataLine && upperCopy(dataLine->label).find("SP-106") != std::string::npos;
+    if (!sp106) {
+      in.numbers(5, who + " mass, 1-g frequencies y z, dampings y z", &t.whereData);
+      t.mass = n[0], t.freqY1g = n[1], t.freqZ1g = n[2], t.dampingY = n[3], t.dampingZ = n[4];
+      in.numbers(3, who + " location X Y Z", &t.whereLocation);
+      t.location = vec3(n);
+    } else {
+      parseSp106Tank(in, who, t, diag);
+    }
+    v.tanks.push_back(t);
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -332,157 +513,21 @@ bool parseVehicleDataset(const Dataset& ds, VehicleData& v, Diagnostics& diag,
   v = VehicleData{};
   v.title = ds.title;
   v.whereTitle = ds.titleWhere;
-  std::vector<double> n;
-  // A dataset that ends early is reported once, at the first missing line; a bad engine or tank
-  // count stops the parse (the following lines could not be assigned).
-  bool ended = false;
-  auto L = [&](const std::string& what) -> const InpLine* {
-    if (ended) return nullptr;
-    const InpLine* l = rd.next(what);
-    if (!l) ended = true;
-    return l;
-  };
-  auto R = [&](int count, const std::string& what, SourceLocation* where) {
-    readNumbers(rd, count, n, what, where, &ended);
-  };
-
-  if (const InpLine* l = L("the options line (Options : Attitude=Euler TWD=On ...)"))
-    parseOptions(*l, rd, v.options);
-  R(2, "mass (slug) and gravity g (ft/sec^2)", &v.mass.whereMass);
-  v.mass.mass = n[0];
-  v.mass.gravity = n[1];
-  R(6, "Ixx Iyy Izz Ixy Ixz Iyz", &v.mass.whereInertia);
-  v.mass.Ixx = n[0], v.mass.Iyy = n[1], v.mass.Izz = n[2], v.mass.Ixy = n[3], v.mass.Ixz = n[4],
-  v.mass.Iyz = n[5];
-  R(3, "CG location Xcg Ycg Zcg", &v.mass.whereCg);
-  v.mass.cg = vec3(n);
-  R(4, "Mach, V0, dynamic pressure, altitude", &v.flight.whereSpeed);
-  v.flight.mach = n[0], v.flight.velocity = n[1], v.flight.dynamicPressure = n[2],
-  v.flight.altitude = n[3];
-  R(3, "sensed accelerations Ax Ay Az", &v.flight.whereAccel);
-  v.flight.Ax = n[0], v.flight.Ay = n[1], v.flight.Az = n[2];
-  R(2, "alpha beta", &v.flight.whereIncidence);
-  v.flight.alphaDeg = n[0], v.flight.betaDeg = n[1];
-  R(6, "Euler angles Phi Theta Psi and body rates Po Qo Ro", &v.flight.whereAttitude);
-  v.flight.phiDeg = n[0], v.flight.thetaDeg = n[1], v.flight.psiDeg = n[2];
-  v.flight.pDeg = n[3], v.flight.qDeg = n[4], v.flight.rDeg = n[5];
-  R(2, "gust direction azimuth elevation", &v.flight.whereGust);
-  v.flight.gustAzimuthDeg = n[0], v.flight.gustElevationDeg = n[1];
-  AeroData& a = v.aero;
-  R(3, "reference area, chord, span", &a.whereReference);
-  a.S = n[0], a.c = n[1], a.b = n[2];
-  R(3, "moment reference center Xmrc Ymrc Zmrc", &a.whereMrc);
-  a.mrc = vec3(n);
-  R(5, "Cy_beta Cy_alfa Cy_p Cy_r Cy_betdot", &a.whereSide);
-  a.cyBeta = n[0], a.cyAlpha = n[1], a.cyP = n[2], a.cyR = n[3], a.cyBetaDot = n[4];
-  R(4, "Cz_alfa Cz_beta Cz_q Cz_alfdot", &a.whereNormal);
-  a.czAlpha = n[0], a.czBeta = n[1], a.czQ = n[2], a.czAlphaDot = n[3];
-  R(5, "Cl_beta Cl_alfa Cl_p Cl_r Cl_betdot", &a.whereRoll);
-  a.clBeta = n[0], a.clAlpha = n[1], a.clP = n[2], a.clR = n[3], a.clBetaDot = n[4];
-  R(4, "Cm_alfa Cm_beta Cm_q Cm_alfdot", &a.wherePitch);
-  a.cmAlpha = n[0], a.cmBeta = n[1], a.cmQ = n[2], a.cmAlphaDot = n[3];
-  R(5, "Cn_beta Cn_alfa Cn_p Cn_r Cn_betdot", &a.whereYaw);
-  a.cnBeta = n[0], a.cnAlpha = n[1], a.cnP = n[2], a.cnR = n[3], a.cnBetaDot = n[4];
-
-  int numEngines = 0;
-  if (const InpLine* l = L("the number of engines")) {
-    v.whereEngineCount = rd.at(*l);
-    if (!rd.integer(*l, numEngines, "the number of engines", 0, 100)) numEngines = 0, ended = true;
-  }
-  for (int i = 0; i < numEngines; ++i) {
-    Engine e;
-    const std::string who = "engine " + std::to_string(i + 1);
-    if (const InpLine* l = L(who + " name and type")) {
-      e.whereName = rd.at(*l);
-      if (rd.requireColon(*l, who + " name and type")) {
-        if (l->values.size() < 2) {
-          diag.error(rd.at(*l),
-                     "expected " + who +
-                         " name and type (Gimbaling and/or Throttling) after ':', found " +
-                         std::to_string(l->values.size()) + " value(s)");
-        } else {
-          e.name = l->values[0];
-          e.gimbaling = false;
-          for (size_t k = 1; k < l->values.size(); ++k) {
-            std::string t;
-            if (!rd.word(*l, k, {"Gimbaling", "Throttling"}, t, who + " type")) continue;
-            (t == "Gimbaling" ? e.gimbaling : e.throttling) = true;
-          }
-        }
-      }
-    }
-    R(2, who + " nominal and max thrust", &e.whereThrust);
-    e.thrustNominal = n[0], e.thrustMax = n[1];
-    R(2, who + " mounting angles elevation azimuth", &e.whereMounting);
-    e.elevationDeg = n[0], e.azimuthDeg = n[1];
-    R(3, who + " gimbal location Xg Yg Zg", &e.whereGimbal);
-    e.gimbal = vec3(n);
-    R(3, who + " nozzle mass, inertia about gimbal, CG to gimbal", &e.whereNozzle);
-    e.nozzleMass = n[0], e.nozzleInertia = n[1], e.cgToGimbal = n[2];
-    R(2, who + " max deflections pitch yaw", &e.whereLimits);
-    e.maxPitchDeg = n[0], e.maxYawDeg = n[1];
-    v.engines.push_back(e);
-  }
-
-  int numTanks = 0;
-  if (const InpLine* l = L("the number of slosh tanks")) {
-    v.whereTankCount = rd.at(*l);
-    if (!rd.integer(*l, numTanks, "the number of slosh tanks", 0, 500)) numTanks = 0, ended = true;
-  }
-  for (int j = 0; j < numTanks; ++j) {
-    SloshTank t;
-    const std::string who = "slosh tank " + std::to_string(j + 1);
-    if (const InpLine* l = L(who + " name")) {
-      t.whereName = rd.at(*l);
-      rd.text(*l, t.name, who + " name");
-    }
-    // Either the slosh parameters, or (a line whose label names SP-106) the geometry of an upright
-    // cylindrical tank, from which NASA SP-106 gives them (vehicle/slosh_sp106.hpp).
-    const InpLine* dataLine = ended ? nullptr : rd.peek();
-    const bool sp106 = dataLine && upperCopy(dataLine->label).find("SP-106") != std::string::npos;
-    if (!sp106) {
-      R(5, who + " mass, 1-g frequencies y z, dampings y z", &t.whereData);
-      t.mass = n[0], t.freqY1g = n[1], t.freqZ1g = n[2], t.dampingY = n[3], t.dampingZ = n[4];
-      R(3, who + " location X Y Z", &t.whereLocation);
-      t.location = vec3(n);
-    } else {
-      R(5, who + " SP-106 tank radius, liquid depth, liquid mass, dampings y z", &t.whereData);
-      const double radius = n[0], depth = n[1], liquid = n[2];
-      t.dampingY = n[3], t.dampingZ = n[4];
-      R(3, who + " free-surface centre X Y Z", &t.whereLocation);
-      t.location = vec3(n);
-      if (!(radius > 0.0) || !(depth > 0.0) || !(liquid > 0.0)) {
-        if (t.whereData.line > 0)
-          diag.error(t.whereData,
-                     who +
-                         ": SP-106 tank radius, liquid depth and liquid mass must be > 0, found " +
-                         num(radius) + " " + num(depth) + " " + num(liquid));
-        t.mass = t.freqY1g = t.freqZ1g =
-            1.0;  // the dataset has failed; no second error for the same line
-      } else {
-        const Sp106Slosh sl = sp106CylinderSlosh(radius, depth, liquid);
-        t.mass = sl.mass;
-        t.freqY1g = t.freqZ1g = sl.freq1g;
-        t.location.x() -= sl.depth;  // the liquid settles aft (thrust along +x)
-        diag.note(t.whereData, who + " (SP-106, h/R = " + num(depth / radius) + "): slosh mass " +
-                                   num(sl.mass) + " slug of " + num(liquid) + ", 1-g frequency " +
-                                   num(sl.freq1g) + " rad/s, " + num(sl.depth) +
-                                   " ft below the free surface (X = " + num(t.location.x()) +
-                                   " ft)");
-      }
-    }
-    v.tanks.push_back(t);
-  }
-  R(3, "accelerometer location X Y Z", &v.sensors.whereAccelerometer);
-  v.sensors.accelerometer = vec3(n);
-  R(3, "gyro location X Y Z", &v.sensors.whereGyro);
-  v.sensors.gyro = vec3(n);
-  if (!ended) {
+  VehicleLines in{rd, {}, false};
+  parseMassAndFlight(in, v);
+  parseAeroData(in, v.aero);
+  parseEngines(in, v, diag);
+  parseTanks(in, v, diag);
+  in.numbers(3, "accelerometer location X Y Z", &v.sensors.whereAccelerometer);
+  v.sensors.accelerometer = vec3(in.n);
+  in.numbers(3, "gyro location X Y Z", &v.sensors.whereGyro);
+  v.sensors.gyro = vec3(in.n);
+  if (!in.ended) {
     const InpLine* l = rd.peek();
     if (l && startsWithWord(l->label, "Modal Data File"))
       parseFlexLines(rd, ds, v, diag, selectedModalFile);
   }
-  if (!ended) extraLines(rd, ds);
+  if (!in.ended) extraLines(rd, ds);
 
   if (diag.errorCount() == before) diag.append(validate(v));
   return diag.errorCount() == before;
