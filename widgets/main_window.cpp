@@ -792,9 +792,7 @@ bool MainWindow::sweepFlow() {
   QString path = m_session->inpPath();
   auto sweepTitles = [](const InpFile& f) {
     QStringList t;
-    for (const auto& d : f.datasets)
-      if (d.keyword == kEngineFailureSweepKeyword || d.keyword == kDispersionKeyword)
-        t << QString::fromStdString(d.title);
+    for (const Dataset* d : sweepDatasets(f)) t << QString::fromStdString(d->title);
     return t;
   };
   Diagnostics d;
@@ -844,11 +842,7 @@ bool MainWindow::sweepFlow() {
   return m_session->runJob(
       what + ": " + titles[i],
       [model, table, file, title, outDir](RunContext& ctx) {
-        const Dataset* ds = nullptr;
-        for (const auto& x : file->datasets)
-          if (x.title == title &&
-              (x.keyword == kEngineFailureSweepKeyword || x.keyword == kDispersionKeyword))
-            ds = &x;
+        const Dataset* ds = requireSweepDataset(*file, title, {}, *ctx.diag);
         if (!ds || !prepareSweep(*ds, *file, *model, *ctx.diag)) return false;
         SweepRunOptions opt;
         opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -1028,32 +1022,19 @@ bool MainWindow::timeSimulationFlow() {
   return m_session->runJob(
       tr("Simulation: %1").arg(dlg.title()),
       [title, projectDir, result, overlay, overlayResult, figures](RunContext& ctx) {
-        const Dataset* ds = ctx.inp->find(kSimulationKeyword, title);
-        if (!ds) {
-          ctx.diag->error({}, "no SIMULATION dataset '" + title + "' in the input file");
-          return false;
-        }
+        const Dataset* ds = ctx.inp->require(kSimulationKeyword, title, {}, *ctx.diag);
+        if (!ds) return false;
         std::ostringstream log;
         bool ok = runSimulation(*ds, *ctx.qdr, projectDir, "", *ctx.diag, &log, result.get());
         std::istringstream lines(log.str());
         for (std::string l; std::getline(lines, l);) ctx.logLine(l);
         if (!ok) return false;
-        // The dataset's Figure / Plot Panel lines (already checked by runSimulation), else the
-        // default figures from the run's columns.
-        Diagnostics quiet;
-        parseSimulationFigures(*ds, quiet, *figures);
-        if (figures->empty()) *figures = defaultSimulationFigures(result->columns);
+        Diagnostics quiet;  // the figure lines were checked by runSimulation
+        simulationFigures(ds, result->columns, quiet, *figures);
         if (!overlay) return true;
-        const InpFile other = readInpFile(overlay->inp, *ctx.diag);
-        const QdrFile otherQdr = QdrFile::load(overlay->qdr, *ctx.diag);
-        const Dataset* ods = other.find(kSimulationKeyword, overlay->title);
-        SimulationSpec spec;
-        if (ctx.diag->hasErrors() || !ods ||
-            !parseSimulationDataset(*ods, otherQdr,
-                                    std::filesystem::path(overlay->inp).parent_path().string(),
-                                    *ctx.diag, spec))
+        if (!simulateDatasetOf(overlay->inp, overlay->qdr, overlay->title, *overlayResult,
+                               *ctx.diag))
           return false;
-        *overlayResult = simulate(spec.scenario, spec.options);
         ctx.logLine("overlay '" + overlay->title + "': " + std::to_string(overlayResult->t.size()) +
                     " rows");
         return true;
@@ -1160,30 +1141,16 @@ bool MainWindow::simulationFlow() {
       [o, results](RunContext& ctx) {
         const StateSpace* s = ctx.qdr->findSystem(o.system);
         if (!s) return false;
-        // One run per stepped input (the others held at 0), recording the chosen outputs.
-        for (size_t k = 0; k < o.inputs.size(); ++k) {
-          if (ctx.progress &&
-              !ctx.progress(static_cast<double>(k) / static_cast<double>(o.inputs.size()),
-                            "step in " + o.inputs[k])) {
-            ctx.diag->warning({}, "cancelled before the step in " + o.inputs[k] + " (" +
-                                      std::to_string(k) + " of " + std::to_string(o.inputs.size()) +
-                                      " runs done)");
-            return false;
-          }
-          SimScenario sc;
-          SimPhase ph;
-          ph.plant = *s;
-          sc.phases.push_back(ph);
-          sc.inputs[o.inputs[k]] = InputSignal::step(o.amplitude, 0.0);
-          sc.tEnd = o.tEnd;
-          sc.record = o.outputs;
-          SimOptions so;
-          so.outputInterval = o.dt;
-          (*results)[k] = simulate(sc, so);
+        try {
+          *results = stepResponses(*s, o, ctx.progress);
+        } catch (const MaxqError& e) {
+          ctx.diag->warning({}, e.message());
+          return false;
+        }
+        for (size_t k = 0; k < o.inputs.size(); ++k)
           ctx.logLine("simulated '" + o.system + "', step in " + o.inputs[k] + ", to t = " +
                       std::to_string(o.tEnd) + " s: " + std::to_string((*results)[k].t.size()) +
                       " rows, " + std::to_string((*results)[k].stats.steps) + " steps");
-        }
         return true;
       },
       [this, results, o](bool ok) {

@@ -33,19 +33,7 @@ void SigmaOptions::validate() const {
 void StepResponseOptions::validate() const {
   MAXQ_CHECK_OPTION(!system.empty(), StepResponseOptions, system,
                     "must name a system of the systems file");
-  MAXQ_CHECK_OPTION(!inputs.empty(), StepResponseOptions, inputs,
-                    "must hold at least one input to step");
-  MAXQ_CHECK_OPTION(!outputs.empty(), StepResponseOptions, outputs,
-                    "must hold at least one output");
-  MAXQ_CHECK_OPTION(std::isfinite(amplitude) && amplitude != 0, StepResponseOptions, amplitude,
-                    "must be a finite, nonzero number (input units)");
-  MAXQ_CHECK_OPTION(std::isfinite(tEnd) && tEnd > 0, StepResponseOptions, tEnd,
-                    "must be > 0 s and finite");
-  MAXQ_CHECK_OPTION(std::isfinite(dt) && dt > 0 && dt <= tEnd, StepResponseOptions, dt,
-                    "must be > 0 and <= tEnd = " + optionValueText(tEnd) + " s");
-  MAXQ_CHECK_OPTION(
-      tEnd / dt <= 1e6, StepResponseOptions, dt,
-      "must give at most 1000000 output rows (tEnd / dt, tEnd = " + optionValueText(tEnd) + " s)");
+  StepResponseSpec::validate();
 }
 
 // ---- shared part ----

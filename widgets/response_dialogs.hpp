@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "analysis/frequency_grid.hpp"
+#include "sim/step_response.hpp"
 
 class QComboBox;
 class QFormLayout;
@@ -47,14 +48,11 @@ struct SigmaOptions {
   void validate() const;
 };
 
-struct StepResponseOptions {
+// The system (a title in the systems file) and the core's step-response spec (inputs stepped one
+// at a time, outputs recorded (at most six panels drawn), amplitude, tEnd, dt: sim/step_response).
+struct StepResponseOptions : StepResponseSpec {
   std::string system;
-  std::vector<std::string> inputs;   // stepped one at a time: one run per input
-  std::vector<std::string> outputs;  // recorded, one panel each (at most six drawn)
-  double amplitude = 1.0;            // input units, finite and nonzero
-  double tEnd = 20.0;                // s, > 0: the run spans [0, tEnd]
-  double dt = 0.01;                  // output step (s), 0 < dt <= tEnd, tEnd / dt <= 1,000,000
-  // Throws MaxqError, e.g. "StepResponseOptions.tEnd = 0: must be > 0 s and finite".
+  // Throws MaxqError, e.g. "StepResponseSpec.tEnd = 0: must be > 0 s and finite".
   void validate() const;
 };
 

@@ -216,17 +216,14 @@ int plotTimeHistories(const Args& args, std::ostream& out, std::ostream& err) {
     InpFile inp;
     const Dataset* ds = nullptr;
     std::vector<SimFigure> figures;
+    std::vector<Signal> all;  // the columns of every run
+    for (const auto& r : runs)
+      for (const Signal& s : r.result.columns)
+        if (findSignal(all, s.name) < 0) all.push_back(s);
     if (!figureDataset(inpPath, datasetTitle, csvPath, inp, ds, diag) ||
-        (ds && !parseSimulationFigures(*ds, diag, figures))) {
+        !simulationFigures(ds, all, diag, figures)) {
       diag.print(err);
       return 1;
-    }
-    if (figures.empty()) {
-      std::vector<Signal> all;
-      for (const auto& r : runs)
-        for (const Signal& s : r.result.columns)
-          if (findSignal(all, s.name) < 0) all.push_back(s);
-      figures = defaultSimulationFigures(all);
     }
     std::vector<const SimFigure*> chosen;
     if (preset == "all") {

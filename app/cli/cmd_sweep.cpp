@@ -88,17 +88,9 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
     diag.print(err);
     return 1;
   }
-  const Dataset* ds = nullptr;
-  std::string known;
-  for (const auto& d : inp.datasets) {
-    if (d.keyword != kEngineFailureSweepKeyword && d.keyword != kDispersionKeyword) continue;
-    known += (known.empty() ? "'" : ", '") + d.title + "'";
-    if (trimCopy(d.title) == trimCopy(title)) ds = &d;
-  }
+  const Dataset* ds = requireSweepDataset(inp, title, {pos[0], 0}, diag);
   if (!ds) {
-    err << pos[0] << ": error: no ENGINE FAILURE SWEEP or DISPERSION ANALYSIS dataset titled '"
-        << title << "'" << (known.empty() ? " (the file has none)" : " (it has: " + known + ")")
-        << '\n';
+    diag.print(err);
     return 1;
   }
   if (outDir.empty()) outDir = defaultSweepOutputDir(pos[0], ds->title);

@@ -234,4 +234,12 @@ const Dataset* simulationDatasetWriting(const InpFile& inp, const std::string& p
   return nullptr;
 }
 
+bool simulationFigures(const Dataset* dataset, const std::vector<Signal>& columns,
+                       Diagnostics& diag, std::vector<SimFigure>& figures) {
+  figures.clear();
+  if (dataset && !parseSimulationFigures(*dataset, diag, figures)) return false;
+  if (figures.empty()) figures = defaultSimulationFigures(columns);
+  return true;
+}
+
 }  // namespace maxq

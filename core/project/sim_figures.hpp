@@ -73,6 +73,12 @@ bool checkFigureColumns(const std::vector<SimFigure>& figures, const std::vector
 // figure with no panel left.
 std::vector<SimFigure> defaultSimulationFigures(const std::vector<Signal>& columns);
 
+// The figures to draw for runs of `dataset` (nullptr: no dataset known): its Figure / Plot Panel
+// lines, else defaultSimulationFigures(columns), the runs' columns. False, with the errors in
+// `diag`, when those lines do not parse. The one rule of the GUI and `maxq-cli plot`.
+bool simulationFigures(const Dataset* dataset, const std::vector<Signal>& columns,
+                       Diagnostics& diag, std::vector<SimFigure>& figures);
+
 // The figure called `name`: equal ignoring case, else the one figure whose name starts with it
 // ("vehicle" finds "Vehicle response"). nullptr when none or several (`why` says which).
 const SimFigure* findFigure(const std::vector<SimFigure>& figures, const std::string& name,

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "io/inp_file.hpp"
+#include "project/dataset_kinds.hpp"
 #include "project/sim_figures.hpp"
 #include "sim/input_table.hpp"
 
@@ -419,6 +421,21 @@ bool runSimulation(const Dataset& ds, const QdrFile& qdr, const PathPolicy& poli
 bool processSimulationDataset(const Dataset& ds, RunContext& ctx) {
   if (!ctx.qdr || !ctx.diag) return false;
   return runSimulation(ds, *ctx.qdr, ctx.pathPolicy(), "", *ctx.diag, ctx.log);
+}
+
+bool simulateDatasetOf(const std::string& inpPath, const std::string& qdrPath,
+                       const std::string& title, SimResult& result, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  const InpFile inp = readInpFile(inpPath, diag);
+  const QdrFile qdr = QdrFile::load(qdrPath, diag);
+  if (diag.errorCount() > before) return false;
+  const Dataset* ds = inp.require(kSimulationKeyword, title, {inpPath, 0}, diag);
+  SimulationSpec spec;
+  if (!ds || !parseSimulationDataset(
+                 *ds, qdr, std::filesystem::path(inpPath).parent_path().string(), diag, spec))
+    return false;
+  result = simulate(spec.scenario, spec.options);
+  return true;
 }
 
 }  // namespace maxq

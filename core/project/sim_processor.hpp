@@ -64,6 +64,13 @@ bool runSimulation(const Dataset& dataset, const QdrFile& qdr, const std::string
                    const std::string& csvPath, Diagnostics& diag, std::ostream* log,
                    SimResult* result = nullptr);
 
+// Runs the SIMULATION dataset titled `title` of the input file `inpPath` against the systems
+// file `qdrPath`, writing nothing (an overlay: e.g. the nominal run drawn under an engine
+// failure). Tables it names are read relative to the input file's folder. False, with the
+// errors in `diag` (an unreadable file, no such dataset, a bad dataset), when it cannot run.
+bool simulateDatasetOf(const std::string& inpPath, const std::string& qdrPath,
+                       const std::string& title, SimResult& result, Diagnostics& diag);
+
 // The dataset processor (registered under kSimulationKeyword).
 bool processSimulationDataset(const Dataset& dataset, RunContext& ctx);
 

@@ -760,6 +760,27 @@ std::vector<double> drawCase(const SweepSpec& spec, int caseIndex) {
   return out;
 }
 
+std::vector<const Dataset*> sweepDatasets(const InpFile& file) {
+  std::vector<const Dataset*> out;
+  for (const auto& d : file.datasets)
+    if (d.keyword == kEngineFailureSweepKeyword || d.keyword == kDispersionKeyword)
+      out.push_back(&d);
+  return out;
+}
+
+const Dataset* requireSweepDataset(const InpFile& file, const std::string& title,
+                                   const SourceLocation& where, Diagnostics& diag) {
+  std::vector<std::string> titles;
+  for (const Dataset* d : sweepDatasets(file)) {
+    if (d->title == trimCopy(title)) return d;
+    titles.push_back(d->title);
+  }
+  diag.error(where, std::string("no ") + kEngineFailureSweepKeyword + " or " + kDispersionKeyword +
+                        " dataset titled " + quotedName(trimCopy(title)) + " in " + file.path +
+                        " (" + namesOnOffer(titles) + ")");
+  return nullptr;
+}
+
 bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, Diagnostics& diag) {
   const int before = diag.errorCount();
   static const SweepModel kFreshModel;

@@ -269,6 +269,13 @@ struct SweepModel {
   SweepMeta meta;
 };
 
+// The sweep datasets of an input file (ENGINE FAILURE SWEEP and DISPERSION ANALYSIS), in file
+// order, and the one titled `title` (titles compared trimmed): nullptr after the error "no ENGINE
+// FAILURE SWEEP or DISPERSION ANALYSIS dataset titled 'T' in FILE (it has: ...)" at `where`.
+std::vector<const Dataset*> sweepDatasets(const InpFile& file);
+const Dataset* requireSweepDataset(const InpFile& file, const std::string& title,
+                                   const SourceLocation& where, Diagnostics& diag);
+
 // Builds the base model (runs the model file's batch in memory). Diagnostics at file:line.
 bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& model,
                   Diagnostics& diag);

@@ -136,7 +136,7 @@ struct SimResult {
 // bad options) and on integrator failure (naming the time and CVODE's flag).
 SimResult simulate(const SimScenario& scenario, const SimOptions& options = {});
 
-// CSV: header "t (s),<label of each column>", then rows with 17 significant digits.
+// CSV: header "t (s),<label of each column>", then rows, each value in its shortest exact form.
 std::string simResultCsv(const SimResult& result);
 
 }  // namespace maxq

@@ -12,6 +12,7 @@
 #include "sim/linear_sim.hpp"
 #include "sim/run_csv.hpp"
 #include "sim/simulator.hpp"
+#include "sim/step_response.hpp"
 #include "test_support.hpp"
 
 using namespace maxq;
@@ -76,6 +77,7 @@ class TestSimCore : public QObject {
   void simulatorOneSidedLimit();
   void runCsvReadsBackWhatSimResultCsvWrites();
   void simulatorEventRowsOffKeepsTheGridOnly();
+  void stepResponsesAreTheClosedForm();
 };
 
 void TestSimCore::inputSignalAnalyticTermsAndBreakpoints() {
@@ -785,4 +787,55 @@ void TestSimCore::simulatorEventRowsOffKeepsTheGridOnly() {
 }
 
 QTEST_GUILESS_MAIN(TestSimCore)
+// stepResponses: one run per stepped input of G = [1/(s+1), 0; 0, 2/(s+2)] (u1 -> y1, u2 -> y2):
+// a step of amplitude a in u1 gives y1 = a (1 - e^-t), y2 = 0; in u2, y2 = a (1 - e^-2t). Bad names,
+// a bad spec and a cancel are MaxqErrors that name them.
+void TestSimCore::stepResponsesAreTheClosedForm() {
+  Eigen::MatrixXd A(2, 2), B = Eigen::MatrixXd::Identity(2, 2), C(2, 2),
+                           D = Eigen::MatrixXd::Zero(2, 2);
+  A << -1, 0, 0, -2;
+  C << 1, 0, 0, 2;
+  StateSpace g = makeStateSpace(A, B, C, D, "G");
+  g.inputs = {{"u1", "rad"}, {"u2", "rad"}};
+  g.outputs = {{"y1", "rad"}, {"y2", "rad"}};
+  StepResponseSpec spec;
+  spec.inputs = {"u1", "u2"};
+  spec.outputs = {"y1", "y2"};
+  spec.amplitude = 0.5;
+  spec.tEnd = 4.0;
+  spec.dt = 0.01;
+  std::vector<double> fractions;
+  const auto runs = stepResponses(g, spec, [&](double f, const std::string&) {
+    fractions.push_back(f);
+    return true;
+  });
+  MAXQ_VERIFY_EQ(runs.size(), 2u);
+  QCOMPARE(fractions, (std::vector<double>{0.0, 0.5}));
+  double worst = 0;
+  for (int k = 0; k < 2; ++k) {
+    const SimResult& r = runs[static_cast<size_t>(k)];
+    MAXQ_VERIFY_EQ(r.t.size(), 401);
+    const double p = k == 0 ? 1.0 : 2.0;
+    for (Eigen::Index i = 0; i < r.t.size(); ++i) {
+      const double want = 0.5 * (1 - std::exp(-p * r.t(i)));
+      worst = std::max(worst, std::abs(r.y(i, k) - want));
+      worst = std::max(worst, std::abs(r.y(i, 1 - k)));
+    }
+  }
+  MAXQ_VERIFY_LT(worst, 1e-12);
+  expectThrowsWith(
+      [&] {
+        stepResponses(g, StepResponseSpec{{"u3"}, {"y1"}});
+      },
+      "system 'G' has no input named 'u3' (it has: 'u1', 'u2')");
+  expectThrowsWith(
+      [&] {
+        stepResponses(g, StepResponseSpec{{"u1"}, {"y1"}, 1.0, 0.0});
+      },
+      "StepResponseSpec.tEnd = 0: must be > 0 s and finite");
+  expectThrowsWith(
+      [&] { stepResponses(g, spec, [](double f, const std::string&) { return f < 0.5; }); },
+      "cancelled before the step in u2 (1 of 2 runs done)");
+}
+
 #include "test_sim_core.moc"
