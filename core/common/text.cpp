@@ -99,6 +99,36 @@ std::size_t utf8Length(std::string_view s, std::size_t i) {
 }
 }  // namespace
 
+std::string collapseBlanks(const std::string& s) {
+  std::string out;
+  bool blank = false;
+  for (char c : trimCopy(s)) {
+    if (c == ' ' || c == '\t') {
+      blank = true;
+    } else {
+      if (blank && !out.empty()) out += ' ';
+      blank = false;
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> splitValues(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == ' ' || c == '\t' || c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
 std::vector<std::string> splitTrimmed(const std::string& text, char separator) {
   std::vector<std::string> out;
   std::string cur;

@@ -23,6 +23,12 @@ bool splitLinesChecked(const std::string& text, const std::string& fileName, std
 // Fields of `text` split at `separator`, each trimmed of blanks, tabs and '\r'; "a, ,b" gives
 // {"a", "", "b"} and "" gives {""}.
 std::vector<std::string> splitTrimmed(const std::string& text, char separator);
+// Trimmed, every run of blanks and tabs inside replaced by one space: "  Nominal   Thrust " ->
+// "Nominal Thrust".
+std::string collapseBlanks(const std::string& s);
+// The words of a value list, separated by blanks, tabs and commas (empty words dropped):
+// "1, 2  3" -> {"1", "2", "3"}.
+std::vector<std::string> splitValues(const std::string& text);
 
 // `s` in single quotes for a message: at most `maxChars` bytes of it (then "..." and the length),
 // control characters and bytes that are not UTF-8 written as \xNN, so a message never carries a

@@ -36,39 +36,7 @@ namespace maxq {
 namespace {
 
 // Lower case, runs of blanks collapsed to one, trimmed.
-std::string normKey(const std::string& s) {
-  std::string out;
-  bool blank = false;
-  for (unsigned char c : s) {
-    if (std::isspace(c)) {
-      blank = !out.empty();
-      continue;
-    }
-    if (blank) out += ' ';
-    blank = false;
-    out += static_cast<char>(std::tolower(c));
-  }
-  return out;
-}
-
-std::string collapse(const std::string& s) {
-  std::string out;
-  bool blank = false;
-  for (unsigned char c : s) {
-    if (std::isspace(c)) {
-      blank = !out.empty();
-      continue;
-    }
-    if (blank) out += ' ';
-    blank = false;
-    out += static_cast<char>(c);
-  }
-  return out;
-}
-
-bool startsWithCi(const std::string& text, const std::string& prefix) {
-  return lowerCopy(text).rfind(lowerCopy(prefix), 0) == 0;
-}
+std::string normKey(const std::string& s) { return lowerCopy(collapseBlanks(s)); }
 
 std::string num17(double v) {
   if (std::isnan(v)) return "nan";
@@ -132,21 +100,6 @@ std::vector<std::string> splitBar(const std::string& s) {
   return out;
 }
 
-std::vector<std::string> splitWords(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
 std::vector<std::string> splitTabs(const std::string& s) {
   std::vector<std::string> out;
   std::string cur;
@@ -184,7 +137,7 @@ std::vector<FieldLine> fieldLines(const Dataset& ds) {
   for (size_t i = 0; i < ds.lines.size(); ++i) {
     const InpLine& l = ds.lines[i];
     if (l.comment || l.blank || !l.hasColon) continue;
-    FieldLine f{static_cast<int>(i), collapse(l.label), normKey(l.label), 0, 0, {}};
+    FieldLine f{static_cast<int>(i), collapseBlanks(l.label), normKey(l.label), 0, 0, {}};
     for (size_t k = 0; k < l.values.size(); ++k) {
       double v;
       if (parseNumber(l.values[k], v)) f.numeric.push_back(static_cast<int>(k));
@@ -549,58 +502,59 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
     const std::string k = normKey(label);
     if (!l->hasColon) {
       diag.error(at, "expected 'label : value', found '" + l->text + "'");
-    } else if (startsWithCi(k, "model input file") || startsWithCi(k, "model file")) {
+    } else if (startsWithIgnoreCase(k, "model input file") ||
+               startsWithIgnoreCase(k, "model file")) {
       rd.text(*l, spec.modelFile, "the model input file");
-    } else if (startsWithCi(k, "frequency analysis")) {
+    } else if (startsWithIgnoreCase(k, "frequency analysis")) {
       rd.text(*l, spec.analysisTitle, "the FREQUENCY CONTROL ANALYSIS dataset title");
       spec.whereAnalysis = at;
-    } else if (startsWithCi(k, "vehicle")) {
+    } else if (startsWithIgnoreCase(k, "vehicle")) {
       rd.text(*l, spec.vehicleTitle, "the flight vehicle dataset title");
-    } else if (startsWithCi(k, "interconnection")) {
+    } else if (startsWithIgnoreCase(k, "interconnection")) {
       std::string t;
       if (rd.text(*l, t, "an INTERCONNECTION OF SYSTEMS dataset title"))
         spec.interconnections.push_back(t);
-    } else if (startsWithCi(k, "engines") || startsWithCi(k, "configurations") ||
-               startsWithCi(k, "failed engines")) {
+    } else if (startsWithIgnoreCase(k, "engines") || startsWithIgnoreCase(k, "configurations") ||
+               startsWithIgnoreCase(k, "failed engines")) {
       spec.whereEngines = at;
       if (l->values.size() == 1 && equalsIgnoreCase(l->values[0], "all"))
         spec.configurations = {-1};
       else
         parseEngines(*l, at, spec.kind == SweepKind::Dispersion, spec.configurations, diag);
-    } else if (startsWithCi(k, "failed thrust")) {
+    } else if (startsWithIgnoreCase(k, "failed thrust")) {
       std::vector<double> v;
       if (rd.numbers(*l, 1, v, "the thrust of a failed engine (lb)")) spec.failedThrust = v[0];
       if (!v.empty() && v[0] < 0) diag.error(at, "the failed thrust must be >= 0 lb");
-    } else if (startsWithCi(k, "rebalance")) {
+    } else if (startsWithIgnoreCase(k, "rebalance")) {
       std::string w;
       if (rd.word(*l, 0, {"None", "Side", "Moments"}, w,
                   "the rebalance rule (None, Side or Moments)"))
         spec.rebalance = equalsIgnoreCase(w, "Side")      ? RebalanceRule::Side
                          : equalsIgnoreCase(w, "Moments") ? RebalanceRule::Moments
                                                           : RebalanceRule::None;
-    } else if (startsWithCi(k, "keep total thrust")) {
+    } else if (startsWithIgnoreCase(k, "keep total thrust")) {
       yesNo(*l, spec.keepTotalThrust);
-    } else if (startsWithCi(k, "recompute ax")) {
+    } else if (startsWithIgnoreCase(k, "recompute ax")) {
       yesNo(*l, spec.recomputeAx);
     } else if (k == "set") {
       pending.push_back({l, true});
     } else if (k == "set after failure") {
       pending.push_back({l, true, true});
-    } else if (startsWithCi(k, "trim analysis") || k == "trim") {
+    } else if (startsWithIgnoreCase(k, "trim analysis") || k == "trim") {
       spec.whereTrim = at;
       rd.text(*l, spec.trimTitle, "the TRIM / STATIC PERFORMANCE ANALYSIS dataset title");
-    } else if (startsWithCi(k, "simulation")) {
+    } else if (startsWithIgnoreCase(k, "simulation")) {
       spec.whereSimulation = at;
       rd.text(*l, spec.simulationTitle, "the SIMULATION dataset title");
-    } else if (startsWithCi(k, "failure time")) {
+    } else if (startsWithIgnoreCase(k, "failure time")) {
       std::vector<double> v;
       if (rd.numbers(*l, 1, v, "the failure time of the simulation (s)")) {
         spec.failureTime = v[0];
         if (!(v[0] >= 0)) diag.error(at, "the failure time must be >= 0 s, found " + l->valueText);
       }
-    } else if (startsWithCi(k, "attitude error")) {
+    } else if (startsWithIgnoreCase(k, "attitude error")) {
       // "phi , phi_cmd"
-      auto w = splitWords(l->valueText);
+      auto w = splitValues(l->valueText);
       if (w.size() != 2)
         diag.error(
             at,
@@ -608,9 +562,9 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
                 l->valueText + "'");
       else
         spec.attitudeErrors.push_back({w[0], w[1]});
-    } else if (startsWithCi(k, "parameter")) {
+    } else if (startsWithIgnoreCase(k, "parameter")) {
       pending.push_back({l, false});
-    } else if (startsWithCi(k, "number of cases") || k == "cases") {
+    } else if (startsWithIgnoreCase(k, "number of cases") || k == "cases") {
       spec.whereCases = at;
       haveCases = true;
       std::vector<double> v;
@@ -621,7 +575,7 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
         else
           spec.cases = static_cast<int>(v[0]);
       }
-    } else if (startsWithCi(k, "seed")) {
+    } else if (startsWithIgnoreCase(k, "seed")) {
       haveSeed = true;
       std::uint64_t s = 0;
       const std::string t = trimCopy(l->valueText);
@@ -631,9 +585,9 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
                            t + "'");
       else
         spec.seed = s;
-    } else if (startsWithCi(k, "requirement")) {
+    } else if (startsWithIgnoreCase(k, "requirement")) {
       // "GM >= 6 dB" or "PM >= 30 deg"
-      auto w = splitWords(l->valueText);
+      auto w = splitValues(l->valueText);
       double v = 0;
       if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) ||
           !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM") ||
@@ -720,7 +674,7 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       UncertainParameter p;
       p.ref = ref;
       p.name = ref.datasetTitle + " | " + ref.canonical;
-      if (parseDistribution(splitWords(parts[2]), at, p, diag)) spec.parameters.push_back(p);
+      if (parseDistribution(splitValues(parts[2]), at, p, diag)) spec.parameters.push_back(p);
     }
   }
   if (spec.kind == SweepKind::Dispersion && spec.parameters.empty() && diag.errorCount() == before)
@@ -847,7 +801,7 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   const Dataset& batch = *batches.front();
   std::vector<SweepModel::Step> baseSteps;
   for (const InpLine* l : batch.dataLines()) {
-    if (!l->hasColon || startsWithCi(l->label, "overwrite")) continue;
+    if (!l->hasColon || startsWithIgnoreCase(l->label, "overwrite")) continue;
     std::string kw;
     for (const auto& k : datasetKinds())
       if (k.batchLabel && equalsIgnoreCase(trimCopy(l->label), k.batchLabel)) kw = k.keyword;
