@@ -33,6 +33,7 @@
 #include "common/text.hpp"
 #include "io/inp_file.hpp"
 #include "project/dataset_kinds.hpp"
+#include "project/project_folder.hpp"
 #include "project/sim_figures.hpp"
 #include "sim/run_csv.hpp"
 #include "sim/simulator.hpp"
@@ -113,15 +114,9 @@ bool figureDataset(const std::string& inpPath, const std::string& title, const s
     return false;
   }
   // The input files beside the CSV (at most 50, in name order), the first dataset writing it.
-  std::vector<fs::path> inps;
   std::error_code ec;
   const fs::path dir = fs::absolute(csvPath, ec).parent_path();
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && inps.size() < 50;
-       it.increment(ec))
-    if (it->is_regular_file(ec) && endsWithIgnoreCase(it->path().filename().string(), ".inp"))
-      inps.push_back(it->path());
-  std::sort(inps.begin(), inps.end());
-  for (const fs::path& f : inps) {
+  for (const fs::path& f : projectInputFiles(dir, 50)) {
     Diagnostics quiet;  // an unrelated broken input file beside the CSV is not this plot's error
     InpFile candidate = readInpFile(f.string(), quiet);
     if (quiet.hasErrors()) continue;

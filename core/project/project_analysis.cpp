@@ -20,17 +20,6 @@ void ProjectAnalysisOptions::validate() const {
                     "must name the project folder");
 }
 
-std::vector<fs::path> projectInputFiles(const fs::path& dir, size_t limit) {
-  std::vector<fs::path> paths;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && paths.size() < limit;
-       it.increment(ec))
-    if (it->is_regular_file(ec) && endsWithIgnoreCase(it->path().filename().string(), ".inp"))
-      paths.push_back(it->path());
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
-
 namespace {
 
 struct InputFile {

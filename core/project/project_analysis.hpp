@@ -29,6 +29,7 @@
 
 #include "common/diagnostics.hpp"
 #include "project/loop_analysis.hpp"
+#include "project/project_folder.hpp"
 #include "project/trim_processor.hpp"
 
 namespace maxq {
@@ -50,11 +51,6 @@ struct ProjectAnalysis {
   std::vector<LoopAnalysisResult> results;  // one per FREQUENCY CONTROL ANALYSIS dataset, aligned
   std::vector<TrimRun> trims;               // one per TRIM dataset
 };
-
-// The input files of a folder: regular files whose extension is .inp in any case, sorted by
-// name, at most `limit`. An unreadable folder gives what could be listed.
-std::vector<std::filesystem::path> projectInputFiles(const std::filesystem::path& dir,
-                                                     size_t limit = 10000);
 
 // Runs steps 1-4 above. False, with the reason in `diag`, on the first error; a folder with no
 // FREQUENCY CONTROL ANALYSIS dataset is an error at the folder.

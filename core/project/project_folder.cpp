@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <random>
 #include <system_error>
+
+#include "common/text.hpp"
 
 namespace maxq {
 
@@ -128,6 +131,18 @@ bool copyProjectFolder(const fs::path& from, const fs::path& to, Diagnostics& di
   fs::rename(scratch, to, ec);
   if (ec) return fail(to, "cannot create the copy: " + ec.message());
   return true;
+}
+
+std::vector<std::filesystem::path> projectInputFiles(const std::filesystem::path& dir,
+                                                     size_t limit) {
+  std::vector<std::filesystem::path> paths;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end;
+       !ec && it != end && paths.size() < limit; it.increment(ec))
+    if (it->is_regular_file(ec) && endsWithIgnoreCase(it->path().filename().string(), ".inp"))
+      paths.push_back(it->path());
+  std::sort(paths.begin(), paths.end());
+  return paths;
 }
 
 }  // namespace maxq

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/diagnostics.hpp"
 
@@ -49,5 +50,10 @@ bool copyProjectFolder(const std::filesystem::path& from, const std::filesystem:
 // The files of a bundled example, as packaging/CMakeLists.txt installs them: the input files
 // (.Inp), modal data (.Mod) and README.md at the top of the folder. `rel` is relative to it.
 bool isBundledExampleFile(const std::filesystem::path& rel);
+
+// The input files of a folder: regular files whose extension is .inp in any case, the first
+// `limit` found, sorted by name. An unreadable folder gives what could be listed.
+std::vector<std::filesystem::path> projectInputFiles(const std::filesystem::path& dir,
+                                                     size_t limit = 10000);
 
 }  // namespace maxq
