@@ -61,7 +61,7 @@ void runOne(const Dataset& ds, const InpFile& inp) {
     // The processor's analysis on a grid of at most 500 points (the example asks for 25000),
     // for open loops of at most 40 states: under ASan the example's 86-state loop takes more
     // than libFuzzer's 10 s per input on a loaded machine (its analysis is tested elsewhere).
-    spec.points = std::min(spec.points, 500);
+    spec.grid.points = std::min(spec.grid.points, 500);
     const StateSpace* open = qdr.findSystem(spec.openLoopTitle);
     const StateSpace* closed =
         spec.closedLoopTitle.empty() ? nullptr : qdr.findSystem(spec.closedLoopTitle);
@@ -70,7 +70,7 @@ void runOne(const Dataset& ds, const InpFile& inp) {
     try {
       const LoopAnalysisResult r = analyzeLoops(qdr, spec);
       (void)loopAnalysisMarkdown({r});
-      say("'" + ds.title + "': analysed on " + std::to_string(spec.points) + " points");
+      say("'" + ds.title + "': analysed on " + std::to_string(spec.grid.points) + " points");
     } catch (const std::exception& e) {
       say("'" + ds.title + "': " + e.what());  // reported at the dataset by runDataset
     }
