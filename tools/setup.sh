@@ -13,6 +13,8 @@ PKGS=(
   fonts-dejavu-core xvfb xauth x11-utils imagemagick
   # sanitizer build and fuzzing (tools/run-sanitized.sh, tools/fuzz.sh): clang with libFuzzer
   clang-14 libclang-rt-14-dev
+  # the formatting check of test_core_hygiene
+  clang-format-14
   # the independent oracle
   octave octave-control
   # packaging and its install test (cpack -G DEB, dpkg-shlibdeps, lintian, validators)

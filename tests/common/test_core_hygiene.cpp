@@ -2,10 +2,13 @@
 //   - no file under core/ includes Qt (the engine builds and runs without it);
 //   - no string literal under core/ names a command-line flag ("--overwrite"): the core speaks
 //     of options (Diagnostic::option) and each front end words them (setOptionHints).
+// That every C++ source of the tree is formatted by the .clang-format at the top (clang-format-14,
+// a package of tools/setup.sh), so the one formatting commit stays the last one.
 // And the option-hint mechanism itself, and MAXQ_DEMAND (an internal invariant aborts with its
 // file, line and condition; it is never reported as an input error).
 #include <QtTest/QtTest>
 #include <QProcess>
+#include <QStandardPaths>
 
 #include <filesystem>
 #include <fstream>
@@ -122,6 +125,33 @@ class TestCoreHygiene : public QObject {
     setOptionHints(nullptr);
     QCOMPARE(d.all()[0].format(),
              std::string("P.Inp:4: error: system 'S' already exists in P.Qdr"));
+  }
+
+  void everySourceIsClangFormatted() {
+    const QString tool = !QStandardPaths::findExecutable("clang-format-14").isEmpty()
+                             ? QStringLiteral("clang-format-14")
+                             : QStandardPaths::findExecutable("clang-format");
+    QVERIFY2(!tool.isEmpty(), "clang-format-14 is not installed (tools/setup.sh installs it)");
+    std::vector<fs::path> files;
+    for (const char* dir : {"core", "widgets", "app", "tests", "bench", "fuzz"})
+      for (const fs::path& f : sourcesUnder(dir))
+        if (f.extension() != ".in") files.push_back(f);
+    QVERIFY2(files.size() > 200, "the sources were not found");
+    QString found;
+    for (size_t i = 0; i < files.size(); i += 50) {
+      QStringList args{
+          "--dry-run", "--Werror",
+          "--style=file:" +
+              QString::fromStdString((fs::path(MAXQ_SOURCE_DIR) / ".clang-format").string())};
+      for (size_t k = i; k < std::min(files.size(), i + 50); ++k)
+        args << QString::fromStdString(files[k].string());
+      QProcess p;
+      p.start(tool, args);
+      QVERIFY2(p.waitForFinished(120000), "clang-format did not finish");
+      if (p.exitCode() != 0) found += QString::fromUtf8(p.readAllStandardError()).left(4000);
+    }
+    QVERIFY2(found.isEmpty(),
+             qPrintable("not formatted (run clang-format -i on these files):\n" + found));
   }
 
   // The test program runs itself with --demand-child, which breaks an invariant (main below).
