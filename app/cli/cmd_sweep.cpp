@@ -7,11 +7,13 @@
 // again. merge combines the case files of shard folders of one campaign into one report.
 // Exit status: 0 ok (also for an incomplete shard), 1 input errors, 2 usage errors.
 #include <algorithm>
+#include <climits>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
 #include "cli_files_util.hpp"
+#include "common/parse_number.hpp"
 #include "commands.hpp"
 #include "io/inp_file.hpp"
 #include "project/loop_analysis.hpp"
@@ -32,11 +34,6 @@ const char* kSweepUsage =
     "       maxq-cli sweep FILE.Inp --dataset TITLE --export-row R [--out DIR]   (writes DIR/row_R.Inp)\n";
 const char* kMergeUsage = "usage: maxq-cli merge DIR1 DIR2 ... --out DIR\n";
 
-bool parsePositive(const std::string& s, int& v) {
-  if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), ::isdigit)) return false;
-  v = std::stoi(s);
-  return true;
-}
 }  // namespace
 
 int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
@@ -61,8 +58,8 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   {
     auto slash = shard.find('/');
     int k = 0, n = 0;
-    if (slash == std::string::npos || !parsePositive(shard.substr(0, slash), k) ||
-        !parsePositive(shard.substr(slash + 1), n) || n < 1 || k < 1 || k > n) {
+    if (slash == std::string::npos || !parseInteger(shard.substr(0, slash), 1, 1000000, k) ||
+        !parseInteger(shard.substr(slash + 1), 1, 1000000, n) || k > n) {
       err << "maxq-cli sweep: --shard '" << shard
           << "': expected K/N with 1 <= K <= N (e.g. --shard 2/4)\n"
           << kSweepUsage;
@@ -74,7 +71,7 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!threadsText.empty()) {
     int t = 0;
-    if (!parsePositive(threadsText, t) || t < 1 || t > 256) {
+    if (!parseInteger(threadsText, 1, 256, t)) {
       err << "maxq-cli sweep: --threads '" << threadsText
           << "': expected an integer between 1 and 256\n"
           << kSweepUsage;
@@ -102,7 +99,8 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   }
   if (!exportRow.empty()) {
     int r = -1;
-    if (!parsePositive(exportRow, r) || r >= model.spec.rows()) {
+    if (!parseInteger(exportRow, 0,
+                      static_cast<int>(std::min<long>(model.spec.rows() - 1, INT_MAX)), r)) {
       err << "maxq-cli sweep: --export-row '" << exportRow
           << "': expected a row number between 0 and " << model.spec.rows() - 1 << '\n';
       return 2;
@@ -157,55 +155,13 @@ int cmdSweep(const Args& args, std::ostream& out, std::ostream& err) {
   if (!noPlots && !table.rows.empty()) {
     std::string error;
     int files = 0;
-    auto render = [&](const plot::PlotSpec& spec, const std::string& name, int h) {
-      if (!renderPlot(spec, (fs::path(outDir) / name).string(), 1000, h, &error)) {
+    for (const plot::FigureFile& f : plot::sweepFigures(table, worstRowCurves(model, table))) {
+      if (!renderPlot(f.spec, (fs::path(outDir) / f.fileName).string(), f.width, f.height,
+                      &error)) {
         err << "sweep: " << error << '\n';
-        return false;
+        return 1;
       }
       ++files;
-      return true;
-    };
-    if (!render(plot::sweepMarginsSpec(table), "margins.png", 800)) return 1;
-    if (!table.meta.parameterNames.empty()) {
-      if (!render(plot::sweepHistogramSpec(table), "histograms.png", 800)) return 1;
-      for (size_t p = 0; p < table.meta.parameterNames.size(); ++p)
-        if (!render(plot::sweepScatterSpec(table, p), "scatter_" + std::to_string(p + 1) + ".png",
-                    800))
-          return 1;
-    }
-    // Nichols loci per axis: the nominal model and every row (at most the 20 worst), recomputed
-    // with their loop responses.
-    std::vector<const SweepRow*> shown;
-    for (const auto& r : table.rows) shown.push_back(&r);
-    std::stable_sort(shown.begin(), shown.end(), [&](const SweepRow* a, const SweepRow* b) {
-      return rowWorstMeasure(table.meta, *a) < rowWorstMeasure(table.meta, *b);
-    });
-    if (shown.size() > 20) shown.resize(20);
-    std::sort(shown.begin(), shown.end(),
-              [](const SweepRow* a, const SweepRow* b) { return a->index < b->index; });
-    const LoopAnalysisResult nominal = analyzeLoops(model.base, model.analysis);
-    std::vector<LoopAnalysisResult> curves;
-    std::vector<std::string> names;
-    for (const SweepRow* r : shown) {
-      LoopAnalysisResult c;
-      const SweepRow again = runSweepRow(model, r->index, true, &c);
-      if (again.error) continue;
-      curves.push_back(std::move(c));
-      names.push_back(
-          "row " + std::to_string(r->index) +
-          (r->failedEngine ? ", engine " + std::to_string(r->failedEngine) + " out" : ""));
-    }
-    for (size_t a = 0; a < nominal.axes.size(); ++a) {
-      std::vector<plot::NamedNichols> loci;
-      loci.push_back({"nominal", nichols(nominal.axes[a].bode)});
-      for (size_t k = 0; k < curves.size(); ++k)
-        if (a < curves[k].axes.size()) loci.push_back({names[k], nichols(curves[k].axes[a].bode)});
-      const std::string axis = nominal.axes[a].name;
-      if (!render(plot::nicholsSpec(axis + " Axis, " + table.meta.title + " (" + axis +
-                                        " loop opened, others closed)",
-                                    loci),
-                  "nichols_" + slugify(axis) + ".png", 700))
-        return 1;
     }
     out << "sweep: " << files << " plot(s) written\n";
   }

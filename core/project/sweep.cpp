@@ -1660,6 +1660,29 @@ std::string csvQuote(const std::string& s) {
 }
 }  // namespace
 
+SweepCurves worstRowCurves(const SweepModel& model, const SweepTable& table, size_t maxRows) {
+  std::vector<const SweepRow*> shown;
+  for (const auto& r : table.rows) shown.push_back(&r);
+  std::stable_sort(shown.begin(), shown.end(), [&](const SweepRow* a, const SweepRow* b) {
+    return rowWorstMeasure(table.meta, *a) < rowWorstMeasure(table.meta, *b);
+  });
+  if (shown.size() > maxRows) shown.resize(maxRows);
+  std::sort(shown.begin(), shown.end(),
+            [](const SweepRow* a, const SweepRow* b) { return a->index < b->index; });
+  SweepCurves out;
+  out.nominal = analyzeLoops(model.base, model.analysis);
+  for (const SweepRow* r : shown) {
+    LoopAnalysisResult c;
+    const SweepRow again = runSweepRow(model, r->index, true, &c);
+    if (again.error) continue;
+    out.rows.push_back(std::move(c));
+    out.names.push_back(
+        "row " + std::to_string(r->index) +
+        (r->failedEngine ? ", engine " + std::to_string(r->failedEngine) + " out" : ""));
+  }
+  return out;
+}
+
 std::string sweepJson(const SweepTable& t) {
   const SweepMeta& m = t.meta;
   JsonWriter j;

@@ -346,6 +346,17 @@ double rowWorstMeasure(const SweepMeta& meta, const SweepRow& row, int* axis = n
                        std::string* margin = nullptr);
 bool rowMeetsRequirements(const SweepMeta& meta, const SweepRow& row);
 
+// The loop analyses behind a sweep's Nichols figures: the nominal model's, and those of the
+// `maxRows` worst rows of `table` (rowWorstMeasure, ascending; ties keep the table order)
+// recomputed with their loop responses (runSweepRow with keepCurves), in row-index order, each
+// named "row N" or "row N, engine K out". Rows that no longer evaluate are left out.
+struct SweepCurves {
+  LoopAnalysisResult nominal;
+  std::vector<LoopAnalysisResult> rows;
+  std::vector<std::string> names;  // one per rows entry
+};
+SweepCurves worstRowCurves(const SweepModel& model, const SweepTable& table, size_t maxRows = 20);
+
 std::string sweepJson(const SweepTable& table);
 std::string sweepCsv(const SweepTable& table);
 std::string sweepMarkdownTable(const SweepTable& table, size_t maxRows = 20);

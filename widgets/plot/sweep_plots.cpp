@@ -139,4 +139,29 @@ PlotSpec sweepScatterSpec(const SweepTable& t, size_t parameter) {
   return s;
 }
 
+std::vector<FigureFile> sweepFigures(const SweepTable& table, const SweepCurves& curves) {
+  std::vector<FigureFile> figures;
+  figures.push_back({"margins.png", sweepMarginsSpec(table), 1000, 800});
+  if (!table.meta.parameterNames.empty()) {
+    figures.push_back({"histograms.png", sweepHistogramSpec(table), 1000, 800});
+    for (size_t p = 0; p < table.meta.parameterNames.size(); ++p)
+      figures.push_back(
+          {"scatter_" + std::to_string(p + 1) + ".png", sweepScatterSpec(table, p), 1000, 800});
+  }
+  for (size_t a = 0; a < curves.nominal.axes.size(); ++a) {
+    std::vector<NamedNichols> loci;
+    loci.push_back({"nominal", nichols(curves.nominal.axes[a].bode)});
+    for (size_t k = 0; k < curves.rows.size(); ++k)
+      if (a < curves.rows[k].axes.size())
+        loci.push_back({curves.names[k], nichols(curves.rows[k].axes[a].bode)});
+    const std::string axis = curves.nominal.axes[a].name;
+    figures.push_back({"nichols_" + slugify(axis) + ".png",
+                       nicholsSpec(axis + " Axis, " + table.meta.title + " (" + axis +
+                                       " loop opened, others closed)",
+                                   loci),
+                       1000, 700});
+  }
+  return figures;
+}
+
 }  // namespace maxq::plot

@@ -20,5 +20,10 @@ PlotSpec sweepMarginsSpec(const SweepTable& table);
 PlotSpec sweepHistogramSpec(const SweepTable& table, int bins = 30);
 // Scatter of every axis' margins against parameter `parameter` (index into the parameter names).
 PlotSpec sweepScatterSpec(const SweepTable& table, size_t parameter);
+// Nichols charts per axis of the nominal model and the worst rows (worstRowCurves).
+// The figures of `maxq-cli sweep`, in this order: "margins.png" (1000 x 800); with dispersed
+// parameters "histograms.png" and "scatter_<k>.png" per parameter (k from 1); then
+// "nichols_<axis>.png" per axis (1000 x 700) of `curves`.
+std::vector<FigureFile> sweepFigures(const SweepTable& table, const SweepCurves& curves);
 
 }  // namespace maxq::plot
