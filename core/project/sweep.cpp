@@ -735,16 +735,13 @@ const Dataset* requireSweepDataset(const InpFile& file, const std::string& title
   return nullptr;
 }
 
-bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, Diagnostics& diag) {
-  const int before = diag.errorCount();
-  static const SweepModel kFreshModel;
-  sm = kFreshModel;
-  if (!parseSweepSpec(dataset, file, sm.spec, sm.model, diag)) return false;
+namespace {
+
+// The vehicle of the sweep (named, or the model file's only one) and, for "all engines", the
+// configuration list 1..n; an engine number beyond the vehicle's is an error.
+void resolveSweepVehicle(const Dataset& dataset, SweepModel& sm, Diagnostics& diag) {
   SweepSpec& spec = sm.spec;
   InpFile& model = sm.model;
-  sm.projectDir = fs::path(spec.modelFile).parent_path().string();
-
-  // The vehicle.
   auto vehicles = model.ofKeyword(kFlightVehicleKeyword);
   const Dataset* vds = nullptr;
   if (spec.vehicleTitle.empty()) {
@@ -782,16 +779,15 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
         }
     }
   }
-  if (diag.errorCount() > before) return false;
+}
 
-  // The analysis.
-  const Dataset* fa =
-      model.require(kFrequencyAnalysisKeyword, spec.analysisTitle, spec.whereAnalysis, diag);
-  if (!fa) return false;
-  if (!parseLoopAnalysisSpec(*fa, sm.analysis, diag)) return false;
-  sm.analysis.sigmas.clear();
-
-  // The batch plan.
+// The batch plan: the model file's batch steps that build the model (exports, simulations and
+// analyses left out), the named interconnections checked against them, and the steps re-run
+// per row (sm.rebuild). False, with the error, when the batch cannot serve.
+bool planSweepBatch(const Dataset& dataset, SweepModel& sm,
+                    std::vector<SweepModel::Step>& baseSteps, Diagnostics& diag) {
+  const SweepSpec& spec = sm.spec;
+  const InpFile& model = sm.model;
   auto batches = model.ofKeyword(kBatchKeyword);
   if (batches.empty()) {
     diag.error(dataset.where, "the model file " + model.path +
@@ -799,7 +795,6 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     return false;
   }
   const Dataset& batch = *batches.front();
-  std::vector<SweepModel::Step> baseSteps;
   for (const InpLine* l : batch.dataLines()) {
     if (!l->hasColon || startsWithIgnoreCase(l->label, "overwrite")) continue;
     std::string kw;
@@ -855,7 +850,13 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
       continue;
     sm.rebuild.push_back(s);
   }
-  // Build the base in memory.
+  return true;
+}
+
+// Builds the base model in memory (every batch step, in order) into sm.base.
+bool buildSweepBase(const Dataset& dataset, SweepModel& sm,
+                    const std::vector<SweepModel::Step>& baseSteps, Diagnostics& diag) {
+  InpFile& model = sm.model;
   RunContext ctx;
   ctx.inp = &model;
   ctx.qdr = &sm.base;
@@ -869,14 +870,14 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
                                     std::to_string(s.where.line));
       return false;
     }
-  try {
-    spec.validate();
-  } catch (const MaxqError& e) {
-    diag.add(e.toDiagnostic());
-    return false;
-  }
+  return true;
+}
 
-  // The trim of every row.
+// The trim of every row (when the sweep names one): the TRIM dataset, its vehicle, and the
+// nominal trim's effectors.
+bool prepareSweepTrim(SweepModel& sm, Diagnostics& diag) {
+  const SweepSpec& spec = sm.spec;
+  const InpFile& model = sm.model;
   if (!spec.trimTitle.empty()) {
     const Dataset* td = model.require(kTrimKeyword, spec.trimTitle, spec.whereTrim, diag);
     if (!td) return false;
@@ -901,7 +902,15 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     }
   }
 
-  // The simulation of every row.
+  return true;
+}
+
+// The simulation of every row (when the sweep names one): a one-phase SIMULATION dataset whose
+// system is rebuilt per row,
+// the failure time inside it, and the attitude errors it records.
+bool prepareSweepSimulation(SweepModel& sm, Diagnostics& diag) {
+  SweepSpec& spec = sm.spec;
+  const InpFile& model = sm.model;
   if (!spec.simulationTitle.empty()) {
     const Dataset* sd =
         model.require(kSimulationKeyword, spec.simulationTitle, spec.whereSimulation, diag);
@@ -956,7 +965,14 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
     sm.simulation.outputFile.clear();  // never written by a sweep
   }
 
-  // The campaign.
+  return true;
+}
+
+// The campaign: its identity (a hash of the sweep dataset and the model file) and the metadata
+// every row file and report carries.
+void setSweepMeta(const Dataset& dataset, SweepModel& sm) {
+  const SweepSpec& spec = sm.spec;
+  const InpFile& model = sm.model;
   SweepMeta& m = sm.meta;
   std::string text;
   for (const auto& r : dataset.rawLines) text += r + "\n";
@@ -978,6 +994,41 @@ bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, D
   m.simulation = !spec.simulationTitle.empty();
   m.failureTime = spec.failureTime;
   for (const auto& a : spec.attitudeErrors) m.attitudeNames.push_back(a.first);
+}
+
+}  // namespace
+
+bool prepareSweep(const Dataset& dataset, const InpFile& file, SweepModel& sm, Diagnostics& diag) {
+  const int before = diag.errorCount();
+  static const SweepModel kFreshModel;
+  sm = kFreshModel;
+  if (!parseSweepSpec(dataset, file, sm.spec, sm.model, diag)) return false;
+  SweepSpec& spec = sm.spec;
+  InpFile& model = sm.model;
+  sm.projectDir = fs::path(spec.modelFile).parent_path().string();
+
+  resolveSweepVehicle(dataset, sm, diag);
+  if (diag.errorCount() > before) return false;
+
+  // The analysis.
+  const Dataset* fa =
+      model.require(kFrequencyAnalysisKeyword, spec.analysisTitle, spec.whereAnalysis, diag);
+  if (!fa) return false;
+  if (!parseLoopAnalysisSpec(*fa, sm.analysis, diag)) return false;
+  sm.analysis.sigmas.clear();
+
+  std::vector<SweepModel::Step> baseSteps;
+  if (!planSweepBatch(dataset, sm, baseSteps, diag) ||
+      !buildSweepBase(dataset, sm, baseSteps, diag))
+    return false;
+  try {
+    spec.validate();
+  } catch (const MaxqError& e) {
+    diag.add(e.toDiagnostic());
+    return false;
+  }
+  if (!prepareSweepTrim(sm, diag) || !prepareSweepSimulation(sm, diag)) return false;
+  setSweepMeta(dataset, sm);
   return diag.errorCount() == before;
 }
 
