@@ -474,162 +474,167 @@ void SweepSpec::validate() const {
                        at(whereSimulation));
 }
 
-bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model,
-                    Diagnostics& diag) {
-  const int before = diag.errorCount();
-  static const SweepSpec
-      kFresh;  // (copying a named default avoids a GCC 12 -Wmaybe-uninitialized false positive)
-  spec = kFresh;
-  spec.title = ds.title;
-  spec.where = ds.where;
-  spec.kind = ds.keyword == kDispersionKeyword ? SweepKind::Dispersion : SweepKind::EngineFailure;
-  if (spec.kind == SweepKind::EngineFailure) spec.configurations.clear();
-  bool haveCases = false, haveSeed = false;
+namespace {
+
+// What the lines of a sweep dataset leave for after the loop: the Set / Parameter lines (they
+// need the model file) and whether the case count and the seed were given.
+struct SweepLines {
   struct Pending {
     const InpLine* line;
     bool isSet;
     bool afterFailure = false;
   };
   std::vector<Pending> pending;
-  DatasetReader rd(ds, diag);
-  auto yesNo = [&](const InpLine& l, bool& out) {
+  bool haveCases = false, haveSeed = false;
+};
+
+void yesNo(DatasetReader& rd, const InpLine& l, bool& out) {
+  std::string w;
+  if (rd.word(l, 0, {"Yes", "No"}, w, "Yes or No")) out = equalsIgnoreCase(w, "Yes");
+}
+
+// One line of the dataset into `spec` (or `lines.pending`); every problem at the line.
+void parseSweepLine(const Dataset& ds, const InpLine& l, DatasetReader& rd, SweepSpec& spec,
+                    SweepLines& lines, Diagnostics& diag) {
+  const SourceLocation at = ds.at(l);
+  const std::string label = l.label;
+  const std::string k = normKey(label);
+  if (!l.hasColon) {
+    diag.error(at, "expected 'label : value', found '" + l.text + "'");
+  } else if (startsWithIgnoreCase(k, "model input file") || startsWithIgnoreCase(k, "model file")) {
+    rd.text(l, spec.modelFile, "the model input file");
+  } else if (startsWithIgnoreCase(k, "frequency analysis")) {
+    rd.text(l, spec.analysisTitle, "the FREQUENCY CONTROL ANALYSIS dataset title");
+    spec.whereAnalysis = at;
+  } else if (startsWithIgnoreCase(k, "vehicle")) {
+    rd.text(l, spec.vehicleTitle, "the flight vehicle dataset title");
+  } else if (startsWithIgnoreCase(k, "interconnection")) {
+    std::string t;
+    if (rd.text(l, t, "an INTERCONNECTION OF SYSTEMS dataset title"))
+      spec.interconnections.push_back(t);
+  } else if (startsWithIgnoreCase(k, "engines") || startsWithIgnoreCase(k, "configurations") ||
+             startsWithIgnoreCase(k, "failed engines")) {
+    spec.whereEngines = at;
+    if (l.values.size() == 1 && equalsIgnoreCase(l.values[0], "all"))
+      spec.configurations = {-1};
+    else
+      parseEngines(l, at, spec.kind == SweepKind::Dispersion, spec.configurations, diag);
+  } else if (startsWithIgnoreCase(k, "failed thrust")) {
+    std::vector<double> v;
+    if (rd.numbers(l, 1, v, "the thrust of a failed engine (lb)")) spec.failedThrust = v[0];
+    if (!v.empty() && v[0] < 0) diag.error(at, "the failed thrust must be >= 0 lb");
+  } else if (startsWithIgnoreCase(k, "rebalance")) {
     std::string w;
-    if (rd.word(l, 0, {"Yes", "No"}, w, "Yes or No")) out = equalsIgnoreCase(w, "Yes");
-  };
-  for (const InpLine* l : ds.dataLines()) {
-    const SourceLocation at = ds.at(*l);
-    const std::string label = l->label;
-    const std::string k = normKey(label);
-    if (!l->hasColon) {
-      diag.error(at, "expected 'label : value', found '" + l->text + "'");
-    } else if (startsWithIgnoreCase(k, "model input file") ||
-               startsWithIgnoreCase(k, "model file")) {
-      rd.text(*l, spec.modelFile, "the model input file");
-    } else if (startsWithIgnoreCase(k, "frequency analysis")) {
-      rd.text(*l, spec.analysisTitle, "the FREQUENCY CONTROL ANALYSIS dataset title");
-      spec.whereAnalysis = at;
-    } else if (startsWithIgnoreCase(k, "vehicle")) {
-      rd.text(*l, spec.vehicleTitle, "the flight vehicle dataset title");
-    } else if (startsWithIgnoreCase(k, "interconnection")) {
-      std::string t;
-      if (rd.text(*l, t, "an INTERCONNECTION OF SYSTEMS dataset title"))
-        spec.interconnections.push_back(t);
-    } else if (startsWithIgnoreCase(k, "engines") || startsWithIgnoreCase(k, "configurations") ||
-               startsWithIgnoreCase(k, "failed engines")) {
-      spec.whereEngines = at;
-      if (l->values.size() == 1 && equalsIgnoreCase(l->values[0], "all"))
-        spec.configurations = {-1};
-      else
-        parseEngines(*l, at, spec.kind == SweepKind::Dispersion, spec.configurations, diag);
-    } else if (startsWithIgnoreCase(k, "failed thrust")) {
-      std::vector<double> v;
-      if (rd.numbers(*l, 1, v, "the thrust of a failed engine (lb)")) spec.failedThrust = v[0];
-      if (!v.empty() && v[0] < 0) diag.error(at, "the failed thrust must be >= 0 lb");
-    } else if (startsWithIgnoreCase(k, "rebalance")) {
-      std::string w;
-      if (rd.word(*l, 0, {"None", "Side", "Moments"}, w,
-                  "the rebalance rule (None, Side or Moments)"))
-        spec.rebalance = equalsIgnoreCase(w, "Side")      ? RebalanceRule::Side
-                         : equalsIgnoreCase(w, "Moments") ? RebalanceRule::Moments
-                                                          : RebalanceRule::None;
-    } else if (startsWithIgnoreCase(k, "keep total thrust")) {
-      yesNo(*l, spec.keepTotalThrust);
-    } else if (startsWithIgnoreCase(k, "recompute ax")) {
-      yesNo(*l, spec.recomputeAx);
-    } else if (k == "set") {
-      pending.push_back({l, true});
-    } else if (k == "set after failure") {
-      pending.push_back({l, true, true});
-    } else if (startsWithIgnoreCase(k, "trim analysis") || k == "trim") {
-      spec.whereTrim = at;
-      rd.text(*l, spec.trimTitle, "the TRIM / STATIC PERFORMANCE ANALYSIS dataset title");
-    } else if (startsWithIgnoreCase(k, "simulation")) {
-      spec.whereSimulation = at;
-      rd.text(*l, spec.simulationTitle, "the SIMULATION dataset title");
-    } else if (startsWithIgnoreCase(k, "failure time")) {
-      std::vector<double> v;
-      if (rd.numbers(*l, 1, v, "the failure time of the simulation (s)")) {
-        spec.failureTime = v[0];
-        if (!(v[0] >= 0)) diag.error(at, "the failure time must be >= 0 s, found " + l->valueText);
-      }
-    } else if (startsWithIgnoreCase(k, "attitude error")) {
-      // "phi , phi_cmd"
-      auto w = splitValues(l->valueText);
-      if (w.size() != 2)
-        diag.error(
-            at,
-            "expected 'Attitude Error (output, command input) : <output> , <command input>', found '" +
-                l->valueText + "'");
-      else
-        spec.attitudeErrors.push_back({w[0], w[1]});
-    } else if (startsWithIgnoreCase(k, "parameter")) {
-      pending.push_back({l, false});
-    } else if (startsWithIgnoreCase(k, "number of cases") || k == "cases") {
-      spec.whereCases = at;
-      haveCases = true;
-      std::vector<double> v;
-      if (rd.numbers(*l, 1, v, "the number of cases")) {
-        if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > 1e7)
-          diag.error(at, "the number of cases must be an integer between 1 and 1e7, found " +
-                             l->valueText);
-        else
-          spec.cases = static_cast<int>(v[0]);
-      }
-    } else if (startsWithIgnoreCase(k, "seed")) {
-      haveSeed = true;
-      std::uint64_t s = 0;
-      const std::string t = trimCopy(l->valueText);
-      auto r = std::from_chars(t.data(), t.data() + t.size(), s);
-      if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-        diag.error(at, "'Seed' must be a non-negative integer (the random-number seed), found '" +
-                           t + "'");
-      else
-        spec.seed = s;
-    } else if (startsWithIgnoreCase(k, "requirement")) {
-      // "GM >= 6 dB" or "PM >= 30 deg"
-      auto w = splitValues(l->valueText);
-      double v = 0;
-      if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) ||
-          !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM") ||
-            equalsIgnoreCase(w[0], "Authority")))
-        diag.error(
-            at, "expected 'GM >= <dB> dB', 'PM >= <deg> deg' or 'Authority >= <ratio>', found '" +
-                    l->valueText + "'");
-      else if (v < 0)
-        diag.error(at, "a requirement must be >= 0, found " + w[2]);
-      else if (equalsIgnoreCase(w[0], "GM"))
-        spec.gmRequirementDb = v;
-      else if (equalsIgnoreCase(w[0], "PM"))
-        spec.pmRequirementDeg = v;
-      else
-        spec.authorityRequirement = v;
-    } else {
+    if (rd.word(l, 0, {"None", "Side", "Moments"}, w, "the rebalance rule (None, Side or Moments)"))
+      spec.rebalance = equalsIgnoreCase(w, "Side")      ? RebalanceRule::Side
+                       : equalsIgnoreCase(w, "Moments") ? RebalanceRule::Moments
+                                                        : RebalanceRule::None;
+  } else if (startsWithIgnoreCase(k, "keep total thrust")) {
+    yesNo(rd, l, spec.keepTotalThrust);
+  } else if (startsWithIgnoreCase(k, "recompute ax")) {
+    yesNo(rd, l, spec.recomputeAx);
+  } else if (k == "set") {
+    lines.pending.push_back({&l, true});
+  } else if (k == "set after failure") {
+    lines.pending.push_back({&l, true, true});
+  } else if (startsWithIgnoreCase(k, "trim analysis") || k == "trim") {
+    spec.whereTrim = at;
+    rd.text(l, spec.trimTitle, "the TRIM / STATIC PERFORMANCE ANALYSIS dataset title");
+  } else if (startsWithIgnoreCase(k, "simulation")) {
+    spec.whereSimulation = at;
+    rd.text(l, spec.simulationTitle, "the SIMULATION dataset title");
+  } else if (startsWithIgnoreCase(k, "failure time")) {
+    std::vector<double> v;
+    if (rd.numbers(l, 1, v, "the failure time of the simulation (s)")) {
+      spec.failureTime = v[0];
+      if (!(v[0] >= 0)) diag.error(at, "the failure time must be >= 0 s, found " + l.valueText);
+    }
+  } else if (startsWithIgnoreCase(k, "attitude error")) {
+    // "phi , phi_cmd"
+    auto w = splitValues(l.valueText);
+    if (w.size() != 2)
       diag.error(
           at,
-          "unknown line '" + label + "' in a " + ds.keyword +
-              " dataset (expected Model Input File, Frequency Analysis, Vehicle, Interconnection, Engines, "
-              "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Set After Failure, Parameter, "
-              "Number of Cases, Seed, Requirement, Trim Analysis, Simulation, Failure Time, Attitude Error)");
+          "expected 'Attitude Error (output, command input) : <output> , <command input>', found '" +
+              l.valueText + "'");
+    else
+      spec.attitudeErrors.push_back({w[0], w[1]});
+  } else if (startsWithIgnoreCase(k, "parameter")) {
+    lines.pending.push_back({&l, false});
+  } else if (startsWithIgnoreCase(k, "number of cases") || k == "cases") {
+    spec.whereCases = at;
+    lines.haveCases = true;
+    std::vector<double> v;
+    if (rd.numbers(l, 1, v, "the number of cases")) {
+      if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > 1e7)
+        diag.error(
+            at, "the number of cases must be an integer between 1 and 1e7, found " + l.valueText);
+      else
+        spec.cases = static_cast<int>(v[0]);
     }
+  } else if (startsWithIgnoreCase(k, "seed")) {
+    lines.haveSeed = true;
+    std::uint64_t s = 0;
+    const std::string t = trimCopy(l.valueText);
+    auto r = std::from_chars(t.data(), t.data() + t.size(), s);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+      diag.error(
+          at, "'Seed' must be a non-negative integer (the random-number seed), found '" + t + "'");
+    else
+      spec.seed = s;
+  } else if (startsWithIgnoreCase(k, "requirement")) {
+    // "GM >= 6 dB" or "PM >= 30 deg"
+    auto w = splitValues(l.valueText);
+    double v = 0;
+    if (w.size() < 3 || w[1] != ">=" || !parseNumber(w[2], v) ||
+        !(equalsIgnoreCase(w[0], "GM") || equalsIgnoreCase(w[0], "PM") ||
+          equalsIgnoreCase(w[0], "Authority")))
+      diag.error(at,
+                 "expected 'GM >= <dB> dB', 'PM >= <deg> deg' or 'Authority >= <ratio>', found '" +
+                     l.valueText + "'");
+    else if (v < 0)
+      diag.error(at, "a requirement must be >= 0, found " + w[2]);
+    else if (equalsIgnoreCase(w[0], "GM"))
+      spec.gmRequirementDb = v;
+    else if (equalsIgnoreCase(w[0], "PM"))
+      spec.pmRequirementDeg = v;
+    else
+      spec.authorityRequirement = v;
+  } else {
+    diag.error(
+        at,
+        "unknown line '" + label + "' in a " + ds.keyword +
+            " dataset (expected Model Input File, Frequency Analysis, Vehicle, Interconnection, Engines, "
+            "Failed Thrust, Rebalance, Keep Total Thrust, Recompute Ax, Set, Set After Failure, Parameter, "
+            "Number of Cases, Seed, Requirement, Trim Analysis, Simulation, Failure Time, Attitude Error)");
   }
+}
+
+// The lines a kind of sweep must have, each missing one an error at the dataset header.
+void checkSweepLines(const Dataset& ds, const SweepSpec& spec, const SweepLines& lines, int before,
+                     Diagnostics& diag) {
   if (spec.kind == SweepKind::EngineFailure && spec.configurations.empty() &&
       diag.errorCount() == before)
     diag.error(ds.where,
                "dataset '" + ds.title + "' has no 'Engines : <list>' line (e.g. 'Engines : 1-9')");
   if (spec.kind == SweepKind::Dispersion) {
-    if (!haveCases)
+    if (!lines.haveCases)
       diag.error(ds.where, "dataset '" + ds.title + "' has no 'Number of Cases : <n>' line");
-    if (!haveSeed)
+    if (!lines.haveSeed)
       diag.error(ds.where, "dataset '" + ds.title + "' has no 'Seed : <integer>' line");
-  } else if (haveCases && spec.cases != 1) {
+  } else if (lines.haveCases && spec.cases != 1) {
     diag.error(
         spec.whereCases,
         "an ENGINE FAILURE SWEEP has one case per failed engine; use a DISPERSION ANALYSIS for cases");
   }
   if (spec.analysisTitle.empty())
     diag.error(ds.where, "dataset '" + ds.title + "' has no 'Frequency Analysis : <title>' line");
+}
 
-  // The model file.
+// The model file: the input file itself, or the one named (relative to it). False when it
+// cannot be read.
+bool loadSweepModel(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model,
+                    Diagnostics& diag) {
   const fs::path here = fs::path(file.path).parent_path();
   if (spec.modelFile.empty()) {
     model = file;
@@ -649,7 +654,13 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
       }
     }
   }
-  for (const auto& pl : pending) {
+  return true;
+}
+
+// The Set, Set After Failure and Parameter lines, resolved against the model file.
+void resolveSweepFields(const Dataset& ds, const InpFile& model, const SweepLines& lines,
+                        SweepSpec& spec, int before, Diagnostics& diag) {
+  for (const auto& pl : lines.pending) {
     const SourceLocation at = ds.at(*pl.line);
     auto parts = splitBar(pl.line->valueText);
     if (parts.size() != 3) {
@@ -681,6 +692,26 @@ bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, Inp
     diag.error(ds.where,
                "dataset '" + ds.title +
                    "' declares no 'Parameter : <dataset> | <field> | <distribution>' line");
+}
+
+}  // namespace
+
+bool parseSweepSpec(const Dataset& ds, const InpFile& file, SweepSpec& spec, InpFile& model,
+                    Diagnostics& diag) {
+  const int before = diag.errorCount();
+  static const SweepSpec
+      kFresh;  // (copying a named default avoids a GCC 12 -Wmaybe-uninitialized false positive)
+  spec = kFresh;
+  spec.title = ds.title;
+  spec.where = ds.where;
+  spec.kind = ds.keyword == kDispersionKeyword ? SweepKind::Dispersion : SweepKind::EngineFailure;
+  if (spec.kind == SweepKind::EngineFailure) spec.configurations.clear();
+  SweepLines lines;
+  DatasetReader rd(ds, diag);
+  for (const InpLine* l : ds.dataLines()) parseSweepLine(ds, *l, rd, spec, lines, diag);
+  checkSweepLines(ds, spec, lines, before, diag);
+  if (!loadSweepModel(ds, file, spec, model, diag)) return false;
+  resolveSweepFields(ds, model, lines, spec, before, diag);
   return diag.errorCount() == before;
 }
 
