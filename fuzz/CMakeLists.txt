@@ -55,7 +55,8 @@ foreach(_kind
     "frequency_analysis|FREQUENCY CONTROL ANALYSIS"
     "simulation|SIMULATION"
     "convert|CONVERT TO MATLAB FORMAT"
-    "import|IMPORT FROM MATLAB FORMAT")
+    "import|IMPORT FROM MATLAB FORMAT"
+    "trim|TRIM / STATIC PERFORMANCE ANALYSIS")
   string(REPLACE "|" ";" _kv "${_kind}")
   list(GET _kv 0 _n)
   list(GET _kv 1 _k)

@@ -7,7 +7,8 @@
 //
 // Bounds kept by the harness (the limits of the datasets are the project's, not the harness's):
 //   - inputs naming a file with '/' or ".." in it skip processors that open or write the files
-//     they name (convert, import, simulation): nothing outside the scratch folder is touched;
+//     they name (convert, import, simulation, trim): nothing outside the scratch folder is
+//     touched;
 //   - FREQUENCY CONTROL ANALYSIS runs its analysis (analyzeLoops, then the report) on at most
 //     500 frequency points and for systems of at most 40 states, and SIMULATION runs only for at most 20000 output rows (after their
 //     parsers accepted the dataset); larger grids are legal input whose cost is linear in their
@@ -44,7 +45,7 @@ bool needsExampleSystems() {
 }
 bool opensNamedFiles() {
   return kKeyword == "CONVERT TO MATLAB FORMAT" || kKeyword == "IMPORT FROM MATLAB FORMAT" ||
-         kKeyword == "SIMULATION";
+         kKeyword == "SIMULATION" || kKeyword == "TRIM / STATIC PERFORMANCE ANALYSIS";
 }
 
 void runOne(const Dataset& ds, const InpFile& inp) {

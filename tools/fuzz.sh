@@ -80,12 +80,13 @@ make_seeds() {
       "SIMULATION") h=fuzz_ds_simulation ;;
       "CONVERT TO MATLAB FORMAT") h=fuzz_ds_convert ;;
       "IMPORT FROM MATLAB FORMAT") h=fuzz_ds_import ;;
+      "TRIM / STATIC PERFORMANCE ANALYSIS") h=fuzz_ds_trim ;;
     esac
     [ -n "$h" ] && cp "$f" "$S.new/$h/"
     cp "$f" "$S.new/fuzz_inp/"
   done
-  # The mixing logic reads the vehicle dataset it names: seed with both in one file.
-  for m in "$S.new/fuzz_ds_mixing"/*; do
+  # The mixing logic and the trim read the vehicle dataset they name: seed with both in one file.
+  for m in "$S.new/fuzz_ds_mixing"/* "$S.new/fuzz_ds_trim"/*; do
     [ -f "$m" ] || continue
     local base; base=$(basename "$m" | sed 's/_[0-9]*$//')
     cat "$all/${base}"_* | awk '/^FLIGHT VEHICLE INPUT DATA/,/^ *---+ *$/' > "$m.with_vehicle"
