@@ -477,7 +477,7 @@ void SweepSpec::validate() const {
 namespace {
 
 // What the lines of a sweep dataset leave for after the loop: the Set / Parameter lines (they
-// need the model file) and whether the case count and the seed were given.
+// need the model file) and whether the case count and the random seed were given.
 struct SweepLines {
   struct Pending {
     const InpLine* line;
