@@ -10,9 +10,10 @@
 //     they name (convert, import, simulation, trim): nothing outside the scratch folder is
 //     touched;
 //   - FREQUENCY CONTROL ANALYSIS runs its analysis (analyzeLoops, then the report) on at most
-//     500 frequency points and for systems of at most 40 states, and SIMULATION runs only for at most 20000 output rows (after their
-//     parsers accepted the dataset); larger grids are legal input whose cost is linear in their
-//     size, not a finding.
+//     500 frequency points and for systems of at most 40 states, and SIMULATION runs through its
+//     processor only for at most 2000 output rows; a longer run is cut to its first 2000 output
+//     intervals and simulated directly (after the parsers accepted the dataset): larger grids
+//     and longer runs are legal input whose cost is linear in their size, not a finding.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "fuzz_common.hpp"
 #include "project/loop_analysis.hpp"
 #include "project/sim_processor.hpp"
+#include "sim/simulator.hpp"
 
 #ifdef MAXQ_FUZZ_KEYWORD
 extern const char* const maxqFuzzKeyword;
@@ -33,6 +35,8 @@ using namespace maxq;
 
 namespace {
 const std::string kKeyword = maxqFuzzKeyword;
+// SIMULATION: output rows simulated per input (longer runs are cut, see runOne).
+constexpr size_t kMaxSimRows = 2000;
 // MAXQ_FUZZ_VERBOSE=1: print what each input did (replaying a reproducer or a seed).
 const bool kVerbose = std::getenv("MAXQ_FUZZ_VERBOSE") != nullptr;
 void say(const std::string& what) {
@@ -84,8 +88,26 @@ void runOne(const Dataset& ds, const InpFile& inp) {
       return say("not simulated:\n" + pd.toString());
     const double t0 = spec.scenario.phases.empty() ? 0.0 : spec.scenario.phases.front().startTime;
     const double rows = (spec.scenario.tEnd - t0) / spec.options.outputInterval;
-    if (!(rows <= 20000) || spec.options.outputTimes.size() > 20000)
-      return say("not simulated: too many rows");
+    if (spec.options.outputTimes.size() > kMaxSimRows) return say("not simulated: too many rows");
+    if (spec.options.outputTimes.empty() && !(rows <= kMaxSimRows)) {
+      // A longer run is cut to its first kMaxSimRows output intervals and simulated here (the
+      // processor's own path, with its CSV, runs for the shorter ones): the example's 40 s run
+      // with seven limit episodes takes 60 ms in a Release build and 6-25 s under ASan + UBSan
+      // on a loaded machine, beyond libFuzzer's 10 s per input.
+      if (!(rows < 1e9)) return say("not simulated: too many rows");
+      SimScenario cut = spec.scenario;
+      cut.tEnd = t0 + kMaxSimRows * spec.options.outputInterval;
+      while (cut.phases.size() > 1 && cut.phases.back().startTime >= cut.tEnd)
+        cut.phases.pop_back();
+      try {
+        const SimResult r = simulate(cut, spec.options);
+        say("'" + ds.title + "': simulated to " + std::to_string(cut.tEnd) + " s, " +
+            std::to_string(r.t.size()) + " rows");
+      } catch (const std::exception& e) {
+        say("'" + ds.title + "': " + e.what());
+      }
+      return;
+    }
   }
   const bool ok = runDataset(ds, ctx);
   const std::string messages = diag.toString();  // every message must format

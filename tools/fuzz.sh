@@ -14,7 +14,10 @@
 # Output: OUT = $MAXQ_FUZZ_OUT (default BUILD/fuzz-out): corpus/<harness>/ (grows from run to
 #   run), crashes/<harness>/ (reproducers: crash-*, leak-*, oom-*, timeout-*), logs/<harness>.log.
 # Bounds: -max_len=$MAXQ_FUZZ_MAX_LEN (default 8192 bytes), -rss_limit_mb=$MAXQ_FUZZ_RSS_MB
-#   (2048), -timeout=10 s per input; each harness writes only in a private TMPDIR removed after it.
+#   (2048), -timeout=$MAXQ_FUZZ_TIMEOUT s per input (default 10; 60 for fuzz_ds_simulation, whose
+#   legal inputs simulate the example's 86-state closed loop through limit episodes: every mode
+#   switch is a new block diagonalization, 60 ms in a Release build and up to 25 s under the
+#   sanitizers on a loaded machine); each harness writes only in a private TMPDIR removed after it.
 #   Runs at nice 10 (MAXQ_FUZZ_NICE).
 # Exit 0 when no harness crashed; 1 otherwise. Replay a reproducer: BUILD/fuzz/HARNESS FILE
 set -uo pipefail
@@ -26,6 +29,7 @@ BUILD=$(realpath -m "${MAXQ_FUZZ_BUILD_DIR:-build-san}")
 OUT=$(realpath -m "${MAXQ_FUZZ_OUT:-$BUILD/fuzz-out}")
 MAXLEN=${MAXQ_FUZZ_MAX_LEN:-8192}
 RSS=${MAXQ_FUZZ_RSS_MB:-2048}
+TIMEOUT=${MAXQ_FUZZ_TIMEOUT:-}
 NICE=${MAXQ_FUZZ_NICE:-10}
 
 if [ ! -f "$BUILD/build.ninja" ]; then
@@ -129,7 +133,7 @@ for h in "${HARNESSES[@]}"; do
   log="$OUT/logs/$h.log"
   start=$(date +%s)
   TMPDIR="$tmp" nice -n "$NICE" "$exe" -max_total_time="$SECS" -max_len="$MAXLEN" -rss_limit_mb="$RSS" \
-    -timeout=10 -print_final_stats=1 -artifact_prefix="$OUT/crashes/$h/" \
+    -timeout="${TIMEOUT:-$([ "$h" = fuzz_ds_simulation ] && echo 60 || echo 10)}" -print_final_stats=1 -artifact_prefix="$OUT/crashes/$h/" \
     "$OUT/corpus/$h" "$OUT/seeds/$h" >"$log" 2>&1
   rc=$?
   rm -rf "$tmp"
