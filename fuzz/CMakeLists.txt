@@ -3,6 +3,7 @@
 # each harness links -fsanitize=fuzzer. tools/fuzz.sh builds the starting corpus and runs them; the
 # ctest label "fuzz" runs each for MAXQ_FUZZ_CI_SECONDS (60 s) through tools/fuzz.sh.
 set(MAXQ_FUZZ_CI_SECONDS 60 CACHE STRING "Seconds per harness for the ctest label 'fuzz'")
+set(MAXQ_FUZZ_CI_SEED 1 CACHE STRING "libFuzzer -seed of the ctest label 'fuzz' (repeatable runs)")
 
 # The file-format harnesses need only the io module (they build fast); the dataset harnesses
 # link the whole core through maxq_fuzz_common (scratch folder, the example's systems).
@@ -30,7 +31,7 @@ function(maxq_add_fuzzer name)
   if(MAXQ_BUILD_TESTS)
     add_test(NAME ${name} COMMAND bash ${CMAKE_SOURCE_DIR}/tools/fuzz.sh ${MAXQ_FUZZ_CI_SECONDS} ${name})
     set_tests_properties(${name} PROPERTIES LABELS "fuzz" TIMEOUT 900
-      ENVIRONMENT "MAXQ_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR};MAXQ_FUZZ_NO_BUILD=1")
+      ENVIRONMENT "MAXQ_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR};MAXQ_FUZZ_NO_BUILD=1;MAXQ_FUZZ_SEED=${MAXQ_FUZZ_CI_SEED}")
   endif()
 endfunction()
 

@@ -19,6 +19,11 @@
 #   switch is a new block diagonalization, 60 ms in a Release build and up to 25 s under the
 #   sanitizers on a loaded machine); each harness writes only in a private TMPDIR removed after it.
 #   Runs at nice 10 (MAXQ_FUZZ_NICE).
+# Seed: -seed=$MAXQ_FUZZ_SEED when set (the ctest label "fuzz" sets MAXQ_FUZZ_CI_SEED, so a CI run
+#   repeats the same mutations and a clean run on one machine answers for CI: the explorations
+#   are the runs without it, docs/reliability.md); random otherwise. The committed reproducers of
+#   past findings, fuzz/regressions/<harness>/, are part of the seed corpus. A crash's reproducer
+#   is also printed in base64 (up to 16 KiB), so a finding on a machine that is gone is not lost.
 # Exit 0 when no harness crashed; 1 otherwise. Replay a reproducer: BUILD/fuzz/HARNESS FILE
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -100,6 +105,9 @@ make_seeds() {
     cp "$f" "$S.new/fuzz_inp/"
     for h in "${ALL_DATASET_HARNESSES[@]}"; do cp "$f" "$S.new/$h/"; done
   done
+  for d in fuzz/regressions/*/; do
+    [ -d "$d" ] && [ -d "$S.new/$(basename "$d")" ] && cp "$d"* "$S.new/$(basename "$d")/"
+  done
   for f in "$ex"/*.Qdr; do [ -f "$f" ] && split_blocks "$f" "$S.new/fuzz_qdr" "$(basename "$f" .Qdr)"; done
   for f in "$ex"/*.m; do [ -f "$f" ] && head -c "$MAXLEN" "$f" > "$S.new/fuzz_mfile/$(basename "$f")"; done
   for f in "$ex"/*.mat; do
@@ -133,7 +141,7 @@ for h in "${HARNESSES[@]}"; do
   log="$OUT/logs/$h.log"
   start=$(date +%s)
   TMPDIR="$tmp" nice -n "$NICE" "$exe" -max_total_time="$SECS" -max_len="$MAXLEN" -rss_limit_mb="$RSS" \
-    -timeout="${TIMEOUT:-$([ "$h" = fuzz_ds_simulation ] && echo 60 || echo 10)}" -print_final_stats=1 -artifact_prefix="$OUT/crashes/$h/" \
+    -timeout="${TIMEOUT:-$([ "$h" = fuzz_ds_simulation ] && echo 60 || echo 10)}" -print_final_stats=1 ${MAXQ_FUZZ_SEED:+-seed="$MAXQ_FUZZ_SEED"} -artifact_prefix="$OUT/crashes/$h/" \
     "$OUT/corpus/$h" "$OUT/seeds/$h" >"$log" 2>&1
   rc=$?
   rm -rf "$tmp"
@@ -150,6 +158,10 @@ for h in "${HARNESSES[@]}"; do
     grep -m3 -E '^==[0-9]+==ERROR|runtime error|^SUMMARY|maxq fuzz:|Test unit written' "$log" | sed 's/^/    /'
     ls -t "$OUT/crashes/$h" | grep -v '^slow-unit' | head -"$(( new > 0 ? new : 1 ))" |
       sed "s|^|    reproducer: $OUT/crashes/$h/|"
+    for r in $(ls -t "$OUT/crashes/$h" | grep -v '^slow-unit' | head -"$(( new > 0 ? new : 1 ))"); do
+      [ "$(stat -c %s "$OUT/crashes/$h/$r")" -le 16384 ] &&
+        echo "    $r in base64 (base64 -d > FILE): $(base64 -w0 "$OUT/crashes/$h/$r")"
+    done
     echo "    log: $log; replay: $exe REPRODUCER"
   else
     echo "$line"

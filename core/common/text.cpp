@@ -196,6 +196,14 @@ std::string toValidUtf8(std::string_view s) {
 }
 
 bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagnostics& diag) {
+  // Every leading BOM (a file saved twice with one, found by fuzz_inp): a BOM left in the text
+  // would be the start of the first line, and a rewrite of the file would then lose it.
+  std::size_t bom = 0;
+  while (text.compare(bom, 3, "\xEF\xBB\xBF") == 0) bom += 3;
+  text.erase(0, bom);
+  // The UTF-16 marks are looked for after the UTF-8 ones (fuzz_inp, CI of 2026-12-24: a UTF-8 BOM
+  // then FF FE was read as text whose rewrite, without the BOM, was then refused as UTF-16).
+  // Normalizing is thereby idempotent: its output starts with neither mark.
   if (text.size() >= 2 &&
       ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'))) {
     diag.error({fileName, 1},
@@ -203,11 +211,6 @@ bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagn
                    " endian byte order mark); MaxQ reads UTF-8 or ASCII text: save it as UTF-8");
     return false;
   }
-  // Every leading BOM (a file saved twice with one, found by fuzz_inp): a BOM left in the text
-  // would be the start of the first line, and a rewrite of the file would then lose it.
-  std::size_t bom = 0;
-  while (text.compare(bom, 3, "\xEF\xBB\xBF") == 0) bom += 3;
-  text.erase(0, bom);
   const std::size_t nul = text.find('\0');
   if (nul != std::string::npos) {
     int line = 1;

@@ -52,7 +52,7 @@ std::string countOf(long long n, std::string_view noun, std::string_view plural 
 bool isValidUtf8(std::string_view s);
 // Invalid UTF-8 sequences replaced by U+FFFD, so the result is valid UTF-8 (for JSON output).
 std::string toValidUtf8(std::string_view s);
-// Removes a leading UTF-8 byte order mark; rejects UTF-16 and NUL bytes with an error at
+// Removes every leading UTF-8 byte order mark, then rejects UTF-16 and NUL bytes with an error at
 // `fileName` (line of the first NUL). Returns false when it reported an error.
 bool normalizeTextEncoding(std::string& text, const std::string& fileName, Diagnostics& diag);
 

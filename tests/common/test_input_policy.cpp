@@ -132,6 +132,13 @@ class TestInputPolicy : public QObject {
     t = std::string("\xFE\xFF\0A", 4);
     QVERIFY(!normalizeTextEncoding(t, "f", d));
     QVERIFY(d.all().at(0).message.find("UTF-16 text (big endian") != std::string::npos);
+    // A UTF-8 BOM before a UTF-16 one (fuzz_inp's reproducer of CI, 2026-12-24): refused as
+    // UTF-16, as the same text without its UTF-8 BOM is, so a rewrite cannot change the verdict.
+    d.clear();
+    t = "\xEF\xBB\xBF\xFF\xFEhello\n";
+    QVERIFY(!normalizeTextEncoding(t, "f", d));
+    QVERIFY(d.all().at(0).message.find("UTF-16 text (little endian") != std::string::npos);
+    QCOMPARE(d.all().at(0).format().substr(0, 11), std::string("f:1: error:"));
     QVERIFY(isValidUtf8("plain \xC3\xA9t\xC3\xA9"));
     QVERIFY(!isValidUtf8("bad \xFF"));
     QVERIFY(!isValidUtf8("\xED\xA0\x80"));  // a UTF-16 surrogate
