@@ -22,7 +22,7 @@
 # Seed: -seed=$MAXQ_FUZZ_SEED when set (the ctest label "fuzz" sets MAXQ_FUZZ_CI_SEED, so a CI run
 #   repeats the same mutations and a clean run on one machine answers for CI: the explorations
 #   are the runs without it, docs/reliability.md); random otherwise. The committed reproducers of
-#   past findings, fuzz/regressions/<harness>/, are part of the seed corpus. A crash's reproducer
+#   past findings, fuzz/regressions/<harness>/, are among the starting inputs. A crash's reproducer
 #   is also printed in base64 (up to 16 KiB), so a finding on a machine that is gone is not lost.
 # Exit 0 when no harness crashed; 1 otherwise. Replay a reproducer: BUILD/fuzz/HARNESS FILE
 set -uo pipefail
