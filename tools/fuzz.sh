@@ -156,9 +156,8 @@ for h in "${HARNESSES[@]}"; do
     line+="  CRASH"
     echo "$line"
     grep -m3 -E '^==[0-9]+==ERROR|runtime error|^SUMMARY|maxq fuzz:|Test unit written' "$log" | sed 's/^/    /'
-    ls -t "$OUT/crashes/$h" | grep -v '^slow-unit' | head -"$(( new > 0 ? new : 1 ))" |
-      sed "s|^|    reproducer: $OUT/crashes/$h/|"
     for r in $(ls -t "$OUT/crashes/$h" | grep -v '^slow-unit' | head -"$(( new > 0 ? new : 1 ))"); do
+      echo "    reproducer: $OUT/crashes/$h/$r"
       [ "$(stat -c %s "$OUT/crashes/$h/$r")" -le 16384 ] &&
         echo "    $r in base64 (base64 -d > FILE): $(base64 -w0 "$OUT/crashes/$h/$r")"
     done
